@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.21)
+project(PipeStep VERSION 0.1.0 DESCRIPTION "A step-through debugger for the z-buffer pipeline"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_package(glm REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
+qt_standard_project_setup()
+
+add_compile_options(-Wall -Wextra)
+
+add_subdirectory(src/core)
+#add_subdirectory(src/io)
+#add_subdirectory(src/cli)
+
+include(CTest)
+if(BUILD_TESTING)
+    add_subdirectory(tests)
+endif()

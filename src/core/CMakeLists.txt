@@ -1,0 +1,18 @@
+# The pipeline itself: C++20 and GLM, no Qt, so it can be read and tested on its own.
+add_library(pipestep_core STATIC
+    cull.cpp cull.h
+    cursor.cpp cursor.h
+    edgelist.cpp edgelist.h
+    framebuffer.cpp framebuffer.h
+    numbertext.cpp numbertext.h
+    pipeline.cpp pipeline.h
+    scene.cpp scene.h
+    settings.cpp settings.h
+    shading.cpp shading.h
+    step.cpp step.h
+    trace.cpp trace.h
+    transforms.cpp transforms.h
+    zbufferreplay.cpp zbufferreplay.h
+)
+target_include_directories(pipestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pipestep_core PUBLIC glm::glm)

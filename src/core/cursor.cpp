@@ -1,0 +1,235 @@
+#include "cursor.h"
+
+#include <algorithm>
+
+namespace pipestep {
+
+namespace {
+
+constexpr int64_t cullIndex = 3; // Input, Transform, Fit, Cull come first
+
+// The visible polygon (index into Trace::visiblePolygons) whose steps contain `index`, or -1.
+int loopSlot(const Trace& trace, int64_t index)
+{
+    if (index <= cullIndex || index >= trace.stepCount - 1)
+        return -1;
+    const auto& first = trace.visibleFirstStep;
+    return static_cast<int>(std::upper_bound(first.begin(), first.end(), index) - first.begin()) -
+           1;
+}
+
+int64_t zBufferSteps(const Trace& trace, int slot)
+{
+    return std::max(1, trace.polygons[trace.visiblePolygons[slot]].rowCount);
+}
+
+// The last step of a visible polygon: its z-buffer complete.
+int64_t polygonEnd(const Trace& trace, int slot)
+{
+    return trace.visibleFirstStep[slot] + 2 + zBufferSteps(trace, slot) - 1;
+}
+
+// A stage group: one step, except a polygon's z-buffer, which has one per scanline.
+struct Group {
+    int64_t first, last;
+};
+
+Group groupOf(const Trace& trace, int64_t index)
+{
+    const int slot = loopSlot(trace, index);
+    if (slot < 0)
+        return {index, index};
+    const int64_t zFirst = trace.visibleFirstStep[slot] + 2;
+    if (index < zFirst)
+        return {index, index};
+    return {zFirst, polygonEnd(trace, slot)};
+}
+
+} // namespace
+
+Cursor::Cursor(std::shared_ptr<const Trace> trace) : m_trace(std::move(trace)) {}
+
+void Cursor::seek(int64_t index)
+{
+    m_index = std::clamp<int64_t>(index, 0, stepCount() - 1);
+}
+
+bool Cursor::stepForward(Granularity granularity)
+{
+    const Trace& t = *m_trace;
+    const int64_t last = stepCount() - 1;
+    if (m_index >= last)
+        return false;
+    int64_t next = m_index + 1;
+    if (granularity == Granularity::Stage) {
+        const Group group = groupOf(t, m_index);
+        next = m_index < group.last ? group.last : groupOf(t, m_index + 1).last;
+    } else if (granularity == Granularity::Polygon && m_index >= cullIndex) {
+        // Before the loop a polygon step is a stage step; in it, it finishes a polygon.
+        const int slot = loopSlot(t, m_index);
+        if (slot < 0)
+            next = t.visiblePolygons.empty() ? last : polygonEnd(t, 0);
+        else if (m_index < polygonEnd(t, slot))
+            next = polygonEnd(t, slot);
+        else if (slot + 1 < static_cast<int>(t.visiblePolygons.size()))
+            next = polygonEnd(t, slot + 1);
+        else
+            next = last;
+    }
+    m_index = next;
+    return true;
+}
+
+bool Cursor::stepBack(Granularity granularity)
+{
+    const Trace& t = *m_trace;
+    if (m_index <= 0)
+        return false;
+    int64_t previous = m_index - 1;
+    if (granularity == Granularity::Stage) {
+        previous = groupOf(t, m_index).first - 1;
+    } else if (granularity == Granularity::Polygon && m_index > cullIndex) {
+        const int slot = m_index == stepCount() - 1 ? static_cast<int>(t.visiblePolygons.size())
+                                                    : loopSlot(t, m_index);
+        previous = slot == 0 ? cullIndex : polygonEnd(t, slot - 1);
+    }
+    m_index = std::max<int64_t>(0, previous);
+    return true;
+}
+
+Step Cursor::stepAt(const Trace& trace, int64_t index)
+{
+    index = std::clamp<int64_t>(index, 0, trace.stepCount - 1);
+    if (index == trace.stepCount - 1)
+        return {Stage::Image};
+    if (index <= cullIndex)
+        return {static_cast<Stage>(index)};
+    const int slot = loopSlot(trace, index);
+    const int polygon = trace.visiblePolygons[slot];
+    const int64_t local = index - trace.visibleFirstStep[slot];
+    if (local == 0)
+        return {Stage::Shade, polygon};
+    if (local == 1)
+        return {Stage::EdgeList, polygon};
+    const PolygonRecord& record = trace.polygons[polygon];
+    const int scanline = record.rowCount > 0 ? record.firstRow + static_cast<int>(local - 2) : -1;
+    return {Stage::ZBuffer, polygon, scanline};
+}
+
+int64_t Cursor::indexOf(const Trace& trace, const Step& step)
+{
+    switch (step.stage) {
+    case Stage::Input:
+    case Stage::Transform:
+    case Stage::Fit:
+    case Stage::Cull:
+        return static_cast<int64_t>(step.stage);
+    case Stage::Image:
+        return trace.stepCount - 1;
+    default:
+        break;
+    }
+    const auto& visible = trace.visiblePolygons;
+    const auto found = std::lower_bound(visible.begin(), visible.end(), step.polygon);
+    if (found == visible.end() || *found != step.polygon)
+        return -1;
+    const int slot = static_cast<int>(found - visible.begin());
+    const int64_t first = trace.visibleFirstStep[slot];
+    if (step.stage == Stage::Shade)
+        return first;
+    if (step.stage == Stage::EdgeList)
+        return first + 1;
+    const PolygonRecord& record = trace.polygons[step.polygon];
+    if (step.scanline < 0)
+        return polygonEnd(trace, slot); // the z-buffer stage of this polygon, complete
+    if (step.scanline < record.firstRow || step.scanline >= record.firstRow + record.rowCount)
+        return -1;
+    return first + 2 + (step.scanline - record.firstRow);
+}
+
+size_t Cursor::logPositionAt(const Trace& trace, int64_t index)
+{
+    const Step s = stepAt(trace, index);
+    if (s.stage == Stage::Image)
+        return trace.writes.size();
+    if (s.polygon < 0)
+        return 0;
+    const size_t begin = trace.writeOffsets[s.polygon];
+    const size_t end = trace.writeOffsets[s.polygon + 1];
+    if (s.stage != Stage::ZBuffer)
+        return begin;
+    if (s.scanline < 0)
+        return end;
+    // The polygon's writes go scanline by scanline: stop after the rows up to this one.
+    const uint32_t width = static_cast<uint32_t>(trace.width());
+    const auto first = trace.writes.begin() + static_cast<std::ptrdiff_t>(begin);
+    const auto last = trace.writes.begin() + static_cast<std::ptrdiff_t>(end);
+    const auto after = std::partition_point(first, last, [&](const DepthWrite& w) {
+        return static_cast<int>(w.pixel / width) <= s.scanline;
+    });
+    return static_cast<size_t>(after - trace.writes.begin());
+}
+
+const FrameBuffer& Cursor::buffers()
+{
+    return m_replay.moveTo(*m_trace, logPosition());
+}
+
+PixelHistory Cursor::pixelHistory(int x, int y) const
+{
+    PixelHistory history;
+    const Trace& t = *m_trace;
+    if (x < 0 || y < 0 || x >= t.width() || y >= t.height())
+        return history;
+    const uint32_t pixel = static_cast<uint32_t>(y) * t.width() + x;
+    const size_t end = logPosition();
+    for (size_t i = 0; i < end; ++i) {
+        const DepthWrite& w = t.writes[i];
+        if (w.pixel != pixel)
+            continue;
+        if (w.passed)
+            history.winner = static_cast<int>(history.attempts.size());
+        history.attempts.push_back(w);
+        history.colours.push_back(t.writeColours.empty() ? t.polygons[w.polygon].colour
+                                                         : t.writeColours[i]);
+    }
+    return history;
+}
+
+uint32_t Cursor::pixelsDrawnSoFar(int polygon) const
+{
+    const Trace& t = *m_trace;
+    const size_t position = logPosition();
+    const size_t begin = t.writeOffsets[polygon], end = t.writeOffsets[polygon + 1];
+    if (position >= end)
+        return t.polygons[polygon].pixelsDrawn;
+    uint32_t drawn = 0;
+    for (size_t i = begin; i < position; ++i)
+        drawn += t.writes[i].passed;
+    return drawn;
+}
+
+std::vector<uint32_t> Cursor::pixelsOwned()
+{
+    std::vector<uint32_t> owned(m_trace->polygons.size(), 0);
+    for (int32_t owner : buffers().owner)
+        if (owner >= 0)
+            ++owned[owner];
+    return owned;
+}
+
+std::vector<EdgeRow> Cursor::edgeList(int polygon) const
+{
+    const Trace& t = *m_trace;
+    std::vector<EdgeRow> rows;
+    const glm::vec3* attributes = nullptr;
+    if (t.settings.shading == Shading::Gouraud)
+        attributes = &t.vertexColours[t.scene->polygons[polygon].firstVertex];
+    else if (t.settings.shading == Shading::Phong)
+        attributes = &t.vertexNormals[t.scene->polygons[polygon].firstVertex];
+    pipestep::edgeList(t.polygonScreenVertices(polygon), t.polygonVertexCount(polygon), t.height(),
+                       rows, attributes);
+    return rows;
+}
+
+} // namespace pipestep

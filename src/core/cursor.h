@@ -1,0 +1,57 @@
+#pragma once
+
+#include "edgelist.h"
+#include "step.h"
+#include "trace.h"
+#include "zbufferreplay.h"
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace pipestep {
+
+// Every attempt to write one pixel, in order, up to a step; `winner` indexes the attempt that
+// the pixel shows (-1 when none passed).
+struct PixelHistory {
+    std::vector<DepthWrite> attempts;
+    std::vector<glm::vec3> colours; // the colour each attempt carried
+    int winner = -1;
+};
+
+// A position in a Trace: one step index orders every (stage, polygon, scanline) of the run.
+class Cursor {
+public:
+    explicit Cursor(std::shared_ptr<const Trace> trace);
+
+    const Trace& trace() const { return *m_trace; }
+    std::shared_ptr<const Trace> tracePointer() const { return m_trace; }
+    int64_t index() const { return m_index; }
+    int64_t stepCount() const { return m_trace->stepCount; }
+    Step step() const { return stepAt(*m_trace, m_index); }
+    bool atEnd() const { return m_index == stepCount() - 1; }
+
+    void seek(int64_t index); // clamped to the run
+    bool stepForward(Granularity granularity);
+    bool stepBack(Granularity granularity);
+
+    // Queries at this step.
+    size_t logPosition() const { return logPositionAt(*m_trace, m_index); }
+    const FrameBuffer& buffers(); // the z-buffer: depth, owner and colour
+    PixelHistory pixelHistory(int x, int y) const;
+    uint32_t pixelsDrawnSoFar(int polygon) const;
+    std::vector<uint32_t> pixelsOwned(); // per polygon, in the z-buffer at this step
+    std::vector<EdgeRow> edgeList(int polygon) const;
+
+    // The timeline, as pure functions of a Trace.
+    static Step stepAt(const Trace& trace, int64_t index);
+    static int64_t indexOf(const Trace& trace, const Step& step); // -1 when not in the run
+    static size_t logPositionAt(const Trace& trace, int64_t index);
+
+private:
+    std::shared_ptr<const Trace> m_trace;
+    int64_t m_index = 0;
+    ZBufferReplay m_replay;
+};
+
+} // namespace pipestep

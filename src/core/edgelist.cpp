@@ -1,0 +1,59 @@
+#include "edgelist.h"
+
+#include <algorithm>
+
+namespace pipestep {
+
+RowRange edgeListRows(const glm::vec3* screenVertices, int count, int height)
+{
+    float minY = screenVertices[0].y, maxY = minY;
+    for (int k = 1; k < count; ++k) {
+        minY = std::min(minY, screenVertices[k].y);
+        maxY = std::max(maxY, screenVertices[k].y);
+    }
+    const int first = std::max(0, firstCentreAtOrAfter(minY, height));
+    const int end = std::min(height, firstCentreAtOrAfter(maxY, height));
+    return {first, std::max(0, end - first)};
+}
+
+void edgeList(const glm::vec3* screenVertices, int count, int height, std::vector<EdgeRow>& rows,
+              const glm::vec3* attributes)
+{
+    rows.clear();
+    const RowRange range = edgeListRows(screenVertices, count, height);
+    for (int y = range.first; y < range.first + range.count; ++y) {
+        const float centre = y + 0.5f;
+        EdgeRow row;
+        row.y = y;
+        bool found = false;
+        for (int k = 0; k < count; ++k) {
+            int ia = k, ib = (k + 1) % count;
+            if (screenVertices[ia].y > screenVertices[ib].y)
+                std::swap(ia, ib); // always walk an edge downwards, so shared edges agree
+            const glm::vec3& a = screenVertices[ia];
+            const glm::vec3& b = screenVertices[ib];
+            if (!(a.y <= centre && centre < b.y))
+                continue; // horizontal edges never pass this test
+            const float t = (centre - a.y) / (b.y - a.y);
+            const float x = a.x + t * (b.x - a.x);
+            const float z = a.z + t * (b.z - a.z);
+            glm::vec3 attribute(0.0f);
+            if (attributes)
+                attribute = attributes[ia] + t * (attributes[ib] - attributes[ia]);
+            if (!found || x < row.xL) {
+                row.xL = x;
+                row.zL = z;
+                row.aL = attribute;
+            }
+            if (!found || x > row.xR) {
+                row.xR = x;
+                row.zR = z;
+                row.aR = attribute;
+            }
+            found = true;
+        }
+        rows.push_back(row);
+    }
+}
+
+} // namespace pipestep

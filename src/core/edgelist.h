@@ -1,0 +1,41 @@
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <cmath>
+#include <vector>
+
+namespace pipestep {
+
+// One row of a polygon's edge list: where scanline y's centre crosses the left and right edges.
+// aL/aR carry the vertex attribute the smooth shadings interpolate (colour or normal).
+struct EdgeRow {
+    int y = 0;
+    float xL = 0.0f, zL = 0.0f, xR = 0.0f, zR = 0.0f;
+    glm::vec3 aL{0.0f}, aR{0.0f};
+};
+
+// The first whole number k whose centre k + 0.5 is at or after v. Coverage is half-open: the
+// centres from firstCentreAtOrAfter(lo) up to, not including, firstCentreAtOrAfter(hi); two
+// polygons sharing the edge value v therefore never both take, nor both miss, a centre.
+inline int firstCentreAtOrAfter(float v, int limit)
+{
+    // Clamped before converting, so a far-off vertex cannot overflow an int.
+    const float clamped = std::fmin(std::fmax(v, -1.0f), static_cast<float>(limit) + 1.0f);
+    return static_cast<int>(std::ceil(clamped - 0.5f));
+}
+
+// Stage 4b: scanline y (0 <= y < height) is covered iff ymin <= y + 0.5 < ymax; an edge from a
+// to b (a.y < b.y) crosses it iff a.y <= y + 0.5 < b.y. `rows` is cleared and refilled, so a
+// caller that reuses it does not allocate. `attributes`, when given, has one per vertex.
+void edgeList(const glm::vec3* screenVertices, int count, int height, std::vector<EdgeRow>& rows,
+              const glm::vec3* attributes = nullptr);
+
+// The rows edgeList would fill, [first, first + count), without computing them.
+struct RowRange {
+    int first = 0;
+    int count = 0;
+};
+RowRange edgeListRows(const glm::vec3* screenVertices, int count, int height);
+
+} // namespace pipestep

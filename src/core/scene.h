@@ -1,0 +1,43 @@
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+namespace pipestep {
+
+// A light lives in the world: `direction` points towards it and need not be unit length.
+struct Light {
+    glm::vec3 direction{0.0f, 0.0f, -1.0f};
+    glm::vec3 intensity{1.0f, 1.0f, 1.0f};
+    int sourceLine = 0; // line of the scene file it came from, 0 when not from a file
+};
+
+// A convex, planar polygon whose vertices are Scene::vertices[firstVertex ...].
+struct Polygon {
+    uint32_t firstVertex = 0;
+    uint32_t vertexCount = 0;
+    glm::vec3 reflectance{200.0f, 200.0f, 200.0f}; // 0-255 per channel, as the files write it
+    int sourceLine = 0;
+};
+
+// The input of the pipeline: polygons in model space and the lights of the file.
+struct Scene {
+    std::vector<glm::vec3> vertices; // every polygon's model vertices, one after another
+    std::vector<Polygon> polygons;
+    std::vector<Light> lights;
+    std::string sourcePath; // where it was read from, empty when built in code
+    std::string format;     // "comp261-a", "comp261-b", "obj" or "generated"
+
+    void addPolygon(std::initializer_list<glm::vec3> modelVertices, glm::vec3 reflectance,
+                    int sourceLine = 0);
+    const glm::vec3& vertex(int polygon, int k) const
+    {
+        return vertices[polygons[polygon].firstVertex + k];
+    }
+};
+
+} // namespace pipestep

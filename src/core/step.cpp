@@ -1,0 +1,46 @@
+#include "step.h"
+
+#include <array>
+
+namespace pipestep {
+
+namespace {
+constexpr std::array<const char*, stageCount> names = {"input", "transform", "fit",      "cull",
+                                                       "shade", "edge-list", "z-buffer", "image"};
+constexpr std::array<const char*, stageCount> titles = {"Input", "Transform", "Fit",      "Cull",
+                                                        "Shade", "Edge list", "Z-buffer", "Image"};
+constexpr std::array<const char*, 3> granularities = {"stage", "polygon", "scanline"};
+} // namespace
+
+std::string stageName(Stage stage)
+{
+    return names[static_cast<int>(stage)];
+}
+
+std::string stageTitle(Stage stage)
+{
+    return titles[static_cast<int>(stage)];
+}
+
+std::optional<Stage> stageFromName(const std::string& name)
+{
+    for (int i = 0; i < stageCount; ++i)
+        if (name == names[i])
+            return static_cast<Stage>(i);
+    return std::nullopt;
+}
+
+std::string granularityName(Granularity granularity)
+{
+    return granularities[static_cast<int>(granularity)];
+}
+
+std::optional<Granularity> granularityFromName(const std::string& name)
+{
+    for (int i = 0; i < 3; ++i)
+        if (name == granularities[i])
+            return static_cast<Granularity>(i);
+    return std::nullopt;
+}
+
+} // namespace pipestep

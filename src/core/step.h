@@ -1,0 +1,32 @@
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace pipestep {
+
+// The lecture's stages in order; Shade, EdgeList and ZBuffer repeat for every visible polygon.
+enum class Stage { Input, Transform, Fit, Cull, Shade, EdgeList, ZBuffer, Image };
+constexpr int stageCount = 8;
+
+// How far one step goes: to the next stage, the next polygon, or the next scanline.
+enum class Granularity { Stage, Polygon, Scanline };
+
+// A point in a run. `polygon` is set for Shade, EdgeList and ZBuffer; `scanline` for ZBuffer:
+// the z-buffer holds the polygon's rows up to and including that y. A polygon that covers no
+// scanline has one ZBuffer step, with scanline -1.
+struct Step {
+    Stage stage = Stage::Input;
+    int polygon = -1;
+    int scanline = -1;
+
+    bool operator==(const Step&) const = default;
+};
+
+std::string stageName(Stage stage);  // "input", "transform", ..., "edge-list", "z-buffer"
+std::string stageTitle(Stage stage); // "Input", "Transform", ..., "Edge list", "Z-buffer"
+std::optional<Stage> stageFromName(const std::string& name);
+std::string granularityName(Granularity granularity); // "stage", "polygon", "scanline"
+std::optional<Granularity> granularityFromName(const std::string& name);
+
+} // namespace pipestep

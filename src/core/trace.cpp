@@ -1,0 +1,49 @@
+#include "trace.h"
+
+#include "numbertext.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+
+namespace pipestep {
+
+glm::vec3 Trace::pixelColour(const FrameBuffer& buffers, size_t pixel) const
+{
+    const int32_t owner = buffers.owner[pixel];
+    if (owner < 0)
+        return glm::vec3(backgroundGrey);
+    if (!buffers.colour.empty())
+        return buffers.colour[pixel];
+    return polygons[owner].colour;
+}
+
+std::string Trace::statusReason(int polygon) const
+{
+    const PolygonRecord& record = polygons[polygon];
+    const glm::vec3* v = polygonScreenVertices(polygon);
+    switch (record.status) {
+    case PolygonStatus::Visible:
+        return "visible: n.z = " + significantText(record.unitNormal.z) + " <= 0";
+    case PolygonStatus::Culled:
+        return "culled: n.z = " + significantText(record.unitNormal.z) + " > 0";
+    case PolygonStatus::Degenerate: {
+        const float bound =
+            degenerateTolerance * glm::length(v[1] - v[0]) * glm::length(v[2] - v[1]);
+        return "degenerate: |n| = " + significantText(glm::length(record.normal)) +
+               " <= 1e-6 |v2 - v1| |v3 - v2| = " + significantText(bound);
+    }
+    case PolygonStatus::Clipped: {
+        BoundingBox box;
+        for (int k = 0; k < polygonVertexCount(polygon); ++k)
+            box.add(v[k]);
+        return "clipped: x " + significantText(box.min.x, 4) + " to " +
+               significantText(box.max.x, 4) + ", y " + significantText(box.min.y, 4) + " to " +
+               significantText(box.max.y, 4) + ", wholly outside the " + std::to_string(width()) +
+               "x" + std::to_string(height()) + " window";
+    }
+    }
+    return {};
+}
+
+} // namespace pipestep

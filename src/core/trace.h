@@ -1,0 +1,108 @@
+#pragma once
+
+#include "cull.h"
+#include "framebuffer.h"
+#include "scene.h"
+#include "settings.h"
+#include "shading.h"
+#include "transforms.h"
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace pipestep {
+
+// What the pipeline did to one polygon.
+struct PolygonRecord {
+    PolygonStatus status = PolygonStatus::Visible;
+    glm::vec3 normal{0.0f};     // n = (v2 - v1) x (v3 - v2) in screen space
+    glm::vec3 unitNormal{0.0f}; // n / |n|, zero when degenerate
+    glm::vec3 colour{0.0f};     // flat Lambert colour, 0-1; zero unless visible
+    int firstRow = 0;           // the edge list's scanlines, within the window
+    int rowCount = 0;
+    uint32_t pixelsDrawn = 0; // writes that passed the depth test
+    uint32_t pixelsFinal = 0; // pixels it still owns in the image
+};
+
+// One z-buffer write attempt, in the order the pipeline made them.
+struct DepthWrite {
+    uint32_t pixel : 31; // y * width + x
+    uint32_t passed : 1; // z < depth[x, y] at the time
+    int32_t polygon;
+    float depth;
+};
+
+// The z-buffer as it was after the first `logPosition` writes.
+struct Checkpoint {
+    size_t logPosition = 0;
+    FrameBuffer buffers;
+};
+
+// Everything one run of the pipeline did, kept whole so any step can be shown afterwards.
+struct Trace {
+    std::shared_ptr<const Scene> scene;
+    Settings settings;
+
+    // Stage 1 and 2: every matrix, for display.
+    std::vector<glm::mat4> operationMatrices; // Op_1 ... Op_n in the user's order
+    glm::mat4 view{1.0f};                     // V = Rx(pitch) * Ry(yaw)
+    glm::mat4 fit{1.0f};                      // F, identity when fit is off
+    glm::mat4 combined{1.0f};                 // M = F * V * Op_n * ... * Op_1
+    BoundingBox viewBox;                      // all vertices after V * ops, before F
+    BoundingBox screenBox;                    // and after F
+    std::vector<Light> lights;                // in the world, as the scene or settings gave them
+    std::vector<ViewLight> viewLights;        // after V, unit length
+
+    std::vector<glm::vec3> screenVertices; // M applied to Scene::vertices, same indexing
+    std::vector<glm::vec3> vertexNormals;  // smooth shading: unit, per vertex; else empty
+    std::vector<glm::vec3> vertexColours;  // Gouraud: Lambert at each vertex; else empty
+
+    // Stages 3 and 4a, per polygon in file order.
+    std::vector<PolygonRecord> polygons;
+    std::vector<float> cosines;        // cos_k of polygon p at p * lightCount() + k
+    std::array<int, 4> statusCounts{}; // indexed by PolygonStatus
+
+    // Stage 4c: the write log. Polygon p's writes are writes[writeOffsets[p] ...
+    // writeOffsets[p + 1]), in scanline order.
+    std::vector<DepthWrite> writes;
+    std::vector<glm::vec3> writeColours; // smooth shading: the colour each write carried
+    std::vector<size_t> writeOffsets;
+    std::vector<Checkpoint> checkpoints; // ordered by logPosition
+    FrameBuffer finalBuffers;            // stage 5
+
+    // The timeline: visible polygons in order and the step index of each one's Shade step.
+    std::vector<int32_t> visiblePolygons;
+    std::vector<int64_t> visibleFirstStep;
+    int64_t stepCount = 0;
+
+    int width() const { return settings.width; }
+    int height() const { return settings.height; }
+    int lightCount() const { return static_cast<int>(viewLights.size()); }
+    int polygonCount() const { return static_cast<int>(polygons.size()); }
+    int statusCount(PolygonStatus s) const { return statusCounts[static_cast<int>(s)]; }
+    float cosine(int polygon, int k) const { return cosines[polygon * viewLights.size() + k]; }
+    const glm::vec3* polygonScreenVertices(int polygon) const
+    {
+        return &screenVertices[scene->polygons[polygon].firstVertex];
+    }
+    int polygonVertexCount(int polygon) const
+    {
+        return static_cast<int>(scene->polygons[polygon].vertexCount);
+    }
+    bool perPixelColour() const { return settings.shading != Shading::Flat; }
+
+    // The colour a z-buffer shows at `pixel`: its owner's, or the background where empty.
+    glm::vec3 pixelColour(const FrameBuffer& buffers, size_t pixel) const;
+
+    // Why the polygon has its status, with the numbers that decided it:
+    // "culled: n.z = 0.31 > 0".
+    std::string statusReason(int polygon) const;
+};
+
+} // namespace pipestep

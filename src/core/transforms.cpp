@@ -1,0 +1,153 @@
+#include "transforms.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace pipestep {
+
+// | 1 0 0 dx |
+// | 0 1 0 dy |
+// | 0 0 1 dz |
+// | 0 0 0 1  |
+glm::mat4 translation(glm::vec3 d)
+{
+    glm::mat4 m(1.0f);
+    m[3][0] = d.x;
+    m[3][1] = d.y;
+    m[3][2] = d.z;
+    return m;
+}
+
+// | sx 0  0  0 |
+// | 0  sy 0  0 |
+// | 0  0  sz 0 |
+// | 0  0  0  1 |
+glm::mat4 scaling(glm::vec3 s)
+{
+    glm::mat4 m(1.0f);
+    m[0][0] = s.x;
+    m[1][1] = s.y;
+    m[2][2] = s.z;
+    return m;
+}
+
+// | 1 0    0     0 |
+// | 0 cos -sin   0 |
+// | 0 sin  cos   0 |
+// | 0 0    0     1 |
+glm::mat4 rotationX(float radians)
+{
+    const float c = std::cos(radians), s = std::sin(radians);
+    glm::mat4 m(1.0f);
+    m[1][1] = c;
+    m[2][1] = -s;
+    m[1][2] = s;
+    m[2][2] = c;
+    return m;
+}
+
+// |  cos 0 sin 0 |
+// |  0   1 0   0 |
+// | -sin 0 cos 0 |
+// |  0   0 0   1 |
+glm::mat4 rotationY(float radians)
+{
+    const float c = std::cos(radians), s = std::sin(radians);
+    glm::mat4 m(1.0f);
+    m[0][0] = c;
+    m[2][0] = s;
+    m[0][2] = -s;
+    m[2][2] = c;
+    return m;
+}
+
+// | cos -sin 0 0 |
+// | sin  cos 0 0 |
+// | 0    0   1 0 |
+// | 0    0   0 1 |
+glm::mat4 rotationZ(float radians)
+{
+    const float c = std::cos(radians), s = std::sin(radians);
+    glm::mat4 m(1.0f);
+    m[0][0] = c;
+    m[1][0] = -s;
+    m[0][1] = s;
+    m[1][1] = c;
+    return m;
+}
+
+float toRadians(float degrees)
+{
+    return static_cast<float>(static_cast<double>(degrees) * std::numbers::pi / 180.0);
+}
+
+glm::mat4 operationMatrix(const Operation& op)
+{
+    switch (op.kind) {
+    case OperationKind::Translate:
+        return translation(op.amount);
+    case OperationKind::Scale:
+        return scaling(op.amount);
+    case OperationKind::RotateX:
+        return rotationX(toRadians(op.degrees));
+    case OperationKind::RotateY:
+        return rotationY(toRadians(op.degrees));
+    case OperationKind::RotateZ:
+        return rotationZ(toRadians(op.degrees));
+    }
+    return glm::mat4(1.0f);
+}
+
+glm::mat4 viewRotation(float pitchDegrees, float yawDegrees)
+{
+    return rotationX(toRadians(pitchDegrees)) * rotationY(toRadians(yawDegrees));
+}
+
+void BoundingBox::add(glm::vec3 p)
+{
+    if (empty) {
+        min = max = p;
+        empty = false;
+        return;
+    }
+    min = glm::min(min, p);
+    max = glm::max(max, p);
+}
+
+// | s 0 0 tx |   s = min(W / width, H / height) of the box
+// | 0 s 0 ty |   tx, ty centre the scaled box in the window
+// | 0 0 s 0  |
+// | 0 0 0 1  |
+glm::mat4 fitToWindow(const BoundingBox& box, int width, int height)
+{
+    if (box.empty)
+        return glm::mat4(1.0f);
+    const float boxWidth = box.max.x - box.min.x;
+    const float boxHeight = box.max.y - box.min.y;
+    float s = 1.0f;
+    if (boxWidth > 0.0f && boxHeight > 0.0f)
+        s = std::min(width / boxWidth, height / boxHeight);
+    else if (boxWidth > 0.0f)
+        s = width / boxWidth;
+    else if (boxHeight > 0.0f)
+        s = height / boxHeight;
+    const float tx = (width - s * boxWidth) / 2.0f - s * box.min.x;
+    const float ty = (height - s * boxHeight) / 2.0f - s * box.min.y;
+    glm::mat4 m = scaling(glm::vec3(s));
+    m[3][0] = tx;
+    m[3][1] = ty;
+    return m;
+}
+
+glm::vec3 transformPoint(const glm::mat4& m, glm::vec3 p)
+{
+    return glm::vec3(m * glm::vec4(p, 1.0f));
+}
+
+glm::vec3 transformDirection(const glm::mat4& m, glm::vec3 d)
+{
+    return glm::vec3(m * glm::vec4(d, 0.0f));
+}
+
+} // namespace pipestep

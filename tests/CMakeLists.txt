@@ -1,0 +1,13 @@
+# One test executable per tst_<unit>.cpp, linking only what it tests.
+function(pipestep_test name)
+    cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+    add_executable(tst_${name} tst_${name}.cpp)
+    target_link_libraries(tst_${name} PRIVATE Qt6::Test ${ARG_LIBS})
+    target_compile_definitions(tst_${name} PRIVATE
+        PIPESTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+        PIPESTEP_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
+    add_test(NAME ${name} COMMAND tst_${name})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+pipestep_test(transforms LIBS pipestep_core)
