@@ -1,0 +1,122 @@
+// Stage 3 on triangles drawn by hand on the y-down screen (x right, y down, z away).
+#include "cull.h"
+#include "pipeline.h"
+
+#include <QTest>
+
+using namespace pipestep;
+
+Q_DECLARE_METATYPE(pipestep::PolygonStatus)
+
+class TestCull : public QObject {
+    Q_OBJECT
+private slots:
+    void normalIsTheLecturesCrossProduct();
+    void decisions_data();
+    void decisions();
+    void reasonsGiveTheDecidingNumbers();
+};
+
+void TestCull::normalIsTheLecturesCrossProduct()
+{
+    // (v2 - v1) = (0, 100, 0), (v3 - v2) = (100, 0, 0):
+    // n = (100*0 - 0*0, 0*100 - 0*0, 0*0 - 100*100) = (0, 0, -10000).
+    QCOMPARE(polygonNormal({100, 100, 0}, {100, 200, 0}, {200, 200, 0}), glm::vec3(0, 0, -10000));
+    // A tilted one: (v2 - v1) = (1, 0, 2), (v3 - v2) = (0, 1, 3):
+    // n = (0*3 - 2*1, 2*0 - 1*3, 1*1 - 0*0) = (-2, -3, 1).
+    QCOMPARE(polygonNormal({0, 0, 0}, {1, 0, 2}, {1, 1, 5}), glm::vec3(-2, -3, 1));
+}
+
+void TestCull::decisions_data()
+{
+    QTest::addColumn<glm::vec3>("v1");
+    QTest::addColumn<glm::vec3>("v2");
+    QTest::addColumn<glm::vec3>("v3");
+    QTest::addColumn<PolygonStatus>("expected");
+
+    // Top-left, bottom-left, bottom-right: anticlockwise as the viewer sees the screen.
+    QTest::newRow("anticlockwise on screen faces the viewer")
+        << glm::vec3(100, 100, 0) << glm::vec3(100, 200, 0) << glm::vec3(200, 200, 0)
+        << PolygonStatus::Visible;
+    QTest::newRow("clockwise on screen faces away (n.z = +10000)")
+        << glm::vec3(100, 100, 0) << glm::vec3(200, 200, 0) << glm::vec3(100, 200, 0)
+        << PolygonStatus::Culled;
+    QTest::newRow("depth does not change the decision")
+        << glm::vec3(100, 100, 50) << glm::vec3(100, 200, -20) << glm::vec3(200, 200, 90)
+        << PolygonStatus::Visible;
+    QTest::newRow("edge-on: the three points on one line")
+        << glm::vec3(0, 0, 0) << glm::vec3(10, 10, 0) << glm::vec3(20, 20, 0)
+        << PolygonStatus::Degenerate;
+    QTest::newRow("two vertices the same") << glm::vec3(5, 5, 1) << glm::vec3(5, 5, 1)
+                                           << glm::vec3(20, 20, 0) << PolygonStatus::Degenerate;
+    // n = (0,0,50) x (20,20,0) = (-1000, 1000, 0): n.z = 0 is not > 0, and the polygon has
+    // area in space, so it stays; on screen it is a line and covers no pixel centre.
+    QTest::newRow("seen exactly edge-on: n.z = 0 is kept")
+        << glm::vec3(10, 10, 0) << glm::vec3(10, 10, 50) << glm::vec3(30, 30, 50)
+        << PolygonStatus::Visible;
+    QTest::newRow("tiny but real: |n| = 1e-6 against 1e-6 x 1e-6 bound")
+        << glm::vec3(0, 0, 0) << glm::vec3(0, 0.001f, 0) << glm::vec3(0.001f, 0.001f, 0)
+        << PolygonStatus::Visible;
+    // n = (100,0,0) x (100,0.1,0) = (0,0,10): |n| = 10 against 1e-6 * 100 * 100 = 0.01.
+    QTest::newRow("a sliver 0.1 high across 200 pixels still has area")
+        << glm::vec3(0, 0, 0) << glm::vec3(100, 0, 0) << glm::vec3(200, 0.1f, 0)
+        << PolygonStatus::Culled;
+    QTest::newRow("degenerate is checked before culling")
+        << glm::vec3(700, 10, 0) << glm::vec3(700, 10, 0) << glm::vec3(650, 20, 0)
+        << PolygonStatus::Degenerate;
+    QTest::newRow("culled is checked before clipping")
+        << glm::vec3(700, 100, 0) << glm::vec3(800, 200, 0) << glm::vec3(700, 200, 0)
+        << PolygonStatus::Culled;
+    QTest::newRow("right of a 600-wide window is clipped")
+        << glm::vec3(700, 100, 0) << glm::vec3(700, 200, 0) << glm::vec3(800, 200, 0)
+        << PolygonStatus::Clipped;
+    QTest::newRow("above the window is clipped") << glm::vec3(10, -90, 0) << glm::vec3(10, -10, 0)
+                                                 << glm::vec3(90, -10, 0) << PolygonStatus::Clipped;
+    QTest::newRow("touching x = 0 from outside has no area inside")
+        << glm::vec3(-50, 10, 0) << glm::vec3(-50, 90, 0) << glm::vec3(0, 90, 0)
+        << PolygonStatus::Clipped;
+    QTest::newRow("partly inside stays visible")
+        << glm::vec3(550, 100, 0) << glm::vec3(550, 200, 0) << glm::vec3(650, 200, 0)
+        << PolygonStatus::Visible;
+}
+
+void TestCull::decisions()
+{
+    QFETCH(glm::vec3, v1);
+    QFETCH(glm::vec3, v2);
+    QFETCH(glm::vec3, v3);
+    QFETCH(PolygonStatus, expected);
+    const glm::vec3 screen[] = {v1, v2, v3};
+    glm::vec3 normal;
+    const PolygonStatus status = classifyPolygon(screen, 3, 600, 600, normal);
+    QCOMPARE(statusName(status), statusName(expected));
+}
+
+void TestCull::reasonsGiveTheDecidingNumbers()
+{
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{100, 100, 0}, {100, 200, 0}, {200, 200, 0}}, {255, 0, 0});
+    scene->addPolygon({{100, 100, 0}, {200, 200, 0}, {100, 200, 0}}, {255, 0, 0});
+    scene->addPolygon({{0, 0, 0}, {10, 10, 0}, {20, 20, 0}}, {255, 0, 0});
+    scene->addPolygon({{700, 100, 0}, {700, 200, 0}, {800, 200, 0}}, {255, 0, 0});
+    // Tilted away: (v2 - v1) = (100, 100, 100), (v3 - v2) = (-100, 0, -100) gives
+    // n = (-10000, 0, 10000), unit n.z = 1/sqrt(2) = 0.707.
+    scene->addPolygon({{100, 100, 0}, {200, 200, 100}, {100, 200, 0}}, {255, 0, 0});
+    scene->lights.push_back(Light{});
+    Settings settings;
+    settings.fit = false;
+    const auto trace = run(scene, settings);
+    QCOMPARE(trace->statusReason(0), std::string("visible: n.z = -1 <= 0"));
+    QCOMPARE(trace->statusReason(1), std::string("culled: n.z = 1 > 0"));
+    QVERIFY(trace->statusReason(2).starts_with("degenerate: |n| = 0 <= 1e-6"));
+    QCOMPARE(trace->statusReason(3),
+             std::string("clipped: x 700 to 800, y 100 to 200, wholly outside the 600x600 window"));
+    QCOMPARE(trace->statusReason(4), std::string("culled: n.z = 0.707 > 0"));
+    QCOMPARE(trace->statusCount(PolygonStatus::Visible), 1);
+    QCOMPARE(trace->statusCount(PolygonStatus::Culled), 2);
+    QCOMPARE(trace->statusCount(PolygonStatus::Degenerate), 1);
+    QCOMPARE(trace->statusCount(PolygonStatus::Clipped), 1);
+}
+
+QTEST_APPLESS_MAIN(TestCull)
+#include "tst_cull.moc"

@@ -1,0 +1,310 @@
+// Properties of whole runs on generated scenes, each checked against something that does not
+// share the code under test: a brute-force z-buffer, a write count, an untraced render.
+#include "cursor.h"
+#include "generatedscenes.h"
+#include "pipeline.h"
+
+#include <QTest>
+
+#include <cmath>
+#include <limits>
+
+using namespace pipestep;
+
+namespace {
+
+Settings screenSpace(int width, int height)
+{
+    Settings settings;
+    settings.width = width;
+    settings.height = height;
+    settings.fit = false; // the scene is already in screen space
+    return settings;
+}
+
+// For one pixel centre: the nearest polygon covering it, found polygon by polygon with edge
+// functions and the plane equation in double precision. `ambiguous` when the centre lies
+// within `margin` of an edge of a candidate or two candidates are about equally near: there
+// rounding, not the rules, decides.
+struct Reference {
+    int owner = -1;
+    double depth = std::numeric_limits<double>::infinity();
+    bool ambiguous = false;
+};
+
+Reference nearestPolygon(const Scene& scene, double px, double py)
+{
+    const double margin = 1e-3;
+    Reference best;
+    double second = std::numeric_limits<double>::infinity();
+    for (int p = 0; p < static_cast<int>(scene.polygons.size()); ++p) {
+        const Polygon& polygon = scene.polygons[p];
+        const int n = static_cast<int>(polygon.vertexCount);
+        bool inside = true, near = false;
+        for (int k = 0; k < n; ++k) {
+            const glm::dvec3 a = scene.vertex(p, k), b = scene.vertex(p, (k + 1) % n);
+            // Facing the viewer means anticlockwise as seen on a y-down screen: the inside is
+            // where (b - a) x (p - a) has z <= 0.
+            const double cross = (b.x - a.x) * (py - a.y) - (b.y - a.y) * (px - a.x);
+            const double distance = cross / std::hypot(b.x - a.x, b.y - a.y);
+            if (distance > margin)
+                inside = false;
+            else if (distance > -margin)
+                near = true;
+        }
+        if (!inside)
+            continue;
+        const glm::dvec3 v0 = scene.vertex(p, 0), v1 = scene.vertex(p, 1), v2 = scene.vertex(p, 2);
+        const glm::dvec3 normal = glm::cross(v1 - v0, v2 - v1);
+        const double z = v0.z - (normal.x * (px - v0.x) + normal.y * (py - v0.y)) / normal.z;
+        if (near)
+            best.ambiguous = true;
+        if (z < best.depth) {
+            second = best.depth;
+            best.depth = z;
+            best.owner = p;
+        } else {
+            second = std::min(second, z);
+        }
+    }
+    if (std::abs(second - best.depth) < 1e-3)
+        best.ambiguous = true;
+    return best;
+}
+
+// The z-buffer after the first `position` writes of the log, replayed by hand.
+FrameBuffer replayByHand(const Trace& trace, size_t position)
+{
+    FrameBuffer buffers;
+    buffers.reset(trace.width(), trace.height(), false);
+    for (size_t i = 0; i < position; ++i) {
+        const DepthWrite& w = trace.writes[i];
+        if (w.passed) {
+            buffers.depth[w.pixel] = w.depth;
+            buffers.owner[w.pixel] = w.polygon;
+        }
+    }
+    return buffers;
+}
+
+bool sameBuffers(const FrameBuffer& a, const FrameBuffer& b)
+{
+    return a.owner == b.owner && a.depth == b.depth;
+}
+
+} // namespace
+
+class TestProperties : public QObject {
+    Q_OBJECT
+private slots:
+    void scanlineZBufferMatchesBruteForce_data();
+    void scanlineZBufferMatchesBruteForce();
+    void sharedEdgesCoverEveryPixelOnce_data();
+    void sharedEdgesCoverEveryPixelOnce();
+    void steppingMatchesRunningStraightThere_data();
+    void steppingMatchesRunningStraightThere();
+    void polygonEndsMatchAnUntracedRenderOfThatMuch();
+    void pixelHistoryEndsInItsOwner();
+    void untracedRenderMatchesTheTrace();
+};
+
+void TestProperties::scanlineZBufferMatchesBruteForce_data()
+{
+    QTest::addColumn<unsigned>("seed");
+    QTest::addColumn<int>("polygons");
+    QTest::newRow("3 large polygons") << 1u << 3;
+    QTest::newRow("12 polygons") << 2u << 12;
+    QTest::newRow("40 polygons") << 3u << 40;
+    QTest::newRow("40 polygons, other seed") << 4u << 40;
+    QTest::newRow("120 polygons") << 5u << 120;
+}
+
+void TestProperties::scanlineZBufferMatchesBruteForce()
+{
+    QFETCH(unsigned, seed);
+    QFETCH(int, polygons);
+    const int width = 64, height = 48;
+    const auto scene = generated::randomPolygons(seed, polygons, width, height);
+    const auto trace = run(scene, screenSpace(width, height));
+    int compared = 0, ambiguous = 0;
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const Reference ref = nearestPolygon(*scene, x + 0.5, y + 0.5);
+            if (ref.ambiguous) {
+                ++ambiguous;
+                continue;
+            }
+            const size_t i = static_cast<size_t>(y) * width + x;
+            const int owner = trace->finalBuffers.owner[i];
+            QVERIFY2(owner == ref.owner,
+                     qPrintable(QString("pixel (%1, %2): owner %3, reference %4")
+                                    .arg(x)
+                                    .arg(y)
+                                    .arg(owner)
+                                    .arg(ref.owner)));
+            if (owner >= 0) {
+                const double z = trace->finalBuffers.depth[i];
+                QVERIFY2(std::abs(z - ref.depth) <= 1e-4 * std::max(1.0, std::abs(ref.depth)),
+                         qPrintable(QString("pixel (%1, %2): z %3, reference %4")
+                                        .arg(x)
+                                        .arg(y)
+                                        .arg(z)
+                                        .arg(ref.depth)));
+            }
+            ++compared;
+        }
+    QVERIFY2(ambiguous * 20 < width * height, qPrintable(QString::number(ambiguous)));
+    QVERIFY(compared > 0);
+}
+
+void TestProperties::sharedEdgesCoverEveryPixelOnce_data()
+{
+    QTest::addColumn<unsigned>("seed");
+    QTest::addColumn<int>("cells");
+    QTest::addColumn<bool>("quarters");
+    QTest::newRow("4x4 cells, free vertices") << 11u << 4 << false;
+    QTest::newRow("9x9 cells, free vertices") << 12u << 9 << false;
+    QTest::newRow("9x9 cells, vertices on quarter pixels") << 13u << 9 << true;
+    QTest::newRow("20x20 cells, vertices on quarter pixels") << 14u << 20 << true;
+    QTest::newRow("30x30 cells, free vertices") << 15u << 30 << false;
+}
+
+void TestProperties::sharedEdgesCoverEveryPixelOnce()
+{
+    QFETCH(unsigned, seed);
+    QFETCH(int, cells);
+    QFETCH(bool, quarters);
+    const int width = 80, height = 60;
+    const auto scene = generated::sharedEdgeGrid(seed, cells, width, height, quarters);
+    const auto trace = run(scene, screenSpace(width, height));
+    // Every attempt is in the log, passed or not: a double write shows as a second attempt.
+    std::vector<int> attempts(width * height, 0);
+    for (const DepthWrite& w : trace->writes)
+        ++attempts[w.pixel];
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x)
+            QVERIFY2(attempts[y * width + x] == 1,
+                     qPrintable(QString("pixel (%1, %2) written %3 times")
+                                    .arg(x)
+                                    .arg(y)
+                                    .arg(attempts[y * width + x])));
+}
+
+void TestProperties::steppingMatchesRunningStraightThere_data()
+{
+    QTest::addColumn<int>("granularity");
+    QTest::newRow("by stage") << static_cast<int>(Granularity::Stage);
+    QTest::newRow("by polygon") << static_cast<int>(Granularity::Polygon);
+    QTest::newRow("by scanline") << static_cast<int>(Granularity::Scanline);
+}
+
+void TestProperties::steppingMatchesRunningStraightThere()
+{
+    QFETCH(int, granularity);
+    const Granularity g = static_cast<Granularity>(granularity);
+    // Many large overlapping polygons on few pixels: the log is several times the window, so
+    // the replay goes through checkpoints.
+    const auto scene = generated::randomPolygons(21, 60, 32, 24);
+    const auto trace = run(scene, screenSpace(32, 24));
+    QVERIFY2(trace->checkpoints.size() >= 2,
+             qPrintable(QString::number(trace->checkpoints.size())));
+
+    Cursor walker(trace);
+    int visited = 0;
+    auto check = [&] {
+        Cursor straight(trace);
+        straight.seek(walker.index());
+        const FrameBuffer byHand = replayByHand(*trace, walker.logPosition());
+        QVERIFY(sameBuffers(walker.buffers(), byHand));
+        QVERIFY(sameBuffers(straight.buffers(), byHand));
+        ++visited;
+    };
+    check();
+    while (walker.stepForward(g)) {
+        check();
+        if (QTest::currentTestFailed())
+            return;
+    }
+    QCOMPARE(walker.index(), walker.stepCount() - 1);
+    QVERIFY(sameBuffers(walker.buffers(), trace->finalBuffers));
+    while (walker.stepBack(g)) {
+        check();
+        if (QTest::currentTestFailed())
+            return;
+    }
+    QCOMPARE(walker.index(), int64_t(0));
+    QVERIFY(visited > 8);
+}
+
+void TestProperties::polygonEndsMatchAnUntracedRenderOfThatMuch()
+{
+    // After polygon K - 1 the z-buffer is what rendering only polygons 0..K-1 gives.
+    const auto scene = generated::randomPolygons(31, 30, 40, 30);
+    const Settings settings = screenSpace(40, 30);
+    const auto trace = run(scene, settings);
+    Cursor cursor(trace);
+    for (int k = 1; k <= static_cast<int>(scene->polygons.size()); ++k) {
+        Scene firstK = *scene;
+        firstK.polygons.resize(k);
+        Frame frame;
+        render(firstK, settings, frame);
+        Step end{Stage::Cull};
+        for (int p = k - 1; p >= 0; --p)
+            if (trace->polygons[p].status == PolygonStatus::Visible) {
+                end = {Stage::ZBuffer, p, -1};
+                break;
+            }
+        cursor.seek(Cursor::indexOf(*trace, end));
+        QVERIFY2(sameBuffers(cursor.buffers(), frame.buffers), qPrintable(QString::number(k)));
+    }
+}
+
+void TestProperties::pixelHistoryEndsInItsOwner()
+{
+    const auto scene = generated::randomPolygons(41, 25, 24, 18);
+    const auto trace = run(scene, screenSpace(24, 18));
+    Cursor cursor(trace);
+    std::mt19937 random(7);
+    for (int round = 0; round < 12; ++round) {
+        cursor.seek(round == 0 ? cursor.stepCount() - 1 : random() % cursor.stepCount());
+        const FrameBuffer buffers = cursor.buffers();
+        for (int y = 0; y < 18; ++y)
+            for (int x = 0; x < 24; ++x) {
+                const PixelHistory h = cursor.pixelHistory(x, y);
+                const int owner = buffers.owner[y * 24 + x];
+                if (owner < 0) {
+                    QCOMPARE(h.winner, -1);
+                    continue;
+                }
+                QVERIFY(h.winner >= 0);
+                QCOMPARE(h.attempts[h.winner].polygon, owner);
+                QCOMPARE(h.attempts[h.winner].depth, buffers.depth[y * 24 + x]);
+                for (size_t i = h.winner + 1; i < h.attempts.size(); ++i)
+                    QVERIFY(!h.attempts[i].passed);
+                for (int i = 1; i < static_cast<int>(h.attempts.size()); ++i)
+                    QVERIFY(h.attempts[i].polygon > h.attempts[i - 1].polygon); // file order
+            }
+    }
+}
+
+void TestProperties::untracedRenderMatchesTheTrace()
+{
+    for (Shading shading : {Shading::Flat, Shading::Gouraud, Shading::Phong}) {
+        const auto scene = generated::randomPolygons(51, 40, 50, 40);
+        Settings settings;
+        settings.width = 50;
+        settings.height = 40;
+        settings.shading = shading;
+        settings.viewYawDegrees = 20;
+        const auto trace = run(scene, settings);
+        Frame frame;
+        render(*scene, settings, frame);
+        QVERIFY(sameBuffers(frame.buffers, trace->finalBuffers));
+        QVERIFY(frame.buffers.colour == trace->finalBuffers.colour);
+        for (int p = 0; p < trace->polygonCount(); ++p)
+            QCOMPARE(frame.polygonColours[p], trace->polygons[p].colour);
+    }
+}
+
+QTEST_APPLESS_MAIN(TestProperties)
+#include "tst_properties.moc"

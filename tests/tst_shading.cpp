@@ -1,0 +1,119 @@
+// Stage 4a: O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c), R_c = reflectance / 255.
+#include "pipeline.h"
+#include "shading.h"
+
+#include <QTest>
+
+#include <glm/geometric.hpp>
+
+using namespace pipestep;
+
+namespace {
+bool near(glm::vec3 a, glm::vec3 b, float eps = 1e-5f)
+{
+    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(eps)));
+}
+const glm::vec3 towardsViewer(0, 0, -1); // a face turned to the viewer (n.z < 0)
+} // namespace
+
+class TestShading : public QObject {
+    Q_OBJECT
+private slots:
+    void ambientOnly();
+    void cosineScalesTheDiffuseTerm();
+    void clampsAtOne();
+    void faceLitFromBehindGetsAmbientOnly();
+    void twoLightsAddPerChannel();
+    void lightsTurnWithTheViewNotWithTheModel();
+    void nonUnitLightIsNormalised();
+};
+
+void TestShading::ambientOnly()
+{
+    // The light grazes the face: cos = 0, so O = a * R = 0.5 * (255, 128, 0) / 255.
+    const ViewLight light{{1, 0, 0}, {1, 1, 1}};
+    float cosine = 7;
+    const glm::vec3 o =
+        lambert(towardsViewer, {&light, 1}, glm::vec3(0.5f), {255, 128, 0}, {&cosine, 1});
+    QCOMPARE(cosine, 0.0f);
+    QVERIFY(near(o, {0.5f, 0.5f * 128 / 255, 0}));
+}
+
+void TestShading::cosineScalesTheDiffuseTerm()
+{
+    // d = (0, 0.8, -0.6): cos = 0.6; (0.2 + 0.6) * (200, 100, 50) / 255.
+    const ViewLight light{{0, 0.8f, -0.6f}, {1, 1, 1}};
+    float cosine = 0;
+    const glm::vec3 o =
+        lambert(towardsViewer, {&light, 1}, glm::vec3(0.2f), {200, 100, 50}, {&cosine, 1});
+    QVERIFY(std::abs(cosine - 0.6f) < 1e-6f);
+    QVERIFY(near(o, {0.627451f, 0.313725f, 0.156863f}));
+}
+
+void TestShading::clampsAtOne()
+{
+    // (0.5 + 1) * 255/255 = 1.5, clamped to 1; the green channel (0.5 + 1) * 100/255 = 0.588.
+    const ViewLight light{towardsViewer, {1, 1, 1}};
+    const glm::vec3 o = lambert(towardsViewer, {&light, 1}, glm::vec3(0.5f), {255, 100, 0});
+    QVERIFY(near(o, {1.0f, 0.588235f, 0}));
+}
+
+void TestShading::faceLitFromBehindGetsAmbientOnly()
+{
+    // cos = -0.8 is kept for display, but max(0, cos) adds nothing: O = 0.3 * 255/255.
+    const ViewLight light{{0, 0.6f, 0.8f}, {1, 1, 1}};
+    float cosine = 0;
+    const glm::vec3 o =
+        lambert(towardsViewer, {&light, 1}, glm::vec3(0.3f), {255, 255, 255}, {&cosine, 1});
+    QVERIFY(std::abs(cosine + 0.8f) < 1e-6f);
+    QVERIFY(near(o, glm::vec3(0.3f)));
+}
+
+void TestShading::twoLightsAddPerChannel()
+{
+    // Light 1 head-on, grey 0.5: cos1 = 1. Light 2 red only, d = (0.6, 0, -0.8): cos2 = 0.8.
+    // Light per channel: r = 0.1 + 0.5 + 0.8 = 1.4, g = b = 0.1 + 0.5 = 0.6.
+    // R = (100, 200, 250)/255: O = (min(1, 0.54902), 0.470588, 0.588235).
+    const ViewLight lights[] = {{towardsViewer, {0.5f, 0.5f, 0.5f}}, {{0.6f, 0, -0.8f}, {1, 0, 0}}};
+    float cosines[2] = {};
+    const glm::vec3 o = lambert(towardsViewer, lights, glm::vec3(0.1f), {100, 200, 250}, cosines);
+    QVERIFY(std::abs(cosines[0] - 1.0f) < 1e-6f);
+    QVERIFY(std::abs(cosines[1] - 0.8f) < 1e-6f);
+    QVERIFY(near(o, {0.549020f, 0.470588f, 0.588235f}));
+}
+
+void TestShading::lightsTurnWithTheViewNotWithTheModel()
+{
+    // A face towards the viewer, light straight at it: cos = 1.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 0}, {0, 10, 0}, {10, 10, 0}}, {255, 255, 255});
+    scene->lights.push_back({towardsViewer, {1, 1, 1}});
+    Settings settings;
+    settings.ambient = glm::vec3(0);
+    QVERIFY(std::abs(run(scene, settings)->cosine(0, 0) - 1.0f) < 1e-6f);
+
+    // Turning the model 60 degrees about y turns the face but not the light: cos = cos 60 = 0.5.
+    settings.operations = {Operation::rotate(OperationKind::RotateY, 60)};
+    QVERIFY(std::abs(run(scene, settings)->cosine(0, 0) - 0.5f) < 1e-5f);
+
+    // Turning the view turns both: the face still looks straight at its light.
+    settings.operations.clear();
+    settings.viewYawDegrees = 60;
+    const auto viewed = run(scene, settings);
+    QVERIFY(std::abs(viewed->cosine(0, 0) - 1.0f) < 1e-5f);
+    QVERIFY(near(viewed->viewLights[0].direction, {-0.866025f, 0, -0.5f}));
+}
+
+void TestShading::nonUnitLightIsNormalised()
+{
+    // The course files give (-1, 1, 1); the cosine uses d / |d| = (-1, 1, 1) / sqrt(3).
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 0}, {0, 10, 0}, {10, 10, 0}}, {255, 255, 255});
+    scene->lights.push_back({{-1, 1, -1}, {1, 1, 1}});
+    const auto trace = run(scene, Settings());
+    QVERIFY(std::abs(trace->cosine(0, 0) - 1.0f / std::sqrt(3.0f)) < 1e-6f);
+    QVERIFY(std::abs(glm::length(trace->viewLights[0].direction) - 1.0f) < 1e-6f);
+}
+
+QTEST_APPLESS_MAIN(TestShading)
+#include "tst_shading.moc"

@@ -1,0 +1,107 @@
+// Stage 4c: two triangles that pass through each other.
+#include "cursor.h"
+#include "pipeline.h"
+
+#include <QTest>
+
+#include <cmath>
+
+using namespace pipestep;
+
+namespace {
+// Both cover the same pixels: rows 0..9; on row y the right edge crosses the centre line at
+// x = y + 0.5, and x + 0.5 < y + 0.5 keeps the pixels x < y: 0 + 1 + ... + 9 = 45 in all. The first
+// lies in the plane z = x, the second in z = 5, so they cross at x = 5: the first is nearer where x
+// + 0.5 < 5.
+std::shared_ptr<const Trace> crossingTriangles()
+{
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 0}, {0, 10, 0}, {10, 10, 10}}, {255, 0, 0});
+    scene->addPolygon({{0, 0, 5}, {0, 10, 5}, {10, 10, 5}}, {0, 0, 255});
+    scene->lights.push_back(Light{});
+    Settings settings;
+    settings.width = 12;
+    settings.height = 12;
+    settings.fit = false;
+    return run(scene, settings);
+}
+} // namespace
+
+class TestZBuffer : public QObject {
+    Q_OBJECT
+private slots:
+    void nearestSurfaceWins();
+    void pixelCounts();
+    void historyOfAContestedPixel();
+    void equalDepthKeepsTheFirst();
+};
+
+void TestZBuffer::nearestSurfaceWins()
+{
+    const auto trace = crossingTriangles();
+    const FrameBuffer& z = trace->finalBuffers;
+    auto at = [&](int x, int y) { return static_cast<size_t>(y) * 12 + x; };
+    // (2, 5): first z = 2.5, second 5: the first stays.
+    QCOMPARE(z.owner[at(2, 5)], 0);
+    QCOMPARE(z.depth[at(2, 5)], 2.5f);
+    // (7, 8): first z = 7.5, then the second writes 5 over it.
+    QCOMPARE(z.owner[at(7, 8)], 1);
+    QCOMPARE(z.depth[at(7, 8)], 5.0f);
+    // (4, 4)'s centre lies exactly on the diagonal edge: half-open, so not covered; (3, 4) is.
+    QCOMPARE(z.owner[at(3, 4)], 0);
+    QCOMPARE(z.owner[at(4, 4)], -1);
+    QVERIFY(std::isinf(z.depth[at(4, 4)]));
+    // Row 10 and beyond are outside ymax = 10.
+    QCOMPARE(z.owner[at(0, 10)], -1);
+}
+
+void TestZBuffer::pixelCounts()
+{
+    // The first draws all 45; it keeps the x <= 4 of each row, min(y, 5): 0+1+2+3+4 + 5*5 = 35.
+    // The second passes only where x >= 5: 45 - 35 = 10 writes, all kept.
+    const auto trace = crossingTriangles();
+    QCOMPARE(trace->polygons[0].pixelsDrawn, 45u);
+    QCOMPARE(trace->polygons[0].pixelsFinal, 35u);
+    QCOMPARE(trace->polygons[1].pixelsDrawn, 10u);
+    QCOMPARE(trace->polygons[1].pixelsFinal, 10u);
+    QCOMPARE(trace->writes.size(), size_t(90));
+}
+
+void TestZBuffer::historyOfAContestedPixel()
+{
+    Cursor cursor(crossingTriangles());
+    cursor.seek(cursor.stepCount() - 1);
+    const PixelHistory contested = cursor.pixelHistory(7, 8);
+    QCOMPARE(contested.attempts.size(), size_t(2));
+    QCOMPARE(contested.attempts[0].polygon, 0);
+    QCOMPARE(contested.attempts[0].depth, 7.5f);
+    QVERIFY(contested.attempts[0].passed);
+    QCOMPARE(contested.attempts[1].polygon, 1);
+    QVERIFY(contested.attempts[1].passed);
+    QCOMPARE(contested.winner, 1);
+
+    const PixelHistory kept = cursor.pixelHistory(2, 5);
+    QCOMPARE(kept.attempts.size(), size_t(2));
+    QVERIFY(!kept.attempts[1].passed); // 5 is not < 2.5
+    QCOMPARE(kept.winner, 0);
+
+    QCOMPARE(cursor.pixelHistory(11, 0).attempts.size(), size_t(0));
+    QCOMPARE(cursor.pixelHistory(11, 0).winner, -1);
+}
+
+void TestZBuffer::equalDepthKeepsTheFirst()
+{
+    // Write only where z < depth: a second polygon at exactly the same depth loses.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 3}, {0, 4, 3}, {4, 4, 3}}, {255, 0, 0});
+    scene->addPolygon({{0, 0, 3}, {0, 4, 3}, {4, 4, 3}}, {0, 255, 0});
+    Settings settings;
+    settings.width = settings.height = 4;
+    settings.fit = false;
+    const auto trace = run(scene, settings);
+    QCOMPARE(trace->polygons[0].pixelsFinal, trace->polygons[0].pixelsDrawn);
+    QCOMPARE(trace->polygons[1].pixelsDrawn, 0u);
+}
+
+QTEST_APPLESS_MAIN(TestZBuffer)
+#include "tst_zbuffer.moc"
