@@ -18,7 +18,7 @@ qt_standard_project_setup()
 add_compile_options(-Wall -Wextra)
 
 add_subdirectory(src/core)
-#add_subdirectory(src/io)
+add_subdirectory(src/io)
 #add_subdirectory(src/cli)
 
 include(CTest)

@@ -7,6 +7,7 @@ add_library(pipestep_core STATIC
     numbertext.cpp numbertext.h
     pipeline.cpp pipeline.h
     scene.cpp scene.h
+    scenecheck.cpp scenecheck.h
     settings.cpp settings.h
     shading.cpp shading.h
     step.cpp step.h

@@ -1,0 +1,11 @@
+# Files in and out: the scene readers and the export writers. QtCore and QtGui, no widgets.
+add_library(pipestep_io STATIC
+    comp261reader.cpp comp261reader.h
+    loaderror.cpp loaderror.h
+    objreader.cpp objreader.h
+    sceneloader.cpp sceneloader.h
+    textlines.cpp textlines.h
+)
+target_include_directories(pipestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pipestep_io PUBLIC pipestep_core Qt6::Core Qt6::Gui
+    PRIVATE tinyobjloader::tinyobjloader)

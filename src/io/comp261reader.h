@@ -1,0 +1,21 @@
+#pragma once
+
+#include "loaderror.h"
+#include "scene.h"
+
+#include <QByteArray>
+#include <QString>
+
+namespace pipestep {
+
+// The COMP261 "3D Renderer" scene formats, told apart by their first line:
+//  A: "x y z" (the light), then one polygon a line: x1 y1 z1 x2 y2 z2 x3 y3 z3 r g b.
+//  B: "N" (the polygon count), N lines r,g,b,x1,y1,z1,...; the last line the light x,y,z.
+// Polygons of more than three vertices (3 numbers more per vertex) are read too.
+// On failure `scene` is left as it was.
+bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, LoadError& error);
+
+// Whether the text looks like a COMP261 file rather than another format.
+bool looksLikeComp261(const QByteArray& bytes);
+
+} // namespace pipestep

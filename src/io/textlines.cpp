@@ -1,0 +1,119 @@
+#include "textlines.h"
+
+#include <charconv>
+#include <cmath>
+
+namespace pipestep {
+
+namespace {
+bool isBlank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+std::string_view trimmed(std::string_view s)
+{
+    while (!s.empty() && isBlank(s.front()))
+        s.remove_prefix(1);
+    while (!s.empty() && isBlank(s.back()))
+        s.remove_suffix(1);
+    return s;
+}
+} // namespace
+
+std::vector<TextLine> splitLines(const QByteArray& bytes)
+{
+    std::vector<TextLine> lines;
+    const std::string_view all(bytes.constData(), static_cast<size_t>(bytes.size()));
+    size_t start = 0;
+    int number = 1;
+    while (start <= all.size()) {
+        size_t end = all.find('\n', start);
+        if (end == std::string_view::npos)
+            end = all.size();
+        std::string_view line = all.substr(start, end - start);
+        while (!line.empty() && isBlank(line.back()))
+            line.remove_suffix(1);
+        lines.push_back({number++, line});
+        if (end == all.size())
+            break;
+        start = end + 1;
+    }
+    if (!lines.empty() && lines.back().text.empty())
+        lines.pop_back(); // the final newline ends the last line, it does not start one
+    return lines;
+}
+
+std::vector<std::string_view> splitWhitespace(std::string_view text)
+{
+    std::vector<std::string_view> fields;
+    size_t i = 0;
+    while (i < text.size()) {
+        while (i < text.size() && isBlank(text[i]))
+            ++i;
+        const size_t start = i;
+        while (i < text.size() && !isBlank(text[i]))
+            ++i;
+        if (i > start)
+            fields.push_back(text.substr(start, i - start));
+    }
+    return fields;
+}
+
+std::vector<std::string_view> splitCommas(std::string_view text)
+{
+    std::vector<std::string_view> fields;
+    size_t start = 0;
+    while (true) {
+        const size_t comma = text.find(',', start);
+        fields.push_back(trimmed(text.substr(start, comma - start)));
+        if (comma == std::string_view::npos)
+            break;
+        start = comma + 1;
+    }
+    return fields;
+}
+
+bool parseNumber(std::string_view token, double& value, QString& error)
+{
+    std::string_view digits = token;
+    if (!digits.empty() && digits.front() == '+')
+        digits.remove_prefix(1); // from_chars takes no plus sign
+    const char* end = digits.data() + digits.size();
+    const auto result = std::from_chars(digits.data(), end, value);
+    if (token.empty()) {
+        error = QStringLiteral("an empty field where a number belongs");
+        return false;
+    }
+    if (result.ec == std::errc::result_out_of_range) {
+        error = QStringLiteral("%1 is too large a number").arg(quoted(token));
+        return false;
+    }
+    if (result.ec != std::errc() || result.ptr != end) {
+        error = QStringLiteral("%1 is not a number").arg(quoted(token));
+        return false;
+    }
+    if (!std::isfinite(value)) {
+        error = QStringLiteral("%1 is not a finite number").arg(quoted(token));
+        return false;
+    }
+    return true;
+}
+
+QString quoted(std::string_view token)
+{
+    constexpr size_t shown = 40;
+    QString text;
+    for (size_t i = 0; i < token.size() && i < shown; ++i) {
+        const unsigned char c = static_cast<unsigned char>(token[i]);
+        if (c >= 0x20 && c < 0x7f)
+            text += QChar(c);
+        else
+            text += QStringLiteral("\\x%1").arg(c, 2, 16, QChar('0'));
+    }
+    if (token.size() > shown)
+        text += QStringLiteral("...");
+    return "'" + text + "'";
+}
+
+} // namespace pipestep

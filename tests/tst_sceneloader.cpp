@@ -1,0 +1,345 @@
+// The scene readers: what the course files look like, and every kind of bad input, each with
+// the message a user sees and nothing loaded.
+#include "scenecheck.h"
+#include "sceneloader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <unistd.h>
+
+using namespace pipestep;
+
+class TestSceneLoader : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void formatAWithCrlfAndTrailingSpaces();
+    void formatBWithoutFinalNewline();
+    void polygonsOfMoreThanThreeVertices();
+    void blankLinesAreSkipped();
+    void nonUnitLightIsKeptAndWarned();
+    void objTriangulatedWithMaterials();
+    void objWithoutMaterialIsGrey();
+    void objByContentWhateverTheName();
+    void badInput_data();
+    void badInput();
+    void missingFile();
+    void folderIsNotAScene();
+    void unreadableFile();
+    void hugeLine();
+    void failureKeepsThePreviousScene();
+
+private:
+    QString write(const QString& name, const QByteArray& bytes);
+    QTemporaryDir m_dir;
+};
+
+void TestSceneLoader::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+}
+
+QString TestSceneLoader::write(const QString& name, const QByteArray& bytes)
+{
+    const QString path = m_dir.filePath(name);
+    QFile file(path);
+    if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        return {};
+    file.write(bytes);
+    return path;
+}
+
+void TestSceneLoader::formatAWithCrlfAndTrailingSpaces()
+{
+    const QString path = write("a.txt", "0.4 -0.5 0.7681\r\n"
+                                        "1 2 -3 4 5 -6 7 8 -9 255 128 0 \r\n"
+                                        "-1.5 0 0 0 1 0 1 0 0 10 20 30\r\n");
+    Scene scene;
+    LoadError error;
+    QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+    QCOMPARE(scene.format, std::string("comp261-a"));
+    QCOMPARE(scene.polygons.size(), size_t(2));
+    QCOMPARE(scene.lights.size(), size_t(1));
+    QCOMPARE(scene.lights[0].direction, glm::vec3(0.4f, -0.5f, 0.7681f));
+    QCOMPARE(scene.lights[0].sourceLine, 1);
+    QCOMPARE(scene.vertex(0, 2), glm::vec3(7, 8, -9));
+    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(255, 128, 0));
+    QCOMPARE(scene.polygons[1].sourceLine, 3);
+    QCOMPARE(scene.vertex(1, 0), glm::vec3(-1.5f, 0, 0));
+}
+
+void TestSceneLoader::formatBWithoutFinalNewline()
+{
+    const QString path =
+        write("b.txt", "2\n"
+                       "200,0,0,300.0,20.0,100.0,370.0,200.0,150.0,390.0,110.0,10.0\n"
+                       "0, 200, 0, 1, 2, 3, 4, 5, 6, 7, 8, -9\n"
+                       "0.7,-0.5,-0.509905");
+    Scene scene;
+    LoadError error;
+    QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+    QCOMPARE(scene.format, std::string("comp261-b"));
+    QCOMPARE(scene.polygons.size(), size_t(2));
+    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(200, 0, 0));
+    QCOMPARE(scene.vertex(0, 0), glm::vec3(300, 20, 100));
+    QCOMPARE(scene.vertex(1, 2), glm::vec3(7, 8, -9));
+    QCOMPARE(scene.lights[0].direction, glm::vec3(0.7f, -0.5f, -0.509905f));
+    QCOMPARE(scene.lights[0].sourceLine, 4);
+}
+
+void TestSceneLoader::polygonsOfMoreThanThreeVertices()
+{
+    // A square: four vertices, 15 numbers.
+    const QString path = write("quad.txt", "0 0 -1\n0 0 0 0 10 0 10 10 0 10 0 0 50 60 70\n");
+    Scene scene;
+    LoadError error;
+    QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+    QCOMPARE(scene.polygons[0].vertexCount, 4u);
+    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(50, 60, 70));
+}
+
+void TestSceneLoader::blankLinesAreSkipped()
+{
+    // The course's car file ends with a blank line after a trailing space.
+    const QString path = write("blank.txt", "-1 1 1\n\n1 2 3 4 5 6 7 8 10 1 1 1 \n \n");
+    Scene scene;
+    LoadError error;
+    QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+    QCOMPARE(scene.polygons.size(), size_t(1));
+    QCOMPARE(scene.polygons[0].sourceLine, 3);
+}
+
+void TestSceneLoader::nonUnitLightIsKeptAndWarned()
+{
+    const QString path = write("car.txt", "-1 1 1\n0 0 0 0 10 0 10 10 0 65 8 0\n");
+    Scene scene;
+    LoadError error;
+    QVERIFY(loadScene(path, scene, error));
+    QCOMPARE(scene.lights[0].direction, glm::vec3(-1, 1, 1));
+    const auto warnings = sceneWarnings(scene);
+    QCOMPARE(warnings.size(), size_t(1));
+    QCOMPARE(warnings[0].line, 1);
+    QVERIFY(warnings[0].what.find("length 1.732") != std::string::npos);
+}
+
+void TestSceneLoader::objTriangulatedWithMaterials()
+{
+    write("paint.mtl", "newmtl red\nKd 1 0 0\nnewmtl half\nKd 0.5 0.5 0.5\n");
+    const QString path = write("square.obj", "# a square and a triangle\n"
+                                             "mtllib paint.mtl\n"
+                                             "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n"
+                                             "usemtl red\n"
+                                             "f 1 2 3 4\n"
+                                             "usemtl half\n"
+                                             "f 1/1 2/2 -1/3\n");
+    Scene scene;
+    LoadError error;
+    QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+    QCOMPARE(scene.format, std::string("obj"));
+    QCOMPARE(scene.polygons.size(), size_t(3)); // the quad in two, then the triangle
+    QCOMPARE(scene.polygons[0].vertexCount, 3u);
+    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(255, 0, 0));
+    QCOMPARE(scene.polygons[2].reflectance, glm::vec3(127.5f));
+    QCOMPARE(scene.polygons[0].sourceLine, 8);
+    QCOMPARE(scene.polygons[1].sourceLine, 8);
+    QCOMPARE(scene.polygons[2].sourceLine, 10);
+    // y up becomes y down: (1, 1, 0) -> (1, -1, 0); the last face's -1 is vertex 4.
+    QCOMPARE(scene.vertex(2, 2), glm::vec3(0, -1, -0.0f));
+    QCOMPARE(scene.lights.size(), size_t(1));
+    QCOMPARE(scene.lights[0].direction, glm::vec3(0, 0, -1));
+}
+
+void TestSceneLoader::objWithoutMaterialIsGrey()
+{
+    const QString path = write("plain.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    Scene scene;
+    LoadError error;
+    QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(200));
+}
+
+void TestSceneLoader::objByContentWhateverTheName()
+{
+    const QString path = write("mesh.txt", "o tri\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    Scene scene;
+    LoadError error;
+    QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+    QCOMPARE(scene.format, std::string("obj"));
+}
+
+void TestSceneLoader::badInput_data()
+{
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<int>("line");
+    QTest::addColumn<QString>("what");
+
+    const QByteArray light = "0.4 -0.5 0.7681\r\n";
+    const QByteArray triangle = "0 0 0 0 10 0 10 10 0 255 0 0\r\n";
+    QTest::newRow("a word where a number belongs")
+        << "word.txt" << light + triangle + "0 0 0 0 ten 0 10 10 0 255 0 0\r\n"
+        << 3 << "'ten' is not a number";
+    QTest::newRow("a number with letters after it")
+        << "letters.txt" << QByteArray("0.4 -0.5 0.7x\n") + triangle << 1
+        << "'0.7x' is not a number";
+    QTest::newRow("11 numbers on a polygon line")
+        << "eleven.txt" << light + "0 0 0 0 10 0 10 10 0 255 0\r\n"
+        << 2
+        << "expected 3 numbers for each vertex and 3 for the reflectance (x1 y1 z1 x2 ... r g "
+           "b; 12 for a triangle), found 11";
+    QTest::newRow("two numbers on the light line")
+        << "light2.txt" << QByteArray("0.4 -0.5\n") + triangle << 1
+        << "expected the light direction as 3 numbers (x y z), found 2";
+    QTest::newRow("NaN coordinate") << "nan.txt" << light + "0 0 nan 0 10 0 10 10 0 255 0 0\n"
+                                    << 2 << "'nan' is not a finite number";
+    QTest::newRow("Inf coordinate") << "inf.txt" << light + "0 0 0 0 -inf 0 10 10 0 255 0 0\n"
+                                    << 2 << "'-inf' is not a finite number";
+    QTest::newRow("a number too large for a double")
+        << "huge.txt" << light + "0 0 0 0 1e999 0 10 10 0 255 0 0\n"
+        << 2 << "'1e999' is too large a number";
+    QTest::newRow("a coordinate too large to square")
+        << "big.txt" << light + "0 0 0 0 1e20 0 10 10 0 255 0 0\n"
+        << 2 << "'1e20' is too large (at most 1e15)";
+    QTest::newRow("reflectance 300") << "r300.txt" << light + "0 0 0 0 10 0 10 10 0 300 0 0\n"
+                                     << 2 << "reflectance '300' is outside 0-255";
+    QTest::newRow("negative reflectance") << "rneg.txt" << light + "0 0 0 0 10 0 10 10 0 0 -1 0\n"
+                                          << 2 << "reflectance '-1' is outside 0-255";
+    QTest::newRow("a polygon of two vertices")
+        << "two.txt" << light + triangle + "0 0 0 0 10 0 255 0 0\n"
+        << 3 << "a polygon needs at least 3 vertices, this line has 2 (9 numbers)";
+    QTest::newRow("a concave polygon")
+        << "concave.txt" << light + "0 0 0 10 0 0 3 3 0 0 10 0 255 0 0\n"
+        << 2 << "the polygon is not convex: it turns the other way at vertex 3";
+    // Plane of vertices 1-3: n = (10,0,0) x (0,10,5) = (0,-50,100); vertex 4 (0,10,0) lies
+    // |n^ . (0,10,0)| = 500 / sqrt(12500) = 4.47 off it.
+    QTest::newRow("a polygon that is not flat")
+        << "bent.txt" << light + "0 0 0 10 0 0 10 10 5 0 10 0 255 0 0\n"
+        << 2 << "the polygon is not planar: vertex 4 is 4.47 off the plane of vertices 1 to 3";
+    QTest::newRow("an empty file") << "empty.txt" << QByteArray() << 1 << "the file is empty";
+    QTest::newRow("only blank lines")
+        << "blanks.txt" << QByteArray("\r\n  \r\n\r\n") << 1 << "the file is empty";
+    QTest::newRow("only a light line")
+        << "lightonly.txt" << light << 2 << "the file has a light but no polygons";
+    QTest::newRow("a zero light vector")
+        << "zero.txt" << QByteArray("0 0 0\n") + triangle << 1
+        << "the light direction (0, 0, 0) has no length, so it points nowhere";
+    QTest::newRow("format B count too high")
+        << "count.txt"
+        << QByteArray("3\n200,0,0,0,0,0,0,10,0,10,10,0\n0,0,200,0,0,0,0,10,0,10,10,0\n1,1,1") << 1
+        << "the count line says 3 polygons, the file has 2";
+    QTest::newRow("format B without its light line")
+        << "nolight.txt" << QByteArray("1\n200,0,0,0,0,0,0,10,0,10,10,0\n") << 2
+        << "expected the light direction x,y,z as the last line, found 12 fields";
+    QTest::newRow("format B empty field")
+        << "field.txt" << QByteArray("1\n200,,0,0,0,0,0,10,0,10,10,0\n1,1,1") << 2
+        << "an empty field where a number belongs";
+    QTest::newRow("format B zero light")
+        << "bzero.txt" << QByteArray("1\n200,0,0,0,0,0,0,10,0,10,10,0\n0,0.0,-0") << 3
+        << "the light direction (0, 0, 0) has no length, so it points nowhere";
+    QTest::newRow("binary garbage with NUL bytes")
+        << "image.txt" << QByteArray("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16) << 3
+        << "binary data (a NUL byte at offset 8), not a text scene file";
+    QTest::newRow("binary garbage without NUL bytes")
+        << "noise.txt" << QByteArray("\xff\xfe\x81\x92 \xc3\x28 7\n") << 1
+        << "'\\xff\\xfe\\x81\\x92' is not a number";
+    QTest::newRow("OBJ vertex with a word")
+        << "word.obj" << QByteArray("v 0 0 0\nv 1 zero 0\nv 0 1 0\nf 1 2 3\n") << 2
+        << "'zero' is not a number";
+    QTest::newRow("OBJ vertex with NaN")
+        << "nan.obj" << QByteArray("v 0 0 0\nv 1 NaN 0\nv 0 1 0\nf 1 2 3\n") << 2
+        << "'NaN' is not a finite number";
+    QTest::newRow("OBJ vertex with two numbers")
+        << "short.obj" << QByteArray("v 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n") << 1
+        << "a vertex needs x y z, this one has 2 numbers";
+    QTest::newRow("OBJ face of two vertices")
+        << "edge.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n") << 4
+        << "a face needs at least 3 vertices, this one has 2";
+    QTest::newRow("OBJ face naming a vertex that is not there")
+        << "index.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n") << 4
+        << "vertex '9' does not exist: 3 vertices come before this face";
+    QTest::newRow("OBJ without faces") << "nofaces.obj" << QByteArray("v 0 0 0\nv 1 0 0\n") << 2
+                                       << "the file has no faces (f lines), so there is nothing "
+                                          "to draw";
+}
+
+void TestSceneLoader::badInput()
+{
+    QFETCH(QString, name);
+    QFETCH(QByteArray, bytes);
+    QFETCH(int, line);
+    QFETCH(QString, what);
+    const QString path = write(name, bytes);
+    Scene scene;
+    LoadError error;
+    QVERIFY(!loadScene(path, scene, error));
+    QCOMPARE(error.what, what);
+    QCOMPARE(error.line, line);
+    QCOMPARE(error.file, path);
+    QCOMPARE(error.message(), QStringLiteral("%1:%2: error: %3").arg(path).arg(line).arg(what));
+    QVERIFY(scene.polygons.empty() && scene.vertices.empty() && scene.lights.empty());
+}
+
+void TestSceneLoader::missingFile()
+{
+    Scene scene;
+    LoadError error;
+    const QString path = m_dir.filePath("not-there.txt");
+    QVERIFY(!loadScene(path, scene, error));
+    QCOMPARE(error.message(), path + ":0: error: cannot open the file: No such file or directory");
+}
+
+void TestSceneLoader::folderIsNotAScene()
+{
+    Scene scene;
+    LoadError error;
+    QVERIFY(!loadScene(m_dir.path(), scene, error));
+    QCOMPARE(error.what, QStringLiteral("is a folder, not a scene file"));
+}
+
+void TestSceneLoader::unreadableFile()
+{
+    if (geteuid() == 0)
+        QSKIP("root reads any file, so permissions cannot make one unreadable");
+    const QString path = write("secret.txt", "0 0 -1\n0 0 0 0 10 0 10 10 0 255 0 0\n");
+    QFile::setPermissions(path, QFileDevice::Permissions());
+    Scene scene;
+    LoadError error;
+    QVERIFY(!loadScene(path, scene, error));
+    QCOMPARE(error.message(), path + ":0: error: cannot open the file: Permission denied");
+}
+
+void TestSceneLoader::hugeLine()
+{
+    // 50 MB of digits and spaces on line 2: refused before any parsing.
+    QByteArray bytes = "0.4 -0.5 0.7681\n";
+    bytes += QByteArray(50 * 1024 * 1024, '7');
+    bytes += "\n";
+    const QString path = write("huge.txt", bytes);
+    Scene scene;
+    LoadError error;
+    QVERIFY(!loadScene(path, scene, error));
+    QCOMPARE(error.line, 2);
+    QCOMPARE(error.what, QStringLiteral("the line is 52428800 characters long, more than a scene "
+                                        "file line can be (1048576)"));
+}
+
+void TestSceneLoader::failureKeepsThePreviousScene()
+{
+    Scene scene;
+    LoadError error;
+    QVERIFY(loadScene(write("good.txt", "0 0 -1\n0 0 0 0 10 0 10 10 0 255 0 0\n"), scene, error));
+    // The bad line comes after good ones: none of them may be kept.
+    const QString bad =
+        write("late.txt", "0 0 -1\n1 1 1 1 9 1 9 9 1 1 2 3\n2 2 2 2 9 2 9 9 2 1 2 3\n1 2\n");
+    QVERIFY(!loadScene(bad, scene, error));
+    QCOMPARE(error.line, 4);
+    QCOMPARE(scene.polygons.size(), size_t(1));
+    QCOMPARE(scene.vertex(0, 1), glm::vec3(0, 10, 0));
+    QVERIFY(scene.sourcePath.ends_with("good.txt"));
+}
+
+QTEST_APPLESS_MAIN(TestSceneLoader)
+#include "tst_sceneloader.moc"
