@@ -19,7 +19,7 @@ add_compile_options(-Wall -Wextra)
 
 add_subdirectory(src/core)
 add_subdirectory(src/io)
-#add_subdirectory(src/cli)
+add_subdirectory(src/cli)
 
 include(CTest)
 if(BUILD_TESTING)

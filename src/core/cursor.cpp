@@ -147,6 +147,16 @@ int64_t Cursor::indexOf(const Trace& trace, const Step& step)
     return first + 2 + (step.scanline - record.firstRow);
 }
 
+int64_t Cursor::indexAfterPolygons(const Trace& trace, int count)
+{
+    if (count >= trace.polygonCount())
+        return trace.stepCount - 1;
+    const auto& visible = trace.visiblePolygons;
+    const int slot =
+        static_cast<int>(std::lower_bound(visible.begin(), visible.end(), count) - visible.begin());
+    return slot == 0 ? cullIndex : polygonEnd(trace, slot - 1);
+}
+
 size_t Cursor::logPositionAt(const Trace& trace, int64_t index)
 {
     const Step s = stepAt(trace, index);

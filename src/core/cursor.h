@@ -47,6 +47,9 @@ public:
     static Step stepAt(const Trace& trace, int64_t index);
     static int64_t indexOf(const Trace& trace, const Step& step); // -1 when not in the run
     static size_t logPositionAt(const Trace& trace, int64_t index);
+    // The step at which polygons 0..count-1 are all drawn and no later one has begun: the end
+    // of the last visible polygon before `count`, the cull stage if none, the image when all.
+    static int64_t indexAfterPolygons(const Trace& trace, int count);
 
 private:
     std::shared_ptr<const Trace> m_trace;

@@ -1,0 +1,11 @@
+# pipestep-cli: the headless tool, for scripts, slides and marking.
+add_executable(pipestep-cli
+    benchcommand.cpp
+    checkcommand.cpp
+    commands.h
+    main.cpp
+    rendercommand.cpp
+    settingsoptions.cpp settingsoptions.h
+)
+target_link_libraries(pipestep-cli PRIVATE pipestep_io Qt6::Gui)
+target_compile_definitions(pipestep-cli PRIVATE PIPESTEP_VERSION="${PROJECT_VERSION}")

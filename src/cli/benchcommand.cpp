@@ -1,0 +1,108 @@
+#include "commands.h"
+#include "cursor.h"
+#include "pipeline.h"
+#include "sceneloader.h"
+#include "settingsoptions.h"
+
+#include <QCommandLineParser>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <random>
+
+namespace pipestep {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double milliseconds(Clock::time_point start)
+{
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values)
+{
+    std::sort(values.begin(), values.end());
+    const size_t n = values.size();
+    return n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
+}
+
+} // namespace
+
+int benchCommand(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "Renders SCENE K times untraced and K times traced, the buffers allocated once and no "
+        "file I/O in the timed part, then moves a cursor to random steps of the trace. Prints "
+        "one line: polygons, size, frames, the median times, triangles and pixels per second, "
+        "and the slowest cursor move.");
+    parser.addPositionalArgument("SCENE", "A COMP261 scene (format A or B) or an OBJ file.");
+    parser.addOption({"frames", "How many frames of each kind (default 10).", "K"});
+    SettingsOptions options;
+    options.addTo(parser);
+    if (const int done = parseCommandLine(parser, "bench", arguments); done >= 0)
+        return done;
+    if (parser.positionalArguments().size() != 1)
+        return fail("bench", "give exactly one SCENE file (see pipestep-cli bench --help)");
+    Settings settings;
+    QString error;
+    if (!options.read(parser, settings, error))
+        return fail("bench", error);
+    int frames = 10;
+    if (parser.isSet("frames")) {
+        bool ok = false;
+        frames = parser.value("frames").toInt(&ok);
+        if (!ok || frames < 1 || frames > 10000)
+            return fail("bench", QStringLiteral("--frames must be 1 to 10000, got '%1'")
+                                     .arg(parser.value("frames")));
+    }
+    auto scene = std::make_shared<Scene>();
+    LoadError loadError;
+    if (!loadScene(parser.positionalArguments()[0], *scene, loadError)) {
+        std::fprintf(stderr, "%s\n", qPrintable(loadError.message()));
+        return BadInput;
+    }
+
+    // One warm-up of each, so the timed frames reuse buffers as an interactive session does.
+    Frame frame;
+    render(*scene, settings, frame);
+    std::vector<double> untraced, traced;
+    for (int i = 0; i < frames; ++i) {
+        const auto start = Clock::now();
+        render(*scene, settings, frame);
+        untraced.push_back(milliseconds(start));
+    }
+    auto trace = std::make_shared<Trace>();
+    run(scene, settings, *trace);
+    for (int i = 0; i < frames; ++i) {
+        const auto start = Clock::now();
+        run(scene, settings, *trace);
+        traced.push_back(milliseconds(start));
+    }
+
+    // Cursor moves to random steps, forwards and back, each until the z-buffer is ready.
+    Cursor cursor(trace);
+    cursor.seek(cursor.stepCount() - 1);
+    cursor.buffers();
+    std::mt19937_64 random(1);
+    double slowestSeek = 0;
+    for (int i = 0; i < 30; ++i) {
+        const auto start = Clock::now();
+        cursor.seek(static_cast<int64_t>(random() % static_cast<uint64_t>(cursor.stepCount())));
+        cursor.buffers();
+        slowestSeek = std::max(slowestSeek, milliseconds(start));
+    }
+
+    const double ms = median(untraced), tracedMs = median(traced);
+    const double pixels = static_cast<double>(settings.width) * settings.height;
+    std::printf("polygons=%zu size=%dx%d frames=%d median_ms=%.3f traced_median_ms=%.3f "
+                "mtri_s=%.2f mpix_s=%.1f seek_max_ms=%.3f\n",
+                scene->polygons.size(), settings.width, settings.height, frames, ms, tracedMs,
+                scene->polygons.size() / ms / 1000.0, pixels / ms / 1000.0, slowestSeek);
+    return Success;
+}
+
+} // namespace pipestep

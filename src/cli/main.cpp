@@ -1,0 +1,85 @@
+// pipestep-cli: the pipeline without a window, for scripts, slides and marking.
+#include "commands.h"
+
+#include <QCommandLineParser>
+#include <QGuiApplication>
+
+#include <cstdio>
+
+using namespace pipestep;
+
+namespace {
+
+const char* usage = "Usage: pipestep-cli COMMAND [options]\n"
+                    "\n"
+                    "Runs the z-buffer pipeline of the lecture without a window.\n"
+                    "\n"
+                    "Commands:\n"
+                    "  render SCENE --out DIR   export a snapshot of a step (PNG, CSV, JSON, NPY)\n"
+                    "  check FILE...            validate scene files\n"
+                    "  bench SCENE              time untraced and traced renders\n"
+                    "\n"
+                    "pipestep-cli COMMAND --help shows a command's options.\n";
+
+// Qt's notes about the environment (no XDG_RUNTIME_DIR on a bare machine) are not the user's
+// business; real warnings still go to stderr.
+void messages(QtMsgType type, const QMessageLogContext& context, const QString& text)
+{
+    if (type == QtDebugMsg || type == QtInfoMsg || text.contains("XDG_RUNTIME_DIR"))
+        return;
+    std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, text)));
+}
+
+} // namespace
+
+int pipestep::fail(const QString& command, const QString& what, int code)
+{
+    std::fprintf(stderr, "pipestep-cli %s: error: %s\n", qPrintable(command), qPrintable(what));
+    return code;
+}
+
+int pipestep::parseCommandLine(QCommandLineParser& parser, const QString& command,
+                               const QStringList& arguments)
+{
+    parser.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    const QCommandLineOption help({"h", "help"}, "Show this help.");
+    parser.addOption(help);
+    if (!parser.parse(QStringList{"pipestep-cli " + command} + arguments))
+        return fail(command, parser.errorText() + " (see pipestep-cli " + command + " --help)");
+    if (parser.isSet(help)) {
+        std::fputs(qPrintable(parser.helpText()), stdout);
+        return Success;
+    }
+    return -1;
+}
+
+int main(int argc, char* argv[])
+{
+    // No window is ever shown; the offscreen platform still gives fonts for the legends, on a
+    // machine with no display at all.
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    qInstallMessageHandler(messages);
+    QGuiApplication app(argc, argv);
+    QCoreApplication::setApplicationName("pipestep-cli");
+    QCoreApplication::setApplicationVersion(PIPESTEP_VERSION);
+
+    QStringList arguments = app.arguments().mid(1);
+    if (arguments.isEmpty() || arguments[0] == "--help" || arguments[0] == "-h") {
+        std::fputs(usage, arguments.isEmpty() ? stderr : stdout);
+        return arguments.isEmpty() ? BadInput : Success;
+    }
+    if (arguments[0] == "--version") {
+        std::printf("pipestep-cli %s\n", PIPESTEP_VERSION);
+        return Success;
+    }
+    const QString command = arguments.takeFirst();
+    if (command == "render")
+        return renderCommand(arguments);
+    if (command == "check")
+        return checkCommand(arguments);
+    if (command == "bench")
+        return benchCommand(arguments);
+    std::fprintf(stderr, "pipestep-cli: error: unknown command '%s'\n\n%s", qPrintable(command),
+                 usage);
+    return BadInput;
+}

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "colormap.h"
+#include "settings.h"
+
+#include <QCommandLineParser>
+#include <QString>
+
+#include <optional>
+
+namespace pipestep {
+
+// The render options shared by `render` and `bench`: they add themselves to a parser and read
+// it back into Settings, saying what is wrong when they cannot.
+class SettingsOptions {
+public:
+    void addTo(QCommandLineParser& parser);
+    bool read(const QCommandLineParser& parser, Settings& settings, QString& error) const;
+    static bool readSize(const QString& text, int& width, int& height, QString& error);
+};
+
+} // namespace pipestep

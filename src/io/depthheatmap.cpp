@@ -1,0 +1,136 @@
+#include "depthheatmap.h"
+
+#include "numbertext.h"
+
+#include <QFont>
+#include <QFontMetrics>
+#include <QPainter>
+
+#include <algorithm>
+#include <cmath>
+
+namespace pipestep {
+
+namespace {
+
+// Ticks at 1, 2 or 5 times a power of ten, so the legend reads in round numbers.
+std::vector<double> niceTicks(double low, double high)
+{
+    std::vector<double> ticks;
+    const double span = high - low;
+    if (!(span > 0))
+        return {low};
+    const double rough = span / 5;
+    const double power = std::pow(10.0, std::floor(std::log10(rough)));
+    double step = power;
+    for (double m : {1.0, 2.0, 5.0, 10.0})
+        if (m * power >= rough) {
+            step = m * power;
+            break;
+        }
+    for (double t = std::ceil(low / step) * step; t <= high + 1e-9 * span; t += step)
+        ticks.push_back(std::abs(t) < 1e-12 * step ? 0.0 : t);
+    return ticks;
+}
+
+} // namespace
+
+DepthRange depthRange(const FrameBuffer& buffers)
+{
+    DepthRange range;
+    for (float z : buffers.depth) {
+        if (!std::isfinite(z))
+            continue;
+        if (range.empty) {
+            range = {z, z, false};
+        } else {
+            range.nearZ = std::min(range.nearZ, z);
+            range.farZ = std::max(range.farZ, z);
+        }
+    }
+    return range;
+}
+
+QRgb emptyDepthColour(int x, int y)
+{
+    return ((x / 8 + y / 8) % 2) ? qRgb(204, 204, 204) : qRgb(238, 238, 238);
+}
+
+QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap)
+{
+    QImage image(buffers.width, buffers.height, QImage::Format_RGB32);
+    const float span = range.farZ - range.nearZ;
+    for (int y = 0; y < buffers.height; ++y) {
+        auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
+        for (int x = 0; x < buffers.width; ++x) {
+            const float z = buffers.depth[static_cast<size_t>(y) * buffers.width + x];
+            if (!std::isfinite(z))
+                line[x] = emptyDepthColour(x, y);
+            else
+                line[x] = colormapColour(colormap, span > 0 ? (z - range.nearZ) / span : 0.0f);
+        }
+    }
+    return image;
+}
+
+QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colormap colormap)
+{
+    const QImage heatmap = depthHeatmap(buffers, range, colormap);
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setPixelSize(13);
+    const QFontMetrics metrics(font);
+    const int pad = 10, bar = 22, line = metrics.height();
+    const int legendWidth =
+        std::max(140, metrics.horizontalAdvance(QStringLiteral("empty (+inf)")) + bar + 3 * pad);
+    const int height = std::max(heatmap.height(), 220);
+    QImage image(heatmap.width() + legendWidth, height, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    painter.drawImage(0, 0, heatmap);
+    painter.setFont(font);
+    painter.setPen(Qt::black);
+
+    // Top to bottom: the title, the far label, the bar (far at the top, as a value axis runs
+    // upwards), the near label, the empty swatch.
+    const int left = heatmap.width() + pad, swatch = 16;
+    painter.drawText(left, pad + metrics.ascent(), QStringLiteral("depth z"));
+    const int top = pad + 2 * line + 4;
+    const int bottom = height - pad - swatch - pad - line - 4;
+    if (range.empty) {
+        painter.drawText(left, top + metrics.ascent(), QStringLiteral("nothing drawn"));
+    } else {
+        painter.drawText(
+            left, pad + line + metrics.ascent(),
+            QStringLiteral("far %1").arg(QString::fromStdString(significantText(range.farZ, 6))));
+        painter.drawText(
+            left, bottom + 4 + metrics.ascent(),
+            QStringLiteral("near %1").arg(QString::fromStdString(significantText(range.nearZ, 6))));
+        for (int y = top; y <= bottom; ++y) {
+            const float t = bottom > top ? static_cast<float>(bottom - y) / (bottom - top) : 0;
+            painter.setPen(QColor(colormapColour(colormap, t)));
+            painter.drawLine(left, y, left + bar - 1, y);
+        }
+        painter.setPen(Qt::black);
+        painter.drawRect(left, top, bar - 1, bottom - top);
+        auto yOf = [&](double z) {
+            const double span = range.farZ - range.nearZ;
+            return span > 0 ? bottom - (z - range.nearZ) / span * (bottom - top) : bottom;
+        };
+        for (double z : niceTicks(range.nearZ, range.farZ)) {
+            const int y = static_cast<int>(std::lround(yOf(z)));
+            painter.drawLine(left + bar, y, left + bar + 4, y);
+            painter.drawText(left + bar + 7, y + metrics.ascent() / 2,
+                             QString::fromStdString(significantText(static_cast<float>(z), 6)));
+        }
+    }
+    const int swatchTop = height - pad - swatch;
+    for (int y = 0; y < swatch; y += 8)
+        for (int x = 0; x < bar; x += 8)
+            painter.fillRect(left + x, swatchTop + y, std::min(8, bar - x), std::min(8, swatch - y),
+                             QColor(emptyDepthColour(x, y)));
+    painter.drawRect(left, swatchTop, bar - 1, swatch - 1);
+    painter.drawText(left + bar + 7, swatchTop + metrics.ascent(), QStringLiteral("empty (+inf)"));
+    return image;
+}
+
+} // namespace pipestep

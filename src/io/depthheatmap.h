@@ -1,0 +1,30 @@
+#pragma once
+
+#include "colormap.h"
+#include "framebuffer.h"
+
+#include <QImage>
+
+namespace pipestep {
+
+// The nearest and farthest depth drawn. A heatmap keeps the range of the finished image while
+// a run fills in, so a pixel's colour means the same depth at every step.
+struct DepthRange {
+    float nearZ = 0.0f;
+    float farZ = 1.0f;
+    bool empty = true;
+};
+DepthRange depthRange(const FrameBuffer& buffers);
+
+// Near is the low end of the colormap, far the high end; where nothing was drawn (depth still
+// +infinity) a light checkerboard, as image editors show transparency.
+QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap);
+
+// The heatmap with a legend on its right: the colour bar labelled with true z values, and
+// the empty swatch.
+QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colormap colormap);
+
+// The colour of an empty pixel at (x, y) in the checkerboard.
+QRgb emptyDepthColour(int x, int y);
+
+} // namespace pipestep

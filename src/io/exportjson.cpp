@@ -1,0 +1,142 @@
+#include "exportjson.h"
+
+#include "numbertext.h"
+
+#include <QCoreApplication>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRegularExpression>
+
+#include <string>
+
+namespace pipestep {
+
+double jsonNumber(float value)
+{
+    return std::stod(numberText(value));
+}
+
+namespace {
+
+QJsonArray vector3(glm::vec3 v)
+{
+    return {jsonNumber(v.x), jsonNumber(v.y), jsonNumber(v.z)};
+}
+
+QJsonObject operationJson(const Operation& op)
+{
+    QJsonObject o{{"operation", QString::fromStdString(operationName(op.kind))},
+                  {"text", QString::fromStdString(operationText(op))}};
+    if (op.kind == OperationKind::Translate || op.kind == OperationKind::Scale) {
+        o["x"] = jsonNumber(op.amount.x);
+        o["y"] = jsonNumber(op.amount.y);
+        o["z"] = jsonNumber(op.amount.z);
+    } else {
+        o["degrees"] = jsonNumber(op.degrees);
+    }
+    return o;
+}
+
+} // namespace
+
+QJsonArray matrixRows(const glm::mat4& m)
+{
+    QJsonArray rows;
+    for (int r = 0; r < 4; ++r)
+        rows.append(QJsonArray{jsonNumber(m[0][r]), jsonNumber(m[1][r]), jsonNumber(m[2][r]),
+                               jsonNumber(m[3][r])});
+    return rows;
+}
+
+// Indented JSON, but an array of plain numbers on one line, so a matrix reads row by row.
+QByteArray readableJson(const QJsonObject& root)
+{
+    static const QRegularExpression numbers(QStringLiteral(R"(\[\s*([-+0-9.eE,\s]*?)\s*\])"));
+    static const QRegularExpression space(QStringLiteral(R"(,\s+)"));
+    QString text = QString::fromUtf8(QJsonDocument(root).toJson(QJsonDocument::Indented));
+    QString out;
+    qsizetype last = 0;
+    for (auto it = numbers.globalMatch(text); it.hasNext();) {
+        const auto match = it.next();
+        out += text.mid(last, match.capturedStart() - last);
+        out += '[' + match.captured(1).replace(space, QStringLiteral(", ")) + ']';
+        last = match.capturedEnd();
+    }
+    out += text.mid(last);
+    return out.toUtf8();
+}
+
+QByteArray matrixJson(const Trace& trace)
+{
+    const Settings& s = trace.settings;
+    QJsonArray operations;
+    for (size_t i = 0; i < s.operations.size(); ++i) {
+        QJsonObject o = operationJson(s.operations[i]);
+        o["matrix"] = matrixRows(trace.operationMatrices[i]);
+        operations.append(o);
+    }
+    const QJsonObject root{
+        {"convention", "rows of the 4x4 in maths form: M (x, y, z, 1), translation in the last "
+                       "column; combined = fit * view * op_n * ... * op_1"},
+        {"operations", operations},
+        {"view", QJsonObject{{"rotate_x_degrees", jsonNumber(s.viewPitchDegrees)},
+                             {"rotate_y_degrees", jsonNumber(s.viewYawDegrees)},
+                             {"formula", "Rx(rotate_x) * Ry(rotate_y)"},
+                             {"matrix", matrixRows(trace.view)}}},
+        {"fit", QJsonObject{{"enabled", s.fit}, {"matrix", matrixRows(trace.fit)}}},
+        {"combined", matrixRows(trace.combined)}};
+    return readableJson(root);
+}
+
+QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthRange& range,
+                        const QString& colormap, const QStringList& files)
+{
+    const Settings& s = trace.settings;
+    QJsonArray operations;
+    for (const Operation& op : s.operations)
+        operations.append(operationJson(op));
+    QJsonArray lights;
+    for (size_t k = 0; k < trace.lights.size(); ++k)
+        lights.append(QJsonObject{{"direction_scene", vector3(trace.lights[k].direction)},
+                                  {"direction_view", vector3(trace.viewLights[k].direction)},
+                                  {"intensity", vector3(trace.lights[k].intensity)}});
+    QJsonObject step{
+        {"index", static_cast<qint64>(at.index)},
+        {"count", static_cast<qint64>(trace.stepCount)},
+        {"stage", QString::fromStdString(stageName(at.step.stage))},
+        {"polygon", at.step.polygon >= 0 ? QJsonValue(at.step.polygon) : QJsonValue()},
+        {"scanline", at.step.scanline >= 0 ? QJsonValue(at.step.scanline) : QJsonValue()},
+        {"until_polygon", at.untilPolygon ? QJsonValue(*at.untilPolygon) : QJsonValue()}};
+    const Scene& scene = *trace.scene;
+    const QJsonObject root{
+        {"generator", QStringLiteral("PipeStep %1").arg(QCoreApplication::applicationVersion())},
+        {"scene", QJsonObject{{"path", QString::fromStdString(scene.sourcePath)},
+                              {"format", QString::fromStdString(scene.format)},
+                              {"polygons", trace.polygonCount()},
+                              {"vertices", static_cast<qint64>(scene.vertices.size())}}},
+        {"settings",
+         QJsonObject{{"size", QJsonObject{{"width", s.width}, {"height", s.height}}},
+                     {"operations", operations},
+                     {"view", QJsonObject{{"rotate_x_degrees", jsonNumber(s.viewPitchDegrees)},
+                                          {"rotate_y_degrees", jsonNumber(s.viewYawDegrees)}}},
+                     {"lights", lights},
+                     {"lights_from", s.lights ? "settings" : "scene"},
+                     {"ambient", vector3(s.ambient)},
+                     {"fit", s.fit},
+                     {"shading", QString::fromStdString(shadingName(s.shading))}}},
+        {"step", step},
+        {"counts", QJsonObject{{"polygons", trace.polygonCount()},
+                               {"visible", trace.statusCount(PolygonStatus::Visible)},
+                               {"culled", trace.statusCount(PolygonStatus::Culled)},
+                               {"degenerate", trace.statusCount(PolygonStatus::Degenerate)},
+                               {"clipped", trace.statusCount(PolygonStatus::Clipped)}}},
+        {"depth_range", range.empty ? QJsonValue()
+                                    : QJsonValue(QJsonObject{{"near", jsonNumber(range.nearZ)},
+                                                             {"far", jsonNumber(range.farZ)}})},
+        {"heatmap_colormap", colormap},
+        {"background", vector3(glm::vec3(backgroundGrey))},
+        {"files", QJsonArray::fromStringList(files)}};
+    return readableJson(root);
+}
+
+} // namespace pipestep

@@ -1,0 +1,37 @@
+#pragma once
+
+#include "depthheatmap.h"
+#include "step.h"
+#include "trace.h"
+
+#include <QByteArray>
+#include <QJsonArray>
+#include <QStringList>
+
+#include <glm/mat4x4.hpp>
+
+#include <optional>
+
+namespace pipestep {
+
+// A matrix as people read it: 4 rows of 4, translation in the last column.
+QJsonArray matrixRows(const glm::mat4& m);
+
+// A float as the shortest decimal that reads back as the same float.
+double jsonNumber(float value);
+
+// matrix.json: each operation with its 4x4, the view and fit 4x4s, and "combined".
+QByteArray matrixJson(const Trace& trace);
+
+// Where in the run a snapshot was taken.
+struct SnapshotStep {
+    int64_t index = 0;
+    Step step;
+    std::optional<int> untilPolygon; // when asked for as --until-polygon K
+};
+
+// manifest.json: every effective setting, the counts per status, the step and the files.
+QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthRange& range,
+                        const QString& colormap, const QStringList& files);
+
+} // namespace pipestep

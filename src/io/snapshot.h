@@ -1,0 +1,36 @@
+#pragma once
+
+#include "colormap.h"
+#include "cursor.h"
+
+#include <QByteArray>
+#include <QImage>
+#include <QString>
+
+#include <optional>
+#include <vector>
+
+namespace pipestep {
+
+struct ExportFile {
+    QString name;
+    QByteArray bytes;
+};
+
+struct SnapshotOptions {
+    Colormap colormap = Colormap::Viridis;
+    std::optional<int> untilPolygon;
+    std::vector<std::pair<QString, QImage>> extraImages; // e.g. panels as displayed
+};
+
+// Every file of a snapshot of the run at the cursor, in memory: manifest.json, matrix.json,
+// vertices.csv, polygons.csv, depth.npy, owner.npy, image.png, zbuffer.png and the extras.
+std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& options);
+
+// Creates `folder` if needed and writes each file atomically; on failure `error` names the
+// file and why, and no file is left half-written.
+bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& files, QString& error);
+
+QByteArray pngBytes(const QImage& image);
+
+} // namespace pipestep
