@@ -77,13 +77,15 @@ FrameBuffer replayByHand(const Trace& trace, size_t position)
 {
     FrameBuffer buffers;
     buffers.reset(trace.width(), trace.height(), false);
-    for (size_t i = 0; i < position; ++i) {
-        const DepthWrite& w = trace.writes[i];
-        if (w.passed) {
-            buffers.depth[w.pixel] = w.depth;
-            buffers.owner[w.pixel] = w.polygon;
+    for (int p = 0; p < trace.polygonCount(); ++p)
+        for (size_t i = trace.writeOffsets[p]; i < std::min(position, trace.writeOffsets[p + 1]);
+             ++i) {
+            const DepthWrite& w = trace.writes[i];
+            if (w.passed) {
+                buffers.depth[w.pixel] = w.depth;
+                buffers.owner[w.pixel] = p;
+            }
         }
-    }
     return buffers;
 }
 

@@ -4,12 +4,13 @@ add_library(pipestep_core STATIC
     cursor.cpp cursor.h
     edgelist.cpp edgelist.h
     framebuffer.cpp framebuffer.h
+    noinitallocator.h
     numbertext.cpp numbertext.h
     pipeline.cpp pipeline.h
     scene.cpp scene.h
     scenecheck.cpp scenecheck.h
     settings.cpp settings.h
-    shading.cpp shading.h
+    shading.h
     step.cpp step.h
     trace.cpp trace.h
     transforms.cpp transforms.h

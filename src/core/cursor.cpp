@@ -199,9 +199,10 @@ PixelHistory Cursor::pixelHistory(int x, int y) const
             continue;
         if (w.passed)
             history.winner = static_cast<int>(history.attempts.size());
-        history.attempts.push_back(w);
-        history.colours.push_back(t.writeColours.empty() ? t.polygons[w.polygon].colour
-                                                         : t.writeColours[i]);
+        const int polygon = t.writePolygon(i);
+        history.attempts.push_back(
+            {polygon, w.depth, w.passed != 0,
+             t.writeColours.empty() ? t.polygons[polygon].colour : t.writeColours[i]});
     }
     return history;
 }

@@ -11,11 +11,18 @@
 
 namespace pipestep {
 
+// One polygon's attempt to write a pixel.
+struct PixelAttempt {
+    int polygon = -1;
+    float depth = 0.0f;
+    bool passed = false;
+    glm::vec3 colour{0.0f}; // the colour it carried
+};
+
 // Every attempt to write one pixel, in order, up to a step; `winner` indexes the attempt that
 // the pixel shows (-1 when none passed).
 struct PixelHistory {
-    std::vector<DepthWrite> attempts;
-    std::vector<glm::vec3> colours; // the colour each attempt carried
+    std::vector<PixelAttempt> attempts;
     int winner = -1;
 };
 

@@ -17,14 +17,15 @@ namespace {
 struct Matrices {
     std::vector<glm::mat4> operations;
     glm::mat4 view{1.0f};
-    glm::mat4 modelView{1.0f}; // V * Op_n * ... * Op_1
     glm::mat4 fit{1.0f};
     glm::mat4 combined{1.0f};
     BoundingBox viewBox;
     std::vector<ViewLight> viewLights;
 };
 
-Matrices transformStage(const Scene& scene, const Settings& settings)
+// Fills `screenVertices` with every vertex through M.
+Matrices transformStage(const Scene& scene, const Settings& settings,
+                        std::vector<glm::vec3>& screenVertices)
 {
     // Stage 1: model operations in the user's order, then the view rotation.
     Matrices m;
@@ -34,7 +35,7 @@ Matrices transformStage(const Scene& scene, const Settings& settings)
         ops = m.operations.back() * ops;
     }
     m.view = viewRotation(settings.viewPitchDegrees, settings.viewYawDegrees);
-    m.modelView = m.view * ops;
+    const glm::mat4 modelView = m.view * ops;
 
     // Lights turn with the view only: they live in the world, not in the model.
     for (const Light& light : effectiveLights(scene, settings)) {
@@ -43,12 +44,21 @@ Matrices transformStage(const Scene& scene, const Settings& settings)
         m.viewLights.push_back({length > 0.0f ? d / length : glm::vec3(0.0f), light.intensity});
     }
 
-    // Stage 2: fit the bounding box of every vertex to the window.
-    for (const glm::vec3& modelVertex : scene.vertices)
-        m.viewBox.add(transformPoint(m.modelView, modelVertex));
+    screenVertices.resize(scene.vertices.size());
+    for (size_t i = 0; i < scene.vertices.size(); ++i) {
+        screenVertices[i] = transformPoint(modelView, scene.vertices[i]);
+        m.viewBox.add(screenVertices[i]);
+    }
+
+    // Stage 2: fit the bounding box of every vertex to the window. F is one scale and a
+    // translation, so it is applied to the view-space vertices directly: M v = F (V Op v).
     m.fit =
         settings.fit ? fitToWindow(m.viewBox, settings.width, settings.height) : glm::mat4(1.0f);
-    m.combined = m.fit * m.modelView;
+    m.combined = m.fit * modelView;
+    const float scale = m.fit[0][0];
+    const glm::vec3 shift(m.fit[3]);
+    for (glm::vec3& v : screenVertices)
+        v = v * scale + shift;
     return m;
 }
 
@@ -128,6 +138,8 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows, glm::vec3 flatCo
         if constexpr (S != Shading::Flat)
             dadx = (row.aR - row.aL) / span;
         const size_t rowStart = static_cast<size_t>(row.y) * width;
+        // The log has room for the whole span before the loop, so the loop only stores.
+        typename Recorder::Span log = recorder.span(xEnd - xStart);
         for (int x = xStart; x < xEnd; ++x) {
             const float along = (x + 0.5f) - row.xL;
             const float z = row.zL + along * dzdx;
@@ -140,13 +152,14 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows, glm::vec3 flatCo
                     lambert(glm::normalize(row.aL + along * dadx), lights, ambient, reflectance);
             const bool passed = z < depth[i]; // keep the nearest surface
             if (passed) {
+                recorder.overwrite(owner[i]);
                 depth[i] = z;
                 owner[i] = polygon;
                 if constexpr (S != Shading::Flat)
                     buffers.colour[i] = colour;
                 ++drawn;
             }
-            recorder.write(static_cast<uint32_t>(i), polygon, z, passed, colour);
+            log.write(static_cast<uint32_t>(i), z, passed, colour);
         }
     }
     return drawn;
@@ -154,34 +167,58 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows, glm::vec3 flatCo
 
 // Records nothing: the untraced render.
 struct NoRecord {
-    static constexpr bool traced = false;
+    struct Span {
+        void write(uint32_t, float, bool, glm::vec3) {}
+    };
+    Span span(int) { return {}; }
+    void overwrite(int32_t) {}
     void polygon(int, const PolygonRecord&, const float*) {}
-    void write(uint32_t, int, float, bool, glm::vec3) {}
     void polygonDone(int, const FrameBuffer&) {}
 };
 
 // Fills the Trace as the pipeline goes.
 struct TraceRecord {
-    static constexpr bool traced = true;
     Trace& trace;
     size_t lastCheckpoint = 0;
 
+    // Where one span's write attempts go, in order.
+    struct Span {
+        DepthWrite* next;
+        glm::vec3* colour; // null for flat shading
+
+        void write(uint32_t pixel, float depth, bool passed, glm::vec3 c)
+        {
+            next->pixel = pixel;
+            next->passed = passed ? 1u : 0u;
+            next->depth = depth;
+            ++next;
+            if (colour)
+                *colour++ = c;
+        }
+    };
+    Span span(int count)
+    {
+        const size_t start = trace.writes.size();
+        trace.writes.resize(start + count);
+        glm::vec3* colour = nullptr;
+        if (trace.settings.shading != Shading::Flat) {
+            trace.writeColours.resize(start + count);
+            colour = &trace.writeColours[start];
+        }
+        return {&trace.writes[start], colour};
+    }
+    // A pixel changes hands: its old owner keeps one pixel fewer at the end.
+    void overwrite(int32_t previousOwner)
+    {
+        if (previousOwner >= 0)
+            --trace.polygons[previousOwner].pixelsFinal;
+    }
     void polygon(int p, const PolygonRecord& record, const float* cosines)
     {
         trace.polygons[p] = record;
+        trace.polygons[p].pixelsFinal = record.pixelsDrawn; // until later polygons take some
         std::copy(cosines, cosines + trace.viewLights.size(),
                   trace.cosines.begin() + p * trace.viewLights.size());
-    }
-    void write(uint32_t pixel, int polygon, float depth, bool passed, glm::vec3 colour)
-    {
-        DepthWrite w;
-        w.pixel = pixel;
-        w.passed = passed ? 1u : 0u;
-        w.polygon = polygon;
-        w.depth = depth;
-        trace.writes.push_back(w);
-        if (trace.settings.shading != Shading::Flat)
-            trace.writeColours.push_back(colour);
     }
     void polygonDone(int p, const FrameBuffer& buffers)
     {
@@ -196,35 +233,23 @@ struct TraceRecord {
 };
 
 struct Scratch {
-    std::vector<glm::vec3>& screenVertices;
     std::vector<EdgeRow>& rows;
     std::vector<float>& cosines;
 };
 
-// Stages 3 to 4c for every polygon, in file order. `screenVertices` holds M applied to every
-// vertex when `stored`; otherwise each polygon's are computed into scratch as it comes.
+// Stages 3 to 4c for every polygon, in file order.
 template <class Recorder>
 void polygonStages(const Scene& scene, const Settings& settings, const Matrices& m,
-                   const std::vector<glm::vec3>& storedScreen, const glm::vec3* attributes,
+                   const std::vector<glm::vec3>& screenVertices, const glm::vec3* attributes,
                    Scratch scratch, FrameBuffer& buffers, std::vector<glm::vec3>* polygonColours,
                    Recorder& recorder)
 {
     const int width = settings.width, height = settings.height;
-    const bool stored = !storedScreen.empty() || scene.vertices.empty();
     scratch.cosines.resize(m.viewLights.size());
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
         const Polygon& polygon = scene.polygons[p];
         const int count = static_cast<int>(polygon.vertexCount);
-        const glm::vec3* screen;
-        if (stored) {
-            screen = &storedScreen[polygon.firstVertex];
-        } else {
-            scratch.screenVertices.resize(count);
-            for (int k = 0; k < count; ++k)
-                scratch.screenVertices[k] =
-                    transformPoint(m.combined, scene.vertices[polygon.firstVertex + k]);
-            screen = scratch.screenVertices.data();
-        }
+        const glm::vec3* screen = &screenVertices[polygon.firstVertex];
 
         // Stage 3: remove what cannot be seen.
         PolygonRecord record;
@@ -276,13 +301,6 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
     }
 }
 
-void transformAll(const Scene& scene, const glm::mat4& combined, std::vector<glm::vec3>& out)
-{
-    out.resize(scene.vertices.size());
-    for (size_t i = 0; i < scene.vertices.size(); ++i)
-        out[i] = transformPoint(combined, scene.vertices[i]);
-}
-
 // Gouraud interpolates the Lambert colour of each vertex, Phong the vertex normal itself.
 void smoothAttributes(const Scene& scene, const Settings& settings, const Matrices& m,
                       const std::vector<glm::vec3>& vertexNormals, std::vector<glm::vec3>& out)
@@ -330,7 +348,7 @@ void run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace&
     const Scene& scene = *scenePtr;
     trace.scene = scenePtr;
     trace.settings = settings;
-    Matrices m = transformStage(scene, settings);
+    Matrices m = transformStage(scene, settings, trace.screenVertices);
     trace.operationMatrices = m.operations;
     trace.view = m.view;
     trace.fit = m.fit;
@@ -338,22 +356,19 @@ void run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace&
     trace.viewBox = m.viewBox;
     trace.lights = effectiveLights(scene, settings);
     trace.viewLights = m.viewLights;
-
-    transformAll(scene, m.combined, trace.screenVertices);
     trace.screenBox = BoundingBox();
     for (const glm::vec3& v : trace.screenVertices)
         trace.screenBox.add(v);
+
     std::vector<glm::vec3> attributes;
+    trace.vertexNormals.clear();
+    trace.vertexColours.clear();
     if (settings.shading != Shading::Flat) {
         computeVertexNormals(scene, trace.screenVertices, trace.vertexNormals);
         smoothAttributes(scene, settings, m, trace.vertexNormals, attributes);
-    } else {
-        trace.vertexNormals.clear();
+        if (settings.shading == Shading::Gouraud)
+            trace.vertexColours = attributes;
     }
-    if (settings.shading == Shading::Gouraud)
-        trace.vertexColours = attributes;
-    else
-        trace.vertexColours.clear();
 
     const size_t n = scene.polygons.size();
     trace.polygons.assign(n, PolygonRecord());
@@ -363,24 +378,18 @@ void run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace&
     trace.writeOffsets.assign(n + 1, 0);
     trace.checkpoints.clear();
 
-    std::vector<glm::vec3> screenScratch;
     std::vector<EdgeRow> rows;
     std::vector<float> cosines;
     trace.finalBuffers.reset(settings.width, settings.height, settings.shading != Shading::Flat);
     TraceRecord recorder{trace};
     polygonStages(scene, settings, m, trace.screenVertices,
-                  attributes.empty() ? nullptr : attributes.data(),
-                  Scratch{screenScratch, rows, cosines}, trace.finalBuffers, nullptr, recorder);
+                  attributes.empty() ? nullptr : attributes.data(), Scratch{rows, cosines},
+                  trace.finalBuffers, nullptr, recorder);
 
-    // Stage 5: the image is the z-buffer; count what each polygon still owns in it.
+    // Stage 5: the image is the z-buffer, each polygon's pixels counted as they changed hands.
     trace.statusCounts = {};
-    for (PolygonRecord& record : trace.polygons) {
-        record.pixelsFinal = 0;
+    for (const PolygonRecord& record : trace.polygons)
         ++trace.statusCounts[static_cast<int>(record.status)];
-    }
-    for (int32_t owner : trace.finalBuffers.owner)
-        if (owner >= 0)
-            ++trace.polygons[owner].pixelsFinal;
     buildTimeline(trace);
 }
 
@@ -393,26 +402,19 @@ std::shared_ptr<const Trace> run(std::shared_ptr<const Scene> scene, const Setti
 
 void render(const Scene& scene, const Settings& settings, Frame& frame)
 {
-    const Matrices m = transformStage(scene, settings);
+    const Matrices m = transformStage(scene, settings, frame.screenVertices);
     const bool smooth = settings.shading != Shading::Flat;
-    // Flat shading transforms each polygon's vertices as it comes; smooth shading needs every
-    // screen vertex first, for the vertex normals.
-    static const std::vector<glm::vec3> none;
-    std::vector<glm::vec3> stored;
-    const glm::vec3* attributes = nullptr;
     if (smooth) {
-        transformAll(scene, m.combined, stored);
         std::vector<glm::vec3> normals;
-        computeVertexNormals(scene, stored, normals);
+        computeVertexNormals(scene, frame.screenVertices, normals);
         smoothAttributes(scene, settings, m, normals, frame.vertexAttributes);
-        attributes = frame.vertexAttributes.data();
     }
     frame.polygonColours.assign(scene.polygons.size(), glm::vec3(0.0f));
     frame.buffers.reset(settings.width, settings.height, smooth);
     NoRecord recorder;
-    polygonStages(scene, settings, m, smooth ? stored : none, attributes,
-                  Scratch{frame.screenVertices, frame.rows, frame.cosines}, frame.buffers,
-                  &frame.polygonColours, recorder);
+    polygonStages(
+        scene, settings, m, frame.screenVertices, smooth ? frame.vertexAttributes.data() : nullptr,
+        Scratch{frame.rows, frame.cosines}, frame.buffers, &frame.polygonColours, recorder);
 }
 
 } // namespace pipestep

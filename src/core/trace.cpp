@@ -8,6 +8,12 @@
 
 namespace pipestep {
 
+int Trace::writePolygon(size_t i) const
+{
+    const auto after = std::upper_bound(writeOffsets.begin(), writeOffsets.end(), i);
+    return static_cast<int>(after - writeOffsets.begin()) - 1;
+}
+
 glm::vec3 Trace::pixelColour(const FrameBuffer& buffers, size_t pixel) const
 {
     const int32_t owner = buffers.owner[pixel];

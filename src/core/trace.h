@@ -2,6 +2,7 @@
 
 #include "cull.h"
 #include "framebuffer.h"
+#include "noinitallocator.h"
 #include "scene.h"
 #include "settings.h"
 #include "shading.h"
@@ -30,11 +31,11 @@ struct PolygonRecord {
     uint32_t pixelsFinal = 0; // pixels it still owns in the image
 };
 
-// One z-buffer write attempt, in the order the pipeline made them.
+// One z-buffer write attempt, in the order the pipeline made them. The polygon that made it
+// is known from Trace::writeOffsets, which keeps the log at 8 bytes a write.
 struct DepthWrite {
     uint32_t pixel : 31; // y * width + x
     uint32_t passed : 1; // z < depth[x, y] at the time
-    int32_t polygon;
     float depth;
 };
 
@@ -70,8 +71,8 @@ struct Trace {
 
     // Stage 4c: the write log. Polygon p's writes are writes[writeOffsets[p] ...
     // writeOffsets[p + 1]), in scanline order.
-    std::vector<DepthWrite> writes;
-    std::vector<glm::vec3> writeColours; // smooth shading: the colour each write carried
+    std::vector<DepthWrite, NoInitAllocator<DepthWrite>> writes;
+    std::vector<glm::vec3, NoInitAllocator<glm::vec3>> writeColours; // smooth shading only
     std::vector<size_t> writeOffsets;
     std::vector<Checkpoint> checkpoints; // ordered by logPosition
     FrameBuffer finalBuffers;            // stage 5
@@ -96,6 +97,9 @@ struct Trace {
         return static_cast<int>(scene->polygons[polygon].vertexCount);
     }
     bool perPixelColour() const { return settings.shading != Shading::Flat; }
+
+    // The polygon that made write `i` of the log.
+    int writePolygon(size_t i) const;
 
     // The colour a z-buffer shows at `pixel`: its owner's, or the background where empty.
     glm::vec3 pixelColour(const FrameBuffer& buffers, size_t pixel) const;

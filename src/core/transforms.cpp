@@ -104,24 +104,13 @@ glm::mat4 viewRotation(float pitchDegrees, float yawDegrees)
     return rotationX(toRadians(pitchDegrees)) * rotationY(toRadians(yawDegrees));
 }
 
-void BoundingBox::add(glm::vec3 p)
-{
-    if (empty) {
-        min = max = p;
-        empty = false;
-        return;
-    }
-    min = glm::min(min, p);
-    max = glm::max(max, p);
-}
-
 // | s 0 0 tx |   s = min(W / width, H / height) of the box
 // | 0 s 0 ty |   tx, ty centre the scaled box in the window
 // | 0 0 s 0  |
 // | 0 0 0 1  |
 glm::mat4 fitToWindow(const BoundingBox& box, int width, int height)
 {
-    if (box.empty)
+    if (box.empty())
         return glm::mat4(1.0f);
     const float boxWidth = box.max.x - box.min.x;
     const float boxHeight = box.max.y - box.min.y;
@@ -138,16 +127,6 @@ glm::mat4 fitToWindow(const BoundingBox& box, int width, int height)
     m[3][0] = tx;
     m[3][1] = ty;
     return m;
-}
-
-glm::vec3 transformPoint(const glm::mat4& m, glm::vec3 p)
-{
-    return glm::vec3(m * glm::vec4(p, 1.0f));
-}
-
-glm::vec3 transformDirection(const glm::mat4& m, glm::vec3 d)
-{
-    return glm::vec3(m * glm::vec4(d, 0.0f));
 }
 
 } // namespace pipestep

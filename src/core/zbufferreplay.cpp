@@ -28,15 +28,20 @@ const FrameBuffer& ZBufferReplay::moveTo(const Trace& trace, size_t logPosition)
         m_trace = &trace;
     }
 
+    // Polygon by polygon, so each write's polygon comes from the offsets.
     const bool colour = !m_buffers.colour.empty();
-    for (size_t i = m_position; i < logPosition; ++i) {
-        const DepthWrite& w = trace.writes[i];
-        if (!w.passed)
-            continue;
-        m_buffers.depth[w.pixel] = w.depth;
-        m_buffers.owner[w.pixel] = w.polygon;
-        if (colour)
-            m_buffers.colour[w.pixel] = trace.writeColours[i];
+    size_t i = m_position;
+    for (int polygon = i < logPosition ? trace.writePolygon(i) : 0; i < logPosition; ++polygon) {
+        const size_t end = std::min(logPosition, trace.writeOffsets[polygon + 1]);
+        for (; i < end; ++i) {
+            const DepthWrite& w = trace.writes[i];
+            if (!w.passed)
+                continue;
+            m_buffers.depth[w.pixel] = w.depth;
+            m_buffers.owner[w.pixel] = polygon;
+            if (colour)
+                m_buffers.colour[w.pixel] = trace.writeColours[i];
+        }
     }
     m_position = logPosition;
     return m_buffers;

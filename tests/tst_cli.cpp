@@ -1,0 +1,392 @@
+// pipestep-cli end to end, run as a script would run it: on a machine with no display.
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace {
+
+struct Result {
+    int exitCode = -1;
+    QString out, err;
+};
+
+Result cli(const QStringList& arguments)
+{
+    QProcess process;
+    QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+    for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
+        environment.remove(name);
+    process.setProcessEnvironment(environment);
+    process.start(PIPESTEP_CLI, arguments);
+    process.waitForFinished(120000);
+    return {process.exitStatus() == QProcess::NormalExit ? process.exitCode() : -1,
+            QString::fromUtf8(process.readAllStandardOutput()),
+            QString::fromUtf8(process.readAllStandardError())};
+}
+
+QJsonObject json(const QString& path)
+{
+    QFile file(path);
+    file.open(QIODevice::ReadOnly);
+    return QJsonDocument::fromJson(file.readAll()).object();
+}
+
+QList<QByteArray> lines(const QString& path)
+{
+    QFile file(path);
+    file.open(QIODevice::ReadOnly);
+    QList<QByteArray> all = file.readAll().split('\n');
+    if (!all.isEmpty() && all.last().isEmpty())
+        all.removeLast();
+    return all;
+}
+
+// The shape and values of a .npy file written by the CLI.
+QByteArray npyHeader(const QString& path, QByteArray* data = nullptr)
+{
+    QFile file(path);
+    file.open(QIODevice::ReadOnly);
+    const QByteArray bytes = file.readAll();
+    const int length =
+        static_cast<unsigned char>(bytes[8]) | (static_cast<unsigned char>(bytes[9]) << 8);
+    if (data)
+        *data = bytes.mid(10 + length);
+    return bytes.mid(10, length);
+}
+
+const QStringList snapshotNames = {"manifest.json", "matrix.json", "vertices.csv", "polygons.csv",
+                                   "depth.npy",     "owner.npy",   "image.png",    "zbuffer.png"};
+
+} // namespace
+
+class TestCli : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void renderWritesEveryFile();
+    void renderOptionsAreEchoed();
+    void untilPolygonStopsPartWay();
+    void twoLightsGiveTwoCosines();
+    void smoothShading();
+    void checkPrintsCountsAndWarnings();
+    void checkFailsOnABadFile();
+    void bench();
+    void badSceneWritesNothing_data();
+    void badSceneWritesNothing();
+    void badUsageWritesNothing_data();
+    void badUsageWritesNothing();
+    void outputFolderCannotBeMade();
+    void failingExportLeavesNoHalfFile();
+    void helpAndVersion();
+
+private:
+    QString scene(const QString& name, const QByteArray& bytes);
+    QTemporaryDir m_dir;
+    QString m_tetras;
+};
+
+void TestCli::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+    // The course's tetrahedra, written out here so the test does not need ../shared.
+    m_tetras =
+        scene("tetras.txt", "0.7 -0.5 -0.509905\r\n"
+                            "300.0 20.0 100.0 370.0 200.0 150.0 390.0 110.0 10.0 200 0 0\r\n"
+                            "370.0 200.0 150.0 450.0 40.0 50.0 390.0 110.0 10.0 0 200 0\r\n"
+                            "450.0 40.0 50.0 300.0 20.0 100.0 390.0 110.0 10.0 0 0 200\r\n"
+                            "300.0 20.0 100.0 450.0 40.0 50.0 370.0 200.0 150.0 200 200 0\r\n");
+}
+
+QString TestCli::scene(const QString& name, const QByteArray& bytes)
+{
+    const QString path = m_dir.filePath(name);
+    QFile file(path);
+    file.open(QIODevice::WriteOnly | QIODevice::Truncate);
+    file.write(bytes);
+    return path;
+}
+
+void TestCli::renderWritesEveryFile()
+{
+    const QString out = m_dir.filePath("plain");
+    const Result r = cli({"render", m_tetras, "--out", out});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.err.isEmpty(), qPrintable(r.err));
+    QVERIFY(r.out.contains(QDir(out).absolutePath()));
+    for (const QString& name : snapshotNames)
+        QVERIFY2(QFile::exists(QDir(out).filePath(name)), qPrintable(name));
+
+    const QJsonObject manifest = json(out + "/manifest.json");
+    QCOMPARE(manifest["files"].toArray().size(), snapshotNames.size());
+    const QJsonObject counts = manifest["counts"].toObject();
+    QCOMPARE(counts["polygons"].toInt(), 4);
+    QCOMPARE(counts["visible"].toInt() + counts["culled"].toInt() + counts["degenerate"].toInt() +
+                 counts["clipped"].toInt(),
+             4);
+    const QJsonObject settings = manifest["settings"].toObject();
+    QCOMPARE(settings["size"].toObject()["width"].toInt(), 600);
+    QCOMPARE(settings["fit"].toBool(), true);
+    QCOMPARE(settings["shading"].toString(), QStringLiteral("flat"));
+    QCOMPARE(settings["ambient"].toArray(), (QJsonArray{0.5, 0.5, 0.5}));
+    const QJsonObject light = settings["lights"].toArray()[0].toObject();
+    QCOMPARE(light["direction_scene"].toArray(), (QJsonArray{0.7, -0.5, -0.509905}));
+    QCOMPARE(manifest["step"].toObject()["stage"].toString(), QStringLiteral("image"));
+
+    const auto polygons = lines(out + "/polygons.csv");
+    QCOMPARE(polygons[0],
+             QByteArray("polygon,status,nx,ny,nz,cos,r,g,b,pixels_drawn,pixels_final"));
+    QCOMPARE(polygons.size(), 5);
+    QCOMPARE(lines(out + "/vertices.csv").size(), 1 + 12);
+
+    QByteArray depth, owner;
+    QVERIFY(npyHeader(out + "/depth.npy", &depth)
+                .contains("'descr': '<f4', 'fortran_order': "
+                          "False, 'shape': (600, 600)"));
+    QVERIFY(npyHeader(out + "/owner.npy", &owner).contains("'<i4'"));
+    QCOMPARE(depth.size(), 600 * 600 * 4);
+    const auto* owners = reinterpret_cast<const int32_t*>(owner.constData());
+    int drawn = 0;
+    for (int i = 0; i < 600 * 600; ++i) {
+        QVERIFY(owners[i] >= -1 && owners[i] < 4);
+        drawn += owners[i] >= 0;
+    }
+    QVERIFY(drawn > 10000);
+
+    const QImage image(out + "/image.png");
+    QCOMPARE(image.size(), QSize(600, 600));
+    const QImage zbuffer(out + "/zbuffer.png");
+    QVERIFY(zbuffer.width() > 600 && zbuffer.height() == 600);
+}
+
+void TestCli::renderOptionsAreEchoed()
+{
+    // translate (1,2,3) then rotate-x 90: combined = Rx(90) * T = rows (1,0,0,1), (0,0,-1,-3),
+    // (0,1,0,2), (0,0,0,1), with no fit.
+    const QString out = m_dir.filePath("options");
+    const Result r =
+        cli({"render", m_tetras, "--out", out, "--size", "320x240", "--op", "translate:1,2,3",
+             "--op", "rotate-x:90", "--no-fit", "--rotate-y", "0", "--ambient", "0.1,0.2,0.3"});
+    QCOMPARE(r.exitCode, 0);
+    const QJsonObject matrix = json(out + "/matrix.json");
+    const QJsonArray combined = matrix["combined"].toArray();
+    auto row = [&](int i) {
+        QJsonArray rounded;
+        for (const auto v : combined[i].toArray())
+            rounded.append(std::round(v.toDouble() * 1e6) / 1e6 + 0.0);
+        return rounded;
+    };
+    QCOMPARE(row(0), (QJsonArray{1, 0, 0, 1}));
+    QCOMPARE(row(1), (QJsonArray{0, 0, -1, -3}));
+    QCOMPARE(row(2), (QJsonArray{0, 1, 0, 2}));
+    QCOMPARE(matrix["operations"].toArray().size(), 2);
+    QCOMPARE(matrix["fit"].toObject()["enabled"].toBool(), false);
+    const QJsonObject settings = json(out + "/manifest.json")["settings"].toObject();
+    QCOMPARE(settings["size"].toObject()["height"].toInt(), 240);
+    QCOMPARE(settings["operations"].toArray()[1].toObject()["degrees"].toDouble(), 90.0);
+    QCOMPARE(settings["ambient"].toArray(), (QJsonArray{0.1, 0.2, 0.3}));
+    QCOMPARE(QImage(out + "/image.png").size(), QSize(320, 240));
+}
+
+void TestCli::untilPolygonStopsPartWay()
+{
+    const QString out = m_dir.filePath("until");
+    QCOMPARE(cli({"render", m_tetras, "--out", out, "--until-polygon", "2"}).exitCode, 0);
+    QByteArray owner;
+    npyHeader(out + "/owner.npy", &owner);
+    const auto* owners = reinterpret_cast<const int32_t*>(owner.constData());
+    for (int i = 0; i < 600 * 600; ++i)
+        QVERIFY(owners[i] < 2);
+    const QJsonObject step = json(out + "/manifest.json")["step"].toObject();
+    QCOMPARE(step["until_polygon"].toInt(), 2);
+    for (const QByteArray& line : lines(out + "/polygons.csv").mid(3))
+        QVERIFY2(line.endsWith(",0,0"), line.constData()); // not drawn yet
+}
+
+void TestCli::twoLightsGiveTwoCosines()
+{
+    const QString out = m_dir.filePath("lights");
+    QCOMPARE(cli({"render", m_tetras, "--out", out, "--light", "0,0,-1:1,0,0", "--light", "1,0,0"})
+                 .exitCode,
+             0);
+    QVERIFY(lines(out + "/polygons.csv")[0].startsWith("polygon,status,nx,ny,nz,cos,cos2,r,g,b"));
+    const QJsonObject settings = json(out + "/manifest.json")["settings"].toObject();
+    QCOMPARE(settings["lights_from"].toString(), QStringLiteral("settings"));
+    QCOMPARE(settings["lights"].toArray()[0].toObject()["intensity"].toArray(),
+             (QJsonArray{1, 0, 0}));
+}
+
+void TestCli::smoothShading()
+{
+    for (const char* mode : {"gouraud", "phong"}) {
+        const QString out = m_dir.filePath(mode);
+        QCOMPARE(cli({"render", m_tetras, "--out", out, "--shading", mode}).exitCode, 0);
+        QCOMPARE(json(out + "/manifest.json")["settings"].toObject()["shading"].toString(),
+                 QString(mode));
+    }
+}
+
+void TestCli::checkPrintsCountsAndWarnings()
+{
+    const QString car = scene("car.txt", "-1 1 1 \n0 0 0 0 10 0 10 10 0 65 8 0 \n0 0 0 1 1 1 2 2 2 "
+                                         "65 8 0 \n");
+    const Result r = cli({"check", m_tetras, car});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains(m_tetras + ": comp261-a, 4 polygons, 1 light, x 300 to 450, y 20 to "
+                                       "200, z 10 to 150"),
+             qPrintable(r.out));
+    QVERIFY(r.out.contains(car + ":1: warning: the light direction has length 1.732"));
+    QVERIFY(r.out.contains(car + ":3: warning: polygon 1 has no area"));
+}
+
+void TestCli::checkFailsOnABadFile()
+{
+    const QString bad = scene("bad.txt", "0 0 -1\n0 0 0 0 10 0 10 10 0 255 0\n");
+    const Result r = cli({"check", m_tetras, bad});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY(r.out.contains(m_tetras)); // the good file is still reported
+    QVERIFY2(r.err.contains(bad + ":2: error: expected 3 numbers for each vertex"),
+             qPrintable(r.err));
+}
+
+void TestCli::bench()
+{
+    const Result r = cli({"bench", m_tetras, "--frames", "3", "--size", "200x100"});
+    QCOMPARE(r.exitCode, 0);
+    static const QRegularExpression line(
+        R"(^polygons=4 size=200x100 frames=3 median_ms=[0-9.]+ traced_median_ms=[0-9.]+ )"
+        R"(mtri_s=[0-9.]+ mpix_s=[0-9.]+ seek_max_ms=[0-9.]+\n$)");
+    QVERIFY2(line.match(r.out).hasMatch(), qPrintable(r.out));
+}
+
+void TestCli::badSceneWritesNothing_data()
+{
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QByteArray>("bytes");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("a word") << "word.txt" << QByteArray("0 0 -1\n0 0 0 0 x 0 10 10 0 1 1 1\n")
+                            << ":2: error: 'x' is not a number";
+    QTest::newRow("wrong field count") << "count.txt" << QByteArray("0 0 -1\n0 0 0 0 1 0 5\n")
+                                       << ":2: error: expected 3 numbers for each vertex";
+    QTest::newRow("NaN") << "nan.txt" << QByteArray("0 0 -1\n0 0 0 0 nan 0 10 10 0 1 1 1\n")
+                         << ":2: error: 'nan' is not a finite number";
+    QTest::newRow("reflectance 256")
+        << "r.txt" << QByteArray("0 0 -1\n0 0 0 0 1 0 10 10 0 1 256 1\n")
+        << ":2: error: reflectance '256' is outside 0-255";
+    QTest::newRow("two vertices") << "two.txt" << QByteArray("0 0 -1\n0 0 0 0 1 0 1 1 1\n")
+                                  << ":2: error: a polygon needs at least 3 vertices";
+    QTest::newRow("empty") << "empty.txt" << QByteArray() << ":1: error: the file is empty";
+    QTest::newRow("light only") << "light.txt" << QByteArray("0 0 -1\n")
+                                << ":2: error: the file has a light but no polygons";
+    QTest::newRow("zero light") << "zero.txt" << QByteArray("0 0 0\n0 0 0 0 1 0 1 1 0 1 1 1\n")
+                                << ":1: error: the light direction (0, 0, 0) has no length";
+    QTest::newRow("count mismatch") << "b.txt" << QByteArray("2\n1,1,1,0,0,0,0,1,0,1,1,0\n0,0,-1")
+                                    << ":1: error: the count line says 2 polygons, the file has 1";
+    QTest::newRow("binary") << "bin.txt"
+                            << QByteArray("\x7f"
+                                          "ELF\x02\x01\x01\0\0\0",
+                                          10)
+                            << ":1: error: binary data";
+    QTest::newRow("50 MB line") << "long.txt" << QByteArray("0 0 -1\n") + QByteArray(50 << 20, '1')
+                                << ":2: error: the line is 52428800 characters long";
+    QTest::newRow("missing") << "" << QByteArray()
+                             << ":0: error: cannot open the file: No such file or directory";
+}
+
+void TestCli::badSceneWritesNothing()
+{
+    QFETCH(QString, name);
+    QFETCH(QByteArray, bytes);
+    QFETCH(QString, message);
+    const QString path = name.isEmpty() ? m_dir.filePath("no-such-scene.txt") : scene(name, bytes);
+    const QString out = m_dir.filePath("bad-" + QString::number(qHash(message)));
+    const Result r = cli({"render", path, "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.startsWith(path + message), qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(out));
+    QCOMPARE(cli({"check", path}).exitCode, 2);
+}
+
+void TestCli::badUsageWritesNothing_data()
+{
+    QTest::addColumn<QStringList>("arguments");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("no --out") << QStringList{} << "--out DIR is required";
+    QTest::newRow("size 0x0") << QStringList{"--size", "0x0"} << "--size 0x0 is not a window size";
+    QTest::newRow("size in words") << QStringList{"--size", "big"} << "--size must be WxH";
+    QTest::newRow("size too large") << QStringList{"--size", "100000x10"} << "is not a window size";
+    QTest::newRow("unknown operation")
+        << QStringList{"--op", "shear:1"} << "the operation must be translate:X,Y,Z";
+    QTest::newRow("operation without numbers")
+        << QStringList{"--op", "translate:1,2"} << "needs three numbers X,Y,Z";
+    QTest::newRow("angle not a number")
+        << QStringList{"--rotate-x", "ninety"} << "--rotate-x: 'ninety' is not a number";
+    QTest::newRow("zero light") << QStringList{"--light", "0,0,0"} << "points nowhere";
+    QTest::newRow("ambient above 1") << QStringList{"--ambient", "2,0,0"} << "each channel is 0-1";
+    QTest::newRow("unknown shading")
+        << QStringList{"--shading", "toon"} << "--shading must be flat, gouraud or phong";
+    QTest::newRow("until-polygon too far")
+        << QStringList{"--until-polygon", "99"} << "--until-polygon must be 0 to 4";
+    QTest::newRow("unknown option") << QStringList{"--frobnicate"} << "Unknown option 'frobnicate'";
+    QTest::newRow("unknown colormap")
+        << QStringList{"--colormap", "jet"} << "--colormap must be viridis, cividis or grey";
+}
+
+void TestCli::badUsageWritesNothing()
+{
+    QFETCH(QStringList, arguments);
+    QFETCH(QString, message);
+    const QString out = m_dir.filePath("usage");
+    QStringList all{"render", m_tetras};
+    if (!arguments.isEmpty() || message != "--out DIR is required")
+        all << "--out" << out;
+    const Result r = cli(all + arguments);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.startsWith("pipestep-cli render: error: ") && r.err.contains(message),
+             qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(out));
+}
+
+void TestCli::outputFolderCannotBeMade()
+{
+    // --out below a regular file cannot be created: an I/O failure, exit 1.
+    const QString file = scene("a-file", "not a folder");
+    const Result r = cli({"render", m_tetras, "--out", file + "/snapshot"});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("cannot create the folder"), qPrintable(r.err));
+}
+
+void TestCli::failingExportLeavesNoHalfFile()
+{
+    // image.png cannot be written where a folder of that name stands: the export stops with
+    // exit 1; what it wrote is whole, and no temporary file is left behind.
+    const QString out = m_dir.filePath("blocked");
+    QDir().mkpath(out + "/image.png");
+    const Result r = cli({"render", m_tetras, "--out", out});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("image.png: cannot write"), qPrintable(r.err));
+    const QStringList left = QDir(out).entryList(QDir::Files | QDir::Hidden);
+    for (const QString& name : left)
+        QVERIFY2(snapshotNames.contains(name), qPrintable(name));
+    QCOMPARE(json(out + "/manifest.json")["counts"].toObject()["polygons"].toInt(), 4);
+}
+
+void TestCli::helpAndVersion()
+{
+    const Result help = cli({"render", "--help"});
+    QCOMPARE(help.exitCode, 0);
+    QVERIFY(help.out.contains("--until-polygon"));
+    QVERIFY(help.out.contains("rotate-x:DEG"));
+    QCOMPARE(cli({}).exitCode, 2);
+    QCOMPARE(cli({"paint"}).exitCode, 2);
+    QVERIFY(cli({"--version"}).out.startsWith("pipestep-cli "));
+}
+
+QTEST_APPLESS_MAIN(TestCli)
+#include "tst_cli.moc"

@@ -1,0 +1,162 @@
+// The export formats, byte for byte where a reader depends on it.
+#include "colourimage.h"
+#include "cursor.h"
+#include "depthheatmap.h"
+#include "exportjson.h"
+#include "exporttables.h"
+#include "npy.h"
+#include "pipeline.h"
+
+#include <QGuiApplication>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QTest>
+
+#include <cstring>
+#include <limits>
+
+using namespace pipestep;
+
+namespace {
+// p0 visible, p1 faces away, p2 has no area; two lights.
+std::shared_ptr<const Trace> threePolygons()
+{
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 1}, {0, 4, 1}, {4, 4, 1}}, {255, 128, 0});
+    scene->addPolygon({{0, 0, 1}, {4, 4, 1}, {0, 4, 1}}, {255, 0, 0});
+    scene->addPolygon({{0, 0, 1}, {1, 1, 1}, {2, 2, 1}}, {255, 0, 0});
+    Settings settings;
+    settings.width = settings.height = 6;
+    settings.fit = false;
+    settings.ambient = glm::vec3(0);
+    settings.lights = std::vector<Light>{{{0, 0, -1}, {1, 1, 1}}, {{0, 0, 1}, {1, 1, 1}}};
+    return run(scene, settings);
+}
+} // namespace
+
+class TestWriters : public QObject {
+    Q_OBJECT
+private slots:
+    void npyHeaderIsWhatNumpyReads();
+    void npyOfInts();
+    void polygonsCsvLeavesOutWhatDoesNotApply();
+    void verticesTable();
+    void matrixJsonRowsAreMathsForm();
+    void colourImageRoundsToBytes();
+    void heatmapColoursAndLegend();
+    void emptyHeatmap();
+};
+
+void TestWriters::npyHeaderIsWhatNumpyReads()
+{
+    const float values[] = {1.0f, 2.5f, -3.0f, 0.0f, std::numeric_limits<float>::infinity(), 6.0f};
+    const QByteArray npy = npyFloat32(values, 2, 3);
+    QVERIFY(npy.startsWith(QByteArray("\x93NUMPY\x01\x00", 8)));
+    const int headerLength =
+        static_cast<unsigned char>(npy[8]) | (static_cast<unsigned char>(npy[9]) << 8);
+    QCOMPARE((10 + headerLength) % 64, 0); // the data starts on a 64-byte boundary
+    const QByteArray header = npy.mid(10, headerLength);
+    QVERIFY(header.startsWith("{'descr': '<f4', 'fortran_order': False, 'shape': (2, 3), }"));
+    QVERIFY(header.endsWith('\n'));
+    QCOMPARE(npy.size(), 10 + headerLength + 24);
+    float back[6];
+    std::memcpy(back, npy.constData() + 10 + headerLength, sizeof back);
+    QCOMPARE(back[1], 2.5f);
+    QVERIFY(std::isinf(back[4]));
+}
+
+void TestWriters::npyOfInts()
+{
+    const int32_t values[] = {-1, 7};
+    const QByteArray npy = npyInt32(values, 1, 2);
+    QVERIFY(npy.contains("'descr': '<i4'"));
+    QVERIFY(npy.contains("'shape': (1, 2)"));
+    QVERIFY(npy.endsWith(QByteArray("\xff\xff\xff\xff\x07\x00\x00\x00", 8)));
+}
+
+void TestWriters::polygonsCsvLeavesOutWhatDoesNotApply()
+{
+    // p0: unit normal (0,0,-1), cos1 = 1, cos2 = -1; colour (1 + 0) * (255, 128, 0)/255.
+    const auto trace = threePolygons();
+    Cursor cursor(trace);
+    cursor.seek(cursor.stepCount() - 1);
+    std::vector<uint32_t> drawn;
+    for (int p = 0; p < 3; ++p)
+        drawn.push_back(cursor.pixelsDrawnSoFar(p));
+    const QList<QByteArray> lines = polygonsCsv(*trace, drawn, cursor.pixelsOwned()).split('\n');
+    QCOMPARE(lines[0],
+             QByteArray("polygon,status,nx,ny,nz,cos,cos2,r,g,b,pixels_drawn,pixels_final"));
+    // Rows 0..3 of the triangle hold 0, 1, 2, 3 pixels: 6 drawn and kept.
+    QCOMPARE(lines[1], QByteArray("0,visible,0,0,-1,1,-1,1,0.5019608,0,6,6"));
+    QCOMPARE(lines[2], QByteArray("1,culled,0,0,1,,,,,,0,0"));
+    QCOMPARE(lines[3], QByteArray("2,degenerate,,,,,,,,,0,0"));
+}
+
+void TestWriters::verticesTable()
+{
+    const QList<QByteArray> lines = verticesCsv(*threePolygons()).split('\n');
+    QCOMPARE(lines[0], QByteArray("polygon,vertex,x,y,z"));
+    QCOMPARE(lines[2], QByteArray("0,1,0,4,1"));
+    QCOMPARE(lines[9], QByteArray("2,2,2,2,1"));
+    QCOMPARE(lines.size(), 11); // header, 9 vertices, and the empty string after the last \n
+}
+
+void TestWriters::matrixJsonRowsAreMathsForm()
+{
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 0}, {0, 1, 0}, {1, 1, 0}}, {1, 1, 1});
+    Settings settings;
+    settings.fit = false;
+    settings.operations = {Operation::translate({4, 5, 6})};
+    const QJsonObject root = QJsonDocument::fromJson(matrixJson(*run(scene, settings))).object();
+    const QJsonArray combined = root["combined"].toArray();
+    QCOMPARE(combined.size(), 4);
+    QCOMPARE(combined[0].toArray(), (QJsonArray{1, 0, 0, 4}));
+    QCOMPARE(combined[2].toArray(), (QJsonArray{0, 0, 1, 6}));
+    QCOMPARE(root["operations"].toArray()[0].toObject()["text"].toString(),
+             QStringLiteral("translate 4, 5, 6"));
+    QCOMPARE(jsonNumber(0.1f), 0.1); // the float's shortest decimal, not 0.10000000149
+}
+
+void TestWriters::colourImageRoundsToBytes()
+{
+    const auto trace = threePolygons();
+    const QImage image = colourImage(*trace, trace->finalBuffers);
+    QCOMPARE(image.size(), QSize(6, 6));
+    QCOMPARE(image.pixel(0, 3), qRgb(255, 128, 0));   // 0.50196 * 255 = 128
+    QCOMPARE(image.pixel(5, 5), qRgb(128, 128, 128)); // the background grey 0.5 rounds up
+    QCOMPARE(toByte(0.5f / 255), 1);
+    QCOMPARE(toByte(0.49f / 255), 0);
+}
+
+void TestWriters::heatmapColoursAndLegend()
+{
+    FrameBuffer buffers;
+    buffers.reset(3, 1, false);
+    buffers.depth = {10.0f, 20.0f, std::numeric_limits<float>::infinity()};
+    const DepthRange range = depthRange(buffers);
+    QCOMPARE(range.nearZ, 10.0f);
+    QCOMPARE(range.farZ, 20.0f);
+    const QImage heatmap = depthHeatmap(buffers, range, Colormap::Viridis);
+    QCOMPARE(heatmap.pixel(0, 0), qRgb(68, 1, 84));    // viridis at 0
+    QCOMPARE(heatmap.pixel(1, 0), qRgb(253, 231, 37)); // viridis at 1
+    QCOMPARE(heatmap.pixel(2, 0), emptyDepthColour(2, 0));
+    QCOMPARE(depthHeatmap(buffers, range, Colormap::Grey).pixel(1, 0), qRgb(255, 255, 255));
+    const QImage legend = depthHeatmapWithLegend(buffers, range, Colormap::Cividis);
+    QVERIFY(legend.width() >= 3 + 140);
+    QCOMPARE(legend.pixel(0, 0), depthHeatmap(buffers, range, Colormap::Cividis).pixel(0, 0));
+}
+
+void TestWriters::emptyHeatmap()
+{
+    FrameBuffer buffers;
+    buffers.reset(4, 4, false);
+    const DepthRange range = depthRange(buffers);
+    QVERIFY(range.empty);
+    const QImage image = depthHeatmapWithLegend(buffers, range, Colormap::Viridis);
+    QCOMPARE(image.pixel(1, 1), emptyDepthColour(1, 1));
+}
+
+QTEST_MAIN(TestWriters)
+#include "tst_writers.moc"
