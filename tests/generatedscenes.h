@@ -22,10 +22,13 @@ inline void faceTheViewer(std::vector<glm::vec3>& v)
 inline void add(Scene& scene, const std::vector<glm::vec3>& v, glm::vec3 reflectance)
 {
     Polygon polygon;
-    polygon.firstVertex = static_cast<uint32_t>(scene.vertices.size());
+    polygon.firstIndex = static_cast<uint32_t>(scene.indices.size());
     polygon.vertexCount = static_cast<uint32_t>(v.size());
     polygon.reflectance = reflectance;
-    scene.vertices.insert(scene.vertices.end(), v.begin(), v.end());
+    for (const glm::vec3& corner : v) {
+        scene.indices.push_back(static_cast<uint32_t>(scene.vertices.size()));
+        scene.vertices.push_back(corner);
+    }
     scene.polygons.push_back(polygon);
 }
 

@@ -87,8 +87,9 @@ void TestCull::decisions()
     QFETCH(glm::vec3, v3);
     QFETCH(PolygonStatus, expected);
     const glm::vec3 screen[] = {v1, v2, v3};
+    const uint32_t corners[] = {0, 1, 2};
     glm::vec3 normal;
-    const PolygonStatus status = classifyPolygon(screen, 3, 600, 600, normal);
+    const PolygonStatus status = classifyPolygon({screen, corners, 3}, 600, 600, normal);
     QCOMPARE(statusName(status), statusName(expected));
 }
 

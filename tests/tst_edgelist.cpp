@@ -6,6 +6,8 @@
 using namespace pipestep;
 
 namespace {
+const uint32_t corners[] = {0, 1, 2}; // the vertices in the order written
+
 bool near(float a, float b)
 {
     return std::abs(a - b) < 1e-5f;
@@ -37,7 +39,7 @@ void TestEdgeList::rowsOfAHandDrawnTriangle()
     // Left edge x = 0, z = y; right edge (0,0,0)-(4,4,8): x = y, z = 2y; y at centres y + 0.5.
     const glm::vec3 v[] = {{0, 0, 0}, {0, 4, 4}, {4, 4, 8}};
     std::vector<EdgeRow> rows;
-    edgeList(v, 3, 600, rows);
+    edgeList({v, corners, 3}, 600, rows);
     QCOMPARE(rows.size(), size_t(4));
     verifyRow(rows[0], 0, 0, 0.5f, 0.5f, 1.0f);
     verifyRow(rows[1], 1, 0, 1.5f, 1.5f, 3.0f);
@@ -45,7 +47,7 @@ void TestEdgeList::rowsOfAHandDrawnTriangle()
     verifyRow(rows[3], 3, 0, 3.5f, 3.5f, 7.0f);
     // The vertex order does not matter.
     const glm::vec3 turned[] = {{4, 4, 8}, {0, 0, 0}, {0, 4, 4}};
-    edgeList(turned, 3, 600, rows);
+    edgeList({turned, corners, 3}, 600, rows);
     QCOMPARE(rows.size(), size_t(4));
     verifyRow(rows[2], 2, 0, 2.5f, 2.5f, 5.0f);
 }
@@ -56,12 +58,12 @@ void TestEdgeList::halfOpenRows()
     // centre: not covered (y + 0.5 < ymax fails). Rows 0, 1, 2; the right edge x = y + 0.5 - 0.5.
     const glm::vec3 v[] = {{0, 0.5f, 0}, {0, 3.5f, 0}, {3, 3.5f, 0}};
     std::vector<EdgeRow> rows;
-    edgeList(v, 3, 600, rows);
+    edgeList({v, corners, 3}, 600, rows);
     QCOMPARE(rows.size(), size_t(3));
     verifyRow(rows[0], 0, 0, 0, 0, 0);
     verifyRow(rows[1], 1, 0, 0, 1, 0);
     verifyRow(rows[2], 2, 0, 0, 2, 0);
-    const RowRange range = edgeListRows(v, 3, 600);
+    const RowRange range = edgeListRows({v, corners, 3}, 600);
     QCOMPARE(range.first, 0);
     QCOMPARE(range.count, 3);
 }
@@ -85,7 +87,7 @@ void TestEdgeList::clippedToTheWindow()
     // From y = -10 to y = 30 in a 20-high window: only rows 0..19.
     const glm::vec3 v[] = {{0, -10, 0}, {0, 30, 0}, {40, 30, 0}};
     std::vector<EdgeRow> rows;
-    edgeList(v, 3, 20, rows);
+    edgeList({v, corners, 3}, 20, rows);
     QCOMPARE(rows.size(), size_t(20));
     QCOMPARE(rows.front().y, 0);
     QCOMPARE(rows.back().y, 19);
@@ -98,7 +100,7 @@ void TestEdgeList::attributesAreInterpolated()
     const glm::vec3 v[] = {{0, 0, 0}, {0, 4, 0}, {4, 4, 0}};
     const glm::vec3 colours[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     std::vector<EdgeRow> rows;
-    edgeList(v, 3, 600, rows, colours);
+    edgeList({v, corners, 3}, 600, rows, colours);
     // Row 1, centre y = 1.5: the left edge is 1.5/4 of the way from red to green; the right
     // edge (0,0)-(4,4) is 1.5/4 of the way from red to blue.
     QVERIFY(std::abs(rows[1].aL.x - 0.625f) < 1e-6f && std::abs(rows[1].aL.y - 0.375f) < 1e-6f);

@@ -118,13 +118,13 @@ void TestPipeline::vertexNormalsAverageTheFaces()
     QVERIFY(near(t->vertexNormals[1], {0, 0, -1}));
     QVERIFY(near(t->vertexNormals[2], glm::normalize(glm::vec3(1, 0, -1))));
     // Gouraud colour at a ridge vertex: ambient 0.5 + cos 1 = 1.5, clamped to 1.
-    QVERIFY(near(t->vertexColours[0], glm::vec3(1)));
+    QVERIFY(near(t->cornerColours[0], glm::vec3(1)));
     // At the outer vertex 0.5 + cos 45 = 1.2071 clamps too; with no ambient light the cosine
     // shows: 0.7071 at the outer vertex, 1 on the ridge.
     settings.ambient = glm::vec3(0);
     const auto dim = run(scene, settings);
-    QVERIFY(near(dim->vertexColours[2], glm::vec3(0.707107f)));
-    QVERIFY(near(dim->vertexColours[0], glm::vec3(1)));
+    QVERIFY(near(dim->cornerColours[2], glm::vec3(0.707107f)));
+    QVERIFY(near(dim->cornerColours[0], glm::vec3(1)));
 }
 
 void TestPipeline::gouraudOfAFlatFaceIsFlat()

@@ -5,6 +5,8 @@ add_library(pipestep_core STATIC
     edgelist.cpp edgelist.h
     framebuffer.cpp framebuffer.h
     noinitallocator.h
+    polygoncorners.h
+    positionkey.h
     numbertext.cpp numbertext.h
     pipeline.cpp pipeline.h
     scene.cpp scene.h

@@ -233,13 +233,15 @@ std::vector<EdgeRow> Cursor::edgeList(int polygon) const
 {
     const Trace& t = *m_trace;
     std::vector<EdgeRow> rows;
-    const glm::vec3* attributes = nullptr;
-    if (t.settings.shading == Shading::Gouraud)
-        attributes = &t.vertexColours[t.scene->polygons[polygon].firstVertex];
-    else if (t.settings.shading == Shading::Phong)
-        attributes = &t.vertexNormals[t.scene->polygons[polygon].firstVertex];
-    pipestep::edgeList(t.polygonScreenVertices(polygon), t.polygonVertexCount(polygon), t.height(),
-                       rows, attributes);
+    const int count = t.polygonVertexCount(polygon);
+    std::vector<glm::vec3> attributes;
+    for (int k = 0; k < count && t.settings.shading != Shading::Flat; ++k)
+        attributes.push_back(t.settings.shading == Shading::Gouraud
+                                 ? t.cornerColours[t.scene->polygons[polygon].firstIndex + k]
+                                 : t.vertexNormals[t.scene->vertexIndex(polygon, k)]);
+    const PolygonCorners screen{t.screenVertices.data(),
+                                &t.scene->indices[t.scene->polygons[polygon].firstIndex], count};
+    pipestep::edgeList(screen, t.height(), rows, attributes.empty() ? nullptr : attributes.data());
     return rows;
 }
 

@@ -4,23 +4,24 @@
 
 namespace pipestep {
 
-RowRange edgeListRows(const glm::vec3* screenVertices, int count, int height)
+RowRange edgeListRows(PolygonCorners screen, int height)
 {
-    float minY = screenVertices[0].y, maxY = minY;
-    for (int k = 1; k < count; ++k) {
-        minY = std::min(minY, screenVertices[k].y);
-        maxY = std::max(maxY, screenVertices[k].y);
+    float minY = screen[0].y, maxY = minY;
+    for (int k = 1; k < screen.count; ++k) {
+        minY = std::min(minY, screen[k].y);
+        maxY = std::max(maxY, screen[k].y);
     }
     const int first = std::max(0, firstCentreAtOrAfter(minY, height));
     const int end = std::min(height, firstCentreAtOrAfter(maxY, height));
     return {first, std::max(0, end - first)};
 }
 
-void edgeList(const glm::vec3* screenVertices, int count, int height, std::vector<EdgeRow>& rows,
+void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
               const glm::vec3* attributes)
 {
     rows.clear();
-    const RowRange range = edgeListRows(screenVertices, count, height);
+    const int count = screen.count;
+    const RowRange range = edgeListRows(screen, height);
     for (int y = range.first; y < range.first + range.count; ++y) {
         const float centre = y + 0.5f;
         EdgeRow row;
@@ -28,10 +29,10 @@ void edgeList(const glm::vec3* screenVertices, int count, int height, std::vecto
         bool found = false;
         for (int k = 0; k < count; ++k) {
             int ia = k, ib = (k + 1) % count;
-            if (screenVertices[ia].y > screenVertices[ib].y)
+            if (screen[ia].y > screen[ib].y)
                 std::swap(ia, ib); // always walk an edge downwards, so shared edges agree
-            const glm::vec3& a = screenVertices[ia];
-            const glm::vec3& b = screenVertices[ib];
+            const glm::vec3& a = screen[ia];
+            const glm::vec3& b = screen[ib];
             if (!(a.y <= centre && centre < b.y))
                 continue; // horizontal edges never pass this test
             const float t = (centre - a.y) / (b.y - a.y);

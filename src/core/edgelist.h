@@ -1,5 +1,7 @@
 #pragma once
 
+#include "polygoncorners.h"
+
 #include <glm/vec3.hpp>
 
 #include <cmath>
@@ -28,7 +30,7 @@ inline int firstCentreAtOrAfter(float v, int limit)
 // Stage 4b: scanline y (0 <= y < height) is covered iff ymin <= y + 0.5 < ymax; an edge from a
 // to b (a.y < b.y) crosses it iff a.y <= y + 0.5 < b.y. `rows` is cleared and refilled, so a
 // caller that reuses it does not allocate. `attributes`, when given, has one per vertex.
-void edgeList(const glm::vec3* screenVertices, int count, int height, std::vector<EdgeRow>& rows,
+void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
               const glm::vec3* attributes = nullptr);
 
 // The rows edgeList would fill, [first, first + count), without computing them.
@@ -36,6 +38,6 @@ struct RowRange {
     int first = 0;
     int count = 0;
 };
-RowRange edgeListRows(const glm::vec3* screenVertices, int count, int height);
+RowRange edgeListRows(PolygonCorners screen, int height);
 
 } // namespace pipestep

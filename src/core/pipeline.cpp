@@ -1,5 +1,6 @@
 #include "pipeline.h"
 
+#include "positionkey.h"
 #include "transforms.h"
 
 #include <glm/geometric.hpp>
@@ -62,57 +63,41 @@ Matrices transformStage(const Scene& scene, const Settings& settings,
     return m;
 }
 
-struct PositionKey {
-    uint32_t x, y, z;
-    bool operator==(const PositionKey&) const = default;
-};
-
-struct PositionHash {
-    size_t operator()(const PositionKey& k) const
-    {
-        return (static_cast<size_t>(k.x) * 73856093u) ^ (static_cast<size_t>(k.y) * 19349663u) ^
-               (static_cast<size_t>(k.z) * 83492791u);
-    }
-};
-
-PositionKey keyOf(glm::vec3 p)
-{
-    p += glm::vec3(0.0f); // -0 and +0 are one position
-    PositionKey k;
-    std::memcpy(&k.x, &p.x, 4);
-    std::memcpy(&k.y, &p.y, 4);
-    std::memcpy(&k.z, &p.z, 4);
-    return k;
-}
-
 // Vertex normals for smooth shading: the normalised average of the unit face normals of every
 // non-degenerate polygon that has a vertex at that model position.
 void computeVertexNormals(const Scene& scene, const std::vector<glm::vec3>& screenVertices,
                           std::vector<glm::vec3>& vertexNormals)
 {
-    std::unordered_map<PositionKey, glm::vec3, PositionHash> sums;
-    sums.reserve(scene.vertices.size());
-    std::vector<glm::vec3> faceNormals(scene.polygons.size(), glm::vec3(0.0f));
+    // One group per distinct position: OBJ files repeat a position along texture seams.
+    std::unordered_map<PositionKey, uint32_t, PositionHash> groupOf;
+    groupOf.reserve(scene.vertices.size());
+    std::vector<uint32_t> group(scene.vertices.size());
+    for (size_t v = 0; v < scene.vertices.size(); ++v)
+        group[v] = groupOf
+                       .try_emplace(PositionKey::of(scene.vertices[v]),
+                                    static_cast<uint32_t>(groupOf.size()))
+                       .first->second;
+    std::vector<glm::vec3> sums(groupOf.size(), glm::vec3(0.0f));
+    std::vector<glm::vec3> fallback(scene.vertices.size(), glm::vec3(0.0f, 0.0f, -1.0f));
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
-        const Polygon& polygon = scene.polygons[p];
-        const glm::vec3* v = &screenVertices[polygon.firstVertex];
-        const glm::vec3 n = polygonNormal(v[0], v[1], v[2]);
-        if (isDegenerate(n, v[0], v[1], v[2]))
+        const int index = static_cast<int>(p);
+        const glm::vec3 &v1 = screenVertices[scene.vertexIndex(index, 0)],
+                        &v2 = screenVertices[scene.vertexIndex(index, 1)],
+                        &v3 = screenVertices[scene.vertexIndex(index, 2)];
+        const glm::vec3 n = polygonNormal(v1, v2, v3);
+        if (isDegenerate(n, v1, v2, v3))
             continue;
-        faceNormals[p] = glm::normalize(n);
-        for (uint32_t k = 0; k < polygon.vertexCount; ++k)
-            sums[keyOf(scene.vertices[polygon.firstVertex + k])] += faceNormals[p];
+        for (uint32_t k = 0; k < scene.polygons[p].vertexCount; ++k) {
+            const uint32_t v = scene.vertexIndex(index, static_cast<int>(k));
+            sums[group[v]] += glm::normalize(n);
+            fallback[v] = glm::normalize(n);
+        }
     }
     vertexNormals.resize(scene.vertices.size());
-    for (size_t p = 0; p < scene.polygons.size(); ++p) {
-        const Polygon& polygon = scene.polygons[p];
-        for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
-            const size_t slot = polygon.firstVertex + k;
-            const glm::vec3 sum = sums[keyOf(scene.vertices[slot])];
-            const float length = glm::length(sum);
-            // Opposite faces can cancel out; the face's own normal is the honest fallback.
-            vertexNormals[slot] = length > 1e-6f ? sum / length : faceNormals[p];
-        }
+    for (size_t v = 0; v < scene.vertices.size(); ++v) {
+        const float length = glm::length(sums[group[v]]);
+        // Opposite faces can cancel out; a face's own normal is the honest fallback.
+        vertexNormals[v] = length > 1e-6f ? sums[group[v]] / length : fallback[v];
     }
 }
 
@@ -215,6 +200,14 @@ struct TraceRecord {
     }
     void polygon(int p, const PolygonRecord& record, const float* cosines)
     {
+        ++trace.statusCounts[static_cast<int>(record.status)];
+        if (record.status == PolygonStatus::Visible) {
+            // The timeline: Input, Transform, Fit, Cull; then Shade, Edge list and one Z-buffer
+            // step per scanline (at least one) for every visible polygon; then Image.
+            trace.visiblePolygons.push_back(p);
+            trace.visibleFirstStep.push_back(trace.stepCount);
+            trace.stepCount += 2 + std::max(1, record.rowCount);
+        }
         trace.polygons[p] = record;
         trace.polygons[p].pixelsFinal = record.pixelsDrawn; // until later polygons take some
         std::copy(cosines, cosines + trace.viewLights.size(),
@@ -240,7 +233,7 @@ struct Scratch {
 // Stages 3 to 4c for every polygon, in file order.
 template <class Recorder>
 void polygonStages(const Scene& scene, const Settings& settings, const Matrices& m,
-                   const std::vector<glm::vec3>& screenVertices, const glm::vec3* attributes,
+                   const std::vector<glm::vec3>& screenVertices, const glm::vec3* cornerAttributes,
                    Scratch scratch, FrameBuffer& buffers, std::vector<glm::vec3>* polygonColours,
                    Recorder& recorder)
 {
@@ -249,11 +242,12 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
         const Polygon& polygon = scene.polygons[p];
         const int count = static_cast<int>(polygon.vertexCount);
-        const glm::vec3* screen = &screenVertices[polygon.firstVertex];
+        const PolygonCorners screen{screenVertices.data(), &scene.indices[polygon.firstIndex],
+                                    count};
 
         // Stage 3: remove what cannot be seen.
         PolygonRecord record;
-        record.status = classifyPolygon(screen, count, width, height, record.normal);
+        record.status = classifyPolygon(screen, width, height, record.normal);
         std::fill(scratch.cosines.begin(), scratch.cosines.end(), 0.0f);
         if (record.status != PolygonStatus::Degenerate)
             record.unitNormal = glm::normalize(record.normal);
@@ -270,8 +264,8 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
             (*polygonColours)[p] = record.colour;
 
         // Stage 4b: the edge list.
-        edgeList(screen, count, height, scratch.rows,
-                 attributes ? attributes + polygon.firstVertex : nullptr);
+        edgeList(screen, height, scratch.rows,
+                 cornerAttributes ? cornerAttributes + polygon.firstIndex : nullptr);
         if (!scratch.rows.empty()) {
             record.firstRow = scratch.rows.front().y;
             record.rowCount = static_cast<int>(scratch.rows.size());
@@ -301,39 +295,21 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
     }
 }
 
-// Gouraud interpolates the Lambert colour of each vertex, Phong the vertex normal itself.
-void smoothAttributes(const Scene& scene, const Settings& settings, const Matrices& m,
+// What smooth shading interpolates at each polygon corner (Scene::indices order): Gouraud the
+// Lambert colour there, Phong the vertex normal itself.
+void cornerAttributes(const Scene& scene, const Settings& settings, const Matrices& m,
                       const std::vector<glm::vec3>& vertexNormals, std::vector<glm::vec3>& out)
 {
-    if (settings.shading == Shading::Phong) {
-        out = vertexNormals;
-        return;
-    }
-    out.resize(vertexNormals.size());
+    out.resize(scene.indices.size());
     for (const Polygon& polygon : scene.polygons)
         for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
-            const size_t slot = polygon.firstVertex + k;
-            out[slot] =
-                lambert(vertexNormals[slot], m.viewLights, settings.ambient, polygon.reflectance);
+            const uint32_t corner = polygon.firstIndex + k;
+            const glm::vec3& normal = vertexNormals[scene.indices[corner]];
+            out[corner] =
+                settings.shading == Shading::Phong
+                    ? normal
+                    : lambert(normal, m.viewLights, settings.ambient, polygon.reflectance);
         }
-}
-
-void buildTimeline(Trace& trace)
-{
-    // Input, Transform, Fit, Cull; then Shade, Edge list and one Z-buffer step per scanline
-    // (at least one) for every visible polygon; then Image.
-    trace.visiblePolygons.clear();
-    trace.visibleFirstStep.clear();
-    int64_t step = 4;
-    for (int p = 0; p < trace.polygonCount(); ++p) {
-        const PolygonRecord& record = trace.polygons[p];
-        if (record.status != PolygonStatus::Visible)
-            continue;
-        trace.visiblePolygons.push_back(p);
-        trace.visibleFirstStep.push_back(step);
-        step += 2 + std::max(1, record.rowCount);
-    }
-    trace.stepCount = step + 1;
 }
 
 } // namespace
@@ -356,27 +332,38 @@ void run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace&
     trace.viewBox = m.viewBox;
     trace.lights = effectiveLights(scene, settings);
     trace.viewLights = m.viewLights;
+    // F scales by a positive s and shifts, so it keeps the order of coordinates: the screen box
+    // is the view box through F, exactly as each vertex went.
+    const float scale = m.fit[0][0];
+    const glm::vec3 shift(m.fit[3]);
     trace.screenBox = BoundingBox();
-    for (const glm::vec3& v : trace.screenVertices)
-        trace.screenBox.add(v);
+    if (!m.viewBox.empty())
+        trace.screenBox = {m.viewBox.min * scale + shift, m.viewBox.max * scale + shift};
 
     std::vector<glm::vec3> attributes;
     trace.vertexNormals.clear();
-    trace.vertexColours.clear();
+    trace.cornerColours.clear();
     if (settings.shading != Shading::Flat) {
         computeVertexNormals(scene, trace.screenVertices, trace.vertexNormals);
-        smoothAttributes(scene, settings, m, trace.vertexNormals, attributes);
+        cornerAttributes(scene, settings, m, trace.vertexNormals, attributes);
         if (settings.shading == Shading::Gouraud)
-            trace.vertexColours = attributes;
+            trace.cornerColours = attributes;
     }
 
+    // Every polygon's record, cosines and offset are written as it is reached, so the arrays
+    // need the right size only, not clearing: a reused Trace does not write them twice.
     const size_t n = scene.polygons.size();
-    trace.polygons.assign(n, PolygonRecord());
-    trace.cosines.assign(n * m.viewLights.size(), 0.0f);
+    trace.polygons.resize(n);
+    trace.cosines.resize(n * m.viewLights.size());
     trace.writes.clear();
     trace.writeColours.clear();
-    trace.writeOffsets.assign(n + 1, 0);
+    trace.writeOffsets.resize(n + 1);
+    trace.writeOffsets[0] = 0;
     trace.checkpoints.clear();
+    trace.statusCounts = {};
+    trace.visiblePolygons.clear();
+    trace.visibleFirstStep.clear();
+    trace.stepCount = 4;
 
     std::vector<EdgeRow> rows;
     std::vector<float> cosines;
@@ -387,10 +374,7 @@ void run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace&
                   trace.finalBuffers, nullptr, recorder);
 
     // Stage 5: the image is the z-buffer, each polygon's pixels counted as they changed hands.
-    trace.statusCounts = {};
-    for (const PolygonRecord& record : trace.polygons)
-        ++trace.statusCounts[static_cast<int>(record.status)];
-    buildTimeline(trace);
+    trace.stepCount += 1;
 }
 
 std::shared_ptr<const Trace> run(std::shared_ptr<const Scene> scene, const Settings& settings)
@@ -407,7 +391,7 @@ void render(const Scene& scene, const Settings& settings, Frame& frame)
     if (smooth) {
         std::vector<glm::vec3> normals;
         computeVertexNormals(scene, frame.screenVertices, normals);
-        smoothAttributes(scene, settings, m, normals, frame.vertexAttributes);
+        cornerAttributes(scene, settings, m, normals, frame.vertexAttributes);
     }
     frame.polygonColours.assign(scene.polygons.size(), glm::vec3(0.0f));
     frame.buffers.reset(settings.width, settings.height, smooth);

@@ -22,7 +22,7 @@ struct Frame {
     FrameBuffer buffers;
     std::vector<glm::vec3> polygonColours;   // flat colour of each polygon, 0-1
     std::vector<glm::vec3> screenVertices;   // scratch
-    std::vector<glm::vec3> vertexAttributes; // scratch: smooth shading's normals or colours
+    std::vector<glm::vec3> vertexAttributes; // scratch: smooth shading's, per corner
     std::vector<EdgeRow> rows;               // scratch
     std::vector<float> cosines;              // scratch
 };

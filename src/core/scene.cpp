@@ -6,11 +6,14 @@ void Scene::addPolygon(std::initializer_list<glm::vec3> modelVertices, glm::vec3
                        int sourceLine)
 {
     Polygon polygon;
-    polygon.firstVertex = static_cast<uint32_t>(vertices.size());
+    polygon.firstIndex = static_cast<uint32_t>(indices.size());
     polygon.vertexCount = static_cast<uint32_t>(modelVertices.size());
     polygon.reflectance = reflectance;
     polygon.sourceLine = sourceLine;
-    vertices.insert(vertices.end(), modelVertices.begin(), modelVertices.end());
+    for (const glm::vec3& v : modelVertices) {
+        indices.push_back(static_cast<uint32_t>(vertices.size()));
+        vertices.push_back(v);
+    }
     polygons.push_back(polygon);
 }
 

@@ -16,28 +16,32 @@ struct Light {
     int sourceLine = 0; // line of the scene file it came from, 0 when not from a file
 };
 
-// A convex, planar polygon whose vertices are Scene::vertices[firstVertex ...].
+// A convex, planar polygon; its corners are Scene::indices[firstIndex ... + vertexCount).
 struct Polygon {
-    uint32_t firstVertex = 0;
+    uint32_t firstIndex = 0;
     uint32_t vertexCount = 0;
     glm::vec3 reflectance{200.0f, 200.0f, 200.0f}; // 0-255 per channel, as the files write it
     int sourceLine = 0;
 };
 
-// The input of the pipeline: polygons in model space and the lights of the file.
+// The input of the pipeline: polygons in model space and the lights of the file. A vertex
+// that several polygons share is stored once, so it is transformed once.
 struct Scene {
-    std::vector<glm::vec3> vertices; // every polygon's model vertices, one after another
+    std::vector<glm::vec3> vertices; // model space
+    std::vector<uint32_t> indices;   // each polygon's corners, into `vertices`
     std::vector<Polygon> polygons;
     std::vector<Light> lights;
     std::string sourcePath; // where it was read from, empty when built in code
     std::string format;     // "comp261-a", "comp261-b", "obj" or "generated"
 
+    // Appends a polygon with vertices of its own (none shared).
     void addPolygon(std::initializer_list<glm::vec3> modelVertices, glm::vec3 reflectance,
                     int sourceLine = 0);
-    const glm::vec3& vertex(int polygon, int k) const
+    uint32_t vertexIndex(int polygon, int k) const
     {
-        return vertices[polygons[polygon].firstVertex + k];
+        return indices[polygons[polygon].firstIndex + k];
     }
+    const glm::vec3& vertex(int polygon, int k) const { return vertices[vertexIndex(polygon, k)]; }
 };
 
 } // namespace pipestep

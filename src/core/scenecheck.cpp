@@ -49,8 +49,10 @@ std::vector<SceneWarning> sceneWarnings(const Scene& scene)
     }
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
         const Polygon& polygon = scene.polygons[p];
-        const glm::vec3* v = &scene.vertices[polygon.firstVertex];
-        if (isDegenerate(polygonNormal(v[0], v[1], v[2]), v[0], v[1], v[2]))
+        const int index = static_cast<int>(p);
+        const glm::vec3 &v1 = scene.vertex(index, 0), &v2 = scene.vertex(index, 1),
+                        &v3 = scene.vertex(index, 2);
+        if (isDegenerate(polygonNormal(v1, v2, v3), v1, v2, v3))
             warnings.push_back({polygon.sourceLine, "polygon " + std::to_string(p) +
                                                         " has no area (degenerate); it is "
                                                         "never drawn"});

@@ -8,6 +8,14 @@
 
 namespace pipestep {
 
+std::vector<glm::vec3> Trace::polygonScreenVertices(int polygon) const
+{
+    std::vector<glm::vec3> corners(polygonVertexCount(polygon));
+    for (size_t k = 0; k < corners.size(); ++k)
+        corners[k] = screenVertex(polygon, static_cast<int>(k));
+    return corners;
+}
+
 int Trace::writePolygon(size_t i) const
 {
     const auto after = std::upper_bound(writeOffsets.begin(), writeOffsets.end(), i);
@@ -27,7 +35,7 @@ glm::vec3 Trace::pixelColour(const FrameBuffer& buffers, size_t pixel) const
 std::string Trace::statusReason(int polygon) const
 {
     const PolygonRecord& record = polygons[polygon];
-    const glm::vec3* v = polygonScreenVertices(polygon);
+    const std::vector<glm::vec3> v = polygonScreenVertices(polygon);
     switch (record.status) {
     case PolygonStatus::Visible:
         return "visible: n.z = " + significantText(record.unitNormal.z) + " <= 0";
@@ -41,8 +49,8 @@ std::string Trace::statusReason(int polygon) const
     }
     case PolygonStatus::Clipped: {
         BoundingBox box;
-        for (int k = 0; k < polygonVertexCount(polygon); ++k)
-            box.add(v[k]);
+        for (const glm::vec3& corner : v)
+            box.add(corner);
         return "clipped: x " + significantText(box.min.x, 4) + " to " +
                significantText(box.max.x, 4) + ", y " + significantText(box.min.y, 4) + " to " +
                significantText(box.max.y, 4) + ", wholly outside the " + std::to_string(width()) +

@@ -62,7 +62,8 @@ struct Trace {
 
     std::vector<glm::vec3> screenVertices; // M applied to Scene::vertices, same indexing
     std::vector<glm::vec3> vertexNormals;  // smooth shading: unit, per vertex; else empty
-    std::vector<glm::vec3> vertexColours;  // Gouraud: Lambert at each vertex; else empty
+    std::vector<glm::vec3> cornerColours;  // Gouraud: Lambert at each polygon corner
+                                           // (Scene::indices order); else empty
 
     // Stages 3 and 4a, per polygon in file order.
     std::vector<PolygonRecord> polygons;
@@ -88,10 +89,11 @@ struct Trace {
     int polygonCount() const { return static_cast<int>(polygons.size()); }
     int statusCount(PolygonStatus s) const { return statusCounts[static_cast<int>(s)]; }
     float cosine(int polygon, int k) const { return cosines[polygon * viewLights.size() + k]; }
-    const glm::vec3* polygonScreenVertices(int polygon) const
+    const glm::vec3& screenVertex(int polygon, int k) const
     {
-        return &screenVertices[scene->polygons[polygon].firstVertex];
+        return screenVertices[scene->vertexIndex(polygon, k)];
     }
+    std::vector<glm::vec3> polygonScreenVertices(int polygon) const;
     int polygonVertexCount(int polygon) const
     {
         return static_cast<int>(scene->polygons[polygon].vertexCount);

@@ -1,11 +1,13 @@
 #include "comp261reader.h"
 
+#include "positionkey.h"
 #include "scenecheck.h"
 #include "textlines.h"
 
 #include <glm/geometric.hpp>
 
 #include <cmath>
+#include <unordered_map>
 
 namespace pipestep {
 
@@ -86,28 +88,37 @@ public:
             if (v[colour + c] < 0 || v[colour + c] > 255)
                 return fail(line.number, QStringLiteral("reflectance %1 is outside 0-255")
                                              .arg(quoted(fields[colour + c])));
-        Polygon polygon;
-        polygon.firstVertex = static_cast<uint32_t>(m_vertices.size());
-        polygon.vertexCount = static_cast<uint32_t>(n / 3 - 1);
-        polygon.reflectance = glm::vec3(v[colour], v[colour + 1], v[colour + 2]);
-        polygon.sourceLine = line.number;
-        for (size_t k = 0; k < polygon.vertexCount; ++k) {
+        std::vector<glm::vec3> corners;
+        for (size_t k = 0; k < n / 3 - 1; ++k) {
             const size_t i = firstCoordinate + 3 * k;
-            m_vertices.emplace_back(v[i], v[i + 1], v[i + 2]);
+            corners.emplace_back(v[i], v[i + 1], v[i + 2]);
         }
         const std::string problem =
-            polygonShapeProblem(&m_vertices[polygon.firstVertex], polygon.vertexCount);
+            polygonShapeProblem(corners.data(), static_cast<int>(corners.size()));
         if (!problem.empty())
             return fail(line.number, QString::fromStdString("the polygon is " + problem));
+
+        Polygon polygon;
+        polygon.firstIndex = static_cast<uint32_t>(scene.indices.size());
+        polygon.vertexCount = static_cast<uint32_t>(corners.size());
+        polygon.reflectance = glm::vec3(v[colour], v[colour + 1], v[colour + 2]);
+        polygon.sourceLine = line.number;
+        // The files repeat each shared corner's coordinates; one vertex per position.
+        for (const glm::vec3& corner : corners) {
+            const auto [at, added] = m_vertexAt.try_emplace(
+                PositionKey::of(corner), static_cast<uint32_t>(scene.vertices.size()));
+            if (added)
+                scene.vertices.push_back(corner);
+            scene.indices.push_back(at->second);
+        }
         scene.polygons.push_back(polygon);
         return true;
     }
 
-    std::vector<glm::vec3> m_vertices;
-
 private:
     QString m_file;
     LoadError& m_error;
+    std::unordered_map<PositionKey, uint32_t, PositionHash> m_vertexAt;
 };
 
 std::vector<TextLine> contentLines(const QByteArray& bytes)
@@ -183,7 +194,6 @@ bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, Loa
             if (!parser.polygon(lines[i], splitWhitespace(lines[i].text), read, false))
                 return false;
     }
-    read.vertices = std::move(parser.m_vertices);
     scene = std::move(read);
     return true;
 }

@@ -15,10 +15,11 @@ QByteArray verticesCsv(const Trace& trace)
 {
     QByteArray csv = "polygon,vertex,x,y,z\n";
     for (int p = 0; p < trace.polygonCount(); ++p) {
-        const glm::vec3* v = trace.polygonScreenVertices(p);
-        for (int k = 0; k < trace.polygonVertexCount(p); ++k)
-            csv += QByteArray::number(p) + ',' + QByteArray::number(k) + ',' + number(v[k].x) +
-                   ',' + number(v[k].y) + ',' + number(v[k].z) + '\n';
+        for (int k = 0; k < trace.polygonVertexCount(p); ++k) {
+            const glm::vec3& v = trace.screenVertex(p, k);
+            csv += QByteArray::number(p) + ',' + QByteArray::number(k) + ',' + number(v.x) + ',' +
+                   number(v.y) + ',' + number(v.z) + '\n';
+        }
     }
     return csv;
 }

@@ -169,6 +169,8 @@ bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadErr
     read.sourcePath = file.toStdString();
     read.format = "obj";
     const auto& positions = reader.GetAttrib().vertices;
+    for (size_t v = 0; v + 2 < positions.size(); v += 3)
+        read.vertices.emplace_back(positions[v], -positions[v + 1], -positions[v + 2]);
     const auto& materials = reader.GetMaterials();
     size_t triangle = 0;
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
@@ -177,7 +179,7 @@ bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadErr
         for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
             const int count = mesh.num_face_vertices[f];
             Polygon polygon;
-            polygon.firstVertex = static_cast<uint32_t>(read.vertices.size());
+            polygon.firstIndex = static_cast<uint32_t>(read.indices.size());
             polygon.vertexCount = static_cast<uint32_t>(count);
             const int material = mesh.material_ids.empty() ? -1 : mesh.material_ids[f];
             if (material >= 0 && material < static_cast<int>(materials.size())) {
@@ -187,11 +189,8 @@ bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadErr
                 polygon.reflectance = glm::vec3(noMaterialGrey);
             }
             polygon.sourceLine = triangle < triangleLines.size() ? triangleLines[triangle] : 0;
-            for (int k = 0; k < count; ++k) {
-                const size_t v = static_cast<size_t>(mesh.indices[index + k].vertex_index);
-                read.vertices.emplace_back(positions[3 * v], -positions[3 * v + 1],
-                                           -positions[3 * v + 2]);
-            }
+            for (int k = 0; k < count; ++k)
+                read.indices.push_back(static_cast<uint32_t>(mesh.indices[index + k].vertex_index));
             index += count;
             ++triangle;
             read.polygons.push_back(polygon);
