@@ -50,6 +50,7 @@ private slots:
     void seekClamps();
     void edgeListOfAPolygon();
     void allCulledRunHasNoLoop();
+    void nearestStepInAnotherRun();
 };
 
 void TestCursor::stepCount()
@@ -188,6 +189,24 @@ void TestCursor::allCulledRunHasNoLoop()
     QCOMPARE(walk(cursor, Granularity::Stage, true), Steps({0, 1, 2, 3, 4}));
     cursor.seek(4);
     QCOMPARE(walk(cursor, Granularity::Polygon, false), Steps({4, 3, 2, 1, 0}));
+}
+
+void TestCursor::nearestStepInAnotherRun()
+{
+    const auto t = smallRun();
+    // The same polygon, stage and scanline where they still exist.
+    QCOMPARE(Cursor::nearestIndex(*t, {Stage::ZBuffer, 3, 7}), int64_t(16));
+    QCOMPARE(Cursor::nearestIndex(*t, {Stage::EdgeList, 2}), int64_t(11));
+    // A scanline beyond the polygon's rows is brought inside them.
+    QCOMPARE(Cursor::nearestIndex(*t, {Stage::ZBuffer, 0, 40}), int64_t(9));
+    QCOMPARE(Cursor::nearestIndex(*t, {Stage::ZBuffer, 2, 5}), int64_t(12)); // p2 has no row
+    // Polygon 1 is culled in this run: the state after polygon 0, the end of its z-buffer.
+    QCOMPARE(Cursor::nearestIndex(*t, {Stage::Shade, 1}), int64_t(9));
+    QCOMPARE(Cursor::nearestIndex(*t, {Stage::Fit}), int64_t(2));
+    QCOMPARE(Cursor::nearestIndex(*t, {Stage::Image}), int64_t(17));
+    QCOMPARE(Cursor::indexAfterPolygons(*t, 0), int64_t(3));
+    QCOMPARE(Cursor::indexAfterPolygons(*t, 3), int64_t(12));
+    QCOMPARE(Cursor::indexAfterPolygons(*t, 4), int64_t(17));
 }
 
 QTEST_APPLESS_MAIN(TestCursor)

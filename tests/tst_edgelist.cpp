@@ -31,6 +31,7 @@ private slots:
     void centresOnAnEdgeBelongToOneSide();
     void clippedToTheWindow();
     void attributesAreInterpolated();
+    void coveredPixelsOfARow();
 };
 
 void TestEdgeList::rowsOfAHandDrawnTriangle()
@@ -105,6 +106,26 @@ void TestEdgeList::attributesAreInterpolated()
     // edge (0,0)-(4,4) is 1.5/4 of the way from red to blue.
     QVERIFY(std::abs(rows[1].aL.x - 0.625f) < 1e-6f && std::abs(rows[1].aL.y - 0.375f) < 1e-6f);
     QVERIFY(std::abs(rows[1].aR.x - 0.625f) < 1e-6f && std::abs(rows[1].aR.z - 0.375f) < 1e-6f);
+}
+
+void TestEdgeList::coveredPixelsOfARow()
+{
+    // xL = 1.5 is pixel 1's centre: covered. xR = 4.5 is pixel 4's centre: not covered.
+    EdgeRow row;
+    row.xL = 1.5f;
+    row.xR = 4.5f;
+    QCOMPARE(coveredPixels(row, 10).first, 1);
+    QCOMPARE(coveredPixels(row, 10).end, 4);
+    QCOMPARE(coveredPixels(row, 10).count(), 3);
+    // Clipped to the window: -3 .. 12.2 in a 10-wide window is 0 .. 9.
+    row.xL = -3;
+    row.xR = 12.2f;
+    QCOMPARE(coveredPixels(row, 10).first, 0);
+    QCOMPARE(coveredPixels(row, 10).end, 10);
+    // No centre inside: 2.6 .. 3.4.
+    row.xL = 2.6f;
+    row.xR = 3.4f;
+    QCOMPARE(coveredPixels(row, 10).count(), 0);
 }
 
 QTEST_APPLESS_MAIN(TestEdgeList)

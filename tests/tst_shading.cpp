@@ -1,6 +1,7 @@
 // Stage 4a: O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c), R_c = reflectance / 255.
 #include "pipeline.h"
 #include "shading.h"
+#include "shadingbreakdown.h"
 
 #include <QTest>
 
@@ -26,6 +27,7 @@ private slots:
     void twoLightsAddPerChannel();
     void lightsTurnWithTheViewNotWithTheModel();
     void nonUnitLightIsNormalised();
+    void breakdownShowsEachTerm();
 };
 
 void TestShading::ambientOnly()
@@ -113,6 +115,39 @@ void TestShading::nonUnitLightIsNormalised()
     const auto trace = run(scene, Settings());
     QVERIFY(std::abs(trace->cosine(0, 0) - 1.0f / std::sqrt(3.0f)) < 1e-6f);
     QVERIFY(std::abs(glm::length(trace->viewLights[0].direction) - 1.0f) < 1e-6f);
+}
+
+void TestShading::breakdownShowsEachTerm()
+{
+    // Face towards the viewer; light 1 (0, 0.6, -0.8) grey 0.5: cos 0.8, adds 0.4; light 2
+    // from behind (0, 0, 1): cos -1, adds 0. Ambient 0.3: light = 0.7 per channel.
+    // R = (255, 51, 0): unclamped 0.7, 0.14, 0 - nothing clamps. With ambient 0.9 red clamps.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 0}, {0, 10, 0}, {10, 10, 0}}, {255, 51, 0});
+    Settings settings;
+    settings.ambient = glm::vec3(0.3f);
+    settings.lights =
+        std::vector<Light>{{{0, 0.6f, -0.8f}, glm::vec3(0.5f)}, {{0, 0, 1}, {1, 1, 1}}};
+    const auto trace = run(scene, settings);
+    const ShadingBreakdown b = shadingBreakdown(*trace, 0);
+    QCOMPARE(b.lights.size(), size_t(2));
+    QVERIFY(std::abs(b.lights[0].cosine - 0.8f) < 1e-6f);
+    QVERIFY(std::abs(b.lights[0].contribution.r - 0.4f) < 1e-6f);
+    QVERIFY(std::abs(b.lights[1].cosine + 1.0f) < 1e-6f);
+    QCOMPARE(b.lights[1].lit, 0.0f);
+    QVERIFY(near(b.light, glm::vec3(0.7f)));
+    QVERIFY(near(b.fraction, {1.0f, 0.2f, 0.0f}));
+    QVERIFY(near(b.unclamped, {0.7f, 0.14f, 0.0f}));
+    QCOMPARE(b.colour, trace->polygons[0].colour); // exactly the pipeline's colour
+    QVERIFY(!b.clamped[0]);
+
+    settings.ambient = glm::vec3(0.9f);
+    const auto bright = run(scene, settings);
+    const ShadingBreakdown c = shadingBreakdown(*bright, 0);
+    QVERIFY(c.clamped[0] && !c.clamped[1]);
+    QVERIFY(std::abs(c.unclamped.r - 1.3f) < 1e-6f);
+    QCOMPARE(c.colour.r, 1.0f);
+    QCOMPARE(c.colour, bright->polygons[0].colour);
 }
 
 QTEST_APPLESS_MAIN(TestShading)

@@ -144,7 +144,7 @@ void TestWriters::heatmapColoursAndLegend()
     QCOMPARE(heatmap.pixel(2, 0), emptyDepthColour(2, 0));
     QCOMPARE(depthHeatmap(buffers, range, Colormap::Grey).pixel(1, 0), qRgb(255, 255, 255));
     const QImage legend = depthHeatmapWithLegend(buffers, range, Colormap::Cividis);
-    QVERIFY(legend.width() >= 3 + 140);
+    QVERIFY(legend.width() >= 3 + 100); // the legend beside the heatmap
     QCOMPARE(legend.pixel(0, 0), depthHeatmap(buffers, range, Colormap::Cividis).pixel(0, 0));
 }
 

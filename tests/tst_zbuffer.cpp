@@ -76,13 +76,16 @@ void TestZBuffer::historyOfAContestedPixel()
     QCOMPARE(contested.attempts[0].polygon, 0);
     QCOMPARE(contested.attempts[0].depth, 7.5f);
     QVERIFY(contested.attempts[0].passed);
+    QVERIFY(std::isinf(contested.attempts[0].depthBefore)); // the first write meets +inf
     QCOMPARE(contested.attempts[1].polygon, 1);
+    QCOMPARE(contested.attempts[1].depthBefore, 7.5f); // 5 < 7.5: written
     QVERIFY(contested.attempts[1].passed);
     QCOMPARE(contested.winner, 1);
 
     const PixelHistory kept = cursor.pixelHistory(2, 5);
     QCOMPARE(kept.attempts.size(), size_t(2));
     QVERIFY(!kept.attempts[1].passed); // 5 is not < 2.5
+    QCOMPARE(kept.attempts[1].depthBefore, 2.5f);
     QCOMPARE(kept.winner, 0);
 
     QCOMPARE(cursor.pixelHistory(11, 0).attempts.size(), size_t(0));

@@ -13,6 +13,7 @@ add_library(pipestep_core STATIC
     scenecheck.cpp scenecheck.h
     settings.cpp settings.h
     shading.h
+    shadingbreakdown.cpp shadingbreakdown.h
     step.cpp step.h
     trace.cpp trace.h
     transforms.cpp transforms.h

@@ -1,6 +1,7 @@
 #include "cursor.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace pipestep {
 
@@ -157,6 +158,25 @@ int64_t Cursor::indexAfterPolygons(const Trace& trace, int count)
     return slot == 0 ? cullIndex : polygonEnd(trace, slot - 1);
 }
 
+int64_t Cursor::nearestIndex(const Trace& trace, const Step& step)
+{
+    if (step.polygon < 0 || step.stage == Stage::Image)
+        return indexOf(trace, {step.stage});
+    if (step.polygon >= trace.polygonCount() ||
+        trace.polygons[step.polygon].status != PolygonStatus::Visible)
+        return indexAfterPolygons(trace, step.polygon);
+    Step kept = step;
+    const PolygonRecord& record = trace.polygons[step.polygon];
+    if (kept.stage == Stage::ZBuffer && kept.scanline >= 0) {
+        if (record.rowCount == 0)
+            kept.scanline = -1;
+        else
+            kept.scanline =
+                std::clamp(kept.scanline, record.firstRow, record.firstRow + record.rowCount - 1);
+    }
+    return indexOf(trace, kept);
+}
+
 size_t Cursor::logPositionAt(const Trace& trace, int64_t index)
 {
     const Step s = stepAt(trace, index);
@@ -193,16 +213,19 @@ PixelHistory Cursor::pixelHistory(int x, int y) const
         return history;
     const uint32_t pixel = static_cast<uint32_t>(y) * t.width() + x;
     const size_t end = logPosition();
+    float depth = std::numeric_limits<float>::infinity();
     for (size_t i = 0; i < end; ++i) {
         const DepthWrite& w = t.writes[i];
         if (w.pixel != pixel)
             continue;
-        if (w.passed)
-            history.winner = static_cast<int>(history.attempts.size());
         const int polygon = t.writePolygon(i);
         history.attempts.push_back(
-            {polygon, w.depth, w.passed != 0,
+            {polygon, w.depth, depth, w.passed != 0,
              t.writeColours.empty() ? t.polygons[polygon].colour : t.writeColours[i]});
+        if (w.passed) {
+            history.winner = static_cast<int>(history.attempts.size()) - 1;
+            depth = w.depth;
+        }
     }
     return history;
 }

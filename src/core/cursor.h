@@ -14,7 +14,8 @@ namespace pipestep {
 // One polygon's attempt to write a pixel.
 struct PixelAttempt {
     int polygon = -1;
-    float depth = 0.0f;
+    float depth = 0.0f;       // z of this polygon at the pixel centre
+    float depthBefore = 0.0f; // what the z-buffer held: it writes iff depth < depthBefore
     bool passed = false;
     glm::vec3 colour{0.0f}; // the colour it carried
 };
@@ -57,6 +58,10 @@ public:
     // The step at which polygons 0..count-1 are all drawn and no later one has begun: the end
     // of the last visible polygon before `count`, the cull stage if none, the image when all.
     static int64_t indexAfterPolygons(const Trace& trace, int count);
+    // The step of another run that means the same as `step` did: the same stage of the same
+    // polygon, the scanline kept within its rows; where the polygon is no longer drawn, the
+    // state after every polygon before it.
+    static int64_t nearestIndex(const Trace& trace, const Step& step);
 
 private:
     std::shared_ptr<const Trace> m_trace;

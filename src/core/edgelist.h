@@ -33,6 +33,20 @@ inline int firstCentreAtOrAfter(float v, int limit)
 void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
               const glm::vec3* attributes = nullptr);
 
+// Stage 4c's coverage of one row: the pixels x in [first, end) with xL <= x + 0.5 < xR, inside
+// the window.
+struct PixelSpan {
+    int first = 0;
+    int end = 0;
+    int count() const { return end > first ? end - first : 0; }
+};
+inline PixelSpan coveredPixels(const EdgeRow& row, int width)
+{
+    const int first = firstCentreAtOrAfter(row.xL, width);
+    const int end = firstCentreAtOrAfter(row.xR, width);
+    return {first < 0 ? 0 : first, end > width ? width : end};
+}
+
 // The rows edgeList would fill, [first, first + count), without computing them.
 struct RowRange {
     int first = 0;

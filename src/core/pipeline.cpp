@@ -113,8 +113,8 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows, glm::vec3 flatCo
     int32_t* owner = buffers.owner.data();
     uint32_t drawn = 0;
     for (const EdgeRow& row : rows) {
-        const int xStart = std::max(0, firstCentreAtOrAfter(row.xL, width));
-        const int xEnd = std::min(width, firstCentreAtOrAfter(row.xR, width));
+        const PixelSpan covered = coveredPixels(row, width);
+        const int xStart = covered.first, xEnd = covered.end;
         if (xStart >= xEnd)
             continue;
         const float span = row.xR - row.xL;
@@ -235,11 +235,16 @@ template <class Recorder>
 void polygonStages(const Scene& scene, const Settings& settings, const Matrices& m,
                    const std::vector<glm::vec3>& screenVertices, const glm::vec3* cornerAttributes,
                    Scratch scratch, FrameBuffer& buffers, std::vector<glm::vec3>* polygonColours,
-                   Recorder& recorder)
+                   Recorder& recorder, RunControl* control = nullptr)
 {
     const int width = settings.width, height = settings.height;
     scratch.cosines.resize(m.viewLights.size());
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
+        if (control && p % 1024 == 0) {
+            control->polygonsDone = static_cast<int>(p);
+            if (control->cancelled)
+                return;
+        }
         const Polygon& polygon = scene.polygons[p];
         const int count = static_cast<int>(polygon.vertexCount);
         const PolygonCorners screen{screenVertices.data(), &scene.indices[polygon.firstIndex],
@@ -319,7 +324,8 @@ const std::vector<Light>& effectiveLights(const Scene& scene, const Settings& se
     return settings.lights ? *settings.lights : scene.lights;
 }
 
-void run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace& trace)
+bool run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace& trace,
+         RunControl* control)
 {
     const Scene& scene = *scenePtr;
     trace.scene = scenePtr;
@@ -371,10 +377,13 @@ void run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace&
     TraceRecord recorder{trace};
     polygonStages(scene, settings, m, trace.screenVertices,
                   attributes.empty() ? nullptr : attributes.data(), Scratch{rows, cosines},
-                  trace.finalBuffers, nullptr, recorder);
+                  trace.finalBuffers, nullptr, recorder, control);
+    if (control && control->cancelled)
+        return false;
 
     // Stage 5: the image is the z-buffer, each polygon's pixels counted as they changed hands.
     trace.stepCount += 1;
+    return true;
 }
 
 std::shared_ptr<const Trace> run(std::shared_ptr<const Scene> scene, const Settings& settings)

@@ -6,6 +6,7 @@
 #include "settings.h"
 #include "trace.h"
 
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -14,8 +15,16 @@ namespace pipestep {
 // Runs the whole pipeline and records everything it does.
 std::shared_ptr<const Trace> run(std::shared_ptr<const Scene> scene, const Settings& settings);
 
-// The same, into a Trace whose storage is reused (benchmarks render many frames).
-void run(std::shared_ptr<const Scene> scene, const Settings& settings, Trace& trace);
+// Lets another thread follow a long run and stop it part way.
+struct RunControl {
+    std::atomic<bool> cancelled{false};
+    std::atomic<int> polygonsDone{0};
+};
+
+// The same, into a Trace whose storage is reused (benchmarks render many frames). With a
+// control, returns false when it was cancelled: the Trace is then incomplete.
+bool run(std::shared_ptr<const Scene> scene, const Settings& settings, Trace& trace,
+         RunControl* control = nullptr);
 
 // An untraced render: only the image and the z-buffer, plus the scratch space it reuses.
 struct Frame {

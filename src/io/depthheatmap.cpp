@@ -73,34 +73,33 @@ QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap color
     return image;
 }
 
-QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colormap colormap)
+int depthLegendWidth(const QFontMetrics& metrics)
 {
-    const QImage heatmap = depthHeatmap(buffers, range, colormap);
-    QFont font(QStringLiteral("DejaVu Sans"));
-    font.setPixelSize(13);
-    const QFontMetrics metrics(font);
-    const int pad = 10, bar = 22, line = metrics.height();
-    const int legendWidth =
-        std::max(140, metrics.horizontalAdvance(QStringLiteral("empty (+inf)")) + bar + 3 * pad);
-    const int height = std::max(heatmap.height(), 220);
-    QImage image(heatmap.width() + legendWidth, height, QImage::Format_RGB32);
-    image.fill(Qt::white);
-    QPainter painter(&image);
-    painter.drawImage(0, 0, heatmap);
-    painter.setFont(font);
-    painter.setPen(Qt::black);
+    const int pad = metrics.height() * 2 / 3, bar = metrics.height() * 3 / 2;
+    return std::max(metrics.horizontalAdvance(QStringLiteral("near -0000.00")),
+                    metrics.horizontalAdvance(QStringLiteral("empty (+inf)")) + bar) +
+           bar + 2 * pad;
+}
 
+void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Colormap colormap)
+{
     // Top to bottom: the title, the far label, the bar (far at the top, as a value axis runs
-    // upwards), the near label, the empty swatch.
-    const int left = heatmap.width() + pad, swatch = 16;
-    painter.drawText(left, pad + metrics.ascent(), QStringLiteral("depth z"));
-    const int top = pad + 2 * line + 4;
-    const int bottom = height - pad - swatch - pad - line - 4;
+    // upwards), the near label, the empty swatch. Sizes follow the painter's font, so the
+    // legend grows with presentation fonts.
+    const QFontMetrics metrics(painter.font());
+    const int line = metrics.height(), pad = line * 2 / 3, bar = line * 3 / 2, swatch = line;
+    const int left = area.left() + pad;
+    painter.save();
+    painter.fillRect(area, Qt::white);
+    painter.setPen(Qt::black);
+    painter.drawText(left, area.top() + pad + metrics.ascent(), QStringLiteral("depth z"));
+    const int top = area.top() + pad + 2 * line + 4;
+    const int bottom = area.bottom() - pad - swatch - pad - line - 4;
     if (range.empty) {
         painter.drawText(left, top + metrics.ascent(), QStringLiteral("nothing drawn"));
     } else {
         painter.drawText(
-            left, pad + line + metrics.ascent(),
+            left, area.top() + pad + line + metrics.ascent(),
             QStringLiteral("far %1").arg(QString::fromStdString(significantText(range.farZ, 6))));
         painter.drawText(
             left, bottom + 4 + metrics.ascent(),
@@ -123,13 +122,29 @@ QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colo
                              QString::fromStdString(significantText(static_cast<float>(z), 6)));
         }
     }
-    const int swatchTop = height - pad - swatch;
+    const int swatchTop = area.bottom() - pad - swatch;
     for (int y = 0; y < swatch; y += 8)
         for (int x = 0; x < bar; x += 8)
             painter.fillRect(left + x, swatchTop + y, std::min(8, bar - x), std::min(8, swatch - y),
                              QColor(emptyDepthColour(x, y)));
     painter.drawRect(left, swatchTop, bar - 1, swatch - 1);
     painter.drawText(left + bar + 7, swatchTop + metrics.ascent(), QStringLiteral("empty (+inf)"));
+    painter.restore();
+}
+
+QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colormap colormap)
+{
+    const QImage heatmap = depthHeatmap(buffers, range, colormap);
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setPixelSize(13);
+    const int legendWidth = depthLegendWidth(QFontMetrics(font));
+    const int height = std::max(heatmap.height(), 220);
+    QImage image(heatmap.width() + legendWidth, height, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    painter.drawImage(0, 0, heatmap);
+    painter.setFont(font);
+    drawDepthLegend(painter, QRect(heatmap.width(), 0, legendWidth, height), range, colormap);
     return image;
 }
 

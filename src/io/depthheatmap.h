@@ -3,7 +3,9 @@
 #include "colormap.h"
 #include "framebuffer.h"
 
+#include <QFontMetrics>
 #include <QImage>
+#include <QPainter>
 
 namespace pipestep {
 
@@ -23,6 +25,10 @@ QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap color
 // The heatmap with a legend on its right: the colour bar labelled with true z values, and
 // the empty swatch.
 QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colormap colormap);
+
+// The legend alone, in `area`, sized by the painter's font; and the width it needs.
+void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Colormap colormap);
+int depthLegendWidth(const QFontMetrics& metrics);
 
 // The colour of an empty pixel at (x, y) in the checkerboard.
 QRgb emptyDepthColour(int x, int y);
