@@ -12,7 +12,7 @@ endif()
 
 find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Test)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)
 qt_standard_project_setup()
 
 add_compile_options(-Wall -Wextra)
@@ -20,6 +20,7 @@ add_compile_options(-Wall -Wextra)
 add_subdirectory(src/core)
 add_subdirectory(src/io)
 add_subdirectory(src/cli)
+add_subdirectory(src/app)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine for PipeStep, builds it, and then runs it or its tests.
 #
-#   ./build.sh run     install what is missing, build, open a lesson scene
+#   ./build.sh run     install what is missing, build, open the debugger on a lesson scene
 #   ./build.sh test    install what is missing, build, run the whole test suite
 #   ./build.sh build   install what is missing and build, nothing more
 #
@@ -37,8 +37,7 @@ case "${1:-}" in
 run)
     install_missing
     build
-    mkdir -p out
-    ./build/src/cli/pipestep-cli render lessons/08-z-buffer/blocks.txt --out out/blocks
+    exec ./build/src/app/pipestep lessons/08-z-buffer/blocks.txt
     ;;
 test)
     install_missing

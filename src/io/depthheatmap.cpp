@@ -73,9 +73,11 @@ QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap color
     return image;
 }
 
-int depthLegendWidth(const QFontMetrics& metrics)
+int depthLegendWidth(const QFontMetrics& metrics, bool compact)
 {
     const int pad = metrics.height() * 2 / 3, bar = metrics.height() * 3 / 2;
+    if (compact)
+        return metrics.height() + 6 + metrics.horizontalAdvance(QStringLiteral("-0000.0")) + pad;
     return std::max(metrics.horizontalAdvance(QStringLiteral("near -0000.00")),
                     metrics.horizontalAdvance(QStringLiteral("empty (+inf)")) + bar) +
            bar + 2 * pad;
@@ -85,25 +87,32 @@ void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Col
 {
     // Top to bottom: the title, the far label, the bar (far at the top, as a value axis runs
     // upwards), the near label, the empty swatch. Sizes follow the painter's font, so the
-    // legend grows with presentation fonts.
+    // legend grows with presentation fonts; where there is no room for the words, only the
+    // bar and its numbers.
     const QFontMetrics metrics(painter.font());
-    const int line = metrics.height(), pad = line * 2 / 3, bar = line * 3 / 2, swatch = line;
+    const bool compact = area.width() < depthLegendWidth(metrics, false);
+    const int line = metrics.height(), pad = compact ? 4 : line * 2 / 3;
+    const int bar = compact ? line : line * 3 / 2, swatch = line;
     const int left = area.left() + pad;
     painter.save();
     painter.fillRect(area, Qt::white);
     painter.setPen(Qt::black);
-    painter.drawText(left, area.top() + pad + metrics.ascent(), QStringLiteral("depth z"));
-    const int top = area.top() + pad + 2 * line + 4;
-    const int bottom = area.bottom() - pad - swatch - pad - line - 4;
+    painter.drawText(left, area.top() + pad + metrics.ascent(),
+                     compact ? QStringLiteral("z") : QStringLiteral("depth z"));
+    const int top = area.top() + pad + (compact ? 1 : 2) * line + 4;
+    const int bottom = area.bottom() - pad - swatch - pad - (compact ? 0 : line + 4);
     if (range.empty) {
-        painter.drawText(left, top + metrics.ascent(), QStringLiteral("nothing drawn"));
+        painter.drawText(left, top + metrics.ascent(),
+                         compact ? QStringLiteral("none") : QStringLiteral("nothing drawn"));
     } else {
-        painter.drawText(
-            left, area.top() + pad + line + metrics.ascent(),
-            QStringLiteral("far %1").arg(QString::fromStdString(significantText(range.farZ, 6))));
-        painter.drawText(
-            left, bottom + 4 + metrics.ascent(),
-            QStringLiteral("near %1").arg(QString::fromStdString(significantText(range.nearZ, 6))));
+        if (!compact) {
+            painter.drawText(left, area.top() + pad + line + metrics.ascent(),
+                             QStringLiteral("far %1").arg(
+                                 QString::fromStdString(significantText(range.farZ, 6))));
+            painter.drawText(left, bottom + 4 + metrics.ascent(),
+                             QStringLiteral("near %1").arg(
+                                 QString::fromStdString(significantText(range.nearZ, 6))));
+        }
         for (int y = top; y <= bottom; ++y) {
             const float t = bottom > top ? static_cast<float>(bottom - y) / (bottom - top) : 0;
             painter.setPen(QColor(colormapColour(colormap, t)));
@@ -115,11 +124,14 @@ void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Col
             const double span = range.farZ - range.nearZ;
             return span > 0 ? bottom - (z - range.nearZ) / span * (bottom - top) : bottom;
         };
-        for (double z : niceTicks(range.nearZ, range.farZ)) {
+        const std::vector<double> ticks = compact ? std::vector<double>{range.nearZ, range.farZ}
+                                                  : niceTicks(range.nearZ, range.farZ);
+        for (double z : ticks) {
             const int y = static_cast<int>(std::lround(yOf(z)));
             painter.drawLine(left + bar, y, left + bar + 4, y);
-            painter.drawText(left + bar + 7, y + metrics.ascent() / 2,
-                             QString::fromStdString(significantText(static_cast<float>(z), 6)));
+            painter.drawText(
+                left + bar + 6, y + metrics.ascent() / 2,
+                QString::fromStdString(significantText(static_cast<float>(z), compact ? 4 : 6)));
         }
     }
     const int swatchTop = area.bottom() - pad - swatch;
@@ -128,7 +140,8 @@ void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Col
             painter.fillRect(left + x, swatchTop + y, std::min(8, bar - x), std::min(8, swatch - y),
                              QColor(emptyDepthColour(x, y)));
     painter.drawRect(left, swatchTop, bar - 1, swatch - 1);
-    painter.drawText(left + bar + 7, swatchTop + metrics.ascent(), QStringLiteral("empty (+inf)"));
+    painter.drawText(left + bar + 6, swatchTop + metrics.ascent(),
+                     compact ? QStringLiteral("inf") : QStringLiteral("empty (+inf)"));
     painter.restore();
 }
 
@@ -137,7 +150,7 @@ QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colo
     const QImage heatmap = depthHeatmap(buffers, range, colormap);
     QFont font(QStringLiteral("DejaVu Sans"));
     font.setPixelSize(13);
-    const int legendWidth = depthLegendWidth(QFontMetrics(font));
+    const int legendWidth = depthLegendWidth(QFontMetrics(font), false);
     const int height = std::max(heatmap.height(), 220);
     QImage image(heatmap.width() + legendWidth, height, QImage::Format_RGB32);
     image.fill(Qt::white);

@@ -28,7 +28,8 @@ QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colo
 
 // The legend alone, in `area`, sized by the painter's font; and the width it needs.
 void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Colormap colormap);
-int depthLegendWidth(const QFontMetrics& metrics);
+// `compact`: the bar and its end values only, for a narrow view.
+int depthLegendWidth(const QFontMetrics& metrics, bool compact);
 
 // The colour of an empty pixel at (x, y) in the checkerboard.
 QRgb emptyDepthColour(int x, int y);

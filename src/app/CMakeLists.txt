@@ -1,0 +1,29 @@
+# pipestep: the Qt Widgets debugger. Panels are a class here and a Designer form in ui/.
+set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
+
+# Everything but main.cpp, so the GUI tests link the real panels.
+add_library(pipestep_app STATIC
+    edgelistmodel.cpp edgelistmodel.h
+    edgelistpanel.cpp edgelistpanel.h
+    lighttablemodel.cpp lighttablemodel.h
+    mainwindow.cpp mainwindow.h
+    matrixpanel.cpp matrixpanel.h
+    operationtablemodel.cpp operationtablemodel.h
+    pipelinemodel.cpp pipelinemodel.h
+    pipelinepanel.cpp pipelinepanel.h
+    pixelhistorymodel.cpp pixelhistorymodel.h
+    pixelpanel.cpp pixelpanel.h
+    polygonspanel.cpp polygonspanel.h
+    polygontablemodel.cpp polygontablemodel.h
+    rasterview.cpp rasterview.h
+    scenepanel.cpp scenepanel.h
+    shadingpanel.cpp shadingpanel.h
+    stepcontroller.cpp stepcontroller.h
+    viewportpanel.cpp viewportpanel.h
+)
+target_include_directories(pipestep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pipestep_app PUBLIC pipestep_io Qt6::Widgets Qt6::Concurrent)
+target_compile_definitions(pipestep_app PUBLIC PIPESTEP_VERSION="${PROJECT_VERSION}")
+
+add_executable(pipestep main.cpp)
+target_link_libraries(pipestep PRIVATE pipestep_app)

@@ -1,0 +1,87 @@
+#include "edgelistpanel.h"
+
+#include "stepcontroller.h"
+#include "ui_edgelistpanel.h"
+
+#include <QHeaderView>
+
+#include <climits>
+
+namespace pipestep {
+
+EdgeListPanel::EdgeListPanel(StepController* controller, QWidget* parent)
+    : QDockWidget(tr("Edge list"), parent), m_ui(new Ui::EdgeListPanel), m_controller(controller)
+{
+    setObjectName("edgeListPanel");
+    auto* contents = new QWidget(this);
+    m_ui->setupUi(contents);
+    setWidget(contents);
+    m_ui->edgeTable->setModel(&m_model);
+    m_ui->edgeTable->verticalHeader()->hide();
+    m_ui->edgeTable->horizontalHeader()->setStretchLastSection(true);
+    connect(controller, &StepController::traceChanged, this, &EdgeListPanel::refresh);
+    connect(controller, &StepController::cursorChanged, this, &EdgeListPanel::refresh);
+    connect(controller, &StepController::polygonSelected, this, &EdgeListPanel::refresh);
+}
+
+EdgeListPanel::~EdgeListPanel()
+{
+    delete m_ui;
+}
+
+QString EdgeListPanel::heading() const
+{
+    return m_ui->heading->text();
+}
+
+void EdgeListPanel::refresh()
+{
+    const int p = m_controller->selectedPolygon();
+    if (!m_controller->hasTrace() || p < 0) {
+        m_model.setRows({}, 0, -1, -1);
+        m_ui->heading->setText(tr("Step into a polygon, or select one, to see its edge list."));
+        return;
+    }
+    const Trace& trace = m_controller->trace();
+    const PolygonRecord& record = trace.polygons[p];
+    if (record.status != PolygonStatus::Visible) {
+        m_model.setRows({}, 0, -1, -1);
+        m_ui->heading->setText(tr("Polygon %1 is %2: it gets no edge list.")
+                                   .arg(p)
+                                   .arg(QString::fromStdString(statusName(record.status))));
+        return;
+    }
+    // How much of the polygon the z-buffer holds at this step.
+    const Step step = m_controller->step();
+    const int64_t end = Cursor::indexOf(trace, {Stage::ZBuffer, p, -1});
+    int drawnUpTo = -1, current = -1;
+    if (step.polygon == p && step.stage == Stage::ZBuffer) {
+        drawnUpTo = step.scanline < 0 ? INT_MAX : step.scanline;
+        current = step.scanline;
+    } else if (m_controller->index() > end) {
+        drawnUpTo = INT_MAX;
+    }
+    m_model.setRows(m_controller->cursor().edgeList(p), trace.width(), drawnUpTo, current);
+    QString text =
+        record.rowCount == 0
+            ? tr("Polygon %1 covers no scanline centre (ymin <= y + 0.5 < ymax holds for "
+                 "no y in the window).")
+                  .arg(p)
+            : tr("Polygon %1: scanlines %2 to %3 (%4 rows).")
+                  .arg(p)
+                  .arg(record.firstRow)
+                  .arg(record.firstRow + record.rowCount - 1)
+                  .arg(record.rowCount);
+    if (current >= 0)
+        text += tr(" The z-buffer is at scanline %1.").arg(current);
+    else if (drawnUpTo == INT_MAX)
+        text += tr(" All its rows are in the z-buffer.");
+    else
+        text += tr(" Not drawn yet at this step.");
+    m_ui->heading->setText(text);
+    const int row = m_model.rowOf(current);
+    if (row >= 0)
+        m_ui->edgeTable->scrollTo(m_model.index(row, 0));
+}
+
+} // namespace pipestep

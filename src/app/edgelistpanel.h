@@ -1,0 +1,34 @@
+#pragma once
+
+#include "edgelistmodel.h"
+
+#include <QDockWidget>
+
+namespace Ui {
+class EdgeListPanel;
+}
+
+namespace pipestep {
+
+class StepController;
+
+// The current polygon's edge list: y, xL, zL, xR, zR and the pixels covered, row by row,
+// with the scanline the z-buffer has reached marked and the rows still to come greyed.
+class EdgeListPanel : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit EdgeListPanel(StepController* controller, QWidget* parent = nullptr);
+    ~EdgeListPanel() override;
+
+    EdgeListModel& model() { return m_model; }
+    QString heading() const;
+
+private:
+    void refresh();
+
+    Ui::EdgeListPanel* m_ui;
+    StepController* m_controller;
+    EdgeListModel m_model;
+};
+
+} // namespace pipestep

@@ -1,0 +1,109 @@
+#include "lighttablemodel.h"
+
+#include "numbertext.h"
+
+#include <cmath>
+
+namespace pipestep {
+
+LightTableModel::LightTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void LightTableModel::setLights(const std::vector<Light>& lights)
+{
+    beginResetModel();
+    m_lights = lights;
+    endResetModel();
+}
+
+void LightTableModel::addLight()
+{
+    const int row = rowCount();
+    beginInsertRows({}, row, row);
+    m_lights.push_back(Light{}); // towards the viewer, white
+    endInsertRows();
+    emit lightsEdited(m_lights);
+}
+
+void LightTableModel::removeLight(int row)
+{
+    if (row < 0 || row >= rowCount())
+        return;
+    beginRemoveRows({}, row, row);
+    m_lights.erase(m_lights.begin() + row);
+    endRemoveRows();
+    emit lightsEdited(m_lights);
+}
+
+int LightTableModel::rowCount(const QModelIndex& parent) const
+{
+    return parent.isValid() ? 0 : static_cast<int>(m_lights.size());
+}
+
+int LightTableModel::columnCount(const QModelIndex& parent) const
+{
+    return parent.isValid() ? 0 : ColumnCount;
+}
+
+QVariant LightTableModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal)
+        return {};
+    static const char* names[] = {"#", "x", "y", "z", "I red", "I green", "I blue"};
+    if (role == Qt::DisplayRole)
+        return tr(names[section]);
+    if (role == Qt::ToolTipRole)
+        return section >= X && section <= Z ? tr("Direction towards the light, in the world")
+                                            : tr("Intensity, usually 0-1");
+    return {};
+}
+
+Qt::ItemFlags LightTableModel::flags(const QModelIndex& index) const
+{
+    if (!index.isValid())
+        return Qt::NoItemFlags;
+    Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
+    if (index.column() != Order)
+        f |= Qt::ItemIsEditable;
+    return f;
+}
+
+QVariant LightTableModel::data(const QModelIndex& index, int role) const
+{
+    if (!index.isValid())
+        return {};
+    if (role == Qt::TextAlignmentRole)
+        return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+    if (role != Qt::DisplayRole && role != Qt::EditRole)
+        return {};
+    const Light& light = m_lights[index.row()];
+    if (index.column() == Order)
+        return index.row() + 1;
+    const float value = index.column() <= Z ? light.direction[index.column() - X]
+                                            : light.intensity[index.column() - Red];
+    if (role == Qt::EditRole)
+        return static_cast<double>(value);
+    return QString::fromStdString(numberText(value));
+}
+
+bool LightTableModel::setData(const QModelIndex& index, const QVariant& value, int role)
+{
+    if (!index.isValid() || role != Qt::EditRole || index.column() == Order)
+        return false;
+    bool ok = false;
+    const double number = value.toDouble(&ok);
+    if (!ok || !std::isfinite(number) || std::abs(number) > 1e6)
+        return false;
+    Light light = m_lights[index.row()];
+    if (index.column() <= Z)
+        light.direction[index.column() - X] = static_cast<float>(number);
+    else
+        light.intensity[index.column() - Red] = static_cast<float>(number);
+    if (light.direction == glm::vec3(0.0f) || (number < 0 && index.column() >= Red))
+        return false; // a light must point somewhere, and give light
+    m_lights[index.row()] = light;
+    emit dataChanged(index, index);
+    emit lightsEdited(m_lights);
+    return true;
+}
+
+} // namespace pipestep

@@ -1,0 +1,31 @@
+// pipestep: the step-through debugger for the z-buffer pipeline.
+#include "mainwindow.h"
+
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QStyleFactory>
+
+int main(int argc, char* argv[])
+{
+    QApplication app(argc, argv);
+    QApplication::setApplicationName("PipeStep");
+    QApplication::setOrganizationName("PipeStep");
+    QApplication::setApplicationVersion(PIPESTEP_VERSION);
+    QApplication::setStyle(QStyleFactory::create("Fusion")); // the same look on every desktop
+
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "Steps through the z-buffer rendering pipeline of the lecture, showing every number.");
+    parser.addHelpOption();
+    parser.addVersionOption();
+    parser.addPositionalArgument("SCENE", "A scene to open: COMP261 format A or B, or OBJ.",
+                                 "[SCENE]");
+    parser.process(app);
+
+    pipestep::MainWindow window;
+    window.show();
+    const QStringList files = parser.positionalArguments();
+    if (!files.isEmpty())
+        window.openScene(files.first());
+    return app.exec();
+}

@@ -1,0 +1,416 @@
+#include "mainwindow.h"
+
+#include "edgelistpanel.h"
+#include "matrixpanel.h"
+#include "pipelinepanel.h"
+#include "pixelpanel.h"
+#include "polygonspanel.h"
+#include "rasterview.h"
+#include "sceneloader.h"
+#include "scenepanel.h"
+#include "shadingpanel.h"
+#include "snapshot.h"
+#include "ui_mainwindow.h"
+#include "viewportpanel.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QClipboard>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDir>
+#include <QDragEnterEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSlider>
+#include <QStyleFactory>
+
+namespace pipestep {
+
+namespace {
+constexpr int maxRecentFiles = 8;
+constexpr double presentationScale = 1.5;
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_ui(new Ui::MainWindow), m_baseFont(QApplication::font())
+{
+    m_ui->setupUi(this);
+    m_viewport = new ViewportPanel(&m_controller, this);
+    m_pipeline = new PipelinePanel(&m_controller, this);
+    m_polygons = new PolygonsPanel(&m_controller, this);
+    m_matrix = new MatrixPanel(&m_controller, this);
+    m_shading = new ShadingPanel(&m_controller, this);
+    m_edgeList = new EdgeListPanel(&m_controller, this);
+    m_pixel = new PixelPanel(&m_controller, this);
+    m_scene = new ScenePanel(&m_controller, this);
+    arrangePanels();
+    for (QDockWidget* panel : panels())
+        m_ui->menuPanels->addAction(panel->toggleViewAction());
+    // The viewport's views, from the keyboard too.
+    const QStringList views = {tr("&Image"), tr("&Depth heatmap"), tr("S&cene (wireframe)"),
+                               tr("&Side by side")};
+    auto* viewGroup = new QActionGroup(this);
+    QAction* before = m_ui->menuView->actions().value(0);
+    for (int i = 0; i < views.size(); ++i) {
+        QAction* action = new QAction(views[i], this);
+        action->setObjectName(QStringLiteral("actionView%1").arg(i));
+        action->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
+        action->setCheckable(true);
+        viewGroup->addAction(action);
+        m_ui->menuView->insertAction(before, action);
+        connect(action, &QAction::triggered, this, [this, i] { m_viewport->setViewChoice(i); });
+    }
+    m_ui->menuView->insertSeparator(before);
+    connect(m_viewport, &ViewportPanel::viewChoiceChanged, this,
+            [viewGroup](int i) { viewGroup->actions().value(i)->setChecked(true); });
+    m_defaultState = saveState();
+
+    // The stepping toolbar: granularity, then the timeline over every step.
+    m_granularity = new QComboBox(this);
+    m_granularity->setObjectName("granularityChoice");
+    m_granularity->addItems({tr("by stage"), tr("by polygon"), tr("by scanline")});
+    m_granularity->setToolTip(tr("How far one step (F10) goes"));
+    m_granularity->setCurrentIndex(static_cast<int>(m_controller.granularity()));
+    m_ui->steppingToolBar->addSeparator();
+    m_ui->steppingToolBar->addWidget(m_granularity);
+    m_timeline = new QSlider(Qt::Horizontal, this);
+    m_timeline->setObjectName("timeline");
+    m_timeline->setToolTip(tr("Every step of the run: drag to scrub"));
+    m_timeline->setMinimumWidth(300);
+    m_timeline->setEnabled(false);
+    m_ui->steppingToolBar->addWidget(m_timeline);
+    m_stepLabel = new QLabel(tr("no scene"), this);
+    m_stepLabel->setObjectName("stepLabel");
+    m_ui->steppingToolBar->addWidget(m_stepLabel);
+
+    m_progress = new QProgressBar(this);
+    m_progress->setMaximumWidth(240);
+    m_progress->hide();
+    m_cancel = new QPushButton(tr("Cancel"), this);
+    m_cancel->hide();
+    statusBar()->addPermanentWidget(m_progress);
+    statusBar()->addPermanentWidget(m_cancel);
+
+    connect(m_ui->actionOpen, &QAction::triggered, this, &MainWindow::openSceneDialog);
+    connect(m_ui->actionExport, &QAction::triggered, this, &MainWindow::exportSnapshot);
+    connect(m_ui->actionCopyViewport, &QAction::triggered, this, &MainWindow::copyViewport);
+    connect(m_ui->actionQuit, &QAction::triggered, this, &QWidget::close);
+    connect(m_ui->actionStep, &QAction::triggered, &m_controller, &StepController::stepForward);
+    connect(m_ui->actionStepBack, &QAction::triggered, &m_controller, &StepController::stepBack);
+    connect(m_ui->actionRunToEnd, &QAction::triggered, &m_controller, &StepController::runToEnd);
+    connect(m_ui->actionReset, &QAction::triggered, &m_controller, &StepController::reset);
+    connect(m_ui->actionNextStage, &QAction::triggered, &m_controller, &StepController::nextStage);
+    connect(m_ui->actionPreviousStage, &QAction::triggered, &m_controller,
+            &StepController::previousStage);
+    const QList<QAction*> granularities = {m_ui->actionByStage, m_ui->actionByPolygon,
+                                           m_ui->actionByScanline};
+    auto* group = new QActionGroup(this);
+    for (int i = 0; i < granularities.size(); ++i) {
+        group->addAction(granularities[i]);
+        connect(granularities[i], &QAction::triggered, this,
+                [this, i] { m_controller.setGranularity(static_cast<Granularity>(i)); });
+    }
+    granularities[static_cast<int>(m_controller.granularity())]->setChecked(true);
+    connect(m_granularity, &QComboBox::currentIndexChanged, this,
+            [this](int i) { m_controller.setGranularity(static_cast<Granularity>(i)); });
+    connect(&m_controller, &StepController::granularityChanged, this,
+            [this, granularities](Granularity g) {
+                granularities[static_cast<int>(g)]->setChecked(true);
+                const QSignalBlocker block(m_granularity);
+                m_granularity->setCurrentIndex(static_cast<int>(g));
+            });
+    connect(m_ui->actionPresentation, &QAction::toggled, this, &MainWindow::setPresentation);
+    connect(m_ui->actionResetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
+    connect(m_ui->actionShortcuts, &QAction::triggered, this, &MainWindow::showShortcuts);
+    connect(m_ui->actionAbout, &QAction::triggered, this, [this] {
+        QMessageBox::about(
+            this, tr("About PipeStep"),
+            tr("<p><b>PipeStep %1</b></p><p>A step-through debugger for the z-buffer rendering "
+               "pipeline of the lecture: every number a student can see, check by hand and "
+               "export.</p>")
+                .arg(QApplication::applicationVersion()));
+    });
+    connect(m_timeline, &QSlider::valueChanged, &m_controller, &StepController::seek);
+
+    connect(&m_controller, &StepController::traceChanged, this, &MainWindow::updateStepInfo);
+    connect(&m_controller, &StepController::cursorChanged, this, &MainWindow::updateStepInfo);
+    connect(&m_controller, &StepController::runStarted, this, [this] {
+        m_progress->setRange(0, static_cast<int>(m_controller.scene().polygons.size()));
+        m_progress->setValue(0);
+        m_progress->show();
+        m_cancel->show();
+        statusBar()->showMessage(tr("Running the pipeline..."));
+    });
+    connect(&m_controller, &StepController::runProgress, m_progress, &QProgressBar::setValue);
+    connect(&m_controller, &StepController::runFinished, this, [this](bool cancelled) {
+        m_progress->hide();
+        m_cancel->hide();
+        statusBar()->showMessage(
+            cancelled ? tr("Cancelled: the previous run is still shown.") : tr("Done."), 4000);
+    });
+    connect(m_cancel, &QPushButton::clicked, &m_controller, &StepController::cancelRun);
+    connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
+
+    loadSettings();
+    updateRecentMenu();
+    updateStepInfo();
+}
+
+MainWindow::~MainWindow()
+{
+    delete m_ui;
+}
+
+QList<QDockWidget*> MainWindow::panels() const
+{
+    return {m_viewport, m_pipeline, m_scene, m_polygons, m_matrix, m_shading, m_edgeList, m_pixel};
+}
+
+void MainWindow::arrangePanels()
+{
+    // The viewport large in the middle; the stages and the scene settings on the left; the
+    // numbers of the current polygon on the right; the ledger below.
+    addDockWidget(Qt::LeftDockWidgetArea, m_pipeline);
+    splitDockWidget(m_pipeline, m_viewport, Qt::Horizontal);
+    tabifyDockWidget(m_pipeline, m_scene);
+    m_pipeline->raise();
+    addDockWidget(Qt::RightDockWidgetArea, m_matrix);
+    tabifyDockWidget(m_matrix, m_shading);
+    tabifyDockWidget(m_shading, m_edgeList);
+    tabifyDockWidget(m_edgeList, m_pixel);
+    m_shading->raise();
+    addDockWidget(Qt::BottomDockWidgetArea, m_polygons);
+    resizeDocks({m_pipeline, m_viewport, m_matrix}, {330, 700, 420}, Qt::Horizontal);
+    resizeDocks({m_viewport, m_polygons}, {600, 220}, Qt::Vertical);
+}
+
+void MainWindow::resetLayout()
+{
+    for (QDockWidget* panel : panels()) {
+        panel->setFloating(false);
+        panel->show();
+    }
+    restoreState(m_defaultState);
+}
+
+bool MainWindow::openScene(const QString& path)
+{
+    auto scene = std::make_shared<Scene>();
+    LoadError error;
+    if (!loadScene(path, *scene, error)) {
+        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error.message());
+        return false;
+    }
+    m_controller.setScene(scene, Settings());
+    setWindowTitle(tr("%1 - PipeStep").arg(QFileInfo(path).fileName()));
+    addRecent(QFileInfo(path).absoluteFilePath());
+    statusBar()->showMessage(tr("Opened %1: %2 polygons").arg(path).arg(scene->polygons.size()),
+                             4000);
+    return true;
+}
+
+void MainWindow::openSceneDialog()
+{
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open a scene"), QString(),
+        tr("Scenes (*.txt *.obj);;COMP261 scenes (*.txt);;Wavefront OBJ (*.obj);;All files (*)"));
+    if (!path.isEmpty())
+        openScene(path);
+}
+
+void MainWindow::showError(const QString& title, const QString& text)
+{
+    // Window-modal and not blocking: the window stays as it was behind it.
+    auto* box = new QMessageBox(QMessageBox::Critical, title, text, QMessageBox::Ok, this);
+    box->setObjectName("errorDialog");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    box->open();
+}
+
+void MainWindow::exportSnapshot()
+{
+    if (!m_controller.hasTrace())
+        return;
+    const QString folder = QFileDialog::getExistingDirectory(
+        this, tr("Export the snapshot into a folder"),
+        m_lastExportFolder.isEmpty() ? QDir::homePath() : m_lastExportFolder);
+    if (!folder.isEmpty())
+        exportSnapshotTo(folder);
+}
+
+bool MainWindow::exportSnapshotTo(const QString& folder)
+{
+    if (!m_controller.hasTrace())
+        return false;
+    SnapshotOptions options;
+    options.colormap = m_viewport->colormap();
+    // Each visible panel as it is displayed.
+    for (QDockWidget* panel : panels())
+        if (panel->isVisible() && !panel->visibleRegion().isEmpty())
+            options.extraImages.emplace_back(
+                QStringLiteral("panel-%1.png").arg(panel->objectName().remove("Panel").toLower()),
+                panel->widget()->grab().toImage());
+    QString error;
+    if (!writeExportFiles(folder, snapshotFiles(m_controller.cursor(), options), error)) {
+        showError(tr("Export failed"), error);
+        return false;
+    }
+    m_lastExportFolder = folder;
+    statusBar()->showMessage(tr("Snapshot written to %1").arg(folder), 6000);
+    return true;
+}
+
+void MainWindow::copyViewport()
+{
+    QApplication::clipboard()->setImage(m_viewport->snapshot());
+    statusBar()->showMessage(tr("Viewport copied to the clipboard."), 3000);
+}
+
+void MainWindow::setPresentation(bool on)
+{
+    // Fonts 1.75 times, thick lines, and plain black on white for a projector.
+    QFont font = m_baseFont;
+    if (on)
+        font.setPointSizeF(m_baseFont.pointSizeF() * presentationScale);
+    QApplication::setFont(font);
+    QPalette palette = QApplication::style()->standardPalette();
+    if (on) {
+        palette.setColor(QPalette::Window, Qt::white);
+        palette.setColor(QPalette::Base, Qt::white);
+        palette.setColor(QPalette::AlternateBase, QColor(235, 235, 235));
+        palette.setColor(QPalette::WindowText, Qt::black);
+        palette.setColor(QPalette::Text, Qt::black);
+        palette.setColor(QPalette::ButtonText, Qt::black);
+        palette.setColor(QPalette::Highlight, QColor(0, 60, 180));
+        palette.setColor(QPalette::HighlightedText, Qt::white);
+    }
+    QApplication::setPalette(palette);
+    m_viewport->setPresentation(on);
+    const QSignalBlocker block(m_ui->actionPresentation);
+    m_ui->actionPresentation->setChecked(on);
+    QSettings().setValue("presentation", on);
+}
+
+void MainWindow::showShortcuts()
+{
+    QMessageBox::information(
+        this, tr("Keyboard shortcuts"),
+        tr("<table cellpadding='3'>"
+           "<tr><td><b>F10</b></td><td>step (by the chosen granularity)</td></tr>"
+           "<tr><td><b>Shift+F10</b></td><td>step back</td></tr>"
+           "<tr><td><b>F5</b></td><td>run to the end</td></tr>"
+           "<tr><td><b>Home</b></td><td>reset to the input</td></tr>"
+           "<tr><td><b>Ctrl+Right / Ctrl+Left</b></td><td>next / previous stage</td></tr>"
+           "<tr><td><b>Ctrl+1 / 2 / 3</b></td><td>step by stage / polygon / scanline</td></tr>"
+           "<tr><td><b>Ctrl+O</b></td><td>open a scene</td></tr>"
+           "<tr><td><b>Ctrl+E</b></td><td>export a snapshot of this step</td></tr>"
+           "<tr><td><b>Ctrl+Shift+C</b></td><td>copy the viewport</td></tr>"
+           "<tr><td><b>Ctrl+Shift+P</b></td><td>presentation mode</td></tr>"
+           "<tr><td><b>+ / - / 0</b></td><td>zoom in / out / fit (in a view)</td></tr>"
+           "<tr><td><b>arrows</b></td><td>pan a view; in the scene view, turn the view "
+           "(Shift pans)</td></tr>"
+           "</table>"));
+}
+
+void MainWindow::updateStepInfo()
+{
+    const bool has = m_controller.hasTrace();
+    for (QAction* action : {m_ui->actionStep, m_ui->actionStepBack, m_ui->actionRunToEnd,
+                            m_ui->actionReset, m_ui->actionNextStage, m_ui->actionPreviousStage,
+                            m_ui->actionExport, m_ui->actionCopyViewport})
+        action->setEnabled(has);
+    m_timeline->setEnabled(has);
+    if (!has) {
+        m_stepLabel->setText(tr("no scene: File > Open"));
+        return;
+    }
+    const QSignalBlocker block(m_timeline);
+    m_timeline->setRange(0, static_cast<int>(std::min<int64_t>(m_controller.stepCount() - 1,
+                                                               std::numeric_limits<int>::max())));
+    m_timeline->setValue(static_cast<int>(m_controller.index()));
+    const Step step = m_controller.step();
+    QString text = tr("step %1 of %2: %3")
+                       .arg(m_controller.index() + 1)
+                       .arg(m_controller.stepCount())
+                       .arg(QString::fromStdString(stageTitle(step.stage)));
+    if (step.polygon >= 0)
+        text += tr(", polygon %1").arg(step.polygon);
+    if (step.scanline >= 0)
+        text += tr(", scanline %1").arg(step.scanline);
+    m_stepLabel->setText(text);
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    QSettings settings;
+    QStringList recent = settings.value("recentFiles").toStringList();
+    recent.removeAll(path);
+    recent.prepend(path);
+    while (recent.size() > maxRecentFiles)
+        recent.removeLast();
+    settings.setValue("recentFiles", recent);
+    updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu()
+{
+    m_ui->menuRecent->clear();
+    const QStringList recent = QSettings().value("recentFiles").toStringList();
+    for (int i = 0; i < recent.size(); ++i)
+        m_ui->menuRecent->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(recent[i]), this,
+                                    [this, path = recent[i]] { openScene(path); });
+    m_ui->menuRecent->setEnabled(!recent.isEmpty());
+}
+
+void MainWindow::loadSettings()
+{
+    QSettings settings;
+    restoreGeometry(settings.value("geometry").toByteArray());
+    restoreState(settings.value("windowState").toByteArray());
+    if (const auto colormap = colormapFromName(settings.value("colormap").toString()))
+        m_viewport->setColormap(*colormap);
+    m_viewport->setViewChoice(settings.value("viewChoice", 0).toInt());
+    m_lastExportFolder = settings.value("lastExportFolder").toString();
+    if (settings.value("presentation", false).toBool())
+        setPresentation(true);
+}
+
+void MainWindow::saveSettings()
+{
+    QSettings settings;
+    settings.setValue("geometry", saveGeometry());
+    settings.setValue("windowState", saveState());
+    settings.setValue("colormap", colormapName(m_viewport->colormap()));
+    settings.setValue("viewChoice", m_viewport->viewChoice());
+    settings.setValue("lastExportFolder", m_lastExportFolder);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+    saveSettings();
+    m_controller.cancelRun();
+    event->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+    if (event->mimeData()->hasUrls())
+        event->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+    const QList<QUrl> urls = event->mimeData()->urls();
+    if (!urls.isEmpty() && urls.first().isLocalFile())
+        openScene(urls.first().toLocalFile());
+}
+
+} // namespace pipestep

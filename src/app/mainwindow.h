@@ -1,0 +1,92 @@
+#pragma once
+
+#include "stepcontroller.h"
+
+#include <QMainWindow>
+
+class QComboBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSlider;
+
+namespace Ui {
+class MainWindow;
+}
+
+namespace pipestep {
+
+class EdgeListPanel;
+class MatrixPanel;
+class PipelinePanel;
+class PixelPanel;
+class PolygonsPanel;
+class ScenePanel;
+class ShadingPanel;
+class ViewportPanel;
+
+// The debugger: menus, the stepping toolbar with its timeline, and the panels, every one
+// following the one StepController.
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+    ~MainWindow() override;
+
+    StepController& controller() { return m_controller; }
+    ViewportPanel* viewportPanel() const { return m_viewport; }
+    PipelinePanel* pipelinePanel() const { return m_pipeline; }
+    PolygonsPanel* polygonsPanel() const { return m_polygons; }
+    MatrixPanel* matrixPanel() const { return m_matrix; }
+    ShadingPanel* shadingPanel() const { return m_shading; }
+    EdgeListPanel* edgeListPanel() const { return m_edgeList; }
+    PixelPanel* pixelPanel() const { return m_pixel; }
+    ScenePanel* scenePanel() const { return m_scene; }
+    QList<QDockWidget*> panels() const;
+
+public slots:
+    // Opens a scene file; on failure says why in a dialog and keeps the scene that was open.
+    bool openScene(const QString& path);
+    void openSceneDialog();
+    void exportSnapshot();
+    bool exportSnapshotTo(const QString& folder);
+    void copyViewport();
+    void setPresentation(bool on);
+    void resetLayout();
+    void showShortcuts();
+
+protected:
+    void closeEvent(QCloseEvent* event) override;
+    void dragEnterEvent(QDragEnterEvent* event) override;
+    void dropEvent(QDropEvent* event) override;
+
+private:
+    void arrangePanels();
+    void updateStepInfo();
+    void updateRecentMenu();
+    void addRecent(const QString& path);
+    void showError(const QString& title, const QString& text);
+    void loadSettings();
+    void saveSettings();
+
+    Ui::MainWindow* m_ui;
+    StepController m_controller;
+    ViewportPanel* m_viewport;
+    PipelinePanel* m_pipeline;
+    PolygonsPanel* m_polygons;
+    MatrixPanel* m_matrix;
+    ShadingPanel* m_shading;
+    EdgeListPanel* m_edgeList;
+    PixelPanel* m_pixel;
+    ScenePanel* m_scene;
+    QSlider* m_timeline;
+    QComboBox* m_granularity;
+    QLabel* m_stepLabel;
+    QProgressBar* m_progress;
+    QPushButton* m_cancel;
+    QFont m_baseFont;
+    QByteArray m_defaultState;
+    QString m_lastExportFolder;
+};
+
+} // namespace pipestep

@@ -1,0 +1,162 @@
+#include "matrixpanel.h"
+
+#include "numbertext.h"
+#include "stepcontroller.h"
+#include "ui_matrixpanel.h"
+
+#include <QHeaderView>
+#include <QMenu>
+
+namespace pipestep {
+
+namespace {
+
+QString n4(float value)
+{
+    return QString::fromStdString(fixedText(value, 4));
+}
+
+// A 4x4 as on the slides: row by row, translation in the last column.
+QString matrixHtml(const QString& title, const glm::mat4& m)
+{
+    QString html = QStringLiteral("<p><b>%1</b></p><table cellspacing='0' cellpadding='4' "
+                                  "border='1'>")
+                       .arg(title);
+    for (int r = 0; r < 4; ++r) {
+        html += "<tr>";
+        for (int c = 0; c < 4; ++c)
+            html += QStringLiteral("<td align='right'>%1</td>").arg(n4(m[c][r]));
+        html += "</tr>";
+    }
+    return html + "</table>";
+}
+
+} // namespace
+
+MatrixPanel::MatrixPanel(StepController* controller, QWidget* parent)
+    : QDockWidget(tr("Matrix"), parent), m_ui(new Ui::MatrixPanel), m_controller(controller)
+{
+    setObjectName("matrixPanel");
+    auto* contents = new QWidget(this);
+    m_ui->setupUi(contents);
+    setWidget(contents);
+    m_ui->operationTable->setModel(&m_model);
+    m_ui->operationTable->verticalHeader()->hide();
+    m_ui->operationTable->horizontalHeader()->setStretchLastSection(true);
+
+    auto* add = new QMenu(this);
+    for (OperationKind kind :
+         {OperationKind::Translate, OperationKind::Scale, OperationKind::RotateX,
+          OperationKind::RotateY, OperationKind::RotateZ})
+        add->addAction(QString::fromStdString(operationName(kind)), this,
+                       [this, kind] { m_model.addOperation(kind); });
+    m_ui->addButton->setMenu(add);
+    auto selectedRow = [this] {
+        const QModelIndex current = m_ui->operationTable->currentIndex();
+        return current.isValid() ? current.row() : -1;
+    };
+    connect(m_ui->removeButton, &QToolButton::clicked, this,
+            [this, selectedRow] { m_model.removeOperation(selectedRow()); });
+    connect(m_ui->upButton, &QToolButton::clicked, this, [this, selectedRow] {
+        const int row = selectedRow();
+        m_model.moveOperation(row, row - 1);
+    });
+    connect(m_ui->downButton, &QToolButton::clicked, this, [this, selectedRow] {
+        const int row = selectedRow();
+        m_model.moveOperation(row, row + 1);
+    });
+    connect(&m_model, &OperationTableModel::operationsEdited, this, &MatrixPanel::editOperations);
+    connect(m_ui->polygonSpin, &QSpinBox::valueChanged, this, &MatrixPanel::showMatrices);
+    connect(m_ui->vertexSpin, &QSpinBox::valueChanged, this, &MatrixPanel::showMatrices);
+    connect(controller, &StepController::traceChanged, this, &MatrixPanel::traceChanged);
+    connect(controller, &StepController::polygonSelected, this,
+            [this](int polygon) { m_ui->polygonSpin->setValue(polygon); });
+    traceChanged();
+}
+
+MatrixPanel::~MatrixPanel()
+{
+    delete m_ui;
+}
+
+QString MatrixPanel::text() const
+{
+    return m_ui->matrixText->toPlainText();
+}
+
+void MatrixPanel::editOperations(const std::vector<Operation>& operations)
+{
+    if (!m_controller->hasTrace())
+        return;
+    Settings settings = m_controller->settings();
+    settings.operations = operations;
+    m_controller->setSettings(settings);
+}
+
+void MatrixPanel::traceChanged()
+{
+    if (!m_controller->hasTrace()) {
+        m_ui->matrixText->setHtml(tr("<p>Open a scene to see its matrices.</p>"));
+        return;
+    }
+    const Trace& trace = m_controller->trace();
+    if (m_model.operations().size() != trace.settings.operations.size() ||
+        !std::equal(m_model.operations().begin(), m_model.operations().end(),
+                    trace.settings.operations.begin(), [](const Operation& a, const Operation& b) {
+                        return a.kind == b.kind && a.amount == b.amount && a.degrees == b.degrees;
+                    }))
+        m_model.setOperations(trace.settings.operations);
+    const QSignalBlocker block(m_ui->polygonSpin);
+    m_ui->polygonSpin->setRange(0, std::max(0, trace.polygonCount() - 1));
+    if (m_controller->selectedPolygon() >= 0)
+        m_ui->polygonSpin->setValue(m_controller->selectedPolygon());
+    showMatrices();
+}
+
+void MatrixPanel::showMatrices()
+{
+    if (!m_controller->hasTrace())
+        return;
+    const Trace& trace = m_controller->trace();
+    const Settings& s = trace.settings;
+    QString html;
+    for (size_t i = 0; i < s.operations.size(); ++i)
+        html += matrixHtml(
+            tr("Op %1: %2").arg(i + 1).arg(QString::fromStdString(operationText(s.operations[i]))),
+            trace.operationMatrices[i]);
+    html += matrixHtml(tr("V = Rx(%1) Ry(%2), the view rotation")
+                           .arg(n4(s.viewPitchDegrees), n4(s.viewYawDegrees)),
+                       trace.view);
+    html += matrixHtml(s.fit ? tr("F, fit to the %1 x %2 window").arg(s.width).arg(s.height)
+                             : tr("F, fit switched off"),
+                       trace.fit);
+    QString product = "M = F V";
+    for (size_t i = s.operations.size(); i > 0; --i)
+        product += QStringLiteral(" Op%1").arg(i);
+    html += matrixHtml(tr("%1, the combined matrix").arg(product), trace.combined);
+
+    // One vertex through M, row by row: x' = m00 x + m01 y + m02 z + m03, and so on.
+    const int p = m_ui->polygonSpin->value();
+    if (p < trace.polygonCount()) {
+        const int count = trace.polygonVertexCount(p);
+        const QSignalBlocker block(m_ui->vertexSpin);
+        m_ui->vertexSpin->setRange(1, count);
+        const int k = m_ui->vertexSpin->value() - 1;
+        const glm::vec3 model = trace.scene->vertex(p, k);
+        const glm::vec3 screen = trace.screenVertex(p, k);
+        const glm::mat4& m = trace.combined;
+        html += tr("<p><b>Polygon %1, vertex %2: M (x, y, z, 1)</b></p>").arg(p).arg(k + 1);
+        html += QStringLiteral("<p>(x, y, z, 1) = (%1, %2, %3, 1)</p><p>")
+                    .arg(n4(model.x), n4(model.y), n4(model.z));
+        const char* names[] = {"x'", "y'", "z'"};
+        for (int r = 0; r < 3; ++r)
+            html += QStringLiteral("%1 = %2 &times; %3 + %4 &times; %5 + %6 &times; %7 + %8 = "
+                                   "<b>%9</b><br>")
+                        .arg(names[r], n4(m[0][r]), n4(model.x), n4(m[1][r]), n4(model.y),
+                             n4(m[2][r]), n4(model.z), n4(m[3][r]), n4(screen[r]));
+        html += QStringLiteral("w' = 1 (the last row is 0 0 0 1)</p>");
+    }
+    m_ui->matrixText->setHtml(html);
+}
+
+} // namespace pipestep

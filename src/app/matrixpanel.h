@@ -1,0 +1,37 @@
+#pragma once
+
+#include "operationtablemodel.h"
+
+#include <QDockWidget>
+
+namespace Ui {
+class MatrixPanel;
+}
+
+namespace pipestep {
+
+class StepController;
+
+// Stage 1 and 2 as matrices: the model operations in order, each editable, with its 4x4; the
+// view and fit matrices; the combined matrix; and one vertex multiplied out, (x, y, z, 1) to
+// its screen position, as the lecture's pseudocode does it.
+class MatrixPanel : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit MatrixPanel(StepController* controller, QWidget* parent = nullptr);
+    ~MatrixPanel() override;
+
+    OperationTableModel& model() { return m_model; }
+    QString text() const; // what it shows, as plain text
+
+private:
+    void traceChanged();
+    void showMatrices();
+    void editOperations(const std::vector<Operation>& operations);
+
+    Ui::MatrixPanel* m_ui;
+    StepController* m_controller;
+    OperationTableModel m_model;
+};
+
+} // namespace pipestep

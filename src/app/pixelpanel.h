@@ -1,0 +1,34 @@
+#pragma once
+
+#include "pixelhistorymodel.h"
+
+#include <QDockWidget>
+
+namespace Ui {
+class PixelPanel;
+}
+
+namespace pipestep {
+
+class StepController;
+
+// A pixel's history: every polygon that covered it up to the current step, in order, its
+// depth against what the z-buffer held, whether it was written, and the winner.
+class PixelPanel : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit PixelPanel(StepController* controller, QWidget* parent = nullptr);
+    ~PixelPanel() override;
+
+    PixelHistoryModel& model() { return m_model; }
+    QString heading() const;
+
+private:
+    void refresh();
+
+    Ui::PixelPanel* m_ui;
+    StepController* m_controller;
+    PixelHistoryModel m_model;
+};
+
+} // namespace pipestep

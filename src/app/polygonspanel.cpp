@@ -1,0 +1,116 @@
+#include "polygonspanel.h"
+
+#include "numbertext.h"
+#include "stepcontroller.h"
+#include "ui_polygonspanel.h"
+
+#include <QClipboard>
+#include <QGuiApplication>
+#include <QHeaderView>
+#include <QItemSelectionModel>
+#include <QRegularExpression>
+
+namespace pipestep {
+
+PolygonsPanel::PolygonsPanel(StepController* controller, QWidget* parent)
+    : QDockWidget(tr("Polygons"), parent), m_ui(new Ui::PolygonsPanel), m_controller(controller)
+{
+    setObjectName("polygonsPanel");
+    auto* contents = new QWidget(this);
+    m_ui->setupUi(contents);
+    setWidget(contents);
+
+    m_proxy.setSourceModel(&m_model);
+    m_proxy.setSortRole(Qt::UserRole); // numbers sort as numbers
+    m_proxy.setFilterKeyColumn(PolygonTableModel::Status);
+    m_ui->polygonTable->setModel(&m_proxy);
+    m_ui->polygonTable->verticalHeader()->hide();
+    m_ui->polygonTable->sortByColumn(PolygonTableModel::Index, Qt::AscendingOrder);
+
+    connect(m_ui->statusFilter, &QComboBox::currentIndexChanged, this, &PolygonsPanel::filter);
+    connect(m_ui->copyButton, &QPushButton::clicked, this, &PolygonsPanel::copyAsCsv);
+    connect(m_ui->polygonTable->selectionModel(), &QItemSelectionModel::currentRowChanged, this,
+            [this](const QModelIndex& current) {
+                if (m_selecting || !current.isValid())
+                    return;
+                m_controller->selectPolygon(m_proxy.mapToSource(current).row());
+            });
+    connect(controller, &StepController::traceChanged, this, &PolygonsPanel::traceChanged);
+    connect(controller, &StepController::polygonSelected, this, &PolygonsPanel::showSelected);
+}
+
+PolygonsPanel::~PolygonsPanel()
+{
+    delete m_ui;
+}
+
+void PolygonsPanel::traceChanged()
+{
+    m_model.setTrace(m_controller->tracePointer());
+    m_ui->polygonTable->resizeColumnsToContents();
+    m_ui->polygonTable->setColumnWidth(PolygonTableModel::Reason, 220);
+    updateCount();
+    showSelected(m_controller->selectedPolygon());
+}
+
+void PolygonsPanel::filter(int choice)
+{
+    static const char* statuses[] = {"", "visible", "culled", "degenerate", "clipped"};
+    m_proxy.setFilterRegularExpression(
+        choice == 0 ? QRegularExpression()
+                    : QRegularExpression(QStringLiteral("^%1$").arg(statuses[choice])));
+    updateCount();
+}
+
+void PolygonsPanel::updateCount()
+{
+    m_ui->countLabel->setText(tr("%1 of %2").arg(m_proxy.rowCount()).arg(m_model.rowCount()));
+}
+
+void PolygonsPanel::showSelected(int polygon)
+{
+    if (polygon < 0 || polygon >= m_model.rowCount())
+        return;
+    const QModelIndex row = m_proxy.mapFromSource(m_model.index(polygon, 0));
+    if (!row.isValid())
+        return; // filtered out
+    m_selecting = true;
+    m_ui->polygonTable->selectionModel()->setCurrentIndex(row, QItemSelectionModel::ClearAndSelect |
+                                                                   QItemSelectionModel::Rows);
+    m_ui->polygonTable->scrollTo(row);
+    m_selecting = false;
+}
+
+void PolygonsPanel::copyAsCsv()
+{
+    // The selected rows, or every row shown; exact values, in the order shown.
+    QList<int> rows;
+    for (const QModelIndex& index : m_ui->polygonTable->selectionModel()->selectedRows())
+        rows << index.row();
+    if (rows.isEmpty())
+        for (int r = 0; r < m_proxy.rowCount(); ++r)
+            rows << r;
+    std::sort(rows.begin(), rows.end());
+    QStringList lines;
+    QStringList header;
+    for (int c = 0; c < m_model.columnCount(); ++c)
+        header << m_model.headerData(c, Qt::Horizontal).toString();
+    lines << header.join(',');
+    for (int r : rows) {
+        QStringList cells;
+        for (int c = 0; c < m_model.columnCount(); ++c) {
+            const QVariant value = m_proxy.index(r, c).data(Qt::UserRole);
+            QString cell =
+                value.typeId() == QMetaType::Double
+                    ? QString::fromStdString(numberText(static_cast<float>(value.toDouble())))
+                    : value.toString();
+            if (cell.contains(',') || cell.contains('"'))
+                cell = '"' + cell.replace('"', "\"\"") + '"';
+            cells << cell;
+        }
+        lines << cells.join(',');
+    }
+    QGuiApplication::clipboard()->setText(lines.join('\n') + '\n');
+}
+
+} // namespace pipestep

@@ -1,0 +1,44 @@
+#pragma once
+
+#include "polygontablemodel.h"
+
+#include <QDockWidget>
+#include <QSortFilterProxyModel>
+
+namespace Ui {
+class PolygonsPanel;
+}
+
+namespace pipestep {
+
+class StepController;
+
+// The ledger: a row per polygon with its status and why, unit normal, cosines, reflectance,
+// colour and pixels. Sortable, filterable by status, copyable as CSV; selecting a row selects
+// the polygon everywhere.
+class PolygonsPanel : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit PolygonsPanel(StepController* controller, QWidget* parent = nullptr);
+    ~PolygonsPanel() override;
+
+    PolygonTableModel& model() { return m_model; }
+    QSortFilterProxyModel& proxy() { return m_proxy; }
+
+public slots:
+    void copyAsCsv();
+
+private:
+    void traceChanged();
+    void showSelected(int polygon);
+    void filter(int choice);
+    void updateCount();
+
+    Ui::PolygonsPanel* m_ui;
+    StepController* m_controller;
+    PolygonTableModel m_model;
+    QSortFilterProxyModel m_proxy;
+    bool m_selecting = false;
+};
+
+} // namespace pipestep

@@ -1,0 +1,138 @@
+#include "polygontablemodel.h"
+
+#include "colourimage.h"
+#include "numbertext.h"
+
+#include <QColor>
+
+namespace pipestep {
+
+namespace {
+QString rounded(float value)
+{
+    return QString::fromStdString(fixedText(value, 4));
+}
+} // namespace
+
+PolygonTableModel::PolygonTableModel(QObject* parent) : QAbstractTableModel(parent) {}
+
+void PolygonTableModel::setTrace(std::shared_ptr<const Trace> trace)
+{
+    beginResetModel();
+    m_trace = std::move(trace);
+    endResetModel();
+}
+
+int PolygonTableModel::lightColumns() const
+{
+    return m_trace ? std::max(1, m_trace->lightCount()) : 1;
+}
+
+int PolygonTableModel::rowCount(const QModelIndex& parent) const
+{
+    return parent.isValid() || !m_trace ? 0 : m_trace->polygonCount();
+}
+
+int PolygonTableModel::columnCount(const QModelIndex& parent) const
+{
+    return parent.isValid() ? 0 : keptColumn() + 1;
+}
+
+QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation, int role) const
+{
+    if (orientation != Qt::Horizontal)
+        return {};
+    if (role == Qt::ToolTipRole) {
+        if (section >= Nx && section <= Nz)
+            return tr("The unit normal n^ = n / |n|, n = (v2 - v1) x (v3 - v2)");
+        if (section >= FirstCosine && section < reflectanceColumn())
+            return tr("cos = n^ . d^ for this light; only visible polygons are shaded");
+        if (section >= reflectanceColumn() && section < colourColumn())
+            return tr("Reflectance 0-255, from the scene file");
+        if (section >= colourColumn() && section <= swatchColumn())
+            return tr("The Lambert colour, 0-1");
+        if (section == drawnColumn())
+            return tr("Pixels it wrote (the depth test passed)");
+        if (section == keptColumn())
+            return tr("Pixels it still owns in the final image");
+        return {};
+    }
+    if (role != Qt::DisplayRole)
+        return {};
+    switch (section) {
+    case Index:
+        return tr("#");
+    case Status:
+        return tr("status");
+    case Reason:
+        return tr("reason");
+    case Nx:
+        return tr("n^x");
+    case Ny:
+        return tr("n^y");
+    case Nz:
+        return tr("n^z");
+    default:
+        break;
+    }
+    if (section < reflectanceColumn())
+        return lightColumns() == 1 ? tr("cos") : tr("cos %1").arg(section - FirstCosine + 1);
+    const char* rest[] = {"R", "G", "B", "r", "g", "b", "colour", "drawn", "kept"};
+    return tr(rest[section - reflectanceColumn()]);
+}
+
+QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
+{
+    if (!m_trace || !index.isValid())
+        return {};
+    const int p = index.row(), column = index.column();
+    const PolygonRecord& record = m_trace->polygons[p];
+    const bool visible = record.status == PolygonStatus::Visible;
+    const bool degenerate = record.status == PolygonStatus::Degenerate;
+    const bool exact = role == Qt::UserRole;
+    if (role == Qt::DecorationRole && column == swatchColumn() && visible)
+        return QColor(toByte(record.colour.r), toByte(record.colour.g), toByte(record.colour.b));
+    if (role == Qt::TextAlignmentRole && column != Status && column != Reason)
+        return QVariant(Qt::AlignRight | Qt::AlignVCenter);
+    if (role == Qt::ToolTipRole && column == Reason)
+        return QString::fromStdString(m_trace->statusReason(p));
+    if (role != Qt::DisplayRole && !exact)
+        return {};
+
+    auto number = [&](float value) -> QVariant {
+        return exact ? QVariant(static_cast<double>(value)) : QVariant(rounded(value));
+    };
+    switch (column) {
+    case Index:
+        return p;
+    case Status:
+        return QString::fromStdString(statusName(record.status));
+    case Reason:
+        return QString::fromStdString(m_trace->statusReason(p));
+    case Nx:
+    case Ny:
+    case Nz:
+        return degenerate ? QVariant() : number(record.unitNormal[column - Nx]);
+    default:
+        break;
+    }
+    if (column < reflectanceColumn()) {
+        const int k = column - FirstCosine;
+        return visible && k < m_trace->lightCount() ? number(m_trace->cosine(p, k)) : QVariant();
+    }
+    if (column < colourColumn())
+        return static_cast<double>(
+            m_trace->scene->polygons[p].reflectance[column - reflectanceColumn()]);
+    if (column < swatchColumn())
+        return visible ? number(record.colour[column - colourColumn()]) : QVariant();
+    if (column == swatchColumn())
+        return visible ? QColor(toByte(record.colour.r), toByte(record.colour.g),
+                                toByte(record.colour.b))
+                             .name()
+                       : QVariant();
+    if (column == drawnColumn())
+        return record.pixelsDrawn;
+    return record.pixelsFinal;
+}
+
+} // namespace pipestep

@@ -1,0 +1,41 @@
+#pragma once
+
+#include "trace.h"
+
+#include <QAbstractTableModel>
+
+#include <memory>
+
+namespace pipestep {
+
+// The polygon ledger: a row per polygon in file order, everything stage 3 and 4a decided for
+// it and what it drew. The display rounds to 4 decimals; Qt::UserRole gives the exact value
+// (for sorting and for copying).
+class PolygonTableModel : public QAbstractTableModel {
+    Q_OBJECT
+public:
+    enum Column { Index, Status, Reason, Nx, Ny, Nz, FirstCosine };
+
+    explicit PolygonTableModel(QObject* parent = nullptr);
+
+    void setTrace(std::shared_ptr<const Trace> trace);
+
+    int rowCount(const QModelIndex& parent = {}) const override;
+    int columnCount(const QModelIndex& parent = {}) const override;
+    QVariant data(const QModelIndex& index, int role = Qt::DisplayRole) const override;
+    QVariant headerData(int section, Qt::Orientation orientation,
+                        int role = Qt::DisplayRole) const override;
+
+    // Where the columns after the cosines start.
+    int reflectanceColumn() const { return FirstCosine + lightColumns(); }
+    int colourColumn() const { return reflectanceColumn() + 3; }
+    int swatchColumn() const { return colourColumn() + 3; }
+    int drawnColumn() const { return swatchColumn() + 1; }
+    int keptColumn() const { return drawnColumn() + 1; }
+
+private:
+    int lightColumns() const;
+    std::shared_ptr<const Trace> m_trace;
+};
+
+} // namespace pipestep

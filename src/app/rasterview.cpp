@@ -1,0 +1,432 @@
+#include "rasterview.h"
+
+#include "colourimage.h"
+#include "depthheatmap.h"
+#include "numbertext.h"
+#include "stepcontroller.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <QWheelEvent>
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+
+namespace pipestep {
+
+namespace {
+
+constexpr int wireframeLimit = 20000; // polygons in view; beyond this the wireframe is a blur
+constexpr double gridZoom = 8.0;      // the pixel grid shows from 8 screen pixels a pixel
+
+QString vectorText(glm::vec3 v)
+{
+    return QStringLiteral("(%1, %2, %3)")
+        .arg(QString::fromStdString(fixedText(v.x, 2)), QString::fromStdString(fixedText(v.y, 2)),
+             QString::fromStdString(fixedText(v.z, 2)));
+}
+
+void arrow(QPainter& painter, QPointF from, QPointF to, double head)
+{
+    painter.drawLine(from, to);
+    const QPointF d = to - from;
+    const double length = std::hypot(d.x(), d.y());
+    if (length < 1e-6)
+        return;
+    const QPointF u = d / length, n(-u.y(), u.x());
+    QPainterPath tip;
+    tip.moveTo(to);
+    tip.lineTo(to - u * head + n * head * 0.5);
+    tip.lineTo(to - u * head - n * head * 0.5);
+    tip.closeSubpath();
+    painter.fillPath(tip, painter.pen().color());
+}
+
+} // namespace
+
+RasterView::RasterView(QWidget* parent) : QWidget(parent)
+{
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(160, 120);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+}
+
+void RasterView::setController(StepController* controller)
+{
+    m_controller = controller;
+    refresh();
+}
+
+void RasterView::setMode(Mode mode)
+{
+    m_mode = mode;
+    refresh();
+}
+
+void RasterView::setColormap(Colormap colormap)
+{
+    m_colormap = colormap;
+    refresh();
+}
+
+void RasterView::setPresentation(bool on)
+{
+    m_presentation = on;
+    update();
+}
+
+void RasterView::refresh()
+{
+    m_stale = true;
+    if (m_fitted)
+        fitToWidget();
+    update();
+}
+
+int RasterView::legendWidth() const
+{
+    // The full legend while it leaves the heatmap most of the width.
+    const int full = depthLegendWidth(fontMetrics(), false);
+    return width() >= 3 * full ? full : depthLegendWidth(fontMetrics(), true);
+}
+
+QSize RasterView::windowSize() const
+{
+    if (!m_controller || !m_controller->hasTrace())
+        return QSize(600, 600);
+    return QSize(m_controller->trace().width(), m_controller->trace().height());
+}
+
+QPointF RasterView::toWidget(QPointF windowPoint) const
+{
+    const QPointF middle(width() / 2.0, height() / 2.0);
+    return (windowPoint - m_centre) * m_zoom + middle;
+}
+
+QPoint RasterView::pixelAt(QPointF widgetPosition) const
+{
+    const QPointF middle(width() / 2.0, height() / 2.0);
+    const QPointF p = (widgetPosition - middle) / m_zoom + m_centre;
+    return QPoint(static_cast<int>(std::floor(p.x())), static_cast<int>(std::floor(p.y())));
+}
+
+void RasterView::setView(double zoom, QPointF centre, bool fitted)
+{
+    m_zoom = std::clamp(zoom, 0.02, 256.0);
+    m_centre = centre;
+    m_fitted = fitted;
+    if (m_fitted)
+        fitToWidget();
+    update();
+}
+
+void RasterView::fitToWidget()
+{
+    const QSize window = windowSize();
+    int room = width();
+    if (m_mode == Mode::Depth)
+        room -= legendWidth();
+    m_zoom = std::max(0.02, 0.96 * std::min(static_cast<double>(room) / window.width(),
+                                            static_cast<double>(height()) / window.height()));
+    // Centred in the room left of the legend.
+    m_centre =
+        QPointF(window.width() / 2.0 + (width() - room) / (2.0 * m_zoom), window.height() / 2.0);
+    m_fitted = true;
+    update();
+}
+
+void RasterView::zoomBy(double factor)
+{
+    m_zoom = std::clamp(m_zoom * factor, 0.02, 256.0);
+    m_fitted = false;
+    emit viewChanged(m_zoom, m_centre, m_fitted);
+    update();
+}
+
+void RasterView::resizeEvent(QResizeEvent*)
+{
+    if (m_fitted)
+        fitToWidget();
+}
+
+void RasterView::paintEvent(QPaintEvent*)
+{
+    QPainter painter(this);
+    painter.fillRect(rect(), m_presentation ? QColor(0, 0, 0) : QColor(48, 48, 48));
+    if (!m_controller || !m_controller->hasTrace()) {
+        painter.setPen(Qt::white);
+        painter.drawText(rect(), Qt::AlignCenter, tr("Open a scene: File > Open (Ctrl+O)"));
+        return;
+    }
+    if (m_mode == Mode::Scene)
+        paintWireframe(painter);
+    else
+        paintRaster(painter);
+    paintOverlays(painter);
+}
+
+void RasterView::paintRaster(QPainter& painter)
+{
+    const Trace& trace = m_controller->trace();
+    if (m_stale || m_image.isNull()) {
+        const FrameBuffer& buffers = m_controller->cursor().buffers();
+        m_image = m_mode == Mode::Image
+                      ? colourImage(trace, buffers)
+                      : depthHeatmap(buffers, depthRange(trace.finalBuffers), m_colormap);
+        m_stale = false;
+    }
+    // Only the part of the window in sight is scaled, pixel for pixel, never smoothed.
+    const QRectF all(0, 0, m_image.width(), m_image.height());
+    const QRectF seen = QRectF(QPointF(pixelAt(QPointF(0, 0))),
+                               QPointF(pixelAt(QPointF(width(), height())) + QPoint(1, 1)))
+                            .intersected(all);
+    if (!seen.isEmpty()) {
+        painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
+        painter.drawImage(QRectF(toWidget(seen.topLeft()), toWidget(seen.bottomRight())), m_image,
+                          seen);
+    }
+    if (m_zoom >= gridZoom && !seen.isEmpty()) {
+        painter.setPen(QPen(QColor(0, 0, 0, 70), 1));
+        for (int x = static_cast<int>(seen.left()); x <= seen.right(); ++x)
+            painter.drawLine(toWidget(QPointF(x, seen.top())), toWidget(QPointF(x, seen.bottom())));
+        for (int y = static_cast<int>(seen.top()); y <= seen.bottom(); ++y)
+            painter.drawLine(toWidget(QPointF(seen.left(), y)), toWidget(QPointF(seen.right(), y)));
+    }
+    if (m_mode == Mode::Depth) {
+        const int legend = legendWidth();
+        drawDepthLegend(painter, QRect(width() - legend, 0, legend, std::min(height(), 420)),
+                        depthRange(trace.finalBuffers), m_colormap);
+    }
+}
+
+void RasterView::paintWireframe(QPainter& painter)
+{
+    const Trace& trace = m_controller->trace();
+    const QSize window = windowSize();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    painter.fillRect(
+        QRectF(toWidget(QPointF(0, 0)), toWidget(QPointF(window.width(), window.height()))),
+        m_presentation ? QColor(20, 20, 20) : QColor(64, 64, 64));
+
+    // Which polygons are in sight, and whether there are few enough to draw.
+    const QRectF seen(QPointF(pixelAt(QPointF(0, 0))),
+                      QPointF(pixelAt(QPointF(width(), height()))));
+    std::vector<int> inView;
+    for (int p = 0; p < trace.polygonCount() && static_cast<int>(inView.size()) <= wireframeLimit;
+         ++p) {
+        const glm::vec3& v = trace.screenVertex(p, 0);
+        if (seen.adjusted(-64, -64, 64, 64).contains(QPointF(v.x, v.y)))
+            inView.push_back(p);
+    }
+    const bool culled = m_controller->index() >= static_cast<int64_t>(Stage::Cull);
+    if (static_cast<int>(inView.size()) <= wireframeLimit) {
+        for (int p : inView) {
+            const PolygonStatus status = trace.polygons[p].status;
+            QPen pen(QColor(200, 200, 200), lineWidth() * 0.8);
+            if (culled && status == PolygonStatus::Culled)
+                pen = QPen(QColor(90, 140, 200), lineWidth() * 0.8, Qt::DashLine);
+            else if (culled && status == PolygonStatus::Degenerate)
+                pen = QPen(QColor(240, 170, 60), lineWidth() * 1.5, Qt::DotLine);
+            else if (culled && status == PolygonStatus::Clipped)
+                pen = QPen(QColor(230, 90, 90), lineWidth(), Qt::DashDotLine);
+            painter.setPen(pen);
+            QPolygonF outline;
+            for (int k = 0; k < trace.polygonVertexCount(p); ++k) {
+                const glm::vec3& v = trace.screenVertex(p, k);
+                outline << toWidget(QPointF(v.x, v.y));
+            }
+            painter.drawPolygon(outline);
+        }
+    } else {
+        painter.setPen(Qt::white);
+        painter.drawText(
+            rect().adjusted(8, 8, -8, -8), Qt::AlignBottom | Qt::AlignLeft,
+            tr("Over %1 polygons in sight: zoom in to see the wireframe.").arg(wireframeLimit));
+    }
+
+    // The lights, as arrows from the middle of the window towards them.
+    const QPointF middle = toWidget(QPointF(window.width() / 2.0, window.height() / 2.0));
+    const double reach = 0.3 * std::min(window.width(), window.height()) * m_zoom;
+    for (int k = 0; k < trace.lightCount(); ++k) {
+        const glm::vec3 d = trace.viewLights[k].direction;
+        painter.setPen(QPen(QColor(255, 220, 60), lineWidth() * 2));
+        const QPointF tip = middle + QPointF(d.x, d.y) * reach;
+        arrow(painter, middle, tip, 10 * lineWidth());
+        painter.drawText(tip + QPointF(6, -6), tr("light %1 %2").arg(k + 1).arg(vectorText(d)));
+    }
+}
+
+void RasterView::paintOverlays(QPainter& painter)
+{
+    const Trace& trace = m_controller->trace();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const int selected = m_controller->selectedPolygon();
+    if (selected >= 0 && selected < trace.polygonCount()) {
+        // Its outline; in the scene view also the winding v1 -> v2 -> v3 and the normal.
+        const int count = trace.polygonVertexCount(selected);
+        QPolygonF outline;
+        glm::vec3 centroid(0.0f);
+        for (int k = 0; k < count; ++k) {
+            const glm::vec3& v = trace.screenVertex(selected, k);
+            outline << toWidget(QPointF(v.x, v.y));
+            centroid += v / static_cast<float>(count);
+        }
+        painter.setPen(QPen(QColor(255, 235, 0), lineWidth() * 2.5));
+        painter.drawPolygon(outline);
+        if (m_mode == Mode::Scene) {
+            painter.setPen(QPen(QColor(255, 235, 0), lineWidth() * 1.5));
+            const QPointF c = toWidget(QPointF(centroid.x, centroid.y));
+            for (int k = 0; k < count; ++k) {
+                const QPointF a = outline[k], b = outline[(k + 1) % count];
+                arrow(painter, a + (b - a) * 0.35, a + (b - a) * 0.65, 9 * lineWidth());
+                const QPointF out = a - c;
+                const double length = std::max(1.0, std::hypot(out.x(), out.y()));
+                painter.drawText(a + out / length * 14 - QPointF(4, -4), QString("v%1").arg(k + 1));
+            }
+            const glm::vec3 n = trace.polygons[selected].unitNormal;
+            painter.setPen(QPen(QColor(255, 120, 200), lineWidth() * 2));
+            const QPointF tip = c + QPointF(n.x, n.y) * 60.0 * (m_presentation ? 1.5 : 1.0);
+            arrow(painter, c, tip, 9 * lineWidth());
+            painter.drawText(tip + QPointF(6, 4), QStringLiteral("n^ %1").arg(vectorText(n)));
+        }
+    }
+
+    // The scanline being drawn.
+    const Step step = m_controller->step();
+    if (step.stage == Stage::ZBuffer && step.scanline >= 0) {
+        painter.setPen(QPen(QColor(255, 60, 200), lineWidth() * 1.5));
+        const double y = step.scanline + 0.5;
+        painter.drawLine(toWidget(QPointF(0, y)), toWidget(QPointF(trace.width(), y)));
+    }
+
+    // The selected pixel.
+    if (const auto pixel = m_controller->selectedPixel()) {
+        painter.setRenderHint(QPainter::Antialiasing, false);
+        painter.setPen(QPen(QColor(0, 255, 255), lineWidth() * 2));
+        const QPointF corner = toWidget(QPointF(*pixel));
+        const double side = std::max(6.0, m_zoom);
+        const QPointF middle = corner + QPointF(m_zoom, m_zoom) / 2.0;
+        painter.drawRect(QRectF(middle - QPointF(side, side) / 2.0, QSizeF(side, side)));
+    }
+}
+
+void RasterView::wheelEvent(QWheelEvent* event)
+{
+    // Zoom about the point under the pointer, so it stays put.
+    const QPointF before = (event->position() - QPointF(width() / 2.0, height() / 2.0)) / m_zoom;
+    const double factor = std::pow(1.0015, event->angleDelta().y());
+    const double zoom = std::clamp(m_zoom * factor, 0.02, 256.0);
+    const QPointF after = before * m_zoom / zoom;
+    m_centre += before - after;
+    m_zoom = zoom;
+    m_fitted = false;
+    emit viewChanged(m_zoom, m_centre, m_fitted);
+    update();
+}
+
+void RasterView::mousePressEvent(QMouseEvent* event)
+{
+    m_pressAt = event->position().toPoint();
+    m_pressCentre = m_centre;
+    m_dragging = false;
+}
+
+void RasterView::mouseMoveEvent(QMouseEvent* event)
+{
+    const QPoint pixel = pixelAt(event->position());
+    const QSize window = windowSize();
+    const bool inside = pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() < window.width() &&
+                        pixel.y() < window.height();
+    emit pixelHovered(inside ? pixel : QPoint(-1, -1));
+    if (!(event->buttons() & (Qt::LeftButton | Qt::MiddleButton | Qt::RightButton)))
+        return;
+    const QPoint moved = event->position().toPoint() - m_pressAt;
+    if (!m_dragging && moved.manhattanLength() < 4)
+        return;
+    m_dragging = true;
+    if (m_mode == Mode::Scene && (event->buttons() & Qt::LeftButton)) {
+        // Dragging the scene turns the view: right turns the front to the right.
+        const QPoint step = event->position().toPoint() - m_pressAt;
+        m_pressAt = event->position().toPoint();
+        emit rotateRequested(-0.5 * step.x(), 0.5 * step.y());
+        return;
+    }
+    m_centre = m_pressCentre - QPointF(moved) / m_zoom;
+    m_fitted = false;
+    emit viewChanged(m_zoom, m_centre, m_fitted);
+    update();
+}
+
+void RasterView::mouseReleaseEvent(QMouseEvent* event)
+{
+    if (!m_dragging && event->button() == Qt::LeftButton) {
+        const QPoint pixel = pixelAt(event->position());
+        const QSize window = windowSize();
+        if (pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() < window.width() &&
+            pixel.y() < window.height())
+            emit pixelClicked(pixel);
+    }
+    m_dragging = false;
+}
+
+void RasterView::keyPressEvent(QKeyEvent* event)
+{
+    const double step = 40.0 / m_zoom;
+    const bool turn = m_mode == Mode::Scene && !(event->modifiers() & Qt::ShiftModifier);
+    switch (event->key()) {
+    case Qt::Key_Plus:
+    case Qt::Key_Equal:
+        zoomBy(1.25);
+        return;
+    case Qt::Key_Minus:
+        zoomBy(0.8);
+        return;
+    case Qt::Key_0:
+        fitToWidget();
+        emit viewChanged(m_zoom, m_centre, m_fitted);
+        return;
+    case Qt::Key_Left:
+        if (turn)
+            emit rotateRequested(5, 0);
+        else
+            m_centre.rx() -= step;
+        break;
+    case Qt::Key_Right:
+        if (turn)
+            emit rotateRequested(-5, 0);
+        else
+            m_centre.rx() += step;
+        break;
+    case Qt::Key_Up:
+        if (turn)
+            emit rotateRequested(0, -5);
+        else
+            m_centre.ry() -= step;
+        break;
+    case Qt::Key_Down:
+        if (turn)
+            emit rotateRequested(0, 5);
+        else
+            m_centre.ry() += step;
+        break;
+    default:
+        QWidget::keyPressEvent(event);
+        return;
+    }
+    if (!turn) {
+        m_fitted = false;
+        emit viewChanged(m_zoom, m_centre, m_fitted);
+        update();
+    }
+}
+
+void RasterView::leaveEvent(QEvent*)
+{
+    emit pixelHovered(QPoint(-1, -1));
+}
+
+} // namespace pipestep

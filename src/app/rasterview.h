@@ -1,0 +1,84 @@
+#pragma once
+
+#include "colormap.h"
+
+#include <QImage>
+#include <QPoint>
+#include <QPointF>
+#include <QWidget>
+
+namespace pipestep {
+
+class StepController;
+
+// One view of the window the pipeline draws into, at the cursor's step: the transformed
+// polygons as wireframe (culled ones marked, the light, the selected polygon's winding and
+// normal), the colour image, or the depth heatmap with its legend. Zoom with the wheel or
+// +/-, pan by dragging or with the arrow keys, 0 fits; a click selects a pixel.
+class RasterView : public QWidget {
+    Q_OBJECT
+public:
+    enum class Mode { Scene, Image, Depth };
+
+    explicit RasterView(QWidget* parent = nullptr);
+
+    void setController(StepController* controller);
+    void setMode(Mode mode);
+    Mode mode() const { return m_mode; }
+    void setColormap(Colormap colormap);
+    void setPresentation(bool on);
+
+    QSize sizeHint() const override { return QSize(600, 600); }
+    double zoom() const { return m_zoom; }
+    QPointF centre() const { return m_centre; }
+    bool fitted() const { return m_fitted; }
+    // The window pixel under a widget position (may lie outside the window).
+    QPoint pixelAt(QPointF widgetPosition) const;
+    QPointF toWidget(QPointF windowPoint) const;
+
+public slots:
+    void setView(double zoom, QPointF centre, bool fitted);
+    void fitToWidget();
+    void zoomBy(double factor);
+    void refresh(); // the step or the run changed: draw again
+
+signals:
+    void viewChanged(double zoom, QPointF centre, bool fitted);
+    void pixelHovered(QPoint pixel); // (-1, -1) when the pointer leaves the window
+    void pixelClicked(QPoint pixel);
+    // Scene mode: a drag or an arrow key asks to turn the view by these angles.
+    void rotateRequested(double yawDegrees, double pitchDegrees);
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private:
+    void paintWireframe(class QPainter& painter);
+    void paintRaster(class QPainter& painter);
+    void paintOverlays(class QPainter& painter);
+    QSize windowSize() const;
+    int legendWidth() const;
+    double lineWidth() const { return m_presentation ? 2.5 : 1.0; }
+
+    StepController* m_controller = nullptr;
+    Mode m_mode = Mode::Image;
+    Colormap m_colormap = Colormap::Viridis;
+    bool m_presentation = false;
+    double m_zoom = 1.0;
+    QPointF m_centre;
+    bool m_fitted = true; // follows the widget's size until zoomed or panned
+    QImage m_image;       // Image or Depth at the cursor, rebuilt when stale
+    bool m_stale = true;
+    QPoint m_pressAt;
+    QPointF m_pressCentre;
+    bool m_dragging = false;
+};
+
+} // namespace pipestep

@@ -1,0 +1,98 @@
+#include "scenepanel.h"
+
+#include "pipeline.h"
+#include "stepcontroller.h"
+#include "ui_scenepanel.h"
+
+#include <QHeaderView>
+
+namespace pipestep {
+
+ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
+    : QDockWidget(tr("Scene"), parent), m_ui(new Ui::ScenePanel), m_controller(controller)
+{
+    setObjectName("scenePanel");
+    auto* contents = new QWidget(this);
+    m_ui->setupUi(contents);
+    setWidget(contents);
+    m_ui->lightTable->setModel(&m_lights);
+    m_ui->lightTable->verticalHeader()->hide();
+    m_ui->lightTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+
+    for (QDoubleSpinBox* spin :
+         {m_ui->pitchSpin, m_ui->yawSpin, m_ui->ambientRed, m_ui->ambientGreen, m_ui->ambientBlue})
+        connect(spin, &QDoubleSpinBox::valueChanged, this, &ScenePanel::apply);
+    for (QSpinBox* spin : {m_ui->widthSpin, m_ui->heightSpin})
+        connect(spin, &QSpinBox::valueChanged, this, &ScenePanel::apply);
+    connect(m_ui->fitCheck, &QCheckBox::toggled, this, &ScenePanel::apply);
+    connect(m_ui->shadingChoice, &QComboBox::currentIndexChanged, this, &ScenePanel::apply);
+    connect(&m_lights, &LightTableModel::lightsEdited, this, &ScenePanel::apply);
+    connect(m_ui->addLightButton, &QToolButton::clicked, this, [this] { m_lights.addLight(); });
+    connect(m_ui->removeLightButton, &QToolButton::clicked, this, [this] {
+        const QModelIndex current = m_ui->lightTable->currentIndex();
+        m_lights.removeLight(current.isValid() ? current.row() : m_lights.rowCount() - 1);
+    });
+    connect(m_ui->sceneLightsButton, &QToolButton::clicked, this, [this] {
+        if (!m_controller->hasTrace())
+            return;
+        Settings settings = m_controller->settings();
+        settings.lights.reset();
+        m_controller->setSettings(settings);
+    });
+    connect(controller, &StepController::traceChanged, this, &ScenePanel::traceChanged);
+    traceChanged();
+}
+
+ScenePanel::~ScenePanel()
+{
+    delete m_ui;
+}
+
+void ScenePanel::traceChanged()
+{
+    setEnabled(m_controller->hasTrace());
+    if (!m_controller->hasTrace())
+        return;
+    const Settings& s = m_controller->settings();
+    m_showing = true;
+    m_ui->pitchSpin->setValue(s.viewPitchDegrees);
+    m_ui->yawSpin->setValue(s.viewYawDegrees);
+    m_ui->widthSpin->setValue(s.width);
+    m_ui->heightSpin->setValue(s.height);
+    m_ui->fitCheck->setChecked(s.fit);
+    m_ui->shadingChoice->setCurrentIndex(static_cast<int>(s.shading));
+    m_ui->ambientRed->setValue(s.ambient.r);
+    m_ui->ambientGreen->setValue(s.ambient.g);
+    m_ui->ambientBlue->setValue(s.ambient.b);
+    m_lights.setLights(effectiveLights(m_controller->scene(), s));
+    m_ui->sceneLightsButton->setEnabled(s.lights.has_value());
+    m_showing = false;
+}
+
+void ScenePanel::apply()
+{
+    if (m_showing || !m_controller->hasTrace())
+        return;
+    Settings s = m_controller->settings();
+    s.viewPitchDegrees = static_cast<float>(m_ui->pitchSpin->value());
+    s.viewYawDegrees = static_cast<float>(m_ui->yawSpin->value());
+    s.width = m_ui->widthSpin->value();
+    s.height = m_ui->heightSpin->value();
+    s.fit = m_ui->fitCheck->isChecked();
+    s.shading = static_cast<Shading>(m_ui->shadingChoice->currentIndex());
+    s.ambient = glm::vec3(m_ui->ambientRed->value(), m_ui->ambientGreen->value(),
+                          m_ui->ambientBlue->value());
+    const std::vector<Light>& sceneLights = m_controller->scene().lights;
+    const std::vector<Light>& edited = m_lights.lights();
+    const bool same =
+        edited.size() == sceneLights.size() &&
+        std::equal(edited.begin(), edited.end(), sceneLights.begin(),
+                   [](const Light& a, const Light& b) {
+                       return a.direction == b.direction && a.intensity == b.intensity;
+                   });
+    if (!same || s.lights)
+        s.lights = edited;
+    m_controller->setSettings(s);
+}
+
+} // namespace pipestep

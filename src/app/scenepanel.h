@@ -1,0 +1,35 @@
+#pragma once
+
+#include "lighttablemodel.h"
+
+#include <QDockWidget>
+
+namespace Ui {
+class ScenePanel;
+}
+
+namespace pipestep {
+
+class StepController;
+
+// Everything around the scene a user can change: the view rotation, the window size, fit,
+// shading, ambient light and the lights. Each change re-runs the pipeline at the same step.
+class ScenePanel : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit ScenePanel(StepController* controller, QWidget* parent = nullptr);
+    ~ScenePanel() override;
+
+    LightTableModel& lights() { return m_lights; }
+
+private:
+    void traceChanged();
+    void apply(); // the controls -> the controller's settings
+
+    Ui::ScenePanel* m_ui;
+    StepController* m_controller;
+    LightTableModel m_lights;
+    bool m_showing = false; // the controls are being set from the trace
+};
+
+} // namespace pipestep

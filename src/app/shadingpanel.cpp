@@ -1,0 +1,120 @@
+#include "shadingpanel.h"
+
+#include "numbertext.h"
+#include "shadingbreakdown.h"
+#include "stepcontroller.h"
+#include "ui_shadingpanel.h"
+
+namespace pipestep {
+
+namespace {
+
+QString n4(float value)
+{
+    return QString::fromStdString(fixedText(value, 4));
+}
+
+QString vector4(glm::vec3 v)
+{
+    return QStringLiteral("(%1, %2, %3)").arg(n4(v.x), n4(v.y), n4(v.z));
+}
+
+} // namespace
+
+ShadingPanel::ShadingPanel(StepController* controller, QWidget* parent)
+    : QDockWidget(tr("Shading"), parent), m_ui(new Ui::ShadingPanel), m_controller(controller)
+{
+    setObjectName("shadingPanel");
+    auto* contents = new QWidget(this);
+    m_ui->setupUi(contents);
+    setWidget(contents);
+    connect(controller, &StepController::traceChanged, this, &ShadingPanel::refresh);
+    connect(controller, &StepController::polygonSelected, this, &ShadingPanel::refresh);
+    refresh();
+}
+
+ShadingPanel::~ShadingPanel()
+{
+    delete m_ui;
+}
+
+QString ShadingPanel::text() const
+{
+    return m_ui->shadingText->toPlainText();
+}
+
+void ShadingPanel::refresh()
+{
+    const int p = m_controller->selectedPolygon();
+    if (!m_controller->hasTrace() || p < 0) {
+        m_ui->shadingText->setHtml(
+            tr("<p>Step into a polygon, or select one in the Polygons panel, to see its shading "
+               "worked out.</p>"));
+        return;
+    }
+    const Trace& trace = m_controller->trace();
+    const PolygonRecord& record = trace.polygons[p];
+    QString html = tr("<h3>Polygon %1</h3><p>%2</p>")
+                       .arg(p)
+                       .arg(QString::fromStdString(trace.statusReason(p)).toHtmlEscaped());
+    if (record.status != PolygonStatus::Visible) {
+        html +=
+            tr("<p>Only visible polygons are shaded (stage 4a), so this one has no colour.</p>");
+        m_ui->shadingText->setHtml(html);
+        return;
+    }
+    const ShadingBreakdown b = shadingBreakdown(trace, p);
+    html += tr("<p>unit normal n^ = n / |n| = %1</p>").arg(vector4(record.unitNormal));
+    html +=
+        "<table cellspacing='0' cellpadding='3' border='1'><tr><th>light</th><th>d^ (after the "
+        "view rotation)</th><th>I (r, g, b)</th><th>cos = n^ . d^</th><th>max(0, cos)</th></tr>";
+    for (size_t k = 0; k < b.lights.size(); ++k) {
+        const LightTerm& t = b.lights[k];
+        html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5%6</td></tr>")
+                    .arg(k + 1)
+                    .arg(vector4(trace.viewLights[k].direction), vector4(t.intensity), n4(t.cosine),
+                         n4(t.lit), t.cosine < 0 ? tr(" (lit from behind)") : QString());
+    }
+    html += "</table>";
+    html += tr("<p><b>O<sub>c</sub> = min(1, (a<sub>c</sub> + &Sigma;<sub>k</sub> "
+               "I<sub>kc</sub> max(0, cos<sub>k</sub>)) &times; R<sub>c</sub>)</b>, "
+               "R<sub>c</sub> = reflectance / 255</p>");
+    html += "<table cellspacing='0' cellpadding='3' border='1'><tr><th></th><th>a</th>"
+            "<th>+ &Sigma; I max(0, cos)</th><th>= light</th><th>&times; R</th>"
+            "<th>= before the clamp</th><th>O = min(1, &middot;)</th></tr>";
+    const char* channels[] = {"red", "green", "blue"};
+    for (int c = 0; c < 3; ++c) {
+        QStringList terms;
+        for (const LightTerm& t : b.lights)
+            terms << QStringLiteral("%1 &times; %2").arg(n4(t.intensity[c]), n4(t.lit));
+        html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>+ %3</td><td>%4</td>"
+                               "<td>&times; %5/255 = %6</td><td>%7</td><td><b>%8</b>%9</td></tr>")
+                    .arg(tr(channels[c]), n4(b.ambient[c]),
+                         terms.isEmpty() ? QStringLiteral("0") : terms.join(" + "), n4(b.light[c]),
+                         QString::fromStdString(numberText(b.reflectance[c])), n4(b.fraction[c]),
+                         n4(b.unclamped[c]), n4(b.colour[c]),
+                         b.clamped[c] ? tr(" (clamped)") : QString());
+    }
+    html += "</table>";
+    if (trace.settings.shading != Shading::Flat) {
+        const Polygon& polygon = trace.scene->polygons[p];
+        html += trace.settings.shading == Shading::Gouraud
+                    ? tr("<p>Gouraud shading interpolates the colour at each vertex, worked out "
+                         "with the vertex normal:</p><ul>")
+                    : tr("<p>Phong shading interpolates the vertex normals and applies the "
+                         "formula at every pixel. The vertex normals:</p><ul>");
+        for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
+            const uint32_t vertex = trace.scene->vertexIndex(p, static_cast<int>(k));
+            html += QStringLiteral("<li>v%1: n^ = %2")
+                        .arg(k + 1)
+                        .arg(vector4(trace.vertexNormals[vertex]));
+            if (trace.settings.shading == Shading::Gouraud)
+                html += tr(", colour %1").arg(vector4(trace.cornerColours[polygon.firstIndex + k]));
+            html += "</li>";
+        }
+        html += "</ul>";
+    }
+    m_ui->shadingText->setHtml(html);
+}
+
+} // namespace pipestep

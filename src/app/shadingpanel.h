@@ -1,0 +1,30 @@
+#pragma once
+
+#include <QDockWidget>
+
+namespace Ui {
+class ShadingPanel;
+}
+
+namespace pipestep {
+
+class StepController;
+
+// The lecture's Lambert formula with the current polygon's numbers put in, term by term, for
+// each colour channel, the clamp included. Every number comes from the Trace.
+class ShadingPanel : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit ShadingPanel(StepController* controller, QWidget* parent = nullptr);
+    ~ShadingPanel() override;
+
+    QString text() const; // what it shows, as plain text
+
+private:
+    void refresh();
+
+    Ui::ShadingPanel* m_ui;
+    StepController* m_controller;
+};
+
+} // namespace pipestep

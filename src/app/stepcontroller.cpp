@@ -1,0 +1,215 @@
+#include "stepcontroller.h"
+
+#include <QTimer>
+#include <QtConcurrent/QtConcurrentRun>
+
+namespace pipestep {
+
+StepController::StepController(QObject* parent) : QObject(parent)
+{
+    m_progressTimer = new QTimer(this);
+    m_progressTimer->setInterval(50);
+    connect(m_progressTimer, &QTimer::timeout, this, &StepController::pollProgress);
+    connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const Trace>>::finished, this, [this] {
+        m_progressTimer->stop();
+        const bool cancelled = m_control->cancelled;
+        std::shared_ptr<const Trace> trace = cancelled ? nullptr : m_watcher.result();
+        emit runFinished(cancelled);
+        if (trace) {
+            adopt(trace);
+        } else if (!m_rerunWanted && m_cursor) {
+            // Cancelled: the settings go back to those of the run that is still shown.
+            m_scene = m_cursor->trace().scene;
+            m_settings = m_cursor->trace().settings;
+            emit traceChanged();
+        }
+        if (m_rerunWanted) {
+            m_rerunWanted = false;
+            startRun();
+        }
+    });
+}
+
+StepController::~StepController()
+{
+    if (m_control)
+        m_control->cancelled = true;
+    m_watcher.waitForFinished();
+}
+
+void StepController::setScene(std::shared_ptr<const Scene> scene, const Settings& settings)
+{
+    m_scene = std::move(scene);
+    m_settings = settings;
+    m_keep = Step{Stage::Input};
+    m_selectedPolygon = -1;
+    m_selectedPixel.reset();
+    startRun();
+}
+
+void StepController::setSettings(const Settings& settings)
+{
+    m_settings = settings;
+    if (m_cursor)
+        m_keep = m_cursor->step();
+    startRun();
+}
+
+void StepController::cancelRun()
+{
+    if (m_control)
+        m_control->cancelled = true;
+    m_rerunWanted = false;
+}
+
+void StepController::startRun()
+{
+    if (!m_scene)
+        return;
+    if (m_watcher.isRunning()) {
+        // The latest settings win: stop this run and start again when it has stopped.
+        m_control->cancelled = true;
+        m_rerunWanted = true;
+        return;
+    }
+    const double work =
+        static_cast<double>(m_scene->polygons.size()) * m_settings.width * m_settings.height;
+    if (work < m_backgroundWork) {
+        adopt(run(m_scene, m_settings));
+        return;
+    }
+    m_control = std::make_shared<RunControl>();
+    emit runStarted();
+    m_progressTimer->start();
+    m_watcher.setFuture(
+        QtConcurrent::run([scene = m_scene, settings = m_settings, control = m_control]() {
+            auto trace = std::make_shared<Trace>();
+            run(scene, settings, *trace, control.get());
+            return std::shared_ptr<const Trace>(trace);
+        }));
+}
+
+void StepController::pollProgress()
+{
+    if (m_control && m_scene)
+        emit runProgress(m_control->polygonsDone, static_cast<int>(m_scene->polygons.size()));
+}
+
+void StepController::adopt(std::shared_ptr<const Trace> trace)
+{
+    m_cursor.emplace(trace);
+    m_cursor->seek(Cursor::nearestIndex(*trace, m_keep));
+    if (m_selectedPolygon >= trace->polygonCount())
+        m_selectedPolygon = -1;
+    if (m_selectedPixel &&
+        (m_selectedPixel->x() >= trace->width() || m_selectedPixel->y() >= trace->height()))
+        m_selectedPixel.reset();
+    const Step now = m_cursor->step();
+    if (now.polygon >= 0)
+        m_selectedPolygon = now.polygon;
+    emit traceChanged();
+}
+
+void StepController::moved(int64_t before)
+{
+    if (m_cursor->index() == before)
+        return;
+    m_keep = m_cursor->step();
+    // The selection follows the cursor into each polygon it reaches.
+    if (m_keep.polygon >= 0 && m_keep.polygon != m_selectedPolygon) {
+        m_selectedPolygon = m_keep.polygon;
+        emit polygonSelected(m_selectedPolygon);
+    }
+    emit cursorChanged();
+}
+
+void StepController::stepForward()
+{
+    if (!m_cursor)
+        return;
+    const int64_t before = m_cursor->index();
+    m_cursor->stepForward(m_granularity);
+    moved(before);
+}
+
+void StepController::stepBack()
+{
+    if (!m_cursor)
+        return;
+    const int64_t before = m_cursor->index();
+    m_cursor->stepBack(m_granularity);
+    moved(before);
+}
+
+void StepController::runToEnd()
+{
+    if (m_cursor)
+        seek(m_cursor->stepCount() - 1);
+}
+
+void StepController::reset()
+{
+    seek(0);
+}
+
+void StepController::nextStage()
+{
+    if (!m_cursor)
+        return;
+    const int64_t before = m_cursor->index();
+    m_cursor->stepForward(Granularity::Stage);
+    moved(before);
+}
+
+void StepController::previousStage()
+{
+    if (!m_cursor)
+        return;
+    const int64_t before = m_cursor->index();
+    m_cursor->stepBack(Granularity::Stage);
+    moved(before);
+}
+
+void StepController::seek(qint64 index)
+{
+    if (!m_cursor)
+        return;
+    const int64_t before = m_cursor->index();
+    m_cursor->seek(index);
+    moved(before);
+}
+
+void StepController::goTo(const Step& step)
+{
+    if (!m_cursor)
+        return;
+    const int64_t index = Cursor::indexOf(m_cursor->trace(), step);
+    seek(index >= 0 ? index : Cursor::nearestIndex(m_cursor->trace(), step));
+}
+
+void StepController::setGranularity(Granularity granularity)
+{
+    if (granularity == m_granularity)
+        return;
+    m_granularity = granularity;
+    emit granularityChanged(granularity);
+}
+
+void StepController::selectPolygon(int polygon)
+{
+    if (!m_cursor || polygon == m_selectedPolygon || polygon >= m_cursor->trace().polygonCount())
+        return;
+    m_selectedPolygon = polygon;
+    emit polygonSelected(polygon);
+}
+
+void StepController::selectPixel(QPoint pixel)
+{
+    if (!m_cursor || pixel.x() < 0 || pixel.y() < 0 || pixel.x() >= m_cursor->trace().width() ||
+        pixel.y() >= m_cursor->trace().height())
+        return;
+    m_selectedPixel = pixel;
+    emit pixelSelected(pixel);
+}
+
+} // namespace pipestep

@@ -1,0 +1,95 @@
+#pragma once
+
+#include "cursor.h"
+#include "pipeline.h"
+#include "scene.h"
+#include "settings.h"
+
+#include <QFutureWatcher>
+#include <QObject>
+#include <QPoint>
+#include <QTimer>
+
+#include <memory>
+#include <optional>
+
+namespace pipestep {
+
+// Owns the scene, its settings, the Trace of their run and the one Cursor every panel follows.
+// Changing a setting re-runs the pipeline (on a worker thread when the scene is big) and keeps
+// the cursor at the same logical step.
+class StepController : public QObject {
+    Q_OBJECT
+public:
+    explicit StepController(QObject* parent = nullptr);
+    ~StepController() override;
+
+    bool hasTrace() const { return m_cursor.has_value(); }
+    const Trace& trace() const { return m_cursor->trace(); }
+    std::shared_ptr<const Trace> tracePointer() const
+    {
+        return m_cursor ? m_cursor->tracePointer() : nullptr;
+    }
+    const Scene& scene() const { return *m_scene; }
+    const Settings& settings() const { return m_settings; }
+    Cursor& cursor() { return *m_cursor; }
+    Step step() const { return m_cursor->step(); }
+    int64_t index() const { return m_cursor->index(); }
+    int64_t stepCount() const { return m_cursor->stepCount(); }
+    Granularity granularity() const { return m_granularity; }
+    int selectedPolygon() const { return m_selectedPolygon; }
+    std::optional<QPoint> selectedPixel() const { return m_selectedPixel; }
+    bool isRunning() const { return m_watcher.isRunning(); }
+
+    // Runs at or above this many polygons x pixels go to a worker thread.
+    void setBackgroundWork(double polygonPixels) { m_backgroundWork = polygonPixels; }
+
+public slots:
+    void setScene(std::shared_ptr<const Scene> scene, const Settings& settings);
+    void setSettings(const Settings& settings);
+    void cancelRun();
+
+    void stepForward();
+    void stepBack();
+    void runToEnd();
+    void reset();
+    void nextStage();
+    void previousStage();
+    void seek(qint64 index);
+    void goTo(const Step& step);
+    void setGranularity(Granularity granularity);
+    void selectPolygon(int polygon);
+    void selectPixel(QPoint pixel);
+
+signals:
+    void traceChanged();  // a new run: scene, settings or both changed
+    void cursorChanged(); // another step of the same run
+    void polygonSelected(int polygon);
+    void pixelSelected(QPoint pixel);
+    void granularityChanged(Granularity granularity);
+    void runStarted();
+    void runProgress(int polygonsDone, int polygonCount);
+    void runFinished(bool cancelled);
+
+private:
+    void startRun();
+    void adopt(std::shared_ptr<const Trace> trace);
+    void moved(int64_t before);
+    void pollProgress();
+
+    std::shared_ptr<const Scene> m_scene;
+    Settings m_settings;
+    std::optional<Cursor> m_cursor;
+    Granularity m_granularity = Granularity::Polygon;
+    int m_selectedPolygon = -1;
+    std::optional<QPoint> m_selectedPixel;
+    Step m_keep; // the step to come back to after a re-run
+
+    double m_backgroundWork = 2e9;
+    QFutureWatcher<std::shared_ptr<const Trace>> m_watcher;
+    std::shared_ptr<RunControl> m_control;
+    bool m_rerunWanted = false;
+    QTimer* m_progressTimer = nullptr;
+};
+
+} // namespace pipestep

@@ -1,0 +1,161 @@
+#include "viewportpanel.h"
+
+#include "numbertext.h"
+#include "rasterview.h"
+#include "stepcontroller.h"
+#include "ui_viewportpanel.h"
+
+namespace pipestep {
+
+ViewportPanel::ViewportPanel(StepController* controller, QWidget* parent)
+    : QDockWidget(tr("Viewport"), parent), m_ui(new Ui::ViewportPanel), m_controller(controller)
+{
+    setObjectName("viewportPanel");
+    auto* contents = new QWidget(this);
+    m_ui->setupUi(contents);
+    setWidget(contents);
+
+    m_ui->imageView->setMode(RasterView::Mode::Image);
+    m_ui->depthView->setMode(RasterView::Mode::Depth);
+    m_ui->sceneView->setMode(RasterView::Mode::Scene);
+    for (RasterView* view : views()) {
+        view->setController(controller);
+        connect(view, &RasterView::viewChanged, this,
+                [this, view](double zoom, QPointF centre, bool fitted) {
+                    syncView(view, zoom, centre, fitted);
+                });
+        connect(view, &RasterView::pixelHovered, this, &ViewportPanel::showReadout);
+        connect(view, &RasterView::pixelClicked, controller, &StepController::selectPixel);
+        connect(view, &RasterView::rotateRequested, this, &ViewportPanel::rotate);
+    }
+    connect(m_ui->viewChoice, &QComboBox::currentIndexChanged, this, &ViewportPanel::showViews);
+    connect(m_ui->colormapChoice, &QComboBox::currentIndexChanged, this, [this] {
+        m_ui->depthView->setColormap(colormap());
+        emit colormapChanged(colormap());
+    });
+    connect(m_ui->fitButton, &QToolButton::clicked, this, [this] {
+        for (RasterView* view : views())
+            view->fitToWidget();
+    });
+    connect(m_ui->actualSizeButton, &QToolButton::clicked, this, [this] {
+        const QPointF centre = m_ui->imageView->centre();
+        for (RasterView* view : views())
+            view->setView(1.0, centre, false);
+    });
+
+    connect(controller, &StepController::traceChanged, this, &ViewportPanel::refresh);
+    connect(controller, &StepController::cursorChanged, this, &ViewportPanel::refresh);
+    connect(controller, &StepController::polygonSelected, this, &ViewportPanel::refresh);
+    connect(controller, &StepController::pixelSelected, this, &ViewportPanel::refresh);
+    showViews(0);
+}
+
+ViewportPanel::~ViewportPanel()
+{
+    delete m_ui;
+}
+
+QList<RasterView*> ViewportPanel::views() const
+{
+    return {m_ui->imageView, m_ui->depthView, m_ui->sceneView};
+}
+
+Colormap ViewportPanel::colormap() const
+{
+    return static_cast<Colormap>(m_ui->colormapChoice->currentIndex());
+}
+
+void ViewportPanel::setColormap(Colormap colormap)
+{
+    m_ui->colormapChoice->setCurrentIndex(static_cast<int>(colormap));
+}
+
+int ViewportPanel::viewChoice() const
+{
+    return m_ui->viewChoice->currentIndex();
+}
+
+void ViewportPanel::setViewChoice(int choice)
+{
+    m_ui->viewChoice->setCurrentIndex(choice);
+}
+
+void ViewportPanel::setPresentation(bool on)
+{
+    for (RasterView* view : views())
+        view->setPresentation(on);
+}
+
+void ViewportPanel::showViews(int choice)
+{
+    // 0-2: one view; 3: all three side by side.
+    const QList<RasterView*> all = views();
+    for (int i = 0; i < all.size(); ++i)
+        all[i]->setVisible(choice == 3 || choice == i);
+    refresh();
+    emit viewChoiceChanged(choice);
+}
+
+void ViewportPanel::syncView(RasterView* from, double zoom, QPointF centre, bool fitted)
+{
+    for (RasterView* view : views())
+        if (view != from)
+            view->setView(zoom, centre, fitted);
+}
+
+void ViewportPanel::refresh()
+{
+    for (RasterView* view : views())
+        if (view->isVisible())
+            view->refresh();
+        else
+            view->setController(m_controller); // marks it stale for when it is shown
+    showReadout(m_hovered);
+}
+
+void ViewportPanel::rotate(double yawDegrees, double pitchDegrees)
+{
+    if (!m_controller->hasTrace())
+        return;
+    Settings settings = m_controller->settings();
+    settings.viewYawDegrees = std::remainder(settings.viewYawDegrees + yawDegrees, 360.0f);
+    settings.viewPitchDegrees =
+        std::clamp(settings.viewPitchDegrees + static_cast<float>(pitchDegrees), -90.0f, 90.0f);
+    m_controller->setSettings(settings);
+}
+
+void ViewportPanel::showReadout(QPoint pixel)
+{
+    m_hovered = pixel;
+    if (!m_controller->hasTrace() || pixel.x() < 0) {
+        m_ui->readout->setText(tr("Point at a pixel to read it; click it for its history."));
+        return;
+    }
+    const Trace& trace = m_controller->trace();
+    const FrameBuffer& buffers = m_controller->cursor().buffers();
+    const size_t i = static_cast<size_t>(pixel.y()) * trace.width() + pixel.x();
+    const int owner = buffers.owner[i];
+    const glm::vec3 c = trace.pixelColour(buffers, i);
+    QString text = tr("pixel (%1, %2)").arg(pixel.x()).arg(pixel.y());
+    if (owner < 0) {
+        text += tr("   empty: depth +inf, background (%1, %2, %3)")
+                    .arg(QString::fromStdString(fixedText(c.r, 3)),
+                         QString::fromStdString(fixedText(c.g, 3)),
+                         QString::fromStdString(fixedText(c.b, 3)));
+    } else {
+        text += tr("   depth %1   colour (%2, %3, %4)   polygon %5")
+                    .arg(QString::fromStdString(numberText(buffers.depth[i])),
+                         QString::fromStdString(fixedText(c.r, 3)),
+                         QString::fromStdString(fixedText(c.g, 3)),
+                         QString::fromStdString(fixedText(c.b, 3)))
+                    .arg(owner);
+    }
+    m_ui->readout->setText(text);
+}
+
+QImage ViewportPanel::snapshot()
+{
+    return m_ui->views->grab().toImage();
+}
+
+} // namespace pipestep

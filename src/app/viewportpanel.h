@@ -1,0 +1,51 @@
+#pragma once
+
+#include "colormap.h"
+
+#include <QDockWidget>
+#include <QImage>
+#include <QPoint>
+
+namespace Ui {
+class ViewportPanel;
+}
+
+namespace pipestep {
+
+class RasterView;
+class StepController;
+
+// The window the pipeline draws into, at the current step: the image, the depth heatmap and
+// the transformed polygons, one at a time or side by side, zoomed and panned together, with
+// a readout of the pixel under the pointer.
+class ViewportPanel : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit ViewportPanel(StepController* controller, QWidget* parent = nullptr);
+    ~ViewportPanel() override;
+
+    Colormap colormap() const;
+    void setColormap(Colormap colormap);
+    int viewChoice() const;
+    void setViewChoice(int choice);
+    void setPresentation(bool on);
+    QImage snapshot(); // the views as shown
+    QList<RasterView*> views() const;
+
+signals:
+    void colormapChanged(Colormap colormap);
+    void viewChoiceChanged(int choice);
+
+private:
+    void showViews(int choice);
+    void syncView(RasterView* from, double zoom, QPointF centre, bool fitted);
+    void showReadout(QPoint pixel);
+    void rotate(double yawDegrees, double pitchDegrees);
+    void refresh();
+
+    Ui::ViewportPanel* m_ui;
+    StepController* m_controller;
+    QPoint m_hovered{-1, -1};
+};
+
+} // namespace pipestep
