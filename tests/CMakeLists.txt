@@ -25,4 +25,8 @@ pipestep_test(cli)
 target_compile_definitions(tst_cli PRIVATE PIPESTEP_CLI="$<TARGET_FILE:pipestep-cli>")
 add_dependencies(tst_cli pipestep-cli)
 target_link_libraries(tst_cli PRIVATE Qt6::Gui)
+
+pipestep_test(tablemodels LIBS pipestep_app)
+
+pipestep_test(mainwindow LIBS pipestep_app)
 add_subdirectory(bench)

@@ -46,9 +46,9 @@ int LightTableModel::columnCount(const QModelIndex& parent) const
 
 QVariant LightTableModel::headerData(int section, Qt::Orientation orientation, int role) const
 {
-    if (orientation != Qt::Horizontal)
-        return {};
-    static const char* names[] = {"#", "x", "y", "z", "I red", "I green", "I blue"};
+    if (orientation == Qt::Vertical)
+        return role == Qt::DisplayRole ? QVariant(tr("light %1").arg(section + 1)) : QVariant();
+    static const char* names[] = {"x", "y", "z", "I red", "I green", "I blue"};
     if (role == Qt::DisplayRole)
         return tr(names[section]);
     if (role == Qt::ToolTipRole)
@@ -61,10 +61,7 @@ Qt::ItemFlags LightTableModel::flags(const QModelIndex& index) const
 {
     if (!index.isValid())
         return Qt::NoItemFlags;
-    Qt::ItemFlags f = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
-    if (index.column() != Order)
-        f |= Qt::ItemIsEditable;
-    return f;
+    return Qt::ItemIsEnabled | Qt::ItemIsSelectable | Qt::ItemIsEditable;
 }
 
 QVariant LightTableModel::data(const QModelIndex& index, int role) const
@@ -76,21 +73,18 @@ QVariant LightTableModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole && role != Qt::EditRole)
         return {};
     const Light& light = m_lights[index.row()];
-    if (index.column() == Order)
-        return index.row() + 1;
     const float value = index.column() <= Z ? light.direction[index.column() - X]
                                             : light.intensity[index.column() - Red];
-    if (role == Qt::EditRole)
-        return static_cast<double>(value);
+    // Edited as text, so the editor takes any number with all its digits.
     return QString::fromStdString(numberText(value));
 }
 
 bool LightTableModel::setData(const QModelIndex& index, const QVariant& value, int role)
 {
-    if (!index.isValid() || role != Qt::EditRole || index.column() == Order)
+    if (!index.isValid() || role != Qt::EditRole)
         return false;
     bool ok = false;
-    const double number = value.toDouble(&ok);
+    const double number = value.toString().trimmed().toDouble(&ok);
     if (!ok || !std::isfinite(number) || std::abs(number) > 1e6)
         return false;
     Light light = m_lights[index.row()];

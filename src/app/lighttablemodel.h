@@ -13,7 +13,7 @@ namespace pipestep {
 class LightTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { Order, X, Y, Z, Red, Green, Blue, ColumnCount };
+    enum Column { X, Y, Z, Red, Green, Blue, ColumnCount }; // rows numbered in the vertical header
 
     explicit LightTableModel(QObject* parent = nullptr);
 

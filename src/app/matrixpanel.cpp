@@ -41,7 +41,6 @@ MatrixPanel::MatrixPanel(StepController* controller, QWidget* parent)
     m_ui->setupUi(contents);
     setWidget(contents);
     m_ui->operationTable->setModel(&m_model);
-    m_ui->operationTable->verticalHeader()->hide();
     m_ui->operationTable->horizontalHeader()->setStretchLastSection(true);
 
     auto* add = new QMenu(this);

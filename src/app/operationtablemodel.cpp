@@ -71,9 +71,11 @@ int OperationTableModel::columnCount(const QModelIndex& parent) const
 
 QVariant OperationTableModel::headerData(int section, Qt::Orientation orientation, int role) const
 {
-    if (orientation != Qt::Horizontal || role != Qt::DisplayRole)
+    if (role != Qt::DisplayRole)
         return {};
-    static const char* names[] = {"#", "operation", "x", "y", "z", "degrees"};
+    if (orientation == Qt::Vertical)
+        return section + 1; // Op 1 applies first
+    static const char* names[] = {"operation", "x", "y", "z", "degrees"};
     return tr(names[section]);
 }
 
@@ -102,15 +104,12 @@ QVariant OperationTableModel::data(const QModelIndex& index, int role) const
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role != Qt::DisplayRole && role != Qt::EditRole)
         return {};
-    if (index.column() == Order)
-        return index.row() + 1;
     if (index.column() == Kind)
         return QString::fromStdString(operationName(op.kind));
     if (!editable(index))
         return {};
     const float value = index.column() == Degrees ? op.degrees : op.amount[index.column() - X];
-    if (role == Qt::EditRole)
-        return static_cast<double>(value);
+    // Edited as text, so the editor takes any number with all its digits.
     return QString::fromStdString(numberText(value));
 }
 
@@ -119,7 +118,7 @@ bool OperationTableModel::setData(const QModelIndex& index, const QVariant& valu
     if (!index.isValid() || role != Qt::EditRole || !editable(index))
         return false;
     bool ok = false;
-    const double number = value.toDouble(&ok);
+    const double number = value.toString().trimmed().toDouble(&ok);
     if (!ok || !std::isfinite(number) || std::abs(number) > 1e9)
         return false;
     Operation& op = m_operations[index.row()];

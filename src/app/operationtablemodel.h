@@ -13,7 +13,7 @@ namespace pipestep {
 class OperationTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { Order, Kind, X, Y, Z, Degrees, ColumnCount };
+    enum Column { Kind, X, Y, Z, Degrees, ColumnCount }; // rows numbered in the vertical header
 
     explicit OperationTableModel(QObject* parent = nullptr);
 

@@ -61,16 +61,18 @@ void PipelineModel::setTrace(std::shared_ptr<const Trace> trace)
 
 void PipelineModel::fetchUpTo(int slot)
 {
-    if (!m_trace || slot < m_fetched)
+    if (!m_trace || slot < m_fetched || m_fetching)
         return;
     const int last = std::min<int>(static_cast<int>(m_trace->visiblePolygons.size()),
                                    std::max(slot + 1, m_fetched + fetchBatch)) -
                      1;
     if (last < m_fetched)
         return;
+    m_fetching = true;
     beginInsertRows(index(PolygonsRow, 0), m_fetched, last);
     m_fetched = last + 1;
     endInsertRows();
+    m_fetching = false;
 }
 
 QModelIndex PipelineModel::indexOf(const Step& step)
@@ -164,15 +166,24 @@ bool PipelineModel::hasChildren(const QModelIndex& parent) const
 
 bool PipelineModel::canFetchMore(const QModelIndex& parent) const
 {
-    return m_trace && parent.isValid() && parent.internalId() == stageId &&
+    return m_trace && !m_fetching && parent.isValid() && parent.internalId() == stageId &&
            parent.row() == PolygonsRow &&
            m_fetched < static_cast<int>(m_trace->visiblePolygons.size());
 }
 
 void PipelineModel::fetchMore(const QModelIndex& parent)
 {
-    if (canFetchMore(parent))
-        fetchUpTo(m_fetched);
+    // Later, not now: views ask for more while they are busy with a change of the model.
+    if (!canFetchMore(parent) || m_fetchQueued)
+        return;
+    m_fetchQueued = true;
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+            m_fetchQueued = false;
+            fetchUpTo(m_fetched);
+        },
+        Qt::QueuedConnection);
 }
 
 QVariant PipelineModel::headerData(int section, Qt::Orientation orientation, int role) const

@@ -43,6 +43,8 @@ private:
 
     std::shared_ptr<const Trace> m_trace;
     int m_fetched = 0; // polygon rows made so far
+    bool m_fetching = false;
+    bool m_fetchQueued = false;
     Step m_current;
     size_t m_pixelsDrawn = 0;
     int m_polygonsSeen = 0;

@@ -16,7 +16,6 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
     m_ui->setupUi(contents);
     setWidget(contents);
     m_ui->lightTable->setModel(&m_lights);
-    m_ui->lightTable->verticalHeader()->hide();
     m_ui->lightTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
 
     for (QDoubleSpinBox* spin :

@@ -1,0 +1,469 @@
+// The debugger window driven as a user drives it: real widgets, keys, clicks and dialogs.
+#include "edgelistpanel.h"
+#include "mainwindow.h"
+#include "matrixpanel.h"
+#include "numbertext.h"
+#include "pipelinepanel.h"
+#include "pixelpanel.h"
+#include "polygonspanel.h"
+#include "rasterview.h"
+#include "scenepanel.h"
+#include "shadingbreakdown.h"
+#include "shadingpanel.h"
+#include "viewportpanel.h"
+
+#include <QApplication>
+#include <QClipboard>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QLabel>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QStandardPaths>
+#include <QTableView>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTextBrowser>
+#include <QTreeView>
+
+using namespace pipestep;
+
+namespace {
+
+QString courseScene()
+{
+    const QString monkey = QStringLiteral(PIPESTEP_SHARED_SCENES "/comp261-a-monkey.txt");
+    return QFileInfo::exists(monkey)
+               ? monkey
+               : QStringLiteral(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer/blocks.txt");
+}
+
+QString n4(float v)
+{
+    return QString::fromStdString(fixedText(v, 4));
+}
+
+} // namespace
+
+class TestMainWindow : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void opensACourseScene();
+    void stepsWithTheKeys();
+    void pipelinePanelShowsTheTrace();
+    void polygonsPanelShowsTheTrace();
+    void selectingARowSelectsThePolygonEverywhere();
+    void shadingPanelShowsTheTrace();
+    void edgeListPanelFollowsTheScanline();
+    void editingAnOperationChangesTheCombinedMatrix();
+    void clickingAPixelShowsItsHistory();
+    void exportFromTheGui();
+    void exportThroughTheDialog();
+    void badFileKeepsTheOldScene();
+    void changingASettingKeepsTheStep();
+    void timelineScrubs();
+    void bigRunsGoToAWorkerAndCanBeCancelled();
+    void presentationModeScalesTheFonts();
+    void recentFilesAreRemembered();
+
+private:
+    QTemporaryDir m_settings;
+    MainWindow* m_window = nullptr;
+};
+
+void TestMainWindow::initTestCase()
+{
+    // Settings of this test only, nowhere near a user's.
+    QSettings::setDefaultFormat(QSettings::IniFormat);
+    QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_settings.path());
+    QApplication::setOrganizationName("PipeStepTest");
+    QApplication::setApplicationName("PipeStepTest");
+}
+
+void TestMainWindow::init()
+{
+    QSettings().clear();
+    m_window = new MainWindow;
+    m_window->resize(1400, 900);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window));
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window));
+    QVERIFY(m_window->openScene(courseScene()));
+}
+
+void TestMainWindow::cleanup()
+{
+    delete m_window;
+    m_window = nullptr;
+}
+
+void TestMainWindow::opensACourseScene()
+{
+    StepController& c = m_window->controller();
+    QVERIFY(c.hasTrace());
+    QVERIFY(c.scene().polygons.size() >= 24);
+    QCOMPARE(c.index(), int64_t(0));
+    QVERIFY(m_window->windowTitle().startsWith(QFileInfo(courseScene()).fileName()));
+    auto* label = m_window->findChild<QLabel*>("stepLabel");
+    QVERIFY(label->text().startsWith("step 1 of "));
+}
+
+void TestMainWindow::stepsWithTheKeys()
+{
+    StepController& c = m_window->controller();
+    QCOMPARE(c.granularity(), Granularity::Polygon);
+    QTest::keyClick(m_window, Qt::Key_F10); // Transform
+    QCOMPARE(c.step().stage, Stage::Transform);
+    QTest::keyClick(m_window, Qt::Key_F10);
+    QTest::keyClick(m_window, Qt::Key_F10); // Cull
+    QCOMPARE(c.step().stage, Stage::Cull);
+    QTest::keyClick(m_window, Qt::Key_F10); // the first visible polygon, drawn whole
+    const int first = c.trace().visiblePolygons[0];
+    QCOMPARE(c.step(),
+             (Step{Stage::ZBuffer, first,
+                   c.trace().polygons[first].firstRow + c.trace().polygons[first].rowCount - 1}));
+    QCOMPARE(c.selectedPolygon(), first);
+    QTest::keyClick(m_window, Qt::Key_F10, Qt::ShiftModifier); // back to Cull
+    QCOMPARE(c.step().stage, Stage::Cull);
+    QTest::keyClick(m_window, Qt::Key_Right, Qt::ControlModifier); // next stage: Shade
+    QCOMPARE(c.step(), (Step{Stage::Shade, first}));
+    QTest::keyClick(m_window, Qt::Key_3, Qt::ControlModifier); // by scanline
+    QCOMPARE(c.granularity(), Granularity::Scanline);
+    QTest::keyClick(m_window, Qt::Key_F10);
+    QCOMPARE(c.step().stage, Stage::EdgeList);
+    QTest::keyClick(m_window, Qt::Key_F10);
+    QCOMPARE(c.step(), (Step{Stage::ZBuffer, first, c.trace().polygons[first].firstRow}));
+    QTest::keyClick(m_window, Qt::Key_Left, Qt::ControlModifier); // previous stage
+    QCOMPARE(c.step().stage, Stage::EdgeList);
+    QTest::keyClick(m_window, Qt::Key_F5);
+    QCOMPARE(c.step().stage, Stage::Image);
+    QTest::keyClick(m_window, Qt::Key_Home);
+    QCOMPARE(c.index(), int64_t(0));
+}
+
+void TestMainWindow::pipelinePanelShowsTheTrace()
+{
+    StepController& c = m_window->controller();
+    const Trace& t = c.trace();
+    PipelineModel& model = m_window->pipelinePanel()->model();
+    const QString cull = model.index(PipelineModel::CullRow, 1).data().toString();
+    QCOMPARE(cull, QString("%1 polygons: %2 culled, %3 degenerate, %4 clipped, %5 visible")
+                       .arg(t.polygonCount())
+                       .arg(t.statusCount(PolygonStatus::Culled))
+                       .arg(t.statusCount(PolygonStatus::Degenerate))
+                       .arg(t.statusCount(PolygonStatus::Clipped))
+                       .arg(t.statusCount(PolygonStatus::Visible)));
+    // Clicking a stage takes the cursor there; the stage is then marked.
+    auto* tree = m_window->pipelinePanel()->findChild<QTreeView*>("stageTree");
+    const QModelIndex fit = model.index(PipelineModel::FitRow, 0);
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualRect(fit).center());
+    QCOMPARE(c.step().stage, Stage::Fit);
+    QVERIFY(fit.data(Qt::FontRole).value<QFont>().bold());
+    // And a polygon under stage 4.
+    const QModelIndex polygons = model.index(PipelineModel::PolygonsRow, 0);
+    QTRY_VERIFY(model.rowCount(polygons) > 1);
+    const QModelIndex second = model.index(1, 0, polygons);
+    tree->scrollTo(second);
+    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualRect(second).center());
+    QCOMPARE(c.step(), (Step{Stage::Shade, t.visiblePolygons[1]}));
+}
+
+void TestMainWindow::polygonsPanelShowsTheTrace()
+{
+    const Trace& t = m_window->controller().trace();
+    auto* table = m_window->polygonsPanel()->findChild<QTableView*>("polygonTable");
+    QAbstractItemModel* shown = table->model();
+    QCOMPARE(shown->rowCount(), t.polygonCount());
+    const int p = t.visiblePolygons[0];
+    const int row = m_window->polygonsPanel()
+                        ->proxy()
+                        .mapFromSource(m_window->polygonsPanel()->model().index(p, 0))
+                        .row();
+    const PolygonTableModel& model = m_window->polygonsPanel()->model();
+    QCOMPARE(shown->index(row, PolygonTableModel::Status).data().toString(), QString("visible"));
+    QCOMPARE(shown->index(row, PolygonTableModel::Nx).data().toString(),
+             n4(t.polygons[p].unitNormal.x));
+    QCOMPARE(shown->index(row, PolygonTableModel::FirstCosine).data().toString(),
+             n4(t.cosine(p, 0)));
+    QCOMPARE(shown->index(row, model.colourColumn() + 2).data().toString(),
+             n4(t.polygons[p].colour.b));
+    QCOMPARE(shown->index(row, model.keptColumn()).data().toUInt(), t.polygons[p].pixelsFinal);
+    // Filter to the culled ones.
+    auto* filter = m_window->polygonsPanel()->findChild<QComboBox*>("statusFilter");
+    filter->setCurrentIndex(2);
+    QCOMPARE(shown->rowCount(), t.statusCount(PolygonStatus::Culled));
+    for (int r = 0; r < shown->rowCount(); ++r)
+        QCOMPARE(shown->index(r, PolygonTableModel::Status).data().toString(), QString("culled"));
+    // Copy as CSV: a header and one line per row shown.
+    auto* copy = m_window->polygonsPanel()->findChild<QPushButton*>("copyButton");
+    table->clearSelection();
+    QTest::mouseClick(copy, Qt::LeftButton);
+    const QStringList lines = QApplication::clipboard()->text().trimmed().split('\n');
+    QCOMPARE(lines.size(), 1 + t.statusCount(PolygonStatus::Culled));
+    QVERIFY(lines[0].startsWith("#,status,reason,n^x"));
+    QVERIFY2(lines[1].contains(",culled,culled: n.z = "), qPrintable(lines[1]));
+}
+
+void TestMainWindow::selectingARowSelectsThePolygonEverywhere()
+{
+    StepController& c = m_window->controller();
+    const int p = c.trace().visiblePolygons[2];
+    auto* table = m_window->polygonsPanel()->findChild<QTableView*>("polygonTable");
+    const QModelIndex row = m_window->polygonsPanel()->proxy().mapFromSource(
+        m_window->polygonsPanel()->model().index(p, 0));
+    table->scrollTo(row);
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, table->visualRect(row).center());
+    QCOMPARE(c.selectedPolygon(), p);
+    QVERIFY(m_window->shadingPanel()->text().contains(QString("Polygon %1").arg(p)));
+    QVERIFY(m_window->edgeListPanel()->heading().startsWith(QString("Polygon %1:").arg(p)));
+}
+
+void TestMainWindow::shadingPanelShowsTheTrace()
+{
+    StepController& c = m_window->controller();
+    const int p = c.trace().visiblePolygons[0];
+    c.goTo({Stage::Shade, p});
+    const QString text = m_window->shadingPanel()->text();
+    const ShadingBreakdown b = shadingBreakdown(c.trace(), p);
+    const PolygonRecord& r = c.trace().polygons[p];
+    QVERIFY(text.contains(QString("Polygon %1").arg(p)));
+    QVERIFY(text.contains(n4(r.unitNormal.x)));
+    QVERIFY(text.contains(n4(c.trace().cosine(p, 0))));
+    for (int ch = 0; ch < 3; ++ch) {
+        QVERIFY2(text.contains(n4(r.colour[ch])), qPrintable(text));
+        QVERIFY(text.contains(n4(b.unclamped[ch])));
+    }
+    QCOMPARE(text.contains("(clamped)"), b.clamped[0] || b.clamped[1] || b.clamped[2]);
+    // A culled polygon is not shaded.
+    for (int q = 0; q < c.trace().polygonCount(); ++q)
+        if (c.trace().polygons[q].status == PolygonStatus::Culled) {
+            c.selectPolygon(q);
+            QVERIFY(m_window->shadingPanel()->text().contains("Only visible polygons are shaded"));
+            break;
+        }
+}
+
+void TestMainWindow::edgeListPanelFollowsTheScanline()
+{
+    StepController& c = m_window->controller();
+    const Trace& t = c.trace();
+    int p = -1;
+    for (int q : t.visiblePolygons)
+        if (t.polygons[q].rowCount >= 3) {
+            p = q;
+            break;
+        }
+    QVERIFY(p >= 0);
+    const int y = t.polygons[p].firstRow + 1;
+    c.goTo({Stage::ZBuffer, p, y});
+    EdgeListModel& model = m_window->edgeListPanel()->model();
+    const std::vector<EdgeRow> rows = c.cursor().edgeList(p);
+    QCOMPARE(model.rowCount(), static_cast<int>(rows.size()));
+    QCOMPARE(model.index(1, EdgeListModel::Y).data().toInt(), y);
+    QCOMPARE(model.index(1, EdgeListModel::XLeft).data().toString(), n4(rows[1].xL));
+    QCOMPARE(model.index(1, EdgeListModel::ZRight).data().toString(), n4(rows[1].zR));
+    QVERIFY(model.index(1, 0).data(Qt::BackgroundRole).isValid());
+    QVERIFY(m_window->edgeListPanel()->heading().contains(QString("scanline %1").arg(y)));
+}
+
+void TestMainWindow::editingAnOperationChangesTheCombinedMatrix()
+{
+    // Through the real table: add translate, type 100 into x; then add rotate-x 90. With fit off
+    // the combined matrix is Rx(90) T(100, 0, 0): top row (1, 0, 0, 100).
+    StepController& c = m_window->controller();
+    Settings noFit = c.settings();
+    noFit.fit = false;
+    c.setSettings(noFit);
+    MatrixPanel* panel = m_window->matrixPanel();
+    panel->show();
+    panel->raise();
+    OperationTableModel& model = panel->model();
+    model.addOperation(OperationKind::Translate);
+    QCOMPARE(c.settings().operations.size(), size_t(1));
+    auto* table = panel->findChild<QTableView*>("operationTable");
+    const QModelIndex x = table->model()->index(0, OperationTableModel::X);
+    table->setCurrentIndex(x);
+    table->edit(x);
+    QWidget* editor = QApplication::focusWidget();
+    QVERIFY(editor);
+    QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
+    QTest::keyClicks(editor, "100");
+    QTest::keyClick(editor, Qt::Key_Return); // the delegate commits on the next loop
+    QTRY_COMPARE(c.settings().operations[0].amount, glm::vec3(100, 0, 0));
+    model.addOperation(OperationKind::RotateX);
+    QVERIFY(model.setData(model.index(1, OperationTableModel::Degrees), 90));
+    const glm::mat4& m = c.trace().combined;
+    QCOMPARE(m[3][0], 100.0f); // row 0, column 3
+    QCOMPARE(m[0][0], 1.0f);
+    QVERIFY(std::abs(m[1][2] - 1.0f) < 1e-6f); // row 2, column 1: sin 90
+    QVERIFY(panel->text().contains("Op 1: translate 100, 0, 0"));
+    QVERIFY(panel->text().contains("Op 2: rotate-x 90"));
+    QVERIFY(panel->text().contains("M = F V Op2 Op1"));
+    // The vertex multiplied out ends in the trace's screen vertex.
+    const int p = c.selectedPolygon() >= 0 ? c.selectedPolygon() : 0;
+    const glm::vec3 v = c.trace().screenVertex(p, 0);
+    QVERIFY(panel->text().contains(QString("= %1").arg(n4(v.x))));
+}
+
+void TestMainWindow::clickingAPixelShowsItsHistory()
+{
+    StepController& c = m_window->controller();
+    c.runToEnd();
+    // A pixel some polygon owns: the middle of the first visible polygon's middle row.
+    const Trace& t = c.trace();
+    QPoint pixel(-1, -1);
+    for (size_t i = 0; i < t.finalBuffers.pixelCount() && pixel.x() < 0; i += 97)
+        if (t.finalBuffers.owner[i] >= 0)
+            pixel = QPoint(static_cast<int>(i % t.width()), static_cast<int>(i / t.width()));
+    QVERIFY(pixel.x() >= 0);
+    RasterView* view = m_window->viewportPanel()->views()[0];
+    QVERIFY(view->isVisible());
+    const QPoint at = view->toWidget(QPointF(pixel) + QPointF(0.5, 0.5)).toPoint();
+    QTest::mouseClick(view, Qt::LeftButton, {}, at);
+    QCOMPARE(c.selectedPixel(), std::optional<QPoint>(pixel));
+    const PixelHistory expected = c.cursor().pixelHistory(pixel.x(), pixel.y());
+    PixelHistoryModel& model = m_window->pixelPanel()->model();
+    QCOMPARE(model.rowCount(), static_cast<int>(expected.attempts.size()));
+    QCOMPARE(model.history().winner, expected.winner);
+    const int owner = t.finalBuffers.owner[pixel.y() * t.width() + pixel.x()];
+    QCOMPARE(model.index(expected.winner, PixelHistoryModel::Polygon).data().toInt(), owner);
+    QVERIFY(m_window->pixelPanel()->heading().contains(QString("it shows polygon %1").arg(owner)));
+    // Back at the start, nothing has been drawn there yet.
+    c.reset();
+    QCOMPARE(model.rowCount(), 0);
+}
+
+void TestMainWindow::exportFromTheGui()
+{
+    StepController& c = m_window->controller();
+    c.goTo({Stage::ZBuffer, c.trace().visiblePolygons[0], -1});
+    QTemporaryDir folder;
+    QVERIFY(m_window->exportSnapshotTo(folder.path()));
+    for (const char* name :
+         {"manifest.json", "matrix.json", "vertices.csv", "polygons.csv", "depth.npy", "owner.npy",
+          "image.png", "zbuffer.png", "panel-viewport.png", "panel-polygons.png"})
+        QVERIFY2(QFileInfo::exists(folder.filePath(name)), name);
+    QFile manifest(folder.filePath("manifest.json"));
+    QVERIFY(manifest.open(QIODevice::ReadOnly));
+    const QByteArray json = manifest.readAll();
+    QVERIFY(json.contains("\"stage\": \"z-buffer\""));
+    QVERIFY(json.contains(QByteArray("\"polygon\": ") +
+                          QByteArray::number(c.trace().visiblePolygons[0])));
+    QVERIFY(QImage(folder.filePath("panel-viewport.png")).width() > 100);
+}
+
+void TestMainWindow::exportThroughTheDialog()
+{
+    QTemporaryDir folder;
+    QTimer::singleShot(300, this, [&] {
+        for (QWidget* w : QApplication::topLevelWidgets())
+            if (auto* dialog = qobject_cast<QFileDialog*>(w)) {
+                dialog->setDirectory(folder.path()); // a folder dialog selects where it is
+                QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
+            }
+    });
+    QTest::keyClick(m_window, Qt::Key_E, Qt::ControlModifier);
+    QTRY_VERIFY(QFileInfo::exists(folder.filePath("manifest.json")));
+}
+
+void TestMainWindow::badFileKeepsTheOldScene()
+{
+    StepController& c = m_window->controller();
+    c.seek(5);
+    const auto before = c.tracePointer();
+    QTemporaryDir dir;
+    const QString bad = dir.filePath("bad.txt");
+    QFile file(bad);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("0 0 -1\n0 0 0 0 10 0 10 10 0 255 0 0\n0 0 0 0 ten 0 1 1 1 1 1 1\n");
+    file.close();
+    QVERIFY(!m_window->openScene(bad));
+    auto* dialog = m_window->findChild<QMessageBox*>("errorDialog");
+    QVERIFY(dialog);
+    QTRY_VERIFY(dialog->isVisible());
+    QCOMPARE(dialog->text(), bad + ":3: error: 'ten' is not a number");
+    QCOMPARE(c.tracePointer(), before); // the old scene is still open, at the same step
+    QCOMPARE(c.index(), int64_t(5));
+    QTest::keyClick(dialog, Qt::Key_Return);
+    QTRY_VERIFY(!m_window->findChild<QMessageBox*>("errorDialog"));
+}
+
+void TestMainWindow::changingASettingKeepsTheStep()
+{
+    StepController& c = m_window->controller();
+    const int p = c.trace().visiblePolygons[1];
+    c.goTo({Stage::EdgeList, p});
+    auto* ambient = m_window->scenePanel()->findChild<QDoubleSpinBox*>("ambientRed");
+    ambient->setValue(0.25);
+    QCOMPARE(c.settings().ambient.r, 0.25f);
+    QCOMPARE(c.trace().settings.ambient.r, 0.25f);
+    QCOMPARE(c.step(), (Step{Stage::EdgeList, p})); // same polygon, same stage
+    // Every panel shows the new run: the shading panel has the new ambient term.
+    QVERIFY(m_window->shadingPanel()->text().contains("0.2500"));
+}
+
+void TestMainWindow::timelineScrubs()
+{
+    StepController& c = m_window->controller();
+    auto* timeline = m_window->findChild<QSlider*>("timeline");
+    QCOMPARE(timeline->maximum(), static_cast<int>(c.stepCount() - 1));
+    timeline->setValue(timeline->maximum() / 2);
+    QCOMPARE(c.index(), static_cast<int64_t>(timeline->maximum() / 2));
+    c.runToEnd();
+    QCOMPARE(timeline->value(), timeline->maximum());
+}
+
+void TestMainWindow::bigRunsGoToAWorkerAndCanBeCancelled()
+{
+    StepController& c = m_window->controller();
+    c.setBackgroundWork(0); // every run counts as big
+    QSignalSpy started(&c, &StepController::runStarted);
+    QSignalSpy finished(&c, &StepController::runFinished);
+    QSignalSpy changed(&c, &StepController::traceChanged);
+    Settings s = c.settings();
+    s.viewYawDegrees = 30;
+    c.setSettings(s);
+    QCOMPARE(started.count(), 1);
+    QTRY_COMPARE(finished.count(), 1);
+    QCOMPARE(finished.first().first().toBool(), false);
+    QTRY_COMPARE(c.trace().settings.viewYawDegrees, 30.0f);
+
+    // Cancelled at once: the run that was shown stays, and so do its settings.
+    const auto shown = c.tracePointer();
+    s.viewYawDegrees = 60;
+    c.setSettings(s);
+    c.cancelRun();
+    QTRY_COMPARE(finished.count(), 2);
+    if (finished.last().first().toBool()) { // it may have finished before the cancel arrived
+        QCOMPARE(c.tracePointer(), shown);
+        QCOMPARE(c.settings().viewYawDegrees, 30.0f);
+    }
+}
+
+void TestMainWindow::presentationModeScalesTheFonts()
+{
+    const qreal normal = QApplication::font().pointSizeF();
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(QApplication::font().pointSizeF(), normal * 1.5);
+    QVERIFY(QSettings().value("presentation").toBool());
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(QApplication::font().pointSizeF(), normal);
+}
+
+void TestMainWindow::recentFilesAreRemembered()
+{
+    const QStringList recent = QSettings().value("recentFiles").toStringList();
+    QCOMPARE(recent.value(0), QFileInfo(courseScene()).absoluteFilePath());
+}
+
+QTEST_MAIN(TestMainWindow)
+#include "tst_mainwindow.moc"

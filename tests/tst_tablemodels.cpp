@@ -1,0 +1,174 @@
+// The table and tree models of the panels: Qt's model tester, and what each shows and takes.
+#include "edgelistmodel.h"
+#include "lighttablemodel.h"
+#include "operationtablemodel.h"
+#include "pipeline.h"
+#include "pipelinemodel.h"
+#include "pixelhistorymodel.h"
+#include "polygontablemodel.h"
+
+#include <QAbstractItemModelTester>
+#include <QSignalSpy>
+#include <QTest>
+
+using namespace pipestep;
+
+namespace {
+// p0 visible (rows 0..3), p1 culled, p2 visible and in front of p0.
+std::shared_ptr<const Trace> smallTrace()
+{
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 5}, {0, 4, 5}, {4, 4, 5}}, {255, 128, 0});
+    scene->addPolygon({{0, 0, 1}, {4, 4, 1}, {0, 4, 1}}, {10, 20, 30});
+    scene->addPolygon({{0, 0, 1}, {0, 4, 1}, {4, 4, 1}}, {0, 0, 255});
+    scene->lights.push_back(Light{});
+    Settings settings;
+    settings.width = settings.height = 6;
+    settings.fit = false;
+    return run(scene, settings);
+}
+} // namespace
+
+class TestTableModels : public QObject {
+    Q_OBJECT
+private slots:
+    void polygonLedger();
+    void edgeList();
+    void pixelHistory();
+    void operations();
+    void lights();
+    void pipelineTree();
+};
+
+void TestTableModels::polygonLedger()
+{
+    PolygonTableModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    const auto trace = smallTrace();
+    model.setTrace(trace);
+    QCOMPARE(model.rowCount(), 3);
+    QCOMPARE(model.columnCount(), model.keptColumn() + 1);
+    QCOMPARE(model.index(1, PolygonTableModel::Status).data().toString(), QString("culled"));
+    QCOMPARE(model.index(1, PolygonTableModel::Reason).data().toString(),
+             QString("culled: n.z = 1 > 0"));
+    QCOMPARE(model.index(0, PolygonTableModel::Nz).data().toString(), QString("-1.0000"));
+    QCOMPARE(model.index(0, PolygonTableModel::FirstCosine).data().toString(), QString("1.0000"));
+    QVERIFY(model.index(1, PolygonTableModel::FirstCosine).data().isNull()); // not shaded
+    // (0.5 + 1) * 128/255 = 0.7529; red clamps at 1.
+    QCOMPARE(model.index(0, model.colourColumn()).data().toString(), QString("1.0000"));
+    QCOMPARE(model.index(0, model.colourColumn() + 1).data().toString(), QString("0.7529"));
+    QCOMPARE(model.index(0, model.reflectanceColumn() + 1).data().toDouble(), 128.0);
+    // p0 drew 6 pixels (rows 0..3 hold 0, 1, 2, 3); p2, nearer, took all of them.
+    QCOMPARE(model.index(0, model.drawnColumn()).data().toInt(), 6);
+    QCOMPARE(model.index(0, model.keptColumn()).data().toInt(), 0);
+    QCOMPARE(model.index(2, model.keptColumn()).data().toInt(), 6);
+    QCOMPARE(model.index(0, model.swatchColumn()).data(Qt::DecorationRole).value<QColor>(),
+             QColor(255, 192, 0));
+    QCOMPARE(model.index(0, PolygonTableModel::Nz).data(Qt::UserRole).toDouble(), -1.0);
+    model.setTrace(nullptr);
+    QCOMPARE(model.rowCount(), 0);
+}
+
+void TestTableModels::edgeList()
+{
+    EdgeListModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    Cursor cursor(smallTrace());
+    model.setRows(cursor.edgeList(0), 6, 1, 1);
+    QCOMPARE(model.rowCount(), 4);
+    QCOMPARE(model.index(2, EdgeListModel::XRight).data().toString(), QString("2.5000"));
+    QCOMPARE(model.index(2, EdgeListModel::Pixels).data().toString(), QString("0 to 1 (2)"));
+    QCOMPARE(model.index(0, EdgeListModel::Pixels).data().toString(), QString("none"));
+    QCOMPARE(model.rowOf(3), 3);
+    QCOMPARE(model.rowOf(7), -1);
+    QVERIFY(model.index(1, 0).data(Qt::BackgroundRole).isValid()); // the current scanline
+    QVERIFY(!model.index(0, 0).data(Qt::BackgroundRole).isValid());
+    QVERIFY(model.index(2, 0).data(Qt::ForegroundRole).isValid()); // not drawn yet
+}
+
+void TestTableModels::pixelHistory()
+{
+    PixelHistoryModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    Cursor cursor(smallTrace());
+    cursor.seek(cursor.stepCount() - 1);
+    model.setHistory(cursor.pixelHistory(0, 3)); // p0 at z 5, then p2 at z 1
+    QCOMPARE(model.rowCount(), 2);
+    QCOMPARE(model.index(0, PixelHistoryModel::Polygon).data().toInt(), 0);
+    QCOMPARE(model.index(0, PixelHistoryModel::Held).data().toString(), QString("inf"));
+    QCOMPARE(model.index(1, PixelHistoryModel::Held).data().toString(), QString("5"));
+    QCOMPARE(model.index(1, PixelHistoryModel::Result).data().toString(),
+             QString("written, and shown"));
+    QCOMPARE(model.index(0, PixelHistoryModel::Result).data().toString(),
+             QString("written, later covered"));
+    QVERIFY(model.index(1, 0).data(Qt::FontRole).value<QFont>().bold());
+}
+
+void TestTableModels::operations()
+{
+    OperationTableModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    QSignalSpy edited(&model, &OperationTableModel::operationsEdited);
+    model.addOperation(OperationKind::Translate);
+    model.addOperation(OperationKind::RotateX);
+    QCOMPARE(edited.count(), 2);
+    QVERIFY(model.flags(model.index(0, OperationTableModel::X)) & Qt::ItemIsEditable);
+    QVERIFY(!(model.flags(model.index(0, OperationTableModel::Degrees)) & Qt::ItemIsEditable));
+    QVERIFY(model.flags(model.index(1, OperationTableModel::Degrees)) & Qt::ItemIsEditable);
+    QVERIFY(!(model.flags(model.index(1, OperationTableModel::X)) & Qt::ItemIsEditable));
+    QVERIFY(model.setData(model.index(0, OperationTableModel::Y), 2.5));
+    QCOMPARE(model.operations()[0].amount, glm::vec3(0, 2.5f, 0));
+    QVERIFY(!model.setData(model.index(0, OperationTableModel::Y), "a word"));
+    QVERIFY(!model.setData(model.index(1, OperationTableModel::X), 3.0)); // rotations: degrees
+    QVERIFY(model.setData(model.index(1, OperationTableModel::Degrees), 90));
+    model.moveOperation(1, 0);
+    QCOMPARE(model.operations()[0].kind, OperationKind::RotateX);
+    QCOMPARE(model.index(0, OperationTableModel::Kind).data().toString(), QString("rotate-x"));
+    model.removeOperation(0);
+    QCOMPARE(model.rowCount(), 1);
+    QCOMPARE(edited.last().first().value<std::vector<Operation>>().size(), size_t(1));
+}
+
+void TestTableModels::lights()
+{
+    LightTableModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    model.setLights({Light{{0, 0, -1}, {1, 1, 1}}});
+    QSignalSpy edited(&model, &LightTableModel::lightsEdited);
+    QVERIFY(!model.setData(model.index(0, LightTableModel::Z), 0)); // (0, 0, 0) points nowhere
+    QVERIFY(!model.setData(model.index(0, LightTableModel::Red), -1));
+    QVERIFY(model.setData(model.index(0, LightTableModel::X), 2));
+    QCOMPARE(model.lights()[0].direction, glm::vec3(2, 0, -1));
+    model.addLight();
+    QCOMPARE(model.rowCount(), 2);
+    model.removeLight(0);
+    QCOMPARE(model.lights()[0].direction, glm::vec3(0, 0, -1));
+    QCOMPARE(edited.count(), 3);
+}
+
+void TestTableModels::pipelineTree()
+{
+    PipelineModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    const auto trace = smallTrace();
+    model.setTrace(trace);
+    QCOMPARE(model.rowCount(), int(PipelineModel::RowCount));
+    const QModelIndex polygons = model.index(PipelineModel::PolygonsRow, 0);
+    QVERIFY(model.hasChildren(polygons));
+    model.fetchMore(polygons);                 // the view asks for the rows when the node opens...
+    QTRY_COMPARE(model.rowCount(polygons), 2); // ...and gets them: the visible p0 and p2
+    QVERIFY(!model.canFetchMore(polygons));
+    QCOMPARE(model.index(1, 0, polygons).data().toString(), QString("polygon 2"));
+    QCOMPARE(model.index(PipelineModel::CullRow, 1).data().toString(),
+             QString("3 polygons: 1 culled, 0 degenerate, 0 clipped, 2 visible"));
+    QCOMPARE(model.stepFor(model.index(1, 0, polygons)), (Step{Stage::Shade, 2}));
+    QCOMPARE(model.stepFor(model.index(PipelineModel::FitRow, 0)), Step{Stage::Fit});
+    model.setCurrent({Stage::ZBuffer, 2, 1});
+    QVERIFY(model.index(1, 0, polygons).data(Qt::FontRole).value<QFont>().bold());
+    QVERIFY(polygons.data(Qt::FontRole).value<QFont>().bold());
+    QVERIFY(!model.index(PipelineModel::FitRow, 0).data(Qt::FontRole).isValid());
+    QCOMPARE(model.indexOf({Stage::Shade, 2}), model.index(1, 0, polygons));
+}
+
+QTEST_MAIN(TestTableModels)
+#include "tst_tablemodels.moc"
