@@ -19,6 +19,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QLabel>
+#include <QListView>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
@@ -29,7 +30,6 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
-#include <QTreeView>
 
 using namespace pipestep;
 
@@ -163,18 +163,18 @@ void TestMainWindow::pipelinePanelShowsTheTrace()
                        .arg(t.statusCount(PolygonStatus::Clipped))
                        .arg(t.statusCount(PolygonStatus::Visible)));
     // Clicking a stage takes the cursor there; the stage is then marked.
-    auto* tree = m_window->pipelinePanel()->findChild<QTreeView*>("stageTree");
+    auto* stages = m_window->pipelinePanel()->findChild<QTableView*>("stageTable");
     const QModelIndex fit = model.index(PipelineModel::FitRow, 0);
-    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualRect(fit).center());
+    QTest::mouseClick(stages->viewport(), Qt::LeftButton, {}, stages->visualRect(fit).center());
     QCOMPARE(c.step().stage, Stage::Fit);
     QVERIFY(fit.data(Qt::FontRole).value<QFont>().bold());
-    // And a polygon under stage 4.
-    const QModelIndex polygons = model.index(PipelineModel::PolygonsRow, 0);
-    QTRY_VERIFY(model.rowCount(polygons) > 1);
-    const QModelIndex second = model.index(1, 0, polygons);
-    tree->scrollTo(second);
-    QTest::mouseClick(tree->viewport(), Qt::LeftButton, {}, tree->visualRect(second).center());
+    // And a polygon in stage 4's order.
+    auto* order = m_window->pipelinePanel()->findChild<QListView*>("orderList");
+    QCOMPARE(order->model()->rowCount(), static_cast<int>(t.visiblePolygons.size()));
+    const QModelIndex second = order->model()->index(1, 0);
+    QTest::mouseClick(order->viewport(), Qt::LeftButton, {}, order->visualRect(second).center());
     QCOMPARE(c.step(), (Step{Stage::Shade, t.visiblePolygons[1]}));
+    QVERIFY(second.data(Qt::FontRole).value<QFont>().bold());
 }
 
 void TestMainWindow::polygonsPanelShowsTheTrace()

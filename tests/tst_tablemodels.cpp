@@ -1,4 +1,5 @@
 // The table and tree models of the panels: Qt's model tester, and what each shows and takes.
+#include "drawordermodel.h"
 #include "edgelistmodel.h"
 #include "lighttablemodel.h"
 #include "operationtablemodel.h"
@@ -37,7 +38,8 @@ private slots:
     void pixelHistory();
     void operations();
     void lights();
-    void pipelineTree();
+    void pipelineStages();
+    void drawOrder();
 };
 
 void TestTableModels::polygonLedger()
@@ -146,28 +148,37 @@ void TestTableModels::lights()
     QCOMPARE(edited.count(), 3);
 }
 
-void TestTableModels::pipelineTree()
+void TestTableModels::pipelineStages()
 {
     PipelineModel model;
     QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
     const auto trace = smallTrace();
     model.setTrace(trace);
     QCOMPARE(model.rowCount(), int(PipelineModel::RowCount));
-    const QModelIndex polygons = model.index(PipelineModel::PolygonsRow, 0);
-    QVERIFY(model.hasChildren(polygons));
-    model.fetchMore(polygons);                 // the view asks for the rows when the node opens...
-    QTRY_COMPARE(model.rowCount(polygons), 2); // ...and gets them: the visible p0 and p2
-    QVERIFY(!model.canFetchMore(polygons));
-    QCOMPARE(model.index(1, 0, polygons).data().toString(), QString("polygon 2"));
     QCOMPARE(model.index(PipelineModel::CullRow, 1).data().toString(),
              QString("3 polygons: 1 culled, 0 degenerate, 0 clipped, 2 visible"));
-    QCOMPARE(model.stepFor(model.index(1, 0, polygons)), (Step{Stage::Shade, 2}));
-    QCOMPARE(model.stepFor(model.index(PipelineModel::FitRow, 0)), Step{Stage::Fit});
+    QCOMPARE(model.stepFor(PipelineModel::PolygonsRow), (Step{Stage::Shade, 0}));
+    QCOMPARE(model.stepFor(PipelineModel::FitRow), Step{Stage::Fit});
     model.setCurrent({Stage::ZBuffer, 2, 1});
-    QVERIFY(model.index(1, 0, polygons).data(Qt::FontRole).value<QFont>().bold());
-    QVERIFY(polygons.data(Qt::FontRole).value<QFont>().bold());
+    QVERIFY(model.index(PipelineModel::PolygonsRow, 0).data(Qt::FontRole).value<QFont>().bold());
+    QVERIFY(model.index(PipelineModel::PolygonsRow, 1).data().toString().endsWith("now polygon 2"));
     QVERIFY(!model.index(PipelineModel::FitRow, 0).data(Qt::FontRole).isValid());
-    QCOMPARE(model.indexOf({Stage::Shade, 2}), model.index(1, 0, polygons));
+}
+
+void TestTableModels::drawOrder()
+{
+    DrawOrderModel model;
+    QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    model.setTrace(smallTrace());
+    QCOMPARE(model.rowCount(), 2); // the visible p0 and p2
+    QCOMPARE(model.polygonAt(1), 2);
+    QCOMPARE(model.rowOf(2), 1);
+    QCOMPARE(model.rowOf(1), -1); // culled: not drawn
+    QCOMPARE(model.index(0).data().toString(),
+             QString("polygon 0: rows 0-3, 6 pixels drawn, 0 kept"));
+    model.setCurrent(2);
+    QVERIFY(model.index(1).data(Qt::FontRole).value<QFont>().bold());
+    QVERIFY(!model.index(0).data(Qt::FontRole).isValid());
 }
 
 QTEST_MAIN(TestTableModels)

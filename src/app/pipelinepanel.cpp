@@ -14,12 +14,21 @@ PipelinePanel::PipelinePanel(StepController* controller, QWidget* parent)
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
-    m_ui->stageTree->setModel(&m_model);
-    m_ui->stageTree->header()->setStretchLastSection(true);
-    connect(m_ui->stageTree, &QTreeView::clicked, this,
-            [this](const QModelIndex& index) { m_controller->goTo(m_model.stepFor(index)); });
-    connect(m_ui->stageTree, &QTreeView::activated, this,
-            [this](const QModelIndex& index) { m_controller->goTo(m_model.stepFor(index)); });
+    m_ui->stageTable->setModel(&m_model);
+    m_ui->stageTable->verticalHeader()->hide();
+    m_ui->stageTable->horizontalHeader()->setStretchLastSection(true);
+    m_ui->orderList->setModel(&m_order);
+    m_ui->splitter->setSizes({220, 300});
+    auto goToStage = [this](const QModelIndex& index) {
+        m_controller->goTo(m_model.stepFor(index.row()));
+    };
+    auto goToPolygon = [this](const QModelIndex& index) {
+        m_controller->goTo({Stage::Shade, m_order.polygonAt(index.row())});
+    };
+    connect(m_ui->stageTable, &QTableView::clicked, this, goToStage);
+    connect(m_ui->stageTable, &QTableView::activated, this, goToStage);
+    connect(m_ui->orderList, &QListView::clicked, this, goToPolygon);
+    connect(m_ui->orderList, &QListView::activated, this, goToPolygon);
     connect(controller, &StepController::traceChanged, this, &PipelinePanel::traceChanged);
     connect(controller, &StepController::cursorChanged, this, &PipelinePanel::cursorChanged);
 }
@@ -32,8 +41,9 @@ PipelinePanel::~PipelinePanel()
 void PipelinePanel::traceChanged()
 {
     m_model.setTrace(m_controller->tracePointer());
-    m_ui->stageTree->expand(m_model.index(PipelineModel::PolygonsRow, 0));
-    m_ui->stageTree->resizeColumnToContents(0);
+    m_order.setTrace(m_controller->tracePointer());
+    m_ui->stageTable->resizeColumnToContents(0);
+    m_ui->stageTable->resizeRowsToContents();
     cursorChanged();
 }
 
@@ -43,9 +53,14 @@ void PipelinePanel::cursorChanged()
         return;
     const Step step = m_controller->step();
     m_model.setCurrent(step);
-    const QModelIndex current = m_model.indexOf(step);
-    m_ui->stageTree->setCurrentIndex(current);
-    m_ui->stageTree->scrollTo(current);
+    m_order.setCurrent(step.polygon);
+    const QModelIndex stage = m_model.index(PipelineModel::rowOf(step.stage), 0);
+    m_ui->stageTable->setCurrentIndex(stage);
+    const int row = m_order.rowOf(step.polygon);
+    if (row >= 0) {
+        m_ui->orderList->setCurrentIndex(m_order.index(row));
+        m_ui->orderList->scrollTo(m_order.index(row));
+    }
 }
 
 } // namespace pipestep

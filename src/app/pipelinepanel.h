@@ -1,5 +1,6 @@
 #pragma once
 
+#include "drawordermodel.h"
 #include "pipelinemodel.h"
 
 #include <QDockWidget>
@@ -12,8 +13,8 @@ namespace pipestep {
 
 class StepController;
 
-// The stages in the lecture's order with their counts, the current step marked; a click on a
-// stage or a polygon takes the cursor there.
+// The stages in the lecture's order with their counts, and stage 4's polygons in the order it
+// draws them; the current step is marked, and a click on a stage or a polygon goes there.
 class PipelinePanel : public QDockWidget {
     Q_OBJECT
 public:
@@ -21,6 +22,7 @@ public:
     ~PipelinePanel() override;
 
     PipelineModel& model() { return m_model; }
+    DrawOrderModel& drawOrder() { return m_order; }
 
 private:
     void traceChanged();
@@ -29,6 +31,7 @@ private:
     Ui::PipelinePanel* m_ui;
     StepController* m_controller;
     PipelineModel m_model;
+    DrawOrderModel m_order;
 };
 
 } // namespace pipestep

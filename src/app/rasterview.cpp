@@ -172,34 +172,73 @@ void RasterView::paintEvent(QPaintEvent*)
 void RasterView::paintRaster(QPainter& painter)
 {
     const Trace& trace = m_controller->trace();
-    if (m_stale || m_image.isNull()) {
+    if (m_paletteOf.lock().get() != &trace) {
+        // What stays the same for the whole run is worked out once for it.
+        m_palette = ownerPalette(trace);
+        m_range = depthRange(trace.finalBuffers);
+        m_paletteOf = m_controller->tracePointer();
+        m_stale = true;
+    }
+    const QRect window(QPoint(0, 0), windowSize());
+    const QRect seen = QRect(pixelAt(QPointF(0, 0)), pixelAt(QPointF(width() - 1, height() - 1)))
+                           .intersected(window);
+    if (seen.isEmpty())
+        return;
+    const QRectF shown(toWidget(QPointF(seen.topLeft())),
+                       toWidget(QPointF(seen.bottomRight() + QPoint(1, 1))));
+    const QRect target = shown.toAlignedRect().intersected(rect());
+
+    // Only what is in sight, at the size it is shown: at most one sample per screen pixel,
+    // however large the window the pipeline drew.
+    const bool sampled = m_zoom < 1.0;
+    const QSize size = sampled ? target.size() : seen.size();
+    if (m_stale || m_image.size() != size || m_imageZoom != m_zoom || m_imageCentre != m_centre ||
+        m_imageSize != this->size()) {
         const FrameBuffer& buffers = m_controller->cursor().buffers();
-        m_image = m_mode == Mode::Image
-                      ? colourImage(trace, buffers)
-                      : depthHeatmap(buffers, depthRange(trace.finalBuffers), m_colormap);
+        m_image = QImage(size, QImage::Format_RGB32);
+        std::vector<int> columns(size.width());
+        for (int i = 0; i < size.width(); ++i)
+            columns[i] = sampled ? std::clamp(pixelAt(QPointF(target.left() + i + 0.5, 0)).x(),
+                                              seen.left(), seen.right())
+                                 : seen.left() + i;
+        for (int j = 0; j < size.height(); ++j) {
+            const int y = sampled ? std::clamp(pixelAt(QPointF(0, target.top() + j + 0.5)).y(),
+                                               seen.top(), seen.bottom())
+                                  : seen.top() + j;
+            auto* line = reinterpret_cast<QRgb*>(m_image.scanLine(j));
+            const size_t row = static_cast<size_t>(y) * trace.width();
+            if (m_mode == Mode::Image)
+                for (int i = 0; i < size.width(); ++i)
+                    line[i] = pixelRgb(buffers, row + columns[i], m_palette);
+            else
+                for (int i = 0; i < size.width(); ++i)
+                    line[i] = depthColour(buffers.depth[row + columns[i]], m_range, m_colormap,
+                                          sampled ? i : columns[i], sampled ? j : y);
+        }
         m_stale = false;
+        m_imageZoom = m_zoom;
+        m_imageCentre = m_centre;
+        m_imageSize = this->size();
     }
-    // Only the part of the window in sight is scaled, pixel for pixel, never smoothed.
-    const QRectF all(0, 0, m_image.width(), m_image.height());
-    const QRectF seen = QRectF(QPointF(pixelAt(QPointF(0, 0))),
-                               QPointF(pixelAt(QPointF(width(), height())) + QPoint(1, 1)))
-                            .intersected(all);
-    if (!seen.isEmpty()) {
-        painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
-        painter.drawImage(QRectF(toWidget(seen.topLeft()), toWidget(seen.bottomRight())), m_image,
-                          seen);
-    }
-    if (m_zoom >= gridZoom && !seen.isEmpty()) {
+    painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
+    if (sampled)
+        painter.drawImage(target.topLeft(), m_image);
+    else
+        painter.drawImage(shown, m_image); // each pixel enlarged, never smoothed
+
+    if (m_zoom >= gridZoom) {
         painter.setPen(QPen(QColor(0, 0, 0, 70), 1));
-        for (int x = static_cast<int>(seen.left()); x <= seen.right(); ++x)
-            painter.drawLine(toWidget(QPointF(x, seen.top())), toWidget(QPointF(x, seen.bottom())));
-        for (int y = static_cast<int>(seen.top()); y <= seen.bottom(); ++y)
-            painter.drawLine(toWidget(QPointF(seen.left(), y)), toWidget(QPointF(seen.right(), y)));
+        for (int x = seen.left(); x <= seen.right() + 1; ++x)
+            painter.drawLine(toWidget(QPointF(x, seen.top())),
+                             toWidget(QPointF(x, seen.bottom() + 1)));
+        for (int y = seen.top(); y <= seen.bottom() + 1; ++y)
+            painter.drawLine(toWidget(QPointF(seen.left(), y)),
+                             toWidget(QPointF(seen.right() + 1, y)));
     }
     if (m_mode == Mode::Depth) {
         const int legend = legendWidth();
         drawDepthLegend(painter, QRect(width() - legend, 0, legend, std::min(height(), 420)),
-                        depthRange(trace.finalBuffers), m_colormap);
+                        m_range, m_colormap);
     }
 }
 

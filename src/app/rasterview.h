@@ -1,11 +1,16 @@
 #pragma once
 
 #include "colormap.h"
+#include "depthheatmap.h"
+#include "trace.h"
 
 #include <QImage>
 #include <QPoint>
 #include <QPointF>
 #include <QWidget>
+
+#include <memory>
+#include <vector>
 
 namespace pipestep {
 
@@ -76,6 +81,12 @@ private:
     bool m_fitted = true; // follows the widget's size until zoomed or panned
     QImage m_image;       // Image or Depth at the cursor, rebuilt when stale
     bool m_stale = true;
+    double m_imageZoom = 0; // the view m_image was made for
+    QPointF m_imageCentre;
+    QSize m_imageSize;
+    std::weak_ptr<const Trace> m_paletteOf; // the run m_palette and m_range belong to
+    std::vector<QRgb> m_palette;
+    DepthRange m_range;
     QPoint m_pressAt;
     QPointF m_pressCentre;
     bool m_dragging = false;

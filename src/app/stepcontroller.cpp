@@ -12,6 +12,7 @@ StepController::StepController(QObject* parent) : QObject(parent)
     connect(m_progressTimer, &QTimer::timeout, this, &StepController::pollProgress);
     connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const Trace>>::finished, this, [this] {
         m_progressTimer->stop();
+        m_running = false;
         const bool cancelled = m_control->cancelled;
         std::shared_ptr<const Trace> trace = cancelled ? nullptr : m_watcher.result();
         emit runFinished(cancelled);
@@ -66,7 +67,7 @@ void StepController::startRun()
 {
     if (!m_scene)
         return;
-    if (m_watcher.isRunning()) {
+    if (m_running) {
         // The latest settings win: stop this run and start again when it has stopped.
         m_control->cancelled = true;
         m_rerunWanted = true;
@@ -79,6 +80,7 @@ void StepController::startRun()
         return;
     }
     m_control = std::make_shared<RunControl>();
+    m_running = true;
     emit runStarted();
     m_progressTimer->start();
     m_watcher.setFuture(

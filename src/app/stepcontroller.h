@@ -39,7 +39,8 @@ public:
     Granularity granularity() const { return m_granularity; }
     int selectedPolygon() const { return m_selectedPolygon; }
     std::optional<QPoint> selectedPixel() const { return m_selectedPixel; }
-    bool isRunning() const { return m_watcher.isRunning(); }
+    // A run is on a worker and its result not yet taken (the worker may be done already).
+    bool isRunning() const { return m_running; }
 
     // Runs at or above this many polygons x pixels go to a worker thread.
     void setBackgroundWork(double polygonPixels) { m_backgroundWork = polygonPixels; }
@@ -89,6 +90,7 @@ private:
     QFutureWatcher<std::shared_ptr<const Trace>> m_watcher;
     std::shared_ptr<RunControl> m_control;
     bool m_rerunWanted = false;
+    bool m_running = false;
     QTimer* m_progressTimer = nullptr;
 };
 

@@ -30,7 +30,8 @@ std::optional<Colormap> colormapFromName(const QString& name)
 
 QRgb colormapColour(Colormap colormap, float t)
 {
-    const int i = std::clamp(static_cast<int>(std::lround(t * 255.0f)), 0, 255);
+    const float clamped = t < 0.0f ? 0.0f : (t > 1.0f ? 1.0f : t);
+    const int i = static_cast<int>(clamped * 255.0f + 0.5f); // round(255 t), for every pixel
     switch (colormap) {
     case Colormap::Viridis:
         return qRgb(viridisTable[i][0], viridisTable[i][1], viridisTable[i][2]);

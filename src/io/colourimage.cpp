@@ -1,27 +1,32 @@
 #include "colourimage.h"
 
-#include <algorithm>
-#include <cmath>
-
 namespace pipestep {
 
-int toByte(float channel)
+std::vector<QRgb> ownerPalette(const Trace& trace)
 {
-    return std::clamp(static_cast<int>(std::lround(channel * 255.0f)), 0, 255);
+    std::vector<QRgb> palette(trace.polygons.size() + 1);
+    palette[0] = toRgb(glm::vec3(backgroundGrey));
+    for (size_t p = 0; p < trace.polygons.size(); ++p)
+        palette[p + 1] = toRgb(trace.polygons[p].colour);
+    return palette;
 }
 
-QImage colourImage(const Trace& trace, const FrameBuffer& buffers)
+QImage colourImage(const Trace& trace, const FrameBuffer& buffers, const std::vector<QRgb>& palette)
 {
     QImage image(buffers.width, buffers.height, QImage::Format_RGB32);
     for (int y = 0; y < buffers.height; ++y) {
         auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
-        for (int x = 0; x < buffers.width; ++x) {
-            const glm::vec3 c =
-                trace.pixelColour(buffers, static_cast<size_t>(y) * buffers.width + x);
-            line[x] = qRgb(toByte(c.r), toByte(c.g), toByte(c.b));
-        }
+        const size_t row = static_cast<size_t>(y) * buffers.width;
+        for (int x = 0; x < buffers.width; ++x)
+            line[x] = pixelRgb(buffers, row + x, palette);
     }
+    (void)trace;
     return image;
+}
+
+QImage colourImage(const Trace& trace, const FrameBuffer& buffers)
+{
+    return colourImage(trace, buffers, ownerPalette(trace));
 }
 
 } // namespace pipestep

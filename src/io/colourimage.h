@@ -5,13 +5,38 @@
 
 #include <QImage>
 
+#include <vector>
+
 namespace pipestep {
 
-// The image a z-buffer shows, 8 bits a channel: round(255 c) of each pixel's colour, the
-// background grey where nothing was drawn.
-QImage colourImage(const Trace& trace, const FrameBuffer& buffers);
+// One channel, 0-1, as it is written: round(255 c). Inline: it runs for every pixel.
+inline int toByte(float channel)
+{
+    const float c = channel < 0.0f ? 0.0f : (channel > 1.0f ? 1.0f : channel);
+    return static_cast<int>(c * 255.0f + 0.5f);
+}
 
-// One channel, 0-1, as it is written: round(255 c).
-int toByte(float channel);
+inline QRgb toRgb(glm::vec3 colour)
+{
+    return qRgb(toByte(colour.r), toByte(colour.g), toByte(colour.b));
+}
+
+// Every polygon's flat colour in 8 bits, at index p + 1, with the background at index 0: a
+// flat-shaded image is these looked up by owner. Worth keeping for as long as the Trace.
+std::vector<QRgb> ownerPalette(const Trace& trace);
+
+// One pixel of it: the owner's palette colour, or its own colour under smooth shading.
+inline QRgb pixelRgb(const FrameBuffer& buffers, size_t pixel, const std::vector<QRgb>& palette)
+{
+    const int32_t owner = buffers.owner[pixel];
+    if (owner >= 0 && !buffers.colour.empty())
+        return toRgb(buffers.colour[pixel]);
+    return palette[owner + 1];
+}
+
+// The image a z-buffer shows, 8 bits a channel, the background grey where nothing was drawn.
+QImage colourImage(const Trace& trace, const FrameBuffer& buffers,
+                   const std::vector<QRgb>& palette);
+QImage colourImage(const Trace& trace, const FrameBuffer& buffers);
 
 } // namespace pipestep

@@ -56,19 +56,22 @@ QRgb emptyDepthColour(int x, int y)
     return ((x / 8 + y / 8) % 2) ? qRgb(204, 204, 204) : qRgb(238, 238, 238);
 }
 
+QRgb depthColour(float z, DepthRange range, Colormap colormap, int checkerX, int checkerY)
+{
+    if (!std::isfinite(z))
+        return emptyDepthColour(checkerX, checkerY);
+    const float span = range.farZ - range.nearZ;
+    return colormapColour(colormap, span > 0 ? (z - range.nearZ) / span : 0.0f);
+}
+
 QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap)
 {
     QImage image(buffers.width, buffers.height, QImage::Format_RGB32);
-    const float span = range.farZ - range.nearZ;
     for (int y = 0; y < buffers.height; ++y) {
         auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
-        for (int x = 0; x < buffers.width; ++x) {
-            const float z = buffers.depth[static_cast<size_t>(y) * buffers.width + x];
-            if (!std::isfinite(z))
-                line[x] = emptyDepthColour(x, y);
-            else
-                line[x] = colormapColour(colormap, span > 0 ? (z - range.nearZ) / span : 0.0f);
-        }
+        const size_t row = static_cast<size_t>(y) * buffers.width;
+        for (int x = 0; x < buffers.width; ++x)
+            line[x] = depthColour(buffers.depth[row + x], range, colormap, x, y);
     }
     return image;
 }

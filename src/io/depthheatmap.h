@@ -22,6 +22,9 @@ DepthRange depthRange(const FrameBuffer& buffers);
 // +infinity) a light checkerboard, as image editors show transparency.
 QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap);
 
+// One pixel of it; the checkerboard of an empty pixel is taken at (checkerX, checkerY).
+QRgb depthColour(float z, DepthRange range, Colormap colormap, int checkerX, int checkerY);
+
 // The heatmap with a legend on its right: the colour bar labelled with true z values, and
 // the empty swatch.
 QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colormap colormap);

@@ -1,3 +1,7 @@
 # Benchmarks are not tests: run-bench.sh builds spheres with makesphere and times them with
 # pipestep-cli bench. Nothing here runs under ctest.
 add_executable(makesphere makesphere.cpp)
+
+# The window's redraw after a step or a scrub, on a big scene (see run-bench.sh).
+add_executable(guibench guibench.cpp)
+target_link_libraries(guibench PRIVATE pipestep_app Qt6::Test)

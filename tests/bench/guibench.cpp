@@ -1,0 +1,96 @@
+// How long a step or a scrub takes to redraw every visible panel of the real window, on a big
+// scene. Offscreen, so it measures the application's own drawing, not a display server's.
+//   guibench SCENE [WxH]
+#include "mainwindow.h"
+#include "viewportpanel.h"
+
+#include <QApplication>
+#include <QElapsedTimer>
+#include <QTest>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+using namespace pipestep;
+
+namespace {
+
+struct Figures {
+    double median = 0, p95 = 0, worst = 0;
+};
+
+template <class Move>
+Figures time(MainWindow& window, int rounds, Move move)
+{
+    std::vector<double> ms;
+    for (int i = 0; i < rounds; ++i) {
+        QElapsedTimer timer;
+        timer.start();
+        move(i);
+        window.repaint(); // every visible widget, now
+        ms.push_back(timer.nsecsElapsed() / 1e6);
+    }
+    std::sort(ms.begin(), ms.end());
+    return {ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back()};
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    QApplication app(argc, argv);
+    if (argc < 2) {
+        std::fprintf(stderr, "usage: guibench SCENE [WxH]\n");
+        return 2;
+    }
+    int width = 1920, height = 1080;
+    if (argc > 2)
+        std::sscanf(argv[2], "%dx%d", &width, &height);
+
+    MainWindow window;
+    window.resize(1600, 1000);
+    window.show();
+    if (!window.openScene(argv[1]))
+        return 1;
+    StepController& c = window.controller();
+    // Big scenes run on a worker: wait for the first run, then time a re-run at the size asked.
+    auto settle = [&] {
+        while (c.isRunning() || !c.hasTrace())
+            QTest::qWait(1);
+    };
+    settle();
+    Settings settings = c.settings();
+    settings.width = width;
+    settings.height = height;
+    QElapsedTimer rerun;
+    rerun.start();
+    c.setSettings(settings);
+    settle();
+    const double rerunMs = rerun.nsecsElapsed() / 1e6;
+    if (c.trace().width() != width || c.trace().height() != height) {
+        std::fprintf(stderr, "the re-run has %dx%d, not %dx%d\n", c.trace().width(),
+                     c.trace().height(), width, height);
+        return 1;
+    }
+
+    std::mt19937_64 random(3);
+    for (int choice : {0, 3}) {
+        window.viewportPanel()->setViewChoice(choice);
+        c.setGranularity(Granularity::Polygon);
+        c.seek(c.stepCount() / 3);
+        window.repaint();
+        const Figures step = time(window, 100, [&](int) { c.stepForward(); });
+        const Figures back = time(window, 100, [&](int) { c.stepBack(); });
+        const Figures scrub = time(window, 100, [&](int) {
+            c.seek(static_cast<int64_t>(random() % static_cast<uint64_t>(c.stepCount())));
+        });
+        std::printf("polygons=%zu size=%dx%d views=%s rerun_ms=%.1f step_ms=%.2f/%.2f/%.2f "
+                    "back_ms=%.2f/%.2f/%.2f scrub_ms=%.2f/%.2f/%.2f (median/p95/max)\n",
+                    c.scene().polygons.size(), c.trace().width(), c.trace().height(),
+                    choice == 3 ? "all" : "image", rerunMs, step.median, step.p95, step.worst,
+                    back.median, back.p95, back.worst, scrub.median, scrub.p95, scrub.worst);
+    }
+    return 0;
+}
