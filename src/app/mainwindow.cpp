@@ -80,15 +80,20 @@ MainWindow::MainWindow(QWidget* parent)
     m_granularity->setCurrentIndex(static_cast<int>(m_controller.granularity()));
     m_ui->steppingToolBar->addSeparator();
     m_ui->steppingToolBar->addWidget(m_granularity);
+    // The timeline on a row of its own, so it stays long on a narrow projector.
+    addToolBarBreak();
+    QToolBar* timelineBar = addToolBar(tr("Timeline"));
+    timelineBar->setObjectName("timelineToolBar");
+    m_stepLabel = new QLabel(tr("no scene"), this);
+    m_stepLabel->setObjectName("stepLabel");
+    m_stepLabel->setContentsMargins(4, 0, 8, 0);
+    timelineBar->addWidget(m_stepLabel);
     m_timeline = new QSlider(Qt::Horizontal, this);
     m_timeline->setObjectName("timeline");
     m_timeline->setToolTip(tr("Every step of the run: drag to scrub"));
-    m_timeline->setMinimumWidth(300);
     m_timeline->setEnabled(false);
-    m_ui->steppingToolBar->addWidget(m_timeline);
-    m_stepLabel = new QLabel(tr("no scene"), this);
-    m_stepLabel->setObjectName("stepLabel");
-    m_ui->steppingToolBar->addWidget(m_stepLabel);
+    m_timeline->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+    timelineBar->addWidget(m_timeline);
 
     m_progress = new QProgressBar(this);
     m_progress->setMaximumWidth(240);
@@ -276,6 +281,16 @@ void MainWindow::copyViewport()
 
 void MainWindow::setPresentation(bool on)
 {
+    // The ledger joins the tabs on the right, so the viewport gets the room; leaving puts
+    // every panel back where it was.
+    if (on && !m_presenting) {
+        m_normalState = saveState();
+        tabifyDockWidget(m_pixel, m_polygons);
+        m_shading->raise();
+    } else if (!on && m_presenting) {
+        restoreState(m_normalState);
+    }
+    m_presenting = on;
     // Fonts 1.75 times, thick lines, and plain black on white for a projector.
     QFont font = m_baseFont;
     if (on)
@@ -346,6 +361,7 @@ void MainWindow::updateStepInfo()
     if (step.scanline >= 0)
         text += tr(", scanline %1").arg(step.scanline);
     m_stepLabel->setText(text);
+    m_stepLabel->setMinimumWidth(m_stepLabel->sizeHint().width()); // the slider gives way
 }
 
 void MainWindow::addRecent(const QString& path)

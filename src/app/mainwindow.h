@@ -3,6 +3,7 @@
 #include "stepcontroller.h"
 
 #include <QMainWindow>
+#include <QToolBar>
 
 class QComboBox;
 class QLabel;
@@ -86,6 +87,8 @@ private:
     QPushButton* m_cancel;
     QFont m_baseFont;
     QByteArray m_defaultState;
+    QByteArray m_normalState; // the layout before presentation mode
+    bool m_presenting = false;
     QString m_lastExportFolder;
 };
 
