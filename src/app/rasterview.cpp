@@ -79,6 +79,12 @@ void RasterView::setPresentation(bool on)
     update();
 }
 
+void RasterView::setShowNormals(bool on)
+{
+    m_showNormals = on;
+    update();
+}
+
 void RasterView::refresh()
 {
     m_stale = true;
@@ -279,6 +285,28 @@ void RasterView::paintWireframe(QPainter& painter)
                 outline << toWidget(QPointF(v.x, v.y));
             }
             painter.drawPolygon(outline);
+        }
+        // Each unit normal from the polygon's middle; n.z < 0 points at the viewer, so a face
+        // turned to the viewer shows a short arrow and one seen side-on a long one.
+        if (m_showNormals && culled && inView.size() <= 3000) {
+            const double length = 24.0 * (m_presentation ? 1.5 : 1.0);
+            for (int p : inView) {
+                const PolygonRecord& record = trace.polygons[p];
+                if (record.status == PolygonStatus::Degenerate)
+                    continue;
+                glm::vec3 middle(0.0f);
+                const int count = trace.polygonVertexCount(p);
+                for (int k = 0; k < count; ++k)
+                    middle += trace.screenVertex(p, k) / static_cast<float>(count);
+                painter.setPen(QPen(record.status == PolygonStatus::Visible
+                                        ? QColor(255, 120, 200)
+                                        : QColor(255, 120, 200, 90),
+                                    lineWidth()));
+                const QPointF from = toWidget(QPointF(middle.x, middle.y));
+                arrow(painter, from,
+                      from + QPointF(record.unitNormal.x, record.unitNormal.y) * length,
+                      5 * lineWidth());
+            }
         }
     } else {
         painter.setPen(Qt::white);

@@ -32,6 +32,7 @@ public:
     Mode mode() const { return m_mode; }
     void setColormap(Colormap colormap);
     void setPresentation(bool on);
+    void setShowNormals(bool on);
 
     QSize sizeHint() const override { return QSize(600, 600); }
     double zoom() const { return m_zoom; }
@@ -76,6 +77,7 @@ private:
     Mode m_mode = Mode::Image;
     Colormap m_colormap = Colormap::Viridis;
     bool m_presentation = false;
+    bool m_showNormals = true;
     double m_zoom = 1.0;
     QPointF m_centre;
     bool m_fitted = true; // follows the widget's size until zoomed or panned

@@ -33,6 +33,7 @@ ViewportPanel::ViewportPanel(StepController* controller, QWidget* parent)
         m_ui->depthView->setColormap(colormap());
         emit colormapChanged(colormap());
     });
+    connect(m_ui->normalsCheck, &QCheckBox::toggled, m_ui->sceneView, &RasterView::setShowNormals);
     connect(m_ui->fitButton, &QToolButton::clicked, this, [this] {
         for (RasterView* view : views())
             view->fitToWidget();

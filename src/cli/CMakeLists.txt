@@ -3,6 +3,7 @@ add_executable(pipestep-cli
     benchcommand.cpp
     checkcommand.cpp
     commands.h
+    lessoncommand.cpp
     main.cpp
     rendercommand.cpp
     settingsoptions.cpp settingsoptions.h

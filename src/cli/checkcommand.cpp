@@ -1,4 +1,6 @@
 #include "commands.h"
+#include "lessonreader.h"
+#include "lessonrun.h"
 #include "numbertext.h"
 #include "scenecheck.h"
 #include "sceneloader.h"
@@ -21,9 +23,12 @@ int checkCommand(const QStringList& arguments)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        "Validates scene files: prints what each holds (polygons, lights, bounding box) and "
-        "warnings; errors as FILE:LINE: error: WHAT. Exits with 2 if any file has an error.");
-    parser.addPositionalArgument("FILE", "Scene files (COMP261 format A or B, or OBJ).", "FILE...");
+        "Validates scene files and lessons. For a scene: what it holds (polygons, lights, "
+        "bounding box) and warnings. For a lesson (its folder or lesson.json): its JSON, its "
+        "scene (a file of its own folder), every step's cursor, every prompt's answer against "
+        "the run. Errors as FILE:LINE: error: WHAT; exits with 2 if any file has one.");
+    parser.addPositionalArgument(
+        "FILE", "Scene files (COMP261 format A or B, or OBJ), or lessons.", "FILE...");
     if (const int done = parseCommandLine(parser, "check", arguments); done >= 0)
         return done;
     const QStringList files = parser.positionalArguments();
@@ -32,6 +37,24 @@ int checkCommand(const QStringList& arguments)
 
     int result = Success;
     for (const QString& path : files) {
+        if (isLessonPath(path)) {
+            LessonRun run;
+            std::vector<LoadError> errors;
+            if (!loadLesson(path, run, errors)) {
+                for (const LoadError& e : errors)
+                    std::fprintf(stderr, "%s\n", qPrintable(e.message()));
+                result = BadInput;
+                continue;
+            }
+            int prompts = 0;
+            for (const LessonStep& step : run.lesson.steps)
+                prompts += step.prompt.has_value();
+            std::printf("%s: lesson \"%s\", %zu steps, %d prompts, scene %s with %zu polygons\n",
+                        qPrintable(lessonFile(path)), run.lesson.title.c_str(),
+                        run.lesson.steps.size(), prompts, run.lesson.scene.c_str(),
+                        run.scene->polygons.size());
+            continue;
+        }
         Scene scene;
         LoadError error;
         if (!loadScene(path, scene, error)) {

@@ -13,6 +13,7 @@ enum ExitCode { Success = 0, IoFailure = 1, BadInput = 2 };
 int renderCommand(const QStringList& arguments);
 int checkCommand(const QStringList& arguments);
 int benchCommand(const QStringList& arguments);
+int lessonCommand(const QStringList& arguments);
 
 // Parses `arguments` for `command`; prints help or the error itself. Returns -1 to go on,
 // else the exit code.

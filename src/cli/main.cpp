@@ -16,7 +16,8 @@ const char* usage = "Usage: pipestep-cli COMMAND [options]\n"
                     "\n"
                     "Commands:\n"
                     "  render SCENE --out DIR   export a snapshot of a step (PNG, CSV, JSON, NPY)\n"
-                    "  check FILE...            validate scene files\n"
+                    "  check FILE...            validate scene files and lessons\n"
+                    "  lesson LESSON --out DIR  a snapshot of every step and a handout\n"
                     "  bench SCENE              time untraced and traced renders\n"
                     "\n"
                     "pipestep-cli COMMAND --help shows a command's options.\n";
@@ -79,6 +80,8 @@ int main(int argc, char* argv[])
         return checkCommand(arguments);
     if (command == "bench")
         return benchCommand(arguments);
+    if (command == "lesson")
+        return lessonCommand(arguments);
     std::fprintf(stderr, "pipestep-cli: error: unknown command '%s'\n\n%s", qPrintable(command),
                  usage);
     return BadInput;

@@ -8,7 +8,9 @@ add_library(pipestep_core STATIC
     polygoncorners.h
     positionkey.h
     numbertext.cpp numbertext.h
+    lesson.cpp lesson.h
     pipeline.cpp pipeline.h
+    quantity.cpp quantity.h
     scene.cpp scene.h
     scenecheck.cpp scenecheck.h
     settings.cpp settings.h

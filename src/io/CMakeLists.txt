@@ -10,6 +10,9 @@ add_library(pipestep_io STATIC
     npy.cpp npy.h
     snapshot.cpp snapshot.h
     comp261reader.cpp comp261reader.h
+    handout.cpp handout.h
+    lessonreader.cpp lessonreader.h
+    lessonrun.cpp lessonrun.h
     loaderror.cpp loaderror.h
     objreader.cpp objreader.h
     sceneloader.cpp sceneloader.h

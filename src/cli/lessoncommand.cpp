@@ -1,0 +1,83 @@
+#include "commands.h"
+#include "depthheatmap.h"
+#include "handout.h"
+#include "lessonrun.h"
+#include "snapshot.h"
+
+#include <QCommandLineParser>
+#include <QDir>
+
+#include <cstdio>
+
+namespace pipestep {
+
+int lessonCommand(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "Writes a snapshot of every step of LESSON (the files of render, one folder a step: "
+        "step-01, step-02, ...) and a handout with the narration, the images, the matrices "
+        "and tables, and the prompts, answers at the end: handout.html (one file, images "
+        "inside) and handout.pdf.");
+    parser.addPositionalArgument("LESSON", "A lesson folder (or its lesson.json).");
+    parser.addOption({"out", "The folder to write into (created if missing).", "DIR"});
+    parser.addOption(
+        {"colormap", "Depth heatmap colours: viridis (default), cividis or grey.", "NAME"});
+    parser.addOption({"no-pdf", "Write the HTML handout only."});
+    if (const int done = parseCommandLine(parser, "lesson", arguments); done >= 0)
+        return done;
+    if (parser.positionalArguments().size() != 1)
+        return fail("lesson", "give exactly one LESSON (see pipestep-cli lesson --help)");
+    if (!parser.isSet("out"))
+        return fail("lesson", "--out DIR is required: the folder the handout goes to");
+    SnapshotOptions options;
+    if (parser.isSet("colormap")) {
+        const auto colormap = colormapFromName(parser.value("colormap"));
+        if (!colormap)
+            return fail("lesson", QStringLiteral("--colormap must be viridis, cividis or grey, "
+                                                 "got '%1'")
+                                      .arg(parser.value("colormap")));
+        options.colormap = *colormap;
+    }
+
+    LessonRun run;
+    std::vector<LoadError> errors;
+    if (!loadLesson(parser.positionalArguments()[0], run, errors)) {
+        for (const LoadError& e : errors)
+            std::fprintf(stderr, "%s\n", qPrintable(e.message()));
+        return BadInput;
+    }
+
+    // Everything in memory first: a lesson that cannot be rendered writes nothing.
+    const QDir out(parser.value("out"));
+    std::vector<std::pair<QString, std::vector<ExportFile>>> folders;
+    std::vector<HandoutStep> handout;
+    for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
+        Cursor cursor(run.traces[i]);
+        cursor.seek(run.stepIndex[i]);
+        folders.emplace_back(QStringLiteral("step-%1").arg(i + 1, 2, 10, QChar('0')),
+                             snapshotFiles(cursor, options));
+        const FrameBuffer& buffers = cursor.buffers();
+        handout.push_back({QImage::fromData(folders.back().second[6].bytes, "PNG"),
+                           depthHeatmapWithLegend(buffers, depthRange(cursor.trace().finalBuffers),
+                                                  options.colormap)});
+    }
+    std::vector<ExportFile> top{
+        {"handout.html", handoutHtml(run, handout, true).toUtf8()}};
+    if (!parser.isSet("no-pdf"))
+        top.push_back({"handout.pdf", handoutPdf(run, handout)});
+
+    QString error;
+    for (const auto& [name, files] : folders)
+        if (!writeExportFiles(out.filePath(name), files, error))
+            return fail("lesson", error, IoFailure);
+    if (!writeExportFiles(out.path(), top, error))
+        return fail("lesson", error, IoFailure);
+    std::printf("handout of \"%s\" written to %s: %s, and %zu step folders\n",
+                run.lesson.title.c_str(), qPrintable(out.absolutePath()),
+                parser.isSet("no-pdf") ? "handout.html" : "handout.html, handout.pdf",
+                folders.size());
+    return Success;
+}
+
+} // namespace pipestep

@@ -1,0 +1,70 @@
+#pragma once
+
+#include "settings.h"
+#include "step.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace pipestep {
+
+// A number or vector of the run a prompt asks for, named as the lesson file names it.
+// Vertices and lights count from 1 as the lecture does (v1, v2, v3; light 1); polygons from 0
+// as everywhere else.
+struct Quantity {
+    std::string name; // "cosine", "unit-normal", "screen-vertex", ...
+    int polygon = -1;
+    int vertex = 0;
+    int light = 1;
+    int row = 0, column = 0;
+    int x = -1, y = -1;
+    int scanline = -1;
+    std::string status;
+    int component = -1; // 0, 1, 2 for x, y, z of a vector quantity; -1 for all of it
+};
+
+// Names a lesson may use, with the fields each needs, for messages.
+const std::vector<std::pair<std::string, std::string>>& quantityNames();
+
+struct Prompt {
+    std::string question; // Markdown
+    Quantity quantity;
+    std::vector<double> answer; // as the author worked it out: one number or a vector
+    double tolerance = 0.01;    // absolute, on every component
+};
+
+struct LessonStep {
+    int line = 0; // where it starts in lesson.json
+    Settings settings; // the lesson's, with what this step changes
+    bool ownSettings = false;
+    Step at;
+    std::optional<int> polygon; // to select
+    std::optional<std::pair<int, int>> pixel;
+    std::string panel; // to bring forward: "pipeline", "viewport", "matrix", ...
+    std::string view;  // the viewport's: "image", "depth", "scene" or "all"
+    std::string text;  // Markdown
+    std::optional<Prompt> prompt;
+};
+
+// A guided walk through the lecture on one scene of its own.
+struct Lesson {
+    std::string folder; // absolute
+    std::string title;
+    std::string slide; // the lecture slide it goes with
+    std::string scene; // a file in `folder`
+    Settings settings;
+    std::vector<LessonStep> steps;
+};
+
+// Reads "0.96", "(1, 2, 3)", "1 2 3" or "1,2,3" as typed into a prompt. Empty when it is not
+// a list of numbers.
+std::vector<double> parseAnswer(const std::string& text);
+
+// Whether every component is within the tolerance.
+bool answerMatches(const std::vector<double>& expected, const std::vector<double>& given,
+                   double tolerance);
+
+std::string answerText(const std::vector<double>& values);
+
+} // namespace pipestep

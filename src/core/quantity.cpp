@@ -1,0 +1,238 @@
+#include "quantity.h"
+
+#include "numbertext.h"
+#include "shadingbreakdown.h"
+
+#include <glm/geometric.hpp>
+
+#include <limits>
+
+namespace pipestep {
+
+namespace {
+
+std::string f4(float v)
+{
+    return fixedText(v, 4);
+}
+
+std::string vec(glm::vec3 v)
+{
+    // Appended piece by piece: GCC 12 warns, wrongly, about a chain of + on a literal.
+    std::string text("(");
+    text.append(f4(v.x)).append(", ").append(f4(v.y)).append(", ").append(f4(v.z)).append(")");
+    return text;
+}
+
+std::vector<double> values(glm::vec3 v)
+{
+    return {v.x, v.y, v.z};
+}
+
+QuantityValue failed(std::string why)
+{
+    QuantityValue q;
+    q.error = std::move(why);
+    return q;
+}
+
+} // namespace
+
+QuantityValue evaluateAll(const Quantity& q, Cursor& cursor);
+
+QuantityValue evaluate(const Quantity& q, Cursor& cursor)
+{
+    QuantityValue value = evaluateAll(q, cursor);
+    if (!value.ok() || q.component < 0)
+        return value;
+    if (q.component >= static_cast<int>(value.values.size()))
+        return failed("'" + q.name + "' has no component " + "xyzw"[q.component]);
+    value.values = {value.values[q.component]};
+    value.worked += std::string("\nits ") + "xyzw"[q.component] + " component: " +
+                    answerText(value.values);
+    return value;
+}
+
+QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    const std::string& name = q.name;
+    const bool needsPolygon = name != "combined-entry" && name != "fit-scale" &&
+                              name != "view-light" && name != "count" && name != "depth" &&
+                              name != "owner";
+    if (needsPolygon && (q.polygon < 0 || q.polygon >= t.polygonCount()))
+        return failed(std::string("polygon ") + std::to_string(q.polygon) + " does not exist (the scene has " +
+                      std::to_string(t.polygonCount()) + ")");
+    const int p = q.polygon;
+    QuantityValue r;
+
+    if (name == "model-vertex" || name == "screen-vertex") {
+        if (q.vertex < 1 || q.vertex > t.polygonVertexCount(p))
+            return failed(std::string("polygon ") + std::to_string(p) + " has no vertex " +
+                          std::to_string(q.vertex));
+        const glm::vec3 model = t.scene->vertex(p, q.vertex - 1);
+        const glm::vec3 screen = t.screenVertex(p, q.vertex - 1);
+        if (name == "model-vertex") {
+            r.values = values(model);
+            r.worked = std::string("v") + std::to_string(q.vertex) + std::string(" of polygon ") + std::to_string(p) +
+                       std::string(" in the scene file: ") + vec(model);
+            return r;
+        }
+        r.values = values(screen);
+        const glm::mat4& m = t.combined;
+        const char* names[] = {"x'", "y'", "z'"};
+        r.worked = std::string("M (x, y, z, 1) with (x, y, z) = ") + vec(model) + ":\n";
+        for (int row = 0; row < 3; ++row)
+            r.worked += std::string(names[row]) + std::string(" = ") + f4(m[0][row]) + std::string(" x ") + f4(model.x) +
+                        std::string(" + ") + f4(m[1][row]) + std::string(" x ") + f4(model.y) + std::string(" + ") + f4(m[2][row]) +
+                        std::string(" x ") + f4(model.z) + std::string(" + ") + f4(m[3][row]) + std::string(" = ") + f4(screen[row]) +
+                        "\n";
+        return r;
+    }
+    if (name == "combined-entry") {
+        if (q.row < 1 || q.row > 4 || q.column < 1 || q.column > 4)
+            return failed("row and column are 1 to 4");
+        const float v = t.combined[q.column - 1][q.row - 1];
+        r.values = {v};
+        r.worked = std::string("M = F V Op_n ... Op_1; row ") + std::to_string(q.row) + ", column " +
+                   std::to_string(q.column) + std::string(": ") + f4(v);
+        return r;
+    }
+    if (name == "fit-scale") {
+        const float s = t.fit[0][0];
+        r.values = {s};
+        const glm::vec3 size = t.viewBox.max - t.viewBox.min;
+        r.worked = t.settings.fit ? "s = min(W / width, H / height) = min(" +
+                                        std::to_string(t.width()) + std::string(" / ") + f4(size.x) + ", " +
+                                        std::to_string(t.height()) + std::string(" / ") + f4(size.y) +
+                                        std::string(") = ") + f4(s)
+                                  : "fit is off: s = 1";
+        return r;
+    }
+    if (name == "view-light") {
+        if (q.light < 1 || q.light > t.lightCount())
+            return failed(std::string("there is no light ") + std::to_string(q.light));
+        const glm::vec3 d = t.viewLights[q.light - 1].direction;
+        r.values = values(d);
+        r.worked = std::string("d = ") + vec(t.lights[q.light - 1].direction) +
+                   std::string(" in the world, turned by V and made unit length: ") + vec(d);
+        return r;
+    }
+    if (name == "count") {
+        for (PolygonStatus s : {PolygonStatus::Visible, PolygonStatus::Culled,
+                                PolygonStatus::Degenerate, PolygonStatus::Clipped})
+            if (statusName(s) == q.status) {
+                r.values = {static_cast<double>(t.statusCount(s))};
+                r.worked = std::to_string(t.statusCount(s)) + " of the " +
+                           std::to_string(t.polygonCount()) + " polygons are " + q.status;
+                return r;
+            }
+        return failed("status must be visible, culled, degenerate or clipped");
+    }
+    if (name == "depth" || name == "owner") {
+        if (q.x < 0 || q.y < 0 || q.x >= t.width() || q.y >= t.height())
+            return failed(std::string("pixel (") + std::to_string(q.x) + std::string(", ") + std::to_string(q.y) +
+                          ") is outside the window");
+        const FrameBuffer& b = cursor.buffers();
+        const size_t i = static_cast<size_t>(q.y) * t.width() + q.x;
+        r.values = {name == "depth" ? static_cast<double>(b.depth[i])
+                                    : static_cast<double>(b.owner[i])};
+        const PixelHistory h = cursor.pixelHistory(q.x, q.y);
+        r.worked = std::string("pixel (") + std::to_string(q.x) + std::string(", ") + std::to_string(q.y) + "):";
+        if (h.attempts.empty())
+            r.worked += " no polygon has covered it yet: depth +inf, no owner (-1)";
+        for (const PixelAttempt& a : h.attempts)
+            r.worked += std::string("\npolygon ") + std::to_string(a.polygon) + " at z = " +
+                        numberText(a.depth) + (a.passed ? " < " : " >= ") +
+                        numberText(a.depthBefore) + (a.passed ? ": written" : ": kept");
+        return r;
+    }
+
+    const PolygonRecord& record = t.polygons[p];
+    const glm::vec3 v1 = t.screenVertex(p, 0), v2 = t.screenVertex(p, 1), v3 = t.screenVertex(p, 2);
+    const glm::vec3 a = v2 - v1, b = v3 - v2;
+    if (name == "normal" || name == "normal-z") {
+        r.values = name == "normal" ? values(record.normal) : std::vector<double>{record.normal.z};
+        r.worked = std::string("a = v2 - v1 = ") + vec(a) + std::string(", b = v3 - v2 = ") + vec(b) + "\n";
+        if (name == "normal")
+            r.worked += "n = a x b = (ay bz - az by, az bx - ax bz, ax by - ay bx) = " +
+                        vec(record.normal);
+        else
+            r.worked += std::string("n.z = ax by - ay bx = ") + f4(a.x) + std::string(" x ") + f4(b.y) + std::string(" - ") + f4(a.y) +
+                        std::string(" x ") + f4(b.x) + std::string(" = ") + f4(record.normal.z) +
+                        (record.normal.z > 0 ? " > 0: faces away, culled" : " <= 0: kept");
+        return r;
+    }
+    if (name == "unit-normal") {
+        if (record.status == PolygonStatus::Degenerate)
+            return failed(std::string("polygon ") + std::to_string(p) + " is degenerate: it has no normal");
+        r.values = values(record.unitNormal);
+        r.worked = std::string("n = ") + vec(record.normal) + std::string(", |n| = ") + f4(glm::length(record.normal)) +
+                   std::string(", n^ = n / |n| = ") + vec(record.unitNormal);
+        return r;
+    }
+    if (record.status != PolygonStatus::Visible &&
+        (name == "cosine" || name == "colour" || name == "edge-row" || name == "pixels-in-row"))
+        return failed(std::string("polygon ") + std::to_string(p) + " is " + statusName(record.status) +
+                      ": only visible polygons reach stage 4");
+    if (name == "cosine") {
+        if (q.light < 1 || q.light > t.lightCount())
+            return failed(std::string("there is no light ") + std::to_string(q.light));
+        const glm::vec3 n = record.unitNormal, d = t.viewLights[q.light - 1].direction;
+        const float c = t.cosine(p, q.light - 1);
+        r.values = {c};
+        r.worked = std::string("n^ = ") + vec(n) + std::string(", d^ = ") + vec(d) + std::string("\ncos = ") + f4(n.x) + " x " +
+                   f4(d.x) + std::string(" + ") + f4(n.y) + std::string(" x ") + f4(d.y) + std::string(" + ") + f4(n.z) + " x " +
+                   f4(d.z) + std::string(" = ") + f4(c);
+        return r;
+    }
+    if (name == "colour") {
+        const ShadingBreakdown s = shadingBreakdown(t, p);
+        r.values = values(record.colour);
+        const char* channels[] = {"red", "green", "blue"};
+        for (int c = 0; c < 3; ++c) {
+            r.worked += std::string(channels[c]) + std::string(": min(1, (") + f4(s.ambient[c]);
+            for (const LightTerm& term : s.lights)
+                r.worked += std::string(" + ") + f4(term.intensity[c]) + std::string(" x ") + f4(term.lit);
+            r.worked += std::string(") x ") + numberText(s.reflectance[c]) + "/255) = min(1, " +
+                        f4(s.unclamped[c]) + std::string(") = ") + f4(s.colour[c]) + "\n";
+        }
+        return r;
+    }
+    if (name == "edge-row" || name == "pixels-in-row") {
+        for (const EdgeRow& row : cursor.edgeList(p)) {
+            if (row.y != q.scanline)
+                continue;
+            const PixelSpan span = coveredPixels(row, t.width());
+            if (name == "edge-row") {
+                r.values = {row.xL, row.zL, row.xR, row.zR};
+                r.worked = std::string("scanline ") + std::to_string(row.y) + ", centre y = " +
+                           f4(row.y + 0.5f) + std::string(": left edge at x = ") + f4(row.xL) + ", z = " +
+                           f4(row.zL) + std::string("; right edge at x = ") + f4(row.xR) + ", z = " +
+                           f4(row.zR);
+            } else {
+                r.values = {static_cast<double>(span.count())};
+                r.worked = std::string("xL = ") + f4(row.xL) + std::string(", xR = ") + f4(row.xR) +
+                           ": the centres x + 0.5 with xL <= x + 0.5 < xR are x = " +
+                           std::to_string(span.first) + std::string(" to ") + std::to_string(span.end - 1) +
+                           std::string(", ") + std::to_string(span.count()) + " pixels";
+            }
+            return r;
+        }
+        return failed(std::string("polygon ") + std::to_string(p) + " has no scanline " +
+                      std::to_string(q.scanline));
+    }
+    if (name == "pixels-drawn" || name == "pixels-kept") {
+        const uint32_t n = name == "pixels-drawn" ? cursor.pixelsDrawnSoFar(p)
+                                                  : cursor.pixelsOwned()[p];
+        r.values = {static_cast<double>(n)};
+        r.worked = std::string("polygon ") + std::to_string(p) +
+                   (name == "pixels-drawn" ? " has passed the depth test at "
+                                           : " owns, in the z-buffer at this step, ") +
+                   std::to_string(n) + " pixels";
+        return r;
+    }
+    return failed("'" + name + "' is not a quantity");
+}
+
+} // namespace pipestep

@@ -1,0 +1,24 @@
+#pragma once
+
+#include "cursor.h"
+#include "lesson.h"
+
+#include <string>
+#include <vector>
+
+namespace pipestep {
+
+// A quantity's value in a run at the cursor's step, and how the lecture works it out with the
+// run's own numbers. `error` says why when there is no such value (a culled polygon has no
+// cosine; polygon 99 does not exist).
+struct QuantityValue {
+    std::vector<double> values;
+    std::string worked; // plain text, one line per step of the working
+    std::string error;
+
+    bool ok() const { return error.empty(); }
+};
+
+QuantityValue evaluate(const Quantity& quantity, Cursor& cursor);
+
+} // namespace pipestep

@@ -1,0 +1,250 @@
+#include "handout.h"
+
+#include "numbertext.h"
+#include "quantity.h"
+#include "shadingbreakdown.h"
+#include "snapshot.h"
+
+#include <QBuffer>
+#include <QPageSize>
+#include <QPdfWriter>
+#include <QTextDocument>
+#include <QUrl>
+
+namespace pipestep {
+
+namespace {
+
+QString n4(float v)
+{
+    return QString::fromStdString(fixedText(v, 4));
+}
+
+QString escaped(const std::string& text)
+{
+    return QString::fromStdString(text).toHtmlEscaped();
+}
+
+// Markdown to the body of an HTML fragment.
+QString markdownHtml(const std::string& markdown)
+{
+    QTextDocument doc;
+    doc.setMarkdown(QString::fromStdString(markdown));
+    const QString html = doc.toHtml();
+    const qsizetype body = html.indexOf("<body");
+    const qsizetype start = html.indexOf('>', body) + 1;
+    const qsizetype end = html.lastIndexOf("</body>");
+    return body < 0 || end < start ? html : html.mid(start, end - start);
+}
+
+QString matrixTable(const QString& title, const glm::mat4& m)
+{
+    QString html = QStringLiteral("<p><b>%1</b></p><table class='matrix'>").arg(title);
+    for (int r = 0; r < 4; ++r) {
+        html += "<tr>";
+        for (int c = 0; c < 4; ++c)
+            html += QStringLiteral("<td>%1</td>").arg(n4(m[c][r]));
+        html += "</tr>";
+    }
+    return html + "</table>";
+}
+
+QString imageTag(const QImage& image, const QString& name, bool inlined, int width)
+{
+    const QString source =
+        inlined ? QStringLiteral("data:image/png;base64,") + QString::fromLatin1(pngBytes(image).toBase64())
+                : name;
+    return QStringLiteral("<img src='%1' width='%2'>").arg(source).arg(width);
+}
+
+// The numbers of the stage the step is at.
+QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
+{
+    const Settings& s = t.settings;
+    QString html;
+    switch (step.stage) {
+    case Stage::Input: {
+        html += QStringLiteral("<p>%1 polygons; the window is %2 x %3; ambient (%4, %5, %6).</p>")
+                    .arg(t.polygonCount())
+                    .arg(s.width)
+                    .arg(s.height)
+                    .arg(n4(s.ambient.r), n4(s.ambient.g), n4(s.ambient.b));
+        html += "<table><tr><th>light</th><th>direction (world)</th><th>intensity</th></tr>";
+        for (size_t k = 0; k < t.lights.size(); ++k) {
+            const glm::vec3 d = t.lights[k].direction, i = t.lights[k].intensity;
+            html += QStringLiteral("<tr><td>%1</td><td>(%2, %3, %4)</td><td>(%5, %6, %7)</td></tr>")
+                        .arg(k + 1)
+                        .arg(n4(d.x), n4(d.y), n4(d.z), n4(i.r), n4(i.g), n4(i.b));
+        }
+        return html + "</table>";
+    }
+    case Stage::Transform:
+        for (size_t i = 0; i < s.operations.size(); ++i)
+            html += matrixTable(QStringLiteral("Op %1: %2")
+                                    .arg(i + 1)
+                                    .arg(QString::fromStdString(operationText(s.operations[i]))),
+                                t.operationMatrices[i]);
+        return html + matrixTable(QStringLiteral("V = Rx(%1) Ry(%2)")
+                                      .arg(n4(s.viewPitchDegrees), n4(s.viewYawDegrees)),
+                                  t.view);
+    case Stage::Fit:
+        return matrixTable(s.fit ? QStringLiteral("F, fit to the window") : QStringLiteral("F (fit off)"),
+                           t.fit) +
+               matrixTable(QStringLiteral("M = F V Op_n ... Op_1"), t.combined);
+    case Stage::Cull: {
+        html += QStringLiteral("<p>%1 visible, %2 culled, %3 degenerate, %4 clipped.</p>")
+                    .arg(t.statusCount(PolygonStatus::Visible))
+                    .arg(t.statusCount(PolygonStatus::Culled))
+                    .arg(t.statusCount(PolygonStatus::Degenerate))
+                    .arg(t.statusCount(PolygonStatus::Clipped));
+        html += "<table><tr><th>polygon</th><th>n = (v2 - v1) x (v3 - v2)</th><th>decision</th></tr>";
+        const int shown = std::min(t.polygonCount(), 48);
+        for (int p = 0; p < shown; ++p) {
+            const glm::vec3 n = t.polygons[p].normal;
+            html += QStringLiteral("<tr><td>%1</td><td>(%2, %3, %4)</td><td>%5</td></tr>")
+                        .arg(p)
+                        .arg(n4(n.x), n4(n.y), n4(n.z), escaped(t.statusReason(p)));
+        }
+        html += "</table>";
+        if (shown < t.polygonCount())
+            html += QStringLiteral("<p>... and %1 more in polygons.csv.</p>")
+                        .arg(t.polygonCount() - shown);
+        return html;
+    }
+    case Stage::Shade: {
+        const ShadingBreakdown b = shadingBreakdown(t, step.polygon);
+        html += QStringLiteral("<p>n^ = (%1, %2, %3)</p>")
+                    .arg(n4(t.polygons[step.polygon].unitNormal.x),
+                         n4(t.polygons[step.polygon].unitNormal.y),
+                         n4(t.polygons[step.polygon].unitNormal.z));
+        html += "<table><tr><th></th><th>a</th><th>+ &Sigma; I max(0, cos)</th><th>&times; R/255</th>"
+                "<th>before the clamp</th><th>O</th></tr>";
+        const char* channels[] = {"red", "green", "blue"};
+        for (int c = 0; c < 3; ++c) {
+            QStringList terms;
+            for (const LightTerm& term : b.lights)
+                terms << QStringLiteral("%1 &times; %2").arg(n4(term.intensity[c]), n4(term.lit));
+            html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td>"
+                                   "<td>%6</td></tr>")
+                        .arg(channels[c], n4(b.ambient[c]), terms.join(" + "),
+                             n4(b.fraction[c]), n4(b.unclamped[c]), n4(b.colour[c]));
+        }
+        return html + "</table>";
+    }
+    case Stage::EdgeList:
+    case Stage::ZBuffer: {
+        html += "<table><tr><th>y</th><th>xL</th><th>zL</th><th>xR</th><th>zR</th>"
+                "<th>pixels x</th></tr>";
+        for (const EdgeRow& row : cursor.edgeList(step.polygon)) {
+            const PixelSpan span = coveredPixels(row, t.width());
+            const bool current = row.y == step.scanline;
+            html += QStringLiteral("<tr%1><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td>"
+                                   "<td>%7</td></tr>")
+                        .arg(current ? " class='current'" : "")
+                        .arg(row.y)
+                        .arg(n4(row.xL), n4(row.zL), n4(row.xR), n4(row.zR),
+                             span.count() ? QStringLiteral("%1 to %2").arg(span.first).arg(span.end - 1)
+                                          : QStringLiteral("none"));
+        }
+        return html + "</table>";
+    }
+    case Stage::Image:
+        return QStringLiteral("<p>%1 of %2 pixels drawn.</p>")
+            .arg(std::count_if(t.finalBuffers.owner.begin(), t.finalBuffers.owner.end(),
+                               [](int32_t o) { return o >= 0; }))
+            .arg(t.finalBuffers.pixelCount());
+    }
+    return html;
+}
+
+QString stepHeading(int number, const Step& step)
+{
+    QString heading = QStringLiteral("Step %1: %2").arg(number).arg(QString::fromStdString(stageTitle(step.stage)));
+    if (step.polygon >= 0)
+        heading += QStringLiteral(", polygon %1").arg(step.polygon);
+    if (step.scanline >= 0)
+        heading += QStringLiteral(", scanline %1").arg(step.scanline);
+    return heading;
+}
+
+} // namespace
+
+QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps, bool inlineImages)
+{
+    const Lesson& lesson = run.lesson;
+    QString html = QStringLiteral(
+        "<!DOCTYPE html><html><head><meta charset='utf-8'><title>%1</title><style>"
+        "body{font-family:'DejaVu Sans',sans-serif;max-width:60em;margin:2em auto;line-height:1.4}"
+        "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #999;padding:2px 6px;"
+        "text-align:right}th{background:#eee}table.matrix td{min-width:5em}"
+        "tr.current td{background:#fbd}.prompt{border-left:4px solid #36c;padding:0.3em 0.8em;"
+        "background:#f3f6fc}.slide{color:#555}img{margin:0.3em;border:1px solid #ccc}"
+        "h2{border-bottom:1px solid #ccc;margin-top:1.6em}</style></head><body>")
+                       .arg(escaped(lesson.title));
+    html += QStringLiteral("<h1>%1</h1>").arg(escaped(lesson.title));
+    if (!lesson.slide.empty())
+        html += QStringLiteral("<p class='slide'>Lecture: %1</p>").arg(escaped(lesson.slide));
+    html += QStringLiteral("<p class='slide'>Scene: %1, %2 polygons.</p>")
+                .arg(escaped(lesson.scene))
+                .arg(run.scene->polygons.size());
+
+    QString answers;
+    int question = 0;
+    for (size_t i = 0; i < lesson.steps.size(); ++i) {
+        const LessonStep& step = lesson.steps[i];
+        Cursor cursor(run.traces[i]);
+        cursor.seek(run.stepIndex[i]);
+        const Step at = cursor.step();
+        html += QStringLiteral("<h2>%1</h2>").arg(stepHeading(static_cast<int>(i + 1), at));
+        html += markdownHtml(step.text);
+        const QString number = QStringLiteral("%1").arg(i + 1, 2, 10, QChar('0'));
+        if (i < steps.size())
+            html += "<p>" +
+                    imageTag(steps[i].image, "step" + number + "-image.png", inlineImages, 300) +
+                    imageTag(steps[i].zbuffer, "step" + number + "-zbuffer.png", inlineImages, 380) +
+                    "</p>";
+        html += stageTables(cursor.trace(), cursor, at);
+        if (step.prompt) {
+            ++question;
+            html += QStringLiteral("<div class='prompt'><p><b>Question %1.</b></p>%2"
+                                   "<p>Your answer: ______________________</p></div>")
+                        .arg(question)
+                        .arg(markdownHtml(step.prompt->question));
+            const QuantityValue value = evaluate(step.prompt->quantity, cursor);
+            answers += QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
+                                      "<pre>%5</pre>")
+                           .arg(question)
+                           .arg(i + 1)
+                           .arg(markdownHtml(step.prompt->question),
+                                QString::fromStdString(answerText(value.values)),
+                                escaped(value.worked));
+        }
+    }
+    if (!answers.isEmpty())
+        html += "<h2>Answers</h2>" + answers;
+    return html + "</body></html>";
+}
+
+QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& steps)
+{
+    QTextDocument doc;
+    for (size_t i = 0; i < steps.size(); ++i) {
+        const QString number = QStringLiteral("%1").arg(i + 1, 2, 10, QChar('0'));
+        doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-image.png"),
+                        steps[i].image);
+        doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-zbuffer.png"),
+                        steps[i].zbuffer);
+    }
+    doc.setHtml(handoutHtml(run, steps, false));
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    QPdfWriter writer(&buffer);
+    writer.setPageSize(QPageSize(QPageSize::A4));
+    writer.setTitle(QString::fromStdString(run.lesson.title));
+    writer.setCreator(QStringLiteral("PipeStep"));
+    doc.print(&writer);
+    return bytes;
+}
+
+} // namespace pipestep

@@ -1,0 +1,461 @@
+#include "lessonreader.h"
+
+#include <QDir>
+#include <QFile>
+#include <QFileInfo>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+
+#include <cmath>
+#include <set>
+
+namespace pipestep {
+
+namespace {
+
+int lineAt(const QByteArray& text, qsizetype offset)
+{
+    return static_cast<int>(text.left(offset).count('\n')) + 1;
+}
+
+// The lines where each element of the top-level "steps" array starts, found by walking the
+// text (QJsonDocument keeps no positions).
+std::vector<int> stepLines(const QByteArray& text)
+{
+    std::vector<int> lines;
+    const qsizetype key = text.indexOf("\"steps\"");
+    if (key < 0)
+        return lines;
+    int depth = 0;
+    bool inString = false, started = false;
+    for (qsizetype i = key + 7; i < text.size(); ++i) {
+        const char c = text[i];
+        if (inString) {
+            if (c == '\\')
+                ++i;
+            else if (c == '"')
+                inString = false;
+            continue;
+        }
+        if (c == '"') {
+            inString = true;
+        } else if (c == '[' || c == '{') {
+            if (c == '[' && !started) {
+                started = true;
+                continue;
+            }
+            if (started && depth == 0 && c == '{')
+                lines.push_back(lineAt(text, i));
+            ++depth;
+        } else if (c == ']' || c == '}') {
+            if (started && depth == 0)
+                break;
+            --depth;
+        }
+    }
+    return lines;
+}
+
+class LessonParser {
+public:
+    LessonParser(const QString& file, const QByteArray& text) : m_file(file), m_text(text) {}
+
+    bool fail(int line, const QString& what)
+    {
+        m_error = {m_file, line, what};
+        return false;
+    }
+    // The line of a top-level key, for messages about it.
+    int keyLine(const char* key) const
+    {
+        const qsizetype at = m_text.indexOf(QByteArray("\"") + key + "\"");
+        return at < 0 ? 1 : lineAt(m_text, at);
+    }
+
+    bool number(const QJsonValue& v, double& out, int line, const QString& what)
+    {
+        if (!v.isDouble() || !std::isfinite(v.toDouble()))
+            return fail(line, QStringLiteral("%1 must be a number").arg(what));
+        out = v.toDouble();
+        return true;
+    }
+    bool integer(const QJsonValue& v, int& out, int line, const QString& what)
+    {
+        double d;
+        if (!number(v, d, line, what))
+            return false;
+        if (d != std::floor(d) || std::abs(d) > 1e9)
+            return fail(line, QStringLiteral("%1 must be a whole number").arg(what));
+        out = static_cast<int>(d);
+        return true;
+    }
+    bool vector3(const QJsonValue& v, glm::vec3& out, int line, const QString& what)
+    {
+        const QJsonArray a = v.toArray();
+        if (!v.isArray() || a.size() != 3)
+            return fail(line, QStringLiteral("%1 must be three numbers [x, y, z]").arg(what));
+        for (int i = 0; i < 3; ++i) {
+            double d;
+            if (!number(a[i], d, line, what))
+                return false;
+            out[i] = static_cast<float>(d);
+        }
+        return true;
+    }
+    bool text(const QJsonValue& v, std::string& out, int line, const QString& what)
+    {
+        // A string, or lines as an array of strings (easier to write in JSON).
+        if (v.isString()) {
+            out = v.toString().toStdString();
+            return true;
+        }
+        if (v.isArray()) {
+            QStringList lines;
+            for (const QJsonValue& l : v.toArray()) {
+                if (!l.isString())
+                    return fail(line, QStringLiteral("%1 must be text or a list of lines").arg(what));
+                lines << l.toString();
+            }
+            out = lines.join('\n').toStdString();
+            return true;
+        }
+        return fail(line, QStringLiteral("%1 must be text or a list of lines").arg(what));
+    }
+
+    bool settings(const QJsonObject& o, Settings& s, int line)
+    {
+        static const std::set<QString> known = {"size", "operations", "view",   "lights",
+                                                "ambient", "fit",       "shading"};
+        for (const QString& key : o.keys())
+            if (!known.count(key))
+                return fail(line, QStringLiteral("settings has no field '%1'").arg(key));
+        if (o.contains("size")) {
+            const QJsonArray size = o["size"].toArray();
+            if (size.size() != 2 || !integer(size[0], s.width, line, "size") ||
+                !integer(size[1], s.height, line, "size"))
+                return fail(line, QStringLiteral("size must be [width, height]"));
+            if (s.width < 1 || s.height < 1 || s.width > 8192 || s.height > 8192)
+                return fail(line, QStringLiteral("size must be 1 to 8192 on each side"));
+        }
+        if (o.contains("operations"))
+            s.operations.clear(); // a step's list replaces the lesson's
+        for (const QJsonValue& v : o["operations"].toArray()) {
+            const QJsonObject op = v.toObject();
+            const QString kind = op["operation"].toString();
+            Operation operation;
+            bool found = false;
+            for (OperationKind k : {OperationKind::Translate, OperationKind::Scale,
+                                    OperationKind::RotateX, OperationKind::RotateY,
+                                    OperationKind::RotateZ})
+                if (kind == QString::fromStdString(operationName(k))) {
+                    operation.kind = k;
+                    found = true;
+                }
+            if (!found)
+                return fail(line, QStringLiteral("an operation must be translate, scale, "
+                                                 "rotate-x, rotate-y or rotate-z, not '%1'")
+                                      .arg(kind));
+            if (operation.kind == OperationKind::Translate ||
+                operation.kind == OperationKind::Scale) {
+                for (int i = 0; i < 3; ++i) {
+                    double d;
+                    if (!number(op[QString(QChar("xyz"[i]))], d, line, kind + " x, y and z"))
+                        return false;
+                    operation.amount[i] = static_cast<float>(d);
+                }
+            } else {
+                double d;
+                if (!number(op["degrees"], d, line, kind + " degrees"))
+                    return false;
+                operation.degrees = static_cast<float>(d);
+            }
+            s.operations.push_back(operation);
+        }
+        if (o.contains("view")) {
+            const QJsonObject view = o["view"].toObject();
+            double d;
+            if (view.contains("rotate_x_degrees")) {
+                if (!number(view["rotate_x_degrees"], d, line, "rotate_x_degrees"))
+                    return false;
+                s.viewPitchDegrees = static_cast<float>(d);
+            }
+            if (view.contains("rotate_y_degrees")) {
+                if (!number(view["rotate_y_degrees"], d, line, "rotate_y_degrees"))
+                    return false;
+                s.viewYawDegrees = static_cast<float>(d);
+            }
+        }
+        if (o.contains("lights")) {
+            std::vector<Light> lights;
+            for (const QJsonValue& v : o["lights"].toArray()) {
+                Light light;
+                if (!vector3(v.toObject()["direction"], light.direction, line, "a light's direction"))
+                    return false;
+                if (light.direction == glm::vec3(0.0f))
+                    return fail(line, QStringLiteral("a light's direction (0, 0, 0) points nowhere"));
+                if (v.toObject().contains("intensity") &&
+                    !vector3(v.toObject()["intensity"], light.intensity, line, "a light's intensity"))
+                    return false;
+                lights.push_back(light);
+            }
+            s.lights = lights;
+        }
+        if (o.contains("ambient") && !vector3(o["ambient"], s.ambient, line, "ambient"))
+            return false;
+        if (o.contains("fit")) {
+            if (!o["fit"].isBool())
+                return fail(line, QStringLiteral("fit must be true or false"));
+            s.fit = o["fit"].toBool();
+        }
+        if (o.contains("shading")) {
+            const auto shading = shadingFromName(o["shading"].toString().toStdString());
+            if (!shading)
+                return fail(line, QStringLiteral("shading must be flat, gouraud or phong"));
+            s.shading = *shading;
+        }
+        return true;
+    }
+
+    bool quantity(const QJsonObject& o, Quantity& q, int line)
+    {
+        q.name = o["name"].toString().toStdString();
+        const auto& names = quantityNames();
+        const auto known = std::find_if(names.begin(), names.end(),
+                                        [&](const auto& n) { return n.first == q.name; });
+        if (known == names.end()) {
+            QStringList all;
+            for (const auto& n : names)
+                all << QString::fromStdString(n.first);
+            return fail(line, QStringLiteral("the prompt's quantity '%1' is not one of: %2")
+                                  .arg(QString::fromStdString(q.name), all.join(", ")));
+        }
+        if (o.contains("component")) {
+            const QString c = o["component"].toString();
+            if (c.size() != 1 || !QStringLiteral("xyz").contains(c))
+                return fail(line, QStringLiteral("component must be x, y or z"));
+            q.component = QStringLiteral("xyz").indexOf(c);
+        }
+        // Every field the quantity needs.
+        for (const QString& field :
+             QString::fromStdString(known->second).split(", ", Qt::SkipEmptyParts)) {
+            if (!o.contains(field))
+                return fail(line, QStringLiteral("the quantity '%1' needs %2")
+                                      .arg(QString::fromStdString(q.name),
+                                           QString::fromStdString(known->second)));
+            if (field == "status") {
+                q.status = o["status"].toString().toStdString();
+                continue;
+            }
+            int value;
+            if (!integer(o[field], value, line, field))
+                return false;
+            if (field == "polygon")
+                q.polygon = value;
+            else if (field == "vertex")
+                q.vertex = value;
+            else if (field == "light")
+                q.light = value;
+            else if (field == "row")
+                q.row = value;
+            else if (field == "column")
+                q.column = value;
+            else if (field == "x")
+                q.x = value;
+            else if (field == "y")
+                q.y = value;
+            else if (field == "scanline")
+                q.scanline = value;
+        }
+        return true;
+    }
+
+    bool step(const QJsonObject& o, LessonStep& s)
+    {
+        const int line = s.line;
+        // A step may change the lesson's settings: the lesson then runs again for it.
+        if (o.contains("settings")) {
+            if (!settings(o["settings"].toObject(), s.settings, line))
+                return false;
+            s.ownSettings = true;
+        }
+        const QJsonObject at = o["at"].toObject();
+        if (!o["at"].isObject())
+            return fail(line, QStringLiteral("a step needs \"at\": {\"stage\": ...}"));
+        const auto stage = stageFromName(at["stage"].toString().toStdString());
+        if (!stage)
+            return fail(line, QStringLiteral("\"stage\" must be input, transform, fit, cull, "
+                                             "shade, edge-list, z-buffer or image, not '%1'")
+                                  .arg(at["stage"].toString()));
+        s.at.stage = *stage;
+        const bool perPolygon =
+            *stage == Stage::Shade || *stage == Stage::EdgeList || *stage == Stage::ZBuffer;
+        if (perPolygon && !at.contains("polygon"))
+            return fail(line, QStringLiteral("the %1 stage is per polygon: give \"polygon\"")
+                                  .arg(at["stage"].toString()));
+        if (at.contains("polygon") && !integer(at["polygon"], s.at.polygon, line, "polygon"))
+            return false;
+        if (at.contains("scanline")) {
+            if (*stage != Stage::ZBuffer)
+                return fail(line, QStringLiteral("only the z-buffer stage has a scanline"));
+            if (!integer(at["scanline"], s.at.scanline, line, "scanline"))
+                return false;
+        }
+        if (!perPolygon) {
+            s.at.polygon = -1;
+            s.at.scanline = -1;
+        }
+        if (o.contains("polygon")) {
+            int polygon;
+            if (!integer(o["polygon"], polygon, line, "the polygon to select"))
+                return false;
+            s.polygon = polygon;
+        }
+        if (o.contains("pixel")) {
+            const QJsonArray p = o["pixel"].toArray();
+            int x, y;
+            if (p.size() != 2 || !integer(p[0], x, line, "pixel") || !integer(p[1], y, line, "pixel"))
+                return fail(line, QStringLiteral("pixel must be [x, y]"));
+            s.pixel = std::make_pair(x, y);
+        }
+        static const std::set<QString> panels = {"pipeline", "viewport", "matrix", "polygons",
+                                                 "shading",  "edge-list", "pixel", "scene"};
+        s.panel = o["panel"].toString().toStdString();
+        if (o.contains("panel") && !panels.count(o["panel"].toString()))
+            return fail(line, QStringLiteral("panel must be pipeline, viewport, matrix, polygons, "
+                                             "shading, edge-list, pixel or scene"));
+        static const std::set<QString> views = {"image", "depth", "scene", "all"};
+        s.view = o["view"].toString().toStdString();
+        if (o.contains("view") && !views.count(o["view"].toString()))
+            return fail(line, QStringLiteral("view must be image, depth, scene or all"));
+        if (!text(o["text"], s.text, line, "a step's \"text\""))
+            return false;
+        if (o.contains("prompt")) {
+            const QJsonObject p = o["prompt"].toObject();
+            Prompt prompt;
+            if (!text(p["question"], prompt.question, line, "a prompt's \"question\""))
+                return false;
+            if (!p["quantity"].isObject())
+                return fail(line, QStringLiteral("a prompt needs \"quantity\": {\"name\": ...}"));
+            if (!quantity(p["quantity"].toObject(), prompt.quantity, line))
+                return false;
+            const QJsonValue answer = p["answer"];
+            if (answer.isDouble()) {
+                prompt.answer = {answer.toDouble()};
+            } else if (answer.isArray() && !answer.toArray().isEmpty()) {
+                for (const QJsonValue& v : answer.toArray()) {
+                    double d;
+                    if (!number(v, d, line, "each part of the answer"))
+                        return false;
+                    prompt.answer.push_back(d);
+                }
+            } else {
+                return fail(line, QStringLiteral("a prompt needs its \"answer\": a number or a "
+                                                 "list of numbers"));
+            }
+            if (p.contains("tolerance") &&
+                (!number(p["tolerance"], prompt.tolerance, line, "tolerance") ||
+                 prompt.tolerance <= 0))
+                return fail(line, QStringLiteral("tolerance must be a number above 0"));
+            s.prompt = prompt;
+        }
+        return true;
+    }
+
+    LoadError m_error;
+
+private:
+    QString m_file;
+    QByteArray m_text;
+};
+
+} // namespace
+
+QString lessonFile(const QString& path)
+{
+    const QFileInfo info(path);
+    return info.isDir() ? QDir(path).filePath("lesson.json") : path;
+}
+
+bool isLessonPath(const QString& path)
+{
+    const QFileInfo info(path);
+    return (info.isDir() && QFileInfo::exists(QDir(path).filePath("lesson.json"))) ||
+           info.fileName().endsWith(".json", Qt::CaseInsensitive);
+}
+
+bool readLesson(const QString& path, Lesson& lesson, LoadError& error)
+{
+    const QString file = lessonFile(path);
+    QFile f(file);
+    if (!f.open(QIODevice::ReadOnly)) {
+        error = {file, 0, QStringLiteral("cannot open the lesson: %1").arg(f.errorString())};
+        return false;
+    }
+    const QByteArray text = f.readAll();
+    QJsonParseError parse;
+    const QJsonDocument doc = QJsonDocument::fromJson(text, &parse);
+    if (parse.error != QJsonParseError::NoError) {
+        error = {file, lineAt(text, parse.offset),
+                 QStringLiteral("not valid JSON: %1").arg(parse.errorString())};
+        return false;
+    }
+    LessonParser parser(file, text);
+    auto fail = [&](int line, const QString& what) {
+        parser.fail(line, what);
+        error = parser.m_error;
+        return false;
+    };
+    if (!doc.isObject())
+        return fail(1, QStringLiteral("a lesson is a JSON object with title, scene and steps"));
+    const QJsonObject root = doc.object();
+
+    Lesson read;
+    read.folder = QFileInfo(file).absolutePath().toStdString();
+    if (!root["title"].isString() || root["title"].toString().trimmed().isEmpty())
+        return fail(parser.keyLine("title"), QStringLiteral("a lesson needs a \"title\""));
+    read.title = root["title"].toString().toStdString();
+    read.slide = root["slide"].toString().toStdString();
+    if (!root["scene"].isString() || root["scene"].toString().isEmpty())
+        return fail(parser.keyLine("scene"),
+                    QStringLiteral("a lesson needs a \"scene\": a file in its folder"));
+    // Only files of the lesson's own folder: no absolute path, no way up and out of it.
+    const QString scene = root["scene"].toString();
+    const QString folder = QFileInfo(file).absoluteDir().canonicalPath();
+    const QString resolved = QFileInfo(QDir(folder).filePath(scene)).canonicalFilePath();
+    if (QDir::isAbsolutePath(scene) || scene.split('/').contains("..") ||
+        (!resolved.isEmpty() && !resolved.startsWith(folder + "/")))
+        return fail(parser.keyLine("scene"),
+                    QStringLiteral("the scene '%1' is outside the lesson's folder; a lesson "
+                                   "names only its own files")
+                        .arg(scene));
+    if (resolved.isEmpty())
+        return fail(parser.keyLine("scene"),
+                    QStringLiteral("the scene '%1' is not in the lesson's folder").arg(scene));
+    read.scene = scene.toStdString();
+    if (root.contains("settings") &&
+        !parser.settings(root["settings"].toObject(), read.settings, parser.keyLine("settings"))) {
+        error = parser.m_error;
+        return false;
+    }
+    const QJsonArray steps = root["steps"].toArray();
+    if (steps.isEmpty())
+        return fail(parser.keyLine("steps"), QStringLiteral("a lesson needs \"steps\""));
+    const std::vector<int> lines = stepLines(text);
+    for (int i = 0; i < steps.size(); ++i) {
+        LessonStep step;
+        step.settings = read.settings;
+        step.line = i < static_cast<int>(lines.size()) ? lines[i] : parser.keyLine("steps");
+        if (!steps[i].isObject())
+            return fail(step.line, QStringLiteral("each step is a JSON object"));
+        if (!parser.step(steps[i].toObject(), step)) {
+            error = parser.m_error;
+            return false;
+        }
+        read.steps.push_back(step);
+    }
+    lesson = std::move(read);
+    return true;
+}
+
+} // namespace pipestep

@@ -1,0 +1,22 @@
+#pragma once
+
+#include "lesson.h"
+#include "loaderror.h"
+
+#include <QString>
+
+namespace pipestep {
+
+// Reads a lesson: `path` is its folder or the lesson.json in it. Checks the file's shape (its
+// JSON, the fields and their types, stage and quantity names, that the scene is a file of the
+// lesson's own folder); what needs a run is checked by loadLesson. On failure `lesson` is left
+// as it was.
+bool readLesson(const QString& path, Lesson& lesson, LoadError& error);
+
+// The lesson.json of a folder, or the path itself when it names a file.
+QString lessonFile(const QString& path);
+
+// Whether a path names a lesson rather than a scene.
+bool isLessonPath(const QString& path);
+
+} // namespace pipestep

@@ -1,0 +1,111 @@
+#include "lessonrun.h"
+
+#include "lessonreader.h"
+#include "pipeline.h"
+#include "quantity.h"
+#include "sceneloader.h"
+
+#include <QDir>
+
+namespace pipestep {
+
+namespace {
+
+QString stepText(const Step& s)
+{
+    QString text = QString::fromStdString(stageName(s.stage));
+    if (s.polygon >= 0)
+        text += QStringLiteral(" of polygon %1").arg(s.polygon);
+    if (s.scanline >= 0)
+        text += QStringLiteral(", scanline %1").arg(s.scanline);
+    return text;
+}
+
+} // namespace
+
+bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors)
+{
+    LoadError error;
+    Lesson lesson;
+    if (!readLesson(path, lesson, error)) {
+        errors.push_back(error);
+        return false;
+    }
+    const QString file = lessonFile(path);
+    auto scene = std::make_shared<Scene>();
+    if (!loadScene(QDir(QString::fromStdString(lesson.folder))
+                       .filePath(QString::fromStdString(lesson.scene)),
+                   *scene, error)) {
+        errors.push_back(error);
+        return false;
+    }
+    const auto lessonTrace = pipestep::run(scene, lesson.settings);
+    std::vector<std::shared_ptr<const Trace>> traces;
+    std::vector<int64_t> indices;
+    const size_t before = errors.size();
+    for (size_t i = 0; i < lesson.steps.size(); ++i) {
+        const LessonStep& step = lesson.steps[i];
+        // A step with settings of its own runs the pipeline again; the next steps without
+        // settings go back to the lesson's.
+        const auto trace = step.ownSettings ? pipestep::run(scene, step.settings) : lessonTrace;
+        traces.push_back(trace);
+        Cursor cursor(trace);
+        auto problem = [&](const QString& what) {
+            errors.push_back({file, step.line, QStringLiteral("step %1: %2").arg(i + 1).arg(what)});
+        };
+        const int64_t index = Cursor::indexOf(*trace, step.at);
+        indices.push_back(std::max<int64_t>(0, index));
+        if (index < 0) {
+            const int p = step.at.polygon;
+            if (p < 0 || p >= trace->polygonCount())
+                problem(QStringLiteral("polygon %1 does not exist: the scene has %2")
+                            .arg(p)
+                            .arg(trace->polygonCount()));
+            else if (trace->polygons[p].status != PolygonStatus::Visible)
+                problem(QStringLiteral("polygon %1 is %2 in this run, so it has no %3 step")
+                            .arg(p)
+                            .arg(QString::fromStdString(statusName(trace->polygons[p].status)),
+                                 stepText({step.at.stage})));
+            else
+                problem(QStringLiteral("scanline %1 is not one of polygon %2's rows (%3 to %4)")
+                            .arg(step.at.scanline)
+                            .arg(p)
+                            .arg(trace->polygons[p].firstRow)
+                            .arg(trace->polygons[p].firstRow + trace->polygons[p].rowCount - 1));
+            continue;
+        }
+        if (step.polygon && (*step.polygon < 0 || *step.polygon >= trace->polygonCount()))
+            problem(QStringLiteral("it selects polygon %1, which does not exist").arg(*step.polygon));
+        if (step.pixel && (step.pixel->first < 0 || step.pixel->second < 0 ||
+                           step.pixel->first >= trace->width() ||
+                           step.pixel->second >= trace->height()))
+            problem(QStringLiteral("pixel (%1, %2) is outside the %3 x %4 window")
+                        .arg(step.pixel->first)
+                        .arg(step.pixel->second)
+                        .arg(trace->width())
+                        .arg(trace->height()));
+        if (!step.prompt)
+            continue;
+        cursor.seek(index);
+        const QuantityValue value = evaluate(step.prompt->quantity, cursor);
+        if (!value.ok()) {
+            problem(QStringLiteral("its prompt asks for %1, but %2")
+                        .arg(QString::fromStdString(step.prompt->quantity.name),
+                             QString::fromStdString(value.error)));
+        } else if (!answerMatches(step.prompt->answer, value.values, step.prompt->tolerance)) {
+            problem(QStringLiteral("the prompt's answer %1 is not the run's %2 (tolerance %3)")
+                        .arg(QString::fromStdString(answerText(step.prompt->answer)),
+                             QString::fromStdString(answerText(value.values)))
+                        .arg(step.prompt->tolerance));
+        }
+    }
+    if (errors.size() != before)
+        return false;
+    run.lesson = std::move(lesson);
+    run.scene = scene;
+    run.traces = std::move(traces);
+    run.stepIndex = std::move(indices);
+    return true;
+}
+
+} // namespace pipestep
