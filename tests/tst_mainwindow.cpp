@@ -114,7 +114,7 @@ void TestMainWindow::opensACourseScene()
     QCOMPARE(c.index(), int64_t(0));
     QVERIFY(m_window->windowTitle().startsWith(QFileInfo(courseScene()).fileName()));
     auto* label = m_window->findChild<QLabel*>("stepLabel");
-    QVERIFY(label->text().startsWith("step 1 of "));
+    QVERIFY2(label->text().startsWith("step 1 of "), qPrintable(label->text()));
 }
 
 void TestMainWindow::stepsWithTheKeys()

@@ -6,6 +6,7 @@ add_library(pipestep_app STATIC
     drawordermodel.cpp drawordermodel.h
     edgelistmodel.cpp edgelistmodel.h
     edgelistpanel.cpp edgelistpanel.h
+    lessonpanel.cpp lessonpanel.h
     lighttablemodel.cpp lighttablemodel.h
     mainwindow.cpp mainwindow.h
     matrixpanel.cpp matrixpanel.h
@@ -24,7 +25,8 @@ add_library(pipestep_app STATIC
 )
 target_include_directories(pipestep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipestep_app PUBLIC pipestep_io Qt6::Widgets Qt6::Concurrent)
-target_compile_definitions(pipestep_app PUBLIC PIPESTEP_VERSION="${PROJECT_VERSION}")
+target_compile_definitions(pipestep_app PUBLIC PIPESTEP_VERSION="${PROJECT_VERSION}"
+    PIPESTEP_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
 
 add_executable(pipestep main.cpp)
 target_link_libraries(pipestep PRIVATE pipestep_app)

@@ -20,12 +20,18 @@ int main(int argc, char* argv[])
     parser.addVersionOption();
     parser.addPositionalArgument("SCENE", "A scene to open: COMP261 format A or B, or OBJ.",
                                  "[SCENE]");
+    const QCommandLineOption lesson("lesson", "A lesson to open: its folder.", "FOLDER");
+    parser.addOption(lesson);
     parser.process(app);
 
     pipestep::MainWindow window;
     window.show();
     const QStringList files = parser.positionalArguments();
-    if (!files.isEmpty())
+    if (parser.isSet(lesson))
+        window.openLesson(parser.value(lesson));
+    else if (!files.isEmpty())
         window.openScene(files.first());
+    else
+        window.openFirstLessonOnFirstStart();
     return app.exec();
 }

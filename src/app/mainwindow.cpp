@@ -1,6 +1,8 @@
 #include "mainwindow.h"
 
 #include "edgelistpanel.h"
+#include "lessonpanel.h"
+#include "lessonreader.h"
 #include "matrixpanel.h"
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
@@ -50,6 +52,7 @@ MainWindow::MainWindow(QWidget* parent)
     m_edgeList = new EdgeListPanel(&m_controller, this);
     m_pixel = new PixelPanel(&m_controller, this);
     m_scene = new ScenePanel(&m_controller, this);
+    m_lesson = new LessonPanel(&m_controller, this);
     arrangePanels();
     for (QDockWidget* panel : panels())
         m_ui->menuPanels->addAction(panel->toggleViewAction());
@@ -162,6 +165,16 @@ MainWindow::MainWindow(QWidget* parent)
     });
     connect(m_cancel, &QPushButton::clicked, &m_controller, &StepController::cancelRun);
     connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
+    connect(m_lesson, &LessonPanel::panelWanted, this, &MainWindow::showPanel);
+    connect(m_lesson, &LessonPanel::viewWanted, this, [this](const QString& view) {
+        const QStringList views = {"image", "depth", "scene", "all"};
+        if (views.contains(view))
+            m_viewport->setViewChoice(views.indexOf(view));
+    });
+    connect(m_lesson, &LessonPanel::pastTheEnd, this, &MainWindow::nextLesson);
+    connect(m_lesson, &LessonPanel::lessonOpened, this,
+            [this](const QString& title) { setWindowTitle(tr("%1 - PipeStep").arg(title)); });
+    buildLessonsMenu();
 
     loadSettings();
     updateRecentMenu();
@@ -175,7 +188,8 @@ MainWindow::~MainWindow()
 
 QList<QDockWidget*> MainWindow::panels() const
 {
-    return {m_viewport, m_pipeline, m_scene, m_polygons, m_matrix, m_shading, m_edgeList, m_pixel};
+    return {m_viewport, m_lesson,  m_pipeline, m_scene, m_polygons,
+            m_matrix,   m_shading, m_edgeList, m_pixel};
 }
 
 void MainWindow::arrangePanels()
@@ -185,6 +199,7 @@ void MainWindow::arrangePanels()
     addDockWidget(Qt::LeftDockWidgetArea, m_pipeline);
     splitDockWidget(m_pipeline, m_viewport, Qt::Horizontal);
     tabifyDockWidget(m_pipeline, m_scene);
+    tabifyDockWidget(m_scene, m_lesson);
     m_pipeline->raise();
     addDockWidget(Qt::RightDockWidgetArea, m_matrix);
     tabifyDockWidget(m_matrix, m_shading);
@@ -194,6 +209,114 @@ void MainWindow::arrangePanels()
     addDockWidget(Qt::BottomDockWidgetArea, m_polygons);
     resizeDocks({m_pipeline, m_viewport, m_matrix}, {330, 700, 420}, Qt::Horizontal);
     resizeDocks({m_viewport, m_polygons}, {600, 220}, Qt::Vertical);
+}
+
+QString MainWindow::lessonsFolder()
+{
+    const QString fromEnvironment = qEnvironmentVariable("PIPESTEP_LESSONS");
+    if (!fromEnvironment.isEmpty())
+        return fromEnvironment;
+    // Built in a checkout: build/src/app/pipestep, lessons/ at the top. Installed: share/.
+    const QDir program(QApplication::applicationDirPath());
+    for (const QString& candidate :
+         {program.filePath("../../../lessons"), program.filePath("../share/pipestep/lessons"),
+          QStringLiteral(PIPESTEP_LESSONS_DIR)})
+        if (QFileInfo(candidate).isDir())
+            return QDir(candidate).canonicalPath();
+    return QStringLiteral(PIPESTEP_LESSONS_DIR);
+}
+
+QStringList MainWindow::lessons()
+{
+    QStringList found;
+    const QDir folder(lessonsFolder());
+    for (const QString& name : folder.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
+        if (QFileInfo::exists(folder.filePath(name + "/lesson.json")))
+            found << folder.filePath(name);
+    return found;
+}
+
+void MainWindow::buildLessonsMenu()
+{
+    QMenu* menu = m_ui->menuLessons;
+    menu->clear();
+    QAction* next = menu->addAction(tr("&Next lesson step"), m_lesson, &LessonPanel::next);
+    next->setObjectName("actionNextLessonStep");
+    next->setShortcuts({QKeySequence(Qt::Key_PageDown), QKeySequence(Qt::ALT | Qt::Key_Right)});
+    QAction* back = menu->addAction(tr("&Previous lesson step"), m_lesson, &LessonPanel::back);
+    back->setObjectName("actionPreviousLessonStep");
+    back->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::ALT | Qt::Key_Left)});
+    menu->addSeparator();
+    const QStringList all = lessons();
+    for (int i = 0; i < all.size(); ++i) {
+        Lesson lesson;
+        LoadError error;
+        const QString title = readLesson(all[i], lesson, error)
+                                  ? QString::fromStdString(lesson.title)
+                                  : QFileInfo(all[i]).fileName();
+        menu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(title), this,
+                        [this, path = all[i]] { openLesson(path); });
+    }
+    if (all.isEmpty())
+        menu->addAction(tr("(no lessons found in %1)").arg(lessonsFolder()))->setEnabled(false);
+    menu->addSeparator();
+    menu->addAction(tr("&Open a lesson folder..."), this, &MainWindow::openLessonDialog);
+}
+
+void MainWindow::showPanel(const QString& name)
+{
+    for (QDockWidget* panel : panels())
+        if (panel->objectName() == QString(name).remove('-') + "Panel" ||
+            panel->objectName().toLower() == QString(name).remove('-') + "panel") {
+            panel->show();
+            panel->raise();
+        }
+}
+
+bool MainWindow::openLesson(const QString& path)
+{
+    std::vector<LoadError> errors;
+    if (!m_lesson->openLesson(path, errors)) {
+        QStringList lines;
+        for (const LoadError& e : errors)
+            lines << e.message();
+        showError(tr("Cannot open the lesson %1").arg(QFileInfo(path).fileName()),
+                  lines.join('\n'));
+        return false;
+    }
+    m_lesson->show();
+    m_lesson->raise();
+    QSettings().setValue("lastLesson", path);
+    return true;
+}
+
+void MainWindow::openLessonDialog()
+{
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, tr("Open a lesson folder"), lessonsFolder());
+    if (!folder.isEmpty())
+        openLesson(folder);
+}
+
+void MainWindow::nextLesson()
+{
+    const QStringList all = lessons();
+    const int at = all.indexOf(QFileInfo(m_lesson->path()).canonicalFilePath());
+    if (at >= 0 && at + 1 < all.size())
+        openLesson(all[at + 1]);
+    else
+        statusBar()->showMessage(tr("That was the last lesson."), 4000);
+}
+
+void MainWindow::openFirstLessonOnFirstStart()
+{
+    QSettings settings;
+    if (settings.value("lessonOffered", false).toBool())
+        return;
+    settings.setValue("lessonOffered", true);
+    const QStringList all = lessons();
+    if (!all.isEmpty())
+        openLesson(all.first());
 }
 
 void MainWindow::resetLayout()
@@ -325,6 +448,8 @@ void MainWindow::showShortcuts()
            "<tr><td><b>Home</b></td><td>reset to the input</td></tr>"
            "<tr><td><b>Ctrl+Right / Ctrl+Left</b></td><td>next / previous stage</td></tr>"
            "<tr><td><b>Ctrl+1 / 2 / 3</b></td><td>step by stage / polygon / scanline</td></tr>"
+           "<tr><td><b>Page Down / Page Up</b></td><td>next / previous lesson step "
+           "(a presentation clicker sends these)</td></tr>"
            "<tr><td><b>Ctrl+O</b></td><td>open a scene</td></tr>"
            "<tr><td><b>Ctrl+E</b></td><td>export a snapshot of this step</td></tr>"
            "<tr><td><b>Ctrl+Shift+C</b></td><td>copy the viewport</td></tr>"

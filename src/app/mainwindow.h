@@ -18,6 +18,7 @@ class MainWindow;
 namespace pipestep {
 
 class EdgeListPanel;
+class LessonPanel;
 class MatrixPanel;
 class PipelinePanel;
 class PixelPanel;
@@ -43,6 +44,7 @@ public:
     EdgeListPanel* edgeListPanel() const { return m_edgeList; }
     PixelPanel* pixelPanel() const { return m_pixel; }
     ScenePanel* scenePanel() const { return m_scene; }
+    LessonPanel* lessonPanel() const { return m_lesson; }
     QList<QDockWidget*> panels() const;
 
 public slots:
@@ -55,6 +57,17 @@ public slots:
     void setPresentation(bool on);
     void resetLayout();
     void showShortcuts();
+    // Opens a lesson (its folder); on failure a dialog lists what is wrong.
+    bool openLesson(const QString& path);
+    void openLessonDialog();
+    void nextLesson();
+    // The first time the window opens, with nothing asked for, lesson 1 is opened.
+    void openFirstLessonOnFirstStart();
+
+public:
+    // Where the lessons that come with PipeStep are: PIPESTEP_LESSONS, else beside the program.
+    static QString lessonsFolder();
+    static QStringList lessons(); // their folders, in order
 
 protected:
     void closeEvent(QCloseEvent* event) override;
@@ -67,6 +80,8 @@ private:
     void updateRecentMenu();
     void addRecent(const QString& path);
     void showError(const QString& title, const QString& text);
+    void buildLessonsMenu();
+    void showPanel(const QString& name);
     void loadSettings();
     void saveSettings();
 
@@ -80,6 +95,7 @@ private:
     EdgeListPanel* m_edgeList;
     PixelPanel* m_pixel;
     ScenePanel* m_scene;
+    LessonPanel* m_lesson;
     QSlider* m_timeline;
     QComboBox* m_granularity;
     QLabel* m_stepLabel;

@@ -4,6 +4,7 @@
 #include "depthheatmap.h"
 #include "numbertext.h"
 #include "stepcontroller.h"
+#include "wireframe.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -27,22 +28,6 @@ QString vectorText(glm::vec3 v)
     return QStringLiteral("(%1, %2, %3)")
         .arg(QString::fromStdString(fixedText(v.x, 2)), QString::fromStdString(fixedText(v.y, 2)),
              QString::fromStdString(fixedText(v.z, 2)));
-}
-
-void arrow(QPainter& painter, QPointF from, QPointF to, double head)
-{
-    painter.drawLine(from, to);
-    const QPointF d = to - from;
-    const double length = std::hypot(d.x(), d.y());
-    if (length < 1e-6)
-        return;
-    const QPointF u = d / length, n(-u.y(), u.x());
-    QPainterPath tip;
-    tip.moveTo(to);
-    tip.lineTo(to - u * head + n * head * 0.5);
-    tip.lineTo(to - u * head - n * head * 0.5);
-    tip.closeSubpath();
-    painter.fillPath(tip, painter.pen().color());
 }
 
 } // namespace
@@ -250,80 +235,19 @@ void RasterView::paintRaster(QPainter& painter)
 
 void RasterView::paintWireframe(QPainter& painter)
 {
-    const Trace& trace = m_controller->trace();
-    const QSize window = windowSize();
-    painter.setRenderHint(QPainter::Antialiasing, true);
-    painter.fillRect(
-        QRectF(toWidget(QPointF(0, 0)), toWidget(QPointF(window.width(), window.height()))),
-        m_presentation ? QColor(20, 20, 20) : QColor(64, 64, 64));
-
-    // Which polygons are in sight, and whether there are few enough to draw.
-    const QRectF seen(QPointF(pixelAt(QPointF(0, 0))),
-                      QPointF(pixelAt(QPointF(width(), height()))));
-    std::vector<int> inView;
-    for (int p = 0; p < trace.polygonCount() && static_cast<int>(inView.size()) <= wireframeLimit;
-         ++p) {
-        const glm::vec3& v = trace.screenVertex(p, 0);
-        if (seen.adjusted(-64, -64, 64, 64).contains(QPointF(v.x, v.y)))
-            inView.push_back(p);
-    }
-    const bool culled = m_controller->index() >= static_cast<int64_t>(Stage::Cull);
-    if (static_cast<int>(inView.size()) <= wireframeLimit) {
-        for (int p : inView) {
-            const PolygonStatus status = trace.polygons[p].status;
-            QPen pen(QColor(200, 200, 200), lineWidth() * 0.8);
-            if (culled && status == PolygonStatus::Culled)
-                pen = QPen(QColor(90, 140, 200), lineWidth() * 0.8, Qt::DashLine);
-            else if (culled && status == PolygonStatus::Degenerate)
-                pen = QPen(QColor(240, 170, 60), lineWidth() * 1.5, Qt::DotLine);
-            else if (culled && status == PolygonStatus::Clipped)
-                pen = QPen(QColor(230, 90, 90), lineWidth(), Qt::DashDotLine);
-            painter.setPen(pen);
-            QPolygonF outline;
-            for (int k = 0; k < trace.polygonVertexCount(p); ++k) {
-                const glm::vec3& v = trace.screenVertex(p, k);
-                outline << toWidget(QPointF(v.x, v.y));
-            }
-            painter.drawPolygon(outline);
-        }
-        // Each unit normal from the polygon's middle; n.z < 0 points at the viewer, so a face
-        // turned to the viewer shows a short arrow and one seen side-on a long one.
-        if (m_showNormals && culled && inView.size() <= 3000) {
-            const double length = 24.0 * (m_presentation ? 1.5 : 1.0);
-            for (int p : inView) {
-                const PolygonRecord& record = trace.polygons[p];
-                if (record.status == PolygonStatus::Degenerate)
-                    continue;
-                glm::vec3 middle(0.0f);
-                const int count = trace.polygonVertexCount(p);
-                for (int k = 0; k < count; ++k)
-                    middle += trace.screenVertex(p, k) / static_cast<float>(count);
-                painter.setPen(QPen(record.status == PolygonStatus::Visible
-                                        ? QColor(255, 120, 200)
-                                        : QColor(255, 120, 200, 90),
-                                    lineWidth()));
-                const QPointF from = toWidget(QPointF(middle.x, middle.y));
-                arrow(painter, from,
-                      from + QPointF(record.unitNormal.x, record.unitNormal.y) * length,
-                      5 * lineWidth());
-            }
-        }
-    } else {
+    const QPointF origin = toWidget(QPointF(0, 0));
+    WireframeStyle style;
+    style.statuses = m_controller->index() >= static_cast<int64_t>(Stage::Cull);
+    style.normals = m_showNormals;
+    style.lineWidth = lineWidth();
+    style.seen =
+        QRectF(QPointF(pixelAt(QPointF(0, 0))), QPointF(pixelAt(QPointF(width(), height()))));
+    style.background = m_presentation ? QColor(20, 20, 20) : QColor(64, 64, 64);
+    if (!drawWireframe(painter, m_controller->trace(), {m_zoom, origin}, style, wireframeLimit)) {
         painter.setPen(Qt::white);
         painter.drawText(
             rect().adjusted(8, 8, -8, -8), Qt::AlignBottom | Qt::AlignLeft,
             tr("Over %1 polygons in sight: zoom in to see the wireframe.").arg(wireframeLimit));
-    }
-
-    // The lights, as arrows from the middle of the window towards them.
-    const QPointF middle = toWidget(QPointF(window.width() / 2.0, window.height() / 2.0));
-    const double reach = 0.3 * std::min(window.width(), window.height()) * m_zoom;
-    for (int k = 0; k < trace.lightCount(); ++k) {
-        const glm::vec3 d = trace.viewLights[k].direction;
-        painter.setPen(QPen(QColor(255, 220, 60), lineWidth() * 2));
-        const QPointF tip = middle + QPointF(d.x, d.y) * reach;
-        arrow(painter, middle, tip, 10 * lineWidth());
-        painter.drawText(tip + QPointF(6, -6), tr("light %1 %2").arg(k + 1).arg(vectorText(d)));
     }
 }
 
@@ -349,7 +273,7 @@ void RasterView::paintOverlays(QPainter& painter)
             const QPointF c = toWidget(QPointF(centroid.x, centroid.y));
             for (int k = 0; k < count; ++k) {
                 const QPointF a = outline[k], b = outline[(k + 1) % count];
-                arrow(painter, a + (b - a) * 0.35, a + (b - a) * 0.65, 9 * lineWidth());
+                drawArrow(painter, a + (b - a) * 0.35, a + (b - a) * 0.65, 9 * lineWidth());
                 const QPointF out = a - c;
                 const double length = std::max(1.0, std::hypot(out.x(), out.y()));
                 painter.drawText(a + out / length * 14 - QPointF(4, -4), QString("v%1").arg(k + 1));
@@ -357,7 +281,7 @@ void RasterView::paintOverlays(QPainter& painter)
             const glm::vec3 n = trace.polygons[selected].unitNormal;
             painter.setPen(QPen(QColor(255, 120, 200), lineWidth() * 2));
             const QPointF tip = c + QPointF(n.x, n.y) * 60.0 * (m_presentation ? 1.5 : 1.0);
-            arrow(painter, c, tip, 9 * lineWidth());
+            drawArrow(painter, c, tip, 9 * lineWidth());
             painter.drawText(tip + QPointF(6, 4), QStringLiteral("n^ %1").arg(vectorText(n)));
         }
     }

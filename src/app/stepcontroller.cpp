@@ -48,6 +48,15 @@ void StepController::setScene(std::shared_ptr<const Scene> scene, const Settings
     startRun();
 }
 
+void StepController::showRun(std::shared_ptr<const Scene> scene, std::shared_ptr<const Trace> trace)
+{
+    cancelRun();
+    m_scene = std::move(scene);
+    m_settings = trace->settings;
+    m_keep = Step{Stage::Input};
+    adopt(std::move(trace));
+}
+
 void StepController::setSettings(const Settings& settings)
 {
     m_settings = settings;

@@ -48,6 +48,8 @@ public:
 public slots:
     void setScene(std::shared_ptr<const Scene> scene, const Settings& settings);
     void setSettings(const Settings& settings);
+    // A run made elsewhere (a lesson runs its steps ahead): shown as it is, at its start.
+    void showRun(std::shared_ptr<const Scene> scene, std::shared_ptr<const Trace> trace);
     void cancelRun();
 
     void stepForward();

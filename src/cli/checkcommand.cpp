@@ -27,8 +27,8 @@ int checkCommand(const QStringList& arguments)
         "bounding box) and warnings. For a lesson (its folder or lesson.json): its JSON, its "
         "scene (a file of its own folder), every step's cursor, every prompt's answer against "
         "the run. Errors as FILE:LINE: error: WHAT; exits with 2 if any file has one.");
-    parser.addPositionalArgument(
-        "FILE", "Scene files (COMP261 format A or B, or OBJ), or lessons.", "FILE...");
+    parser.addPositionalArgument("FILE", "Scene files (COMP261 format A or B, or OBJ), or lessons.",
+                                 "FILE...");
     if (const int done = parseCommandLine(parser, "check", arguments); done >= 0)
         return done;
     const QStringList files = parser.positionalArguments();

@@ -1,5 +1,4 @@
 #include "commands.h"
-#include "depthheatmap.h"
 #include "handout.h"
 #include "lessonrun.h"
 #include "snapshot.h"
@@ -57,13 +56,11 @@ int lessonCommand(const QStringList& arguments)
         cursor.seek(run.stepIndex[i]);
         folders.emplace_back(QStringLiteral("step-%1").arg(i + 1, 2, 10, QChar('0')),
                              snapshotFiles(cursor, options));
-        const FrameBuffer& buffers = cursor.buffers();
-        handout.push_back({QImage::fromData(folders.back().second[6].bytes, "PNG"),
-                           depthHeatmapWithLegend(buffers, depthRange(cursor.trace().finalBuffers),
-                                                  options.colormap)});
+        const LessonStep& step = run.lesson.steps[i];
+        handout.push_back(handoutStep(cursor, options.colormap,
+                                      step.polygon ? *step.polygon : cursor.step().polygon));
     }
-    std::vector<ExportFile> top{
-        {"handout.html", handoutHtml(run, handout, true).toUtf8()}};
+    std::vector<ExportFile> top{{"handout.html", handoutHtml(run, handout, true).toUtf8()}};
     if (!parser.isSet("no-pdf"))
         top.push_back({"handout.pdf", handoutPdf(run, handout)});
 

@@ -35,7 +35,7 @@ struct Prompt {
 };
 
 struct LessonStep {
-    int line = 0; // where it starts in lesson.json
+    int line = 0;      // where it starts in lesson.json
     Settings settings; // the lesson's, with what this step changes
     bool ownSettings = false;
     Step at;

@@ -48,8 +48,8 @@ QuantityValue evaluate(const Quantity& q, Cursor& cursor)
     if (q.component >= static_cast<int>(value.values.size()))
         return failed("'" + q.name + "' has no component " + "xyzw"[q.component]);
     value.values = {value.values[q.component]};
-    value.worked += std::string("\nits ") + "xyzw"[q.component] + " component: " +
-                    answerText(value.values);
+    value.worked +=
+        std::string("\nits ") + "xyzw"[q.component] + " component: " + answerText(value.values);
     return value;
 }
 
@@ -61,8 +61,8 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
                               name != "view-light" && name != "count" && name != "depth" &&
                               name != "owner";
     if (needsPolygon && (q.polygon < 0 || q.polygon >= t.polygonCount()))
-        return failed(std::string("polygon ") + std::to_string(q.polygon) + " does not exist (the scene has " +
-                      std::to_string(t.polygonCount()) + ")");
+        return failed(std::string("polygon ") + std::to_string(q.polygon) +
+                      " does not exist (the scene has " + std::to_string(t.polygonCount()) + ")");
     const int p = q.polygon;
     QuantityValue r;
 
@@ -74,8 +74,8 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
         const glm::vec3 screen = t.screenVertex(p, q.vertex - 1);
         if (name == "model-vertex") {
             r.values = values(model);
-            r.worked = std::string("v") + std::to_string(q.vertex) + std::string(" of polygon ") + std::to_string(p) +
-                       std::string(" in the scene file: ") + vec(model);
+            r.worked = std::string("v") + std::to_string(q.vertex) + std::string(" of polygon ") +
+                       std::to_string(p) + std::string(" in the scene file: ") + vec(model);
             return r;
         }
         r.values = values(screen);
@@ -83,10 +83,11 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
         const char* names[] = {"x'", "y'", "z'"};
         r.worked = std::string("M (x, y, z, 1) with (x, y, z) = ") + vec(model) + ":\n";
         for (int row = 0; row < 3; ++row)
-            r.worked += std::string(names[row]) + std::string(" = ") + f4(m[0][row]) + std::string(" x ") + f4(model.x) +
-                        std::string(" + ") + f4(m[1][row]) + std::string(" x ") + f4(model.y) + std::string(" + ") + f4(m[2][row]) +
-                        std::string(" x ") + f4(model.z) + std::string(" + ") + f4(m[3][row]) + std::string(" = ") + f4(screen[row]) +
-                        "\n";
+            r.worked += std::string(names[row]) + std::string(" = ") + f4(m[0][row]) +
+                        std::string(" x ") + f4(model.x) + std::string(" + ") + f4(m[1][row]) +
+                        std::string(" x ") + f4(model.y) + std::string(" + ") + f4(m[2][row]) +
+                        std::string(" x ") + f4(model.z) + std::string(" + ") + f4(m[3][row]) +
+                        std::string(" = ") + f4(screen[row]) + "\n";
         return r;
     }
     if (name == "combined-entry") {
@@ -94,19 +95,19 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
             return failed("row and column are 1 to 4");
         const float v = t.combined[q.column - 1][q.row - 1];
         r.values = {v};
-        r.worked = std::string("M = F V Op_n ... Op_1; row ") + std::to_string(q.row) + ", column " +
-                   std::to_string(q.column) + std::string(": ") + f4(v);
+        r.worked = std::string("M = F V Op_n ... Op_1; row ") + std::to_string(q.row) +
+                   ", column " + std::to_string(q.column) + std::string(": ") + f4(v);
         return r;
     }
     if (name == "fit-scale") {
         const float s = t.fit[0][0];
         r.values = {s};
         const glm::vec3 size = t.viewBox.max - t.viewBox.min;
-        r.worked = t.settings.fit ? "s = min(W / width, H / height) = min(" +
-                                        std::to_string(t.width()) + std::string(" / ") + f4(size.x) + ", " +
-                                        std::to_string(t.height()) + std::string(" / ") + f4(size.y) +
-                                        std::string(") = ") + f4(s)
-                                  : "fit is off: s = 1";
+        r.worked = t.settings.fit
+                       ? "s = min(W / width, H / height) = min(" + std::to_string(t.width()) +
+                             std::string(" / ") + f4(size.x) + ", " + std::to_string(t.height()) +
+                             std::string(" / ") + f4(size.y) + std::string(") = ") + f4(s)
+                       : "fit is off: s = 1";
         return r;
     }
     if (name == "view-light") {
@@ -131,19 +132,20 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
     }
     if (name == "depth" || name == "owner") {
         if (q.x < 0 || q.y < 0 || q.x >= t.width() || q.y >= t.height())
-            return failed(std::string("pixel (") + std::to_string(q.x) + std::string(", ") + std::to_string(q.y) +
-                          ") is outside the window");
+            return failed(std::string("pixel (") + std::to_string(q.x) + std::string(", ") +
+                          std::to_string(q.y) + ") is outside the window");
         const FrameBuffer& b = cursor.buffers();
         const size_t i = static_cast<size_t>(q.y) * t.width() + q.x;
         r.values = {name == "depth" ? static_cast<double>(b.depth[i])
                                     : static_cast<double>(b.owner[i])};
         const PixelHistory h = cursor.pixelHistory(q.x, q.y);
-        r.worked = std::string("pixel (") + std::to_string(q.x) + std::string(", ") + std::to_string(q.y) + "):";
+        r.worked = std::string("pixel (") + std::to_string(q.x) + std::string(", ") +
+                   std::to_string(q.y) + "):";
         if (h.attempts.empty())
             r.worked += " no polygon has covered it yet: depth +inf, no owner (-1)";
         for (const PixelAttempt& a : h.attempts)
-            r.worked += std::string("\npolygon ") + std::to_string(a.polygon) + " at z = " +
-                        numberText(a.depth) + (a.passed ? " < " : " >= ") +
+            r.worked += std::string("\npolygon ") + std::to_string(a.polygon) +
+                        " at z = " + numberText(a.depth) + (a.passed ? " < " : " >= ") +
                         numberText(a.depthBefore) + (a.passed ? ": written" : ": kept");
         return r;
     }
@@ -153,36 +155,41 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
     const glm::vec3 a = v2 - v1, b = v3 - v2;
     if (name == "normal" || name == "normal-z") {
         r.values = name == "normal" ? values(record.normal) : std::vector<double>{record.normal.z};
-        r.worked = std::string("a = v2 - v1 = ") + vec(a) + std::string(", b = v3 - v2 = ") + vec(b) + "\n";
+        r.worked = std::string("a = v2 - v1 = ") + vec(a) + std::string(", b = v3 - v2 = ") +
+                   vec(b) + "\n";
         if (name == "normal")
-            r.worked += "n = a x b = (ay bz - az by, az bx - ax bz, ax by - ay bx) = " +
-                        vec(record.normal);
+            r.worked +=
+                "n = a x b = (ay bz - az by, az bx - ax bz, ax by - ay bx) = " + vec(record.normal);
         else
-            r.worked += std::string("n.z = ax by - ay bx = ") + f4(a.x) + std::string(" x ") + f4(b.y) + std::string(" - ") + f4(a.y) +
-                        std::string(" x ") + f4(b.x) + std::string(" = ") + f4(record.normal.z) +
+            r.worked += std::string("n.z = ax by - ay bx = ") + f4(a.x) + std::string(" x ") +
+                        f4(b.y) + std::string(" - ") + f4(a.y) + std::string(" x ") + f4(b.x) +
+                        std::string(" = ") + f4(record.normal.z) +
                         (record.normal.z > 0 ? " > 0: faces away, culled" : " <= 0: kept");
         return r;
     }
     if (name == "unit-normal") {
         if (record.status == PolygonStatus::Degenerate)
-            return failed(std::string("polygon ") + std::to_string(p) + " is degenerate: it has no normal");
+            return failed(std::string("polygon ") + std::to_string(p) +
+                          " is degenerate: it has no normal");
         r.values = values(record.unitNormal);
-        r.worked = std::string("n = ") + vec(record.normal) + std::string(", |n| = ") + f4(glm::length(record.normal)) +
-                   std::string(", n^ = n / |n| = ") + vec(record.unitNormal);
+        r.worked = std::string("n = ") + vec(record.normal) + std::string(", |n| = ") +
+                   f4(glm::length(record.normal)) + std::string(", n^ = n / |n| = ") +
+                   vec(record.unitNormal);
         return r;
     }
     if (record.status != PolygonStatus::Visible &&
         (name == "cosine" || name == "colour" || name == "edge-row" || name == "pixels-in-row"))
-        return failed(std::string("polygon ") + std::to_string(p) + " is " + statusName(record.status) +
-                      ": only visible polygons reach stage 4");
+        return failed(std::string("polygon ") + std::to_string(p) + " is " +
+                      statusName(record.status) + ": only visible polygons reach stage 4");
     if (name == "cosine") {
         if (q.light < 1 || q.light > t.lightCount())
             return failed(std::string("there is no light ") + std::to_string(q.light));
         const glm::vec3 n = record.unitNormal, d = t.viewLights[q.light - 1].direction;
         const float c = t.cosine(p, q.light - 1);
         r.values = {c};
-        r.worked = std::string("n^ = ") + vec(n) + std::string(", d^ = ") + vec(d) + std::string("\ncos = ") + f4(n.x) + " x " +
-                   f4(d.x) + std::string(" + ") + f4(n.y) + std::string(" x ") + f4(d.y) + std::string(" + ") + f4(n.z) + " x " +
+        r.worked = std::string("n^ = ") + vec(n) + std::string(", d^ = ") + vec(d) +
+                   std::string("\ncos = ") + f4(n.x) + " x " + f4(d.x) + std::string(" + ") +
+                   f4(n.y) + std::string(" x ") + f4(d.y) + std::string(" + ") + f4(n.z) + " x " +
                    f4(d.z) + std::string(" = ") + f4(c);
         return r;
     }
@@ -193,7 +200,8 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
         for (int c = 0; c < 3; ++c) {
             r.worked += std::string(channels[c]) + std::string(": min(1, (") + f4(s.ambient[c]);
             for (const LightTerm& term : s.lights)
-                r.worked += std::string(" + ") + f4(term.intensity[c]) + std::string(" x ") + f4(term.lit);
+                r.worked +=
+                    std::string(" + ") + f4(term.intensity[c]) + std::string(" x ") + f4(term.lit);
             r.worked += std::string(") x ") + numberText(s.reflectance[c]) + "/255) = min(1, " +
                         f4(s.unclamped[c]) + std::string(") = ") + f4(s.colour[c]) + "\n";
         }
@@ -206,16 +214,17 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
             const PixelSpan span = coveredPixels(row, t.width());
             if (name == "edge-row") {
                 r.values = {row.xL, row.zL, row.xR, row.zR};
-                r.worked = std::string("scanline ") + std::to_string(row.y) + ", centre y = " +
-                           f4(row.y + 0.5f) + std::string(": left edge at x = ") + f4(row.xL) + ", z = " +
-                           f4(row.zL) + std::string("; right edge at x = ") + f4(row.xR) + ", z = " +
-                           f4(row.zR);
+                r.worked = std::string("scanline ") + std::to_string(row.y) +
+                           ", centre y = " + f4(row.y + 0.5f) + std::string(": left edge at x = ") +
+                           f4(row.xL) + ", z = " + f4(row.zL) +
+                           std::string("; right edge at x = ") + f4(row.xR) + ", z = " + f4(row.zR);
             } else {
                 r.values = {static_cast<double>(span.count())};
                 r.worked = std::string("xL = ") + f4(row.xL) + std::string(", xR = ") + f4(row.xR) +
                            ": the centres x + 0.5 with xL <= x + 0.5 < xR are x = " +
-                           std::to_string(span.first) + std::string(" to ") + std::to_string(span.end - 1) +
-                           std::string(", ") + std::to_string(span.count()) + " pixels";
+                           std::to_string(span.first) + std::string(" to ") +
+                           std::to_string(span.end - 1) + std::string(", ") +
+                           std::to_string(span.count()) + " pixels";
             }
             return r;
         }
@@ -223,8 +232,8 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
                       std::to_string(q.scanline));
     }
     if (name == "pixels-drawn" || name == "pixels-kept") {
-        const uint32_t n = name == "pixels-drawn" ? cursor.pixelsDrawnSoFar(p)
-                                                  : cursor.pixelsOwned()[p];
+        const uint32_t n =
+            name == "pixels-drawn" ? cursor.pixelsDrawnSoFar(p) : cursor.pixelsOwned()[p];
         r.values = {static_cast<double>(n)};
         r.worked = std::string("polygon ") + std::to_string(p) +
                    (name == "pixels-drawn" ? " has passed the depth test at "

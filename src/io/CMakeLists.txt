@@ -9,6 +9,7 @@ add_library(pipestep_io STATIC
     exporttables.cpp exporttables.h
     npy.cpp npy.h
     snapshot.cpp snapshot.h
+    wireframe.cpp wireframe.h
     comp261reader.cpp comp261reader.h
     handout.cpp handout.h
     lessonreader.cpp lessonreader.h

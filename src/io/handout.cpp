@@ -1,9 +1,12 @@
 #include "handout.h"
 
+#include "colourimage.h"
+#include "depthheatmap.h"
 #include "numbertext.h"
 #include "quantity.h"
 #include "shadingbreakdown.h"
 #include "snapshot.h"
+#include "wireframe.h"
 
 #include <QBuffer>
 #include <QPageSize>
@@ -51,9 +54,9 @@ QString matrixTable(const QString& title, const glm::mat4& m)
 
 QString imageTag(const QImage& image, const QString& name, bool inlined, int width)
 {
-    const QString source =
-        inlined ? QStringLiteral("data:image/png;base64,") + QString::fromLatin1(pngBytes(image).toBase64())
-                : name;
+    const QString source = inlined ? QStringLiteral("data:image/png;base64,") +
+                                         QString::fromLatin1(pngBytes(image).toBase64())
+                                   : name;
     return QStringLiteral("<img src='%1' width='%2'>").arg(source).arg(width);
 }
 
@@ -88,7 +91,8 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
                                       .arg(n4(s.viewPitchDegrees), n4(s.viewYawDegrees)),
                                   t.view);
     case Stage::Fit:
-        return matrixTable(s.fit ? QStringLiteral("F, fit to the window") : QStringLiteral("F (fit off)"),
+        return matrixTable(s.fit ? QStringLiteral("F, fit to the window")
+                                 : QStringLiteral("F (fit off)"),
                            t.fit) +
                matrixTable(QStringLiteral("M = F V Op_n ... Op_1"), t.combined);
     case Stage::Cull: {
@@ -97,7 +101,8 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
                     .arg(t.statusCount(PolygonStatus::Culled))
                     .arg(t.statusCount(PolygonStatus::Degenerate))
                     .arg(t.statusCount(PolygonStatus::Clipped));
-        html += "<table><tr><th>polygon</th><th>n = (v2 - v1) x (v3 - v2)</th><th>decision</th></tr>";
+        html +=
+            "<table><tr><th>polygon</th><th>n = (v2 - v1) x (v3 - v2)</th><th>decision</th></tr>";
         const int shown = std::min(t.polygonCount(), 48);
         for (int p = 0; p < shown; ++p) {
             const glm::vec3 n = t.polygons[p].normal;
@@ -117,8 +122,9 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
                     .arg(n4(t.polygons[step.polygon].unitNormal.x),
                          n4(t.polygons[step.polygon].unitNormal.y),
                          n4(t.polygons[step.polygon].unitNormal.z));
-        html += "<table><tr><th></th><th>a</th><th>+ &Sigma; I max(0, cos)</th><th>&times; R/255</th>"
-                "<th>before the clamp</th><th>O</th></tr>";
+        html +=
+            "<table><tr><th></th><th>a</th><th>+ &Sigma; I max(0, cos)</th><th>&times; R/255</th>"
+            "<th>before the clamp</th><th>O</th></tr>";
         const char* channels[] = {"red", "green", "blue"};
         for (int c = 0; c < 3; ++c) {
             QStringList terms;
@@ -126,8 +132,8 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
                 terms << QStringLiteral("%1 &times; %2").arg(n4(term.intensity[c]), n4(term.lit));
             html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td>"
                                    "<td>%6</td></tr>")
-                        .arg(channels[c], n4(b.ambient[c]), terms.join(" + "),
-                             n4(b.fraction[c]), n4(b.unclamped[c]), n4(b.colour[c]));
+                        .arg(channels[c], n4(b.ambient[c]), terms.join(" + "), n4(b.fraction[c]),
+                             n4(b.unclamped[c]), n4(b.colour[c]));
         }
         return html + "</table>";
     }
@@ -138,13 +144,14 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
         for (const EdgeRow& row : cursor.edgeList(step.polygon)) {
             const PixelSpan span = coveredPixels(row, t.width());
             const bool current = row.y == step.scanline;
-            html += QStringLiteral("<tr%1><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td>"
-                                   "<td>%7</td></tr>")
-                        .arg(current ? " class='current'" : "")
-                        .arg(row.y)
-                        .arg(n4(row.xL), n4(row.zL), n4(row.xR), n4(row.zR),
-                             span.count() ? QStringLiteral("%1 to %2").arg(span.first).arg(span.end - 1)
-                                          : QStringLiteral("none"));
+            html +=
+                QStringLiteral("<tr%1><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td>"
+                               "<td>%7</td></tr>")
+                    .arg(current ? " class='current'" : "")
+                    .arg(row.y)
+                    .arg(n4(row.xL), n4(row.zL), n4(row.xR), n4(row.zR),
+                         span.count() ? QStringLiteral("%1 to %2").arg(span.first).arg(span.end - 1)
+                                      : QStringLiteral("none"));
         }
         return html + "</table>";
     }
@@ -159,7 +166,9 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
 
 QString stepHeading(int number, const Step& step)
 {
-    QString heading = QStringLiteral("Step %1: %2").arg(number).arg(QString::fromStdString(stageTitle(step.stage)));
+    QString heading = QStringLiteral("Step %1: %2")
+                          .arg(number)
+                          .arg(QString::fromStdString(stageTitle(step.stage)));
     if (step.polygon >= 0)
         heading += QStringLiteral(", polygon %1").arg(step.polygon);
     if (step.scanline >= 0)
@@ -169,18 +178,30 @@ QString stepHeading(int number, const Step& step)
 
 } // namespace
 
+HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight)
+{
+    const Trace& trace = cursor.trace();
+    const FrameBuffer& buffers = cursor.buffers();
+    return {colourImage(trace, buffers),
+            depthHeatmapWithLegend(buffers, depthRange(trace.finalBuffers), colormap),
+            wireframeImage(trace, cursor.index() >= static_cast<int64_t>(Stage::Cull), highlight)};
+}
+
 QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps, bool inlineImages)
 {
     const Lesson& lesson = run.lesson;
-    QString html = QStringLiteral(
-        "<!DOCTYPE html><html><head><meta charset='utf-8'><title>%1</title><style>"
-        "body{font-family:'DejaVu Sans',sans-serif;max-width:60em;margin:2em auto;line-height:1.4}"
-        "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #999;padding:2px 6px;"
-        "text-align:right}th{background:#eee}table.matrix td{min-width:5em}"
-        "tr.current td{background:#fbd}.prompt{border-left:4px solid #36c;padding:0.3em 0.8em;"
-        "background:#f3f6fc}.slide{color:#555}img{margin:0.3em;border:1px solid #ccc}"
-        "h2{border-bottom:1px solid #ccc;margin-top:1.6em}</style></head><body>")
-                       .arg(escaped(lesson.title));
+    QString html =
+        QStringLiteral(
+            "<!DOCTYPE html><html><head><meta charset='utf-8'><title>%1</title><style>"
+            "body{font-family:'DejaVu Sans',sans-serif;max-width:60em;margin:2em "
+            "auto;line-height:1.4}"
+            "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #999;padding:2px "
+            "6px;"
+            "text-align:right}th{background:#eee}table.matrix td{min-width:5em}"
+            "tr.current td{background:#fbd}.prompt{border-left:4px solid #36c;padding:0.3em 0.8em;"
+            "background:#f3f6fc}.slide{color:#555}img{margin:0.3em;border:1px solid #ccc}"
+            "h2{border-bottom:1px solid #ccc;margin-top:1.6em}</style></head><body>")
+            .arg(escaped(lesson.title));
     html += QStringLiteral("<h1>%1</h1>").arg(escaped(lesson.title));
     if (!lesson.slide.empty())
         html += QStringLiteral("<p class='slide'>Lecture: %1</p>").arg(escaped(lesson.slide));
@@ -198,10 +219,18 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
         html += QStringLiteral("<h2>%1</h2>").arg(stepHeading(static_cast<int>(i + 1), at));
         html += markdownHtml(step.text);
         const QString number = QStringLiteral("%1").arg(i + 1, 2, 10, QChar('0'));
-        if (i < steps.size())
+        // Before the z-buffer there is nothing in the image yet: the polygons are the picture.
+        const bool drawing = at.stage == Stage::ZBuffer || at.stage == Stage::Image;
+        if (i < steps.size() && drawing)
+            html +=
+                "<p>" +
+                imageTag(steps[i].image, "step" + number + "-image.png", inlineImages, 300) +
+                imageTag(steps[i].zbuffer, "step" + number + "-zbuffer.png", inlineImages, 380) +
+                "</p>";
+        else if (i < steps.size())
             html += "<p>" +
-                    imageTag(steps[i].image, "step" + number + "-image.png", inlineImages, 300) +
-                    imageTag(steps[i].zbuffer, "step" + number + "-zbuffer.png", inlineImages, 380) +
+                    imageTag(steps[i].wireframe, "step" + number + "-wireframe.png", inlineImages,
+                             360) +
                     "</p>";
         html += stageTables(cursor.trace(), cursor, at);
         if (step.prompt) {
@@ -211,13 +240,13 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                         .arg(question)
                         .arg(markdownHtml(step.prompt->question));
             const QuantityValue value = evaluate(step.prompt->quantity, cursor);
-            answers += QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
-                                      "<pre>%5</pre>")
-                           .arg(question)
-                           .arg(i + 1)
-                           .arg(markdownHtml(step.prompt->question),
-                                QString::fromStdString(answerText(value.values)),
-                                escaped(value.worked));
+            answers +=
+                QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
+                               "<pre>%5</pre>")
+                    .arg(question)
+                    .arg(i + 1)
+                    .arg(markdownHtml(step.prompt->question),
+                         QString::fromStdString(answerText(value.values)), escaped(value.worked));
         }
     }
     if (!answers.isEmpty())
@@ -234,6 +263,8 @@ QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& step
                         steps[i].image);
         doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-zbuffer.png"),
                         steps[i].zbuffer);
+        doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-wireframe.png"),
+                        steps[i].wireframe);
     }
     doc.setHtml(handoutHtml(run, steps, false));
     QByteArray bytes;

@@ -13,16 +13,20 @@ namespace pipestep {
 
 // What a handout shows of one step besides the lesson's words.
 struct HandoutStep {
-    QImage image;   // the colour image at the step
-    QImage zbuffer; // the depth heatmap with its legend
+    QImage image;     // the colour image at the step
+    QImage zbuffer;   // the depth heatmap with its legend
+    QImage wireframe; // the transformed polygons, shown until the z-buffer begins
 };
+
+// The pictures of a step at a cursor.
+HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight);
 
 // The handout of a lesson: its narration, the images, the matrices and tables of each step,
 // the prompts, and the answers worked out at the end, all from the lesson's runs.
 // `inlineImages`: one self-contained HTML file with the images inside it; otherwise they are
-// named stepNN-image.png and stepNN-zbuffer.png, as resources for the PDF.
-QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
-                    bool inlineImages);
+// named stepNN-image.png, stepNN-zbuffer.png and stepNN-wireframe.png, as resources for the
+// PDF.
+QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps, bool inlineImages);
 
 // The same, as a PDF (A4).
 QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& steps);

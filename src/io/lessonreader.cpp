@@ -114,7 +114,8 @@ public:
             QStringList lines;
             for (const QJsonValue& l : v.toArray()) {
                 if (!l.isString())
-                    return fail(line, QStringLiteral("%1 must be text or a list of lines").arg(what));
+                    return fail(line,
+                                QStringLiteral("%1 must be text or a list of lines").arg(what));
                 lines << l.toString();
             }
             out = lines.join('\n').toStdString();
@@ -125,8 +126,8 @@ public:
 
     bool settings(const QJsonObject& o, Settings& s, int line)
     {
-        static const std::set<QString> known = {"size", "operations", "view",   "lights",
-                                                "ambient", "fit",       "shading"};
+        static const std::set<QString> known = {"size",    "operations", "view",   "lights",
+                                                "ambient", "fit",        "shading"};
         for (const QString& key : o.keys())
             if (!known.count(key))
                 return fail(line, QStringLiteral("settings has no field '%1'").arg(key));
@@ -145,9 +146,9 @@ public:
             const QString kind = op["operation"].toString();
             Operation operation;
             bool found = false;
-            for (OperationKind k : {OperationKind::Translate, OperationKind::Scale,
-                                    OperationKind::RotateX, OperationKind::RotateY,
-                                    OperationKind::RotateZ})
+            for (OperationKind k :
+                 {OperationKind::Translate, OperationKind::Scale, OperationKind::RotateX,
+                  OperationKind::RotateY, OperationKind::RotateZ})
                 if (kind == QString::fromStdString(operationName(k))) {
                     operation.kind = k;
                     found = true;
@@ -190,12 +191,15 @@ public:
             std::vector<Light> lights;
             for (const QJsonValue& v : o["lights"].toArray()) {
                 Light light;
-                if (!vector3(v.toObject()["direction"], light.direction, line, "a light's direction"))
+                if (!vector3(v.toObject()["direction"], light.direction, line,
+                             "a light's direction"))
                     return false;
                 if (light.direction == glm::vec3(0.0f))
-                    return fail(line, QStringLiteral("a light's direction (0, 0, 0) points nowhere"));
+                    return fail(line,
+                                QStringLiteral("a light's direction (0, 0, 0) points nowhere"));
                 if (v.toObject().contains("intensity") &&
-                    !vector3(v.toObject()["intensity"], light.intensity, line, "a light's intensity"))
+                    !vector3(v.toObject()["intensity"], light.intensity, line,
+                             "a light's intensity"))
                     return false;
                 lights.push_back(light);
             }
@@ -314,12 +318,13 @@ public:
         if (o.contains("pixel")) {
             const QJsonArray p = o["pixel"].toArray();
             int x, y;
-            if (p.size() != 2 || !integer(p[0], x, line, "pixel") || !integer(p[1], y, line, "pixel"))
+            if (p.size() != 2 || !integer(p[0], x, line, "pixel") ||
+                !integer(p[1], y, line, "pixel"))
                 return fail(line, QStringLiteral("pixel must be [x, y]"));
             s.pixel = std::make_pair(x, y);
         }
-        static const std::set<QString> panels = {"pipeline", "viewport", "matrix", "polygons",
-                                                 "shading",  "edge-list", "pixel", "scene"};
+        static const std::set<QString> panels = {"pipeline", "viewport",  "matrix", "polygons",
+                                                 "shading",  "edge-list", "pixel",  "scene"};
         s.panel = o["panel"].toString().toStdString();
         if (o.contains("panel") && !panels.count(o["panel"].toString()))
             return fail(line, QStringLiteral("panel must be pipeline, viewport, matrix, polygons, "

@@ -75,10 +75,11 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
             continue;
         }
         if (step.polygon && (*step.polygon < 0 || *step.polygon >= trace->polygonCount()))
-            problem(QStringLiteral("it selects polygon %1, which does not exist").arg(*step.polygon));
-        if (step.pixel && (step.pixel->first < 0 || step.pixel->second < 0 ||
-                           step.pixel->first >= trace->width() ||
-                           step.pixel->second >= trace->height()))
+            problem(
+                QStringLiteral("it selects polygon %1, which does not exist").arg(*step.polygon));
+        if (step.pixel &&
+            (step.pixel->first < 0 || step.pixel->second < 0 ||
+             step.pixel->first >= trace->width() || step.pixel->second >= trace->height()))
             problem(QStringLiteral("pixel (%1, %2) is outside the %3 x %4 window")
                         .arg(step.pixel->first)
                         .arg(step.pixel->second)

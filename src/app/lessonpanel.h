@@ -1,0 +1,57 @@
+#pragma once
+
+#include "lessonrun.h"
+
+#include <QDockWidget>
+
+#include <optional>
+
+namespace Ui {
+class LessonPanel;
+}
+
+namespace pipestep {
+
+class StepController;
+
+// A guided lesson: its narration, step n of m, back and next (the debugger moves with them),
+// and a prompt to answer before the worked answer is shown with the run's own numbers.
+class LessonPanel : public QDockWidget {
+    Q_OBJECT
+public:
+    explicit LessonPanel(StepController* controller, QWidget* parent = nullptr);
+    ~LessonPanel() override;
+
+    // Opens a lesson at its first step; on failure `errors` says why and nothing changes.
+    bool openLesson(const QString& path, std::vector<LoadError>& errors);
+    bool hasLesson() const { return m_run.has_value(); }
+    const LessonRun& run() const { return *m_run; }
+    QString path() const { return m_path; }
+    int stepIndex() const { return m_step; }
+    int stepCount() const;
+    QString narration() const;
+    QString feedback() const;
+    QString worked() const;
+
+public slots:
+    void showStep(int index);
+    void next();
+    void back();
+    void check();
+    void reveal();
+
+signals:
+    void panelWanted(const QString& name); // "shading", "pixel", ...
+    void viewWanted(const QString& view);  // "image", "depth", "scene", "all"
+    void pastTheEnd();                     // next() on the last step
+    void lessonOpened(const QString& title);
+
+private:
+    Ui::LessonPanel* m_ui;
+    StepController* m_controller;
+    std::optional<LessonRun> m_run;
+    QString m_path;
+    int m_step = 0;
+};
+
+} // namespace pipestep
