@@ -29,4 +29,6 @@ target_link_libraries(tst_cli PRIVATE Qt6::Gui)
 pipestep_test(tablemodels LIBS pipestep_app)
 
 pipestep_test(mainwindow LIBS pipestep_app)
+
+pipestep_test(lessons LIBS pipestep_io Qt6::Gui)
 add_subdirectory(bench)

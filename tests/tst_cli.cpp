@@ -85,6 +85,9 @@ private slots:
     void outputFolderCannotBeMade();
     void failingExportLeavesNoHalfFile();
     void helpAndVersion();
+    void lessonHandout();
+    void checkTheLessons();
+    void badLessonWritesNothing();
 
 private:
     QString scene(const QString& name, const QByteArray& bytes);
@@ -386,6 +389,68 @@ void TestCli::helpAndVersion()
     QCOMPARE(cli({}).exitCode, 2);
     QCOMPARE(cli({"paint"}).exitCode, 2);
     QVERIFY(cli({"--version"}).out.startsWith("pipestep-cli "));
+}
+
+void TestCli::lessonHandout()
+{
+    const QString out = m_dir.filePath("handout");
+    const Result r = cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out", out});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("handout.html, handout.pdf, and 5 step folders"), qPrintable(r.out));
+    for (int i = 1; i <= 5; ++i)
+        for (const char* name : {"manifest.json", "image.png", "polygons.csv"})
+            QVERIFY(QFile::exists(
+                QStringLiteral("%1/step-%2/%3").arg(out).arg(i, 2, 10, QChar('0')).arg(name)));
+    QFile html(out + "/handout.html");
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(html.readAll());
+    // One file: every image is inside it.
+    static const QRegularExpression source(R"(src='([^']*)')");
+    int images = 0;
+    for (auto it = source.globalMatch(text); it.hasNext(); ++images)
+        QVERIFY(it.next().captured(1).startsWith("data:image/png;base64,"));
+    QVERIFY(images >= 5);
+    QVERIFY(text.contains("<h2>Answers</h2>"));
+    QVERIFY(text.contains("How many pixels does polygon 1 cover on row 4?"));
+    QVERIFY(text.contains("<b>Answer: 6</b>"));
+    QVERIFY(text.contains("Which pixels a polygon affects"));
+    QFile pdf(out + "/handout.pdf");
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    QVERIFY(pdf.read(5) == "%PDF-");
+    QVERIFY(pdf.size() > 10000);
+}
+
+void TestCli::checkTheLessons()
+{
+    QStringList lessons;
+    const QDir folder(PIPESTEP_SOURCE_DIR "/lessons");
+    for (const QString& name : folder.entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+        lessons << folder.filePath(name);
+    const Result r = cli(QStringList{"check"} + lessons);
+    QCOMPARE(r.exitCode, 0);
+    QCOMPARE(r.out.count(": lesson \""), 9);
+}
+
+void TestCli::badLessonWritesNothing()
+{
+    const QString folder = m_dir.filePath("badlesson");
+    QDir().mkpath(folder);
+    QFile::copy(m_tetras, folder + "/tetras.txt");
+    QFile json(folder + "/lesson.json");
+    json.open(QIODevice::WriteOnly);
+    json.write("{\"title\": \"t\", \"scene\": \"tetras.txt\", \"steps\": [\n"
+               "{\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": {\"question\": "
+               "\"q\", \"quantity\": {\"name\": \"count\", \"status\": \"culled\"}, "
+               "\"answer\": 99}}]}");
+    json.close();
+    const QString out = m_dir.filePath("badlesson-out");
+    const Result r = cli({"lesson", folder, "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.startsWith(folder + "/lesson.json:2: error: step 1: the prompt's answer 99 is "
+                                       "not the run's"),
+             qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(out));
+    QCOMPARE(cli({"check", folder}).exitCode, 2);
 }
 
 QTEST_APPLESS_MAIN(TestCli)

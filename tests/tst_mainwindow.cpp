@@ -1,5 +1,6 @@
 // The debugger window driven as a user drives it: real widgets, keys, clicks and dialogs.
 #include "edgelistpanel.h"
+#include "lessonpanel.h"
 #include "mainwindow.h"
 #include "matrixpanel.h"
 #include "numbertext.h"
@@ -19,6 +20,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListView>
 #include <QMessageBox>
 #include <QPushButton>
@@ -73,6 +75,8 @@ private slots:
     void bigRunsGoToAWorkerAndCanBeCancelled();
     void presentationModeScalesTheFonts();
     void recentFilesAreRemembered();
+    void lessonPanelStepsTheDebugger();
+    void firstStartOpensLessonOne();
 
 private:
     QTemporaryDir m_settings;
@@ -463,6 +467,61 @@ void TestMainWindow::recentFilesAreRemembered()
 {
     const QStringList recent = QSettings().value("recentFiles").toStringList();
     QCOMPARE(recent.value(0), QFileInfo(courseScene()).absoluteFilePath());
+}
+
+void TestMainWindow::lessonPanelStepsTheDebugger()
+{
+    StepController& c = m_window->controller();
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
+    LessonPanel* lesson = m_window->lessonPanel();
+    QCOMPARE(lesson->stepIndex(), 0);
+    QCOMPARE(c.step().stage, Stage::Cull);
+    QCOMPARE(c.trace().width(), 12); // the lesson's own settings
+    QVERIFY(lesson->narration().contains("Three triangles"));
+
+    // Page Down, as a presentation clicker sends it, moves the lesson and the debugger.
+    QTest::keyClick(m_window, Qt::Key_PageDown);
+    QCOMPARE(lesson->stepIndex(), 1);
+    QCOMPARE(c.step(), (Step{Stage::ZBuffer, 0, 11}));
+    QCOMPARE(c.selectedPixel(), std::optional<QPoint>(QPoint(6, 7)));
+    QTest::keyClick(m_window, Qt::Key_PageDown);
+    QCOMPARE(lesson->stepIndex(), 2); // "How many pixels has polygon 1 written?"
+    QTRY_VERIFY(m_window->pixelPanel()->isVisible());
+
+    auto* answer = lesson->findChild<QLineEdit*>("answerEdit");
+    QVERIFY(answer->isVisible());
+    QTest::keyClicks(answer, "40");
+    QTest::keyClick(answer, Qt::Key_Return);
+    QVERIFY(lesson->feedback().startsWith("Not quite"));
+    answer->clear();
+    QTest::keyClicks(answer, "45");
+    QTest::keyClick(answer, Qt::Key_Return);
+    QCOMPARE(lesson->feedback(), QString("Right: 45."));
+    QTest::mouseClick(lesson->findChild<QPushButton*>("revealButton"), Qt::LeftButton);
+    QCOMPARE(lesson->feedback(), QString("The answer: 45"));
+    QVERIFY(lesson->worked().contains("polygon 1 has passed the depth test at"));
+
+    QTest::keyClick(m_window, Qt::Key_PageUp);
+    QCOMPARE(lesson->stepIndex(), 1);
+    QCOMPARE(c.step(), (Step{Stage::ZBuffer, 0, 11}));
+
+    // Past the last step, the next lesson.
+    lesson->showStep(lesson->stepCount() - 1);
+    QTest::keyClick(m_window, Qt::Key_PageDown);
+    QVERIFY(lesson->path().endsWith("09-whole-pipeline"));
+    QCOMPARE(lesson->stepIndex(), 0);
+    QCOMPARE(c.scene().polygons.size(), size_t(400));
+}
+
+void TestMainWindow::firstStartOpensLessonOne()
+{
+    QSettings().remove("lessonOffered");
+    m_window->openFirstLessonOnFirstStart();
+    QVERIFY(m_window->lessonPanel()->path().endsWith("01-homogeneous-coordinates"));
+    m_window->openScene(courseScene());
+    m_window->openFirstLessonOnFirstStart(); // only the first time
+    QCOMPARE(m_window->controller().tracePointer()->scene->sourcePath,
+             QFileInfo(courseScene()).filePath().toStdString());
 }
 
 QTEST_MAIN(TestMainWindow)

@@ -1,0 +1,268 @@
+// The lessons that ship, held to the runs they describe; and every way a lesson file can be
+// wrong, each with its FILE:LINE message.
+#include "lessonreader.h"
+#include "lessonrun.h"
+#include "quantity.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace pipestep;
+
+namespace {
+const QString lessonsDir = QStringLiteral(PIPESTEP_SOURCE_DIR "/lessons");
+
+const QByteArray triangle = "0 0 -1\n0 0 0 0 10 0 10 10 0 255 0 0\n0 0 0 10 10 0 0 10 0 0 255 0\n";
+} // namespace
+
+class TestLessons : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void everyLessonChecksAndRuns_data();
+    void everyLessonChecksAndRuns();
+    void answersAreTyped();
+    void badLesson_data();
+    void badLesson();
+    void sceneThroughALinkOutsideTheFolder();
+    void wrongAnswerIsCaught();
+    void stepSettingsRunAgain();
+
+private:
+    QString lesson(const QString& name, const QByteArray& json);
+    QTemporaryDir m_dir;
+};
+
+void TestLessons::initTestCase()
+{
+    QVERIFY(m_dir.isValid());
+    QVERIFY(QDir(lessonsDir).exists());
+}
+
+QString TestLessons::lesson(const QString& name, const QByteArray& json)
+{
+    QDir(m_dir.path()).mkpath(name);
+    const QString folder = m_dir.filePath(name);
+    QFile scene(folder + "/scene.txt");
+    scene.open(QIODevice::WriteOnly);
+    scene.write(triangle);
+    QFile file(folder + "/lesson.json");
+    file.open(QIODevice::WriteOnly);
+    file.write(json);
+    return folder;
+}
+
+void TestLessons::everyLessonChecksAndRuns_data()
+{
+    QTest::addColumn<QString>("folder");
+    const QStringList names =
+        QDir(lessonsDir).entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
+    QCOMPARE(names.size(), 9); // the lecture from homogeneous coordinates to the whole pipeline
+    for (const QString& name : names)
+        QTest::newRow(qPrintable(name)) << QDir(lessonsDir).filePath(name);
+}
+
+void TestLessons::everyLessonChecksAndRuns()
+{
+    QFETCH(QString, folder);
+    LessonRun run;
+    std::vector<LoadError> errors;
+    const bool ok = loadLesson(folder, run, errors);
+    for (const LoadError& e : errors)
+        qWarning() << e.message();
+    QVERIFY(ok);
+    QVERIFY(run.lesson.steps.size() >= 4);
+    QVERIFY(!run.lesson.title.empty());
+    int prompts = 0;
+    for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
+        const LessonStep& step = run.lesson.steps[i];
+        QVERIFY(!step.text.empty());
+        Cursor cursor(run.traces[i]);
+        cursor.seek(run.stepIndex[i]);
+        QCOMPARE(cursor.step().stage, step.at.stage); // the step is where the file says
+        if (step.at.polygon >= 0)
+            QCOMPARE(cursor.step().polygon, step.at.polygon);
+        cursor.buffers(); // every step runs
+        if (!step.prompt)
+            continue;
+        ++prompts;
+        // The author's answer is what the Trace holds at the step.
+        const QuantityValue value = evaluate(step.prompt->quantity, cursor);
+        QVERIFY2(value.ok(), value.error.c_str());
+        QVERIFY2(answerMatches(step.prompt->answer, value.values, step.prompt->tolerance),
+                 qPrintable(QString("step %1: %2 against %3")
+                                .arg(i + 1)
+                                .arg(QString::fromStdString(answerText(step.prompt->answer)),
+                                     QString::fromStdString(answerText(value.values)))));
+        QVERIFY(!value.worked.empty());
+    }
+    QVERIFY(prompts >= 3);
+}
+
+void TestLessons::answersAreTyped()
+{
+    QCOMPARE(parseAnswer("0.96"), std::vector<double>({0.96}));
+    QCOMPARE(parseAnswer("(1, -2.5, 3e1)"), std::vector<double>({1, -2.5, 30}));
+    QCOMPARE(parseAnswer("1 2 3"), std::vector<double>({1, 2, 3}));
+    QCOMPARE(parseAnswer("[+4;5]"), std::vector<double>({4, 5}));
+    QVERIFY(parseAnswer("one").empty());
+    QVERIFY(parseAnswer("1, x").empty());
+    QVERIFY(parseAnswer("nan").empty());
+    QVERIFY(answerMatches({1, 2}, {1.004, 1.996}, 0.005));
+    QVERIFY(!answerMatches({1, 2}, {1.006, 2}, 0.005));
+    QVERIFY(!answerMatches({1, 2}, {1}, 1));
+    QCOMPARE(answerText({1, 2.5}), std::string("(1, 2.5)"));
+}
+
+void TestLessons::badLesson_data()
+{
+    QTest::addColumn<QByteArray>("json");
+    QTest::addColumn<int>("line");
+    QTest::addColumn<QString>("what");
+    const QByteArray head = "{\n  \"title\": \"t\",\n  \"scene\": \"scene.txt\",\n  \"steps\": [\n";
+    QTest::newRow("not JSON") << QByteArray("{\n  \"title\": \"t\",\n  \"scene\" \"x\"\n}") << 3
+                              << "not valid JSON: missing name separator";
+    QTest::newRow("no title") << QByteArray("{\"scene\": \"scene.txt\", \"steps\": []}") << 1
+                              << "a lesson needs a \"title\"";
+    QTest::newRow("scene up and out")
+        << QByteArray("{\"title\": \"t\",\n\"scene\": \"../scene.txt\", \"steps\": []}") << 2
+        << "the scene '../scene.txt' is outside the lesson's folder; a lesson names only its own "
+           "files";
+    QTest::newRow("scene by absolute path")
+        << QByteArray("{\"title\": \"t\", \"scene\": \"/etc/passwd\", \"steps\": []}") << 1
+        << "the scene '/etc/passwd' is outside the lesson's folder; a lesson names only its own "
+           "files";
+    QTest::newRow("scene missing")
+        << QByteArray("{\"title\": \"t\", \"scene\": \"gone.txt\", \"steps\": []}") << 1
+        << "the scene 'gone.txt' is not in the lesson's folder";
+    QTest::newRow("no steps") << QByteArray("{\"title\": \"t\", \"scene\": \"scene.txt\"}") << 1
+                              << "a lesson needs \"steps\"";
+    QTest::newRow("unknown stage")
+        << head + "    {\"at\": {\"stage\": \"input\"}, \"text\": \"a\"},\n"
+                  "    {\"at\": {\"stage\": \"raster\"}, \"text\": \"b\"}\n  ]\n}"
+        << 6
+        << "\"stage\" must be input, transform, fit, cull, shade, edge-list, z-buffer or image, "
+           "not 'raster'";
+    QTest::newRow("shade without a polygon")
+        << head + "    {\"at\": {\"stage\": \"shade\"}, \"text\": \"a\"}\n  ]\n}" << 5
+        << "the shade stage is per polygon: give \"polygon\"";
+    QTest::newRow("no text") << head + "    {\"at\": {\"stage\": \"cull\"}}\n  ]\n}" << 5
+                             << "a step's \"text\" must be text or a list of lines";
+    QTest::newRow("unknown quantity")
+        << head +
+               "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
+               "{\"question\": \"q\", \"quantity\": {\"name\": \"area\"}, \"answer\": 1}}\n  ]\n}"
+        << 5
+        << "the prompt's quantity 'area' is not one of: model-vertex, screen-vertex, "
+           "combined-entry, fit-scale, view-light, normal, normal-z, unit-normal, cosine, "
+           "colour, count, edge-row, pixels-in-row, pixels-drawn, pixels-kept, depth, owner";
+    QTest::newRow("quantity without its fields")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
+                  "{\"question\": \"q\", \"quantity\": {\"name\": \"cosine\", \"polygon\": 0}, "
+                  "\"answer\": 1}}\n  ]\n}"
+        << 5 << "the quantity 'cosine' needs polygon, light";
+    QTest::newRow("prompt without an answer")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
+                  "{\"question\": \"q\", \"quantity\": {\"name\": \"fit-scale\"}}}\n  ]\n}"
+        << 5 << "a prompt needs its \"answer\": a number or a list of numbers";
+    QTest::newRow("polygon that is culled")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\"},\n"
+                  "    {\"at\": {\"stage\": \"shade\", \"polygon\": 1}, \"text\": \"b\"}\n  ]\n}"
+        << 6 << "step 2: polygon 1 is culled in this run, so it has no shade step";
+    QTest::newRow("polygon that does not exist")
+        << head +
+               "    {\"at\": {\"stage\": \"edge-list\", \"polygon\": 7}, \"text\": \"a\"}\n  ]\n}"
+        << 5 << "step 1: polygon 7 does not exist: the scene has 2";
+    QTest::newRow("scanline outside the polygon")
+        << head + "    {\"at\": {\"stage\": \"z-buffer\", \"polygon\": 0, \"scanline\": 900}, "
+                  "\"text\": \"a\"}\n  ]\n}"
+        << 5 << "step 1: scanline 900 is not one of polygon 0's rows (0 to 599)"; // 10 x 10 fitted
+                                                                                  // to 600 x 600
+    QTest::newRow("pixel outside the window")
+        << head +
+               "    {\"at\": {\"stage\": \"image\"}, \"pixel\": [600, 5], \"text\": \"a\"}\n  ]\n}"
+        << 5 << "step 1: pixel (600, 5) is outside the 600 x 600 window";
+    QTest::newRow("a quantity the run does not have")
+        << head + "    {\"at\": {\"stage\": \"image\"}, \"text\": \"a\", \"prompt\": "
+                  "{\"question\": \"q\", \"quantity\": {\"name\": \"cosine\", \"polygon\": 1, "
+                  "\"light\": 1}, \"answer\": 1}}\n  ]\n}"
+        << 5
+        << "step 1: its prompt asks for cosine, but polygon 1 is culled: only visible "
+           "polygons reach stage 4";
+    QTest::newRow("bad settings") << QByteArray("{\"title\": \"t\", \"scene\": \"scene.txt\",\n"
+                                                "\"settings\": {\"size\": [0, 10]}, \"steps\": []}")
+                                  << 2 << "size must be 1 to 8192 on each side";
+}
+
+void TestLessons::badLesson()
+{
+    QFETCH(QByteArray, json);
+    QFETCH(int, line);
+    QFETCH(QString, what);
+    const QString folder = lesson(QString("bad-%1").arg(qHash(json)), json);
+    LessonRun run;
+    std::vector<LoadError> errors;
+    QVERIFY(!loadLesson(folder, run, errors));
+    QCOMPARE(errors.size(), size_t(1));
+    QCOMPARE(errors[0].what, what);
+    QCOMPARE(errors[0].line, line);
+    QCOMPARE(errors[0].file, folder + "/lesson.json");
+}
+
+void TestLessons::sceneThroughALinkOutsideTheFolder()
+{
+    const QString outside = m_dir.filePath("outside.txt");
+    QFile file(outside);
+    file.open(QIODevice::WriteOnly);
+    file.write(triangle);
+    file.close();
+    const QString folder = lesson("linked", "{\"title\": \"t\", \"scene\": \"link.txt\", "
+                                            "\"steps\": [{\"at\": {\"stage\": \"input\"}, "
+                                            "\"text\": \"a\"}]}");
+    QVERIFY(QFile::link(outside, folder + "/link.txt"));
+    LessonRun run;
+    std::vector<LoadError> errors;
+    QVERIFY(!loadLesson(folder, run, errors));
+    QVERIFY(errors[0].what.contains("is outside the lesson's folder"));
+}
+
+void TestLessons::wrongAnswerIsCaught()
+{
+    // Polygon 0 of the triangle scene faces the viewer and the light head on: cos = 1.
+    const QByteArray step =
+        "{\"title\": \"t\", \"scene\": \"scene.txt\", \"steps\": [\n"
+        "{\"at\": {\"stage\": \"shade\", \"polygon\": 0}, \"text\": \"a\", "
+        "\"prompt\": {\"question\": \"q\", \"quantity\": {\"name\": \"cosine\", "
+        "\"polygon\": 0, \"light\": 1}, \"answer\": ANSWER, \"tolerance\": "
+        "0.001}}]}";
+    LessonRun run;
+    std::vector<LoadError> errors;
+    QVERIFY(loadLesson(lesson("right", QByteArray(step).replace("ANSWER", "1")), run, errors));
+    QVERIFY(!loadLesson(lesson("wrong", QByteArray(step).replace("ANSWER", "0.9")), run, errors));
+    QCOMPARE(errors[0].what, QString("step 1: the prompt's answer 0.9 is not the run's 1 "
+                                     "(tolerance 0.001)"));
+    QCOMPARE(errors[0].line, 2);
+}
+
+void TestLessons::stepSettingsRunAgain()
+{
+    // A step may change a setting; the steps after it without settings go back to the lesson's.
+    const QString folder = lesson(
+        "settings", "{\"title\": \"t\", \"scene\": \"scene.txt\", \"settings\": {\"fit\": false},\n"
+                    "\"steps\": [{\"at\": {\"stage\": \"fit\"}, \"text\": \"a\"},\n"
+                    "{\"at\": {\"stage\": \"fit\"}, \"settings\": {\"fit\": true}, \"text\": \"b\","
+                    " \"prompt\": {\"question\": \"q\", \"quantity\": {\"name\": \"fit-scale\"}, "
+                    "\"answer\": 60}},\n"
+                    "{\"at\": {\"stage\": \"fit\"}, \"text\": \"c\"}]}");
+    LessonRun run;
+    std::vector<LoadError> errors;
+    QVERIFY(loadLesson(folder, run, errors));
+    QVERIFY(!run.traces[0]->settings.fit);
+    QVERIFY(run.traces[1]->settings.fit); // 10 x 10 into 600 x 600: s = 60
+    QCOMPARE(run.traces[2], run.traces[0]);
+}
+
+QTEST_MAIN(TestLessons)
+#include "tst_lessons.moc"
