@@ -101,18 +101,19 @@ void TestCull::reasonsGiveTheDecidingNumbers()
     scene->addPolygon({{0, 0, 0}, {10, 10, 0}, {20, 20, 0}}, {255, 0, 0});
     scene->addPolygon({{700, 100, 0}, {700, 200, 0}, {800, 200, 0}}, {255, 0, 0});
     // Tilted away: (v2 - v1) = (100, 100, 100), (v3 - v2) = (-100, 0, -100) gives
-    // n = (-10000, 0, 10000), unit n.z = 1/sqrt(2) = 0.707.
+    // n = (-10000, 0, 10000).
     scene->addPolygon({{100, 100, 0}, {200, 200, 100}, {100, 200, 0}}, {255, 0, 0});
     scene->lights.push_back(Light{});
     Settings settings;
     settings.fit = false;
     const auto trace = run(scene, settings);
-    QCOMPARE(trace->statusReason(0), std::string("visible: n.z = -1 <= 0"));
-    QCOMPARE(trace->statusReason(1), std::string("culled: n.z = 1 > 0"));
+    // Fit off: n of the first is (0, 100, 0) x (100, 0, 0) = (0, 0, -10000).
+    QCOMPARE(trace->statusReason(0), std::string("visible: n.z = -10000 <= 0"));
+    QCOMPARE(trace->statusReason(1), std::string("culled: n.z = 10000 > 0"));
     QVERIFY(trace->statusReason(2).starts_with("degenerate: |n| = 0 <= 1e-6"));
     QCOMPARE(trace->statusReason(3),
              std::string("clipped: x 700 to 800, y 100 to 200, wholly outside the 600x600 window"));
-    QCOMPARE(trace->statusReason(4), std::string("culled: n.z = 0.707 > 0"));
+    QCOMPARE(trace->statusReason(4), std::string("culled: n.z = 10000 > 0"));
     QCOMPARE(trace->statusCount(PolygonStatus::Visible), 1);
     QCOMPARE(trace->statusCount(PolygonStatus::Culled), 2);
     QCOMPARE(trace->statusCount(PolygonStatus::Degenerate), 1);

@@ -71,6 +71,7 @@ private slots:
     void exportThroughTheDialog();
     void badFileKeepsTheOldScene();
     void changingASettingKeepsTheStep();
+    void undoingASettingComesBackToTheStep();
     void timelineScrubs();
     void bigRunsGoToAWorkerAndCanBeCancelled();
     void presentationModeScalesTheFonts();
@@ -213,7 +214,7 @@ void TestMainWindow::polygonsPanelShowsTheTrace()
     QTest::mouseClick(copy, Qt::LeftButton);
     const QStringList lines = QApplication::clipboard()->text().trimmed().split('\n');
     QCOMPARE(lines.size(), 1 + t.statusCount(PolygonStatus::Culled));
-    QVERIFY(lines[0].startsWith("#,status,reason,n^x"));
+    QVERIFY(lines[0].startsWith("#,status,reason,n,n^x"));
     QVERIFY2(lines[1].contains(",culled,culled: n.z = "), qPrintable(lines[1]));
 }
 
@@ -329,8 +330,11 @@ void TestMainWindow::clickingAPixelShowsItsHistory()
         if (t.finalBuffers.owner[i] >= 0)
             pixel = QPoint(static_cast<int>(i % t.width()), static_cast<int>(i / t.width()));
     QVERIFY(pixel.x() >= 0);
+    // The image alone, at one screen pixel a pixel or more, so a click hits one pixel.
+    m_window->viewportPanel()->setViewChoice(0);
     RasterView* view = m_window->viewportPanel()->views()[0];
     QVERIFY(view->isVisible());
+    view->setView(2.0, QPointF(pixel) + QPointF(0.5, 0.5), false);
     const QPoint at = view->toWidget(QPointF(pixel) + QPointF(0.5, 0.5)).toPoint();
     QTest::mouseClick(view, Qt::LeftButton, {}, at);
     QCOMPARE(c.selectedPixel(), std::optional<QPoint>(pixel));
@@ -413,6 +417,30 @@ void TestMainWindow::changingASettingKeepsTheStep()
     QCOMPARE(c.step(), (Step{Stage::EdgeList, p})); // same polygon, same stage
     // Every panel shows the new run: the shading panel has the new ambient term.
     QVERIFY(m_window->shadingPanel()->text().contains("0.2500"));
+}
+
+void TestMainWindow::undoingASettingComesBackToTheStep()
+{
+    // Half the window height squeezes the polygon's rows; the scanline asked for is not there
+    // and the cursor is brought inside them. Back to the old height, it returns.
+    StepController& c = m_window->controller();
+    const Trace& t = c.trace();
+    int p = t.visiblePolygons[0];
+    for (int q : t.visiblePolygons)
+        if (t.polygons[q].rowCount > t.polygons[p].rowCount)
+            p = q;
+    const int y = t.polygons[p].firstRow + t.polygons[p].rowCount - 1;
+    c.goTo({Stage::ZBuffer, p, y});
+    Settings s = c.settings();
+    s.height /= 2;
+    s.width /= 2;
+    c.setSettings(s);
+    QVERIFY(c.step().scanline < y);
+    QCOMPARE(c.step().polygon, p);
+    s.height *= 2;
+    s.width *= 2;
+    c.setSettings(s);
+    QCOMPARE(c.step(), (Step{Stage::ZBuffer, p, y}));
 }
 
 void TestMainWindow::timelineScrubs()

@@ -51,8 +51,9 @@ void TestTableModels::polygonLedger()
     QCOMPARE(model.rowCount(), 3);
     QCOMPARE(model.columnCount(), model.keptColumn() + 1);
     QCOMPARE(model.index(1, PolygonTableModel::Status).data().toString(), QString("culled"));
+    // n = (4, 4, 0) x (-4, 0, 0) = (0, 0, 16).
     QCOMPARE(model.index(1, PolygonTableModel::Reason).data().toString(),
-             QString("culled: n.z = 1 > 0"));
+             QString("culled: n.z = 16 > 0"));
     QCOMPARE(model.index(0, PolygonTableModel::Nz).data().toString(), QString("-1.0000"));
     QCOMPARE(model.index(0, PolygonTableModel::FirstCosine).data().toString(), QString("1.0000"));
     QVERIFY(model.index(1, PolygonTableModel::FirstCosine).data().isNull()); // not shaded
@@ -114,15 +115,16 @@ void TestTableModels::operations()
     model.addOperation(OperationKind::Translate);
     model.addOperation(OperationKind::RotateX);
     QCOMPARE(edited.count(), 2);
-    QVERIFY(model.flags(model.index(0, OperationTableModel::X)) & Qt::ItemIsEditable);
-    QVERIFY(!(model.flags(model.index(0, OperationTableModel::Degrees)) & Qt::ItemIsEditable));
+    QVERIFY(model.flags(model.index(0, OperationTableModel::Z)) & Qt::ItemIsEditable);
     QVERIFY(model.flags(model.index(1, OperationTableModel::Degrees)) & Qt::ItemIsEditable);
-    QVERIFY(!(model.flags(model.index(1, OperationTableModel::X)) & Qt::ItemIsEditable));
+    QVERIFY(!(model.flags(model.index(1, OperationTableModel::Y)) & Qt::ItemIsEditable));
     QVERIFY(model.setData(model.index(0, OperationTableModel::Y), 2.5));
     QCOMPARE(model.operations()[0].amount, glm::vec3(0, 2.5f, 0));
     QVERIFY(!model.setData(model.index(0, OperationTableModel::Y), "a word"));
-    QVERIFY(!model.setData(model.index(1, OperationTableModel::X), 3.0)); // rotations: degrees
+    QVERIFY(!model.setData(model.index(1, OperationTableModel::Z), 3.0)); // a rotation: degrees
     QVERIFY(model.setData(model.index(1, OperationTableModel::Degrees), 90));
+    QCOMPARE(model.operations()[1].degrees, 90.0f);
+    QCOMPARE(model.index(1, OperationTableModel::Degrees).data().toString(), QString("90"));
     model.moveOperation(1, 0);
     QCOMPARE(model.operations()[0].kind, OperationKind::RotateX);
     QCOMPARE(model.index(0, OperationTableModel::Kind).data().toString(), QString("rotate-x"));

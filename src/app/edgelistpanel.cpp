@@ -62,6 +62,7 @@ void EdgeListPanel::refresh()
         drawnUpTo = INT_MAX;
     }
     m_model.setRows(m_controller->cursor().edgeList(p), trace.width(), drawnUpTo, current);
+    m_ui->edgeTable->resizeColumnsToContents();
     QString text =
         record.rowCount == 0
             ? tr("Polygon %1 covers no scanline centre (ymin <= y + 0.5 < ymax holds for "

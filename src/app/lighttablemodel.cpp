@@ -75,8 +75,8 @@ QVariant LightTableModel::data(const QModelIndex& index, int role) const
     const Light& light = m_lights[index.row()];
     const float value = index.column() <= Z ? light.direction[index.column() - X]
                                             : light.intensity[index.column() - Red];
-    // Edited as text, so the editor takes any number with all its digits.
-    return QString::fromStdString(numberText(value));
+    // Shown to 4 decimals, edited as text with all its digits.
+    return QString::fromStdString(role == Qt::EditRole ? numberText(value) : fixedText(value, 4));
 }
 
 bool LightTableModel::setData(const QModelIndex& index, const QVariant& value, int role)

@@ -166,6 +166,11 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_cancel, &QPushButton::clicked, &m_controller, &StepController::cancelRun);
     connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
     connect(m_lesson, &LessonPanel::panelWanted, this, &MainWindow::showPanel);
+    // A clicked pixel's history comes to the front.
+    connect(&m_controller, &StepController::pixelSelected, this, [this] {
+        m_pixel->show();
+        m_pixel->raise();
+    });
     connect(m_lesson, &LessonPanel::viewWanted, this, [this](const QString& view) {
         const QStringList views = {"image", "depth", "scene", "all"};
         if (views.contains(view))
@@ -208,7 +213,7 @@ void MainWindow::arrangePanels()
     m_shading->raise();
     addDockWidget(Qt::BottomDockWidgetArea, m_polygons);
     resizeDocks({m_pipeline, m_viewport, m_matrix}, {330, 700, 420}, Qt::Horizontal);
-    resizeDocks({m_viewport, m_polygons}, {600, 220}, Qt::Vertical);
+    resizeDocks({m_viewport, m_polygons}, {560, 300}, Qt::Vertical);
 }
 
 QString MainWindow::lessonsFolder()
@@ -336,7 +341,17 @@ bool MainWindow::openScene(const QString& path)
         showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error.message());
         return false;
     }
-    m_controller.setScene(scene, Settings());
+    // A new scene keeps how the window is set up; what belongs to a scene starts afresh.
+    Settings settings;
+    if (m_controller.hasTrace()) {
+        const Settings& before = m_controller.settings();
+        settings.width = before.width;
+        settings.height = before.height;
+        settings.ambient = before.ambient;
+        settings.fit = before.fit;
+        settings.shading = before.shading;
+    }
+    m_controller.setScene(scene, settings);
     setWindowTitle(tr("%1 - PipeStep").arg(QFileInfo(path).fileName()));
     addRecent(QFileInfo(path).absoluteFilePath());
     statusBar()->showMessage(tr("Opened %1: %2 polygons").arg(path).arg(scene->polygons.size()),
@@ -404,12 +419,20 @@ void MainWindow::copyViewport()
 
 void MainWindow::setPresentation(bool on)
 {
-    // The ledger joins the tabs on the right, so the viewport gets the room; leaving puts
-    // every panel back where it was.
+    // Two columns for a projector: the viewport, and every other panel as a tab beside it,
+    // the lesson first. Leaving puts every panel back where it was.
     if (on && !m_presenting) {
         m_normalState = saveState();
-        tabifyDockWidget(m_pixel, m_polygons);
-        m_shading->raise();
+        addDockWidget(Qt::LeftDockWidgetArea, m_viewport);
+        addDockWidget(Qt::RightDockWidgetArea, m_lesson);
+        for (QDockWidget* panel : std::initializer_list<QDockWidget*>{
+                 m_shading, m_pipeline, m_matrix, m_edgeList, m_pixel, m_polygons, m_scene}) {
+            panel->setFloating(false);
+            tabifyDockWidget(m_lesson, panel);
+        }
+        (m_lesson->hasLesson() ? static_cast<QDockWidget*>(m_lesson) : m_shading)->raise();
+        resizeDocks({m_viewport, m_lesson}, {width() * 55 / 100, width() * 45 / 100},
+                    Qt::Horizontal);
     } else if (!on && m_presenting) {
         restoreState(m_normalState);
     }
@@ -454,6 +477,8 @@ void MainWindow::showShortcuts()
            "<tr><td><b>Ctrl+E</b></td><td>export a snapshot of this step</td></tr>"
            "<tr><td><b>Ctrl+Shift+C</b></td><td>copy the viewport</td></tr>"
            "<tr><td><b>Ctrl+Shift+P</b></td><td>presentation mode</td></tr>"
+           "<tr><td><b>Alt+1 / 2 / 3 / 4</b></td><td>show the image / depth heatmap / scene "
+           "wireframe / all three</td></tr>"
            "<tr><td><b>+ / - / 0</b></td><td>zoom in / out / fit (in a view)</td></tr>"
            "<tr><td><b>arrows</b></td><td>pan a view; in the scene view, turn the view "
            "(Shift pans)</td></tr>"
@@ -475,6 +500,8 @@ void MainWindow::updateStepInfo()
     const QSignalBlocker block(m_timeline);
     m_timeline->setRange(0, static_cast<int>(std::min<int64_t>(m_controller.stepCount() - 1,
                                                                std::numeric_limits<int>::max())));
+    // A click on the track jumps a fiftieth of the run, the arrow keys one step.
+    m_timeline->setPageStep(std::max(1, m_timeline->maximum() / 50));
     m_timeline->setValue(static_cast<int>(m_controller.index()));
     const Step step = m_controller.step();
     QString text = tr("step %1 of %2: %3")
@@ -518,7 +545,7 @@ void MainWindow::loadSettings()
     restoreState(settings.value("windowState").toByteArray());
     if (const auto colormap = colormapFromName(settings.value("colormap").toString()))
         m_viewport->setColormap(*colormap);
-    m_viewport->setViewChoice(settings.value("viewChoice", 0).toInt());
+    m_viewport->setViewChoice(settings.value("viewChoice", 3).toInt());
     m_lastExportFolder = settings.value("lastExportFolder").toString();
     if (settings.value("presentation", false).toBool())
         setPresentation(true);

@@ -123,12 +123,20 @@ void MatrixPanel::showMatrices()
         html += matrixHtml(
             tr("Op %1: %2").arg(i + 1).arg(QString::fromStdString(operationText(s.operations[i]))),
             trace.operationMatrices[i]);
-    html += matrixHtml(tr("V = Rx(%1) Ry(%2), the view rotation")
-                           .arg(n4(s.viewPitchDegrees), n4(s.viewYawDegrees)),
+    html += matrixHtml(tr("V = Rx(%1°) Ry(%2°), the view rotation")
+                           .arg(QString::fromStdString(numberText(s.viewPitchDegrees)),
+                                QString::fromStdString(numberText(s.viewYawDegrees))),
                        trace.view);
     html += matrixHtml(s.fit ? tr("F, fit to the %1 x %2 window").arg(s.width).arg(s.height)
                              : tr("F, fit switched off"),
                        trace.fit);
+    const bool translates =
+        std::any_of(s.operations.begin(), s.operations.end(),
+                    [](const Operation& op) { return op.kind == OperationKind::Translate; });
+    if (s.fit && translates)
+        html += tr("<p><i>Fit is on: F centres the scene again, so a translation of the whole "
+                   "scene does not move it on the screen (look at F's last column). Switch fit "
+                   "off in the Scene panel to see it move.</i></p>");
     QString product = "M = F V";
     for (size_t i = s.operations.size(); i > 0; --i)
         product += QStringLiteral(" Op%1").arg(i);
@@ -148,11 +156,19 @@ void MatrixPanel::showMatrices()
         html += QStringLiteral("<p>(x, y, z, 1) = (%1, %2, %3, 1)</p><p>")
                     .arg(n4(model.x), n4(model.y), n4(model.z));
         const char* names[] = {"x'", "y'", "z'"};
+        // "+ -4.3" reads badly: the sign goes into the operator.
+        auto term = [](float value) {
+            return (value < 0 ? QStringLiteral(" - ") : QStringLiteral(" + ")) +
+                   n4(std::abs(value));
+        };
+        auto factor = [](float value) {
+            return value < 0 ? QStringLiteral("(%1)").arg(n4(value)) : n4(value);
+        };
         for (int r = 0; r < 3; ++r)
-            html += QStringLiteral("%1 = %2 &times; %3 + %4 &times; %5 + %6 &times; %7 + %8 = "
+            html += QStringLiteral("%1 = %2 &times; %3 + %4 &times; %5 + %6 &times; %7%8 = "
                                    "<b>%9</b><br>")
-                        .arg(names[r], n4(m[0][r]), n4(model.x), n4(m[1][r]), n4(model.y),
-                             n4(m[2][r]), n4(model.z), n4(m[3][r]), n4(screen[r]));
+                        .arg(names[r], n4(m[0][r]), factor(model.x), n4(m[1][r]), factor(model.y),
+                             n4(m[2][r]), factor(model.z), term(m[3][r]), n4(screen[r]));
         html += QStringLiteral("w' = 1 (the last row is 0 0 0 1)</p>");
     }
     m_ui->matrixText->setHtml(html);

@@ -75,7 +75,7 @@ QVariant OperationTableModel::headerData(int section, Qt::Orientation orientatio
         return {};
     if (orientation == Qt::Vertical)
         return section + 1; // Op 1 applies first
-    static const char* names[] = {"operation", "x", "y", "z", "degrees"};
+    static const char* names[] = {"operation", "x or degrees", "y", "z"};
     return tr(names[section]);
 }
 
@@ -108,7 +108,7 @@ QVariant OperationTableModel::data(const QModelIndex& index, int role) const
         return QString::fromStdString(operationName(op.kind));
     if (!editable(index))
         return {};
-    const float value = index.column() == Degrees ? op.degrees : op.amount[index.column() - X];
+    const float value = isRotation(op.kind) ? op.degrees : op.amount[index.column() - X];
     // Edited as text, so the editor takes any number with all its digits.
     return QString::fromStdString(numberText(value));
 }
@@ -122,7 +122,7 @@ bool OperationTableModel::setData(const QModelIndex& index, const QVariant& valu
     if (!ok || !std::isfinite(number) || std::abs(number) > 1e9)
         return false;
     Operation& op = m_operations[index.row()];
-    if (index.column() == Degrees)
+    if (isRotation(op.kind))
         op.degrees = static_cast<float>(number);
     else
         op.amount[index.column() - X] = static_cast<float>(number);

@@ -13,7 +13,9 @@ namespace pipestep {
 class OperationTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { Kind, X, Y, Z, Degrees, ColumnCount }; // rows numbered in the vertical header
+    // A rotation's degrees stand in the first number column, where a translation has its x:
+    // every value shows without scrolling. Rows are numbered in the vertical header.
+    enum Column { Kind, X, Y, Z, ColumnCount, Degrees = X };
 
     explicit OperationTableModel(QObject* parent = nullptr);
 

@@ -17,6 +17,8 @@ PipelinePanel::PipelinePanel(StepController* controller, QWidget* parent)
     m_ui->stageTable->setModel(&m_model);
     m_ui->stageTable->verticalHeader()->hide();
     m_ui->stageTable->horizontalHeader()->setStretchLastSection(true);
+    m_ui->stageTable->setWordWrap(true); // "what it did" is read, not scrolled
+    m_ui->stageTable->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_ui->orderList->setModel(&m_order);
     m_ui->splitter->setSizes({220, 300});
     auto goToStage = [this](const QModelIndex& index) {

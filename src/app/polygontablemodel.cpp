@@ -43,6 +43,8 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
     if (orientation != Qt::Horizontal)
         return {};
     if (role == Qt::ToolTipRole) {
+        if (section == Normal)
+            return tr("The lecture's n = (v2 - v1) x (v3 - v2), in screen space");
         if (section >= Nx && section <= Nz)
             return tr("The unit normal n^ = n / |n|, n = (v2 - v1) x (v3 - v2)");
         if (section >= FirstCosine && section < reflectanceColumn())
@@ -52,9 +54,9 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
         if (section >= colourColumn() && section <= swatchColumn())
             return tr("The Lambert colour, 0-1");
         if (section == drawnColumn())
-            return tr("Pixels it wrote (the depth test passed)");
+            return tr("Pixels it wrote in the whole run (the depth test passed)");
         if (section == keptColumn())
-            return tr("Pixels it still owns in the final image");
+            return tr("Pixels it still owns in the final image, at the end of the run");
         return {};
     }
     if (role != Qt::DisplayRole)
@@ -66,6 +68,8 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
         return tr("status");
     case Reason:
         return tr("reason");
+    case Normal:
+        return tr("n");
     case Nx:
         return tr("n^x");
     case Ny:
@@ -77,7 +81,7 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
     }
     if (section < reflectanceColumn())
         return lightColumns() == 1 ? tr("cos") : tr("cos %1").arg(section - FirstCosine + 1);
-    const char* rest[] = {"R", "G", "B", "r", "g", "b", "colour", "drawn", "kept"};
+    const char* rest[] = {"R", "G", "B", "r", "g", "b", "colour", "drawn (run)", "kept (end)"};
     return tr(rest[section - reflectanceColumn()]);
 }
 
@@ -92,7 +96,7 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     const bool exact = role == Qt::UserRole;
     if (role == Qt::DecorationRole && column == swatchColumn() && visible)
         return QColor(toByte(record.colour.r), toByte(record.colour.g), toByte(record.colour.b));
-    if (role == Qt::TextAlignmentRole && column != Status && column != Reason)
+    if (role == Qt::TextAlignmentRole && column != Status && column != Reason && column != Normal)
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && column == Reason)
         return QString::fromStdString(m_trace->statusReason(p));
@@ -109,6 +113,16 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
         return QString::fromStdString(statusName(record.status));
     case Reason:
         return QString::fromStdString(m_trace->statusReason(p));
+    case Normal:
+        if (exact)
+            return QStringLiteral("(%1, %2, %3)")
+                .arg(QString::fromStdString(numberText(record.normal.x)),
+                     QString::fromStdString(numberText(record.normal.y)),
+                     QString::fromStdString(numberText(record.normal.z)));
+        return QStringLiteral("(%1, %2, %3)")
+            .arg(QString::fromStdString(fixedText(record.normal.x, 1)),
+                 QString::fromStdString(fixedText(record.normal.y, 1)),
+                 QString::fromStdString(fixedText(record.normal.z, 1)));
     case Nx:
     case Ny:
     case Nz:

@@ -14,7 +14,7 @@ namespace pipestep {
 class PolygonTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
-    enum Column { Index, Status, Reason, Nx, Ny, Nz, FirstCosine };
+    enum Column { Index, Status, Reason, Normal, Nx, Ny, Nz, FirstCosine };
 
     explicit PolygonTableModel(QObject* parent = nullptr);
 

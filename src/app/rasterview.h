@@ -77,7 +77,7 @@ private:
     Mode m_mode = Mode::Image;
     Colormap m_colormap = Colormap::Viridis;
     bool m_presentation = false;
-    bool m_showNormals = true;
+    bool m_showNormals = false;
     double m_zoom = 1.0;
     QPointF m_centre;
     bool m_fitted = true; // follows the widget's size until zoomed or panned

@@ -5,6 +5,8 @@
 #include "stepcontroller.h"
 #include "ui_shadingpanel.h"
 
+#include <glm/geometric.hpp>
+
 namespace pipestep {
 
 namespace {
@@ -64,7 +66,9 @@ void ShadingPanel::refresh()
         return;
     }
     const ShadingBreakdown b = shadingBreakdown(trace, p);
-    html += tr("<p>unit normal n^ = n / |n| = %1</p>").arg(vector4(record.unitNormal));
+    html += tr("<p>n = (v2 - v1) x (v3 - v2) = %1, |n| = %2<br>unit normal n^ = n / |n| = %3</p>")
+                .arg(vector4(record.normal), n4(glm::length(record.normal)),
+                     vector4(record.unitNormal));
     html +=
         "<table cellspacing='0' cellpadding='3' border='1'><tr><th>light</th><th>d^ (after the "
         "view rotation)</th><th>I (r, g, b)</th><th>cos = n^ . d^</th><th>max(0, cos)</th></tr>";
@@ -79,22 +83,35 @@ void ShadingPanel::refresh()
     html += tr("<p><b>O<sub>c</sub> = min(1, (a<sub>c</sub> + &Sigma;<sub>k</sub> "
                "I<sub>kc</sub> max(0, cos<sub>k</sub>)) &times; R<sub>c</sub>)</b>, "
                "R<sub>c</sub> = reflectance / 255</p>");
-    html += "<table cellspacing='0' cellpadding='3' border='1'><tr><th></th><th>a</th>"
-            "<th>+ &Sigma; I max(0, cos)</th><th>= light</th><th>&times; R</th>"
-            "<th>= before the clamp</th><th>O = min(1, &middot;)</th></tr>";
-    const char* channels[] = {"red", "green", "blue"};
-    for (int c = 0; c < 3; ++c) {
-        QStringList terms;
-        for (const LightTerm& t : b.lights)
-            terms << QStringLiteral("%1 &times; %2").arg(n4(t.intensity[c]), n4(t.lit));
-        html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>+ %3</td><td>%4</td>"
-                               "<td>&times; %5/255 = %6</td><td>%7</td><td><b>%8</b>%9</td></tr>")
-                    .arg(tr(channels[c]), n4(b.ambient[c]),
-                         terms.isEmpty() ? QStringLiteral("0") : terms.join(" + "), n4(b.light[c]),
-                         QString::fromStdString(numberText(b.reflectance[c])), n4(b.fraction[c]),
-                         n4(b.unclamped[c]), n4(b.colour[c]),
-                         b.clamped[c] ? tr(" (clamped)") : QString());
+    // A column per channel and a row per term, so the table stays narrow.
+    auto row = [](const QString& term, const QString& r, const QString& g, const QString& bl) {
+        return QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td align='right'>%3</td>"
+                              "<td align='right'>%4</td></tr>")
+            .arg(term, r, g, bl);
+    };
+    html += "<table cellspacing='0' cellpadding='3' border='1'><tr><th></th><th>red</th>"
+            "<th>green</th><th>blue</th></tr>";
+    html += row(tr("ambient a"), n4(b.ambient.r), n4(b.ambient.g), n4(b.ambient.b));
+    for (size_t k = 0; k < b.lights.size(); ++k) {
+        const LightTerm& t = b.lights[k];
+        auto term = [&](int c) {
+            return QStringLiteral("+ %1 &times; %2").arg(n4(t.intensity[c]), n4(t.lit));
+        };
+        html += row(tr("+ I<sub>%1</sub> max(0, cos<sub>%1</sub>)").arg(k + 1), term(0), term(1),
+                    term(2));
     }
+    html += row(tr("= light"), n4(b.light.r), n4(b.light.g), n4(b.light.b));
+    auto fraction = [&](int c) {
+        return QStringLiteral("%1/255 = %2")
+            .arg(QString::fromStdString(numberText(b.reflectance[c])), n4(b.fraction[c]));
+    };
+    html += row(tr("&times; R"), fraction(0), fraction(1), fraction(2));
+    html += row(tr("= before the clamp"), n4(b.unclamped.r), n4(b.unclamped.g), n4(b.unclamped.b));
+    auto result = [&](int c) {
+        return QStringLiteral("<b>%1</b>%2")
+            .arg(n4(b.colour[c]), b.clamped[c] ? tr(" (clamped)") : QString());
+    };
+    html += row(tr("O = min(1, &middot;)"), result(0), result(1), result(2));
     html += "</table>";
     if (trace.settings.shading != Shading::Flat) {
         const Polygon& polygon = trace.scene->polygons[p];

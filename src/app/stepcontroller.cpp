@@ -59,9 +59,9 @@ void StepController::showRun(std::shared_ptr<const Scene> scene, std::shared_ptr
 
 void StepController::setSettings(const Settings& settings)
 {
+    // m_keep stays the step last asked for: undoing a change that had to move the cursor (a
+    // scanline the polygon no longer has) brings it back.
     m_settings = settings;
-    if (m_cursor)
-        m_keep = m_cursor->step();
     startRun();
 }
 

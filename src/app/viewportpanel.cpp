@@ -48,7 +48,8 @@ ViewportPanel::ViewportPanel(StepController* controller, QWidget* parent)
     connect(controller, &StepController::cursorChanged, this, &ViewportPanel::refresh);
     connect(controller, &StepController::polygonSelected, this, &ViewportPanel::refresh);
     connect(controller, &StepController::pixelSelected, this, &ViewportPanel::refresh);
-    showViews(0);
+    setViewChoice(3); // all three at first: before the z-buffer the image is still empty
+    showViews(3);
 }
 
 ViewportPanel::~ViewportPanel()

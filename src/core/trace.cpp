@@ -37,10 +37,11 @@ std::string Trace::statusReason(int polygon) const
     const PolygonRecord& record = polygons[polygon];
     const std::vector<glm::vec3> v = polygonScreenVertices(polygon);
     switch (record.status) {
+    // The lecture's n, not the unit normal: the number a student gets by hand.
     case PolygonStatus::Visible:
-        return "visible: n.z = " + significantText(record.unitNormal.z) + " <= 0";
+        return "visible: n.z = " + significantText(record.normal.z, 6) + " <= 0";
     case PolygonStatus::Culled:
-        return "culled: n.z = " + significantText(record.unitNormal.z) + " > 0";
+        return "culled: n.z = " + significantText(record.normal.z, 6) + " > 0";
     case PolygonStatus::Degenerate: {
         const float bound =
             degenerateTolerance * glm::length(v[1] - v[0]) * glm::length(v[2] - v[1]);

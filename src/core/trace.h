@@ -106,8 +106,8 @@ struct Trace {
     // The colour a z-buffer shows at `pixel`: its owner's, or the background where empty.
     glm::vec3 pixelColour(const FrameBuffer& buffers, size_t pixel) const;
 
-    // Why the polygon has its status, with the numbers that decided it:
-    // "culled: n.z = 0.31 > 0".
+    // Why the polygon has its status, with the numbers that decided it, n being the lecture's
+    // (v2 - v1) x (v3 - v2): "culled: n.z = 57600 > 0".
     std::string statusReason(int polygon) const;
 };
 

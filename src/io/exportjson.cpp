@@ -102,6 +102,7 @@ QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthR
                                   {"intensity", vector3(trace.lights[k].intensity)}});
     QJsonObject step{
         {"index", static_cast<qint64>(at.index)},
+        {"number", static_cast<qint64>(at.index + 1)}, // as the window counts, from 1
         {"count", static_cast<qint64>(trace.stepCount)},
         {"stage", QString::fromStdString(stageName(at.step.stage))},
         {"polygon", at.step.polygon >= 0 ? QJsonValue(at.step.polygon) : QJsonValue()},
