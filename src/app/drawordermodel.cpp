@@ -1,8 +1,6 @@
 #include "drawordermodel.h"
 
-#include <QBrush>
-#include <QColor>
-#include <QFont>
+#include "currentrow.h"
 
 #include <algorithm>
 
@@ -53,13 +51,8 @@ QVariant DrawOrderModel::data(const QModelIndex& index, int role) const
         return {};
     const int polygon = m_trace->visiblePolygons[index.row()];
     const bool current = polygon == m_current;
-    if (role == Qt::FontRole && current) {
-        QFont bold;
-        bold.setBold(true);
-        return bold;
-    }
-    if (role == Qt::BackgroundRole && current)
-        return QBrush(QColor(255, 220, 80, 120));
+    if (current && (role == Qt::FontRole || role == Qt::BackgroundRole))
+        return currentRowStyle(role);
     if (role != Qt::DisplayRole && role != Qt::ToolTipRole)
         return {};
     const PolygonRecord& r = m_trace->polygons[polygon];

@@ -1,10 +1,7 @@
 #include "pipelinemodel.h"
 
+#include "currentrow.h"
 #include "numbertext.h"
-
-#include <QBrush>
-#include <QColor>
-#include <QFont>
 
 namespace pipestep {
 
@@ -101,13 +98,8 @@ QVariant PipelineModel::data(const QModelIndex& index, int role) const
     if (!m_trace || !index.isValid())
         return {};
     const bool current = index.row() == rowOf(m_current.stage);
-    if (role == Qt::FontRole && current) {
-        QFont bold;
-        bold.setBold(true);
-        return bold;
-    }
-    if (role == Qt::BackgroundRole && current)
-        return QBrush(QColor(255, 220, 80, 120));
+    if (current && (role == Qt::FontRole || role == Qt::BackgroundRole))
+        return currentRowStyle(role);
     if (role != Qt::DisplayRole && role != Qt::ToolTipRole)
         return {};
     if (index.column() == 0) {

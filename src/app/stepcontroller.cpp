@@ -134,22 +134,26 @@ void StepController::moved(int64_t before)
     emit cursorChanged();
 }
 
-void StepController::stepForward()
+void StepController::step(bool forward, Granularity granularity)
 {
     if (!m_cursor)
         return;
     const int64_t before = m_cursor->index();
-    m_cursor->stepForward(m_granularity);
+    if (forward)
+        m_cursor->stepForward(granularity);
+    else
+        m_cursor->stepBack(granularity);
     moved(before);
+}
+
+void StepController::stepForward()
+{
+    step(true, m_granularity);
 }
 
 void StepController::stepBack()
 {
-    if (!m_cursor)
-        return;
-    const int64_t before = m_cursor->index();
-    m_cursor->stepBack(m_granularity);
-    moved(before);
+    step(false, m_granularity);
 }
 
 void StepController::runToEnd()
@@ -165,20 +169,12 @@ void StepController::reset()
 
 void StepController::nextStage()
 {
-    if (!m_cursor)
-        return;
-    const int64_t before = m_cursor->index();
-    m_cursor->stepForward(Granularity::Stage);
-    moved(before);
+    step(true, Granularity::Stage);
 }
 
 void StepController::previousStage()
 {
-    if (!m_cursor)
-        return;
-    const int64_t before = m_cursor->index();
-    m_cursor->stepBack(Granularity::Stage);
-    moved(before);
+    step(false, Granularity::Stage);
 }
 
 void StepController::seek(qint64 index)

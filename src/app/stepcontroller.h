@@ -77,6 +77,7 @@ signals:
 private:
     void startRun();
     void adopt(std::shared_ptr<const Trace> trace);
+    void step(bool forward, Granularity granularity);
     void moved(int64_t before);
     void pollProgress();
 

@@ -1,6 +1,7 @@
 #include "commands.h"
 #include "handout.h"
 #include "lessonrun.h"
+#include "settingsoptions.h"
 #include "snapshot.h"
 
 #include <QCommandLineParser>
@@ -20,8 +21,7 @@ int lessonCommand(const QStringList& arguments)
         "inside) and handout.pdf.");
     parser.addPositionalArgument("LESSON", "A lesson folder (or its lesson.json).");
     parser.addOption({"out", "The folder to write into (created if missing).", "DIR"});
-    parser.addOption(
-        {"colormap", "Depth heatmap colours: viridis (default), cividis or grey.", "NAME"});
+    SettingsOptions::addColormap(parser);
     parser.addOption({"no-pdf", "Write the HTML handout only."});
     if (const int done = parseCommandLine(parser, "lesson", arguments); done >= 0)
         return done;
@@ -30,13 +30,10 @@ int lessonCommand(const QStringList& arguments)
     if (!parser.isSet("out"))
         return fail("lesson", "--out DIR is required: the folder the handout goes to");
     SnapshotOptions options;
-    if (parser.isSet("colormap")) {
-        const auto colormap = colormapFromName(parser.value("colormap"));
-        if (!colormap)
-            return fail("lesson", QStringLiteral("--colormap must be viridis, cividis or grey, "
-                                                 "got '%1'")
-                                      .arg(parser.value("colormap")));
-        options.colormap = *colormap;
+    {
+        QString error;
+        if (!SettingsOptions::readColormap(parser, options.colormap, error))
+            return fail("lesson", error);
     }
 
     LessonRun run;

@@ -23,8 +23,7 @@ int renderCommand(const QStringList& arguments)
     parser.addOption({"out", "The folder to write the snapshot to (created if missing).", "DIR"});
     parser.addOption(
         {"until-polygon", "Export the state after polygons 0..K-1 (file order) are drawn.", "K"});
-    parser.addOption(
-        {"colormap", "Depth heatmap colours: viridis (default), cividis or grey.", "NAME"});
+    SettingsOptions::addColormap(parser);
     SettingsOptions options;
     options.addTo(parser);
     if (const int done = parseCommandLine(parser, "render", arguments); done >= 0)
@@ -40,13 +39,10 @@ int renderCommand(const QStringList& arguments)
     if (!options.read(parser, settings, error))
         return fail("render", error);
     SnapshotOptions snapshot;
-    if (parser.isSet("colormap")) {
-        const auto colormap = colormapFromName(parser.value("colormap"));
-        if (!colormap)
-            return fail("render", QStringLiteral("--colormap must be viridis, cividis or grey, "
-                                                 "got '%1'")
-                                      .arg(parser.value("colormap")));
-        snapshot.colormap = *colormap;
+    {
+        QString error;
+        if (!SettingsOptions::readColormap(parser, snapshot.colormap, error))
+            return fail("render", error);
     }
 
     auto scene = std::make_shared<Scene>();

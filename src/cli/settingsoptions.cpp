@@ -101,6 +101,27 @@ void SettingsOptions::addTo(QCommandLineParser& parser)
     });
 }
 
+void SettingsOptions::addColormap(QCommandLineParser& parser)
+{
+    parser.addOption(
+        {"colormap", "Depth heatmap colours: viridis (default), cividis or grey.", "NAME"});
+}
+
+bool SettingsOptions::readColormap(const QCommandLineParser& parser, Colormap& colormap,
+                                   QString& error)
+{
+    if (!parser.isSet("colormap"))
+        return true;
+    const auto named = colormapFromName(parser.value("colormap"));
+    if (!named) {
+        error = QStringLiteral("--colormap must be viridis, cividis or grey, got '%1'")
+                    .arg(parser.value("colormap"));
+        return false;
+    }
+    colormap = *named;
+    return true;
+}
+
 bool SettingsOptions::readSize(const QString& text, int& width, int& height, QString& error)
 {
     const QStringList parts = text.toLower().split('x');

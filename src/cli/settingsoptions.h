@@ -17,6 +17,9 @@ public:
     void addTo(QCommandLineParser& parser);
     bool read(const QCommandLineParser& parser, Settings& settings, QString& error) const;
     static bool readSize(const QString& text, int& width, int& height, QString& error);
+    // --colormap, shared by the commands that draw a heatmap.
+    static void addColormap(QCommandLineParser& parser);
+    static bool readColormap(const QCommandLineParser& parser, Colormap& colormap, QString& error);
 };
 
 } // namespace pipestep
