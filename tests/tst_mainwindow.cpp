@@ -372,13 +372,18 @@ void TestMainWindow::exportFromTheGui()
 void TestMainWindow::exportThroughTheDialog()
 {
     QTemporaryDir folder;
-    QTimer::singleShot(300, this, [&] {
+    // The dialog blocks in its own loop: look for it until it is there, however slow.
+    QTimer answer;
+    answer.setInterval(100);
+    connect(&answer, &QTimer::timeout, this, [&] {
         for (QWidget* w : QApplication::topLevelWidgets())
-            if (auto* dialog = qobject_cast<QFileDialog*>(w)) {
+            if (auto* dialog = qobject_cast<QFileDialog*>(w); dialog && dialog->isVisible()) {
+                answer.stop();
                 dialog->setDirectory(folder.path()); // a folder dialog selects where it is
                 QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
             }
     });
+    answer.start();
     QTest::keyClick(m_window, Qt::Key_E, Qt::ControlModifier);
     QTRY_VERIFY(QFileInfo::exists(folder.filePath("manifest.json")));
 }
