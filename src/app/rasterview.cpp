@@ -70,6 +70,13 @@ void RasterView::setShowNormals(bool on)
     update();
 }
 
+void RasterView::setLegendBeside(bool beside)
+{
+    m_legendBeside = beside;
+    if (m_fitted)
+        fitToWidget();
+}
+
 void RasterView::refresh()
 {
     m_stale = true;
@@ -119,7 +126,7 @@ void RasterView::fitToWidget()
 {
     const QSize window = windowSize();
     int room = width();
-    if (m_mode == Mode::Depth)
+    if (m_mode == Mode::Depth && m_legendBeside)
         room -= legendWidth();
     m_zoom = std::max(0.02, 0.96 * std::min(static_cast<double>(room) / window.width(),
                                             static_cast<double>(height()) / window.height()));
@@ -228,8 +235,16 @@ void RasterView::paintRaster(QPainter& painter)
     }
     if (m_mode == Mode::Depth) {
         const int legend = legendWidth();
-        drawDepthLegend(painter, QRect(width() - legend, 0, legend, std::min(height(), 420)),
-                        m_range, m_colormap);
+        if (m_legendBeside) {
+            drawDepthLegend(painter, QRect(width() - legend, 0, legend, std::min(height(), 420)),
+                            m_range, m_colormap);
+        } else {
+            // Over the heatmap: in the margin below it where there is one, at the corner.
+            const int below = height() - static_cast<int>(shown.bottom()) - 4;
+            const int tall = std::clamp(below, 160, std::min(height(), 420));
+            drawDepthLegend(painter, QRect(width() - legend, height() - tall, legend, tall),
+                            m_range, m_colormap);
+        }
     }
 }
 

@@ -33,6 +33,9 @@ public:
     void setColormap(Colormap colormap);
     void setPresentation(bool on);
     void setShowNormals(bool on);
+    // Depth: keep the legend's room beside the heatmap when fitting (one view), or draw the
+    // legend over it (side by side, so all three views fit at the same size).
+    void setLegendBeside(bool beside);
 
     QSize sizeHint() const override { return QSize(600, 600); }
     double zoom() const { return m_zoom; }
@@ -78,6 +81,7 @@ private:
     Colormap m_colormap = Colormap::Viridis;
     bool m_presentation = false;
     bool m_showNormals = false;
+    bool m_legendBeside = true;
     double m_zoom = 1.0;
     QPointF m_centre;
     bool m_fitted = true; // follows the widget's size until zoomed or panned

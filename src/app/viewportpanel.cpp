@@ -94,6 +94,7 @@ void ViewportPanel::showViews(int choice)
     const QList<RasterView*> all = views();
     for (int i = 0; i < all.size(); ++i)
         all[i]->setVisible(choice == 3 || choice == i);
+    m_ui->depthView->setLegendBeside(choice != 3);
     refresh();
     emit viewChoiceChanged(choice);
 }
