@@ -410,7 +410,7 @@ void TestCli::lessonHandout()
     for (auto it = source.globalMatch(text); it.hasNext(); ++images)
         QVERIFY(it.next().captured(1).startsWith("data:image/png;base64,"));
     QVERIFY(images >= 5);
-    QVERIFY(text.contains("<h2>Answers</h2>"));
+    QVERIFY(text.contains(">Answers</h2>")); // on a page of its own
     QVERIFY(text.contains("How many pixels does polygon 1 cover on row 4?"));
     QVERIFY(text.contains("<b>Answer: 6</b>"));
     QVERIFY(text.contains("Which pixels a polygon affects"));

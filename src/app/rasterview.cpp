@@ -114,7 +114,9 @@ QPoint RasterView::pixelAt(QPointF widgetPosition) const
 
 void RasterView::setView(double zoom, QPointF centre, bool fitted)
 {
-    m_zoom = std::clamp(zoom, 0.02, 256.0);
+    if (space() != WireframeSpace::Screen)
+        return; // the scene before the fit is in other coordinates: it keeps its own view
+    m_zoom = std::clamp(zoom, 1e-6, 256.0);
     m_centre = centre;
     m_fitted = fitted;
     if (m_fitted)
@@ -122,24 +124,37 @@ void RasterView::setView(double zoom, QPointF centre, bool fitted)
     update();
 }
 
+QRectF RasterView::contentBounds() const
+{
+    // The window; in the scene view before the fit, the scene and the window together.
+    if (m_mode == Mode::Scene && m_controller && m_controller->hasTrace())
+        return wireframeBounds(m_controller->trace(), space());
+    return QRectF(QPointF(0, 0), QSizeF(windowSize()));
+}
+
+WireframeSpace RasterView::space() const
+{
+    if (m_mode != Mode::Scene || !m_controller || !m_controller->hasTrace())
+        return WireframeSpace::Screen;
+    return wireframeSpace(m_controller->step().stage);
+}
+
 void RasterView::fitToWidget()
 {
-    const QSize window = windowSize();
+    const QRectF content = contentBounds();
     int room = width();
     if (m_mode == Mode::Depth && m_legendBeside)
         room -= legendWidth();
-    m_zoom = std::max(0.02, 0.96 * std::min(static_cast<double>(room) / window.width(),
-                                            static_cast<double>(height()) / window.height()));
+    m_zoom = std::max(1e-4, 0.96 * std::min(room / content.width(), height() / content.height()));
     // Centred in the room left of the legend.
-    m_centre =
-        QPointF(window.width() / 2.0 + (width() - room) / (2.0 * m_zoom), window.height() / 2.0);
+    m_centre = content.center() + QPointF((width() - room) / (2.0 * m_zoom), 0);
     m_fitted = true;
     update();
 }
 
 void RasterView::zoomBy(double factor)
 {
-    m_zoom = std::clamp(m_zoom * factor, 0.02, 256.0);
+    m_zoom = std::clamp(m_zoom * factor, 1e-6, 256.0);
     m_fitted = false;
     emit viewChanged(m_zoom, m_centre, m_fitted);
     update();
@@ -252,6 +267,7 @@ void RasterView::paintWireframe(QPainter& painter)
 {
     const QPointF origin = toWidget(QPointF(0, 0));
     WireframeStyle style;
+    style.space = space();
     style.statuses = m_controller->index() >= static_cast<int64_t>(Stage::Cull);
     style.normals = m_showNormals;
     style.lineWidth = lineWidth();
@@ -277,7 +293,8 @@ void RasterView::paintOverlays(QPainter& painter)
         QPolygonF outline;
         glm::vec3 centroid(0.0f);
         for (int k = 0; k < count; ++k) {
-            const glm::vec3& v = trace.screenVertex(selected, k);
+            const glm::vec3& v =
+                wireframePositions(trace, space())[trace.scene->vertexIndex(selected, k)];
             outline << toWidget(QPointF(v.x, v.y));
             centroid += v / static_cast<float>(count);
         }
@@ -325,7 +342,7 @@ void RasterView::wheelEvent(QWheelEvent* event)
     // Zoom about the point under the pointer, so it stays put.
     const QPointF before = (event->position() - QPointF(width() / 2.0, height() / 2.0)) / m_zoom;
     const double factor = std::pow(1.0015, event->angleDelta().y());
-    const double zoom = std::clamp(m_zoom * factor, 0.02, 256.0);
+    const double zoom = std::clamp(m_zoom * factor, 1e-6, 256.0);
     const QPointF after = before * m_zoom / zoom;
     m_centre += before - after;
     m_zoom = zoom;
@@ -347,7 +364,8 @@ void RasterView::mouseMoveEvent(QMouseEvent* event)
     const QSize window = windowSize();
     const bool inside = pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() < window.width() &&
                         pixel.y() < window.height();
-    emit pixelHovered(inside ? pixel : QPoint(-1, -1));
+    // Pixels are the screen's: the scene before the fit has none.
+    emit pixelHovered(inside && space() == WireframeSpace::Screen ? pixel : QPoint(-1, -1));
     if (!(event->buttons() & (Qt::LeftButton | Qt::MiddleButton | Qt::RightButton)))
         return;
     const QPoint moved = event->position().toPoint() - m_pressAt;
@@ -372,8 +390,8 @@ void RasterView::mouseReleaseEvent(QMouseEvent* event)
     if (!m_dragging && event->button() == Qt::LeftButton) {
         const QPoint pixel = pixelAt(event->position());
         const QSize window = windowSize();
-        if (pixel.x() >= 0 && pixel.y() >= 0 && pixel.x() < window.width() &&
-            pixel.y() < window.height())
+        if (space() == WireframeSpace::Screen && pixel.x() >= 0 && pixel.y() >= 0 &&
+            pixel.x() < window.width() && pixel.y() < window.height())
             emit pixelClicked(pixel);
     }
     m_dragging = false;

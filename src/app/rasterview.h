@@ -3,6 +3,7 @@
 #include "colormap.h"
 #include "depthheatmap.h"
 #include "trace.h"
+#include "wireframe.h"
 
 #include <QImage>
 #include <QPoint>
@@ -73,6 +74,8 @@ private:
     void paintRaster(class QPainter& painter);
     void paintOverlays(class QPainter& painter);
     QSize windowSize() const;
+    QRectF contentBounds() const;
+    WireframeSpace space() const;
     int legendWidth() const;
     double lineWidth() const { return m_presentation ? 2.5 : 1.0; }
 

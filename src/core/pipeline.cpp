@@ -24,9 +24,11 @@ struct Matrices {
     std::vector<ViewLight> viewLights;
 };
 
-// Fills `screenVertices` with every vertex through M.
+// Fills `screenVertices` with every vertex through M, and `viewVertices`, when given, with
+// them before the fit.
 Matrices transformStage(const Scene& scene, const Settings& settings,
-                        std::vector<glm::vec3>& screenVertices)
+                        std::vector<glm::vec3>& screenVertices,
+                        std::vector<glm::vec3>* viewVertices = nullptr)
 {
     // Stage 1: model operations in the user's order, then the view rotation.
     Matrices m;
@@ -50,6 +52,9 @@ Matrices transformStage(const Scene& scene, const Settings& settings,
         screenVertices[i] = transformPoint(modelView, scene.vertices[i]);
         m.viewBox.add(screenVertices[i]);
     }
+
+    if (viewVertices)
+        *viewVertices = screenVertices; // kept for showing stage 1
 
     // Stage 2: fit the bounding box of every vertex to the window. F is one scale and a
     // translation, so it is applied to the view-space vertices directly: M v = F (V Op v).
@@ -330,7 +335,7 @@ bool run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace&
     const Scene& scene = *scenePtr;
     trace.scene = scenePtr;
     trace.settings = settings;
-    Matrices m = transformStage(scene, settings, trace.screenVertices);
+    Matrices m = transformStage(scene, settings, trace.screenVertices, &trace.viewVertices);
     trace.operationMatrices = m.operations;
     trace.view = m.view;
     trace.fit = m.fit;

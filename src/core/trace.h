@@ -60,6 +60,8 @@ struct Trace {
     std::vector<Light> lights;                // in the world, as the scene or settings gave them
     std::vector<ViewLight> viewLights;        // after V, unit length
 
+    std::vector<glm::vec3> viewVertices; // V * ops applied to Scene::vertices, before F
+
     std::vector<glm::vec3> screenVertices; // M applied to Scene::vertices, same indexing
     std::vector<glm::vec3> vertexNormals;  // smooth shading: unit, per vertex; else empty
     std::vector<glm::vec3> cornerColours;  // Gouraud: Lambert at each polygon corner

@@ -184,7 +184,7 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight)
     const FrameBuffer& buffers = cursor.buffers();
     return {colourImage(trace, buffers),
             depthHeatmapWithLegend(buffers, depthRange(trace.finalBuffers), colormap),
-            wireframeImage(trace, cursor.index() >= static_cast<int64_t>(Stage::Cull), highlight)};
+            wireframeImage(trace, cursor.step(), highlight)};
 }
 
 QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps, bool inlineImages)
@@ -205,9 +205,10 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
     html += QStringLiteral("<h1>%1</h1>").arg(escaped(lesson.title));
     if (!lesson.slide.empty())
         html += QStringLiteral("<p class='slide'>Lecture: %1</p>").arg(escaped(lesson.slide));
-    html += QStringLiteral("<p class='slide'>Scene: %1, %2 polygons.</p>")
+    html += QStringLiteral("<p class='slide'>Scene: %1, %2 polygon%3.</p>")
                 .arg(escaped(lesson.scene))
-                .arg(run.scene->polygons.size());
+                .arg(run.scene->polygons.size())
+                .arg(run.scene->polygons.size() == 1 ? "" : "s");
 
     QString answers;
     int question = 0;
@@ -216,7 +217,10 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
         Cursor cursor(run.traces[i]);
         cursor.seek(run.stepIndex[i]);
         const Step at = cursor.step();
-        html += QStringLiteral("<h2>%1</h2>").arg(stepHeading(static_cast<int>(i + 1), at));
+        // A step a page: a heading never strands at the foot of one, a table never splits.
+        html += QStringLiteral("<h2%1>%2</h2>")
+                    .arg(i ? " style='page-break-before: always'" : "")
+                    .arg(stepHeading(static_cast<int>(i + 1), at));
         html += markdownHtml(step.text);
         const QString number = QStringLiteral("%1").arg(i + 1, 2, 10, QChar('0'));
         // Before the z-buffer there is nothing in the image yet: the polygons are the picture.
@@ -232,7 +236,9 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                     imageTag(steps[i].wireframe, "step" + number + "-wireframe.png", inlineImages,
                              360) +
                     "</p>";
-        html += stageTables(cursor.trace(), cursor, at);
+        // A question's step keeps its numbers for the answers, at the end.
+        if (!step.prompt)
+            html += stageTables(cursor.trace(), cursor, at);
         if (step.prompt) {
             ++question;
             html += QStringLiteral("<div class='prompt'><p><b>Question %1.</b></p>%2"
@@ -240,17 +246,17 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                         .arg(question)
                         .arg(markdownHtml(step.prompt->question));
             const QuantityValue value = evaluate(step.prompt->quantity, cursor);
-            answers +=
-                QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
-                               "<pre>%5</pre>")
-                    .arg(question)
-                    .arg(i + 1)
-                    .arg(markdownHtml(step.prompt->question),
-                         QString::fromStdString(answerText(value.values)), escaped(value.worked));
+            answers += QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
+                                      "<pre>%5</pre>%6")
+                           .arg(question)
+                           .arg(i + 1)
+                           .arg(markdownHtml(step.prompt->question),
+                                QString::fromStdString(answerText(value.values)),
+                                escaped(value.worked), stageTables(cursor.trace(), cursor, at));
         }
     }
     if (!answers.isEmpty())
-        html += "<h2>Answers</h2>" + answers;
+        html += "<h2 style='page-break-before: always'>Answers</h2>" + answers;
     return html + "</body></html>";
 }
 

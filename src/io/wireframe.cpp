@@ -25,20 +25,72 @@ void drawArrow(QPainter& painter, QPointF from, QPointF to, double head)
     painter.fillPath(tip, painter.pen().color());
 }
 
+WireframeSpace wireframeSpace(Stage stage)
+{
+    switch (stage) {
+    case Stage::Input:
+        return WireframeSpace::Model;
+    case Stage::Transform:
+        return WireframeSpace::View;
+    default:
+        return WireframeSpace::Screen;
+    }
+}
+
+const std::vector<glm::vec3>& wireframePositions(const Trace& trace, WireframeSpace space)
+{
+    switch (space) {
+    case WireframeSpace::Model:
+        return trace.scene->vertices;
+    case WireframeSpace::View:
+        return trace.viewVertices;
+    case WireframeSpace::Screen:
+        break;
+    }
+    return trace.screenVertices;
+}
+
+QRectF wireframeBounds(const Trace& trace, WireframeSpace space)
+{
+    QRectF bounds(0, 0, trace.width(), trace.height());
+    const auto& positions = wireframePositions(trace, space);
+    if (space == WireframeSpace::Screen || positions.empty())
+        return bounds; // on the screen the window is what counts
+    float minX = positions[0].x, maxX = minX, minY = positions[0].y, maxY = minY;
+    for (const glm::vec3& p : positions) {
+        minX = std::min(minX, p.x);
+        maxX = std::max(maxX, p.x);
+        minY = std::min(minY, p.y);
+        maxY = std::max(maxY, p.y);
+    }
+    return bounds.united(QRectF(QPointF(minX, minY), QPointF(maxX, maxY)));
+}
+
 bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& map,
                    const WireframeStyle& style, int limit)
 {
     const double w = style.lineWidth;
+    const auto& positions = wireframePositions(trace, style.space);
+    auto vertex = [&](int p, int k) { return positions[trace.scene->vertexIndex(p, k)]; };
+    const QColor outline = style.paper ? QColor(60, 60, 60) : QColor(200, 200, 200);
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, true);
-    painter.fillRect(QRectF(map(QPointF(0, 0)), map(QPointF(trace.width(), trace.height()))),
-                     style.background);
+    // The window, where the pipeline will draw: before the fit the scene may be far from it.
+    const QRectF window(map(QPointF(0, 0)), map(QPointF(trace.width(), trace.height())));
+    painter.fillRect(window, style.background);
+    if (style.space != WireframeSpace::Screen) {
+        painter.setPen(QPen(style.paper ? Qt::black : Qt::white, w, Qt::DotLine));
+        painter.drawRect(window);
+        painter.drawText(
+            window.topLeft() + QPointF(4, -4),
+            QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
+    }
 
     // Which polygons are in sight, and whether there are few enough to draw.
     std::vector<int> inView;
     const QRectF near = style.seen.adjusted(-64, -64, 64, 64);
     for (int p = 0; p < trace.polygonCount() && static_cast<int>(inView.size()) <= limit; ++p) {
-        const glm::vec3& v = trace.screenVertex(p, 0);
+        const glm::vec3& v = vertex(p, 0);
         if (near.contains(QPointF(v.x, v.y)))
             inView.push_back(p);
     }
@@ -46,7 +98,7 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     if (drawn) {
         for (int p : inView) {
             const PolygonStatus status = trace.polygons[p].status;
-            QPen pen(QColor(200, 200, 200), w * 0.8);
+            QPen pen(outline, w * 0.8);
             if (style.statuses && status == PolygonStatus::Culled)
                 pen = QPen(QColor(90, 140, 200), w * 0.8, Qt::DashLine);
             else if (style.statuses && status == PolygonStatus::Degenerate)
@@ -54,10 +106,10 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
             else if (style.statuses && status == PolygonStatus::Clipped)
                 pen = QPen(QColor(230, 90, 90), w, Qt::DashDotLine);
             painter.setPen(pen);
-            QPolygonF outline;
+            QPolygonF corners;
             for (int k = 0; k < trace.polygonVertexCount(p); ++k)
-                outline << map(trace.screenVertex(p, k));
-            painter.drawPolygon(outline);
+                corners << map(vertex(p, k));
+            painter.drawPolygon(corners);
         }
         // Each unit normal from the polygon's middle; n.z < 0 points at the viewer, so a face
         // turned to the viewer shows a short arrow and one seen side-on a long one.
@@ -70,7 +122,7 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
                 glm::vec3 middle(0.0f);
                 const int count = trace.polygonVertexCount(p);
                 for (int k = 0; k < count; ++k)
-                    middle += trace.screenVertex(p, k) / static_cast<float>(count);
+                    middle += vertex(p, k) / static_cast<float>(count);
                 painter.setPen(QPen(record.status == PolygonStatus::Visible
                                         ? QColor(255, 120, 200)
                                         : QColor(255, 120, 200, 90),
@@ -82,44 +134,59 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
         }
     }
 
-    // The lights, as arrows from the middle of the window towards them.
+    // The lights, as arrows from the middle of the window towards them: as the world has them
+    // at the input, turned by V from stage 1 on.
     const QPointF middle = map(QPointF(trace.width() / 2.0, trace.height() / 2.0));
     const double reach = 0.3 * std::min(trace.width(), trace.height()) * map.scale;
     for (int k = 0; k < trace.lightCount(); ++k) {
-        const glm::vec3 d = trace.viewLights[k].direction;
-        painter.setPen(QPen(QColor(255, 220, 60), w * 2));
+        const glm::vec3 world = trace.lights[k].direction;
+        const glm::vec3 d = style.space == WireframeSpace::Model ? world / glm::length(world)
+                                                                 : trace.viewLights[k].direction;
+        painter.setPen(QPen(style.paper ? QColor(170, 120, 0) : QColor(255, 220, 60), w * 2));
         const QPointF tip = middle + QPointF(d.x, d.y) * reach;
         drawArrow(painter, middle, tip, 10 * w);
-        painter.drawText(tip + QPointF(6, -6), QStringLiteral("light %1 (%2, %3, %4)")
-                                                   .arg(k + 1)
-                                                   .arg(QString::fromStdString(fixedText(d.x, 2)),
-                                                        QString::fromStdString(fixedText(d.y, 2)),
-                                                        QString::fromStdString(fixedText(d.z, 2))));
+        // Labelled half way along, clear of the polygons' labels at the ends.
+        painter.drawText((middle + tip) / 2 + QPointF(6, 14),
+                         QStringLiteral("light %1 (%2, %3, %4)")
+                             .arg(k + 1)
+                             .arg(QString::fromStdString(fixedText(d.x, 2)),
+                                  QString::fromStdString(fixedText(d.y, 2)),
+                                  QString::fromStdString(fixedText(d.z, 2))));
     }
     painter.restore();
     return drawn;
 }
 
-QImage wireframeImage(const Trace& trace, bool statuses, int highlight)
+QImage wireframeImage(const Trace& trace, const Step& step, int highlight)
 {
-    // Small windows (the edge-list lessons use 12 x 10) are drawn larger, to be seen.
-    const double scale = std::max(1.0, std::floor(400.0 / std::max(trace.width(), trace.height())));
-    QImage image(static_cast<int>(trace.width() * scale), static_cast<int>(trace.height() * scale),
-                 QImage::Format_RGB32);
-    image.fill(QColor(64, 64, 64));
-    QPainter painter(&image);
     WireframeStyle style;
-    style.statuses = statuses;
-    style.seen = QRectF(0, 0, trace.width(), trace.height());
-    const WindowToDevice map{scale, QPointF(0, 0)};
+    style.space = wireframeSpace(step.stage);
+    style.statuses = step.stage >= Stage::Cull;
+    style.paper = true;
+    style.background = QColor(250, 250, 250);
+    const QRectF bounds = wireframeBounds(trace, style.space);
+    style.seen = bounds;
+    // About 400 pixels across, small windows (the edge-list lessons use 12 x 10) enlarged.
+    const double scale = 400.0 / std::max(bounds.width(), bounds.height());
+    QImage image(static_cast<int>(bounds.width() * scale) + 1,
+                 static_cast<int>(bounds.height() * scale) + 1, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    const WindowToDevice map{scale, -bounds.topLeft() * scale};
     drawWireframe(painter, trace, map, style);
     if (highlight >= 0 && highlight < trace.polygonCount()) {
-        QPolygonF outline;
+        const auto& positions = wireframePositions(trace, style.space);
+        QPolygonF corners;
         for (int k = 0; k < trace.polygonVertexCount(highlight); ++k)
-            outline << map(trace.screenVertex(highlight, k));
+            corners << map(positions[trace.scene->vertexIndex(highlight, k)]);
         painter.setRenderHint(QPainter::Antialiasing, true);
-        painter.setPen(QPen(QColor(255, 235, 0), 3));
-        painter.drawPolygon(outline);
+        const PolygonRecord& record = trace.polygons[highlight];
+        if (step.stage >= Stage::Shade && record.status == PolygonStatus::Visible) {
+            const glm::vec3 c = record.colour;
+            painter.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
+        }
+        painter.setPen(QPen(QColor(230, 150, 0), 3));
+        painter.drawPolygon(corners);
     }
     return image;
 }

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "step.h"
 #include "trace.h"
 
 #include <QImage>
@@ -18,11 +19,23 @@ struct WindowToDevice {
     QPointF operator()(glm::vec3 p) const { return (*this)(QPointF(p.x, p.y)); }
 };
 
+// Which positions the polygons are drawn at: as the file gives them (stage 0), after the
+// model operations and the view rotation (stage 1), or on the screen (stage 2 on).
+enum class WireframeSpace { Model, View, Screen };
+WireframeSpace wireframeSpace(Stage stage);
+const std::vector<glm::vec3>& wireframePositions(const Trace& trace, WireframeSpace space);
+
+// The x, y extent of the polygons in that space together with the window 0..W, 0..H, so a view
+// can show where the scene is against the window.
+QRectF wireframeBounds(const Trace& trace, WireframeSpace space);
+
 struct WireframeStyle {
+    WireframeSpace space = WireframeSpace::Screen;
     bool statuses = true; // mark culled, degenerate and clipped polygons (from stage 3 on)
     bool normals = true;  // each unit normal as an arrow from the polygon's middle
+    bool paper = false;   // dark lines on white, for print
     double lineWidth = 1.0;
-    QRectF seen; // the part of the window in sight (window coordinates)
+    QRectF seen; // the part in sight (in the space's coordinates)
     QColor background{64, 64, 64};
 };
 
@@ -35,8 +48,8 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
 // An arrow from `from` to `to` with a filled head of `head` device pixels.
 void drawArrow(QPainter& painter, QPointF from, QPointF to, double head);
 
-// The wireframe of the whole window as an image, for handouts, with one polygon outlined
-// (none when -1).
-QImage wireframeImage(const Trace& trace, bool statuses, int highlight);
+// The wireframe at a step as an image, for handouts, on paper colours, with one polygon
+// outlined (none when -1) and, from its shade step on, filled with its colour.
+QImage wireframeImage(const Trace& trace, const Step& step, int highlight);
 
 } // namespace pipestep
