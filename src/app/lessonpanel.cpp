@@ -4,6 +4,8 @@
 #include "stepcontroller.h"
 #include "ui_lessonpanel.h"
 
+#include <cmath>
+
 namespace pipestep {
 
 LessonPanel::LessonPanel(StepController* controller, QWidget* parent)
@@ -14,6 +16,10 @@ LessonPanel::LessonPanel(StepController* controller, QWidget* parent)
     m_ui->setupUi(contents);
     setWidget(contents);
     m_ui->promptBox->hide();
+    // Labels wrap instead of widening the window; the feedback line keeps its room.
+    for (QLabel* label : {m_ui->titleLabel, m_ui->question, m_ui->feedback})
+        label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    m_ui->feedback->setMinimumHeight(2 * m_ui->feedback->fontMetrics().height());
     m_ui->backButton->setEnabled(false);
     m_ui->nextButton->setEnabled(false);
     connect(m_ui->nextButton, &QPushButton::clicked, this, &LessonPanel::next);
@@ -81,27 +87,47 @@ void LessonPanel::showStep(int index)
     if (!sameRun)
         m_controller->showRun(m_run->scene, m_run->traces[index]);
     m_controller->seek(m_run->stepIndex[index]);
-    if (step.polygon)
-        m_controller->selectPolygon(*step.polygon);
+    // Only what this step selects stays selected: nothing carries over from the last step.
+    m_controller->selectPolygon(step.polygon ? *step.polygon : m_controller->step().polygon);
     if (step.pixel)
         m_controller->selectPixel(QPoint(step.pixel->first, step.pixel->second));
+    else
+        m_controller->clearPixel();
 
     m_ui->narration->setMarkdown(QString::fromStdString(step.text));
     m_ui->lessonStepLabel->setText(tr("step %1 of %2").arg(index + 1).arg(stepCount()));
-    m_ui->backButton->setEnabled(index > 0);
-    m_ui->nextButton->setEnabled(true);
-    m_ui->nextButton->setText(index + 1 < stepCount() ? tr("&Next >") : tr("&Next lesson >"));
+    const bool last = index + 1 == stepCount();
+    m_ui->backButton->setEnabled(index > 0 || m_hasPrevious);
+    m_ui->backButton->setText(index > 0 ? tr("< &Back") : tr("< &Previous lesson"));
+    m_ui->nextButton->setEnabled(!last || m_hasNext);
+    m_ui->nextButton->setText(!last ? tr("&Next >") : m_hasNext ? tr("&Next lesson >")
+                                                                : tr("The last lesson"));
     m_ui->promptBox->setVisible(step.prompt.has_value());
     m_ui->answerEdit->clear();
-    m_ui->feedback->clear();
+    m_ui->feedback->setText(" ");
     m_ui->worked->clear();
     m_ui->worked->hide();
-    if (step.prompt)
+    if (step.prompt) {
         m_ui->question->setText(QString::fromStdString(step.prompt->question));
-    if (!step.panel.empty())
+        // What to type, and how near is near enough.
+        Cursor cursor(m_run->traces[index]);
+        cursor.seek(m_run->stepIndex[index]);
+        const size_t parts = evaluate(step.prompt->quantity, cursor).values.size();
+        m_ui->answerEdit->setPlaceholderText(
+            parts == 1 ? tr("a number") : tr("%1 numbers, separated by commas").arg(parts));
+        m_ui->tolerance->setText(tr("to within %1").arg(step.prompt->tolerance));
+    }
+    // A step's panel would show the answer to its question: it comes forward with the answer.
+    if (!step.panel.empty() && !step.prompt)
         emit panelWanted(QString::fromStdString(step.panel));
+    else if (step.prompt)
+        emit panelWanted(QStringLiteral("lesson"));
+    // Before the z-buffer the image is still empty: the scene is the picture.
     if (!step.view.empty())
         emit viewWanted(QString::fromStdString(step.view));
+    else
+        emit viewWanted(step.at.stage >= Stage::ZBuffer ? QStringLiteral("image")
+                                                        : QStringLiteral("scene"));
 }
 
 void LessonPanel::next()
@@ -116,8 +142,19 @@ void LessonPanel::next()
 
 void LessonPanel::back()
 {
-    if (m_run && m_step > 0)
+    if (!m_run)
+        return;
+    if (m_step > 0)
         showStep(m_step - 1);
+    else
+        emit beforeTheStart();
+}
+
+void LessonPanel::setNeighbours(bool previous, bool next)
+{
+    m_hasPrevious = previous;
+    m_hasNext = next;
+    showStep(m_step); // the buttons say where they go
 }
 
 void LessonPanel::check()
@@ -139,12 +176,23 @@ void LessonPanel::check()
             tr("The answer has %n number(s).", "", static_cast<int>(value.values.size())));
         return;
     }
-    if (answerMatches(value.values, given, prompt.tolerance))
+    if (answerMatches(value.values, given, prompt.tolerance)) {
         m_ui->feedback->setText(
             tr("Right: %1.").arg(QString::fromStdString(answerText(value.values))));
-    else
-        m_ui->feedback->setText(tr("Not quite (within %1 counts). Try again, or show the answer.")
-                                    .arg(prompt.tolerance));
+        return;
+    }
+    // Which parts are off, so a slip in one does not hide the others being right.
+    QStringList off;
+    for (size_t i = 0; i < given.size(); ++i)
+        if (!(std::abs(given[i] - value.values[i]) <= prompt.tolerance))
+            off << QString::number(i + 1);
+    m_ui->feedback->setText(
+        given.size() == 1
+            ? tr("Not quite: it must be within %1. Try again, or show the answer.")
+                  .arg(prompt.tolerance)
+            : tr("Not quite: part %1 is not within %2. Try again, or show the answer.")
+                  .arg(off.join(", "))
+                  .arg(prompt.tolerance));
 }
 
 void LessonPanel::reveal()
@@ -158,6 +206,10 @@ void LessonPanel::reveal()
         tr("The answer: %1").arg(QString::fromStdString(answerText(value.values))));
     m_ui->worked->setPlainText(QString::fromStdString(value.worked));
     m_ui->worked->show();
+    // Now the step's panel may show the numbers.
+    const LessonStep& step = m_run->lesson.steps[m_step];
+    if (!step.panel.empty())
+        emit panelWanted(QString::fromStdString(step.panel));
 }
 
 } // namespace pipestep

@@ -28,6 +28,8 @@ public:
     const LessonRun& run() const { return *m_run; }
     QString path() const { return m_path; }
     int stepIndex() const { return m_step; }
+    // Whether Next on the last step has a lesson to go on to, and Back on the first one.
+    void setNeighbours(bool previous, bool next);
     int stepCount() const;
     QString narration() const;
     QString feedback() const;
@@ -44,6 +46,7 @@ signals:
     void panelWanted(const QString& name); // "shading", "pixel", ...
     void viewWanted(const QString& view);  // "image", "depth", "scene", "all"
     void pastTheEnd();                     // next() on the last step
+    void beforeTheStart();                 // back() on the first step
     void lessonOpened(const QString& title);
 
 private:
@@ -52,6 +55,8 @@ private:
     std::optional<LessonRun> m_run;
     QString m_path;
     int m_step = 0;
+    bool m_hasPrevious = false;
+    bool m_hasNext = false;
 };
 
 } // namespace pipestep

@@ -29,6 +29,7 @@
 #include <QMimeData>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QScreen>
 #include <QSettings>
 #include <QSlider>
 #include <QStyleFactory>
@@ -167,7 +168,9 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
     connect(m_lesson, &LessonPanel::panelWanted, this, &MainWindow::showPanel);
     // A clicked pixel's history comes to the front.
-    connect(&m_controller, &StepController::pixelSelected, this, [this] {
+    connect(&m_controller, &StepController::pixelSelected, this, [this](QPoint pixel) {
+        if (pixel.x() < 0)
+            return; // cleared
         m_pixel->show();
         m_pixel->raise();
     });
@@ -177,6 +180,7 @@ MainWindow::MainWindow(QWidget* parent)
             m_viewport->setViewChoice(views.indexOf(view));
     });
     connect(m_lesson, &LessonPanel::pastTheEnd, this, &MainWindow::nextLesson);
+    connect(m_lesson, &LessonPanel::beforeTheStart, this, &MainWindow::previousLesson);
     connect(m_lesson, &LessonPanel::lessonOpened, this,
             [this](const QString& title) { setWindowTitle(tr("%1 - PipeStep").arg(title)); });
     buildLessonsMenu();
@@ -291,6 +295,9 @@ bool MainWindow::openLesson(const QString& path)
     }
     m_lesson->show();
     m_lesson->raise();
+    const QStringList all = lessons();
+    const int at = all.indexOf(QFileInfo(path).canonicalFilePath());
+    m_lesson->setNeighbours(at > 0, at >= 0 && at + 1 < all.size());
     QSettings().setValue("lastLesson", path);
     return true;
 }
@@ -311,6 +318,15 @@ void MainWindow::nextLesson()
         openLesson(all[at + 1]);
     else
         statusBar()->showMessage(tr("That was the last lesson."), 4000);
+}
+
+void MainWindow::previousLesson()
+{
+    // Back from a lesson's first step: the previous lesson, at its last step.
+    const QStringList all = lessons();
+    const int at = all.indexOf(QFileInfo(m_lesson->path()).canonicalFilePath());
+    if (at > 0 && openLesson(all[at - 1]))
+        m_lesson->showStep(m_lesson->stepCount() - 1);
 }
 
 void MainWindow::openFirstLessonOnFirstStart()
@@ -423,18 +439,30 @@ void MainWindow::setPresentation(bool on)
     // the lesson first. Leaving puts every panel back where it was.
     if (on && !m_presenting) {
         m_normalState = saveState();
+        m_normalGeometry = saveGeometry();
         addDockWidget(Qt::LeftDockWidgetArea, m_viewport);
         addDockWidget(Qt::RightDockWidgetArea, m_lesson);
+        addDockWidget(Qt::RightDockWidgetArea, m_shading);
+        // The lesson's words above, the panels it brings forward below: both in sight.
+        splitDockWidget(m_lesson, m_shading, Qt::Vertical);
         for (QDockWidget* panel : std::initializer_list<QDockWidget*>{
-                 m_shading, m_pipeline, m_matrix, m_edgeList, m_pixel, m_polygons, m_scene}) {
+                 m_pipeline, m_matrix, m_edgeList, m_pixel, m_polygons, m_scene}) {
             panel->setFloating(false);
-            tabifyDockWidget(m_lesson, panel);
+            tabifyDockWidget(m_shading, panel);
         }
-        (m_lesson->hasLesson() ? static_cast<QDockWidget*>(m_lesson) : m_shading)->raise();
+        m_shading->raise();
         resizeDocks({m_viewport, m_lesson}, {width() * 55 / 100, width() * 45 / 100},
                     Qt::Horizontal);
+        resizeDocks({m_lesson, m_shading}, {height() * 45 / 100, height() * 55 / 100},
+                    Qt::Vertical);
+        // Larger fonts ask for more room than a projector has: the window stays on the screen.
+        if (const QScreen* s = screen()) {
+            const QRect available = s->availableGeometry();
+            resize(std::min(width(), available.width()), std::min(height(), available.height()));
+        }
     } else if (!on && m_presenting) {
         restoreState(m_normalState);
+        restoreGeometry(m_normalGeometry); // the larger fonts may have widened the window
     }
     m_presenting = on;
     // Fonts 1.75 times, thick lines, and plain black on white for a projector.

@@ -61,6 +61,7 @@ public slots:
     bool openLesson(const QString& path);
     void openLessonDialog();
     void nextLesson();
+    void previousLesson();
     // The first time the window opens, with nothing asked for, lesson 1 is opened.
     void openFirstLessonOnFirstStart();
 
@@ -104,6 +105,7 @@ private:
     QFont m_baseFont;
     QByteArray m_defaultState;
     QByteArray m_normalState; // the layout before presentation mode
+    QByteArray m_normalGeometry;
     bool m_presenting = false;
     QString m_lastExportFolder;
 };

@@ -210,6 +210,14 @@ void StepController::selectPolygon(int polygon)
     emit polygonSelected(polygon);
 }
 
+void StepController::clearPixel()
+{
+    if (!m_selectedPixel)
+        return;
+    m_selectedPixel.reset();
+    emit pixelSelected(QPoint(-1, -1));
+}
+
 void StepController::selectPixel(QPoint pixel)
 {
     if (!m_cursor || pixel.x() < 0 || pixel.y() < 0 || pixel.x() >= m_cursor->trace().width() ||

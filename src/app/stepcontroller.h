@@ -63,6 +63,7 @@ public slots:
     void setGranularity(Granularity granularity);
     void selectPolygon(int polygon);
     void selectPixel(QPoint pixel);
+    void clearPixel();
 
 signals:
     void traceChanged();  // a new run: scene, settings or both changed

@@ -45,11 +45,13 @@ void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
                 row.xL = x;
                 row.zL = z;
                 row.aL = attribute;
+                row.leftEdge = k;
             }
             if (!found || x > row.xR) {
                 row.xR = x;
                 row.zR = z;
                 row.aR = attribute;
+                row.rightEdge = k;
             }
             found = true;
         }

@@ -15,6 +15,7 @@ struct EdgeRow {
     int y = 0;
     float xL = 0.0f, zL = 0.0f, xR = 0.0f, zR = 0.0f;
     glm::vec3 aL{0.0f}, aR{0.0f};
+    int leftEdge = -1, rightEdge = -1; // edge k runs from vertex k to vertex k + 1
 };
 
 // The first whole number k whose centre k + 0.5 is at or after v. Coverage is half-open: the

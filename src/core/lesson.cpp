@@ -78,8 +78,14 @@ std::string answerText(const std::vector<double>& values)
     for (size_t i = 0; i < values.size(); ++i) {
         if (i)
             text += ", ";
-        text += std::isinf(values[i]) ? (values[i] > 0 ? "inf" : "-inf")
-                                      : significantText(static_cast<float>(values[i]), 6);
+        // Four decimals at most, as the panels show them, without trailing zeros.
+        std::string value = fixedText(static_cast<float>(values[i]), 4);
+        if (value.find('.') != std::string::npos) {
+            value.erase(value.find_last_not_of('0') + 1);
+            if (value.back() == '.')
+                value.pop_back();
+        }
+        text += std::isinf(values[i]) ? (values[i] > 0 ? "inf" : "-inf") : value;
     }
     return values.size() > 1 ? "(" + text + ")" : text;
 }

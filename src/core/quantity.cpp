@@ -79,15 +79,17 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
             return r;
         }
         r.values = values(screen);
+        // Every number as the float it is, so the sums come out when worked by hand.
         const glm::mat4& m = t.combined;
         const char* names[] = {"x'", "y'", "z'"};
-        r.worked = std::string("M (x, y, z, 1) with (x, y, z) = ") + vec(model) + ":\n";
+        r.worked = "M (x, y, z, 1) with (x, y, z) = (" + numberText(model.x) + ", " +
+                   numberText(model.y) + ", " + numberText(model.z) + "):\n";
         for (int row = 0; row < 3; ++row)
-            r.worked += std::string(names[row]) + std::string(" = ") + f4(m[0][row]) +
-                        std::string(" x ") + f4(model.x) + std::string(" + ") + f4(m[1][row]) +
-                        std::string(" x ") + f4(model.y) + std::string(" + ") + f4(m[2][row]) +
-                        std::string(" x ") + f4(model.z) + std::string(" + ") + f4(m[3][row]) +
-                        std::string(" = ") + f4(screen[row]) + "\n";
+            r.worked += std::string(names[row]) + " = " + numberText(m[0][row]) + " x " +
+                        numberText(model.x) + " + " + numberText(m[1][row]) + " x " +
+                        numberText(model.y) + " + " + numberText(m[2][row]) + " x " +
+                        numberText(model.z) + " + " + numberText(m[3][row]) + " = " +
+                        numberText(screen[row]) + "\n";
         return r;
     }
     if (name == "combined-entry") {
@@ -95,8 +97,28 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
             return failed("row and column are 1 to 4");
         const float v = t.combined[q.column - 1][q.row - 1];
         r.values = {v};
-        r.worked = std::string("M = F V Op_n ... Op_1; row ") + std::to_string(q.row) +
-                   ", column " + std::to_string(q.column) + std::string(": ") + f4(v);
+        // The factors, so the product can be worked: row r of the left one, column c of the
+        // rest.
+        auto rows = [](const glm::mat4& m) {
+            std::string text;
+            for (int row = 0; row < 4; ++row) {
+                text += row ? "; " : "[";
+                for (int c = 0; c < 4; ++c) {
+                    if (c)
+                        text += ' ';
+                    text.append(numberText(m[c][row]));
+                }
+            }
+            return text + "]";
+        };
+        r.worked = "M = F V Op_n ... Op_1, the first operation on the right:\n";
+        r.worked += std::string("F = ") + rows(t.fit) + "\nV = " + rows(t.view) + "\n";
+        for (size_t i = t.operationMatrices.size(); i > 0; --i)
+            r.worked += std::string("Op") + std::to_string(i) + " (" +
+                        operationText(t.settings.operations[i - 1]) + ") = " +
+                        rows(t.operationMatrices[i - 1]) + "\n";
+        r.worked += std::string("M = ") + rows(t.combined) + "\nrow " + std::to_string(q.row) +
+                    ", column " + std::to_string(q.column) + ": " + numberText(v);
         return r;
     }
     if (name == "fit-scale") {
@@ -214,10 +236,26 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
             const PixelSpan span = coveredPixels(row, t.width());
             if (name == "edge-row") {
                 r.values = {row.xL, row.zL, row.xR, row.zR};
+                const float centre = row.y + 0.5f;
                 r.worked = std::string("scanline ") + std::to_string(row.y) +
-                           ", centre y = " + f4(row.y + 0.5f) + std::string(": left edge at x = ") +
-                           f4(row.xL) + ", z = " + f4(row.zL) +
-                           std::string("; right edge at x = ") + f4(row.xR) + ", z = " + f4(row.zR);
+                           ", centre y + 0.5 = " + f4(centre) + "\n";
+                // Each crossing along its edge, a to b downwards: t = (y - a.y) / (b.y - a.y).
+                const int count = t.polygonVertexCount(p);
+                const std::pair<const char*, int> sides[] = {{"left", row.leftEdge},
+                                                             {"right", row.rightEdge}};
+                for (const auto& [side, edge] : sides) {
+                    glm::vec3 a = t.screenVertex(p, edge);
+                    glm::vec3 b = t.screenVertex(p, (edge + 1) % count);
+                    if (a.y > b.y)
+                        std::swap(a, b);
+                    const float along = (centre - a.y) / (b.y - a.y);
+                    r.worked += std::string(side) + " edge from " + vec(a) + " to " + vec(b) +
+                                ": t = (" + f4(centre) + " - " + f4(a.y) + ") / (" + f4(b.y) +
+                                " - " + f4(a.y) + ") = " + f4(along) + ", x = " + f4(a.x) +
+                                " + t (" + f4(b.x) + " - " + f4(a.x) + ") = " +
+                                f4(a.x + along * (b.x - a.x)) + ", z = " +
+                                f4(a.z + along * (b.z - a.z)) + "\n";
+                }
             } else {
                 r.values = {static_cast<double>(span.count())};
                 r.worked = std::string("xL = ") + f4(row.xL) + std::string(", xR = ") + f4(row.xR) +
