@@ -106,10 +106,10 @@ def run(scene, settings):
     mv = matmul(v, ops)
     viewed = [[apply(mv, p) for p in poly] for poly, _ in scene["polygons"]]
     f = identity()
+    xs = [p[0] for poly in viewed for p in poly]
+    ys = [p[1] for poly in viewed for p in poly]
+    w, h = max(xs) - min(xs), max(ys) - min(ys)
     if settings.get("fit", True):
-        xs = [p[0] for poly in viewed for p in poly]
-        ys = [p[1] for poly in viewed for p in poly]
-        w, h = max(xs) - min(xs), max(ys) - min(ys)
         s = min(width / w, height / h)
         f = scaling([s, s, s])
         f[0][3] = (width - s * w) / 2 - s * min(xs)
@@ -119,7 +119,7 @@ def run(scene, settings):
               for l in settings.get("lights", scene["lights"])]
     ambient = settings.get("ambient", [0.5, 0.5, 0.5])
     out = {"combined": m, "fit": f, "width": width, "height": height, "lights": lights,
-           "polygons": []}
+           "box": (w, h), "polygons": []}
     for (poly, reflectance) in scene["polygons"]:
         screen = [apply(m, p) for p in poly]
         a, b = sub(screen[1], screen[0]), sub(screen[2], screen[1])
@@ -256,7 +256,7 @@ def lesson1():
         return run(scene, {**base, **settings})["polygons"][0]["screen"][0]
 
     # The single transforms in a small window, so the triangle is large on the screen.
-    small = {"size": [50, 40]}
+    small = {"size": [100, 80]}
     translate = {**small, "operations": [{"operation": "translate", "x": 20, "y": 10, "z": 0}]}
     scale3 = {**small, "operations": [{"operation": "scale", "x": 3, "y": 3, "z": 3}]}
     rotate = {**small, "operations": [{"operation": "rotate-y", "degrees": 17.188733853924695}]}
@@ -297,8 +297,8 @@ def lesson1():
                   "(PipeStep takes degrees; 0.3 x 180 / pi).",
                   "",
                   "cos 0.3 = 0.955336, sin 0.3 = 0.295520."],
-         "prompt": prompt("Where does v1 = (10, 5, 5) go? (The handout's answer has four "
-                          "decimals.)",
+         "prompt": prompt("Where does v1 = (10, 5, 5) go? (The course's own test gives it to "
+                          "four decimals.)",
                           {"name": "screen-vertex", "polygon": 0, "vertex": 1},
                           v1(rotate), 0.001)},
         {"at": {"stage": "transform"}, "panel": "matrix",
@@ -392,9 +392,10 @@ def lesson2():
          "prompt": prompt("Where does (100, 100, 0) go under T Rx?", vertex,
                           run(scene, {**base, **other})["polygons"][0]["screen"][0], 0.01)},
         {"at": {"stage": "image"}, "view": "scene",
-         "text": ["## Two squares",
-                  "The two orders put the square in different places: here Rx T. Turn the "
-                  "view in the Scene panel to see it from the side."]},
+         "text": ["## Where the square ends up",
+                  "This is the square under Rx T, the lecture's order. Step back once (Page Up) "
+                  "to see it under T Rx: the same square, somewhere else. Turn the view in the "
+                  "Scene panel to see the two from the side."]},
     ]
     write_lesson(folder, {"title": "Combining transformations: the order matters",
                           "slide": "Combining transformations: translation followed by rotation",
@@ -490,15 +491,18 @@ def lesson4():
                   "direction) stays the same, and shifts the result into the window, centred. "
                   "With the bounding box of all the vertices (after the view rotation) w wide "
                   "and h high, **s = min(W / w, H / h)**: it fills the window in one "
-                  "direction."],
+                  "direction.",
+                  "",
+                  f"Here the box is w = {fitted['box'][0]:.4f} wide and h = "
+                  f"{fitted['box'][1]:.4f} high."],
          "prompt": prompt("What is the scale factor s?", {"name": "fit-scale"},
                           fitted["fit"][0][0], 0.0001)},
         {"at": {"stage": "fit"}, "panel": "matrix", "polygon": 0,
          "text": ["The Matrix panel shows F and the combined M = F V; polygon 0's first "
                   "vertex, multiplied out, lands inside the window now."],
-         "prompt": prompt("Where does polygon 0's vertex 1 land?",
+         "prompt": prompt("Where does polygon 0's vertex 1 land? (To half a pixel.)",
                           {"name": "screen-vertex", "polygon": 0, "vertex": 1},
-                          fitted["polygons"][0]["screen"][0], 0.01)},
+                          fitted["polygons"][0]["screen"][0], 0.5)},
         {"at": {"stage": "cull"}, "settings": nofit, "panel": "polygons", "view": "scene",
          "text": ["## Without fit",
                   "Switched off, nothing moves the box into the window. Stage 3 checks, after "
@@ -622,8 +626,8 @@ def lesson6():
         {"at": {"stage": "shade", "polygon": 1}, "panel": "shading",
          "text": ["## The clamp",
                   "Polygon 1 faces the light squarely (cos = 1) and reflects everything "
-                  "(255, 255, 255): a + I cos = 1.2 is more light than a screen can show, so "
-                  "each channel is clamped at 1."],
+                  "(255, 255, 255): a + I cos = 1.2 is more light than a screen can show. "
+                  "Look at the formula again: what does min(1, ...) do with it?"],
          "prompt": prompt("What is polygon 1's colour?", {"name": "colour", "polygon": 1},
                           r["polygons"][1]["colour"], 0.001)},
         {"at": {"stage": "shade", "polygon": 3}, "panel": "shading",
@@ -693,9 +697,10 @@ def lesson7():
         {"at": {"stage": "z-buffer", "polygon": 1, "scanline": 4}, "panel": "pixel",
          "pixel": [4, 4], "view": "image",
          "text": ["## Exactly once",
-                  "Pixel 4's centre, 4.5, is < 4.9375: polygon 0's. Pixel 5's, 5.5, is "
-                  ">= 4.9375: polygon 1's. Every pixel along the shared edge goes to exactly "
-                  "one of the two, with no crack and no pixel written twice.",
+                  "On row 4 the shared edge is at x = 4.9375. Pixel 4's centre is 4.5, pixel "
+                  "5's is 5.5. Which side of the edge is each on, and so which polygon takes "
+                  "it? Every pixel along a shared edge goes to exactly one of the two, with no "
+                  "crack and no pixel written twice.",
                   "",
                   "Round xL and xR to whole pixels and draw both ends instead, and pixel 5 "
                   "(round(4.9375) = 5) is drawn by both: a double write, a second blend in a "
@@ -750,21 +755,21 @@ def lesson8():
         {"at": {"stage": "z-buffer", "polygon": 2, "scanline": 7}, "view": "depth",
          "panel": "pixel", "pixel": [6, 7],
          "text": ["## The flat one, row by row",
-                  "On row 7, at pixel 6, polygon 2's z = 5 meets the 6.5 polygon 1 left "
-                  "there: 5 < 6.5, so it is written. The Pixel panel lists all three "
-                  "attempts."],
+                  "On row 7, at pixel 6, polygon 2's z = 5 meets what polygon 1 left there, "
+                  "its plane z = x at the centre x + 0.5. Is 5 nearer?"],
          "prompt": prompt("What depth does the z-buffer hold at pixel (6, 7) now?",
                           {"name": "depth", "x": 6, "y": 7}, 5, 0.001)},
         {"at": {"stage": "z-buffer", "polygon": 2}, "view": "depth", "panel": "pixel",
          "pixel": [2, 7],
-         "text": ["At pixel (2, 7) polygon 1 is at 2.5: polygon 2's 5 is not smaller, so the "
-                  "pixel keeps polygon 1."],
+         "text": ["Now pixel (2, 7): polygon 1 left z = 2.5 there, and polygon 2 comes with "
+                  "z = 5."],
          "prompt": prompt("Which polygon owns pixel (2, 7)?",
                           {"name": "owner", "x": 2, "y": 7}, 1, 0.5)},
         {"at": {"stage": "image"}, "view": "all",
          "text": ["## Who is left",
-                  "Polygon 1 keeps the pixels with x + 0.5 < 5, the left part of each row; "
-                  "polygon 2 wins the rest; the backdrop shows only where neither reaches."],
+                  "Polygon 1 keeps the pixels where x + 0.5 < 5, polygon 2 wins the rest of "
+                  "rows 0 to 9, and the backdrop shows only where neither reaches. Count row "
+                  "by row."],
          "prompt": prompt("How many pixels does polygon 1 keep in the image?",
                           {"name": "pixels-kept", "polygon": 1}, 35, 0.5)},
     ]
@@ -822,7 +827,9 @@ def lesson9():
          "prompt": prompt("What is the light's direction after V?",
                           {"name": "view-light", "light": 1}, r["lights"][0][0], 0.001)},
         {"at": {"stage": "fit"}, "panel": "matrix", "view": "scene",
-         "text": ["## Stage 2: fit", "s = min(600 / w, 600 / h) of the turned ring's box."],
+         "text": ["## Stage 2: fit",
+                  f"The turned ring's box is w = {r['box'][0]:.4f} wide and h = "
+                  f"{r['box'][1]:.4f} high; s = min(600 / w, 600 / h)."],
          "prompt": prompt("What is the scale factor s?", {"name": "fit-scale"},
                           r["fit"][0][0], 0.0001)},
         {"at": {"stage": "cull"}, "panel": "polygons", "view": "scene",
