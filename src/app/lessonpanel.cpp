@@ -100,8 +100,9 @@ void LessonPanel::showStep(int index)
     m_ui->backButton->setEnabled(index > 0 || m_hasPrevious);
     m_ui->backButton->setText(index > 0 ? tr("< &Back") : tr("< &Previous lesson"));
     m_ui->nextButton->setEnabled(!last || m_hasNext);
-    m_ui->nextButton->setText(!last ? tr("&Next >") : m_hasNext ? tr("&Next lesson >")
-                                                                : tr("The last lesson"));
+    m_ui->nextButton->setText(!last       ? tr("&Next >")
+                              : m_hasNext ? tr("&Next lesson >")
+                                          : tr("The last lesson"));
     m_ui->promptBox->setVisible(step.prompt.has_value());
     m_ui->answerEdit->clear();
     m_ui->feedback->setText(" ");

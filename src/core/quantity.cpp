@@ -115,8 +115,8 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
         r.worked += std::string("F = ") + rows(t.fit) + "\nV = " + rows(t.view) + "\n";
         for (size_t i = t.operationMatrices.size(); i > 0; --i)
             r.worked += std::string("Op") + std::to_string(i) + " (" +
-                        operationText(t.settings.operations[i - 1]) + ") = " +
-                        rows(t.operationMatrices[i - 1]) + "\n";
+                        operationText(t.settings.operations[i - 1]) +
+                        ") = " + rows(t.operationMatrices[i - 1]) + "\n";
         r.worked += std::string("M = ") + rows(t.combined) + "\nrow " + std::to_string(q.row) +
                     ", column " + std::to_string(q.column) + ": " + numberText(v);
         return r;
@@ -252,9 +252,9 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
                     r.worked += std::string(side) + " edge from " + vec(a) + " to " + vec(b) +
                                 ": t = (" + f4(centre) + " - " + f4(a.y) + ") / (" + f4(b.y) +
                                 " - " + f4(a.y) + ") = " + f4(along) + ", x = " + f4(a.x) +
-                                " + t (" + f4(b.x) + " - " + f4(a.x) + ") = " +
-                                f4(a.x + along * (b.x - a.x)) + ", z = " +
-                                f4(a.z + along * (b.z - a.z)) + "\n";
+                                " + t (" + f4(b.x) + " - " + f4(a.x) +
+                                ") = " + f4(a.x + along * (b.x - a.x)) +
+                                ", z = " + f4(a.z + along * (b.z - a.z)) + "\n";
                 }
             } else {
                 r.values = {static_cast<double>(span.count())};
