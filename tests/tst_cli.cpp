@@ -17,9 +17,10 @@ struct Result {
     QString out, err;
 };
 
-Result cli(const QStringList& arguments)
+Result cli(const QStringList& arguments, const QString& workingDirectory = {})
 {
     QProcess process;
+    process.setWorkingDirectory(workingDirectory);
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
     for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
         environment.remove(name);
@@ -87,6 +88,7 @@ private slots:
     void helpAndVersion();
     void lessonHandout();
     void checkTheLessons();
+    void lessonSceneErrorIsNamedLikeTheLesson();
     void badLessonWritesNothing();
 
 private:
@@ -429,6 +431,27 @@ void TestCli::checkTheLessons()
     const Result r = cli(QStringList{"check"} + lessons);
     QCOMPARE(r.exitCode, 0);
     QCOMPARE(r.out.count(": lesson \""), 9);
+}
+
+void TestCli::lessonSceneErrorIsNamedLikeTheLesson()
+{
+    const QString folder = m_dir.filePath("badscene");
+    QDir().mkpath(folder);
+    QFile scene(folder + "/scene.txt");
+    scene.open(QIODevice::WriteOnly);
+    scene.write("0 0 -1\n0 0 0 1 0 0 0 1 0 255 0\n");
+    scene.close();
+    QFile json(folder + "/lesson.json");
+    json.open(QIODevice::WriteOnly);
+    json.write("{\"title\": \"t\", \"scene\": \"scene.txt\", \"steps\": [{\"at\": "
+               "{\"stage\": \"input\"}, \"text\": \"a\"}]}");
+    json.close();
+    // Checked from its folder, the lesson is lesson.json and its scene scene.txt.
+    const Result here = cli({"check", "lesson.json"}, folder);
+    QCOMPARE(here.exitCode, 2);
+    QVERIFY2(here.err.startsWith("scene.txt:2: error: "), qPrintable(here.err));
+    const Result above = cli({"check", "badscene"}, m_dir.path());
+    QVERIFY2(above.err.startsWith("badscene/scene.txt:2: error: "), qPrintable(above.err));
 }
 
 void TestCli::badLessonWritesNothing()

@@ -191,6 +191,58 @@ void TestLessons::badLesson_data()
         << 5
         << "step 1: its prompt asks for cosine, but polygon 1 is culled: only visible "
            "polygons reach stage 4";
+    // Laid out a field a line, as lessons are written: the message names the field's line.
+    const QByteArray tall = head + "    {\n"
+                                   "      \"polygon\": 0,\n"
+                                   "      \"at\": {\n"
+                                   "        \"stage\": \"STAGE\",\n"
+                                   "        \"polygon\": POLYGON\n"
+                                   "      },\n"
+                                   "      \"view\": \"VIEW\",\n"
+                                   "      \"pixel\": [PIXEL, 0],\n"
+                                   "      \"text\": \"a\",\n"
+                                   "      \"prompt\": {\n"
+                                   "        \"question\": \"q\",\n"
+                                   "        \"quantity\": {\"name\": \"fit-scale\"},\n"
+                                   "        \"answer\": ANSWER\n"
+                                   "      }\n"
+                                   "    }\n  ]\n}";
+    auto tallStep = [&](const char* stage, const char* polygon, const char* view, const char* pixel,
+                        const char* answer) {
+        return QByteArray(tall)
+            .replace("STAGE", stage)
+            .replace("POLYGON", polygon)
+            .replace("VIEW", view)
+            .replace("PIXEL", pixel)
+            .replace("ANSWER", answer);
+    };
+    // 600 / 10 = 60: the triangle's box is 10 units wide and high.
+    QTest::newRow("stage on its own line")
+        << tallStep("raster", "0", "image", "0", "60") << 8
+        << "\"stage\" must be input, transform, fit, cull, shade, edge-list, z-buffer or image, "
+           "not 'raster'";
+    QTest::newRow("the at polygon, not the selected one")
+        << tallStep("shade", "\"one\"", "image", "0", "60") << 9 << "polygon must be a number";
+    QTest::newRow("view on its own line") << tallStep("shade", "0", "pixels", "0", "60") << 11
+                                          << "view must be image, depth, scene or all";
+    QTest::newRow("pixel on its own line")
+        << tallStep("shade", "0", "image", "600", "60") << 12
+        << "step 1: pixel (600, 0) is outside the 600 x 600 window";
+    QTest::newRow("answer on its own line")
+        << tallStep("shade", "0", "image", "0", "59") << 17
+        << "step 1: the prompt's answer 59 is not the run's 60 (tolerance 0.01)";
+    QTest::newRow("a polygon the at stage does not have")
+        << tallStep("shade", "1", "image", "0", "60") << 7
+        << "step 1: polygon 1 is culled in this run, so it has no shade step";
+    QTest::newRow("a comma missing at the end of a line")
+        << QByteArray("{\n  \"title\": \"t\"\n  \"scene\": \"scene.txt\"\n}") << 3
+        << "not valid JSON: unterminated object (is a comma missing at the end of line 2?)";
+    QTest::newRow("a comma missing in a line")
+        << QByteArray("{\"title\": \"t\", \"steps\": [1 2]}") << 1
+        << "not valid JSON: missing value separator (is a comma missing on this line?)";
+    QTest::newRow("no closing brace")
+        << QByteArray("{\n  \"title\": \"t\",\n  \"steps\": []\n") << 4
+        << "not valid JSON: unterminated object (the file ends before every { and [ is closed)";
     QTest::newRow("bad settings") << QByteArray("{\"title\": \"t\", \"scene\": \"scene.txt\",\n"
                                                 "\"settings\": {\"size\": [0, 10]}, \"steps\": []}")
                                   << 2 << "size must be 1 to 8192 on each side";

@@ -35,7 +35,9 @@ struct Prompt {
 };
 
 struct LessonStep {
-    int line = 0;      // where it starts in lesson.json
+    int line = 0; // where it starts in lesson.json
+    // Where its fields are, for messages about them.
+    int atLine = 0, polygonLine = 0, pixelLine = 0, quantityLine = 0, answerLine = 0;
     Settings settings; // the lesson's, with what this step changes
     bool ownSettings = false;
     Step at;

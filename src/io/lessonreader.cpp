@@ -7,6 +7,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <cctype>
 #include <cmath>
 #include <set>
 
@@ -19,14 +20,18 @@ int lineAt(const QByteArray& text, qsizetype offset)
     return static_cast<int>(text.left(offset).count('\n')) + 1;
 }
 
-// The lines where each element of the top-level "steps" array starts, found by walking the
+struct TextRange {
+    qsizetype begin = 0, end = 0;
+};
+
+// Where each element of the top-level "steps" array starts and ends, found by walking the
 // text (QJsonDocument keeps no positions).
-std::vector<int> stepLines(const QByteArray& text)
+std::vector<TextRange> stepRanges(const QByteArray& text)
 {
-    std::vector<int> lines;
+    std::vector<TextRange> ranges;
     const qsizetype key = text.indexOf("\"steps\"");
     if (key < 0)
-        return lines;
+        return ranges;
     int depth = 0;
     bool inString = false, started = false;
     for (qsizetype i = key + 7; i < text.size(); ++i) {
@@ -46,15 +51,69 @@ std::vector<int> stepLines(const QByteArray& text)
                 continue;
             }
             if (started && depth == 0 && c == '{')
-                lines.push_back(lineAt(text, i));
+                ranges.push_back({i, text.size()});
             ++depth;
         } else if (c == ']' || c == '}') {
             if (started && depth == 0)
                 break;
-            --depth;
+            if (--depth == 0 && c == '}' && !ranges.empty())
+                ranges.back().end = i + 1;
         }
     }
-    return lines;
+    return ranges;
+}
+
+// Where the first member named `key` starts in `range` of the text: at any depth, or
+// (topOnly) a member of the first object the range opens. -1 when there is none.
+qsizetype memberOffset(const QByteArray& text, TextRange range, const char* key, bool topOnly)
+{
+    const QByteArray name = QByteArray("\"") + key + "\"";
+    int depth = 0;
+    for (qsizetype i = range.begin; i < range.end; ++i) {
+        const char c = text[i];
+        if (c == '{' || c == '[') {
+            ++depth;
+        } else if (c == '}' || c == ']') {
+            if (--depth == 0)
+                break; // the end of the object or array the range opens with
+        } else if (c == '"') {
+            const qsizetype start = i;
+            for (++i; i < range.end && text[i] != '"'; ++i)
+                if (text[i] == '\\')
+                    ++i;
+            qsizetype next = i + 1;
+            while (next < range.end && std::isspace(static_cast<unsigned char>(text[next])))
+                ++next;
+            const bool isKey = next < range.end && text[next] == ':';
+            if (isKey && (!topOnly || depth == 1) && text.mid(start, i + 1 - start) == name)
+                return start;
+        }
+    }
+    return -1;
+}
+
+// The parser stops at the member after a missing comma; an author looks for it at the end
+// of the line before. A file cut short stops at its end instead.
+QString commaHint(const QByteArray& text, const QJsonParseError& parse)
+{
+    if (parse.error != QJsonParseError::UnterminatedObject &&
+        parse.error != QJsonParseError::UnterminatedArray &&
+        parse.error != QJsonParseError::MissingValueSeparator)
+        return {};
+    if (text.mid(parse.offset).trimmed().isEmpty())
+        return QStringLiteral(" (the file ends before every { and [ is closed)");
+    qsizetype at = std::min<qsizetype>(parse.offset, text.size()) - 1;
+    // Back over the token the parser stopped at, then the space before it.
+    while (at >= 0 && !std::isspace(static_cast<unsigned char>(text[at])))
+        --at;
+    while (at >= 0 && std::isspace(static_cast<unsigned char>(text[at])))
+        --at;
+    if (at < 0 || QByteArray(",{[:").contains(text[at]))
+        return {};
+    const int before = lineAt(text, at);
+    if (before == lineAt(text, parse.offset))
+        return QStringLiteral(" (is a comma missing on this line?)");
+    return QStringLiteral(" (is a comma missing at the end of line %1?)").arg(before);
 }
 
 class LessonParser {
@@ -66,11 +125,28 @@ public:
         m_error = {m_file, line, what};
         return false;
     }
-    // The line of a top-level key, for messages about it.
+    // The line of a member of the lesson object, for messages about it.
     int keyLine(const char* key) const
     {
-        const qsizetype at = m_text.indexOf(QByteArray("\"") + key + "\"");
+        const qsizetype at = memberOffset(m_text, {0, m_text.size()}, key, true);
         return at < 0 ? 1 : lineAt(m_text, at);
+    }
+    // The step being read, so that a message names the line of the field that is wrong.
+    void setStep(TextRange range) { m_step = range; }
+    int stepLine() const { return lineAt(m_text, m_step.begin); }
+    // The line of the first member named `key` in the step: at any depth, as the step's own
+    // member (topOnly), or as a member of the step's member `within`. The step's line when
+    // there is none.
+    int fieldLine(const char* key, bool topOnly = false) const
+    {
+        const qsizetype at = memberOffset(m_text, m_step, key, topOnly);
+        return lineAt(m_text, at >= 0 ? at : m_step.begin);
+    }
+    int fieldLine(const char* within, const char* key) const
+    {
+        const qsizetype outer = memberOffset(m_text, m_step, within, true);
+        const qsizetype at = outer < 0 ? -1 : memberOffset(m_text, {outer, m_step.end}, key, true);
+        return at >= 0 ? lineAt(m_text, at) : fieldLine(within, true);
     }
 
     bool number(const QJsonValue& v, double& out, int line, const QString& what)
@@ -276,30 +352,39 @@ public:
 
     bool step(const QJsonObject& o, LessonStep& s)
     {
-        const int line = s.line;
+        s.line = stepLine();
+        s.atLine = fieldLine("at", true);
+        s.polygonLine = o.contains("polygon") ? fieldLine("polygon", true) : s.line;
+        s.pixelLine = fieldLine("pixel", true);
+        s.quantityLine = fieldLine("prompt", "quantity");
+        s.answerLine = fieldLine("prompt", "answer");
         // A step may change the lesson's settings: the lesson then runs again for it.
         if (o.contains("settings")) {
-            if (!settings(o["settings"].toObject(), s.settings, line))
+            if (!settings(o["settings"].toObject(), s.settings, fieldLine("settings", true)))
                 return false;
             s.ownSettings = true;
         }
         const QJsonObject at = o["at"].toObject();
+        int line = s.atLine;
         if (!o["at"].isObject())
             return fail(line, QStringLiteral("a step needs \"at\": {\"stage\": ...}"));
         const auto stage = stageFromName(at["stage"].toString().toStdString());
         if (!stage)
-            return fail(line, QStringLiteral("\"stage\" must be input, transform, fit, cull, "
-                                             "shade, edge-list, z-buffer or image, not '%1'")
-                                  .arg(at["stage"].toString()));
+            return fail(fieldLine("at", "stage"),
+                        QStringLiteral("\"stage\" must be input, transform, fit, cull, "
+                                       "shade, edge-list, z-buffer or image, not '%1'")
+                            .arg(at["stage"].toString()));
         s.at.stage = *stage;
         const bool perPolygon =
             *stage == Stage::Shade || *stage == Stage::EdgeList || *stage == Stage::ZBuffer;
         if (perPolygon && !at.contains("polygon"))
             return fail(line, QStringLiteral("the %1 stage is per polygon: give \"polygon\"")
                                   .arg(at["stage"].toString()));
-        if (at.contains("polygon") && !integer(at["polygon"], s.at.polygon, line, "polygon"))
+        if (at.contains("polygon") &&
+            !integer(at["polygon"], s.at.polygon, fieldLine("at", "polygon"), "polygon"))
             return false;
         if (at.contains("scanline")) {
+            line = fieldLine("at", "scanline");
             if (*stage != Stage::ZBuffer)
                 return fail(line, QStringLiteral("only the z-buffer stage has a scanline"));
             if (!integer(at["scanline"], s.at.scanline, line, "scanline"))
@@ -311,11 +396,12 @@ public:
         }
         if (o.contains("polygon")) {
             int polygon;
-            if (!integer(o["polygon"], polygon, line, "the polygon to select"))
+            if (!integer(o["polygon"], polygon, s.polygonLine, "the polygon to select"))
                 return false;
             s.polygon = polygon;
         }
         if (o.contains("pixel")) {
+            line = s.pixelLine;
             const QJsonArray p = o["pixel"].toArray();
             int x, y;
             if (p.size() != 2 || !integer(p[0], x, line, "pixel") ||
@@ -327,23 +413,28 @@ public:
                                                  "shading",  "edge-list", "pixel",  "scene"};
         s.panel = o["panel"].toString().toStdString();
         if (o.contains("panel") && !panels.count(o["panel"].toString()))
-            return fail(line, QStringLiteral("panel must be pipeline, viewport, matrix, polygons, "
-                                             "shading, edge-list, pixel or scene"));
+            return fail(fieldLine("panel", true),
+                        QStringLiteral("panel must be pipeline, viewport, matrix, polygons, "
+                                       "shading, edge-list, pixel or scene"));
         static const std::set<QString> views = {"image", "depth", "scene", "all"};
         s.view = o["view"].toString().toStdString();
         if (o.contains("view") && !views.count(o["view"].toString()))
-            return fail(line, QStringLiteral("view must be image, depth, scene or all"));
-        if (!text(o["text"], s.text, line, "a step's \"text\""))
+            return fail(fieldLine("view", true),
+                        QStringLiteral("view must be image, depth, scene or all"));
+        if (!text(o["text"], s.text, fieldLine("text", true), "a step's \"text\""))
             return false;
         if (o.contains("prompt")) {
             const QJsonObject p = o["prompt"].toObject();
             Prompt prompt;
-            if (!text(p["question"], prompt.question, line, "a prompt's \"question\""))
+            line = fieldLine("prompt", true);
+            if (!text(p["question"], prompt.question, fieldLine("prompt", "question"),
+                      "a prompt's \"question\""))
                 return false;
             if (!p["quantity"].isObject())
                 return fail(line, QStringLiteral("a prompt needs \"quantity\": {\"name\": ...}"));
-            if (!quantity(p["quantity"].toObject(), prompt.quantity, line))
+            if (!quantity(p["quantity"].toObject(), prompt.quantity, s.quantityLine))
                 return false;
+            line = s.answerLine;
             const QJsonValue answer = p["answer"];
             if (answer.isDouble()) {
                 prompt.answer = {answer.toDouble()};
@@ -359,9 +450,11 @@ public:
                                                  "list of numbers"));
             }
             if (p.contains("tolerance") &&
-                (!number(p["tolerance"], prompt.tolerance, line, "tolerance") ||
+                (!number(p["tolerance"], prompt.tolerance, fieldLine("prompt", "tolerance"),
+                         "tolerance") ||
                  prompt.tolerance <= 0))
-                return fail(line, QStringLiteral("tolerance must be a number above 0"));
+                return fail(fieldLine("prompt", "tolerance"),
+                            QStringLiteral("tolerance must be a number above 0"));
             s.prompt = prompt;
         }
         return true;
@@ -372,6 +465,7 @@ public:
 private:
     QString m_file;
     QByteArray m_text;
+    TextRange m_step;
 };
 
 } // namespace
@@ -402,7 +496,8 @@ bool readLesson(const QString& path, Lesson& lesson, LoadError& error)
     const QJsonDocument doc = QJsonDocument::fromJson(text, &parse);
     if (parse.error != QJsonParseError::NoError) {
         error = {file, lineAt(text, parse.offset),
-                 QStringLiteral("not valid JSON: %1").arg(parse.errorString())};
+                 QStringLiteral("not valid JSON: %1").arg(parse.errorString()) +
+                     commaHint(text, parse)};
         return false;
     }
     LessonParser parser(file, text);
@@ -446,11 +541,14 @@ bool readLesson(const QString& path, Lesson& lesson, LoadError& error)
     const QJsonArray steps = root["steps"].toArray();
     if (steps.isEmpty())
         return fail(parser.keyLine("steps"), QStringLiteral("a lesson needs \"steps\""));
-    const std::vector<int> lines = stepLines(text);
+    const std::vector<TextRange> ranges = stepRanges(text);
     for (int i = 0; i < steps.size(); ++i) {
         LessonStep step;
         step.settings = read.settings;
-        step.line = i < static_cast<int>(lines.size()) ? lines[i] : parser.keyLine("steps");
+        const qsizetype stepsAt = text.indexOf("\"steps\"");
+        parser.setStep(i < static_cast<int>(ranges.size()) ? ranges[i]
+                                                           : TextRange{stepsAt, stepsAt + 1});
+        step.line = parser.stepLine();
         if (!steps[i].isObject())
             return fail(step.line, QStringLiteral("each step is a JSON object"));
         if (!parser.step(steps[i].toObject(), step)) {

@@ -6,6 +6,7 @@
 #include "sceneloader.h"
 
 #include <QDir>
+#include <QFileInfo>
 
 namespace pipestep {
 
@@ -33,9 +34,11 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
     }
     const QString file = lessonFile(path);
     auto scene = std::make_shared<Scene>();
-    if (!loadScene(QDir(QString::fromStdString(lesson.folder))
-                       .filePath(QString::fromStdString(lesson.scene)),
-                   *scene, error)) {
+    // Named as the lesson was, so that a message about the scene reads like one about the
+    // lesson: relative when the lesson's path was.
+    const QString sceneFile =
+        QDir::cleanPath(QFileInfo(file).path() + '/' + QString::fromStdString(lesson.scene));
+    if (!loadScene(sceneFile, *scene, error)) {
         errors.push_back(error);
         return false;
     }
@@ -50,24 +53,26 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
         const auto trace = step.ownSettings ? pipestep::run(scene, step.settings) : lessonTrace;
         traces.push_back(trace);
         Cursor cursor(trace);
-        auto problem = [&](const QString& what) {
-            errors.push_back({file, step.line, QStringLiteral("step %1: %2").arg(i + 1).arg(what)});
+        auto problem = [&](int line, const QString& what) {
+            errors.push_back({file, line, QStringLiteral("step %1: %2").arg(i + 1).arg(what)});
         };
         const int64_t index = Cursor::indexOf(*trace, step.at);
         indices.push_back(std::max<int64_t>(0, index));
         if (index < 0) {
             const int p = step.at.polygon;
             if (p < 0 || p >= trace->polygonCount())
-                problem(QStringLiteral("polygon %1 does not exist: the scene has %2")
-                            .arg(p)
-                            .arg(trace->polygonCount()));
+                problem(step.atLine, QStringLiteral("polygon %1 does not exist: the scene has %2")
+                                         .arg(p)
+                                         .arg(trace->polygonCount()));
             else if (trace->polygons[p].status != PolygonStatus::Visible)
-                problem(QStringLiteral("polygon %1 is %2 in this run, so it has no %3 step")
+                problem(step.atLine,
+                        QStringLiteral("polygon %1 is %2 in this run, so it has no %3 step")
                             .arg(p)
                             .arg(QString::fromStdString(statusName(trace->polygons[p].status)),
                                  stepText({step.at.stage})));
             else
-                problem(QStringLiteral("scanline %1 is not one of polygon %2's rows (%3 to %4)")
+                problem(step.atLine,
+                        QStringLiteral("scanline %1 is not one of polygon %2's rows (%3 to %4)")
                             .arg(step.at.scanline)
                             .arg(p)
                             .arg(trace->polygons[p].firstRow)
@@ -76,25 +81,27 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
         }
         if (step.polygon && (*step.polygon < 0 || *step.polygon >= trace->polygonCount()))
             problem(
+                step.polygonLine,
                 QStringLiteral("it selects polygon %1, which does not exist").arg(*step.polygon));
         if (step.pixel &&
             (step.pixel->first < 0 || step.pixel->second < 0 ||
              step.pixel->first >= trace->width() || step.pixel->second >= trace->height()))
-            problem(QStringLiteral("pixel (%1, %2) is outside the %3 x %4 window")
-                        .arg(step.pixel->first)
-                        .arg(step.pixel->second)
-                        .arg(trace->width())
-                        .arg(trace->height()));
+            problem(step.pixelLine, QStringLiteral("pixel (%1, %2) is outside the %3 x %4 window")
+                                        .arg(step.pixel->first)
+                                        .arg(step.pixel->second)
+                                        .arg(trace->width())
+                                        .arg(trace->height()));
         if (!step.prompt)
             continue;
         cursor.seek(index);
         const QuantityValue value = evaluate(step.prompt->quantity, cursor);
         if (!value.ok()) {
-            problem(QStringLiteral("its prompt asks for %1, but %2")
-                        .arg(QString::fromStdString(step.prompt->quantity.name),
-                             QString::fromStdString(value.error)));
+            problem(step.quantityLine, QStringLiteral("its prompt asks for %1, but %2")
+                                           .arg(QString::fromStdString(step.prompt->quantity.name),
+                                                QString::fromStdString(value.error)));
         } else if (!answerMatches(step.prompt->answer, value.values, step.prompt->tolerance)) {
-            problem(QStringLiteral("the prompt's answer %1 is not the run's %2 (tolerance %3)")
+            problem(step.answerLine,
+                    QStringLiteral("the prompt's answer %1 is not the run's %2 (tolerance %3)")
                         .arg(QString::fromStdString(answerText(step.prompt->answer)),
                              QString::fromStdString(answerText(value.values)))
                         .arg(step.prompt->tolerance));
