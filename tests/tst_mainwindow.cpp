@@ -75,6 +75,7 @@ private slots:
     void timelineScrubs();
     void bigRunsGoToAWorkerAndCanBeCancelled();
     void presentationModeScalesTheFonts();
+    void presentationGivesAnOpenLessonItsOwnPlace();
     void recentFilesAreRemembered();
     void lessonPanelStepsTheDebugger();
     void firstStartOpensLessonOne();
@@ -494,6 +495,28 @@ void TestMainWindow::presentationModeScalesTheFonts()
     QVERIFY(QSettings().value("presentation").toBool());
     QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(QApplication::font().pointSizeF(), normal);
+}
+
+void TestMainWindow::presentationGivesAnOpenLessonItsOwnPlace()
+{
+    QDockWidget* lesson = m_window->lessonPanel();
+    QDockWidget* shading = m_window->shadingPanel();
+    const Qt::DockWidgetArea normalArea = m_window->dockWidgetArea(lesson);
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    // No lesson yet: it is one tab among the panels beside the viewport, out of the way.
+    QVERIFY(m_window->tabifiedDockWidgets(shading).contains(lesson));
+    QCOMPARE(m_window->dockWidgetArea(m_window->viewportPanel()), Qt::LeftDockWidgetArea);
+
+    // Opened, its words stand above the panel it brings forward, both in sight.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/06-lambert-shading"));
+    QVERIFY(!m_window->tabifiedDockWidgets(shading).contains(lesson));
+    QCOMPARE(m_window->dockWidgetArea(lesson), Qt::RightDockWidgetArea);
+    QTRY_VERIFY(lesson->isVisible() && shading->isVisible());
+    QVERIFY(lesson->geometry().bottom() < shading->geometry().top());
+    QVERIFY(lesson->height() > 150);
+
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(m_window->dockWidgetArea(lesson), normalArea);
 }
 
 void TestMainWindow::recentFilesAreRemembered()

@@ -4,13 +4,16 @@
 #include "depthheatmap.h"
 #include "exportjson.h"
 #include "exporttables.h"
+#include "labellayout.h"
 #include "npy.h"
 #include "pipeline.h"
 
+#include <QFontMetricsF>
 #include <QGuiApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QPainter>
 #include <QTest>
 
 #include <cstring>
@@ -46,6 +49,7 @@ private slots:
     void colourImageRoundsToBytes();
     void heatmapColoursAndLegend();
     void emptyHeatmap();
+    void labelsStayInSightAndApart();
 };
 
 void TestWriters::npyHeaderIsWhatNumpyReads()
@@ -156,6 +160,34 @@ void TestWriters::emptyHeatmap()
     QVERIFY(range.empty);
     const QImage image = depthHeatmapWithLegend(buffers, range, Colormap::Viridis);
     QCOMPARE(image.pixel(1, 1), emptyDepthColour(1, 1));
+}
+
+void TestWriters::labelsStayInSightAndApart()
+{
+    QImage image(200, 100, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    const QRectF bounds(0, 0, 200, 100);
+    LabelLayout labels(bounds, QColor(0, 0, 0, 170));
+    const QString text = "light 1 (0.50, -0.60, -0.62)";
+    const double wide = QFontMetricsF(painter.font()).horizontalAdvance(text);
+    QVERIFY(wide < 190); // so that it can fit
+
+    // Anchored near the right edge, it is moved in rather than cut off.
+    const QRectF first = labels.draw(painter, QPointF(190, 50), text);
+    QVERIFY(bounds.contains(first));
+    QVERIFY(first.width() >= wide);
+    // A second at the same point takes another place than the first.
+    const QRectF second = labels.draw(painter, QPointF(190, 50), text);
+    QVERIFY(bounds.contains(second));
+    QVERIFY(!second.intersects(first));
+    // In the free middle, a label is where it was asked for: below right of its anchor.
+    const QRectF third = labels.draw(painter, QPointF(10, 2), "v1");
+    QCOMPARE(third.topLeft(), QPointF(16, 8));
+    // Centred on its anchor when asked, if that place is free.
+    const QRectF fourth = labels.draw(painter, QPointF(60, 90), "v2", true);
+    QCOMPARE(fourth.center().x(), 60.0);
+    QVERIFY(bounds.contains(fourth));
 }
 
 QTEST_MAIN(TestWriters)

@@ -181,8 +181,11 @@ MainWindow::MainWindow(QWidget* parent)
     });
     connect(m_lesson, &LessonPanel::pastTheEnd, this, &MainWindow::nextLesson);
     connect(m_lesson, &LessonPanel::beforeTheStart, this, &MainWindow::previousLesson);
-    connect(m_lesson, &LessonPanel::lessonOpened, this,
-            [this](const QString& title) { setWindowTitle(tr("%1 - PipeStep").arg(title)); });
+    connect(m_lesson, &LessonPanel::lessonOpened, this, [this](const QString& title) {
+        setWindowTitle(tr("%1 - PipeStep").arg(title));
+        if (m_presenting)
+            arrangeForPresentation(); // the lesson's words now get their own place
+    });
     buildLessonsMenu();
 
     loadSettings();
@@ -433,28 +436,35 @@ void MainWindow::copyViewport()
     statusBar()->showMessage(tr("Viewport copied to the clipboard."), 3000);
 }
 
+void MainWindow::arrangeForPresentation()
+{
+    // Two columns for a projector: the viewport, and every other panel as a tab beside it;
+    // with a lesson open, its words above them, so both are in sight.
+    for (QDockWidget* panel : panels())
+        panel->setFloating(false);
+    addDockWidget(Qt::LeftDockWidgetArea, m_viewport);
+    addDockWidget(Qt::RightDockWidgetArea, m_lesson);
+    addDockWidget(Qt::RightDockWidgetArea, m_shading);
+    splitDockWidget(m_lesson, m_shading, Qt::Vertical);
+    for (QDockWidget* panel : std::initializer_list<QDockWidget*>{m_pipeline, m_matrix, m_edgeList,
+                                                                  m_pixel, m_polygons, m_scene})
+        tabifyDockWidget(m_shading, panel);
+    if (m_lesson->hasLesson())
+        resizeDocks({m_lesson, m_shading}, {height() * 45 / 100, height() * 55 / 100},
+                    Qt::Vertical);
+    else
+        tabifyDockWidget(m_shading, m_lesson); // nothing to say yet: one tab among the rest
+    m_shading->raise();
+    resizeDocks({m_viewport, m_shading}, {width() * 55 / 100, width() * 45 / 100}, Qt::Horizontal);
+}
+
 void MainWindow::setPresentation(bool on)
 {
-    // Two columns for a projector: the viewport, and every other panel as a tab beside it,
-    // the lesson first. Leaving puts every panel back where it was.
+    // Leaving puts every panel back where it was.
     if (on && !m_presenting) {
         m_normalState = saveState();
         m_normalGeometry = saveGeometry();
-        addDockWidget(Qt::LeftDockWidgetArea, m_viewport);
-        addDockWidget(Qt::RightDockWidgetArea, m_lesson);
-        addDockWidget(Qt::RightDockWidgetArea, m_shading);
-        // The lesson's words above, the panels it brings forward below: both in sight.
-        splitDockWidget(m_lesson, m_shading, Qt::Vertical);
-        for (QDockWidget* panel : std::initializer_list<QDockWidget*>{
-                 m_pipeline, m_matrix, m_edgeList, m_pixel, m_polygons, m_scene}) {
-            panel->setFloating(false);
-            tabifyDockWidget(m_shading, panel);
-        }
-        m_shading->raise();
-        resizeDocks({m_viewport, m_lesson}, {width() * 55 / 100, width() * 45 / 100},
-                    Qt::Horizontal);
-        resizeDocks({m_lesson, m_shading}, {height() * 45 / 100, height() * 55 / 100},
-                    Qt::Vertical);
+        arrangeForPresentation();
         // Larger fonts ask for more room than a projector has: the window stays on the screen.
         if (const QScreen* s = screen()) {
             const QRect available = s->availableGeometry();
@@ -465,7 +475,7 @@ void MainWindow::setPresentation(bool on)
         restoreGeometry(m_normalGeometry); // the larger fonts may have widened the window
     }
     m_presenting = on;
-    // Fonts 1.75 times, thick lines, and plain black on white for a projector.
+    // Fonts 1.5 times, thick lines, and plain black on white for a projector.
     QFont font = m_baseFont;
     if (on)
         font.setPointSizeF(m_baseFont.pointSizeF() * presentationScale);

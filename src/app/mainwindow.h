@@ -76,6 +76,7 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
+    void arrangeForPresentation();
     void arrangePanels();
     void updateStepInfo();
     void updateRecentMenu();

@@ -175,11 +175,13 @@ void RasterView::paintEvent(QPaintEvent*)
         painter.drawText(rect(), Qt::AlignCenter, tr("Open a scene: File > Open (Ctrl+O)"));
         return;
     }
+    // The scene view's labels (lights, window, v1, v2, ..., n^) kept apart and in sight.
+    LabelLayout labels(rect(), QColor(0, 0, 0, 170));
     if (m_mode == Mode::Scene)
-        paintWireframe(painter);
+        paintWireframe(painter, labels);
     else
         paintRaster(painter);
-    paintOverlays(painter);
+    paintOverlays(painter, labels);
 }
 
 void RasterView::paintRaster(QPainter& painter)
@@ -263,7 +265,7 @@ void RasterView::paintRaster(QPainter& painter)
     }
 }
 
-void RasterView::paintWireframe(QPainter& painter)
+void RasterView::paintWireframe(QPainter& painter, LabelLayout& labels)
 {
     const QPointF origin = toWidget(QPointF(0, 0));
     WireframeStyle style;
@@ -274,7 +276,8 @@ void RasterView::paintWireframe(QPainter& painter)
     style.seen =
         QRectF(QPointF(pixelAt(QPointF(0, 0))), QPointF(pixelAt(QPointF(width(), height()))));
     style.background = m_presentation ? QColor(20, 20, 20) : QColor(64, 64, 64);
-    if (!drawWireframe(painter, m_controller->trace(), {m_zoom, origin}, style, wireframeLimit)) {
+    if (!drawWireframe(painter, m_controller->trace(), {m_zoom, origin}, style, wireframeLimit,
+                       &labels)) {
         painter.setPen(Qt::white);
         painter.drawText(
             rect().adjusted(8, 8, -8, -8), Qt::AlignBottom | Qt::AlignLeft,
@@ -282,7 +285,7 @@ void RasterView::paintWireframe(QPainter& painter)
     }
 }
 
-void RasterView::paintOverlays(QPainter& painter)
+void RasterView::paintOverlays(QPainter& painter, LabelLayout& labels)
 {
     const Trace& trace = m_controller->trace();
     painter.setRenderHint(QPainter::Antialiasing, true);
@@ -308,13 +311,13 @@ void RasterView::paintOverlays(QPainter& painter)
                 drawArrow(painter, a + (b - a) * 0.35, a + (b - a) * 0.65, 9 * lineWidth());
                 const QPointF out = a - c;
                 const double length = std::max(1.0, std::hypot(out.x(), out.y()));
-                painter.drawText(a + out / length * 14 - QPointF(4, -4), QString("v%1").arg(k + 1));
+                labels.draw(painter, a + out / length * 14, QString("v%1").arg(k + 1), true);
             }
             const glm::vec3 n = trace.polygons[selected].unitNormal;
             painter.setPen(QPen(QColor(255, 120, 200), lineWidth() * 2));
             const QPointF tip = c + QPointF(n.x, n.y) * 60.0 * (m_presentation ? 1.5 : 1.0);
             drawArrow(painter, c, tip, 9 * lineWidth());
-            painter.drawText(tip + QPointF(6, 4), QStringLiteral("n^ %1").arg(vectorText(n)));
+            labels.draw(painter, tip, QStringLiteral("n^ %1").arg(vectorText(n)));
         }
     }
 

@@ -70,9 +70,9 @@ protected:
     void leaveEvent(QEvent* event) override;
 
 private:
-    void paintWireframe(class QPainter& painter);
+    void paintWireframe(class QPainter& painter, LabelLayout& labels);
     void paintRaster(class QPainter& painter);
-    void paintOverlays(class QPainter& painter);
+    void paintOverlays(class QPainter& painter, LabelLayout& labels);
     QSize windowSize() const;
     QRectF contentBounds() const;
     WireframeSpace space() const;

@@ -12,6 +12,7 @@ add_library(pipestep_io STATIC
     wireframe.cpp wireframe.h
     comp261reader.cpp comp261reader.h
     handout.cpp handout.h
+    labellayout.cpp labellayout.h
     lessonreader.cpp lessonreader.h
     lessonrun.cpp lessonrun.h
     loaderror.cpp loaderror.h

@@ -66,9 +66,19 @@ QRectF wireframeBounds(const Trace& trace, WireframeSpace space)
     return bounds.united(QRectF(QPointF(minX, minY), QPointF(maxX, maxY)));
 }
 
-bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& map,
-                   const WireframeStyle& style, int limit)
+QColor labelBacking(const WireframeStyle& style)
 {
+    QColor backing = style.background;
+    backing.setAlpha(200);
+    return backing;
+}
+
+bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& map,
+                   const WireframeStyle& style, int limit, LabelLayout* labels)
+{
+    LabelLayout own(painter.viewport(), labelBacking(style));
+    if (!labels)
+        labels = &own;
     const double w = style.lineWidth;
     const auto& positions = wireframePositions(trace, style.space);
     auto vertex = [&](int p, int k) { return positions[trace.scene->vertexIndex(p, k)]; };
@@ -81,9 +91,8 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     if (style.space != WireframeSpace::Screen) {
         painter.setPen(QPen(style.paper ? Qt::black : Qt::white, w, Qt::DotLine));
         painter.drawRect(window);
-        painter.drawText(
-            window.topLeft() + QPointF(4, -4),
-            QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
+        labels->draw(painter, window.topLeft(),
+                     QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
     }
 
     // Which polygons are in sight, and whether there are few enough to draw.
@@ -146,12 +155,12 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
         const QPointF tip = middle + QPointF(d.x, d.y) * reach;
         drawArrow(painter, middle, tip, 10 * w);
         // Labelled half way along, clear of the polygons' labels at the ends.
-        painter.drawText((middle + tip) / 2 + QPointF(6, 14),
-                         QStringLiteral("light %1 (%2, %3, %4)")
-                             .arg(k + 1)
-                             .arg(QString::fromStdString(fixedText(d.x, 2)),
-                                  QString::fromStdString(fixedText(d.y, 2)),
-                                  QString::fromStdString(fixedText(d.z, 2))));
+        labels->draw(painter, (middle + tip) / 2,
+                     QStringLiteral("light %1 (%2, %3, %4)")
+                         .arg(k + 1)
+                         .arg(QString::fromStdString(fixedText(d.x, 2)),
+                              QString::fromStdString(fixedText(d.y, 2)),
+                              QString::fromStdString(fixedText(d.z, 2))));
     }
     painter.restore();
     return drawn;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "labellayout.h"
 #include "step.h"
 #include "trace.h"
 
@@ -41,9 +42,13 @@ struct WireframeStyle {
 
 // The transformed polygons as the scene view draws them: outlines (culled dashed), normals,
 // and the lights as arrows from the middle of the window. Returns false, drawing no polygon,
-// when more than `limit` are in sight.
+// when more than `limit` are in sight. Its labels go into `labels`, for the caller to place
+// its own clear of them; without one they are kept inside the painter's viewport.
 bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& map,
-                   const WireframeStyle& style, int limit = 20000);
+                   const WireframeStyle& style, int limit = 20000, LabelLayout* labels = nullptr);
+
+// The backing of labels drawn on a wireframe of that style.
+QColor labelBacking(const WireframeStyle& style);
 
 // An arrow from `from` to `to` with a filled head of `head` device pixels.
 void drawArrow(QPainter& painter, QPointF from, QPointF to, double head);
