@@ -19,6 +19,7 @@
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QGroupBox>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
@@ -78,6 +79,8 @@ private slots:
     void presentationGivesAnOpenLessonItsOwnPlace();
     void recentFilesAreRemembered();
     void lessonPanelStepsTheDebugger();
+    void lessonBringsItsPanelForward();
+    void openingASceneLeavesTheLesson();
     void firstStartOpensLessonOne();
 
 private:
@@ -567,6 +570,63 @@ void TestMainWindow::lessonPanelStepsTheDebugger()
     QVERIFY(lesson->path().endsWith("09-whole-pipeline"));
     QCOMPARE(lesson->stepIndex(), 0);
     QCOMPARE(c.scene().polygons.size(), size_t(400));
+}
+
+void TestMainWindow::lessonBringsItsPanelForward()
+{
+    // Lesson 6 asks about shading at every step: the Shading panel comes forward each time,
+    // whatever the student looked at in between, the question beside it.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/06-lambert-shading"));
+    LessonPanel* lesson = m_window->lessonPanel();
+    QTRY_VERIFY(!m_window->shadingPanel()->visibleRegion().isEmpty());
+    m_window->matrixPanel()->raise();
+    QTRY_VERIFY(m_window->shadingPanel()->visibleRegion().isEmpty());
+    QTest::keyClick(m_window, Qt::Key_PageDown);
+    QVERIFY(lesson->findChild<QLineEdit*>("answerEdit")->isVisible());
+    QTRY_VERIFY(!m_window->shadingPanel()->visibleRegion().isEmpty());
+    QVERIFY(m_window->matrixPanel()->visibleRegion().isEmpty());
+    QVERIFY(!lesson->visibleRegion().isEmpty());
+
+    // Lesson 3 starts on the Scene panel, which shares a tab group with the lesson: the
+    // lesson moves out of it rather than going out of sight.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/03-viewing-along-z"));
+    QTRY_VERIFY(!m_window->scenePanel()->visibleRegion().isEmpty());
+    QVERIFY(!lesson->visibleRegion().isEmpty());
+    QVERIFY(!lesson->narration().isEmpty());
+}
+
+void TestMainWindow::openingASceneLeavesTheLesson()
+{
+    StepController& c = m_window->controller();
+    const Settings mine = c.settings(); // the course scene's, fitted
+    QVERIFY(mine.fit);
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/01-homogeneous-coordinates"));
+    LessonPanel* lesson = m_window->lessonPanel();
+    auto* close = m_window->findChild<QAction*>("actionCloseLesson");
+    QVERIFY(close->isEnabled());
+    lesson->showStep(1); // a prompt: where does v1 go?
+    QVERIFY(lesson->findChild<QLineEdit*>("answerEdit")->isVisible());
+    QVERIFY(!c.settings().fit); // the lesson's own settings: no fit, a 100 x 80 window
+    QCOMPARE(c.trace().width(), 100);
+
+    QVERIFY(m_window->openScene(courseScene()));
+    QVERIFY(!lesson->hasLesson());
+    QVERIFY(!close->isEnabled());
+    QVERIFY(!lesson->findChild<QGroupBox*>("promptBox")->isVisible());
+    QVERIFY(c.settings().fit); // the window's settings from before the lesson
+    QCOMPARE(c.trace().width(), mine.width);
+    QCOMPARE(c.trace().height(), mine.height);
+    QTest::keyClick(m_window, Qt::Key_PageDown); // no lesson to step: the scene stays
+    QCOMPARE(c.tracePointer()->scene->sourcePath,
+             QFileInfo(courseScene()).filePath().toStdString());
+
+    // Closing a lesson from the menu leaves the debugger where it is.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
+    const auto shown = c.tracePointer();
+    close->trigger();
+    QVERIFY(!lesson->hasLesson());
+    QCOMPARE(c.tracePointer(), shown);
+    QCOMPARE(lesson->narration(), QString());
 }
 
 void TestMainWindow::firstStartOpensLessonOne()

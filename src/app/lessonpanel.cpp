@@ -75,6 +75,24 @@ bool LessonPanel::openLesson(const QString& path, std::vector<LoadError>& errors
     return true;
 }
 
+void LessonPanel::closeLesson()
+{
+    if (!m_run)
+        return;
+    m_run.reset();
+    m_path.clear();
+    m_step = 0;
+    m_ui->titleLabel->setText(tr("No lesson open: Lessons menu."));
+    m_ui->narration->clear();
+    m_ui->lessonStepLabel->clear();
+    m_ui->promptBox->hide();
+    m_ui->backButton->setText(tr("< &Back"));
+    m_ui->nextButton->setText(tr("&Next >"));
+    m_ui->backButton->setEnabled(false);
+    m_ui->nextButton->setEnabled(false);
+    emit lessonClosed();
+}
+
 void LessonPanel::showStep(int index)
 {
     if (!m_run || index < 0 || index >= stepCount())
@@ -118,8 +136,9 @@ void LessonPanel::showStep(int index)
             parts == 1 ? tr("a number") : tr("%1 numbers, separated by commas").arg(parts));
         m_ui->tolerance->setText(tr("to within %1").arg(step.prompt->tolerance));
     }
-    // A step's panel would show the answer to its question: it comes forward with the answer.
-    if (!step.panel.empty() && !step.prompt)
+    // The panel the narration talks about comes forward; the question stays in sight beside
+    // it (the lesson has its own place in the window).
+    if (!step.panel.empty())
         emit panelWanted(QString::fromStdString(step.panel));
     else if (step.prompt)
         emit panelWanted(QStringLiteral("lesson"));
@@ -207,7 +226,7 @@ void LessonPanel::reveal()
         tr("The answer: %1").arg(QString::fromStdString(answerText(value.values))));
     m_ui->worked->setPlainText(QString::fromStdString(value.worked));
     m_ui->worked->show();
-    // Now the step's panel may show the numbers.
+    // The numbers of the working are in the step's panel.
     const LessonStep& step = m_run->lesson.steps[m_step];
     if (!step.panel.empty())
         emit panelWanted(QString::fromStdString(step.panel));

@@ -24,6 +24,8 @@ public:
 
     // Opens a lesson at its first step; on failure `errors` says why and nothing changes.
     bool openLesson(const QString& path, std::vector<LoadError>& errors);
+    // Leaves the lesson; the debugger stays where it is.
+    void closeLesson();
     bool hasLesson() const { return m_run.has_value(); }
     const LessonRun& run() const { return *m_run; }
     QString path() const { return m_path; }
@@ -48,6 +50,7 @@ signals:
     void pastTheEnd();                     // next() on the last step
     void beforeTheStart();                 // back() on the first step
     void lessonOpened(const QString& title);
+    void lessonClosed();
 
 private:
     Ui::LessonPanel* m_ui;

@@ -273,6 +273,11 @@ void MainWindow::buildLessonsMenu()
         menu->addAction(tr("(no lessons found in %1)").arg(lessonsFolder()))->setEnabled(false);
     menu->addSeparator();
     menu->addAction(tr("&Open a lesson folder..."), this, &MainWindow::openLessonDialog);
+    QAction* close = menu->addAction(tr("&Close the lesson"), this, &MainWindow::closeLesson);
+    close->setObjectName("actionCloseLesson");
+    close->setEnabled(m_lesson->hasLesson());
+    connect(m_lesson, &LessonPanel::lessonOpened, close, [close] { close->setEnabled(true); });
+    connect(m_lesson, &LessonPanel::lessonClosed, close, [close] { close->setEnabled(false); });
 }
 
 void MainWindow::showPanel(const QString& name)
@@ -280,6 +285,11 @@ void MainWindow::showPanel(const QString& name)
     for (QDockWidget* panel : panels())
         if (panel->objectName() == QString(name).remove('-') + "Panel" ||
             panel->objectName().toLower() == QString(name).remove('-') + "panel") {
+            // A lesson's words stay in sight beside the panel it brings forward: out of a tab
+            // group the two share, below it.
+            if (panel != m_lesson && m_lesson->hasLesson() &&
+                tabifiedDockWidgets(panel).contains(m_lesson))
+                addDockWidget(dockWidgetArea(panel), m_lesson, Qt::Vertical);
             panel->show();
             panel->raise();
         }
@@ -288,6 +298,9 @@ void MainWindow::showPanel(const QString& name)
 bool MainWindow::openLesson(const QString& path)
 {
     std::vector<LoadError> errors;
+    const bool inLesson = m_lesson->hasLesson();
+    const std::optional<Settings> before =
+        m_controller.hasTrace() ? std::optional(m_controller.settings()) : std::nullopt;
     if (!m_lesson->openLesson(path, errors)) {
         QStringList lines;
         for (const LoadError& e : errors)
@@ -296,6 +309,8 @@ bool MainWindow::openLesson(const QString& path)
                   lines.join('\n'));
         return false;
     }
+    if (!inLesson)
+        m_settingsBeforeLesson = before;
     m_lesson->show();
     m_lesson->raise();
     const QStringList all = lessons();
@@ -303,6 +318,16 @@ bool MainWindow::openLesson(const QString& path)
     m_lesson->setNeighbours(at > 0, at >= 0 && at + 1 < all.size());
     QSettings().setValue("lastLesson", path);
     return true;
+}
+
+void MainWindow::closeLesson()
+{
+    m_lesson->closeLesson();
+    if (m_controller.hasTrace())
+        setWindowTitle(
+            tr("%1 - PipeStep")
+                .arg(QFileInfo(QString::fromStdString(m_controller.trace().scene->sourcePath))
+                         .fileName()));
 }
 
 void MainWindow::openLessonDialog()
@@ -360,10 +385,17 @@ bool MainWindow::openScene(const QString& path)
         showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error.message());
         return false;
     }
-    // A new scene keeps how the window is set up; what belongs to a scene starts afresh.
+    // A new scene keeps how the window is set up; what belongs to a scene starts afresh. It
+    // leaves a lesson, and the lesson's settings with it.
+    std::optional<Settings> kept =
+        m_controller.hasTrace() ? std::optional(m_controller.settings()) : std::nullopt;
+    if (m_lesson->hasLesson()) {
+        kept = m_settingsBeforeLesson;
+        m_lesson->closeLesson();
+    }
     Settings settings;
-    if (m_controller.hasTrace()) {
-        const Settings& before = m_controller.settings();
+    if (kept) {
+        const Settings& before = *kept;
         settings.width = before.width;
         settings.height = before.height;
         settings.ambient = before.ambient;

@@ -5,6 +5,8 @@
 #include <QMainWindow>
 #include <QToolBar>
 
+#include <optional>
+
 class QComboBox;
 class QLabel;
 class QProgressBar;
@@ -60,6 +62,7 @@ public slots:
     // Opens a lesson (its folder); on failure a dialog lists what is wrong.
     bool openLesson(const QString& path);
     void openLessonDialog();
+    void closeLesson();
     void nextLesson();
     void previousLesson();
     // The first time the window opens, with nothing asked for, lesson 1 is opened.
@@ -108,6 +111,9 @@ private:
     QByteArray m_normalState; // the layout before presentation mode
     QByteArray m_normalGeometry;
     bool m_presenting = false;
+    // The settings the window had before a lesson put its own in: a scene opened later, which
+    // leaves the lesson, starts from them again.
+    std::optional<Settings> m_settingsBeforeLesson;
     QString m_lastExportFolder;
 };
 
