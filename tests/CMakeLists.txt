@@ -29,6 +29,10 @@ target_link_libraries(tst_cli PRIVATE Qt6::Gui)
 pipestep_test(tablemodels LIBS pipestep_app)
 
 pipestep_test(mainwindow LIBS pipestep_app)
+# The window on a 1280 x 720 projector, the screen the classroom has.
+add_test(NAME mainwindow-projector COMMAND tst_mainwindow onAProjector)
+set_tests_properties(mainwindow-projector PROPERTIES ENVIRONMENT
+    "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/projector.json;PIPESTEP_PROJECTOR_TEST=1")
 
 pipestep_test(lessons LIBS pipestep_io Qt6::Gui)
 add_subdirectory(bench)

@@ -25,6 +25,8 @@
 #include <QListView>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QScreen>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -77,6 +79,7 @@ private slots:
     void bigRunsGoToAWorkerAndCanBeCancelled();
     void presentationModeScalesTheFonts();
     void presentationGivesAnOpenLessonItsOwnPlace();
+    void onAProjector();
     void recentFilesAreRemembered();
     void lessonPanelStepsTheDebugger();
     void lessonBringsItsPanelForward();
@@ -520,6 +523,74 @@ void TestMainWindow::presentationGivesAnOpenLessonItsOwnPlace()
 
     QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(m_window->dockWidgetArea(lesson), normalArea);
+}
+
+void TestMainWindow::onAProjector()
+{
+    if (!qEnvironmentVariableIsSet("PIPESTEP_PROJECTOR_TEST"))
+        QSKIP("run by the mainwindow-projector test, on a 1280 x 720 screen");
+    const QRect screen = m_window->screen()->availableGeometry();
+    QCOMPARE(screen.size(), QSize(1280, 720));
+    {
+        // A first start, its designed size larger than the screen: it opens on the screen.
+        MainWindow fresh;
+        fresh.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&fresh));
+        QVERIFY2(screen.contains(fresh.frameGeometry()),
+                 qPrintable(QString("%1 %2 %3 %4")
+                                .arg(fresh.frameGeometry().x())
+                                .arg(fresh.frameGeometry().y())
+                                .arg(fresh.frameGeometry().width())
+                                .arg(fresh.frameGeometry().height())));
+    }
+    m_window->resize(1280, 720);
+    m_window->move(0, 0);
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window));
+    auto onScreen = [&] {
+        return QTest::qWaitFor([&] { return screen.contains(m_window->frameGeometry()); });
+    };
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/01-homogeneous-coordinates"));
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(onScreen());
+    LessonPanel* lesson = m_window->lessonPanel();
+    auto* answer = lesson->findChild<QLineEdit*>("answerEdit");
+    auto* check = lesson->findChild<QPushButton*>("checkButton");
+    // Every step of every lesson, by the clicker's key: the window never leaves the screen,
+    // the whole narration and the prompt are in sight, the answer on the row of its buttons.
+    QStringList seen, scrolled;
+    for (int step = 0; step < 100; ++step) {
+        const QString where = QString("%1 step %2")
+                                  .arg(QFileInfo(lesson->path()).fileName())
+                                  .arg(lesson->stepIndex() + 1);
+        seen << where;
+        QVERIFY2(onScreen(), qPrintable(where));
+        QTest::qWait(20);
+        const QScrollBar* bar = lesson->findChild<QTextBrowser*>("narration")->verticalScrollBar();
+        if (bar->isVisible() && bar->maximum() > 0)
+            scrolled << where + QString(" (%1 of %2, column %3)")
+                                    .arg(lesson->height())
+                                    .arg(lesson->wantedHeight())
+                                    .arg(lesson->height() + m_window->shadingPanel()->height());
+        if (answer->isVisible()) {
+            QCOMPARE(answer->geometry().center().y(), check->geometry().center().y());
+            QVERIFY(answer->width() >= 120);
+        }
+        if (lesson->path().endsWith("09-whole-pipeline") &&
+            lesson->stepIndex() + 1 == lesson->stepCount())
+            break;
+        QTest::keyClick(m_window, Qt::Key_PageDown);
+    }
+    seen.removeDuplicates();
+    QCOMPARE(seen.size(), 57); // the 9 lessons' steps, each once
+    QVERIFY2(scrolled.isEmpty(), qPrintable("the narration scrolls at " + scrolled.join(", ")));
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(onScreen());
+    // Back on a narrow column: the answer has a row of its own (lesson 4, step 2 asks).
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/04-fitting-the-window"));
+    QTest::keyClick(m_window, Qt::Key_PageDown);
+    QCOMPARE(lesson->stepIndex(), 1);
+    QTRY_VERIFY(answer->isVisible() && answer->y() < check->y());
 }
 
 void TestMainWindow::recentFilesAreRemembered()

@@ -265,16 +265,15 @@ def lesson1():
         {"at": {"stage": "input"}, "settings": {**small, "operations": []}, "panel": "matrix",
          "view": "scene", "polygon": 0,
          "text": ["## A point is four numbers",
-                  "The scene is one triangle. Its first vertex is **v1 = (10, 5, 5)**, the point "
-                  "the course's own tests turn about y.",
+                  "The scene is one triangle; its first vertex is **v1 = (10, 5, 5)**, the "
+                  "point the course's own tests turn about y.",
                   "",
-                  "In *homogeneous coordinates* the point is written **(x, y, z, 1)**. The extra "
-                  "1 lets a translation be a product with a 4x4 matrix, like a scale or a "
-                  "rotation, so that any chain of them is one matrix in the end.",
+                  "In *homogeneous coordinates* it is written **(x, y, z, 1)**: the extra 1 "
+                  "lets a translation be a 4x4 product like a scale or a rotation, so any "
+                  "chain of them is one matrix.",
                   "",
-                  "The Matrix panel shows every matrix of the run in maths form: row by row, "
-                  "the translation in the last column. Fit is off in this lesson, so the "
-                  "numbers are the lecture's own."]},
+                  "The Matrix panel shows each matrix row by row, the translation in the last "
+                  "column. Fit is off in this lesson: the numbers are the lecture's own."]},
         {"at": {"stage": "transform"}, "settings": translate, "panel": "matrix",
          "text": ["## Translation",
                   "T = [[1, 0, 0, dx], [0, 1, 0, dy], [0, 0, 1, dz], [0, 0, 0, 1]] with "
@@ -303,14 +302,11 @@ def lesson1():
                           v1(rotate), 0.001)},
         {"at": {"stage": "transform"}, "panel": "matrix",
          "text": ["## All three, as one matrix",
-                  "Now the lesson's own operations: rotate-z 90, then scale 3, then translate "
-                  "(300, 100, 0). The first to act stands on the right:",
-                  "",
-                  "**M = T S Rz**",
+                  "The lesson's own operations: rotate-z 90, scale 3, translate (300, 100, 0). "
+                  "The first to act stands on the right: **M = T S Rz**.",
                   "",
                   "Rz(90) turns x onto y: its top rows are (0, -1, 0, 0) and (1, 0, 0, 0). "
-                  "Work out S Rz, then T (S Rz), and compare with the combined matrix in the "
-                  "Matrix panel. (The window is the course's 600 x 600 again.)"],
+                  "Work out S Rz, then T (S Rz). (The window is 600 x 600 again.)"],
          "prompt": prompt("What is the entry in row 1, column 2 of M?",
                           {"name": "combined-entry", "row": 1, "column": 2}, m[0][1], 0.0001)},
         {"at": {"stage": "fit"}, "panel": "matrix",
@@ -378,12 +374,11 @@ def lesson2():
                           run(scene, base)["polygons"][0]["screen"][0], 0.01)},
         {"at": {"stage": "transform"}, "settings": other, "panel": "matrix",
          "text": ["## The other order",
-                  "Now rotate first and translate after: **M = T Rx**. The top row is still "
-                  "(1, 0, 0, 50), but the translation column is (50, 100, 0) as written: it is "
-                  "applied after the rotation, so nothing turns it.",
+                  "Now rotate first and translate after: **M = T Rx**. This time the "
+                  "translation acts after the rotation: does anything turn it?",
                   "",
-                  "Matrix products do not commute: T Rx is not Rx T. In the Matrix panel you "
-                  "can swap the two operations yourself with Move up and Move down."],
+                  "Matrix products do not commute: T Rx is not Rx T. You can swap the two "
+                  "operations yourself in the Matrix panel (Move up, Move down)."],
          "prompt": prompt("In T Rx, what is the entry in row 2, column 4?", entry(2, 4),
                           mo[1][3], 0.001)},
         {"at": {"stage": "fit"}, "settings": other, "panel": "matrix", "polygon": 0,
@@ -697,15 +692,13 @@ def lesson7():
         {"at": {"stage": "z-buffer", "polygon": 1, "scanline": 4}, "panel": "pixel",
          "pixel": [4, 4], "view": "image",
          "text": ["## Exactly once",
-                  "On row 4 the shared edge is at x = 4.9375. Pixel 4's centre is 4.5, pixel "
-                  "5's is 5.5. Which side of the edge is each on, and so which polygon takes "
-                  "it? Every pixel along a shared edge goes to exactly one of the two, with no "
-                  "crack and no pixel written twice.",
+                  "On row 4 the shared edge is at x = 4.9375; pixel 4's centre is 4.5, pixel "
+                  "5's 5.5. Which side of the edge is each on? Every pixel along a shared edge "
+                  "goes to exactly one of the two: no crack, no pixel written twice.",
                   "",
-                  "Round xL and xR to whole pixels and draw both ends instead, and pixel 5 "
-                  "(round(4.9375) = 5) is drawn by both: a double write, a second blend in a "
-                  "transparent scene. Cut both ends instead and pixel 5 is drawn by neither: a "
-                  "crack of background showing through."],
+                  "Round xL and xR and draw both ends, and pixel 5 (round(4.9375) = 5) is drawn "
+                  "twice, a second blend in a transparent scene; cut both ends and it is drawn "
+                  "by neither, a crack."],
          "prompt": prompt("Which polygon owns pixel (5, 4)?",
                           {"name": "owner", "x": 5, "y": 4}, 1, 0.5)},
         {"at": {"stage": "image"}, "view": "all",

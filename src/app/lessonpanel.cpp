@@ -4,6 +4,10 @@
 #include "stepcontroller.h"
 #include "ui_lessonpanel.h"
 
+#include <QTextBlock>
+#include <QTextCursor>
+#include <QTextDocument>
+
 #include <cmath>
 
 namespace pipestep {
@@ -19,7 +23,7 @@ LessonPanel::LessonPanel(StepController* controller, QWidget* parent)
     // Labels wrap instead of widening the window; the feedback line keeps its room.
     for (QLabel* label : {m_ui->titleLabel, m_ui->question, m_ui->feedback})
         label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
-    m_ui->feedback->setMinimumHeight(2 * m_ui->feedback->fontMetrics().height());
+    m_ui->feedback->setMinimumHeight(m_ui->feedback->fontMetrics().height());
     m_ui->backButton->setEnabled(false);
     m_ui->nextButton->setEnabled(false);
     connect(m_ui->nextButton, &QPushButton::clicked, this, &LessonPanel::next);
@@ -54,6 +58,50 @@ QString LessonPanel::worked() const
     return m_ui->worked->toPlainText();
 }
 
+void LessonPanel::showTitle()
+{
+    if (!m_run)
+        return;
+    const Lesson& lesson = m_run->lesson;
+    const bool slide = !lesson.slide.empty() && !m_compact;
+    m_ui->titleLabel->setText(
+        QStringLiteral("<b>%1</b>%2")
+            .arg(QString::fromStdString(lesson.title).toHtmlEscaped(),
+                 slide ? QStringLiteral("<br><i>%1</i>")
+                             .arg(QString::fromStdString(lesson.slide).toHtmlEscaped())
+                       : QString()));
+}
+
+void LessonPanel::setCompact(bool compact)
+{
+    // Wide and short, as on a projector: the answer on one row with its buttons, no slide
+    // line and no box title, so that the narration keeps the height.
+    if (compact == m_compact)
+        return;
+    m_compact = compact;
+    if (compact) {
+        m_ui->promptLayout->removeWidget(m_ui->answerEdit);
+        m_ui->answerRow->insertWidget(0, m_ui->answerEdit, 1);
+    } else {
+        m_ui->answerRow->removeWidget(m_ui->answerEdit);
+        m_ui->promptLayout->insertWidget(1, m_ui->answerEdit);
+    }
+    // On one row the field takes the width the spacer keeps on two.
+    m_ui->answerSpacer->changeSize(0, 0, compact ? QSizePolicy::Fixed : QSizePolicy::Expanding,
+                                   QSizePolicy::Minimum);
+    m_ui->answerRow->invalidate();
+    m_ui->promptBox->setTitle(compact ? QString() : tr("Predict the value"));
+    showTitle();
+}
+
+int LessonPanel::wantedHeight() const
+{
+    // What the panel is now, with the narration's box as tall as its text.
+    QTextDocument* text = m_ui->narration->document();
+    const int frame = 2 * m_ui->narration->frameWidth() + 4;
+    return height() - m_ui->narration->height() + static_cast<int>(text->size().height()) + frame;
+}
+
 bool LessonPanel::openLesson(const QString& path, std::vector<LoadError>& errors)
 {
     LessonRun run;
@@ -62,13 +110,7 @@ bool LessonPanel::openLesson(const QString& path, std::vector<LoadError>& errors
     m_run = std::move(run);
     m_path = path;
     const Lesson& lesson = m_run->lesson;
-    m_ui->titleLabel->setText(
-        QStringLiteral("<b>%1</b>%2")
-            .arg(QString::fromStdString(lesson.title).toHtmlEscaped(),
-                 lesson.slide.empty()
-                     ? QString()
-                     : QStringLiteral("<br><i>%1</i>")
-                           .arg(QString::fromStdString(lesson.slide).toHtmlEscaped())));
+    showTitle();
     emit lessonOpened(QString::fromStdString(lesson.title));
     m_step = -1;
     showStep(0);
@@ -113,6 +155,17 @@ void LessonPanel::showStep(int index)
         m_controller->clearPixel();
 
     m_ui->narration->setMarkdown(QString::fromStdString(step.text));
+    // A step's heading one size up, not three: on a projector the words need the room.
+    for (QTextBlock block = m_ui->narration->document()->begin(); block.isValid();
+         block = block.next()) {
+        if (block.blockFormat().headingLevel() == 0)
+            continue;
+        QTextCursor cursor(block);
+        cursor.select(QTextCursor::BlockUnderCursor);
+        QTextCharFormat heading;
+        heading.setProperty(QTextFormat::FontSizeAdjustment, 1);
+        cursor.mergeCharFormat(heading);
+    }
     m_ui->lessonStepLabel->setText(tr("step %1 of %2").arg(index + 1).arg(stepCount()));
     const bool last = index + 1 == stepCount();
     m_ui->backButton->setEnabled(index > 0 || m_hasPrevious);
@@ -148,6 +201,7 @@ void LessonPanel::showStep(int index)
     else
         emit viewWanted(step.at.stage >= Stage::ZBuffer ? QStringLiteral("image")
                                                         : QStringLiteral("scene"));
+    emit contentsChanged();
 }
 
 void LessonPanel::next()
@@ -230,6 +284,7 @@ void LessonPanel::reveal()
     const LessonStep& step = m_run->lesson.steps[m_step];
     if (!step.panel.empty())
         emit panelWanted(QString::fromStdString(step.panel));
+    emit contentsChanged();
 }
 
 } // namespace pipestep

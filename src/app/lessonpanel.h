@@ -36,6 +36,10 @@ public:
     QString narration() const;
     QString feedback() const;
     QString worked() const;
+    // Laid out for a wide, short place (presentation mode) or a narrow column.
+    void setCompact(bool compact);
+    // The height that shows the whole narration and the prompt without scrolling.
+    int wantedHeight() const;
 
 public slots:
     void showStep(int index);
@@ -51,8 +55,11 @@ signals:
     void beforeTheStart();                 // back() on the first step
     void lessonOpened(const QString& title);
     void lessonClosed();
+    void contentsChanged(); // a new step, or the answer shown: wantedHeight() may differ
 
 private:
+    void showTitle();
+
     Ui::LessonPanel* m_ui;
     StepController* m_controller;
     std::optional<LessonRun> m_run;
@@ -60,6 +67,7 @@ private:
     int m_step = 0;
     bool m_hasPrevious = false;
     bool m_hasNext = false;
+    bool m_compact = false;
 };
 
 } // namespace pipestep

@@ -30,9 +30,11 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QStyleFactory>
+#include <QTimer>
 
 namespace pipestep {
 
@@ -54,6 +56,14 @@ MainWindow::MainWindow(QWidget* parent)
     m_pixel = new PixelPanel(&m_controller, this);
     m_scene = new ScenePanel(&m_controller, this);
     m_lesson = new LessonPanel(&m_controller, this);
+    // The panels made of forms scroll rather than hold the window open on a small screen.
+    for (QDockWidget* panel : std::initializer_list<QDockWidget*>{m_scene}) {
+        auto* area = new QScrollArea(panel);
+        area->setWidgetResizable(true);
+        area->setFrameShape(QFrame::NoFrame);
+        area->setWidget(panel->widget());
+        panel->setWidget(area);
+    }
     arrangePanels();
     for (QDockWidget* panel : panels())
         m_ui->menuPanels->addAction(panel->toggleViewAction());
@@ -178,6 +188,13 @@ MainWindow::MainWindow(QWidget* parent)
         const QStringList views = {"image", "depth", "scene", "all"};
         if (views.contains(view))
             m_viewport->setViewChoice(views.indexOf(view));
+    });
+    // On a projector the lesson's words are read whole: its panel takes the height they need,
+    // up to three quarters of the column, the panels below it the rest.
+    connect(m_lesson, &LessonPanel::contentsChanged, this, [this] {
+        if (m_presenting && m_lesson->hasLesson() &&
+            !tabifiedDockWidgets(m_shading).contains(m_lesson))
+            QTimer::singleShot(0, this, &MainWindow::fitLessonHeight);
     });
     connect(m_lesson, &LessonPanel::pastTheEnd, this, &MainWindow::nextLesson);
     connect(m_lesson, &LessonPanel::beforeTheStart, this, &MainWindow::previousLesson);
@@ -468,6 +485,49 @@ void MainWindow::copyViewport()
     statusBar()->showMessage(tr("Viewport copied to the clipboard."), 3000);
 }
 
+void MainWindow::fitLessonHeight()
+{
+    // The panel in front below the lesson (its tab group's others are hidden behind it).
+    QDockWidget* below = m_shading;
+    QList<QDockWidget*> group = tabifiedDockWidgets(m_shading);
+    group.append(m_shading);
+    for (QDockWidget* panel : group)
+        if (panel != m_lesson && !panel->visibleRegion().isEmpty())
+            below = panel;
+    const int column = m_lesson->height() + below->height();
+    const int wanted = std::min(m_lesson->wantedHeight(), column * 3 / 4);
+    resizeDocks({m_lesson, below}, {wanted, column - wanted}, Qt::Vertical);
+}
+
+bool MainWindow::event(QEvent* event)
+{
+    const bool done = QMainWindow::event(event);
+    // A panel that asks for more room (larger fonts, a longer question) may grow the window;
+    // it stays on the screen, where a projector shows it.
+    if (event->type() == QEvent::LayoutRequest && isVisible()) {
+        const QScreen* s = screen();
+        if (s && !s->availableGeometry().contains(frameGeometry()))
+            fitOnScreen();
+    }
+    return done;
+}
+
+void MainWindow::fitOnScreen()
+{
+    const QScreen* s = screen();
+    if (!s)
+        return;
+    const QRect available = s->availableGeometry();
+    const QSize borders = frameGeometry().size() - size(); // the title bar and the edges
+    resize(size().boundedTo(available.size() - borders));
+    QRect frame = frameGeometry();
+    frame.moveRight(std::min(frame.right(), available.right()));
+    frame.moveBottom(std::min(frame.bottom(), available.bottom()));
+    frame.moveLeft(std::max(frame.left(), available.left()));
+    frame.moveTop(std::max(frame.top(), available.top()));
+    move(frame.topLeft());
+}
+
 void MainWindow::arrangeForPresentation()
 {
     // Two columns for a projector: the viewport, and every other panel as a tab beside it;
@@ -481,33 +541,19 @@ void MainWindow::arrangeForPresentation()
     for (QDockWidget* panel : std::initializer_list<QDockWidget*>{m_pipeline, m_matrix, m_edgeList,
                                                                   m_pixel, m_polygons, m_scene})
         tabifyDockWidget(m_shading, panel);
-    if (m_lesson->hasLesson())
-        resizeDocks({m_lesson, m_shading}, {height() * 45 / 100, height() * 55 / 100},
+    if (m_lesson->hasLesson()) // the words and the question first, the numbers below
+        resizeDocks({m_lesson, m_shading}, {height() * 55 / 100, height() * 45 / 100},
                     Qt::Vertical);
     else
         tabifyDockWidget(m_shading, m_lesson); // nothing to say yet: one tab among the rest
     m_shading->raise();
-    resizeDocks({m_viewport, m_shading}, {width() * 55 / 100, width() * 45 / 100}, Qt::Horizontal);
+    resizeDocks({m_viewport, m_shading}, {width() / 2, width() / 2}, Qt::Horizontal);
 }
 
 void MainWindow::setPresentation(bool on)
 {
-    // Leaving puts every panel back where it was.
-    if (on && !m_presenting) {
-        m_normalState = saveState();
-        m_normalGeometry = saveGeometry();
-        arrangeForPresentation();
-        // Larger fonts ask for more room than a projector has: the window stays on the screen.
-        if (const QScreen* s = screen()) {
-            const QRect available = s->availableGeometry();
-            resize(std::min(width(), available.width()), std::min(height(), available.height()));
-        }
-    } else if (!on && m_presenting) {
-        restoreState(m_normalState);
-        restoreGeometry(m_normalGeometry); // the larger fonts may have widened the window
-    }
-    m_presenting = on;
-    // Fonts 1.5 times, thick lines, and plain black on white for a projector.
+    // Fonts 1.5 times, thick lines, and plain black on white for a projector; set first, so
+    // that the panels are laid out and the window sized with them.
     QFont font = m_baseFont;
     if (on)
         font.setPointSizeF(m_baseFont.pointSizeF() * presentationScale);
@@ -524,7 +570,21 @@ void MainWindow::setPresentation(bool on)
         palette.setColor(QPalette::HighlightedText, Qt::white);
     }
     QApplication::setPalette(palette);
+    // Leaving puts every panel back where it was.
+    if (on && !m_presenting) {
+        m_normalState = saveState();
+        m_normalGeometry = saveGeometry();
+        arrangeForPresentation();
+    } else if (!on && m_presenting) {
+        restoreState(m_normalState);
+        restoreGeometry(m_normalGeometry);
+    }
+    m_presenting = on;
+    // Larger fonts ask for more room than a projector has: the window stays on the screen
+    // (event() keeps it there once the new fonts have been laid out).
+    fitOnScreen();
     m_viewport->setPresentation(on);
+    m_lesson->setCompact(on);
     const QSignalBlocker block(m_ui->actionPresentation);
     m_ui->actionPresentation->setChecked(on);
     QSettings().setValue("presentation", on);
@@ -613,6 +673,7 @@ void MainWindow::loadSettings()
     QSettings settings;
     restoreGeometry(settings.value("geometry").toByteArray());
     restoreState(settings.value("windowState").toByteArray());
+    fitOnScreen(); // a smaller screen than last time, or the first start on a projector
     if (const auto colormap = colormapFromName(settings.value("colormap").toString()))
         m_viewport->setColormap(*colormap);
     m_viewport->setViewChoice(settings.value("viewChoice", 3).toInt());

@@ -74,12 +74,15 @@ public:
     static QStringList lessons(); // their folders, in order
 
 protected:
+    bool event(QEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
 private:
     void arrangeForPresentation();
+    void fitOnScreen();
+    void fitLessonHeight();
     void arrangePanels();
     void updateStepInfo();
     void updateRecentMenu();

@@ -6,6 +6,7 @@
 
 #include <QHeaderView>
 #include <QMenu>
+#include <QSplitter>
 
 namespace pipestep {
 
@@ -42,6 +43,14 @@ MatrixPanel::MatrixPanel(StepController* controller, QWidget* parent)
     setWidget(contents);
     m_ui->operationTable->setModel(&m_model);
     m_ui->operationTable->horizontalHeader()->setStretchLastSection(true);
+    // The matrices get the room; the editor above can be dragged larger or shut.
+    m_ui->matrixSplitter->setStretchFactor(0, 0);
+    m_ui->matrixSplitter->setStretchFactor(1, 1);
+    m_ui->operationsPart->setMinimumHeight(1); // may be dragged shut: not the panel's minimum
+    m_ui->matricesPart->setMinimumHeight(4 * fontMetrics().height());
+    m_ui->matrixSplitter->setCollapsible(1, false);
+    connect(m_ui->matrixSplitter, &QSplitter::splitterMoved, this,
+            [this] { m_splitByHand = true; });
 
     auto* add = new QMenu(this);
     for (OperationKind kind :
@@ -76,6 +85,19 @@ MatrixPanel::MatrixPanel(StepController* controller, QWidget* parent)
 MatrixPanel::~MatrixPanel()
 {
     delete m_ui;
+}
+
+void MatrixPanel::resizeEvent(QResizeEvent* event)
+{
+    QDockWidget::resizeEvent(event);
+    if (m_splitByHand)
+        return;
+    // The editor as tall as it likes up to 40% of the panel, the matrices the rest; in a short
+    // panel (a projector's) the matrices all of it, the editor a handle's drag away.
+    const int total = m_ui->matrixSplitter->height();
+    const int wanted = m_ui->operationsPart->sizeHint().height();
+    const int editor = total * 2 / 5 < wanted / 2 ? 0 : std::min(wanted, total * 2 / 5);
+    m_ui->matrixSplitter->setSizes({editor, total - editor});
 }
 
 QString MatrixPanel::text() const

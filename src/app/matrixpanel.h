@@ -24,6 +24,9 @@ public:
     OperationTableModel& model() { return m_model; }
     QString text() const; // what it shows, as plain text
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
     void traceChanged();
     void showMatrices();
@@ -32,6 +35,7 @@ private:
     Ui::MatrixPanel* m_ui;
     StepController* m_controller;
     OperationTableModel m_model;
+    bool m_splitByHand = false; // the user dragged the handle: keep their split
 };
 
 } // namespace pipestep

@@ -14,6 +14,10 @@ PipelinePanel::PipelinePanel(StepController* controller, QWidget* parent)
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
+    // Short enough to share a projector's column with a lesson; the views scroll.
+    const int line = fontMetrics().height();
+    m_ui->stageTable->setMinimumHeight(3 * line);
+    m_ui->orderList->setMinimumHeight(2 * line);
     m_ui->stageTable->setModel(&m_model);
     m_ui->stageTable->verticalHeader()->hide();
     m_ui->stageTable->horizontalHeader()->setStretchLastSection(true);

@@ -19,6 +19,7 @@ PolygonsPanel::PolygonsPanel(StepController* controller, QWidget* parent)
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
+    m_ui->polygonTable->setMinimumHeight(3 * fontMetrics().height()); // it scrolls
 
     m_proxy.setSourceModel(&m_model);
     m_proxy.setSortRole(Qt::UserRole); // numbers sort as numbers
