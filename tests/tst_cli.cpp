@@ -89,6 +89,7 @@ private slots:
     void lessonHandout();
     void checkTheLessons();
     void lessonSceneErrorIsNamedLikeTheLesson();
+    void aShorterHandoutLeavesNothingOfTheLongerOne();
     void badLessonWritesNothing();
 
 private:
@@ -420,6 +421,28 @@ void TestCli::lessonHandout()
     QVERIFY(pdf.open(QIODevice::ReadOnly));
     QVERIFY(pdf.read(5) == "%PDF-");
     QVERIFY(pdf.size() > 10000);
+    // The 12 x 10 window's picture is enlarged in whole pixels (20 times: 240 x 200) and shown
+    // 240 high, in proportion; the picture and the heatmap the same height, side by side.
+    QVERIFY(text.contains("width='288' height='240'>"));
+    static const QRegularExpression pair(
+        R"(<img src='[^']*' width='\d+' height='(\d+)'>&nbsp;&nbsp;&nbsp;<img src='[^']*' )"
+        R"(width='\d+' height='(\d+)'>)");
+    const QRegularExpressionMatch sideBySide = pair.match(text);
+    QVERIFY(sideBySide.hasMatch());
+    QCOMPARE(sideBySide.captured(1), sideBySide.captured(2));
+
+    // A worksheet: the questions without the answers.
+    const QString sheet = m_dir.filePath("worksheet");
+    QCOMPARE(cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out", sheet,
+                  "--no-answers", "--no-pdf"})
+                 .exitCode,
+             0);
+    QFile worksheet(sheet + "/handout.html");
+    QVERIFY(worksheet.open(QIODevice::ReadOnly));
+    const QString questions = QString::fromUtf8(worksheet.readAll());
+    QVERIFY(questions.contains("How many pixels does polygon 1 cover on row 4?"));
+    QVERIFY(!questions.contains(">Answers</h2>"));
+    QVERIFY(!questions.contains("<b>Answer: "));
 }
 
 void TestCli::checkTheLessons()
@@ -452,6 +475,33 @@ void TestCli::lessonSceneErrorIsNamedLikeTheLesson()
     QVERIFY2(here.err.startsWith("scene.txt:2: error: "), qPrintable(here.err));
     const Result above = cli({"check", "badscene"}, m_dir.path());
     QVERIFY2(above.err.startsWith("badscene/scene.txt:2: error: "), qPrintable(above.err));
+}
+
+void TestCli::aShorterHandoutLeavesNothingOfTheLongerOne()
+{
+    const QString out = m_dir.filePath("handout-twice");
+    QCOMPARE(
+        cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/09-whole-pipeline", "--out", out}).exitCode,
+        0);
+    QVERIFY(QFileInfo::exists(out + "/step-10/manifest.json"));
+    QVERIFY(QFileInfo::exists(out + "/handout.pdf"));
+    QFile mine(out + "/step-08/notes.txt"); // something of the user's own
+    QVERIFY(mine.open(QIODevice::WriteOnly));
+    mine.close();
+
+    // Lesson 7 has 5 steps: steps 6 to 10 of lesson 9 go, and its PDF, --no-pdf asked.
+    const Result r =
+        cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out", out, "--no-pdf"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("removed handout.pdf, step-06, step-07, step-09, step-10 of an "
+                            "earlier run; kept step-08, which holds other files"),
+             qPrintable(r.out));
+    QStringList expected = {"handout.html", "step-01", "step-02", "step-03",
+                            "step-04",      "step-05", "step-08"};
+    QCOMPARE(QDir(out).entryList(QDir::AllEntries | QDir::NoDotAndDotDot, QDir::Name), expected);
+    QCOMPARE(QDir(out + "/step-08").entryList(QDir::Files), QStringList{"notes.txt"});
+    QVERIFY(json(out + "/step-05/manifest.json")["scene"].toObject()["path"].toString().endsWith(
+        "pair.txt")); // lesson 7's, not lesson 9's
 }
 
 void TestCli::badLessonWritesNothing()

@@ -50,6 +50,7 @@ private slots:
     void heatmapColoursAndLegend();
     void emptyHeatmap();
     void labelsStayInSightAndApart();
+    void smallImagesEnlargeInWholePixels();
 };
 
 void TestWriters::npyHeaderIsWhatNumpyReads()
@@ -101,8 +102,9 @@ void TestWriters::verticesTable()
 {
     const QList<QByteArray> lines = verticesCsv(*threePolygons()).split('\n');
     QCOMPARE(lines[0], QByteArray("polygon,vertex,x,y,z"));
-    QCOMPARE(lines[2], QByteArray("0,1,0,4,1"));
-    QCOMPARE(lines[9], QByteArray("2,2,2,2,1"));
+    QCOMPARE(lines[1], QByteArray("0,1,0,0,1")); // v1 of polygon 0
+    QCOMPARE(lines[2], QByteArray("0,2,0,4,1"));
+    QCOMPARE(lines[9], QByteArray("2,3,2,2,1"));
     QCOMPARE(lines.size(), 11); // header, 9 vertices, and the empty string after the last \n
 }
 
@@ -188,6 +190,28 @@ void TestWriters::labelsStayInSightAndApart()
     const QRectF fourth = labels.draw(painter, QPointF(60, 90), "v2", true);
     QCOMPARE(fourth.center().x(), 60.0);
     QVERIFY(bounds.contains(fourth));
+}
+
+void TestWriters::smallImagesEnlargeInWholePixels()
+{
+    QImage small(12, 10, QImage::Format_RGB32);
+    small.fill(Qt::white);
+    small.setPixel(11, 0, qRgb(255, 0, 0));
+    // 220 / 12 rounded up: 19 times, each pixel a 19 x 19 square.
+    const QImage big = sharpEnlarged(small, 220);
+    QCOMPARE(big.size(), QSize(228, 190));
+    QCOMPARE(big.pixel(11 * 19, 0), qRgb(255, 0, 0));
+    QCOMPARE(big.pixel(227, 18), qRgb(255, 0, 0));
+    QCOMPARE(big.pixel(11 * 19 - 1, 0), qRgb(255, 255, 255)); // no blur across the edge
+    QCOMPARE(big.pixel(227, 19), qRgb(255, 255, 255));
+    QCOMPARE(sharpEnlarged(QImage(600, 400, QImage::Format_RGB32), 220).size(), QSize(600, 400));
+
+    // The heatmap of a small window is written at that size, its legend beside it.
+    FrameBuffer buffers;
+    buffers.reset(12, 10, false);
+    const QImage heatmap = depthHeatmapWithLegend(buffers, DepthRange{}, Colormap::Viridis);
+    QCOMPARE(heatmap.height(), 220); // the legend's height; the map 190 of it
+    QVERIFY(heatmap.width() > 228);
 }
 
 QTEST_MAIN(TestWriters)

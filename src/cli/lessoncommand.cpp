@@ -6,6 +6,7 @@
 
 #include <QCommandLineParser>
 #include <QDir>
+#include <QRegularExpression>
 
 #include <cstdio>
 
@@ -23,6 +24,7 @@ int lessonCommand(const QStringList& arguments)
     parser.addOption({"out", "The folder to write into (created if missing).", "DIR"});
     SettingsOptions::addColormap(parser);
     parser.addOption({"no-pdf", "Write the HTML handout only."});
+    parser.addOption({"no-answers", "Leave the answers out: a worksheet for the students."});
     if (const int done = parseCommandLine(parser, "lesson", arguments); done >= 0)
         return done;
     if (parser.positionalArguments().size() != 1)
@@ -45,7 +47,7 @@ int lessonCommand(const QStringList& arguments)
     }
 
     // Everything in memory first: a lesson that cannot be rendered writes nothing.
-    const QDir out(parser.value("out"));
+    QDir out(parser.value("out"));
     std::vector<std::pair<QString, std::vector<ExportFile>>> folders;
     std::vector<HandoutStep> handout;
     for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
@@ -57,9 +59,11 @@ int lessonCommand(const QStringList& arguments)
         handout.push_back(handoutStep(cursor, options.colormap,
                                       step.polygon ? *step.polygon : cursor.step().polygon));
     }
-    std::vector<ExportFile> top{{"handout.html", handoutHtml(run, handout, true).toUtf8()}};
+    const bool answers = !parser.isSet("no-answers");
+    std::vector<ExportFile> top{
+        {"handout.html", handoutHtml(run, handout, {false, answers}).toUtf8()}};
     if (!parser.isSet("no-pdf"))
-        top.push_back({"handout.pdf", handoutPdf(run, handout)});
+        top.push_back({"handout.pdf", handoutPdf(run, handout, answers)});
 
     QString error;
     for (const auto& [name, files] : folders)
@@ -67,10 +71,36 @@ int lessonCommand(const QStringList& arguments)
             return fail("lesson", error, IoFailure);
     if (!writeExportFiles(out.path(), top, error))
         return fail("lesson", error, IoFailure);
-    std::printf("handout of \"%s\" written to %s: %s, and %zu step folders\n",
-                run.lesson.title.c_str(), qPrintable(out.absolutePath()),
-                parser.isSet("no-pdf") ? "handout.html" : "handout.html, handout.pdf",
-                folders.size());
+    // What an earlier, longer lesson (or a run with a PDF) left there would not belong to this
+    // handout: its files go once the new ones are in place.
+    QStringList removed, kept;
+    if (parser.isSet("no-pdf") && out.exists("handout.pdf") && out.remove("handout.pdf"))
+        removed << "handout.pdf";
+    const std::vector<ExportFile>& ours = folders.front().second;
+    const QRegularExpression stepName("^step-(\\d+)$");
+    for (const QString& name : out.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        const QRegularExpressionMatch match = stepName.match(name);
+        if (!match.hasMatch() || match.captured(1).toULongLong() <= folders.size())
+            continue;
+        QDir stale(out.filePath(name));
+        for (const ExportFile& file : ours)
+            stale.remove(file.name);
+        if (out.rmdir(name))
+            removed << name;
+        else
+            kept << name;
+    }
+    std::printf(
+        "handout of \"%s\" written to %s: %s, and %zu step folders%s\n", run.lesson.title.c_str(),
+        qPrintable(out.absolutePath()),
+        parser.isSet("no-pdf") ? "handout.html" : "handout.html, handout.pdf", folders.size(),
+        qPrintable(
+            (removed.isEmpty()
+                 ? QString()
+                 : QStringLiteral("; removed %1 of an earlier run").arg(removed.join(", "))) +
+            (kept.isEmpty()
+                 ? QString()
+                 : QStringLiteral("; kept %1, which holds other files").arg(kept.join(", ")))));
     return Success;
 }
 

@@ -1,5 +1,7 @@
 #include "colourimage.h"
 
+#include <algorithm>
+
 namespace pipestep {
 
 std::vector<QRgb> ownerPalette(const Trace& trace)
@@ -27,6 +29,16 @@ QImage colourImage(const Trace& trace, const FrameBuffer& buffers, const std::ve
 QImage colourImage(const Trace& trace, const FrameBuffer& buffers)
 {
     return colourImage(trace, buffers, ownerPalette(trace));
+}
+
+QImage sharpEnlarged(const QImage& image, int atLeast)
+{
+    const int longer = std::max(image.width(), image.height());
+    if (longer <= 0 || longer >= atLeast)
+        return image;
+    const int factor = (atLeast + longer - 1) / longer;
+    return image.scaled(image.width() * factor, image.height() * factor, Qt::IgnoreAspectRatio,
+                        Qt::FastTransformation);
 }
 
 } // namespace pipestep

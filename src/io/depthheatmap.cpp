@@ -1,5 +1,6 @@
 #include "depthheatmap.h"
 
+#include "colourimage.h"
 #include "numbertext.h"
 
 #include <QFont>
@@ -150,7 +151,9 @@ void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Col
 
 QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colormap colormap)
 {
-    const QImage heatmap = depthHeatmap(buffers, range, colormap);
+    // A small window's map as large as its legend, in sharp squares: on a slide it is the map
+    // that is read.
+    const QImage heatmap = sharpEnlarged(depthHeatmap(buffers, range, colormap), 220);
     QFont font(QStringLiteral("DejaVu Sans"));
     font.setPixelSize(13);
     const int legendWidth = depthLegendWidth(QFontMetrics(font), false);

@@ -13,12 +13,13 @@ QByteArray number(float value)
 
 QByteArray verticesCsv(const Trace& trace)
 {
+    // Polygons from 0 as everywhere; vertices from 1, the lecture's v1, v2, v3.
     QByteArray csv = "polygon,vertex,x,y,z\n";
     for (int p = 0; p < trace.polygonCount(); ++p) {
         for (int k = 0; k < trace.polygonVertexCount(p); ++k) {
             const glm::vec3& v = trace.screenVertex(p, k);
-            csv += QByteArray::number(p) + ',' + QByteArray::number(k) + ',' + number(v.x) + ',' +
-                   number(v.y) + ',' + number(v.z) + '\n';
+            csv += QByteArray::number(p) + ',' + QByteArray::number(k + 1) + ',' + number(v.x) +
+                   ',' + number(v.y) + ',' + number(v.z) + '\n';
         }
     }
     return csv;

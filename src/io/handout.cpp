@@ -52,12 +52,17 @@ QString matrixTable(const QString& title, const glm::mat4& m)
     return html + "</table>";
 }
 
-QString imageTag(const QImage& image, const QString& name, bool inlined, int width)
+// An image at a height, its width in proportion: the picture and the heatmap side by side.
+QString imageTag(const QImage& image, const QString& name, bool inlined, int height)
 {
     const QString source = inlined ? QStringLiteral("data:image/png;base64,") +
                                          QString::fromLatin1(pngBytes(image).toBase64())
                                    : name;
-    return QStringLiteral("<img src='%1' width='%2'>").arg(source).arg(width);
+    const int width = image.height() > 0 ? image.width() * height / image.height() : height;
+    return QStringLiteral("<img src='%1' width='%2' height='%3'>")
+        .arg(source)
+        .arg(width)
+        .arg(height);
 }
 
 // The numbers of the stage the step is at.
@@ -182,13 +187,17 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight)
 {
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
-    return {colourImage(trace, buffers),
+    return {sharpEnlarged(colourImage(trace, buffers), 240),
             depthHeatmapWithLegend(buffers, depthRange(trace.finalBuffers), colormap),
             wireframeImage(trace, cursor.step(), highlight)};
 }
 
-QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps, bool inlineImages)
+QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
+                    const HandoutOptions& options)
 {
+    const bool inlineImages = !options.forPdf;
+    // The picture and the heatmap side by side: a browser's page is wider than A4's.
+    const int pictureHeight = options.forPdf ? 170 : 240;
     const Lesson& lesson = run.lesson;
     QString html =
         QStringLiteral(
@@ -226,15 +235,17 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
         // Before the z-buffer there is nothing in the image yet: the polygons are the picture.
         const bool drawing = at.stage == Stage::ZBuffer || at.stage == Stage::Image;
         if (i < steps.size() && drawing)
-            html +=
-                "<p>" +
-                imageTag(steps[i].image, "step" + number + "-image.png", inlineImages, 300) +
-                imageTag(steps[i].zbuffer, "step" + number + "-zbuffer.png", inlineImages, 380) +
-                "</p>";
+            html += "<p>" +
+                    imageTag(steps[i].image, "step" + number + "-image.png", inlineImages,
+                             pictureHeight) +
+                    "&nbsp;&nbsp;&nbsp;" + // a gap a PDF keeps too (it has no image margins)
+                    imageTag(steps[i].zbuffer, "step" + number + "-zbuffer.png", inlineImages,
+                             pictureHeight) +
+                    "</p>";
         else if (i < steps.size())
             html += "<p>" +
                     imageTag(steps[i].wireframe, "step" + number + "-wireframe.png", inlineImages,
-                             360) +
+                             options.forPdf ? 230 : 280) +
                     "</p>";
         // A question's step keeps its numbers for the answers, at the end.
         if (!step.prompt)
@@ -255,12 +266,12 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                                 escaped(value.worked), stageTables(cursor.trace(), cursor, at));
         }
     }
-    if (!answers.isEmpty())
+    if (!answers.isEmpty() && options.answers)
         html += "<h2 style='page-break-before: always'>Answers</h2>" + answers;
     return html + "</body></html>";
 }
 
-QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& steps)
+QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& steps, bool answers)
 {
     QTextDocument doc;
     for (size_t i = 0; i < steps.size(); ++i) {
@@ -272,7 +283,7 @@ QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& step
         doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-wireframe.png"),
                         steps[i].wireframe);
     }
-    doc.setHtml(handoutHtml(run, steps, false));
+    doc.setHtml(handoutHtml(run, steps, {true, answers}));
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);

@@ -21,14 +21,22 @@ struct HandoutStep {
 // The pictures of a step at a cursor.
 HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight);
 
+struct HandoutOptions {
+    // For the PDF: the images named stepNN-image.png, stepNN-zbuffer.png and
+    // stepNN-wireframe.png, as the document's resources, and sized for an A4 page. Otherwise
+    // one self-contained HTML file with the images inside it.
+    bool forPdf = false;
+    // The answers worked out at the end; without them, a worksheet.
+    bool answers = true;
+};
+
 // The handout of a lesson: its narration, the images, the matrices and tables of each step,
 // the prompts, and the answers worked out at the end, all from the lesson's runs.
-// `inlineImages`: one self-contained HTML file with the images inside it; otherwise they are
-// named stepNN-image.png, stepNN-zbuffer.png and stepNN-wireframe.png, as resources for the
-// PDF.
-QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps, bool inlineImages);
+QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
+                    const HandoutOptions& options = {});
 
 // The same, as a PDF (A4).
-QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& steps);
+QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& steps,
+                      bool answers = true);
 
 } // namespace pipestep
