@@ -114,6 +114,16 @@ void TestLessons::answersAreTyped()
     QVERIFY(!answerMatches({1, 2}, {1.006, 2}, 0.005));
     QVERIFY(!answerMatches({1, 2}, {1}, 1));
     QCOMPARE(answerText({1, 2.5}), std::string("(1, 2.5)"));
+    using Names = std::vector<std::string>;
+    auto named = [](const char* name) {
+        Quantity q;
+        q.name = name;
+        return q;
+    };
+    QCOMPARE(partNames(named("screen-vertex"), 3), (Names{"x", "y", "z"}));
+    QCOMPARE(partNames(named("colour"), 3), (Names{"r", "g", "b"}));
+    QCOMPARE(partNames(named("edge-row"), 4), (Names{"xL", "zL", "xR", "zR"}));
+    QCOMPARE(partNames(named("combined-entry"), 2), (Names{"part 1", "part 2"}));
 }
 
 void TestLessons::badLesson_data()

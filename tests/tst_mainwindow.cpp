@@ -675,8 +675,17 @@ void TestMainWindow::openingASceneLeavesTheLesson()
     LessonPanel* lesson = m_window->lessonPanel();
     auto* close = m_window->findChild<QAction*>("actionCloseLesson");
     QVERIFY(close->isEnabled());
-    lesson->showStep(1); // a prompt: where does v1 go?
-    QVERIFY(lesson->findChild<QLineEdit*>("answerEdit")->isVisible());
+    lesson->showStep(1); // a prompt: where does v1 = (10, 5, 5) go under T(20, 10, 0)?
+    auto* answer = lesson->findChild<QLineEdit*>("answerEdit");
+    QVERIFY(answer->isVisible());
+    QTest::keyClicks(answer, "30, 16, 6");
+    QTest::keyClick(answer, Qt::Key_Return);
+    QCOMPARE(lesson->feedback(), QString("Not quite: y and z are not within 0.001. Try again, or "
+                                         "show the answer."));
+    answer->clear();
+    QTest::keyClicks(answer, "30 15 5");
+    QTest::keyClick(answer, Qt::Key_Return);
+    QCOMPARE(lesson->feedback(), QString("Right: (30, 15, 5)."));
     QVERIFY(!c.settings().fit); // the lesson's own settings: no fit, a 100 x 80 window
     QCOMPARE(c.trace().width(), 100);
 

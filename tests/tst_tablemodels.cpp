@@ -9,6 +9,7 @@
 #include "polygontablemodel.h"
 
 #include <QAbstractItemModelTester>
+#include <QIcon>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -65,8 +66,12 @@ void TestTableModels::polygonLedger()
     QCOMPARE(model.index(0, model.drawnColumn()).data().toInt(), 6);
     QCOMPARE(model.index(0, model.keptColumn()).data().toInt(), 0);
     QCOMPARE(model.index(2, model.keptColumn()).data().toInt(), 6);
-    QCOMPARE(model.index(0, model.swatchColumn()).data(Qt::DecorationRole).value<QColor>(),
-             QColor(255, 192, 0));
+    // The swatch is the colour itself, selected or not (no tint of the selection over it).
+    const QIcon swatch =
+        model.index(0, model.swatchColumn()).data(Qt::DecorationRole).value<QIcon>();
+    for (QIcon::Mode mode : {QIcon::Normal, QIcon::Selected})
+        QCOMPARE(QColor(swatch.pixmap(QSize(14, 14), mode).toImage().pixel(7, 7)),
+                 QColor(255, 192, 0));
     QCOMPARE(model.index(0, PolygonTableModel::Nz).data(Qt::UserRole).toDouble(), -1.0);
     model.setTrace(nullptr);
     QCOMPARE(model.rowCount(), 0);
@@ -105,6 +110,22 @@ void TestTableModels::pixelHistory()
     QCOMPARE(model.index(0, PixelHistoryModel::Result).data().toString(),
              QString("written, later covered"));
     QVERIFY(model.index(1, 0).data(Qt::FontRole).value<QFont>().bold());
+
+    // Behind what is there, a polygon is not written: the test z < depth said no.
+    auto behind = std::make_shared<Scene>();
+    behind->addPolygon({{0, 0, 1}, {0, 4, 1}, {4, 4, 1}}, {255, 0, 0});
+    behind->addPolygon({{0, 0, 5}, {0, 4, 5}, {4, 4, 5}}, {0, 255, 0});
+    behind->lights.push_back(Light{});
+    Settings settings;
+    settings.width = settings.height = 6;
+    settings.fit = false;
+    Cursor second(run(behind, settings));
+    second.seek(second.stepCount() - 1);
+    model.setHistory(second.pixelHistory(0, 3));
+    QCOMPARE(model.rowCount(), 2);
+    QCOMPARE(model.index(1, PixelHistoryModel::Result).data().toString(),
+             QString("not written: 5 is not < 1"));
+    QVERIFY(model.index(0, 0).data(Qt::FontRole).value<QFont>().bold()); // the winner
 }
 
 void TestTableModels::operations()

@@ -847,13 +847,13 @@ def lesson9():
          "text": ["## Stage 5: the image",
                   "Every visible polygon drawn, each a single flat colour."]},
         {"at": {"stage": "image"}, "settings": {"shading": "gouraud"}, "view": "image",
-         "panel": "shading",
+         "panel": "shading", "polygon": k,
          "text": ["## Gouraud shading",
                   "Each vertex gets a normal of its own, the normalised average of the face "
                   "normals that meet there; the Lambert colour is worked out at the vertices "
                   "and interpolated along the edges and spans, like z."]},
         {"at": {"stage": "image"}, "settings": {"shading": "phong"}, "view": "image",
-         "panel": "shading",
+         "panel": "shading", "polygon": k,
          "text": ["## Phong shading",
                   "The vertex normals themselves are interpolated, and the formula is applied "
                   "at every pixel: smoother still where the light changes quickly."]},

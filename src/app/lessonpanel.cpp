@@ -257,16 +257,18 @@ void LessonPanel::check()
     }
     // Which parts are off, so a slip in one does not hide the others being right.
     QStringList off;
+    const std::vector<std::string> names = partNames(prompt.quantity, given.size());
     for (size_t i = 0; i < given.size(); ++i)
         if (!(std::abs(given[i] - value.values[i]) <= prompt.tolerance))
-            off << QString::number(i + 1);
+            off << QString::fromStdString(names[i]);
+    const QString which =
+        off.size() == 1 ? off[0] : off.mid(0, off.size() - 1).join(", ") + tr(" and ") + off.last();
     m_ui->feedback->setText(
-        given.size() == 1
-            ? tr("Not quite: it must be within %1. Try again, or show the answer.")
-                  .arg(prompt.tolerance)
-            : tr("Not quite: part %1 is not within %2. Try again, or show the answer.")
-                  .arg(off.join(", "))
-                  .arg(prompt.tolerance));
+        given.size() == 1 ? tr("Not quite: it must be within %1. Try again, or show the answer.")
+                                .arg(prompt.tolerance)
+                          : tr("Not quite: %1 %2 not within %3. Try again, or show the answer.")
+                                .arg(which, off.size() == 1 ? tr("is") : tr("are"))
+                                .arg(prompt.tolerance));
 }
 
 void LessonPanel::reveal()

@@ -2,6 +2,7 @@
 
 #include "colourimage.h"
 #include "numbertext.h"
+#include "swatch.h"
 
 #include <QColor>
 #include <QFont>
@@ -55,7 +56,7 @@ QVariant PixelHistoryModel::data(const QModelIndex& index, int role) const
         return bold;
     }
     if (role == Qt::DecorationRole && index.column() == Colour)
-        return QColor(toByte(a.colour.r), toByte(a.colour.g), toByte(a.colour.b));
+        return swatch(QColor(toByte(a.colour.r), toByte(a.colour.g), toByte(a.colour.b)));
     if (role == Qt::UserRole) {
         switch (index.column()) {
         case Order:
@@ -85,7 +86,7 @@ QVariant PixelHistoryModel::data(const QModelIndex& index, int role) const
         return QString::fromStdString(numberText(a.depthBefore));
     case Result:
         if (!a.passed)
-            return tr("kept: %1 is not < %2")
+            return tr("not written: %1 is not < %2")
                 .arg(QString::fromStdString(numberText(a.depth)),
                      QString::fromStdString(numberText(a.depthBefore)));
         return winner ? tr("written, and shown") : tr("written, later covered");

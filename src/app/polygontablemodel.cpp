@@ -2,6 +2,7 @@
 
 #include "colourimage.h"
 #include "numbertext.h"
+#include "swatch.h"
 
 #include <QColor>
 
@@ -95,7 +96,8 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     const bool degenerate = record.status == PolygonStatus::Degenerate;
     const bool exact = role == Qt::UserRole;
     if (role == Qt::DecorationRole && column == swatchColumn() && visible)
-        return QColor(toByte(record.colour.r), toByte(record.colour.g), toByte(record.colour.b));
+        return swatch(
+            QColor(toByte(record.colour.r), toByte(record.colour.g), toByte(record.colour.b)));
     if (role == Qt::TextAlignmentRole && column != Status && column != Reason && column != Normal)
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && column == Reason)

@@ -282,4 +282,18 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
     return failed("'" + name + "' is not a quantity");
 }
 
+std::vector<std::string> partNames(const Quantity& quantity, size_t count)
+{
+    std::vector<std::string> names;
+    if (quantity.name == "colour" && count == 3)
+        names = {"r", "g", "b"};
+    else if (quantity.name == "edge-row" && count == 4)
+        names = {"xL", "zL", "xR", "zR"};
+    else if (count == 3)
+        names = {"x", "y", "z"};
+    for (size_t i = names.size(); i < count; ++i)
+        names.push_back("part " + std::to_string(i + 1));
+    return names;
+}
+
 } // namespace pipestep

@@ -21,4 +21,8 @@ struct QuantityValue {
 
 QuantityValue evaluate(const Quantity& quantity, Cursor& cursor);
 
+// What each of a quantity's `count` numbers is called, for a student's feedback: x, y, z of a
+// vector, r, g, b of a colour, xL, zL, xR, zR of an edge row; "part k" otherwise.
+std::vector<std::string> partNames(const Quantity& quantity, size_t count);
+
 } // namespace pipestep
