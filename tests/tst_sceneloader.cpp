@@ -185,6 +185,12 @@ void TestSceneLoader::badInput_data()
     QTest::newRow("a number with letters after it")
         << "letters.txt" << QByteArray("0.4 -0.5 0.7x\n") + triangle << 1
         << "'0.7x' is not a number";
+    QTest::newRow("commas in a format A line")
+        << "commas.txt" << light + "0,0,0 0 10 0 10 10 0 255 0 0\r\n"
+        << 2 << "'0,0,0' is not a number: this file's numbers are separated by spaces, not commas";
+    QTest::newRow("commas in format A's light")
+        << "commalight.txt" << QByteArray("0.4, -0.5, 0.7681\n") + triangle << 1
+        << "'0.4,' is not a number: this file's numbers are separated by spaces, not commas";
     QTest::newRow("11 numbers on a polygon line")
         << "eleven.txt" << light + "0 0 0 0 10 0 10 10 0 255 0\r\n"
         << 2

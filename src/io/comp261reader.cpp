@@ -42,8 +42,10 @@ public:
     }
 
     bool light(const TextLine& line, const std::vector<std::string_view>& fields, Scene& scene,
-               const char* layout)
+               const char* layout, bool spaces)
     {
+        if (spaces && !noCommas(line, fields))
+            return false;
         if (fields.size() != 3)
             return fail(line.number,
                         QStringLiteral("expected the light direction as 3 numbers (%1), found %2")
@@ -61,10 +63,25 @@ public:
         return true;
     }
 
+    // Format A's numbers are apart by spaces: a comma in one is a slip worth naming, before
+    // it shows only as a wrong count.
+    bool noCommas(const TextLine& line, const std::vector<std::string_view>& fields)
+    {
+        for (std::string_view field : fields)
+            if (field.find(',') != std::string_view::npos)
+                return fail(line.number,
+                            QStringLiteral("%1 is not a number: this file's numbers are "
+                                           "separated by spaces, not commas")
+                                .arg(quoted(field)));
+        return true;
+    }
+
     // `colourFirst`: format B writes r,g,b before the vertices, format A after them.
     bool polygon(const TextLine& line, const std::vector<std::string_view>& fields, Scene& scene,
                  bool colourFirst)
     {
+        if (!colourFirst && !noCommas(line, fields))
+            return false;
         const size_t n = fields.size();
         const QString layout = colourFirst ? QStringLiteral("r,g,b,x1,y1,z1,x2,...")
                                            : QStringLiteral("x1 y1 z1 x2 ... r g b");
@@ -180,12 +197,12 @@ bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, Loa
         for (size_t i = 1; i + 1 < lines.size(); ++i)
             if (!parser.polygon(lines[i], splitCommas(lines[i].text), read, true))
                 return false;
-        if (!parser.light(last, lightFields, read, "x,y,z"))
+        if (!parser.light(last, lightFields, read, "x,y,z", false))
             return false;
     } else {
         // Format A: the light first, then a polygon a line.
         read.format = "comp261-a";
-        if (!parser.light(first, splitWhitespace(first.text), read, "x y z"))
+        if (!parser.light(first, splitWhitespace(first.text), read, "x y z", true))
             return false;
         if (lines.size() == 1)
             return parser.fail(first.number + 1,
