@@ -30,7 +30,6 @@
 #include <QProgressBar>
 #include <QPushButton>
 #include <QScreen>
-#include <QScrollArea>
 #include <QSettings>
 #include <QSlider>
 #include <QStyleFactory>
@@ -56,14 +55,6 @@ MainWindow::MainWindow(QWidget* parent)
     m_pixel = new PixelPanel(&m_controller, this);
     m_scene = new ScenePanel(&m_controller, this);
     m_lesson = new LessonPanel(&m_controller, this);
-    // The panels made of forms scroll rather than hold the window open on a small screen.
-    for (QDockWidget* panel : std::initializer_list<QDockWidget*>{m_scene}) {
-        auto* area = new QScrollArea(panel);
-        area->setWidgetResizable(true);
-        area->setFrameShape(QFrame::NoFrame);
-        area->setWidget(panel->widget());
-        panel->setWidget(area);
-    }
     arrangePanels();
     for (QDockWidget* panel : panels())
         m_ui->menuPanels->addAction(panel->toggleViewAction());
@@ -672,8 +663,12 @@ void MainWindow::loadSettings()
 {
     QSettings settings;
     restoreGeometry(settings.value("geometry").toByteArray());
-    restoreState(settings.value("windowState").toByteArray());
+    const bool arranged = restoreState(settings.value("windowState").toByteArray());
     fitOnScreen(); // a smaller screen than last time, or the first start on a projector
+    if (!arranged) // once shown: the ledger keeps a third of a smaller window too
+        QTimer::singleShot(0, this, [this] {
+            resizeDocks({m_viewport, m_polygons}, {height() * 2 / 3, height() / 3}, Qt::Vertical);
+        });
     if (const auto colormap = colormapFromName(settings.value("colormap").toString()))
         m_viewport->setColormap(*colormap);
     m_viewport->setViewChoice(settings.value("viewChoice", 3).toInt());

@@ -4,7 +4,10 @@
 #include "stepcontroller.h"
 #include "ui_scenepanel.h"
 
+#include <QEvent>
 #include <QHeaderView>
+#include <QScrollArea>
+#include <QScrollBar>
 
 namespace pipestep {
 
@@ -14,9 +17,19 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
     setObjectName("scenePanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
-    setWidget(contents);
+    // A form taller than a projector's column leaves it: it scrolls up and down, and is as
+    // wide as it needs (eventFilter keeps that as the fonts change).
+    m_area = new QScrollArea(this);
+    m_area->setWidgetResizable(true);
+    m_area->setFrameShape(QFrame::NoFrame);
+    m_area->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+    m_area->setWidget(contents);
+    setWidget(m_area);
+    contents->installEventFilter(this);
     m_ui->lightTable->setModel(&m_lights);
-    m_ui->lightTable->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
+    // Every number whole (a narrow panel scrolls rather than cutting "-0.1302" to "-0.13...").
+    m_ui->lightTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    m_ui->lightTable->horizontalHeader()->setStretchLastSection(true);
 
     for (QDoubleSpinBox* spin :
          {m_ui->pitchSpin, m_ui->yawSpin, m_ui->ambientRed, m_ui->ambientGreen, m_ui->ambientBlue})
@@ -40,6 +53,14 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
     });
     connect(controller, &StepController::traceChanged, this, &ScenePanel::traceChanged);
     traceChanged();
+}
+
+bool ScenePanel::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == m_area->widget() && event->type() == QEvent::LayoutRequest)
+        m_area->setMinimumWidth(m_area->widget()->minimumSizeHint().width() +
+                                m_area->verticalScrollBar()->sizeHint().width());
+    return QDockWidget::eventFilter(watched, event);
 }
 
 ScenePanel::~ScenePanel()

@@ -4,6 +4,8 @@
 
 #include <QDockWidget>
 
+class QScrollArea;
+
 namespace Ui {
 class ScenePanel;
 }
@@ -22,6 +24,9 @@ public:
 
     LightTableModel& lights() { return m_lights; }
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 private:
     void traceChanged();
     void apply(); // the controls -> the controller's settings
@@ -30,6 +35,7 @@ private:
     StepController* m_controller;
     LightTableModel m_lights;
     bool m_showing = false; // the controls are being set from the trace
+    QScrollArea* m_area;
 };
 
 } // namespace pipestep
