@@ -16,6 +16,8 @@
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
@@ -35,6 +37,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTimer>
 
 using namespace pipestep;
 
@@ -553,6 +556,22 @@ void TestMainWindow::onAProjector()
     QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/01-homogeneous-coordinates"));
     QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
     QVERIFY(onScreen());
+    // The keys' list (F1), in presentation fonts, fits the screen, its OK button too.
+    bool listed = false;
+    QTimer::singleShot(200, this, [&] {
+        auto* dialog = m_window->findChild<QDialog*>("shortcutsDialog");
+        if (dialog) {
+            auto* ok = dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok);
+            listed =
+                screen.contains(dialog->frameGeometry()) && dialog->rect().contains(ok->geometry());
+            dialog->accept();
+        }
+    });
+    m_window->showShortcuts();
+    QVERIFY(listed);
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window));
+
     LessonPanel* lesson = m_window->lessonPanel();
     auto* answer = lesson->findChild<QLineEdit*>("answerEdit");
     auto* check = lesson->findChild<QPushButton*>("checkButton");

@@ -20,6 +20,8 @@
 #include <QClipboard>
 #include <QCloseEvent>
 #include <QComboBox>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QFileDialog>
@@ -34,6 +36,7 @@
 #include <QSlider>
 #include <QStyleFactory>
 #include <QTimer>
+#include <QVBoxLayout>
 
 namespace pipestep {
 
@@ -583,27 +586,51 @@ void MainWindow::setPresentation(bool on)
 
 void MainWindow::showShortcuts()
 {
-    QMessageBox::information(
-        this, tr("Keyboard shortcuts"),
-        tr("<table cellpadding='3'>"
-           "<tr><td><b>F10</b></td><td>step (by the chosen granularity)</td></tr>"
-           "<tr><td><b>Shift+F10</b></td><td>step back</td></tr>"
-           "<tr><td><b>F5</b></td><td>run to the end</td></tr>"
-           "<tr><td><b>Home</b></td><td>reset to the input</td></tr>"
-           "<tr><td><b>Ctrl+Right / Ctrl+Left</b></td><td>next / previous stage</td></tr>"
-           "<tr><td><b>Ctrl+1 / 2 / 3</b></td><td>step by stage / polygon / scanline</td></tr>"
-           "<tr><td><b>Page Down / Page Up</b></td><td>next / previous lesson step "
-           "(a presentation clicker sends these)</td></tr>"
-           "<tr><td><b>Ctrl+O</b></td><td>open a scene</td></tr>"
-           "<tr><td><b>Ctrl+E</b></td><td>export a snapshot of this step</td></tr>"
-           "<tr><td><b>Ctrl+Shift+C</b></td><td>copy the viewport</td></tr>"
-           "<tr><td><b>Ctrl+Shift+P</b></td><td>presentation mode</td></tr>"
-           "<tr><td><b>Alt+1 / 2 / 3 / 4</b></td><td>show the image / depth heatmap / scene "
-           "wireframe / all three</td></tr>"
-           "<tr><td><b>+ / - / 0</b></td><td>zoom in / out / fit (in a view)</td></tr>"
-           "<tr><td><b>arrows</b></td><td>pan a view; in the scene view, turn the view "
-           "(Shift pans)</td></tr>"
-           "</table>"));
+    const std::pair<const char*, const char*> keys[] = {
+        {"F10", QT_TR_NOOP("step (by the chosen granularity)")},
+        {"Shift+F10", QT_TR_NOOP("step back")},
+        {"F5", QT_TR_NOOP("run to the end")},
+        {"Home", QT_TR_NOOP("reset to the input")},
+        {"Ctrl+Right / Left", QT_TR_NOOP("next / previous stage")},
+        {"Ctrl+1 / 2 / 3", QT_TR_NOOP("step by stage / polygon / scanline")},
+        {"Page Down / Up", QT_TR_NOOP("next / previous lesson step (a presentation clicker "
+                                      "sends these)")},
+        {"Ctrl+Shift+P", QT_TR_NOOP("presentation mode")},
+        {"Ctrl+O", QT_TR_NOOP("open a scene")},
+        {"Ctrl+E", QT_TR_NOOP("export a snapshot of this step")},
+        {"Ctrl+Shift+C", QT_TR_NOOP("copy the viewport")},
+        {"Alt+1 / 2 / 3 / 4", QT_TR_NOOP("show the image / depth heatmap / scene wireframe / "
+                                         "all three")},
+        {"+ / - / 0", QT_TR_NOOP("zoom in / out / fit (in a view)")},
+        {"arrows", QT_TR_NOOP("pan a view; in the scene view, turn the view (Shift pans)")},
+    };
+    // Two columns of keys, stepping on the left: short enough for a 720-line projector.
+    const int rows = (std::size(keys) + 1) / 2;
+    QString table = "<table cellpadding='3'>";
+    for (int row = 0; row < rows; ++row) {
+        table += "<tr>";
+        for (int column = 0; column < 2; ++column) {
+            const size_t k = row + column * rows;
+            if (k < std::size(keys))
+                table += QStringLiteral("<td><b>%1</b></td><td>%2</td><td width='16'></td>")
+                             .arg(keys[k].first, tr(keys[k].second));
+        }
+        table += "</tr>";
+    }
+    // A dialog of its own: a message box would wrap the table into a narrow, tall column.
+    QDialog dialog(this);
+    dialog.setObjectName("shortcutsDialog");
+    dialog.setWindowTitle(tr("Keyboard shortcuts"));
+    auto* layout = new QVBoxLayout(&dialog);
+    auto* list = new QLabel(table + "</table>", &dialog);
+    list->setWordWrap(true);
+    layout->addWidget(list);
+    if (const QScreen* s = screen())
+        dialog.setMaximumSize(s->availableGeometry().size() * 95 / 100);
+    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok, &dialog);
+    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+    layout->addWidget(buttons);
+    dialog.exec();
 }
 
 void MainWindow::updateStepInfo()
