@@ -33,6 +33,7 @@
 #include <QSignalSpy>
 #include <QSlider>
 #include <QStandardPaths>
+#include <QStatusBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
@@ -87,6 +88,7 @@ private slots:
     void lessonPanelStepsTheDebugger();
     void lessonBringsItsPanelForward();
     void openingASceneLeavesTheLesson();
+    void lessonHandoutFromTheMenu();
     void firstStartOpensLessonOne();
 
 private:
@@ -726,6 +728,38 @@ void TestMainWindow::openingASceneLeavesTheLesson()
     QVERIFY(!lesson->hasLesson());
     QCOMPARE(c.tracePointer(), shown);
     QCOMPARE(lesson->narration(), QString());
+}
+
+void TestMainWindow::lessonHandoutFromTheMenu()
+{
+    auto* handout = m_window->findChild<QAction*>("actionWriteHandout");
+    auto* worksheet = m_window->findChild<QAction*>("actionWriteWorksheet");
+    QVERIFY(!handout->isEnabled() && !worksheet->isEnabled()); // no lesson open yet
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists"));
+    QVERIFY(handout->isEnabled() && worksheet->isEnabled());
+
+    QTemporaryDir folder;
+    QTimer answer; // the folder dialog, answered as a user would
+    answer.setInterval(100);
+    connect(&answer, &QTimer::timeout, this, [&] {
+        for (QWidget* w : QApplication::topLevelWidgets())
+            if (auto* dialog = qobject_cast<QFileDialog*>(w); dialog && dialog->isVisible()) {
+                answer.stop();
+                dialog->setDirectory(folder.path());
+                QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
+            }
+    });
+    answer.start();
+    worksheet->trigger();
+    QTRY_VERIFY(QFileInfo::exists(folder.filePath("handout.pdf")));
+    for (int step = 1; step <= 5; ++step)
+        QVERIFY(QFileInfo::exists(folder.filePath(QString("step-0%1/manifest.json").arg(step))));
+    QFile html(folder.filePath("handout.html"));
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(html.readAll());
+    QVERIFY(text.contains("How many pixels does polygon 1 cover on row 4?"));
+    QVERIFY(!text.contains(">Answers</h2>")); // a worksheet
+    QVERIFY(m_window->statusBar()->currentMessage().contains("5 step folders"));
 }
 
 void TestMainWindow::firstStartOpensLessonOne()

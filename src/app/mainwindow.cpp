@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include "edgelistpanel.h"
+#include "lessonhandout.h"
 #include "lessonpanel.h"
 #include "lessonreader.h"
 #include "matrixpanel.h"
@@ -284,11 +285,21 @@ void MainWindow::buildLessonsMenu()
         menu->addAction(tr("(no lessons found in %1)").arg(lessonsFolder()))->setEnabled(false);
     menu->addSeparator();
     menu->addAction(tr("&Open a lesson folder..."), this, &MainWindow::openLessonDialog);
+    QAction* handout = menu->addAction(tr("Write the &handout (answers at the end)..."), this,
+                                       [this] { writeHandoutDialog(true); });
+    QAction* worksheet = menu->addAction(tr("Write a &worksheet (no answers)..."), this,
+                                         [this] { writeHandoutDialog(false); });
+    handout->setObjectName("actionWriteHandout");
+    worksheet->setObjectName("actionWriteWorksheet");
     QAction* close = menu->addAction(tr("&Close the lesson"), this, &MainWindow::closeLesson);
     close->setObjectName("actionCloseLesson");
-    close->setEnabled(m_lesson->hasLesson());
-    connect(m_lesson, &LessonPanel::lessonOpened, close, [close] { close->setEnabled(true); });
-    connect(m_lesson, &LessonPanel::lessonClosed, close, [close] { close->setEnabled(false); });
+    for (QAction* needsLesson : {handout, worksheet, close}) {
+        needsLesson->setEnabled(m_lesson->hasLesson());
+        connect(m_lesson, &LessonPanel::lessonOpened, needsLesson,
+                [needsLesson] { needsLesson->setEnabled(true); });
+        connect(m_lesson, &LessonPanel::lessonClosed, needsLesson,
+                [needsLesson] { needsLesson->setEnabled(false); });
+    }
 }
 
 void MainWindow::showPanel(const QString& name)
@@ -470,6 +481,43 @@ bool MainWindow::exportSnapshotTo(const QString& folder)
     }
     m_lastExportFolder = folder;
     statusBar()->showMessage(tr("Snapshot written to %1").arg(folder), 6000);
+    return true;
+}
+
+void MainWindow::writeHandoutDialog(bool answers)
+{
+    if (!m_lesson->hasLesson())
+        return;
+    const QString folder = QFileDialog::getExistingDirectory(
+        this,
+        answers ? tr("Write the handout into a folder") : tr("Write the worksheet into a folder"),
+        m_lastExportFolder.isEmpty() ? QDir::homePath() : m_lastExportFolder);
+    if (!folder.isEmpty())
+        writeHandoutTo(folder, answers);
+}
+
+bool MainWindow::writeHandoutTo(const QString& folder, bool answers)
+{
+    if (!m_lesson->hasLesson())
+        return false;
+    LessonHandoutOptions options;
+    options.colormap = m_viewport->colormap();
+    options.answers = answers;
+    LessonHandoutReport report;
+    QString error;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const bool written = writeLessonHandout(m_lesson->run(), folder, options, report, error);
+    QApplication::restoreOverrideCursor();
+    if (!written) {
+        showError(tr("Writing the handout failed"), error);
+        return false;
+    }
+    m_lastExportFolder = folder;
+    statusBar()->showMessage(tr("%1 and %2 step folders written to %3")
+                                 .arg(report.written.join(", "))
+                                 .arg(report.stepFolders)
+                                 .arg(folder),
+                             8000);
     return true;
 }
 

@@ -63,6 +63,10 @@ public slots:
     bool openLesson(const QString& path);
     void openLessonDialog();
     void closeLesson();
+    // The open lesson's handout (or, without answers, a worksheet) as pipestep-cli lesson
+    // writes it.
+    void writeHandoutDialog(bool answers);
+    bool writeHandoutTo(const QString& folder, bool answers);
     void nextLesson();
     void previousLesson();
     // The first time the window opens, with nothing asked for, lesson 1 is opened.

@@ -1,12 +1,9 @@
 #include "commands.h"
-#include "handout.h"
-#include "lessonrun.h"
+#include "lessonhandout.h"
 #include "settingsoptions.h"
-#include "snapshot.h"
 
 #include <QCommandLineParser>
 #include <QDir>
-#include <QRegularExpression>
 
 #include <cstdio>
 
@@ -31,12 +28,14 @@ int lessonCommand(const QStringList& arguments)
         return fail("lesson", "give exactly one LESSON (see pipestep-cli lesson --help)");
     if (!parser.isSet("out"))
         return fail("lesson", "--out DIR is required: the folder the handout goes to");
-    SnapshotOptions options;
+    LessonHandoutOptions options;
     {
         QString error;
         if (!SettingsOptions::readColormap(parser, options.colormap, error))
             return fail("lesson", error);
     }
+    options.pdf = !parser.isSet("no-pdf");
+    options.answers = !parser.isSet("no-answers");
 
     LessonRun run;
     std::vector<LoadError> errors;
@@ -45,62 +44,19 @@ int lessonCommand(const QStringList& arguments)
             std::fprintf(stderr, "%s\n", qPrintable(e.message()));
         return BadInput;
     }
-
-    // Everything in memory first: a lesson that cannot be rendered writes nothing.
-    QDir out(parser.value("out"));
-    std::vector<std::pair<QString, std::vector<ExportFile>>> folders;
-    std::vector<HandoutStep> handout;
-    for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
-        Cursor cursor(run.traces[i]);
-        cursor.seek(run.stepIndex[i]);
-        folders.emplace_back(QStringLiteral("step-%1").arg(i + 1, 2, 10, QChar('0')),
-                             snapshotFiles(cursor, options));
-        const LessonStep& step = run.lesson.steps[i];
-        handout.push_back(handoutStep(cursor, options.colormap,
-                                      step.polygon ? *step.polygon : cursor.step().polygon));
-    }
-    const bool answers = !parser.isSet("no-answers");
-    std::vector<ExportFile> top{
-        {"handout.html", handoutHtml(run, handout, {false, answers}).toUtf8()}};
-    if (!parser.isSet("no-pdf"))
-        top.push_back({"handout.pdf", handoutPdf(run, handout, answers)});
-
+    LessonHandoutReport report;
     QString error;
-    for (const auto& [name, files] : folders)
-        if (!writeExportFiles(out.filePath(name), files, error))
-            return fail("lesson", error, IoFailure);
-    if (!writeExportFiles(out.path(), top, error))
+    if (!writeLessonHandout(run, parser.value("out"), options, report, error))
         return fail("lesson", error, IoFailure);
-    // What an earlier, longer lesson (or a run with a PDF) left there would not belong to this
-    // handout: its files go once the new ones are in place.
-    QStringList removed, kept;
-    if (parser.isSet("no-pdf") && out.exists("handout.pdf") && out.remove("handout.pdf"))
-        removed << "handout.pdf";
-    const std::vector<ExportFile>& ours = folders.front().second;
-    const QRegularExpression stepName("^step-(\\d+)$");
-    for (const QString& name : out.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
-        const QRegularExpressionMatch match = stepName.match(name);
-        if (!match.hasMatch() || match.captured(1).toULongLong() <= folders.size())
-            continue;
-        QDir stale(out.filePath(name));
-        for (const ExportFile& file : ours)
-            stale.remove(file.name);
-        if (out.rmdir(name))
-            removed << name;
-        else
-            kept << name;
-    }
-    std::printf(
-        "handout of \"%s\" written to %s: %s, and %zu step folders%s\n", run.lesson.title.c_str(),
-        qPrintable(out.absolutePath()),
-        parser.isSet("no-pdf") ? "handout.html" : "handout.html, handout.pdf", folders.size(),
-        qPrintable(
-            (removed.isEmpty()
-                 ? QString()
-                 : QStringLiteral("; removed %1 of an earlier run").arg(removed.join(", "))) +
-            (kept.isEmpty()
-                 ? QString()
-                 : QStringLiteral("; kept %1, which holds other files").arg(kept.join(", ")))));
+    QString also;
+    if (!report.removed.isEmpty())
+        also += QStringLiteral("; removed %1 of an earlier run").arg(report.removed.join(", "));
+    if (!report.keptStale.isEmpty())
+        also +=
+            QStringLiteral("; kept %1, which holds other files").arg(report.keptStale.join(", "));
+    std::printf("handout of \"%s\" written to %s: %s, and %d step folders%s\n",
+                run.lesson.title.c_str(), qPrintable(QDir(parser.value("out")).absolutePath()),
+                qPrintable(report.written.join(", ")), report.stepFolders, qPrintable(also));
     return Success;
 }
 

@@ -13,6 +13,7 @@ add_library(pipestep_io STATIC
     comp261reader.cpp comp261reader.h
     handout.cpp handout.h
     labellayout.cpp labellayout.h
+    lessonhandout.cpp lessonhandout.h
     lessonreader.cpp lessonreader.h
     lessonrun.cpp lessonrun.h
     loaderror.cpp loaderror.h
