@@ -679,6 +679,33 @@ void TestMainWindow::lessonBringsItsPanelForward()
     QVERIFY(m_window->matrixPanel()->visibleRegion().isEmpty());
     QVERIFY(!lesson->visibleRegion().isEmpty());
 
+    // What would give the answer away (the colour, worked out) is covered until it is given.
+    auto covered = [](QDockWidget* panel) {
+        auto* sheet = panel->widget()->findChild<QWidget*>("answerCover");
+        return sheet && sheet->isVisible() && sheet->size() == panel->widget()->size();
+    };
+    QVERIFY(covered(m_window->shadingPanel()));
+    QVERIFY(covered(m_window->polygonsPanel()));
+    QVERIFY(!covered(m_window->viewportPanel()));
+    QTest::mouseClick(lesson->findChild<QPushButton*>("revealButton"), Qt::LeftButton);
+    QVERIFY(!covered(m_window->shadingPanel()));
+    QVERIFY(!covered(m_window->polygonsPanel()));
+    // Back to step 1 (cos for polygon 0 = n^ . d^ = (0, 0, -1) . (0.6, 0, -0.8) = 0.8), the
+    // question open again; the right answer takes the cover away.
+    QTest::keyClick(m_window, Qt::Key_PageUp);
+    QVERIFY(covered(m_window->shadingPanel()));
+    auto* answer = lesson->findChild<QLineEdit*>("answerEdit");
+    QTest::keyClicks(answer, "0.5");
+    QTest::keyClick(answer, Qt::Key_Return);
+    QVERIFY(covered(m_window->shadingPanel())); // a wrong answer changes nothing
+    answer->clear();
+    QTest::keyClicks(answer, "0.8");
+    QTest::keyClick(answer, Qt::Key_Return);
+    QVERIFY(!covered(m_window->shadingPanel()));
+    QTest::keyClick(m_window, Qt::Key_PageDown);
+    lesson->showStep(lesson->stepCount() - 1); // the image: no question, nothing covered
+    QVERIFY(!covered(m_window->shadingPanel()) && !covered(m_window->polygonsPanel()));
+
     // Lesson 3 starts on the Scene panel, which shares a tab group with the lesson: the
     // lesson moves out of it rather than going out of sight.
     QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/03-viewing-along-z"));

@@ -312,8 +312,8 @@ def lesson1():
         {"at": {"stage": "fit"}, "panel": "matrix",
          "text": ["## One point through M",
                   "Fit is off, so F is the identity and the screen position of a vertex is "
-                  "M (x, y, z, 1). The Matrix panel multiplies one out row by row: pick "
-                  "polygon 0, vertex 1."],
+                  "M (x, y, z, 1). Multiply v1 = (10, 5, 5, 1) out row by row; once you "
+                  "have answered, the Matrix panel shows the same working."],
          "prompt": prompt("Where does v1 = (10, 5, 5) end up?",
                           {"name": "screen-vertex", "polygon": 0, "vertex": 1}, v1({}), 0.001)},
         {"at": {"stage": "image"}, "view": "all",
@@ -377,8 +377,9 @@ def lesson2():
                   "Now rotate first and translate after: **M = T Rx**. This time the "
                   "translation acts after the rotation: does anything turn it?",
                   "",
-                  "Matrix products do not commute: T Rx is not Rx T. You can swap the two "
-                  "operations yourself in the Matrix panel (Move up, Move down)."],
+                  "Matrix products do not commute: T Rx is not Rx T. Once you have answered, "
+                  "swap the two operations yourself in the Matrix panel (Move up, Move "
+                  "down)."],
          "prompt": prompt("In T Rx, what is the entry in row 2, column 4?", entry(2, 4),
                           mo[1][3], 0.001)},
         {"at": {"stage": "fit"}, "settings": other, "panel": "matrix", "polygon": 0,
@@ -493,8 +494,14 @@ def lesson4():
          "prompt": prompt("What is the scale factor s?", {"name": "fit-scale"},
                           fitted["fit"][0][0], 0.0001)},
         {"at": {"stage": "fit"}, "panel": "matrix", "polygon": 0,
-         "text": ["The Matrix panel shows F and the combined M = F V; polygon 0's first "
-                  "vertex, multiplied out, lands inside the window now."],
+         "text": ["## Where a vertex lands",
+                  f"F is s on the diagonal and the shift (tx, ty) = ({fitted['fit'][0][3]:.4f}, "
+                  f"{fitted['fit'][1][3]:.4f}) in its last column: x' = s x + tx, "
+                  "y' = s y + ty, z' = s z. Polygon 0's first vertex is "
+                  f"({scene['polygons'][0][0][0][0]:g}, {scene['polygons'][0][0][0][1]:g}, "
+                  f"{scene['polygons'][0][0][0][2]:g}) (no model operations, no view "
+                  "rotation). Once you have answered, the Matrix panel shows F, M and the "
+                  "working."],
          "prompt": prompt("Where does polygon 0's vertex 1 land? (To half a pixel.)",
                           {"name": "screen-vertex", "polygon": 0, "vertex": 1},
                           fitted["polygons"][0]["screen"][0], 0.5)},
@@ -560,7 +567,9 @@ def lesson5():
                           {"name": "normal", "polygon": k}, n, 2.0)},
         {"at": {"stage": "cull"}, "panel": "polygons", "view": "scene", "polygon": j,
          "text": [f"## Polygon {j}, culled",
-                  "Its reason in the Polygons panel gives the number that decided it."],
+                  f"Work out its n.z from its vertices (the Matrix panel multiplies them out: "
+                  f"polygon {j}). Once you have answered, its reason in the Polygons panel "
+                  "shows the same number."],
          "prompt": prompt(f"What is n.z for polygon {j}?",
                           {"name": "normal-z", "polygon": j},
                           r["polygons"][j]["normal"][2], 2.0)},
@@ -604,7 +613,7 @@ def lesson6():
         {"at": {"stage": "shade", "polygon": 0}, "panel": "shading",
          "text": ["## Lambert shading",
                   "For each colour channel c: **O_c = min(1, (a_c + I_c max(0, cos)) R_c)**, "
-                  "with a the ambient light, I the light's intensity, R_c = reflectance / 255, "
+                  "with a_c the ambient light, I_c the light's intensity, R_c = reflectance / 255, "
                   "and **cos = n^ . d^**: the cosine of the angle between the unit normal and "
                   "the direction towards the light.",
                   "",
@@ -828,7 +837,8 @@ def lesson9():
         {"at": {"stage": "cull"}, "panel": "polygons", "view": "scene",
          "text": ["## Stage 3: cull",
                   "Faces on the far side of the ring, and on the inside of the tube facing "
-                  "away, have n.z > 0. The Polygons panel filters by status."],
+                  "away, have n.z > 0. Once you have answered, the Polygons panel filters by "
+                  "status."],
          "prompt": prompt("How many triangles are culled?", {"name": "count", "status": "culled"},
                           count("culled"), 0.5)},
         {"at": {"stage": "shade", "polygon": k}, "panel": "shading", "view": "scene",

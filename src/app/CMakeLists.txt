@@ -8,6 +8,7 @@ add_library(pipestep_app STATIC
     drawordermodel.cpp drawordermodel.h
     edgelistmodel.cpp edgelistmodel.h
     edgelistpanel.cpp edgelistpanel.h
+    answercover.cpp answercover.h
     lessonpanel.cpp lessonpanel.h
     lighttablemodel.cpp lighttablemodel.h
     mainwindow.cpp mainwindow.h

@@ -12,6 +12,31 @@
 
 namespace pipestep {
 
+namespace {
+
+// Where each quantity a prompt may ask for is shown, worked out, before the student answers.
+QStringList panelsShowing(const std::string& quantity)
+{
+    if (quantity == "cosine" || quantity == "colour" || quantity == "normal" ||
+        quantity == "normal-z" || quantity == "unit-normal")
+        return {"shading", "polygons"};
+    if (quantity == "screen-vertex" || quantity == "combined-entry")
+        return {"matrix"};
+    if (quantity == "fit-scale")
+        return {"matrix", "pipeline"};
+    if (quantity == "view-light")
+        return {"shading"};
+    if (quantity == "count" || quantity == "pixels-drawn" || quantity == "pixels-kept")
+        return {"pipeline", "polygons"};
+    if (quantity == "edge-row" || quantity == "pixels-in-row")
+        return {"edge-list"};
+    if (quantity == "depth" || quantity == "owner")
+        return {"pixel"};
+    return {}; // model-vertex: the file's own numbers
+}
+
+} // namespace
+
 LessonPanel::LessonPanel(StepController* controller, QWidget* parent)
     : QDockWidget(tr("Lesson"), parent), m_ui(new Ui::LessonPanel), m_controller(controller)
 {
@@ -132,6 +157,7 @@ void LessonPanel::closeLesson()
     m_ui->nextButton->setText(tr("&Next >"));
     m_ui->backButton->setEnabled(false);
     m_ui->nextButton->setEnabled(false);
+    emit answerWithheld({});
     emit lessonClosed();
 }
 
@@ -189,6 +215,8 @@ void LessonPanel::showStep(int index)
             parts == 1 ? tr("a number") : tr("%1 numbers, separated by commas").arg(parts));
         m_ui->tolerance->setText(tr("to within %1").arg(step.prompt->tolerance));
     }
+    // Until it is answered, what would give the answer away is covered.
+    emit answerWithheld(step.prompt ? panelsShowing(step.prompt->quantity.name) : QStringList());
     // The panel the narration talks about comes forward; the question stays in sight beside
     // it (the lesson has its own place in the window).
     if (!step.panel.empty())
@@ -253,6 +281,7 @@ void LessonPanel::check()
     if (answerMatches(value.values, given, prompt.tolerance)) {
         m_ui->feedback->setText(
             tr("Right: %1.").arg(QString::fromStdString(answerText(value.values))));
+        emit answerWithheld({}); // now the panels may show how it is worked out
         return;
     }
     // Which parts are off, so a slip in one does not hide the others being right.
@@ -282,6 +311,7 @@ void LessonPanel::reveal()
         tr("The answer: %1").arg(QString::fromStdString(answerText(value.values))));
     m_ui->worked->setPlainText(QString::fromStdString(value.worked));
     m_ui->worked->show();
+    emit answerWithheld({});
     // The numbers of the working are in the step's panel.
     const LessonStep& step = m_run->lesson.steps[m_step];
     if (!step.panel.empty())

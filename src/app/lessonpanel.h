@@ -56,6 +56,9 @@ signals:
     void lessonOpened(const QString& title);
     void lessonClosed();
     void contentsChanged(); // a new step, or the answer shown: wantedHeight() may differ
+    // The panels that would give the open question's answer away ("shading", "polygons",
+    // ...), to be covered until it is answered; empty when there is nothing to withhold.
+    void answerWithheld(const QStringList& panels);
 
 private:
     void showTitle();

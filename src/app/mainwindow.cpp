@@ -1,5 +1,6 @@
 #include "mainwindow.h"
 
+#include "answercover.h"
 #include "edgelistpanel.h"
 #include "lessonhandout.h"
 #include "lessonpanel.h"
@@ -43,6 +44,15 @@ namespace pipestep {
 
 namespace {
 constexpr int maxRecentFiles = 8;
+
+// A panel as lessons name it: edgeListPanel is "edge-list", shadingPanel "shading".
+QString panelName(const QDockWidget* panel)
+{
+    QString name;
+    for (const QChar c : panel->objectName().chopped(5)) // "Panel"
+        name += c.isUpper() ? QStringLiteral("-") + c.toLower() : QString(c);
+    return name;
+}
 constexpr double presentationScale = 1.5;
 } // namespace
 
@@ -172,6 +182,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_cancel, &QPushButton::clicked, &m_controller, &StepController::cancelRun);
     connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
     connect(m_lesson, &LessonPanel::panelWanted, this, &MainWindow::showPanel);
+    connect(m_lesson, &LessonPanel::answerWithheld, this, &MainWindow::withholdAnswer);
     // A clicked pixel's history comes to the front.
     connect(&m_controller, &StepController::pixelSelected, this, [this](QPoint pixel) {
         if (pixel.x() < 0)
@@ -302,19 +313,40 @@ void MainWindow::buildLessonsMenu()
     }
 }
 
-void MainWindow::showPanel(const QString& name)
+QDockWidget* MainWindow::panelNamed(const QString& name) const
 {
     for (QDockWidget* panel : panels())
-        if (panel->objectName() == QString(name).remove('-') + "Panel" ||
-            panel->objectName().toLower() == QString(name).remove('-') + "panel") {
-            // A lesson's words stay in sight beside the panel it brings forward: out of a tab
-            // group the two share, below it.
-            if (panel != m_lesson && m_lesson->hasLesson() &&
-                tabifiedDockWidgets(panel).contains(m_lesson))
-                addDockWidget(dockWidgetArea(panel), m_lesson, Qt::Vertical);
-            panel->show();
-            panel->raise();
+        if (panelName(panel) == name)
+            return panel;
+    return nullptr;
+}
+
+void MainWindow::withholdAnswer(const QStringList& names)
+{
+    for (QDockWidget* panel : panels()) {
+        const bool cover = names.contains(panelName(panel));
+        auto* sheet =
+            panel->widget()->findChild<AnswerCover*>(QString(), Qt::FindDirectChildrenOnly);
+        if (!sheet && cover)
+            sheet = new AnswerCover(panel->widget());
+        if (sheet) {
+            sheet->setVisible(cover);
+            sheet->raise();
         }
+    }
+}
+
+void MainWindow::showPanel(const QString& name)
+{
+    QDockWidget* panel = panelNamed(name);
+    if (!panel)
+        return;
+    // A lesson's words stay in sight beside the panel it brings forward: out of a tab group
+    // the two share, below it.
+    if (panel != m_lesson && m_lesson->hasLesson() && tabifiedDockWidgets(panel).contains(m_lesson))
+        addDockWidget(dockWidgetArea(panel), m_lesson, Qt::Vertical);
+    panel->show();
+    panel->raise();
 }
 
 bool MainWindow::openLesson(const QString& path)
@@ -617,6 +649,8 @@ void MainWindow::setPresentation(bool on)
         m_normalState = saveState();
         m_normalGeometry = saveGeometry();
         arrangeForPresentation();
+        if (m_lesson->hasLesson()) // the step on screen keeps its words whole
+            QTimer::singleShot(0, this, &MainWindow::fitLessonHeight);
     } else if (!on && m_presenting) {
         restoreState(m_normalState);
         restoreGeometry(m_normalGeometry);

@@ -87,6 +87,8 @@ private:
     void arrangeForPresentation();
     void fitOnScreen();
     void fitLessonHeight();
+    QDockWidget* panelNamed(const QString& name) const;
+    void withholdAnswer(const QStringList& panels);
     void arrangePanels();
     void updateStepInfo();
     void updateRecentMenu();
