@@ -4,6 +4,7 @@
 #include "stepcontroller.h"
 #include "ui_lessonpanel.h"
 
+#include <QResizeEvent>
 #include <QTextBlock>
 #include <QTextCursor>
 #include <QTextDocument>
@@ -117,6 +118,15 @@ void LessonPanel::setCompact(bool compact)
     m_ui->answerRow->invalidate();
     m_ui->promptBox->setTitle(compact ? QString() : tr("Predict the value"));
     showTitle();
+}
+
+void LessonPanel::resizeEvent(QResizeEvent* event)
+{
+    QDockWidget::resizeEvent(event);
+    // Narrower or wider, the words wrap anew and want another height (a change of height
+    // alone is the user's, or the window's, to make).
+    if (event->size().width() != event->oldSize().width())
+        emit contentsChanged();
 }
 
 int LessonPanel::wantedHeight() const

@@ -60,6 +60,9 @@ signals:
     // ...), to be covered until it is answered; empty when there is nothing to withhold.
     void answerWithheld(const QStringList& panels);
 
+protected:
+    void resizeEvent(QResizeEvent* event) override;
+
 private:
     void showTitle();
 

@@ -181,7 +181,10 @@ MainWindow::MainWindow(QWidget* parent)
     });
     connect(m_cancel, &QPushButton::clicked, &m_controller, &StepController::cancelRun);
     connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
-    connect(m_lesson, &LessonPanel::panelWanted, this, &MainWindow::showPanel);
+    connect(m_lesson, &LessonPanel::panelWanted, this, [this](const QString& name) {
+        m_lessonPanel = name;
+        showPanel(name);
+    });
     connect(m_lesson, &LessonPanel::answerWithheld, this, &MainWindow::withholdAnswer);
     // A clicked pixel's history comes to the front.
     connect(&m_controller, &StepController::pixelSelected, this, [this](QPoint pixel) {
@@ -620,7 +623,9 @@ void MainWindow::arrangeForPresentation()
                     Qt::Vertical);
     else
         tabifyDockWidget(m_shading, m_lesson); // nothing to say yet: one tab among the rest
-    m_shading->raise();
+    // In front: the panel the lesson's step brought forward, else the shading.
+    QDockWidget* front = panelNamed(m_lessonPanel);
+    (front && front != m_lesson && m_lesson->hasLesson() ? front : m_shading)->raise();
     resizeDocks({m_viewport, m_shading}, {width() / 2, width() / 2}, Qt::Horizontal);
 }
 

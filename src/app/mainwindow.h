@@ -123,6 +123,7 @@ private:
     // The settings the window had before a lesson put its own in: a scene opened later, which
     // leaves the lesson, starts from them again.
     std::optional<Settings> m_settingsBeforeLesson;
+    QString m_lessonPanel; // the panel the lesson's step brought forward last
     QString m_lastExportFolder;
 };
 
