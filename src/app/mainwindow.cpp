@@ -596,13 +596,17 @@ void MainWindow::fitOnScreen()
         return;
     const QRect available = s->availableGeometry();
     const QSize borders = frameGeometry().size() - size(); // the title bar and the edges
-    resize(size().boundedTo(available.size() - borders));
+    // No smaller than the panels allow: a screen smaller still keeps the window's top left.
+    const QSize fitted = size().boundedTo(available.size() - borders).expandedTo(minimumSizeHint());
+    if (fitted != size())
+        resize(fitted);
     QRect frame = frameGeometry();
     frame.moveRight(std::min(frame.right(), available.right()));
     frame.moveBottom(std::min(frame.bottom(), available.bottom()));
     frame.moveLeft(std::max(frame.left(), available.left()));
     frame.moveTop(std::max(frame.top(), available.top()));
-    move(frame.topLeft());
+    if (frame.topLeft() != frameGeometry().topLeft())
+        move(frame.topLeft());
 }
 
 void MainWindow::arrangeForPresentation()

@@ -39,7 +39,8 @@ Figures time(MainWindow& window, int rounds, Move move)
 
 int main(int argc, char* argv[])
 {
-    qputenv("QT_QPA_PLATFORM", "offscreen");
+    // Offscreen, on a desktop's 1920 x 1200 screen: the window keeps the size it is given.
+    qputenv("QT_QPA_PLATFORM", "offscreen:configfile=" PIPESTEP_DESKTOP_SCREEN);
     QApplication app(argc, argv);
     if (argc < 2) {
         std::fprintf(stderr, "usage: guibench SCENE [WxH]\n");
