@@ -290,6 +290,23 @@ void TestMainWindow::edgeListPanelFollowsTheScanline()
     QCOMPARE(model.index(1, EdgeListModel::ZRight).data().toString(), n4(rows[1].zR));
     QVERIFY(model.index(1, 0).data(Qt::BackgroundRole).isValid());
     QVERIFY(m_window->edgeListPanel()->heading().contains(QString("scanline %1").arg(y)));
+
+    // A late row of a tall polygon, stepped to while the panel was behind another tab: raised,
+    // the panel shows that row.
+    int tall = t.visiblePolygons.front();
+    for (int q : t.visiblePolygons)
+        if (t.polygons[q].rowCount > t.polygons[tall].rowCount)
+            tall = q;
+    m_window->shadingPanel()->raise();
+    QTRY_VERIFY(m_window->edgeListPanel()->visibleRegion().isEmpty());
+    const int late = t.polygons[tall].firstRow + t.polygons[tall].rowCount - 2;
+    c.goTo({Stage::ZBuffer, tall, late});
+    m_window->edgeListPanel()->raise();
+    auto* table = m_window->edgeListPanel()->findChild<QTableView*>("edgeTable");
+    QTRY_VERIFY(table->isVisible());
+    QVERIFY(t.polygons[tall].rowCount * table->rowHeight(0) > 2 * table->viewport()->height());
+    QTRY_VERIFY(table->viewport()->rect().contains(
+        table->visualRect(model.index(model.rowOf(late), 0)).center()));
 }
 
 void TestMainWindow::editingAnOperationChangesTheCombinedMatrix()

@@ -20,7 +20,8 @@ public:
 
     // `drawnUpTo`: rows with y <= it are in the z-buffer at this step (INT_MAX: all, -1: none).
     void setRows(std::vector<EdgeRow> rows, int width, int drawnUpTo, int currentScanline);
-    int rowOf(int scanline) const; // -1 when the polygon has no such row
+    int rowOf(int scanline) const;                    // -1 when the polygon has no such row
+    int currentScanline() const { return m_current; } // -1 when none is marked
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;

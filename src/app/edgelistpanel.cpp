@@ -4,6 +4,7 @@
 #include "ui_edgelistpanel.h"
 
 #include <QHeaderView>
+#include <QTimer>
 
 #include <climits>
 
@@ -19,6 +20,12 @@ EdgeListPanel::EdgeListPanel(StepController* controller, QWidget* parent)
     m_ui->edgeTable->setModel(&m_model);
     m_ui->edgeTable->verticalHeader()->hide();
     m_ui->edgeTable->horizontalHeader()->setStretchLastSection(true);
+    // A tab behind others scrolled to a view it did not have: brought forward, again, once it
+    // has its size.
+    connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible)
+            QTimer::singleShot(0, this, &EdgeListPanel::scrollToCurrentRow);
+    });
     connect(controller, &StepController::traceChanged, this, &EdgeListPanel::refresh);
     connect(controller, &StepController::cursorChanged, this, &EdgeListPanel::refresh);
     connect(controller, &StepController::polygonSelected, this, &EdgeListPanel::refresh);
@@ -80,9 +87,14 @@ void EdgeListPanel::refresh()
     else
         text += tr(" Not drawn yet at this step.");
     m_ui->heading->setText(text);
-    const int row = m_model.rowOf(current);
+    scrollToCurrentRow();
+}
+
+void EdgeListPanel::scrollToCurrentRow()
+{
+    const int row = m_model.rowOf(m_model.currentScanline());
     if (row >= 0)
-        m_ui->edgeTable->scrollTo(m_model.index(row, 0));
+        m_ui->edgeTable->scrollTo(m_model.index(row, 0), QAbstractItemView::PositionAtCenter);
 }
 
 } // namespace pipestep

@@ -25,6 +25,7 @@ public:
 
 private:
     void refresh();
+    void scrollToCurrentRow();
 
     Ui::EdgeListPanel* m_ui;
     StepController* m_controller;
