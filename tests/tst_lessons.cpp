@@ -244,6 +244,16 @@ void TestLessons::badLesson_data()
     QTest::newRow("a polygon the at stage does not have")
         << tallStep("shade", "1", "image", "0", "60") << 7
         << "step 1: polygon 1 is culled in this run, so it has no shade step";
+    QTest::newRow("a step that is not an object")
+        << head + "    {\"at\": {\"stage\": \"input\"}, \"text\": \"a\"},\n    7\n  ]\n}" << 6
+        << "each step is a JSON object";
+    QTest::newRow("a title that says steps")
+        << QByteArray("{\n  \"title\": \"steps\",\n  \"scene\": \"scene.txt\",\n  \"steps\": [\n"
+                      "    {\"at\": {\"stage\": \"input\"}, \"text\": \"a\"},\n"
+                      "    {\"at\": {\"stage\": \"raster\"}, \"text\": \"b\"}\n  ]\n}")
+        << 6
+        << "\"stage\" must be input, transform, fit, cull, shade, edge-list, z-buffer or image, "
+           "not 'raster'";
     QTest::newRow("a comma missing at the end of a line")
         << QByteArray("{\n  \"title\": \"t\"\n  \"scene\": \"scene.txt\"\n}") << 3
         << "not valid JSON: unterminated object (is a comma missing at the end of line 2?)";

@@ -24,43 +24,14 @@ struct TextRange {
     qsizetype begin = 0, end = 0;
 };
 
-// Where each element of the top-level "steps" array starts and ends, found by walking the
-// text (QJsonDocument keeps no positions).
-std::vector<TextRange> stepRanges(const QByteArray& text)
+// The index of the quote that closes the string whose opening quote is at `quote`.
+qsizetype closingQuote(const QByteArray& text, qsizetype quote, qsizetype end)
 {
-    std::vector<TextRange> ranges;
-    const qsizetype key = text.indexOf("\"steps\"");
-    if (key < 0)
-        return ranges;
-    int depth = 0;
-    bool inString = false, started = false;
-    for (qsizetype i = key + 7; i < text.size(); ++i) {
-        const char c = text[i];
-        if (inString) {
-            if (c == '\\')
-                ++i;
-            else if (c == '"')
-                inString = false;
-            continue;
-        }
-        if (c == '"') {
-            inString = true;
-        } else if (c == '[' || c == '{') {
-            if (c == '[' && !started) {
-                started = true;
-                continue;
-            }
-            if (started && depth == 0 && c == '{')
-                ranges.push_back({i, text.size()});
-            ++depth;
-        } else if (c == ']' || c == '}') {
-            if (started && depth == 0)
-                break;
-            if (--depth == 0 && c == '}' && !ranges.empty())
-                ranges.back().end = i + 1;
-        }
-    }
-    return ranges;
+    qsizetype i = quote + 1;
+    for (; i < end && text[i] != '"'; ++i)
+        if (text[i] == '\\')
+            ++i;
+    return i;
 }
 
 // Where the first member named `key` starts in `range` of the text: at any depth, or
@@ -78,9 +49,7 @@ qsizetype memberOffset(const QByteArray& text, TextRange range, const char* key,
                 break; // the end of the object or array the range opens with
         } else if (c == '"') {
             const qsizetype start = i;
-            for (++i; i < range.end && text[i] != '"'; ++i)
-                if (text[i] == '\\')
-                    ++i;
+            i = closingQuote(text, i, range.end);
             qsizetype next = i + 1;
             while (next < range.end && std::isspace(static_cast<unsigned char>(text[next])))
                 ++next;
@@ -90,6 +59,44 @@ qsizetype memberOffset(const QByteArray& text, TextRange range, const char* key,
         }
     }
     return -1;
+}
+
+// Where each element of the lesson's "steps" array starts and ends, found by walking the
+// text (QJsonDocument keeps no positions).
+std::vector<TextRange> stepRanges(const QByteArray& text)
+{
+    std::vector<TextRange> ranges;
+    const qsizetype key = memberOffset(text, {0, text.size()}, "steps", true);
+    if (key < 0)
+        return ranges;
+    const qsizetype open = text.indexOf('[', closingQuote(text, key, text.size()));
+    if (open < 0)
+        return ranges;
+    // Each element, an object or not, from its first character to the comma or bracket after.
+    int depth = 0;
+    bool inElement = false;
+    for (qsizetype i = open + 1; i < text.size(); ++i) {
+        const char c = text[i];
+        if (depth == 0 && (c == ',' || c == ']')) {
+            if (inElement)
+                ranges.back().end = i;
+            inElement = false;
+            if (c == ']')
+                break; // the end of the steps
+            continue;
+        }
+        if (depth == 0 && !inElement && !std::isspace(static_cast<unsigned char>(c))) {
+            ranges.push_back({i, text.size()});
+            inElement = true;
+        }
+        if (c == '"')
+            i = closingQuote(text, i, text.size());
+        else if (c == '{' || c == '[')
+            ++depth;
+        else if (c == '}' || c == ']')
+            --depth;
+    }
+    return ranges;
 }
 
 // The parser stops at the member after a missing comma; an author looks for it at the end
@@ -545,7 +552,8 @@ bool readLesson(const QString& path, Lesson& lesson, LoadError& error)
     for (int i = 0; i < steps.size(); ++i) {
         LessonStep step;
         step.settings = read.settings;
-        const qsizetype stepsAt = text.indexOf("\"steps\"");
+        // The JSON parsed, so every element has its range; the key's line is a safe default.
+        const qsizetype stepsAt = memberOffset(text, {0, text.size()}, "steps", true);
         parser.setStep(i < static_cast<int>(ranges.size()) ? ranges[i]
                                                            : TextRange{stepsAt, stepsAt + 1});
         step.line = parser.stepLine();
