@@ -718,6 +718,23 @@ void TestMainWindow::lessonBringsItsPanelForward()
     answer->clear();
     QTest::keyClicks(answer, "0.8");
     QTest::keyClick(answer, Qt::Key_Return);
+    QVERIFY(!covered(m_window->polygonsPanel()));
+    // Answered, the ledger shows the cosine, but not what later questions ask: polygon 0's
+    // colour is step 2's answer (already shown above, so open), polygon 1's colour step 3's,
+    // polygon 3's cosine step 4's. The Shading panel of polygon 0 is open again.
+    PolygonTableModel& ledger = m_window->polygonsPanel()->model();
+    QCOMPARE(ledger.index(0, PolygonTableModel::FirstCosine).data().toString(), QString("0.8000"));
+    QCOMPARE(ledger.index(0, ledger.colourColumn()).data().toString(), QString("0.7843"));
+    QCOMPARE(ledger.index(1, ledger.colourColumn()).data().toString(), QString("?"));
+    QCOMPARE(ledger.index(1, ledger.swatchColumn()).data().toString(), QString("?"));
+    QCOMPARE(ledger.index(3, PolygonTableModel::FirstCosine).data().toString(), QString("?"));
+    QCOMPARE(ledger.index(3, PolygonTableModel::FirstCosine).data(Qt::UserRole).toString(),
+             QString("?")); // not by sorting or copying either
+    QVERIFY(!covered(m_window->shadingPanel()));
+    // Selecting polygon 1, whose colour a later question asks for, covers its shading.
+    m_window->controller().selectPolygon(1);
+    QVERIFY(covered(m_window->shadingPanel()));
+    m_window->controller().selectPolygon(0);
     QVERIFY(!covered(m_window->shadingPanel()));
     QTest::keyClick(m_window, Qt::Key_PageDown);
     lesson->showStep(lesson->stepCount() - 1); // the image: no question, nothing covered

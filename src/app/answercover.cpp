@@ -7,8 +7,7 @@ namespace pipestep {
 AnswerCover::AnswerCover(QWidget* panelContents) : QLabel(panelContents)
 {
     setObjectName("answerCover");
-    setText(tr("Predict first.\n\nThis panel holds the answer to the lesson's question: type "
-               "yours in the Lesson panel and Check, or press Show the answer."));
+    setLater(false);
     setWordWrap(true);
     setAlignment(Qt::AlignCenter);
     setMargin(12);
@@ -20,6 +19,14 @@ AnswerCover::AnswerCover(QWidget* panelContents) : QLabel(panelContents)
     panelContents->installEventFilter(this);
     setGeometry(panelContents->rect());
     hide();
+}
+
+void AnswerCover::setLater(bool later)
+{
+    setText(later ? tr("Later.\n\nWhat this panel shows now answers a question further on in "
+                       "the lesson. It opens once that question is answered.")
+                  : tr("Predict first.\n\nThis panel holds the answer to the lesson's question: "
+                       "type yours in the Lesson panel and Check, or press Show the answer."));
 }
 
 bool AnswerCover::eventFilter(QObject* watched, QEvent* event)

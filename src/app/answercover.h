@@ -11,6 +11,8 @@ class AnswerCover : public QLabel {
     Q_OBJECT
 public:
     explicit AnswerCover(QWidget* panelContents);
+    // The open question's answer, or a later question's.
+    void setLater(bool later);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;

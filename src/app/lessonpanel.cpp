@@ -129,6 +129,18 @@ void LessonPanel::resizeEvent(QResizeEvent* event)
         emit contentsChanged();
 }
 
+std::vector<Quantity> LessonPanel::unansweredOnThisRun() const
+{
+    std::vector<Quantity> open;
+    if (!m_run)
+        return open;
+    for (size_t i = m_step + 1; i < m_run->lesson.steps.size(); ++i)
+        if (m_run->lesson.steps[i].prompt && !m_settled[i] &&
+            m_run->traces[i] == m_controller->tracePointer())
+            open.push_back(m_run->lesson.steps[i].prompt->quantity);
+    return open;
+}
+
 int LessonPanel::wantedHeight() const
 {
     // What the panel is now, with the narration's box as tall as its text.
@@ -144,6 +156,7 @@ bool LessonPanel::openLesson(const QString& path, std::vector<LoadError>& errors
         return false;
     m_run = std::move(run);
     m_path = path;
+    m_settled.assign(m_run->lesson.steps.size(), false);
     const Lesson& lesson = m_run->lesson;
     showTitle();
     emit lessonOpened(QString::fromStdString(lesson.title));
@@ -291,6 +304,7 @@ void LessonPanel::check()
     if (answerMatches(value.values, given, prompt.tolerance)) {
         m_ui->feedback->setText(
             tr("Right: %1.").arg(QString::fromStdString(answerText(value.values))));
+        m_settled[m_step] = true;
         emit answerWithheld({}); // now the panels may show how it is worked out
         return;
     }
@@ -321,6 +335,7 @@ void LessonPanel::reveal()
         tr("The answer: %1").arg(QString::fromStdString(answerText(value.values))));
     m_ui->worked->setPlainText(QString::fromStdString(value.worked));
     m_ui->worked->show();
+    m_settled[m_step] = true;
     emit answerWithheld({});
     // The numbers of the working are in the step's panel.
     const LessonStep& step = m_run->lesson.steps[m_step];

@@ -36,6 +36,9 @@ public:
     QString narration() const;
     QString feedback() const;
     QString worked() const;
+    // The questions further on, not yet answered (nor their answers shown), of the steps that
+    // run on the trace the debugger shows: what stays hidden besides the open question's.
+    std::vector<Quantity> unansweredOnThisRun() const;
     // Laid out for a wide, short place (presentation mode) or a narrow column.
     void setCompact(bool compact);
     // The height that shows the whole narration and the prompt without scrolling.
@@ -74,6 +77,7 @@ private:
     bool m_hasPrevious = false;
     bool m_hasNext = false;
     bool m_compact = false;
+    std::vector<bool> m_settled; // each step's question answered right or shown
 };
 
 } // namespace pipestep

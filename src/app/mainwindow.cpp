@@ -186,6 +186,11 @@ MainWindow::MainWindow(QWidget* parent)
         showPanel(name);
     });
     connect(m_lesson, &LessonPanel::answerWithheld, this, &MainWindow::withholdAnswer);
+    // What is shown changes with the step and the selection; what stays hidden follows it.
+    for (auto changed : {&StepController::traceChanged, &StepController::cursorChanged})
+        connect(&m_controller, changed, this, &MainWindow::refreshWithheld);
+    connect(&m_controller, &StepController::polygonSelected, this, &MainWindow::refreshWithheld);
+    connect(&m_controller, &StepController::pixelSelected, this, &MainWindow::refreshWithheld);
     // A clicked pixel's history comes to the front.
     connect(&m_controller, &StepController::pixelSelected, this, [this](QPoint pixel) {
         if (pixel.x() < 0)
@@ -326,13 +331,53 @@ QDockWidget* MainWindow::panelNamed(const QString& name) const
 
 void MainWindow::withholdAnswer(const QStringList& names)
 {
+    m_questionPanels = names;
+    refreshWithheld();
+}
+
+void MainWindow::refreshWithheld()
+{
+    // The open question: its panels, whole. Later ones (of this run): the ledger's cells they
+    // ask for, and a panel while it shows the polygon or the pixel one asks about.
+    QStringList later;
+    std::vector<std::pair<int, unsigned>> cells;
+    const int shown = m_controller.selectedPolygon();
+    const std::optional<QPoint> pixel = m_controller.selectedPixel();
+    const std::vector<Quantity> open =
+        m_lesson->hasLesson() ? m_lesson->unansweredOnThisRun() : std::vector<Quantity>();
+    for (const Quantity& q : open) {
+        unsigned part = 0;
+        if (q.name == "normal" || q.name == "normal-z" || q.name == "unit-normal")
+            part = PolygonTableModel::NormalPart;
+        else if (q.name == "cosine")
+            part = PolygonTableModel::CosinePart;
+        else if (q.name == "colour")
+            part = PolygonTableModel::ColourPart;
+        else if (q.name == "pixels-drawn")
+            part = PolygonTableModel::DrawnPart;
+        else if (q.name == "pixels-kept")
+            part = PolygonTableModel::KeptPart;
+        if (part)
+            cells.emplace_back(q.polygon, part);
+        const bool shading = part && part <= PolygonTableModel::ColourPart;
+        if (shading && q.polygon == shown)
+            later << "shading";
+        if ((q.name == "edge-row" || q.name == "pixels-in-row") && q.polygon == shown)
+            later << "edge-list";
+        if ((q.name == "depth" || q.name == "owner") && pixel && *pixel == QPoint(q.x, q.y))
+            later << "pixel";
+    }
+    m_polygons->model().setWithheld(std::move(cells));
     for (QDockWidget* panel : panels()) {
-        const bool cover = names.contains(panelName(panel));
+        const QString name = panelName(panel);
+        const bool now = m_questionPanels.contains(name);
+        const bool cover = now || later.contains(name);
         auto* sheet =
             panel->widget()->findChild<AnswerCover*>(QString(), Qt::FindDirectChildrenOnly);
         if (!sheet && cover)
             sheet = new AnswerCover(panel->widget());
         if (sheet) {
+            sheet->setLater(!now);
             sheet->setVisible(cover);
             sheet->raise();
         }

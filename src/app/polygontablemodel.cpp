@@ -86,11 +86,48 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
     return tr(rest[section - reflectanceColumn()]);
 }
 
+void PolygonTableModel::setWithheld(std::vector<std::pair<int, unsigned>> parts)
+{
+    if (parts == m_withheld)
+        return;
+    m_withheld = std::move(parts);
+    if (rowCount() > 0)
+        emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
+}
+
+bool PolygonTableModel::isWithheld(int polygon, int column) const
+{
+    unsigned part = 0;
+    if (column >= Reason && column <= Nz)
+        part = NormalPart; // the reason quotes n.z
+    else if (column >= FirstCosine && column < reflectanceColumn())
+        part = CosinePart;
+    else if (column >= colourColumn() && column <= swatchColumn())
+        part = ColourPart;
+    else if (column == drawnColumn())
+        part = DrawnPart;
+    else if (column == keptColumn())
+        part = KeptPart;
+    for (const auto& [p, parts] : m_withheld)
+        if (p == polygon && (parts & part))
+            return true;
+    return false;
+}
+
 QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
 {
     if (!m_trace || !index.isValid())
         return {};
     const int p = index.row(), column = index.column();
+    if (!m_withheld.empty() && isWithheld(p, column)) {
+        if (role == Qt::DisplayRole || role == Qt::UserRole)
+            return QStringLiteral("?");
+        if (role == Qt::ToolTipRole)
+            return tr("A question of the lesson asks for this: answer it first.");
+        if (role == Qt::TextAlignmentRole)
+            return QVariant(Qt::AlignCenter);
+        return {};
+    }
     const PolygonRecord& record = m_trace->polygons[p];
     const bool visible = record.status == PolygonStatus::Visible;
     const bool degenerate = record.status == PolygonStatus::Degenerate;

@@ -5,6 +5,7 @@
 #include <QAbstractTableModel>
 
 #include <memory>
+#include <vector>
 
 namespace pipestep {
 
@@ -19,6 +20,18 @@ public:
     explicit PolygonTableModel(QObject* parent = nullptr);
 
     void setTrace(std::shared_ptr<const Trace> trace);
+
+    // What a lesson's unanswered questions ask for stays hidden ("?"), shown, sorted and
+    // copied alike: a polygon and the parts of its row.
+    enum Part : unsigned {
+        NormalPart = 1,
+        CosinePart = 2,
+        ColourPart = 4,
+        DrawnPart = 8,
+        KeptPart = 16
+    };
+    void setWithheld(std::vector<std::pair<int, unsigned>> parts);
+    bool isWithheld(int polygon, int column) const;
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;
@@ -36,6 +49,7 @@ public:
 private:
     int lightColumns() const;
     std::shared_ptr<const Trace> m_trace;
+    std::vector<std::pair<int, unsigned>> m_withheld; // a lesson's few questions
 };
 
 } // namespace pipestep
