@@ -9,8 +9,8 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-packages=(cmake ninja-build g++ qt6-base-dev libglm-dev libtinyobjloader-dev
-          libgl-dev fonts-dejavu-core)
+packages=(cmake ninja-build g++ qt6-base-dev libglm-dev libtinyobjloader-dev libfmt-dev
+          libfast-float-dev libgl-dev fonts-dejavu-core)
 
 install_missing() {
     local missing=()

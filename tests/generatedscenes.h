@@ -13,19 +13,19 @@
 namespace pipestep::generated {
 
 // Turn a polygon to face the viewer (n.z < 0) by reversing its vertices when needed.
-inline void faceTheViewer(std::vector<glm::vec3>& v)
+inline void faceTheViewer(std::vector<glm::dvec3>& v)
 {
     if (polygonNormal(v[0], v[1], v[2]).z > 0)
         std::reverse(v.begin(), v.end());
 }
 
-inline void add(Scene& scene, const std::vector<glm::vec3>& v, glm::vec3 reflectance)
+inline void add(Scene& scene, const std::vector<glm::dvec3>& v, glm::dvec3 reflectance)
 {
     Polygon polygon;
     polygon.firstIndex = static_cast<uint32_t>(scene.indices.size());
     polygon.vertexCount = static_cast<uint32_t>(v.size());
     polygon.reflectance = reflectance;
-    for (const glm::vec3& corner : v) {
+    for (const glm::dvec3& corner : v) {
         scene.indices.push_back(static_cast<uint32_t>(scene.vertices.size()));
         scene.vertices.push_back(corner);
     }
@@ -54,12 +54,12 @@ inline std::shared_ptr<Scene> randomPolygons(unsigned seed, int count, int width
         for (float& angle : angles)
             angle = 6.2831853f * unit(random);
         std::sort(angles.begin(), angles.end());
-        std::vector<glm::vec3> v;
+        std::vector<glm::dvec3> v;
         for (float angle : angles) {
             const float x = cx + rx * std::cos(angle), y = cy + ry * std::sin(angle);
             v.push_back({x, y, a * x + b * y + c});
         }
-        const glm::vec3 n3 = polygonNormal(v[0], v[1], v[2]);
+        const glm::dvec3 n3 = polygonNormal(v[0], v[1], v[2]);
         if (std::abs(n3.z) < 1.0f || isDegenerate(n3, v[0], v[1], v[2]))
             continue; // nearly edge-on: nothing to compare
         faceTheViewer(v);
@@ -76,7 +76,7 @@ inline std::shared_ptr<Scene> sharedEdgeGrid(unsigned seed, int cells, int width
 {
     std::mt19937 random(seed);
     std::uniform_real_distribution<float> jitter(-0.35f, 0.35f);
-    std::vector<glm::vec3> grid((cells + 1) * (cells + 1));
+    std::vector<glm::dvec3> grid((cells + 1) * (cells + 1));
     const float cw = static_cast<float>(width) / cells, ch = static_cast<float>(height) / cells;
     for (int j = 0; j <= cells; ++j)
         for (int i = 0; i <= cells; ++i) {
@@ -97,8 +97,8 @@ inline std::shared_ptr<Scene> sharedEdgeGrid(unsigned seed, int cells, int width
     auto at = [&](int i, int j) { return grid[j * (cells + 1) + i]; };
     for (int j = 0; j < cells; ++j)
         for (int i = 0; i < cells; ++i) {
-            const glm::vec3 a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
-            std::vector<std::vector<glm::vec3>> halves;
+            const glm::dvec3 a = at(i, j), b = at(i + 1, j), c = at(i + 1, j + 1), d = at(i, j + 1);
+            std::vector<std::vector<glm::dvec3>> halves;
             if (random() % 2)
                 halves = {{a, b, c}, {a, c, d}};
             else

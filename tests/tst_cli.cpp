@@ -324,9 +324,11 @@ void TestCli::badUsageWritesNothing_data()
     QTest::addColumn<QStringList>("arguments");
     QTest::addColumn<QString>("message");
     QTest::newRow("no --out") << QStringList{} << "--out DIR is required";
-    QTest::newRow("size 0x0") << QStringList{"--size", "0x0"} << "--size 0x0 is not a window size";
+    QTest::newRow("size 0x0") << QStringList{"--size", "0x0"}
+                              << "--size 0x0: a window is 1 to 16384 pixels a side";
     QTest::newRow("size in words") << QStringList{"--size", "big"} << "--size must be WxH";
-    QTest::newRow("size too large") << QStringList{"--size", "100000x10"} << "is not a window size";
+    QTest::newRow("size too large")
+        << QStringList{"--size", "100000x10"} << "--size 100000x10: a window is 1 to 16384";
     QTest::newRow("unknown operation")
         << QStringList{"--op", "shear:1"} << "the operation must be translate:X,Y,Z";
     QTest::newRow("operation without numbers")
@@ -334,7 +336,9 @@ void TestCli::badUsageWritesNothing_data()
     QTest::newRow("angle not a number")
         << QStringList{"--rotate-x", "ninety"} << "--rotate-x: 'ninety' is not a number";
     QTest::newRow("zero light") << QStringList{"--light", "0,0,0"} << "points nowhere";
-    QTest::newRow("ambient above 1") << QStringList{"--ambient", "2,0,0"} << "each channel is 0-1";
+    QTest::newRow("ambient above 1")
+        << QStringList{"--ambient", "2,0,0"}
+        << "--ambient 2,0,0: ambient light is 0 to 1 in each channel, not 2";
     QTest::newRow("unknown shading")
         << QStringList{"--shading", "toon"} << "--shading must be flat, gouraud or phong";
     QTest::newRow("until-polygon too far")

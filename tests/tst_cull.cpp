@@ -21,74 +21,75 @@ void TestCull::normalIsTheLecturesCrossProduct()
 {
     // (v2 - v1) = (0, 100, 0), (v3 - v2) = (100, 0, 0):
     // n = (100*0 - 0*0, 0*100 - 0*0, 0*0 - 100*100) = (0, 0, -10000).
-    QCOMPARE(polygonNormal({100, 100, 0}, {100, 200, 0}, {200, 200, 0}), glm::vec3(0, 0, -10000));
+    QCOMPARE(polygonNormal({100, 100, 0}, {100, 200, 0}, {200, 200, 0}), glm::dvec3(0, 0, -10000));
     // A tilted one: (v2 - v1) = (1, 0, 2), (v3 - v2) = (0, 1, 3):
     // n = (0*3 - 2*1, 2*0 - 1*3, 1*1 - 0*0) = (-2, -3, 1).
-    QCOMPARE(polygonNormal({0, 0, 0}, {1, 0, 2}, {1, 1, 5}), glm::vec3(-2, -3, 1));
+    QCOMPARE(polygonNormal({0, 0, 0}, {1, 0, 2}, {1, 1, 5}), glm::dvec3(-2, -3, 1));
 }
 
 void TestCull::decisions_data()
 {
-    QTest::addColumn<glm::vec3>("v1");
-    QTest::addColumn<glm::vec3>("v2");
-    QTest::addColumn<glm::vec3>("v3");
+    QTest::addColumn<glm::dvec3>("v1");
+    QTest::addColumn<glm::dvec3>("v2");
+    QTest::addColumn<glm::dvec3>("v3");
     QTest::addColumn<PolygonStatus>("expected");
 
     // Top-left, bottom-left, bottom-right: anticlockwise as the viewer sees the screen.
     QTest::newRow("anticlockwise on screen faces the viewer")
-        << glm::vec3(100, 100, 0) << glm::vec3(100, 200, 0) << glm::vec3(200, 200, 0)
+        << glm::dvec3(100, 100, 0) << glm::dvec3(100, 200, 0) << glm::dvec3(200, 200, 0)
         << PolygonStatus::Visible;
     QTest::newRow("clockwise on screen faces away (n.z = +10000)")
-        << glm::vec3(100, 100, 0) << glm::vec3(200, 200, 0) << glm::vec3(100, 200, 0)
+        << glm::dvec3(100, 100, 0) << glm::dvec3(200, 200, 0) << glm::dvec3(100, 200, 0)
         << PolygonStatus::Culled;
     QTest::newRow("depth does not change the decision")
-        << glm::vec3(100, 100, 50) << glm::vec3(100, 200, -20) << glm::vec3(200, 200, 90)
+        << glm::dvec3(100, 100, 50) << glm::dvec3(100, 200, -20) << glm::dvec3(200, 200, 90)
         << PolygonStatus::Visible;
     QTest::newRow("edge-on: the three points on one line")
-        << glm::vec3(0, 0, 0) << glm::vec3(10, 10, 0) << glm::vec3(20, 20, 0)
+        << glm::dvec3(0, 0, 0) << glm::dvec3(10, 10, 0) << glm::dvec3(20, 20, 0)
         << PolygonStatus::Degenerate;
-    QTest::newRow("two vertices the same") << glm::vec3(5, 5, 1) << glm::vec3(5, 5, 1)
-                                           << glm::vec3(20, 20, 0) << PolygonStatus::Degenerate;
+    QTest::newRow("two vertices the same") << glm::dvec3(5, 5, 1) << glm::dvec3(5, 5, 1)
+                                           << glm::dvec3(20, 20, 0) << PolygonStatus::Degenerate;
     // n = (0,0,50) x (20,20,0) = (-1000, 1000, 0): n.z = 0 is not > 0, and the polygon has
     // area in space, so it stays; on screen it is a line and covers no pixel centre.
     QTest::newRow("seen exactly edge-on: n.z = 0 is kept")
-        << glm::vec3(10, 10, 0) << glm::vec3(10, 10, 50) << glm::vec3(30, 30, 50)
+        << glm::dvec3(10, 10, 0) << glm::dvec3(10, 10, 50) << glm::dvec3(30, 30, 50)
         << PolygonStatus::Visible;
     QTest::newRow("tiny but real: |n| = 1e-6 against 1e-6 x 1e-6 bound")
-        << glm::vec3(0, 0, 0) << glm::vec3(0, 0.001f, 0) << glm::vec3(0.001f, 0.001f, 0)
+        << glm::dvec3(0, 0, 0) << glm::dvec3(0, 0.001f, 0) << glm::dvec3(0.001f, 0.001f, 0)
         << PolygonStatus::Visible;
     // n = (100,0,0) x (100,0.1,0) = (0,0,10): |n| = 10 against 1e-6 * 100 * 100 = 0.01.
     QTest::newRow("a sliver 0.1 high across 200 pixels still has area")
-        << glm::vec3(0, 0, 0) << glm::vec3(100, 0, 0) << glm::vec3(200, 0.1f, 0)
+        << glm::dvec3(0, 0, 0) << glm::dvec3(100, 0, 0) << glm::dvec3(200, 0.1f, 0)
         << PolygonStatus::Culled;
     QTest::newRow("degenerate is checked before culling")
-        << glm::vec3(700, 10, 0) << glm::vec3(700, 10, 0) << glm::vec3(650, 20, 0)
+        << glm::dvec3(700, 10, 0) << glm::dvec3(700, 10, 0) << glm::dvec3(650, 20, 0)
         << PolygonStatus::Degenerate;
     QTest::newRow("culled is checked before clipping")
-        << glm::vec3(700, 100, 0) << glm::vec3(800, 200, 0) << glm::vec3(700, 200, 0)
+        << glm::dvec3(700, 100, 0) << glm::dvec3(800, 200, 0) << glm::dvec3(700, 200, 0)
         << PolygonStatus::Culled;
     QTest::newRow("right of a 600-wide window is clipped")
-        << glm::vec3(700, 100, 0) << glm::vec3(700, 200, 0) << glm::vec3(800, 200, 0)
+        << glm::dvec3(700, 100, 0) << glm::dvec3(700, 200, 0) << glm::dvec3(800, 200, 0)
         << PolygonStatus::Clipped;
-    QTest::newRow("above the window is clipped") << glm::vec3(10, -90, 0) << glm::vec3(10, -10, 0)
-                                                 << glm::vec3(90, -10, 0) << PolygonStatus::Clipped;
+    QTest::newRow("above the window is clipped")
+        << glm::dvec3(10, -90, 0) << glm::dvec3(10, -10, 0) << glm::dvec3(90, -10, 0)
+        << PolygonStatus::Clipped;
     QTest::newRow("touching x = 0 from outside has no area inside")
-        << glm::vec3(-50, 10, 0) << glm::vec3(-50, 90, 0) << glm::vec3(0, 90, 0)
+        << glm::dvec3(-50, 10, 0) << glm::dvec3(-50, 90, 0) << glm::dvec3(0, 90, 0)
         << PolygonStatus::Clipped;
     QTest::newRow("partly inside stays visible")
-        << glm::vec3(550, 100, 0) << glm::vec3(550, 200, 0) << glm::vec3(650, 200, 0)
+        << glm::dvec3(550, 100, 0) << glm::dvec3(550, 200, 0) << glm::dvec3(650, 200, 0)
         << PolygonStatus::Visible;
 }
 
 void TestCull::decisions()
 {
-    QFETCH(glm::vec3, v1);
-    QFETCH(glm::vec3, v2);
-    QFETCH(glm::vec3, v3);
+    QFETCH(glm::dvec3, v1);
+    QFETCH(glm::dvec3, v2);
+    QFETCH(glm::dvec3, v3);
     QFETCH(PolygonStatus, expected);
-    const glm::vec3 screen[] = {v1, v2, v3};
+    const glm::dvec3 screen[] = {v1, v2, v3};
     const uint32_t corners[] = {0, 1, 2};
-    glm::vec3 normal;
+    glm::dvec3 normal;
     const PolygonStatus status = classifyPolygon({screen, corners, 3}, 600, 600, normal);
     QCOMPARE(statusName(status), statusName(expected));
 }

@@ -8,12 +8,12 @@ using namespace pipestep;
 namespace {
 const uint32_t corners[] = {0, 1, 2}; // the vertices in the order written
 
-bool near(float a, float b)
+bool near(double a, double b)
 {
     return std::abs(a - b) < 1e-5f;
 }
 
-void verifyRow(const EdgeRow& row, int y, float xL, float zL, float xR, float zR)
+void verifyRow(const EdgeRow& row, int y, double xL, double zL, double xR, double zR)
 {
     QCOMPARE(row.y, y);
     QVERIFY2(
@@ -38,7 +38,7 @@ void TestEdgeList::rowsOfAHandDrawnTriangle()
 {
     // (0,0,0), (0,4,4), (4,4,8): the plane z = x + y. ymin = 0, ymax = 4: rows 0..3.
     // Left edge x = 0, z = y; right edge (0,0,0)-(4,4,8): x = y, z = 2y; y at centres y + 0.5.
-    const glm::vec3 v[] = {{0, 0, 0}, {0, 4, 4}, {4, 4, 8}};
+    const glm::dvec3 v[] = {{0, 0, 0}, {0, 4, 4}, {4, 4, 8}};
     std::vector<EdgeRow> rows;
     edgeList({v, corners, 3}, 600, rows);
     QCOMPARE(rows.size(), size_t(4));
@@ -47,7 +47,7 @@ void TestEdgeList::rowsOfAHandDrawnTriangle()
     verifyRow(rows[2], 2, 0, 2.5f, 2.5f, 5.0f);
     verifyRow(rows[3], 3, 0, 3.5f, 3.5f, 7.0f);
     // The vertex order does not matter.
-    const glm::vec3 turned[] = {{4, 4, 8}, {0, 0, 0}, {0, 4, 4}};
+    const glm::dvec3 turned[] = {{4, 4, 8}, {0, 0, 0}, {0, 4, 4}};
     edgeList({turned, corners, 3}, 600, rows);
     QCOMPARE(rows.size(), size_t(4));
     verifyRow(rows[2], 2, 0, 2.5f, 2.5f, 5.0f);
@@ -57,7 +57,7 @@ void TestEdgeList::halfOpenRows()
 {
     // ymin = 0.5 lies on row 0's centre: covered (ymin <= y + 0.5). ymax = 3.5 lies on row 3's
     // centre: not covered (y + 0.5 < ymax fails). Rows 0, 1, 2; the right edge x = y + 0.5 - 0.5.
-    const glm::vec3 v[] = {{0, 0.5f, 0}, {0, 3.5f, 0}, {3, 3.5f, 0}};
+    const glm::dvec3 v[] = {{0, 0.5f, 0}, {0, 3.5f, 0}, {3, 3.5f, 0}};
     std::vector<EdgeRow> rows;
     edgeList({v, corners, 3}, 600, rows);
     QCOMPARE(rows.size(), size_t(3));
@@ -86,7 +86,7 @@ void TestEdgeList::centresOnAnEdgeBelongToOneSide()
 void TestEdgeList::clippedToTheWindow()
 {
     // From y = -10 to y = 30 in a 20-high window: only rows 0..19.
-    const glm::vec3 v[] = {{0, -10, 0}, {0, 30, 0}, {40, 30, 0}};
+    const glm::dvec3 v[] = {{0, -10, 0}, {0, 30, 0}, {40, 30, 0}};
     std::vector<EdgeRow> rows;
     edgeList({v, corners, 3}, 20, rows);
     QCOMPARE(rows.size(), size_t(20));
@@ -98,8 +98,8 @@ void TestEdgeList::clippedToTheWindow()
 
 void TestEdgeList::attributesAreInterpolated()
 {
-    const glm::vec3 v[] = {{0, 0, 0}, {0, 4, 0}, {4, 4, 0}};
-    const glm::vec3 colours[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    const glm::dvec3 v[] = {{0, 0, 0}, {0, 4, 0}, {4, 4, 0}};
+    const glm::dvec3 colours[] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     std::vector<EdgeRow> rows;
     edgeList({v, corners, 3}, 600, rows, colours);
     // Row 1, centre y = 1.5: the left edge is 1.5/4 of the way from red to green; the right

@@ -79,8 +79,7 @@ void TestLessons::everyLessonChecksAndRuns()
     for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
         const LessonStep& step = run.lesson.steps[i];
         QVERIFY(!step.text.empty());
-        Cursor cursor(run.traces[i]);
-        cursor.seek(run.stepIndex[i]);
+        Cursor cursor = run.cursorAt(i);
         QCOMPARE(cursor.step().stage, step.at.stage); // the step is where the file says
         if (step.at.polygon >= 0)
             QCOMPARE(cursor.step().polygon, step.at.polygon);
@@ -176,7 +175,7 @@ void TestLessons::badLesson_data()
     QTest::newRow("prompt without an answer")
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
                   "{\"question\": \"q\", \"quantity\": {\"name\": \"fit-scale\"}}}\n  ]\n}"
-        << 5 << "a prompt needs its \"answer\": a number or a list of numbers";
+        << 5 << "a prompt needs its \"answer\": a number or a list of at most 16 numbers";
     QTest::newRow("polygon that is culled")
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\"},\n"
                   "    {\"at\": {\"stage\": \"shade\", \"polygon\": 1}, \"text\": \"b\"}\n  ]\n}"
@@ -263,9 +262,10 @@ void TestLessons::badLesson_data()
     QTest::newRow("no closing brace")
         << QByteArray("{\n  \"title\": \"t\",\n  \"steps\": []\n") << 4
         << "not valid JSON: unterminated object (the file ends before every { and [ is closed)";
-    QTest::newRow("bad settings") << QByteArray("{\"title\": \"t\", \"scene\": \"scene.txt\",\n"
-                                                "\"settings\": {\"size\": [0, 10]}, \"steps\": []}")
-                                  << 2 << "size must be 1 to 8192 on each side";
+    QTest::newRow("bad settings")
+        << QByteArray("{\"title\": \"t\", \"scene\": \"scene.txt\",\n"
+                      "\"settings\": {\"size\": [0, 10]}, \"steps\": []}")
+        << 2 << "size: a window is 1 to 16384 pixels a side and at most 8192x8192 pixels in all";
 }
 
 void TestLessons::badLesson()
@@ -331,9 +331,15 @@ void TestLessons::stepSettingsRunAgain()
     LessonRun run;
     std::vector<LoadError> errors;
     QVERIFY(loadLesson(folder, run, errors));
-    QVERIFY(!run.traces[0]->settings.fit);
-    QVERIFY(run.traces[1]->settings.fit); // 10 x 10 into 600 x 600: s = 60
-    QCOMPARE(run.traces[2], run.traces[0]);
+    QVERIFY(!run.trace(0)->settings.fit);
+    QVERIFY(run.trace(1)->settings.fit); // 10 x 10 into 600 x 600: s = 60
+    QVERIFY(!run.trace(2)->settings.fit);
+    QVERIFY(run.sameRun(0, 2));
+    QVERIFY(!run.sameRun(0, 1));
+    // One trace at a time: asking for step 2's run after step 1's lets step 1's go.
+    std::weak_ptr<const Trace> first = run.trace(1);
+    run.trace(2);
+    QVERIFY(first.expired());
 }
 
 QTEST_MAIN(TestLessons)

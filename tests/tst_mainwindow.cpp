@@ -332,10 +332,10 @@ void TestMainWindow::editingAnOperationChangesTheCombinedMatrix()
     QTest::keyClick(editor, Qt::Key_A, Qt::ControlModifier);
     QTest::keyClicks(editor, "100");
     QTest::keyClick(editor, Qt::Key_Return); // the delegate commits on the next loop
-    QTRY_COMPARE(c.settings().operations[0].amount, glm::vec3(100, 0, 0));
+    QTRY_COMPARE(c.settings().operations[0].amount, glm::dvec3(100, 0, 0));
     model.addOperation(OperationKind::RotateX);
     QVERIFY(model.setData(model.index(1, OperationTableModel::Degrees), 90));
-    const glm::mat4& m = c.trace().combined;
+    const glm::dmat4& m = c.trace().combined;
     QCOMPARE(m[3][0], 100.0f); // row 0, column 3
     QCOMPARE(m[0][0], 1.0f);
     QVERIFY(std::abs(m[1][2] - 1.0f) < 1e-6f); // row 2, column 1: sin 90
@@ -344,7 +344,7 @@ void TestMainWindow::editingAnOperationChangesTheCombinedMatrix()
     QVERIFY(panel->text().contains("M = F V Op2 Op1"));
     // The vertex multiplied out ends in the trace's screen vertex.
     const int p = c.selectedPolygon() >= 0 ? c.selectedPolygon() : 0;
-    const glm::vec3 v = c.trace().screenVertex(p, 0);
+    const glm::dvec3 v = c.trace().screenVertex(p, 0);
     QVERIFY(panel->text().contains(QString("= %1").arg(n4(v.x))));
 }
 

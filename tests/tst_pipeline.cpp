@@ -10,14 +10,14 @@
 using namespace pipestep;
 
 namespace {
-bool near(glm::vec3 a, glm::vec3 b, float eps = 1e-4f)
+bool near(glm::dvec3 a, glm::dvec3 b, double eps = 1e-4)
 {
-    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(eps)));
+    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::dvec3(eps)));
 }
 
-bool nearRow(glm::vec4 a, glm::vec4 b)
+bool nearRow(glm::dvec4 a, glm::dvec4 b)
 {
-    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec4(1e-5f)));
+    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::dvec4(1e-5f)));
 }
 
 std::shared_ptr<Scene> oneTriangle()
@@ -71,7 +71,7 @@ void TestPipeline::combinedIsFitTimesViewTimesOperations()
     settings.viewPitchDegrees = 20;
     settings.viewYawDegrees = -35;
     const auto t = run(oneTriangle(), settings);
-    const glm::mat4 expected = t->fit * viewRotation(20, -35) * scaling({2, 1, 1});
+    const glm::dmat4 expected = t->fit * viewRotation(20, -35) * scaling({2, 1, 1});
     for (int r = 0; r < 4; ++r)
         QVERIFY(nearRow(glm::row(t->combined, r), glm::row(expected, r)));
     QVERIFY(nearRow(glm::row(t->view, 0), glm::row(viewRotation(20, -35), 0)));
@@ -94,7 +94,7 @@ void TestPipeline::noFitKeepsTheCoordinates()
     Settings settings;
     settings.fit = false;
     const auto t = run(oneTriangle(), settings);
-    QCOMPARE(t->screenVertices[2], glm::vec3(20, 10, 0));
+    QCOMPARE(t->screenVertices[2], glm::dvec3(20, 10, 0));
     QCOMPARE(t->polygons[0].rowCount, 10);
 }
 
@@ -112,33 +112,33 @@ void TestPipeline::vertexNormalsAverageTheFaces()
     const auto t = run(scene, settings);
     // Face 0: (0,10,0) x (10,0,10) = (100, 0, -100). Face 1: (-10,10,10) x (10,0,-10) =
     // (-100, 0, -100). On the shared ridge the average is (0, 0, -1).
-    QVERIFY(near(t->polygons[0].unitNormal, glm::normalize(glm::vec3(1, 0, -1))));
-    QVERIFY(near(t->polygons[1].unitNormal, glm::normalize(glm::vec3(-1, 0, -1))));
+    QVERIFY(near(t->polygons[0].unitNormal, glm::normalize(glm::dvec3(1, 0, -1))));
+    QVERIFY(near(t->polygons[1].unitNormal, glm::normalize(glm::dvec3(-1, 0, -1))));
     QVERIFY(near(t->vertexNormals[0], {0, 0, -1}));
     QVERIFY(near(t->vertexNormals[1], {0, 0, -1}));
-    QVERIFY(near(t->vertexNormals[2], glm::normalize(glm::vec3(1, 0, -1))));
+    QVERIFY(near(t->vertexNormals[2], glm::normalize(glm::dvec3(1, 0, -1))));
     // Gouraud colour at a ridge vertex: ambient 0.5 + cos 1 = 1.5, clamped to 1.
-    QVERIFY(near(t->cornerColours[0], glm::vec3(1)));
+    QVERIFY(near(t->cornerColours[0], glm::dvec3(1)));
     // At the outer vertex 0.5 + cos 45 = 1.2071 clamps too; with no ambient light the cosine
     // shows: 0.7071 at the outer vertex, 1 on the ridge.
-    settings.ambient = glm::vec3(0);
+    settings.ambient = glm::dvec3(0);
     const auto dim = run(scene, settings);
-    QVERIFY(near(dim->cornerColours[2], glm::vec3(0.707107f)));
-    QVERIFY(near(dim->cornerColours[0], glm::vec3(1)));
+    QVERIFY(near(dim->cornerColours[2], glm::dvec3(0.707107f)));
+    QVERIFY(near(dim->cornerColours[0], glm::dvec3(1)));
 }
 
 void TestPipeline::gouraudOfAFlatFaceIsFlat()
 {
     Settings settings;
-    settings.ambient = glm::vec3(0.1f);
+    settings.ambient = glm::dvec3(0.1f);
     settings.lights = std::vector<Light>{{{0.3f, 0.4f, -1}, {0.7f, 0.8f, 0.9f}}};
     for (Shading shading : {Shading::Gouraud, Shading::Phong}) {
         settings.shading = shading;
         const auto t = run(oneTriangle(), settings);
-        const glm::vec3 flat = t->polygons[0].colour;
+        const glm::dvec3 flat = t->polygons[0].colour;
         for (size_t i = 0; i < t->finalBuffers.pixelCount(); ++i)
             if (t->finalBuffers.owner[i] == 0)
-                QVERIFY(near(t->finalBuffers.colour[i], flat, 1e-5f));
+                QVERIFY(near(glm::dvec3(t->finalBuffers.colour[i]), flat, 1e-5));
     }
 }
 

@@ -63,12 +63,12 @@ void TestSceneLoader::formatAWithCrlfAndTrailingSpaces()
     QCOMPARE(scene.format, std::string("comp261-a"));
     QCOMPARE(scene.polygons.size(), size_t(2));
     QCOMPARE(scene.lights.size(), size_t(1));
-    QCOMPARE(scene.lights[0].direction, glm::vec3(0.4f, -0.5f, 0.7681f));
+    QCOMPARE(scene.lights[0].direction, glm::dvec3(0.4, -0.5, 0.7681));
     QCOMPARE(scene.lights[0].sourceLine, 1);
-    QCOMPARE(scene.vertex(0, 2), glm::vec3(7, 8, -9));
-    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(255, 128, 0));
+    QCOMPARE(scene.vertex(0, 2), glm::dvec3(7, 8, -9));
+    QCOMPARE(scene.polygons[0].reflectance, glm::dvec3(255, 128, 0));
     QCOMPARE(scene.polygons[1].sourceLine, 3);
-    QCOMPARE(scene.vertex(1, 0), glm::vec3(-1.5f, 0, 0));
+    QCOMPARE(scene.vertex(1, 0), glm::dvec3(-1.5f, 0, 0));
 }
 
 void TestSceneLoader::formatBWithoutFinalNewline()
@@ -83,10 +83,10 @@ void TestSceneLoader::formatBWithoutFinalNewline()
     QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
     QCOMPARE(scene.format, std::string("comp261-b"));
     QCOMPARE(scene.polygons.size(), size_t(2));
-    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(200, 0, 0));
-    QCOMPARE(scene.vertex(0, 0), glm::vec3(300, 20, 100));
-    QCOMPARE(scene.vertex(1, 2), glm::vec3(7, 8, -9));
-    QCOMPARE(scene.lights[0].direction, glm::vec3(0.7f, -0.5f, -0.509905f));
+    QCOMPARE(scene.polygons[0].reflectance, glm::dvec3(200, 0, 0));
+    QCOMPARE(scene.vertex(0, 0), glm::dvec3(300, 20, 100));
+    QCOMPARE(scene.vertex(1, 2), glm::dvec3(7, 8, -9));
+    QCOMPARE(scene.lights[0].direction, glm::dvec3(0.7, -0.5, -0.509905));
     QCOMPARE(scene.lights[0].sourceLine, 4);
 }
 
@@ -98,7 +98,7 @@ void TestSceneLoader::polygonsOfMoreThanThreeVertices()
     LoadError error;
     QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
     QCOMPARE(scene.polygons[0].vertexCount, 4u);
-    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(50, 60, 70));
+    QCOMPARE(scene.polygons[0].reflectance, glm::dvec3(50, 60, 70));
 }
 
 void TestSceneLoader::blankLinesAreSkipped()
@@ -118,7 +118,7 @@ void TestSceneLoader::nonUnitLightIsKeptAndWarned()
     Scene scene;
     LoadError error;
     QVERIFY(loadScene(path, scene, error));
-    QCOMPARE(scene.lights[0].direction, glm::vec3(-1, 1, 1));
+    QCOMPARE(scene.lights[0].direction, glm::dvec3(-1, 1, 1));
     const auto warnings = sceneWarnings(scene);
     QCOMPARE(warnings.size(), size_t(1));
     QCOMPARE(warnings[0].line, 1);
@@ -141,15 +141,15 @@ void TestSceneLoader::objTriangulatedWithMaterials()
     QCOMPARE(scene.format, std::string("obj"));
     QCOMPARE(scene.polygons.size(), size_t(3)); // the quad in two, then the triangle
     QCOMPARE(scene.polygons[0].vertexCount, 3u);
-    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(255, 0, 0));
-    QCOMPARE(scene.polygons[2].reflectance, glm::vec3(127.5f));
+    QCOMPARE(scene.polygons[0].reflectance, glm::dvec3(255, 0, 0));
+    QCOMPARE(scene.polygons[2].reflectance, glm::dvec3(127.5f));
     QCOMPARE(scene.polygons[0].sourceLine, 8);
     QCOMPARE(scene.polygons[1].sourceLine, 8);
     QCOMPARE(scene.polygons[2].sourceLine, 10);
     // y up becomes y down: (1, 1, 0) -> (1, -1, 0); the last face's -1 is vertex 4.
-    QCOMPARE(scene.vertex(2, 2), glm::vec3(0, -1, -0.0f));
+    QCOMPARE(scene.vertex(2, 2), glm::dvec3(0, -1, -0.0f));
     QCOMPARE(scene.lights.size(), size_t(1));
-    QCOMPARE(scene.lights[0].direction, glm::vec3(0, 0, -1));
+    QCOMPARE(scene.lights[0].direction, glm::dvec3(0, 0, -1));
 }
 
 void TestSceneLoader::objWithoutMaterialIsGrey()
@@ -158,7 +158,7 @@ void TestSceneLoader::objWithoutMaterialIsGrey()
     Scene scene;
     LoadError error;
     QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
-    QCOMPARE(scene.polygons[0].reflectance, glm::vec3(200));
+    QCOMPARE(scene.polygons[0].reflectance, glm::dvec3(200));
 }
 
 void TestSceneLoader::objByContentWhateverTheName()
@@ -302,7 +302,7 @@ void TestSceneLoader::folderIsNotAScene()
     Scene scene;
     LoadError error;
     QVERIFY(!loadScene(m_dir.path(), scene, error));
-    QCOMPARE(error.what, QStringLiteral("is a folder, not a scene file"));
+    QCOMPARE(error.what, QStringLiteral("is a folder, not a file"));
 }
 
 void TestSceneLoader::unreadableFile()
@@ -343,7 +343,7 @@ void TestSceneLoader::failureKeepsThePreviousScene()
     QVERIFY(!loadScene(bad, scene, error));
     QCOMPARE(error.line, 4);
     QCOMPARE(scene.polygons.size(), size_t(1));
-    QCOMPARE(scene.vertex(0, 1), glm::vec3(0, 10, 0));
+    QCOMPARE(scene.vertex(0, 1), glm::dvec3(0, 10, 0));
     QVERIFY(scene.sourcePath.ends_with("good.txt"));
 }
 

@@ -10,11 +10,11 @@
 using namespace pipestep;
 
 namespace {
-bool near(glm::vec3 a, glm::vec3 b, float eps = 1e-5f)
+bool near(glm::dvec3 a, glm::dvec3 b, double eps = 1e-5)
 {
-    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(eps)));
+    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::dvec3(eps)));
 }
-const glm::vec3 towardsViewer(0, 0, -1); // a face turned to the viewer (n.z < 0)
+const glm::dvec3 towardsViewer(0, 0, -1); // a face turned to the viewer (n.z < 0)
 } // namespace
 
 class TestShading : public QObject {
@@ -34,10 +34,10 @@ void TestShading::ambientOnly()
 {
     // The light grazes the face: cos = 0, so O = a * R = 0.5 * (255, 128, 0) / 255.
     const ViewLight light{{1, 0, 0}, {1, 1, 1}};
-    float cosine = 7;
-    const glm::vec3 o =
-        lambert(towardsViewer, {&light, 1}, glm::vec3(0.5f), {255, 128, 0}, {&cosine, 1});
-    QCOMPARE(cosine, 0.0f);
+    double cosine = 7;
+    const glm::dvec3 o =
+        lambert(towardsViewer, {&light, 1}, glm::dvec3(0.5f), {255, 128, 0}, {&cosine, 1});
+    QCOMPARE(cosine, 0.0);
     QVERIFY(near(o, {0.5f, 0.5f * 128 / 255, 0}));
 }
 
@@ -45,9 +45,9 @@ void TestShading::cosineScalesTheDiffuseTerm()
 {
     // d = (0, 0.8, -0.6): cos = 0.6; (0.2 + 0.6) * (200, 100, 50) / 255.
     const ViewLight light{{0, 0.8f, -0.6f}, {1, 1, 1}};
-    float cosine = 0;
-    const glm::vec3 o =
-        lambert(towardsViewer, {&light, 1}, glm::vec3(0.2f), {200, 100, 50}, {&cosine, 1});
+    double cosine = 0;
+    const glm::dvec3 o =
+        lambert(towardsViewer, {&light, 1}, glm::dvec3(0.2f), {200, 100, 50}, {&cosine, 1});
     QVERIFY(std::abs(cosine - 0.6f) < 1e-6f);
     QVERIFY(near(o, {0.627451f, 0.313725f, 0.156863f}));
 }
@@ -56,7 +56,7 @@ void TestShading::clampsAtOne()
 {
     // (0.5 + 1) * 255/255 = 1.5, clamped to 1; the green channel (0.5 + 1) * 100/255 = 0.588.
     const ViewLight light{towardsViewer, {1, 1, 1}};
-    const glm::vec3 o = lambert(towardsViewer, {&light, 1}, glm::vec3(0.5f), {255, 100, 0});
+    const glm::dvec3 o = lambert(towardsViewer, {&light, 1}, glm::dvec3(0.5f), {255, 100, 0});
     QVERIFY(near(o, {1.0f, 0.588235f, 0}));
 }
 
@@ -64,11 +64,11 @@ void TestShading::faceLitFromBehindGetsAmbientOnly()
 {
     // cos = -0.8 is kept for display, but max(0, cos) adds nothing: O = 0.3 * 255/255.
     const ViewLight light{{0, 0.6f, 0.8f}, {1, 1, 1}};
-    float cosine = 0;
-    const glm::vec3 o =
-        lambert(towardsViewer, {&light, 1}, glm::vec3(0.3f), {255, 255, 255}, {&cosine, 1});
+    double cosine = 0;
+    const glm::dvec3 o =
+        lambert(towardsViewer, {&light, 1}, glm::dvec3(0.3f), {255, 255, 255}, {&cosine, 1});
     QVERIFY(std::abs(cosine + 0.8f) < 1e-6f);
-    QVERIFY(near(o, glm::vec3(0.3f)));
+    QVERIFY(near(o, glm::dvec3(0.3f)));
 }
 
 void TestShading::twoLightsAddPerChannel()
@@ -77,8 +77,8 @@ void TestShading::twoLightsAddPerChannel()
     // Light per channel: r = 0.1 + 0.5 + 0.8 = 1.4, g = b = 0.1 + 0.5 = 0.6.
     // R = (100, 200, 250)/255: O = (min(1, 0.54902), 0.470588, 0.588235).
     const ViewLight lights[] = {{towardsViewer, {0.5f, 0.5f, 0.5f}}, {{0.6f, 0, -0.8f}, {1, 0, 0}}};
-    float cosines[2] = {};
-    const glm::vec3 o = lambert(towardsViewer, lights, glm::vec3(0.1f), {100, 200, 250}, cosines);
+    double cosines[2] = {};
+    const glm::dvec3 o = lambert(towardsViewer, lights, glm::dvec3(0.1f), {100, 200, 250}, cosines);
     QVERIFY(std::abs(cosines[0] - 1.0f) < 1e-6f);
     QVERIFY(std::abs(cosines[1] - 0.8f) < 1e-6f);
     QVERIFY(near(o, {0.549020f, 0.470588f, 0.588235f}));
@@ -91,7 +91,7 @@ void TestShading::lightsTurnWithTheViewNotWithTheModel()
     scene->addPolygon({{0, 0, 0}, {0, 10, 0}, {10, 10, 0}}, {255, 255, 255});
     scene->lights.push_back({towardsViewer, {1, 1, 1}});
     Settings settings;
-    settings.ambient = glm::vec3(0);
+    settings.ambient = glm::dvec3(0);
     QVERIFY(std::abs(run(scene, settings)->cosine(0, 0) - 1.0f) < 1e-6f);
 
     // Turning the model 60 degrees about y turns the face but not the light: cos = cos 60 = 0.5.
@@ -125,9 +125,9 @@ void TestShading::breakdownShowsEachTerm()
     auto scene = std::make_shared<Scene>();
     scene->addPolygon({{0, 0, 0}, {0, 10, 0}, {10, 10, 0}}, {255, 51, 0});
     Settings settings;
-    settings.ambient = glm::vec3(0.3f);
+    settings.ambient = glm::dvec3(0.3f);
     settings.lights =
-        std::vector<Light>{{{0, 0.6f, -0.8f}, glm::vec3(0.5f)}, {{0, 0, 1}, {1, 1, 1}}};
+        std::vector<Light>{{{0, 0.6f, -0.8f}, glm::dvec3(0.5f)}, {{0, 0, 1}, {1, 1, 1}}};
     const auto trace = run(scene, settings);
     const ShadingBreakdown b = shadingBreakdown(*trace, 0);
     QCOMPARE(b.lights.size(), size_t(2));
@@ -135,13 +135,13 @@ void TestShading::breakdownShowsEachTerm()
     QVERIFY(std::abs(b.lights[0].contribution.r - 0.4f) < 1e-6f);
     QVERIFY(std::abs(b.lights[1].cosine + 1.0f) < 1e-6f);
     QCOMPARE(b.lights[1].lit, 0.0f);
-    QVERIFY(near(b.light, glm::vec3(0.7f)));
+    QVERIFY(near(b.light, glm::dvec3(0.7f)));
     QVERIFY(near(b.fraction, {1.0f, 0.2f, 0.0f}));
     QVERIFY(near(b.unclamped, {0.7f, 0.14f, 0.0f}));
     QCOMPARE(b.colour, trace->polygons[0].colour); // exactly the pipeline's colour
     QVERIFY(!b.clamped[0]);
 
-    settings.ambient = glm::vec3(0.9f);
+    settings.ambient = glm::dvec3(0.9f);
     const auto bright = run(scene, settings);
     const ShadingBreakdown c = shadingBreakdown(*bright, 0);
     QVERIFY(c.clamped[0] && !c.clamped[1]);

@@ -140,7 +140,7 @@ void TestTableModels::operations()
     QVERIFY(model.flags(model.index(1, OperationTableModel::Degrees)) & Qt::ItemIsEditable);
     QVERIFY(!(model.flags(model.index(1, OperationTableModel::Y)) & Qt::ItemIsEditable));
     QVERIFY(model.setData(model.index(0, OperationTableModel::Y), 2.5));
-    QCOMPARE(model.operations()[0].amount, glm::vec3(0, 2.5f, 0));
+    QCOMPARE(model.operations()[0].amount, glm::dvec3(0, 2.5f, 0));
     QVERIFY(!model.setData(model.index(0, OperationTableModel::Y), "a word"));
     QVERIFY(!model.setData(model.index(1, OperationTableModel::Z), 3.0)); // a rotation: degrees
     QVERIFY(model.setData(model.index(1, OperationTableModel::Degrees), 90));
@@ -163,11 +163,11 @@ void TestTableModels::lights()
     QVERIFY(!model.setData(model.index(0, LightTableModel::Z), 0)); // (0, 0, 0) points nowhere
     QVERIFY(!model.setData(model.index(0, LightTableModel::Red), -1));
     QVERIFY(model.setData(model.index(0, LightTableModel::X), 2));
-    QCOMPARE(model.lights()[0].direction, glm::vec3(2, 0, -1));
+    QCOMPARE(model.lights()[0].direction, glm::dvec3(2, 0, -1));
     model.addLight();
     QCOMPARE(model.rowCount(), 2);
     model.removeLight(0);
-    QCOMPARE(model.lights()[0].direction, glm::vec3(0, 0, -1));
+    QCOMPARE(model.lights()[0].direction, glm::dvec3(0, 0, -1));
     QCOMPARE(edited.count(), 3);
 }
 

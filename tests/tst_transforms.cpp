@@ -8,25 +8,25 @@
 
 using namespace pipestep;
 
-Q_DECLARE_METATYPE(glm::vec3)
-Q_DECLARE_METATYPE(glm::mat4)
+Q_DECLARE_METATYPE(glm::dvec3)
+Q_DECLARE_METATYPE(glm::dmat4)
 
 namespace {
-bool near(glm::vec3 a, glm::vec3 b, float eps = 1e-4f)
+bool near(glm::dvec3 a, glm::dvec3 b, double eps = 1e-4)
 {
-    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::vec3(eps)));
+    return glm::all(glm::lessThanEqual(glm::abs(a - b), glm::dvec3(eps)));
 }
 
-QByteArray text(glm::vec3 v)
+QByteArray text(glm::dvec3 v)
 {
     return QByteArray::number(v.x) + ", " + QByteArray::number(v.y) + ", " +
            QByteArray::number(v.z);
 }
 
 // A matrix from its rows, as the slides write it.
-glm::mat4 fromRows(std::initializer_list<std::initializer_list<float>> rows)
+glm::dmat4 fromRows(std::initializer_list<std::initializer_list<float>> rows)
 {
-    glm::mat4 m(0.0f);
+    glm::dmat4 m(0.0f);
     int r = 0;
     for (auto row : rows) {
         int c = 0;
@@ -37,7 +37,7 @@ glm::mat4 fromRows(std::initializer_list<std::initializer_list<float>> rows)
     return m;
 }
 
-bool nearMatrix(const glm::mat4& a, const glm::mat4& b)
+bool nearMatrix(const glm::dmat4& a, const glm::dmat4& b)
 {
     for (int c = 0; c < 4; ++c)
         for (int r = 0; r < 4; ++r)
@@ -62,46 +62,46 @@ private slots:
 
 void TestTransforms::onePoint_data()
 {
-    QTest::addColumn<glm::mat4>("matrix");
-    QTest::addColumn<glm::vec3>("point");
-    QTest::addColumn<glm::vec3>("expected");
+    QTest::addColumn<glm::dmat4>("matrix");
+    QTest::addColumn<glm::dvec3>("point");
+    QTest::addColumn<glm::dvec3>("expected");
 
     QTest::newRow("translate (1,2,3) by (10,-5,2)")
-        << translation({10, -5, 2}) << glm::vec3(1, 2, 3) << glm::vec3(11, -3, 5);
+        << translation({10, -5, 2}) << glm::dvec3(1, 2, 3) << glm::dvec3(11, -3, 5);
     QTest::newRow("scale (1,2,3) by (2,3,-1)")
-        << scaling({2, 3, -1}) << glm::vec3(1, 2, 3) << glm::vec3(2, 6, -3);
+        << scaling({2, 3, -1}) << glm::dvec3(1, 2, 3) << glm::dvec3(2, 6, -3);
     QTest::newRow("Ry(0.3 rad) of (10,5,5), the handout's test")
-        << rotationY(0.3f) << glm::vec3(10, 5, 5) << glm::vec3(11.0310f, 5, 1.8215f);
+        << rotationY(0.3f) << glm::dvec3(10, 5, 5) << glm::dvec3(11.0310f, 5, 1.8215f);
     QTest::newRow("Rx(0.6 rad) of (10,5,5), the handout's test")
-        << rotationX(0.6f) << glm::vec3(10, 5, 5) << glm::vec3(10, 1.3035f, 6.9499f);
+        << rotationX(0.6f) << glm::dvec3(10, 5, 5) << glm::dvec3(10, 1.3035f, 6.9499f);
     QTest::newRow("Rz(90 deg) turns x onto y")
-        << rotationZ(toRadians(90)) << glm::vec3(1, 0, 0) << glm::vec3(0, 1, 0);
+        << rotationZ(toRadians(90)) << glm::dvec3(1, 0, 0) << glm::dvec3(0, 1, 0);
     QTest::newRow("Rx(90 deg) turns y onto z")
-        << rotationX(toRadians(90)) << glm::vec3(0, 1, 0) << glm::vec3(0, 0, 1);
+        << rotationX(toRadians(90)) << glm::dvec3(0, 1, 0) << glm::dvec3(0, 0, 1);
     QTest::newRow("Ry(90 deg) turns z onto x")
-        << rotationY(toRadians(90)) << glm::vec3(0, 0, 1) << glm::vec3(1, 0, 0);
+        << rotationY(toRadians(90)) << glm::dvec3(0, 0, 1) << glm::dvec3(1, 0, 0);
     QTest::newRow("rotate-y 30 as an operation")
-        << operationMatrix(Operation::rotate(OperationKind::RotateY, 30)) << glm::vec3(2, 0, 0)
-        << glm::vec3(1.7320508f, 0, -1);
+        << operationMatrix(Operation::rotate(OperationKind::RotateY, 30)) << glm::dvec3(2, 0, 0)
+        << glm::dvec3(1.7320508f, 0, -1);
 }
 
 void TestTransforms::onePoint()
 {
-    QFETCH(glm::mat4, matrix);
-    QFETCH(glm::vec3, point);
-    QFETCH(glm::vec3, expected);
-    const glm::vec3 actual = transformPoint(matrix, point);
+    QFETCH(glm::dmat4, matrix);
+    QFETCH(glm::dvec3, point);
+    QFETCH(glm::dvec3, expected);
+    const glm::dvec3 actual = transformPoint(matrix, point);
     QVERIFY2(near(actual, expected), text(actual));
 }
 
 void TestTransforms::translationIsInTheLastColumn()
 {
     // Row-major maths form: the row r, column 3 entry is the translation's r-th component.
-    const glm::mat4 t = translation({4, 5, 6});
-    QCOMPARE(glm::row(t, 0), glm::vec4(1, 0, 0, 4));
-    QCOMPARE(glm::row(t, 1), glm::vec4(0, 1, 0, 5));
-    QCOMPARE(glm::row(t, 2), glm::vec4(0, 0, 1, 6));
-    QCOMPARE(glm::row(t, 3), glm::vec4(0, 0, 0, 1));
+    const glm::dmat4 t = translation({4, 5, 6});
+    QCOMPARE(glm::row(t, 0), glm::dvec4(1, 0, 0, 4));
+    QCOMPARE(glm::row(t, 1), glm::dvec4(0, 1, 0, 5));
+    QCOMPARE(glm::row(t, 2), glm::dvec4(0, 0, 1, 6));
+    QCOMPARE(glm::row(t, 3), glm::dvec4(0, 0, 0, 1));
 }
 
 void TestTransforms::translationFollowedByRotation()
@@ -110,14 +110,14 @@ void TestTransforms::translationFollowedByRotation()
     // Rx leaves x alone, so the top row keeps dx on its own: (1, 0, 0, dx); the other two rows
     // carry the rotated translation (c dy - s dz, s dy + c dz).
     const float c = 0.825336f, s = 0.564642f; // 0.6 rad
-    const glm::mat4 rxT = rotationX(0.6f) * translation({1, 2, 3});
-    const glm::mat4 expected =
+    const glm::dmat4 rxT = rotationX(0.6f) * translation({1, 2, 3});
+    const glm::dmat4 expected =
         fromRows({{1, 0, 0, 1}, {0, c, -s, c * 2 - s * 3}, {0, s, c, s * 2 + c * 3}, {0, 0, 0, 1}});
     QVERIFY(nearMatrix(rxT, expected));
 
     // The other order rotates first and then translates: the translation column stays (1,2,3).
-    const glm::mat4 tRx = translation({1, 2, 3}) * rotationX(0.6f);
-    const glm::mat4 other = fromRows({{1, 0, 0, 1}, {0, c, -s, 2}, {0, s, c, 3}, {0, 0, 0, 1}});
+    const glm::dmat4 tRx = translation({1, 2, 3}) * rotationX(0.6f);
+    const glm::dmat4 other = fromRows({{1, 0, 0, 1}, {0, c, -s, 2}, {0, s, c, 3}, {0, 0, 0, 1}});
     QVERIFY(nearMatrix(tRx, other));
     QVERIFY(!nearMatrix(rxT, tRx));
 
@@ -131,13 +131,13 @@ void TestTransforms::viewRotationIsPitchAfterYaw()
     // V = Rx(pitch) * Ry(yaw): (10,5,5) through Ry(0.3 rad) gives (11.0310, 5, 1.8215); then
     // Rx(0.6 rad): y = 5c - 1.8215s = 3.0982, z = 5s + 1.8215c = 4.3265.
     const float degrees03 = 0.3f * 180.0f / 3.14159265f, degrees06 = 0.6f * 180.0f / 3.14159265f;
-    const glm::vec3 v = transformPoint(viewRotation(degrees06, degrees03), {10, 5, 5});
+    const glm::dvec3 v = transformPoint(viewRotation(degrees06, degrees03), {10, 5, 5});
     QVERIFY2(near(v, {11.0310f, 3.0982f, 4.3265f}), text(v));
 }
 
 void TestTransforms::directionsIgnoreTranslation()
 {
-    const glm::mat4 m = translation({100, 200, 300}) * rotationZ(toRadians(90));
+    const glm::dmat4 m = translation({100, 200, 300}) * rotationZ(toRadians(90));
     QVERIFY(near(transformDirection(m, {1, 0, 0}), {0, 1, 0}));
     QVERIFY(near(transformPoint(m, {1, 0, 0}), {100, 201, 300}));
 }
@@ -149,10 +149,10 @@ void TestTransforms::fitScalesUniformlyAndCentres()
     BoundingBox box;
     box.add({-10, -20, 5});
     box.add({30, 0, 7});
-    const glm::mat4 f = fitToWindow(box, 600, 600);
-    QCOMPARE(glm::row(f, 0), glm::vec4(15, 0, 0, 150));
-    QCOMPARE(glm::row(f, 1), glm::vec4(0, 15, 0, 450));
-    QCOMPARE(glm::row(f, 2), glm::vec4(0, 0, 15, 0));
+    const glm::dmat4 f = fitToWindow(box, 600, 600);
+    QCOMPARE(glm::row(f, 0), glm::dvec4(15, 0, 0, 150));
+    QCOMPARE(glm::row(f, 1), glm::dvec4(0, 15, 0, 450));
+    QCOMPARE(glm::row(f, 2), glm::dvec4(0, 0, 15, 0));
     QVERIFY(near(transformPoint(f, {-10, -20, 5}), {0, 150, 75}));
     QVERIFY(near(transformPoint(f, {30, 0, 7}), {600, 450, 105}));
 }
@@ -163,7 +163,7 @@ void TestTransforms::fitOfAFlatBoxUsesTheOtherSide()
     BoundingBox box;
     box.add({5, 0, 0});
     box.add({5, 10, 0});
-    const glm::mat4 f = fitToWindow(box, 800, 600);
+    const glm::dmat4 f = fitToWindow(box, 800, 600);
     QVERIFY(near(transformPoint(f, {5, 0, 0}), {400, 0, 0}));
     QVERIFY(near(transformPoint(f, {5, 10, 0}), {400, 600, 0}));
 }

@@ -32,7 +32,7 @@ std::shared_ptr<const Trace> threePolygons()
     Settings settings;
     settings.width = settings.height = 6;
     settings.fit = false;
-    settings.ambient = glm::vec3(0);
+    settings.ambient = glm::dvec3(0);
     settings.lights = std::vector<Light>{{{0, 0, -1}, {1, 1, 1}}, {{0, 0, 1}, {1, 1, 1}}};
     return run(scene, settings);
 }

@@ -73,9 +73,9 @@ QVariant EdgeListModel::data(const QModelIndex& index, int role) const
     if (role == Qt::TextAlignmentRole)
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::UserRole) {
-        const float values[] = {static_cast<float>(row.y), row.xL, row.zL, row.xR, row.zR};
+        const double values[] = {static_cast<double>(row.y), row.xL, row.zL, row.xR, row.zR};
         if (index.column() < Pixels)
-            return static_cast<double>(values[index.column()]);
+            return values[index.column()];
         return coveredPixels(row, m_width).count();
     }
     if (role != Qt::DisplayRole)

@@ -1,5 +1,6 @@
 #include "lessonpanel.h"
 
+#include "numbertext.h"
 #include "quantity.h"
 #include "stepcontroller.h"
 #include "ui_lessonpanel.h"
@@ -129,14 +130,21 @@ void LessonPanel::resizeEvent(QResizeEvent* event)
         emit contentsChanged();
 }
 
+bool LessonPanel::showsRunOf(size_t step) const
+{
+    if (!m_run || !m_controller->hasTrace())
+        return false;
+    const Trace& shown = m_controller->trace();
+    return shown.scene == m_run->scene && shown.settings == m_run->settingsOf(step);
+}
+
 std::vector<Quantity> LessonPanel::unansweredOnThisRun() const
 {
     std::vector<Quantity> open;
     if (!m_run)
         return open;
     for (size_t i = m_step + 1; i < m_run->lesson.steps.size(); ++i)
-        if (m_run->lesson.steps[i].prompt && !m_settled[i] &&
-            m_run->traces[i] == m_controller->tracePointer())
+        if (m_run->lesson.steps[i].prompt && !m_settled[i] && showsRunOf(i))
             open.push_back(m_run->lesson.steps[i].prompt->quantity);
     return open;
 }
@@ -188,13 +196,11 @@ void LessonPanel::showStep(int index)
 {
     if (!m_run || index < 0 || index >= stepCount())
         return;
-    const bool sameRun = m_step >= 0 && m_run->traces[index] == m_run->traces[m_step] &&
-                         m_controller->tracePointer() == m_run->traces[index];
     m_step = index;
     const LessonStep& step = m_run->lesson.steps[index];
     // The run this step needs, then its cursor: the debugger moves with the lesson.
-    if (!sameRun)
-        m_controller->showRun(m_run->scene, m_run->traces[index]);
+    if (!showsRunOf(index))
+        m_controller->showRun(m_run->scene, m_run->trace(index));
     m_controller->seek(m_run->stepIndex[index]);
     // Only what this step selects stays selected: nothing carries over from the last step.
     m_controller->selectPolygon(step.polygon ? *step.polygon : m_controller->step().polygon);
@@ -231,12 +237,12 @@ void LessonPanel::showStep(int index)
     if (step.prompt) {
         m_ui->question->setText(QString::fromStdString(step.prompt->question));
         // What to type, and how near is near enough.
-        Cursor cursor(m_run->traces[index]);
-        cursor.seek(m_run->stepIndex[index]);
+        Cursor cursor = m_run->cursorAt(index);
         const size_t parts = evaluate(step.prompt->quantity, cursor).values.size();
         m_ui->answerEdit->setPlaceholderText(
             parts == 1 ? tr("a number") : tr("%1 numbers, separated by commas").arg(parts));
-        m_ui->tolerance->setText(tr("to within %1").arg(step.prompt->tolerance));
+        m_ui->tolerance->setText(
+            tr("to within %1").arg(QString::fromStdString(numberText(step.prompt->tolerance))));
     }
     // Until it is answered, what would give the answer away is covered.
     emit answerWithheld(step.prompt ? panelsShowing(step.prompt->quantity.name) : QStringList());
@@ -287,15 +293,15 @@ void LessonPanel::check()
     if (!m_run || !m_run->lesson.steps[m_step].prompt)
         return;
     const Prompt& prompt = *m_run->lesson.steps[m_step].prompt;
-    const std::vector<double> given = parseAnswer(m_ui->answerEdit->text().toStdString());
+    // Checked against the run itself: what the Trace holds at this step.
+    Cursor cursor = m_run->cursorAt(m_step);
+    const QuantityValue value = evaluate(prompt.quantity, cursor);
+    const std::vector<double> given =
+        parseAnswer(m_ui->answerEdit->text().toStdString(), value.values.size());
     if (given.empty()) {
         m_ui->feedback->setText(tr("Type a number, or a vector as x, y, z."));
         return;
     }
-    // Checked against the run itself: what the Trace holds at this step.
-    Cursor cursor(m_run->traces[m_step]);
-    cursor.seek(m_run->stepIndex[m_step]);
-    const QuantityValue value = evaluate(prompt.quantity, cursor);
     if (given.size() != value.values.size()) {
         m_ui->feedback->setText(
             tr("The answer has %n number(s).", "", static_cast<int>(value.values.size())));
@@ -318,18 +324,17 @@ void LessonPanel::check()
         off.size() == 1 ? off[0] : off.mid(0, off.size() - 1).join(", ") + tr(" and ") + off.last();
     m_ui->feedback->setText(
         given.size() == 1 ? tr("Not quite: it must be within %1. Try again, or show the answer.")
-                                .arg(prompt.tolerance)
+                                .arg(QString::fromStdString(numberText(prompt.tolerance)))
                           : tr("Not quite: %1 %2 not within %3. Try again, or show the answer.")
                                 .arg(which, off.size() == 1 ? tr("is") : tr("are"))
-                                .arg(prompt.tolerance));
+                                .arg(QString::fromStdString(numberText(prompt.tolerance))));
 }
 
 void LessonPanel::reveal()
 {
     if (!m_run || !m_run->lesson.steps[m_step].prompt)
         return;
-    Cursor cursor(m_run->traces[m_step]);
-    cursor.seek(m_run->stepIndex[m_step]);
+    Cursor cursor = m_run->cursorAt(m_step);
     const QuantityValue value = evaluate(m_run->lesson.steps[m_step].prompt->quantity, cursor);
     m_ui->feedback->setText(
         tr("The answer: %1").arg(QString::fromStdString(answerText(value.values))));

@@ -39,6 +39,8 @@ public:
     // The questions further on, not yet answered (nor their answers shown), of the steps that
     // run on the trace the debugger shows: what stays hidden besides the open question's.
     std::vector<Quantity> unansweredOnThisRun() const;
+    // Whether the debugger shows the run of lesson step `step`.
+    bool showsRunOf(size_t step) const;
     // Laid out for a wide, short place (presentation mode) or a narrow column.
     void setCompact(bool compact);
     // The height that shows the whole narration and the prompt without scrolling.

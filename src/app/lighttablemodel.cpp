@@ -1,6 +1,8 @@
 #include "lighttablemodel.h"
 
 #include "numbertext.h"
+#include "settings.h"
+#include "typednumber.h"
 
 #include <cmath>
 
@@ -73,8 +75,8 @@ QVariant LightTableModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole && role != Qt::EditRole)
         return {};
     const Light& light = m_lights[index.row()];
-    const float value = index.column() <= Z ? light.direction[index.column() - X]
-                                            : light.intensity[index.column() - Red];
+    const double value = index.column() <= Z ? light.direction[index.column() - X]
+                                             : light.intensity[index.column() - Red];
     // Shown to 4 decimals, edited as text with all its digits.
     return QString::fromStdString(role == Qt::EditRole ? numberText(value) : fixedText(value, 4));
 }
@@ -83,17 +85,16 @@ bool LightTableModel::setData(const QModelIndex& index, const QVariant& value, i
 {
     if (!index.isValid() || role != Qt::EditRole)
         return false;
-    bool ok = false;
-    const double number = value.toString().trimmed().toDouble(&ok);
-    if (!ok || !std::isfinite(number) || std::abs(number) > 1e6)
+    const std::optional<double> number = typedNumber(value.toString());
+    if (!number)
         return false;
     Light light = m_lights[index.row()];
     if (index.column() <= Z)
-        light.direction[index.column() - X] = static_cast<float>(number);
+        light.direction[index.column() - X] = *number;
     else
-        light.intensity[index.column() - Red] = static_cast<float>(number);
-    if (light.direction == glm::vec3(0.0f) || (number < 0 && index.column() >= Red))
-        return false; // a light must point somewhere, and give light
+        light.intensity[index.column() - Red] = *number;
+    if (lightProblem(light))
+        return false; // a light must point somewhere, and give light within the limits
     m_lights[index.row()] = light;
     emit dataChanged(index, index);
     emit lightsEdited(m_lights);

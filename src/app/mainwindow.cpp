@@ -29,6 +29,7 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
+#include <QLocale>
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
@@ -60,6 +61,9 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent), m_ui(new Ui::MainWindow), m_baseFont(QApplication::font())
 {
     m_ui->setupUi(this);
+    // Numbers as the lecture writes them, '.' the decimal point, in every spin box and table of
+    // the window, whatever the user's locale (the window's locale is its panels' too).
+    setLocale(QLocale::c());
     m_viewport = new ViewportPanel(&m_controller, this);
     m_pipeline = new PipelinePanel(&m_controller, this);
     m_polygons = new PolygonsPanel(&m_controller, this);

@@ -12,13 +12,13 @@ namespace pipestep {
 
 namespace {
 
-QString n4(float value)
+QString n4(double value)
 {
     return QString::fromStdString(fixedText(value, 4));
 }
 
 // A 4x4 as on the slides: row by row, translation in the last column.
-QString matrixHtml(const QString& title, const glm::mat4& m)
+QString matrixHtml(const QString& title, const glm::dmat4& m)
 {
     QString html = QStringLiteral("<p><b>%1</b></p><table cellspacing='0' cellpadding='4' "
                                   "border='1'>")
@@ -171,19 +171,19 @@ void MatrixPanel::showMatrices()
         const QSignalBlocker block(m_ui->vertexSpin);
         m_ui->vertexSpin->setRange(1, count);
         const int k = m_ui->vertexSpin->value() - 1;
-        const glm::vec3 model = trace.scene->vertex(p, k);
-        const glm::vec3 screen = trace.screenVertex(p, k);
-        const glm::mat4& m = trace.combined;
+        const glm::dvec3 model = trace.scene->vertex(p, k);
+        const glm::dvec3 screen = trace.screenVertex(p, k);
+        const glm::dmat4& m = trace.combined;
         html += tr("<p><b>Polygon %1, vertex %2: M (x, y, z, 1)</b></p>").arg(p).arg(k + 1);
         html += QStringLiteral("<p>(x, y, z, 1) = (%1, %2, %3, 1)</p><p>")
                     .arg(n4(model.x), n4(model.y), n4(model.z));
         const char* names[] = {"x'", "y'", "z'"};
         // "+ -4.3" reads badly: the sign goes into the operator.
-        auto term = [](float value) {
+        auto term = [](double value) {
             return (value < 0 ? QStringLiteral(" - ") : QStringLiteral(" + ")) +
                    n4(std::abs(value));
         };
-        auto factor = [](float value) {
+        auto factor = [](double value) {
             return value < 0 ? QStringLiteral("(%1)").arg(n4(value)) : n4(value);
         };
         for (int r = 0; r < 3; ++r)

@@ -1,17 +1,11 @@
 #include "operationtablemodel.h"
 
 #include "numbertext.h"
+#include "typednumber.h"
 
 #include <cmath>
 
 namespace pipestep {
-
-namespace {
-bool isRotation(OperationKind kind)
-{
-    return kind != OperationKind::Translate && kind != OperationKind::Scale;
-}
-} // namespace
 
 OperationTableModel::OperationTableModel(QObject* parent) : QAbstractTableModel(parent) {}
 
@@ -27,9 +21,9 @@ void OperationTableModel::addOperation(OperationKind kind)
     const int row = static_cast<int>(m_operations.size());
     beginInsertRows({}, row, row);
     if (kind == OperationKind::Scale)
-        m_operations.push_back(Operation::scale(glm::vec3(1.0f)));
+        m_operations.push_back(Operation::scale(glm::dvec3(1.0f)));
     else if (kind == OperationKind::Translate)
-        m_operations.push_back(Operation::translate(glm::vec3(0.0f)));
+        m_operations.push_back(Operation::translate(glm::dvec3(0.0f)));
     else
         m_operations.push_back(Operation::rotate(kind, 0.0f));
     endInsertRows();
@@ -81,7 +75,7 @@ QVariant OperationTableModel::headerData(int section, Qt::Orientation orientatio
 
 bool OperationTableModel::editable(const QModelIndex& index) const
 {
-    const bool rotation = isRotation(m_operations[index.row()].kind);
+    const bool rotation = m_operations[index.row()].isRotation();
     return rotation ? index.column() == Degrees : index.column() >= X && index.column() <= Z;
 }
 
@@ -108,7 +102,7 @@ QVariant OperationTableModel::data(const QModelIndex& index, int role) const
         return QString::fromStdString(operationName(op.kind));
     if (!editable(index))
         return {};
-    const float value = isRotation(op.kind) ? op.degrees : op.amount[index.column() - X];
+    const double value = op.isRotation() ? op.degrees : op.amount[index.column() - X];
     // Edited as text, so the editor takes any number with all its digits.
     return QString::fromStdString(numberText(value));
 }
@@ -117,15 +111,17 @@ bool OperationTableModel::setData(const QModelIndex& index, const QVariant& valu
 {
     if (!index.isValid() || role != Qt::EditRole || !editable(index))
         return false;
-    bool ok = false;
-    const double number = value.toString().trimmed().toDouble(&ok);
-    if (!ok || !std::isfinite(number) || std::abs(number) > 1e9)
+    const std::optional<double> number = typedNumber(value.toString());
+    if (!number)
         return false;
-    Operation& op = m_operations[index.row()];
-    if (isRotation(op.kind))
-        op.degrees = static_cast<float>(number);
+    Operation op = m_operations[index.row()];
+    if (op.isRotation())
+        op.degrees = *number;
     else
-        op.amount[index.column() - X] = static_cast<float>(number);
+        op.amount[index.column() - X] = *number;
+    if (operationProblem(op))
+        return false; // beyond what the arithmetic holds
+    m_operations[index.row()] = op;
     emit dataChanged(index, index);
     emit operationsEdited(m_operations);
     return true;

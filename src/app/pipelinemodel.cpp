@@ -6,7 +6,7 @@
 namespace pipestep {
 
 namespace {
-QString text(float value, int digits = 5)
+QString text(double value, int digits = 5)
 {
     return QString::fromStdString(significantText(value, digits));
 }

@@ -55,7 +55,7 @@ void PixelPanel::refresh()
     if (history.attempts.empty()) {
         text += tr(" No polygon has covered it up to this step: depth +inf, background grey.");
     } else {
-        const glm::vec3 c = trace.pixelColour(buffers, i);
+        const glm::dvec3 c = trace.pixelColour(buffers, i);
         text += tr(" %1 polygon(s) covered it up to this step; it shows polygon %2 at depth %3, "
                    "colour (%4, %5, %6).")
                     .arg(history.attempts.size())

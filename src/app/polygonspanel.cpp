@@ -101,10 +101,9 @@ void PolygonsPanel::copyAsCsv()
         QStringList cells;
         for (int c = 0; c < m_model.columnCount(); ++c) {
             const QVariant value = m_proxy.index(r, c).data(Qt::UserRole);
-            QString cell =
-                value.typeId() == QMetaType::Double
-                    ? QString::fromStdString(numberText(static_cast<float>(value.toDouble())))
-                    : value.toString();
+            QString cell = value.typeId() == QMetaType::Double
+                               ? QString::fromStdString(numberText(value.toDouble()))
+                               : value.toString();
             if (cell.contains(',') || cell.contains('"'))
                 cell = '"' + cell.replace('"', "\"\"") + '"';
             cells << cell;

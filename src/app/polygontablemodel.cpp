@@ -9,7 +9,7 @@
 namespace pipestep {
 
 namespace {
-QString rounded(float value)
+QString rounded(double value)
 {
     return QString::fromStdString(fixedText(value, 4));
 }
@@ -142,8 +142,8 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole && !exact)
         return {};
 
-    auto number = [&](float value) -> QVariant {
-        return exact ? QVariant(static_cast<double>(value)) : QVariant(rounded(value));
+    auto number = [&](double value) -> QVariant {
+        return exact ? QVariant(value) : QVariant(rounded(value));
     };
     switch (column) {
     case Index:

@@ -23,7 +23,7 @@ namespace {
 constexpr int wireframeLimit = 20000; // polygons in view; beyond this the wireframe is a blur
 constexpr double gridZoom = 8.0;      // the pixel grid shows from 8 screen pixels a pixel
 
-QString vectorText(glm::vec3 v)
+QString vectorText(glm::dvec3 v)
 {
     return QStringLiteral("(%1, %2, %3)")
         .arg(QString::fromStdString(fixedText(v.x, 2)), QString::fromStdString(fixedText(v.y, 2)),
@@ -294,12 +294,12 @@ void RasterView::paintOverlays(QPainter& painter, LabelLayout& labels)
         // Its outline; in the scene view also the winding v1 -> v2 -> v3 and the normal.
         const int count = trace.polygonVertexCount(selected);
         QPolygonF outline;
-        glm::vec3 centroid(0.0f);
+        glm::dvec3 centroid(0.0);
         for (int k = 0; k < count; ++k) {
-            const glm::vec3& v =
+            const glm::dvec3& v =
                 wireframePositions(trace, space())[trace.scene->vertexIndex(selected, k)];
             outline << toWidget(QPointF(v.x, v.y));
-            centroid += v / static_cast<float>(count);
+            centroid += v / static_cast<double>(count);
         }
         painter.setPen(QPen(QColor(255, 235, 0), lineWidth() * 2.5));
         painter.drawPolygon(outline);
@@ -313,7 +313,7 @@ void RasterView::paintOverlays(QPainter& painter, LabelLayout& labels)
                 const double length = std::max(1.0, std::hypot(out.x(), out.y()));
                 labels.draw(painter, a + out / length * 14, QString("v%1").arg(k + 1), true);
             }
-            const glm::vec3 n = trace.polygons[selected].unitNormal;
+            const glm::dvec3 n = trace.polygons[selected].unitNormal;
             painter.setPen(QPen(QColor(255, 120, 200), lineWidth() * 2));
             const QPointF tip = c + QPointF(n.x, n.y) * 60.0 * (m_presentation ? 1.5 : 1.0);
             drawArrow(painter, c, tip, 9 * lineWidth());

@@ -94,14 +94,14 @@ void ScenePanel::apply()
     if (m_showing || !m_controller->hasTrace())
         return;
     Settings s = m_controller->settings();
-    s.viewPitchDegrees = static_cast<float>(m_ui->pitchSpin->value());
-    s.viewYawDegrees = static_cast<float>(m_ui->yawSpin->value());
+    s.viewPitchDegrees = m_ui->pitchSpin->value();
+    s.viewYawDegrees = m_ui->yawSpin->value();
     s.width = m_ui->widthSpin->value();
     s.height = m_ui->heightSpin->value();
     s.fit = m_ui->fitCheck->isChecked();
     s.shading = static_cast<Shading>(m_ui->shadingChoice->currentIndex());
-    s.ambient = glm::vec3(m_ui->ambientRed->value(), m_ui->ambientGreen->value(),
-                          m_ui->ambientBlue->value());
+    s.ambient = glm::dvec3(m_ui->ambientRed->value(), m_ui->ambientGreen->value(),
+                           m_ui->ambientBlue->value());
     const std::vector<Light>& sceneLights = m_controller->scene().lights;
     const std::vector<Light>& edited = m_lights.lights();
     const bool same =

@@ -11,12 +11,12 @@ namespace pipestep {
 
 namespace {
 
-QString n4(float value)
+QString n4(double value)
 {
     return QString::fromStdString(fixedText(value, 4));
 }
 
-QString vector4(glm::vec3 v)
+QString vector4(glm::dvec3 v)
 {
     return QStringLiteral("(%1, %2, %3)").arg(n4(v.x), n4(v.y), n4(v.z));
 }

@@ -121,9 +121,8 @@ void ViewportPanel::rotate(double yawDegrees, double pitchDegrees)
     if (!m_controller->hasTrace())
         return;
     Settings settings = m_controller->settings();
-    settings.viewYawDegrees = std::remainder(settings.viewYawDegrees + yawDegrees, 360.0f);
-    settings.viewPitchDegrees =
-        std::clamp(settings.viewPitchDegrees + static_cast<float>(pitchDegrees), -90.0f, 90.0f);
+    settings.viewYawDegrees = std::remainder(settings.viewYawDegrees + yawDegrees, 360.0);
+    settings.viewPitchDegrees = std::clamp(settings.viewPitchDegrees + pitchDegrees, -90.0, 90.0);
     m_controller->setSettings(settings);
 }
 
@@ -138,7 +137,7 @@ void ViewportPanel::showReadout(QPoint pixel)
     const FrameBuffer& buffers = m_controller->cursor().buffers();
     const size_t i = static_cast<size_t>(pixel.y()) * trace.width() + pixel.x();
     const int owner = buffers.owner[i];
-    const glm::vec3 c = trace.pixelColour(buffers, i);
+    const glm::dvec3 c = trace.pixelColour(buffers, i);
     QString text = tr("pixel (%1, %2)").arg(pixel.x()).arg(pixel.y());
     if (owner < 0) {
         text += tr("   empty: depth +inf, background (%1, %2, %3)")

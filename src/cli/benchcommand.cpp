@@ -43,13 +43,16 @@ int benchCommand(const QStringList& arguments)
     parser.addOption({"frames", "How many frames of each kind (default 10).", "K"});
     SettingsOptions options;
     options.addTo(parser);
+    SettingsOptions::addTraceLimit(parser);
     if (const int done = parseCommandLine(parser, "bench", arguments); done >= 0)
         return done;
     if (parser.positionalArguments().size() != 1)
         return fail("bench", "give exactly one SCENE file (see pipestep-cli bench --help)");
     Settings settings;
     QString error;
-    if (!options.read(parser, settings, error))
+    RunLimits limits;
+    if (!options.read(parser, settings, error) ||
+        !SettingsOptions::readTraceLimit(parser, limits, error))
         return fail("bench", error);
     int frames = 10;
     if (parser.isSet("frames")) {
@@ -67,6 +70,11 @@ int benchCommand(const QStringList& arguments)
     }
 
     // One warm-up of each, so the timed frames reuse buffers as an interactive session does.
+    auto trace = std::make_shared<Trace>();
+    const RunOutcome outcome = run(scene, settings, *trace, nullptr, limits);
+    if (!outcome.done())
+        return fail("bench", QStringLiteral("%1: %2").arg(parser.positionalArguments()[0],
+                                                          QString::fromStdString(outcome.refusal)));
     Frame frame;
     render(*scene, settings, frame);
     std::vector<double> untraced, traced;
@@ -75,11 +83,9 @@ int benchCommand(const QStringList& arguments)
         render(*scene, settings, frame);
         untraced.push_back(milliseconds(start));
     }
-    auto trace = std::make_shared<Trace>();
-    run(scene, settings, *trace);
     for (int i = 0; i < frames; ++i) {
         const auto start = Clock::now();
-        run(scene, settings, *trace);
+        run(scene, settings, *trace, nullptr, limits);
         traced.push_back(milliseconds(start));
     }
 

@@ -4,6 +4,7 @@
 #include "numbertext.h"
 #include "scenecheck.h"
 #include "sceneloader.h"
+#include "settingsoptions.h"
 #include "transforms.h"
 
 #include <QCommandLineParser>
@@ -13,7 +14,7 @@
 namespace pipestep {
 
 namespace {
-QString range(float low, float high)
+QString range(double low, double high)
 {
     return QString::fromStdString(significantText(low, 6) + " to " + significantText(high, 6));
 }
@@ -29,8 +30,12 @@ int checkCommand(const QStringList& arguments)
         "the run. Errors as FILE:LINE: error: WHAT; exits with 2 if any file has one.");
     parser.addPositionalArgument("FILE", "Scene files (COMP261 format A or B, or OBJ), or lessons.",
                                  "FILE...");
+    SettingsOptions::addTraceLimit(parser);
     if (const int done = parseCommandLine(parser, "check", arguments); done >= 0)
         return done;
+    RunLimits limits;
+    if (QString error; !SettingsOptions::readTraceLimit(parser, limits, error))
+        return fail("check", error);
     const QStringList files = parser.positionalArguments();
     if (files.isEmpty())
         return fail("check", "give at least one FILE to check");
@@ -40,7 +45,7 @@ int checkCommand(const QStringList& arguments)
         if (isLessonPath(path)) {
             LessonRun run;
             std::vector<LoadError> errors;
-            if (!loadLesson(path, run, errors)) {
+            if (!loadLesson(path, run, errors, limits)) {
                 for (const LoadError& e : errors)
                     std::fprintf(stderr, "%s\n", qPrintable(e.message()));
                 result = BadInput;
@@ -63,7 +68,7 @@ int checkCommand(const QStringList& arguments)
             continue;
         }
         BoundingBox box;
-        for (const glm::vec3& v : scene.vertices)
+        for (const glm::dvec3& v : scene.vertices)
             box.add(v);
         std::printf("%s: %s, %zu polygons, %zu light%s, x %s, y %s, z %s\n", qPrintable(path),
                     scene.format.c_str(), scene.polygons.size(), scene.lights.size(),

@@ -20,6 +20,7 @@ int lessonCommand(const QStringList& arguments)
     parser.addPositionalArgument("LESSON", "A lesson folder (or its lesson.json).");
     parser.addOption({"out", "The folder to write into (created if missing).", "DIR"});
     SettingsOptions::addColormap(parser);
+    SettingsOptions::addTraceLimit(parser);
     parser.addOption({"no-pdf", "Write the HTML handout only."});
     parser.addOption({"no-answers", "Leave the answers out: a worksheet for the students."});
     if (const int done = parseCommandLine(parser, "lesson", arguments); done >= 0)
@@ -29,9 +30,11 @@ int lessonCommand(const QStringList& arguments)
     if (!parser.isSet("out"))
         return fail("lesson", "--out DIR is required: the folder the handout goes to");
     LessonHandoutOptions options;
+    RunLimits limits;
     {
         QString error;
-        if (!SettingsOptions::readColormap(parser, options.colormap, error))
+        if (!SettingsOptions::readColormap(parser, options.colormap, error) ||
+            !SettingsOptions::readTraceLimit(parser, limits, error))
             return fail("lesson", error);
     }
     options.pdf = !parser.isSet("no-pdf");
@@ -39,7 +42,7 @@ int lessonCommand(const QStringList& arguments)
 
     LessonRun run;
     std::vector<LoadError> errors;
-    if (!loadLesson(parser.positionalArguments()[0], run, errors)) {
+    if (!loadLesson(parser.positionalArguments()[0], run, errors, limits)) {
         for (const LoadError& e : errors)
             std::fprintf(stderr, "%s\n", qPrintable(e.message()));
         return BadInput;

@@ -24,6 +24,7 @@ int renderCommand(const QStringList& arguments)
     parser.addOption(
         {"until-polygon", "Export the state after polygons 0..K-1 (file order) are drawn.", "K"});
     SettingsOptions::addColormap(parser);
+    SettingsOptions::addTraceLimit(parser);
     SettingsOptions options;
     options.addTo(parser);
     if (const int done = parseCommandLine(parser, "render", arguments); done >= 0)
@@ -39,11 +40,10 @@ int renderCommand(const QStringList& arguments)
     if (!options.read(parser, settings, error))
         return fail("render", error);
     SnapshotOptions snapshot;
-    {
-        QString error;
-        if (!SettingsOptions::readColormap(parser, snapshot.colormap, error))
-            return fail("render", error);
-    }
+    RunLimits limits;
+    if (!SettingsOptions::readColormap(parser, snapshot.colormap, error) ||
+        !SettingsOptions::readTraceLimit(parser, limits, error))
+        return fail("render", error);
 
     auto scene = std::make_shared<Scene>();
     LoadError loadError;
@@ -64,7 +64,12 @@ int renderCommand(const QStringList& arguments)
         snapshot.untilPolygon = untilPolygon;
     }
 
-    Cursor cursor(run(scene, settings));
+    auto trace = std::make_shared<Trace>();
+    const RunOutcome outcome = run(scene, settings, *trace, nullptr, limits);
+    if (!outcome.done())
+        return fail("render", QStringLiteral("%1: %2").arg(
+                                  scenes[0], QString::fromStdString(outcome.refusal)));
+    Cursor cursor(trace);
     cursor.seek(untilPolygon >= 0 ? Cursor::indexAfterPolygons(cursor.trace(), untilPolygon)
                                   : cursor.stepCount() - 1);
     const std::vector<ExportFile> files = snapshotFiles(cursor, snapshot);

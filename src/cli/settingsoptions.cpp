@@ -1,25 +1,34 @@
 #include "settingsoptions.h"
 
+#include "numbertext.h"
+#include "runlimits.h"
 #include "textlines.h"
 
 namespace pipestep {
 
 namespace {
 
-bool number(const QString& text, const QString& what, float& value, QString& error)
+bool number(const QString& text, const QString& what, double& value, QString& error)
 {
     const QByteArray bytes = text.trimmed().toUtf8();
-    double parsed;
     QString why;
-    if (!parseNumber(std::string_view(bytes.constData(), bytes.size()), parsed, why)) {
+    if (!parseNumber(std::string_view(bytes.constData(), bytes.size()), value, why)) {
         error = QStringLiteral("%1: %2").arg(what, why);
         return false;
     }
-    value = static_cast<float>(parsed);
     return true;
 }
 
-bool triple(const QString& text, const QString& what, glm::vec3& value, QString& error)
+// A value outside the limits every setting has (core's), named by its option.
+bool within(const std::optional<std::string>& problem, const QString& what, QString& error)
+{
+    if (!problem)
+        return true;
+    error = QStringLiteral("%1: %2").arg(what, QString::fromStdString(*problem));
+    return false;
+}
+
+bool triple(const QString& text, const QString& what, glm::dvec3& value, QString& error)
 {
     const QStringList parts = text.split(',');
     if (parts.size() != 3) {
@@ -38,14 +47,11 @@ bool operation(const QString& text, Operation& op, QString& error)
     const int colon = text.indexOf(':');
     const QString kind = text.left(colon);
     const QString value = colon < 0 ? QString() : text.mid(colon + 1);
-    for (OperationKind k : {OperationKind::Translate, OperationKind::Scale, OperationKind::RotateX,
-                            OperationKind::RotateY, OperationKind::RotateZ}) {
-        if (kind != QString::fromStdString(operationName(k)))
-            continue;
-        op.kind = k;
-        if (k == OperationKind::Translate || k == OperationKind::Scale)
-            return triple(value, what, op.amount, error);
-        return number(value, what, op.degrees, error);
+    if (const auto k = operationFromName(kind.toStdString())) {
+        op.kind = *k;
+        const bool read = op.isRotation() ? number(value, what, op.degrees, error)
+                                          : triple(value, what, op.amount, error);
+        return read && within(operationProblem(op), what, error);
     }
     error = QStringLiteral("%1: the operation must be translate:X,Y,Z, scale:X,Y,Z, "
                            "rotate-x:DEG, rotate-y:DEG or rotate-z:DEG")
@@ -63,20 +69,10 @@ bool light(const QString& text, Light& light, QString& error)
     }
     if (!triple(parts[0], what, light.direction, error))
         return false;
-    if (light.direction == glm::vec3(0.0f)) {
-        error = QStringLiteral("%1: the direction (0, 0, 0) points nowhere").arg(what);
+    light.intensity = glm::dvec3(1.0);
+    if (parts.size() == 2 && !triple(parts[1], what, light.intensity, error))
         return false;
-    }
-    light.intensity = glm::vec3(1.0f);
-    if (parts.size() == 2) {
-        if (!triple(parts[1], what, light.intensity, error))
-            return false;
-        if (light.intensity.r < 0 || light.intensity.g < 0 || light.intensity.b < 0) {
-            error = QStringLiteral("%1: an intensity cannot be negative").arg(what);
-            return false;
-        }
-    }
-    return true;
+    return within(lightProblem(light), what, error);
 }
 
 } // namespace
@@ -122,26 +118,51 @@ bool SettingsOptions::readColormap(const QCommandLineParser& parser, Colormap& c
     return true;
 }
 
+void SettingsOptions::addTraceLimit(QCommandLineParser& parser)
+{
+    parser.addOption({"trace-limit",
+                      "The most memory a run's trace may take, in MB (default a quarter of the "
+                      "machine's memory); a larger run is refused before it starts.",
+                      "MB"});
+}
+
+bool SettingsOptions::readTraceLimit(const QCommandLineParser& parser, RunLimits& limits,
+                                     QString& error)
+{
+    limits = defaultRunLimits();
+    if (!parser.isSet("trace-limit"))
+        return true;
+    long long megabytes = 0;
+    if (readWholeNumber(parser.value("trace-limit").trimmed().toStdString(), megabytes) !=
+            NumberProblem::None ||
+        megabytes < 1 || megabytes > 1LL << 40) {
+        error = QStringLiteral("--trace-limit must be a whole number of MB, 1 or more, got '%1'")
+                    .arg(parser.value("trace-limit"));
+        return false;
+    }
+    limits.maxTraceBytes = static_cast<uint64_t>(megabytes) * 1000000u;
+    return true;
+}
+
 bool SettingsOptions::readSize(const QString& text, int& width, int& height, QString& error)
 {
     const QStringList parts = text.toLower().split('x');
-    bool okW = false, okH = false;
-    if (parts.size() == 2) {
-        width = parts[0].toInt(&okW);
-        height = parts[1].toInt(&okH);
+    long long side[2] = {0, 0};
+    for (int i = 0; i < 2 && parts.size() == 2; ++i) {
+        const NumberProblem problem = readWholeNumber(parts[i].trimmed().toStdString(), side[i]);
+        if (problem == NumberProblem::TooLarge)
+            side[i] = maxWindowSide + 1LL; // too large either way: said so below
+        else if (problem != NumberProblem::None)
+            side[i] = -1;
     }
-    if (!okW || !okH) {
+    if (parts.size() != 2 || side[0] < 0 || side[1] < 0) {
         error = QStringLiteral("--size must be WxH, like 800x600, got '%1'").arg(text);
         return false;
     }
-    if (width < 1 || height < 1 || width > maxWindowSide || height > maxWindowSide ||
-        static_cast<qint64>(width) * height > qint64(8192) * 8192) {
-        error = QStringLiteral("--size %1 is not a window size: each side 1 to %2, at most "
-                               "8192x8192 pixels in all")
-                    .arg(text)
-                    .arg(maxWindowSide);
+    if (!within(windowSizeProblem(side[0], side[1]), QStringLiteral("--size %1").arg(text), error))
         return false;
-    }
+    width = static_cast<int>(side[0]);
+    height = static_cast<int>(side[1]);
     return true;
 }
 
@@ -152,10 +173,12 @@ bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
         !readSize(parser.value("size"), settings.width, settings.height, error))
         return false;
     if (parser.isSet("rotate-x") &&
-        !number(parser.value("rotate-x"), "--rotate-x", settings.viewPitchDegrees, error))
+        (!number(parser.value("rotate-x"), "--rotate-x", settings.viewPitchDegrees, error) ||
+         !within(degreesProblem(settings.viewPitchDegrees), "--rotate-x", error)))
         return false;
     if (parser.isSet("rotate-y") &&
-        !number(parser.value("rotate-y"), "--rotate-y", settings.viewYawDegrees, error))
+        (!number(parser.value("rotate-y"), "--rotate-y", settings.viewYawDegrees, error) ||
+         !within(degreesProblem(settings.viewYawDegrees), "--rotate-y", error)))
         return false;
     for (const QString& text : parser.values("op")) {
         Operation op;
@@ -174,14 +197,10 @@ bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
         settings.lights = lights;
     }
     if (parser.isSet("ambient")) {
-        if (!triple(parser.value("ambient"), "--ambient", settings.ambient, error))
+        const QString what = QStringLiteral("--ambient %1").arg(parser.value("ambient"));
+        if (!triple(parser.value("ambient"), what, settings.ambient, error) ||
+            !within(ambientProblem(settings.ambient), what, error))
             return false;
-        for (int c = 0; c < 3; ++c)
-            if (settings.ambient[c] < 0 || settings.ambient[c] > 1) {
-                error = QStringLiteral("--ambient %1: each channel is 0-1")
-                            .arg(parser.value("ambient"));
-                return false;
-            }
     }
     settings.fit = !parser.isSet("no-fit");
     if (parser.isSet("shading")) {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "colormap.h"
+#include "pipeline.h"
 #include "settings.h"
 
 #include <QCommandLineParser>
@@ -20,6 +21,9 @@ public:
     // --colormap, shared by the commands that draw a heatmap.
     static void addColormap(QCommandLineParser& parser);
     static bool readColormap(const QCommandLineParser& parser, Colormap& colormap, QString& error);
+    // --trace-limit, shared by the commands that run the pipeline traced.
+    static void addTraceLimit(QCommandLineParser& parser);
+    static bool readTraceLimit(const QCommandLineParser& parser, RunLimits& limits, QString& error);
 };
 
 } // namespace pipestep

@@ -22,4 +22,9 @@ add_library(pipestep_core STATIC
     zbufferreplay.cpp zbufferreplay.h
 )
 target_include_directories(pipestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pipestep_core PUBLIC glm::glm)
+# No silent float <-> double conversions between GLM types: every number a person reads is a
+# double, and where one becomes a float (the z-buffer's pixels) the code says so.
+target_compile_definitions(pipestep_core PUBLIC GLM_FORCE_EXPLICIT_CTOR)
+target_link_libraries(pipestep_core PUBLIC glm::glm
+    # Number text: header-only and locale-free, so core compiles for WebAssembly as it is.
+    PRIVATE fmt::fmt-header-only FastFloat::fast_float)

@@ -20,54 +20,56 @@ std::string statusName(PolygonStatus status); // "visible", "culled", ...
 // The stage runs for every polygon, so its tests are inline.
 
 // n = (v2 - v1) x (v3 - v2), the lecture's normal from the first three vertices.
-inline glm::vec3 polygonNormal(glm::vec3 v1, glm::vec3 v2, glm::vec3 v3)
+inline glm::dvec3 polygonNormal(glm::dvec3 v1, glm::dvec3 v2, glm::dvec3 v3)
 {
     return glm::cross(v2 - v1, v3 - v2);
 }
 
-constexpr float degenerateTolerance = 1e-6f;
+constexpr double degenerateTolerance = 1e-6;
 
 // No area up to rounding: |n| <= 1e-6 |v2 - v1| |v3 - v2|. Never produces a NaN.
-inline bool isDegenerate(glm::vec3 normal, glm::vec3 v1, glm::vec3 v2, glm::vec3 v3)
+inline bool isDegenerate(glm::dvec3 normal, glm::dvec3 v1, glm::dvec3 v2, glm::dvec3 v3)
 {
     // Relative to the edge lengths, so the test means the same at any scale; compared squared,
-    // which is the same test without three square roots.
-    const glm::vec3 a = v2 - v1, b = v3 - v2;
-    const float tolerance = degenerateTolerance * degenerateTolerance;
-    const float bound = tolerance * glm::dot(a, a) * glm::dot(b, b);
-    const float area = glm::dot(normal, normal);
-    if (std::isfinite(bound) && std::isfinite(area))
-        return area <= bound;
-    // Far-off (unfitted) coordinates overflow a float's squares; doubles do not.
-    const glm::dvec3 nd = normal, ad = a, bd = b;
-    return glm::dot(nd, nd) <= double(tolerance) * glm::dot(ad, ad) * glm::dot(bd, bd);
+    // which is the same test without three square roots. The settings' and readers' limits
+    // keep every coordinate far below where a double's squares overflow.
+    const glm::dvec3 a = v2 - v1, b = v3 - v2;
+    const double bound =
+        degenerateTolerance * degenerateTolerance * glm::dot(a, a) * glm::dot(b, b);
+    return glm::dot(normal, normal) <= bound;
+}
+
+// The right-hand side of the degenerate test, 1e-6 |v2 - v1| |v3 - v2|, for showing it.
+inline double degenerateBound(glm::dvec3 v1, glm::dvec3 v2, glm::dvec3 v3)
+{
+    return degenerateTolerance * glm::length(v2 - v1) * glm::length(v3 - v2);
 }
 
 // The viewer looks along +z, so a face whose normal has n.z > 0 faces away.
-inline bool isFacingAway(glm::vec3 normal)
+inline bool isFacingAway(glm::dvec3 normal)
 {
-    return normal.z > 0.0f;
+    return normal.z > 0.0;
 }
 
 // Wholly outside 0 <= x < W, 0 <= y < H: no part of the polygon has area in the window.
 inline bool isOutsideWindow(PolygonCorners screen, int width, int height)
 {
-    float minX = screen[0].x, maxX = minX;
-    float minY = screen[0].y, maxY = minY;
+    double minX = screen[0].x, maxX = minX;
+    double minY = screen[0].y, maxY = minY;
     for (int k = 1; k < screen.count; ++k) {
         minX = std::min(minX, screen[k].x);
         maxX = std::max(maxX, screen[k].x);
         minY = std::min(minY, screen[k].y);
         maxY = std::max(maxY, screen[k].y);
     }
-    return maxX <= 0.0f || minX >= width || maxY <= 0.0f || minY >= height;
+    return maxX <= 0.0 || minX >= width || maxY <= 0.0 || minY >= height;
 }
 
 // Stage 3 for one polygon in screen space; `normal` receives n whatever the outcome.
 inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int height,
-                                     glm::vec3& normal)
+                                     glm::dvec3& normal)
 {
-    const glm::vec3 v1 = screen[0], v2 = screen[1], v3 = screen[2];
+    const glm::dvec3 v1 = screen[0], v2 = screen[1], v3 = screen[2];
     normal = polygonNormal(v1, v2, v3);
     if (isDegenerate(normal, v1, v2, v3))
         return PolygonStatus::Degenerate;

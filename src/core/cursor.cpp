@@ -221,7 +221,7 @@ PixelHistory Cursor::pixelHistory(int x, int y) const
         const int polygon = t.writePolygon(i);
         history.attempts.push_back(
             {polygon, w.depth, depth, w.passed != 0,
-             t.writeColours.empty() ? t.polygons[polygon].colour : t.writeColours[i]});
+             t.writeColours.empty() ? t.polygons[polygon].colour : glm::dvec3(t.writeColours[i])});
         if (w.passed) {
             history.winner = static_cast<int>(history.attempts.size()) - 1;
             depth = w.depth;
@@ -256,15 +256,10 @@ std::vector<EdgeRow> Cursor::edgeList(int polygon) const
 {
     const Trace& t = *m_trace;
     std::vector<EdgeRow> rows;
-    const int count = t.polygonVertexCount(polygon);
-    std::vector<glm::vec3> attributes;
-    for (int k = 0; k < count && t.settings.shading != Shading::Flat; ++k)
-        attributes.push_back(t.settings.shading == Shading::Gouraud
-                                 ? t.cornerColours[t.scene->polygons[polygon].firstIndex + k]
-                                 : t.vertexNormals[t.scene->vertexIndex(polygon, k)]);
     const PolygonCorners screen{t.screenVertices.data(),
-                                &t.scene->indices[t.scene->polygons[polygon].firstIndex], count};
-    pipestep::edgeList(screen, t.height(), rows, attributes.empty() ? nullptr : attributes.data());
+                                &t.scene->indices[t.scene->polygons[polygon].firstIndex],
+                                t.polygonVertexCount(polygon)};
+    pipestep::edgeList(screen, t.height(), rows);
     return rows;
 }
 

@@ -17,7 +17,7 @@ struct PixelAttempt {
     float depth = 0.0f;       // z of this polygon at the pixel centre
     float depthBefore = 0.0f; // what the z-buffer held: it writes iff depth < depthBefore
     bool passed = false;
-    glm::vec3 colour{0.0f}; // the colour it carried
+    glm::dvec3 colour{0.0}; // the colour it carried
 };
 
 // Every attempt to write one pixel, in order, up to a step; `winner` indexes the attempt that
@@ -49,6 +49,8 @@ public:
     PixelHistory pixelHistory(int x, int y) const;
     uint32_t pixelsDrawnSoFar(int polygon) const;
     std::vector<uint32_t> pixelsOwned(); // per polygon, in the z-buffer at this step
+    // The polygon's edge list as stage 4b made it (the crossings; the smooth shadings'
+    // attributes are left out, as nothing shows them).
     std::vector<EdgeRow> edgeList(int polygon) const;
 
     // The timeline, as pure functions of a Trace.

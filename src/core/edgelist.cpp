@@ -6,7 +6,7 @@ namespace pipestep {
 
 RowRange edgeListRows(PolygonCorners screen, int height)
 {
-    float minY = screen[0].y, maxY = minY;
+    double minY = screen[0].y, maxY = minY;
     for (int k = 1; k < screen.count; ++k) {
         minY = std::min(minY, screen[k].y);
         maxY = std::max(maxY, screen[k].y);
@@ -17,13 +17,13 @@ RowRange edgeListRows(PolygonCorners screen, int height)
 }
 
 void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
-              const glm::vec3* attributes)
+              const glm::dvec3* attributes)
 {
     rows.clear();
     const int count = screen.count;
     const RowRange range = edgeListRows(screen, height);
     for (int y = range.first; y < range.first + range.count; ++y) {
-        const float centre = y + 0.5f;
+        const double centre = y + 0.5;
         EdgeRow row;
         row.y = y;
         bool found = false;
@@ -31,14 +31,14 @@ void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
             int ia = k, ib = (k + 1) % count;
             if (screen[ia].y > screen[ib].y)
                 std::swap(ia, ib); // always walk an edge downwards, so shared edges agree
-            const glm::vec3& a = screen[ia];
-            const glm::vec3& b = screen[ib];
+            const glm::dvec3& a = screen[ia];
+            const glm::dvec3& b = screen[ib];
             if (!(a.y <= centre && centre < b.y))
                 continue; // horizontal edges never pass this test
-            const float t = (centre - a.y) / (b.y - a.y);
-            const float x = a.x + t * (b.x - a.x);
-            const float z = a.z + t * (b.z - a.z);
-            glm::vec3 attribute(0.0f);
+            const double t = (centre - a.y) / (b.y - a.y);
+            const double x = a.x + t * (b.x - a.x);
+            const double z = a.z + t * (b.z - a.z);
+            glm::dvec3 attribute(0.0);
             if (attributes)
                 attribute = attributes[ia] + t * (attributes[ib] - attributes[ia]);
             if (!found || x < row.xL) {

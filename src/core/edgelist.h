@@ -10,29 +10,30 @@
 namespace pipestep {
 
 // One row of a polygon's edge list: where scanline y's centre crosses the left and right edges.
-// aL/aR carry the vertex attribute the smooth shadings interpolate (colour or normal).
+// aL/aR carry the vertex attribute the smooth shadings interpolate (colour or normal). In
+// double, so which pixel centres a row covers is what working it out exactly gives.
 struct EdgeRow {
     int y = 0;
-    float xL = 0.0f, zL = 0.0f, xR = 0.0f, zR = 0.0f;
-    glm::vec3 aL{0.0f}, aR{0.0f};
+    double xL = 0.0, zL = 0.0, xR = 0.0, zR = 0.0;
+    glm::dvec3 aL{0.0}, aR{0.0};
     int leftEdge = -1, rightEdge = -1; // edge k runs from vertex k to vertex k + 1
 };
 
 // The first whole number k whose centre k + 0.5 is at or after v. Coverage is half-open: the
 // centres from firstCentreAtOrAfter(lo) up to, not including, firstCentreAtOrAfter(hi); two
 // polygons sharing the edge value v therefore never both take, nor both miss, a centre.
-inline int firstCentreAtOrAfter(float v, int limit)
+inline int firstCentreAtOrAfter(double v, int limit)
 {
     // Clamped before converting, so a far-off vertex cannot overflow an int.
-    const float clamped = std::fmin(std::fmax(v, -1.0f), static_cast<float>(limit) + 1.0f);
-    return static_cast<int>(std::ceil(clamped - 0.5f));
+    const double clamped = std::fmin(std::fmax(v, -1.0), static_cast<double>(limit) + 1.0);
+    return static_cast<int>(std::ceil(clamped - 0.5));
 }
 
 // Stage 4b: scanline y (0 <= y < height) is covered iff ymin <= y + 0.5 < ymax; an edge from a
 // to b (a.y < b.y) crosses it iff a.y <= y + 0.5 < b.y. `rows` is cleared and refilled, so a
 // caller that reuses it does not allocate. `attributes`, when given, has one per vertex.
 void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
-              const glm::vec3* attributes = nullptr);
+              const glm::dvec3* attributes = nullptr);
 
 // Stage 4c's coverage of one row: the pixels x in [first, end) with xL <= x + 0.5 < xR, inside
 // the window.

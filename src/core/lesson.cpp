@@ -2,7 +2,6 @@
 
 #include "numbertext.h"
 
-#include <charconv>
 #include <cmath>
 
 namespace pipestep {
@@ -31,8 +30,34 @@ const std::vector<std::pair<std::string, std::string>>& quantityNames()
     return names;
 }
 
-std::vector<double> parseAnswer(const std::string& text)
+namespace {
+
+// "0,83" or "-12,5": one number written with a decimal comma.
+bool isDecimalComma(std::string_view text)
 {
+    while (!text.empty() && text.front() == ' ')
+        text.remove_prefix(1);
+    while (!text.empty() && text.back() == ' ')
+        text.remove_suffix(1);
+    if (!text.empty() && (text.front() == '-' || text.front() == '+'))
+        text.remove_prefix(1);
+    const size_t comma = text.find(',');
+    auto digits = [](std::string_view part) {
+        return !part.empty() && part.find_first_not_of("0123456789") == std::string_view::npos;
+    };
+    return comma != std::string_view::npos && digits(text.substr(0, comma)) &&
+           digits(text.substr(comma + 1));
+}
+
+} // namespace
+
+std::vector<double> parseAnswer(const std::string& text, size_t expected)
+{
+    if (expected == 1 && isDecimalComma(text)) {
+        std::string point = text;
+        point[point.find(',')] = '.';
+        return parseAnswer(point, 1);
+    }
     std::vector<double> values;
     size_t i = 0;
     auto separator = [](char c) {
@@ -47,13 +72,9 @@ std::vector<double> parseAnswer(const std::string& text)
         size_t end = i;
         while (end < text.size() && !separator(text[end]))
             ++end;
-        std::string token = text.substr(i, end - i);
-        if (!token.empty() && token[0] == '+')
-            token.erase(0, 1);
         double value = 0;
-        const auto result = std::from_chars(token.data(), token.data() + token.size(), value);
-        if (result.ec != std::errc() || result.ptr != token.data() + token.size() ||
-            !std::isfinite(value))
+        if (readNumber(std::string_view(text).substr(i, end - i), value) != NumberProblem::None ||
+            values.size() == maxAnswerNumbers)
             return {};
         values.push_back(value);
         i = end;
@@ -79,7 +100,7 @@ std::string answerText(const std::vector<double>& values)
         if (i)
             text += ", ";
         // Four decimals at most, as the panels show them, without trailing zeros.
-        std::string value = fixedText(static_cast<float>(values[i]), 4);
+        std::string value = fixedText(values[i], 4);
         if (value.find('.') != std::string::npos) {
             value.erase(value.find_last_not_of('0') + 1);
             if (value.back() == '.')

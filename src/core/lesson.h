@@ -38,6 +38,7 @@ struct LessonStep {
     int line = 0; // where it starts in lesson.json
     // Where its fields are, for messages about them.
     int atLine = 0, polygonLine = 0, pixelLine = 0, quantityLine = 0, answerLine = 0;
+    int settingsLine = 0;
     Settings settings; // the lesson's, with what this step changes
     bool ownSettings = false;
     Step at;
@@ -56,12 +57,15 @@ struct Lesson {
     std::string slide; // the lecture slide it goes with
     std::string scene; // a file in `folder`
     Settings settings;
+    int settingsLine = 1; // where they are in lesson.json
     std::vector<LessonStep> steps;
 };
 
-// Reads "0.96", "(1, 2, 3)", "1 2 3" or "1,2,3" as typed into a prompt. Empty when it is not
-// a list of numbers.
-std::vector<double> parseAnswer(const std::string& text);
+// Reads "0.96", "(1, 2, 3)", "1 2 3" or "1,2,3" as typed into a prompt. Where the answer is
+// one number (`expected` == 1), "0,83" is 0.83, as a comma-decimal keyboard writes it. Empty
+// when it is not a list of numbers, or a list longer than any answer (maxAnswerNumbers).
+std::vector<double> parseAnswer(const std::string& text, size_t expected = 0);
+constexpr size_t maxAnswerNumbers = 16;
 
 // Whether every component is within the tolerance.
 bool answerMatches(const std::vector<double>& expected, const std::vector<double>& given,

@@ -2,42 +2,110 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
+#include <fast_float/fast_float.h>
+#include <fmt/format.h>
 
 namespace pipestep {
+
+namespace {
+
+std::string infinityText(double value)
+{
+    return value > 0 ? "inf" : "-inf";
+}
+
+// The sign, if any, and what follows it: fast_float reads a '-' but no '+'.
+bool splitSign(std::string_view& text, bool& negative)
+{
+    negative = false;
+    if (!text.empty() && (text.front() == '+' || text.front() == '-')) {
+        negative = text.front() == '-';
+        text.remove_prefix(1);
+    }
+    // "+-5" or "--5" has two signs; " 5" a space: neither is a number as written.
+    return !text.empty() && text.front() != '+' && text.front() != '-';
+}
+
+} // namespace
+
+std::string numberText(double value)
+{
+    if (std::isinf(value))
+        return infinityText(value);
+    if (value == 0.0)
+        value = 0.0; // no "-0" in a table
+    return fmt::format("{}", value);
+}
 
 std::string numberText(float value)
 {
     if (std::isinf(value))
-        return value > 0 ? "inf" : "-inf";
+        return infinityText(value);
     if (value == 0.0f)
-        value = 0.0f; // no "-0" in a table
-    char text[32];
-    auto result = std::to_chars(text, text + sizeof text, value);
-    return std::string(text, result.ptr);
+        value = 0.0f;
+    return fmt::format("{}", value);
 }
 
-std::string fixedText(float value, int decimals)
+std::string fixedText(double value, int decimals)
 {
     if (std::isinf(value))
-        return value > 0 ? "inf" : "-inf";
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*f", decimals, static_cast<double>(value));
-    std::string s(text);
-    if (s.find_first_not_of("-0.") == std::string::npos && s[0] == '-')
-        s.erase(0, 1); // "-0.00" reads as a sign that is not there
-    return s;
-}
-
-std::string significantText(float value, int digits)
-{
-    if (std::isinf(value))
-        return value > 0 ? "inf" : "-inf";
-    if (value == 0.0f)
-        return "0";
-    char text[64];
-    std::snprintf(text, sizeof text, "%.*g", digits, static_cast<double>(value));
+        return infinityText(value);
+    std::string text = fmt::format("{:.{}f}", value, decimals);
+    if (text[0] == '-' && text.find_first_not_of("-0.") == std::string::npos)
+        text.erase(0, 1); // "-0.00" reads as a sign that is not there
     return text;
+}
+
+std::string significantText(double value, int digits)
+{
+    if (std::isinf(value))
+        return infinityText(value);
+    if (value == 0.0)
+        return "0";
+    return fmt::format("{:.{}g}", value, digits);
+}
+
+NumberProblem readNumber(std::string_view text, double& value)
+{
+    if (text.empty())
+        return NumberProblem::Empty;
+    bool negative = false;
+    std::string_view digits = text;
+    if (!splitSign(digits, negative))
+        return NumberProblem::NotANumber;
+    double read = 0;
+    const char* end = digits.data() + digits.size();
+    const auto result = fast_float::from_chars(digits.data(), end, read);
+    if (result.ec != std::errc() || result.ptr != end)
+        return NumberProblem::NotANumber;
+    if (std::isnan(read) || (std::isinf(read) && (digits.front() == 'i' || digits.front() == 'I')))
+        return NumberProblem::NotFinite;
+    if (std::isinf(read))
+        return NumberProblem::TooLarge; // fast_float rounds "1e400" to infinity
+    value = negative ? -read : read;
+    return NumberProblem::None;
+}
+
+NumberProblem readWholeNumber(std::string_view text, long long& value)
+{
+    if (text.empty())
+        return NumberProblem::Empty;
+    bool negative = false;
+    std::string_view digits = text;
+    if (!splitSign(digits, negative))
+        return NumberProblem::NotANumber;
+    unsigned long long read = 0;
+    const char* end = digits.data() + digits.size();
+    const auto result = std::from_chars(digits.data(), end, read);
+    if (result.ec == std::errc::result_out_of_range)
+        return NumberProblem::TooLarge;
+    if (result.ec != std::errc() || result.ptr != end)
+        return NumberProblem::NotANumber;
+    constexpr unsigned long long largest = 9223372036854775807ull;
+    if (read > largest + (negative ? 1 : 0))
+        return NumberProblem::TooLarge;
+    value = negative ? static_cast<long long>(0 - read) : static_cast<long long>(read);
+    return NumberProblem::None;
 }
 
 } // namespace pipestep

@@ -1,17 +1,39 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace pipestep {
 
-// The shortest text that reads back as the same float: what tables and exports print, so a
-// value a student copies from a panel is exactly the value the pipeline used.
+// Every number a person reads or a file holds is written and read here, with '.' as the
+// decimal point whatever the user's locale, as the lecture writes numbers. Built on {fmt} and
+// fast_float, which never look at the locale (and, unlike std::to_chars for floating point,
+// compile for WebAssembly too).
+
+// The shortest text that reads back as the same double, or the same float: what files and
+// exact copies hold, so a number a student copies is the one the pipeline used.
+std::string numberText(double value);
 std::string numberText(float value);
 
-// A float rounded for reading aloud, e.g. fixedText(0.30901, 2) == "0.31".
-std::string fixedText(float value, int decimals);
+// Rounded for reading, e.g. fixedText(0.30901, 2) == "0.31". Never "-0.00".
+std::string fixedText(double value, int decimals);
 
-// A float to a few significant digits, for sentences: significantText(0.30901f) == "0.309".
-std::string significantText(float value, int digits = 3);
+// A few significant digits, for sentences: significantText(0.30901) == "0.309".
+std::string significantText(double value, int digits = 3);
+
+// Why a text is not a number.
+enum class NumberProblem {
+    None,
+    Empty,
+    NotANumber, // "ten", "1,5" where one number belongs, "+-5"
+    NotFinite,  // "inf", "nan"
+    TooLarge,   // "1e400", a whole number past 64 bits
+};
+
+// A whole token as a finite number: "1", "-2.5", "+3e2", ".5". One sign at most; no spaces.
+NumberProblem readNumber(std::string_view text, double& value);
+
+// A whole token as a whole number: "12", "-3", "+4". No fraction, no exponent.
+NumberProblem readWholeNumber(std::string_view text, long long& value);
 
 } // namespace pipestep

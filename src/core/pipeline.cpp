@@ -1,13 +1,15 @@
 #include "pipeline.h"
 
+#include "numbertext.h"
 #include "positionkey.h"
 #include "transforms.h"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
-#include <cstring>
+#include <cmath>
 #include <limits>
+#include <new>
 #include <unordered_map>
 
 namespace pipestep {
@@ -16,36 +18,44 @@ namespace {
 
 // Stages 1 and 2: the matrices and the lights in view space.
 struct Matrices {
-    std::vector<glm::mat4> operations;
-    glm::mat4 view{1.0f};
-    glm::mat4 fit{1.0f};
-    glm::mat4 combined{1.0f};
+    std::vector<glm::dmat4> operations;
+    glm::dmat4 view{1.0};
+    glm::dmat4 fit{1.0};
+    glm::dmat4 combined{1.0};
     BoundingBox viewBox;
     std::vector<ViewLight> viewLights;
 };
 
+// A direction made unit length without its squares overflowing or vanishing: (1e-30, 0, 0) is
+// the direction (1, 0, 0).
+glm::dvec3 unitDirection(glm::dvec3 d)
+{
+    const double largest = std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)});
+    if (largest == 0.0)
+        return glm::dvec3(0.0);
+    return glm::normalize(d / largest);
+}
+
 // Fills `screenVertices` with every vertex through M, and `viewVertices`, when given, with
 // them before the fit.
 Matrices transformStage(const Scene& scene, const Settings& settings,
-                        std::vector<glm::vec3>& screenVertices,
-                        std::vector<glm::vec3>* viewVertices = nullptr)
+                        std::vector<glm::dvec3>& screenVertices,
+                        std::vector<glm::dvec3>* viewVertices = nullptr)
 {
     // Stage 1: model operations in the user's order, then the view rotation.
     Matrices m;
-    glm::mat4 ops(1.0f);
+    glm::dmat4 ops(1.0);
     for (const Operation& op : settings.operations) {
         m.operations.push_back(operationMatrix(op));
         ops = m.operations.back() * ops;
     }
     m.view = viewRotation(settings.viewPitchDegrees, settings.viewYawDegrees);
-    const glm::mat4 modelView = m.view * ops;
+    const glm::dmat4 modelView = m.view * ops;
 
     // Lights turn with the view only: they live in the world, not in the model.
-    for (const Light& light : effectiveLights(scene, settings)) {
-        const glm::vec3 d = transformDirection(m.view, light.direction);
-        const float length = glm::length(d);
-        m.viewLights.push_back({length > 0.0f ? d / length : glm::vec3(0.0f), light.intensity});
-    }
+    for (const Light& light : effectiveLights(scene, settings))
+        m.viewLights.push_back(
+            {unitDirection(transformDirection(m.view, light.direction)), light.intensity});
 
     screenVertices.resize(scene.vertices.size());
     for (size_t i = 0; i < scene.vertices.size(); ++i) {
@@ -59,19 +69,40 @@ Matrices transformStage(const Scene& scene, const Settings& settings,
     // Stage 2: fit the bounding box of every vertex to the window. F is one scale and a
     // translation, so it is applied to the view-space vertices directly: M v = F (V Op v).
     m.fit =
-        settings.fit ? fitToWindow(m.viewBox, settings.width, settings.height) : glm::mat4(1.0f);
+        settings.fit ? fitToWindow(m.viewBox, settings.width, settings.height) : glm::dmat4(1.0);
     m.combined = m.fit * modelView;
-    const float scale = m.fit[0][0];
-    const glm::vec3 shift(m.fit[3]);
-    for (glm::vec3& v : screenVertices)
+    const double scale = m.fit[0][0];
+    const glm::dvec3 shift(m.fit[3]);
+    for (glm::dvec3& v : screenVertices)
         v = v * scale + shift;
     return m;
 }
 
+// Why the transformed vertices cannot be drawn, if they cannot: one lands past what the
+// arithmetic holds (the box of them all says, through F, which is a scale and a shift).
+std::string vertexRangeProblem(const Matrices& m)
+{
+    if (m.viewBox.empty())
+        return {};
+    const double scale = m.fit[0][0];
+    const glm::dvec3 shift(m.fit[3]);
+    const glm::dvec3 corners[] = {m.viewBox.min * scale + shift, m.viewBox.max * scale + shift};
+    double farthest = 0.0;
+    for (const glm::dvec3& c : corners)
+        for (int i = 0; i < 3; ++i)
+            farthest = std::isfinite(c[i]) ? std::max(farthest, std::abs(c[i]))
+                                           : std::numeric_limits<double>::infinity();
+    if (farthest <= maxScreenCoordinate)
+        return {};
+    return "the transforms take a vertex to " + significantText(farthest, 3) + ", beyond the " +
+           significantText(maxScreenCoordinate, 3) +
+           " the pipeline's arithmetic holds: use smaller operations or turn the fit on";
+}
+
 // Vertex normals for smooth shading: the normalised average of the unit face normals of every
 // non-degenerate polygon that has a vertex at that model position.
-void computeVertexNormals(const Scene& scene, const std::vector<glm::vec3>& screenVertices,
-                          std::vector<glm::vec3>& vertexNormals)
+void computeVertexNormals(const Scene& scene, const std::vector<glm::dvec3>& screenVertices,
+                          std::vector<glm::dvec3>& vertexNormals)
 {
     // One group per distinct position: OBJ files repeat a position along texture seams.
     std::unordered_map<PositionKey, uint32_t, PositionHash> groupOf;
@@ -82,35 +113,38 @@ void computeVertexNormals(const Scene& scene, const std::vector<glm::vec3>& scre
                        .try_emplace(PositionKey::of(scene.vertices[v]),
                                     static_cast<uint32_t>(groupOf.size()))
                        .first->second;
-    std::vector<glm::vec3> sums(groupOf.size(), glm::vec3(0.0f));
-    std::vector<glm::vec3> fallback(scene.vertices.size(), glm::vec3(0.0f, 0.0f, -1.0f));
+    std::vector<glm::dvec3> sums(groupOf.size(), glm::dvec3(0.0));
+    std::vector<glm::dvec3> fallback(scene.vertices.size(), glm::dvec3(0.0, 0.0, -1.0));
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
         const int index = static_cast<int>(p);
-        const glm::vec3 &v1 = screenVertices[scene.vertexIndex(index, 0)],
-                        &v2 = screenVertices[scene.vertexIndex(index, 1)],
-                        &v3 = screenVertices[scene.vertexIndex(index, 2)];
-        const glm::vec3 n = polygonNormal(v1, v2, v3);
+        const glm::dvec3 &v1 = screenVertices[scene.vertexIndex(index, 0)],
+                         &v2 = screenVertices[scene.vertexIndex(index, 1)],
+                         &v3 = screenVertices[scene.vertexIndex(index, 2)];
+        const glm::dvec3 n = polygonNormal(v1, v2, v3);
         if (isDegenerate(n, v1, v2, v3))
             continue;
+        const glm::dvec3 unit = glm::normalize(n);
         for (uint32_t k = 0; k < scene.polygons[p].vertexCount; ++k) {
             const uint32_t v = scene.vertexIndex(index, static_cast<int>(k));
-            sums[group[v]] += glm::normalize(n);
-            fallback[v] = glm::normalize(n);
+            sums[group[v]] += unit;
+            fallback[v] = unit;
         }
     }
     vertexNormals.resize(scene.vertices.size());
     for (size_t v = 0; v < scene.vertices.size(); ++v) {
-        const float length = glm::length(sums[group[v]]);
+        const double length = glm::length(sums[group[v]]);
         // Opposite faces can cancel out; a face's own normal is the honest fallback.
-        vertexNormals[v] = length > 1e-6f ? sums[group[v]] / length : fallback[v];
+        vertexNormals[v] = length > 1e-9 ? sums[group[v]] / length : fallback[v];
     }
 }
 
 // Stage 4c for one polygon: every pixel centre inside a row's span, z linear between zL and
-// zR, written iff nearer than what the z-buffer holds.
+// zR, written iff nearer than what the z-buffer holds. The rows are in double, so coverage is
+// decided as exactly as by hand; the z-buffer holds floats, so each depth is rounded to one
+// before the test that keeps it.
 template <Shading S, class Recorder>
-uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows, glm::vec3 flatColour,
-                 const std::vector<ViewLight>& lights, glm::vec3 ambient, glm::vec3 reflectance,
+uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
+                 const std::vector<ViewLight>& lights, glm::dvec3 ambient, glm::dvec3 reflectance,
                  FrameBuffer& buffers, Recorder& recorder)
 {
     const int width = buffers.width;
@@ -122,24 +156,24 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows, glm::vec3 flatCo
         const int xStart = covered.first, xEnd = covered.end;
         if (xStart >= xEnd)
             continue;
-        const float span = row.xR - row.xL;
-        const float dzdx = (row.zR - row.zL) / span;
-        glm::vec3 dadx(0.0f);
+        const double span = row.xR - row.xL;
+        const double dzdx = (row.zR - row.zL) / span;
+        glm::dvec3 dadx(0.0);
         if constexpr (S != Shading::Flat)
             dadx = (row.aR - row.aL) / span;
         const size_t rowStart = static_cast<size_t>(row.y) * width;
         // The log has room for the whole span before the loop, so the loop only stores.
         typename Recorder::Span log = recorder.span(xEnd - xStart);
         for (int x = xStart; x < xEnd; ++x) {
-            const float along = (x + 0.5f) - row.xL;
-            const float z = row.zL + along * dzdx;
+            const double along = (x + 0.5) - row.xL;
+            const float z = static_cast<float>(row.zL + along * dzdx);
             const size_t i = rowStart + x;
-            glm::vec3 colour = flatColour;
+            glm::vec3 colour(0.0f);
             if constexpr (S == Shading::Gouraud)
-                colour = row.aL + along * dadx;
+                colour = glm::vec3(row.aL + along * dadx);
             if constexpr (S == Shading::Phong)
-                colour =
-                    lambert(glm::normalize(row.aL + along * dadx), lights, ambient, reflectance);
+                colour = glm::vec3(
+                    lambert(glm::normalize(row.aL + along * dadx), lights, ambient, reflectance));
             const bool passed = z < depth[i]; // keep the nearest surface
             if (passed) {
                 recorder.overwrite(owner[i]);
@@ -162,7 +196,7 @@ struct NoRecord {
     };
     Span span(int) { return {}; }
     void overwrite(int32_t) {}
-    void polygon(int, const PolygonRecord&, const float*) {}
+    void polygon(int, const PolygonRecord&, const double*) {}
     void polygonDone(int, const FrameBuffer&) {}
 };
 
@@ -203,7 +237,7 @@ struct TraceRecord {
         if (previousOwner >= 0)
             --trace.polygons[previousOwner].pixelsFinal;
     }
-    void polygon(int p, const PolygonRecord& record, const float* cosines)
+    void polygon(int p, const PolygonRecord& record, const double* cosines)
     {
         ++trace.statusCounts[static_cast<int>(record.status)];
         if (record.status == PolygonStatus::Visible) {
@@ -232,15 +266,23 @@ struct TraceRecord {
 
 struct Scratch {
     std::vector<EdgeRow>& rows;
-    std::vector<float>& cosines;
+    std::vector<double>& cosines;
 };
+
+PolygonCorners cornersOf(const Scene& scene, const std::vector<glm::dvec3>& screenVertices,
+                         const Polygon& polygon)
+{
+    return {screenVertices.data(), &scene.indices[polygon.firstIndex],
+            static_cast<int>(polygon.vertexCount)};
+}
 
 // Stages 3 to 4c for every polygon, in file order.
 template <class Recorder>
 void polygonStages(const Scene& scene, const Settings& settings, const Matrices& m,
-                   const std::vector<glm::vec3>& screenVertices, const glm::vec3* cornerAttributes,
-                   Scratch scratch, FrameBuffer& buffers, std::vector<glm::vec3>* polygonColours,
-                   Recorder& recorder, RunControl* control = nullptr)
+                   const std::vector<glm::dvec3>& screenVertices,
+                   const glm::dvec3* cornerAttributes, Scratch scratch, FrameBuffer& buffers,
+                   std::vector<glm::dvec3>* polygonColours, Recorder& recorder,
+                   RunControl* control = nullptr)
 {
     const int width = settings.width, height = settings.height;
     scratch.cosines.resize(m.viewLights.size());
@@ -251,14 +293,12 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
                 return;
         }
         const Polygon& polygon = scene.polygons[p];
-        const int count = static_cast<int>(polygon.vertexCount);
-        const PolygonCorners screen{screenVertices.data(), &scene.indices[polygon.firstIndex],
-                                    count};
+        const PolygonCorners screen = cornersOf(scene, screenVertices, polygon);
 
         // Stage 3: remove what cannot be seen.
         PolygonRecord record;
         record.status = classifyPolygon(screen, width, height, record.normal);
-        std::fill(scratch.cosines.begin(), scratch.cosines.end(), 0.0f);
+        std::fill(scratch.cosines.begin(), scratch.cosines.end(), 0.0);
         if (record.status != PolygonStatus::Degenerate)
             record.unitNormal = glm::normalize(record.normal);
         if (record.status != PolygonStatus::Visible) {
@@ -286,18 +326,18 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         switch (settings.shading) {
         case Shading::Flat:
             record.pixelsDrawn =
-                zBuffer<Shading::Flat>(index, scratch.rows, record.colour, m.viewLights,
-                                       settings.ambient, polygon.reflectance, buffers, recorder);
+                zBuffer<Shading::Flat>(index, scratch.rows, m.viewLights, settings.ambient,
+                                       polygon.reflectance, buffers, recorder);
             break;
         case Shading::Gouraud:
             record.pixelsDrawn =
-                zBuffer<Shading::Gouraud>(index, scratch.rows, record.colour, m.viewLights,
-                                          settings.ambient, polygon.reflectance, buffers, recorder);
+                zBuffer<Shading::Gouraud>(index, scratch.rows, m.viewLights, settings.ambient,
+                                          polygon.reflectance, buffers, recorder);
             break;
         case Shading::Phong:
             record.pixelsDrawn =
-                zBuffer<Shading::Phong>(index, scratch.rows, record.colour, m.viewLights,
-                                        settings.ambient, polygon.reflectance, buffers, recorder);
+                zBuffer<Shading::Phong>(index, scratch.rows, m.viewLights, settings.ambient,
+                                        polygon.reflectance, buffers, recorder);
             break;
         }
         recorder.polygon(index, record, scratch.cosines.data());
@@ -305,21 +345,53 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
     }
 }
 
+// How many z-buffer writes the run will make: stage 3 and each visible polygon's spans,
+// without drawing, so the trace's size is known before any of it is allocated.
+uint64_t countWrites(const Scene& scene, const Settings& settings,
+                     const std::vector<glm::dvec3>& screenVertices, std::vector<EdgeRow>& rows)
+{
+    uint64_t writes = 0;
+    glm::dvec3 normal;
+    for (const Polygon& polygon : scene.polygons) {
+        const PolygonCorners screen = cornersOf(scene, screenVertices, polygon);
+        if (classifyPolygon(screen, settings.width, settings.height, normal) !=
+            PolygonStatus::Visible)
+            continue;
+        edgeList(screen, settings.height, rows);
+        for (const EdgeRow& row : rows)
+            writes += static_cast<uint64_t>(coveredPixels(row, settings.width).count());
+    }
+    return writes;
+}
+
 // What smooth shading interpolates at each polygon corner (Scene::indices order): Gouraud the
 // Lambert colour there, Phong the vertex normal itself.
 void cornerAttributes(const Scene& scene, const Settings& settings, const Matrices& m,
-                      const std::vector<glm::vec3>& vertexNormals, std::vector<glm::vec3>& out)
+                      const std::vector<glm::dvec3>& vertexNormals, std::vector<glm::dvec3>& out)
 {
     out.resize(scene.indices.size());
     for (const Polygon& polygon : scene.polygons)
         for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
             const uint32_t corner = polygon.firstIndex + k;
-            const glm::vec3& normal = vertexNormals[scene.indices[corner]];
+            const glm::dvec3& normal = vertexNormals[scene.indices[corner]];
             out[corner] =
                 settings.shading == Shading::Phong
                     ? normal
                     : lambert(normal, m.viewLights, settings.ambient, polygon.reflectance);
         }
+}
+
+RunOutcome refused(std::string why)
+{
+    return {RunStatus::Refused, std::move(why)};
+}
+
+std::string byteText(uint64_t bytes)
+{
+    const double gb = static_cast<double>(bytes) / 1e9;
+    if (gb >= 1)
+        return fixedText(gb, 1) + " GB";
+    return fixedText(static_cast<double>(bytes) / 1e6, 0) + " MB";
 }
 
 } // namespace
@@ -329,13 +401,33 @@ const std::vector<Light>& effectiveLights(const Scene& scene, const Settings& se
     return settings.lights ? *settings.lights : scene.lights;
 }
 
-bool run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace& trace,
-         RunControl* control)
+uint64_t traceBytes(const Scene& scene, const Settings& settings, uint64_t writes)
 {
+    const bool smooth = settings.shading != Shading::Flat;
+    const uint64_t pixels = static_cast<uint64_t>(settings.width) * settings.height;
+    const uint64_t perPixel = sizeof(float) + sizeof(int32_t) + (smooth ? sizeof(glm::vec3) : 0);
+    const uint64_t perWrite = sizeof(DepthWrite) + (smooth ? sizeof(glm::vec3) : 0);
+    const uint64_t checkpoints = pixels ? writes / pixels : 0;
+    const uint64_t lights = effectiveLights(scene, settings).size();
+    const uint64_t perPolygon =
+        sizeof(PolygonRecord) + lights * sizeof(double) + sizeof(size_t) + 2 * sizeof(int64_t);
+    const uint64_t perVertex = sizeof(glm::dvec3) * (smooth ? 3 : 2);
+    return writes * perWrite + (checkpoints + 1) * pixels * perPixel +
+           scene.polygons.size() * perPolygon + scene.vertices.size() * perVertex +
+           scene.indices.size() * (smooth ? sizeof(glm::dvec3) : 0);
+}
+
+RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace& trace,
+               RunControl* control, const RunLimits& limits)
+{
+    if (const auto problem = validate(settings))
+        return refused(problem->field + ": " + problem->what);
     const Scene& scene = *scenePtr;
     trace.scene = scenePtr;
     trace.settings = settings;
     Matrices m = transformStage(scene, settings, trace.screenVertices, &trace.viewVertices);
+    if (std::string problem = vertexRangeProblem(m); !problem.empty())
+        return refused(problem);
     trace.operationMatrices = m.operations;
     trace.view = m.view;
     trace.fit = m.fit;
@@ -345,74 +437,99 @@ bool run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace&
     trace.viewLights = m.viewLights;
     // F scales by a positive s and shifts, so it keeps the order of coordinates: the screen box
     // is the view box through F, exactly as each vertex went.
-    const float scale = m.fit[0][0];
-    const glm::vec3 shift(m.fit[3]);
+    const double scale = m.fit[0][0];
+    const glm::dvec3 shift(m.fit[3]);
     trace.screenBox = BoundingBox();
     if (!m.viewBox.empty())
         trace.screenBox = {m.viewBox.min * scale + shift, m.viewBox.max * scale + shift};
 
-    std::vector<glm::vec3> attributes;
-    trace.vertexNormals.clear();
-    trace.cornerColours.clear();
-    if (settings.shading != Shading::Flat) {
-        computeVertexNormals(scene, trace.screenVertices, trace.vertexNormals);
-        cornerAttributes(scene, settings, m, trace.vertexNormals, attributes);
-        if (settings.shading == Shading::Gouraud)
-            trace.cornerColours = attributes;
-    }
-
-    // Every polygon's record, cosines and offset are written as it is reached, so the arrays
-    // need the right size only, not clearing: a reused Trace does not write them twice.
-    const size_t n = scene.polygons.size();
-    trace.polygons.resize(n);
-    trace.cosines.resize(n * m.viewLights.size());
-    trace.writes.clear();
-    trace.writeColours.clear();
-    trace.writeOffsets.resize(n + 1);
-    trace.writeOffsets[0] = 0;
-    trace.checkpoints.clear();
-    trace.statusCounts = {};
-    trace.visiblePolygons.clear();
-    trace.visibleFirstStep.clear();
-    trace.stepCount = 4;
-
     std::vector<EdgeRow> rows;
-    std::vector<float> cosines;
-    trace.finalBuffers.reset(settings.width, settings.height, settings.shading != Shading::Flat);
-    TraceRecord recorder{trace};
-    polygonStages(scene, settings, m, trace.screenVertices,
-                  attributes.empty() ? nullptr : attributes.data(), Scratch{rows, cosines},
-                  trace.finalBuffers, nullptr, recorder, control);
+    std::vector<double> cosines;
+    // The whole log's size is known first: refused when it would not fit, else allocated once.
+    const uint64_t writes = countWrites(scene, settings, trace.screenVertices, rows);
+    const uint64_t bytes = traceBytes(scene, settings, writes);
+    if (bytes > limits.maxTraceBytes)
+        return refused("the trace of this run would take " + byteText(bytes) + " (" +
+                       std::to_string(writes) + " z-buffer writes), more than the " +
+                       byteText(limits.maxTraceBytes) +
+                       " allowed: try a smaller window, or fewer polygons covering each other");
+
+    try {
+        std::vector<glm::dvec3> attributes;
+        trace.vertexNormals.clear();
+        trace.cornerColours.clear();
+        if (settings.shading != Shading::Flat) {
+            computeVertexNormals(scene, trace.screenVertices, trace.vertexNormals);
+            cornerAttributes(scene, settings, m, trace.vertexNormals, attributes);
+            if (settings.shading == Shading::Gouraud)
+                trace.cornerColours = attributes;
+        }
+
+        // Every polygon's record, cosines and offset are written as it is reached, so the
+        // arrays need the right size only, not clearing: a reused Trace does not write them
+        // twice.
+        const size_t n = scene.polygons.size();
+        trace.polygons.resize(n);
+        trace.cosines.resize(n * m.viewLights.size());
+        trace.writes.clear();
+        trace.writes.reserve(writes);
+        trace.writeColours.clear();
+        if (settings.shading != Shading::Flat)
+            trace.writeColours.reserve(writes);
+        trace.writeOffsets.resize(n + 1);
+        trace.writeOffsets[0] = 0;
+        trace.checkpoints.clear();
+        trace.statusCounts = {};
+        trace.visiblePolygons.clear();
+        trace.visibleFirstStep.clear();
+        trace.stepCount = 4;
+
+        trace.finalBuffers.reset(settings.width, settings.height,
+                                 settings.shading != Shading::Flat);
+        TraceRecord recorder{trace};
+        polygonStages(scene, settings, m, trace.screenVertices,
+                      attributes.empty() ? nullptr : attributes.data(), Scratch{rows, cosines},
+                      trace.finalBuffers, nullptr, recorder, control);
+    } catch (const std::bad_alloc&) {
+        return refused("there is not enough memory for the trace of this run (" + byteText(bytes) +
+                       "): try a smaller window");
+    }
     if (control && control->cancelled)
-        return false;
+        return {RunStatus::Cancelled, {}};
 
     // Stage 5: the image is the z-buffer, each polygon's pixels counted as they changed hands.
     trace.stepCount += 1;
-    return true;
+    return {};
 }
 
 std::shared_ptr<const Trace> run(std::shared_ptr<const Scene> scene, const Settings& settings)
 {
     auto trace = std::make_shared<Trace>();
-    run(std::move(scene), settings, *trace);
+    if (!run(std::move(scene), settings, *trace).done())
+        return nullptr;
     return trace;
 }
 
-void render(const Scene& scene, const Settings& settings, Frame& frame)
+bool render(const Scene& scene, const Settings& settings, Frame& frame)
 {
+    if (validate(settings))
+        return false;
     const Matrices m = transformStage(scene, settings, frame.screenVertices);
+    if (!vertexRangeProblem(m).empty())
+        return false;
     const bool smooth = settings.shading != Shading::Flat;
     if (smooth) {
-        std::vector<glm::vec3> normals;
+        std::vector<glm::dvec3> normals;
         computeVertexNormals(scene, frame.screenVertices, normals);
         cornerAttributes(scene, settings, m, normals, frame.vertexAttributes);
     }
-    frame.polygonColours.assign(scene.polygons.size(), glm::vec3(0.0f));
+    frame.polygonColours.assign(scene.polygons.size(), glm::dvec3(0.0));
     frame.buffers.reset(settings.width, settings.height, smooth);
     NoRecord recorder;
     polygonStages(
         scene, settings, m, frame.screenVertices, smooth ? frame.vertexAttributes.data() : nullptr,
         Scratch{frame.rows, frame.cosines}, frame.buffers, &frame.polygonColours, recorder);
+    return true;
 }
 
 } // namespace pipestep

@@ -11,12 +11,12 @@ namespace pipestep {
 
 namespace {
 
-std::string f4(float v)
+std::string f4(double v)
 {
     return fixedText(v, 4);
 }
 
-std::string vec(glm::vec3 v)
+std::string vec(glm::dvec3 v)
 {
     // Appended piece by piece: GCC 12 warns, wrongly, about a chain of + on a literal.
     std::string text("(");
@@ -24,7 +24,7 @@ std::string vec(glm::vec3 v)
     return text;
 }
 
-std::vector<double> values(glm::vec3 v)
+std::vector<double> values(glm::dvec3 v)
 {
     return {v.x, v.y, v.z};
 }
@@ -70,8 +70,8 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
         if (q.vertex < 1 || q.vertex > t.polygonVertexCount(p))
             return failed(std::string("polygon ") + std::to_string(p) + " has no vertex " +
                           std::to_string(q.vertex));
-        const glm::vec3 model = t.scene->vertex(p, q.vertex - 1);
-        const glm::vec3 screen = t.screenVertex(p, q.vertex - 1);
+        const glm::dvec3 model = t.scene->vertex(p, q.vertex - 1);
+        const glm::dvec3 screen = t.screenVertex(p, q.vertex - 1);
         if (name == "model-vertex") {
             r.values = values(model);
             r.worked = std::string("v") + std::to_string(q.vertex) + std::string(" of polygon ") +
@@ -79,8 +79,8 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
             return r;
         }
         r.values = values(screen);
-        // Every number as the float it is, so the sums come out when worked by hand.
-        const glm::mat4& m = t.combined;
+        // Every number whole (its shortest text), so the sums come out when worked by hand.
+        const glm::dmat4& m = t.combined;
         const char* names[] = {"x'", "y'", "z'"};
         r.worked = "M (x, y, z, 1) with (x, y, z) = (" + numberText(model.x) + ", " +
                    numberText(model.y) + ", " + numberText(model.z) + "):\n";
@@ -95,11 +95,11 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
     if (name == "combined-entry") {
         if (q.row < 1 || q.row > 4 || q.column < 1 || q.column > 4)
             return failed("row and column are 1 to 4");
-        const float v = t.combined[q.column - 1][q.row - 1];
+        const double v = t.combined[q.column - 1][q.row - 1];
         r.values = {v};
         // The factors, so the product can be worked: row r of the left one, column c of the
         // rest.
-        auto rows = [](const glm::mat4& m) {
+        auto rows = [](const glm::dmat4& m) {
             std::string text;
             for (int row = 0; row < 4; ++row) {
                 text += row ? "; " : "[";
@@ -122,9 +122,9 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
         return r;
     }
     if (name == "fit-scale") {
-        const float s = t.fit[0][0];
+        const double s = t.fit[0][0];
         r.values = {s};
-        const glm::vec3 size = t.viewBox.max - t.viewBox.min;
+        const glm::dvec3 size = t.viewBox.max - t.viewBox.min;
         r.worked = t.settings.fit
                        ? "s = min(W / width, H / height) = min(" + std::to_string(t.width()) +
                              std::string(" / ") + f4(size.x) + ", " + std::to_string(t.height()) +
@@ -135,7 +135,7 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
     if (name == "view-light") {
         if (q.light < 1 || q.light > t.lightCount())
             return failed(std::string("there is no light ") + std::to_string(q.light));
-        const glm::vec3 d = t.viewLights[q.light - 1].direction;
+        const glm::dvec3 d = t.viewLights[q.light - 1].direction;
         r.values = values(d);
         r.worked = std::string("d = ") + vec(t.lights[q.light - 1].direction) +
                    std::string(" in the world, turned by V and made unit length: ") + vec(d);
@@ -173,8 +173,9 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
     }
 
     const PolygonRecord& record = t.polygons[p];
-    const glm::vec3 v1 = t.screenVertex(p, 0), v2 = t.screenVertex(p, 1), v3 = t.screenVertex(p, 2);
-    const glm::vec3 a = v2 - v1, b = v3 - v2;
+    const glm::dvec3 v1 = t.screenVertex(p, 0), v2 = t.screenVertex(p, 1),
+                     v3 = t.screenVertex(p, 2);
+    const glm::dvec3 a = v2 - v1, b = v3 - v2;
     if (name == "normal" || name == "normal-z") {
         r.values = name == "normal" ? values(record.normal) : std::vector<double>{record.normal.z};
         r.worked = std::string("a = v2 - v1 = ") + vec(a) + std::string(", b = v3 - v2 = ") +
@@ -206,8 +207,8 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
     if (name == "cosine") {
         if (q.light < 1 || q.light > t.lightCount())
             return failed(std::string("there is no light ") + std::to_string(q.light));
-        const glm::vec3 n = record.unitNormal, d = t.viewLights[q.light - 1].direction;
-        const float c = t.cosine(p, q.light - 1);
+        const glm::dvec3 n = record.unitNormal, d = t.viewLights[q.light - 1].direction;
+        const double c = t.cosine(p, q.light - 1);
         r.values = {c};
         r.worked = std::string("n^ = ") + vec(n) + std::string(", d^ = ") + vec(d) +
                    std::string("\ncos = ") + f4(n.x) + " x " + f4(d.x) + std::string(" + ") +
@@ -236,7 +237,7 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
             const PixelSpan span = coveredPixels(row, t.width());
             if (name == "edge-row") {
                 r.values = {row.xL, row.zL, row.xR, row.zR};
-                const float centre = row.y + 0.5f;
+                const double centre = row.y + 0.5;
                 r.worked = std::string("scanline ") + std::to_string(row.y) +
                            ", centre y + 0.5 = " + f4(centre) + "\n";
                 // Each crossing along its edge, a to b downwards: t = (y - a.y) / (b.y - a.y).
@@ -244,11 +245,11 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
                 const std::pair<const char*, int> sides[] = {{"left", row.leftEdge},
                                                              {"right", row.rightEdge}};
                 for (const auto& [side, edge] : sides) {
-                    glm::vec3 a = t.screenVertex(p, edge);
-                    glm::vec3 b = t.screenVertex(p, (edge + 1) % count);
+                    glm::dvec3 a = t.screenVertex(p, edge);
+                    glm::dvec3 b = t.screenVertex(p, (edge + 1) % count);
                     if (a.y > b.y)
                         std::swap(a, b);
-                    const float along = (centre - a.y) / (b.y - a.y);
+                    const double along = (centre - a.y) / (b.y - a.y);
                     r.worked += std::string(side) + " edge from " + vec(a) + " to " + vec(b) +
                                 ": t = (" + f4(centre) + " - " + f4(a.y) + ") / (" + f4(b.y) +
                                 " - " + f4(a.y) + ") = " + f4(along) + ", x = " + f4(a.x) +

@@ -2,7 +2,7 @@
 
 namespace pipestep {
 
-void Scene::addPolygon(std::initializer_list<glm::vec3> modelVertices, glm::vec3 reflectance,
+void Scene::addPolygon(std::initializer_list<glm::dvec3> modelVertices, glm::dvec3 reflectance,
                        int sourceLine)
 {
     Polygon polygon;
@@ -10,7 +10,7 @@ void Scene::addPolygon(std::initializer_list<glm::vec3> modelVertices, glm::vec3
     polygon.vertexCount = static_cast<uint32_t>(modelVertices.size());
     polygon.reflectance = reflectance;
     polygon.sourceLine = sourceLine;
-    for (const glm::vec3& v : modelVertices) {
+    for (const glm::dvec3& v : modelVertices) {
         indices.push_back(static_cast<uint32_t>(vertices.size()));
         vertices.push_back(v);
     }

@@ -2,7 +2,97 @@
 
 #include "numbertext.h"
 
+#include <cmath>
+
 namespace pipestep {
+
+namespace {
+
+std::string limitText(double limit)
+{
+    return significantText(limit, 3);
+}
+
+bool within(double value, double limit)
+{
+    return std::isfinite(value) && std::abs(value) <= limit;
+}
+
+} // namespace
+
+std::optional<std::string> windowSizeProblem(long long width, long long height)
+{
+    if (width < 1 || height < 1 || width > maxWindowSide || height > maxWindowSide ||
+        width * height > maxWindowPixels)
+        return "a window is 1 to " + std::to_string(maxWindowSide) +
+               " pixels a side and at most 8192x8192 pixels in all";
+    return std::nullopt;
+}
+
+std::optional<std::string> degreesProblem(double degrees)
+{
+    if (!within(degrees, maxDegrees))
+        return "an angle is at most " + limitText(maxDegrees) + " degrees either way, not " +
+               significantText(degrees, 6);
+    return std::nullopt;
+}
+
+std::optional<std::string> operationProblem(const Operation& op)
+{
+    if (op.isRotation())
+        return degreesProblem(op.degrees);
+    const bool scale = op.kind == OperationKind::Scale;
+    const double limit = scale ? maxScaleFactor : maxCoordinate;
+    for (int i = 0; i < 3; ++i)
+        if (!within(op.amount[i], limit))
+            return std::string(scale ? "a scale factor" : "a translation") + " is at most " +
+                   limitText(limit) + " either way, not " + significantText(op.amount[i], 6);
+    return std::nullopt;
+}
+
+std::optional<std::string> lightProblem(const Light& light)
+{
+    for (int i = 0; i < 3; ++i)
+        if (!within(light.direction[i], maxCoordinate))
+            return "a light's direction is at most " + limitText(maxCoordinate) +
+                   " either way in each of x, y, z, not " + significantText(light.direction[i], 6);
+    if (light.direction == glm::dvec3(0.0))
+        return std::string("a light's direction (0, 0, 0) points nowhere");
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(light.intensity[i]) || light.intensity[i] < 0 ||
+            light.intensity[i] > maxIntensity)
+            return "a light's intensity is 0 to " + limitText(maxIntensity) +
+                   " in each channel, not " + significantText(light.intensity[i], 6);
+    return std::nullopt;
+}
+
+std::optional<std::string> ambientProblem(glm::dvec3 ambient)
+{
+    for (int i = 0; i < 3; ++i)
+        if (!std::isfinite(ambient[i]) || ambient[i] < 0 || ambient[i] > 1)
+            return "ambient light is 0 to 1 in each channel, not " + significantText(ambient[i], 6);
+    return std::nullopt;
+}
+
+std::optional<SettingsProblem> validate(const Settings& s)
+{
+    if (auto why = windowSizeProblem(s.width, s.height))
+        return SettingsProblem{"size", *why};
+    for (size_t i = 0; i < s.operations.size(); ++i)
+        if (auto why = operationProblem(s.operations[i]))
+            return SettingsProblem{"operations[" + std::to_string(i + 1) + "]", *why};
+    if (auto why = degreesProblem(s.viewPitchDegrees))
+        return SettingsProblem{"view.rotate_x_degrees", *why};
+    if (auto why = degreesProblem(s.viewYawDegrees))
+        return SettingsProblem{"view.rotate_y_degrees", *why};
+    if (s.lights)
+        for (size_t i = 0; i < s.lights->size(); ++i)
+            if (auto why = lightProblem((*s.lights)[i]))
+                return SettingsProblem{"lights[" + std::to_string(i + 1) + "]", *why};
+    if (auto why = ambientProblem(s.ambient))
+        return SettingsProblem{"ambient", *why};
+    return std::nullopt;
+}
 
 std::string operationName(OperationKind kind)
 {
@@ -21,9 +111,18 @@ std::string operationName(OperationKind kind)
     return "?";
 }
 
+std::optional<OperationKind> operationFromName(const std::string& name)
+{
+    for (OperationKind k : {OperationKind::Translate, OperationKind::Scale, OperationKind::RotateX,
+                            OperationKind::RotateY, OperationKind::RotateZ})
+        if (operationName(k) == name)
+            return k;
+    return std::nullopt;
+}
+
 std::string operationText(const Operation& op)
 {
-    if (op.kind == OperationKind::Translate || op.kind == OperationKind::Scale)
+    if (!op.isRotation())
         return operationName(op.kind) + " " + numberText(op.amount.x) + ", " +
                numberText(op.amount.y) + ", " + numberText(op.amount.z);
     return operationName(op.kind) + " " + numberText(op.degrees);

@@ -15,12 +15,17 @@ enum class OperationKind { Translate, Scale, RotateX, RotateY, RotateZ };
 // One model operation as the user wrote it: translate/scale use `amount`, rotations `degrees`.
 struct Operation {
     OperationKind kind = OperationKind::Translate;
-    glm::vec3 amount{0.0f, 0.0f, 0.0f};
-    float degrees = 0.0f;
+    glm::dvec3 amount{0.0, 0.0, 0.0};
+    double degrees = 0.0;
 
-    static Operation translate(glm::vec3 d) { return {OperationKind::Translate, d, 0.0f}; }
-    static Operation scale(glm::vec3 s) { return {OperationKind::Scale, s, 0.0f}; }
-    static Operation rotate(OperationKind axis, float degrees) { return {axis, {}, degrees}; }
+    static Operation translate(glm::dvec3 d) { return {OperationKind::Translate, d, 0.0}; }
+    static Operation scale(glm::dvec3 s) { return {OperationKind::Scale, s, 0.0}; }
+    static Operation rotate(OperationKind axis, double degrees) { return {axis, {}, degrees}; }
+    bool isRotation() const
+    {
+        return kind != OperationKind::Translate && kind != OperationKind::Scale;
+    }
+    bool operator==(const Operation&) const = default;
 };
 
 enum class Shading { Flat, Gouraud, Phong };
@@ -30,17 +35,41 @@ struct Settings {
     int width = 600; // the course canvas
     int height = 600;
     std::vector<Operation> operations; // applied in this order
-    float viewPitchDegrees = 0.0f;     // V = Rx(pitch) * Ry(yaw)
-    float viewYawDegrees = 0.0f;
+    double viewPitchDegrees = 0.0;     // V = Rx(pitch) * Ry(yaw)
+    double viewYawDegrees = 0.0;
     std::optional<std::vector<Light>> lights; // replaces the scene's lights when set
-    glm::vec3 ambient{0.5f, 0.5f, 0.5f};      // the course's ambient slider default, 128 of 255
+    glm::dvec3 ambient{0.5, 0.5, 0.5};        // the course's ambient slider default, 128 of 255
     bool fit = true;
     Shading shading = Shading::Flat;
+
+    bool operator==(const Settings&) const = default;
 };
 
+// The limits of every setting, wherever it comes from (a lesson, an option, a panel): within
+// them the pipeline's arithmetic holds, with room to spare.
 constexpr int maxWindowSide = 16384;
+constexpr long long maxWindowPixels = 8192LL * 8192LL;
+constexpr double maxCoordinate = 1e15; // a vertex, a translation, a light direction
+constexpr double maxScaleFactor = 1e6; // each of a scale's x, y, z
+constexpr double maxDegrees = 1e6;     // a rotation, the view's angles
+constexpr double maxIntensity = 100.0; // a light's intensity per channel; ambient is 0-1
 
-std::string operationName(OperationKind kind);  // "translate", "rotate-x", ...
+// What is wrong with one setting: `field` names it as the settings' JSON does ("size",
+// "ambient", "operations[2]", "lights[1].intensity"), `what` says why.
+struct SettingsProblem {
+    std::string field;
+    std::string what;
+};
+std::optional<SettingsProblem> validate(const Settings& settings);
+// The same checks for the parts, for editors that take one value at a time.
+std::optional<std::string> windowSizeProblem(long long width, long long height);
+std::optional<std::string> operationProblem(const Operation& op);
+std::optional<std::string> lightProblem(const Light& light);
+std::optional<std::string> ambientProblem(glm::dvec3 ambient);
+std::optional<std::string> degreesProblem(double degrees);
+
+std::string operationName(OperationKind kind); // "translate", "rotate-x", ...
+std::optional<OperationKind> operationFromName(const std::string& name);
 std::string operationText(const Operation& op); // "translate 10, 0, 0", "rotate-y 30"
 std::string shadingName(Shading shading);       // "flat", "gouraud", "phong"
 std::optional<Shading> shadingFromName(const std::string& name);

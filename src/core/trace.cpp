@@ -8,9 +8,9 @@
 
 namespace pipestep {
 
-std::vector<glm::vec3> Trace::polygonScreenVertices(int polygon) const
+std::vector<glm::dvec3> Trace::polygonScreenVertices(int polygon) const
 {
-    std::vector<glm::vec3> corners(polygonVertexCount(polygon));
+    std::vector<glm::dvec3> corners(polygonVertexCount(polygon));
     for (size_t k = 0; k < corners.size(); ++k)
         corners[k] = screenVertex(polygon, static_cast<int>(k));
     return corners;
@@ -22,20 +22,20 @@ int Trace::writePolygon(size_t i) const
     return static_cast<int>(after - writeOffsets.begin()) - 1;
 }
 
-glm::vec3 Trace::pixelColour(const FrameBuffer& buffers, size_t pixel) const
+glm::dvec3 Trace::pixelColour(const FrameBuffer& buffers, size_t pixel) const
 {
     const int32_t owner = buffers.owner[pixel];
     if (owner < 0)
-        return glm::vec3(backgroundGrey);
+        return glm::dvec3(backgroundGrey);
     if (!buffers.colour.empty())
-        return buffers.colour[pixel];
+        return glm::dvec3(buffers.colour[pixel]);
     return polygons[owner].colour;
 }
 
 std::string Trace::statusReason(int polygon) const
 {
     const PolygonRecord& record = polygons[polygon];
-    const std::vector<glm::vec3> v = polygonScreenVertices(polygon);
+    const std::vector<glm::dvec3> v = polygonScreenVertices(polygon);
     switch (record.status) {
     // The lecture's n, not the unit normal: the number a student gets by hand.
     case PolygonStatus::Visible:
@@ -43,14 +43,13 @@ std::string Trace::statusReason(int polygon) const
     case PolygonStatus::Culled:
         return "culled: n.z = " + significantText(record.normal.z, 6) + " > 0";
     case PolygonStatus::Degenerate: {
-        const float bound =
-            degenerateTolerance * glm::length(v[1] - v[0]) * glm::length(v[2] - v[1]);
+        const double bound = degenerateBound(v[0], v[1], v[2]);
         return "degenerate: |n| = " + significantText(glm::length(record.normal)) +
                " <= 1e-6 |v2 - v1| |v3 - v2| = " + significantText(bound);
     }
     case PolygonStatus::Clipped: {
         BoundingBox box;
-        for (const glm::vec3& corner : v)
+        for (const glm::dvec3& corner : v)
             box.add(corner);
         return "clipped: x " + significantText(box.min.x, 4) + " to " +
                significantText(box.max.x, 4) + ", y " + significantText(box.min.y, 4) + " to " +

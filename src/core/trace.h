@@ -20,11 +20,12 @@
 namespace pipestep {
 
 // What the pipeline did to one polygon.
+// Doubles, as a student works them out by hand.
 struct PolygonRecord {
     PolygonStatus status = PolygonStatus::Visible;
-    glm::vec3 normal{0.0f};     // n = (v2 - v1) x (v3 - v2) in screen space
-    glm::vec3 unitNormal{0.0f}; // n / |n|, zero when degenerate
-    glm::vec3 colour{0.0f};     // flat Lambert colour, 0-1; zero unless visible
+    glm::dvec3 normal{0.0};     // n = (v2 - v1) x (v3 - v2) in screen space
+    glm::dvec3 unitNormal{0.0}; // n / |n|, zero when degenerate
+    glm::dvec3 colour{0.0};     // flat Lambert colour, 0-1; zero unless visible
     int firstRow = 0;           // the edge list's scanlines, within the window
     int rowCount = 0;
     uint32_t pixelsDrawn = 0; // writes that passed the depth test
@@ -51,29 +52,30 @@ struct Trace {
     Settings settings;
 
     // Stage 1 and 2: every matrix, for display.
-    std::vector<glm::mat4> operationMatrices; // Op_1 ... Op_n in the user's order
-    glm::mat4 view{1.0f};                     // V = Rx(pitch) * Ry(yaw)
-    glm::mat4 fit{1.0f};                      // F, identity when fit is off
-    glm::mat4 combined{1.0f};                 // M = F * V * Op_n * ... * Op_1
-    BoundingBox viewBox;                      // all vertices after V * ops, before F
-    BoundingBox screenBox;                    // and after F
-    std::vector<Light> lights;                // in the world, as the scene or settings gave them
-    std::vector<ViewLight> viewLights;        // after V, unit length
+    std::vector<glm::dmat4> operationMatrices; // Op_1 ... Op_n in the user's order
+    glm::dmat4 view{1.0};                      // V = Rx(pitch) * Ry(yaw)
+    glm::dmat4 fit{1.0};                       // F, identity when fit is off
+    glm::dmat4 combined{1.0};                  // M = F * V * Op_n * ... * Op_1
+    BoundingBox viewBox;                       // all vertices after V * ops, before F
+    BoundingBox screenBox;                     // and after F
+    std::vector<Light> lights;                 // in the world, as the scene or settings gave them
+    std::vector<ViewLight> viewLights;         // after V, unit length
 
-    std::vector<glm::vec3> viewVertices; // V * ops applied to Scene::vertices, before F
+    std::vector<glm::dvec3> viewVertices; // V * ops applied to Scene::vertices, before F
 
-    std::vector<glm::vec3> screenVertices; // M applied to Scene::vertices, same indexing
-    std::vector<glm::vec3> vertexNormals;  // smooth shading: unit, per vertex; else empty
-    std::vector<glm::vec3> cornerColours;  // Gouraud: Lambert at each polygon corner
-                                           // (Scene::indices order); else empty
+    std::vector<glm::dvec3> screenVertices; // M applied to Scene::vertices, same indexing
+    std::vector<glm::dvec3> vertexNormals;  // smooth shading: unit, per vertex; else empty
+    std::vector<glm::dvec3> cornerColours;  // Gouraud: Lambert at each polygon corner
+                                            // (Scene::indices order); else empty
 
     // Stages 3 and 4a, per polygon in file order.
     std::vector<PolygonRecord> polygons;
-    std::vector<float> cosines;        // cos_k of polygon p at p * lightCount() + k
+    std::vector<double> cosines;       // cos_k of polygon p at p * lightCount() + k
     std::array<int, 4> statusCounts{}; // indexed by PolygonStatus
 
     // Stage 4c: the write log. Polygon p's writes are writes[writeOffsets[p] ...
-    // writeOffsets[p + 1]), in scanline order.
+    // writeOffsets[p + 1]), in scanline order. Per pixel, depths and colours are floats: the
+    // z-buffer's own precision (depth.npy is float32).
     std::vector<DepthWrite, NoInitAllocator<DepthWrite>> writes;
     std::vector<glm::vec3, NoInitAllocator<glm::vec3>> writeColours; // smooth shading only
     std::vector<size_t> writeOffsets;
@@ -90,12 +92,12 @@ struct Trace {
     int lightCount() const { return static_cast<int>(viewLights.size()); }
     int polygonCount() const { return static_cast<int>(polygons.size()); }
     int statusCount(PolygonStatus s) const { return statusCounts[static_cast<int>(s)]; }
-    float cosine(int polygon, int k) const { return cosines[polygon * viewLights.size() + k]; }
-    const glm::vec3& screenVertex(int polygon, int k) const
+    double cosine(int polygon, int k) const { return cosines[polygon * viewLights.size() + k]; }
+    const glm::dvec3& screenVertex(int polygon, int k) const
     {
         return screenVertices[scene->vertexIndex(polygon, k)];
     }
-    std::vector<glm::vec3> polygonScreenVertices(int polygon) const;
+    std::vector<glm::dvec3> polygonScreenVertices(int polygon) const;
     int polygonVertexCount(int polygon) const
     {
         return static_cast<int>(scene->polygons[polygon].vertexCount);
@@ -106,7 +108,7 @@ struct Trace {
     int writePolygon(size_t i) const;
 
     // The colour a z-buffer shows at `pixel`: its owner's, or the background where empty.
-    glm::vec3 pixelColour(const FrameBuffer& buffers, size_t pixel) const;
+    glm::dvec3 pixelColour(const FrameBuffer& buffers, size_t pixel) const;
 
     // Why the polygon has its status, with the numbers that decided it, n being the lecture's
     // (v2 - v1) x (v3 - v2): "culled: n.z = 57600 > 0".

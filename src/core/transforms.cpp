@@ -10,9 +10,9 @@ namespace pipestep {
 // | 0 1 0 dy |
 // | 0 0 1 dz |
 // | 0 0 0 1  |
-glm::mat4 translation(glm::vec3 d)
+glm::dmat4 translation(glm::dvec3 d)
 {
-    glm::mat4 m(1.0f);
+    glm::dmat4 m(1.0);
     m[3][0] = d.x;
     m[3][1] = d.y;
     m[3][2] = d.z;
@@ -23,9 +23,9 @@ glm::mat4 translation(glm::vec3 d)
 // | 0  sy 0  0 |
 // | 0  0  sz 0 |
 // | 0  0  0  1 |
-glm::mat4 scaling(glm::vec3 s)
+glm::dmat4 scaling(glm::dvec3 s)
 {
-    glm::mat4 m(1.0f);
+    glm::dmat4 m(1.0);
     m[0][0] = s.x;
     m[1][1] = s.y;
     m[2][2] = s.z;
@@ -36,10 +36,10 @@ glm::mat4 scaling(glm::vec3 s)
 // | 0 cos -sin   0 |
 // | 0 sin  cos   0 |
 // | 0 0    0     1 |
-glm::mat4 rotationX(float radians)
+glm::dmat4 rotationX(double radians)
 {
-    const float c = std::cos(radians), s = std::sin(radians);
-    glm::mat4 m(1.0f);
+    const double c = std::cos(radians), s = std::sin(radians);
+    glm::dmat4 m(1.0);
     m[1][1] = c;
     m[2][1] = -s;
     m[1][2] = s;
@@ -51,10 +51,10 @@ glm::mat4 rotationX(float radians)
 // |  0   1 0   0 |
 // | -sin 0 cos 0 |
 // |  0   0 0   1 |
-glm::mat4 rotationY(float radians)
+glm::dmat4 rotationY(double radians)
 {
-    const float c = std::cos(radians), s = std::sin(radians);
-    glm::mat4 m(1.0f);
+    const double c = std::cos(radians), s = std::sin(radians);
+    glm::dmat4 m(1.0);
     m[0][0] = c;
     m[2][0] = s;
     m[0][2] = -s;
@@ -66,10 +66,10 @@ glm::mat4 rotationY(float radians)
 // | sin  cos 0 0 |
 // | 0    0   1 0 |
 // | 0    0   0 1 |
-glm::mat4 rotationZ(float radians)
+glm::dmat4 rotationZ(double radians)
 {
-    const float c = std::cos(radians), s = std::sin(radians);
-    glm::mat4 m(1.0f);
+    const double c = std::cos(radians), s = std::sin(radians);
+    glm::dmat4 m(1.0);
     m[0][0] = c;
     m[1][0] = -s;
     m[0][1] = s;
@@ -77,12 +77,12 @@ glm::mat4 rotationZ(float radians)
     return m;
 }
 
-float toRadians(float degrees)
+double toRadians(double degrees)
 {
-    return static_cast<float>(static_cast<double>(degrees) * std::numbers::pi / 180.0);
+    return degrees * std::numbers::pi / 180.0;
 }
 
-glm::mat4 operationMatrix(const Operation& op)
+glm::dmat4 operationMatrix(const Operation& op)
 {
     switch (op.kind) {
     case OperationKind::Translate:
@@ -96,10 +96,10 @@ glm::mat4 operationMatrix(const Operation& op)
     case OperationKind::RotateZ:
         return rotationZ(toRadians(op.degrees));
     }
-    return glm::mat4(1.0f);
+    return glm::dmat4(1.0);
 }
 
-glm::mat4 viewRotation(float pitchDegrees, float yawDegrees)
+glm::dmat4 viewRotation(double pitchDegrees, double yawDegrees)
 {
     return rotationX(toRadians(pitchDegrees)) * rotationY(toRadians(yawDegrees));
 }
@@ -108,22 +108,22 @@ glm::mat4 viewRotation(float pitchDegrees, float yawDegrees)
 // | 0 s 0 ty |   tx, ty centre the scaled box in the window
 // | 0 0 s 0  |
 // | 0 0 0 1  |
-glm::mat4 fitToWindow(const BoundingBox& box, int width, int height)
+glm::dmat4 fitToWindow(const BoundingBox& box, int width, int height)
 {
     if (box.empty())
-        return glm::mat4(1.0f);
-    const float boxWidth = box.max.x - box.min.x;
-    const float boxHeight = box.max.y - box.min.y;
-    float s = 1.0f;
-    if (boxWidth > 0.0f && boxHeight > 0.0f)
+        return glm::dmat4(1.0);
+    const double boxWidth = box.max.x - box.min.x;
+    const double boxHeight = box.max.y - box.min.y;
+    double s = 1.0;
+    if (boxWidth > 0.0 && boxHeight > 0.0)
         s = std::min(width / boxWidth, height / boxHeight);
-    else if (boxWidth > 0.0f)
+    else if (boxWidth > 0.0)
         s = width / boxWidth;
-    else if (boxHeight > 0.0f)
+    else if (boxHeight > 0.0)
         s = height / boxHeight;
-    const float tx = (width - s * boxWidth) / 2.0f - s * box.min.x;
-    const float ty = (height - s * boxHeight) / 2.0f - s * box.min.y;
-    glm::mat4 m = scaling(glm::vec3(s));
+    const double tx = (width - s * boxWidth) / 2.0 - s * box.min.x;
+    const double ty = (height - s * boxHeight) / 2.0 - s * box.min.y;
+    glm::dmat4 m = scaling(glm::dvec3(s));
     m[3][0] = tx;
     m[3][1] = ty;
     return m;

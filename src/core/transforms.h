@@ -11,27 +11,28 @@
 namespace pipestep {
 
 // The 4x4 affine matrices of the lecture, in homogeneous coordinates (x, y, z, 1).
-// GLM stores them column-major; the comments show them in row-major maths form.
+// GLM stores them column-major; the comments show them in row-major maths form. Doubles
+// throughout, so every number a student reads agrees with working it out by hand.
 
-glm::mat4 translation(glm::vec3 d);
-glm::mat4 scaling(glm::vec3 s);
-glm::mat4 rotationX(float radians);
-glm::mat4 rotationY(float radians);
-glm::mat4 rotationZ(float radians);
+glm::dmat4 translation(glm::dvec3 d);
+glm::dmat4 scaling(glm::dvec3 s);
+glm::dmat4 rotationX(double radians);
+glm::dmat4 rotationY(double radians);
+glm::dmat4 rotationZ(double radians);
 
-float toRadians(float degrees);
+double toRadians(double degrees);
 
-glm::mat4 operationMatrix(const Operation& op);
+glm::dmat4 operationMatrix(const Operation& op);
 
 // V = Rx(pitch) * Ry(yaw): turns the world so the viewer looks along +z.
-glm::mat4 viewRotation(float pitchDegrees, float yawDegrees);
+glm::dmat4 viewRotation(double pitchDegrees, double yawDegrees);
 
 struct BoundingBox {
-    glm::vec3 min{std::numeric_limits<float>::infinity()};
-    glm::vec3 max{-std::numeric_limits<float>::infinity()};
+    glm::dvec3 min{std::numeric_limits<double>::infinity()};
+    glm::dvec3 max{-std::numeric_limits<double>::infinity()};
 
     bool empty() const { return min.x > max.x; }
-    void add(glm::vec3 p)
+    void add(glm::dvec3 p)
     {
         min = glm::min(min, p);
         max = glm::max(max, p);
@@ -40,19 +41,20 @@ struct BoundingBox {
 
 // F: one scale for x, y and z and a translation, so `box` lies in 0 <= x <= W, 0 <= y <= H,
 // centred and filling the window in one direction. z is scaled but not moved.
-glm::mat4 fitToWindow(const BoundingBox& box, int width, int height);
+glm::dmat4 fitToWindow(const BoundingBox& box, int width, int height);
 
 // (x, y, z, 1) -> M (x, y, z, 1), dropping the 1 (every matrix here is affine). Inline: it
 // runs for every vertex.
-inline glm::vec3 transformPoint(const glm::mat4& m, glm::vec3 p)
+inline glm::dvec3 transformPoint(const glm::dmat4& m, glm::dvec3 p)
 {
-    return glm::vec3(m[0]) * p.x + glm::vec3(m[1]) * p.y + glm::vec3(m[2]) * p.z + glm::vec3(m[3]);
+    return glm::dvec3(m[0]) * p.x + glm::dvec3(m[1]) * p.y + glm::dvec3(m[2]) * p.z +
+           glm::dvec3(m[3]);
 }
 
 // A direction has w = 0: only the rotation and scale act on it.
-inline glm::vec3 transformDirection(const glm::mat4& m, glm::vec3 d)
+inline glm::dvec3 transformDirection(const glm::dmat4& m, glm::dvec3 d)
 {
-    return glm::vec3(m[0]) * d.x + glm::vec3(m[1]) * d.y + glm::vec3(m[2]) * d.z;
+    return glm::dvec3(m[0]) * d.x + glm::dvec3(m[1]) * d.y + glm::dvec3(m[2]) * d.z;
 }
 
 } // namespace pipestep

@@ -18,9 +18,11 @@ add_library(pipestep_io STATIC
     lessonrun.cpp lessonrun.h
     loaderror.cpp loaderror.h
     objreader.cpp objreader.h
+    regularfile.cpp regularfile.h
+    runlimits.cpp runlimits.h
     sceneloader.cpp sceneloader.h
     textlines.cpp textlines.h
 )
 target_include_directories(pipestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipestep_io PUBLIC pipestep_core Qt6::Core Qt6::Gui
-    PRIVATE tinyobjloader::tinyobjloader)
+    PRIVATE tinyobjloader::tinyobjloader_double)

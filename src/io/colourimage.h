@@ -10,15 +10,21 @@
 namespace pipestep {
 
 // One channel, 0-1, as it is written: round(255 c). Inline: it runs for every pixel.
-inline int toByte(float channel)
+inline int toByte(double channel)
 {
-    const float c = channel < 0.0f ? 0.0f : (channel > 1.0f ? 1.0f : channel);
-    return static_cast<int>(c * 255.0f + 0.5f);
+    const double c = channel < 0.0 ? 0.0 : (channel > 1.0 ? 1.0 : channel);
+    return static_cast<int>(c * 255.0 + 0.5);
 }
 
-inline QRgb toRgb(glm::vec3 colour)
+inline QRgb toRgb(glm::dvec3 colour)
 {
     return qRgb(toByte(colour.r), toByte(colour.g), toByte(colour.b));
+}
+
+// A pixel's own colour (smooth shading), a float as the z-buffer holds it.
+inline QRgb toRgb(glm::vec3 colour)
+{
+    return toRgb(glm::dvec3(colour));
 }
 
 // Every polygon's flat colour in 8 bits, at index p + 1, with the background at index 0: a

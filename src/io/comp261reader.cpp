@@ -1,7 +1,10 @@
 #include "comp261reader.h"
 
+#include "numbertext.h"
 #include "positionkey.h"
 #include "scenecheck.h"
+#include "sceneloader.h"
+#include "settings.h"
 #include "textlines.h"
 
 #include <glm/geometric.hpp>
@@ -12,8 +15,6 @@
 namespace pipestep {
 
 namespace {
-
-constexpr double largestCoordinate = 1e15; // beyond this the cross products overflow a float
 
 class Comp261Parser {
 public:
@@ -33,7 +34,7 @@ public:
         for (size_t i = 0; i < fields.size(); ++i) {
             if (!parseNumber(fields[i], values[i], why))
                 return fail(line.number, why);
-            if (std::abs(values[i]) > largestCoordinate)
+            if (std::abs(values[i]) > maxCoordinate)
                 return fail(
                     line.number,
                     QStringLiteral("%1 is too large (at most 1e15)").arg(quoted(fields[i])));
@@ -54,12 +55,12 @@ public:
         std::vector<double> v;
         if (!numbers(line, fields, v))
             return false;
-        const glm::vec3 direction(v[0], v[1], v[2]);
-        if (glm::length(direction) == 0.0f)
+        const glm::dvec3 direction(v[0], v[1], v[2]);
+        if (direction == glm::dvec3(0.0))
             return fail(line.number,
                         QStringLiteral("the light direction (0, 0, 0) has no length, so it "
                                        "points nowhere"));
-        scene.lights.push_back({direction, glm::vec3(1.0f), line.number});
+        scene.lights.push_back({direction, glm::dvec3(1.0), line.number});
         return true;
     }
 
@@ -105,7 +106,11 @@ public:
             if (v[colour + c] < 0 || v[colour + c] > 255)
                 return fail(line.number, QStringLiteral("reflectance %1 is outside 0-255")
                                              .arg(quoted(fields[colour + c])));
-        std::vector<glm::vec3> corners;
+        if (scene.polygons.size() == maxScenePolygons)
+            return fail(line.number, QStringLiteral("the file has more than %1 polygons, more "
+                                                    "than PipeStep draws")
+                                         .arg(maxScenePolygons));
+        std::vector<glm::dvec3> corners;
         for (size_t k = 0; k < n / 3 - 1; ++k) {
             const size_t i = firstCoordinate + 3 * k;
             corners.emplace_back(v[i], v[i + 1], v[i + 2]);
@@ -118,10 +123,10 @@ public:
         Polygon polygon;
         polygon.firstIndex = static_cast<uint32_t>(scene.indices.size());
         polygon.vertexCount = static_cast<uint32_t>(corners.size());
-        polygon.reflectance = glm::vec3(v[colour], v[colour + 1], v[colour + 2]);
+        polygon.reflectance = glm::dvec3(v[colour], v[colour + 1], v[colour + 2]);
         polygon.sourceLine = line.number;
         // The files repeat each shared corner's coordinates; one vertex per position.
-        for (const glm::vec3& corner : corners) {
+        for (const glm::dvec3& corner : corners) {
             const auto [at, added] = m_vertexAt.try_emplace(
                 PositionKey::of(corner), static_cast<uint32_t>(scene.vertices.size()));
             if (added)
@@ -140,10 +145,13 @@ private:
 
 std::vector<TextLine> contentLines(const QByteArray& bytes)
 {
-    std::vector<TextLine> lines = splitLines(bytes);
-    std::erase_if(lines, [](const TextLine& l) {
-        return l.text.find_first_not_of(" \t") == std::string_view::npos;
-    });
+    std::vector<TextLine> lines;
+    for (TextLine line : splitLines(bytes)) {
+        while (!line.text.empty() && isBlank(line.text.front()))
+            line.text.remove_prefix(1);
+        if (!line.text.empty())
+            lines.push_back(line);
+    }
     return lines;
 }
 
@@ -176,7 +184,13 @@ bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, Loa
     if (isCount(first.text)) {
         // Format B: the count, the polygons, and the light last.
         read.format = "comp261-b";
-        const long count = std::strtol(std::string(first.text).c_str(), nullptr, 10);
+        long long count = 0;
+        if (readWholeNumber(first.text, count) != NumberProblem::None)
+            return parser.fail(first.number,
+                               QStringLiteral("the count line says %1 polygons: too many for "
+                                              "any scene (at most %2)")
+                                   .arg(quoted(first.text))
+                                   .arg(maxScenePolygons));
         if (lines.size() == 1)
             return parser.fail(first.number, QStringLiteral("the count line says %1 polygons, "
                                                             "but nothing follows it")
@@ -188,7 +202,7 @@ bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, Loa
                                QStringLiteral("expected the light direction x,y,z as the last "
                                               "line, found %1 fields")
                                    .arg(lightFields.size()));
-        const long found = static_cast<long>(lines.size()) - 2;
+        const long long found = static_cast<long long>(lines.size()) - 2;
         if (found != count)
             return parser.fail(first.number, QStringLiteral("the count line says %1 polygons, "
                                                             "the file has %2")

@@ -7,18 +7,23 @@
 #include <QJsonObject>
 #include <QRegularExpression>
 
-#include <string>
-
 namespace pipestep {
+
+double jsonNumber(double value)
+{
+    return value == 0.0 ? 0.0 : value; // no -0
+}
 
 double jsonNumber(float value)
 {
-    return std::stod(numberText(value));
+    double shortest = 0;
+    readNumber(numberText(value), shortest);
+    return shortest;
 }
 
 namespace {
 
-QJsonArray vector3(glm::vec3 v)
+QJsonArray vector3(glm::dvec3 v)
 {
     return {jsonNumber(v.x), jsonNumber(v.y), jsonNumber(v.z)};
 }
@@ -39,7 +44,7 @@ QJsonObject operationJson(const Operation& op)
 
 } // namespace
 
-QJsonArray matrixRows(const glm::mat4& m)
+QJsonArray matrixRows(const glm::dmat4& m)
 {
     QJsonArray rows;
     for (int r = 0; r < 4; ++r)
@@ -135,7 +140,7 @@ QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthR
                                     : QJsonValue(QJsonObject{{"near", jsonNumber(range.nearZ)},
                                                              {"far", jsonNumber(range.farZ)}})},
         {"heatmap_colormap", colormap},
-        {"background", vector3(glm::vec3(backgroundGrey))},
+        {"background", vector3(glm::dvec3(backgroundGrey))},
         {"files", QJsonArray::fromStringList(files)}};
     return readableJson(root);
 }

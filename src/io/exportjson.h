@@ -15,9 +15,12 @@
 namespace pipestep {
 
 // A matrix as people read it: 4 rows of 4, translation in the last column.
-QJsonArray matrixRows(const glm::mat4& m);
+QJsonArray matrixRows(const glm::dmat4& m);
 
-// A float as the shortest decimal that reads back as the same float.
+// A number for a JSON file: Qt writes a double as the shortest text that reads back the same.
+double jsonNumber(double value);
+// A float (a depth) as the shortest decimal that reads back as the same float: 5.1, not
+// 5.099999904632568.
 double jsonNumber(float value);
 
 // matrix.json: each operation with its 4x4, the view and fit 4x4s, and "combined".

@@ -17,7 +17,7 @@ QByteArray verticesCsv(const Trace& trace)
     QByteArray csv = "polygon,vertex,x,y,z\n";
     for (int p = 0; p < trace.polygonCount(); ++p) {
         for (int k = 0; k < trace.polygonVertexCount(p); ++k) {
-            const glm::vec3& v = trace.screenVertex(p, k);
+            const glm::dvec3& v = trace.screenVertex(p, k);
             csv += QByteArray::number(p) + ',' + QByteArray::number(k + 1) + ',' + number(v.x) +
                    ',' + number(v.y) + ',' + number(v.z) + '\n';
         }

@@ -18,7 +18,7 @@ namespace pipestep {
 
 namespace {
 
-QString n4(float v)
+QString n4(double v)
 {
     return QString::fromStdString(fixedText(v, 4));
 }
@@ -40,7 +40,7 @@ QString markdownHtml(const std::string& markdown)
     return body < 0 || end < start ? html : html.mid(start, end - start);
 }
 
-QString matrixTable(const QString& title, const glm::mat4& m)
+QString matrixTable(const QString& title, const glm::dmat4& m)
 {
     QString html = QStringLiteral("<p><b>%1</b></p><table class='matrix'>").arg(title);
     for (int r = 0; r < 4; ++r) {
@@ -79,7 +79,7 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
                     .arg(n4(s.ambient.r), n4(s.ambient.g), n4(s.ambient.b));
         html += "<table><tr><th>light</th><th>direction (world)</th><th>intensity</th></tr>";
         for (size_t k = 0; k < t.lights.size(); ++k) {
-            const glm::vec3 d = t.lights[k].direction, i = t.lights[k].intensity;
+            const glm::dvec3 d = t.lights[k].direction, i = t.lights[k].intensity;
             html += QStringLiteral("<tr><td>%1</td><td>(%2, %3, %4)</td><td>(%5, %6, %7)</td></tr>")
                         .arg(k + 1)
                         .arg(n4(d.x), n4(d.y), n4(d.z), n4(i.r), n4(i.g), n4(i.b));
@@ -110,7 +110,7 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
             "<table><tr><th>polygon</th><th>n = (v2 - v1) x (v3 - v2)</th><th>decision</th></tr>";
         const int shown = std::min(t.polygonCount(), 48);
         for (int p = 0; p < shown; ++p) {
-            const glm::vec3 n = t.polygons[p].normal;
+            const glm::dvec3 n = t.polygons[p].normal;
             html += QStringLiteral("<tr><td>%1</td><td>(%2, %3, %4)</td><td>%5</td></tr>")
                         .arg(p)
                         .arg(n4(n.x), n4(n.y), n4(n.z), escaped(t.statusReason(p)));
@@ -223,8 +223,7 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
     int question = 0;
     for (size_t i = 0; i < lesson.steps.size(); ++i) {
         const LessonStep& step = lesson.steps[i];
-        Cursor cursor(run.traces[i]);
-        cursor.seek(run.stepIndex[i]);
+        Cursor cursor = run.cursorAt(i);
         const Step at = cursor.step();
         // A step a page: a heading never strands at the foot of one, a table never splits.
         html += QStringLiteral("<h2%1>%2</h2>")

@@ -18,8 +18,7 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
     std::vector<std::pair<QString, std::vector<ExportFile>>> folders;
     std::vector<HandoutStep> handout;
     for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
-        Cursor cursor(run.traces[i]);
-        cursor.seek(run.stepIndex[i]);
+        Cursor cursor = run.cursorAt(i);
         folders.emplace_back(QStringLiteral("step-%1").arg(i + 1, 2, 10, QChar('0')),
                              snapshotFiles(cursor, snapshot));
         const LessonStep& step = run.lesson.steps[i];

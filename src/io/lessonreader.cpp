@@ -1,5 +1,8 @@
 #include "lessonreader.h"
 
+#include "numbertext.h"
+#include "regularfile.h"
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -15,10 +18,28 @@ namespace pipestep {
 
 namespace {
 
-int lineAt(const QByteArray& text, qsizetype offset)
-{
-    return static_cast<int>(text.left(offset).count('\n')) + 1;
-}
+constexpr qint64 maxLessonFileBytes = 16 << 20;
+
+// Where each line of a text starts, so the line of any offset is a binary search away: a
+// lesson of fifty thousand steps names each field's line without counting from the top.
+class LineIndex {
+public:
+    explicit LineIndex(const QByteArray& text)
+    {
+        m_starts.push_back(0);
+        for (qsizetype i = 0; i < text.size(); ++i)
+            if (text[i] == '\n')
+                m_starts.push_back(i + 1);
+    }
+    int lineAt(qsizetype offset) const
+    {
+        return static_cast<int>(std::upper_bound(m_starts.begin(), m_starts.end(), offset) -
+                                m_starts.begin());
+    }
+
+private:
+    std::vector<qsizetype> m_starts;
+};
 
 struct TextRange {
     qsizetype begin = 0, end = 0;
@@ -101,7 +122,7 @@ std::vector<TextRange> stepRanges(const QByteArray& text)
 
 // The parser stops at the member after a missing comma; an author looks for it at the end
 // of the line before. A file cut short stops at its end instead.
-QString commaHint(const QByteArray& text, const QJsonParseError& parse)
+QString commaHint(const QByteArray& text, const LineIndex& lines, const QJsonParseError& parse)
 {
     if (parse.error != QJsonParseError::UnterminatedObject &&
         parse.error != QJsonParseError::UnterminatedArray &&
@@ -117,15 +138,18 @@ QString commaHint(const QByteArray& text, const QJsonParseError& parse)
         --at;
     if (at < 0 || QByteArray(",{[:").contains(text[at]))
         return {};
-    const int before = lineAt(text, at);
-    if (before == lineAt(text, parse.offset))
+    const int before = lines.lineAt(at);
+    if (before == lines.lineAt(parse.offset))
         return QStringLiteral(" (is a comma missing on this line?)");
     return QStringLiteral(" (is a comma missing at the end of line %1?)").arg(before);
 }
 
 class LessonParser {
 public:
-    LessonParser(const QString& file, const QByteArray& text) : m_file(file), m_text(text) {}
+    LessonParser(const QString& file, const QByteArray& text, const LineIndex& lines)
+        : m_file(file), m_text(text), m_lines(lines)
+    {
+    }
 
     bool fail(int line, const QString& what)
     {
@@ -136,24 +160,24 @@ public:
     int keyLine(const char* key) const
     {
         const qsizetype at = memberOffset(m_text, {0, m_text.size()}, key, true);
-        return at < 0 ? 1 : lineAt(m_text, at);
+        return at < 0 ? 1 : m_lines.lineAt(at);
     }
     // The step being read, so that a message names the line of the field that is wrong.
     void setStep(TextRange range) { m_step = range; }
-    int stepLine() const { return lineAt(m_text, m_step.begin); }
+    int stepLine() const { return m_lines.lineAt(m_step.begin); }
     // The line of the first member named `key` in the step: at any depth, as the step's own
     // member (topOnly), or as a member of the step's member `within`. The step's line when
     // there is none.
     int fieldLine(const char* key, bool topOnly = false) const
     {
         const qsizetype at = memberOffset(m_text, m_step, key, topOnly);
-        return lineAt(m_text, at >= 0 ? at : m_step.begin);
+        return m_lines.lineAt(at >= 0 ? at : m_step.begin);
     }
     int fieldLine(const char* within, const char* key) const
     {
         const qsizetype outer = memberOffset(m_text, m_step, within, true);
         const qsizetype at = outer < 0 ? -1 : memberOffset(m_text, {outer, m_step.end}, key, true);
-        return at >= 0 ? lineAt(m_text, at) : fieldLine(within, true);
+        return at >= 0 ? m_lines.lineAt(at) : fieldLine(within, true);
     }
 
     bool number(const QJsonValue& v, double& out, int line, const QString& what)
@@ -173,7 +197,7 @@ public:
         out = static_cast<int>(d);
         return true;
     }
-    bool vector3(const QJsonValue& v, glm::vec3& out, int line, const QString& what)
+    bool vector3(const QJsonValue& v, glm::dvec3& out, int line, const QString& what)
     {
         const QJsonArray a = v.toArray();
         if (!v.isArray() || a.size() != 3)
@@ -182,7 +206,7 @@ public:
             double d;
             if (!number(a[i], d, line, what))
                 return false;
-            out[i] = static_cast<float>(d);
+            out[i] = d;
         }
         return true;
     }
@@ -207,6 +231,13 @@ public:
         return fail(line, QStringLiteral("%1 must be text or a list of lines").arg(what));
     }
 
+    // A value outside the limits every setting has (core's), at its line.
+    bool within(const std::optional<std::string>& problem, int line, const QString& what)
+    {
+        return !problem ||
+               fail(line, QStringLiteral("%1: %2").arg(what, QString::fromStdString(*problem)));
+    }
+
     bool settings(const QJsonObject& o, Settings& s, int line)
     {
         static const std::set<QString> known = {"size",    "operations", "view",   "lights",
@@ -216,59 +247,49 @@ public:
                 return fail(line, QStringLiteral("settings has no field '%1'").arg(key));
         if (o.contains("size")) {
             const QJsonArray size = o["size"].toArray();
-            if (size.size() != 2 || !integer(size[0], s.width, line, "size") ||
-                !integer(size[1], s.height, line, "size"))
-                return fail(line, QStringLiteral("size must be [width, height]"));
-            if (s.width < 1 || s.height < 1 || s.width > 8192 || s.height > 8192)
-                return fail(line, QStringLiteral("size must be 1 to 8192 on each side"));
+            double w = 0, h = 0;
+            if (size.size() != 2 || !number(size[0], w, line, "size") ||
+                !number(size[1], h, line, "size") || w != std::floor(w) || h != std::floor(h))
+                return fail(line, QStringLiteral("size must be [width, height], whole numbers"));
+            if (!within(windowSizeProblem(std::abs(w) < 1e9 ? static_cast<long long>(w) : -1,
+                                          std::abs(h) < 1e9 ? static_cast<long long>(h) : -1),
+                        line, "size"))
+                return false;
+            s.width = static_cast<int>(w);
+            s.height = static_cast<int>(h);
         }
         if (o.contains("operations"))
             s.operations.clear(); // a step's list replaces the lesson's
         for (const QJsonValue& v : o["operations"].toArray()) {
             const QJsonObject op = v.toObject();
             const QString kind = op["operation"].toString();
-            Operation operation;
-            bool found = false;
-            for (OperationKind k :
-                 {OperationKind::Translate, OperationKind::Scale, OperationKind::RotateX,
-                  OperationKind::RotateY, OperationKind::RotateZ})
-                if (kind == QString::fromStdString(operationName(k))) {
-                    operation.kind = k;
-                    found = true;
-                }
-            if (!found)
+            const auto named = operationFromName(kind.toStdString());
+            if (!named)
                 return fail(line, QStringLiteral("an operation must be translate, scale, "
                                                  "rotate-x, rotate-y or rotate-z, not '%1'")
                                       .arg(kind));
-            if (operation.kind == OperationKind::Translate ||
-                operation.kind == OperationKind::Scale) {
-                for (int i = 0; i < 3; ++i) {
-                    double d;
-                    if (!number(op[QString(QChar("xyz"[i]))], d, line, kind + " x, y and z"))
+            Operation operation;
+            operation.kind = *named;
+            if (!operation.isRotation()) {
+                for (int i = 0; i < 3; ++i)
+                    if (!number(op[QString(QChar("xyz"[i]))], operation.amount[i], line,
+                                kind + " x, y and z"))
                         return false;
-                    operation.amount[i] = static_cast<float>(d);
-                }
-            } else {
-                double d;
-                if (!number(op["degrees"], d, line, kind + " degrees"))
-                    return false;
-                operation.degrees = static_cast<float>(d);
+            } else if (!number(op["degrees"], operation.degrees, line, kind + " degrees")) {
+                return false;
             }
+            if (!within(operationProblem(operation), line, kind))
+                return false;
             s.operations.push_back(operation);
         }
         if (o.contains("view")) {
             const QJsonObject view = o["view"].toObject();
-            double d;
-            if (view.contains("rotate_x_degrees")) {
-                if (!number(view["rotate_x_degrees"], d, line, "rotate_x_degrees"))
+            const std::pair<const char*, double*> angles[] = {
+                {"rotate_x_degrees", &s.viewPitchDegrees}, {"rotate_y_degrees", &s.viewYawDegrees}};
+            for (const auto& [key, angle] : angles)
+                if (view.contains(key) && (!number(view[key], *angle, line, key) ||
+                                           !within(degreesProblem(*angle), line, key)))
                     return false;
-                s.viewPitchDegrees = static_cast<float>(d);
-            }
-            if (view.contains("rotate_y_degrees")) {
-                if (!number(view["rotate_y_degrees"], d, line, "rotate_y_degrees"))
-                    return false;
-                s.viewYawDegrees = static_cast<float>(d);
-            }
         }
         if (o.contains("lights")) {
             std::vector<Light> lights;
@@ -277,18 +298,18 @@ public:
                 if (!vector3(v.toObject()["direction"], light.direction, line,
                              "a light's direction"))
                     return false;
-                if (light.direction == glm::vec3(0.0f))
-                    return fail(line,
-                                QStringLiteral("a light's direction (0, 0, 0) points nowhere"));
                 if (v.toObject().contains("intensity") &&
                     !vector3(v.toObject()["intensity"], light.intensity, line,
                              "a light's intensity"))
+                    return false;
+                if (!within(lightProblem(light), line, "lights"))
                     return false;
                 lights.push_back(light);
             }
             s.lights = lights;
         }
-        if (o.contains("ambient") && !vector3(o["ambient"], s.ambient, line, "ambient"))
+        if (o.contains("ambient") && (!vector3(o["ambient"], s.ambient, line, "ambient") ||
+                                      !within(ambientProblem(s.ambient), line, "ambient")))
             return false;
         if (o.contains("fit")) {
             if (!o["fit"].isBool())
@@ -367,7 +388,8 @@ public:
         s.answerLine = fieldLine("prompt", "answer");
         // A step may change the lesson's settings: the lesson then runs again for it.
         if (o.contains("settings")) {
-            if (!settings(o["settings"].toObject(), s.settings, fieldLine("settings", true)))
+            s.settingsLine = fieldLine("settings", true);
+            if (!settings(o["settings"].toObject(), s.settings, s.settingsLine))
                 return false;
             s.ownSettings = true;
         }
@@ -445,7 +467,8 @@ public:
             const QJsonValue answer = p["answer"];
             if (answer.isDouble()) {
                 prompt.answer = {answer.toDouble()};
-            } else if (answer.isArray() && !answer.toArray().isEmpty()) {
+            } else if (answer.isArray() && !answer.toArray().isEmpty() &&
+                       answer.toArray().size() <= static_cast<qsizetype>(maxAnswerNumbers)) {
                 for (const QJsonValue& v : answer.toArray()) {
                     double d;
                     if (!number(v, d, line, "each part of the answer"))
@@ -454,7 +477,8 @@ public:
                 }
             } else {
                 return fail(line, QStringLiteral("a prompt needs its \"answer\": a number or a "
-                                                 "list of numbers"));
+                                                 "list of at most %1 numbers")
+                                      .arg(maxAnswerNumbers));
             }
             if (p.contains("tolerance") &&
                 (!number(p["tolerance"], prompt.tolerance, fieldLine("prompt", "tolerance"),
@@ -471,7 +495,8 @@ public:
 
 private:
     QString m_file;
-    QByteArray m_text;
+    const QByteArray& m_text;
+    const LineIndex& m_lines;
     TextRange m_step;
 };
 
@@ -493,21 +518,24 @@ bool isLessonPath(const QString& path)
 bool readLesson(const QString& path, Lesson& lesson, LoadError& error)
 {
     const QString file = lessonFile(path);
-    QFile f(file);
-    if (!f.open(QIODevice::ReadOnly)) {
-        error = {file, 0, QStringLiteral("cannot open the lesson: %1").arg(f.errorString())};
+    QByteArray text;
+    QString why;
+    if (!readRegularFile(file, maxLessonFileBytes, text, why)) {
+        error = {file, 0, why};
         return false;
     }
-    const QByteArray text = f.readAll();
+    if (text.startsWith("\xEF\xBB\xBF"))
+        text.remove(0, 3); // a byte order mark is not part of the JSON
+    const LineIndex lines(text);
     QJsonParseError parse;
     const QJsonDocument doc = QJsonDocument::fromJson(text, &parse);
     if (parse.error != QJsonParseError::NoError) {
-        error = {file, lineAt(text, parse.offset),
+        error = {file, lines.lineAt(parse.offset),
                  QStringLiteral("not valid JSON: %1").arg(parse.errorString()) +
-                     commaHint(text, parse)};
+                     commaHint(text, lines, parse)};
         return false;
     }
-    LessonParser parser(file, text);
+    LessonParser parser(file, text, lines);
     auto fail = [&](int line, const QString& what) {
         parser.fail(line, what);
         error = parser.m_error;
@@ -540,8 +568,9 @@ bool readLesson(const QString& path, Lesson& lesson, LoadError& error)
         return fail(parser.keyLine("scene"),
                     QStringLiteral("the scene '%1' is not in the lesson's folder").arg(scene));
     read.scene = scene.toStdString();
+    read.settingsLine = parser.keyLine("settings");
     if (root.contains("settings") &&
-        !parser.settings(root["settings"].toObject(), read.settings, parser.keyLine("settings"))) {
+        !parser.settings(root["settings"].toObject(), read.settings, read.settingsLine)) {
         error = parser.m_error;
         return false;
     }
@@ -549,11 +578,11 @@ bool readLesson(const QString& path, Lesson& lesson, LoadError& error)
     if (steps.isEmpty())
         return fail(parser.keyLine("steps"), QStringLiteral("a lesson needs \"steps\""));
     const std::vector<TextRange> ranges = stepRanges(text);
+    const qsizetype stepsAt = memberOffset(text, {0, text.size()}, "steps", true);
     for (int i = 0; i < steps.size(); ++i) {
         LessonStep step;
         step.settings = read.settings;
         // The JSON parsed, so every element has its range; the key's line is a safe default.
-        const qsizetype stepsAt = memberOffset(text, {0, text.size()}, "steps", true);
         parser.setStep(i < static_cast<int>(ranges.size()) ? ranges[i]
                                                            : TextRange{stepsAt, stepsAt + 1});
         step.line = parser.stepLine();

@@ -24,7 +24,35 @@ QString stepText(const Step& s)
 
 } // namespace
 
-bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors)
+const Settings& LessonRun::settingsOf(size_t step) const
+{
+    const LessonStep& s = lesson.steps[step];
+    return s.ownSettings ? s.settings : lesson.settings;
+}
+
+std::shared_ptr<const Trace> LessonRun::trace(size_t step) const
+{
+    if (!m_trace || !sameRun(step, m_traceStep)) {
+        m_trace.reset(); // the one before goes first: one trace at a time
+        auto made = std::make_shared<Trace>();
+        const RunOutcome outcome = run(scene, settingsOf(step), *made, nullptr, limits);
+        m_refusal = outcome.refusal;
+        if (outcome.done())
+            m_trace = std::move(made);
+        m_traceStep = step;
+    }
+    return m_trace;
+}
+
+Cursor LessonRun::cursorAt(size_t step) const
+{
+    Cursor cursor(trace(step));
+    cursor.seek(stepIndex[step]);
+    return cursor;
+}
+
+bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors,
+                const RunLimits& limits)
 {
     LoadError error;
     Lesson lesson;
@@ -42,20 +70,28 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
         errors.push_back(error);
         return false;
     }
-    const auto lessonTrace = pipestep::run(scene, lesson.settings);
-    std::vector<std::shared_ptr<const Trace>> traces;
+    LessonRun checked;
+    checked.lesson = std::move(lesson);
+    checked.scene = scene;
+    checked.limits = limits;
+    const Lesson& read = checked.lesson;
     std::vector<int64_t> indices;
     const size_t before = errors.size();
-    for (size_t i = 0; i < lesson.steps.size(); ++i) {
-        const LessonStep& step = lesson.steps[i];
-        // A step with settings of its own runs the pipeline again; the next steps without
-        // settings go back to the lesson's.
-        const auto trace = step.ownSettings ? pipestep::run(scene, step.settings) : lessonTrace;
-        traces.push_back(trace);
-        Cursor cursor(trace);
+    for (size_t i = 0; i < read.steps.size(); ++i) {
+        const LessonStep& step = read.steps[i];
         auto problem = [&](int line, const QString& what) {
             errors.push_back({file, line, QStringLiteral("step %1: %2").arg(i + 1).arg(what)});
         };
+        // A step with settings of its own runs the pipeline again; the next steps without
+        // settings go back to the lesson's. Run here one at a time, each let go for the next.
+        const std::shared_ptr<const Trace> trace = checked.trace(i);
+        if (!trace) {
+            problem(step.ownSettings ? step.settingsLine : read.settingsLine,
+                    QString::fromStdString(checked.refusal()));
+            indices.push_back(0);
+            continue;
+        }
+        Cursor cursor(trace);
         const int64_t index = Cursor::indexOf(*trace, step.at);
         indices.push_back(std::max<int64_t>(0, index));
         if (index < 0) {
@@ -109,10 +145,8 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
     }
     if (errors.size() != before)
         return false;
-    run.lesson = std::move(lesson);
-    run.scene = scene;
-    run.traces = std::move(traces);
-    run.stepIndex = std::move(indices);
+    checked.stepIndex = std::move(indices);
+    run = std::move(checked);
     return true;
 }
 

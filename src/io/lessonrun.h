@@ -3,6 +3,7 @@
 #include "cursor.h"
 #include "lesson.h"
 #include "loaderror.h"
+#include "pipeline.h"
 
 #include <QString>
 
@@ -11,19 +12,38 @@
 
 namespace pipestep {
 
-// A lesson ready to teach: read, its scene loaded, the pipeline run with its settings, and
-// every step's cursor found in the run.
-struct LessonRun {
+// A lesson ready to teach: read, its scene loaded, every step's cursor found in its run.
+// The runs themselves are made when a step asks for one and only the latest is kept, so a
+// lesson of many steps, each with a large window of its own, holds one trace at a time.
+class LessonRun {
+public:
     Lesson lesson;
     std::shared_ptr<const Scene> scene;
-    std::vector<std::shared_ptr<const Trace>> traces; // one per step, shared where the
-                                                      // settings are the same
-    std::vector<int64_t> stepIndex;                   // one per step
+    std::vector<int64_t> stepIndex; // one per step
+    RunLimits limits;
+
+    // The settings step `step` runs with: its own, or the lesson's.
+    const Settings& settingsOf(size_t step) const;
+    // Whether two steps show the same run.
+    bool sameRun(size_t a, size_t b) const { return settingsOf(a) == settingsOf(b); }
+    // Step `step`'s run (null only if it is refused, which loadLesson has ruled out).
+    std::shared_ptr<const Trace> trace(size_t step) const;
+    // A cursor at step `step`.
+    Cursor cursorAt(size_t step) const;
+    // Why the latest run asked for was refused, if it was.
+    const std::string& refusal() const { return m_refusal; }
+
+private:
+    mutable std::shared_ptr<const Trace> m_trace; // the latest run, for the steps like it
+    mutable size_t m_traceStep = 0;
+    mutable std::string m_refusal;
 };
 
-// Reads, loads and runs a lesson and checks what only a run can tell: each step's cursor is in
-// the run, its polygon and pixel exist, and every prompt's answer is what the Trace holds at
-// its step, within the tolerance. Every problem found goes into `errors`; true when none.
-bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors);
+// Reads, loads and runs a lesson and checks what only a run can tell: each step's run can be
+// made, its cursor is in the run, its polygon and pixel exist, and every prompt's answer is
+// what the Trace holds at its step, within the tolerance. Every problem found goes into
+// `errors`; true when none.
+bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors,
+                const RunLimits& limits = {});
 
 } // namespace pipestep

@@ -1,133 +1,211 @@
 #include "objreader.h"
 
-#include "scenecheck.h"
+#include "numbertext.h"
+#include "regularfile.h"
+#include "sceneloader.h"
+#include "settings.h"
 #include "textlines.h"
 
 #include <QDir>
-#include <QFile>
 #include <QFileInfo>
 
-#include <cmath>
 #include <set>
+#include <sstream>
 #include <tiny_obj_loader.h>
 
 namespace pipestep {
 
 namespace {
 
-constexpr float noMaterialGrey = 200.0f;
-const Light towardsTheViewer{{0.0f, 0.0f, -1.0f}, {1.0f, 1.0f, 1.0f}, 0};
+constexpr double noMaterialGrey = 200.0;
+constexpr qint64 maxMaterialFileBytes = 64 << 20;
+const Light towardsTheViewer{{0.0, 0.0, -1.0}, {1.0, 1.0, 1.0}, 0};
 
 const std::set<std::string_view> objKeywords = {"v",      "vt",  "vn",   "vp",  "f",      "l",
                                                 "p",      "o",   "g",    "s",   "mtllib", "usemtl",
                                                 "cstype", "deg", "curv", "surf"};
 
-struct Face {
-    int line;
-    int vertexCount;
+// What the check of the text found: every vertex as the file wrote it (read exactly here,
+// not by tinyobjloader's own number parser) and each face's line and corner count.
+struct ObjText {
+    std::vector<glm::dvec3> vertices;
+    struct Face {
+        int line;
+        int vertexCount;
+    };
+    std::vector<Face> faces;
+    size_t triangles = 0;
 };
+
+// One corner of a face, "v", "v/vt", "v//vn" or "v/vt/vn": the vertex must be one that comes
+// before the face (negative indices count back from it). Texture coordinates and normals are
+// not drawn: they need only be whole numbers other than 0, as tinyobjloader takes them.
+bool checkCorner(std::string_view corner, long long vertices, const char* statement, QString& why)
+{
+    static const char* names[] = {"vertex", "texture coordinate", "normal"};
+    size_t start = 0;
+    for (int part = 0; part < 3; ++part) {
+        const size_t slash = corner.find('/', start);
+        const std::string_view text = corner.substr(start, slash - start);
+        if (text.empty() && part == 0) {
+            why = QStringLiteral("%1 has no vertex index").arg(quoted(corner));
+            return false;
+        }
+        if (!text.empty()) {
+            long long index = 0;
+            if (readWholeNumber(text, index) != NumberProblem::None) {
+                why = QStringLiteral("%1 is not a %2 index").arg(quoted(corner), names[part]);
+                return false;
+            }
+            if (index == 0) {
+                why = QStringLiteral("%1 index 0 in %2: OBJ counts from 1")
+                          .arg(names[part], quoted(corner));
+                return false;
+            }
+            const long long resolved = index < 0 ? vertices + index + 1 : index;
+            if (part == 0 && (resolved < 1 || resolved > vertices)) {
+                why = QStringLiteral("vertex %1 does not exist: %2 vertices come before this %3")
+                          .arg(quoted(text))
+                          .arg(vertices)
+                          .arg(statement);
+                return false;
+            }
+        }
+        if (slash == std::string_view::npos)
+            return true;
+        start = slash + 1;
+    }
+    why = QStringLiteral("%1 has more than three parts (v/vt/vn)").arg(quoted(corner));
+    return false;
+}
 
 // tinyobjloader reads numbers leniently (garbage becomes 0) and skips bad faces; check the
 // file first so every problem has its line.
-bool checkObjText(const std::vector<TextLine>& lines, const QString& file, std::vector<Face>& faces,
-                  QStringList& materialFiles, LoadError& error)
+bool checkObjText(const std::vector<TextLine>& lines, const QString& file, ObjText& text,
+                  LoadError& error)
 {
-    long vertices = 0;
     QString why;
+    auto fail = [&](int line, const QString& what) {
+        error = {file, line, what};
+        return false;
+    };
     for (const TextLine& line : lines) {
         const auto fields = splitWhitespace(line.text);
         if (fields.empty() || fields[0].front() == '#')
             continue;
         const std::string_view keyword = fields[0];
         if (keyword == "v") {
-            if (fields.size() < 4) {
-                error = {file, line.number,
-                         QStringLiteral("a vertex needs x y z, this one has %1 numbers")
-                             .arg(fields.size() - 1)};
-                return false;
-            }
-            for (size_t i = 1; i < fields.size() && i <= 4; ++i) {
+            if (fields.size() < 4)
+                return fail(line.number,
+                            QStringLiteral("a vertex needs x y z, this one has %1 numbers")
+                                .arg(fields.size() - 1));
+            double xyz[3];
+            for (size_t i = 1; i < fields.size() && i <= 7; ++i) { // x y z, then w or r g b
                 double value;
-                if (!parseNumber(fields[i], value, why)) {
-                    error = {file, line.number, why};
-                    return false;
-                }
+                if (!parseNumber(fields[i], value, why))
+                    return fail(line.number, why);
+                if (i <= 3 && std::abs(value) > maxCoordinate)
+                    return fail(
+                        line.number,
+                        QStringLiteral("%1 is too large (at most 1e15)").arg(quoted(fields[i])));
+                if (i <= 3)
+                    xyz[i - 1] = value;
             }
-            ++vertices;
-        } else if (keyword == "f") {
-            if (fields.size() < 4) {
-                error = {file, line.number,
-                         QStringLiteral("a face needs at least 3 vertices, this one has %1")
-                             .arg(fields.size() - 1)};
-                return false;
-            }
-            for (size_t i = 1; i < fields.size(); ++i) {
-                const std::string_view ref = fields[i].substr(0, fields[i].find('/'));
-                double index;
-                if (!parseNumber(ref, index, why) || index != std::floor(index)) {
-                    error = {file, line.number,
-                             QStringLiteral("%1 is not a vertex index").arg(quoted(fields[i]))};
-                    return false;
-                }
-                const long resolved =
-                    index < 0 ? vertices + static_cast<long>(index) + 1 : static_cast<long>(index);
-                if (index == 0 || resolved < 1 || resolved > vertices) {
-                    error = {file, line.number,
-                             QStringLiteral("vertex %1 does not exist: %2 vertices come "
-                                            "before this face")
-                                 .arg(quoted(ref))
-                                 .arg(vertices)};
-                    return false;
-                }
-            }
-            faces.push_back({line.number, static_cast<int>(fields.size()) - 1});
-        } else if (keyword == "mtllib") {
+            if (text.vertices.size() == maxSceneVertices)
+                return fail(line.number, QStringLiteral("the file has more than %1 vertices, "
+                                                        "more than PipeStep draws")
+                                             .arg(maxSceneVertices));
+            text.vertices.emplace_back(xyz[0], xyz[1], xyz[2]);
+        } else if (keyword == "f" || keyword == "l" || keyword == "p") {
+            const size_t least = keyword == "f" ? 3 : 1;
+            if (fields.size() - 1 < least)
+                return fail(line.number,
+                            keyword == "f"
+                                ? QStringLiteral("a face needs at least 3 vertices, this one "
+                                                 "has %1")
+                                      .arg(fields.size() - 1)
+                                : QStringLiteral("a line or point statement needs a vertex"));
             for (size_t i = 1; i < fields.size(); ++i)
-                materialFiles << QString::fromUtf8(fields[i].data(),
-                                                   static_cast<int>(fields[i].size()));
-        } // other statements (normals, texture coordinates, groups...) do not matter here
+                if (!checkCorner(fields[i], static_cast<long long>(text.vertices.size()),
+                                 keyword == "f" ? "face" : "line", why))
+                    return fail(line.number, why);
+            if (keyword != "f")
+                continue; // lines and points are read, not drawn
+            text.faces.push_back({line.number, static_cast<int>(fields.size()) - 1});
+            text.triangles += fields.size() - 3;
+            if (text.triangles > maxScenePolygons)
+                return fail(line.number, QStringLiteral("the file has more than %1 triangles, "
+                                                        "more than PipeStep draws")
+                                             .arg(maxScenePolygons));
+        } // other statements (groups, materials, smoothing...) do not matter here
     }
-    if (faces.empty()) {
-        error = {file, lines.empty() ? 1 : lines.back().number,
-                 QStringLiteral("the file has no faces (f lines), so there is nothing to draw")};
-        return false;
-    }
+    if (text.faces.empty())
+        return fail(lines.empty() ? 1 : lines.back().number,
+                    QStringLiteral("the file has no faces (f lines), so there is nothing to draw"));
     return true;
 }
 
-// Reflectance 0-255 is Kd 0-1; check each Kd line of the material files so a bad one has its
-// file and line.
-bool checkMaterials(const QString& objFile, const QStringList& materialFiles, LoadError& error)
+// The lines as PipeStep reads them, one LF each, with only spaces and tabs for blanks: what
+// tinyobjloader is given, so that it sees every line and field exactly as the check did.
+std::string normalisedText(const std::vector<TextLine>& lines)
 {
-    const QDir folder = QFileInfo(objFile).absoluteDir();
-    for (const QString& name : materialFiles) {
-        const QString path = folder.filePath(name);
-        QFile mtl(path);
-        if (!mtl.open(QIODevice::ReadOnly))
-            continue; // tinyobjloader warns; faces fall back to grey
-        const QByteArray bytes = mtl.readAll();
+    std::string text;
+    for (const TextLine& line : lines) {
+        for (const char c : line.text)
+            text += (c == '\f' || c == '\v') ? ' ' : c;
+        text += '\n';
+    }
+    return text;
+}
+
+// The material files tinyobjloader asks for, read as PipeStep reads every file (regular files
+// only, limited in size, next to the OBJ), each Kd checked so a bad one has its file and line.
+class MaterialFiles : public tinyobj::MaterialReader {
+public:
+    explicit MaterialFiles(const QString& objFile) : m_folder(QFileInfo(objFile).absoluteDir()) {}
+
+    bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                    std::map<std::string, int>* materialMap, std::string* warning,
+                    std::string* error) override
+    {
+        const QString path = m_folder.filePath(QString::fromStdString(name));
+        QByteArray bytes;
         QString why;
-        for (const TextLine& line : splitLines(bytes)) {
+        if (!readRegularFile(path, maxMaterialFileBytes, bytes, why)) {
+            *warning += name + ": " + why.toStdString() + "\n";
+            return false; // the faces fall back to grey
+        }
+        const std::vector<TextLine> lines = splitLines(bytes);
+        for (const TextLine& line : lines) {
             const auto fields = splitWhitespace(line.text);
             if (fields.empty() || fields[0] != "Kd")
                 continue;
             for (size_t i = 1; i < fields.size() && i <= 3; ++i) {
                 double value;
                 if (!parseNumber(fields[i], value, why)) {
-                    error = {path, line.number, why};
+                    m_problem = {path, line.number, why};
                     return false;
                 }
                 if (value < 0 || value > 1) {
-                    error = {path, line.number,
-                             QStringLiteral("Kd %1 is outside 0-1 (reflectance 0-255)")
-                                 .arg(quoted(fields[i]))};
+                    m_problem = {path, line.number,
+                                 QStringLiteral("Kd %1 is outside 0-1 (reflectance 0-255)")
+                                     .arg(quoted(fields[i]))};
                     return false;
                 }
             }
         }
+        std::istringstream stream(normalisedText(lines));
+        tinyobj::LoadMtl(materialMap, materials, &stream, warning, error);
+        return true;
     }
-    return true;
-}
+
+    // The first bad Kd found, if any.
+    const LoadError& problem() const { return m_problem; }
+
+private:
+    QDir m_folder;
+    LoadError m_problem;
+};
 
 } // namespace
 
@@ -144,36 +222,39 @@ bool looksLikeObj(const QByteArray& bytes)
 
 bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadError& error)
 {
-    std::vector<Face> faces;
-    QStringList materialFiles;
-    if (!checkObjText(splitLines(bytes), file, faces, materialFiles, error) ||
-        !checkMaterials(file, materialFiles, error))
+    const std::vector<TextLine> lines = splitLines(bytes);
+    ObjText text;
+    if (!checkObjText(lines, file, text, error))
         return false;
 
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    config.mtl_search_path = QFileInfo(file).absolutePath().toStdString() + "/";
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(QFile::encodeName(file).toStdString(), config)) {
-        error = {file, 0, QString::fromStdString(reader.Error()).trimmed()};
+    tinyobj::attrib_t attributes;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warning, problem;
+    std::istringstream stream(normalisedText(lines));
+    MaterialFiles materialFiles(file);
+    const bool parsed = tinyobj::LoadObj(&attributes, &shapes, &materials, &warning, &problem,
+                                         &stream, &materialFiles, true, false);
+    if (!materialFiles.problem().what.isEmpty()) {
+        error = materialFiles.problem();
         return false;
     }
-
-    // Each face line became (vertex count - 2) triangles, in file order.
-    std::vector<int> triangleLines;
-    for (const Face& face : faces)
-        triangleLines.insert(triangleLines.end(), face.vertexCount - 2, face.line);
+    if (!parsed) {
+        error = {file, 0, QString::fromStdString(problem).trimmed()};
+        return false;
+    }
 
     Scene read;
     read.sourcePath = file.toStdString();
     read.format = "obj";
-    const auto& positions = reader.GetAttrib().vertices;
-    for (size_t v = 0; v + 2 < positions.size(); v += 3)
-        read.vertices.emplace_back(positions[v], -positions[v + 1], -positions[v + 2]);
-    const auto& materials = reader.GetMaterials();
+    for (const glm::dvec3& v : text.vertices)
+        read.vertices.emplace_back(v.x, -v.y, -v.z);
+    // Each face line became (vertex count - 2) triangles, in file order.
+    std::vector<int> triangleLines;
+    for (const ObjText::Face& face : text.faces)
+        triangleLines.insert(triangleLines.end(), face.vertexCount - 2, face.line);
     size_t triangle = 0;
-    for (const tinyobj::shape_t& shape : reader.GetShapes()) {
+    for (const tinyobj::shape_t& shape : shapes) {
         const auto& mesh = shape.mesh;
         size_t index = 0;
         for (size_t f = 0; f < mesh.num_face_vertices.size(); ++f) {
@@ -184,13 +265,26 @@ bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadErr
             const int material = mesh.material_ids.empty() ? -1 : mesh.material_ids[f];
             if (material >= 0 && material < static_cast<int>(materials.size())) {
                 const auto& kd = materials[material].diffuse;
-                polygon.reflectance = glm::vec3(kd[0], kd[1], kd[2]) * 255.0f;
+                polygon.reflectance = glm::dvec3(kd[0], kd[1], kd[2]) * 255.0;
             } else {
-                polygon.reflectance = glm::vec3(noMaterialGrey);
+                polygon.reflectance = glm::dvec3(noMaterialGrey);
             }
             polygon.sourceLine = triangle < triangleLines.size() ? triangleLines[triangle] : 0;
-            for (int k = 0; k < count; ++k)
-                read.indices.push_back(static_cast<uint32_t>(mesh.indices[index + k].vertex_index));
+            // What the pipeline will index, held to what was read, whatever tinyobjloader did.
+            if (count < 3 || index + count > mesh.indices.size()) {
+                error = {file, polygon.sourceLine, QStringLiteral("a face could not be read")};
+                return false;
+            }
+            for (int k = 0; k < count; ++k) {
+                const int vertex = mesh.indices[index + k].vertex_index;
+                if (vertex < 0 || static_cast<size_t>(vertex) >= read.vertices.size()) {
+                    error = {file, polygon.sourceLine,
+                             QStringLiteral("a face names vertex %1, which does not exist")
+                                 .arg(vertex + 1)};
+                    return false;
+                }
+                read.indices.push_back(static_cast<uint32_t>(vertex));
+            }
             index += count;
             ++triangle;
             read.polygons.push_back(polygon);
@@ -199,6 +293,10 @@ bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadErr
     if (triangle != triangleLines.size())
         for (Polygon& polygon : read.polygons)
             polygon.sourceLine = 0; // the triangulation did not keep to one face at a time
+    if (read.polygons.empty()) {
+        error = {file, 0, QStringLiteral("no face could be read, so there is nothing to draw")};
+        return false;
+    }
     read.lights.push_back(towardsTheViewer);
     scene = std::move(read);
     return true;

@@ -2,8 +2,9 @@
 
 #include "comp261reader.h"
 #include "objreader.h"
+#include "regularfile.h"
+#include "textlines.h"
 
-#include <QFile>
 #include <QFileInfo>
 
 namespace pipestep {
@@ -14,31 +15,23 @@ namespace {
 // and one enormous line means the file is not what it claims to be.
 bool checkText(const QByteArray& bytes, const QString& path, LoadError& error)
 {
-    const qsizetype nul = bytes.indexOf('\0');
-    if (nul >= 0) {
-        const int line = static_cast<int>(bytes.left(nul).count('\n')) + 1;
-        error = {path, line,
-                 QStringLiteral("binary data (a NUL byte at offset %1), not a text "
-                                "scene file")
-                     .arg(nul)};
-        return false;
-    }
-    qsizetype start = 0;
-    int line = 1;
-    while (start < bytes.size()) {
-        qsizetype end = bytes.indexOf('\n', start);
-        if (end < 0)
-            end = bytes.size();
-        if (end - start > maxLineLength) {
-            error = {path, line,
+    for (const TextLine& line : splitLines(bytes)) {
+        const size_t nul = line.text.find('\0');
+        if (nul != std::string_view::npos) {
+            error = {path, line.number,
+                     QStringLiteral("binary data (a NUL byte at offset %1), not a text "
+                                    "scene file")
+                         .arg(line.text.data() + nul - bytes.constData())};
+            return false;
+        }
+        if (static_cast<qsizetype>(line.text.size()) > maxLineLength) {
+            error = {path, line.number,
                      QStringLiteral("the line is %1 characters long, more than a "
                                     "scene file line can be (%2)")
-                         .arg(end - start)
+                         .arg(line.text.size())
                          .arg(maxLineLength)};
             return false;
         }
-        start = end + 1;
-        ++line;
     }
     return true;
 }
@@ -47,35 +40,27 @@ bool checkText(const QByteArray& bytes, const QString& path, LoadError& error)
 
 bool loadScene(const QString& path, Scene& scene, LoadError& error)
 {
-    const QFileInfo info(path);
-    if (info.isDir()) {
-        error = {path, 0, QStringLiteral("is a folder, not a scene file")};
+    QByteArray bytes;
+    QString why;
+    if (!readRegularFile(path, maxSceneFileBytes, bytes, why)) {
+        error = {path, 0, why};
         return false;
     }
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        error = {path, 0, QStringLiteral("cannot open the file: %1").arg(file.errorString())};
-        return false;
-    }
-    if (file.size() > maxSceneFileBytes) {
-        error = {path, 0,
-                 QStringLiteral("the file is %1 bytes, more than a scene can be (%2)")
-                     .arg(file.size())
-                     .arg(maxSceneFileBytes)};
-        return false;
-    }
-    const QByteArray bytes = file.readAll();
-    if (file.error() != QFileDevice::NoError) {
-        error = {path, 0, QStringLiteral("cannot read the file: %1").arg(file.errorString())};
-        return false;
-    }
+    return readSceneBytes(std::move(bytes), path, scene, error);
+}
+
+bool readSceneBytes(QByteArray bytes, const QString& path, Scene& scene, LoadError& error)
+{
+    // Editors on some systems start a UTF-8 file with a byte order mark: not part of the text.
+    if (bytes.startsWith("\xEF\xBB\xBF"))
+        bytes.remove(0, 3);
     if (bytes.trimmed().isEmpty()) {
         error = {path, 1, QStringLiteral("the file is empty")};
         return false;
     }
     if (!checkText(bytes, path, error))
         return false;
-    const bool obj = info.suffix().compare("obj", Qt::CaseInsensitive) == 0 ||
+    const bool obj = QFileInfo(path).suffix().compare("obj", Qt::CaseInsensitive) == 0 ||
                      (!looksLikeComp261(bytes) && looksLikeObj(bytes));
     return obj ? readObj(bytes, path, scene, error) : readComp261(bytes, path, scene, error);
 }

@@ -3,17 +3,24 @@
 #include "loaderror.h"
 #include "scene.h"
 
+#include <QByteArray>
 #include <QString>
 
 namespace pipestep {
 
 // Reads a scene file of any supported format: COMP261 A or B, or Wavefront OBJ, told apart by
-// the extension .obj or else by the text. On failure `scene` is left as it was and `error`
-// says where and why.
+// the extension .obj or else by the text. Only a regular file is read. On failure `scene` is
+// left as it was and `error` says where and why.
 bool loadScene(const QString& path, Scene& scene, LoadError& error);
+
+// The same from the file's bytes; `path` names it in messages, says whether it is .obj and
+// where an OBJ's material files are.
+bool readSceneBytes(QByteArray bytes, const QString& path, Scene& scene, LoadError& error);
 
 // Limits that keep a wrong file from taking the machine down with it.
 constexpr qint64 maxSceneFileBytes = qint64(1) << 30;
 constexpr qsizetype maxLineLength = 1 << 20;
+constexpr size_t maxScenePolygons = 10'000'000;
+constexpr size_t maxSceneVertices = 3 * maxScenePolygons;
 
 } // namespace pipestep

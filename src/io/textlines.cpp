@@ -1,16 +1,10 @@
 #include "textlines.h"
 
-#include <charconv>
-#include <cmath>
+#include "numbertext.h"
 
 namespace pipestep {
 
 namespace {
-bool isBlank(char c)
-{
-    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
-}
-
 std::string_view trimmed(std::string_view s)
 {
     while (!s.empty() && isBlank(s.front()))
@@ -21,26 +15,28 @@ std::string_view trimmed(std::string_view s)
 }
 } // namespace
 
+bool isBlank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\f' || c == '\v';
+}
+
 std::vector<TextLine> splitLines(const QByteArray& bytes)
 {
     std::vector<TextLine> lines;
     const std::string_view all(bytes.constData(), static_cast<size_t>(bytes.size()));
     size_t start = 0;
     int number = 1;
-    while (start <= all.size()) {
-        size_t end = all.find('\n', start);
+    while (start < all.size()) {
+        size_t end = all.find_first_of("\r\n", start);
         if (end == std::string_view::npos)
             end = all.size();
         std::string_view line = all.substr(start, end - start);
         while (!line.empty() && isBlank(line.back()))
             line.remove_suffix(1);
         lines.push_back({number++, line});
-        if (end == all.size())
-            break;
-        start = end + 1;
+        // CRLF is one line ending; a lone CR or LF is one too.
+        start = end + (all.substr(end, 2) == "\r\n" ? 2 : 1);
     }
-    if (!lines.empty() && lines.back().text.empty())
-        lines.pop_back(); // the final newline ends the last line, it does not start one
     return lines;
 }
 
@@ -76,28 +72,23 @@ std::vector<std::string_view> splitCommas(std::string_view text)
 
 bool parseNumber(std::string_view token, double& value, QString& error)
 {
-    std::string_view digits = token;
-    if (!digits.empty() && digits.front() == '+')
-        digits.remove_prefix(1); // from_chars takes no plus sign
-    const char* end = digits.data() + digits.size();
-    const auto result = std::from_chars(digits.data(), end, value);
-    if (token.empty()) {
+    switch (readNumber(token, value)) {
+    case NumberProblem::None:
+        return true;
+    case NumberProblem::Empty:
         error = QStringLiteral("an empty field where a number belongs");
         return false;
-    }
-    if (result.ec == std::errc::result_out_of_range) {
+    case NumberProblem::TooLarge:
         error = QStringLiteral("%1 is too large a number").arg(quoted(token));
         return false;
-    }
-    if (result.ec != std::errc() || result.ptr != end) {
-        error = QStringLiteral("%1 is not a number").arg(quoted(token));
-        return false;
-    }
-    if (!std::isfinite(value)) {
+    case NumberProblem::NotFinite:
         error = QStringLiteral("%1 is not a finite number").arg(quoted(token));
         return false;
+    case NumberProblem::NotANumber:
+        break;
     }
-    return true;
+    error = QStringLiteral("%1 is not a number").arg(quoted(token));
+    return false;
 }
 
 QString quoted(std::string_view token)

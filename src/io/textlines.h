@@ -14,13 +14,17 @@ struct TextLine {
     std::string_view text;
 };
 
-// Splits at LF, dropping a CR before it (the course files have CRLF) and trailing spaces.
+// Splits at every line ending, LF, CRLF or a lone CR (old editors write that), and drops the
+// trailing blanks. Every reader, and what PipeStep hands to tinyobjloader, sees these lines.
 std::vector<TextLine> splitLines(const QByteArray& bytes);
 
-// Splits at runs of spaces and tabs.
+// Blanks between fields: space, tab, form feed and vertical tab.
+bool isBlank(char c);
+
+// Splits at runs of blanks.
 std::vector<std::string_view> splitWhitespace(std::string_view text);
 
-// Splits at commas, trimming the spaces around each field.
+// Splits at commas, trimming the blanks around each field.
 std::vector<std::string_view> splitCommas(std::string_view text);
 
 // Reads a whole token as a finite number ("1", "-2.5", "+3e2"), or says why it is not one.

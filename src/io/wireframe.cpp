@@ -37,7 +37,7 @@ WireframeSpace wireframeSpace(Stage stage)
     }
 }
 
-const std::vector<glm::vec3>& wireframePositions(const Trace& trace, WireframeSpace space)
+const std::vector<glm::dvec3>& wireframePositions(const Trace& trace, WireframeSpace space)
 {
     switch (space) {
     case WireframeSpace::Model:
@@ -56,8 +56,8 @@ QRectF wireframeBounds(const Trace& trace, WireframeSpace space)
     const auto& positions = wireframePositions(trace, space);
     if (space == WireframeSpace::Screen || positions.empty())
         return bounds; // on the screen the window is what counts
-    float minX = positions[0].x, maxX = minX, minY = positions[0].y, maxY = minY;
-    for (const glm::vec3& p : positions) {
+    double minX = positions[0].x, maxX = minX, minY = positions[0].y, maxY = minY;
+    for (const glm::dvec3& p : positions) {
         minX = std::min(minX, p.x);
         maxX = std::max(maxX, p.x);
         minY = std::min(minY, p.y);
@@ -99,7 +99,7 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     std::vector<int> inView;
     const QRectF near = style.seen.adjusted(-64, -64, 64, 64);
     for (int p = 0; p < trace.polygonCount() && static_cast<int>(inView.size()) <= limit; ++p) {
-        const glm::vec3& v = vertex(p, 0);
+        const glm::dvec3& v = vertex(p, 0);
         if (near.contains(QPointF(v.x, v.y)))
             inView.push_back(p);
     }
@@ -128,10 +128,10 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
                 const PolygonRecord& record = trace.polygons[p];
                 if (record.status == PolygonStatus::Degenerate)
                     continue;
-                glm::vec3 middle(0.0f);
+                glm::dvec3 middle(0.0f);
                 const int count = trace.polygonVertexCount(p);
                 for (int k = 0; k < count; ++k)
-                    middle += vertex(p, k) / static_cast<float>(count);
+                    middle += vertex(p, k) / static_cast<double>(count);
                 painter.setPen(QPen(record.status == PolygonStatus::Visible
                                         ? QColor(255, 120, 200)
                                         : QColor(255, 120, 200, 90),
@@ -148,9 +148,9 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     const QPointF middle = map(QPointF(trace.width() / 2.0, trace.height() / 2.0));
     const double reach = 0.3 * std::min(trace.width(), trace.height()) * map.scale;
     for (int k = 0; k < trace.lightCount(); ++k) {
-        const glm::vec3 world = trace.lights[k].direction;
-        const glm::vec3 d = style.space == WireframeSpace::Model ? world / glm::length(world)
-                                                                 : trace.viewLights[k].direction;
+        const glm::dvec3 world = trace.lights[k].direction;
+        const glm::dvec3 d = style.space == WireframeSpace::Model ? world / glm::length(world)
+                                                                  : trace.viewLights[k].direction;
         painter.setPen(QPen(style.paper ? QColor(170, 120, 0) : QColor(255, 220, 60), w * 2));
         const QPointF tip = middle + QPointF(d.x, d.y) * reach;
         drawArrow(painter, middle, tip, 10 * w);
@@ -191,7 +191,7 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight)
         painter.setRenderHint(QPainter::Antialiasing, true);
         const PolygonRecord& record = trace.polygons[highlight];
         if (step.stage >= Stage::Shade && record.status == PolygonStatus::Visible) {
-            const glm::vec3 c = record.colour;
+            const glm::dvec3 c = record.colour;
             painter.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
         }
         painter.setPen(QPen(QColor(230, 150, 0), 3));

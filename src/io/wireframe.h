@@ -17,14 +17,14 @@ struct WindowToDevice {
     QPointF offset;
 
     QPointF operator()(QPointF p) const { return p * scale + offset; }
-    QPointF operator()(glm::vec3 p) const { return (*this)(QPointF(p.x, p.y)); }
+    QPointF operator()(glm::dvec3 p) const { return (*this)(QPointF(p.x, p.y)); }
 };
 
 // Which positions the polygons are drawn at: as the file gives them (stage 0), after the
 // model operations and the view rotation (stage 1), or on the screen (stage 2 on).
 enum class WireframeSpace { Model, View, Screen };
 WireframeSpace wireframeSpace(Stage stage);
-const std::vector<glm::vec3>& wireframePositions(const Trace& trace, WireframeSpace space);
+const std::vector<glm::dvec3>& wireframePositions(const Trace& trace, WireframeSpace space);
 
 // The x, y extent of the polygons in that space together with the window 0..W, 0..H, so a view
 // can show where the scene is against the window.
