@@ -35,4 +35,12 @@ set_tests_properties(mainwindow-projector PROPERTIES ENVIRONMENT
     "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/projector.json;PIPESTEP_PROJECTOR_TEST=1")
 
 pipestep_test(lessons LIBS pipestep_io Qt6::Gui)
+
+# What a student reads does not depend on the locale: the CLI, the lessons and the window again
+# under a comma-decimal one (./build.sh test generates it). Each checks that it took effect.
+foreach(name cli lessons mainwindow)
+    add_test(NAME ${name}-de_DE COMMAND tst_${name})
+    set_tests_properties(${name}-de_DE PROPERTIES ENVIRONMENT
+        "QT_QPA_PLATFORM=offscreen;LC_ALL=de_DE.UTF-8;PIPESTEP_EXPECT_LOCALE=de_DE")
+endforeach()
 add_subdirectory(bench)

@@ -1,5 +1,8 @@
 // pipestep-cli end to end, run as a script would run it: on a machine with no display.
+#include "expectedlocale.h"
+
 #include <QDir>
+#include <QDirIterator>
 #include <QFile>
 #include <QImage>
 #include <QJsonArray>
@@ -17,13 +20,16 @@ struct Result {
     QString out, err;
 };
 
-Result cli(const QStringList& arguments, const QString& workingDirectory = {})
+Result cli(const QStringList& arguments, const QString& workingDirectory = {},
+           const QString& locale = {})
 {
     QProcess process;
     process.setWorkingDirectory(workingDirectory);
     QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
     for (const char* name : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"})
         environment.remove(name);
+    if (!locale.isEmpty())
+        environment.insert("LC_ALL", locale);
     process.setProcessEnvironment(environment);
     process.start(PIPESTEP_CLI, arguments);
     process.waitForFinished(120000);
@@ -62,6 +68,20 @@ QByteArray npyHeader(const QString& path, QByteArray* data = nullptr)
     return bytes.mid(10, length);
 }
 
+// Every file under a folder, by its path inside it, with its bytes.
+QMap<QString, QByteArray> filesUnder(const QString& folder)
+{
+    QMap<QString, QByteArray> files;
+    QDirIterator it(folder, QDir::Files, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        const QString path = it.next();
+        QFile file(path);
+        file.open(QIODevice::ReadOnly);
+        files.insert(QDir(folder).relativeFilePath(path), file.readAll());
+    }
+    return files;
+}
+
 const QStringList snapshotNames = {"manifest.json", "matrix.json", "vertices.csv", "polygons.csv",
                                    "depth.npy",     "owner.npy",   "image.png",    "zbuffer.png"};
 
@@ -85,12 +105,15 @@ private slots:
     void badUsageWritesNothing();
     void outputFolderCannotBeMade();
     void failingExportLeavesNoHalfFile();
+    void aFailedExportKeepsTheEarlierSnapshot();
     void helpAndVersion();
     void lessonHandout();
     void checkTheLessons();
     void lessonSceneErrorIsNamedLikeTheLesson();
     void aShorterHandoutLeavesNothingOfTheLongerOne();
     void badLessonWritesNothing();
+    void aHandoutFollowsNoLinkOutOfItsFolder();
+    void anyLocaleWritesTheSameBytes();
 
 private:
     QString scene(const QString& name, const QByteArray& bytes);
@@ -100,6 +123,8 @@ private:
 
 void TestCli::initTestCase()
 {
+    const QString locale = expectedLocaleProblem();
+    QVERIFY2(locale.isEmpty(), qPrintable(locale));
     QVERIFY(m_dir.isValid());
     // The course's tetrahedra, written out here so the test does not need ../shared.
     m_tetras =
@@ -375,16 +400,64 @@ void TestCli::outputFolderCannotBeMade()
 void TestCli::failingExportLeavesNoHalfFile()
 {
     // image.png cannot be written where a folder of that name stands: the export stops with
-    // exit 1; what it wrote is whole, and no temporary file is left behind.
+    // exit 1 and writes nothing at all, not even a temporary file.
     const QString out = m_dir.filePath("blocked");
     QDir().mkpath(out + "/image.png");
     const Result r = cli({"render", m_tetras, "--out", out});
     QCOMPARE(r.exitCode, 1);
-    QVERIFY2(r.err.contains("image.png: cannot write"), qPrintable(r.err));
-    const QStringList left = QDir(out).entryList(QDir::Files | QDir::Hidden);
-    for (const QString& name : left)
-        QVERIFY2(snapshotNames.contains(name), qPrintable(name));
-    QCOMPARE(json(out + "/manifest.json")["counts"].toObject()["polygons"].toInt(), 4);
+    QVERIFY2(r.err.contains("image.png: cannot write: a folder of that name is in the way"),
+             qPrintable(r.err));
+    QCOMPARE(QDir(out).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+             QStringList{"image.png"});
+}
+
+void TestCli::aFailedExportKeepsTheEarlierSnapshot()
+{
+    // An earlier snapshot, then one that fails part way: the folder holds the earlier one,
+    // byte for byte, whichever file failed; an export that works replaces it whole.
+    const QString out = m_dir.filePath("earlier");
+    QCOMPARE(cli({"render", m_tetras, "--out", out, "--until-polygon", "1"}).exitCode, 0);
+    QFile mine(out + "/notes.txt");
+    QVERIFY(mine.open(QIODevice::WriteOnly));
+    mine.write("my own");
+    mine.close();
+    QFile::setPermissions(out + "/polygons.csv", QFileDevice::ReadOwner); // read-only is fine
+    const QMap<QString, QByteArray> before = filesUnder(out);
+    for (const QString& inTheWay : QStringList{"depth.npy", "zbuffer.png"}) {
+        QVERIFY(QFile::remove(out + "/" + inTheWay));
+        QDir().mkpath(out + "/" + inTheWay);
+        const Result r = cli({"render", m_tetras, "--out", out});
+        QCOMPARE(r.exitCode, 1);
+        QDir(out).rmdir(inTheWay);
+        QFile file(out + "/" + inTheWay);
+        QVERIFY(file.open(QIODevice::WriteOnly));
+        file.write(before[inTheWay]);
+        file.close();
+        QCOMPARE(filesUnder(out), before);
+        QCOMPARE(QDir(out).entryList(QDir::Hidden | QDir::AllEntries | QDir::NoDotAndDotDot).size(),
+                 before.size());
+    }
+    // A file that cannot be made whole: the system's reason (here a file size limit; a full
+    // disk says "No space left on device" the same way).
+    const Result limited = [&] {
+        QProcess process;
+        process.start("sh", {"-c", "trap '' XFSZ; ulimit -f 8; exec \"$0\" \"$@\"", PIPESTEP_CLI,
+                             "render", m_tetras, "--out", out, "--size", "400x300"});
+        process.waitForFinished(60000);
+        return Result{process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
+                      QString::fromUtf8(process.readAllStandardError())};
+    }();
+    QCOMPARE(limited.exitCode, 1);
+    QVERIFY2(limited.err.contains(": cannot write: File too large"), qPrintable(limited.err));
+    QCOMPARE(filesUnder(out), before);
+
+    const Result r = cli({"render", m_tetras, "--out", out});
+    QCOMPARE(r.exitCode, 0);
+    const QMap<QString, QByteArray> after = filesUnder(out);
+    QCOMPARE(after.keys(), before.keys()); // the same names, notes.txt kept
+    QCOMPARE(after["notes.txt"], QByteArray("my own"));
+    QVERIFY(after["polygons.csv"] != before["polygons.csv"]); // all four polygons now
+    QCOMPARE(json(out + "/manifest.json")["step"].toObject()["until_polygon"], QJsonValue());
 }
 
 void TestCli::helpAndVersion()
@@ -508,6 +581,34 @@ void TestCli::aShorterHandoutLeavesNothingOfTheLongerOne()
         "pair.txt")); // lesson 7's, not lesson 9's
 }
 
+void TestCli::aHandoutFollowsNoLinkOutOfItsFolder()
+{
+    // Two folders of someone's, each holding files with a snapshot's names, linked into the
+    // handout's folder as step-02 and step-99: neither loses a file.
+    const QString victim = m_dir.filePath("victim"), other = m_dir.filePath("victim-too");
+    QCOMPARE(cli({"render", m_tetras, "--out", victim}).exitCode, 0);
+    QCOMPARE(cli({"render", m_tetras, "--out", other}).exitCode, 0);
+    const QMap<QString, QByteArray> victimFiles = filesUnder(victim),
+                                    otherFiles = filesUnder(other);
+    const QString out = m_dir.filePath("linked-handout");
+    QDir().mkpath(out);
+    QVERIFY(QFile::link(other, out + "/step-02"));
+    QVERIFY(QFile::link(victim, out + "/step-99"));
+    const QString lesson = PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists";
+    Result r = cli({"lesson", lesson, "--out", out, "--no-pdf"});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("step-02: cannot write: it is a link"), qPrintable(r.err));
+    QCOMPARE(QDir(out).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+             (QStringList{"step-02", "step-99"})); // nothing written
+    QVERIFY(QFile::remove(out + "/step-02"));
+    r = cli({"lesson", lesson, "--out", out, "--no-pdf"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("kept step-99"), qPrintable(r.out));
+    QVERIFY(QFileInfo(out + "/step-99").isSymLink());
+    QCOMPARE(filesUnder(victim), victimFiles);
+    QCOMPARE(filesUnder(other), otherFiles);
+}
+
 void TestCli::badLessonWritesNothing()
 {
     const QString folder = m_dir.filePath("badlesson");
@@ -528,6 +629,51 @@ void TestCli::badLessonWritesNothing()
              qPrintable(r.err));
     QVERIFY(!QFileInfo::exists(out));
     QCOMPARE(cli({"check", folder}).exitCode, 2);
+}
+
+void TestCli::anyLocaleWritesTheSameBytes()
+{
+    // A student in Germany, France or Brazil has a comma for the decimal point; the files,
+    // the messages and the handout are the lecture's, with '.', byte for byte.
+    if (QProcess::execute("sh", {"-c", "locale -a | grep -qi '^de_DE.utf-\\?8$'"}) != 0)
+        QFAIL("the de_DE.UTF-8 locale is not generated here: ./build.sh test generates it");
+    const QStringList render = {"render",
+                                m_tetras,
+                                "--op",
+                                "scale:1.5,0.25,1",
+                                "--rotate-y",
+                                "12.5",
+                                "--light",
+                                "0.3,-0.2,-1:0.6,0.7,0.8",
+                                "--ambient",
+                                "0.25,0.5,0.125",
+                                "--until-polygon",
+                                "3"};
+    const QString lesson = QStringLiteral(PIPESTEP_SOURCE_DIR "/lessons/06-lambert-shading");
+    QMap<QString, QByteArray> written[2];
+    QString said[2];
+    const QString locales[2] = {"C", "de_DE.UTF-8"};
+    for (int i = 0; i < 2; ++i) {
+        const QString out = m_dir.filePath("locale-" + locales[i]);
+        const Result r = cli(render + QStringList{"--out", out + "/render"}, {}, locales[i]);
+        QCOMPARE(r.exitCode, 0);
+        const Result h =
+            cli({"lesson", lesson, "--out", out + "/handout", "--no-pdf"}, {}, locales[i]);
+        QCOMPARE(h.exitCode, 0);
+        const Result c = cli({"check", m_tetras, lesson}, {}, locales[i]);
+        const Result bad = cli({"render", m_tetras, "--out", out + "/bad", "--ambient", "0.5,2,0"},
+                               {}, locales[i]);
+        said[i] = c.out + c.err + bad.err;
+        written[i] = filesUnder(out);
+    }
+    QVERIFY(written[0].size() > 20);
+    QCOMPARE(written[1].keys(), written[0].keys());
+    for (const QString& name : written[0].keys())
+        QVERIFY2(written[1][name] == written[0][name], qPrintable(name + " differs"));
+    QCOMPARE(said[1].replace("locale-de_DE.UTF-8", "locale-C"), said[0]);
+    // And the numbers in them are whole: 1.5 is not cut to 1.
+    QVERIFY(written[0]["render/matrix.json"].contains("[1.5, 0, 0, 0]"));
+    QVERIFY(written[0]["render/manifest.json"].contains("[0.25, 0.5, 0.125]"));
 }
 
 QTEST_APPLESS_MAIN(TestCli)

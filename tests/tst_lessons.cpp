@@ -1,5 +1,6 @@
 // The lessons that ship, held to the runs they describe; and every way a lesson file can be
 // wrong, each with its FILE:LINE message.
+#include "expectedlocale.h"
 #include "lessonreader.h"
 #include "lessonrun.h"
 #include "quantity.h"
@@ -37,6 +38,8 @@ private:
 
 void TestLessons::initTestCase()
 {
+    const QString locale = expectedLocaleProblem();
+    QVERIFY2(locale.isEmpty(), qPrintable(locale));
     QVERIFY(m_dir.isValid());
     QVERIFY(QDir(lessonsDir).exists());
 }

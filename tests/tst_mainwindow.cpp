@@ -1,5 +1,6 @@
 // The debugger window driven as a user drives it: real widgets, keys, clicks and dialogs.
 #include "edgelistpanel.h"
+#include "expectedlocale.h"
 #include "lessonpanel.h"
 #include "mainwindow.h"
 #include "matrixpanel.h"
@@ -98,6 +99,8 @@ private:
 
 void TestMainWindow::initTestCase()
 {
+    const QString locale = expectedLocaleProblem();
+    QVERIFY2(locale.isEmpty(), qPrintable(locale));
     // Settings of this test only, nowhere near a user's.
     QSettings::setDefaultFormat(QSettings::IniFormat);
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_settings.path());

@@ -1,5 +1,6 @@
 #include "commands.h"
 #include "cursor.h"
+#include "numbertext.h"
 #include "pipeline.h"
 #include "sceneloader.h"
 #include "settingsoptions.h"
@@ -104,10 +105,15 @@ int benchCommand(const QStringList& arguments)
 
     const double ms = median(untraced), tracedMs = median(traced);
     const double pixels = static_cast<double>(settings.width) * settings.height;
-    std::printf("polygons=%zu size=%dx%d frames=%d median_ms=%.3f traced_median_ms=%.3f "
-                "mtri_s=%.2f mpix_s=%.1f seek_max_ms=%.3f\n",
-                scene->polygons.size(), settings.width, settings.height, frames, ms, tracedMs,
-                scene->polygons.size() / ms / 1000.0, pixels / ms / 1000.0, slowestSeek);
+    const std::string line = "polygons=" + std::to_string(scene->polygons.size()) +
+                             " size=" + std::to_string(settings.width) + "x" +
+                             std::to_string(settings.height) + " frames=" + std::to_string(frames) +
+                             " median_ms=" + fixedText(ms, 3) +
+                             " traced_median_ms=" + fixedText(tracedMs, 3) +
+                             " mtri_s=" + fixedText(scene->polygons.size() / ms / 1000.0, 2) +
+                             " mpix_s=" + fixedText(pixels / ms / 1000.0, 1) +
+                             " seek_max_ms=" + fixedText(slowestSeek, 3);
+    std::printf("%s\n", line.c_str());
     return Success;
 }
 

@@ -1,12 +1,12 @@
 # Files in and out: the scene readers and the export writers. QtCore and QtGui, no widgets.
 add_library(pipestep_io STATIC
-    atomicfile.cpp atomicfile.h
     colormap.cpp colormap.h
     colormapdata.cpp colormapdata.h
     colourimage.cpp colourimage.h
     depthheatmap.cpp depthheatmap.h
     exportjson.cpp exportjson.h
     exporttables.cpp exporttables.h
+    folderupdate.cpp folderupdate.h
     npy.cpp npy.h
     snapshot.cpp snapshot.h
     wireframe.cpp wireframe.h

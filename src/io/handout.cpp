@@ -183,13 +183,25 @@ QString stepHeading(int number, const Step& step)
 
 } // namespace
 
+namespace {
+// A page shows a picture a few hundred pixels wide: a larger window's (the step's folder has
+// it whole) comes down to that, so a lesson of large windows keeps its handout small.
+QImage forThePage(const QImage& image)
+{
+    constexpr int largest = 800;
+    if (std::max(image.width(), image.height()) <= largest)
+        return image;
+    return image.scaled(largest, largest, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+}
+} // namespace
+
 HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight)
 {
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
-    return {sharpEnlarged(colourImage(trace, buffers), 240),
-            depthHeatmapWithLegend(buffers, depthRange(trace.finalBuffers), colormap),
-            wireframeImage(trace, cursor.step(), highlight)};
+    return {forThePage(sharpEnlarged(colourImage(trace, buffers), 240)),
+            forThePage(depthHeatmapWithLegend(buffers, depthRange(trace.finalBuffers), colormap)),
+            forThePage(wireframeImage(trace, cursor.step(), highlight))};
 }
 
 QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,

@@ -1,12 +1,21 @@
 #include "lessonhandout.h"
 
+#include "folderupdate.h"
 #include "handout.h"
 #include "snapshot.h"
 
 #include <QDir>
+#include <QFileInfo>
 #include <QRegularExpression>
 
 namespace pipestep {
+
+namespace {
+QString stepFolderName(int step)
+{
+    return QStringLiteral("step-%1").arg(step, 2, 10, QChar('0'));
+}
+} // namespace
 
 bool writeLessonHandout(const LessonRun& run, const QString& folder,
                         const LessonHandoutOptions& options, LessonHandoutReport& report,
@@ -15,46 +24,61 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
     report = {};
     SnapshotOptions snapshot;
     snapshot.colormap = options.colormap;
-    std::vector<std::pair<QString, std::vector<ExportFile>>> folders;
+    const QDir out(folder);
+    FolderUpdate update(folder);
     std::vector<HandoutStep> handout;
-    for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
+    const size_t count = run.lesson.steps.size();
+    // A step's snapshot is written as soon as it is made, so the lesson's files are never all
+    // in memory at once.
+    for (size_t i = 0; i < count; ++i) {
+        const QString name = stepFolderName(static_cast<int>(i + 1));
         Cursor cursor = run.cursorAt(i);
-        folders.emplace_back(QStringLiteral("step-%1").arg(i + 1, 2, 10, QChar('0')),
-                             snapshotFiles(cursor, snapshot));
+        for (const QString& earlier : earlierSnapshotFiles(out.filePath(name)))
+            update.retire(name + '/' + earlier);
+        for (const ExportFile& file : snapshotFiles(cursor, snapshot))
+            if (!update.write(name + '/' + file.name, file.bytes, error))
+                return false;
         const LessonStep& step = run.lesson.steps[i];
         handout.push_back(handoutStep(cursor, options.colormap,
                                       step.polygon ? *step.polygon : cursor.step().polygon));
     }
-    std::vector<ExportFile> top{
-        {"handout.html", handoutHtml(run, handout, {false, options.answers}).toUtf8()}};
-    if (options.pdf)
-        top.push_back({"handout.pdf", handoutPdf(run, handout, options.answers)});
-
-    QDir out(folder);
-    for (const auto& [name, files] : folders)
-        if (!writeExportFiles(out.filePath(name), files, error))
-            return false;
-    if (!writeExportFiles(out.path(), top, error))
+    if (!update.write("handout.html", handoutHtml(run, handout, {false, options.answers}).toUtf8(),
+                      error))
         return false;
-    for (const ExportFile& file : top)
-        report.written << file.name;
-    report.stepFolders = static_cast<int>(folders.size());
+    if (options.pdf &&
+        !update.write("handout.pdf", handoutPdf(run, handout, options.answers), error))
+        return false;
+    if (!options.pdf)
+        update.retire("handout.pdf");
 
-    if (!options.pdf && out.exists("handout.pdf") && out.remove("handout.pdf"))
-        report.removed << "handout.pdf";
-    const std::vector<ExportFile>& ours = folders.front().second;
+    // The step folders of an earlier, longer lesson: what PipeStep wrote in them goes.
     static const QRegularExpression stepName("^step-(\\d+)$");
+    QStringList beyond;
     for (const QString& name : out.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
         const QRegularExpressionMatch match = stepName.match(name);
-        if (!match.hasMatch() || match.captured(1).toULongLong() <= folders.size())
+        if (!match.hasMatch() || match.captured(1).toULongLong() <= count)
             continue;
-        QDir stale(out.filePath(name));
-        for (const ExportFile& file : ours)
-            stale.remove(file.name);
-        if (out.rmdir(name))
-            report.removed << name;
+        beyond << name;
+        if (QFileInfo(out.filePath(name)).isSymLink())
+            continue; // not PipeStep's, wherever it leads
+        for (const QString& earlier : earlierSnapshotFiles(out.filePath(name)))
+            update.retire(name + '/' + earlier);
+    }
+    const bool hadPdf = QFileInfo(out.filePath("handout.pdf")).isFile();
+    if (!update.commit(error))
+        return false;
+
+    report.written << "handout.html";
+    if (options.pdf)
+        report.written << "handout.pdf";
+    else if (hadPdf)
+        report.removed << "handout.pdf";
+    report.stepFolders = static_cast<int>(count);
+    for (const QString& name : beyond) {
+        if (QFileInfo(out.filePath(name)).isSymLink() || !out.rmdir(name))
+            report.keptStale << name; // a link, or a folder with files of someone else's
         else
-            report.keptStale << name;
+            report.removed << name;
     }
     return true;
 }

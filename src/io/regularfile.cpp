@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
+#include <locale.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -12,7 +13,9 @@ namespace pipestep {
 
 QString systemReason(int error)
 {
-    return QString::fromLocal8Bit(std::strerror(error));
+    // In the C locale's words, as every other message is, whatever the user's locale.
+    static const locale_t c = ::newlocale(LC_ALL_MASK, "C", locale_t(0));
+    return QString::fromLocal8Bit(c ? ::strerror_l(error, c) : std::strerror(error));
 }
 
 bool readRegularFile(const QString& path, qint64 maxBytes, QByteArray& bytes, QString& error)

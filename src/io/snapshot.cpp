@@ -1,14 +1,19 @@
 #include "snapshot.h"
 
-#include "atomicfile.h"
 #include "colourimage.h"
 #include "depthheatmap.h"
 #include "exportjson.h"
 #include "exporttables.h"
+#include "folderupdate.h"
 #include "npy.h"
+#include "regularfile.h"
 
 #include <QBuffer>
 #include <QDir>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QRegularExpression>
 
 namespace pipestep {
 
@@ -55,17 +60,34 @@ std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& opt
     return files;
 }
 
+QStringList earlierSnapshotFiles(const QString& folder)
+{
+    QByteArray bytes;
+    QString why;
+    if (!readRegularFile(QDir(folder).filePath("manifest.json"), 1 << 20, bytes, why))
+        return {};
+    const QJsonObject manifest = QJsonDocument::fromJson(bytes).object();
+    if (!manifest["generator"].toString().startsWith("PipeStep"))
+        return {};
+    // Only names of the kind PipeStep writes: a manifest edited to list "../notes" lists nothing.
+    static const QRegularExpression ours(
+        QStringLiteral(R"(^[a-z0-9][a-z0-9._-]*\.(json|csv|npy|png)$)"));
+    QStringList files;
+    for (const QJsonValue& name : manifest["files"].toArray())
+        if (ours.match(name.toString()).hasMatch())
+            files << name.toString();
+    return files;
+}
+
 bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& files, QString& error)
 {
-    if (!QDir().mkpath(folder)) {
-        error = QStringLiteral("%1: cannot create the folder").arg(folder);
-        return false;
-    }
-    const QDir dir(folder);
+    FolderUpdate update(folder);
+    for (const QString& earlier : earlierSnapshotFiles(folder))
+        update.retire(earlier);
     for (const ExportFile& file : files)
-        if (!writeFileAtomically(dir.filePath(file.name), file.bytes, error))
+        if (!update.write(file.name, file.bytes, error))
             return false;
-    return true;
+    return update.commit(error);
 }
 
 } // namespace pipestep

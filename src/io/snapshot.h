@@ -27,8 +27,13 @@ struct SnapshotOptions {
 // vertices.csv, polygons.csv, depth.npy, owner.npy, image.png, zbuffer.png and the extras.
 std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& options);
 
-// Creates `folder` if needed and writes each file atomically; on failure `error` names the
-// file and why, and no file is left half-written.
+// The files an earlier snapshot in `folder` consists of, as its manifest.json lists them: the
+// names PipeStep writes, nothing else.
+QStringList earlierSnapshotFiles(const QString& folder);
+
+// Writes a snapshot into `folder` (made if missing) as one change: afterwards it holds the new
+// snapshot, the files of an earlier one it replaces gone, or, after any failure, what it held
+// before. `error` names the file and the system's reason.
 bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& files, QString& error);
 
 QByteArray pngBytes(const QImage& image);
