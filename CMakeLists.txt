@@ -19,6 +19,15 @@ qt_standard_project_setup()
 
 add_compile_options(-Wall -Wextra)
 
+# The suite proves memory safety: everything built with AddressSanitizer (leaks included) and
+# UndefinedBehaviorSanitizer, the first finding fatal. ./build.sh sanitize builds and tests it.
+option(PIPESTEP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(PIPESTEP_SANITIZE)
+    add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+        -fno-omit-frame-pointer -O1)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src/core)
 add_subdirectory(src/io)
 add_subdirectory(src/cli)

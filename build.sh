@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Sets up a Debian 12 machine for PipeStep, builds it, and then runs it or its tests.
 #
-#   ./build.sh run     install what is missing, build, open the debugger on a lesson scene
-#   ./build.sh test    install what is missing, build, run the whole test suite
-#   ./build.sh build   install what is missing and build, nothing more
+#   ./build.sh run       install what is missing, build, open the debugger on a lesson scene
+#   ./build.sh test      install what is missing, build, run the whole test suite
+#   ./build.sh build     install what is missing and build, nothing more
+#   ./build.sh sanitize  the whole test suite again, built with AddressSanitizer and
+#                        UndefinedBehaviorSanitizer, in build-sanitize/
 #
 # Works as root or as a user with sudo. The build goes to build/ (Ninja, Release).
 set -euo pipefail
@@ -11,20 +13,31 @@ cd "$(dirname "$0")"
 
 packages=(cmake ninja-build g++ qt6-base-dev libglm-dev libtinyobjloader-dev libfmt-dev
           libfast-float-dev libgl-dev fonts-dejavu-core)
+# The tests also run under a comma-decimal locale.
+test_packages=(locales)
+
+as_root() {
+    if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
+}
 
 install_missing() {
     local missing=()
-    for p in "${packages[@]}"; do
+    for p in "$@"; do
         dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" ||
             missing+=("$p")
     done
     [ ${#missing[@]} -eq 0 ] && return
-    local sudo=()
-    [ "$(id -u)" -eq 0 ] || sudo=(sudo)
     echo "Installing: ${missing[*]}"
-    "${sudo[@]}" apt-get update -qq
-    "${sudo[@]}" env DEBIAN_FRONTEND=noninteractive \
+    as_root apt-get update -qq
+    as_root env DEBIAN_FRONTEND=noninteractive \
         apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+}
+
+# de_DE.UTF-8, for the tests that prove no number depends on the locale.
+ensure_test_locale() {
+    locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$' && return
+    echo "Generating the de_DE.UTF-8 locale"
+    as_root localedef -i de_DE -f UTF-8 de_DE.UTF-8
 }
 
 build() {
@@ -35,21 +48,30 @@ build() {
 
 case "${1:-}" in
 run)
-    install_missing
+    install_missing "${packages[@]}"
     build
     exec ./build/src/app/pipestep lessons/08-z-buffer/blocks.txt
     ;;
 test)
-    install_missing
+    install_missing "${packages[@]}" "${test_packages[@]}"
+    ensure_test_locale
     build
     cd build && ctest --output-on-failure --timeout 600
     ;;
+sanitize)
+    install_missing "${packages[@]}" "${test_packages[@]}"
+    ensure_test_locale
+    cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DPIPESTEP_SANITIZE=ON \
+        >/dev/null
+    cmake --build build-sanitize --parallel 2
+    cd build-sanitize && ctest --output-on-failure --timeout 1200
+    ;;
 build)
-    install_missing
+    install_missing "${packages[@]}"
     build
     ;;
 *)
-    sed -n '2,8p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac

@@ -1,3 +1,19 @@
+# What every test runs with: no display, and under the sanitizers their options (leaks
+# suppressed only inside Qt and the system libraries, each with its reason, in the file).
+# A home of their own in the build tree, so a run leaves nothing in the user's (the file
+# dialogs keep their history in ~/.config/QtProject.conf).
+set(PIPESTEP_TEST_HOME "${CMAKE_CURRENT_BINARY_DIR}/home")
+file(MAKE_DIRECTORY "${PIPESTEP_TEST_HOME}")
+set(PIPESTEP_TEST_ENVIRONMENT "QT_QPA_PLATFORM=offscreen" "HOME=${PIPESTEP_TEST_HOME}"
+    "XDG_CONFIG_HOME=${PIPESTEP_TEST_HOME}/.config" "XDG_CACHE_HOME=${PIPESTEP_TEST_HOME}/.cache"
+    "XDG_DATA_HOME=${PIPESTEP_TEST_HOME}/.local/share" "PIPESTEP_TEST_HOME=${PIPESTEP_TEST_HOME}")
+if(PIPESTEP_SANITIZE)
+    list(APPEND PIPESTEP_TEST_ENVIRONMENT
+        "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+        "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/sanitizer/lsan.supp:print_suppressions=0"
+        "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+endif()
+
 # One test executable per tst_<unit>.cpp, linking only what it tests.
 function(pipestep_test name)
     cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
@@ -7,7 +23,7 @@ function(pipestep_test name)
         PIPESTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         PIPESTEP_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
     add_test(NAME ${name} COMMAND tst_${name})
-    set_tests_properties(${name} PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${PIPESTEP_TEST_ENVIRONMENT}")
 endfunction()
 
 pipestep_test(transforms LIBS pipestep_core)
@@ -32,7 +48,7 @@ pipestep_test(mainwindow LIBS pipestep_app)
 # The window on a 1280 x 720 projector, the screen the classroom has.
 add_test(NAME mainwindow-projector COMMAND tst_mainwindow onAProjector)
 set_tests_properties(mainwindow-projector PROPERTIES ENVIRONMENT
-    "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/projector.json;PIPESTEP_PROJECTOR_TEST=1")
+    "${PIPESTEP_TEST_ENVIRONMENT};QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/projector.json;PIPESTEP_PROJECTOR_TEST=1")
 
 pipestep_test(lessons LIBS pipestep_io Qt6::Gui)
 
@@ -41,6 +57,6 @@ pipestep_test(lessons LIBS pipestep_io Qt6::Gui)
 foreach(name cli lessons mainwindow)
     add_test(NAME ${name}-de_DE COMMAND tst_${name})
     set_tests_properties(${name}-de_DE PROPERTIES ENVIRONMENT
-        "QT_QPA_PLATFORM=offscreen;LC_ALL=de_DE.UTF-8;PIPESTEP_EXPECT_LOCALE=de_DE")
+        "${PIPESTEP_TEST_ENVIRONMENT};LC_ALL=de_DE.UTF-8;PIPESTEP_EXPECT_LOCALE=de_DE")
 endforeach()
 add_subdirectory(bench)

@@ -101,7 +101,12 @@ void TestMainWindow::initTestCase()
 {
     const QString locale = expectedLocaleProblem();
     QVERIFY2(locale.isEmpty(), qPrintable(locale));
-    // Settings of this test only, nowhere near a user's.
+    // Settings of this test only, nowhere near a user's: ctest gives the run a home of its own
+    // (the file dialogs write there), and Qt's test mode keeps its paths apart.
+    const QByteArray home = qgetenv("PIPESTEP_TEST_HOME");
+    if (!home.isEmpty())
+        QCOMPARE(QDir::homePath(), QString::fromLocal8Bit(home));
+    QStandardPaths::setTestModeEnabled(true);
     QSettings::setDefaultFormat(QSettings::IniFormat);
     QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, m_settings.path());
     QApplication::setOrganizationName("PipeStepTest");
@@ -606,13 +611,31 @@ void TestMainWindow::onAProjector()
                                   .arg(lesson->stepIndex() + 1);
         seen << where;
         QVERIFY2(onScreen(), qPrintable(where));
-        QTest::qWait(20);
+        // The lesson takes the height its words need, up to three quarters of the column; past
+        // that (other fonts, longer words) the narration scrolls. The window settles this
+        // after the step's layout: wait for it, however long a busy machine takes.
         const QScrollBar* bar = lesson->findChild<QTextBrowser*>("narration")->verticalScrollBar();
-        if (bar->isVisible() && bar->maximum() > 0)
+        const QDockWidget* below = m_window->shadingPanel();
+        for (QDockWidget* panel : m_window->findChildren<QDockWidget*>())
+            if (panel != lesson && panel->x() == lesson->x() && !panel->visibleRegion().isEmpty() &&
+                panel->y() > lesson->y())
+                below = panel;
+        auto settled = [&] {
+            const int column = lesson->height() + below->height();
+            const bool whole = !bar->isVisible() || bar->maximum() == 0;
+            const bool asMuchAsItMay = lesson->height() >= column * 3 / 4 - 2;
+            return whole || asMuchAsItMay;
+        };
+        // What the window posted for itself (the fit, the layouts it asks for) is done first.
+        for (int round = 0; round < 8; ++round) {
+            QCoreApplication::sendPostedEvents();
+            QCoreApplication::processEvents();
+        }
+        if (!QTest::qWaitFor(settled, 10000))
             scrolled << where + QString(" (%1 of %2, column %3)")
                                     .arg(lesson->height())
                                     .arg(lesson->wantedHeight())
-                                    .arg(lesson->height() + m_window->shadingPanel()->height());
+                                    .arg(lesson->height() + below->height());
         if (answer->isVisible()) {
             QCOMPARE(answer->geometry().center().y(), check->geometry().center().y());
             QVERIFY(answer->width() >= 120);

@@ -6,6 +6,7 @@
 #include "ui_lessonpanel.h"
 
 #include <QResizeEvent>
+#include <QScrollBar>
 #include <QTextBlock>
 #include <QTextCursor>
 #include <QTextDocument>
@@ -58,6 +59,14 @@ LessonPanel::LessonPanel(StepController* controller, QWidget* parent)
     connect(m_ui->checkButton, &QPushButton::clicked, this, &LessonPanel::check);
     connect(m_ui->answerEdit, &QLineEdit::returnPressed, this, &LessonPanel::check);
     connect(m_ui->revealButton, &QPushButton::clicked, this, &LessonPanel::reveal);
+    // The words as the fonts at hand really lay them out: once they need scrolling (a font
+    // wider than the one the layout was made with, a late relayout), the panel asks again for
+    // the height they need.
+    connect(m_ui->narration->verticalScrollBar(), &QScrollBar::rangeChanged, this,
+            [this](int, int maximum) {
+                if (maximum > 0)
+                    emit contentsChanged();
+            });
 }
 
 LessonPanel::~LessonPanel()
