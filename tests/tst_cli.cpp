@@ -101,6 +101,9 @@ private slots:
     void bench();
     void badSceneWritesNothing_data();
     void badSceneWritesNothing();
+    void hostileButReadableFiles();
+    void specialFilesAreNotRead();
+    void aTraceTooLargeIsRefusedUpFront();
     void badUsageWritesNothing_data();
     void badUsageWritesNothing();
     void outputFolderCannotBeMade();
@@ -113,6 +116,7 @@ private slots:
     void aShorterHandoutLeavesNothingOfTheLongerOne();
     void badLessonWritesNothing();
     void aHandoutFollowsNoLinkOutOfItsFolder();
+    void hostileLessons();
     void anyLocaleWritesTheSameBytes();
 
 private:
@@ -328,6 +332,29 @@ void TestCli::badSceneWritesNothing_data()
                                 << ":2: error: the line is 52428800 characters long";
     QTest::newRow("missing") << "" << QByteArray()
                              << ":0: error: cannot open the file: No such file or directory";
+    // What hostile files did before: a line end one reader saw and another did not, indices
+    // past what was loaded, numbers past what the arithmetic holds.
+    const QByteArray loneCr("v 0 0 0 0\rf 1 2 100000000\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    QTest::newRow("OBJ with a lone CR")
+        << "cr.obj" << loneCr
+        << ":2: error: vertex '2' does not exist: 1 vertices come before this face";
+    QTest::newRow("the same as .txt")
+        << "cr.txt" << loneCr
+        << ":2: error: vertex '2' does not exist: 1 vertices come before this face";
+    QTest::newRow("OBJ index 1e30")
+        << "e30.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 1e30\n")
+        << ":4: error: '1e30' is not a vertex index";
+    QTest::newRow("OBJ index 0") << "zero.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n")
+                                 << ":4: error: vertex index 0 in '0': OBJ counts from 1";
+    QTest::newRow("OBJ vertex 1e300")
+        << "far.obj" << QByteArray("v 1e300 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+        << ":1: error: '1e300' is too large (at most 1e15)";
+    QTest::newRow("two signs") << "signs.txt" << QByteArray("0 0 -1\n+-5 0 0 0 1 0 1 1 0 1 1 1\n")
+                               << ":2: error: '+-5' is not a number";
+    QTest::newRow("a count past 64 bits")
+        << "huge.txt" << QByteArray("99999999999999999999999\n1,1,1,0,0,0,0,1,0,1,1,0\n0,0,-1\n")
+        << ":1: error: the count line says '99999999999999999999999' polygons: too many for any "
+           "scene (at most 10000000)";
 }
 
 void TestCli::badSceneWritesNothing()
@@ -371,6 +398,117 @@ void TestCli::badUsageWritesNothing_data()
     QTest::newRow("unknown option") << QStringList{"--frobnicate"} << "Unknown option 'frobnicate'";
     QTest::newRow("unknown colormap")
         << QStringList{"--colormap", "jet"} << "--colormap must be viridis, cividis or grey";
+    // Numbers past what the arithmetic holds.
+    QTest::newRow("scale 1e300") << QStringList{"--op", "scale:1e300,1,1"}
+                                 << "--op scale:1e300,1,1: a scale factor is at most 1e+06 "
+                                    "either way, not 1e+300";
+    QTest::newRow("rotate 1e300") << QStringList{"--rotate-x", "1e300"}
+                                  << "--rotate-x: an angle is at most 1e+06 degrees";
+    QTest::newRow("light 1e300") << QStringList{"--light", "1e300,0,0"}
+                                 << "a light's direction is at most 1e+15 either way";
+    QTest::newRow("intensity 1e300") << QStringList{"--light", "0,0,-1:1e300,0,0"}
+                                     << "a light's intensity is 0 to 100 in each channel";
+    QTest::newRow("scales that multiply past 1e21")
+        << QStringList{"--no-fit",      "--op", "scale:1e6,1,1", "--op", "scale:1e6,1,1", "--op",
+                       "scale:1e6,1,1", "--op", "scale:1e6,1,1"}
+        << "the transforms take a vertex to 4.5e+26, beyond the 1e+21 the pipeline's arithmetic "
+           "holds";
+    QTest::newRow("a trace limit in words")
+        << QStringList{"--trace-limit", "lots"} << "--trace-limit must be a whole number of MB";
+}
+
+void TestCli::hostileButReadableFiles()
+{
+    // A form feed or vertical tab is a blank to every reader, a byte order mark is no part of
+    // the text, and a light of length 1e-30 still points somewhere.
+    struct File {
+        const char* name;
+        QByteArray bytes;
+        int vertices;
+    };
+    const File files[] = {
+        {"ff.obj", "v 0 0 0\n\fv 0 1 0\n\vv 1 0 0\nf 1 2 3\n", 3},
+        {"ff.txt", "v 0 0 0\n\fv 0 1 0\n\vv 1 0 0\nf 1 2 3\n", 3},
+        {"bom.txt",
+         "\xEF\xBB\xBF"
+         "0 0 -1\n0 0 0 0 10 0 10 10 0 255 0 0\n",
+         3},
+        {"tiny-light.txt", "1e-30 0 0\n0 0 0 0 10 0 10 10 0 255 0 0\n", 3},
+    };
+    for (const File& file : files) {
+        const QString path = scene(file.name, file.bytes);
+        const QString out = m_dir.filePath(QString("readable-") + file.name);
+        const Result r = cli({"render", path, "--out", out});
+        QVERIFY2(r.exitCode == 0, qPrintable(file.name + (": " + r.err)));
+        QCOMPARE(lines(out + "/vertices.csv").size(), file.vertices + 1);
+    }
+    QVERIFY(json(m_dir.filePath("readable-tiny-light.txt/manifest.json"))["settings"]
+                .toObject()["lights"]
+                .toArray()[0]
+                .toObject()["direction_view"]
+                .toArray() == (QJsonArray{1, 0, 0}));
+}
+
+void TestCli::specialFilesAreNotRead()
+{
+    // A device never ends and a pipe may never open: neither is read, at once.
+    const QString fifo = m_dir.filePath("pipe.txt");
+    QCOMPARE(QProcess::execute("mkfifo", {fifo}), 0);
+    for (const QString& path :
+         {QStringLiteral("/dev/zero"), QStringLiteral("/dev/urandom"), fifo}) {
+        const Result r = cli({"render", path, "--out", m_dir.filePath("special")});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.startsWith(path + ":0: error: is not a regular file"), qPrintable(r.err));
+        QCOMPARE(cli({"check", path}).exitCode, 2);
+    }
+    QVERIFY(!QFileInfo::exists(m_dir.filePath("special")));
+    // An OBJ's material file that is a device: not read, the faces grey.
+    const QString obj =
+        scene("mtl-zero.obj", "mtllib /dev/zero\nv 0 0 0\nv 0 1 0\nv 1 0 0\nf 1 2 3\n");
+    QCOMPARE(cli({"render", obj, "--out", m_dir.filePath("mtl-zero")}).exitCode, 0);
+    // A lesson whose lesson.json is a link to /dev/zero, or whose scene is a pipe.
+    const QString linked = m_dir.filePath("linked-lesson");
+    QDir().mkpath(linked);
+    QVERIFY(QFile::link("/dev/zero", linked + "/lesson.json"));
+    Result r = cli({"check", linked});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("lesson.json:0: error: is not a regular file"), qPrintable(r.err));
+    const QString piped = m_dir.filePath("piped-lesson");
+    QDir().mkpath(piped);
+    QCOMPARE(QProcess::execute("mkfifo", {piped + "/scene.txt"}), 0);
+    QFile json(piped + "/lesson.json");
+    QVERIFY(json.open(QIODevice::WriteOnly));
+    json.write(
+        R"({"title": "t", "scene": "scene.txt", "steps": [{"at": {"stage": "input"}, "text": "a"}]})");
+    json.close();
+    r = cli({"check", piped});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("scene.txt:0: error: is not a regular file"), qPrintable(r.err));
+}
+
+void TestCli::aTraceTooLargeIsRefusedUpFront()
+{
+    // Copies of one triangle 2,000,000 wide, each covering the whole unfitted window: a trace
+    // of tens of gigabytes is refused before any of it is made, whatever the machine. 100 of
+    // them make 100 x 600 x 600 = 36,000,000 writes of 8 bytes, 288 MB, and 100 checkpoints
+    // (one each 360,000 writes) plus the final buffers, 101 x 360,000 x 8 bytes, 290.9 MB.
+    const QByteArray triangle = "-1000000 -1000000 5 0 1000000 5 1000000 -1000000 5 200 200 200\n";
+    const QString few = scene("cover-few.txt", "0 0 -1\n" + triangle.repeated(100));
+    const QString many = scene("cover-many.txt", "0 0 -1\n" + triangle.repeated(100000));
+    Result r =
+        cli({"render", few, "--out", m_dir.filePath("cover"), "--no-fit", "--trace-limit", "100"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("the trace of this run would take 579 MB (36000000 z-buffer writes), "
+                            "more than the 100 MB allowed: try a smaller window"),
+             qPrintable(r.err));
+    r = cli({"render", many, "--out", m_dir.filePath("cover"), "--no-fit"});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("36000000000 z-buffer writes"), qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(m_dir.filePath("cover")));
+    // Within the limit the same run is made.
+    QCOMPARE(cli({"render", few, "--out", m_dir.filePath("cover"), "--no-fit", "--size", "60x60"})
+                 .exitCode,
+             0);
 }
 
 void TestCli::badUsageWritesNothing()
@@ -579,6 +717,76 @@ void TestCli::aShorterHandoutLeavesNothingOfTheLongerOne()
     QCOMPARE(QDir(out + "/step-08").entryList(QDir::Files), QStringList{"notes.txt"});
     QVERIFY(json(out + "/step-05/manifest.json")["scene"].toObject()["path"].toString().endsWith(
         "pair.txt")); // lesson 7's, not lesson 9's
+}
+
+void TestCli::hostileLessons()
+{
+    auto lesson = [&](const QString& name, const QByteArray& json) {
+        const QString folder = m_dir.filePath(name);
+        QDir().mkpath(folder);
+        QFile::copy(m_tetras, folder + "/tetras.txt");
+        QFile file(folder + "/lesson.json");
+        file.open(QIODevice::WriteOnly | QIODevice::Truncate);
+        file.write(json);
+        return folder;
+    };
+    // Fifty thousand steps are checked in linear time (it took minutes when each field's line
+    // was counted from the top).
+    QByteArray steps;
+    for (int i = 0; i < 50000; ++i)
+        steps += QByteArray(i ? ",\n" : "") + R"({"at": {"stage": "cull"}, "text": "a"})";
+    Result r = cli({"check", lesson("many-steps", R"({"title": "t", "scene": "tetras.txt",
+"steps": [)" + steps + "]}")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("50000 steps"), qPrintable(r.out));
+
+    // Twenty steps, each with a large window of its own: one trace at a time, so the check
+    // fits in far less memory than twenty would take (each about 100 MB).
+    steps.clear();
+    for (int i = 0; i < 20; ++i)
+        steps += QByteArray(i ? ",\n" : "") + R"({"at": {"stage": "image"}, "text": "a",
+"settings": {"size": [)" +
+                 QByteArray::number(2048 - i) + ", 2048]}}";
+    const QString large = lesson("large-steps", R"({"title": "t", "scene": "tetras.txt",
+"steps": [)" + steps + "]}");
+    if (qEnvironmentVariableIsSet("ASAN_OPTIONS")) {
+        r = cli({"check", large}); // AddressSanitizer needs the address space a limit takes
+    } else {
+        QProcess process;
+        process.start("sh",
+                      {"-c", "ulimit -v 1200000; exec \"$0\" check \"$1\"", PIPESTEP_CLI, large});
+        process.waitForFinished(120000);
+        r = {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
+             QString::fromUtf8(process.readAllStandardError())};
+    }
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+
+    // An answer of a million numbers is refused in a sentence, not echoed.
+    QByteArray numbers = "0";
+    for (int i = 1; i < 1000000; ++i)
+        numbers += ", 0";
+    r = cli({"check", lesson("long-answer", R"({"title": "t", "scene": "tetras.txt", "steps": [
+{"at": {"stage": "cull"}, "text": "a", "prompt": {"question": "q",
+ "quantity": {"name": "count", "status": "culled"}, "answer": [)" +
+                                                numbers + "]}}]}")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.size() < 300 && r.err.contains("a list of at most 16 numbers"),
+             qPrintable(r.err));
+
+    // Settings past what the arithmetic holds, at their line.
+    r = cli({"check", lesson("far-settings", R"({"title": "t", "scene": "tetras.txt",
+"settings": {"operations": [{"operation": "scale", "x": 1e300, "y": 1, "z": 1}]},
+"steps": [{"at": {"stage": "cull"}, "text": "a"}]})")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("lesson.json:2: error: scale: a scale factor is at most 1e+06 either "
+                            "way, not 1e+300"),
+             qPrintable(r.err));
+    r = cli({"check", lesson("far-light", R"({"title": "t", "scene": "tetras.txt",
+"steps": [{"at": {"stage": "cull"}, "text": "a",
+ "settings": {"lights": [{"direction": [0, 0, -1], "intensity": [1e300, 1, 1]}]}}]})")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("lesson.json:3: error: lights: a light's intensity is 0 to 100"),
+             qPrintable(r.err));
 }
 
 void TestCli::aHandoutFollowsNoLinkOutOfItsFolder()
