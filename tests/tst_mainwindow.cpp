@@ -81,6 +81,7 @@ private slots:
     void changingASettingKeepsTheStep();
     void undoingASettingComesBackToTheStep();
     void timelineScrubs();
+    void aRunTooLargeIsRefusedAndTheOldOneStays();
     void bigRunsGoToAWorkerAndCanBeCancelled();
     void presentationModeScalesTheFonts();
     void presentationGivesAnOpenLessonItsOwnPlace();
@@ -494,6 +495,45 @@ void TestMainWindow::timelineScrubs()
     QCOMPARE(c.index(), static_cast<int64_t>(timeline->maximum() / 2));
     c.runToEnd();
     QCOMPARE(timeline->value(), timeline->maximum());
+}
+
+void TestMainWindow::aRunTooLargeIsRefusedAndTheOldOneStays()
+{
+    // With a limit of 50 kB, the course scene at 600 x 600 does not fit: a new scene, a larger
+    // window, on the GUI thread or on the worker, are each refused with a dialog, and the run
+    // shown before stays with its settings.
+    StepController& c = m_window->controller();
+    c.seek(5);
+    const auto before = c.tracePointer();
+    const Settings settings = c.settings();
+    RunLimits small;
+    small.maxTraceBytes = 50000;
+    c.setLimits(small);
+    // The dialog says why; closed, it goes.
+    auto refusedWith = [&](const QString& words) {
+        QMessageBox* dialog = nullptr;
+        if (!QTest::qWaitFor(
+                [&] { return dialog = m_window->findChild<QMessageBox*>("errorDialog"); }) ||
+            !dialog->text().contains(words))
+            return false;
+        dialog->close();
+        return QTest::qWaitFor([&] { return !m_window->findChild<QMessageBox*>("errorDialog"); });
+    };
+    QVERIFY(!m_window->openScene(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer/blocks.txt"));
+    QVERIFY(refusedWith("the trace of this run would take"));
+    QCOMPARE(c.tracePointer(), before);
+    QCOMPARE(c.index(), int64_t(5));
+    QVERIFY(m_window->windowTitle().startsWith(QFileInfo(courseScene()).fileName()));
+    for (double work : {2e9, 0.0}) {
+        c.setBackgroundWork(work);
+        Settings larger = settings;
+        larger.width = 1200;
+        c.setSettings(larger);
+        QVERIFY(refusedWith("more than the 50 kB allowed"));
+        QCOMPARE(c.tracePointer(), before);
+        QVERIFY(c.settings() == settings);
+        QCOMPARE(m_window->scenePanel()->findChild<QSpinBox*>("widthSpin")->value(), 600);
+    }
 }
 
 void TestMainWindow::bigRunsGoToAWorkerAndCanBeCancelled()

@@ -169,7 +169,7 @@ int LessonPanel::wantedHeight() const
 bool LessonPanel::openLesson(const QString& path, std::vector<LoadError>& errors)
 {
     LessonRun run;
-    if (!loadLesson(path, run, errors))
+    if (!loadLesson(path, run, errors, m_controller->limits()))
         return false;
     m_run = std::move(run);
     m_path = path;

@@ -184,6 +184,10 @@ MainWindow::MainWindow(QWidget* parent)
             cancelled ? tr("Cancelled: the previous run is still shown.") : tr("Done."), 4000);
     });
     connect(m_cancel, &QPushButton::clicked, &m_controller, &StepController::cancelRun);
+    connect(&m_controller, &StepController::runRefused, this, [this](const QString& why) {
+        showError(tr("The pipeline cannot run this"),
+                  tr("%1.\n\nThe scene and settings shown before are kept.").arg(why));
+    });
     connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
     connect(m_lesson, &LessonPanel::panelWanted, this, [this](const QString& name) {
         m_lessonPanel = name;
@@ -495,10 +499,9 @@ bool MainWindow::openScene(const QString& path)
     // leaves a lesson, and the lesson's settings with it.
     std::optional<Settings> kept =
         m_controller.hasTrace() ? std::optional(m_controller.settings()) : std::nullopt;
-    if (m_lesson->hasLesson()) {
+    const bool leavingTheLesson = m_lesson->hasLesson();
+    if (leavingTheLesson)
         kept = m_settingsBeforeLesson;
-        m_lesson->closeLesson();
-    }
     Settings settings;
     if (kept) {
         const Settings& before = *kept;
@@ -509,6 +512,11 @@ bool MainWindow::openScene(const QString& path)
         settings.shading = before.shading;
     }
     m_controller.setScene(scene, settings);
+    if (!m_controller.isRunning() &&
+        (!m_controller.hasTrace() || m_controller.trace().scene != scene))
+        return false; // refused, and said why; the scene before is still open
+    if (leavingTheLesson)
+        m_lesson->closeLesson();
     setWindowTitle(tr("%1 - PipeStep").arg(QFileInfo(path).fileName()));
     addRecent(QFileInfo(path).absoluteFilePath());
     statusBar()->showMessage(tr("Opened %1: %2 polygons").arg(path).arg(scene->polygons.size()),

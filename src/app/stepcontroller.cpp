@@ -1,23 +1,28 @@
 #include "stepcontroller.h"
 
+#include "runlimits.h"
+
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
 namespace pipestep {
 
-StepController::StepController(QObject* parent) : QObject(parent)
+StepController::StepController(QObject* parent) : QObject(parent), m_limits(defaultRunLimits())
 {
     m_progressTimer = new QTimer(this);
     m_progressTimer->setInterval(50);
     connect(m_progressTimer, &QTimer::timeout, this, &StepController::pollProgress);
-    connect(&m_watcher, &QFutureWatcher<std::shared_ptr<const Trace>>::finished, this, [this] {
+    connect(&m_watcher, &QFutureWatcher<Result>::finished, this, [this] {
         m_progressTimer->stop();
         m_running = false;
-        const bool cancelled = m_control->cancelled;
-        std::shared_ptr<const Trace> trace = cancelled ? nullptr : m_watcher.result();
+        const Result result = m_watcher.result();
+        const bool cancelled =
+            m_control->cancelled || result.outcome.status == RunStatus::Cancelled;
         emit runFinished(cancelled);
-        if (trace) {
-            adopt(trace);
+        if (!cancelled && result.trace) {
+            adopt(result.trace);
+        } else if (!cancelled && !m_rerunWanted) {
+            refuse(result.outcome.refusal);
         } else if (!m_rerunWanted && m_cursor) {
             // Cancelled: the settings go back to those of the run that is still shown.
             m_scene = m_cursor->trace().scene;
@@ -72,6 +77,28 @@ void StepController::cancelRun()
     m_rerunWanted = false;
 }
 
+StepController::Result StepController::makeRun(std::shared_ptr<const Scene> scene,
+                                               const Settings& settings, RunControl* control,
+                                               const RunLimits& limits)
+{
+    Result result;
+    auto trace = std::make_shared<Trace>();
+    result.outcome = run(std::move(scene), settings, *trace, control, limits);
+    if (result.outcome.done())
+        result.trace = std::move(trace);
+    return result;
+}
+
+void StepController::refuse(const std::string& why)
+{
+    // The run that was shown stays, and so do its scene and settings.
+    m_scene = m_cursor ? m_cursor->trace().scene : nullptr;
+    if (m_cursor)
+        m_settings = m_cursor->trace().settings;
+    emit traceChanged();
+    emit runRefused(QString::fromStdString(why));
+}
+
 void StepController::startRun()
 {
     if (!m_scene)
@@ -85,18 +112,20 @@ void StepController::startRun()
     const double work =
         static_cast<double>(m_scene->polygons.size()) * m_settings.width * m_settings.height;
     if (work < m_backgroundWork) {
-        adopt(run(m_scene, m_settings));
+        const Result result = makeRun(m_scene, m_settings, nullptr, m_limits);
+        if (result.trace)
+            adopt(result.trace);
+        else
+            refuse(result.outcome.refusal);
         return;
     }
     m_control = std::make_shared<RunControl>();
     m_running = true;
     emit runStarted();
     m_progressTimer->start();
-    m_watcher.setFuture(
-        QtConcurrent::run([scene = m_scene, settings = m_settings, control = m_control]() {
-            auto trace = std::make_shared<Trace>();
-            run(scene, settings, *trace, control.get());
-            return std::shared_ptr<const Trace>(trace);
+    m_watcher.setFuture(QtConcurrent::run(
+        [scene = m_scene, settings = m_settings, control = m_control, limits = m_limits]() {
+            return makeRun(scene, settings, control.get(), limits);
         }));
 }
 

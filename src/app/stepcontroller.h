@@ -44,6 +44,9 @@ public:
 
     // Runs at or above this many polygons x pixels go to a worker thread.
     void setBackgroundWork(double polygonPixels) { m_backgroundWork = polygonPixels; }
+    // What a run may cost; a larger one is refused and the run before it stays.
+    void setLimits(const RunLimits& limits) { m_limits = limits; }
+    const RunLimits& limits() const { return m_limits; }
 
 public slots:
     void setScene(std::shared_ptr<const Scene> scene, const Settings& settings);
@@ -74,8 +77,19 @@ signals:
     void runStarted();
     void runProgress(int polygonsDone, int polygonCount);
     void runFinished(bool cancelled);
+    // A run could not be made (too large, or out of what the arithmetic holds): the scene and
+    // settings of the run shown before are back.
+    void runRefused(const QString& why);
 
 private:
+    // What a worker hands back.
+    struct Result {
+        std::shared_ptr<const Trace> trace; // null unless done
+        RunOutcome outcome;
+    };
+    static Result makeRun(std::shared_ptr<const Scene> scene, const Settings& settings,
+                          RunControl* control, const RunLimits& limits);
+    void refuse(const std::string& why);
     void startRun();
     void adopt(std::shared_ptr<const Trace> trace);
     void step(bool forward, Granularity granularity);
@@ -91,7 +105,8 @@ private:
     Step m_keep; // the step to come back to after a re-run
 
     double m_backgroundWork = 2e9;
-    QFutureWatcher<std::shared_ptr<const Trace>> m_watcher;
+    RunLimits m_limits;
+    QFutureWatcher<Result> m_watcher;
     std::shared_ptr<RunControl> m_control;
     bool m_rerunWanted = false;
     bool m_running = false;

@@ -388,10 +388,12 @@ RunOutcome refused(std::string why)
 
 std::string byteText(uint64_t bytes)
 {
-    const double gb = static_cast<double>(bytes) / 1e9;
-    if (gb >= 1)
-        return fixedText(gb, 1) + " GB";
-    return fixedText(static_cast<double>(bytes) / 1e6, 0) + " MB";
+    const double b = static_cast<double>(bytes);
+    if (b >= 1e9)
+        return fixedText(b / 1e9, 1) + " GB";
+    if (b >= 1e6)
+        return fixedText(b / 1e6, 0) + " MB";
+    return fixedText(b / 1e3, 0) + " kB";
 }
 
 } // namespace
