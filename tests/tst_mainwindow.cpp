@@ -217,7 +217,7 @@ void TestMainWindow::polygonsPanelShowsTheTrace()
     const PolygonTableModel& model = m_window->polygonsPanel()->model();
     QCOMPARE(shown->index(row, PolygonTableModel::Status).data().toString(), QString("visible"));
     QCOMPARE(shown->index(row, PolygonTableModel::Nx).data().toString(),
-             n4(t.polygons[p].unitNormal.x));
+             n4(t.polygons[p].unitNormal().x));
     QCOMPARE(shown->index(row, PolygonTableModel::FirstCosine).data().toString(),
              n4(t.cosine(p, 0)));
     QCOMPARE(shown->index(row, model.colourColumn() + 2).data().toString(),
@@ -262,7 +262,7 @@ void TestMainWindow::shadingPanelShowsTheTrace()
     const ShadingBreakdown b = shadingBreakdown(c.trace(), p);
     const PolygonRecord& r = c.trace().polygons[p];
     QVERIFY(text.contains(QString("Polygon %1").arg(p)));
-    QVERIFY(text.contains(n4(r.unitNormal.x)));
+    QVERIFY(text.contains(n4(r.unitNormal().x)));
     QVERIFY(text.contains(n4(c.trace().cosine(p, 0))));
     for (int ch = 0; ch < 3; ++ch) {
         QVERIFY2(text.contains(n4(r.colour[ch])), qPrintable(text));

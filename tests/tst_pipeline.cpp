@@ -112,8 +112,8 @@ void TestPipeline::vertexNormalsAverageTheFaces()
     const auto t = run(scene, settings);
     // Face 0: (0,10,0) x (10,0,10) = (100, 0, -100). Face 1: (-10,10,10) x (10,0,-10) =
     // (-100, 0, -100). On the shared ridge the average is (0, 0, -1).
-    QVERIFY(near(t->polygons[0].unitNormal, glm::normalize(glm::dvec3(1, 0, -1))));
-    QVERIFY(near(t->polygons[1].unitNormal, glm::normalize(glm::dvec3(-1, 0, -1))));
+    QVERIFY(near(t->polygons[0].unitNormal(), glm::normalize(glm::dvec3(1, 0, -1))));
+    QVERIFY(near(t->polygons[1].unitNormal(), glm::normalize(glm::dvec3(-1, 0, -1))));
     QVERIFY(near(t->vertexNormals[0], {0, 0, -1}));
     QVERIFY(near(t->vertexNormals[1], {0, 0, -1}));
     QVERIFY(near(t->vertexNormals[2], glm::normalize(glm::dvec3(1, 0, -1))));

@@ -214,7 +214,7 @@ Agreement compare(std::shared_ptr<const Scene> scene, const Settings& settings)
         if (r.status == PolygonStatus::Degenerate)
             continue;
         for (int i = 0; i < 3; ++i)
-            a.unitNormal = std::max(a.unitNormal, std::abs(r.unitNormal[i] - e.unit[p][i]));
+            a.unitNormal = std::max(a.unitNormal, std::abs(r.unitNormal()[i] - e.unit[p][i]));
         if (r.status != PolygonStatus::Visible)
             continue;
         for (int k = 0; k < trace->lightCount(); ++k)
@@ -393,7 +393,7 @@ void TestPrecision::collinearPolygonsAreDegenerate()
         const auto trace = run(scene, settings);
         for (int p = 0; p < 3; ++p) {
             QCOMPARE(trace->polygons[p].status, PolygonStatus::Degenerate);
-            QCOMPARE(trace->polygons[p].unitNormal, glm::dvec3(0.0));
+            QCOMPARE(trace->polygons[p].unitNormal(), glm::dvec3(0.0));
         }
     }
 }

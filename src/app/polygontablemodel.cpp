@@ -165,7 +165,7 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     case Nx:
     case Ny:
     case Nz:
-        return degenerate ? QVariant() : number(record.unitNormal[column - Nx]);
+        return degenerate ? QVariant() : number(record.unitNormal()[column - Nx]);
     default:
         break;
     }

@@ -313,7 +313,7 @@ void RasterView::paintOverlays(QPainter& painter, LabelLayout& labels)
                 const double length = std::max(1.0, std::hypot(out.x(), out.y()));
                 labels.draw(painter, a + out / length * 14, QString("v%1").arg(k + 1), true);
             }
-            const glm::dvec3 n = trace.polygons[selected].unitNormal;
+            const glm::dvec3 n = trace.polygons[selected].unitNormal();
             painter.setPen(QPen(QColor(255, 120, 200), lineWidth() * 2));
             const QPointF tip = c + QPointF(n.x, n.y) * 60.0 * (m_presentation ? 1.5 : 1.0);
             drawArrow(painter, c, tip, 9 * lineWidth());

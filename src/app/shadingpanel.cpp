@@ -68,7 +68,7 @@ void ShadingPanel::refresh()
     const ShadingBreakdown b = shadingBreakdown(trace, p);
     html += tr("<p>n = (v2 - v1) x (v3 - v2) = %1, |n| = %2<br>unit normal n^ = n / |n| = %3</p>")
                 .arg(vector4(record.normal), n4(glm::length(record.normal)),
-                     vector4(record.unitNormal));
+                     vector4(record.unitNormal()));
     html +=
         "<table cellspacing='0' cellpadding='3' border='1'><tr><th>light</th><th>d^ (after the "
         "view rotation)</th><th>I (r, g, b)</th><th>cos = n^ . d^</th><th>max(0, cos)</th></tr>";

@@ -20,7 +20,7 @@ std::string statusName(PolygonStatus status); // "visible", "culled", ...
 // The stage runs for every polygon, so its tests are inline.
 
 // n = (v2 - v1) x (v3 - v2), the lecture's normal from the first three vertices.
-inline glm::dvec3 polygonNormal(glm::dvec3 v1, glm::dvec3 v2, glm::dvec3 v3)
+inline glm::dvec3 polygonNormal(const glm::dvec3& v1, const glm::dvec3& v2, const glm::dvec3& v3)
 {
     return glm::cross(v2 - v1, v3 - v2);
 }
@@ -28,7 +28,8 @@ inline glm::dvec3 polygonNormal(glm::dvec3 v1, glm::dvec3 v2, glm::dvec3 v3)
 constexpr double degenerateTolerance = 1e-6;
 
 // No area up to rounding: |n| <= 1e-6 |v2 - v1| |v3 - v2|. Never produces a NaN.
-inline bool isDegenerate(glm::dvec3 normal, glm::dvec3 v1, glm::dvec3 v2, glm::dvec3 v3)
+inline bool isDegenerate(const glm::dvec3& normal, const glm::dvec3& v1, const glm::dvec3& v2,
+                         const glm::dvec3& v3)
 {
     // Relative to the edge lengths, so the test means the same at any scale; compared squared,
     // which is the same test without three square roots. The settings' and readers' limits
@@ -40,13 +41,13 @@ inline bool isDegenerate(glm::dvec3 normal, glm::dvec3 v1, glm::dvec3 v2, glm::d
 }
 
 // The right-hand side of the degenerate test, 1e-6 |v2 - v1| |v3 - v2|, for showing it.
-inline double degenerateBound(glm::dvec3 v1, glm::dvec3 v2, glm::dvec3 v3)
+inline double degenerateBound(const glm::dvec3& v1, const glm::dvec3& v2, const glm::dvec3& v3)
 {
     return degenerateTolerance * glm::length(v2 - v1) * glm::length(v3 - v2);
 }
 
 // The viewer looks along +z, so a face whose normal has n.z > 0 faces away.
-inline bool isFacingAway(glm::dvec3 normal)
+inline bool isFacingAway(const glm::dvec3& normal)
 {
     return normal.z > 0.0;
 }
@@ -69,7 +70,7 @@ inline bool isOutsideWindow(PolygonCorners screen, int width, int height)
 inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int height,
                                      glm::dvec3& normal)
 {
-    const glm::dvec3 v1 = screen[0], v2 = screen[1], v3 = screen[2];
+    const glm::dvec3 &v1 = screen[0], &v2 = screen[1], &v3 = screen[2];
     normal = polygonNormal(v1, v2, v3);
     if (isDegenerate(normal, v1, v2, v3))
         return PolygonStatus::Degenerate;

@@ -19,43 +19,52 @@ RowRange edgeListRows(PolygonCorners screen, int height)
 void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
               const glm::dvec3* attributes)
 {
-    rows.clear();
-    const int count = screen.count;
     const RowRange range = edgeListRows(screen, height);
-    for (int y = range.first; y < range.first + range.count; ++y) {
-        const double centre = y + 0.5;
-        EdgeRow row;
-        row.y = y;
-        bool found = false;
-        for (int k = 0; k < count; ++k) {
-            int ia = k, ib = (k + 1) % count;
-            if (screen[ia].y > screen[ib].y)
-                std::swap(ia, ib); // always walk an edge downwards, so shared edges agree
-            const glm::dvec3& a = screen[ia];
-            const glm::dvec3& b = screen[ib];
-            if (!(a.y <= centre && centre < b.y))
-                continue; // horizontal edges never pass this test
-            const double t = (centre - a.y) / (b.y - a.y);
+    rows.resize(static_cast<size_t>(range.count));
+    for (int i = 0; i < range.count; ++i) {
+        // Field by field: a whole EdgeRow copied in costs more than the row's crossings.
+        EdgeRow& row = rows[i];
+        row.y = range.first + i;
+        row.xL = row.zL = row.xR = row.zR = 0.0;
+        row.leftEdge = row.rightEdge = -1;
+    }
+    const int end = range.first + range.count;
+    const int count = screen.count;
+    // Edge by edge, each to the scanlines it crosses; the rows keep the leftmost and the
+    // rightmost crossing (the first found of equal ones).
+    for (int k = 0; k < count; ++k) {
+        int ia = k, ib = k + 1 < count ? k + 1 : 0;
+        if (screen[ia].y > screen[ib].y)
+            std::swap(ia, ib); // always walk an edge downwards, so shared edges agree
+        const glm::dvec3& a = screen[ia];
+        const glm::dvec3& b = screen[ib];
+        // The rows whose centre y + 0.5 it crosses: a.y <= y + 0.5 < b.y (a horizontal edge
+        // crosses none).
+        const int firstRow = std::max(range.first, firstCentreAtOrAfter(a.y, height));
+        const int endRow = std::min(end, firstCentreAtOrAfter(b.y, height));
+        for (int y = firstRow; y < endRow; ++y) {
+            const double t = (y + 0.5 - a.y) / (b.y - a.y);
             const double x = a.x + t * (b.x - a.x);
+            EdgeRow& row = rows[y - range.first];
+            const bool first = row.leftEdge < 0;
+            if (!first && !(x < row.xL) && !(x > row.xR))
+                continue;
             const double z = a.z + t * (b.z - a.z);
-            glm::dvec3 attribute(0.0);
-            if (attributes)
-                attribute = attributes[ia] + t * (attributes[ib] - attributes[ia]);
-            if (!found || x < row.xL) {
+            if (first || x < row.xL) {
                 row.xL = x;
                 row.zL = z;
-                row.aL = attribute;
                 row.leftEdge = k;
+                if (attributes)
+                    row.aL = attributes[ia] + t * (attributes[ib] - attributes[ia]);
             }
-            if (!found || x > row.xR) {
+            if (first || x > row.xR) {
                 row.xR = x;
                 row.zR = z;
-                row.aR = attribute;
                 row.rightEdge = k;
+                if (attributes)
+                    row.aR = attributes[ia] + t * (attributes[ib] - attributes[ia]);
             }
-            found = true;
         }
-        rows.push_back(row);
     }
 }
 

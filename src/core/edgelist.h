@@ -24,8 +24,10 @@ struct EdgeRow {
 // polygons sharing the edge value v therefore never both take, nor both miss, a centre.
 inline int firstCentreAtOrAfter(double v, int limit)
 {
-    // Clamped before converting, so a far-off vertex cannot overflow an int.
-    const double clamped = std::fmin(std::fmax(v, -1.0), static_cast<double>(limit) + 1.0);
+    // Clamped before converting, so a far-off vertex cannot overflow an int (no NaN reaches
+    // here: the pipeline refuses vertices it cannot hold).
+    const double high = static_cast<double>(limit) + 1.0;
+    const double clamped = v < -1.0 ? -1.0 : (v > high ? high : v);
     return static_cast<int>(std::ceil(clamped - 0.5));
 }
 

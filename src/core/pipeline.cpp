@@ -57,14 +57,14 @@ Matrices transformStage(const Scene& scene, const Settings& settings,
         m.viewLights.push_back(
             {unitDirection(transformDirection(m.view, light.direction)), light.intensity});
 
-    screenVertices.resize(scene.vertices.size());
+    // Into the view vertices when they are kept (to show stage 1), else straight into the
+    // screen vertices, which the fit then takes from there.
+    std::vector<glm::dvec3>& view = viewVertices ? *viewVertices : screenVertices;
+    view.resize(scene.vertices.size());
     for (size_t i = 0; i < scene.vertices.size(); ++i) {
-        screenVertices[i] = transformPoint(modelView, scene.vertices[i]);
-        m.viewBox.add(screenVertices[i]);
+        view[i] = transformPoint(modelView, scene.vertices[i]);
+        m.viewBox.add(view[i]);
     }
-
-    if (viewVertices)
-        *viewVertices = screenVertices; // kept for showing stage 1
 
     // Stage 2: fit the bounding box of every vertex to the window. F is one scale and a
     // translation, so it is applied to the view-space vertices directly: M v = F (V Op v).
@@ -73,8 +73,9 @@ Matrices transformStage(const Scene& scene, const Settings& settings,
     m.combined = m.fit * modelView;
     const double scale = m.fit[0][0];
     const glm::dvec3 shift(m.fit[3]);
-    for (glm::dvec3& v : screenVertices)
-        v = v * scale + shift;
+    screenVertices.resize(view.size());
+    for (size_t i = 0; i < view.size(); ++i)
+        screenVertices[i] = view[i] * scale + shift;
     return m;
 }
 
@@ -164,8 +165,10 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
         const size_t rowStart = static_cast<size_t>(row.y) * width;
         // The log has room for the whole span before the loop, so the loop only stores.
         typename Recorder::Span log = recorder.span(xEnd - xStart);
-        for (int x = xStart; x < xEnd; ++x) {
-            const double along = (x + 0.5) - row.xL;
+        // The pixel centre x + 0.5 counted in a double: exact, as whole and half numbers are.
+        double centre = xStart + 0.5;
+        for (int x = xStart; x < xEnd; ++x, centre += 1.0) {
+            const double along = centre - row.xL;
             const float z = static_cast<float>(row.zL + along * dzdx);
             const size_t i = rowStart + x;
             glm::vec3 colour(0.0f);
@@ -194,16 +197,29 @@ struct NoRecord {
     struct Span {
         void write(uint32_t, float, bool, glm::vec3) {}
     };
+    bool room(const std::vector<EdgeRow>&, int) { return true; }
     Span span(int) { return {}; }
     void overwrite(int32_t) {}
     void polygon(int, const PolygonRecord&, const double*) {}
     void polygonDone(int, const FrameBuffer&) {}
 };
 
-// Fills the Trace as the pipeline goes.
+// Fills the Trace as the pipeline goes, its log never past `allowed` writes.
 struct TraceRecord {
     Trace& trace;
+    uint64_t allowed;
     size_t lastCheckpoint = 0;
+    bool over = false; // a polygon would have taken the log past `allowed`
+
+    // Whether the log has room for a polygon's rows; once it has not, the run stops.
+    bool room(const std::vector<EdgeRow>& rows, int width)
+    {
+        uint64_t more = 0;
+        for (const EdgeRow& row : rows)
+            more += static_cast<uint64_t>(coveredPixels(row, width).count());
+        over = trace.writes.size() + more > allowed;
+        return !over;
+    }
 
     // Where one span's write attempts go, in order.
     struct Span {
@@ -212,10 +228,7 @@ struct TraceRecord {
 
         void write(uint32_t pixel, float depth, bool passed, glm::vec3 c)
         {
-            next->pixel = pixel;
-            next->passed = passed ? 1u : 0u;
-            next->depth = depth;
-            ++next;
+            *next++ = DepthWrite{pixel, passed ? 1u : 0u, depth}; // one store, not three
             if (colour)
                 *colour++ = c;
         }
@@ -223,9 +236,19 @@ struct TraceRecord {
     Span span(int count)
     {
         const size_t start = trace.writes.size();
+        const bool smooth = trace.settings.shading != Shading::Flat;
+        if (start + count > trace.writes.capacity()) {
+            // Grown by doubling, but never past what the limit allows (room() has said the
+            // polygon fits).
+            const size_t grown =
+                std::min<uint64_t>(std::max(2 * trace.writes.capacity(), start + count), allowed);
+            trace.writes.reserve(grown);
+            if (smooth)
+                trace.writeColours.reserve(grown);
+        }
         trace.writes.resize(start + count);
         glm::vec3* colour = nullptr;
-        if (trace.settings.shading != Shading::Flat) {
+        if (smooth) {
             trace.writeColours.resize(start + count);
             colour = &trace.writeColours[start];
         }
@@ -276,6 +299,34 @@ PolygonCorners cornersOf(const Scene& scene, const std::vector<glm::dvec3>& scre
             static_cast<int>(polygon.vertexCount)};
 }
 
+// Stage 3 for one polygon: n, and what it decides.
+PolygonRecord cull(PolygonCorners screen, int width, int height)
+{
+    PolygonRecord record;
+    record.status = classifyPolygon(screen, width, height, record.normal);
+    return record;
+}
+
+// The most z-buffer writes a polygon can make: its rows times the pixel centres across its
+// box. Cheap, and never less than the edge lists will give.
+uint64_t mostWrites(PolygonCorners screen, int width, int height)
+{
+    double minX = screen[0].x, maxX = minX, minY = screen[0].y, maxY = minY;
+    for (int k = 1; k < screen.count; ++k) {
+        const glm::dvec3& v = screen[k];
+        minX = v.x < minX ? v.x : minX;
+        maxX = v.x > maxX ? v.x : maxX;
+        minY = v.y < minY ? v.y : minY;
+        maxY = v.y > maxY ? v.y : maxY;
+    }
+    const int columns = std::min(width, firstCentreAtOrAfter(maxX, width)) -
+                        std::max(0, firstCentreAtOrAfter(minX, width));
+    const int rows = std::min(height, firstCentreAtOrAfter(maxY, height)) -
+                     std::max(0, firstCentreAtOrAfter(minY, height));
+    return columns > 0 && rows > 0 ? static_cast<uint64_t>(columns) * static_cast<uint64_t>(rows)
+                                   : 0;
+}
+
 // Stages 3 to 4c for every polygon, in file order.
 template <class Recorder>
 void polygonStages(const Scene& scene, const Settings& settings, const Matrices& m,
@@ -296,11 +347,8 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         const PolygonCorners screen = cornersOf(scene, screenVertices, polygon);
 
         // Stage 3: remove what cannot be seen.
-        PolygonRecord record;
-        record.status = classifyPolygon(screen, width, height, record.normal);
+        PolygonRecord record = cull(screen, width, height);
         std::fill(scratch.cosines.begin(), scratch.cosines.end(), 0.0);
-        if (record.status != PolygonStatus::Degenerate)
-            record.unitNormal = glm::normalize(record.normal);
         if (record.status != PolygonStatus::Visible) {
             recorder.polygon(static_cast<int>(p), record, scratch.cosines.data());
             recorder.polygonDone(static_cast<int>(p), buffers);
@@ -308,7 +356,7 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         }
 
         // Stage 4a: flat Lambert shading.
-        record.colour = lambert(record.unitNormal, m.viewLights, settings.ambient,
+        record.colour = lambert(record.unitNormal(), m.viewLights, settings.ambient,
                                 polygon.reflectance, scratch.cosines);
         if (polygonColours)
             (*polygonColours)[p] = record.colour;
@@ -322,6 +370,8 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         }
 
         // Stage 4c: the z-buffer.
+        if (!recorder.room(scratch.rows, width))
+            return;
         const int index = static_cast<int>(p);
         switch (settings.shading) {
         case Shading::Flat:
@@ -345,8 +395,8 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
     }
 }
 
-// How many z-buffer writes the run will make: stage 3 and each visible polygon's spans,
-// without drawing, so the trace's size is known before any of it is allocated.
+// How many z-buffer writes the visible polygons make exactly: their edge lists' spans,
+// without drawing (asked for only when the cheap bound says a trace may not fit).
 uint64_t countWrites(const Scene& scene, const Settings& settings,
                      const std::vector<glm::dvec3>& screenVertices, std::vector<EdgeRow>& rows)
 {
@@ -419,6 +469,19 @@ uint64_t traceBytes(const Scene& scene, const Settings& settings, uint64_t write
            scene.indices.size() * (smooth ? sizeof(glm::dvec3) : 0);
 }
 
+uint64_t writesWithin(const Scene& scene, const Settings& settings, uint64_t bytes)
+{
+    // The most writes whose trace fits, found by halving: traceBytes grows with the writes.
+    uint64_t fits = 0, fitsNot = bytes / sizeof(DepthWrite) + 1;
+    if (traceBytes(scene, settings, 0) > bytes)
+        return 0;
+    while (fitsNot - fits > 1) {
+        const uint64_t middle = fits + (fitsNot - fits) / 2;
+        (traceBytes(scene, settings, middle) <= bytes ? fits : fitsNot) = middle;
+    }
+    return fits;
+}
+
 RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace& trace,
                RunControl* control, const RunLimits& limits)
 {
@@ -447,14 +510,29 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
 
     std::vector<EdgeRow> rows;
     std::vector<double> cosines;
-    // The whole log's size is known first: refused when it would not fit, else allocated once.
-    const uint64_t writes = countWrites(scene, settings, trace.screenVertices, rows);
-    const uint64_t bytes = traceBytes(scene, settings, writes);
-    if (bytes > limits.maxTraceBytes)
-        return refused("the trace of this run would take " + byteText(bytes) + " (" +
+    // A trace too large for the limit is refused before it is made. The boxes of every 64th
+    // polygon (of all, in a small scene) estimate its writes at almost no cost; a run the
+    // estimate puts near the limit is counted exactly, and refused if it would not fit. While
+    // it runs, the log never grows past the limit either: an estimate that fell short stops it.
+    const size_t n = scene.polygons.size();
+    const uint64_t allowed = writesWithin(scene, settings, limits.maxTraceBytes);
+    const size_t stride = n > 4096 ? 64 : 1;
+    uint64_t estimate = 0;
+    for (size_t p = 0; p < n; p += stride)
+        estimate += stride * mostWrites(cornersOf(scene, trace.screenVertices, scene.polygons[p]),
+                                        settings.width, settings.height);
+    auto tooLarge = [&] {
+        const uint64_t writes = countWrites(scene, settings, trace.screenVertices, rows);
+        return refused("the trace of this run would take " +
+                       byteText(traceBytes(scene, settings, writes)) + " (" +
                        std::to_string(writes) + " z-buffer writes), more than the " +
                        byteText(limits.maxTraceBytes) +
                        " allowed: try a smaller window, or fewer polygons covering each other");
+    };
+    if (estimate > allowed / 2 &&
+        countWrites(scene, settings, trace.screenVertices, rows) > allowed)
+        return tooLarge();
+    const uint64_t bytes = traceBytes(scene, settings, std::min(estimate, allowed));
 
     try {
         std::vector<glm::dvec3> attributes;
@@ -470,14 +548,12 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         // Every polygon's record, cosines and offset are written as it is reached, so the
         // arrays need the right size only, not clearing: a reused Trace does not write them
         // twice.
-        const size_t n = scene.polygons.size();
-        trace.polygons.resize(n);
         trace.cosines.resize(n * m.viewLights.size());
         trace.writes.clear();
-        trace.writes.reserve(writes);
+        trace.writes.reserve(std::min(estimate, allowed));
         trace.writeColours.clear();
         if (settings.shading != Shading::Flat)
-            trace.writeColours.reserve(writes);
+            trace.writeColours.reserve(std::min(estimate, allowed));
         trace.writeOffsets.resize(n + 1);
         trace.writeOffsets[0] = 0;
         trace.checkpoints.clear();
@@ -488,10 +564,13 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
 
         trace.finalBuffers.reset(settings.width, settings.height,
                                  settings.shading != Shading::Flat);
-        TraceRecord recorder{trace};
+        TraceRecord recorder{trace, allowed};
+        trace.polygons.resize(n);
         polygonStages(scene, settings, m, trace.screenVertices,
                       attributes.empty() ? nullptr : attributes.data(), Scratch{rows, cosines},
                       trace.finalBuffers, nullptr, recorder, control);
+        if (recorder.over)
+            return tooLarge();
     } catch (const std::bad_alloc&) {
         return refused("there is not enough memory for the trace of this run (" + byteText(bytes) +
                        "): try a smaller window");

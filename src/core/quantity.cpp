@@ -194,10 +194,10 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
         if (record.status == PolygonStatus::Degenerate)
             return failed(std::string("polygon ") + std::to_string(p) +
                           " is degenerate: it has no normal");
-        r.values = values(record.unitNormal);
+        r.values = values(record.unitNormal());
         r.worked = std::string("n = ") + vec(record.normal) + std::string(", |n| = ") +
                    f4(glm::length(record.normal)) + std::string(", n^ = n / |n| = ") +
-                   vec(record.unitNormal);
+                   vec(record.unitNormal());
         return r;
     }
     if (record.status != PolygonStatus::Visible &&
@@ -207,7 +207,7 @@ QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
     if (name == "cosine") {
         if (q.light < 1 || q.light > t.lightCount())
             return failed(std::string("there is no light ") + std::to_string(q.light));
-        const glm::dvec3 n = record.unitNormal, d = t.viewLights[q.light - 1].direction;
+        const glm::dvec3 n = record.unitNormal(), d = t.viewLights[q.light - 1].direction;
         const double c = t.cosine(p, q.light - 1);
         r.values = {c};
         r.worked = std::string("n^ = ") + vec(n) + std::string(", d^ = ") + vec(d) +

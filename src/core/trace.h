@@ -8,6 +8,7 @@
 #include "shading.h"
 #include "transforms.h"
 
+#include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -22,14 +23,20 @@ namespace pipestep {
 // What the pipeline did to one polygon.
 // Doubles, as a student works them out by hand.
 struct PolygonRecord {
-    PolygonStatus status = PolygonStatus::Visible;
-    glm::dvec3 normal{0.0};     // n = (v2 - v1) x (v3 - v2) in screen space
-    glm::dvec3 unitNormal{0.0}; // n / |n|, zero when degenerate
-    glm::dvec3 colour{0.0};     // flat Lambert colour, 0-1; zero unless visible
-    int firstRow = 0;           // the edge list's scanlines, within the window
+    glm::dvec3 normal{0.0}; // n = (v2 - v1) x (v3 - v2) in screen space
+    glm::dvec3 colour{0.0}; // flat Lambert colour, 0-1; zero unless visible
+    int firstRow = 0;       // the edge list's scanlines, within the window
     int rowCount = 0;
     uint32_t pixelsDrawn = 0; // writes that passed the depth test
     uint32_t pixelsFinal = 0; // pixels it still owns in the image
+    PolygonStatus status = PolygonStatus::Visible;
+
+    // n^ = n / |n|, zero when degenerate: worked out from n when asked, by the one formula
+    // stage 4a used (a million polygons' records stay small).
+    glm::dvec3 unitNormal() const
+    {
+        return status == PolygonStatus::Degenerate ? glm::dvec3(0.0) : glm::normalize(normal);
+    }
 };
 
 // One z-buffer write attempt, in the order the pipeline made them. The polygon that made it

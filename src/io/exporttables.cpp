@@ -39,7 +39,7 @@ QByteArray polygonsCsv(const Trace& trace, const std::vector<uint32_t>& pixelsDr
         for (int c = 0; c < 3; ++c)
             csv +=
                 ',' + (record.status == PolygonStatus::Degenerate ? QByteArray()
-                                                                  : number(record.unitNormal[c]));
+                                                                  : number(record.unitNormal()[c]));
         for (int k = 0; k < std::max(1, trace.lightCount()); ++k)
             csv += ',' +
                    (visible && k < trace.lightCount() ? number(trace.cosine(p, k)) : QByteArray());

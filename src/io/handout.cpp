@@ -124,9 +124,9 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
     case Stage::Shade: {
         const ShadingBreakdown b = shadingBreakdown(t, step.polygon);
         html += QStringLiteral("<p>n^ = (%1, %2, %3)</p>")
-                    .arg(n4(t.polygons[step.polygon].unitNormal.x),
-                         n4(t.polygons[step.polygon].unitNormal.y),
-                         n4(t.polygons[step.polygon].unitNormal.z));
+                    .arg(n4(t.polygons[step.polygon].unitNormal().x),
+                         n4(t.polygons[step.polygon].unitNormal().y),
+                         n4(t.polygons[step.polygon].unitNormal().z));
         html +=
             "<table><tr><th></th><th>a</th><th>+ &Sigma; I max(0, cos)</th><th>&times; R/255</th>"
             "<th>before the clamp</th><th>O</th></tr>";

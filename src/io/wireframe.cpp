@@ -138,7 +138,8 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
                                     w));
                 const QPointF from = map(middle);
                 drawArrow(painter, from,
-                          from + QPointF(record.unitNormal.x, record.unitNormal.y) * length, 5 * w);
+                          from + QPointF(record.unitNormal().x, record.unitNormal().y) * length,
+                          5 * w);
             }
         }
     }
