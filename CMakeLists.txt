@@ -28,6 +28,18 @@ if(PIPESTEP_SANITIZE)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
+# libFuzzer targets (tests/fuzz), clang only: everything instrumented for coverage and built with
+# AddressSanitizer and UndefinedBehaviorSanitizer. Configure with CXX=clang++-14.
+option(PIPESTEP_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(PIPESTEP_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "PIPESTEP_FUZZ needs clang: CXX=clang++-14 cmake ...")
+    endif()
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+        -fno-omit-frame-pointer -g)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(src/core)
 add_subdirectory(src/io)
 add_subdirectory(src/cli)

@@ -60,4 +60,5 @@ foreach(name cli lessons mainwindow)
     set_tests_properties(${name}-de_DE PROPERTIES ENVIRONMENT
         "${PIPESTEP_TEST_ENVIRONMENT};LC_ALL=de_DE.UTF-8;PIPESTEP_EXPECT_LOCALE=de_DE")
 endforeach()
+add_subdirectory(fuzz)
 add_subdirectory(bench)

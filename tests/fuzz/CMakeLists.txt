@@ -1,0 +1,21 @@
+# Fuzz targets: fuzz_scene (every scene reader, from bytes), fuzz_lesson (lesson.json and its
+# checks) and fuzz_pipeline (a fuzzed scene run traced, a Cursor moved and asked everything).
+# With PIPESTEP_FUZZ=ON (clang) they are libFuzzer programs; in every build, fuzz-replay-*
+# tests feed each corpus file through the same entry point.
+set(PIPESTEP_FUZZ_TARGETS scene lesson pipeline)
+set(PIPESTEP_FUZZ_LIBS_scene pipestep_io)
+set(PIPESTEP_FUZZ_LIBS_lesson pipestep_io)
+set(PIPESTEP_FUZZ_LIBS_pipeline pipestep_core)
+
+foreach(target ${PIPESTEP_FUZZ_TARGETS})
+    add_executable(fuzz_replay_${target} replay.cpp fuzz_${target}.cpp)
+    target_link_libraries(fuzz_replay_${target} PRIVATE ${PIPESTEP_FUZZ_LIBS_${target}} Qt6::Core)
+    add_test(NAME fuzz-replay-${target}
+        COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/corpus/${target})
+    set_tests_properties(fuzz-replay-${target} PROPERTIES ENVIRONMENT "${PIPESTEP_TEST_ENVIRONMENT}")
+    if(PIPESTEP_FUZZ)
+        add_executable(fuzz_${target} fuzz_${target}.cpp)
+        target_link_libraries(fuzz_${target} PRIVATE ${PIPESTEP_FUZZ_LIBS_${target}} Qt6::Core)
+        target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    endif()
+endforeach()

@@ -1,0 +1,48 @@
+// fuzz_lesson: any bytes as a lesson.json beside two small scenes, read and checked as
+// `pipestep-cli check` does: every step's run made (within a small limit), every prompt's
+// quantity evaluated against it.
+#include "lessonrun.h"
+
+#include <QDir>
+#include <QFile>
+#include <QTemporaryDir>
+
+#include <cstdint>
+
+namespace {
+
+QString folder()
+{
+    static QTemporaryDir dir;
+    static bool made = false;
+    if (!made) {
+        made = true;
+        QFile scene(dir.filePath("scene.txt"));
+        scene.open(QIODevice::WriteOnly);
+        scene.write("0 0 -1\n0 0 5 10 0 5 0 10 5 200 100 50\n2 2 1 12 2 9 2 12 9 50 100 200\n");
+        QFile obj(dir.filePath("scene.obj"));
+        obj.open(QIODevice::WriteOnly);
+        obj.write("v 0 0 0\nv 4 0 0\nv 4 4 0\nv 0 4 1\nf 1 2 3 4\n");
+    }
+    return dir.path();
+}
+
+} // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
+{
+    const QString path = folder();
+    QFile lesson(QDir(path).filePath("lesson.json"));
+    if (!lesson.open(QIODevice::WriteOnly | QIODevice::Truncate))
+        return 0;
+    lesson.write(reinterpret_cast<const char*>(data), static_cast<qint64>(size));
+    lesson.close();
+    pipestep::LessonRun run;
+    std::vector<pipestep::LoadError> errors;
+    pipestep::RunLimits limits;
+    limits.maxTraceBytes = 64 << 20;
+    if (pipestep::loadLesson(path, run, errors, limits))
+        for (size_t i = 0; i < run.lesson.steps.size(); ++i)
+            run.cursorAt(i).buffers();
+    return 0;
+}
