@@ -28,6 +28,7 @@
 #include <QListView>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QScreen>
 #include <QScrollBar>
 #include <QSettings>
@@ -74,6 +75,7 @@ private slots:
     void shadingPanelShowsTheTrace();
     void edgeListPanelFollowsTheScanline();
     void editingAnOperationChangesTheCombinedMatrix();
+    void numbersAreTheLecturesInAnyLocale();
     void clickingAPixelShowsItsHistory();
     void exportFromTheGui();
     void exportThroughTheDialog();
@@ -355,6 +357,40 @@ void TestMainWindow::editingAnOperationChangesTheCombinedMatrix()
     const int p = c.selectedPolygon() >= 0 ? c.selectedPolygon() : 0;
     const glm::dvec3 v = c.trace().screenVertex(p, 0);
     QVERIFY(panel->text().contains(QString("= %1").arg(n4(v.x))));
+}
+
+void TestMainWindow::numbersAreTheLecturesInAnyLocale()
+{
+    // Run again under de_DE.UTF-8 too (ctest's mainwindow-de_DE): the spin boxes, tables and
+    // workings write '.', and a typed "0,25" in a cell of one number is 0.25.
+    StepController& c = m_window->controller();
+    c.seek(c.stepCount() - 1);
+    QCOMPARE(m_window->scenePanel()->findChild<QDoubleSpinBox*>("ambientRed")->text(),
+             QString("0.500"));
+    QCOMPARE(m_window->scenePanel()->findChild<QDoubleSpinBox*>("pitchSpin")->text(),
+             QString("0.0°"));
+    static const QRegularExpression decimalComma(QStringLiteral("\\d,\\d"));
+    c.selectPolygon(0);
+    for (const QString& text : {m_window->shadingPanel()->text(), m_window->matrixPanel()->text()})
+        QVERIFY2(!decimalComma.match(text).hasMatch(), qPrintable(text));
+    PolygonTableModel& ledger = m_window->polygonsPanel()->model();
+    QVERIFY(ledger.index(0, PolygonTableModel::Nx).data().toString().contains('.'));
+    OperationTableModel& operations = m_window->matrixPanel()->model();
+    operations.addOperation(OperationKind::Scale);
+    QVERIFY(operations.setData(operations.index(0, OperationTableModel::X), "0,25"));
+    QCOMPARE(c.settings().operations[0].amount, glm::dvec3(0.25, 1, 1));
+    QVERIFY(!operations.setData(operations.index(0, OperationTableModel::Y), "1,000,000"));
+    // The same in a spin box: "0,25" typed is 0.25, shown as 0.250.
+    auto* ambient = m_window->scenePanel()->findChild<QDoubleSpinBox*>("ambientRed");
+    m_window->scenePanel()->show();
+    m_window->scenePanel()->raise();
+    QTRY_VERIFY(ambient->isVisible());
+    ambient->setFocus();
+    ambient->selectAll();
+    QTest::keyClicks(ambient, "0,25");
+    QTest::keyClick(ambient, Qt::Key_Return);
+    QTRY_COMPARE(c.settings().ambient.r, 0.25);
+    QCOMPARE(ambient->text(), QString("0.250"));
 }
 
 void TestMainWindow::clickingAPixelShowsItsHistory()
@@ -781,10 +817,13 @@ void TestMainWindow::lessonBringsItsPanelForward()
     QTest::keyClicks(answer, "0.5");
     QTest::keyClick(answer, Qt::Key_Return);
     QVERIFY(covered(m_window->shadingPanel())); // a wrong answer changes nothing
+    // One number as a comma-decimal keyboard types it, as the hint says.
+    QVERIFY(answer->placeholderText().contains("0,83"));
     answer->clear();
-    QTest::keyClicks(answer, "0.8");
+    QTest::keyClicks(answer, "0,8");
     QTest::keyClick(answer, Qt::Key_Return);
     QVERIFY(!covered(m_window->polygonsPanel()));
+    QCOMPARE(lesson->feedback(), QString("Right: 0.8."));
     // Answered, the ledger shows the cosine, but not what later questions ask: polygon 0's
     // colour is step 2's answer (already shown above, so open), polygon 1's colour step 3's,
     // polygon 3's cosine step 4's. The Shading panel of polygon 0 is open again.

@@ -4,6 +4,7 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 # Everything but main.cpp, so the GUI tests link the real panels.
 add_library(pipestep_app STATIC
     currentrow.h
+    decimalspinbox.h
     typednumber.h
     swatch.h
     drawordermodel.cpp drawordermodel.h

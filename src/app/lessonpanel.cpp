@@ -248,8 +248,14 @@ void LessonPanel::showStep(int index)
         // What to type, and how near is near enough.
         Cursor cursor = m_run->cursorAt(index);
         const size_t parts = evaluate(step.prompt->quantity, cursor).values.size();
+        // One number may have a decimal comma; in a vector the commas part the numbers.
+        QStringList names;
+        for (const std::string& name : partNames(step.prompt->quantity, parts))
+            names << QString::fromStdString(name);
         m_ui->answerEdit->setPlaceholderText(
-            parts == 1 ? tr("a number") : tr("%1 numbers, separated by commas").arg(parts));
+            parts == 1
+                ? tr("a number: 0.83, or 0,83")
+                : tr("%1 numbers, %2, with a comma between").arg(parts).arg(names.join(", ")));
         m_ui->tolerance->setText(
             tr("to within %1").arg(QString::fromStdString(numberText(step.prompt->tolerance))));
     }

@@ -173,9 +173,12 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
         const int k = column - FirstCosine;
         return visible && k < m_trace->lightCount() ? number(m_trace->cosine(p, k)) : QVariant();
     }
-    if (column < colourColumn())
-        return static_cast<double>(
-            m_trace->scene->polygons[p].reflectance[column - reflectanceColumn()]);
+    if (column < colourColumn()) {
+        const double reflectance =
+            m_trace->scene->polygons[p].reflectance[column - reflectanceColumn()];
+        return exact ? QVariant(reflectance)
+                     : QVariant(QString::fromStdString(numberText(reflectance)));
+    }
     if (column < swatchColumn())
         return visible ? number(record.colour[column - colourColumn()]) : QVariant();
     if (column == swatchColumn())
