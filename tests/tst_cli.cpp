@@ -240,8 +240,19 @@ void TestCli::untilPolygonStopsPartWay()
         QVERIFY(owners[i] < 2);
     const QJsonObject step = json(out + "/manifest.json")["step"].toObject();
     QCOMPARE(step["until_polygon"].toInt(), 2);
-    for (const QByteArray& line : lines(out + "/polygons.csv").mid(3))
-        QVERIFY2(line.endsWith(",0,0"), line.constData()); // not drawn yet
+    // Polygons 2 and 3 are not shaded nor drawn yet: their status and normal are known (the
+    // Cull step is behind), their cosine and colour not.
+    const QList<QByteArray> rows = lines(out + "/polygons.csv");
+    for (const QByteArray& line : rows.mid(3)) {
+        const QList<QByteArray> cells = line.split(',');
+        QVERIFY2(!cells[1].isEmpty() && !cells[4].isEmpty(), line.constData());
+        for (int c = 5; c <= 8; ++c) // cos, r, g, b
+            QVERIFY2(cells[c].isEmpty(), line.constData());
+        QVERIFY2(line.endsWith(",0,0"), line.constData());
+    }
+    const QList<QByteArray> first = rows[1].split(',');
+    if (first[1] == "visible")
+        QVERIFY(!first[5].isEmpty() && !first[6].isEmpty()); // polygon 0 is shaded
 }
 
 void TestCli::twoLightsGiveTwoCosines()

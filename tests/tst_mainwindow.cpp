@@ -207,6 +207,7 @@ void TestMainWindow::pipelinePanelShowsTheTrace()
 
 void TestMainWindow::polygonsPanelShowsTheTrace()
 {
+    m_window->controller().runToEnd(); // everything known
     const Trace& t = m_window->controller().trace();
     auto* table = m_window->polygonsPanel()->findChild<QTableView*>("polygonTable");
     QAbstractItemModel* shown = table->model();

@@ -1,4 +1,5 @@
 // The table and tree models of the panels: Qt's model tester, and what each shows and takes.
+#include "cursor.h"
 #include "drawordermodel.h"
 #include "edgelistmodel.h"
 #include "lighttablemodel.h"
@@ -51,18 +52,51 @@ void TestTableModels::polygonLedger()
     model.setTrace(trace);
     QCOMPARE(model.rowCount(), 3);
     QCOMPARE(model.columnCount(), model.keptColumn() + 1);
+    // The steps: 0 Input, 1 Transform, 2 Fit, 3 Cull; p0: 4 Shade, 5 Edge list, 6-9 its rows;
+    // p2: 10 Shade, 11 Edge list, 12-15; 16 Image.
+    QCOMPARE(trace->stepCount, int64_t(17));
+    Cursor cursor(trace);
+    auto at = [&](int64_t step) {
+        cursor.seek(step);
+        model.setStep(step, cursor.pixelsOwned());
+    };
+    // At the input nothing of stage 3 is known yet, nor any shading, nor any pixel.
+    at(0);
+    for (int p = 0; p < 3; ++p) {
+        QVERIFY(model.index(p, PolygonTableModel::Status).data().isNull());
+        QVERIFY(model.index(p, PolygonTableModel::Nz).data().isNull());
+        QVERIFY(model.index(p, PolygonTableModel::FirstCosine).data().isNull());
+        QVERIFY(model.index(p, model.colourColumn()).data().isNull());
+        QCOMPARE(model.index(p, model.drawnColumn()).data().toInt(), 0);
+    }
+    QCOMPARE(model.index(0, model.reflectanceColumn() + 1).data().toString(), QString("128"));
+    // From Cull on: statuses, n and the unit normal; n = (4, 4, 0) x (-4, 0, 0) = (0, 0, 16).
+    at(3);
     QCOMPARE(model.index(1, PolygonTableModel::Status).data().toString(), QString("culled"));
-    // n = (4, 4, 0) x (-4, 0, 0) = (0, 0, 16).
     QCOMPARE(model.index(1, PolygonTableModel::Reason).data().toString(),
              QString("culled: n.z = 16 > 0"));
+    QCOMPARE(model.index(1, PolygonTableModel::Normal).data().toString(), QString("(0, 0, 16.00)"));
     QCOMPARE(model.index(0, PolygonTableModel::Nz).data().toString(), QString("-1.0000"));
+    QVERIFY(model.index(0, PolygonTableModel::FirstCosine).data().isNull());
+    // p0's Shade step: its cosine and colour, (0.5 + 1) * 128/255 = 0.7529, red clamped at 1;
+    // p2's still to come.
+    at(4);
     QCOMPARE(model.index(0, PolygonTableModel::FirstCosine).data().toString(), QString("1.0000"));
-    QVERIFY(model.index(1, PolygonTableModel::FirstCosine).data().isNull()); // not shaded
-    // (0.5 + 1) * 128/255 = 0.7529; red clamps at 1.
     QCOMPARE(model.index(0, model.colourColumn()).data().toString(), QString("1.0000"));
     QCOMPARE(model.index(0, model.colourColumn() + 1).data().toString(), QString("0.7529"));
-    QCOMPARE(model.index(0, model.reflectanceColumn() + 1).data().toDouble(), 128.0);
-    // p0 drew 6 pixels (rows 0..3 hold 0, 1, 2, 3); p2, nearer, took all of them.
+    QVERIFY(model.index(2, PolygonTableModel::FirstCosine).data().isNull());
+    QVERIFY(model.index(2, model.swatchColumn()).data(Qt::DecorationRole).isNull());
+    QVERIFY(model.index(1, PolygonTableModel::FirstCosine).data().isNull()); // never shaded
+    // p0's rows 0..3 hold 0, 1, 2 and 3 pixel centres: after row 2, 3 written; after its last
+    // row 6, all its own; at the end p2, nearer, owns all 6 and p0 none.
+    at(8);
+    QCOMPARE(model.index(0, model.drawnColumn()).data().toInt(), 3);
+    QCOMPARE(model.index(0, model.keptColumn()).data().toInt(), 3);
+    at(9);
+    QCOMPARE(model.index(0, model.drawnColumn()).data().toInt(), 6);
+    QCOMPARE(model.index(0, model.keptColumn()).data().toInt(), 6);
+    QCOMPARE(model.index(2, model.drawnColumn()).data().toInt(), 0);
+    at(16);
     QCOMPARE(model.index(0, model.drawnColumn()).data().toInt(), 6);
     QCOMPARE(model.index(0, model.keptColumn()).data().toInt(), 0);
     QCOMPARE(model.index(2, model.keptColumn()).data().toInt(), 6);

@@ -82,30 +82,48 @@ void TestWriters::npyOfInts()
 
 void TestWriters::polygonsCsvLeavesOutWhatDoesNotApply()
 {
-    // p0: unit normal (0,0,-1), cos1 = 1, cos2 = -1; colour (1 + 0) * (255, 128, 0)/255.
+    // p0: unit normal (0,0,-1), cos1 = 1, cos2 = -1; colour (1 + 0) * (255, 128, 0)/255, the
+    // green 128/255 = 0.5019607843137255 whole. Steps: 0-3 Input to Cull, 4 p0's Shade, 5 its
+    // edge list, 6-9 its rows, 10 Image.
     const auto trace = threePolygons();
+    QCOMPARE(trace->stepCount, int64_t(11));
     Cursor cursor(trace);
-    cursor.seek(cursor.stepCount() - 1);
-    std::vector<uint32_t> drawn;
-    for (int p = 0; p < 3; ++p)
-        drawn.push_back(cursor.pixelsDrawnSoFar(p));
-    const QList<QByteArray> lines = polygonsCsv(*trace, drawn, cursor.pixelsOwned()).split('\n');
+    auto csvAt = [&](int64_t step) {
+        cursor.seek(step);
+        std::vector<uint32_t> drawn;
+        for (int p = 0; p < 3; ++p)
+            drawn.push_back(cursor.pixelsDrawnSoFar(p));
+        return polygonsCsv(*trace, step, drawn, cursor.pixelsOwned()).split('\n');
+    };
+    QList<QByteArray> lines = csvAt(10);
     QCOMPARE(lines[0],
              QByteArray("polygon,status,nx,ny,nz,cos,cos2,r,g,b,pixels_drawn,pixels_final"));
     // Rows 0..3 of the triangle hold 0, 1, 2, 3 pixels: 6 drawn and kept.
-    QCOMPARE(lines[1], QByteArray("0,visible,0,0,-1,1,-1,1,0.5019608,0,6,6"));
+    QCOMPARE(lines[1], QByteArray("0,visible,0,0,-1,1,-1,1,0.5019607843137255,0,6,6"));
     QCOMPARE(lines[2], QByteArray("1,culled,0,0,1,,,,,,0,0"));
     QCOMPARE(lines[3], QByteArray("2,degenerate,,,,,,,,,0,0"));
+    // Only what the step knows: before Cull no status nor normal, before p0's Shade step no
+    // cosine nor colour, its pixels as its rows are drawn.
+    lines = csvAt(2);
+    QCOMPARE(lines[1], QByteArray("0,,,,,,,,,,0,0"));
+    QCOMPARE(lines[3], QByteArray("2,,,,,,,,,,0,0"));
+    lines = csvAt(3);
+    QCOMPARE(lines[1], QByteArray("0,visible,0,0,-1,,,,,,0,0"));
+    lines = csvAt(8); // rows 0, 1 and 2: 0 + 1 + 2 pixels
+    QCOMPARE(lines[1], QByteArray("0,visible,0,0,-1,1,-1,1,0.5019607843137255,0,3,3"));
 }
 
 void TestWriters::verticesTable()
 {
-    const QList<QByteArray> lines = verticesCsv(*threePolygons()).split('\n');
+    const auto trace = threePolygons();
+    const QList<QByteArray> lines = verticesCsv(*trace, 2).split('\n');
     QCOMPARE(lines[0], QByteArray("polygon,vertex,x,y,z"));
     QCOMPARE(lines[1], QByteArray("0,1,0,0,1")); // v1 of polygon 0
     QCOMPARE(lines[2], QByteArray("0,2,0,4,1"));
     QCOMPARE(lines[9], QByteArray("2,3,2,2,1"));
     QCOMPARE(lines.size(), 11); // header, 9 vertices, and the empty string after the last \n
+    // Before the Fit step there are no screen vertices yet.
+    QCOMPARE(verticesCsv(*trace, 1).split('\n')[1], QByteArray("0,1,,,"));
 }
 
 void TestWriters::matrixJsonRowsAreMathsForm()
@@ -115,7 +133,8 @@ void TestWriters::matrixJsonRowsAreMathsForm()
     Settings settings;
     settings.fit = false;
     settings.operations = {Operation::translate({4, 5, 6})};
-    const QJsonObject root = QJsonDocument::fromJson(matrixJson(*run(scene, settings))).object();
+    const auto trace = run(scene, settings);
+    const QJsonObject root = QJsonDocument::fromJson(matrixJson(*trace, 2)).object();
     const QJsonArray combined = root["combined"].toArray();
     QCOMPARE(combined.size(), 4);
     QCOMPARE(combined[0].toArray(), (QJsonArray{1, 0, 0, 4}));
@@ -123,6 +142,14 @@ void TestWriters::matrixJsonRowsAreMathsForm()
     QCOMPARE(root["operations"].toArray()[0].toObject()["text"].toString(),
              QStringLiteral("translate 4, 5, 6"));
     QCOMPARE(jsonNumber(0.1f), 0.1); // the float's shortest decimal, not 0.10000000149
+    // At the Input step no matrix is made yet; at Transform the operations' and V, not F nor M.
+    const QJsonObject input = QJsonDocument::fromJson(matrixJson(*trace, 0)).object();
+    QVERIFY(input["combined"].isNull());
+    QVERIFY(input["operations"].toArray()[0].toObject()["matrix"].isNull());
+    const QJsonObject transformed = QJsonDocument::fromJson(matrixJson(*trace, 1)).object();
+    QCOMPARE(transformed["operations"].toArray()[0].toObject()["matrix"].toArray()[0].toArray(),
+             (QJsonArray{1, 0, 0, 4}));
+    QVERIFY(transformed["fit"].toObject()["matrix"].isNull());
 }
 
 void TestWriters::colourImageRoundsToBytes()

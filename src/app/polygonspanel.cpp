@@ -37,6 +37,7 @@ PolygonsPanel::PolygonsPanel(StepController* controller, QWidget* parent)
                 m_controller->selectPolygon(m_proxy.mapToSource(current).row());
             });
     connect(controller, &StepController::traceChanged, this, &PolygonsPanel::traceChanged);
+    connect(controller, &StepController::cursorChanged, this, &PolygonsPanel::cursorChanged);
     connect(controller, &StepController::polygonSelected, this, &PolygonsPanel::showSelected);
 }
 
@@ -48,10 +49,25 @@ PolygonsPanel::~PolygonsPanel()
 void PolygonsPanel::traceChanged()
 {
     m_model.setTrace(m_controller->tracePointer());
+    cursorChanged();
     m_ui->polygonTable->resizeColumnsToContents();
     m_ui->polygonTable->setColumnWidth(PolygonTableModel::Reason, 220);
+    // The view measures only the rows in sight: the index column is as wide as the last one.
+    if (m_model.rowCount() > 0) {
+        const QString last = QString::number(m_model.rowCount() - 1);
+        m_ui->polygonTable->setColumnWidth(
+            PolygonTableModel::Index,
+            std::max(m_ui->polygonTable->columnWidth(PolygonTableModel::Index),
+                     m_ui->polygonTable->fontMetrics().horizontalAdvance(last + "00")));
+    }
     updateCount();
     showSelected(m_controller->selectedPolygon());
+}
+
+void PolygonsPanel::cursorChanged()
+{
+    if (m_controller->hasTrace())
+        m_model.setStep(m_controller->index(), m_controller->cursor().pixelsOwned());
 }
 
 void PolygonsPanel::filter(int choice)

@@ -30,6 +30,7 @@ public slots:
 
 private:
     void traceChanged();
+    void cursorChanged();
     void showSelected(int polygon);
     void filter(int choice);
     void updateCount();

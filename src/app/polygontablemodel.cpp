@@ -1,6 +1,7 @@
 #include "polygontablemodel.h"
 
 #include "colourimage.h"
+#include "cursor.h"
 #include "numbertext.h"
 #include "swatch.h"
 
@@ -13,6 +14,11 @@ QString rounded(double value)
 {
     return QString::fromStdString(fixedText(value, 4));
 }
+
+QString readable(double value)
+{
+    return QString::fromStdString(readableText(value, 4));
+}
 } // namespace
 
 PolygonTableModel::PolygonTableModel(QObject* parent) : QAbstractTableModel(parent) {}
@@ -21,7 +27,22 @@ void PolygonTableModel::setTrace(std::shared_ptr<const Trace> trace)
 {
     beginResetModel();
     m_trace = std::move(trace);
+    m_index = 0;
+    m_logPosition = 0;
+    m_owned.assign(m_trace ? m_trace->polygons.size() : 0, 0);
     endResetModel();
+}
+
+void PolygonTableModel::setStep(int64_t step, std::vector<uint32_t> owned)
+{
+    if (!m_trace)
+        return;
+    m_index = step;
+    m_logPosition = Cursor::logPositionAt(*m_trace, step);
+    m_owned = std::move(owned);
+    m_owned.resize(m_trace->polygons.size());
+    if (rowCount() > 0)
+        emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
 }
 
 int PolygonTableModel::lightColumns() const
@@ -55,9 +76,10 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
         if (section >= colourColumn() && section <= swatchColumn())
             return tr("The Lambert colour, 0-1");
         if (section == drawnColumn())
-            return tr("Pixels it wrote in the whole run (the depth test passed)");
+            return tr("Pixels it has written up to this step (z < depth: the depth test passed)");
         if (section == keptColumn())
-            return tr("Pixels it still owns in the final image, at the end of the run");
+            return tr("Pixels it owns in the z-buffer at this step (at the Image step, in the "
+                      "final image)");
         return {};
     }
     if (role != Qt::DisplayRole)
@@ -82,7 +104,7 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
     }
     if (section < reflectanceColumn())
         return lightColumns() == 1 ? tr("cos") : tr("cos %1").arg(section - FirstCosine + 1);
-    const char* rest[] = {"R", "G", "B", "r", "g", "b", "colour", "drawn (run)", "kept (end)"};
+    const char* rest[] = {"R", "G", "B", "r", "g", "b", "colour", "written", "owned"};
     return tr(rest[section - reflectanceColumn()]);
 }
 
@@ -129,6 +151,18 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
         return {};
     }
     const PolygonRecord& record = m_trace->polygons[p];
+    // What the step knows: nothing of stage 3 before Cull, no shading before the polygon's own.
+    const bool culled = Cursor::culledAt(m_index);
+    const bool shaded = Cursor::shadedAt(*m_trace, m_index, p);
+    const bool notYet = (column >= Status && column <= Nz && !culled) ||
+                        (column >= FirstCosine && column < reflectanceColumn() && !shaded) ||
+                        (column >= colourColumn() && column <= swatchColumn() && !shaded);
+    if (notYet) {
+        if (role == Qt::ToolTipRole)
+            return column < FirstCosine ? tr("Known from the Cull step on")
+                                        : tr("Known from this polygon's Shade step on");
+        return {};
+    }
     const bool visible = record.status == PolygonStatus::Visible;
     const bool degenerate = record.status == PolygonStatus::Degenerate;
     const bool exact = role == Qt::UserRole;
@@ -159,9 +193,7 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
                      QString::fromStdString(numberText(record.normal.y)),
                      QString::fromStdString(numberText(record.normal.z)));
         return QStringLiteral("(%1, %2, %3)")
-            .arg(QString::fromStdString(fixedText(record.normal.x, 1)),
-                 QString::fromStdString(fixedText(record.normal.y, 1)),
-                 QString::fromStdString(fixedText(record.normal.z, 1)));
+            .arg(readable(record.normal.x), readable(record.normal.y), readable(record.normal.z));
     case Nx:
     case Ny:
     case Nz:
@@ -187,8 +219,8 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
                              .name()
                        : QVariant();
     if (column == drawnColumn())
-        return record.pixelsDrawn;
-    return record.pixelsFinal;
+        return Cursor::pixelsDrawnAt(*m_trace, m_logPosition, p);
+    return m_owned[p];
 }
 
 } // namespace pipestep

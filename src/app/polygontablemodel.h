@@ -10,8 +10,9 @@
 namespace pipestep {
 
 // The polygon ledger: a row per polygon in file order, everything stage 3 and 4a decided for
-// it and what it drew. The display rounds to 4 decimals; Qt::UserRole gives the exact value
-// (for sorting and for copying).
+// it and what it wrote, as known at the cursor's step: no status before Cull, a polygon's
+// cosines and colour from its Shade step on, the pixels written and owned as of the step. The
+// display rounds to 4 decimals; Qt::UserRole gives the exact value (for sorting and copying).
 class PolygonTableModel : public QAbstractTableModel {
     Q_OBJECT
 public:
@@ -20,6 +21,8 @@ public:
     explicit PolygonTableModel(QObject* parent = nullptr);
 
     void setTrace(std::shared_ptr<const Trace> trace);
+    // The step shown, and the pixels each polygon owns in the z-buffer there.
+    void setStep(int64_t index, std::vector<uint32_t> owned);
 
     // What a lesson's unanswered questions ask for stays hidden ("?"), shown, sorted and
     // copied alike: a polygon and the parts of its row.
@@ -49,6 +52,9 @@ public:
 private:
     int lightColumns() const;
     std::shared_ptr<const Trace> m_trace;
+    int64_t m_index = 0;
+    size_t m_logPosition = 0;
+    std::vector<uint32_t> m_owned;
     std::vector<std::pair<int, unsigned>> m_withheld; // a lesson's few questions
 };
 

@@ -190,7 +190,7 @@ void RasterView::paintRaster(QPainter& painter)
     if (m_paletteOf.lock().get() != &trace) {
         // What stays the same for the whole run is worked out once for it.
         m_palette = ownerPalette(trace);
-        m_range = depthRange(trace.finalBuffers);
+        m_range = drawableDepthRange(trace);
         m_paletteOf = m_controller->tracePointer();
         m_stale = true;
     }

@@ -50,6 +50,30 @@ Group groupOf(const Trace& trace, int64_t index)
 
 Cursor::Cursor(std::shared_ptr<const Trace> trace) : m_trace(std::move(trace)) {}
 
+namespace {
+// The step index of a visible polygon's Shade step, or -1 when it is not drawn.
+int64_t shadeStep(const Trace& trace, int polygon)
+{
+    const auto& visible = trace.visiblePolygons;
+    const auto found = std::lower_bound(visible.begin(), visible.end(), polygon);
+    if (found == visible.end() || *found != polygon)
+        return -1;
+    return trace.visibleFirstStep[found - visible.begin()];
+}
+} // namespace
+
+bool Cursor::shadedAt(const Trace& trace, int64_t index, int polygon)
+{
+    const int64_t shade = shadeStep(trace, polygon);
+    return shade >= 0 && index >= shade;
+}
+
+bool Cursor::edgeListAt(const Trace& trace, int64_t index, int polygon)
+{
+    const int64_t shade = shadeStep(trace, polygon);
+    return shade >= 0 && index >= shade + 1;
+}
+
 void Cursor::seek(int64_t index)
 {
     m_index = std::clamp<int64_t>(index, 0, stepCount() - 1);
@@ -230,10 +254,8 @@ PixelHistory Cursor::pixelHistory(int x, int y) const
     return history;
 }
 
-uint32_t Cursor::pixelsDrawnSoFar(int polygon) const
+uint32_t Cursor::pixelsDrawnAt(const Trace& t, size_t position, int polygon)
 {
-    const Trace& t = *m_trace;
-    const size_t position = logPosition();
     const size_t begin = t.writeOffsets[polygon], end = t.writeOffsets[polygon + 1];
     if (position >= end)
         return t.polygons[polygon].pixelsDrawn;

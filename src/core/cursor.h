@@ -43,15 +43,38 @@ public:
     bool stepForward(Granularity granularity);
     bool stepBack(Granularity granularity);
 
+    // What the pipeline knew at this step: a view of the step shows only that.
+    bool hasTransformed() const { return transformedAt(m_index); }
+    bool hasFitted() const { return fittedAt(m_index); }
+    bool hasCulled() const { return culledAt(m_index); }
+    bool hasShaded(int polygon) const { return shadedAt(*m_trace, m_index, polygon); }
+    bool hasEdgeList(int polygon) const { return edgeListAt(*m_trace, m_index, polygon); }
+    bool isFinished() const { return m_index == stepCount() - 1; }
+
     // Queries at this step.
     size_t logPosition() const { return logPositionAt(*m_trace, m_index); }
     const FrameBuffer& buffers(); // the z-buffer: depth, owner and colour
     PixelHistory pixelHistory(int x, int y) const;
-    uint32_t pixelsDrawnSoFar(int polygon) const;
+    uint32_t pixelsDrawnSoFar(int polygon) const
+    {
+        return pixelsDrawnAt(*m_trace, logPosition(), polygon);
+    }
+    // The writes of a polygon that passed the depth test among the log's first `logPosition`.
+    static uint32_t pixelsDrawnAt(const Trace& trace, size_t logPosition, int polygon);
     std::vector<uint32_t> pixelsOwned(); // per polygon, in the z-buffer at this step
     // The polygon's edge list as stage 4b made it (the crossings; the smooth shadings'
     // attributes are left out, as nothing shows them).
     std::vector<EdgeRow> edgeList(int polygon) const;
+
+    // What is known at a step, as pure functions of it: the operations' matrices, V and the
+    // view-space vertices from the Transform step on; F, M and the screen vertices from Fit on;
+    // every polygon's n, status and unit normal from Cull on; a polygon's cosines and colour
+    // from its Shade step on, its rows from its Edge list step on.
+    static bool transformedAt(int64_t index) { return index >= static_cast<int>(Stage::Transform); }
+    static bool fittedAt(int64_t index) { return index >= static_cast<int>(Stage::Fit); }
+    static bool culledAt(int64_t index) { return index >= static_cast<int>(Stage::Cull); }
+    static bool shadedAt(const Trace& trace, int64_t index, int polygon);
+    static bool edgeListAt(const Trace& trace, int64_t index, int polygon);
 
     // The timeline, as pure functions of a Trace.
     static Step stepAt(const Trace& trace, int64_t index);

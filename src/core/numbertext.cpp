@@ -1,5 +1,6 @@
 #include "numbertext.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <fast_float/fast_float.h>
@@ -63,6 +64,19 @@ std::string significantText(double value, int digits)
     if (value == 0.0)
         return "0";
     return fmt::format("{:.{}g}", value, digits);
+}
+
+std::string readableText(double value, int digits)
+{
+    if (std::isinf(value))
+        return infinityText(value);
+    if (value == 0.0)
+        return "0";
+    const int before = static_cast<int>(std::floor(std::log10(std::abs(value)))) + 1;
+    const int decimals = std::max(0, digits - before);
+    if (decimals > 10 || before > 15)
+        return significantText(value, digits);
+    return fixedText(value, decimals);
 }
 
 NumberProblem readNumber(std::string_view text, double& value)

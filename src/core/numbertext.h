@@ -21,6 +21,10 @@ std::string fixedText(double value, int decimals);
 // A few significant digits, for sentences: significantText(0.30901) == "0.309".
 std::string significantText(double value, int digits = 3);
 
+// At least `digits` significant digits without an exponent, for a table: 57600 is "57600",
+// 0.00031215 "0.0003122", -1.5 "-1.500"; only the very small or large get one ("1.2e-12").
+std::string readableText(double value, int digits = 4);
+
 // Why a text is not a number.
 enum class NumberProblem {
     None,

@@ -52,6 +52,20 @@ DepthRange depthRange(const FrameBuffer& buffers)
     return range;
 }
 
+DepthRange drawableDepthRange(const Trace& trace)
+{
+    DepthRange range;
+    for (int p : trace.visiblePolygons)
+        for (int k = 0; k < trace.polygonVertexCount(p); ++k) {
+            const float z = static_cast<float>(trace.screenVertex(p, k).z);
+            if (range.empty)
+                range = {z, z, false};
+            range.nearZ = std::min(range.nearZ, z);
+            range.farZ = std::max(range.farZ, z);
+        }
+    return range;
+}
+
 QRgb emptyDepthColour(int x, int y)
 {
     return ((x / 8 + y / 8) % 2) ? qRgb(204, 204, 204) : qRgb(238, 238, 238);

@@ -2,6 +2,7 @@
 
 #include "colormap.h"
 #include "framebuffer.h"
+#include "trace.h"
 
 #include <QFontMetrics>
 #include <QImage>
@@ -9,14 +10,18 @@
 
 namespace pipestep {
 
-// The nearest and farthest depth drawn. A heatmap keeps the range of the finished image while
-// a run fills in, so a pixel's colour means the same depth at every step.
+// A range of depths for a heatmap's colours.
 struct DepthRange {
     float nearZ = 0.0f;
     float farZ = 1.0f;
     bool empty = true;
 };
+// The nearest and farthest depth a z-buffer holds.
 DepthRange depthRange(const FrameBuffer& buffers);
+// The depths a run can write: from the nearest to the farthest vertex of a visible polygon,
+// known from the Cull step on. A heatmap keeps it while the run fills in, so a pixel's colour
+// means the same depth at every step, without telling what is still to be drawn.
+DepthRange drawableDepthRange(const Trace& trace);
 
 // Near is the low end of the colormap, far the high end; where nothing was drawn (depth still
 // +infinity) a light checkerboard, as image editors show transparency.

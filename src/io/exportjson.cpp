@@ -1,5 +1,6 @@
 #include "exportjson.h"
 
+#include "cursor.h"
 #include "numbertext.h"
 
 #include <QCoreApplication>
@@ -42,6 +43,19 @@ QJsonObject operationJson(const Operation& op)
     return o;
 }
 
+// The polygons, and how many of each status once the Cull step has decided them.
+QJsonObject countsJson(const Trace& trace, bool culled)
+{
+    auto count = [&](PolygonStatus s) {
+        return culled ? QJsonValue(trace.statusCount(s)) : QJsonValue();
+    };
+    return {{"polygons", trace.polygonCount()},
+            {"visible", count(PolygonStatus::Visible)},
+            {"culled", count(PolygonStatus::Culled)},
+            {"degenerate", count(PolygonStatus::Degenerate)},
+            {"clipped", count(PolygonStatus::Clipped)}};
+}
+
 } // namespace
 
 QJsonArray matrixRows(const glm::dmat4& m)
@@ -71,13 +85,17 @@ QByteArray readableJson(const QJsonObject& root)
     return out.toUtf8();
 }
 
-QByteArray matrixJson(const Trace& trace)
+QByteArray matrixJson(const Trace& trace, int64_t step)
 {
     const Settings& s = trace.settings;
+    const bool transformed = Cursor::transformedAt(step), fitted = Cursor::fittedAt(step);
+    auto known = [](bool known, const glm::dmat4& m) {
+        return known ? QJsonValue(matrixRows(m)) : QJsonValue();
+    };
     QJsonArray operations;
     for (size_t i = 0; i < s.operations.size(); ++i) {
         QJsonObject o = operationJson(s.operations[i]);
-        o["matrix"] = matrixRows(trace.operationMatrices[i]);
+        o["matrix"] = known(transformed, trace.operationMatrices[i]);
         operations.append(o);
     }
     const QJsonObject root{
@@ -87,9 +105,9 @@ QByteArray matrixJson(const Trace& trace)
         {"view", QJsonObject{{"rotate_x_degrees", jsonNumber(s.viewPitchDegrees)},
                              {"rotate_y_degrees", jsonNumber(s.viewYawDegrees)},
                              {"formula", "Rx(rotate_x) * Ry(rotate_y)"},
-                             {"matrix", matrixRows(trace.view)}}},
-        {"fit", QJsonObject{{"enabled", s.fit}, {"matrix", matrixRows(trace.fit)}}},
-        {"combined", matrixRows(trace.combined)}};
+                             {"matrix", known(transformed, trace.view)}}},
+        {"fit", QJsonObject{{"enabled", s.fit}, {"matrix", known(fitted, trace.fit)}}},
+        {"combined", known(fitted, trace.combined)}};
     return readableJson(root);
 }
 
@@ -131,14 +149,11 @@ QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthR
                      {"fit", s.fit},
                      {"shading", QString::fromStdString(shadingName(s.shading))}}},
         {"step", step},
-        {"counts", QJsonObject{{"polygons", trace.polygonCount()},
-                               {"visible", trace.statusCount(PolygonStatus::Visible)},
-                               {"culled", trace.statusCount(PolygonStatus::Culled)},
-                               {"degenerate", trace.statusCount(PolygonStatus::Degenerate)},
-                               {"clipped", trace.statusCount(PolygonStatus::Clipped)}}},
-        {"depth_range", range.empty ? QJsonValue()
-                                    : QJsonValue(QJsonObject{{"near", jsonNumber(range.nearZ)},
-                                                             {"far", jsonNumber(range.farZ)}})},
+        {"counts", countsJson(trace, Cursor::culledAt(at.index))},
+        {"depth_range", range.empty || !Cursor::culledAt(at.index)
+                            ? QJsonValue()
+                            : QJsonValue(QJsonObject{{"near", jsonNumber(range.nearZ)},
+                                                     {"far", jsonNumber(range.farZ)}})},
         {"heatmap_colormap", colormap},
         {"background", vector3(glm::dvec3(backgroundGrey))},
         {"files", QJsonArray::fromStringList(files)}};

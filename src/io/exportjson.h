@@ -23,8 +23,9 @@ double jsonNumber(double value);
 // 5.099999904632568.
 double jsonNumber(float value);
 
-// matrix.json: each operation with its 4x4, the view and fit 4x4s, and "combined".
-QByteArray matrixJson(const Trace& trace);
+// matrix.json: each operation with its 4x4, the view and fit 4x4s, and "combined", as known at
+// `step`: the operations' and the view's from Transform on, F and M from Fit on (null before).
+QByteArray matrixJson(const Trace& trace, int64_t step);
 
 // Where in the run a snapshot was taken.
 struct SnapshotStep {

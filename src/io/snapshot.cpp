@@ -30,16 +30,17 @@ std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& opt
 {
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
-    const DepthRange range = depthRange(trace.finalBuffers);
+    const DepthRange range = drawableDepthRange(trace);
 
     std::vector<uint32_t> drawn(trace.polygons.size());
     for (int p = 0; p < trace.polygonCount(); ++p)
         drawn[p] = cursor.pixelsDrawnSoFar(p);
 
     std::vector<ExportFile> files;
-    files.push_back({"matrix.json", matrixJson(trace)});
-    files.push_back({"vertices.csv", verticesCsv(trace)});
-    files.push_back({"polygons.csv", polygonsCsv(trace, drawn, cursor.pixelsOwned())});
+    const int64_t step = cursor.index();
+    files.push_back({"matrix.json", matrixJson(trace, step)});
+    files.push_back({"vertices.csv", verticesCsv(trace, step)});
+    files.push_back({"polygons.csv", polygonsCsv(trace, step, drawn, cursor.pixelsOwned())});
     files.push_back({"depth.npy", npyFloat32(buffers.depth.data(), buffers.height, buffers.width)});
     files.push_back({"owner.npy", npyInt32(buffers.owner.data(), buffers.height, buffers.width)});
     files.push_back({"image.png",
