@@ -75,6 +75,7 @@ private slots:
     void shadingPanelShowsTheTrace();
     void edgeListPanelFollowsTheScanline();
     void editingAnOperationChangesTheCombinedMatrix();
+    void eachPanelShowsOnlyItsStep();
     void numbersAreTheLecturesInAnyLocale();
     void clickingAPixelShowsItsHistory();
     void exportFromTheGui();
@@ -183,6 +184,8 @@ void TestMainWindow::pipelinePanelShowsTheTrace()
     StepController& c = m_window->controller();
     const Trace& t = c.trace();
     PipelineModel& model = m_window->pipelinePanel()->model();
+    QCOMPARE(model.index(PipelineModel::CullRow, 1).data().toString(), QString("(still to come)"));
+    c.goTo({Stage::Cull});
     const QString cull = model.index(PipelineModel::CullRow, 1).data().toString();
     QCOMPARE(cull, QString("%1 polygons: %2 culled, %3 degenerate, %4 clipped, %5 visible")
                        .arg(t.polygonCount())
@@ -245,6 +248,7 @@ void TestMainWindow::polygonsPanelShowsTheTrace()
 void TestMainWindow::selectingARowSelectsThePolygonEverywhere()
 {
     StepController& c = m_window->controller();
+    c.runToEnd();
     const int p = c.trace().visiblePolygons[2];
     auto* table = m_window->polygonsPanel()->findChild<QTableView*>("polygonTable");
     const QModelIndex row = m_window->polygonsPanel()->proxy().mapFromSource(
@@ -326,6 +330,7 @@ void TestMainWindow::editingAnOperationChangesTheCombinedMatrix()
     // Through the real table: add translate, type 100 into x; then add rotate-x 90. With fit off
     // the combined matrix is Rx(90) T(100, 0, 0): top row (1, 0, 0, 100).
     StepController& c = m_window->controller();
+    c.runToEnd();
     Settings noFit = c.settings();
     noFit.fit = false;
     c.setSettings(noFit);
@@ -358,6 +363,76 @@ void TestMainWindow::editingAnOperationChangesTheCombinedMatrix()
     const int p = c.selectedPolygon() >= 0 ? c.selectedPolygon() : 0;
     const glm::dvec3 v = c.trace().screenVertex(p, 0);
     QVERIFY(panel->text().contains(QString("= %1").arg(n4(v.x))));
+}
+
+void TestMainWindow::eachPanelShowsOnlyItsStep()
+{
+    // A debugger shows the state at the cursor: at each step, nothing a later one makes.
+    StepController& c = m_window->controller();
+    const Trace& t = c.trace();
+    const PolygonTableModel& ledger = m_window->polygonsPanel()->model();
+    PipelineModel& stages = m_window->pipelinePanel()->model();
+    const int first = t.visiblePolygons[0], second = t.visiblePolygons[1];
+    // A pixel the second polygon writes and keeps.
+    int pixel = -1;
+    for (size_t i = 0; i < t.finalBuffers.pixelCount() && pixel < 0; ++i)
+        if (t.finalBuffers.owner[i] == second)
+            pixel = static_cast<int>(i);
+    QVERIFY(pixel >= 0);
+    const QPoint at(pixel % t.width(), pixel / t.width());
+    RasterView* view = m_window->viewportPanel()->views().first();
+    auto readout = [&] {
+        emit view->pixelHovered(at);
+        return m_window->viewportPanel()->findChild<QLabel*>("readout")->text();
+    };
+    c.selectPolygon(first);
+
+    c.reset(); // Input
+    QVERIFY(ledger.index(first, PolygonTableModel::Status).data().isNull());
+    QVERIFY(ledger.index(first, PolygonTableModel::Nz).data().isNull());
+    QCOMPARE(stages.index(PipelineModel::TransformRow, 1).data().toString(),
+             QString("(still to come)"));
+    QVERIFY(m_window->matrixPanel()->text().contains("no matrix is made yet"));
+    QVERIFY(m_window->shadingPanel()->text().contains("has not run yet"));
+    QVERIFY(m_window->edgeListPanel()->heading().contains("still to come"));
+    QVERIFY(readout().contains("empty"));
+
+    c.goTo({Stage::Transform});
+    QVERIFY(m_window->matrixPanel()->text().contains("V = Rx"));
+    QVERIFY(!m_window->matrixPanel()->text().contains("F, fit to the"));
+    QVERIFY(m_window->matrixPanel()->text().contains("come at step 3 (Fit)"));
+    QCOMPARE(stages.index(PipelineModel::FitRow, 1).data().toString(), QString("(still to come)"));
+
+    c.goTo({Stage::Cull});
+    QCOMPARE(ledger.index(first, PolygonTableModel::Status).data().toString(), QString("visible"));
+    QVERIFY(ledger.index(first, PolygonTableModel::FirstCosine).data().isNull());
+    QVERIFY(m_window->shadingPanel()->text().contains("no cosine or colour yet"));
+    QVERIFY(!m_window->shadingPanel()->text().contains("cos = n^ . d^"));
+    QVERIFY(m_window->edgeListPanel()->heading().contains("not yet at this step"));
+
+    // The first polygon shaded, the second not yet; its pixels not written yet either.
+    c.goTo({Stage::Shade, first});
+    QVERIFY(!ledger.index(first, PolygonTableModel::FirstCosine).data().isNull());
+    QVERIFY(ledger.index(second, PolygonTableModel::FirstCosine).data().isNull());
+    QVERIFY(ledger.index(second, ledger.colourColumn()).data().isNull());
+    QVERIFY(m_window->shadingPanel()->text().contains("cos = n^ . d^"));
+    c.selectPolygon(second);
+    QVERIFY(m_window->shadingPanel()->text().contains("no cosine or colour yet"));
+    QCOMPARE(ledger.index(second, ledger.drawnColumn()).data().toInt(), 0);
+    QVERIFY(readout().contains("empty"));
+    QVERIFY(!readout().contains(QString("polygon %1").arg(second)));
+
+    // The second polygon drawn whole: its pixel shows it; the ledger counts as of the step.
+    c.goTo({Stage::ZBuffer, second, -1});
+    QVERIFY(readout().contains(QString("polygon %1").arg(second)));
+    QCOMPARE(ledger.index(second, ledger.drawnColumn()).data().toUInt(),
+             t.polygons[second].pixelsDrawn);
+    QCOMPARE(stages.index(PipelineModel::ImageRow, 1).data().toString(),
+             QString("(still to come)"));
+    c.runToEnd();
+    QCOMPARE(ledger.index(second, ledger.keptColumn()).data().toUInt(),
+             t.polygons[second].pixelsFinal);
+    QVERIFY(stages.index(PipelineModel::ImageRow, 1).data().toString().contains("pixels drawn"));
 }
 
 void TestMainWindow::numbersAreTheLecturesInAnyLocale()

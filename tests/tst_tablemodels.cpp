@@ -212,13 +212,22 @@ void TestTableModels::pipelineStages()
     const auto trace = smallTrace();
     model.setTrace(trace);
     QCOMPARE(model.rowCount(), int(PipelineModel::RowCount));
+    // At the input only the input is known; every stage after it is still to come.
+    model.setCurrent({Stage::Input});
+    QVERIFY(model.index(PipelineModel::InputRow, 1).data().toString().startsWith("3 polygons"));
+    QCOMPARE(model.index(PipelineModel::CullRow, 1).data().toString(), QString("(still to come)"));
+    model.setCurrent({Stage::Cull});
     QCOMPARE(model.index(PipelineModel::CullRow, 1).data().toString(),
              QString("3 polygons: 1 culled, 0 degenerate, 0 clipped, 2 visible"));
+    QCOMPARE(model.index(PipelineModel::ImageRow, 1).data().toString(), QString("(still to come)"));
     QCOMPARE(model.stepFor(PipelineModel::PolygonsRow), (Step{Stage::Shade, 0}));
     QCOMPARE(model.stepFor(PipelineModel::FitRow), Step{Stage::Fit});
     model.setCurrent({Stage::ZBuffer, 2, 1});
     QVERIFY(model.index(PipelineModel::PolygonsRow, 0).data(Qt::FontRole).value<QFont>().bold());
-    QVERIFY(model.index(PipelineModel::PolygonsRow, 1).data().toString().endsWith("now polygon 2"));
+    QVERIFY(model.index(PipelineModel::PolygonsRow, 1)
+                .data()
+                .toString()
+                .endsWith("now polygon 2, number 2 of them"));
     QVERIFY(!model.index(PipelineModel::FitRow, 0).data(Qt::FontRole).isValid());
 }
 

@@ -51,6 +51,21 @@ void EdgeListPanel::refresh()
     }
     const Trace& trace = m_controller->trace();
     const PolygonRecord& record = trace.polygons[p];
+    const Cursor& cursor = m_controller->cursor();
+    if (!cursor.hasCulled()) {
+        m_model.setRows({}, 0, -1, -1);
+        m_ui->heading->setText(
+            tr("Which polygons get an edge list is decided at step 4, Cull, still to come."));
+        return;
+    }
+    if (record.status == PolygonStatus::Visible && !cursor.hasEdgeList(p)) {
+        m_model.setRows({}, 0, -1, -1);
+        m_ui->heading->setText(tr("Polygon %1's edge list is made at its Edge list step, step "
+                                  "%2; not yet at this step.")
+                                   .arg(p)
+                                   .arg(Cursor::indexOf(trace, {Stage::EdgeList, p}) + 1));
+        return;
+    }
     if (record.status != PolygonStatus::Visible) {
         m_model.setRows({}, 0, -1, -1);
         m_ui->heading->setText(tr("Polygon %1 is %2: it gets no edge list.")

@@ -6,6 +6,7 @@
 
 #include <QHeaderView>
 #include <QMenu>
+#include <QScrollBar>
 #include <QSplitter>
 
 namespace pipestep {
@@ -77,6 +78,7 @@ MatrixPanel::MatrixPanel(StepController* controller, QWidget* parent)
     connect(m_ui->polygonSpin, &QSpinBox::valueChanged, this, &MatrixPanel::showMatrices);
     connect(m_ui->vertexSpin, &QSpinBox::valueChanged, this, &MatrixPanel::showMatrices);
     connect(controller, &StepController::traceChanged, this, &MatrixPanel::traceChanged);
+    connect(controller, &StepController::cursorChanged, this, &MatrixPanel::showMatrices);
     connect(controller, &StepController::polygonSelected, this,
             [this](int polygon) { m_ui->polygonSpin->setValue(polygon); });
     traceChanged();
@@ -100,6 +102,18 @@ void MatrixPanel::resizeEvent(QResizeEvent* event)
     m_ui->matrixSplitter->setSizes({editor, total - editor});
 }
 
+void MatrixPanel::showHtml(const QString& html)
+{
+    // An edit or a step that changes a few numbers leaves the reader where they were.
+    if (html == m_html)
+        return;
+    m_html = html;
+    QScrollBar* bar = m_ui->matrixText->verticalScrollBar();
+    const int at = bar->value();
+    m_ui->matrixText->setHtml(html);
+    bar->setValue(at);
+}
+
 QString MatrixPanel::text() const
 {
     return m_ui->matrixText->toPlainText();
@@ -117,7 +131,7 @@ void MatrixPanel::editOperations(const std::vector<Operation>& operations)
 void MatrixPanel::traceChanged()
 {
     if (!m_controller->hasTrace()) {
-        m_ui->matrixText->setHtml(tr("<p>Open a scene to see its matrices.</p>"));
+        showHtml(tr("<p>Open a scene to see its matrices.</p>"));
         return;
     }
     const Trace& trace = m_controller->trace();
@@ -140,6 +154,15 @@ void MatrixPanel::showMatrices()
         return;
     const Trace& trace = m_controller->trace();
     const Settings& s = trace.settings;
+    const Cursor& cursor = m_controller->cursor();
+    // Only the matrices made by this step: the operations' and V at Transform, F and M at Fit.
+    if (!cursor.hasTransformed()) {
+        showHtml(
+            tr("<p>At the Input step no matrix is made yet: the operations' matrices and the view "
+               "rotation V come at step 2 (Transform), F and the combined matrix M at step 3 "
+               "(Fit). The operations above are the settings they will be made from.</p>"));
+        return;
+    }
     QString html;
     for (size_t i = 0; i < s.operations.size(); ++i)
         html += matrixHtml(
@@ -149,6 +172,12 @@ void MatrixPanel::showMatrices()
                            .arg(QString::fromStdString(numberText(s.viewPitchDegrees)),
                                 QString::fromStdString(numberText(s.viewYawDegrees))),
                        trace.view);
+    if (!cursor.hasFitted()) {
+        html += tr("<p>F, the fit, and the combined matrix M = F V Op_n ... Op_1 come at step 3 "
+                   "(Fit).</p>");
+        showHtml(html);
+        return;
+    }
     html += matrixHtml(s.fit ? tr("F, fit to the %1 x %2 window").arg(s.width).arg(s.height)
                              : tr("F, fit switched off"),
                        trace.fit);
@@ -193,7 +222,7 @@ void MatrixPanel::showMatrices()
                              n4(m[2][r]), factor(model.z), term(m[3][r]), n4(screen[r]));
         html += QStringLiteral("w' = 1 (the last row is 0 0 0 1)</p>");
     }
-    m_ui->matrixText->setHtml(html);
+    showHtml(html);
 }
 
 } // namespace pipestep

@@ -28,6 +28,7 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
+    void showHtml(const QString& html);
     void traceChanged();
     void showMatrices();
     void editOperations(const std::vector<Operation>& operations);
@@ -36,6 +37,7 @@ private:
     StepController* m_controller;
     OperationTableModel m_model;
     bool m_splitByHand = false; // the user dragged the handle: keep their split
+    QString m_html;             // what the matrices show now
 };
 
 } // namespace pipestep

@@ -3,6 +3,8 @@
 #include "currentrow.h"
 #include "numbertext.h"
 
+#include <algorithm>
+
 namespace pipestep {
 
 namespace {
@@ -114,6 +116,10 @@ QString PipelineModel::summary(int row) const
 {
     const Trace& t = *m_trace;
     const Settings& s = t.settings;
+    // A stage still to come has done nothing yet.
+    const int now = rowOf(m_current.stage);
+    if (row > now)
+        return tr("(still to come)");
     switch (row) {
     case InputRow:
         return tr("%1 polygons, %2 light(s), ambient (%3, %4, %5), %6 x %7 window")
@@ -146,8 +152,13 @@ QString PipelineModel::summary(int row) const
             .arg(t.statusCount(PolygonStatus::Visible));
     case PolygonsRow: {
         QString text = tr("%1 visible polygons, one after another").arg(t.visiblePolygons.size());
-        if (m_current.polygon >= 0)
-            text += tr("; now polygon %1").arg(m_current.polygon);
+        if (m_current.polygon >= 0) {
+            const auto& visible = t.visiblePolygons;
+            const auto at = std::lower_bound(visible.begin(), visible.end(), m_current.polygon);
+            text += tr("; now polygon %1, number %2 of them")
+                        .arg(m_current.polygon)
+                        .arg(at - visible.begin() + 1);
+        }
         return text;
     }
     default:

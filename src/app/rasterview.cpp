@@ -251,16 +251,18 @@ void RasterView::paintRaster(QPainter& painter)
                              toWidget(QPointF(seen.right() + 1, y)));
     }
     if (m_mode == Mode::Depth) {
+        // The range is known from the Cull step on; before it the z-buffer is empty.
+        const DepthRange range = m_controller->cursor().hasCulled() ? m_range : DepthRange();
         const int legend = legendWidth();
         if (m_legendBeside) {
             drawDepthLegend(painter, QRect(width() - legend, 0, legend, std::min(height(), 420)),
-                            m_range, m_colormap);
+                            range, m_colormap);
         } else {
             // Over the heatmap: in the margin below it where there is one, at the corner.
             const int below = height() - static_cast<int>(shown.bottom()) - 4;
             const int tall = std::clamp(below, 160, std::min(height(), 420));
-            drawDepthLegend(painter, QRect(width() - legend, height() - tall, legend, tall),
-                            m_range, m_colormap);
+            drawDepthLegend(painter, QRect(width() - legend, height() - tall, legend, tall), range,
+                            m_colormap);
         }
     }
 }

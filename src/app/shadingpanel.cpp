@@ -31,6 +31,7 @@ ShadingPanel::ShadingPanel(StepController* controller, QWidget* parent)
     m_ui->setupUi(contents);
     setWidget(contents);
     connect(controller, &StepController::traceChanged, this, &ShadingPanel::refresh);
+    connect(controller, &StepController::cursorChanged, this, &ShadingPanel::refresh);
     connect(controller, &StepController::polygonSelected, this, &ShadingPanel::refresh);
     refresh();
 }
@@ -55,7 +56,17 @@ void ShadingPanel::refresh()
         return;
     }
     const Trace& trace = m_controller->trace();
+    const Cursor& cursor = m_controller->cursor();
     const PolygonRecord& record = trace.polygons[p];
+    // Only what the step knows: stage 3 decides n and the status, the polygon's Shade step
+    // its cosines and colour.
+    if (!cursor.hasCulled()) {
+        m_ui->shadingText->setHtml(
+            tr("<h3>Polygon %1</h3><p>Its normal n, its status and its shading come at step 4, "
+               "Cull, which has not run yet at this step.</p>")
+                .arg(p));
+        return;
+    }
     QString html = tr("<h3>Polygon %1</h3><p>%2</p>")
                        .arg(p)
                        .arg(QString::fromStdString(trace.statusReason(p)).toHtmlEscaped());
@@ -65,10 +76,17 @@ void ShadingPanel::refresh()
         m_ui->shadingText->setHtml(html);
         return;
     }
-    const ShadingBreakdown b = shadingBreakdown(trace, p);
     html += tr("<p>n = (v2 - v1) x (v3 - v2) = %1, |n| = %2<br>unit normal n^ = n / |n| = %3</p>")
                 .arg(vector4(record.normal), n4(glm::length(record.normal)),
                      vector4(record.unitNormal()));
+    if (!cursor.hasShaded(p)) {
+        html += tr("<p>It is shaded at its own Shade step, step %1; at this step it has no "
+                   "cosine or colour yet.</p>")
+                    .arg(Cursor::indexOf(trace, {Stage::Shade, p}) + 1);
+        m_ui->shadingText->setHtml(html);
+        return;
+    }
+    const ShadingBreakdown b = shadingBreakdown(trace, p);
     html +=
         "<table cellspacing='0' cellpadding='3' border='1'><tr><th>light</th><th>d^ (after the "
         "view rotation)</th><th>I (r, g, b)</th><th>cos = n^ . d^</th><th>max(0, cos)</th></tr>";

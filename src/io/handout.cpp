@@ -200,7 +200,8 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight)
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
     return {forThePage(sharpEnlarged(colourImage(trace, buffers), 240)),
-            forThePage(depthHeatmapWithLegend(buffers, drawableDepthRange(trace), colormap)),
+            forThePage(depthHeatmapWithLegend(
+                buffers, cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange(), colormap)),
             forThePage(wireframeImage(trace, cursor.step(), highlight))};
 }
 

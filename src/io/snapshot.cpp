@@ -30,7 +30,8 @@ std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& opt
 {
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
-    const DepthRange range = drawableDepthRange(trace);
+    // The heatmap's range is known from the Cull step on; before it the z-buffer is empty.
+    const DepthRange range = cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange();
 
     std::vector<uint32_t> drawn(trace.polygons.size());
     for (int p = 0; p < trace.polygonCount(); ++p)
