@@ -2,18 +2,21 @@
 #include "edgelistpanel.h"
 #include "expectedlocale.h"
 #include "lessonpanel.h"
+#include "lessonrun.h"
 #include "mainwindow.h"
 #include "matrixpanel.h"
 #include "numbertext.h"
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
 #include "polygonspanel.h"
+#include "quantity.h"
 #include "rasterview.h"
 #include "scenepanel.h"
 #include "shadingbreakdown.h"
 #include "shadingpanel.h"
 #include "viewportpanel.h"
 
+#include <QAbstractItemView>
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
@@ -40,6 +43,7 @@
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTextEdit>
 #include <QTimer>
 
 using namespace pipestep;
@@ -57,6 +61,100 @@ QString courseScene()
 QString n4(float v)
 {
     return QString::fromStdString(fixedText(v, 4));
+}
+
+// What a student can read on the window: every visible text, tooltip and table cell (all rows:
+// a table scrolls), the viewport's readout and its labels, each with where it is. Not the
+// lesson's own words, which pose the questions, nor what is under a "Predict first" cover.
+struct OnScreen {
+    QString where;
+    QString text;
+};
+
+bool underACover(QWidget* widget)
+{
+    for (QWidget* w = widget; w; w = w->parentWidget())
+        if (auto* dock = qobject_cast<QDockWidget*>(w)) {
+            auto* sheet =
+                dock->widget()->findChild<QWidget*>("answerCover", Qt::FindDirectChildrenOnly);
+            return sheet && sheet->isVisible();
+        }
+    return false;
+}
+
+QList<OnScreen> everythingOnScreen(MainWindow* window)
+{
+    QList<OnScreen> seen;
+    for (QWidget* w : window->findChildren<QWidget*>()) {
+        if (!w->isVisible() || w->visibleRegion().isEmpty() || underACover(w))
+            continue;
+        bool inLesson = false;
+        for (QWidget* up = w; up; up = up->parentWidget())
+            inLesson |= up == window->lessonPanel();
+        if (inLesson)
+            continue;
+        const QString where =
+            w->objectName().isEmpty() ? w->metaObject()->className() : w->objectName();
+        if (!w->toolTip().isEmpty())
+            seen << OnScreen{where + " tooltip", w->toolTip()};
+        if (auto* label = qobject_cast<QLabel*>(w))
+            seen << OnScreen{where, label->text()};
+        else if (auto* edit = qobject_cast<QTextEdit*>(w))
+            seen << OnScreen{where, edit->toPlainText()};
+        else if (auto* view = qobject_cast<QAbstractItemView*>(w)) {
+            QAbstractItemModel* model = view->model();
+            for (int r = 0; model && r < model->rowCount(); ++r)
+                for (int c = 0; c < model->columnCount(); ++c)
+                    for (int role : {int(Qt::DisplayRole), int(Qt::ToolTipRole)})
+                        seen << OnScreen{QStringLiteral("%1 row %2 %3")
+                                             .arg(where)
+                                             .arg(r)
+                                             .arg(model->headerData(c, Qt::Horizontal).toString()),
+                                         model->index(r, c).data(role).toString()};
+        } else if (auto* raster = qobject_cast<RasterView*>(w)) {
+            raster->repaint();
+            for (const QString& label : raster->labelsShown())
+                seen << OnScreen{where + " label", label};
+        }
+    }
+    return seen;
+}
+
+// The numbers a text writes, with the decimals each is written to.
+QList<std::pair<double, int>> numbersIn(const QString& text)
+{
+    static const QRegularExpression number(QStringLiteral("(?<![\\w.])-?\\d+(?:\\.(\\d+))?"));
+    QList<std::pair<double, int>> numbers;
+    for (auto it = number.globalMatch(text); it.hasNext();) {
+        const auto match = it.next();
+        numbers << std::pair{match.captured(0).toDouble(), int(match.captured(1).size())};
+    }
+    return numbers;
+}
+
+// How many significant digits a value has: 0.8742 four, 285 three, 50 and 0.8 one.
+int significantDigits(double value)
+{
+    QString digits = QString::fromStdString(numberText(std::abs(value))).remove('.');
+    while (digits.startsWith('0'))
+        digits.remove(0, 1);
+    while (digits.endsWith('0'))
+        digits.chop(1);
+    return static_cast<int>(digits.size());
+}
+
+// Whether a number written to `decimals` is `value`, for a value of at least `digits`
+// significant digits (a round number like 1 or 50 is everywhere; 0.8742 is an answer).
+bool writes(std::pair<double, int> number, double value, int digits)
+{
+    const auto [shown, decimals] = number;
+    if (std::abs(shown - value) > 0.5 * std::pow(10.0, -decimals) + 1e-9)
+        return false;
+    if (significantDigits(value) < digits)
+        return false;
+    // Written to fewer digits than the value has, it must still show `digits` of them.
+    const double magnitude = std::abs(value) < 1 ? 0 : std::floor(std::log10(std::abs(value))) + 1;
+    return magnitude + decimals >= digits;
 }
 
 } // namespace
@@ -92,6 +190,7 @@ private slots:
     void recentFilesAreRemembered();
     void lessonPanelStepsTheDebugger();
     void lessonBringsItsPanelForward();
+    void noAnswerIsOnScreenBeforeItIsGiven();
     void openingASceneLeavesTheLesson();
     void lessonHandoutFromTheMenu();
     void firstStartOpensLessonOne();
@@ -857,6 +956,94 @@ void TestMainWindow::lessonPanelStepsTheDebugger()
     QVERIFY(lesson->path().endsWith("09-whole-pipeline"));
     QCOMPARE(lesson->stepIndex(), 0);
     QCOMPARE(c.scene().polygons.size(), size_t(400));
+}
+
+void TestMainWindow::noAnswerIsOnScreenBeforeItIsGiven()
+{
+    // Every step of every lesson, by the clicker's key, no question answered: at each, no
+    // answer of this step's question or of one further on in the same run is to be read
+    // anywhere. Where a question's own kind of number is shown (its polygon's cells, its
+    // pixel's readout, its light's label, the panels that work it out) not even a small whole
+    // number; anywhere else no number of three significant digits or more.
+    LessonPanel* lesson = m_window->lessonPanel();
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/01-homogeneous-coordinates"));
+    QStringList leaks;
+    int checked = 0;
+    for (int walk = 0; walk < 100; ++walk) {
+        for (int round = 0; round < 4; ++round) {
+            QCoreApplication::sendPostedEvents();
+            QCoreApplication::processEvents();
+        }
+        const LessonRun& run = lesson->run();
+        const int s = lesson->stepIndex();
+        for (size_t t = s; t < run.lesson.steps.size(); ++t) {
+            const LessonStep& asked = run.lesson.steps[t];
+            if (!asked.prompt || !run.sameRun(s, t) ||
+                asked.prompt->quantity.name == "model-vertex")
+                continue;
+            const Quantity& q = asked.prompt->quantity;
+            Cursor cursor = run.cursorAt(t);
+            const std::vector<double> answer = evaluate(q, cursor).values;
+            // Hover the pixel a question asks about, as a student would.
+            if (q.x >= 0)
+                emit m_window->viewportPanel()->views().first()->pixelHovered(QPoint(q.x, q.y));
+            const QString name = QString::fromStdString(q.name);
+            // The ledger's columns that hold this kind of number.
+            QStringList ownColumns;
+            if (name == "cosine")
+                ownColumns = {"cos", "cos 1", "cos 2"};
+            else if (name == "colour")
+                ownColumns = {"r", "g", "b", "colour"};
+            else if (name.contains("normal"))
+                ownColumns = {"reason", "n", "n^x", "n^y", "n^z"};
+            else if (name == "pixels-drawn")
+                ownColumns = {"written"};
+            else if (name == "pixels-kept")
+                ownColumns = {"owned"};
+            for (const OnScreen& seen : everythingOnScreen(m_window)) {
+                static const QRegularExpression cell(QStringLiteral("^(\\w+) row (\\d+) (.*)$"));
+                const QRegularExpressionMatch where = cell.match(seen.where);
+                const QString table = where.captured(1), column = where.captured(3);
+                const int row = where.hasMatch() ? where.captured(2).toInt() : -1;
+                // The question's own kind of number, where it is shown.
+                const bool ownKind =
+                    (seen.where.contains("readout") && q.x >= 0) ||
+                    (table == "polygonTable" && row == q.polygon && ownColumns.contains(column)) ||
+                    (table == "edgeTable" && (name == "edge-row" || name == "pixels-in-row")) ||
+                    (seen.where.endsWith("label") && name == "view-light") ||
+                    (seen.where == "shadingText" &&
+                     (name == "cosine" || name == "colour" || name.contains("normal") ||
+                      name == "view-light"));
+                // The scene's and the settings' own numbers: what the questions start from.
+                const bool input =
+                    table == "lightTable" || table == "operationTable" ||
+                    (table == "polygonTable" && QStringList{"#", "R", "G", "B"}.contains(column)) ||
+                    (table == "edgeTable" && column == "y") ||
+                    (table == "stageTable" && row <= 1) || seen.where.contains("Spin") ||
+                    seen.where == "stepLabel";
+                if (input)
+                    continue;
+                for (const auto& number : numbersIn(seen.text))
+                    for (double v : answer)
+                        if (writes(number, v, ownKind ? 1 : 3))
+                            leaks << QStringLiteral(
+                                         "%1 step %2, the answer %3 of step %4 (%5), in %6: %7")
+                                         .arg(QFileInfo(lesson->path()).fileName())
+                                         .arg(s + 1)
+                                         .arg(v)
+                                         .arg(t + 1)
+                                         .arg(name, seen.where, seen.text.left(120));
+            }
+            ++checked;
+        }
+        if (lesson->path().endsWith("09-whole-pipeline") &&
+            lesson->stepIndex() + 1 == lesson->stepCount())
+            break;
+        QTest::keyClick(m_window, Qt::Key_PageDown);
+    }
+    QVERIFY(checked > 50);
+    leaks.removeDuplicates();
+    QVERIFY2(leaks.isEmpty(), qPrintable(leaks.mid(0, 30).join("\n")));
 }
 
 void TestMainWindow::lessonBringsItsPanelForward()

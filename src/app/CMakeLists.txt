@@ -11,6 +11,7 @@ add_library(pipestep_app STATIC
     edgelistmodel.cpp edgelistmodel.h
     edgelistpanel.cpp edgelistpanel.h
     answercover.cpp answercover.h
+    answerguard.cpp answerguard.h
     lessonpanel.cpp lessonpanel.h
     lighttablemodel.cpp lighttablemodel.h
     mainwindow.cpp mainwindow.h

@@ -15,31 +15,6 @@
 
 namespace pipestep {
 
-namespace {
-
-// Where each quantity a prompt may ask for is shown, worked out, before the student answers.
-QStringList panelsShowing(const std::string& quantity)
-{
-    if (quantity == "cosine" || quantity == "colour" || quantity == "normal" ||
-        quantity == "normal-z" || quantity == "unit-normal")
-        return {"shading", "polygons"};
-    if (quantity == "screen-vertex" || quantity == "combined-entry")
-        return {"matrix"};
-    if (quantity == "fit-scale")
-        return {"matrix", "pipeline"};
-    if (quantity == "view-light")
-        return {"shading"};
-    if (quantity == "count" || quantity == "pixels-drawn" || quantity == "pixels-kept")
-        return {"pipeline", "polygons"};
-    if (quantity == "edge-row" || quantity == "pixels-in-row")
-        return {"edge-list"};
-    if (quantity == "depth" || quantity == "owner")
-        return {"pixel"};
-    return {}; // model-vertex: the file's own numbers
-}
-
-} // namespace
-
 LessonPanel::LessonPanel(StepController* controller, QWidget* parent)
     : QDockWidget(tr("Lesson"), parent), m_ui(new Ui::LessonPanel), m_controller(controller)
 {
@@ -147,6 +122,14 @@ bool LessonPanel::showsRunOf(size_t step) const
     return shown.scene == m_run->scene && shown.settings == m_run->settingsOf(step);
 }
 
+std::optional<Quantity> LessonPanel::openQuestion() const
+{
+    if (!m_run || m_step < 0 || m_step >= stepCount() || m_settled[m_step])
+        return std::nullopt;
+    const LessonStep& step = m_run->lesson.steps[m_step];
+    return step.prompt ? std::optional(step.prompt->quantity) : std::nullopt;
+}
+
 std::vector<Quantity> LessonPanel::unansweredOnThisRun() const
 {
     std::vector<Quantity> open;
@@ -197,7 +180,7 @@ void LessonPanel::closeLesson()
     m_ui->nextButton->setText(tr("&Next >"));
     m_ui->backButton->setEnabled(false);
     m_ui->nextButton->setEnabled(false);
-    emit answerWithheld({});
+    emit questionsChanged();
     emit lessonClosed();
 }
 
@@ -260,7 +243,7 @@ void LessonPanel::showStep(int index)
             tr("to within %1").arg(QString::fromStdString(numberText(step.prompt->tolerance))));
     }
     // Until it is answered, what would give the answer away is covered.
-    emit answerWithheld(step.prompt ? panelsShowing(step.prompt->quantity.name) : QStringList());
+    emit questionsChanged();
     // The panel the narration talks about comes forward; the question stays in sight beside
     // it (the lesson has its own place in the window).
     if (!step.panel.empty())
@@ -326,7 +309,7 @@ void LessonPanel::check()
         m_ui->feedback->setText(
             tr("Right: %1.").arg(QString::fromStdString(answerText(value.values))));
         m_settled[m_step] = true;
-        emit answerWithheld({}); // now the panels may show how it is worked out
+        emit questionsChanged(); // now the panels may show how it is worked out
         return;
     }
     // Which parts are off, so a slip in one does not hide the others being right.
@@ -356,7 +339,7 @@ void LessonPanel::reveal()
     m_ui->worked->setPlainText(QString::fromStdString(value.worked));
     m_ui->worked->show();
     m_settled[m_step] = true;
-    emit answerWithheld({});
+    emit questionsChanged();
     // The numbers of the working are in the step's panel.
     const LessonStep& step = m_run->lesson.steps[m_step];
     if (!step.panel.empty())

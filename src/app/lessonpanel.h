@@ -39,6 +39,8 @@ public:
     // The questions further on, not yet answered (nor their answers shown), of the steps that
     // run on the trace the debugger shows: what stays hidden besides the open question's.
     std::vector<Quantity> unansweredOnThisRun() const;
+    // The question of the step shown, while it is not answered (nor its answer shown).
+    std::optional<Quantity> openQuestion() const;
     // Whether the debugger shows the run of lesson step `step`.
     bool showsRunOf(size_t step) const;
     // Laid out for a wide, short place (presentation mode) or a narrow column.
@@ -63,7 +65,8 @@ signals:
     void contentsChanged(); // a new step, or the answer shown: wantedHeight() may differ
     // The panels that would give the open question's answer away ("shading", "polygons",
     // ...), to be covered until it is answered; empty when there is nothing to withhold.
-    void answerWithheld(const QStringList& panels);
+    // The open question, or what later ones ask, changed: the views hide what they must.
+    void questionsChanged();
 
 protected:
     void resizeEvent(QResizeEvent* event) override;

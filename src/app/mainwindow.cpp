@@ -1,6 +1,7 @@
 #include "mainwindow.h"
 
 #include "answercover.h"
+#include "answerguard.h"
 #include "edgelistpanel.h"
 #include "lessonhandout.h"
 #include "lessonpanel.h"
@@ -193,7 +194,7 @@ MainWindow::MainWindow(QWidget* parent)
         m_lessonPanel = name;
         showPanel(name);
     });
-    connect(m_lesson, &LessonPanel::answerWithheld, this, &MainWindow::withholdAnswer);
+    connect(m_lesson, &LessonPanel::questionsChanged, this, &MainWindow::refreshWithheld);
     // What is shown changes with the step and the selection; what stays hidden follows it.
     for (auto changed : {&StepController::traceChanged, &StepController::cursorChanged})
         connect(&m_controller, changed, this, &MainWindow::refreshWithheld);
@@ -337,55 +338,26 @@ QDockWidget* MainWindow::panelNamed(const QString& name) const
     return nullptr;
 }
 
-void MainWindow::withholdAnswer(const QStringList& names)
-{
-    m_questionPanels = names;
-    refreshWithheld();
-}
-
 void MainWindow::refreshWithheld()
 {
-    // The open question: its panels, whole. Later ones (of this run): the ledger's cells they
-    // ask for, and a panel while it shows the polygon or the pixel one asks about.
-    QStringList later;
-    std::vector<std::pair<int, unsigned>> cells;
-    const int shown = m_controller.selectedPolygon();
-    const std::optional<QPoint> pixel = m_controller.selectedPixel();
-    const std::vector<Quantity> open =
-        m_lesson->hasLesson() ? m_lesson->unansweredOnThisRun() : std::vector<Quantity>();
-    for (const Quantity& q : open) {
-        unsigned part = 0;
-        if (q.name == "normal" || q.name == "normal-z" || q.name == "unit-normal")
-            part = PolygonTableModel::NormalPart;
-        else if (q.name == "cosine")
-            part = PolygonTableModel::CosinePart;
-        else if (q.name == "colour")
-            part = PolygonTableModel::ColourPart;
-        else if (q.name == "pixels-drawn")
-            part = PolygonTableModel::DrawnPart;
-        else if (q.name == "pixels-kept")
-            part = PolygonTableModel::KeptPart;
-        if (part)
-            cells.emplace_back(q.polygon, part);
-        const bool shading = part && part <= PolygonTableModel::ColourPart;
-        if (shading && q.polygon == shown)
-            later << "shading";
-        if ((q.name == "edge-row" || q.name == "pixels-in-row") && q.polygon == shown)
-            later << "edge-list";
-        if ((q.name == "depth" || q.name == "owner") && pixel && *pixel == QPoint(q.x, q.y))
-            later << "pixel";
-    }
-    m_polygons->model().setWithheld(std::move(cells));
+    // What the lesson's unanswered questions ask is on no view: covered, or its cells hidden.
+    const AnswerGuard guard =
+        m_lesson->hasLesson()
+            ? AnswerGuard(m_lesson->openQuestion(), m_lesson->unansweredOnThisRun(),
+                          {m_controller.selectedPolygon(), m_controller.selectedPixel()})
+            : AnswerGuard();
+    m_polygons->model().setWithheld(guard.ledgerCells());
+    m_viewport->setGuard(guard);
+    const QStringList covered = guard.coveredPanels();
     for (QDockWidget* panel : panels()) {
         const QString name = panelName(panel);
-        const bool now = m_questionPanels.contains(name);
-        const bool cover = now || later.contains(name);
+        const bool cover = covered.contains(name);
         auto* sheet =
             panel->widget()->findChild<AnswerCover*>(QString(), Qt::FindDirectChildrenOnly);
         if (!sheet && cover)
             sheet = new AnswerCover(panel->widget());
         if (sheet) {
-            sheet->setLater(!now);
+            sheet->setLater(!guard.coversForTheOpenQuestion(name));
             sheet->setVisible(cover);
             sheet->raise();
         }

@@ -88,7 +88,6 @@ private:
     void fitOnScreen();
     void fitLessonHeight();
     QDockWidget* panelNamed(const QString& name) const;
-    void withholdAnswer(const QStringList& panels);
     void refreshWithheld();
     void arrangePanels();
     void updateStepInfo();
@@ -124,8 +123,7 @@ private:
     // The settings the window had before a lesson put its own in: a scene opened later, which
     // leaves the lesson, starts from them again.
     std::optional<Settings> m_settingsBeforeLesson;
-    QString m_lessonPanel;        // the panel the lesson's step brought forward last
-    QStringList m_questionPanels; // those covered for the open question
+    QString m_lessonPanel; // the panel the lesson's step brought forward last
     QString m_lastExportFolder;
 };
 

@@ -182,6 +182,13 @@ void RasterView::paintEvent(QPaintEvent*)
     else
         paintRaster(painter);
     paintOverlays(painter, labels);
+    m_labelsShown = labels.texts();
+}
+
+void RasterView::setGuard(const AnswerGuard& guard)
+{
+    m_guard = guard;
+    update();
 }
 
 void RasterView::paintRaster(QPainter& painter)
@@ -278,6 +285,9 @@ void RasterView::paintWireframe(QPainter& painter, LabelLayout& labels)
     style.seen =
         QRectF(QPointF(pixelAt(QPointF(0, 0))), QPointF(pixelAt(QPointF(width(), height()))));
     style.background = m_presentation ? QColor(20, 20, 20) : QColor(64, 64, 64);
+    for (int k = 0; k < m_controller->trace().lightCount(); ++k)
+        if (m_guard.hidesLight(k))
+            style.hiddenLights.push_back(k);
     if (!drawWireframe(painter, m_controller->trace(), {m_zoom, origin}, style, wireframeLimit,
                        &labels)) {
         painter.setPen(Qt::white);
@@ -315,11 +325,17 @@ void RasterView::paintOverlays(QPainter& painter, LabelLayout& labels)
                 const double length = std::max(1.0, std::hypot(out.x(), out.y()));
                 labels.draw(painter, a + out / length * 14, QString("v%1").arg(k + 1), true);
             }
+            // Its normal from the Cull step on, when that is known.
             const glm::dvec3 n = trace.polygons[selected].unitNormal();
-            painter.setPen(QPen(QColor(255, 120, 200), lineWidth() * 2));
-            const QPointF tip = c + QPointF(n.x, n.y) * 60.0 * (m_presentation ? 1.5 : 1.0);
-            drawArrow(painter, c, tip, 9 * lineWidth());
-            labels.draw(painter, tip, QStringLiteral("n^ %1").arg(vectorText(n)));
+            if (m_controller->cursor().hasCulled() && n != glm::dvec3(0.0)) {
+                painter.setPen(QPen(QColor(255, 120, 200), lineWidth() * 2));
+                const QPointF tip = c + QPointF(n.x, n.y) * 60.0 * (m_presentation ? 1.5 : 1.0);
+                drawArrow(painter, c, tip, 9 * lineWidth());
+                labels.draw(painter, tip,
+                            m_guard.hidesNormal(selected)
+                                ? QStringLiteral("n^ (?, ?, ?)")
+                                : QStringLiteral("n^ %1").arg(vectorText(n)));
+            }
         }
     }
 

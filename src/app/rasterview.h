@@ -1,5 +1,6 @@
 #pragma once
 
+#include "answerguard.h"
 #include "colormap.h"
 #include "depthheatmap.h"
 #include "trace.h"
@@ -34,6 +35,10 @@ public:
     void setColormap(Colormap colormap);
     void setPresentation(bool on);
     void setShowNormals(bool on);
+    // What a lesson's unanswered questions ask: the labels show "?" in its place.
+    void setGuard(const AnswerGuard& guard);
+    // The labels the last paint drew (the lights, v1 v2 v3, the normal): what a student reads.
+    const QStringList& labelsShown() const { return m_labelsShown; }
     // Depth: keep the legend's room beside the heatmap when fitting (one view), or draw the
     // legend over it (side by side, so all three views fit at the same size).
     void setLegendBeside(bool beside);
@@ -99,6 +104,8 @@ private:
     QPoint m_pressAt;
     QPointF m_pressCentre;
     bool m_dragging = false;
+    AnswerGuard m_guard;
+    QStringList m_labelsShown;
 };
 
 } // namespace pipestep

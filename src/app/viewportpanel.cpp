@@ -126,6 +126,14 @@ void ViewportPanel::rotate(double yawDegrees, double pitchDegrees)
     m_controller->setSettings(settings);
 }
 
+void ViewportPanel::setGuard(const AnswerGuard& guard)
+{
+    m_guard = guard;
+    for (RasterView* view : views())
+        view->setGuard(guard);
+    showReadout(m_hovered);
+}
+
 void ViewportPanel::showReadout(QPoint pixel)
 {
     m_hovered = pixel;
@@ -139,7 +147,9 @@ void ViewportPanel::showReadout(QPoint pixel)
     const int owner = buffers.owner[i];
     const glm::dvec3 c = trace.pixelColour(buffers, i);
     QString text = tr("pixel (%1, %2)").arg(pixel.x()).arg(pixel.y());
-    if (owner < 0) {
+    if (m_guard.hidesPixel(pixel)) {
+        text += tr("   depth ?   colour ?   polygon ?   (the lesson asks: answer it first)");
+    } else if (owner < 0) {
         text += tr("   empty: depth +inf, background (%1, %2, %3)")
                     .arg(QString::fromStdString(fixedText(c.r, 3)),
                          QString::fromStdString(fixedText(c.g, 3)),

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "answerguard.h"
 #include "colormap.h"
 
 #include <QDockWidget>
@@ -31,6 +32,8 @@ public:
     void setPresentation(bool on);
     QImage snapshot(); // the views as shown
     QList<RasterView*> views() const;
+    // What a lesson's unanswered questions ask: the views and the readout hide it.
+    void setGuard(const AnswerGuard& guard);
 
 signals:
     void colormapChanged(Colormap colormap);
@@ -46,6 +49,7 @@ private:
     Ui::ViewportPanel* m_ui;
     StepController* m_controller;
     QPoint m_hovered{-1, -1};
+    AnswerGuard m_guard;
 };
 
 } // namespace pipestep

@@ -30,6 +30,7 @@ double overlap(const QRectF& box, const std::vector<QRectF>& placed)
 
 QRectF LabelLayout::draw(QPainter& painter, QPointF anchor, const QString& text, bool centred)
 {
+    m_texts << text;
     const QFontMetricsF metrics(painter.font());
     const double pad = 2;
     const QSizeF size(metrics.horizontalAdvance(text) + 2 * pad, metrics.height() + 2 * pad);

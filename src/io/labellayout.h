@@ -5,6 +5,7 @@
 #include <QPointF>
 #include <QRectF>
 #include <QString>
+#include <QStringList>
 
 #include <vector>
 
@@ -20,11 +21,14 @@ public:
     // Draws `text` in the painter's pen colour beside `anchor` (below right if free, else
     // above right, below left, above left), or centred on it. Returns where it went.
     QRectF draw(QPainter& painter, QPointF anchor, const QString& text, bool centred = false);
+    // Every text drawn, in order.
+    const QStringList& texts() const { return m_texts; }
 
 private:
     QRectF m_bounds;
     QColor m_backing;
     std::vector<QRectF> m_placed;
+    QStringList m_texts;
 };
 
 } // namespace pipestep

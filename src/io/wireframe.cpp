@@ -4,6 +4,7 @@
 
 #include <QPainterPath>
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -156,12 +157,15 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
         const QPointF tip = middle + QPointF(d.x, d.y) * reach;
         drawArrow(painter, middle, tip, 10 * w);
         // Labelled half way along, clear of the polygons' labels at the ends.
+        const bool hidden = std::find(style.hiddenLights.begin(), style.hiddenLights.end(), k) !=
+                            style.hiddenLights.end();
         labels->draw(painter, (middle + tip) / 2,
-                     QStringLiteral("light %1 (%2, %3, %4)")
-                         .arg(k + 1)
-                         .arg(QString::fromStdString(fixedText(d.x, 2)),
-                              QString::fromStdString(fixedText(d.y, 2)),
-                              QString::fromStdString(fixedText(d.z, 2))));
+                     hidden ? QStringLiteral("light %1 (?, ?, ?)").arg(k + 1)
+                            : QStringLiteral("light %1 (%2, %3, %4)")
+                                  .arg(k + 1)
+                                  .arg(QString::fromStdString(fixedText(d.x, 2)),
+                                       QString::fromStdString(fixedText(d.y, 2)),
+                                       QString::fromStdString(fixedText(d.z, 2))));
     }
     painter.restore();
     return drawn;

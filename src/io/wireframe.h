@@ -38,6 +38,7 @@ struct WireframeStyle {
     double lineWidth = 1.0;
     QRectF seen; // the part in sight (in the space's coordinates)
     QColor background{64, 64, 64};
+    std::vector<int> hiddenLights; // lights (from 0) whose numbers a question asks: "?"
 };
 
 // The transformed polygons as the scene view draws them: outlines (culled dashed), normals,
