@@ -192,6 +192,7 @@ private slots:
     void lessonBringsItsPanelForward();
     void noAnswerIsOnScreenBeforeItIsGiven();
     void openingASceneLeavesTheLesson();
+    void settingsComeBackAfterALesson();
     void lessonHandoutFromTheMenu();
     void firstStartOpensLessonOne();
 
@@ -1143,20 +1144,71 @@ void TestMainWindow::openingASceneLeavesTheLesson()
     QVERIFY(!lesson->hasLesson());
     QVERIFY(!close->isEnabled());
     QVERIFY(!lesson->findChild<QGroupBox*>("promptBox")->isVisible());
-    QVERIFY(c.settings().fit); // the window's settings from before the lesson
+    QVERIFY(c.settings() == Settings()); // a scene opens with the defaults
     QCOMPARE(c.trace().width(), mine.width);
     QCOMPARE(c.trace().height(), mine.height);
     QTest::keyClick(m_window, Qt::Key_PageDown); // no lesson to step: the scene stays
     QCOMPARE(c.tracePointer()->scene->sourcePath,
              QFileInfo(courseScene()).filePath().toStdString());
 
-    // Closing a lesson from the menu leaves the debugger where it is.
+    // Closing a lesson from the menu gives back the scene and the settings from before it.
     QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
-    const auto shown = c.tracePointer();
     close->trigger();
     QVERIFY(!lesson->hasLesson());
-    QCOMPARE(c.tracePointer(), shown);
+    QCOMPARE(c.tracePointer()->scene->sourcePath,
+             QFileInfo(courseScene()).filePath().toStdString());
+    QVERIFY(c.settings() == mine);
     QCOMPARE(lesson->narration(), QString());
+}
+
+void TestMainWindow::settingsComeBackAfterALesson()
+{
+    // The window has the user's own settings; a lesson sets them aside and gives them back
+    // when it ends, however it ends; a scene opens with the defaults.
+    StepController& c = m_window->controller();
+    auto* changed = m_window->findChild<QLabel*>("settingsLabel");
+    auto* reset = m_window->findChild<QAction*>("actionResetSettings");
+    QVERIFY(!changed->isVisible() && !reset->isEnabled()); // a scene opens with the defaults
+    Settings mine = c.settings();
+    mine.fit = false;
+    mine.ambient = glm::dvec3(0.2);
+    mine.viewYawDegrees = 30;
+    c.setSettings(mine);
+    QCOMPARE(changed->text(), QString("Settings: view rotate-x 0, rotate-y 30, ambient 0.2, 0.2, "
+                                      "0.2, fit off"));
+    QVERIFY(changed->isVisible() && reset->isEnabled());
+    const auto scene = c.tracePointer()->scene;
+    const QString title = m_window->windowTitle();
+
+    // Into lesson 8 (a 12 x 12 window, no fit), a step on, a setting changed in the lesson,
+    // then on to the next lesson and closed: the scene and settings from before.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
+    QCOMPARE(c.settings().width, 12);
+    QTest::keyClick(m_window, Qt::Key_PageDown);
+    Settings lessons = c.settings();
+    lessons.ambient = glm::dvec3(0.9);
+    c.setSettings(lessons);
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/09-whole-pipeline"));
+    m_window->findChild<QAction*>("actionCloseLesson")->trigger();
+    QCOMPARE(c.tracePointer()->scene, scene);
+    QVERIFY(c.settings() == mine);
+    QVERIFY(c.trace().settings == mine);
+    QCOMPARE(m_window->windowTitle(), title);
+
+    // Opening a scene, in a lesson or not, starts from the defaults: nothing left over.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
+    QVERIFY(m_window->openScene(PIPESTEP_SOURCE_DIR "/lessons/05-hidden-polygons/cube.txt"));
+    QVERIFY(c.settings() == Settings());
+    QVERIFY(!changed->isVisible());
+    c.setSettings(mine);
+    QVERIFY(m_window->openScene(courseScene()));
+    QVERIFY(c.settings() == Settings());
+
+    // Scene > Reset to the defaults.
+    c.setSettings(mine);
+    reset->trigger();
+    QVERIFY(c.settings() == Settings());
+    QVERIFY(!reset->isEnabled());
 }
 
 void TestMainWindow::lessonHandoutFromTheMenu()

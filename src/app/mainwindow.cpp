@@ -124,6 +124,11 @@ MainWindow::MainWindow(QWidget* parent)
     m_progress->hide();
     m_cancel = new QPushButton(tr("Cancel"), this);
     m_cancel->hide();
+    m_settingsLabel = new QLabel(this);
+    m_settingsLabel->setObjectName("settingsLabel");
+    m_settingsLabel->setToolTip(tr("How the settings differ from those a scene opens with "
+                                   "(Scene > Reset to the defaults)"));
+    statusBar()->addPermanentWidget(m_settingsLabel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
 
@@ -157,6 +162,10 @@ MainWindow::MainWindow(QWidget* parent)
             });
     connect(m_ui->actionPresentation, &QAction::toggled, this, &MainWindow::setPresentation);
     connect(m_ui->actionResetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
+    connect(m_ui->actionResetSettings, &QAction::triggered, this, [this] {
+        if (m_controller.hasTrace())
+            m_controller.setSettings(Settings());
+    });
     connect(m_ui->actionShortcuts, &QAction::triggered, this, &MainWindow::showShortcuts);
     connect(m_ui->actionAbout, &QAction::triggered, this, [this] {
         QMessageBox::about(
@@ -381,8 +390,9 @@ bool MainWindow::openLesson(const QString& path)
 {
     std::vector<LoadError> errors;
     const bool inLesson = m_lesson->hasLesson();
-    const std::optional<Settings> before =
-        m_controller.hasTrace() ? std::optional(m_controller.settings()) : std::nullopt;
+    std::optional<BeforeLesson> before;
+    if (m_controller.hasTrace())
+        before = BeforeLesson{m_controller.trace().scene, m_controller.settings(), windowTitle()};
     if (!m_lesson->openLesson(path, errors)) {
         QStringList lines;
         for (const LoadError& e : errors)
@@ -392,7 +402,7 @@ bool MainWindow::openLesson(const QString& path)
         return false;
     }
     if (!inLesson)
-        m_settingsBeforeLesson = before;
+        m_beforeLesson = before;
     m_lesson->show();
     m_lesson->raise();
     const QStringList all = lessons();
@@ -404,12 +414,22 @@ bool MainWindow::openLesson(const QString& path)
 
 void MainWindow::closeLesson()
 {
+    // The lesson's scene and settings were set aside for it: the ones before come back (or,
+    // with nothing open before, the defaults on the lesson's scene).
+    if (!m_lesson->hasLesson())
+        return;
     m_lesson->closeLesson();
-    if (m_controller.hasTrace())
+    if (m_beforeLesson) {
+        m_controller.setScene(m_beforeLesson->scene, m_beforeLesson->settings);
+        setWindowTitle(m_beforeLesson->title);
+    } else if (m_controller.hasTrace()) {
+        m_controller.setSettings(Settings());
         setWindowTitle(
             tr("%1 - PipeStep")
                 .arg(QFileInfo(QString::fromStdString(m_controller.trace().scene->sourcePath))
                          .fileName()));
+    }
+    m_beforeLesson.reset();
 }
 
 void MainWindow::openLessonDialog()
@@ -467,28 +487,18 @@ bool MainWindow::openScene(const QString& path)
         showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error.message());
         return false;
     }
-    // A new scene keeps how the window is set up; what belongs to a scene starts afresh. It
-    // leaves a lesson, and the lesson's settings with it.
-    std::optional<Settings> kept =
-        m_controller.hasTrace() ? std::optional(m_controller.settings()) : std::nullopt;
+    // A new scene starts from the default settings, whatever was set before; how the window
+    // looks (the colormap, the views, the granularity, the layout) is the user's and stays.
+    // It leaves a lesson, and the lesson's settings with it.
     const bool leavingTheLesson = m_lesson->hasLesson();
-    if (leavingTheLesson)
-        kept = m_settingsBeforeLesson;
-    Settings settings;
-    if (kept) {
-        const Settings& before = *kept;
-        settings.width = before.width;
-        settings.height = before.height;
-        settings.ambient = before.ambient;
-        settings.fit = before.fit;
-        settings.shading = before.shading;
-    }
-    m_controller.setScene(scene, settings);
+    m_controller.setScene(scene, Settings());
     if (!m_controller.isRunning() &&
         (!m_controller.hasTrace() || m_controller.trace().scene != scene))
         return false; // refused, and said why; the scene before is still open
-    if (leavingTheLesson)
+    if (leavingTheLesson) {
         m_lesson->closeLesson();
+        m_beforeLesson.reset();
+    }
     setWindowTitle(tr("%1 - PipeStep").arg(QFileInfo(path).fileName()));
     addRecent(QFileInfo(path).absoluteFilePath());
     statusBar()->showMessage(tr("Opened %1: %2 polygons").arg(path).arg(scene->polygons.size()),
@@ -756,6 +766,11 @@ void MainWindow::showShortcuts()
 void MainWindow::updateStepInfo()
 {
     const bool has = m_controller.hasTrace();
+    const QString changed =
+        has ? QString::fromStdString(settingsDifferences(m_controller.settings())) : QString();
+    m_settingsLabel->setText(changed.isEmpty() ? QString() : tr("Settings: %1").arg(changed));
+    m_settingsLabel->setVisible(!changed.isEmpty());
+    m_ui->actionResetSettings->setEnabled(has && !changed.isEmpty());
     for (QAction* action : {m_ui->actionStep, m_ui->actionStepBack, m_ui->actionRunToEnd,
                             m_ui->actionReset, m_ui->actionNextStage, m_ui->actionPreviousStage,
                             m_ui->actionExport, m_ui->actionCopyViewport})

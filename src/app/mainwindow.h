@@ -120,10 +120,16 @@ private:
     QByteArray m_normalState; // the layout before presentation mode
     QByteArray m_normalGeometry;
     bool m_presenting = false;
-    // The settings the window had before a lesson put its own in: a scene opened later, which
-    // leaves the lesson, starts from them again.
-    std::optional<Settings> m_settingsBeforeLesson;
-    QString m_lessonPanel; // the panel the lesson's step brought forward last
+    // What the window showed before a lesson put its own scene and settings in: closing the
+    // lesson gives it back.
+    struct BeforeLesson {
+        std::shared_ptr<const Scene> scene;
+        Settings settings;
+        QString title;
+    };
+    std::optional<BeforeLesson> m_beforeLesson;
+    QLabel* m_settingsLabel; // how the settings differ from the defaults
+    QString m_lessonPanel;   // the panel the lesson's step brought forward last
     QString m_lastExportFolder;
 };
 

@@ -94,6 +94,33 @@ std::optional<SettingsProblem> validate(const Settings& s)
     return std::nullopt;
 }
 
+std::string settingsDifferences(const Settings& s)
+{
+    const Settings defaults;
+    std::vector<std::string> parts;
+    if (s.width != defaults.width || s.height != defaults.height)
+        parts.push_back(std::to_string(s.width) + " x " + std::to_string(s.height) + " window");
+    if (!s.operations.empty())
+        parts.push_back(std::to_string(s.operations.size()) +
+                        (s.operations.size() == 1 ? " operation" : " operations"));
+    if (s.viewPitchDegrees != 0 || s.viewYawDegrees != 0)
+        parts.push_back("view rotate-x " + numberText(s.viewPitchDegrees) + ", rotate-y " +
+                        numberText(s.viewYawDegrees));
+    if (s.lights)
+        parts.push_back("lights of their own");
+    if (s.ambient != defaults.ambient)
+        parts.push_back("ambient " + numberText(s.ambient.r) + ", " + numberText(s.ambient.g) +
+                        ", " + numberText(s.ambient.b));
+    if (!s.fit)
+        parts.push_back("fit off");
+    if (s.shading != defaults.shading)
+        parts.push_back(shadingName(s.shading) + " shading");
+    std::string text;
+    for (size_t i = 0; i < parts.size(); ++i)
+        text += (i ? ", " : "") + parts[i];
+    return text;
+}
+
 std::string operationName(OperationKind kind)
 {
     switch (kind) {

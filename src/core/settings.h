@@ -68,6 +68,10 @@ std::optional<std::string> lightProblem(const Light& light);
 std::optional<std::string> ambientProblem(glm::dvec3 ambient);
 std::optional<std::string> degreesProblem(double degrees);
 
+// What differs from the defaults, in words ("12 x 12 window, fit off, 2 operations"); empty
+// when nothing does.
+std::string settingsDifferences(const Settings& settings);
+
 std::string operationName(OperationKind kind); // "translate", "rotate-x", ...
 std::optional<OperationKind> operationFromName(const std::string& name);
 std::string operationText(const Operation& op); // "translate 10, 0, 0", "rotate-y 30"
