@@ -44,6 +44,7 @@
 #include <QTest>
 #include <QTextBrowser>
 #include <QTextEdit>
+#include <QThreadPool>
 #include <QTimer>
 
 using namespace pipestep;
@@ -184,6 +185,7 @@ private slots:
     void timelineScrubs();
     void aRunTooLargeIsRefusedAndTheOldOneStays();
     void bigRunsGoToAWorkerAndCanBeCancelled();
+    void largeFilesAreReadOnAWorker();
     void presentationModeScalesTheFonts();
     void presentationGivesAnOpenLessonItsOwnPlace();
     void onAProjector();
@@ -754,25 +756,91 @@ void TestMainWindow::bigRunsGoToAWorkerAndCanBeCancelled()
     c.setBackgroundWork(0); // every run counts as big
     QSignalSpy started(&c, &StepController::runStarted);
     QSignalSpy finished(&c, &StepController::runFinished);
-    QSignalSpy changed(&c, &StepController::traceChanged);
     Settings s = c.settings();
     s.viewYawDegrees = 30;
     c.setSettings(s);
     QCOMPARE(started.count(), 1);
     QTRY_COMPARE(finished.count(), 1);
     QCOMPARE(finished.first().first().toBool(), false);
-    QTRY_COMPARE(c.trace().settings.viewYawDegrees, 30.0f);
+    QTRY_COMPARE(c.trace().settings.viewYawDegrees, 30.0);
 
-    // Cancelled at once: the run that was shown stays, and so do its settings.
-    const auto shown = c.tracePointer();
-    s.viewYawDegrees = 60;
-    c.setSettings(s);
-    c.cancelRun();
-    QTRY_COMPARE(finished.count(), 2);
-    if (finished.last().first().toBool()) { // it may have finished before the cancel arrived
-        QCOMPARE(c.tracePointer(), shown);
-        QCOMPARE(c.settings().viewYawDegrees, 30.0f);
+    // Cancel, pressed at any moment of a re-run, brings back the run shown and its settings:
+    // at once, once it has made progress, and once it is done but not yet shown. On a scene
+    // of 400,000 small triangles, whose run takes long enough to be seen going.
+    auto scene = std::make_shared<Scene>();
+    scene->lights.push_back(Light{});
+    for (int i = 0; i < 400000; ++i) {
+        const double x = i % 2000, y = (i / 2000) % 2000;
+        scene->addPolygon({{x, y, 1}, {x, y + 1, 1}, {x + 1, y + 1, 1}}, {200, 200, 200});
     }
+    c.setScene(scene, s);
+    QTRY_VERIFY(c.hasTrace() && c.trace().scene == scene && !c.isRunning());
+    auto* cancel = m_window->findChild<QPushButton*>("cancelButton");
+    QVERIFY(cancel);
+    const auto shown = c.tracePointer();
+    QSignalSpy progress(&c, &StepController::runProgress);
+    for (int moment = 0; moment < 3; ++moment) {
+        s.viewYawDegrees = 60 + moment;
+        progress.clear();
+        c.setSettings(s);
+        QVERIFY(cancel->isVisible());
+        if (moment == 1)
+            QTRY_VERIFY(progress.count() > 0);
+        if (moment == 2)
+            QThreadPool::globalInstance()->waitForDone(); // done on the worker, not yet taken
+        if (cancel->isVisible())
+            QTest::mousePress(cancel, Qt::LeftButton);
+        QTRY_VERIFY(!c.isRunning());
+        if (cancel->isDown())
+            QTest::mouseRelease(cancel, Qt::LeftButton);
+        QCOMPARE(c.tracePointer(), shown);
+        QCOMPARE(c.settings().viewYawDegrees, 30.0);
+        QCOMPARE(m_window->scenePanel()->findChild<QDoubleSpinBox*>("yawSpin")->value(), 30.0);
+    }
+}
+
+void TestMainWindow::largeFilesAreReadOnAWorker()
+{
+    // Read on the worker, with the scene shown until the new one is ready; Cancel keeps it.
+    StepController& c = m_window->controller();
+    const auto before = c.tracePointer();
+    m_window->setBackgroundOpening(0); // every file counts as large
+    const QString blocks = PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer/blocks.txt";
+    QVERIFY(m_window->openScene(blocks));
+    QCOMPARE(c.tracePointer(), before); // still the scene before
+    QTRY_VERIFY(c.trace().scene->sourcePath == blocks.toStdString());
+    QVERIFY(m_window->windowTitle().startsWith("blocks.txt"));
+
+    // A file of 200,000 triangles, cancelled as soon as it is asked for.
+    QTemporaryDir dir;
+    QFile big(dir.filePath("big.txt"));
+    QVERIFY(big.open(QIODevice::WriteOnly));
+    QByteArray text = "0 0 -1\n";
+    for (int i = 0; i < 200000; ++i)
+        text += QByteArray::number(i % 500) + " 0 0 " + QByteArray::number(i % 500) +
+                " 10 0 10 10 0 200 100 50\n";
+    big.write(text);
+    big.close();
+    const auto shown = c.tracePointer();
+    auto* cancel = m_window->findChild<QPushButton*>("cancelButton");
+    QVERIFY(m_window->openScene(big.fileName()));
+    QVERIFY(m_window->opener().isOpening() && cancel->isVisible());
+    QTest::mousePress(cancel, Qt::LeftButton);
+    QTRY_VERIFY(!m_window->opener().isOpening());
+    QTest::mouseRelease(cancel, Qt::LeftButton);
+    QCOMPARE(c.tracePointer(), shown);
+    QVERIFY(m_window->statusBar()->currentMessage().contains("cancelled"));
+    QVERIFY(!cancel->isVisible());
+    // And a bad file read on the worker is refused with its dialog, the scene kept.
+    QFile bad(dir.filePath("bad.txt"));
+    QVERIFY(bad.open(QIODevice::WriteOnly));
+    bad.write("0 0 -1\n0 0 0 0 ten 0 1 1 1 1 1 1\n");
+    bad.close();
+    QVERIFY(m_window->openScene(bad.fileName()));
+    QTRY_VERIFY(m_window->findChild<QMessageBox*>("errorDialog"));
+    QCOMPARE(m_window->findChild<QMessageBox*>("errorDialog")->text(),
+             bad.fileName() + ":2: error: 'ten' is not a number");
+    QCOMPARE(c.tracePointer(), shown);
 }
 
 void TestMainWindow::presentationModeScalesTheFonts()

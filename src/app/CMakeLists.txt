@@ -24,6 +24,7 @@ add_library(pipestep_app STATIC
     polygonspanel.cpp polygonspanel.h
     polygontablemodel.cpp polygontablemodel.h
     rasterview.cpp rasterview.h
+    sceneopener.cpp sceneopener.h
     scenepanel.cpp scenepanel.h
     shadingpanel.cpp shadingpanel.h
     stepcontroller.cpp stepcontroller.h

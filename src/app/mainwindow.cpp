@@ -123,6 +123,7 @@ MainWindow::MainWindow(QWidget* parent)
     m_progress->setMaximumWidth(240);
     m_progress->hide();
     m_cancel = new QPushButton(tr("Cancel"), this);
+    m_cancel->setObjectName("cancelButton");
     m_cancel->hide();
     m_settingsLabel = new QLabel(this);
     m_settingsLabel->setObjectName("settingsLabel");
@@ -193,7 +194,42 @@ MainWindow::MainWindow(QWidget* parent)
         statusBar()->showMessage(
             cancelled ? tr("Cancelled: the previous run is still shown.") : tr("Done."), 4000);
     });
-    connect(m_cancel, &QPushButton::clicked, &m_controller, &StepController::cancelRun);
+    // Cancel acts the moment it is pressed: a run that ends before the button is let go is
+    // still undone.
+    connect(m_cancel, &QPushButton::pressed, this, [this] {
+        if (m_opener.isOpening())
+            m_opener.cancel();
+        else
+            m_controller.cancelRun();
+    });
+    connect(&m_opener, &SceneOpener::started, this, [this](const QString& path) {
+        m_progress->setRange(0, 1000);
+        m_progress->setValue(0);
+        m_progress->show();
+        m_cancel->show();
+        statusBar()->showMessage(tr("Reading %1...").arg(QFileInfo(path).fileName()));
+    });
+    connect(&m_opener, &SceneOpener::progress, m_progress, &QProgressBar::setValue);
+    auto opened = [this] {
+        m_progress->hide();
+        m_cancel->hide();
+        statusBar()->clearMessage();
+    };
+    connect(&m_opener, &SceneOpener::opened, this,
+            [this, opened](const QString& path, std::shared_ptr<const Scene> scene) {
+                opened();
+                showScene(path, std::move(scene));
+            });
+    connect(&m_opener, &SceneOpener::failed, this, [this, opened](const LoadError& error) {
+        opened();
+        showError(tr("Cannot open %1").arg(QFileInfo(error.file).fileName()), error.message());
+    });
+    connect(&m_opener, &SceneOpener::cancelled, this, [this, opened](const QString& path) {
+        opened();
+        statusBar()->showMessage(tr("Opening %1 cancelled: the scene shown before stays.")
+                                     .arg(QFileInfo(path).fileName()),
+                                 6000);
+    });
     connect(&m_controller, &StepController::runRefused, this, [this](const QString& why) {
         showError(tr("The pipeline cannot run this"),
                   tr("%1.\n\nThe scene and settings shown before are kept.").arg(why));
@@ -481,12 +517,22 @@ void MainWindow::resetLayout()
 
 bool MainWindow::openScene(const QString& path)
 {
+    // A large file is read on the worker; the scene shown stays until the new one is ready.
+    if (QFileInfo(path).size() >= m_backgroundOpening) {
+        m_opener.open(path);
+        return true;
+    }
     auto scene = std::make_shared<Scene>();
     LoadError error;
     if (!loadScene(path, *scene, error)) {
         showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error.message());
         return false;
     }
+    return showScene(path, scene);
+}
+
+bool MainWindow::showScene(const QString& path, std::shared_ptr<const Scene> scene)
+{
     // A new scene starts from the default settings, whatever was set before; how the window
     // looks (the colormap, the views, the granularity, the layout) is the user's and stays.
     // It leaves a lesson, and the lesson's settings with it.

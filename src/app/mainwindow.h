@@ -1,5 +1,6 @@
 #pragma once
 
+#include "sceneopener.h"
 #include "stepcontroller.h"
 
 #include <QMainWindow>
@@ -38,6 +39,9 @@ public:
     ~MainWindow() override;
 
     StepController& controller() { return m_controller; }
+    SceneOpener& opener() { return m_opener; }
+    // Files this large or larger are read on a worker thread.
+    void setBackgroundOpening(qint64 bytes) { m_backgroundOpening = bytes; }
     ViewportPanel* viewportPanel() const { return m_viewport; }
     PipelinePanel* pipelinePanel() const { return m_pipeline; }
     PolygonsPanel* polygonsPanel() const { return m_polygons; }
@@ -51,6 +55,7 @@ public:
 
 public slots:
     // Opens a scene file; on failure says why in a dialog and keeps the scene that was open.
+    // A large file is read on a worker (true: it is being read), with progress and Cancel.
     bool openScene(const QString& path);
     void openSceneDialog();
     void exportSnapshot();
@@ -94,6 +99,7 @@ private:
     void updateRecentMenu();
     void addRecent(const QString& path);
     void showError(const QString& title, const QString& text);
+    bool showScene(const QString& path, std::shared_ptr<const Scene> scene);
     void buildLessonsMenu();
     void showPanel(const QString& name);
     void loadSettings();
@@ -101,6 +107,8 @@ private:
 
     Ui::MainWindow* m_ui;
     StepController m_controller;
+    SceneOpener m_opener;
+    qint64 m_backgroundOpening = 8 << 20;
     ViewportPanel* m_viewport;
     PipelinePanel* m_pipeline;
     PolygonsPanel* m_polygons;

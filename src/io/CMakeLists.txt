@@ -18,6 +18,7 @@ add_library(pipestep_io STATIC
     lessonrun.cpp lessonrun.h
     loaderror.cpp loaderror.h
     objreader.cpp objreader.h
+    loadcontrol.h
     regularfile.cpp regularfile.h
     runlimits.cpp runlimits.h
     sceneloader.cpp sceneloader.h

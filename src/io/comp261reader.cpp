@@ -171,7 +171,8 @@ bool looksLikeComp261(const QByteArray& bytes)
     return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
 }
 
-bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, LoadError& error)
+bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, LoadError& error,
+                 LoadControl* control)
 {
     const std::vector<TextLine> lines = contentLines(bytes);
     Comp261Parser parser(file, error);
@@ -208,9 +209,12 @@ bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, Loa
                                                             "the file has %2")
                                                  .arg(count)
                                                  .arg(found));
-        for (size_t i = 1; i + 1 < lines.size(); ++i)
+        for (size_t i = 1; i + 1 < lines.size(); ++i) {
+            if (i % 4096 == 0 && !carryOn(control, 150, 1000, i, lines.size()))
+                return parser.fail(0, QStringLiteral("cancelled"));
             if (!parser.polygon(lines[i], splitCommas(lines[i].text), read, true))
                 return false;
+        }
         if (!parser.light(last, lightFields, read, "x,y,z", false))
             return false;
     } else {
@@ -221,9 +225,12 @@ bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, Loa
         if (lines.size() == 1)
             return parser.fail(first.number + 1,
                                QStringLiteral("the file has a light but no polygons"));
-        for (size_t i = 1; i < lines.size(); ++i)
+        for (size_t i = 1; i < lines.size(); ++i) {
+            if (i % 4096 == 0 && !carryOn(control, 150, 1000, i, lines.size()))
+                return parser.fail(0, QStringLiteral("cancelled"));
             if (!parser.polygon(lines[i], splitWhitespace(lines[i].text), read, false))
                 return false;
+        }
     }
     scene = std::move(read);
     return true;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "loadcontrol.h"
 #include "loaderror.h"
 #include "scene.h"
 
@@ -13,7 +14,8 @@ namespace pipestep {
 //  B: "N" (the polygon count), N lines r,g,b,x1,y1,z1,...; the last line the light x,y,z.
 // Polygons of more than three vertices (3 numbers more per vertex) are read too.
 // On failure `scene` is left as it was.
-bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, LoadError& error);
+bool readComp261(const QByteArray& bytes, const QString& file, Scene& scene, LoadError& error,
+                 LoadControl* control = nullptr);
 
 // Whether the text looks like a COMP261 file rather than another format.
 bool looksLikeComp261(const QByteArray& bytes);

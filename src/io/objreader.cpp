@@ -82,7 +82,7 @@ bool checkCorner(std::string_view corner, long long vertices, const char* statem
 // tinyobjloader reads numbers leniently (garbage becomes 0) and skips bad faces; check the
 // file first so every problem has its line.
 bool checkObjText(const std::vector<TextLine>& lines, const QString& file, ObjText& text,
-                  LoadError& error)
+                  LoadError& error, LoadControl* control)
 {
     QString why;
     auto fail = [&](int line, const QString& what) {
@@ -90,6 +90,9 @@ bool checkObjText(const std::vector<TextLine>& lines, const QString& file, ObjTe
         return false;
     };
     for (const TextLine& line : lines) {
+        if (line.number % 4096 == 0 &&
+            !carryOn(control, 150, 500, static_cast<size_t>(line.number), lines.size()))
+            return fail(0, QStringLiteral("cancelled"));
         const auto fields = splitWhitespace(line.text);
         if (fields.empty() || fields[0].front() == '#')
             continue;
@@ -220,11 +223,12 @@ bool looksLikeObj(const QByteArray& bytes)
     return false;
 }
 
-bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadError& error)
+bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadError& error,
+             LoadControl* control)
 {
     const std::vector<TextLine> lines = splitLines(bytes);
     ObjText text;
-    if (!checkObjText(lines, file, text, error))
+    if (!checkObjText(lines, file, text, error, control))
         return false;
 
     tinyobj::attrib_t attributes;
@@ -241,6 +245,10 @@ bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadErr
     }
     if (!parsed) {
         error = {file, 0, QString::fromStdString(problem).trimmed()};
+        return false;
+    }
+    if (!carryOn(control, 900, 900, 1, 1)) {
+        error = {file, 0, QStringLiteral("cancelled")};
         return false;
     }
 

@@ -2,6 +2,7 @@
 
 #include <QFile>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fcntl.h>
@@ -18,7 +19,8 @@ QString systemReason(int error)
     return QString::fromLocal8Bit(c ? ::strerror_l(error, c) : std::strerror(error));
 }
 
-bool readRegularFile(const QString& path, qint64 maxBytes, QByteArray& bytes, QString& error)
+bool readRegularFile(const QString& path, qint64 maxBytes, QByteArray& bytes, QString& error,
+                     LoadControl* control, int upTo)
 {
     // Non-blocking, so that opening a pipe no one writes to returns at once; what it is comes
     // from the open file itself, not from a name that may change in between.
@@ -60,6 +62,12 @@ bool readRegularFile(const QString& path, qint64 maxBytes, QByteArray& bytes, QS
         }
         if (n == 0)
             break;
+        if (!carryOn(control, 0, upTo, static_cast<size_t>(read.size()),
+                     static_cast<size_t>(std::max<off_t>(info.st_size, 1)))) {
+            error = QStringLiteral("cancelled");
+            ::close(fd);
+            return false;
+        }
         if (read.size() + n > maxBytes) {
             error = QStringLiteral("the file is more than the %1 bytes it may be").arg(maxBytes);
             ::close(fd);

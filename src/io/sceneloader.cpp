@@ -38,18 +38,19 @@ bool checkText(const QByteArray& bytes, const QString& path, LoadError& error)
 
 } // namespace
 
-bool loadScene(const QString& path, Scene& scene, LoadError& error)
+bool loadScene(const QString& path, Scene& scene, LoadError& error, LoadControl* control)
 {
     QByteArray bytes;
     QString why;
-    if (!readRegularFile(path, maxSceneFileBytes, bytes, why)) {
+    if (!readRegularFile(path, maxSceneFileBytes, bytes, why, control, 150)) {
         error = {path, 0, why};
         return false;
     }
-    return readSceneBytes(std::move(bytes), path, scene, error);
+    return readSceneBytes(std::move(bytes), path, scene, error, control);
 }
 
-bool readSceneBytes(QByteArray bytes, const QString& path, Scene& scene, LoadError& error)
+bool readSceneBytes(QByteArray bytes, const QString& path, Scene& scene, LoadError& error,
+                    LoadControl* control)
 {
     // Editors on some systems start a UTF-8 file with a byte order mark: not part of the text.
     if (bytes.startsWith("\xEF\xBB\xBF"))
@@ -62,7 +63,8 @@ bool readSceneBytes(QByteArray bytes, const QString& path, Scene& scene, LoadErr
         return false;
     const bool obj = QFileInfo(path).suffix().compare("obj", Qt::CaseInsensitive) == 0 ||
                      (!looksLikeComp261(bytes) && looksLikeObj(bytes));
-    return obj ? readObj(bytes, path, scene, error) : readComp261(bytes, path, scene, error);
+    return obj ? readObj(bytes, path, scene, error, control)
+               : readComp261(bytes, path, scene, error, control);
 }
 
 } // namespace pipestep

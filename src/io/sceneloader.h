@@ -1,5 +1,6 @@
 #pragma once
 
+#include "loadcontrol.h"
 #include "loaderror.h"
 #include "scene.h"
 
@@ -11,11 +12,13 @@ namespace pipestep {
 // Reads a scene file of any supported format: COMP261 A or B, or Wavefront OBJ, told apart by
 // the extension .obj or else by the text. Only a regular file is read. On failure `scene` is
 // left as it was and `error` says where and why.
-bool loadScene(const QString& path, Scene& scene, LoadError& error);
+// With a control, another thread can follow it and cancel it ("cancelled", line 0).
+bool loadScene(const QString& path, Scene& scene, LoadError& error, LoadControl* control = nullptr);
 
 // The same from the file's bytes; `path` names it in messages, says whether it is .obj and
 // where an OBJ's material files are.
-bool readSceneBytes(QByteArray bytes, const QString& path, Scene& scene, LoadError& error);
+bool readSceneBytes(QByteArray bytes, const QString& path, Scene& scene, LoadError& error,
+                    LoadControl* control = nullptr);
 
 // Limits that keep a wrong file from taking the machine down with it.
 constexpr qint64 maxSceneFileBytes = qint64(1) << 30;
