@@ -182,6 +182,7 @@ private slots:
     void badFileKeepsTheOldScene();
     void changingASettingKeepsTheStep();
     void undoingASettingComesBackToTheStep();
+    void keysWorkWhateverHasFocus();
     void timelineScrubs();
     void aRunTooLargeIsRefusedAndTheOldOneStays();
     void bigRunsGoToAWorkerAndCanBeCancelled();
@@ -698,6 +699,47 @@ void TestMainWindow::undoingASettingComesBackToTheStep()
     s.width *= 2;
     c.setSettings(s);
     QCOMPARE(c.step(), (Step{Stage::ZBuffer, p, y}));
+}
+
+void TestMainWindow::keysWorkWhateverHasFocus()
+{
+    // With a Scene panel spin box in focus, every stepping key still steps; Escape leaves the
+    // editor for the viewport.
+    StepController& c = m_window->controller();
+    m_window->scenePanel()->show();
+    m_window->scenePanel()->raise();
+    auto* yaw = m_window->scenePanel()->findChild<QDoubleSpinBox*>("yawSpin");
+    QTRY_VERIFY(yaw->isVisible());
+    yaw->setFocus();
+    QTRY_VERIFY(yaw->hasFocus());
+    QWidget* editor = QApplication::focusWidget();
+    QTest::keyClick(editor, Qt::Key_F5);
+    QCOMPARE(c.index(), c.stepCount() - 1);
+    QTest::keyClick(editor, Qt::Key_Home);
+    QCOMPARE(c.index(), int64_t(0));
+    QTest::keyClick(editor, Qt::Key_Right, Qt::ControlModifier);
+    QCOMPARE(c.step().stage, Stage::Transform);
+    QTest::keyClick(editor, Qt::Key_Right, Qt::ControlModifier);
+    QTest::keyClick(editor, Qt::Key_Left, Qt::ControlModifier);
+    QCOMPARE(c.step().stage, Stage::Transform);
+    QTest::keyClick(editor, Qt::Key_F10);
+    QCOMPARE(c.step().stage, Stage::Fit);
+    QCOMPARE(yaw->value(), 0.0); // the keys did not edit the value either
+    QTest::keyClick(editor, Qt::Key_Escape);
+    QVERIFY(!yaw->hasFocus());
+    QVERIFY(qobject_cast<RasterView*>(QApplication::focusWidget()));
+    // In a field of free text, Home is the text's: the answer field keeps it.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/06-lambert-shading"));
+    auto* answer = m_window->lessonPanel()->findChild<QLineEdit*>("answerEdit");
+    QTRY_VERIFY(answer->isVisible());
+    answer->setFocus();
+    QTest::keyClicks(answer, "0.8");
+    const int64_t at = c.index();
+    QTest::keyClick(answer, Qt::Key_Home);
+    QCOMPARE(answer->cursorPosition(), 0);
+    QCOMPARE(c.index(), at);
+    QTest::keyClick(answer, Qt::Key_F10); // not a key of text: it steps
+    QVERIFY(c.index() != at);
 }
 
 void TestMainWindow::timelineScrubs()

@@ -18,6 +18,8 @@
 #include "ui_mainwindow.h"
 #include "viewportpanel.h"
 
+#include <QAbstractItemView>
+#include <QAbstractSpinBox>
 #include <QActionGroup>
 #include <QApplication>
 #include <QClipboard>
@@ -29,7 +31,9 @@
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QKeyEvent>
 #include <QLabel>
+#include <QLineEdit>
 #include <QLocale>
 #include <QMessageBox>
 #include <QMimeData>
@@ -272,6 +276,7 @@ MainWindow::MainWindow(QWidget* parent)
             arrangeForPresentation(); // the lesson's words now get their own place
     });
     buildLessonsMenu();
+    qApp->installEventFilter(this);
 
     loadSettings();
     updateRecentMenu();
@@ -659,6 +664,35 @@ void MainWindow::fitLessonHeight()
     const int column = m_lesson->height() + below->height();
     const int wanted = std::min(m_lesson->wantedHeight(), column * 3 / 4);
     resizeDocks({m_lesson, below}, {wanted, column - wanted}, Qt::Vertical);
+}
+
+bool MainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+    if (event->type() != QEvent::ShortcutOverride && event->type() != QEvent::KeyPress)
+        return QMainWindow::eventFilter(watched, event);
+    auto* widget = qobject_cast<QWidget*>(watched);
+    if (!widget || widget->window() != this)
+        return QMainWindow::eventFilter(watched, event);
+    const auto* key = static_cast<QKeyEvent*>(event);
+    // A field of free text keeps its own keys (Home, Ctrl+Left) for the text; the others
+    // (spin boxes, combo boxes, buttons, tables) let the debugger's through.
+    auto* line = qobject_cast<QLineEdit*>(widget);
+    const bool freeText = line && !qobject_cast<QAbstractSpinBox*>(line->parentWidget());
+    if (event->type() == QEvent::ShortcutOverride && !freeText) {
+        const QKeySequence pressed(key->keyCombination());
+        for (QAction* action : findChildren<QAction*>())
+            if (action->isEnabled() && action->shortcuts().contains(pressed))
+                return true; // not claimed by the editor: the action's shortcut goes ahead
+    }
+    bool inATable = false; // a cell's editor: Escape gives up the edit, as everywhere
+    for (QWidget* up = widget; up; up = up->parentWidget())
+        inATable |= qobject_cast<QAbstractItemView*>(up) != nullptr;
+    if (event->type() == QEvent::KeyPress && key->key() == Qt::Key_Escape && !inATable &&
+        (line || qobject_cast<QAbstractSpinBox*>(widget))) {
+        m_viewport->views().first()->setFocus(); // out of the editor, back to the picture
+        return true;
+    }
+    return QMainWindow::eventFilter(watched, event);
 }
 
 bool MainWindow::event(QEvent* event)

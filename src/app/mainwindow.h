@@ -84,6 +84,8 @@ public:
 
 protected:
     bool event(QEvent* event) override;
+    // The debugger's keys work whatever has focus; Escape leaves an editor for the viewport.
+    bool eventFilter(QObject* watched, QEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
