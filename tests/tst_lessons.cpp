@@ -269,6 +269,9 @@ void TestLessons::badLesson_data()
         << QByteArray("{\"title\": \"t\", \"scene\": \"scene.txt\",\n"
                       "\"settings\": {\"size\": [0, 10]}, \"steps\": []}")
         << 2 << "size: a window is 1 to 16384 pixels a side and at most 8192x8192 pixels in all";
+    QTest::newRow("a control character in the scene's name")
+        << QByteArray("{\"title\": \"t\",\n\"scene\": \"sce\\u0000ne.txt\", \"steps\": []}") << 2
+        << "the scene's name has a control character in it: not a file's name";
 }
 
 void TestLessons::badLesson()

@@ -10,6 +10,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <set>
@@ -556,6 +557,10 @@ bool readLesson(const QString& path, Lesson& lesson, LoadError& error)
                     QStringLiteral("a lesson needs a \"scene\": a file in its folder"));
     // Only files of the lesson's own folder: no absolute path, no way up and out of it.
     const QString scene = root["scene"].toString();
+    if (std::any_of(scene.begin(), scene.end(), [](QChar c) { return c.unicode() < 0x20; }))
+        return fail(parser.keyLine("scene"),
+                    QStringLiteral("the scene's name has a control character in it: not a "
+                                   "file's name"));
     const QString folder = QFileInfo(file).absoluteDir().canonicalPath();
     const QString resolved = QFileInfo(QDir(folder).filePath(scene)).canonicalFilePath();
     if (QDir::isAbsolutePath(scene) || scene.split('/').contains("..") ||
