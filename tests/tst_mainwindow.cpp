@@ -178,6 +178,7 @@ private slots:
     void numbersAreTheLecturesInAnyLocale();
     void clickingAPixelShowsItsHistory();
     void exportFromTheGui();
+    void aFailedExportLeavesTheEarlierSnapshot();
     void exportThroughTheDialog();
     void badFileKeepsTheOldScene();
     void changingASettingKeepsTheStep();
@@ -607,11 +608,16 @@ void TestMainWindow::exportFromTheGui()
 {
     StepController& c = m_window->controller();
     c.goTo({Stage::ZBuffer, c.trace().visiblePolygons[0], -1});
+    // The panels go out as clean documents, whether or not they are in front.
+    m_window->matrixPanel()->raise();
+    QTRY_VERIFY(m_window->shadingPanel()->visibleRegion().isEmpty() ||
+                m_window->edgeListPanel()->visibleRegion().isEmpty());
     QTemporaryDir folder;
     QVERIFY(m_window->exportSnapshotTo(folder.path()));
     for (const char* name :
          {"manifest.json", "matrix.json", "vertices.csv", "polygons.csv", "depth.npy", "owner.npy",
-          "image.png", "zbuffer.png", "panel-viewport.png", "panel-polygons.png"})
+          "image.png", "zbuffer.png", "panel-scene.png", "panel-shading.png", "panel-matrix.png",
+          "panel-edge-list.png", "panel-pipeline.png", "panel-polygons.png"})
         QVERIFY2(QFileInfo::exists(folder.filePath(name)), name);
     QFile manifest(folder.filePath("manifest.json"));
     QVERIFY(manifest.open(QIODevice::ReadOnly));
@@ -619,7 +625,47 @@ void TestMainWindow::exportFromTheGui()
     QVERIFY(json.contains("\"stage\": \"z-buffer\""));
     QVERIFY(json.contains(QByteArray("\"polygon\": ") +
                           QByteArray::number(c.trace().visiblePolygons[0])));
-    QVERIFY(QImage(folder.filePath("panel-viewport.png")).width() > 100);
+    // Drawn on white from what they show, not grabbed from the window.
+    for (const char* name : {"panel-shading.png", "panel-edge-list.png", "panel-polygons.png"}) {
+        const QImage image(folder.filePath(name));
+        QVERIFY2(image.height() > 60 && image.pixel(2, 2) == qRgb(255, 255, 255), name);
+    }
+    QVERIFY(QImage(folder.filePath("panel-scene.png")).width() > 100);
+}
+
+void TestMainWindow::aFailedExportLeavesTheEarlierSnapshot()
+{
+    // An export into a folder that holds an earlier one, failing part way (a folder where a
+    // file goes): the dialog says why, and the folder holds the earlier snapshot, byte for byte.
+    StepController& c = m_window->controller();
+    c.goTo({Stage::Cull});
+    QTemporaryDir folder;
+    QVERIFY(m_window->exportSnapshotTo(folder.path()));
+    QMap<QString, QByteArray> before;
+    for (const QString& name : QDir(folder.path()).entryList(QDir::Files)) {
+        QFile file(folder.filePath(name));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        before[name] = file.readAll();
+    }
+    QVERIFY(QFile::remove(folder.filePath("panel-pipeline.png")));
+    QVERIFY(QDir(folder.path()).mkdir("panel-pipeline.png"));
+    before.remove("panel-pipeline.png");
+    c.runToEnd();
+    QVERIFY(!m_window->exportSnapshotTo(folder.path()));
+    auto* dialog = m_window->findChild<QMessageBox*>("errorDialog");
+    QVERIFY(dialog);
+    QVERIFY2(dialog->text().contains("panel-pipeline.png: cannot write: a folder of that name is "
+                                     "in the way"),
+             qPrintable(dialog->text()));
+    dialog->close();
+    QMap<QString, QByteArray> after;
+    for (const QString& name : QDir(folder.path()).entryList(QDir::Files | QDir::Hidden)) {
+        QFile file(folder.filePath(name));
+        QVERIFY(file.open(QIODevice::ReadOnly));
+        after[name] = file.readAll();
+    }
+    QCOMPARE(after.keys(), before.keys());
+    QVERIFY(after == before);
 }
 
 void TestMainWindow::exportThroughTheDialog()

@@ -17,6 +17,7 @@ add_library(pipestep_app STATIC
     mainwindow.cpp mainwindow.h
     matrixpanel.cpp matrixpanel.h
     operationtablemodel.cpp operationtablemodel.h
+    panelexport.cpp panelexport.h
     pipelinemodel.cpp pipelinemodel.h
     pipelinepanel.cpp pipelinepanel.h
     pixelhistorymodel.cpp pixelhistorymodel.h

@@ -7,6 +7,7 @@
 #include "lessonpanel.h"
 #include "lessonreader.h"
 #include "matrixpanel.h"
+#include "panelexport.h"
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
 #include "polygonspanel.h"
@@ -17,6 +18,7 @@
 #include "snapshot.h"
 #include "ui_mainwindow.h"
 #include "viewportpanel.h"
+#include "wireframe.h"
 
 #include <QAbstractItemView>
 #include <QAbstractSpinBox>
@@ -593,12 +595,37 @@ bool MainWindow::exportSnapshotTo(const QString& folder)
         return false;
     SnapshotOptions options;
     options.colormap = m_viewport->colormap();
-    // Each visible panel as it is displayed.
-    for (QDockWidget* panel : panels())
-        if (panel->isVisible() && !panel->visibleRegion().isEmpty())
-            options.extraImages.emplace_back(
-                QStringLiteral("panel-%1.png").arg(panel->objectName().remove("Panel").toLower()),
-                panel->widget()->grab().toImage());
+    // The panels as clean documents for slides, drawn from what they show, whether or not in
+    // front: the worked examples and the tables, never the window around them.
+    const QString at =
+        tr("at step %1 of %2").arg(m_controller.index() + 1).arg(m_controller.stepCount());
+    auto panel = [&](const QString& name, const QString& html, int width = 900) {
+        options.extraImages.emplace_back(QStringLiteral("panel-%1.png").arg(name),
+                                         documentImage(html, width));
+    };
+    options.extraImages.emplace_back(
+        "panel-scene.png",
+        wireframeImage(m_controller.trace(), m_controller.step(), m_controller.selectedPolygon()));
+    panel("shading", m_shading->html());
+    panel("matrix", m_matrix->html());
+    panel("pipeline", tableHtml(tr("The pipeline %1").arg(at), m_pipeline->model(), 0,
+                                m_pipeline->model().rowCount()));
+    panel("edge-list",
+          tableHtml(m_edgeList->heading(), m_edgeList->model(), 0, m_edgeList->model().rowCount()));
+    if (m_controller.selectedPixel())
+        panel("pixel",
+              tableHtml(m_pixel->heading(), m_pixel->model(), 0, m_pixel->model().rowCount()));
+    // The ledger in the order shown, 30 rows from the selected polygon's (all are in the CSVs).
+    const QSortFilterProxyModel& ledger = m_polygons->proxy();
+    const int selected =
+        m_controller.selectedPolygon() >= 0
+            ? ledger.mapFromSource(m_polygons->model().index(m_controller.selectedPolygon(), 0))
+                  .row()
+            : 0;
+    panel("polygons",
+          tableHtml(tr("Polygons %1").arg(at), ledger,
+                    std::max(0, std::min(selected - 5, ledger.rowCount() - 30)), 30),
+          1600);
     QString error;
     if (!writeExportFiles(folder, snapshotFiles(m_controller.cursor(), options), error)) {
         showError(tr("Export failed"), error);

@@ -22,7 +22,8 @@ public:
     ~MatrixPanel() override;
 
     OperationTableModel& model() { return m_model; }
-    QString text() const; // what it shows, as plain text
+    QString text() const;                   // what it shows, as plain text
+    QString html() const { return m_html; } // and as the document it is
 
 protected:
     void resizeEvent(QResizeEvent* event) override;

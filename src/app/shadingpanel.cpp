@@ -41,6 +41,12 @@ ShadingPanel::~ShadingPanel()
     delete m_ui;
 }
 
+void ShadingPanel::showHtml(const QString& html)
+{
+    m_html = html;
+    m_ui->shadingText->setHtml(html);
+}
+
 QString ShadingPanel::text() const
 {
     return m_ui->shadingText->toPlainText();
@@ -50,7 +56,7 @@ void ShadingPanel::refresh()
 {
     const int p = m_controller->selectedPolygon();
     if (!m_controller->hasTrace() || p < 0) {
-        m_ui->shadingText->setHtml(
+        showHtml(
             tr("<p>Step into a polygon, or select one in the Polygons panel, to see its shading "
                "worked out.</p>"));
         return;
@@ -61,7 +67,7 @@ void ShadingPanel::refresh()
     // Only what the step knows: stage 3 decides n and the status, the polygon's Shade step
     // its cosines and colour.
     if (!cursor.hasCulled()) {
-        m_ui->shadingText->setHtml(
+        showHtml(
             tr("<h3>Polygon %1</h3><p>Its normal n, its status and its shading come at step 4, "
                "Cull, which has not run yet at this step.</p>")
                 .arg(p));
@@ -73,7 +79,7 @@ void ShadingPanel::refresh()
     if (record.status != PolygonStatus::Visible) {
         html +=
             tr("<p>Only visible polygons are shaded (stage 4a), so this one has no colour.</p>");
-        m_ui->shadingText->setHtml(html);
+        showHtml(html);
         return;
     }
     html += tr("<p>n = (v2 - v1) x (v3 - v2) = %1, |n| = %2<br>unit normal n^ = n / |n| = %3</p>")
@@ -83,7 +89,7 @@ void ShadingPanel::refresh()
         html += tr("<p>It is shaded at its own Shade step, step %1; at this step it has no "
                    "cosine or colour yet.</p>")
                     .arg(Cursor::indexOf(trace, {Stage::Shade, p}) + 1);
-        m_ui->shadingText->setHtml(html);
+        showHtml(html);
         return;
     }
     const ShadingBreakdown b = shadingBreakdown(trace, p);
@@ -149,7 +155,7 @@ void ShadingPanel::refresh()
         }
         html += "</ul>";
     }
-    m_ui->shadingText->setHtml(html);
+    showHtml(html);
 }
 
 } // namespace pipestep

@@ -18,13 +18,16 @@ public:
     explicit ShadingPanel(StepController* controller, QWidget* parent = nullptr);
     ~ShadingPanel() override;
 
-    QString text() const; // what it shows, as plain text
+    QString text() const;                   // what it shows, as plain text
+    QString html() const { return m_html; } // and as the document it is
 
 private:
+    void showHtml(const QString& html);
     void refresh();
 
     Ui::ShadingPanel* m_ui;
     StepController* m_controller;
+    QString m_html;
 };
 
 } // namespace pipestep

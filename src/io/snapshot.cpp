@@ -44,8 +44,11 @@ std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& opt
     files.push_back({"polygons.csv", polygonsCsv(trace, step, drawn, cursor.pixelsOwned())});
     files.push_back({"depth.npy", npyFloat32(buffers.depth.data(), buffers.height, buffers.width)});
     files.push_back({"owner.npy", npyInt32(buffers.owner.data(), buffers.height, buffers.width)});
-    files.push_back({"image.png",
-                     pngBytes(colourImage(trace, buffers).convertToFormat(QImage::Format_RGB888))});
+    const QImage image = colourImage(trace, buffers).convertToFormat(QImage::Format_RGB888);
+    files.push_back({"image.png", pngBytes(image)});
+    // A small window's image for a slide too: enlarged by a whole factor, each pixel a square.
+    if (std::max(image.width(), image.height()) < 220)
+        files.push_back({"image-large.png", pngBytes(sharpEnlarged(image, 220))});
     files.push_back(
         {"zbuffer.png", pngBytes(depthHeatmapWithLegend(buffers, range, options.colormap)
                                      .convertToFormat(QImage::Format_RGB888))});

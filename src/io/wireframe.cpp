@@ -1,5 +1,6 @@
 #include "wireframe.h"
 
+#include "cursor.h"
 #include "numbertext.h"
 
 #include <QPainterPath>
@@ -195,7 +196,10 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight)
             corners << map(positions[trace.scene->vertexIndex(highlight, k)]);
         painter.setRenderHint(QPainter::Antialiasing, true);
         const PolygonRecord& record = trace.polygons[highlight];
-        if (step.stage >= Stage::Shade && record.status == PolygonStatus::Visible) {
+        // Filled with its colour from its own Shade step on.
+        const int64_t index = Cursor::indexOf(trace, step);
+        if (record.status == PolygonStatus::Visible && index >= 0 &&
+            Cursor::shadedAt(trace, index, highlight)) {
             const glm::dvec3 c = record.colour;
             painter.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
         }
