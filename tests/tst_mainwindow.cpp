@@ -177,6 +177,7 @@ private slots:
     void eachPanelShowsOnlyItsStep();
     void numbersAreTheLecturesInAnyLocale();
     void clickingAPixelShowsItsHistory();
+    void aWriteOfAPixelLeadsToItsStep();
     void exportFromTheGui();
     void aFailedExportLeavesTheEarlierSnapshot();
     void exportThroughTheDialog();
@@ -185,6 +186,9 @@ private slots:
     void undoingASettingComesBackToTheStep();
     void keysWorkWhateverHasFocus();
     void timelineScrubs();
+    void timelineStaysPutAsTheStepChanges();
+    void matrixPanelKeepsItsPlace();
+    void lessonSteppingNeedsALesson();
     void aRunTooLargeIsRefusedAndTheOldOneStays();
     void bigRunsGoToAWorkerAndCanBeCancelled();
     void largeFilesAreReadOnAWorker();
@@ -604,6 +608,52 @@ void TestMainWindow::clickingAPixelShowsItsHistory()
     QCOMPARE(model.rowCount(), 0);
 }
 
+void TestMainWindow::aWriteOfAPixelLeadsToItsStep()
+{
+    // A pixel more than one polygon wrote: clicked, its owner is the ledger's selected row;
+    // a write double-clicked in its history goes to that write's step, its polygon selected.
+    StepController& c = m_window->controller();
+    c.runToEnd();
+    const Trace& t = c.trace();
+    QPoint pixel(-1, -1);
+    for (size_t i = 0; i < t.finalBuffers.pixelCount() && pixel.x() < 0; ++i) {
+        const QPoint p(static_cast<int>(i % t.width()), static_cast<int>(i / t.width()));
+        const PixelHistory h = c.cursor().pixelHistory(p.x(), p.y());
+        if (h.attempts.size() >= 2 && h.winner > 0 &&
+            h.attempts[0].polygon != h.attempts[h.winner].polygon)
+            pixel = p;
+    }
+    QVERIFY(pixel.x() >= 0);
+    const PixelHistory history = c.cursor().pixelHistory(pixel.x(), pixel.y());
+    const int owner = t.finalBuffers.owner[pixel.y() * t.width() + pixel.x()];
+    QCOMPARE(history.attempts[history.winner].polygon, owner);
+    m_window->viewportPanel()->setViewChoice(0);
+    RasterView* view = m_window->viewportPanel()->views()[0];
+    view->setView(2.0, QPointF(pixel) + QPointF(0.5, 0.5), false);
+    QTest::mouseClick(view, Qt::LeftButton, {},
+                      view->toWidget(QPointF(pixel) + QPointF(0.5, 0.5)).toPoint());
+    QCOMPARE(c.selectedPolygon(), owner);
+    auto* ledger = m_window->polygonsPanel()->findChild<QTableView*>("polygonTable");
+    const QModelIndex current =
+        m_window->polygonsPanel()->proxy().mapToSource(ledger->currentIndex());
+    QCOMPARE(current.row(), owner);
+
+    auto* table = m_window->pixelPanel()->findChild<QTableView*>("historyTable");
+    QTRY_VERIFY(table->isVisible());
+    const int first = history.attempts[0].polygon;
+    const QRect cell = table->visualRect(table->model()->index(0, 0));
+    // A double-click as a mouse makes it: a press and release, then the second press.
+    QTest::mouseClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    QTest::mouseDClick(table->viewport(), Qt::LeftButton, {}, cell.center());
+    QCOMPARE(c.step().stage, Stage::ZBuffer);
+    QCOMPARE(c.step().polygon, first);
+    QCOMPARE(c.step().scanline, pixel.y());
+    QCOMPARE(c.selectedPolygon(), first);
+    // At that write the pixel holds the first polygon, and its history ends there.
+    QCOMPARE(m_window->pixelPanel()->model().rowCount(), 1);
+    QCOMPARE(c.cursor().buffers().owner[pixel.y() * t.width() + pixel.x()], first);
+}
+
 void TestMainWindow::exportFromTheGui()
 {
     StepController& c = m_window->controller();
@@ -797,6 +847,100 @@ void TestMainWindow::timelineScrubs()
     QCOMPARE(c.index(), static_cast<int64_t>(timeline->maximum() / 2));
     c.runToEnd();
     QCOMPARE(timeline->value(), timeline->maximum());
+}
+
+void TestMainWindow::timelineStaysPutAsTheStepChanges()
+{
+    // "step 1 of N: Input" and "step 900 of N: Z-buffer, polygon 12, scanline 300" take the
+    // same room: the slider beside them neither moves nor changes its width.
+    StepController& c = m_window->controller();
+    auto* timeline = m_window->findChild<QSlider*>("timeline");
+    auto* label = m_window->findChild<QLabel*>("stepLabel");
+    QCoreApplication::processEvents();
+    const QRect at = timeline->geometry();
+    QSet<int> lengths;
+    c.setGranularity(Granularity::Scanline);
+    for (int i = 0; i < 40; ++i) {
+        lengths << label->text().size();
+        QCoreApplication::processEvents();
+        QCOMPARE(timeline->geometry(), at);
+        QVERIFY2(label->width() >= label->sizeHint().width(), qPrintable(label->text()));
+        c.stepForward();
+    }
+    c.goTo({Stage::ZBuffer, c.trace().visiblePolygons.back(), c.trace().height() - 1});
+    lengths << label->text().size();
+    QCoreApplication::processEvents();
+    QCOMPARE(timeline->geometry(), at);
+    QVERIFY2(label->width() >= label->sizeHint().width(), qPrintable(label->text()));
+    QVERIFY(lengths.size() >= 3); // the text did change length
+}
+
+void TestMainWindow::matrixPanelKeepsItsPlace()
+{
+    // Operations that need the table's width: it opens at its left edge, every name whole;
+    // editing one keeps the matrices where the reader had scrolled them.
+    StepController& c = m_window->controller();
+    MatrixPanel* panel = m_window->matrixPanel();
+    panel->show();
+    panel->raise();
+    Settings s = c.settings();
+    for (OperationKind kind :
+         {OperationKind::RotateX, OperationKind::RotateY, OperationKind::Scale,
+          OperationKind::Translate, OperationKind::RotateZ, OperationKind::RotateX}) {
+        Operation op;
+        op.kind = kind;
+        op.degrees = 10;
+        op.amount = kind == OperationKind::Scale ? glm::dvec3(1.5) : glm::dvec3(-12345.5);
+        s.operations.push_back(op);
+    }
+    c.setSettings(s);
+    c.runToEnd();
+    auto* table = panel->findChild<QTableView*>("operationTable");
+    QTRY_VERIFY(table->isVisible());
+    QCOMPARE(table->horizontalScrollBar()->value(), 0);
+    for (int column = 0; column < table->model()->columnCount(); ++column)
+        QVERIFY2(table->columnWidth(column) >=
+                     static_cast<QAbstractItemView*>(table)->sizeHintForColumn(column),
+                 qPrintable(QString("column %1").arg(column)));
+    auto* text = panel->findChild<QTextBrowser*>("matrixText");
+    QScrollBar* bar = text->verticalScrollBar();
+    QTRY_VERIFY(bar->maximum() > 0);
+    bar->setValue(bar->maximum() / 2);
+    const int scrolled = bar->value();
+    QVERIFY(scrolled > 0);
+    OperationTableModel& model = panel->model();
+    QVERIFY(model.setData(model.index(0, OperationTableModel::Degrees), 20));
+    QCOMPARE(c.settings().operations[0].degrees, 20.0);
+    QVERIFY(panel->text().contains("Op 1: rotate-x 20"));
+    QCoreApplication::processEvents();
+    QCOMPARE(bar->value(), scrolled);
+}
+
+void TestMainWindow::lessonSteppingNeedsALesson()
+{
+    // With no lesson open, in presentation mode or not, the lesson's Back and Next (buttons and
+    // keys) are off; they come on with a lesson and go off again when it closes.
+    auto* back = m_window->lessonPanel()->findChild<QPushButton*>("backButton");
+    auto* next = m_window->lessonPanel()->findChild<QPushButton*>("nextButton");
+    auto* nextAction = m_window->findChild<QAction*>("actionNextLessonStep");
+    auto* backAction = m_window->findChild<QAction*>("actionPreviousLessonStep");
+    QVERIFY(nextAction && backAction);
+    auto off = [&] {
+        return !back->isEnabled() && !next->isEnabled() && !nextAction->isEnabled() &&
+               !backAction->isEnabled();
+    };
+    m_window->closeLesson();
+    QVERIFY(off());
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/01-homogeneous-coordinates"));
+    QVERIFY(next->isEnabled() && nextAction->isEnabled() && backAction->isEnabled());
+    m_window->closeLesson();
+    QVERIFY(off());
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(off());
+    QTest::keyClick(m_window, Qt::Key_PageDown);
+    QVERIFY(!m_window->lessonPanel()->hasLesson());
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(off());
 }
 
 void TestMainWindow::aRunTooLargeIsRefusedAndTheOldOneStays()

@@ -19,7 +19,7 @@ EdgeListPanel::EdgeListPanel(StepController* controller, QWidget* parent)
     setWidget(contents);
     m_ui->edgeTable->setModel(&m_model);
     m_ui->edgeTable->verticalHeader()->hide();
-    m_ui->edgeTable->horizontalHeader()->setStretchLastSection(true);
+    m_ui->edgeTable->horizontalHeader()->setStretchLastSection(false); // every column whole
     // A tab behind others scrolled to a view it did not have: brought forward, again, once it
     // has its size.
     connect(this, &QDockWidget::visibilityChanged, this, [this](bool visible) {

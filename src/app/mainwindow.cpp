@@ -251,12 +251,20 @@ MainWindow::MainWindow(QWidget* parent)
         connect(&m_controller, changed, this, &MainWindow::refreshWithheld);
     connect(&m_controller, &StepController::polygonSelected, this, &MainWindow::refreshWithheld);
     connect(&m_controller, &StepController::pixelSelected, this, &MainWindow::refreshWithheld);
-    // A clicked pixel's history comes to the front.
+    // A clicked pixel's history comes to the front, and the polygon that shows there at this
+    // step is selected everywhere (the ledger's row too), unless a question asks which it is.
     connect(&m_controller, &StepController::pixelSelected, this, [this](QPoint pixel) {
         if (pixel.x() < 0)
             return; // cleared
         m_pixel->show();
         m_pixel->raise();
+        const Trace& trace = m_controller.trace();
+        const int32_t owner =
+            m_controller.cursor()
+                .buffers()
+                .owner[static_cast<size_t>(pixel.y()) * trace.width() + pixel.x()];
+        if (owner >= 0 && !guard().hidesPixel(pixel))
+            m_controller.selectPolygon(owner);
     });
     connect(m_lesson, &LessonPanel::viewWanted, this, [this](const QString& view) {
         const QStringList views = {"image", "depth", "scene", "all"};
@@ -350,6 +358,13 @@ void MainWindow::buildLessonsMenu()
     QAction* back = menu->addAction(tr("&Previous lesson step"), m_lesson, &LessonPanel::back);
     back->setObjectName("actionPreviousLessonStep");
     back->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::ALT | Qt::Key_Left)});
+    for (QAction* stepping : {next, back}) {
+        stepping->setEnabled(m_lesson->hasLesson());
+        connect(m_lesson, &LessonPanel::lessonOpened, stepping,
+                [stepping] { stepping->setEnabled(true); });
+        connect(m_lesson, &LessonPanel::lessonClosed, stepping,
+                [stepping] { stepping->setEnabled(false); });
+    }
     menu->addSeparator();
     const QStringList all = lessons();
     for (int i = 0; i < all.size(); ++i) {
@@ -390,14 +405,18 @@ QDockWidget* MainWindow::panelNamed(const QString& name) const
     return nullptr;
 }
 
+AnswerGuard MainWindow::guard() const
+{
+    return m_lesson->hasLesson()
+               ? AnswerGuard(m_lesson->openQuestion(), m_lesson->unansweredOnThisRun(),
+                             {m_controller.selectedPolygon(), m_controller.selectedPixel()})
+               : AnswerGuard();
+}
+
 void MainWindow::refreshWithheld()
 {
     // What the lesson's unanswered questions ask is on no view: covered, or its cells hidden.
-    const AnswerGuard guard =
-        m_lesson->hasLesson()
-            ? AnswerGuard(m_lesson->openQuestion(), m_lesson->unansweredOnThisRun(),
-                          {m_controller.selectedPolygon(), m_controller.selectedPixel()})
-            : AnswerGuard();
+    const AnswerGuard guard = this->guard();
     m_polygons->model().setWithheld(guard.ledgerCells());
     m_viewport->setGuard(guard);
     const QStringList covered = guard.coveredPanels();
@@ -903,7 +922,16 @@ void MainWindow::updateStepInfo()
     if (step.scanline >= 0)
         text += tr(", scanline %1").arg(step.scanline);
     m_stepLabel->setText(text);
-    m_stepLabel->setMinimumWidth(m_stepLabel->sizeHint().width()); // the slider gives way
+    // As wide as the longest this run can write, so the slider stays put as the text changes.
+    const QString digits(QString::number(m_controller.stepCount()).size(), '8');
+    const QString polygonDigits(QString::number(m_controller.trace().polygonCount()).size(), '8');
+    const QString widest =
+        tr("step %1 of %1: %2, polygon %3, scanline %4")
+            .arg(digits, tr("Edge list"), polygonDigits,
+                 QString(QString::number(m_controller.trace().height()).size(), '8'));
+    m_stepLabel->setFixedWidth(m_stepLabel->fontMetrics().horizontalAdvance(widest) +
+                               m_stepLabel->contentsMargins().left() +
+                               m_stepLabel->contentsMargins().right() + 4);
 }
 
 void MainWindow::addRecent(const QString& path)

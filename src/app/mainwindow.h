@@ -1,5 +1,6 @@
 #pragma once
 
+#include "answerguard.h"
 #include "sceneopener.h"
 #include "stepcontroller.h"
 
@@ -95,6 +96,7 @@ private:
     void fitOnScreen();
     void fitLessonHeight();
     QDockWidget* panelNamed(const QString& name) const;
+    AnswerGuard guard() const; // what the lesson's unanswered questions keep off every view
     void refreshWithheld();
     void arrangePanels();
     void updateStepInfo();

@@ -135,12 +135,12 @@ void MatrixPanel::traceChanged()
         return;
     }
     const Trace& trace = m_controller->trace();
-    if (m_model.operations().size() != trace.settings.operations.size() ||
-        !std::equal(m_model.operations().begin(), m_model.operations().end(),
-                    trace.settings.operations.begin(), [](const Operation& a, const Operation& b) {
-                        return a.kind == b.kind && a.amount == b.amount && a.degrees == b.degrees;
-                    }))
+    if (m_model.operations() != trace.settings.operations) {
         m_model.setOperations(trace.settings.operations);
+        // Each operation's name whole, the table at its left edge.
+        m_ui->operationTable->resizeColumnsToContents();
+        m_ui->operationTable->horizontalScrollBar()->setValue(0);
+    }
     const QSignalBlocker block(m_ui->polygonSpin);
     m_ui->polygonSpin->setRange(0, std::max(0, trace.polygonCount() - 1));
     if (m_controller->selectedPolygon() >= 0)

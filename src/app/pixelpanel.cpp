@@ -4,6 +4,7 @@
 #include "stepcontroller.h"
 #include "ui_pixelpanel.h"
 
+#include <QAbstractItemView>
 #include <QHeaderView>
 
 namespace pipestep {
@@ -17,7 +18,18 @@ PixelPanel::PixelPanel(StepController* controller, QWidget* parent)
     setWidget(contents);
     m_ui->historyTable->setModel(&m_model);
     m_ui->historyTable->verticalHeader()->hide();
-    m_ui->historyTable->horizontalHeader()->setStretchLastSection(true);
+    // Every column whole: a narrow panel scrolls sideways rather than cutting a colour short.
+    m_ui->historyTable->horizontalHeader()->setStretchLastSection(false);
+    // A write double-clicked: the debugger goes to its step, its polygon selected.
+    connect(m_ui->historyTable, &QAbstractItemView::doubleClicked, this,
+            [this](const QModelIndex& index) {
+                const auto pixel = m_controller->selectedPixel();
+                if (!index.isValid() || !pixel)
+                    return;
+                const int polygon = m_model.history().attempts[index.row()].polygon;
+                m_controller->goTo({Stage::ZBuffer, polygon, pixel->y()});
+                m_controller->selectPolygon(polygon);
+            });
     connect(controller, &StepController::traceChanged, this, &PixelPanel::refresh);
     connect(controller, &StepController::cursorChanged, this, &PixelPanel::refresh);
     connect(controller, &StepController::pixelSelected, this, &PixelPanel::refresh);
@@ -50,8 +62,8 @@ void PixelPanel::refresh()
     QString text = tr("Pixel (%1, %2), centre (%3, %4).")
                        .arg(pixel->x())
                        .arg(pixel->y())
-                       .arg(pixel->x() + 0.5)
-                       .arg(pixel->y() + 0.5);
+                       .arg(QString::fromStdString(numberText(pixel->x() + 0.5)),
+                            QString::fromStdString(numberText(pixel->y() + 0.5)));
     if (history.attempts.empty()) {
         text += tr(" No polygon has covered it up to this step: depth +inf, background grey.");
     } else {

@@ -5,6 +5,9 @@
 #include "stepcontroller.h"
 #include "ui_viewportpanel.h"
 
+#include <QEvent>
+#include <QHBoxLayout>
+
 namespace pipestep {
 
 ViewportPanel::ViewportPanel(StepController* controller, QWidget* parent)
@@ -50,6 +53,49 @@ ViewportPanel::ViewportPanel(StepController* controller, QWidget* parent)
     connect(controller, &StepController::pixelSelected, this, &ViewportPanel::refresh);
     setViewChoice(3); // all three at first: before the z-buffer the image is still empty
     showViews(3);
+
+    // Every choice whole, whatever the font: the combo boxes as wide as their longest item;
+    // the controls go on two rows when one is too narrow for them (a projector's column).
+    for (QComboBox* box : {m_ui->viewChoice, m_ui->colormapChoice}) {
+        box->setSizeAdjustPolicy(QComboBox::AdjustToContents);
+        box->setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Fixed);
+    }
+    m_secondRow = new QHBoxLayout;
+    m_ui->layout->insertLayout(1, m_secondRow);
+    contents->installEventFilter(this);
+}
+
+bool ViewportPanel::eventFilter(QObject* watched, QEvent* event)
+{
+    if (watched == widget() &&
+        (event->type() == QEvent::Resize || event->type() == QEvent::FontChange ||
+         event->type() == QEvent::LayoutRequest))
+        arrangeControls();
+    return QDockWidget::eventFilter(watched, event);
+}
+
+void ViewportPanel::arrangeControls()
+{
+    QWidget* const second[] = {m_ui->colormapLabel, m_ui->colormapChoice, m_ui->normalsCheck,
+                               m_ui->fitButton, m_ui->actualSizeButton};
+    int needed = m_ui->viewLabel->sizeHint().width() + m_ui->viewChoice->sizeHint().width();
+    for (QWidget* w : second)
+        needed += w->sizeHint().width() + m_ui->controls->spacing();
+    const bool two = needed + 24 > widget()->width();
+    if (two == m_twoRows)
+        return;
+    m_twoRows = two;
+    QBoxLayout* to = two ? static_cast<QBoxLayout*>(m_secondRow) : m_ui->controls;
+    QBoxLayout* from = two ? m_ui->controls : static_cast<QBoxLayout*>(m_secondRow);
+    for (QWidget* w : second) {
+        from->removeWidget(w);
+        to->insertWidget(two ? to->count() : to->count() - 1, w); // before the spacer
+    }
+    if (two)
+        m_secondRow->addStretch();
+    else
+        while (m_secondRow->count() > 0)
+            delete m_secondRow->takeAt(0);
 }
 
 ViewportPanel::~ViewportPanel()

@@ -7,6 +7,8 @@
 #include <QImage>
 #include <QPoint>
 
+class QHBoxLayout;
+
 namespace Ui {
 class ViewportPanel;
 }
@@ -35,12 +37,16 @@ public:
     // What a lesson's unanswered questions ask: the views and the readout hide it.
     void setGuard(const AnswerGuard& guard);
 
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
 signals:
     void colormapChanged(Colormap colormap);
     void viewChoiceChanged(int choice);
 
 private:
     void showViews(int choice);
+    void arrangeControls();
     void syncView(RasterView* from, double zoom, QPointF centre, bool fitted);
     void showReadout(QPoint pixel);
     void rotate(double yawDegrees, double pitchDegrees);
@@ -49,6 +55,8 @@ private:
     Ui::ViewportPanel* m_ui;
     StepController* m_controller;
     QPoint m_hovered{-1, -1};
+    QHBoxLayout* m_secondRow = nullptr; // the controls that do not fit on the first
+    bool m_twoRows = false;
     AnswerGuard m_guard;
 };
 
