@@ -45,6 +45,7 @@
 #include <QSettings>
 #include <QSlider>
 #include <QStyleFactory>
+#include <QTabBar>
 #include <QTimer>
 #include <QVBoxLayout>
 
@@ -744,6 +745,13 @@ bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 bool MainWindow::event(QEvent* event)
 {
     const bool done = QMainWindow::event(event);
+    // The tabs of panels stacked together read whole ("Shading", never "Shad..."): when they
+    // need more width than the column has, the bar scrolls.
+    if (event->type() == QEvent::ChildPolished)
+        if (auto* bar = qobject_cast<QTabBar*>(static_cast<QChildEvent*>(event)->child())) {
+            bar->setElideMode(Qt::ElideNone);
+            bar->setUsesScrollButtons(true);
+        }
     // A panel that asks for more room (larger fonts, a longer question) may grow the window;
     // it stays on the screen, where a projector shows it.
     if (event->type() == QEvent::LayoutRequest && isVisible()) {

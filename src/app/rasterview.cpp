@@ -210,23 +210,22 @@ void RasterView::paintRaster(QPainter& painter)
                        toWidget(QPointF(seen.bottomRight() + QPoint(1, 1))));
     const QRect target = shown.toAlignedRect().intersected(rect());
 
-    // Only what is in sight, at the size it is shown: at most one sample per screen pixel,
-    // however large the window the pipeline drew.
-    const bool sampled = m_zoom < 1.0;
-    const QSize size = sampled ? target.size() : seen.size();
+    // Only what is in sight, one sample per screen pixel, however large the window the
+    // pipeline drew; enlarged, each pixel a sharp square (nearest sample, never smoothed). An
+    // empty depth's checkerboard is the screen's, finer than a pixel once pixels are large.
+    const QSize size = target.size();
     if (m_stale || m_image.size() != size || m_imageZoom != m_zoom || m_imageCentre != m_centre ||
         m_imageSize != this->size()) {
         const FrameBuffer& buffers = m_controller->cursor().buffers();
         m_image = QImage(size, QImage::Format_RGB32);
+        const int cell = emptyCheckerCell(m_zoom);
         std::vector<int> columns(size.width());
         for (int i = 0; i < size.width(); ++i)
-            columns[i] = sampled ? std::clamp(pixelAt(QPointF(target.left() + i + 0.5, 0)).x(),
-                                              seen.left(), seen.right())
-                                 : seen.left() + i;
+            columns[i] = std::clamp(pixelAt(QPointF(target.left() + i + 0.5, 0)).x(), seen.left(),
+                                    seen.right());
         for (int j = 0; j < size.height(); ++j) {
-            const int y = sampled ? std::clamp(pixelAt(QPointF(0, target.top() + j + 0.5)).y(),
-                                               seen.top(), seen.bottom())
-                                  : seen.top() + j;
+            const int y = std::clamp(pixelAt(QPointF(0, target.top() + j + 0.5)).y(), seen.top(),
+                                     seen.bottom());
             auto* line = reinterpret_cast<QRgb*>(m_image.scanLine(j));
             const size_t row = static_cast<size_t>(y) * trace.width();
             if (m_mode == Mode::Image)
@@ -235,18 +234,14 @@ void RasterView::paintRaster(QPainter& painter)
             else
                 for (int i = 0; i < size.width(); ++i)
                     line[i] = depthColour(buffers.depth[row + columns[i]], m_range, m_colormap,
-                                          sampled ? i : columns[i], sampled ? j : y);
+                                          target.left() + i, target.top() + j, cell);
         }
         m_stale = false;
         m_imageZoom = m_zoom;
         m_imageCentre = m_centre;
         m_imageSize = this->size();
     }
-    painter.setRenderHint(QPainter::SmoothPixmapTransform, false);
-    if (sampled)
-        painter.drawImage(target.topLeft(), m_image);
-    else
-        painter.drawImage(shown, m_image); // each pixel enlarged, never smoothed
+    painter.drawImage(target.topLeft(), m_image);
 
     if (m_zoom >= gridZoom) {
         painter.setPen(QPen(QColor(0, 0, 0, 70), 1));
@@ -265,11 +260,15 @@ void RasterView::paintRaster(QPainter& painter)
             drawDepthLegend(painter, QRect(width() - legend, 0, legend, std::min(height(), 420)),
                             range, m_colormap);
         } else {
-            // Over the heatmap: in the margin below it where there is one, at the corner.
-            const int below = height() - static_cast<int>(shown.bottom()) - 4;
-            const int tall = std::clamp(below, 160, std::min(height(), 420));
-            drawDepthLegend(painter, QRect(width() - legend, height() - tall, legend, tall), range,
-                            m_colormap);
+            // In the larger margin, below or above the heatmap, at the right; over the heatmap's
+            // corner only when neither margin has the legend's least height.
+            const int below = height() - static_cast<int>(std::ceil(shown.bottom())) - 2;
+            const int above = static_cast<int>(std::floor(shown.top())) - 2;
+            const int least = depthLegendLeastHeight(fontMetrics(), legend);
+            const int tall =
+                std::clamp(std::max(below, above), least, std::max(least, std::min(height(), 420)));
+            const int top = below >= above ? height() - tall : std::max(0, above - tall);
+            drawDepthLegend(painter, QRect(width() - legend, top, legend, tall), range, m_colormap);
         }
     }
 }

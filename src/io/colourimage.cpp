@@ -31,12 +31,19 @@ QImage colourImage(const Trace& trace, const FrameBuffer& buffers)
     return colourImage(trace, buffers, ownerPalette(trace));
 }
 
+int enlargement(QSize size, int atLeast)
+{
+    const int longer = std::max(size.width(), size.height());
+    if (longer <= 0 || longer >= atLeast)
+        return 1;
+    return (atLeast + longer - 1) / longer;
+}
+
 QImage sharpEnlarged(const QImage& image, int atLeast)
 {
-    const int longer = std::max(image.width(), image.height());
-    if (longer <= 0 || longer >= atLeast)
+    const int factor = enlargement(image.size(), atLeast);
+    if (factor == 1)
         return image;
-    const int factor = (atLeast + longer - 1) / longer;
     return image.scaled(image.width() * factor, image.height() * factor, Qt::IgnoreAspectRatio,
                         Qt::FastTransformation);
 }

@@ -48,5 +48,7 @@ QImage colourImage(const Trace& trace, const FrameBuffer& buffers);
 // A small image made at least `atLeast` pixels on its longer side by a whole factor, each
 // pixel a sharp square (a 12 x 10 window for a slide or a page); larger ones as they are.
 QImage sharpEnlarged(const QImage& image, int atLeast);
+// The whole factor sharpEnlarged() uses for an image of `size`: 1 when it is large enough.
+int enlargement(QSize size, int atLeast);
 
 } // namespace pipestep

@@ -66,27 +66,36 @@ DepthRange drawableDepthRange(const Trace& trace)
     return range;
 }
 
-QRgb emptyDepthColour(int x, int y)
+QRgb emptyDepthColour(int x, int y, int cell)
 {
-    return ((x / 8 + y / 8) % 2) ? qRgb(204, 204, 204) : qRgb(238, 238, 238);
+    return ((x / cell + y / cell) % 2) ? qRgb(204, 204, 204) : qRgb(238, 238, 238);
 }
 
-QRgb depthColour(float z, DepthRange range, Colormap colormap, int checkerX, int checkerY)
+int emptyCheckerCell(double pixelSize)
+{
+    if (pixelSize < 2)
+        return 8;
+    return std::clamp(static_cast<int>(pixelSize / 2), 1, 8);
+}
+
+QRgb depthColour(float z, DepthRange range, Colormap colormap, int checkerX, int checkerY, int cell)
 {
     if (!std::isfinite(z))
-        return emptyDepthColour(checkerX, checkerY);
+        return emptyDepthColour(checkerX, checkerY, cell);
     const float span = range.farZ - range.nearZ;
     return colormapColour(colormap, span > 0 ? (z - range.nearZ) / span : 0.0f);
 }
 
-QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap)
+QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap, int factor)
 {
-    QImage image(buffers.width, buffers.height, QImage::Format_RGB32);
-    for (int y = 0; y < buffers.height; ++y) {
-        auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
-        const size_t row = static_cast<size_t>(y) * buffers.width;
-        for (int x = 0; x < buffers.width; ++x)
-            line[x] = depthColour(buffers.depth[row + x], range, colormap, x, y);
+    factor = std::max(1, factor);
+    const int cell = emptyCheckerCell(factor);
+    QImage image(buffers.width * factor, buffers.height * factor, QImage::Format_RGB32);
+    for (int j = 0; j < image.height(); ++j) {
+        auto* line = reinterpret_cast<QRgb*>(image.scanLine(j));
+        const size_t row = static_cast<size_t>(j / factor) * buffers.width;
+        for (int i = 0; i < image.width(); ++i)
+            line[i] = depthColour(buffers.depth[row + i / factor], range, colormap, i, j, cell);
     }
     return image;
 }
@@ -99,6 +108,16 @@ int depthLegendWidth(const QFontMetrics& metrics, bool compact)
     return std::max(metrics.horizontalAdvance(QStringLiteral("near -0000.00")),
                     metrics.horizontalAdvance(QStringLiteral("empty (+inf)")) + bar) +
            bar + 2 * pad;
+}
+
+int depthLegendLeastHeight(const QFontMetrics& metrics, int width)
+{
+    // As drawDepthLegend() lays it out, with a bar of two lines (compact) or three.
+    const int line = metrics.height();
+    if (width < depthLegendWidth(metrics, false))
+        return 4 + line + 4 + 2 * line + line / 2 + 2 + 4 + line + 4;
+    const int pad = line * 2 / 3;
+    return pad + 2 * line + 4 + 3 * line + line + 4 + pad + line + pad;
 }
 
 void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Colormap colormap)
@@ -118,7 +137,8 @@ void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Col
     painter.drawText(left, area.top() + pad + metrics.ascent(),
                      compact ? QStringLiteral("z") : QStringLiteral("depth z"));
     const int top = area.top() + pad + (compact ? 1 : 2) * line + 4;
-    const int bottom = area.bottom() - pad - swatch - pad - (compact ? 0 : line + 4);
+    // Compact, the near value sits half a line below the bar's end: room for it too.
+    const int bottom = area.bottom() - pad - swatch - pad - (compact ? line / 2 + 2 : line + 4);
     if (range.empty) {
         painter.drawText(left, top + metrics.ascent(),
                          compact ? QStringLiteral("none") : QStringLiteral("nothing drawn"));
@@ -167,7 +187,8 @@ QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colo
 {
     // A small window's map as large as its legend, in sharp squares: on a slide it is the map
     // that is read.
-    const QImage heatmap = sharpEnlarged(depthHeatmap(buffers, range, colormap), 220);
+    const QImage heatmap = depthHeatmap(buffers, range, colormap,
+                                        enlargement(QSize(buffers.width, buffers.height), 220));
     QFont font(QStringLiteral("DejaVu Sans"));
     font.setPixelSize(13);
     const int legendWidth = depthLegendWidth(QFontMetrics(font), false);

@@ -24,11 +24,21 @@ DepthRange depthRange(const FrameBuffer& buffers);
 DepthRange drawableDepthRange(const Trace& trace);
 
 // Near is the low end of the colormap, far the high end; where nothing was drawn (depth still
-// +infinity) a light checkerboard, as image editors show transparency.
-QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap);
+// +infinity) a light checkerboard, as image editors show transparency. `factor` enlarges each
+// pixel to a factor x factor square; the checkerboard is the output's, finer than a pixel once
+// pixels are large, so an empty pixel never reads as a drawn grey or white one.
+QImage depthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap,
+                    int factor = 1);
 
-// One pixel of it; the checkerboard of an empty pixel is taken at (checkerX, checkerY).
-QRgb depthColour(float z, DepthRange range, Colormap colormap, int checkerX, int checkerY);
+// One pixel of it; the checkerboard of an empty pixel is taken at (checkerX, checkerY) of the
+// output, in squares of `cell`.
+QRgb depthColour(float z, DepthRange range, Colormap colormap, int checkerX, int checkerY,
+                 int cell = 8);
+
+// The checkerboard's square, in output pixels, where one depth pixel is shown `pixelSize`
+// output pixels wide: 8 while pixels are small, then at most half a pixel, so that every
+// empty pixel shows both colours.
+int emptyCheckerCell(double pixelSize);
 
 // The heatmap with a legend on its right: the colour bar labelled with true z values, and
 // the empty swatch.
@@ -38,8 +48,10 @@ QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colo
 void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Colormap colormap);
 // `compact`: the bar and its end values only, for a narrow view.
 int depthLegendWidth(const QFontMetrics& metrics, bool compact);
+// The least height the legend of that width reads in: its words and a bar a few lines tall.
+int depthLegendLeastHeight(const QFontMetrics& metrics, int width);
 
-// The colour of an empty pixel at (x, y) in the checkerboard.
-QRgb emptyDepthColour(int x, int y);
+// The colour of an empty pixel at (x, y) in the checkerboard of squares of `cell`.
+QRgb emptyDepthColour(int x, int y, int cell = 8);
 
 } // namespace pipestep

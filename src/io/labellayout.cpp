@@ -3,6 +3,7 @@
 #include <QFontMetricsF>
 
 #include <algorithm>
+#include <cmath>
 
 namespace pipestep {
 
@@ -31,36 +32,86 @@ double overlap(const QRectF& box, const std::vector<QRectF>& placed)
 QRectF LabelLayout::draw(QPainter& painter, QPointF anchor, const QString& text, bool centred)
 {
     m_texts << text;
-    const QFontMetricsF metrics(painter.font());
+    painter.save();
     const double pad = 2;
-    const QSizeF size(metrics.horizontalAdvance(text) + 2 * pad, metrics.height() + 2 * pad);
-    const double gap = 6;
-    const QPointF corners[] = {
-        anchor + QPointF(gap, gap),
-        anchor + QPointF(gap, -gap - size.height()),
-        anchor + QPointF(-gap - size.width(), gap),
-        anchor + QPointF(-gap - size.width(), -gap - size.height()),
+    // Whole within the bounds: on one line, else broken before "(", else in a smaller font.
+    QString shown = text;
+    QFont font = painter.font();
+    auto sizeOf = [&](const QString& s) {
+        const QFontMetricsF metrics(font);
+        double wide = 0;
+        const QStringList lines = s.split('\n');
+        for (const QString& line : lines)
+            wide = std::max(wide, metrics.horizontalAdvance(line));
+        return QSizeF(wide + 2 * pad, metrics.height() * lines.size() + 2 * pad);
     };
+    QSizeF size = sizeOf(shown);
+    const int bracket = text.indexOf(QStringLiteral(" ("));
+    if (size.width() > m_bounds.width() && bracket > 0) {
+        shown = text.left(bracket) + '\n' + text.mid(bracket + 1);
+        size = sizeOf(shown);
+    }
+    while (size.width() > m_bounds.width() || size.height() > m_bounds.height()) {
+        const double points = font.pointSizeF() > 0 ? font.pointSizeF() : font.pixelSize();
+        if (points <= 4)
+            break;
+        if (font.pointSizeF() > 0)
+            font.setPointSizeF(points * 0.9);
+        else
+            font.setPixelSize(std::max(4, static_cast<int>(points * 0.9)));
+        size = sizeOf(shown);
+    }
+
+    // The places to try, nearest first: the four corners beside the anchor (or centred on it),
+    // then rings further out in eight directions.
+    const double gap = 6;
+    std::vector<QPointF> places;
+    if (centred)
+        places.push_back(anchor - QPointF(size.width(), size.height()) / 2);
+    places.push_back(anchor + QPointF(gap, gap));
+    places.push_back(anchor + QPointF(gap, -gap - size.height()));
+    places.push_back(anchor + QPointF(-gap - size.width(), gap));
+    places.push_back(anchor + QPointF(-gap - size.width(), -gap - size.height()));
+    for (int ring = 1; ring <= 8; ++ring) {
+        const double dx = gap + ring * size.height(), dy = gap + ring * size.height();
+        const QPointF half(size.width() / 2, size.height() / 2);
+        for (const QPointF& direction :
+             {QPointF(0, 1), QPointF(0, -1), QPointF(1, 0), QPointF(-1, 0), QPointF(1, 1),
+              QPointF(-1, 1), QPointF(1, -1), QPointF(-1, -1)}) {
+            const QPointF middle =
+                anchor + QPointF(direction.x() * (dx + half.x()), direction.y() * (dy + half.y()));
+            places.push_back(middle - half);
+        }
+    }
     QRectF best;
     double bestOverlap = -1;
-    auto consider = [&](QPointF topLeft) {
+    for (const QPointF& topLeft : places) {
         const QRectF box = inside(QRectF(topLeft, size), m_bounds);
         const double area = overlap(box, m_placed);
         if (bestOverlap < 0 || area < bestOverlap) {
             best = box;
             bestOverlap = area;
         }
-    };
-    if (centred)
-        consider(anchor - QPointF(size.width(), size.height()) / 2);
-    for (const QPointF& corner : corners)
-        if (bestOverlap != 0)
-            consider(corner);
+        if (bestOverlap == 0)
+            break;
+    }
     m_placed.push_back(best);
-    painter.save();
+    painter.setFont(font);
     painter.setRenderHint(QPainter::Antialiasing, false);
+    // Far from its anchor, a thin line leads back to it.
+    const QPointF nearest(std::clamp(anchor.x(), best.left(), best.right()),
+                          std::clamp(anchor.y(), best.top(), best.bottom()));
+    const QPointF away = nearest - anchor;
+    if (std::hypot(away.x(), away.y()) > 2 * gap + QFontMetricsF(font).height()) {
+        painter.save();
+        QPen pen = painter.pen();
+        pen.setWidthF(1);
+        painter.setPen(pen);
+        painter.drawLine(anchor, nearest);
+        painter.restore();
+    }
     painter.fillRect(best, m_backing);
-    painter.drawText(best.adjusted(pad, pad, -pad, -pad), Qt::AlignLeft | Qt::AlignVCenter, text);
+    painter.drawText(best.adjusted(pad, pad, -pad, -pad), Qt::AlignLeft | Qt::AlignVCenter, shown);
     painter.restore();
     return best;
 }
