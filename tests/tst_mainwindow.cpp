@@ -307,8 +307,10 @@ void TestMainWindow::pipelinePanelShowsTheTrace()
     QTest::mouseClick(stages->viewport(), Qt::LeftButton, {}, stages->visualRect(fit).center());
     QCOMPARE(c.step().stage, Stage::Fit);
     QVERIFY(fit.data(Qt::FontRole).value<QFont>().bold());
-    // And a polygon in stage 4's order.
+    // And a polygon in stage 4's order, which the Cull step decides.
     auto* order = m_window->pipelinePanel()->findChild<QListView*>("orderList");
+    QCOMPARE(order->model()->rowCount(), 0);
+    c.goTo({Stage::Cull});
     QCOMPARE(order->model()->rowCount(), static_cast<int>(t.visiblePolygons.size()));
     const QModelIndex second = order->model()->index(1, 0);
     QTest::mouseClick(order->viewport(), Qt::LeftButton, {}, order->visualRect(second).center());
@@ -504,6 +506,8 @@ void TestMainWindow::eachPanelShowsOnlyItsStep()
     QVERIFY(m_window->shadingPanel()->text().contains("has not run yet"));
     QVERIFY(m_window->edgeListPanel()->heading().contains("still to come"));
     QVERIFY(readout().contains("empty"));
+    const QAbstractItemModel& order = m_window->pipelinePanel()->drawOrder();
+    QCOMPARE(order.rowCount(), 0);
 
     c.goTo({Stage::Transform});
     QVERIFY(m_window->matrixPanel()->text().contains("V = Rx"));
@@ -529,6 +533,7 @@ void TestMainWindow::eachPanelShowsOnlyItsStep()
     QCOMPARE(ledger.index(second, ledger.drawnColumn()).data().toInt(), 0);
     QVERIFY(readout().contains("empty"));
     QVERIFY(!readout().contains(QString("polygon %1").arg(second)));
+    QCOMPARE(order.index(1, 0).data().toString(), QString("polygon %1: still to come").arg(second));
 
     // The second polygon drawn whole: its pixel shows it; the ledger counts as of the step.
     c.goTo({Stage::ZBuffer, second, -1});
@@ -537,7 +542,12 @@ void TestMainWindow::eachPanelShowsOnlyItsStep()
              t.polygons[second].pixelsDrawn);
     QCOMPARE(stages.index(PipelineModel::ImageRow, 1).data().toString(),
              QString("(still to come)"));
+    QVERIFY(order.index(1, 0).data().toString().endsWith(
+        QString("%1 pixels drawn so far").arg(t.polygons[second].pixelsDrawn)));
     c.runToEnd();
+    QVERIFY(order.index(1, 0).data().toString().endsWith(QString("%1 pixels drawn, %2 kept")
+                                                             .arg(t.polygons[second].pixelsDrawn)
+                                                             .arg(t.polygons[second].pixelsFinal)));
     QCOMPARE(ledger.index(second, ledger.keptColumn()).data().toUInt(),
              t.polygons[second].pixelsFinal);
     QVERIFY(stages.index(PipelineModel::ImageRow, 1).data().toString().contains("pixels drawn"));

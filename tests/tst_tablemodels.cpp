@@ -236,15 +236,41 @@ void TestTableModels::drawOrder()
     DrawOrderModel model;
     QAbstractItemModelTester tester(&model, QAbstractItemModelTester::FailureReportingMode::QtTest);
     model.setTrace(smallTrace());
+    // The steps as in polygonLedger: 3 Cull; p0: 4 Shade, 5 Edge list, 6-9 rows 0..3 with 0, 1,
+    // 2 and 3 pixel centres; p2: 10, 11, 12-15; 16 Image. Before Cull nothing says which
+    // polygons stage 4 will draw.
+    for (int64_t step : {0, 1, 2}) {
+        model.setStep(step, -1);
+        QCOMPARE(model.rowCount(), 0);
+    }
+    model.setStep(3, -1);
     QCOMPARE(model.rowCount(), 2); // the visible p0 and p2
     QCOMPARE(model.polygonAt(1), 2);
     QCOMPARE(model.rowOf(2), 1);
     QCOMPARE(model.rowOf(1), -1); // culled: not drawn
+    QCOMPARE(model.index(0).data().toString(), QString("polygon 0: still to come"));
+    model.setStep(4, 0);
+    QCOMPARE(model.index(0).data().toString(), QString("polygon 0: shaded, its edge list next"));
+    QCOMPARE(model.index(1).data().toString(), QString("polygon 2: still to come"));
+    model.setStep(8, 0); // after row 2: 0 + 1 + 2
     QCOMPARE(model.index(0).data().toString(),
-             QString("polygon 0: rows 0-3, 6 pixels drawn, 0 kept"));
-    model.setCurrent(2);
+             QString("polygon 0: rows 0-3, 3 pixels drawn so far"));
+    model.setStep(12, 2); // p0 done, p2's row 0 holds no centre
+    QCOMPARE(model.index(0).data().toString(),
+             QString("polygon 0: rows 0-3, 6 pixels drawn so far"));
+    QCOMPARE(model.index(1).data().toString(),
+             QString("polygon 2: rows 0-3, 0 pixels drawn so far"));
     QVERIFY(model.index(1).data(Qt::FontRole).value<QFont>().bold());
     QVERIFY(!model.index(0).data(Qt::FontRole).isValid());
+    // At the image what each keeps: p2, nearer, covers all six of p0's.
+    model.setStep(16, -1);
+    QCOMPARE(model.index(0).data().toString(),
+             QString("polygon 0: rows 0-3, 6 pixels drawn, 0 kept"));
+    QCOMPARE(model.index(1).data().toString(),
+             QString("polygon 2: rows 0-3, 6 pixels drawn, 6 kept"));
+    // Back before Cull, the list empties again.
+    model.setStep(0, -1);
+    QCOMPARE(model.rowCount(), 0);
 }
 
 QTEST_MAIN(TestTableModels)

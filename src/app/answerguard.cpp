@@ -127,4 +127,12 @@ bool AnswerGuard::hidesNormal(int polygon) const
     return false;
 }
 
+bool AnswerGuard::hidesStatuses() const
+{
+    for (const Quantity& q : all())
+        if (q.name == "count")
+            return true;
+    return false;
+}
+
 } // namespace pipestep

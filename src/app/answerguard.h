@@ -38,6 +38,8 @@ public:
     bool hidesLight(int light) const; // from 0
     // A polygon whose normal a question asks.
     bool hidesNormal(int polygon) const;
+    // Whether a question counts the polygons of a status, so that no view may tell them apart.
+    bool hidesStatuses() const;
 
     // The panels that show, or work out, a kind of quantity.
     static QStringList panelsShowing(const std::string& quantity);

@@ -1,6 +1,7 @@
 #include "drawordermodel.h"
 
 #include "currentrow.h"
+#include "cursor.h"
 
 #include <algorithm>
 
@@ -13,6 +14,9 @@ void DrawOrderModel::setTrace(std::shared_ptr<const Trace> trace)
     beginResetModel();
     m_trace = std::move(trace);
     m_current = -1;
+    m_index = 0;
+    m_logPosition = 0;
+    m_culled = false;
     endResetModel();
 }
 
@@ -31,18 +35,33 @@ int DrawOrderModel::polygonAt(int row) const
     return m_trace && row >= 0 && row < rowCount() ? m_trace->visiblePolygons[row] : -1;
 }
 
-void DrawOrderModel::setCurrent(int polygon)
+void DrawOrderModel::setStep(int64_t index, int polygon)
 {
-    const int before = rowOf(m_current);
+    if (!m_trace)
+        return;
+    const bool culled = Cursor::culledAt(index);
+    if (culled != m_culled) {
+        // Which polygons are drawn is known from the Cull step on.
+        beginResetModel();
+        m_culled = culled;
+        m_index = index;
+        m_logPosition = Cursor::logPositionAt(*m_trace, index);
+        m_current = polygon;
+        endResetModel();
+        return;
+    }
+    m_index = index;
+    m_logPosition = Cursor::logPositionAt(*m_trace, index);
     m_current = polygon;
-    for (int row : {before, rowOf(polygon)})
-        if (row >= 0)
-            emit dataChanged(index(row), index(row));
+    if (rowCount() > 0)
+        emit dataChanged(this->index(0), this->index(rowCount() - 1));
 }
 
 int DrawOrderModel::rowCount(const QModelIndex& parent) const
 {
-    return parent.isValid() || !m_trace ? 0 : static_cast<int>(m_trace->visiblePolygons.size());
+    return parent.isValid() || !m_trace || !m_culled
+               ? 0
+               : static_cast<int>(m_trace->visiblePolygons.size());
 }
 
 QVariant DrawOrderModel::data(const QModelIndex& index, int role) const
@@ -56,14 +75,22 @@ QVariant DrawOrderModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole && role != Qt::ToolTipRole)
         return {};
     const PolygonRecord& r = m_trace->polygons[polygon];
+    if (!Cursor::shadedAt(*m_trace, m_index, polygon))
+        return tr("polygon %1: still to come").arg(polygon);
+    if (!Cursor::edgeListAt(*m_trace, m_index, polygon))
+        return tr("polygon %1: shaded, its edge list next").arg(polygon);
     const QString rows = r.rowCount == 0
                              ? tr("no scanline")
                              : tr("rows %1-%2").arg(r.firstRow).arg(r.firstRow + r.rowCount - 1);
-    return tr("polygon %1: %2, %3 pixels drawn, %4 kept")
-        .arg(polygon)
-        .arg(rows)
-        .arg(r.pixelsDrawn)
-        .arg(r.pixelsFinal);
+    const uint32_t drawn = Cursor::pixelsDrawnAt(*m_trace, m_logPosition, polygon);
+    // What it keeps is known when every later polygon has been drawn.
+    if (m_index == m_trace->stepCount - 1)
+        return tr("polygon %1: %2, %3 pixels drawn, %4 kept")
+            .arg(polygon)
+            .arg(rows)
+            .arg(drawn)
+            .arg(r.pixelsFinal);
+    return tr("polygon %1: %2, %3 pixels drawn so far").arg(polygon).arg(rows).arg(drawn);
 }
 
 } // namespace pipestep

@@ -59,7 +59,7 @@ void PipelinePanel::cursorChanged()
         return;
     const Step step = m_controller->step();
     m_model.setCurrent(step);
-    m_order.setCurrent(step.polygon);
+    m_order.setStep(m_controller->index(), step.polygon);
     const QModelIndex stage = m_model.index(PipelineModel::rowOf(step.stage), 0);
     m_ui->stageTable->setCurrentIndex(stage);
     const int row = m_order.rowOf(step.polygon);

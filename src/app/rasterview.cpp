@@ -278,7 +278,8 @@ void RasterView::paintWireframe(QPainter& painter, LabelLayout& labels)
     const QPointF origin = toWidget(QPointF(0, 0));
     WireframeStyle style;
     style.space = space();
-    style.statuses = m_controller->index() >= static_cast<int64_t>(Stage::Cull);
+    // From the Cull step on, unless a question counts them.
+    style.statuses = m_controller->cursor().hasCulled() && !m_guard.hidesStatuses();
     style.normals = m_showNormals;
     style.lineWidth = lineWidth();
     style.seen =

@@ -195,14 +195,15 @@ QImage forThePage(const QImage& image)
 }
 } // namespace
 
-HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight)
+HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
+                        const WireframeHidden& hidden)
 {
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
     return {forThePage(sharpEnlarged(colourImage(trace, buffers), 240)),
             forThePage(depthHeatmapWithLegend(
                 buffers, cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange(), colormap)),
-            forThePage(wireframeImage(trace, cursor.step(), highlight))};
+            forThePage(wireframeImage(trace, cursor.step(), highlight, hidden))};
 }
 
 QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,

@@ -2,6 +2,7 @@
 
 #include "colormap.h"
 #include "lessonrun.h"
+#include "wireframe.h"
 
 #include <QByteArray>
 #include <QImage>
@@ -18,8 +19,9 @@ struct HandoutStep {
     QImage wireframe; // the transformed polygons, shown until the z-buffer begins
 };
 
-// The pictures of a step at a cursor.
-HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight);
+// The pictures of a step at a cursor, leaving out what `hidden` names.
+HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
+                        const WireframeHidden& hidden = {});
 
 struct HandoutOptions {
     // For the PDF: the images named stepNN-image.png, stepNN-zbuffer.png and

@@ -15,6 +15,23 @@ QString stepFolderName(int step)
 {
     return QStringLiteral("step-%1").arg(step, 2, 10, QChar('0'));
 }
+
+// On a worksheet every question is open at once: its pictures leave out what any asks that a
+// picture shows (a light's direction after V, which polygons are culled).
+WireframeHidden askedOnTheWorksheet(const Lesson& lesson)
+{
+    WireframeHidden hidden;
+    for (const LessonStep& step : lesson.steps) {
+        if (!step.prompt)
+            continue;
+        const Quantity& q = step.prompt->quantity;
+        if (q.name == "view-light")
+            hidden.lights.push_back(q.light - 1);
+        if (q.name == "count")
+            hidden.statuses = true;
+    }
+    return hidden;
+}
 } // namespace
 
 bool writeLessonHandout(const LessonRun& run, const QString& folder,
@@ -27,6 +44,8 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
     const QDir out(folder);
     FolderUpdate update(folder);
     std::vector<HandoutStep> handout;
+    const WireframeHidden hidden =
+        options.answers ? WireframeHidden() : askedOnTheWorksheet(run.lesson);
     const size_t count = run.lesson.steps.size();
     // A step's snapshot is written as soon as it is made, so the lesson's files are never all
     // in memory at once.
@@ -40,7 +59,8 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
                 return false;
         const LessonStep& step = run.lesson.steps[i];
         handout.push_back(handoutStep(cursor, options.colormap,
-                                      step.polygon ? *step.polygon : cursor.step().polygon));
+                                      step.polygon ? *step.polygon : cursor.step().polygon,
+                                      hidden));
     }
     if (!update.write("handout.html", handoutHtml(run, handout, {false, options.answers}).toUtf8(),
                       error))

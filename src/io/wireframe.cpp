@@ -3,6 +3,7 @@
 #include "cursor.h"
 #include "numbertext.h"
 
+#include <QFontMetricsF>
 #include <QPainterPath>
 
 #include <algorithm>
@@ -75,6 +76,92 @@ QColor labelBacking(const WireframeStyle& style)
     return backing;
 }
 
+namespace {
+
+// The pen of a polygon's outline: each status its own colour and dash, so a culled polygon
+// reads as culled on a projector and in greyscale print alike.
+QPen outlinePen(PolygonStatus status, const WireframeStyle& style)
+{
+    const double w = style.lineWidth;
+    if (!style.statuses || status == PolygonStatus::Visible)
+        return QPen(style.paper ? QColor(40, 40, 40) : QColor(235, 235, 235), w);
+    if (status == PolygonStatus::Culled) {
+        QPen pen(style.paper ? QColor(30, 100, 220) : QColor(70, 150, 255), w);
+        pen.setDashPattern({4, 3});
+        return pen;
+    }
+    if (status == PolygonStatus::Degenerate)
+        return QPen(style.paper ? QColor(200, 110, 0) : QColor(255, 170, 50), w * 1.5, Qt::DotLine);
+    return QPen(style.paper ? QColor(200, 40, 40) : QColor(255, 90, 90), w, Qt::DashDotLine);
+}
+
+QString legendText(PolygonStatus status)
+{
+    switch (status) {
+    case PolygonStatus::Visible:
+        return QStringLiteral("visible (n.z <= 0)");
+    case PolygonStatus::Culled:
+        return QStringLiteral("culled (n.z > 0)");
+    case PolygonStatus::Degenerate:
+        return QStringLiteral("degenerate (no normal)");
+    case PolygonStatus::Clipped:
+        break;
+    }
+    return QStringLiteral("clipped (outside the window)");
+}
+
+// What each line means, in the bottom left corner of the part in sight, kept clear of the
+// labels drawn after it: the statuses the trace has, and the normals when they are drawn.
+void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& style, bool normals,
+                LabelLayout& labels)
+{
+    std::vector<PolygonStatus> shown{PolygonStatus::Visible, PolygonStatus::Culled};
+    for (PolygonStatus s : {PolygonStatus::Degenerate, PolygonStatus::Clipped})
+        if (trace.statusCount(s) > 0)
+            shown.push_back(s);
+    const QFontMetricsF metrics(painter.font());
+    const double line = metrics.height(), sample = 3 * line, pad = 4;
+    double wide = 0;
+    for (PolygonStatus s : shown)
+        wide = std::max(wide, metrics.horizontalAdvance(legendText(s)));
+    if (normals)
+        wide = std::max(wide, metrics.horizontalAdvance(QStringLiteral("unit normal")));
+    const int rows = static_cast<int>(shown.size()) + (normals ? 1 : 0);
+    const QRectF bounds = labels.bounds();
+    const QSizeF size(pad * 3 + sample + wide, pad * 2 + rows * line);
+    const QRectF box(bounds.left() + pad, bounds.bottom() - pad - size.height(), size.width(),
+                     size.height());
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    painter.fillRect(box, labelBacking(style));
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    const QColor ink = style.paper ? QColor(20, 20, 20) : QColor(235, 235, 235);
+    double y = box.top() + pad;
+    auto row = [&](const QString& text) {
+        painter.setPen(ink);
+        painter.drawText(QRectF(box.left() + 2 * pad + sample, y, wide, line),
+                         Qt::AlignLeft | Qt::AlignVCenter, text);
+        labels.note(text);
+        y += line;
+    };
+    for (PolygonStatus s : shown) {
+        painter.setPen(outlinePen(s, style));
+        painter.drawLine(QPointF(box.left() + pad, y + line / 2),
+                         QPointF(box.left() + pad + sample, y + line / 2));
+        row(legendText(s));
+    }
+    if (normals) {
+        painter.setPen(QPen(QColor(255, 120, 200), style.lineWidth));
+        drawArrow(painter, QPointF(box.left() + pad, y + line / 2),
+                  QPointF(box.left() + pad + sample, y + line / 2), 5 * style.lineWidth);
+        row(QStringLiteral("unit normal"));
+    }
+    painter.restore();
+    labels.reserve(box);
+}
+
+} // namespace
+
 bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& map,
                    const WireframeStyle& style, int limit, LabelLayout* labels)
 {
@@ -84,7 +171,6 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     const double w = style.lineWidth;
     const auto& positions = wireframePositions(trace, style.space);
     auto vertex = [&](int p, int k) { return positions[trace.scene->vertexIndex(p, k)]; };
-    const QColor outline = style.paper ? QColor(60, 60, 60) : QColor(200, 200, 200);
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, true);
     // The window, where the pipeline will draw: before the fit the scene may be far from it.
@@ -93,8 +179,6 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     if (style.space != WireframeSpace::Screen) {
         painter.setPen(QPen(style.paper ? Qt::black : Qt::white, w, Qt::DotLine));
         painter.drawRect(window);
-        labels->draw(painter, window.topLeft(),
-                     QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
     }
 
     // Which polygons are in sight, and whether there are few enough to draw.
@@ -106,25 +190,27 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
             inView.push_back(p);
     }
     const bool drawn = static_cast<int>(inView.size()) <= limit;
+    const bool normals = drawn && style.normals && style.statuses && inView.size() <= 3000;
     if (drawn) {
-        for (int p : inView) {
-            const PolygonStatus status = trace.polygons[p].status;
-            QPen pen(outline, w * 0.8);
-            if (style.statuses && status == PolygonStatus::Culled)
-                pen = QPen(QColor(90, 140, 200), w * 0.8, Qt::DashLine);
-            else if (style.statuses && status == PolygonStatus::Degenerate)
-                pen = QPen(QColor(240, 170, 60), w * 1.5, Qt::DotLine);
-            else if (style.statuses && status == PolygonStatus::Clipped)
-                pen = QPen(QColor(230, 90, 90), w, Qt::DashDotLine);
-            painter.setPen(pen);
-            QPolygonF corners;
-            for (int k = 0; k < trace.polygonVertexCount(p); ++k)
-                corners << map(vertex(p, k));
-            painter.drawPolygon(corners);
+        // The polygons that are not drawn first, the visible ones over them: where a culled
+        // back face shares an edge with a front face, the edge shows as the front face's.
+        QPolygonF corners;
+        for (const bool visiblePass : {false, true}) {
+            for (int p : inView) {
+                const PolygonStatus status = trace.polygons[p].status;
+                const bool visible = !style.statuses || status == PolygonStatus::Visible;
+                if (visible != visiblePass)
+                    continue;
+                painter.setPen(outlinePen(status, style));
+                corners.clear();
+                for (int k = 0; k < trace.polygonVertexCount(p); ++k)
+                    corners << map(vertex(p, k));
+                painter.drawPolygon(corners);
+            }
         }
         // Each unit normal from the polygon's middle; n.z < 0 points at the viewer, so a face
         // turned to the viewer shows a short arrow and one seen side-on a long one.
-        if (style.normals && style.statuses && inView.size() <= 3000) {
+        if (normals) {
             const double length = 24.0 * w;
             for (int p : inView) {
                 const PolygonRecord& record = trace.polygons[p];
@@ -144,6 +230,14 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
                           5 * w);
             }
         }
+    }
+    if (drawn && style.statuses)
+        drawLegend(painter, trace, style, normals, *labels);
+    // Labelled after the polygons, so that no line crosses its words.
+    if (style.space != WireframeSpace::Screen) {
+        painter.setPen(style.paper ? Qt::black : Qt::white);
+        labels->draw(painter, window.topLeft(),
+                     QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
     }
 
     // The lights, as arrows from the middle of the window towards them: as the world has them
@@ -172,11 +266,13 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     return drawn;
 }
 
-QImage wireframeImage(const Trace& trace, const Step& step, int highlight)
+QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
+                      const WireframeHidden& hidden)
 {
     WireframeStyle style;
     style.space = wireframeSpace(step.stage);
-    style.statuses = step.stage >= Stage::Cull;
+    style.statuses = step.stage >= Stage::Cull && !hidden.statuses;
+    style.hiddenLights = hidden.lights;
     style.paper = true;
     style.background = QColor(250, 250, 250);
     const QRectF bounds = wireframeBounds(trace, style.space);

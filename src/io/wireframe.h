@@ -54,8 +54,15 @@ QColor labelBacking(const WireframeStyle& style);
 // An arrow from `from` to `to` with a filled head of `head` device pixels.
 void drawArrow(QPainter& painter, QPointF from, QPointF to, double head);
 
+// What a drawing leaves out because a question on the same page asks it.
+struct WireframeHidden {
+    std::vector<int> lights; // lights (from 0) whose directions after V are asked
+    bool statuses = false;   // polygons of a status are counted: all drawn alike
+};
+
 // The wireframe at a step as an image, for handouts, on paper colours, with one polygon
 // outlined (none when -1) and, from its shade step on, filled with its colour.
-QImage wireframeImage(const Trace& trace, const Step& step, int highlight);
+QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
+                      const WireframeHidden& hidden = {});
 
 } // namespace pipestep
