@@ -1345,6 +1345,15 @@ void TestMainWindow::noAnswerIsOnScreenBeforeItIsGiven()
                                          .arg(t + 1)
                                          .arg(name, seen.where, seen.text.left(120));
             }
+            // Counted polygons are drawn alike: no legend, no status of theirs to count.
+            if (name == "count")
+                for (const OnScreen& seen : everythingOnScreen(m_window))
+                    if (seen.where.endsWith("label") && seen.text.contains("culled"))
+                        leaks << QStringLiteral("%1 step %2, the statuses step %3 counts, in %4")
+                                     .arg(QFileInfo(lesson->path()).fileName())
+                                     .arg(s + 1)
+                                     .arg(t + 1)
+                                     .arg(seen.where);
             ++checked;
         }
         if (lesson->path().endsWith("09-whole-pipeline") &&

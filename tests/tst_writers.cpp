@@ -7,6 +7,7 @@
 #include "labellayout.h"
 #include "npy.h"
 #include "pipeline.h"
+#include "wireframe.h"
 
 #include <QFontMetricsF>
 #include <QGuiApplication>
@@ -18,6 +19,7 @@
 
 #include <cstring>
 #include <limits>
+#include <random>
 
 using namespace pipestep;
 
@@ -50,6 +52,11 @@ private slots:
     void heatmapColoursAndLegend();
     void emptyHeatmap();
     void labelsStayInSightAndApart();
+    void manyLabelsNeverOverlap();
+    void aLabelTooWideIsKeptWhole();
+    void culledOutlinesStandApart();
+    void aCountedStatusIsDrawnAlike();
+    void emptyPixelsAreCheckeredWhenEnlarged();
     void smallImagesEnlargeInWholePixels();
 };
 
@@ -217,6 +224,205 @@ void TestWriters::labelsStayInSightAndApart()
     const QRectF fourth = labels.draw(painter, QPointF(60, 90), "v2", true);
     QCOMPARE(fourth.center().x(), 60.0);
     QVERIFY(bounds.contains(fourth));
+}
+
+void TestWriters::manyLabelsNeverOverlap()
+{
+    // Thirty labels at random anchors, many crowded into one corner, as the lights, the
+    // normal and v1..v3 are on a small triangle: each whole in sight, none over another, none
+    // over the legend reserved first.
+    QImage image(640, 400, QImage::Format_RGB32);
+    QPainter painter(&image);
+    const QRectF bounds(0, 0, 640, 400);
+    LabelLayout labels(bounds, QColor(0, 0, 0, 170));
+    const QRectF legend(4, 330, 180, 66);
+    labels.reserve(legend);
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> x(0, 640), y(0, 400), corner(0, 60);
+    const QStringList texts = {"v1",
+                               "v2",
+                               "v3",
+                               "n^ (0.58, -0.58, -0.58)",
+                               "light 1 (0.40, -0.50, -0.77)",
+                               "the 600 x 600 window"};
+    std::vector<QRectF> placed{legend};
+    for (int i = 0; i < 30; ++i) {
+        const QPointF anchor = i % 2 ? QPointF(x(random), y(random))
+                                     : QPointF(20 + corner(random), 340 + corner(random));
+        const QRectF box = labels.draw(painter, anchor, texts[i % texts.size()], i % 3 == 0);
+        QVERIFY2(bounds.contains(box), qPrintable(QString("label %1 leaves the view").arg(i)));
+        for (size_t j = 0; j < placed.size(); ++j)
+            QVERIFY2(!box.intersects(placed[j]),
+                     qPrintable(QString("label %1 covers %2").arg(i).arg(int(j) - 1)));
+        placed.push_back(box);
+    }
+    QCOMPARE(labels.texts().size(), 30);
+}
+
+void TestWriters::aLabelTooWideIsKeptWhole()
+{
+    // A view narrower than the light's label: broken before its bracket, never cut.
+    QImage image(120, 200, QImage::Format_RGB32);
+    QPainter painter(&image);
+    const QString text = "light 1 (0.40, -0.50, -0.77)";
+    QVERIFY(QFontMetricsF(painter.font()).horizontalAdvance(text) > 120);
+    const QRectF bounds(0, 0, 120, 200);
+    LabelLayout labels(bounds, QColor(0, 0, 0, 170));
+    const QRectF box = labels.draw(painter, QPointF(60, 100), text);
+    QVERIFY(bounds.contains(box));
+    const QFontMetricsF metrics(painter.font());
+    QVERIFY(box.height() >= 2 * metrics.height()); // on two lines
+    QVERIFY(box.width() >= metrics.horizontalAdvance("(0.40, -0.50, -0.77)"));
+    QCOMPARE(labels.texts(), QStringList{text});
+    // Narrower still, the font gets smaller rather than the words cut.
+    QImage narrow(60, 200, QImage::Format_RGB32);
+    QPainter small(&narrow);
+    LabelLayout tight(QRectF(0, 0, 60, 200), QColor(0, 0, 0, 170));
+    const QRectF shrunk = tight.draw(small, QPointF(30, 100), text);
+    QVERIFY(QRectF(0, 0, 60, 200).contains(shrunk));
+    QVERIFY(shrunk.width() <= 60);
+}
+
+namespace {
+// One triangle facing the viewer on the left, one facing away on the right; the window is
+// 40 x 20 and drawn eight times enlarged.
+std::shared_ptr<const Trace> facingAndAway(bool withDegenerate)
+{
+    auto scene = std::make_shared<Scene>();
+    // v1 (2, 2), v2 (2, 18), v3 (18, 18): (v2 - v1) x (v3 - v2) = (0, 16, 0) x (16, 0, 0),
+    // whose z is 0 * 0 - 16 * 16 = -256 <= 0: visible.
+    scene->addPolygon({{2, 2, 5}, {2, 18, 5}, {18, 18, 5}}, {200, 200, 200});
+    // The same winding mirrored: n.z = +256 > 0, culled.
+    scene->addPolygon({{22, 2, 5}, {38, 18, 5}, {22, 18, 5}}, {200, 200, 200});
+    if (withDegenerate)
+        scene->addPolygon({{25, 5, 5}, {30, 5, 5}, {35, 5, 5}}, {200, 200, 200});
+    Settings settings;
+    settings.width = 40;
+    settings.height = 20;
+    settings.fit = false;
+    return run(scene, settings);
+}
+
+struct Drawn {
+    QImage image;
+    QStringList texts;
+};
+
+Drawn drawnWireframe(const Trace& trace, bool statuses)
+{
+    Drawn drawn{QImage(320, 160, QImage::Format_RGB32), {}};
+    drawn.image.fill(QColor(64, 64, 64));
+    QPainter painter(&drawn.image);
+    WireframeStyle style;
+    style.statuses = statuses;
+    style.normals = false;
+    style.lineWidth = 2;
+    style.seen = QRectF(0, 0, 40, 20);
+    LabelLayout labels(QRectF(0, 0, 320, 160), labelBacking(style));
+    drawWireframe(painter, trace, {8.0, QPointF(0, 0)}, style, 20000, &labels);
+    drawn.texts = labels.texts();
+    return drawn;
+}
+
+// The colours along the vertical edge x = 8 * x0, rows 8 * 6 .. 8 * 14: clear of the corners
+// and of the legend, which goes to the corner with fewest polygon corners (top right here).
+std::vector<QRgb> edgeColumn(const QImage& image, int x0)
+{
+    std::vector<QRgb> colours;
+    for (int y = 48; y < 112; ++y)
+        colours.push_back(image.pixel(8 * x0, y));
+    return colours;
+}
+
+int distance(QRgb a, QRgb b)
+{
+    return std::abs(qRed(a) - qRed(b)) + std::abs(qGreen(a) - qGreen(b)) +
+           std::abs(qBlue(a) - qBlue(b));
+}
+} // namespace
+
+void TestWriters::culledOutlinesStandApart()
+{
+    const auto trace = facingAndAway(false);
+    QCOMPARE(trace->polygons[0].status, PolygonStatus::Visible);
+    QCOMPARE(trace->polygons[1].status, PolygonStatus::Culled);
+    const QRgb background = qRgb(64, 64, 64);
+    const Drawn drawn = drawnWireframe(*trace, true);
+    // The visible polygon's left edge (x = 2) is one unbroken line; the culled one's (x = 22)
+    // is dashed: it has gaps of background between its dashes.
+    const std::vector<QRgb> visible = edgeColumn(drawn.image, 2);
+    const std::vector<QRgb> culled = edgeColumn(drawn.image, 22);
+    for (QRgb c : visible)
+        QVERIFY(distance(c, background) > 150);
+    int gaps = 0;
+    QRgb dash = 0;
+    for (QRgb c : culled) {
+        if (distance(c, background) < 30)
+            ++gaps;
+        else
+            dash = c;
+    }
+    QVERIFY2(gaps >= 4, "the culled outline is not dashed");
+    QVERIFY(dash != 0);
+    // And of another colour: not a shade of the visible grey but a clear hue.
+    QVERIFY(distance(dash, visible[10]) > 150);
+    QVERIFY(qBlue(dash) - qRed(dash) > 100);
+    // The legend says which is which, in the lecture's terms.
+    QVERIFY(drawn.texts.contains("visible (n.z <= 0)"));
+    QVERIFY(drawn.texts.contains("culled (n.z > 0)"));
+    QVERIFY(!drawn.texts.contains("degenerate (no normal)"));
+    QVERIFY(drawnWireframe(*facingAndAway(true), true).texts.contains("degenerate (no normal)"));
+    // Before the Cull step nothing is known of the statuses: one pen, no legend.
+    const Drawn before = drawnWireframe(*trace, false);
+    QVERIFY(before.texts.isEmpty());
+    QVERIFY(distance(edgeColumn(before.image, 22)[10], visible[10]) < 30);
+}
+
+void TestWriters::aCountedStatusIsDrawnAlike()
+{
+    // A worksheet asking how many polygons are culled draws them all with one pen.
+    const auto trace = facingAndAway(false);
+    auto hasBlue = [](const QImage& image) {
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const QRgb c = image.pixel(x, y);
+                if (qBlue(c) - qRed(c) > 100)
+                    return true;
+            }
+        return false;
+    };
+    QVERIFY(hasBlue(wireframeImage(*trace, {Stage::Cull}, -1)));
+    WireframeHidden hidden;
+    hidden.statuses = true;
+    QVERIFY(!hasBlue(wireframeImage(*trace, {Stage::Cull}, -1, hidden)));
+}
+
+void TestWriters::emptyPixelsAreCheckeredWhenEnlarged()
+{
+    // zbuffer.png of a 12 x 12 window: each pixel a 19 x 19 square (220 / 12 rounded up);
+    // an empty one shows both squares of the checkerboard, a drawn one a single colour.
+    FrameBuffer buffers;
+    buffers.reset(12, 12, false);
+    buffers.depth[5 * 12 + 5] = 3.0f;
+    buffers.depth[5 * 12 + 6] = 4.0f;
+    const QImage heatmap = depthHeatmapWithLegend(buffers, depthRange(buffers), Colormap::Grey);
+    const int k = 19;
+    QVERIFY(heatmap.width() >= 12 * k);
+    for (int py = 0; py < 12; ++py)
+        for (int px = 0; px < 12; ++px) {
+            QSet<QRgb> colours;
+            for (int y = 0; y < k; ++y)
+                for (int x = 0; x < k; ++x)
+                    colours.insert(heatmap.pixel(px * k + x, py * k + y));
+            const bool drawn = py == 5 && (px == 5 || px == 6);
+            QVERIFY2(
+                drawn ? colours.size() == 1 : colours.size() >= 2,
+                qPrintable(
+                    QString("pixel (%1, %2): %3 colours").arg(px).arg(py).arg(colours.size())));
+        }
+    // The grey colormap: near black, far white; neither is a checker colour.
+    QCOMPARE(heatmap.pixel(5 * k + 9, 5 * k + 9), qRgb(0, 0, 0));
+    QCOMPARE(heatmap.pixel(6 * k + 9, 5 * k + 9), qRgb(255, 255, 255));
 }
 
 void TestWriters::smallImagesEnlargeInWholePixels()

@@ -110,10 +110,11 @@ QString legendText(PolygonStatus status)
     return QStringLiteral("clipped (outside the window)");
 }
 
-// What each line means, in the bottom left corner of the part in sight, kept clear of the
-// labels drawn after it: the statuses the trace has, and the normals when they are drawn.
+// What each line means, in the corner of the part in sight that has fewest of the polygons'
+// corners under it, kept clear of the labels drawn after it: the statuses the trace has, and
+// the normals when they are drawn.
 void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& style, bool normals,
-                LabelLayout& labels)
+                const std::vector<QPointF>& corners, LabelLayout& labels)
 {
     std::vector<PolygonStatus> shown{PolygonStatus::Visible, PolygonStatus::Culled};
     for (PolygonStatus s : {PolygonStatus::Degenerate, PolygonStatus::Clipped})
@@ -129,8 +130,22 @@ void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& sty
     const int rows = static_cast<int>(shown.size()) + (normals ? 1 : 0);
     const QRectF bounds = labels.bounds();
     const QSizeF size(pad * 3 + sample + wide, pad * 2 + rows * line);
-    const QRectF box(bounds.left() + pad, bounds.bottom() - pad - size.height(), size.width(),
-                     size.height());
+    const double left = bounds.left() + pad, right = bounds.right() - pad - size.width();
+    const double top = bounds.top() + pad, bottom = bounds.bottom() - pad - size.height();
+    QRectF box;
+    int fewest = -1;
+    for (const QPointF& place :
+         {QPointF(left, bottom), QPointF(right, bottom), QPointF(left, top), QPointF(right, top)}) {
+        const QRectF candidate(place, size);
+        const int under =
+            static_cast<int>(std::count_if(corners.begin(), corners.end(), [&](const QPointF& p) {
+                return candidate.contains(p);
+            }));
+        if (fewest < 0 || under < fewest) {
+            box = candidate;
+            fewest = under;
+        }
+    }
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, false);
     painter.fillRect(box, labelBacking(style));
@@ -191,10 +206,12 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     }
     const bool drawn = static_cast<int>(inView.size()) <= limit;
     const bool normals = drawn && style.normals && style.statuses && inView.size() <= 3000;
+    std::vector<QPointF> allCorners; // on the device, where the legend should not go
     if (drawn) {
         // The polygons that are not drawn first, the visible ones over them: where a culled
         // back face shares an edge with a front face, the edge shows as the front face's.
         QPolygonF corners;
+        allCorners.reserve(inView.size() * 3);
         for (const bool visiblePass : {false, true}) {
             for (int p : inView) {
                 const PolygonStatus status = trace.polygons[p].status;
@@ -206,6 +223,7 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
                 for (int k = 0; k < trace.polygonVertexCount(p); ++k)
                     corners << map(vertex(p, k));
                 painter.drawPolygon(corners);
+                allCorners.insert(allCorners.end(), corners.begin(), corners.end());
             }
         }
         // Each unit normal from the polygon's middle; n.z < 0 points at the viewer, so a face
@@ -232,7 +250,7 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
         }
     }
     if (drawn && style.statuses)
-        drawLegend(painter, trace, style, normals, *labels);
+        drawLegend(painter, trace, style, normals, allCorners, *labels);
     // Labelled after the polygons, so that no line crosses its words.
     if (style.space != WireframeSpace::Screen) {
         painter.setPen(style.paper ? Qt::black : Qt::white);
