@@ -26,6 +26,7 @@
 #include <QDoubleSpinBox>
 #include <QFileDialog>
 #include <QGroupBox>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
@@ -39,6 +40,7 @@
 #include <QSlider>
 #include <QStandardPaths>
 #include <QStatusBar>
+#include <QTabBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
@@ -1217,6 +1219,74 @@ void TestMainWindow::onAProjector()
     QTest::keyClick(m_window, Qt::Key_PageDown);
     QCOMPARE(lesson->stepIndex(), 1);
     QTRY_VERIFY(answer->isVisible() && answer->y() < check->y());
+
+    // A course scene on the projector, no lesson: nothing is cut. Each combo box reads whole,
+    // every tab title too (the bar scrolls instead), the ledger shows at least eight rows and
+    // no cell of it or of the pixel's history ends in "...", and no stray tab bar is left over
+    // the panels by the change of layout.
+    m_window->closeLesson();
+    QVERIFY(m_window->openScene(courseScene()));
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(onScreen());
+    StepController& c = m_window->controller();
+    c.runToEnd(); // every cell filled in
+    const QPoint pixel(c.trace().width() / 2, c.trace().height() / 2);
+    c.selectPixel(pixel);
+    for (int round = 0; round < 8; ++round) {
+        QCoreApplication::sendPostedEvents();
+        QCoreApplication::processEvents();
+    }
+    QStringList cut;
+    auto combos = [&] {
+        for (QComboBox* combo : m_window->findChildren<QComboBox*>())
+            if (combo->isVisible() && combo->width() < combo->sizeHint().width())
+                cut << QString("combo %1: %2 of %3 (in %4 wide)")
+                           .arg(combo->currentText())
+                           .arg(combo->width())
+                           .arg(combo->sizeHint().width())
+                           .arg(combo->parentWidget()->width());
+    };
+    combos();
+    for (QTabBar* bar : m_window->findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
+        if (!bar->isVisible())
+            continue;
+        if (bar->count() == 0)
+            cut << QString("an empty tab bar at %1, %2").arg(bar->x()).arg(bar->y());
+        if (bar->elideMode() != Qt::ElideNone)
+            cut << QString("tab bar %1 elides").arg(bar->tabText(0));
+    }
+    auto cells = [&](QTableView* table, const QString& name) {
+        const QAbstractItemView* view = table;
+        for (int col = 0; col < table->model()->columnCount(); ++col) {
+            const int wanted = std::max(view->sizeHintForColumn(col),
+                                        table->horizontalHeader()->sectionSizeHint(col));
+            if (table->columnWidth(col) < wanted)
+                cut << QString("%1 column %2: %3 of %4")
+                           .arg(name, table->model()->headerData(col, Qt::Horizontal).toString())
+                           .arg(table->columnWidth(col))
+                           .arg(wanted);
+        }
+    };
+    for (QDockWidget* panel : {static_cast<QDockWidget*>(m_window->polygonsPanel()),
+                               static_cast<QDockWidget*>(m_window->pixelPanel())}) {
+        panel->raise();
+        for (int round = 0; round < 4; ++round)
+            QCoreApplication::processEvents();
+        QTableView* table = panel->findChild<QTableView*>();
+        QVERIFY(table->isVisible());
+        combos();
+        cells(table, panel->windowTitle());
+        if (panel == m_window->polygonsPanel()) {
+            const int rows = table->rowAt(table->viewport()->height() - 1) - table->rowAt(0);
+            if (rows < 8)
+                cut << QString("the ledger shows %1 rows").arg(rows);
+        } else {
+            QVERIFY(table->model()->rowCount() > 0); // the history of the chosen pixel
+        }
+    }
+    cut.removeDuplicates();
+    QVERIFY2(cut.isEmpty(), qPrintable(cut.join("\n")));
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
 }
 
 void TestMainWindow::recentFilesAreRemembered()

@@ -10,6 +10,7 @@ add_library(pipestep_app STATIC
     drawordermodel.cpp drawordermodel.h
     edgelistmodel.cpp edgelistmodel.h
     edgelistpanel.cpp edgelistpanel.h
+    fittedcolumns.cpp fittedcolumns.h
     answercover.cpp answercover.h
     answerguard.cpp answerguard.h
     lessonpanel.cpp lessonpanel.h

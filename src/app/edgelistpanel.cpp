@@ -18,6 +18,7 @@ EdgeListPanel::EdgeListPanel(StepController* controller, QWidget* parent)
     m_ui->setupUi(contents);
     setWidget(contents);
     m_ui->edgeTable->setModel(&m_model);
+    m_columns = new FittedColumns(m_ui->edgeTable);
     m_ui->edgeTable->verticalHeader()->hide();
     m_ui->edgeTable->horizontalHeader()->setStretchLastSection(false); // every column whole
     // A tab behind others scrolled to a view it did not have: brought forward, again, once it
@@ -84,7 +85,7 @@ void EdgeListPanel::refresh()
         drawnUpTo = INT_MAX;
     }
     m_model.setRows(m_controller->cursor().edgeList(p), trace.width(), drawnUpTo, current);
-    m_ui->edgeTable->resizeColumnsToContents();
+    m_columns->fit(false);
     QString text =
         record.rowCount == 0
             ? tr("Polygon %1 covers no scanline centre (ymin <= y + 0.5 < ymax holds for "

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "edgelistmodel.h"
+#include "fittedcolumns.h"
 
 #include <QDockWidget>
 
@@ -28,6 +29,7 @@ private:
     void scrollToCurrentRow();
 
     Ui::EdgeListPanel* m_ui;
+    FittedColumns* m_columns = nullptr;
     StepController* m_controller;
     EdgeListModel m_model;
 };

@@ -108,6 +108,8 @@ MainWindow::MainWindow(QWidget* parent)
     m_granularity->setObjectName("granularityChoice");
     m_granularity->addItems({tr("by stage"), tr("by polygon"), tr("by scanline")});
     m_granularity->setToolTip(tr("How far one step (F10) goes"));
+    m_granularity->setSizeAdjustPolicy(QComboBox::AdjustToContents); // whole in any font
+    m_granularity->setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Fixed);
     m_granularity->setCurrentIndex(static_cast<int>(m_controller.granularity()));
     m_ui->steppingToolBar->addSeparator();
     m_ui->steppingToolBar->addWidget(m_granularity);
@@ -752,6 +754,8 @@ bool MainWindow::event(QEvent* event)
             bar->setElideMode(Qt::ElideNone);
             bar->setUsesScrollButtons(true);
         }
+    if (event->type() == QEvent::LayoutRequest)
+        hideStaleTabBars();
     // A panel that asks for more room (larger fonts, a longer question) may grow the window;
     // it stays on the screen, where a projector shows it.
     if (event->type() == QEvent::LayoutRequest && isVisible()) {
@@ -806,6 +810,37 @@ void MainWindow::arrangeForPresentation()
     resizeDocks({m_viewport, m_shading}, {width() / 2, width() / 2}, Qt::Horizontal);
 }
 
+void MainWindow::hideStaleTabBars()
+{
+    // Moving panels from one tab group to another can leave the old group's tab bar on screen,
+    // empty, a stray line across the new panels: a bar with no tabs, or whose tabs are no
+    // longer one group, is hidden.
+    const QList<QDockWidget*> all = panels();
+    for (QTabBar* bar : findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
+        if (!bar->isVisible())
+            continue;
+        if (bar->count() == 0) {
+            bar->hide();
+            continue;
+        }
+        QStringList tabs;
+        for (int i = 0; i < bar->count(); ++i)
+            tabs << bar->tabText(i);
+        QStringList group;
+        for (QDockWidget* panel : all)
+            if (panel->windowTitle() == tabs.first() && !panel->isHidden()) {
+                group << panel->windowTitle();
+                for (QDockWidget* other : tabifiedDockWidgets(panel))
+                    if (!other->isHidden())
+                        group << other->windowTitle();
+            }
+        tabs.sort();
+        group.sort();
+        if (tabs != group)
+            bar->hide();
+    }
+}
+
 void MainWindow::setPresentation(bool on)
 {
     // Fonts 1.5 times, thick lines, and plain black on white for a projector; set first, so
@@ -838,6 +873,7 @@ void MainWindow::setPresentation(bool on)
         restoreGeometry(m_normalGeometry);
     }
     m_presenting = on;
+    QTimer::singleShot(0, this, &MainWindow::hideStaleTabBars);
     // Larger fonts ask for more room than a projector has: the window stays on the screen
     // (event() keeps it there once the new fonts have been laid out).
     fitOnScreen();

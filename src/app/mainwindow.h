@@ -93,6 +93,7 @@ protected:
 
 private:
     void arrangeForPresentation();
+    void hideStaleTabBars();
     void fitOnScreen();
     void fitLessonHeight();
     QDockWidget* panelNamed(const QString& name) const;

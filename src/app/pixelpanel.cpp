@@ -17,6 +17,8 @@ PixelPanel::PixelPanel(StepController* controller, QWidget* parent)
     m_ui->setupUi(contents);
     setWidget(contents);
     m_ui->historyTable->setModel(&m_model);
+    m_columns = new FittedColumns(m_ui->historyTable);
+    m_columns->fit(false);
     m_ui->historyTable->verticalHeader()->hide();
     // Every column whole: a narrow panel scrolls sideways rather than cutting a colour short.
     m_ui->historyTable->horizontalHeader()->setStretchLastSection(false);
@@ -79,7 +81,7 @@ void PixelPanel::refresh()
     }
     m_ui->heading->setText(text);
     m_model.setHistory(std::move(history));
-    m_ui->historyTable->resizeColumnsToContents();
+    m_columns->fit(false);
 }
 
 } // namespace pipestep

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "fittedcolumns.h"
 #include "pixelhistorymodel.h"
 
 #include <QDockWidget>
@@ -27,6 +28,7 @@ private:
     void refresh();
 
     Ui::PixelPanel* m_ui;
+    FittedColumns* m_columns = nullptr;
     StepController* m_controller;
     PixelHistoryModel m_model;
 };

@@ -27,6 +27,16 @@ PolygonsPanel::PolygonsPanel(StepController* controller, QWidget* parent)
     m_ui->polygonTable->setModel(&m_proxy);
     m_ui->polygonTable->verticalHeader()->hide();
     m_ui->polygonTable->sortByColumn(PolygonTableModel::Index, Qt::AscendingOrder);
+    m_columns = new FittedColumns(m_ui->polygonTable, [this] {
+        // The view measures only the rows in sight: the index column is as wide as the last.
+        if (m_model.rowCount() == 0)
+            return;
+        const QString last = QString::number(m_model.rowCount() - 1);
+        m_ui->polygonTable->setColumnWidth(
+            PolygonTableModel::Index,
+            std::max(m_ui->polygonTable->columnWidth(PolygonTableModel::Index),
+                     m_ui->polygonTable->fontMetrics().horizontalAdvance(last + "00")));
+    });
 
     connect(m_ui->statusFilter, &QComboBox::currentIndexChanged, this, &PolygonsPanel::filter);
     connect(m_ui->copyButton, &QPushButton::clicked, this, &PolygonsPanel::copyAsCsv);
@@ -50,24 +60,18 @@ void PolygonsPanel::traceChanged()
 {
     m_model.setTrace(m_controller->tracePointer());
     cursorChanged();
-    m_ui->polygonTable->resizeColumnsToContents();
-    m_ui->polygonTable->setColumnWidth(PolygonTableModel::Reason, 220);
-    // The view measures only the rows in sight: the index column is as wide as the last one.
-    if (m_model.rowCount() > 0) {
-        const QString last = QString::number(m_model.rowCount() - 1);
-        m_ui->polygonTable->setColumnWidth(
-            PolygonTableModel::Index,
-            std::max(m_ui->polygonTable->columnWidth(PolygonTableModel::Index),
-                     m_ui->polygonTable->fontMetrics().horizontalAdvance(last + "00")));
-    }
+    m_columns->fit(false);
     updateCount();
     showSelected(m_controller->selectedPolygon());
 }
 
 void PolygonsPanel::cursorChanged()
 {
-    if (m_controller->hasTrace())
-        m_model.setStep(m_controller->index(), m_controller->cursor().pixelsOwned());
+    if (!m_controller->hasTrace())
+        return;
+    m_model.setStep(m_controller->index(), m_controller->cursor().pixelsOwned());
+    // The step fills cells in (n from Cull on, the cosines from each Shade step).
+    m_columns->fit(true);
 }
 
 void PolygonsPanel::filter(int choice)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "fittedcolumns.h"
 #include "polygontablemodel.h"
 
 #include <QDockWidget>
@@ -36,6 +37,7 @@ private:
     void updateCount();
 
     Ui::PolygonsPanel* m_ui;
+    FittedColumns* m_columns = nullptr;
     StepController* m_controller;
     PolygonTableModel m_model;
     QSortFilterProxyModel m_proxy;

@@ -120,15 +120,29 @@ void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& sty
     for (PolygonStatus s : {PolygonStatus::Degenerate, PolygonStatus::Clipped})
         if (trace.statusCount(s) > 0)
             shown.push_back(s);
-    const QFontMetricsF metrics(painter.font());
-    const double line = metrics.height(), sample = 3 * line, pad = 4;
-    double wide = 0;
-    for (PolygonStatus s : shown)
-        wide = std::max(wide, metrics.horizontalAdvance(legendText(s)));
-    if (normals)
-        wide = std::max(wide, metrics.horizontalAdvance(QStringLiteral("unit normal")));
-    const int rows = static_cast<int>(shown.size()) + (normals ? 1 : 0);
     const QRectF bounds = labels.bounds();
+    const int rows = static_cast<int>(shown.size()) + (normals ? 1 : 0);
+    const double pad = 4;
+    // In a smaller font where a narrow view has not the width for its words.
+    QFont font = painter.font();
+    double line = 0, sample = 0, wide = 0;
+    for (;;) {
+        const QFontMetricsF metrics(font);
+        line = metrics.height();
+        sample = 3 * line;
+        wide = 0;
+        for (PolygonStatus s : shown)
+            wide = std::max(wide, metrics.horizontalAdvance(legendText(s)));
+        if (normals)
+            wide = std::max(wide, metrics.horizontalAdvance(QStringLiteral("unit normal")));
+        const double points = font.pointSizeF() > 0 ? font.pointSizeF() : font.pixelSize();
+        if (pad * 5 + sample + wide <= bounds.width() || points <= 5)
+            break;
+        if (font.pointSizeF() > 0)
+            font.setPointSizeF(points * 0.9);
+        else
+            font.setPixelSize(std::max(5, static_cast<int>(points * 0.9)));
+    }
     const QSizeF size(pad * 3 + sample + wide, pad * 2 + rows * line);
     const double left = bounds.left() + pad, right = bounds.right() - pad - size.width();
     const double top = bounds.top() + pad, bottom = bounds.bottom() - pad - size.height();
@@ -147,6 +161,7 @@ void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& sty
         }
     }
     painter.save();
+    painter.setFont(font);
     painter.setRenderHint(QPainter::Antialiasing, false);
     painter.fillRect(box, labelBacking(style));
     painter.setRenderHint(QPainter::Antialiasing, true);

@@ -1,0 +1,29 @@
+#pragma once
+
+#include <QObject>
+
+#include <functional>
+
+class QTableView;
+
+namespace pipestep {
+
+// Keeps a table's columns as wide as their headings and the cells in sight, so that no number
+// is cut to "0.8…": fitted afresh when the font changes (presentation mode) and, growing only,
+// as the steps fill cells in or the table scrolls to wider ones, so that it never jumps.
+class FittedColumns : public QObject {
+public:
+    // `afterFit` widens what the rows in sight cannot tell (the ledger's index column).
+    explicit FittedColumns(QTableView* table, std::function<void()> afterFit = {});
+
+    void fit(bool growOnly);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* event) override;
+
+private:
+    QTableView* m_table;
+    std::function<void()> m_afterFit;
+};
+
+} // namespace pipestep
