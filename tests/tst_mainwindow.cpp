@@ -180,6 +180,7 @@ private slots:
     void numbersAreTheLecturesInAnyLocale();
     void clickingAPixelShowsItsHistory();
     void aWriteOfAPixelLeadsToItsStep();
+    void emptyPixelsAreUnmistakableAtAnyZoom();
     void exportFromTheGui();
     void aFailedExportLeavesTheEarlierSnapshot();
     void exportThroughTheDialog();
@@ -664,6 +665,58 @@ void TestMainWindow::aWriteOfAPixelLeadsToItsStep()
     // At that write the pixel holds the first polygon, and its history ends there.
     QCOMPARE(m_window->pixelPanel()->model().rowCount(), 1);
     QCOMPARE(c.cursor().buffers().owner[pixel.y() * t.width() + pixel.x()], first);
+}
+
+void TestMainWindow::emptyPixelsAreUnmistakableAtAnyZoom()
+{
+    // Lesson 8's 12 x 12 window in the depth view, from 1 to 60 screen pixels a window pixel:
+    // once a pixel is two screen pixels or more, an empty one shows both squares of the
+    // checkerboard and a drawn one a single colour, so neither is taken for the other.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
+    StepController& c = m_window->controller();
+    QCOMPARE(c.trace().width(), 12);
+    c.runToEnd();
+    c.selectPolygon(-1);
+    const FrameBuffer& buffers = c.trace().finalBuffers;
+    RasterView view;
+    view.setController(&c);
+    view.setMode(RasterView::Mode::Depth);
+    view.resize(900, 900);
+    view.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&view));
+    int empty = 0, drawn = 0;
+    QStringList wrong;
+    for (double zoom : {1, 2, 3, 4, 8, 16, 24, 40, 60}) {
+        view.setView(zoom, QPointF(6, 6), false);
+        const QImage shot = view.grab().toImage();
+        for (int y = 0; y < 12; ++y)
+            for (int x = 0; x < 12; ++x) {
+                // The pixel's square on the screen; from 8 on, less its edges (the grid lines).
+                const int grid = zoom >= 8 ? 1 : 0;
+                const QRect square =
+                    QRectF(view.toWidget(QPointF(x, y)), view.toWidget(QPointF(x + 1, y + 1)))
+                        .toRect()
+                        .adjusted(grid, grid, -grid, -grid)
+                        .intersected(shot.rect());
+                if (square.isEmpty() || zoom < 2)
+                    continue;
+                QSet<QRgb> colours;
+                for (int sy = square.top(); sy <= square.bottom(); ++sy)
+                    for (int sx = square.left(); sx <= square.right(); ++sx)
+                        colours.insert(shot.pixel(sx, sy));
+                const bool isEmpty = std::isinf(buffers.depth[y * 12 + x]);
+                (isEmpty ? empty : drawn) += 1;
+                if (isEmpty ? colours.size() < 2 : colours.size() != 1)
+                    wrong << QString("zoom %1, pixel (%2, %3): %4, %5 colours")
+                                 .arg(zoom)
+                                 .arg(x)
+                                 .arg(y)
+                                 .arg(isEmpty ? "empty" : "drawn")
+                                 .arg(colours.size());
+            }
+    }
+    QVERIFY(empty > 0 && drawn > 0);
+    QVERIFY2(wrong.isEmpty(), qPrintable(wrong.mid(0, 20).join("\n")));
 }
 
 void TestMainWindow::exportFromTheGui()
