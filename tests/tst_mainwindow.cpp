@@ -1279,9 +1279,20 @@ void TestMainWindow::onAProjector()
     // the panels by the change of layout.
     m_window->closeLesson();
     QVERIFY(m_window->openScene(courseScene()));
-    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
-    QVERIFY(onScreen());
     StepController& c = m_window->controller();
+    c.goTo({Stage::ZBuffer, c.trace().visiblePolygons.back(), c.trace().height() / 2});
+    m_window->setPresentation(false);
+    const double normalSize = m_window->font().pointSizeF();
+    m_window->setPresentation(true);
+    QCoreApplication::processEvents();
+    QVERIFY(m_window->font().pointSizeF() > normalSize);
+    QVERIFY(onScreen());
+    QStringList cut;
+    // The step's label, its width fixed so that the timeline stays put, in the new font.
+    auto* stepLabel = m_window->findChild<QLabel*>("stepLabel");
+    if (stepLabel->fontMetrics().horizontalAdvance(stepLabel->text()) >
+        stepLabel->contentsRect().width())
+        cut << "the step label: " + stepLabel->text();
     c.runToEnd(); // every cell filled in
     const QPoint pixel(c.trace().width() / 2, c.trace().height() / 2);
     c.selectPixel(pixel);
@@ -1289,7 +1300,6 @@ void TestMainWindow::onAProjector()
         QCoreApplication::sendPostedEvents();
         QCoreApplication::processEvents();
     }
-    QStringList cut;
     auto combos = [&] {
         for (QComboBox* combo : m_window->findChildren<QComboBox*>())
             if (combo->isVisible() && combo->width() < combo->sizeHint().width())
@@ -1339,7 +1349,7 @@ void TestMainWindow::onAProjector()
     }
     cut.removeDuplicates();
     QVERIFY2(cut.isEmpty(), qPrintable(cut.join("\n")));
-    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    m_window->setPresentation(false);
 }
 
 void TestMainWindow::recentFilesAreRemembered()

@@ -210,18 +210,18 @@ void TestWriters::labelsStayInSightAndApart()
     QVERIFY(wide < 190); // so that it can fit
 
     // Anchored near the right edge, it is moved in rather than cut off.
-    const QRectF first = labels.draw(painter, QPointF(190, 50), text);
+    const QRectF first = labels.place(painter, QPointF(190, 50), text);
     QVERIFY(bounds.contains(first));
     QVERIFY(first.width() >= wide);
     // A second at the same point takes another place than the first.
-    const QRectF second = labels.draw(painter, QPointF(190, 50), text);
+    const QRectF second = labels.place(painter, QPointF(190, 50), text);
     QVERIFY(bounds.contains(second));
     QVERIFY(!second.intersects(first));
     // In the free middle, a label is where it was asked for: below right of its anchor.
-    const QRectF third = labels.draw(painter, QPointF(10, 2), "v1");
+    const QRectF third = labels.place(painter, QPointF(10, 2), "v1");
     QCOMPARE(third.topLeft(), QPointF(16, 8));
     // Centred on its anchor when asked, if that place is free.
-    const QRectF fourth = labels.draw(painter, QPointF(60, 90), "v2", true);
+    const QRectF fourth = labels.place(painter, QPointF(60, 90), "v2", true);
     QCOMPARE(fourth.center().x(), 60.0);
     QVERIFY(bounds.contains(fourth));
 }
@@ -249,7 +249,7 @@ void TestWriters::manyLabelsNeverOverlap()
     for (int i = 0; i < 30; ++i) {
         const QPointF anchor = i % 2 ? QPointF(x(random), y(random))
                                      : QPointF(20 + corner(random), 340 + corner(random));
-        const QRectF box = labels.draw(painter, anchor, texts[i % texts.size()], i % 3 == 0);
+        const QRectF box = labels.place(painter, anchor, texts[i % texts.size()], i % 3 == 0);
         QVERIFY2(bounds.contains(box), qPrintable(QString("label %1 leaves the view").arg(i)));
         for (size_t j = 0; j < placed.size(); ++j)
             QVERIFY2(!box.intersects(placed[j]),
@@ -268,7 +268,7 @@ void TestWriters::aLabelTooWideIsKeptWhole()
     QVERIFY(QFontMetricsF(painter.font()).horizontalAdvance(text) > 120);
     const QRectF bounds(0, 0, 120, 200);
     LabelLayout labels(bounds, QColor(0, 0, 0, 170));
-    const QRectF box = labels.draw(painter, QPointF(60, 100), text);
+    const QRectF box = labels.place(painter, QPointF(60, 100), text);
     QVERIFY(bounds.contains(box));
     const QFontMetricsF metrics(painter.font());
     QVERIFY(box.height() >= 2 * metrics.height()); // on two lines
@@ -278,7 +278,7 @@ void TestWriters::aLabelTooWideIsKeptWhole()
     QImage narrow(60, 200, QImage::Format_RGB32);
     QPainter small(&narrow);
     LabelLayout tight(QRectF(0, 0, 60, 200), QColor(0, 0, 0, 170));
-    const QRectF shrunk = tight.draw(small, QPointF(30, 100), text);
+    const QRectF shrunk = tight.place(small, QPointF(30, 100), text);
     QVERIFY(QRectF(0, 0, 60, 200).contains(shrunk));
     QVERIFY(shrunk.width() <= 60);
 }

@@ -717,6 +717,8 @@ void MainWindow::fitLessonHeight()
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 {
+    if (watched == m_stepLabel && event->type() == QEvent::FontChange)
+        fitStepLabel();
     if (event->type() != QEvent::ShortcutOverride && event->type() != QEvent::KeyPress)
         return QMainWindow::eventFilter(watched, event);
     auto* widget = qobject_cast<QWidget*>(watched);
@@ -966,7 +968,15 @@ void MainWindow::updateStepInfo()
     if (step.scanline >= 0)
         text += tr(", scanline %1").arg(step.scanline);
     m_stepLabel->setText(text);
-    // As wide as the longest this run can write, so the slider stays put as the text changes.
+    fitStepLabel();
+}
+
+void MainWindow::fitStepLabel()
+{
+    if (!m_controller.hasTrace())
+        return;
+    // As wide as the longest this run can write in the label's font, so the slider stays put
+    // as the text changes.
     const QString digits(QString::number(m_controller.stepCount()).size(), '8');
     const QString polygonDigits(QString::number(m_controller.trace().polygonCount()).size(), '8');
     const QString widest =

@@ -94,6 +94,7 @@ protected:
 private:
     void arrangeForPresentation();
     void hideStaleTabBars();
+    void fitStepLabel();
     void fitOnScreen();
     void fitLessonHeight();
     QDockWidget* panelNamed(const QString& name) const;

@@ -182,6 +182,7 @@ void RasterView::paintEvent(QPaintEvent*)
     else
         paintRaster(painter);
     paintOverlays(painter, labels);
+    labels.paint(painter); // over every line
     m_labelsShown = labels.texts();
 }
 
@@ -323,7 +324,7 @@ void RasterView::paintOverlays(QPainter& painter, LabelLayout& labels)
                 drawArrow(painter, a + (b - a) * 0.35, a + (b - a) * 0.65, 9 * lineWidth());
                 const QPointF out = a - c;
                 const double length = std::max(1.0, std::hypot(out.x(), out.y()));
-                labels.draw(painter, a + out / length * 14, QString("v%1").arg(k + 1), true);
+                labels.place(painter, a + out / length * 14, QString("v%1").arg(k + 1), true);
             }
             // Its normal from the Cull step on, when that is known.
             const glm::dvec3 n = trace.polygons[selected].unitNormal();
@@ -331,10 +332,10 @@ void RasterView::paintOverlays(QPainter& painter, LabelLayout& labels)
                 painter.setPen(QPen(QColor(255, 120, 200), lineWidth() * 2));
                 const QPointF tip = c + QPointF(n.x, n.y) * 60.0 * (m_presentation ? 1.5 : 1.0);
                 drawArrow(painter, c, tip, 9 * lineWidth());
-                labels.draw(painter, tip,
-                            m_guard.hidesNormal(selected)
-                                ? QStringLiteral("n^ (?, ?, ?)")
-                                : QStringLiteral("n^ %1").arg(vectorText(n)));
+                labels.place(painter, tip,
+                             m_guard.hidesNormal(selected)
+                                 ? QStringLiteral("n^ (?, ?, ?)")
+                                 : QStringLiteral("n^ %1").arg(vectorText(n)));
             }
         }
     }

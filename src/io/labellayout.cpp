@@ -29,11 +29,14 @@ double overlap(const QRectF& box, const std::vector<QRectF>& placed)
 
 } // namespace
 
-QRectF LabelLayout::draw(QPainter& painter, QPointF anchor, const QString& text, bool centred)
+namespace {
+constexpr double pad = 2;
+}
+
+QRectF LabelLayout::place(const QPainter& painter, QPointF anchor, const QString& text,
+                          bool centred)
 {
     m_texts << text;
-    painter.save();
-    const double pad = 2;
     // Whole within the bounds: on one line, else broken before "(", else in a smaller font.
     QString shown = text;
     QFont font = painter.font();
@@ -96,24 +99,33 @@ QRectF LabelLayout::draw(QPainter& painter, QPointF anchor, const QString& text,
             break;
     }
     m_placed.push_back(best);
-    painter.setFont(font);
-    painter.setRenderHint(QPainter::Antialiasing, false);
     // Far from its anchor, a thin line leads back to it.
     const QPointF nearest(std::clamp(anchor.x(), best.left(), best.right()),
                           std::clamp(anchor.y(), best.top(), best.bottom()));
     const QPointF away = nearest - anchor;
-    if (std::hypot(away.x(), away.y()) > 2 * gap + QFontMetricsF(font).height()) {
-        painter.save();
-        QPen pen = painter.pen();
-        pen.setWidthF(1);
-        painter.setPen(pen);
-        painter.drawLine(anchor, nearest);
-        painter.restore();
-    }
-    painter.fillRect(best, m_backing);
-    painter.drawText(best.adjusted(pad, pad, -pad, -pad), Qt::AlignLeft | Qt::AlignVCenter, shown);
-    painter.restore();
+    const bool leader = std::hypot(away.x(), away.y()) > 2 * gap + QFontMetricsF(font).height();
+    m_labels.push_back({best, shown, font, painter.pen(), anchor, nearest, leader});
     return best;
+}
+
+void LabelLayout::paint(QPainter& painter) const
+{
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, false);
+    for (const Label& label : m_labels) {
+        QPen pen = label.pen;
+        if (label.leader) {
+            pen.setWidthF(1);
+            painter.setPen(pen);
+            painter.drawLine(label.anchor, label.nearest);
+        }
+        painter.fillRect(label.box, m_backing);
+        painter.setPen(label.pen);
+        painter.setFont(label.font);
+        painter.drawText(label.box.adjusted(pad, pad, -pad, -pad), Qt::AlignLeft | Qt::AlignVCenter,
+                         label.shown);
+    }
+    painter.restore();
 }
 
 } // namespace pipestep

@@ -1,7 +1,9 @@
 #pragma once
 
 #include <QColor>
+#include <QFont>
 #include <QPainter>
+#include <QPen>
 #include <QPointF>
 #include <QRectF>
 #include <QString>
@@ -18,21 +20,33 @@ class LabelLayout {
 public:
     explicit LabelLayout(QRectF bounds, QColor backing) : m_bounds(bounds), m_backing(backing) {}
 
-    // Draws `text` in the painter's pen colour beside `anchor` (below right if free, else
-    // above right, below left, above left, or centred on it when asked), else at the nearest
-    // free place further out, with a thin line back to the anchor. Too wide for the bounds, it
-    // breaks before its bracket, then takes a smaller font: never cut. Returns where it went.
-    QRectF draw(QPainter& painter, QPointF anchor, const QString& text, bool centred = false);
+    // Places `text`, to be drawn in the painter's pen colour and font, beside `anchor` (below right
+    // if free, else above right, below left, above left, or centred on it when asked), else at the
+    // nearest free place further out, with a thin line back to the anchor. Too wide for the bounds,
+    // it breaks before its bracket, then takes a smaller font: never cut. Returns where it went.
+    QRectF place(const QPainter& painter, QPointF anchor, const QString& text,
+                 bool centred = false);
+    // Draws every label placed: last, so that no line drawn after placing crosses its words.
+    void paint(QPainter& painter) const;
     // Keeps `box` (a legend) clear of the labels drawn after.
     void reserve(const QRectF& box) { m_placed.push_back(box); }
     // A text on the drawing that is not a label (a legend's words), for texts().
     void note(const QString& text) { m_texts << text; }
     const QRectF& bounds() const { return m_bounds; }
-    // Every text drawn, in order.
+    // Every text placed or noted, in order.
     const QStringList& texts() const { return m_texts; }
 
 private:
+    struct Label {
+        QRectF box;
+        QString shown; // the text, perhaps broken before its bracket
+        QFont font;
+        QPen pen;
+        QPointF anchor, nearest; // a leader line between them when they are far apart
+        bool leader = false;
+    };
     QRectF m_bounds;
+    std::vector<Label> m_labels;
     QColor m_backing;
     std::vector<QRectF> m_placed;
     QStringList m_texts;

@@ -269,8 +269,8 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     // Labelled after the polygons, so that no line crosses its words.
     if (style.space != WireframeSpace::Screen) {
         painter.setPen(style.paper ? Qt::black : Qt::white);
-        labels->draw(painter, window.topLeft(),
-                     QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
+        labels->place(painter, window.topLeft(),
+                      QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
     }
 
     // The lights, as arrows from the middle of the window towards them: as the world has them
@@ -287,15 +287,17 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
         // Labelled half way along, clear of the polygons' labels at the ends.
         const bool hidden = std::find(style.hiddenLights.begin(), style.hiddenLights.end(), k) !=
                             style.hiddenLights.end();
-        labels->draw(painter, (middle + tip) / 2,
-                     hidden ? QStringLiteral("light %1 (?, ?, ?)").arg(k + 1)
-                            : QStringLiteral("light %1 (%2, %3, %4)")
-                                  .arg(k + 1)
-                                  .arg(QString::fromStdString(fixedText(d.x, 2)),
-                                       QString::fromStdString(fixedText(d.y, 2)),
-                                       QString::fromStdString(fixedText(d.z, 2))));
+        labels->place(painter, (middle + tip) / 2,
+                      hidden ? QStringLiteral("light %1 (?, ?, ?)").arg(k + 1)
+                             : QStringLiteral("light %1 (%2, %3, %4)")
+                                   .arg(k + 1)
+                                   .arg(QString::fromStdString(fixedText(d.x, 2)),
+                                        QString::fromStdString(fixedText(d.y, 2)),
+                                        QString::fromStdString(fixedText(d.z, 2))));
     }
     painter.restore();
+    if (labels == &own)
+        own.paint(painter);
     return drawn;
 }
 
@@ -317,7 +319,8 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
     image.fill(Qt::white);
     QPainter painter(&image);
     const WindowToDevice map{scale, -bounds.topLeft() * scale};
-    drawWireframe(painter, trace, map, style);
+    LabelLayout labels(QRectF(image.rect()), labelBacking(style));
+    drawWireframe(painter, trace, map, style, 20000, &labels);
     if (highlight >= 0 && highlight < trace.polygonCount()) {
         const auto& positions = wireframePositions(trace, style.space);
         QPolygonF corners;
@@ -335,6 +338,7 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
         painter.setPen(QPen(QColor(230, 150, 0), 3));
         painter.drawPolygon(corners);
     }
+    labels.paint(painter);
     return image;
 }
 
