@@ -111,6 +111,7 @@ private slots:
     void aFailedExportKeepsTheEarlierSnapshot();
     void helpAndVersion();
     void lessonHandout();
+    void aWorksheetDrawsCountedPolygonsAlike();
     void checkTheLessons();
     void lessonSceneErrorIsNamedLikeTheLesson();
     void aShorterHandoutLeavesNothingOfTheLongerOne();
@@ -669,6 +670,40 @@ void TestCli::lessonHandout()
     QVERIFY(questions.contains("How many pixels does polygon 1 cover on row 4?"));
     QVERIFY(!questions.contains(">Answers</h2>"));
     QVERIFY(!questions.contains("<b>Answer: "));
+}
+
+void TestCli::aWorksheetDrawsCountedPolygonsAlike()
+{
+    // Lesson 5 asks how many of the cube's triangles are culled. The handout's first picture
+    // (the Cull step's wireframe) marks the culled ones blue and dashed; the worksheet's, with
+    // the question still to answer, draws every outline alike.
+    auto firstPicture = [&](const QString& folder, bool answers) {
+        QStringList args = {"lesson", PIPESTEP_SOURCE_DIR "/lessons/05-hidden-polygons", "--out",
+                            m_dir.filePath(folder), "--no-pdf"};
+        if (!answers)
+            args << "--no-answers";
+        if (cli(args).exitCode != 0)
+            return QImage();
+        QFile html(m_dir.filePath(folder) + "/handout.html");
+        html.open(QIODevice::ReadOnly);
+        static const QRegularExpression source(R"(src='data:image/png;base64,([^']*)')");
+        const QRegularExpressionMatch first = source.match(QString::fromUtf8(html.readAll()));
+        return QImage::fromData(QByteArray::fromBase64(first.captured(1).toLatin1()), "PNG");
+    };
+    auto bluePixels = [](const QImage& image) {
+        int blue = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const QRgb c = image.pixel(x, y);
+                blue += qBlue(c) - qRed(c) > 100;
+            }
+        return blue;
+    };
+    const QImage handout = firstPicture("cube-handout", true);
+    const QImage worksheet = firstPicture("cube-worksheet", false);
+    QVERIFY(!handout.isNull() && !worksheet.isNull());
+    QVERIFY(bluePixels(handout) > 100);
+    QCOMPARE(bluePixels(worksheet), 0);
 }
 
 void TestCli::checkTheLessons()
