@@ -553,8 +553,8 @@ def lesson5():
                   "",
                   "The viewer looks along +z. A face turned to the viewer has n.z < 0; one "
                   "with **n.z > 0 faces away** and is culled: it cannot be seen, so it is "
-                  "never shaded or drawn. The scene view shows culled polygons dashed, and "
-                  "each normal as an arrow."],
+                  "never shaded or drawn. Once you have answered, the scene view draws "
+                  "culled polygons blue and dashed, with a legend."],
          "prompt": prompt("How many of the cube's 12 triangles are culled?",
                           {"name": "count", "status": "culled"}, len(culled), 0.5)},
         {"at": {"stage": "cull"}, "panel": "polygons", "view": "scene", "polygon": k,
