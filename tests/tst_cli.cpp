@@ -112,6 +112,7 @@ private slots:
     void helpAndVersion();
     void lessonHandout();
     void aWorksheetDrawsCountedPolygonsAlike();
+    void noWorksheetPrintsAnAnswer();
     void checkTheLessons();
     void lessonSceneErrorIsNamedLikeTheLesson();
     void aShorterHandoutLeavesNothingOfTheLongerOne();
@@ -704,6 +705,60 @@ void TestCli::aWorksheetDrawsCountedPolygonsAlike()
     QVERIFY(!handout.isNull() && !worksheet.isNull());
     QVERIFY(bluePixels(handout) > 100);
     QCOMPARE(bluePixels(worksheet), 0);
+}
+
+void TestCli::noWorksheetPrintsAnAnswer()
+{
+    // A worksheet has every step on paper at once: no answer of three significant digits or
+    // more (a round 6 or 1 is everywhere) may be printed anywhere in it, in a table, a
+    // heading or the narration of another step.
+    const QDir folder(PIPESTEP_SOURCE_DIR "/lessons");
+    QStringList leaks;
+    int answers = 0;
+    for (const QString& name : folder.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        const QString out = m_dir.filePath("sheet-" + name);
+        QCOMPARE(cli({"lesson", folder.filePath(name), "--out", out, "--no-answers", "--no-pdf"})
+                     .exitCode,
+                 0);
+        QFile html(out + "/handout.html");
+        QVERIFY(html.open(QIODevice::ReadOnly));
+        QString text = QString::fromUtf8(html.readAll());
+        text.remove(QRegularExpression("src='data:[^']*'")).remove(QRegularExpression("<[^>]*>"));
+        QList<double> printed;
+        static const QRegularExpression number(R"((?<![\w.])-?\d+(?:\.\d+)?)");
+        for (auto it = number.globalMatch(text); it.hasNext();)
+            printed << it.next().captured(0).toDouble();
+        QFile json(folder.filePath(name) + "/lesson.json");
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonArray steps = QJsonDocument::fromJson(json.readAll())["steps"].toArray();
+        for (int i = 0; i < steps.size(); ++i) {
+            const QJsonValue answer = steps[i]["prompt"]["answer"];
+            const QJsonArray values =
+                answer.isArray() ? answer.toArray() : QJsonArray{answer.toDouble()};
+            for (const QJsonValue& value : values) {
+                const double v = value.toDouble();
+                // Three significant digits or more: 4.9375, 0.809, 285; not 6, 0.5 or 150.
+                QString digits = QString::number(std::abs(v), 'g', 6).remove('.');
+                while (digits.startsWith('0'))
+                    digits.remove(0, 1);
+                while (digits.endsWith('0'))
+                    digits.chop(1);
+                if (answer.isUndefined() || digits.size() < 3)
+                    continue;
+                ++answers;
+                for (double p : printed)
+                    if (std::abs(p - v) <= std::max(5e-4, std::abs(v) * 1e-4))
+                        leaks << QString("%1 step %2: %3 printed as %4")
+                                     .arg(name)
+                                     .arg(i + 1)
+                                     .arg(v)
+                                     .arg(p);
+            }
+        }
+    }
+    QVERIFY(answers > 20);
+    leaks.removeDuplicates();
+    QVERIFY2(leaks.isEmpty(), qPrintable(leaks.join("\n")));
 }
 
 void TestCli::checkTheLessons()

@@ -694,19 +694,20 @@ def lesson7():
          "view": "all",
          "text": ["## The shared edge",
                   "Polygon 1 shares the edge from (1, 1) to (10, 9): on row 4 its *left* edge "
-                  "is polygon 0's *right* edge, at the same x = 4.9375, worked out the same "
-                  "way."],
+                  "is polygon 0's *right* edge, at the same x (the xR of step 1), worked out "
+                  "the same way."],
          "prompt": prompt("How many pixels does polygon 1 cover on row 4?",
                           {"name": "pixels-in-row", "polygon": 1, "scanline": 4}, 6, 0.5)},
         {"at": {"stage": "z-buffer", "polygon": 1, "scanline": 4}, "panel": "pixel",
          "pixel": [4, 4], "view": "image",
          "text": ["## Exactly once",
-                  "On row 4 the shared edge is at x = 4.9375; pixel 4's centre is 4.5, pixel "
-                  "5's 5.5. Which side of the edge is each on? Every pixel along a shared edge "
+                  "On row 4 the shared edge is at the x you found in step 1; pixel "
+                  "4's centre is 4.5, pixel 5's 5.5. Which side of the edge is each on? Every "
+                  "pixel along a shared edge "
                   "goes to exactly one of the two: no crack, no pixel written twice.",
                   "",
-                  "Round xL and xR and draw both ends, and pixel 5 (round(4.9375) = 5) is drawn "
-                  "twice, a second blend in a transparent scene; cut both ends and it is drawn "
+                  "Round xL and xR and draw both ends, and pixel 5 (the edge's x rounds to 5) is "
+                  "drawn twice, a second blend in a transparent scene; cut both ends and it is drawn "
                   "by neither, a crack."],
          "prompt": prompt("Which polygon owns pixel (5, 4)?",
                           {"name": "owner", "x": 5, "y": 4}, 1, 0.5)},
