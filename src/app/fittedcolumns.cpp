@@ -18,6 +18,13 @@ FittedColumns::FittedColumns(QTableView* table, std::function<void()> afterFit)
 
 void FittedColumns::fit(bool growOnly)
 {
+    // Out of sight (a tab behind another) the view would measure a thousand rows, not the
+    // few in sight: fitted when it is shown instead.
+    if (!m_table->isVisible()) {
+        m_pending = m_pending ? std::min(*m_pending, growOnly) : growOnly;
+        return;
+    }
+    m_pending.reset();
     QHeaderView* header = m_table->horizontalHeader();
     const int count = m_table->model() ? m_table->model()->columnCount() : 0;
     for (int c = 0; c < count; ++c) {
@@ -37,6 +44,8 @@ bool FittedColumns::eventFilter(QObject* watched, QEvent* event)
 {
     if (watched == m_table && event->type() == QEvent::FontChange)
         fit(false);
+    if (watched == m_table && event->type() == QEvent::Show && m_pending)
+        fit(*m_pending);
     return QObject::eventFilter(watched, event);
 }
 

@@ -3,6 +3,7 @@
 #include <QObject>
 
 #include <functional>
+#include <optional>
 
 class QTableView;
 
@@ -24,6 +25,7 @@ protected:
 private:
     QTableView* m_table;
     std::function<void()> m_afterFit;
+    std::optional<bool> m_pending; // a fit asked for while hidden: whether it may only grow
 };
 
 } // namespace pipestep
