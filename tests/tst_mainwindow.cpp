@@ -1318,16 +1318,27 @@ void TestMainWindow::onAProjector()
         if (bar->elideMode() != Qt::ElideNone)
             cut << QString("tab bar %1 elides").arg(bar->tabText(0));
     }
+    // No cell in sight is cut: its text and the item's margins fit its column, and so does
+    // every heading.
     auto cells = [&](QTableView* table, const QString& name) {
-        const QAbstractItemView* view = table;
+        const QFontMetrics metrics(table->font());
+        const int top = std::max(0, table->rowAt(0));
+        int bottom = table->rowAt(table->viewport()->height() - 1);
+        if (bottom < 0)
+            bottom = table->model()->rowCount() - 1;
         for (int col = 0; col < table->model()->columnCount(); ++col) {
-            const int wanted = std::max(view->sizeHintForColumn(col),
-                                        table->horizontalHeader()->sectionSizeHint(col));
-            if (table->columnWidth(col) < wanted)
-                cut << QString("%1 column %2: %3 of %4")
-                           .arg(name, table->model()->headerData(col, Qt::Horizontal).toString())
-                           .arg(table->columnWidth(col))
-                           .arg(wanted);
+            const QString heading = table->model()->headerData(col, Qt::Horizontal).toString();
+            if (table->columnWidth(col) < table->horizontalHeader()->sectionSizeHint(col))
+                cut << QString("%1 heading %2").arg(name, heading);
+            for (int row = top; row <= bottom; ++row) {
+                const QString text = table->model()->index(row, col).data().toString();
+                if (metrics.horizontalAdvance(text) + 6 > table->columnWidth(col))
+                    cut << QString("%1 column %2, row %3: %4 in %5")
+                               .arg(name, heading)
+                               .arg(row)
+                               .arg(text)
+                               .arg(table->columnWidth(col));
+            }
         }
     };
     for (QDockWidget* panel : {static_cast<QDockWidget*>(m_window->polygonsPanel()),

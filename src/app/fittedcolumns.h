@@ -5,6 +5,7 @@
 #include <functional>
 #include <optional>
 
+class QModelIndex;
 class QTableView;
 
 namespace pipestep {
@@ -17,15 +18,21 @@ public:
     // `afterFit` widens what the rows in sight cannot tell (the ledger's index column).
     explicit FittedColumns(QTableView* table, std::function<void()> afterFit = {});
 
+    // Soon: once the event loop turns, for every call made until then.
     void fit(bool growOnly);
+    // At once (the tests, and what fit() leads to).
+    void fitNow(bool growOnly);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    int cellWidth(const QModelIndex& index) const;
+
     QTableView* m_table;
     std::function<void()> m_afterFit;
     std::optional<bool> m_pending; // a fit asked for while hidden: whether it may only grow
+    std::optional<bool> m_queued;  // one waiting for the event loop
 };
 
 } // namespace pipestep

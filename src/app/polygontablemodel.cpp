@@ -37,12 +37,17 @@ void PolygonTableModel::setStep(int64_t step, std::vector<uint32_t> owned)
 {
     if (!m_trace)
         return;
+    // The status, its reason and n change only where the step crosses the Cull step; the
+    // cosines, colours and pixels from step to step. Saying only that keeps the sorted and
+    // filtered view from sorting a million rows again at every step (by index, by status).
+    const bool statusesChanged = Cursor::culledAt(m_index) != Cursor::culledAt(step);
     m_index = step;
     m_logPosition = Cursor::logPositionAt(*m_trace, step);
     m_owned = std::move(owned);
     m_owned.resize(m_trace->polygons.size());
     if (rowCount() > 0)
-        emit dataChanged(index(0, 0), index(rowCount() - 1, columnCount() - 1));
+        emit dataChanged(index(0, statusesChanged ? 0 : FirstCosine),
+                         index(rowCount() - 1, columnCount() - 1));
 }
 
 int PolygonTableModel::lightColumns() const
