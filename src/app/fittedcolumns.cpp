@@ -56,13 +56,15 @@ void FittedColumns::fitNow(bool growOnly)
     const QAbstractItemModel* model = m_table->model();
     if (!model)
         return;
-    // The rows in sight only: what a million-row table shows is twenty of them.
+    // The rows in sight, not all: a million-row table shows twenty of them.
     const int rows = model->rowCount();
     const int top = std::max(0, m_table->rowAt(0));
+    // At least fifty: a view just shown may not have its height yet, and a taller one later
+    // shows more rows without a scroll to say so.
     int bottom = m_table->rowAt(m_table->viewport()->height() - 1);
     if (bottom < 0)
         bottom = rows - 1;
-    bottom = std::min(bottom, top + 100);
+    bottom = std::min(rows - 1, std::clamp(bottom, top + 50, top + 100));
     QHeaderView* header = m_table->horizontalHeader();
     for (int c = 0; c < model->columnCount(); ++c) {
         if (m_table->isColumnHidden(c))
