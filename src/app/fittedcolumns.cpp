@@ -19,18 +19,6 @@ FittedColumns::FittedColumns(QTableView* table, std::function<void()> afterFit)
     connect(table->verticalScrollBar(), &QScrollBar::valueChanged, this, [this] { fit(true); });
 }
 
-int FittedColumns::cellWidth(const QModelIndex& index) const
-{
-    const QFontMetrics metrics(m_table->font());
-    // The text, the item's margins either side, and a swatch or icon before it.
-    int width = metrics.horizontalAdvance(index.data(Qt::DisplayRole).toString()) + 12;
-    const QVariant decoration = index.data(Qt::DecorationRole);
-    if (decoration.isValid())
-        width +=
-            m_table->iconSize().isValid() ? m_table->iconSize().width() + 4 : metrics.height() + 4;
-    return width;
-}
-
 void FittedColumns::fit(bool growOnly)
 {
     // Out of sight (a tab behind another) it is fitted when shown.
@@ -59,19 +47,28 @@ void FittedColumns::fitNow(bool growOnly)
     // The rows in sight, not all: a million-row table shows twenty of them.
     const int rows = model->rowCount();
     const int top = std::max(0, m_table->rowAt(0));
-    // At least fifty: a view just shown may not have its height yet, and a taller one later
-    // shows more rows without a scroll to say so.
+    // A fit afresh takes at least fifty: a view just shown may not have its height yet, and
+    // a taller one later shows more rows without a scroll to say so.
     int bottom = m_table->rowAt(m_table->viewport()->height() - 1);
     if (bottom < 0)
         bottom = rows - 1;
-    bottom = std::min(rows - 1, std::clamp(bottom, top + 50, top + 100));
+    bottom = std::min(rows - 1, std::clamp(bottom, growOnly ? top : top + 50, top + 100));
     QHeaderView* header = m_table->horizontalHeader();
+    const QFontMetrics metrics(m_table->font());
     for (int c = 0; c < model->columnCount(); ++c) {
         if (m_table->isColumnHidden(c))
             continue;
-        int wanted = header->sectionSizeHint(c);
+        // The text and the item's margins either side; a swatch or icon before it, as the
+        // column's first row in sight has one.
+        int text = 0;
         for (int r = top; r <= bottom; ++r)
-            wanted = std::max(wanted, cellWidth(model->index(r, c)));
+            text = std::max(text, metrics.horizontalAdvance(model->index(r, c).data().toString()));
+        int icon = 0;
+        if (bottom >= top && model->index(top, c).data(Qt::DecorationRole).isValid())
+            icon =
+                (m_table->iconSize().isValid() ? m_table->iconSize().width() : metrics.height()) +
+                4;
+        const int wanted = std::max(header->sectionSizeHint(c), text + 12 + icon);
         if (!growOnly || wanted > m_table->columnWidth(c))
             m_table->setColumnWidth(c, wanted);
     }
@@ -84,7 +81,7 @@ bool FittedColumns::eventFilter(QObject* watched, QEvent* event)
     if (watched == m_table && event->type() == QEvent::FontChange)
         fit(false);
     if (watched == m_table && event->type() == QEvent::Show && m_pending)
-        fit(*m_pending);
+        fit(false); // afresh: nothing in sight to keep still
     return QObject::eventFilter(watched, event);
 }
 

@@ -5,7 +5,6 @@
 #include <functional>
 #include <optional>
 
-class QModelIndex;
 class QTableView;
 
 namespace pipestep {
@@ -27,8 +26,6 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
-    int cellWidth(const QModelIndex& index) const;
-
     QTableView* m_table;
     std::function<void()> m_afterFit;
     std::optional<bool> m_pending; // a fit asked for while hidden: whether it may only grow
