@@ -5,6 +5,7 @@
 #include <QHeaderView>
 #include <QIcon>
 #include <QScrollBar>
+#include <QStyle>
 #include <QTableView>
 #include <QTimer>
 
@@ -58,16 +59,20 @@ void FittedColumns::fitNow(bool growOnly)
     for (int c = 0; c < model->columnCount(); ++c) {
         if (m_table->isColumnHidden(c))
             continue;
-        // The text and the item's margins either side; a swatch or icon before it, as the
-        // column's first row in sight has one.
+        // The text and the item's margins either side; a swatch or icon before it.
         int text = 0;
         for (int r = top; r <= bottom; ++r)
             text = std::max(text, metrics.horizontalAdvance(model->index(r, c).data().toString()));
         int icon = 0;
-        if (bottom >= top && model->index(top, c).data(Qt::DecorationRole).isValid())
+        bool decorated = false; // the first row in sight with one says so
+        for (int r = top; r <= bottom && !decorated; ++r)
+            decorated = model->index(r, c).data(Qt::DecorationRole).isValid();
+        if (decorated)
             icon =
-                (m_table->iconSize().isValid() ? m_table->iconSize().width() : metrics.height()) +
-                4;
+                (m_table->iconSize().isValid()
+                     ? m_table->iconSize().width()
+                     : m_table->style()->pixelMetric(QStyle::PM_SmallIconSize, nullptr, m_table)) +
+                8;
         const int wanted = std::max(header->sectionSizeHint(c), text + 12 + icon);
         if (!growOnly || wanted > m_table->columnWidth(c))
             m_table->setColumnWidth(c, wanted);
