@@ -39,21 +39,17 @@ void DrawOrderModel::setStep(int64_t index, int polygon)
 {
     if (!m_trace)
         return;
-    const bool culled = Cursor::culledAt(index);
-    if (culled != m_culled) {
-        // Which polygons are drawn is known from the Cull step on.
+    // Which polygons are drawn is known from the Cull step on: the rows come and go there.
+    const bool rowsChange = Cursor::culledAt(index) != m_culled;
+    if (rowsChange)
         beginResetModel();
-        m_culled = culled;
-        m_index = index;
-        m_logPosition = Cursor::logPositionAt(*m_trace, index);
-        m_current = polygon;
-        endResetModel();
-        return;
-    }
+    m_culled = Cursor::culledAt(index);
     m_index = index;
     m_logPosition = Cursor::logPositionAt(*m_trace, index);
     m_current = polygon;
-    if (rowCount() > 0)
+    if (rowsChange)
+        endResetModel();
+    else if (rowCount() > 0)
         emit dataChanged(this->index(0), this->index(rowCount() - 1));
 }
 

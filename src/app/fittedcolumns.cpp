@@ -3,7 +3,6 @@
 #include <QEvent>
 #include <QFontMetrics>
 #include <QHeaderView>
-#include <QIcon>
 #include <QScrollBar>
 #include <QStyle>
 #include <QTableView>
@@ -24,7 +23,7 @@ void FittedColumns::fit(bool growOnly)
 {
     // Out of sight (a tab behind another) it is fitted when shown.
     if (!m_table->isVisible()) {
-        m_pending = m_pending ? std::min(*m_pending, growOnly) : growOnly;
+        m_pending = true;
         return;
     }
     // Once for all that asks in one turn of the event loop (a step scrolls, fills cells in
@@ -41,7 +40,7 @@ void FittedColumns::fit(bool growOnly)
 
 void FittedColumns::fitNow(bool growOnly)
 {
-    m_pending.reset();
+    m_pending = false;
     const QAbstractItemModel* model = m_table->model();
     if (!model)
         return;

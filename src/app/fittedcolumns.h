@@ -19,17 +19,17 @@ public:
 
     // Soon: once the event loop turns, for every call made until then.
     void fit(bool growOnly);
-    // At once (the tests, and what fit() leads to).
-    void fitNow(bool growOnly);
 
 protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    void fitNow(bool growOnly);
+
     QTableView* m_table;
     std::function<void()> m_afterFit;
-    std::optional<bool> m_pending; // a fit asked for while hidden: whether it may only grow
-    std::optional<bool> m_queued;  // one waiting for the event loop
+    bool m_pending = false;       // a fit asked for while hidden, made afresh when shown
+    std::optional<bool> m_queued; // one waiting for the event loop
 };
 
 } // namespace pipestep

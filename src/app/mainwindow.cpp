@@ -875,7 +875,6 @@ void MainWindow::setPresentation(bool on)
         restoreGeometry(m_normalGeometry);
     }
     m_presenting = on;
-    QTimer::singleShot(0, this, &MainWindow::hideStaleTabBars);
     // Larger fonts ask for more room than a projector has: the window stays on the screen
     // (event() keeps it there once the new fonts have been laid out).
     fitOnScreen();

@@ -54,16 +54,9 @@ QRectF LabelLayout::place(const QPainter& painter, QPointF anchor, const QString
         shown = text.left(bracket) + '\n' + text.mid(bracket + 1);
         size = sizeOf(shown);
     }
-    while (size.width() > m_bounds.width() || size.height() > m_bounds.height()) {
-        const double points = font.pointSizeF() > 0 ? font.pointSizeF() : font.pixelSize();
-        if (points <= 4)
-            break;
-        if (font.pointSizeF() > 0)
-            font.setPointSizeF(points * 0.9);
-        else
-            font.setPixelSize(std::max(4, static_cast<int>(points * 0.9)));
+    while ((size.width() > m_bounds.width() || size.height() > m_bounds.height()) &&
+           shrinkFont(font, 4))
         size = sizeOf(shown);
-    }
 
     // The places to try, nearest first: the four corners beside the anchor (or centred on it),
     // then rings further out in eight directions.
@@ -106,6 +99,19 @@ QRectF LabelLayout::place(const QPainter& painter, QPointF anchor, const QString
     const bool leader = std::hypot(away.x(), away.y()) > 2 * gap + QFontMetricsF(font).height();
     m_labels.push_back({best, shown, font, painter.pen(), anchor, nearest, leader});
     return best;
+}
+
+bool shrinkFont(QFont& font, double least)
+{
+    const bool points = font.pointSizeF() > 0;
+    const double size = points ? font.pointSizeF() : font.pixelSize();
+    if (size <= least)
+        return false;
+    if (points)
+        font.setPointSizeF(size * 0.9);
+    else
+        font.setPixelSize(std::max(static_cast<int>(least), static_cast<int>(size * 0.9)));
+    return true;
 }
 
 void LabelLayout::paint(QPainter& painter) const

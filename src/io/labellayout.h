@@ -52,4 +52,8 @@ private:
     QStringList m_texts;
 };
 
+// Makes `font` a tenth smaller, whether it is sized in points or in pixels; false, leaving it
+// as it is, once it is `least` or smaller.
+bool shrinkFont(QFont& font, double least);
+
 } // namespace pipestep

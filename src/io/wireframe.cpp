@@ -135,13 +135,8 @@ void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& sty
             wide = std::max(wide, metrics.horizontalAdvance(legendText(s)));
         if (normals)
             wide = std::max(wide, metrics.horizontalAdvance(QStringLiteral("unit normal")));
-        const double points = font.pointSizeF() > 0 ? font.pointSizeF() : font.pixelSize();
-        if (pad * 5 + sample + wide <= bounds.width() || points <= 5)
+        if (pad * 5 + sample + wide <= bounds.width() || !shrinkFont(font, 5))
             break;
-        if (font.pointSizeF() > 0)
-            font.setPointSizeF(points * 0.9);
-        else
-            font.setPixelSize(std::max(5, static_cast<int>(points * 0.9)));
     }
     const QSizeF size(pad * 3 + sample + wide, pad * 2 + rows * line);
     const double left = bounds.left() + pad, right = bounds.right() - pad - size.width();
@@ -226,7 +221,8 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
         // The polygons that are not drawn first, the visible ones over them: where a culled
         // back face shares an edge with a front face, the edge shows as the front face's.
         QPolygonF corners;
-        allCorners.reserve(inView.size() * 3);
+        if (style.statuses)
+            allCorners.reserve(inView.size() * 3);
         for (const bool visiblePass : {false, true}) {
             for (int p : inView) {
                 const PolygonStatus status = trace.polygons[p].status;
@@ -238,7 +234,8 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
                 for (int k = 0; k < trace.polygonVertexCount(p); ++k)
                     corners << map(vertex(p, k));
                 painter.drawPolygon(corners);
-                allCorners.insert(allCorners.end(), corners.begin(), corners.end());
+                if (style.statuses)
+                    allCorners.insert(allCorners.end(), corners.begin(), corners.end());
             }
         }
         // Each unit normal from the polygon's middle; n.z < 0 points at the viewer, so a face
