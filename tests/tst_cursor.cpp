@@ -142,7 +142,7 @@ void TestCursor::logPositions()
     // p0 covers x < y on rows 0..3: 0, 1, 2, 3 pixels. p3's right edge runs from (0,6) to
     // (3,8): x = 0.75 on row 6 (one pixel), 2.25 on row 7 (two).
     const auto t = smallRun();
-    QCOMPARE(t->writes.size(), size_t(9));
+    QCOMPARE(t->log.size(), size_t(9));
     const std::vector<std::pair<int64_t, size_t>> expected = {{3, 0},  {4, 0},  {6, 0},  {7, 1},
                                                               {8, 3},  {9, 6},  {12, 6}, {13, 6},
                                                               {15, 7}, {16, 9}, {17, 9}};

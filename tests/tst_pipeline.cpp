@@ -145,9 +145,9 @@ void TestPipeline::gouraudOfAFlatFaceIsFlat()
 void TestPipeline::smallSceneHasNoCheckpoint()
 {
     const auto t = run(oneTriangle(), Settings());
-    QVERIFY(t->writes.size() < 600 * 600);
+    QVERIFY(t->log.size() < 600 * 600);
     QVERIFY(t->checkpoints.empty());
-    QCOMPARE(t->writeOffsets.back(), t->writes.size());
+    QCOMPARE(t->log.polygonEnd(t->polygonCount() - 1), t->log.size());
 }
 
 QTEST_APPLESS_MAIN(TestPipeline)

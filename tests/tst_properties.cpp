@@ -78,9 +78,9 @@ FrameBuffer replayByHand(const Trace& trace, size_t position)
     FrameBuffer buffers;
     buffers.reset(trace.width(), trace.height(), false);
     for (int p = 0; p < trace.polygonCount(); ++p)
-        for (size_t i = trace.writeOffsets[p]; i < std::min(position, trace.writeOffsets[p + 1]);
+        for (size_t i = trace.log.polygonBegin(p); i < std::min(position, trace.log.polygonEnd(p));
              ++i) {
-            const DepthWrite& w = trace.writes[i];
+            const DepthWrite w = trace.log.at(i);
             if (w.passed) {
                 buffers.depth[w.pixel] = w.depth;
                 buffers.owner[w.pixel] = p;
@@ -105,6 +105,7 @@ private slots:
     void sharedEdgesCoverEveryPixelOnce();
     void steppingMatchesRunningStraightThere_data();
     void steppingMatchesRunningStraightThere();
+    void checkpointsStayFewWhateverTheOverdraw();
     void polygonEndsMatchAnUntracedRenderOfThatMuch();
     void pixelHistoryEndsInItsOwner();
     void untracedRenderMatchesTheTrace();
@@ -181,8 +182,8 @@ void TestProperties::sharedEdgesCoverEveryPixelOnce()
     const auto trace = run(scene, screenSpace(width, height));
     // Every attempt is in the log, passed or not: a double write shows as a second attempt.
     std::vector<int> attempts(width * height, 0);
-    for (const DepthWrite& w : trace->writes)
-        ++attempts[w.pixel];
+    for (size_t i = 0; i < trace->log.size(); ++i)
+        ++attempts[trace->log.at(i).pixel];
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x)
             QVERIFY2(attempts[y * width + x] == 1,
@@ -204,9 +205,9 @@ void TestProperties::steppingMatchesRunningStraightThere()
 {
     QFETCH(int, granularity);
     const Granularity g = static_cast<Granularity>(granularity);
-    // Many large overlapping polygons on few pixels: the log is several times the window, so
-    // the replay goes through checkpoints.
-    const auto scene = generated::randomPolygons(21, 60, 32, 24);
+    // Many large overlapping polygons on few pixels: the log is many times the window, so the
+    // replay goes through checkpoints, thinned out to stay within their number.
+    const auto scene = generated::randomPolygons(21, 300, 32, 24);
     const auto trace = run(scene, screenSpace(32, 24));
     QVERIFY2(trace->checkpoints.size() >= 2,
              qPrintable(QString::number(trace->checkpoints.size())));
@@ -236,6 +237,43 @@ void TestProperties::steppingMatchesRunningStraightThere()
     }
     QCOMPARE(walker.index(), int64_t(0));
     QVERIFY(visited > 8);
+}
+
+void TestProperties::checkpointsStayFewWhateverTheOverdraw()
+{
+    // 60 window-covering quads, each nearer than the last: every write passes, 60 windows of
+    // replay. Checkpoints come every 2 windows at first and are thinned to every 4, then 8,
+    // so there are never more than Trace::kMaxCheckpoints, and never fewer than half as many.
+    const int width = 16, height = 12;
+    auto scene = std::make_shared<Scene>();
+    scene->lights.push_back({{0, 0, -1}, {1, 1, 1}});
+    for (int i = 0; i < 60; ++i) {
+        std::vector<glm::dvec3> v = {{-1, -1, 200 - i},
+                                     {width + 1, -1, 200 - i},
+                                     {width + 1, height + 1, 200 - i},
+                                     {-1, height + 1, 200 - i}};
+        generated::faceTheViewer(v);
+        generated::add(*scene, v, {100, 100, 100});
+    }
+    const auto trace = run(scene, screenSpace(width, height));
+    QCOMPARE(trace->log.size(), size_t(60 * width * height));
+    const auto& checkpoints = trace->checkpoints;
+    QVERIFY2(checkpoints.size() >= Trace::kMaxCheckpoints / 2 &&
+                 checkpoints.size() <= Trace::kMaxCheckpoints,
+             qPrintable(QString::number(checkpoints.size())));
+    for (size_t i = 0; i < checkpoints.size(); ++i) {
+        QVERIFY(
+            sameBuffers(checkpoints[i].buffers, replayByHand(*trace, checkpoints[i].logPosition)));
+        if (i > 0)
+            QVERIFY(checkpoints[i].logPosition > checkpoints[i - 1].logPosition);
+    }
+    // Any step is the replay by hand, reached from anywhere.
+    Cursor cursor(trace);
+    for (int64_t index : {cursor.stepCount() - 1, int64_t(5), cursor.stepCount() / 2, int64_t(40),
+                          cursor.stepCount() - 3, int64_t(4)}) {
+        cursor.seek(index);
+        QVERIFY(sameBuffers(cursor.buffers(), replayByHand(*trace, cursor.logPosition())));
+    }
 }
 
 void TestProperties::polygonEndsMatchAnUntracedRenderOfThatMuch()

@@ -64,7 +64,7 @@ void TestZBuffer::pixelCounts()
     QCOMPARE(trace->polygons[0].pixelsFinal, 35u);
     QCOMPARE(trace->polygons[1].pixelsDrawn, 10u);
     QCOMPARE(trace->polygons[1].pixelsFinal, 10u);
-    QCOMPARE(trace->writes.size(), size_t(90));
+    QCOMPARE(trace->log.size(), size_t(90));
 }
 
 void TestZBuffer::historyOfAContestedPixel()

@@ -19,6 +19,7 @@ add_library(pipestep_core STATIC
     step.cpp step.h
     trace.cpp trace.h
     transforms.cpp transforms.h
+    writelog.cpp writelog.h
     zbufferreplay.cpp zbufferreplay.h
 )
 target_include_directories(pipestep_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

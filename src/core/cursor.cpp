@@ -205,23 +205,15 @@ size_t Cursor::logPositionAt(const Trace& trace, int64_t index)
 {
     const Step s = stepAt(trace, index);
     if (s.stage == Stage::Image)
-        return trace.writes.size();
+        return trace.log.size();
     if (s.polygon < 0)
         return 0;
-    const size_t begin = trace.writeOffsets[s.polygon];
-    const size_t end = trace.writeOffsets[s.polygon + 1];
     if (s.stage != Stage::ZBuffer)
-        return begin;
+        return trace.log.polygonBegin(s.polygon);
     if (s.scanline < 0)
-        return end;
+        return trace.log.polygonEnd(s.polygon);
     // The polygon's writes go scanline by scanline: stop after the rows up to this one.
-    const uint32_t width = static_cast<uint32_t>(trace.width());
-    const auto first = trace.writes.begin() + static_cast<std::ptrdiff_t>(begin);
-    const auto last = trace.writes.begin() + static_cast<std::ptrdiff_t>(end);
-    const auto after = std::partition_point(first, last, [&](const DepthWrite& w) {
-        return static_cast<int>(w.pixel / width) <= s.scanline;
-    });
-    return static_cast<size_t>(after - trace.writes.begin());
+    return trace.log.endOfRow(s.polygon, s.scanline);
 }
 
 const FrameBuffer& Cursor::buffers()
@@ -236,33 +228,24 @@ PixelHistory Cursor::pixelHistory(int x, int y) const
     if (x < 0 || y < 0 || x >= t.width() || y >= t.height())
         return history;
     const uint32_t pixel = static_cast<uint32_t>(y) * t.width() + x;
-    const size_t end = logPosition();
     float depth = std::numeric_limits<float>::infinity();
-    for (size_t i = 0; i < end; ++i) {
-        const DepthWrite& w = t.writes[i];
-        if (w.pixel != pixel)
-            continue;
-        const int polygon = t.writePolygon(i);
+    t.log.forEachAttempt(pixel, logPosition(), [&](size_t i, int polygon, const DepthWrite& w) {
         history.attempts.push_back(
-            {polygon, w.depth, depth, w.passed != 0,
-             t.writeColours.empty() ? t.polygons[polygon].colour : glm::dvec3(t.writeColours[i])});
+            {polygon, w.depth, depth, w.passed,
+             t.log.hasColours() ? glm::dvec3(t.log.colourAt(i)) : t.polygons[polygon].colour});
         if (w.passed) {
             history.winner = static_cast<int>(history.attempts.size()) - 1;
             depth = w.depth;
         }
-    }
+    });
     return history;
 }
 
 uint32_t Cursor::pixelsDrawnAt(const Trace& t, size_t position, int polygon)
 {
-    const size_t begin = t.writeOffsets[polygon], end = t.writeOffsets[polygon + 1];
-    if (position >= end)
+    if (position >= t.log.polygonEnd(polygon))
         return t.polygons[polygon].pixelsDrawn;
-    uint32_t drawn = 0;
-    for (size_t i = begin; i < position; ++i)
-        drawn += t.writes[i].passed;
-    return drawn;
+    return t.log.passedBefore(polygon, position);
 }
 
 std::vector<uint32_t> Cursor::pixelsOwned()

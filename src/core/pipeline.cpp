@@ -139,127 +139,185 @@ void computeVertexNormals(const Scene& scene, const std::vector<glm::dvec3>& scr
     }
 }
 
-// Stage 4c for one polygon: every pixel centre inside a row's span, z linear between zL and
-// zR, written iff nearer than what the z-buffer holds. The rows are in double, so coverage is
-// decided as exactly as by hand; the z-buffer holds floats, so each depth is rounded to one
-// before the test that keeps it.
+// Stage 4c for one row of a polygon: every pixel centre inside the row's span, z linear
+// between zL and zR, written iff nearer than what the z-buffer holds. The rows are in double,
+// so coverage is decided as exactly as by hand; the z-buffer holds floats, so each depth is
+// rounded to one before the test that keeps it. Returns how many writes passed.
+template <Shading S, class Log>
+uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double dzdx,
+                    glm::dvec3 dadx, const std::vector<ViewLight>& lights, glm::dvec3 ambient,
+                    glm::dvec3 reflectance, FrameBuffer& buffers, Log& log)
+{
+    float* depth = buffers.depth.data();
+    int32_t* owner = buffers.owner.data();
+    const size_t rowStart = static_cast<size_t>(row.y) * buffers.width;
+    uint32_t drawn = 0;
+    // The pixel centre x + 0.5 counted in a double: exact, as whole and half numbers are.
+    double centre = covered.first + 0.5;
+    for (int x = covered.first; x < covered.end; ++x, centre += 1.0) {
+        const float z = depthAlong(row.xL, row.zL, dzdx, centre);
+        const size_t i = rowStart + x;
+        glm::vec3 colour(0.0f);
+        if constexpr (S == Shading::Gouraud)
+            colour = glm::vec3(row.aL + (centre - row.xL) * dadx);
+        if constexpr (S == Shading::Phong)
+            colour = glm::vec3(lambert(glm::normalize(row.aL + (centre - row.xL) * dadx), lights,
+                                       ambient, reflectance));
+        const bool passed = z < depth[i]; // keep the nearest surface
+        if (passed) {
+            log.overwrite(owner[i]);
+            depth[i] = z;
+            owner[i] = polygon;
+            if constexpr (S != Shading::Flat)
+                buffers.colour[i] = colour;
+            ++drawn;
+        }
+        log.write(static_cast<uint32_t>(i), z, passed, colour);
+    }
+    return drawn;
+}
+
+// Stage 4c for one polygon, row by row.
 template <Shading S, class Recorder>
 uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
                  const std::vector<ViewLight>& lights, glm::dvec3 ambient, glm::dvec3 reflectance,
                  FrameBuffer& buffers, Recorder& recorder)
 {
-    const int width = buffers.width;
-    float* depth = buffers.depth.data();
-    int32_t* owner = buffers.owner.data();
     uint32_t drawn = 0;
     for (const EdgeRow& row : rows) {
-        const PixelSpan covered = coveredPixels(row, width);
-        const int xStart = covered.first, xEnd = covered.end;
-        if (xStart >= xEnd)
+        const PixelSpan covered = coveredPixels(row, buffers.width);
+        if (covered.first >= covered.end)
             continue;
         const double span = row.xR - row.xL;
         const double dzdx = (row.zR - row.zL) / span;
         glm::dvec3 dadx(0.0);
         if constexpr (S != Shading::Flat)
             dadx = (row.aR - row.aL) / span;
-        const size_t rowStart = static_cast<size_t>(row.y) * width;
-        // The log has room for the whole span before the loop, so the loop only stores.
-        typename Recorder::Span log = recorder.span(xEnd - xStart);
-        // The pixel centre x + 0.5 counted in a double: exact, as whole and half numbers are.
-        double centre = xStart + 0.5;
-        for (int x = xStart; x < xEnd; ++x, centre += 1.0) {
-            const double along = centre - row.xL;
-            const float z = static_cast<float>(row.zL + along * dzdx);
-            const size_t i = rowStart + x;
-            glm::vec3 colour(0.0f);
-            if constexpr (S == Shading::Gouraud)
-                colour = glm::vec3(row.aL + along * dadx);
-            if constexpr (S == Shading::Phong)
-                colour = glm::vec3(
-                    lambert(glm::normalize(row.aL + along * dadx), lights, ambient, reflectance));
-            const bool passed = z < depth[i]; // keep the nearest surface
-            if (passed) {
-                recorder.overwrite(owner[i]);
-                depth[i] = z;
-                owner[i] = polygon;
-                if constexpr (S != Shading::Flat)
-                    buffers.colour[i] = colour;
-                ++drawn;
-            }
-            log.write(static_cast<uint32_t>(i), z, passed, colour);
-        }
+        const uint32_t firstPixel =
+            static_cast<uint32_t>(static_cast<size_t>(row.y) * buffers.width + covered.first);
+        drawn += recorder.row(firstPixel, covered.count(), row.xL, row.zL, dzdx, [&](auto& log) {
+            return zBufferRow<S>(polygon, row, covered, dzdx, dadx, lights, ambient, reflectance,
+                                 buffers, log);
+        });
     }
     return drawn;
 }
 
 // Records nothing: the untraced render.
 struct NoRecord {
-    struct Span {
+    struct Log {
         void write(uint32_t, float, bool, glm::vec3) {}
+        void overwrite(int32_t) {}
     };
     bool room(const std::vector<EdgeRow>&, int) { return true; }
-    Span span(int) { return {}; }
-    void overwrite(int32_t) {}
+    template <class Draw>
+    uint32_t row(uint32_t, int, double, double, double, Draw draw)
+    {
+        Log log;
+        return draw(log);
+    }
     void polygon(int, const PolygonRecord&, const double*) {}
     void polygonDone(int, const FrameBuffer&) {}
 };
 
-// Fills the Trace as the pipeline goes, its log never past `allowed` writes.
-struct TraceRecord {
-    Trace& trace;
-    uint64_t allowed;
-    size_t lastCheckpoint = 0;
-    bool over = false; // a polygon would have taken the log past `allowed`
+// The log a row's writes go to, as the pipeline makes them. A pixel changing hands leaves its
+// old owner one pixel fewer at the end.
+struct PixelLog {
+    WriteLog::PixelRecord* next;
+    glm::vec3* colour; // null for flat shading
+    PolygonRecord* polygons;
 
-    // Whether the log has room for a polygon's rows; once it has not, the run stops.
-    bool room(const std::vector<EdgeRow>& rows, int width)
+    void write(uint32_t pixel, float depth, bool passed, glm::vec3 c)
     {
-        uint64_t more = 0;
-        for (const EdgeRow& row : rows)
-            more += static_cast<uint64_t>(coveredPixels(row, width).count());
-        over = trace.writes.size() + more > allowed;
-        return !over;
+        *next++ = WriteLog::PixelRecord{pixel, passed ? 1u : 0u, depth}; // one store, not three
+        if (colour)
+            *colour++ = c;
     }
-
-    // Where one span's write attempts go, in order.
-    struct Span {
-        DepthWrite* next;
-        glm::vec3* colour; // null for flat shading
-
-        void write(uint32_t pixel, float depth, bool passed, glm::vec3 c)
-        {
-            *next++ = DepthWrite{pixel, passed ? 1u : 0u, depth}; // one store, not three
-            if (colour)
-                *colour++ = c;
-        }
-    };
-    Span span(int count)
-    {
-        const size_t start = trace.writes.size();
-        const bool smooth = trace.settings.shading != Shading::Flat;
-        if (start + count > trace.writes.capacity()) {
-            // Grown by doubling, but never past what the limit allows (room() has said the
-            // polygon fits).
-            const size_t grown =
-                std::min<uint64_t>(std::max(2 * trace.writes.capacity(), start + count), allowed);
-            trace.writes.reserve(grown);
-            if (smooth)
-                trace.writeColours.reserve(grown);
-        }
-        trace.writes.resize(start + count);
-        glm::vec3* colour = nullptr;
-        if (smooth) {
-            trace.writeColours.resize(start + count);
-            colour = &trace.writeColours[start];
-        }
-        return {&trace.writes[start], colour};
-    }
-    // A pixel changes hands: its old owner keeps one pixel fewer at the end.
     void overwrite(int32_t previousOwner)
     {
         if (previousOwner >= 0)
-            --trace.polygons[previousOwner].pixelsFinal;
+            --polygons[previousOwner].pixelsFinal;
     }
+};
+
+// A row kept whole: only whether each write passed, a bit each, 64 to a word.
+struct RowLog {
+    uint64_t* bits;
+    glm::vec3* colour;
+    PolygonRecord* polygons;
+    uint64_t word = 0;
+    unsigned bit = 0;
+
+    void write(uint32_t, float, bool passed, glm::vec3 c)
+    {
+        word |= static_cast<uint64_t>(passed) << bit;
+        if (++bit == 64) {
+            *bits++ = word;
+            word = 0;
+            bit = 0;
+        }
+        if (colour)
+            *colour++ = c;
+    }
+    void overwrite(int32_t previousOwner)
+    {
+        if (previousOwner >= 0)
+            --polygons[previousOwner].pixelsFinal;
+    }
+    void finish()
+    {
+        if (bit)
+            *bits = word;
+    }
+};
+
+// Fills the Trace as the pipeline goes, its log never past `allowedBytes`.
+struct TraceRecord {
+    Trace& trace;
+    uint64_t allowedBytes;
+    uint64_t logBytes = 0;
+    bool over = false; // a polygon would have taken the log past `allowedBytes`
+    // A checkpoint after every `interval` units of replay work (a write kept write by write, a
+    // passed write or a row kept whole), the interval doubling whenever the checkpoints are
+    // thinned out to stay within Trace::kMaxCheckpoints.
+    uint64_t interval;
+    uint64_t work = 0;
+    uint64_t lastCheckpointWork = 0;
+
+    // Whether the log has room for a polygon's rows; once it has not, the run stops. Decides
+    // too how the log keeps them.
+    bool room(const std::vector<EdgeRow>& rows, int width)
+    {
+        uint64_t writes = 0, kept = 0, bitWords = 0;
+        for (const EdgeRow& row : rows) {
+            const uint64_t count = static_cast<uint64_t>(coveredPixels(row, width).count());
+            writes += count;
+            kept += count > 0;
+            bitWords += (count + 63) / 64;
+        }
+        const uint64_t more = WriteLog::mostBytes(writes, kept, bitWords, trace.log.hasColours());
+        over = logBytes + more > allowedBytes;
+        logBytes += more;
+        trace.log.beginPolygon(WriteLog::keepsRows(writes, kept));
+        return !over;
+    }
+
+    template <class Draw>
+    uint32_t row(uint32_t firstPixel, int count, double xL, double zL, double dzdx, Draw draw)
+    {
+        WriteLog& log = trace.log;
+        glm::vec3* colour = log.hasColours() ? log.addColours(count) : nullptr;
+        if (!log.keepingRows()) {
+            PixelLog pixels{log.addPixels(count), colour, trace.polygons.data()};
+            return draw(pixels);
+        }
+        RowLog row{log.addRow(firstPixel, count, xL, zL, dzdx), colour, trace.polygons.data()};
+        const uint32_t passed = draw(row);
+        row.finish();
+        log.endRow(static_cast<int>(passed));
+        return passed;
+    }
+
     void polygon(int p, const PolygonRecord& record, const double* cosines)
     {
         ++trace.statusCounts[static_cast<int>(record.status)];
@@ -275,15 +333,41 @@ struct TraceRecord {
         std::copy(cosines, cosines + trace.viewLights.size(),
                   trace.cosines.begin() + p * trace.viewLights.size());
     }
+
     void polygonDone(int p, const FrameBuffer& buffers)
     {
-        trace.writeOffsets[p + 1] = trace.writes.size();
-        // A checkpoint costs a copy of the buffers, so take one only after as many writes as
-        // the window has pixels: replaying to any step then costs at most about two copies.
-        if (trace.writes.size() - lastCheckpoint >= buffers.pixelCount()) {
-            lastCheckpoint = trace.writes.size();
-            trace.checkpoints.push_back({lastCheckpoint, buffers});
+        const bool keptRows = trace.log.keepingRows();
+        trace.log.endPolygon(p);
+        const PolygonRecord& record = trace.polygons[p];
+        work += keptRows ? record.pixelsDrawn + static_cast<uint64_t>(record.rowCount)
+                         : trace.log.polygonEnd(p) - trace.log.polygonBegin(p);
+        if (work - lastCheckpointWork < interval)
+            return;
+        auto& checkpoints = trace.checkpoints;
+        if (checkpoints.size() == Trace::kMaxCheckpoints) {
+            // Every second one stays, so they are still evenly spread, twice as far apart.
+            size_t kept = 0;
+            for (size_t i = 0; i < checkpoints.size(); ++i) {
+                if (i % 2 == 1)
+                    checkpoints[kept++] = std::move(checkpoints[i]);
+                else
+                    trace.spareBuffers.push_back(std::move(checkpoints[i].buffers));
+            }
+            checkpoints.resize(kept);
+            interval *= 2;
+            if (work - lastCheckpointWork < interval)
+                return;
         }
+        lastCheckpointWork = work;
+        Checkpoint checkpoint;
+        checkpoint.logPosition = trace.log.size();
+        if (!trace.spareBuffers.empty()) {
+            // Written over rather than allocated: fresh memory costs more than the copy.
+            checkpoint.buffers = std::move(trace.spareBuffers.back());
+            trace.spareBuffers.pop_back();
+        }
+        checkpoint.buffers = buffers;
+        checkpoints.push_back(std::move(checkpoint));
     }
 };
 
@@ -307,9 +391,15 @@ PolygonRecord cull(PolygonCorners screen, int width, int height)
     return record;
 }
 
-// The most z-buffer writes a polygon can make: its rows times the pixel centres across its
-// box. Cheap, and never less than the edge lists will give.
-uint64_t mostWrites(PolygonCorners screen, int width, int height)
+// A run's z-buffer writes and the most bytes its log takes for them.
+struct LogSize {
+    uint64_t writes = 0;
+    uint64_t bytes = 0;
+};
+
+// The most z-buffer writes a polygon can make and their log: its rows times the pixel centres
+// across its box. Cheap, and never less than the edge lists will give.
+LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth)
 {
     double minX = screen[0].x, maxX = minX, minY = screen[0].y, maxY = minY;
     for (int k = 1; k < screen.count; ++k) {
@@ -323,8 +413,11 @@ uint64_t mostWrites(PolygonCorners screen, int width, int height)
                         std::max(0, firstCentreAtOrAfter(minX, width));
     const int rows = std::min(height, firstCentreAtOrAfter(maxY, height)) -
                      std::max(0, firstCentreAtOrAfter(minY, height));
-    return columns > 0 && rows > 0 ? static_cast<uint64_t>(columns) * static_cast<uint64_t>(rows)
-                                   : 0;
+    if (columns <= 0 || rows <= 0)
+        return {};
+    const uint64_t writes = static_cast<uint64_t>(columns) * static_cast<uint64_t>(rows);
+    const uint64_t bitWords = static_cast<uint64_t>(rows) * ((columns + 63) / 64);
+    return {writes, WriteLog::mostBytes(writes, rows, bitWords, smooth)};
 }
 
 // Stages 3 to 4c for every polygon, in file order.
@@ -395,12 +488,13 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
     }
 }
 
-// How many z-buffer writes the visible polygons make exactly: their edge lists' spans,
-// without drawing (asked for only when the cheap bound says a trace may not fit).
-uint64_t countWrites(const Scene& scene, const Settings& settings,
-                     const std::vector<glm::dvec3>& screenVertices, std::vector<EdgeRow>& rows)
+// How many z-buffer writes the visible polygons make exactly, and the most their log takes:
+// their edge lists' spans, without drawing (asked for only when the cheap bound says a trace
+// may not fit).
+LogSize countWrites(const Scene& scene, const Settings& settings,
+                    const std::vector<glm::dvec3>& screenVertices, std::vector<EdgeRow>& rows)
 {
-    uint64_t writes = 0;
+    LogSize size;
     glm::dvec3 normal;
     for (const Polygon& polygon : scene.polygons) {
         const PolygonCorners screen = cornersOf(scene, screenVertices, polygon);
@@ -408,10 +502,19 @@ uint64_t countWrites(const Scene& scene, const Settings& settings,
             PolygonStatus::Visible)
             continue;
         edgeList(screen, settings.height, rows);
-        for (const EdgeRow& row : rows)
-            writes += static_cast<uint64_t>(coveredPixels(row, settings.width).count());
+        uint64_t writes = 0, kept = 0, bitWords = 0;
+        for (const EdgeRow& row : rows) {
+            const uint64_t count =
+                static_cast<uint64_t>(coveredPixels(row, settings.width).count());
+            writes += count;
+            kept += count > 0;
+            bitWords += (count + 63) / 64;
+        }
+        size.writes += writes;
+        size.bytes +=
+            WriteLog::mostBytes(writes, kept, bitWords, settings.shading != Shading::Flat);
     }
-    return writes;
+    return size;
 }
 
 // What smooth shading interpolates at each polygon corner (Scene::indices order): Gouraud the
@@ -453,34 +556,33 @@ const std::vector<Light>& effectiveLights(const Scene& scene, const Settings& se
     return settings.lights ? *settings.lights : scene.lights;
 }
 
-uint64_t traceBytes(const Scene& scene, const Settings& settings, uint64_t writes)
+namespace {
+
+// What a trace takes besides its write log: per polygon and vertex, the final buffers and up to
+// Trace::kMaxCheckpoints copies of them (fewer when the run writes less than the window a few
+// times over).
+uint64_t traceBytesBesidesLog(const Scene& scene, const Settings& settings, uint64_t writes)
 {
     const bool smooth = settings.shading != Shading::Flat;
     const uint64_t pixels = static_cast<uint64_t>(settings.width) * settings.height;
     const uint64_t perPixel = sizeof(float) + sizeof(int32_t) + (smooth ? sizeof(glm::vec3) : 0);
-    const uint64_t perWrite = sizeof(DepthWrite) + (smooth ? sizeof(glm::vec3) : 0);
-    const uint64_t checkpoints = pixels ? writes / pixels : 0;
+    const uint64_t checkpoints =
+        std::min<uint64_t>(Trace::kMaxCheckpoints, pixels ? writes / pixels : 0);
     const uint64_t lights = effectiveLights(scene, settings).size();
     const uint64_t perPolygon =
-        sizeof(PolygonRecord) + lights * sizeof(double) + sizeof(size_t) + 2 * sizeof(int64_t);
+        sizeof(PolygonRecord) + lights * sizeof(double) + 3 * sizeof(size_t) + 2 * sizeof(int64_t);
     const uint64_t perVertex = sizeof(glm::dvec3) * (smooth ? 3 : 2);
-    return writes * perWrite + (checkpoints + 1) * pixels * perPixel +
-           scene.polygons.size() * perPolygon + scene.vertices.size() * perVertex +
+    return (checkpoints + 1) * pixels * perPixel + scene.polygons.size() * perPolygon +
+           scene.vertices.size() * perVertex +
            scene.indices.size() * (smooth ? sizeof(glm::dvec3) : 0);
 }
 
-uint64_t writesWithin(const Scene& scene, const Settings& settings, uint64_t bytes)
+uint64_t traceBytes(const Scene& scene, const Settings& settings, LogSize log)
 {
-    // The most writes whose trace fits, found by halving: traceBytes grows with the writes.
-    uint64_t fits = 0, fitsNot = bytes / sizeof(DepthWrite) + 1;
-    if (traceBytes(scene, settings, 0) > bytes)
-        return 0;
-    while (fitsNot - fits > 1) {
-        const uint64_t middle = fits + (fitsNot - fits) / 2;
-        (traceBytes(scene, settings, middle) <= bytes ? fits : fitsNot) = middle;
-    }
-    return fits;
+    return log.bytes + traceBytesBesidesLog(scene, settings, log.writes);
 }
+
+} // namespace
 
 RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, Trace& trace,
                RunControl* control, const RunLimits& limits)
@@ -515,24 +617,32 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
     // estimate puts near the limit is counted exactly, and refused if it would not fit. While
     // it runs, the log never grows past the limit either: an estimate that fell short stops it.
     const size_t n = scene.polygons.size();
-    const uint64_t allowed = writesWithin(scene, settings, limits.maxTraceBytes);
+    const bool smooth = settings.shading != Shading::Flat;
+    // The log gets what the rest of the trace leaves, with every checkpoint counted.
+    const uint64_t besides =
+        traceBytesBesidesLog(scene, settings, std::numeric_limits<uint64_t>::max());
+    const uint64_t allowed = limits.maxTraceBytes > besides ? limits.maxTraceBytes - besides : 0;
     const size_t stride = n > 4096 ? 64 : 1;
-    uint64_t estimate = 0;
-    for (size_t p = 0; p < n; p += stride)
-        estimate += stride * mostWrites(cornersOf(scene, trace.screenVertices, scene.polygons[p]),
-                                        settings.width, settings.height);
+    LogSize estimate;
+    for (size_t p = 0; p < n; p += stride) {
+        const LogSize most = mostWrites(cornersOf(scene, trace.screenVertices, scene.polygons[p]),
+                                        settings.width, settings.height, smooth);
+        estimate.writes += stride * most.writes;
+        estimate.bytes += stride * most.bytes;
+    }
     auto tooLarge = [&] {
-        const uint64_t writes = countWrites(scene, settings, trace.screenVertices, rows);
-        return refused("the trace of this run would take " +
-                       byteText(traceBytes(scene, settings, writes)) + " (" +
-                       std::to_string(writes) + " z-buffer writes), more than the " +
+        const LogSize log = countWrites(scene, settings, trace.screenVertices, rows);
+        return refused("the trace of this run would take up to " +
+                       byteText(traceBytes(scene, settings, log)) + " (" +
+                       std::to_string(log.writes) + " z-buffer writes), more than the " +
                        byteText(limits.maxTraceBytes) +
                        " allowed: try a smaller window, or fewer polygons covering each other");
     };
-    if (estimate > allowed / 2 &&
-        countWrites(scene, settings, trace.screenVertices, rows) > allowed)
+    if ((besides > limits.maxTraceBytes || estimate.bytes > allowed / 2) &&
+        traceBytes(scene, settings, countWrites(scene, settings, trace.screenVertices, rows)) >
+            limits.maxTraceBytes)
         return tooLarge();
-    const uint64_t bytes = traceBytes(scene, settings, std::min(estimate, allowed));
+    const uint64_t bytes = traceBytes(scene, settings, estimate);
 
     try {
         std::vector<glm::dvec3> attributes;
@@ -549,14 +659,15 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         // arrays need the right size only, not clearing: a reused Trace does not write them
         // twice.
         trace.cosines.resize(n * m.viewLights.size());
-        trace.writes.clear();
-        trace.writes.reserve(std::min(estimate, allowed));
-        trace.writeColours.clear();
-        if (settings.shading != Shading::Flat)
-            trace.writeColours.reserve(std::min(estimate, allowed));
-        trace.writeOffsets.resize(n + 1);
-        trace.writeOffsets[0] = 0;
+        trace.log.clear(n, settings.width, smooth);
+        // The last run's checkpoints are written over, when the window has kept its size.
+        const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
+        for (Checkpoint& checkpoint : trace.checkpoints)
+            trace.spareBuffers.push_back(std::move(checkpoint.buffers));
         trace.checkpoints.clear();
+        std::erase_if(trace.spareBuffers, [&](const FrameBuffer& b) {
+            return b.pixelCount() != pixels || b.colour.empty() == smooth;
+        });
         trace.statusCounts = {};
         trace.visiblePolygons.clear();
         trace.visibleFirstStep.clear();
@@ -564,7 +675,9 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
 
         trace.finalBuffers.reset(settings.width, settings.height,
                                  settings.shading != Shading::Flat);
-        TraceRecord recorder{trace, allowed};
+        // A checkpoint every two windows' worth of replay at first: replaying that much costs
+        // about as much as copying the buffers twice.
+        TraceRecord recorder{trace, allowed, 0, false, std::max<uint64_t>(2 * pixels, 1)};
         trace.polygons.resize(n);
         polygonStages(scene, settings, m, trace.screenVertices,
                       attributes.empty() ? nullptr : attributes.data(), Scratch{rows, cosines},

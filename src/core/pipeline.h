@@ -68,10 +68,4 @@ const std::vector<Light>& effectiveLights(const Scene& scene, const Settings& se
 // degenerate test, would no longer hold the numbers.
 constexpr double maxScreenCoordinate = 1e21;
 
-// The bytes a trace takes for a run that makes `writes` z-buffer writes (what `run` checks
-// against RunLimits).
-uint64_t traceBytes(const Scene& scene, const Settings& settings, uint64_t writes);
-// The most z-buffer writes a run can make with its trace within `bytes`.
-uint64_t writesWithin(const Scene& scene, const Settings& settings, uint64_t bytes);
-
 } // namespace pipestep

@@ -16,12 +16,6 @@ std::vector<glm::dvec3> Trace::polygonScreenVertices(int polygon) const
     return corners;
 }
 
-int Trace::writePolygon(size_t i) const
-{
-    const auto after = std::upper_bound(writeOffsets.begin(), writeOffsets.end(), i);
-    return static_cast<int>(after - writeOffsets.begin()) - 1;
-}
-
 glm::dvec3 Trace::pixelColour(const FrameBuffer& buffers, size_t pixel) const
 {
     const int32_t owner = buffers.owner[pixel];

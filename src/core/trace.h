@@ -2,11 +2,11 @@
 
 #include "cull.h"
 #include "framebuffer.h"
-#include "noinitallocator.h"
 #include "scene.h"
 #include "settings.h"
 #include "shading.h"
 #include "transforms.h"
+#include "writelog.h"
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -37,14 +37,6 @@ struct PolygonRecord {
     {
         return status == PolygonStatus::Degenerate ? glm::dvec3(0.0) : glm::normalize(normal);
     }
-};
-
-// One z-buffer write attempt, in the order the pipeline made them. The polygon that made it
-// is known from Trace::writeOffsets, which keeps the log at 8 bytes a write.
-struct DepthWrite {
-    uint32_t pixel : 31; // y * width + x
-    uint32_t passed : 1; // z < depth[x, y] at the time
-    float depth;
 };
 
 // The z-buffer as it was after the first `logPosition` writes.
@@ -80,14 +72,14 @@ struct Trace {
     std::vector<double> cosines;       // cos_k of polygon p at p * lightCount() + k
     std::array<int, 4> statusCounts{}; // indexed by PolygonStatus
 
-    // Stage 4c: the write log. Polygon p's writes are writes[writeOffsets[p] ...
-    // writeOffsets[p + 1]), in scanline order. Per pixel, depths and colours are floats: the
-    // z-buffer's own precision (depth.npy is float32).
-    std::vector<DepthWrite, NoInitAllocator<DepthWrite>> writes;
-    std::vector<glm::vec3, NoInitAllocator<glm::vec3>> writeColours; // smooth shading only
-    std::vector<size_t> writeOffsets;
-    std::vector<Checkpoint> checkpoints; // ordered by logPosition
-    FrameBuffer finalBuffers;            // stage 5
+    // Stage 4c: every z-buffer write attempt, and the z-buffer after some of them, so any
+    // step's z-buffer is a copy and a short replay away. At most kMaxCheckpoints are kept,
+    // further apart the more a run writes: their memory is fixed by the window's size.
+    WriteLog log;
+    static constexpr size_t kMaxCheckpoints = 8;
+    std::vector<Checkpoint> checkpoints;   // ordered by logPosition
+    std::vector<FrameBuffer> spareBuffers; // a previous run's, written over by the next
+    FrameBuffer finalBuffers;              // stage 5
 
     // The timeline: visible polygons in order and the step index of each one's Shade step.
     std::vector<int32_t> visiblePolygons;
@@ -110,9 +102,6 @@ struct Trace {
         return static_cast<int>(scene->polygons[polygon].vertexCount);
     }
     bool perPixelColour() const { return settings.shading != Shading::Flat; }
-
-    // The polygon that made write `i` of the log.
-    int writePolygon(size_t i) const;
 
     // The colour a z-buffer shows at `pixel`: its owner's, or the background where empty.
     glm::dvec3 pixelColour(const FrameBuffer& buffers, size_t pixel) const;

@@ -6,7 +6,7 @@ namespace pipestep {
 
 const FrameBuffer& ZBufferReplay::moveTo(const Trace& trace, size_t logPosition)
 {
-    logPosition = std::min(logPosition, trace.writes.size());
+    logPosition = std::min(logPosition, trace.log.size());
     const size_t pixels = static_cast<size_t>(trace.width()) * trace.height();
     const bool here = m_trace == &trace && m_buffers.pixelCount() == pixels;
 
@@ -28,21 +28,7 @@ const FrameBuffer& ZBufferReplay::moveTo(const Trace& trace, size_t logPosition)
         m_trace = &trace;
     }
 
-    // Polygon by polygon, so each write's polygon comes from the offsets.
-    const bool colour = !m_buffers.colour.empty();
-    size_t i = m_position;
-    for (int polygon = i < logPosition ? trace.writePolygon(i) : 0; i < logPosition; ++polygon) {
-        const size_t end = std::min(logPosition, trace.writeOffsets[polygon + 1]);
-        for (; i < end; ++i) {
-            const DepthWrite& w = trace.writes[i];
-            if (!w.passed)
-                continue;
-            m_buffers.depth[w.pixel] = w.depth;
-            m_buffers.owner[w.pixel] = polygon;
-            if (colour)
-                m_buffers.colour[w.pixel] = trace.writeColours[i];
-        }
-    }
+    trace.log.replay(m_buffers, m_position, logPosition);
     m_position = logPosition;
     return m_buffers;
 }

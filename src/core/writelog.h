@@ -1,0 +1,161 @@
+#pragma once
+
+#include "framebuffer.h"
+#include "noinitallocator.h"
+
+#include <glm/vec3.hpp>
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace pipestep {
+
+// The depth stage 4c gives a pixel centre of a row: z linear from the row's left end, rounded
+// to the z-buffer's float. One function, so a row kept in the log gives back exactly the
+// depths the pipeline wrote.
+inline float depthAlong(double xL, double zL, double dzdx, double centre)
+{
+    return static_cast<float>(zL + (centre - xL) * dzdx);
+}
+
+// One z-buffer write attempt, as the log gives it back.
+struct DepthWrite {
+    uint32_t pixel = 0;  // y * width + x
+    bool passed = false; // z < depth[x, y] at the time
+    float depth = 0.0f;
+};
+
+// Stage 4c's write log: every write attempt in the order the pipeline made them, polygon by
+// polygon, row by row. A write is known by its position, 0 .. size() - 1.
+//
+// A polygon whose rows are short keeps an 8-byte record a write. One whose rows average
+// kRowsWorthKeeping pixels or more keeps a record a row instead: where it starts, how many
+// pixels, the row's depth formula (depthAlong gives each depth back) and, only where some of
+// its writes passed and some did not, a bit a write. Either way a write costs at most 8 bytes,
+// and a row of a window-covering polygon about 40 bytes for all its pixels, so a scene that
+// covers the window many times over stays small. Smooth shading adds each write's colour.
+class WriteLog {
+public:
+    static constexpr uint64_t kRowsWorthKeeping = 8;
+    static bool keepsRows(uint64_t writes, uint64_t rows)
+    {
+        return writes >= kRowsWorthKeeping * rows;
+    }
+    // The most bytes a polygon's writes take: its row records need one word of pass bits per
+    // 64 pixels of a row at most (`bitWords`).
+    static uint64_t mostBytes(uint64_t writes, uint64_t rows, uint64_t bitWords, bool smooth);
+
+    // Building, polygon by polygon in file order, each polygon's rows in scanline order.
+    void clear(size_t polygonCount, int width, bool smooth);
+    void beginPolygon(bool keepRows) { m_keepingRows = keepRows; }
+    bool keepingRows() const { return m_keepingRows; }
+    // Room for `count` writes of one row kept write by write; the pipeline fills it.
+    struct PixelRecord {
+        uint32_t pixel : 31;
+        uint32_t passed : 1;
+        float depth;
+    };
+    PixelRecord* addPixels(int count);
+    // A row kept whole: room for its pass bits, one per write (bit k of word k / 64).
+    uint64_t* addRow(uint32_t firstPixel, int count, double xL, double zL, double dzdx);
+    void endRow(int passed);          // how many of the row's writes passed
+    glm::vec3* addColours(int count); // smooth shading: each write's colour, in order
+    void endPolygon(int polygon);
+
+    // Reading.
+    size_t size() const { return m_size; } // so far, while the log is being made
+    size_t polygonBegin(int polygon) const { return m_writeOffsets[polygon]; }
+    size_t polygonEnd(int polygon) const { return m_writeOffsets[polygon + 1]; }
+    int polygonOf(size_t position) const; // the polygon that made write `position`
+    DepthWrite at(size_t position) const;
+    bool hasColours() const { return m_smooth; }
+    glm::vec3 colourAt(size_t position) const { return m_colours[position]; }
+    // Where the polygon's writes on rows up to and including `y` end.
+    size_t endOfRow(int polygon, int y) const;
+    // How many of the polygon's writes before `position` passed.
+    uint32_t passedBefore(int polygon, size_t position) const;
+    // Puts writes from .. to - 1 that passed into the buffers, as the pipeline did.
+    void replay(FrameBuffer& buffers, size_t from, size_t to) const;
+    // Calls f(position, polygon, write) for each attempt at `pixel` before `end`, in order.
+    template <class F>
+    void forEachAttempt(uint32_t pixel, size_t end, F f) const;
+    uint64_t bytes() const; // the memory the log holds
+
+private:
+    enum class Passed : uint8_t { None, All, Some };
+    struct RowRecord {
+        uint32_t firstPixel; // y * width + x of its first write
+        uint32_t firstWrite; // within its polygon
+        uint32_t firstBits;  // its first word of pass bits, when Some
+        uint16_t count;
+        Passed passed;
+        double xL, zL, dzdx; // depthAlong's terms
+    };
+
+    bool rowPassed(const RowRecord& row, uint32_t k) const
+    {
+        return row.passed == Passed::All ||
+               (row.passed == Passed::Some && (m_bits[row.firstBits + (k >> 6)] >> (k & 63)) & 1);
+    }
+    float rowDepth(const RowRecord& row, uint32_t k) const
+    {
+        const uint32_t x = row.firstPixel % static_cast<uint32_t>(m_width);
+        return depthAlong(row.xL, row.zL, row.dzdx, x + 0.5 + k);
+    }
+    // The polygon's row holding its write `position`.
+    const RowRecord* rowOf(int polygon, size_t position) const;
+    bool keepsRowsOf(int polygon) const
+    {
+        return m_rowOffsets[polygon + 1] > m_rowOffsets[polygon];
+    }
+
+    int m_width = 0;
+    size_t m_size = 0;
+    bool m_smooth = false;
+    bool m_keepingRows = false;
+    std::vector<size_t> m_writeOffsets; // polygon p's writes: [p] .. [p + 1] - 1
+    std::vector<size_t> m_pixelOffsets; // and its write records, when kept write by write
+    std::vector<size_t> m_rowOffsets;   // or its row records
+    std::vector<PixelRecord, NoInitAllocator<PixelRecord>> m_pixels;
+    std::vector<RowRecord, NoInitAllocator<RowRecord>> m_rows;
+    std::vector<uint64_t, NoInitAllocator<uint64_t>> m_bits;
+    std::vector<glm::vec3, NoInitAllocator<glm::vec3>> m_colours;
+};
+
+template <class F>
+void WriteLog::forEachAttempt(uint32_t pixel, size_t end, F f) const
+{
+    const int y = static_cast<int>(pixel / static_cast<uint32_t>(m_width));
+    const int polygons = static_cast<int>(m_writeOffsets.size()) - 1;
+    for (int p = 0; p < polygons && m_writeOffsets[p] < end; ++p) {
+        const size_t begin = m_writeOffsets[p];
+        if (keepsRowsOf(p)) {
+            // At most one row of the polygon holds the pixel: found by halving.
+            const RowRecord* first = &m_rows[m_rowOffsets[p]];
+            const RowRecord* last = &m_rows[m_rowOffsets[p + 1]];
+            const uint32_t rowStart = static_cast<uint32_t>(y) * static_cast<uint32_t>(m_width);
+            const RowRecord* row =
+                std::lower_bound(first, last, rowStart, [](const RowRecord& r, uint32_t start) {
+                    return r.firstPixel < start;
+                });
+            if (row == last || pixel < row->firstPixel || pixel >= row->firstPixel + row->count)
+                continue;
+            const uint32_t k = pixel - row->firstPixel;
+            const size_t position = begin + row->firstWrite + k;
+            if (position < end)
+                f(position, p, DepthWrite{pixel, rowPassed(*row, k), rowDepth(*row, k)});
+            continue;
+        }
+        const size_t stop = std::min(end, m_writeOffsets[p + 1]);
+        const PixelRecord* records = &m_pixels[m_pixelOffsets[p]];
+        for (size_t i = begin; i < stop; ++i) {
+            const PixelRecord& r = records[i - begin];
+            if (r.pixel == pixel)
+                f(i, p, DepthWrite{r.pixel, r.passed != 0, r.depth});
+        }
+    }
+}
+
+} // namespace pipestep
