@@ -31,21 +31,16 @@ WriteLog fourPolygons()
     log.endPolygon(0);
 
     log.beginPolygon(true);
-    uint64_t* bits = log.addRow(2 * 200 + 10, 100, 9.75, 4.0, 0.5);
-    bits[0] = bits[1] = 0;
-    for (int k = 0; k < 100; k += 3)
-        bits[k / 64] |= uint64_t(1) << (k % 64);
-    log.endRow(34);
-    log.addRow(3 * 200, 10, 0.0, 1.0, 0.25);
-    log.endRow(10);
+    log.addRow(2 * 200 + 10, 100, 9.75, 4.0, 0.5, 34,
+               [](uint32_t pixel) { return (pixel - 410) % 3 == 0; });
+    log.addRow(3 * 200, 10, 0.0, 1.0, 0.25, 10, [](uint32_t) { return true; });
     log.endPolygon(1);
 
     log.beginPolygon(false);
     log.endPolygon(2);
 
     log.beginPolygon(true);
-    log.addRow(2 * 200 + 10, 8, 10.0, 100.0, 0.0);
-    log.endRow(0);
+    log.addRow(2 * 200 + 10, 8, 10.0, 100.0, 0.0, 0, [](uint32_t) { return false; });
     log.endPolygon(3);
     return log;
 }

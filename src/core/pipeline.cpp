@@ -163,9 +163,13 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
         if constexpr (S == Shading::Phong)
             colour = glm::vec3(lambert(glm::normalize(row.aL + (centre - row.xL) * dadx), lights,
                                        ambient, reflectance));
-        const bool passed = z < depth[i]; // keep the nearest surface
+        const float before = depth[i];
+        const bool passed = z < before; // keep the nearest surface
         if (passed) {
-            log.overwrite(owner[i]);
+            // Only a drawn pixel has an owner to lose; asking the others would fetch their
+            // owners from memory for nothing.
+            if (before != std::numeric_limits<float>::infinity())
+                log.overwrite(owner[i]);
             depth[i] = z;
             owner[i] = polygon;
             if constexpr (S != Shading::Flat)
@@ -195,10 +199,11 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
             dadx = (row.aR - row.aL) / span;
         const uint32_t firstPixel =
             static_cast<uint32_t>(static_cast<size_t>(row.y) * buffers.width + covered.first);
-        drawn += recorder.row(firstPixel, covered.count(), row.xL, row.zL, dzdx, [&](auto& log) {
-            return zBufferRow<S>(polygon, row, covered, dzdx, dadx, lights, ambient, reflectance,
-                                 buffers, log);
-        });
+        drawn += recorder.row(polygon, buffers, firstPixel, covered.count(), row.xL, row.zL, dzdx,
+                              [&](auto& log) {
+                                  return zBufferRow<S>(polygon, row, covered, dzdx, dadx, lights,
+                                                       ambient, reflectance, buffers, log);
+                              });
     }
     return drawn;
 }
@@ -211,7 +216,7 @@ struct NoRecord {
     };
     bool room(const std::vector<EdgeRow>&, int) { return true; }
     template <class Draw>
-    uint32_t row(uint32_t, int, double, double, double, Draw draw)
+    uint32_t row(int, const FrameBuffer&, uint32_t, int, double, double, double, Draw draw)
     {
         Log log;
         return draw(log);
@@ -220,8 +225,8 @@ struct NoRecord {
     void polygonDone(int, const FrameBuffer&) {}
 };
 
-// The log a row's writes go to, as the pipeline makes them. A pixel changing hands leaves its
-// old owner one pixel fewer at the end.
+// The log a row's writes go to, as the pipeline makes them. A drawn pixel changing hands leaves
+// its old owner one pixel fewer at the end.
 struct PixelLog {
     WriteLog::PixelRecord* next;
     glm::vec3* colour; // null for flat shading
@@ -233,42 +238,21 @@ struct PixelLog {
         if (colour)
             *colour++ = c;
     }
-    void overwrite(int32_t previousOwner)
-    {
-        if (previousOwner >= 0)
-            --polygons[previousOwner].pixelsFinal;
-    }
+    void overwrite(int32_t previousOwner) { --polygons[previousOwner].pixelsFinal; }
 };
 
-// A row kept whole: only whether each write passed, a bit each, 64 to a word.
+// A row kept whole: its depth formula is in the log already, so a write needs nothing more,
+// except its colour in smooth shading.
 struct RowLog {
-    uint64_t* bits;
     glm::vec3* colour;
     PolygonRecord* polygons;
-    uint64_t word = 0;
-    unsigned bit = 0;
 
-    void write(uint32_t, float, bool passed, glm::vec3 c)
+    void write(uint32_t, float, bool, glm::vec3 c)
     {
-        word |= static_cast<uint64_t>(passed) << bit;
-        if (++bit == 64) {
-            *bits++ = word;
-            word = 0;
-            bit = 0;
-        }
         if (colour)
             *colour++ = c;
     }
-    void overwrite(int32_t previousOwner)
-    {
-        if (previousOwner >= 0)
-            --polygons[previousOwner].pixelsFinal;
-    }
-    void finish()
-    {
-        if (bit)
-            *bits = word;
-    }
+    void overwrite(int32_t previousOwner) { --polygons[previousOwner].pixelsFinal; }
 };
 
 // Fills the Trace as the pipeline goes, its log never past `allowedBytes`.
@@ -303,7 +287,8 @@ struct TraceRecord {
     }
 
     template <class Draw>
-    uint32_t row(uint32_t firstPixel, int count, double xL, double zL, double dzdx, Draw draw)
+    uint32_t row(int polygon, const FrameBuffer& buffers, uint32_t firstPixel, int count, double xL,
+                 double zL, double dzdx, Draw draw)
     {
         WriteLog& log = trace.log;
         glm::vec3* colour = log.hasColours() ? log.addColours(count) : nullptr;
@@ -311,10 +296,12 @@ struct TraceRecord {
             PixelLog pixels{log.addPixels(count), colour, trace.polygons.data()};
             return draw(pixels);
         }
-        RowLog row{log.addRow(firstPixel, count, xL, zL, dzdx), colour, trace.polygons.data()};
+        RowLog row{colour, trace.polygons.data()};
         const uint32_t passed = draw(row);
-        row.finish();
-        log.endRow(static_cast<int>(passed));
+        // Which writes passed is needed only where some did and some did not, rarely: those
+        // are the pixels the polygon owns now, as no polygon writes a pixel twice in a row.
+        log.addRow(firstPixel, count, xL, zL, dzdx, static_cast<uint32_t>(passed),
+                   [&](uint32_t pixel) { return buffers.owner[pixel] == polygon; });
         return passed;
     }
 

@@ -23,59 +23,28 @@ void WriteLog::clear(size_t polygonCount, int width, bool smooth)
     m_pixelOffsets.resize(polygonCount + 1);
     m_rowOffsets.resize(polygonCount + 1);
     m_writeOffsets[0] = m_pixelOffsets[0] = m_rowOffsets[0] = 0;
-    m_pixels.clear();
+    m_pixelCount = m_colourCount = 0;
     m_rows.clear();
     m_bits.clear();
-    m_colours.clear();
 }
 
 namespace {
-// Room for `count` more at the end of `v`: grown by doubling, so a long log is not copied at
-// every row. Returns where they start.
+// Grown by doubling, so a long log is not copied at every row.
 template <class V>
-auto* grow(V& v, size_t count)
+void growTo(V& v, size_t atLeast)
 {
-    const size_t start = v.size();
-    if (start + count > v.capacity())
-        v.reserve(std::max(2 * v.capacity(), start + count));
-    v.resize(start + count);
-    return &v[start];
+    v.resize(std::max(2 * v.size(), atLeast));
 }
 } // namespace
 
-WriteLog::PixelRecord* WriteLog::addPixels(int count)
+void WriteLog::growPixels(size_t atLeast)
 {
-    return grow(m_pixels, static_cast<size_t>(count));
+    growTo(m_pixels, atLeast);
 }
 
-uint64_t* WriteLog::addRow(uint32_t firstPixel, int count, double xL, double zL, double dzdx)
+void WriteLog::growColours(size_t atLeast)
 {
-    RowRecord* row = grow(m_rows, 1);
-    row->firstPixel = firstPixel;
-    row->count = static_cast<uint16_t>(count);
-    row->passed = Passed::Some;
-    row->firstBits = static_cast<uint32_t>(m_bits.size());
-    row->xL = xL;
-    row->zL = zL;
-    row->dzdx = dzdx;
-    // Written as rows end: the row before this one tells where this one starts.
-    row->firstWrite = 0;
-    return grow(m_bits, (static_cast<size_t>(count) + 63) / 64);
-}
-
-void WriteLog::endRow(int passed)
-{
-    RowRecord& row = m_rows.back();
-    if (passed == 0 || passed == row.count) {
-        // The usual case by far: a row wholly in front or wholly hidden needs no bits.
-        row.passed = passed == 0 ? Passed::None : Passed::All;
-        m_bits.resize(row.firstBits);
-    }
-}
-
-glm::vec3* WriteLog::addColours(int count)
-{
-    return grow(m_colours, static_cast<size_t>(count));
+    growTo(m_colours, atLeast);
 }
 
 void WriteLog::endPolygon(int polygon)
@@ -86,10 +55,10 @@ void WriteLog::endPolygon(int polygon)
         m_rows[r].firstWrite = writes;
         writes += m_rows[r].count;
     }
-    const size_t pixels = m_pixels.size() - m_pixelOffsets[polygon];
+    const size_t pixels = m_pixelCount - m_pixelOffsets[polygon];
     m_writeOffsets[polygon + 1] = m_writeOffsets[polygon] + pixels + writes;
     m_size = m_writeOffsets[polygon + 1];
-    m_pixelOffsets[polygon + 1] = m_pixels.size();
+    m_pixelOffsets[polygon + 1] = m_pixelCount;
     m_rowOffsets[polygon + 1] = m_rows.size();
     m_keepingRows = false;
 }

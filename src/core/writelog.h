@@ -57,11 +57,27 @@ public:
         uint32_t passed : 1;
         float depth;
     };
-    PixelRecord* addPixels(int count);
-    // A row kept whole: room for its pass bits, one per write (bit k of word k / 64).
-    uint64_t* addRow(uint32_t firstPixel, int count, double xL, double zL, double dzdx);
-    void endRow(int passed);          // how many of the row's writes passed
-    glm::vec3* addColours(int count); // smooth shading: each write's colour, in order
+    PixelRecord* addPixels(int count)
+    {
+        if (m_pixelCount + count > m_pixels.size())
+            growPixels(m_pixelCount + count);
+        PixelRecord* start = m_pixels.data() + m_pixelCount;
+        m_pixelCount += count;
+        return start;
+    }
+    // A row kept whole, once drawn: `passed` of its `count` writes passed, and where only
+    // some did, passedAt(pixel) tells which.
+    template <class PassedAt>
+    void addRow(uint32_t firstPixel, int count, double xL, double zL, double dzdx, uint32_t passed,
+                PassedAt passedAt);
+    glm::vec3* addColours(int count) // smooth shading: each write's colour, in order
+    {
+        if (m_colourCount + count > m_colours.size())
+            growColours(m_colourCount + count);
+        glm::vec3* start = m_colours.data() + m_colourCount;
+        m_colourCount += count;
+        return start;
+    }
     void endPolygon(int polygon);
 
     // Reading.
@@ -104,6 +120,8 @@ private:
         const uint32_t x = row.firstPixel % static_cast<uint32_t>(m_width);
         return depthAlong(row.xL, row.zL, row.dzdx, x + 0.5 + k);
     }
+    void growPixels(size_t atLeast);
+    void growColours(size_t atLeast);
     // The polygon's row holding its write `position`.
     const RowRecord* rowOf(int polygon, size_t position) const;
     bool keepsRowsOf(int polygon) const
@@ -118,11 +136,41 @@ private:
     std::vector<size_t> m_writeOffsets; // polygon p's writes: [p] .. [p + 1] - 1
     std::vector<size_t> m_pixelOffsets; // and its write records, when kept write by write
     std::vector<size_t> m_rowOffsets;   // or its row records
+    // Records and colours are kept in vectors that only grow, filled up to the counts: a run
+    // writes over the last one's memory.
+    size_t m_pixelCount = 0;
+    size_t m_colourCount = 0;
     std::vector<PixelRecord, NoInitAllocator<PixelRecord>> m_pixels;
     std::vector<RowRecord, NoInitAllocator<RowRecord>> m_rows;
     std::vector<uint64_t, NoInitAllocator<uint64_t>> m_bits;
     std::vector<glm::vec3, NoInitAllocator<glm::vec3>> m_colours;
 };
+
+template <class PassedAt>
+void WriteLog::addRow(uint32_t firstPixel, int count, double xL, double zL, double dzdx,
+                      uint32_t passed, PassedAt passedAt)
+{
+    RowRecord& row = m_rows.emplace_back();
+    row.firstPixel = firstPixel;
+    row.firstWrite = 0; // counted when the polygon ends
+    row.firstBits = static_cast<uint32_t>(m_bits.size());
+    row.count = static_cast<uint16_t>(count);
+    row.xL = xL;
+    row.zL = zL;
+    row.dzdx = dzdx;
+    // The usual case by far: a row wholly in front or wholly hidden needs no bits.
+    if (passed == 0 || passed == static_cast<uint32_t>(count)) {
+        row.passed = passed == 0 ? Passed::None : Passed::All;
+        return;
+    }
+    row.passed = Passed::Some;
+    for (int k0 = 0; k0 < count; k0 += 64) {
+        uint64_t word = 0;
+        for (int k = k0; k < std::min(count, k0 + 64); ++k)
+            word |= static_cast<uint64_t>(passedAt(firstPixel + k)) << (k - k0);
+        m_bits.push_back(word);
+    }
+}
 
 template <class F>
 void WriteLog::forEachAttempt(uint32_t pixel, size_t end, F f) const
