@@ -504,27 +504,29 @@ void TestCli::aTraceTooLargeIsRefusedUpFront()
     // Copies of one triangle 2,000,000 wide, each covering the whole unfitted 600x600 window:
     // 100 of them make 100 x 600 x 600 = 36,000,000 writes. Each keeps its 600 rows whole, 40
     // bytes a row and at most 10 words of pass bits, 600 x (40 + 80) = 72,000 bytes, 7.2 MB in
-    // all; the final buffers and 8 checkpoints of 360,000 pixels at 8 bytes take 25.9 MB, the
-    // polygons and vertices a few kB: up to 33 MB.
+    // all; the final buffers and 16 checkpoints (one each 4 windows' writes, at most 16) of
+    // 360,000 pixels at 8 bytes take 17 x 2.88 MB = 48.96 MB, the polygons and vertices a few
+    // kB: up to 56 MB.
     const QByteArray triangle = "-1000000 -1000000 5 0 1000000 5 1000000 -1000000 5 200 200 200\n";
     const QString few = scene("cover-few.txt", "0 0 -1\n" + triangle.repeated(100));
     const QString many = scene("cover-many.txt", "0 0 -1\n" + triangle.repeated(100000));
     Result r =
         cli({"render", few, "--out", m_dir.filePath("cover"), "--no-fit", "--trace-limit", "20"});
     QCOMPARE(r.exitCode, 2);
-    QVERIFY2(r.err.contains("the trace of this run would take up to 33 MB (36000000 z-buffer "
+    QVERIFY2(r.err.contains("the trace of this run would take up to 56 MB (36000000 z-buffer "
                             "writes), more than the 20 MB allowed: try a smaller window"),
              qPrintable(r.err));
     // 100,000 of them, 36,000,000,000 writes and up to 7.2 GB, are refused before any is made.
-    r = cli({"render", many, "--out", m_dir.filePath("cover"), "--no-fit", "--trace-limit", "1000"});
+    r = cli(
+        {"render", many, "--out", m_dir.filePath("cover"), "--no-fit", "--trace-limit", "1000"});
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains("36000000000 z-buffer writes"), qPrintable(r.err));
     QVERIFY(!QFileInfo::exists(m_dir.filePath("cover")));
     // Within the limit the same run is made.
-    QCOMPARE(cli({"render", few, "--out", m_dir.filePath("cover"), "--no-fit", "--trace-limit",
-                  "40"})
-                 .exitCode,
-             0);
+    QCOMPARE(
+        cli({"render", few, "--out", m_dir.filePath("cover"), "--no-fit", "--trace-limit", "60"})
+            .exitCode,
+        0);
 }
 
 void TestCli::badUsageWritesNothing()

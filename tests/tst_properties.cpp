@@ -241,13 +241,13 @@ void TestProperties::steppingMatchesRunningStraightThere()
 
 void TestProperties::checkpointsStayFewWhateverTheOverdraw()
 {
-    // 60 window-covering quads, each nearer than the last: every write passes, 60 windows of
-    // replay. Checkpoints come every 2 windows at first and are thinned to every 4, then 8,
-    // so there are never more than Trace::kMaxCheckpoints, and never fewer than half as many.
+    // 150 window-covering quads, each nearer than the last: every write passes, 150 windows
+    // of replay. Checkpoints come every 4 windows at first and are thinned to every 8, then
+    // 16, so there are never more than Trace::kMaxCheckpoints, nor fewer than half as many.
     const int width = 16, height = 12;
     auto scene = std::make_shared<Scene>();
     scene->lights.push_back({{0, 0, -1}, {1, 1, 1}});
-    for (int i = 0; i < 60; ++i) {
+    for (int i = 0; i < 150; ++i) {
         std::vector<glm::dvec3> v = {{-1, -1, 200 - i},
                                      {width + 1, -1, 200 - i},
                                      {width + 1, height + 1, 200 - i},
@@ -256,7 +256,7 @@ void TestProperties::checkpointsStayFewWhateverTheOverdraw()
         generated::add(*scene, v, {100, 100, 100});
     }
     const auto trace = run(scene, screenSpace(width, height));
-    QCOMPARE(trace->log.size(), size_t(60 * width * height));
+    QCOMPARE(trace->log.size(), size_t(150 * width * height));
     const auto& checkpoints = trace->checkpoints;
     QVERIFY2(checkpoints.size() >= Trace::kMaxCheckpoints / 2 &&
                  checkpoints.size() <= Trace::kMaxCheckpoints,

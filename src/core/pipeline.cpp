@@ -255,18 +255,25 @@ struct RowLog {
     void overwrite(int32_t previousOwner) { --polygons[previousOwner].pixelsFinal; }
 };
 
-// Fills the Trace as the pipeline goes, its log never past `allowedBytes`.
+// Fills the Trace as the pipeline goes, its log and checkpoints never past `allowedBytes`.
 struct TraceRecord {
     Trace& trace;
     uint64_t allowedBytes;
-    uint64_t logBytes = 0;
-    bool over = false; // a polygon would have taken the log past `allowedBytes`
+    uint64_t checkpointBytes; // a copy of the buffers
     // A checkpoint after every `interval` units of replay work (a write kept write by write, a
     // passed write or a row kept whole), the interval doubling whenever the checkpoints are
     // thinned out to stay within Trace::kMaxCheckpoints.
     uint64_t interval;
     uint64_t work = 0;
     uint64_t lastCheckpointWork = 0;
+    uint64_t logBytes = 0;
+    bool over = false; // a polygon would have taken the trace past `allowedBytes`
+
+    // The buffers' copies held, in checkpoints or kept from the last run to be written over.
+    uint64_t copiesBytes() const
+    {
+        return (trace.checkpoints.size() + trace.spareBuffers.size()) * checkpointBytes;
+    }
 
     // Whether the log has room for a polygon's rows; once it has not, the run stops. Decides
     // too how the log keeps them.
@@ -280,7 +287,7 @@ struct TraceRecord {
             bitWords += (count + 63) / 64;
         }
         const uint64_t more = WriteLog::mostBytes(writes, kept, bitWords, trace.log.hasColours());
-        over = logBytes + more > allowedBytes;
+        over = logBytes + more + copiesBytes() > allowedBytes;
         logBytes += more;
         trace.log.beginPolygon(WriteLog::keepsRows(writes, kept));
         return !over;
@@ -346,6 +353,9 @@ struct TraceRecord {
                 return;
         }
         lastCheckpointWork = work;
+        // Near the limit a checkpoint is left out: steps there replay further, nothing more.
+        if (trace.spareBuffers.empty() && logBytes + copiesBytes() + checkpointBytes > allowedBytes)
+            return;
         Checkpoint checkpoint;
         checkpoint.logPosition = trace.log.size();
         if (!trace.spareBuffers.empty()) {
@@ -545,16 +555,15 @@ const std::vector<Light>& effectiveLights(const Scene& scene, const Settings& se
 
 namespace {
 
-// What a trace takes besides its write log: per polygon and vertex, the final buffers and up to
-// Trace::kMaxCheckpoints copies of them (fewer when the run writes less than the window a few
-// times over).
+// What a trace takes besides its write log: per polygon and vertex, the final buffers and the
+// checkpoints a run of that many writes takes (see Trace::checkpoints).
 uint64_t traceBytesBesidesLog(const Scene& scene, const Settings& settings, uint64_t writes)
 {
     const bool smooth = settings.shading != Shading::Flat;
     const uint64_t pixels = static_cast<uint64_t>(settings.width) * settings.height;
     const uint64_t perPixel = sizeof(float) + sizeof(int32_t) + (smooth ? sizeof(glm::vec3) : 0);
-    const uint64_t checkpoints =
-        std::min<uint64_t>(Trace::kMaxCheckpoints, pixels ? writes / pixels : 0);
+    const uint64_t checkpoints = std::min<uint64_t>(
+        Trace::kMaxCheckpoints, pixels ? writes / (Trace::kCheckpointWindows * pixels) : 0);
     const uint64_t lights = effectiveLights(scene, settings).size();
     const uint64_t perPolygon =
         sizeof(PolygonRecord) + lights * sizeof(double) + 3 * sizeof(size_t) + 2 * sizeof(int64_t);
@@ -605,10 +614,9 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
     // it runs, the log never grows past the limit either: an estimate that fell short stops it.
     const size_t n = scene.polygons.size();
     const bool smooth = settings.shading != Shading::Flat;
-    // The log gets what the rest of the trace leaves, with every checkpoint counted.
-    const uint64_t besides =
-        traceBytesBesidesLog(scene, settings, std::numeric_limits<uint64_t>::max());
-    const uint64_t allowed = limits.maxTraceBytes > besides ? limits.maxTraceBytes - besides : 0;
+    // The log and the checkpoints get what the rest of the trace leaves.
+    const uint64_t fixed = traceBytesBesidesLog(scene, settings, 0);
+    const uint64_t allowed = limits.maxTraceBytes > fixed ? limits.maxTraceBytes - fixed : 0;
     const size_t stride = n > 4096 ? 64 : 1;
     LogSize estimate;
     for (size_t p = 0; p < n; p += stride) {
@@ -625,7 +633,8 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
                        byteText(limits.maxTraceBytes) +
                        " allowed: try a smaller window, or fewer polygons covering each other");
     };
-    if ((besides > limits.maxTraceBytes || estimate.bytes > allowed / 2) &&
+    if ((fixed > limits.maxTraceBytes ||
+         traceBytes(scene, settings, estimate) > limits.maxTraceBytes / 2) &&
         traceBytes(scene, settings, countWrites(scene, settings, trace.screenVertices, rows)) >
             limits.maxTraceBytes)
         return tooLarge();
@@ -662,9 +671,12 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
 
         trace.finalBuffers.reset(settings.width, settings.height,
                                  settings.shading != Shading::Flat);
-        // A checkpoint every two windows' worth of replay at first: replaying that much costs
-        // about as much as copying the buffers twice.
-        TraceRecord recorder{trace, allowed, 0, false, std::max<uint64_t>(2 * pixels, 1)};
+        // Replaying four windows' worth from the checkpoint before costs a few milliseconds
+        // at 1080p; taking copies more often would cost the run more than the replays save.
+        const uint64_t perPixel =
+            sizeof(float) + sizeof(int32_t) + (smooth ? sizeof(glm::vec3) : 0);
+        TraceRecord recorder{trace, allowed, pixels * perPixel,
+                             std::max<uint64_t>(Trace::kCheckpointWindows * pixels, 1)};
         trace.polygons.resize(n);
         polygonStages(scene, settings, m, trace.screenVertices,
                       attributes.empty() ? nullptr : attributes.data(), Scratch{rows, cosines},

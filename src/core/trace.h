@@ -73,10 +73,13 @@ struct Trace {
     std::array<int, 4> statusCounts{}; // indexed by PolygonStatus
 
     // Stage 4c: every z-buffer write attempt, and the z-buffer after some of them, so any
-    // step's z-buffer is a copy and a short replay away. At most kMaxCheckpoints are kept,
-    // further apart the more a run writes: their memory is fixed by the window's size.
+    // step's z-buffer is a copy and a short replay away. A checkpoint comes after every
+    // kCheckpointWindows windows' worth of replay at first; at most kMaxCheckpoints are kept,
+    // thinned out and twice as far apart each time there would be more. So they never take
+    // more than 2 bytes a write, nor more than kMaxCheckpoints copies of the buffers.
     WriteLog log;
-    static constexpr size_t kMaxCheckpoints = 8;
+    static constexpr size_t kMaxCheckpoints = 16;
+    static constexpr uint64_t kCheckpointWindows = 4;
     std::vector<Checkpoint> checkpoints;   // ordered by logPosition
     std::vector<FrameBuffer> spareBuffers; // a previous run's, written over by the next
     FrameBuffer finalBuffers;              // stage 5

@@ -171,16 +171,29 @@ void WriteLog::replay(FrameBuffer& buffers, size_t from, size_t to) const
             from = rowBegin + k1;
             if (row->passed == Passed::None)
                 continue;
-            const double centre = row->firstPixel % static_cast<uint32_t>(m_width) + 0.5;
-            for (uint32_t k = k0; k < k1; ++k) {
-                if (row->passed == Passed::Some && !rowPassed(*row, k))
-                    continue;
-                const uint32_t pixel = row->firstPixel + k;
-                depth[pixel] = depthAlong(row->xL, row->zL, row->dzdx, centre + k);
-                owner[pixel] = p;
-                if (colour)
-                    colour[pixel] = m_colours[rowBegin + k];
+            const double first = row->firstPixel % static_cast<uint32_t>(m_width) + 0.5;
+            const double xL = row->xL, zL = row->zL, dzdx = row->dzdx;
+            float* rowDepth = depth + row->firstPixel;
+            int32_t* rowOwner = owner + row->firstPixel;
+            if (row->passed == Passed::All) {
+                // Most of a deep scene's replay: a plain loop the compiler keeps tight.
+                double centre = first + k0;
+                for (uint32_t k = k0; k < k1; ++k, centre += 1.0) {
+                    rowDepth[k] = depthAlong(xL, zL, dzdx, centre);
+                    rowOwner[k] = p;
+                }
+            } else {
+                for (uint32_t k = k0; k < k1; ++k) {
+                    if (rowPassed(*row, k)) {
+                        rowDepth[k] = depthAlong(xL, zL, dzdx, first + k);
+                        rowOwner[k] = p;
+                    }
+                }
             }
+            if (colour)
+                for (uint32_t k = k0; k < k1; ++k)
+                    if (rowPassed(*row, k))
+                        colour[row->firstPixel + k] = m_colours[rowBegin + k];
         }
         from = end;
     }
