@@ -309,8 +309,14 @@ void TestCli::bench()
     QCOMPARE(r.exitCode, 0);
     static const QRegularExpression line(
         R"(^polygons=4 size=200x100 frames=3 median_ms=[0-9.]+ traced_median_ms=[0-9.]+ )"
-        R"(mtri_s=[0-9.]+ mpix_s=[0-9.]+ seek_max_ms=[0-9.]+\n$)");
+        R"(mtri_s=[0-9.]+ mpix_s=[0-9.]+ seek_max_ms=[0-9.]+ writes=[0-9]+ trace_mb=[0-9.]+\n$)");
     QVERIFY2(line.match(r.out).hasMatch(), qPrintable(r.out));
+    // One triangle over the whole unfitted 60x60 window: a write for each of its 3600 pixels.
+    const QString cover = scene("cover-one.txt", "0 0 -1\n-1000000 -1000000 5 0 1000000 5 "
+                                                 "1000000 -1000000 5 200 200 200\n");
+    const Result one = cli({"bench", cover, "--frames", "1", "--size", "60x60", "--no-fit"});
+    QCOMPARE(one.exitCode, 0);
+    QVERIFY2(one.out.contains(" writes=3600 "), qPrintable(one.out));
 }
 
 void TestCli::badSceneWritesNothing_data()

@@ -193,6 +193,7 @@ private slots:
     void matrixPanelKeepsItsPlace();
     void lessonSteppingNeedsALesson();
     void aRunTooLargeIsRefusedAndTheOldOneStays();
+    void aBigTraceShowsItsSizeInTheStatusBar();
     void bigRunsGoToAWorkerAndCanBeCancelled();
     void largeFilesAreReadOnAWorker();
     void presentationModeScalesTheFonts();
@@ -1045,6 +1046,42 @@ void TestMainWindow::aRunTooLargeIsRefusedAndTheOldOneStays()
         QVERIFY(c.settings() == settings);
         QCOMPARE(m_window->scenePanel()->findChild<QSpinBox*>("widthSpin")->value(), 600);
     }
+}
+
+void TestMainWindow::aBigTraceShowsItsSizeInTheStatusBar()
+{
+    auto* label = m_window->findChild<QLabel*>("traceSizeLabel");
+    QVERIFY(label);
+    QVERIFY(label->isHidden()); // the course scene's trace is small
+    // 28 triangles covering the whole unfitted 1920 x 1080 window, each nearer than the last:
+    // every one of their 2,073,600 writes passes. A checkpoint comes after each 4 windows'
+    // worth, so 7 copies of the buffers at 8 bytes a pixel, and the final buffers: 8 x 16.59
+    // = 132.7 MB. The log keeps 28 x 1080 rows of 40 bytes (1.2 MB, at most twice that held).
+    QTemporaryDir folder;
+    QFile file(folder.filePath("layers.txt"));
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("0 0 -1\n");
+    for (int i = 0; i < 28; ++i)
+        file.write(QByteArray("-1000000 -1000000 Z 0 1000000 Z 1000000 -1000000 Z 200 200 200\n")
+                       .replace("Z", QByteArray::number(100 - i)));
+    file.close();
+    QVERIFY(m_window->openScene(file.fileName()));
+    StepController& c = m_window->controller();
+    Settings s = c.settings();
+    s.width = 1920;
+    s.height = 1080;
+    s.fit = false;
+    c.setSettings(s);
+    QTRY_VERIFY(c.settings().width == 1920 && !label->isHidden());
+    QCOMPARE(c.trace().checkpoints.size(), size_t(7));
+    static const QRegularExpression size("^Trace: (\\d+) MB$");
+    const QRegularExpressionMatch match = size.match(label->text());
+    QVERIFY2(match.hasMatch(), qPrintable(label->text()));
+    QVERIFY2(match.captured(1).toInt() >= 133 && match.captured(1).toInt() <= 136,
+             qPrintable(label->text()));
+    // Back to a small run, the label goes.
+    QVERIFY(m_window->openScene(courseScene()));
+    QTRY_VERIFY(label->isHidden());
 }
 
 void TestMainWindow::bigRunsGoToAWorkerAndCanBeCancelled()

@@ -1,9 +1,13 @@
 // pipestep: the step-through debugger for the z-buffer pipeline.
 #include "mainwindow.h"
+#include "numbertext.h"
+#include "runlimits.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QStyleFactory>
+
+#include <cstdio>
 
 int main(int argc, char* argv[])
 {
@@ -22,9 +26,31 @@ int main(int argc, char* argv[])
                                  "[SCENE]");
     const QCommandLineOption lesson("lesson", "A lesson to open: its folder.", "FOLDER");
     parser.addOption(lesson);
+    const QCommandLineOption traceLimit(
+        "trace-limit",
+        "The most memory a run's trace may take, in MB (default a quarter of the machine's "
+        "memory); a larger run is refused before it starts, and the run shown before stays.",
+        "MB");
+    parser.addOption(traceLimit);
     parser.process(app);
 
+    pipestep::RunLimits limits = pipestep::defaultRunLimits();
+    if (parser.isSet(traceLimit)) {
+        long long megabytes = 0;
+        if (pipestep::readWholeNumber(parser.value(traceLimit).trimmed().toStdString(),
+                                      megabytes) != pipestep::NumberProblem::None ||
+            megabytes < 1 || megabytes > 1LL << 40) {
+            std::fprintf(stderr,
+                         "pipestep: error: --trace-limit must be a whole number of MB, "
+                         "1 or more, got '%s'\n",
+                         qPrintable(parser.value(traceLimit)));
+            return 2;
+        }
+        limits.maxTraceBytes = static_cast<uint64_t>(megabytes) * 1000000u;
+    }
+
     pipestep::MainWindow window;
+    window.controller().setLimits(limits);
     window.show();
     const QStringList files = parser.positionalArguments();
     if (parser.isSet(lesson))

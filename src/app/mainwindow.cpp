@@ -7,6 +7,7 @@
 #include "lessonpanel.h"
 #include "lessonreader.h"
 #include "matrixpanel.h"
+#include "numbertext.h"
 #include "panelexport.h"
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
@@ -53,6 +54,7 @@ namespace pipestep {
 
 namespace {
 constexpr int maxRecentFiles = 8;
+constexpr uint64_t kBigTraceBytes = 100'000'000; // a trace this big is shown in the status bar
 
 // A panel as lessons name it: edgeListPanel is "edge-list", shadingPanel "shading".
 QString panelName(const QDockWidget* panel)
@@ -138,7 +140,15 @@ MainWindow::MainWindow(QWidget* parent)
     m_settingsLabel->setObjectName("settingsLabel");
     m_settingsLabel->setToolTip(tr("How the settings differ from those a scene opens with "
                                    "(Scene > Reset to the defaults)"));
+    m_traceSizeLabel = new QLabel(this);
+    m_traceSizeLabel->setObjectName("traceSizeLabel");
+    m_traceSizeLabel->setToolTip(
+        tr("The memory this run's trace holds: every z-buffer write, and copies of the "
+           "z-buffer to step back quickly. A run whose trace would not fit the limit (a quarter "
+           "of the machine's memory, or pipestep --trace-limit MB) is refused before it starts."));
+    m_traceSizeLabel->hide();
     statusBar()->addPermanentWidget(m_settingsLabel);
+    statusBar()->addPermanentWidget(m_traceSizeLabel);
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
 
@@ -188,6 +198,13 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_timeline, &QSlider::valueChanged, &m_controller, &StepController::seek);
 
     connect(&m_controller, &StepController::traceChanged, this, &MainWindow::updateStepInfo);
+    connect(&m_controller, &StepController::traceChanged, this, [this] {
+        // Only a big run's size is worth the room: it tells why the next one may be refused.
+        const uint64_t bytes = m_controller.hasTrace() ? m_controller.trace().bytes() : 0;
+        m_traceSizeLabel->setVisible(bytes >= kBigTraceBytes);
+        m_traceSizeLabel->setText(
+            tr("Trace: %1 MB").arg(QString::fromStdString(fixedText(bytes / 1e6, 0))));
+    });
     connect(&m_controller, &StepController::cursorChanged, this, &MainWindow::updateStepInfo);
     connect(&m_controller, &StepController::runStarted, this, [this] {
         m_progress->setRange(0, static_cast<int>(m_controller.scene().polygons.size()));

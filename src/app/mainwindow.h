@@ -142,8 +142,9 @@ private:
         QString title;
     };
     std::optional<BeforeLesson> m_beforeLesson;
-    QLabel* m_settingsLabel; // how the settings differ from the defaults
-    QString m_lessonPanel;   // the panel the lesson's step brought forward last
+    QLabel* m_settingsLabel;  // how the settings differ from the defaults
+    QLabel* m_traceSizeLabel; // the memory a big run's trace holds
+    QString m_lessonPanel;    // the panel the lesson's step brought forward last
     QString m_lastExportFolder;
 };
 

@@ -39,7 +39,7 @@ int benchCommand(const QStringList& arguments)
         "Renders SCENE K times untraced and K times traced, the buffers allocated once and no "
         "file I/O in the timed part, then moves a cursor to random steps of the trace. Prints "
         "one line: polygons, size, frames, the median times, triangles and pixels per second, "
-        "and the slowest cursor move.");
+        "the slowest cursor move and the memory the trace holds.");
     parser.addPositionalArgument("SCENE", "A COMP261 scene (format A or B) or an OBJ file.");
     parser.addOption({"frames", "How many frames of each kind (default 10).", "K"});
     SettingsOptions options;
@@ -112,7 +112,9 @@ int benchCommand(const QStringList& arguments)
                              " traced_median_ms=" + fixedText(tracedMs, 3) +
                              " mtri_s=" + fixedText(scene->polygons.size() / ms / 1000.0, 2) +
                              " mpix_s=" + fixedText(pixels / ms / 1000.0, 1) +
-                             " seek_max_ms=" + fixedText(slowestSeek, 3);
+                             " seek_max_ms=" + fixedText(slowestSeek, 3) +
+                             " writes=" + std::to_string(trace->log.size()) +
+                             " trace_mb=" + fixedText(trace->bytes() / 1e6, 1);
     std::printf("%s\n", line.c_str());
     return Success;
 }

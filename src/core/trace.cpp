@@ -16,6 +16,31 @@ std::vector<glm::dvec3> Trace::polygonScreenVertices(int polygon) const
     return corners;
 }
 
+namespace {
+template <class V>
+uint64_t held(const V& v)
+{
+    return v.capacity() * sizeof(typename V::value_type);
+}
+
+uint64_t held(const FrameBuffer& b)
+{
+    return held(b.depth) + held(b.owner) + held(b.colour);
+}
+} // namespace
+
+uint64_t Trace::bytes() const
+{
+    uint64_t copies = held(finalBuffers);
+    for (const Checkpoint& checkpoint : checkpoints)
+        copies += held(checkpoint.buffers);
+    for (const FrameBuffer& spare : spareBuffers)
+        copies += held(spare);
+    return log.bytes() + copies + held(polygons) + held(cosines) + held(viewVertices) +
+           held(screenVertices) + held(vertexNormals) + held(cornerColours) +
+           held(visiblePolygons) + held(visibleFirstStep) + held(operationMatrices);
+}
+
 glm::dvec3 Trace::pixelColour(const FrameBuffer& buffers, size_t pixel) const
 {
     const int32_t owner = buffers.owner[pixel];

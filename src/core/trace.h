@@ -109,6 +109,10 @@ struct Trace {
     // The colour a z-buffer shows at `pixel`: its owner's, or the background where empty.
     glm::dvec3 pixelColour(const FrameBuffer& buffers, size_t pixel) const;
 
+    // The memory the trace holds, in bytes: its log, the buffers' copies, every polygon's and
+    // vertex's numbers.
+    uint64_t bytes() const;
+
     // Why the polygon has its status, with the numbers that decided it, n being the lecture's
     // (v2 - v1) x (v3 - v2): "culled: n.z = 57600 > 0".
     std::string statusReason(int polygon) const;
