@@ -8,8 +8,11 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
 
 using namespace pipestep;
+
+Q_DECLARE_METATYPE(std::shared_ptr<Scene>)
 
 namespace {
 
@@ -89,6 +92,22 @@ FrameBuffer replayByHand(const Trace& trace, size_t position)
     return buffers;
 }
 
+// `count` quads covering the window, each nearer than the last.
+std::shared_ptr<Scene> layers(int count, int width, int height)
+{
+    auto scene = std::make_shared<Scene>();
+    scene->lights.push_back({{0, 0, -1}, {1, 1, 1}});
+    for (int i = 0; i < count; ++i) {
+        std::vector<glm::dvec3> v = {{-1, -1, 200 - i},
+                                     {width + 1, -1, 200 - i},
+                                     {width + 1, height + 1, 200 - i},
+                                     {-1, height + 1, 200 - i}};
+        generated::faceTheViewer(v);
+        generated::add(*scene, v, {100, 100, 100});
+    }
+    return scene;
+}
+
 bool sameBuffers(const FrameBuffer& a, const FrameBuffer& b)
 {
     return a.owner == b.owner && a.depth == b.depth;
@@ -106,6 +125,8 @@ private slots:
     void steppingMatchesRunningStraightThere_data();
     void steppingMatchesRunningStraightThere();
     void checkpointsStayFewWhateverTheOverdraw();
+    void logTakesAtMostTenBytesAWrite_data();
+    void logTakesAtMostTenBytesAWrite();
     void polygonEndsMatchAnUntracedRenderOfThatMuch();
     void pixelHistoryEndsInItsOwner();
     void untracedRenderMatchesTheTrace();
@@ -245,16 +266,7 @@ void TestProperties::checkpointsStayFewWhateverTheOverdraw()
     // of replay. Checkpoints come every 4 windows at first and are thinned to every 8, then
     // 16, so there are never more than Trace::kMaxCheckpoints, nor fewer than half as many.
     const int width = 16, height = 12;
-    auto scene = std::make_shared<Scene>();
-    scene->lights.push_back({{0, 0, -1}, {1, 1, 1}});
-    for (int i = 0; i < 150; ++i) {
-        std::vector<glm::dvec3> v = {{-1, -1, 200 - i},
-                                     {width + 1, -1, 200 - i},
-                                     {width + 1, height + 1, 200 - i},
-                                     {-1, height + 1, 200 - i}};
-        generated::faceTheViewer(v);
-        generated::add(*scene, v, {100, 100, 100});
-    }
+    const auto scene = layers(150, width, height);
     const auto trace = run(scene, screenSpace(width, height));
     QCOMPARE(trace->log.size(), size_t(150 * width * height));
     const auto& checkpoints = trace->checkpoints;
@@ -273,6 +285,36 @@ void TestProperties::checkpointsStayFewWhateverTheOverdraw()
                           cursor.stepCount() - 3, int64_t(4)}) {
         cursor.seek(index);
         QVERIFY(sameBuffers(cursor.buffers(), replayByHand(*trace, cursor.logPosition())));
+    }
+}
+
+void TestProperties::logTakesAtMostTenBytesAWrite_data()
+{
+    QTest::addColumn<std::shared_ptr<Scene>>("scene");
+    QTest::addColumn<int>("width");
+    QTest::addColumn<int>("height");
+    // Triangles of two or three pixels: kept write by write, 8 bytes each.
+    QTest::newRow("tiny triangles") << generated::sharedEdgeGrid(31, 30, 80, 60, false) << 80 << 60;
+    // Rows of 16 pixels and more: kept whole, 40 bytes a row.
+    QTest::newRow("window-covering layers") << layers(40, 64, 12) << 64 << 12;
+    QTest::newRow("random polygons") << generated::randomPolygons(32, 200, 64, 48) << 64 << 48;
+}
+
+void TestProperties::logTakesAtMostTenBytesAWrite()
+{
+    QFETCH(std::shared_ptr<Scene>, scene);
+    QFETCH(int, width);
+    QFETCH(int, height);
+    // Run twice into the same trace, as the window does: the second writes over the first.
+    Trace trace;
+    for (int i = 0; i < 2; ++i) {
+        QVERIFY(run(scene, screenSpace(width, height), trace).done());
+        const uint64_t offsets = 3 * sizeof(size_t) * (scene->polygons.size() + 1);
+        QVERIFY(trace.log.size() > 0);
+        QVERIFY2(trace.log.bytes() - offsets <= 10 * trace.log.size(),
+                 qPrintable(QString("%1 bytes for %2 writes")
+                                .arg(trace.log.bytes() - offsets)
+                                .arg(trace.log.size())));
     }
 }
 

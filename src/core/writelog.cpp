@@ -29,13 +29,26 @@ void WriteLog::clear(size_t polygonCount, int width, bool smooth)
 }
 
 namespace {
-// Grown by doubling, so a long log is not copied at every row.
+// Grown by a fifth at a time: a long log is not copied at every row, and holds at most a fifth
+// more than it needs (8 bytes a write become at most 9.6).
 template <class V>
 void growTo(V& v, size_t atLeast)
 {
-    v.resize(std::max(2 * v.size(), atLeast));
+    const size_t size = std::max(v.size() + v.size() / 5, atLeast);
+    v.reserve(size); // exactly: resize alone would double
+    v.resize(size);
 }
 } // namespace
+
+void WriteLog::growRows()
+{
+    m_rows.reserve(m_rows.capacity() + m_rows.capacity() / 5 + 16);
+}
+
+void WriteLog::growBits(size_t more)
+{
+    m_bits.reserve(std::max(m_bits.capacity() + m_bits.capacity() / 5, m_bits.size() + more));
+}
 
 void WriteLog::growPixels(size_t atLeast)
 {

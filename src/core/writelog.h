@@ -122,6 +122,8 @@ private:
     }
     void growPixels(size_t atLeast);
     void growColours(size_t atLeast);
+    void growRows();
+    void growBits(size_t more);
     // The polygon's row holding its write `position`.
     const RowRecord* rowOf(int polygon, size_t position) const;
     bool keepsRowsOf(int polygon) const
@@ -150,6 +152,8 @@ template <class PassedAt>
 void WriteLog::addRow(uint32_t firstPixel, int count, double xL, double zL, double dzdx,
                       uint32_t passed, PassedAt passedAt)
 {
+    if (m_rows.size() == m_rows.capacity())
+        growRows();
     RowRecord& row = m_rows.emplace_back();
     row.firstPixel = firstPixel;
     row.firstWrite = 0; // counted when the polygon ends
@@ -164,6 +168,9 @@ void WriteLog::addRow(uint32_t firstPixel, int count, double xL, double zL, doub
         return;
     }
     row.passed = Passed::Some;
+    const size_t words = (static_cast<size_t>(count) + 63) / 64;
+    if (m_bits.size() + words > m_bits.capacity())
+        growBits(words);
     for (int k0 = 0; k0 < count; k0 += 64) {
         uint64_t word = 0;
         for (int k = k0; k < std::min(count, k0 + 64); ++k)

@@ -1,6 +1,7 @@
-# Benchmarks are not tests: run-bench.sh builds spheres with makesphere and times them with
-# pipestep-cli bench. Nothing here runs under ctest.
+# Benchmarks are not tests: run-bench.sh builds spheres and layers with makesphere and
+# makelayers and times them with pipestep-cli bench. Nothing here runs under ctest.
 add_executable(makesphere makesphere.cpp)
+add_executable(makelayers makelayers.cpp)
 
 # The window's redraw after a step or a scrub, on a big scene (see run-bench.sh).
 add_executable(guibench guibench.cpp)

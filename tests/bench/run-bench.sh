@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # The README's Performance figures: spheres of about 1k, 10k, 100k and 1M triangles, fitted to
-# 800x600 and 1920x1080 windows, timed by pipestep-cli bench. Build first (./build.sh build).
+# 800x600 and 1920x1080 windows; then depth complexity at 1920x1080, unfitted: one quad (two
+# triangles) covering the window, and 10 and 50 such quads back to front (every write passes)
+# and front to back (only the first quad's do). Timed by pipestep-cli bench; build first
+# (./build.sh build).
 #   tests/bench/run-bench.sh [FRAMES]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -13,5 +16,13 @@ done
 for size in 800x600 1920x1080; do
     for n in 1000 10000 100000 1000000; do
         ./build/src/cli/pipestep-cli bench "$spheres/sphere-$n.obj" --size "$size" --frames "$frames"
+    done
+done
+for layers in 1 10 50; do
+    for order in back-to-front front-to-back; do
+        [ "$layers" = 1 ] && [ "$order" = front-to-back ] && continue
+        file=$spheres/layers-$layers-$order.obj
+        [ -f "$file" ] || ./build/tests/bench/makelayers "$layers" "$order" 1920 1080 "$file"
+        ./build/src/cli/pipestep-cli bench "$file" --no-fit --size 1920x1080 --frames "$frames"
     done
 done
