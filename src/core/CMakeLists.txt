@@ -3,6 +3,7 @@ add_library(pipestep_core STATIC
     cull.cpp cull.h
     cursor.cpp cursor.h
     edgelist.cpp edgelist.h
+    flatrow.h
     framebuffer.cpp framebuffer.h
     noinitallocator.h
     polygoncorners.h

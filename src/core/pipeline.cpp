@@ -1,5 +1,6 @@
 #include "pipeline.h"
 
+#include "flatrow.h"
 #include "numbertext.h"
 #include "positionkey.h"
 #include "transforms.h"
@@ -148,6 +149,9 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
                     glm::dvec3 dadx, const std::vector<ViewLight>& lights, glm::dvec3 ambient,
                     glm::dvec3 reflectance, FrameBuffer& buffers, Log& log)
 {
+    if constexpr (S == Shading::Flat && !Log::kEachWrite)
+        return flatRow(polygon, row, covered, dzdx, buffers,
+                       [&](int32_t previousOwner) { log.overwrite(previousOwner); });
     float* depth = buffers.depth.data();
     int32_t* owner = buffers.owner.data();
     const size_t rowStart = static_cast<size_t>(row.y) * buffers.width;
@@ -211,6 +215,7 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
 // Records nothing: the untraced render.
 struct NoRecord {
     struct Log {
+        static constexpr bool kEachWrite = false;
         void write(uint32_t, float, bool, glm::vec3) {}
         void overwrite(int32_t) {}
     };
@@ -228,6 +233,7 @@ struct NoRecord {
 // The log a row's writes go to, as the pipeline makes them. A drawn pixel changing hands leaves
 // its old owner one pixel fewer at the end.
 struct PixelLog {
+    static constexpr bool kEachWrite = true;
     WriteLog::PixelRecord* next;
     glm::vec3* colour; // null for flat shading
     PolygonRecord* polygons;
@@ -244,6 +250,7 @@ struct PixelLog {
 // A row kept whole: its depth formula is in the log already, so a write needs nothing more,
 // except its colour in smooth shading.
 struct RowLog {
+    static constexpr bool kEachWrite = false; // flat shading writes nothing at all
     glm::vec3* colour;
     PolygonRecord* polygons;
 
