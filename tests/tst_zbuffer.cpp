@@ -1,10 +1,14 @@
 // Stage 4c: two triangles that pass through each other.
 #include "cursor.h"
+#include "flatrow.h"
 #include "pipeline.h"
 
 #include <QTest>
 
 #include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
 
 using namespace pipestep;
 
@@ -34,6 +38,7 @@ private slots:
     void pixelCounts();
     void historyOfAContestedPixel();
     void equalDepthKeepsTheFirst();
+    void fourAtATimeMatchesOneAtATime();
 };
 
 void TestZBuffer::nearestSurfaceWins()
@@ -104,6 +109,57 @@ void TestZBuffer::equalDepthKeepsTheFirst()
     const auto trace = run(scene, settings);
     QCOMPARE(trace->polygons[0].pixelsFinal, trace->polygons[0].pixelsDrawn);
     QCOMPARE(trace->polygons[1].pixelsDrawn, 0u);
+}
+
+void TestZBuffer::fourAtATimeMatchesOneAtATime()
+{
+    // Rows of every length from 0 to 37 pixels and every start, over a z-buffer partly empty,
+    // partly drawn nearer or farther: the four-lane row gives the z-buffer, the count and the
+    // owners losing pixels, in order, that the lecture's pixel loop written out here gives.
+    std::mt19937 random(7);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    const int width = 48;
+    const float empty = std::numeric_limits<float>::infinity();
+    for (int trial = 0; trial < 3000; ++trial) {
+        FrameBuffer fast, slow;
+        fast.reset(width, 1, false);
+        for (int x = 0; x < width; ++x)
+            if (unit(random) < 0.6) {
+                fast.depth[x] = static_cast<float>(100.0 * unit(random));
+                fast.owner[x] = static_cast<int32_t>(random() % 5);
+            }
+        slow = fast;
+        EdgeRow row;
+        row.y = 0;
+        row.xL = 40.0 * unit(random) - 2.0;
+        row.xR = row.xL + 40.0 * unit(random);
+        row.zL = 100.0 * unit(random);
+        row.zR = 100.0 * unit(random);
+        const PixelSpan covered = coveredPixels(row, width);
+        const double dzdx = (row.zR - row.zL) / (row.xR - row.xL);
+        std::vector<int32_t> lostFast, lostSlow;
+        const uint32_t drawnFast = flatRow(9, row, covered, dzdx, fast,
+                                           [&](int32_t previous) { lostFast.push_back(previous); });
+        uint32_t drawnSlow = 0;
+        for (int x = covered.first; x < covered.end; ++x) {
+            const float z = static_cast<float>(row.zL + ((x + 0.5) - row.xL) * dzdx);
+            if (z < slow.depth[x]) {
+                if (slow.depth[x] != empty)
+                    lostSlow.push_back(slow.owner[x]);
+                slow.depth[x] = z;
+                slow.owner[x] = 9;
+                ++drawnSlow;
+            }
+        }
+        QCOMPARE(drawnFast, drawnSlow);
+        QCOMPARE(lostFast, lostSlow);
+        QVERIFY2(fast.depth == slow.depth && fast.owner == slow.owner,
+                 qPrintable(QString("trial %1: xL %2, span %3..%4")
+                                .arg(trial)
+                                .arg(row.xL)
+                                .arg(covered.first)
+                                .arg(covered.end)));
+    }
 }
 
 QTEST_APPLESS_MAIN(TestZBuffer)
