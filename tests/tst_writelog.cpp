@@ -201,13 +201,14 @@ void TestWriteLog::attemptsAtOnePixelInOrder()
 
 void TestWriteLog::rowsAreKeptOnlyWhenThatIsSmaller()
 {
-    // 7 pixels a row on average: 8 bytes each beat a 40-byte row record; 8 pixels do not.
-    QVERIFY(!WriteLog::keepsRows(7 * 100, 100));
-    QVERIFY(WriteLog::keepsRows(8 * 100, 100));
-    QCOMPARE(WriteLog::mostBytes(700, 100, 100, false), uint64_t(700 * 8));
-    QCOMPARE(WriteLog::mostBytes(800, 100, 100, false), uint64_t(100 * 40 + 100 * 8));
+    // 5 pixels a row on average: 8 bytes each beat a 40-byte row record and its word of pass
+    // bits (48 > 40); from 6 pixels, 48 bytes a row are no more than 8 a write.
+    QVERIFY(!WriteLog::keepsRows(5 * 100 + 99, 100));
+    QVERIFY(WriteLog::keepsRows(6 * 100, 100));
+    QCOMPARE(WriteLog::mostBytes(599, 100, 100, false), uint64_t(599 * 8));
+    QCOMPARE(WriteLog::mostBytes(600, 100, 100, false), uint64_t(100 * 40 + 100 * 8));
     // Smooth shading keeps each write's colour, 12 bytes, either way.
-    QCOMPARE(WriteLog::mostBytes(700, 100, 100, true), uint64_t(700 * 20));
+    QCOMPARE(WriteLog::mostBytes(599, 100, 100, true), uint64_t(599 * 20));
 }
 
 QTEST_APPLESS_MAIN(TestWriteLog)

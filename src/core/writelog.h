@@ -31,14 +31,15 @@ struct DepthWrite {
 // polygon, row by row. A write is known by its position, 0 .. size() - 1.
 //
 // A polygon whose rows are short keeps an 8-byte record a write. One whose rows average
-// kRowsWorthKeeping pixels or more keeps a record a row instead: where it starts, how many
-// pixels, the row's depth formula (depthAlong gives each depth back) and, only where some of
-// its writes passed and some did not, a bit a write. Either way a write costs at most 8 bytes,
-// and a row of a window-covering polygon about 40 bytes for all its pixels, so a scene that
-// covers the window many times over stays small. Smooth shading adds each write's colour.
+// kRowsWorthKeeping pixels or more keeps a 40-byte record a row instead: where it starts, how
+// many pixels, the row's depth formula (depthAlong gives each depth back) and, only where some
+// of its writes passed and some did not, a bit a write (a word a row for rows of up to 64).
+// Either way a write costs at most 8 bytes, and a row of a window-covering polygon 40 bytes for
+// all its pixels, so a scene that covers the window many times over stays small. Smooth
+// shading adds each write's colour.
 class WriteLog {
 public:
-    static constexpr uint64_t kRowsWorthKeeping = 8;
+    static constexpr uint64_t kRowsWorthKeeping = 6; // (40 + 8) / 6 = 8 bytes a write
     static bool keepsRows(uint64_t writes, uint64_t rows)
     {
         return writes >= kRowsWorthKeeping * rows;
