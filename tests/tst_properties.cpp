@@ -269,6 +269,12 @@ void TestProperties::checkpointsStayFewWhateverTheOverdraw()
     const auto scene = layers(150, width, height);
     const auto trace = run(scene, screenSpace(width, height));
     QCOMPARE(trace->log.size(), size_t(150 * width * height));
+    // So deep a scene has its owners counted in the image at the end: the nearest quad, the
+    // last, keeps all 192 pixels, every other one none of the 192 it drew.
+    for (int p = 0; p < 150; ++p) {
+        QCOMPARE(trace->polygons[p].pixelsDrawn, uint32_t(width * height));
+        QCOMPARE(trace->polygons[p].pixelsFinal, p == 149 ? uint32_t(width * height) : 0u);
+    }
     const auto& checkpoints = trace->checkpoints;
     QVERIFY2(checkpoints.size() >= Trace::kMaxCheckpoints / 2 &&
                  checkpoints.size() <= Trace::kMaxCheckpoints,
@@ -315,6 +321,14 @@ void TestProperties::logTakesAtMostTenBytesAWrite()
                  qPrintable(QString("%1 bytes for %2 writes")
                                 .arg(trace.log.bytes() - offsets)
                                 .arg(trace.log.size())));
+        // And each polygon's pixels still owned, whether kept count of as they changed hands
+        // (the tiny triangles) or counted at the end (the deep scenes), are the image's.
+        std::vector<uint32_t> owned(scene->polygons.size(), 0);
+        for (const int32_t owner : trace.finalBuffers.owner)
+            if (owner >= 0)
+                ++owned[owner];
+        for (size_t p = 0; p < owned.size(); ++p)
+            QCOMPARE(trace.polygons[p].pixelsFinal, owned[p]);
     }
 }
 

@@ -115,7 +115,7 @@ void TestZBuffer::fourAtATimeMatchesOneAtATime()
 {
     // Rows of every length from 0 to 37 pixels and every start, over a z-buffer partly empty,
     // partly drawn nearer or farther: the four-lane row gives the z-buffer, the count and the
-    // owners losing pixels, in order, that the lecture's pixel loop written out here gives.
+    // pixels each owner loses that the lecture's pixel loop written out here gives.
     std::mt19937 random(7);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const int width = 48;
@@ -137,15 +137,16 @@ void TestZBuffer::fourAtATimeMatchesOneAtATime()
         row.zR = 100.0 * unit(random);
         const PixelSpan covered = coveredPixels(row, width);
         const double dzdx = (row.zR - row.zL) / (row.xR - row.xL);
-        std::vector<int32_t> lostFast, lostSlow;
-        const uint32_t drawnFast = flatRow(9, row, covered, dzdx, fast,
-                                           [&](int32_t previous) { lostFast.push_back(previous); });
+        std::vector<uint32_t> lostFast(5, 0), lostSlow(5, 0);
+        const uint32_t drawnFast =
+            flatRow<true>(9, row, covered, dzdx, fast,
+                          [&](int32_t previous, uint32_t pixels) { lostFast[previous] += pixels; });
         uint32_t drawnSlow = 0;
         for (int x = covered.first; x < covered.end; ++x) {
             const float z = static_cast<float>(row.zL + ((x + 0.5) - row.xL) * dzdx);
             if (z < slow.depth[x]) {
                 if (slow.depth[x] != empty)
-                    lostSlow.push_back(slow.owner[x]);
+                    ++lostSlow[slow.owner[x]];
                 slow.depth[x] = z;
                 slow.owner[x] = 9;
                 ++drawnSlow;

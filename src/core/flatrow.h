@@ -17,12 +17,24 @@ namespace pipestep {
 // same depths and tests as the pixel loop, four pixel centres at a time (SSE2, which every
 // x86-64 has). Each lane computes zL + (centre - xL) * dzdx in double and rounds it to a float,
 // the very operations depthAlong does, so the z-buffer holds the same bits either way.
-// `overwrite(previousOwner)` is called for each drawn pixel that changes hands. Returns how
-// many writes passed.
-template <class Overwrite>
+// When TracksOwners, `overwrite(previousOwner, pixels)` is told of the drawn pixels that change
+// hands, a run of them with one owner at a time: a counter decremented at every pixel would
+// wait for its own last store. Returns how many writes passed.
+template <bool TracksOwners, class Overwrite>
 uint32_t flatRow(int32_t polygon, const EdgeRow& row, PixelSpan covered, double dzdx,
                  FrameBuffer& buffers, Overwrite overwrite)
 {
+    int32_t lost = -1;
+    uint32_t lostPixels = 0;
+    auto take = [&](int32_t previousOwner, uint32_t pixels) {
+        if (previousOwner != lost) {
+            if (lostPixels)
+                overwrite(lost, lostPixels);
+            lost = previousOwner;
+            lostPixels = 0;
+        }
+        lostPixels += pixels;
+    };
     float* depth = buffers.depth.data() + static_cast<size_t>(row.y) * buffers.width;
     int32_t* owner = buffers.owner.data() + static_cast<size_t>(row.y) * buffers.width;
     constexpr float empty = std::numeric_limits<float>::infinity();
@@ -48,10 +60,18 @@ uint32_t flatRow(int32_t polygon, const EdgeRow& row, PixelSpan covered, double 
         if (lanes == 0)
             continue;
         // Only a drawn pixel has an owner to lose.
-        const int takenLanes = _mm_movemask_ps(_mm_and_ps(passed, _mm_cmpneq_ps(before, infinity)));
-        for (int lane = 0; lane < 4; ++lane)
-            if (takenLanes & (1 << lane))
-                overwrite(owner[x + lane]);
+        if constexpr (TracksOwners) {
+            const int takenLanes =
+                _mm_movemask_ps(_mm_and_ps(passed, _mm_cmpneq_ps(before, infinity)));
+            if (takenLanes == 0xF && owner[x] == owner[x + 3] && owner[x] == owner[x + 1] &&
+                owner[x] == owner[x + 2]) {
+                take(owner[x], 4); // the usual case where a surface covers another
+            } else if (takenLanes) {
+                for (int lane = 0; lane < 4; ++lane)
+                    if (takenLanes & (1 << lane))
+                        take(owner[x + lane], 1);
+            }
+        }
         _mm_storeu_ps(depth + x, _mm_or_ps(_mm_and_ps(passed, z), _mm_andnot_ps(passed, before)));
         if (lanes == 0xF) {
             _mm_storeu_si128(reinterpret_cast<__m128i*>(owner + x), mine);
@@ -70,13 +90,15 @@ uint32_t flatRow(int32_t polygon, const EdgeRow& row, PixelSpan covered, double 
         const float z = depthAlong(row.xL, row.zL, dzdx, centre);
         const float before = depth[x];
         if (z < before) {
-            if (before != empty)
-                overwrite(owner[x]);
+            if (TracksOwners && before != empty)
+                take(owner[x], 1);
             depth[x] = z;
             owner[x] = polygon;
             ++drawn;
         }
     }
+    if (lostPixels)
+        overwrite(lost, lostPixels);
     return drawn;
 }
 

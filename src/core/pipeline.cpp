@@ -150,8 +150,9 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
                     glm::dvec3 reflectance, FrameBuffer& buffers, Log& log)
 {
     if constexpr (S == Shading::Flat && !Log::kEachWrite)
-        return flatRow(polygon, row, covered, dzdx, buffers,
-                       [&](int32_t previousOwner) { log.overwrite(previousOwner); });
+        return flatRow<Log::kTracksOwners>(
+            polygon, row, covered, dzdx, buffers,
+            [&](int32_t previousOwner, uint32_t pixels) { log.overwrite(previousOwner, pixels); });
     float* depth = buffers.depth.data();
     int32_t* owner = buffers.owner.data();
     const size_t rowStart = static_cast<size_t>(row.y) * buffers.width;
@@ -172,8 +173,9 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
         if (passed) {
             // Only a drawn pixel has an owner to lose; asking the others would fetch their
             // owners from memory for nothing.
-            if (before != std::numeric_limits<float>::infinity())
-                log.overwrite(owner[i]);
+            if constexpr (Log::kTracksOwners)
+                if (before != std::numeric_limits<float>::infinity())
+                    log.overwrite(owner[i], 1);
             depth[i] = z;
             owner[i] = polygon;
             if constexpr (S != Shading::Flat)
@@ -216,8 +218,9 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
 struct NoRecord {
     struct Log {
         static constexpr bool kEachWrite = false;
+        static constexpr bool kTracksOwners = false;
         void write(uint32_t, float, bool, glm::vec3) {}
-        void overwrite(int32_t) {}
+        void overwrite(int32_t, uint32_t) {}
     };
     bool room(const std::vector<EdgeRow>&, int) { return true; }
     template <class Draw>
@@ -230,10 +233,14 @@ struct NoRecord {
     void polygonDone(int, const FrameBuffer&) {}
 };
 
-// The log a row's writes go to, as the pipeline makes them. A drawn pixel changing hands leaves
-// its old owner one pixel fewer at the end.
+// The log a row's writes go to, as the pipeline makes them. Where the owners are tracked, a
+// drawn pixel changing hands leaves its old owner one pixel fewer at the end; a run that draws
+// the window over and over counts the owners at its end instead, as looking each one up costs
+// more than a pass over the image.
+template <bool TracksOwners>
 struct PixelLog {
     static constexpr bool kEachWrite = true;
+    static constexpr bool kTracksOwners = TracksOwners;
     WriteLog::PixelRecord* next;
     glm::vec3* colour; // null for flat shading
     PolygonRecord* polygons;
@@ -244,13 +251,18 @@ struct PixelLog {
         if (colour)
             *colour++ = c;
     }
-    void overwrite(int32_t previousOwner) { --polygons[previousOwner].pixelsFinal; }
+    void overwrite(int32_t previousOwner, uint32_t pixels)
+    {
+        polygons[previousOwner].pixelsFinal -= pixels;
+    }
 };
 
 // A row kept whole: its depth formula is in the log already, so a write needs nothing more,
 // except its colour in smooth shading.
+template <bool TracksOwners>
 struct RowLog {
     static constexpr bool kEachWrite = false; // flat shading writes nothing at all
+    static constexpr bool kTracksOwners = TracksOwners;
     glm::vec3* colour;
     PolygonRecord* polygons;
 
@@ -259,7 +271,10 @@ struct RowLog {
         if (colour)
             *colour++ = c;
     }
-    void overwrite(int32_t previousOwner) { --polygons[previousOwner].pixelsFinal; }
+    void overwrite(int32_t previousOwner, uint32_t pixels)
+    {
+        polygons[previousOwner].pixelsFinal -= pixels;
+    }
 };
 
 // Fills the Trace as the pipeline goes, its log and checkpoints never past `allowedBytes`.
@@ -273,6 +288,7 @@ struct TraceRecord {
     uint64_t interval;
     uint64_t work = 0;
     uint64_t lastCheckpointWork = 0;
+    bool ownersCountedAtEnd = false;
     uint64_t logBytes = 0;
     bool over = false; // a polygon would have taken the trace past `allowedBytes`
 
@@ -306,17 +322,53 @@ struct TraceRecord {
     {
         WriteLog& log = trace.log;
         glm::vec3* colour = log.hasColours() ? log.addColours(count) : nullptr;
+        PolygonRecord* polygons = trace.polygons.data();
         if (!log.keepingRows()) {
-            PixelLog pixels{log.addPixels(count), colour, trace.polygons.data()};
+            WriteLog::PixelRecord* records = log.addPixels(count);
+            if (ownersCountedAtEnd) {
+                PixelLog<false> pixels{records, colour, polygons};
+                return draw(pixels);
+            }
+            PixelLog<true> pixels{records, colour, polygons};
             return draw(pixels);
         }
-        RowLog row{colour, trace.polygons.data()};
-        const uint32_t passed = draw(row);
+        uint32_t passed = 0;
+        if (ownersCountedAtEnd) {
+            RowLog<false> row{colour, polygons};
+            passed = draw(row);
+        } else {
+            RowLog<true> row{colour, polygons};
+            passed = draw(row);
+        }
         // Which writes passed is needed only where some did and some did not, rarely: those
         // are the pixels the polygon owns now, as no polygon writes a pixel twice in a row.
         log.addRow(firstPixel, count, xL, zL, dzdx, static_cast<uint32_t>(passed),
                    [&](uint32_t pixel) { return buffers.owner[pixel] == polygon; });
         return passed;
+    }
+
+    // Stage 5: what each polygon still owns in the image, counted there when it was not kept
+    // count of.
+    void finish(const FrameBuffer& buffers)
+    {
+        if (!ownersCountedAtEnd)
+            return;
+        for (PolygonRecord& record : trace.polygons)
+            record.pixelsFinal = 0;
+        // Run by run: neighbouring pixels mostly have one owner.
+        int32_t current = -1;
+        uint32_t run = 0;
+        for (const int32_t owner : buffers.owner) {
+            if (owner != current) {
+                if (current >= 0)
+                    trace.polygons[current].pixelsFinal += run;
+                current = owner;
+                run = 0;
+            }
+            ++run;
+        }
+        if (current >= 0)
+            trace.polygons[current].pixelsFinal += run;
     }
 
     void polygon(int p, const PolygonRecord& record, const double* cosines)
@@ -626,9 +678,14 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
     const uint64_t allowed = limits.maxTraceBytes > fixed ? limits.maxTraceBytes - fixed : 0;
     const size_t stride = n > 4096 ? 64 : 1;
     LogSize estimate;
+    glm::dvec3 normal;
     for (size_t p = 0; p < n; p += stride) {
-        const LogSize most = mostWrites(cornersOf(scene, trace.screenVertices, scene.polygons[p]),
-                                        settings.width, settings.height, smooth);
+        const PolygonCorners screen = cornersOf(scene, trace.screenVertices, scene.polygons[p]);
+        // What is not drawn makes no writes: a closed mesh's far side halves the estimate.
+        if (classifyPolygon(screen, settings.width, settings.height, normal) !=
+            PolygonStatus::Visible)
+            continue;
+        const LogSize most = mostWrites(screen, settings.width, settings.height, smooth);
         estimate.writes += stride * most.writes;
         estimate.bytes += stride * most.bytes;
     }
@@ -684,12 +741,16 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
             sizeof(float) + sizeof(int32_t) + (smooth ? sizeof(glm::vec3) : 0);
         TraceRecord recorder{trace, allowed, pixels * perPixel,
                              std::max<uint64_t>(Trace::kCheckpointWindows * pixels, 1)};
+        // A scene expected to cover the window more than twice over has its owners counted
+        // at the end (see PixelLog); the boxes' area is up to twice the polygons'.
+        recorder.ownersCountedAtEnd = estimate.writes > 4 * pixels;
         trace.polygons.resize(n);
         polygonStages(scene, settings, m, trace.screenVertices,
                       attributes.empty() ? nullptr : attributes.data(), Scratch{rows, cosines},
                       trace.finalBuffers, nullptr, recorder, control);
         if (recorder.over)
             return tooLarge();
+        recorder.finish(trace.finalBuffers);
     } catch (const std::bad_alloc&) {
         return refused("there is not enough memory for the trace of this run (" + byteText(bytes) +
                        "): try a smaller window");
