@@ -85,7 +85,7 @@ int WriteLog::polygonOf(size_t position) const
 const WriteLog::RowRecord* WriteLog::rowOf(int polygon, size_t position) const
 {
     const uint32_t local = static_cast<uint32_t>(position - m_writeOffsets[polygon]);
-    const RowRecord* first = &m_rows[m_rowOffsets[polygon]];
+    const RowRecord* first = m_rows.data() + m_rowOffsets[polygon];
     const RowRecord* last = first + (m_rowOffsets[polygon + 1] - m_rowOffsets[polygon]);
     const RowRecord* after = std::upper_bound(
         first, last, local, [](uint32_t w, const RowRecord& r) { return w < r.firstWrite; });
@@ -109,14 +109,14 @@ size_t WriteLog::endOfRow(int polygon, int y) const
     const uint32_t width = static_cast<uint32_t>(m_width);
     const size_t begin = m_writeOffsets[polygon], end = m_writeOffsets[polygon + 1];
     if (keepsRowsOf(polygon)) {
-        const RowRecord* first = &m_rows[m_rowOffsets[polygon]];
-        const RowRecord* last = &m_rows[m_rowOffsets[polygon + 1] - 1] + 1;
+        const RowRecord* first = m_rows.data() + m_rowOffsets[polygon];
+        const RowRecord* last = m_rows.data() + m_rowOffsets[polygon + 1];
         const RowRecord* after = std::partition_point(first, last, [&](const RowRecord& r) {
             return static_cast<int>(r.firstPixel / width) <= y;
         });
         return after == last ? end : begin + after->firstWrite;
     }
-    const PixelRecord* first = &m_pixels[m_pixelOffsets[polygon]];
+    const PixelRecord* first = m_pixels.data() + m_pixelOffsets[polygon];
     const PixelRecord* last = first + (end - begin);
     const PixelRecord* after = std::partition_point(
         first, last, [&](const PixelRecord& r) { return static_cast<int>(r.pixel / width) <= y; });
@@ -131,7 +131,7 @@ uint32_t WriteLog::passedBefore(int polygon, size_t position) const
     if (position <= begin)
         return 0;
     if (!keepsRowsOf(polygon)) {
-        const PixelRecord* records = &m_pixels[m_pixelOffsets[polygon]];
+        const PixelRecord* records = m_pixels.data() + m_pixelOffsets[polygon];
         for (size_t i = 0; i < position - begin; ++i)
             passed += records[i].passed;
         return passed;
@@ -161,7 +161,7 @@ void WriteLog::replay(FrameBuffer& buffers, size_t from, size_t to) const
         const size_t begin = m_writeOffsets[p];
         const size_t end = std::min(to, m_writeOffsets[p + 1]);
         if (!keepsRowsOf(p)) {
-            const PixelRecord* records = &m_pixels[m_pixelOffsets[p]];
+            const PixelRecord* records = m_pixels.data() + m_pixelOffsets[p];
             for (size_t i = from; i < end; ++i) {
                 const PixelRecord& r = records[i - begin];
                 if (!r.passed)
@@ -174,7 +174,7 @@ void WriteLog::replay(FrameBuffer& buffers, size_t from, size_t to) const
             from = end;
             continue;
         }
-        const RowRecord* last = &m_rows[m_rowOffsets[p + 1] - 1] + 1;
+        const RowRecord* last = m_rows.data() + m_rowOffsets[p + 1];
         for (const RowRecord* row = from < end ? rowOf(p, from) : last; row != last && from < end;
              ++row) {
             const size_t rowBegin = begin + row->firstWrite;

@@ -189,8 +189,8 @@ void WriteLog::forEachAttempt(uint32_t pixel, size_t end, F f) const
         const size_t begin = m_writeOffsets[p];
         if (keepsRowsOf(p)) {
             // At most one row of the polygon holds the pixel: found by halving.
-            const RowRecord* first = &m_rows[m_rowOffsets[p]];
-            const RowRecord* last = &m_rows[m_rowOffsets[p + 1]];
+            const RowRecord* first = m_rows.data() + m_rowOffsets[p];
+            const RowRecord* last = m_rows.data() + m_rowOffsets[p + 1];
             const uint32_t rowStart = static_cast<uint32_t>(y) * static_cast<uint32_t>(m_width);
             const RowRecord* row =
                 std::lower_bound(first, last, rowStart, [](const RowRecord& r, uint32_t start) {
@@ -205,7 +205,7 @@ void WriteLog::forEachAttempt(uint32_t pixel, size_t end, F f) const
             continue;
         }
         const size_t stop = std::min(end, m_writeOffsets[p + 1]);
-        const PixelRecord* records = &m_pixels[m_pixelOffsets[p]];
+        const PixelRecord* records = m_pixels.data() + m_pixelOffsets[p];
         for (size_t i = begin; i < stop; ++i) {
             const PixelRecord& r = records[i - begin];
             if (r.pixel == pixel)

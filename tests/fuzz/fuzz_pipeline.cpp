@@ -1,7 +1,9 @@
 // fuzz_pipeline: a small scene and its settings made from the bytes (polygons of any shape,
 // anywhere, any window up to 48 x 48, operations, lights, shading), run traced; then a Cursor
 // moved to steps the bytes choose, every query asked there and every quantity a lesson may ask
-// for evaluated. Nothing may crash or read out of bounds, and the timeline must hold together.
+// for evaluated. Nothing may crash or read out of bounds, the timeline must hold together, and
+// the write log must give back the image, the pixels each polygon still owns and each pixel's
+// last write.
 #include "cursor.h"
 #include "pipeline.h"
 #include "quantity.h"
@@ -9,6 +11,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 
 using namespace pipestep;
 
@@ -96,6 +99,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     for (int64_t i = 0; i < cursor.stepCount(); ++i)
         if (Cursor::indexOf(*trace, Cursor::stepAt(*trace, i)) != i)
             std::abort();
+    // The log replayed to the end is the image, and each polygon still owns what it shows.
+    cursor.seek(cursor.stepCount() - 1);
+    if (cursor.buffers().owner != trace->finalBuffers.owner ||
+        cursor.buffers().depth != trace->finalBuffers.depth)
+        std::abort();
+    std::vector<uint32_t> owned(scene->polygons.size(), 0);
+    for (const int32_t owner : trace->finalBuffers.owner)
+        if (owner >= 0)
+            ++owned[owner];
+    for (size_t p = 0; p < owned.size(); ++p)
+        if (trace->polygons[p].pixelsFinal != owned[p])
+            std::abort();
     for (int move = 0; move < 8 && !in.done(); ++move) {
         const uint8_t how = in.next();
         if (how & 1)
@@ -108,7 +123,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         if (buffers.pixelCount() != static_cast<size_t>(settings.width) * settings.height)
             std::abort();
         const int x = in.upTo(settings.width), y = in.upTo(settings.height);
-        cursor.pixelHistory(x, y);
+        // A pixel's history ends in what the z-buffer holds there.
+        const PixelHistory history = cursor.pixelHistory(x, y);
+        if (x < settings.width && y < settings.height) {
+            const size_t i = static_cast<size_t>(y) * settings.width + x;
+            const int32_t shown =
+                history.winner < 0 ? -1 : history.attempts[history.winner].polygon;
+            if (shown != buffers.owner[i] ||
+                (history.winner >= 0 && history.attempts[history.winner].depth != buffers.depth[i]))
+                std::abort();
+        }
         cursor.pixelsOwned();
         const int polygon = in.upTo(trace->polygonCount() - 1);
         cursor.pixelsDrawnSoFar(polygon);
