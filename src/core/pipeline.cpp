@@ -194,8 +194,9 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
                  FrameBuffer& buffers, Recorder& recorder)
 {
     uint32_t drawn = 0;
-    for (const EdgeRow& row : rows) {
-        const PixelSpan covered = coveredPixels(row, buffers.width);
+    for (size_t r = 0; r < rows.size(); ++r) {
+        const EdgeRow& row = rows[r];
+        const PixelSpan covered = recorder.covered(r, row, buffers.width);
         if (covered.first >= covered.end)
             continue;
         const double span = row.xR - row.xL;
@@ -223,6 +224,7 @@ struct NoRecord {
         void overwrite(int32_t, uint32_t) {}
     };
     bool room(const std::vector<EdgeRow>&, int) { return true; }
+    PixelSpan covered(size_t, const EdgeRow& row, int width) { return coveredPixels(row, width); }
     template <class Draw>
     uint32_t row(int, const FrameBuffer&, uint32_t, int, double, double, double, Draw draw)
     {
@@ -289,6 +291,7 @@ struct TraceRecord {
     uint64_t work = 0;
     uint64_t lastCheckpointWork = 0;
     bool ownersCountedAtEnd = false;
+    std::vector<PixelSpan> spans = {}; // the current polygon's rows' pixels
     uint64_t logBytes = 0;
     bool over = false; // a polygon would have taken the trace past `allowedBytes`
 
@@ -303,8 +306,10 @@ struct TraceRecord {
     bool room(const std::vector<EdgeRow>& rows, int width)
     {
         uint64_t writes = 0, kept = 0, bitWords = 0;
-        for (const EdgeRow& row : rows) {
-            const uint64_t count = static_cast<uint64_t>(coveredPixels(row, width).count());
+        spans.resize(rows.size());
+        for (size_t r = 0; r < rows.size(); ++r) {
+            spans[r] = coveredPixels(rows[r], width);
+            const uint64_t count = static_cast<uint64_t>(spans[r].count());
             writes += count;
             kept += count > 0;
             bitWords += (count + 63) / 64;
@@ -315,6 +320,9 @@ struct TraceRecord {
         trace.log.beginPolygon(WriteLog::keepsRows(writes, kept));
         return !over;
     }
+
+    // The pixels of the polygon's row `r`, as room() found them.
+    PixelSpan covered(size_t r, const EdgeRow&, int) const { return spans[r]; }
 
     template <class Draw>
     uint32_t row(int polygon, const FrameBuffer& buffers, uint32_t firstPixel, int count, double xL,
