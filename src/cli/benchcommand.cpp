@@ -36,7 +36,8 @@ int benchCommand(const QStringList& arguments)
 {
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        "Renders SCENE K times untraced and K times traced, the buffers allocated once and no "
+        "Renders SCENE K times untraced and K times traced, in turns, the buffers allocated once "
+        "and no "
         "file I/O in the timed part, then moves a cursor to random steps of the trace. Prints "
         "one line: polygons, size, frames, the median times, triangles and pixels per second, "
         "the slowest cursor move and the memory the trace holds.");
@@ -79,13 +80,13 @@ int benchCommand(const QStringList& arguments)
     Frame frame;
     render(*scene, settings, frame);
     std::vector<double> untraced, traced;
+    // Untraced and traced frames take turns, so a machine that speeds up or slows down
+    // meanwhile (other work, its clock) changes both alike.
     for (int i = 0; i < frames; ++i) {
-        const auto start = Clock::now();
+        auto start = Clock::now();
         render(*scene, settings, frame);
         untraced.push_back(milliseconds(start));
-    }
-    for (int i = 0; i < frames; ++i) {
-        const auto start = Clock::now();
+        start = Clock::now();
         run(scene, settings, *trace, nullptr, limits);
         traced.push_back(milliseconds(start));
     }
