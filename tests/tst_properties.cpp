@@ -130,6 +130,7 @@ private slots:
     void polygonEndsMatchAnUntracedRenderOfThatMuch();
     void pixelHistoryEndsInItsOwner();
     void untracedRenderMatchesTheTrace();
+    void smoothShadingsReplayTheirColours();
 };
 
 void TestProperties::scanlineZBufferMatchesBruteForce_data()
@@ -399,6 +400,34 @@ void TestProperties::untracedRenderMatchesTheTrace()
         QVERIFY(frame.buffers.colour == trace->finalBuffers.colour);
         for (int p = 0; p < trace->polygonCount(); ++p)
             QCOMPARE(frame.polygonColours[p], trace->polygons[p].colour);
+    }
+}
+
+void TestProperties::smoothShadingsReplayTheirColours()
+{
+    // Gouraud and Phong keep each write's colour, rows kept whole or write by write: the
+    // z-buffer replayed to any polygon's end holds the colours an untraced render of that
+    // many polygons draws, and replayed to the end, the image's.
+    for (const Shading shading : {Shading::Gouraud, Shading::Phong}) {
+        const auto scene = generated::randomPolygons(41, 80, 48, 36);
+        Settings settings = screenSpace(48, 36);
+        settings.shading = shading;
+        const auto trace = run(scene, settings);
+        QVERIFY(trace);
+        Cursor cursor(trace);
+        cursor.seek(cursor.stepCount() - 1);
+        QVERIFY(cursor.buffers().colour == trace->finalBuffers.colour);
+        QVERIFY(!trace->finalBuffers.colour.empty());
+        for (int count : {1, 7, 30, 61}) {
+            auto part = std::make_shared<Scene>(*scene);
+            part->polygons.resize(count);
+            Frame frame;
+            QVERIFY(render(*part, settings, frame));
+            cursor.seek(Cursor::indexAfterPolygons(*trace, count));
+            QVERIFY2(cursor.buffers().colour == frame.buffers.colour &&
+                         cursor.buffers().owner == frame.buffers.owner,
+                     qPrintable(QString("%1 polygons").arg(count)));
+        }
     }
 }
 

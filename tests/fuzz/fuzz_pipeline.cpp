@@ -102,7 +102,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     // The log replayed to the end is the image, and each polygon still owns what it shows.
     cursor.seek(cursor.stepCount() - 1);
     if (cursor.buffers().owner != trace->finalBuffers.owner ||
-        cursor.buffers().depth != trace->finalBuffers.depth)
+        cursor.buffers().depth != trace->finalBuffers.depth ||
+        cursor.buffers().colour != trace->finalBuffers.colour)
         std::abort();
     std::vector<uint32_t> owned(scene->polygons.size(), 0);
     for (const int32_t owner : trace->finalBuffers.owner)
