@@ -54,6 +54,11 @@ set_tests_properties(mainwindow-projector PROPERTIES ENVIRONMENT
 
 pipestep_test(lessons LIBS pipestep_io Qt6::Gui)
 
+# The window's own options: a trace limit it cannot read stops it before any window opens.
+add_test(NAME app-bad-trace-limit COMMAND pipestep --trace-limit 12x)
+set_tests_properties(app-bad-trace-limit PROPERTIES ENVIRONMENT "${PIPESTEP_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "pipestep: error: --trace-limit must be a whole number of MB, 1 or more, got '12x'")
+
 # What a student reads does not depend on the locale: the CLI, the lessons and the window again
 # under a comma-decimal one (./build.sh test generates it). Each checks that it took effect.
 foreach(name cli lessons mainwindow)
