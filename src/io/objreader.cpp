@@ -9,6 +9,8 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include <algorithm>
+#include <istream>
 #include <set>
 #include <sstream>
 #include <tiny_obj_loader.h>
@@ -152,14 +154,34 @@ bool checkObjText(const std::vector<TextLine>& lines, const QString& file, ObjTe
 // tinyobjloader is given, so that it sees every line and field exactly as the check did.
 std::string normalisedText(const std::vector<TextLine>& lines)
 {
+    size_t size = 0;
+    for (const TextLine& line : lines)
+        size += line.text.size() + 1;
     std::string text;
+    text.reserve(size);
     for (const TextLine& line : lines) {
-        for (const char c : line.text)
-            text += (c == '\f' || c == '\v') ? ' ' : c;
+        text.append(line.text);
         text += '\n';
     }
+    std::replace_if(
+        text.begin(), text.end(), [](char c) { return c == '\f' || c == '\v'; }, ' ');
     return text;
 }
+
+// A stream reading a string where it lies: an istringstream would copy it first.
+class TextStream : public std::istream {
+public:
+    explicit TextStream(std::string& text) : std::istream(&m_buffer)
+    {
+        m_buffer.setArea(text.data(), text.data() + text.size());
+    }
+
+private:
+    struct Buffer : std::streambuf {
+        void setArea(char* begin, char* end) { setg(begin, begin, end); }
+    };
+    Buffer m_buffer;
+};
 
 // The material files tinyobjloader asks for, read as PipeStep reads every file (regular files
 // only, limited in size, next to the OBJ), each Kd checked so a bad one has its file and line.
@@ -214,13 +236,16 @@ private:
 
 bool looksLikeObj(const QByteArray& bytes)
 {
-    for (const TextLine& line : splitLines(bytes)) {
+    // The first line that says anything tells.
+    bool obj = false;
+    forEachLine(bytes, [&](const TextLine& line) {
         const auto fields = splitWhitespace(line.text);
         if (fields.empty() || fields[0].front() == '#')
-            continue;
-        return objKeywords.count(fields[0]) > 0;
-    }
-    return false;
+            return true;
+        obj = objKeywords.count(fields[0]) > 0;
+        return false;
+    });
+    return obj;
 }
 
 bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadError& error,
@@ -235,7 +260,8 @@ bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadErr
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;
     std::string warning, problem;
-    std::istringstream stream(normalisedText(lines));
+    std::string normalised = normalisedText(lines);
+    TextStream stream(normalised);
     MaterialFiles materialFiles(file);
     const bool parsed = tinyobj::LoadObj(&attributes, &shapes, &materials, &warning, &problem,
                                          &stream, &materialFiles, true, false);

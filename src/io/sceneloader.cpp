@@ -7,6 +7,8 @@
 
 #include <QFileInfo>
 
+#include <algorithm>
+
 namespace pipestep {
 
 namespace {
@@ -15,14 +17,15 @@ namespace {
 // and one enormous line means the file is not what it claims to be.
 bool checkText(const QByteArray& bytes, const QString& path, LoadError& error)
 {
-    for (const TextLine& line : splitLines(bytes)) {
+    bool good = true;
+    forEachLine(bytes, [&](const TextLine& line) {
         const size_t nul = line.text.find('\0');
         if (nul != std::string_view::npos) {
             error = {path, line.number,
                      QStringLiteral("binary data (a NUL byte at offset %1), not a text "
                                     "scene file")
                          .arg(line.text.data() + nul - bytes.constData())};
-            return false;
+            return good = false;
         }
         if (static_cast<qsizetype>(line.text.size()) > maxLineLength) {
             error = {path, line.number,
@@ -30,10 +33,18 @@ bool checkText(const QByteArray& bytes, const QString& path, LoadError& error)
                                     "scene file line can be (%2)")
                          .arg(line.text.size())
                          .arg(maxLineLength)};
-            return false;
+            return good = false;
         }
-    }
-    return true;
+        return true;
+    });
+    return good;
+}
+
+// Nothing but white space, found without copying a file of many megabytes.
+bool isBlankText(const QByteArray& bytes)
+{
+    return std::all_of(bytes.begin(), bytes.end(),
+                       [](char c) { return isBlank(c) || c == '\r' || c == '\n'; });
 }
 
 } // namespace
@@ -55,7 +66,7 @@ bool readSceneBytes(QByteArray bytes, const QString& path, Scene& scene, LoadErr
     // Editors on some systems start a UTF-8 file with a byte order mark: not part of the text.
     if (bytes.startsWith("\xEF\xBB\xBF"))
         bytes.remove(0, 3);
-    if (bytes.trimmed().isEmpty()) {
+    if (isBlankText(bytes)) {
         error = {path, 1, QStringLiteral("the file is empty")};
         return false;
     }

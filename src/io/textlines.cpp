@@ -15,28 +15,13 @@ std::string_view trimmed(std::string_view s)
 }
 } // namespace
 
-bool isBlank(char c)
-{
-    return c == ' ' || c == '\t' || c == '\f' || c == '\v';
-}
-
 std::vector<TextLine> splitLines(const QByteArray& bytes)
 {
     std::vector<TextLine> lines;
-    const std::string_view all(bytes.constData(), static_cast<size_t>(bytes.size()));
-    size_t start = 0;
-    int number = 1;
-    while (start < all.size()) {
-        size_t end = all.find_first_of("\r\n", start);
-        if (end == std::string_view::npos)
-            end = all.size();
-        std::string_view line = all.substr(start, end - start);
-        while (!line.empty() && isBlank(line.back()))
-            line.remove_suffix(1);
-        lines.push_back({number++, line});
-        // CRLF is one line ending; a lone CR or LF is one too.
-        start = end + (all.substr(end, 2) == "\r\n" ? 2 : 1);
-    }
+    forEachLine(bytes, [&](const TextLine& line) {
+        lines.push_back(line);
+        return true;
+    });
     return lines;
 }
 

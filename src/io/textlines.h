@@ -14,12 +14,37 @@ struct TextLine {
     std::string_view text;
 };
 
-// Splits at every line ending, LF, CRLF or a lone CR (old editors write that), and drops the
-// trailing blanks. Every reader, and what PipeStep hands to tinyobjloader, sees these lines.
-std::vector<TextLine> splitLines(const QByteArray& bytes);
-
 // Blanks between fields: space, tab, form feed and vertical tab.
-bool isBlank(char c);
+inline bool isBlank(char c)
+{
+    return c == ' ' || c == '\t' || c == '\f' || c == '\v';
+}
+
+// Calls f(line) for every line, at every line ending, LF, CRLF or a lone CR (old editors write
+// that), the trailing blanks dropped; f returns false to stop. Every reader, and what PipeStep
+// hands to tinyobjloader, sees these lines.
+template <class F>
+void forEachLine(const QByteArray& bytes, F f)
+{
+    const std::string_view all(bytes.constData(), static_cast<size_t>(bytes.size()));
+    size_t start = 0;
+    int number = 1;
+    while (start < all.size()) {
+        size_t end = all.find_first_of("\r\n", start);
+        if (end == std::string_view::npos)
+            end = all.size();
+        std::string_view line = all.substr(start, end - start);
+        while (!line.empty() && isBlank(line.back()))
+            line.remove_suffix(1);
+        if (!f(TextLine{number++, line}))
+            return;
+        // CRLF is one line ending; a lone CR or LF is one too.
+        start = end + (all.substr(end, 2) == "\r\n" ? 2 : 1);
+    }
+}
+
+// The lines of forEachLine, all of them.
+std::vector<TextLine> splitLines(const QByteArray& bytes);
 
 // Splits at runs of blanks.
 std::vector<std::string_view> splitWhitespace(std::string_view text);
