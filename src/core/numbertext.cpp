@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fast_float/fast_float.h>
 #include <fmt/format.h>
+#include <iterator>
 
 namespace pipestep {
 
@@ -36,6 +37,17 @@ std::string numberText(double value)
     if (value == 0.0)
         value = 0.0; // no "-0" in a table
     return fmt::format("{}", value);
+}
+
+void appendNumberText(std::string& out, double value)
+{
+    if (std::isinf(value)) {
+        out += infinityText(value);
+        return;
+    }
+    if (value == 0.0)
+        value = 0.0;
+    fmt::format_to(std::back_inserter(out), "{}", value);
 }
 
 std::string numberText(float value)

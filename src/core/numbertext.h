@@ -14,6 +14,8 @@ namespace pipestep {
 // exact copies hold, so a number a student copies is the one the pipeline used.
 std::string numberText(double value);
 std::string numberText(float value);
+// The same text appended to `out`, for files of millions of numbers.
+void appendNumberText(std::string& out, double value);
 
 // Rounded for reading, e.g. fixedText(0.30901, 2) == "0.31". Never "-0.00".
 std::string fixedText(double value, int decimals);
