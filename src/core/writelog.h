@@ -52,12 +52,12 @@ public:
     void clear(size_t polygonCount, int width, bool smooth);
     void beginPolygon(bool keepRows) { m_keepingRows = keepRows; }
     bool keepingRows() const { return m_keepingRows; }
-    // Room for `count` writes of one row kept write by write; the pipeline fills it.
     struct PixelRecord {
         uint32_t pixel : 31;
         uint32_t passed : 1;
         float depth;
     };
+    // Room for `count` writes of one row kept write by write; the pipeline fills it.
     PixelRecord* addPixels(int count)
     {
         if (m_pixelCount + count > m_pixels.size())
