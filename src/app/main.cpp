@@ -1,6 +1,5 @@
 // pipestep: the step-through debugger for the z-buffer pipeline.
 #include "mainwindow.h"
-#include "numbertext.h"
 #include "runlimits.h"
 
 #include <QApplication>
@@ -35,18 +34,11 @@ int main(int argc, char* argv[])
     parser.process(app);
 
     pipestep::RunLimits limits = pipestep::defaultRunLimits();
-    if (parser.isSet(traceLimit)) {
-        long long megabytes = 0;
-        if (pipestep::readWholeNumber(parser.value(traceLimit).trimmed().toStdString(),
-                                      megabytes) != pipestep::NumberProblem::None ||
-            megabytes < 1 || megabytes > 1LL << 40) {
-            std::fprintf(stderr,
-                         "pipestep: error: --trace-limit must be a whole number of MB, "
-                         "1 or more, got '%s'\n",
-                         qPrintable(parser.value(traceLimit)));
-            return 2;
-        }
-        limits.maxTraceBytes = static_cast<uint64_t>(megabytes) * 1000000u;
+    QString error;
+    if (parser.isSet(traceLimit) &&
+        !pipestep::readTraceLimit(parser.value(traceLimit), limits, error)) {
+        std::fprintf(stderr, "pipestep: error: %s\n", qPrintable(error));
+        return 2;
     }
 
     pipestep::MainWindow window;

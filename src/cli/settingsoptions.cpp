@@ -130,18 +130,8 @@ bool SettingsOptions::readTraceLimit(const QCommandLineParser& parser, RunLimits
                                      QString& error)
 {
     limits = defaultRunLimits();
-    if (!parser.isSet("trace-limit"))
-        return true;
-    long long megabytes = 0;
-    if (readWholeNumber(parser.value("trace-limit").trimmed().toStdString(), megabytes) !=
-            NumberProblem::None ||
-        megabytes < 1 || megabytes > 1LL << 40) {
-        error = QStringLiteral("--trace-limit must be a whole number of MB, 1 or more, got '%1'")
-                    .arg(parser.value("trace-limit"));
-        return false;
-    }
-    limits.maxTraceBytes = static_cast<uint64_t>(megabytes) * 1000000u;
-    return true;
+    return !parser.isSet("trace-limit") ||
+           pipestep::readTraceLimit(parser.value("trace-limit"), limits, error);
 }
 
 bool SettingsOptions::readSize(const QString& text, int& width, int& height, QString& error)

@@ -50,6 +50,11 @@ void appendNumberText(std::string& out, double value)
     fmt::format_to(std::back_inserter(out), "{}", value);
 }
 
+void appendWholeText(std::string& out, long long value)
+{
+    fmt::format_to(std::back_inserter(out), "{}", value);
+}
+
 std::string numberText(float value)
 {
     if (std::isinf(value))

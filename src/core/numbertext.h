@@ -14,8 +14,9 @@ namespace pipestep {
 // exact copies hold, so a number a student copies is the one the pipeline used.
 std::string numberText(double value);
 std::string numberText(float value);
-// The same text appended to `out`, for files of millions of numbers.
+// The same text appended to `out`, for files of millions of numbers; and a whole number.
 void appendNumberText(std::string& out, double value);
+void appendWholeText(std::string& out, long long value);
 
 // Rounded for reading, e.g. fixedText(0.30901, 2) == "0.31". Never "-0.00".
 std::string fixedText(double value, int decimals);

@@ -215,6 +215,43 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
     return drawn;
 }
 
+// A polygon's rows as the write log will keep them: its writes, the rows that have any, and the
+// words of pass bits they could need. `spans`, when given, gets each row's pixels.
+struct RowCounts {
+    uint64_t writes = 0;
+    uint64_t rows = 0;
+    uint64_t bitWords = 0;
+
+    uint64_t mostBytes(bool smooth) const
+    {
+        return WriteLog::mostBytes(writes, rows, bitWords, smooth);
+    }
+};
+
+RowCounts countRows(const std::vector<EdgeRow>& rows, int width,
+                    std::vector<PixelSpan>* spans = nullptr)
+{
+    RowCounts counts;
+    if (spans)
+        spans->resize(rows.size());
+    for (size_t r = 0; r < rows.size(); ++r) {
+        const PixelSpan covered = coveredPixels(rows[r], width);
+        if (spans)
+            (*spans)[r] = covered;
+        const uint64_t count = static_cast<uint64_t>(covered.count());
+        counts.writes += count;
+        counts.rows += count > 0;
+        counts.bitWords += (count + 63) / 64;
+    }
+    return counts;
+}
+
+// The bytes a copy of the buffers takes a pixel: depth and owner, and the colour when smooth.
+uint64_t bufferBytesPerPixel(bool smooth)
+{
+    return sizeof(float) + sizeof(int32_t) + (smooth ? sizeof(glm::vec3) : 0);
+}
+
 // Records nothing: the untraced render.
 struct NoRecord {
     struct Log {
@@ -305,19 +342,11 @@ struct TraceRecord {
     // too how the log keeps them.
     bool room(const std::vector<EdgeRow>& rows, int width)
     {
-        uint64_t writes = 0, kept = 0, bitWords = 0;
-        spans.resize(rows.size());
-        for (size_t r = 0; r < rows.size(); ++r) {
-            spans[r] = coveredPixels(rows[r], width);
-            const uint64_t count = static_cast<uint64_t>(spans[r].count());
-            writes += count;
-            kept += count > 0;
-            bitWords += (count + 63) / 64;
-        }
-        const uint64_t more = WriteLog::mostBytes(writes, kept, bitWords, trace.log.hasColours());
+        const RowCounts counts = countRows(rows, width, &spans);
+        const uint64_t more = counts.mostBytes(trace.log.hasColours());
         over = logBytes + more + copiesBytes() > allowedBytes;
         logBytes += more;
-        trace.log.beginPolygon(WriteLog::keepsRows(writes, kept));
+        trace.log.beginPolygon(WriteLog::keepsRows(counts.writes, counts.rows));
         return !over;
     }
 
@@ -480,8 +509,9 @@ LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth)
     if (columns <= 0 || rows <= 0)
         return {};
     const uint64_t writes = static_cast<uint64_t>(columns) * static_cast<uint64_t>(rows);
-    const uint64_t bitWords = static_cast<uint64_t>(rows) * ((columns + 63) / 64);
-    return {writes, WriteLog::mostBytes(writes, rows, bitWords, smooth)};
+    const RowCounts box{writes, static_cast<uint64_t>(rows),
+                        static_cast<uint64_t>(rows) * ((columns + 63) / 64)};
+    return {writes, box.mostBytes(smooth)};
 }
 
 // Stages 3 to 4c for every polygon, in file order.
@@ -566,17 +596,9 @@ LogSize countWrites(const Scene& scene, const Settings& settings,
             PolygonStatus::Visible)
             continue;
         edgeList(screen, settings.height, rows);
-        uint64_t writes = 0, kept = 0, bitWords = 0;
-        for (const EdgeRow& row : rows) {
-            const uint64_t count =
-                static_cast<uint64_t>(coveredPixels(row, settings.width).count());
-            writes += count;
-            kept += count > 0;
-            bitWords += (count + 63) / 64;
-        }
-        size.writes += writes;
-        size.bytes +=
-            WriteLog::mostBytes(writes, kept, bitWords, settings.shading != Shading::Flat);
+        const RowCounts counts = countRows(rows, settings.width);
+        size.writes += counts.writes;
+        size.bytes += counts.mostBytes(settings.shading != Shading::Flat);
     }
     return size;
 }
@@ -628,7 +650,7 @@ uint64_t traceBytesBesidesLog(const Scene& scene, const Settings& settings, uint
 {
     const bool smooth = settings.shading != Shading::Flat;
     const uint64_t pixels = static_cast<uint64_t>(settings.width) * settings.height;
-    const uint64_t perPixel = sizeof(float) + sizeof(int32_t) + (smooth ? sizeof(glm::vec3) : 0);
+    const uint64_t perPixel = bufferBytesPerPixel(smooth);
     const uint64_t checkpoints = std::min<uint64_t>(
         Trace::kMaxCheckpoints, pixels ? writes / (Trace::kCheckpointWindows * pixels) : 0);
     const uint64_t lights = effectiveLights(scene, settings).size();
@@ -745,9 +767,7 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
                                  settings.shading != Shading::Flat);
         // Replaying four windows' worth from the checkpoint before costs a few milliseconds
         // at 1080p; taking copies more often would cost the run more than the replays save.
-        const uint64_t perPixel =
-            sizeof(float) + sizeof(int32_t) + (smooth ? sizeof(glm::vec3) : 0);
-        TraceRecord recorder{trace, allowed, pixels * perPixel,
+        TraceRecord recorder{trace, allowed, pixels * bufferBytesPerPixel(smooth),
                              std::max<uint64_t>(Trace::kCheckpointWindows * pixels, 1)};
         // A scene expected to cover the window more than twice over has its owners counted
         // at the end (see PixelLog); the boxes' area is up to twice the polygons'.

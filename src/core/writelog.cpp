@@ -28,38 +28,6 @@ void WriteLog::clear(size_t polygonCount, int width, bool smooth)
     m_bits.clear();
 }
 
-namespace {
-// Grown by a fifth at a time: a long log is not copied at every row, and holds at most a fifth
-// more than it needs (8 bytes a write become at most 9.6).
-template <class V>
-void growTo(V& v, size_t atLeast)
-{
-    const size_t size = std::max(v.size() + v.size() / 5, atLeast);
-    v.reserve(size); // exactly: resize alone would double
-    v.resize(size);
-}
-} // namespace
-
-void WriteLog::growRows()
-{
-    m_rows.reserve(m_rows.capacity() + m_rows.capacity() / 5 + 16);
-}
-
-void WriteLog::growBits(size_t more)
-{
-    m_bits.reserve(std::max(m_bits.capacity() + m_bits.capacity() / 5, m_bits.size() + more));
-}
-
-void WriteLog::growPixels(size_t atLeast)
-{
-    growTo(m_pixels, atLeast);
-}
-
-void WriteLog::growColours(size_t atLeast)
-{
-    growTo(m_colours, atLeast);
-}
-
 void WriteLog::endPolygon(int polygon)
 {
     // The rows' first writes, counted now the polygon's rows are all known.

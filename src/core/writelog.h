@@ -61,7 +61,7 @@ public:
     PixelRecord* addPixels(int count)
     {
         if (m_pixelCount + count > m_pixels.size())
-            growPixels(m_pixelCount + count);
+            m_pixels.resize(grownCapacity(m_pixels, m_pixelCount + count));
         PixelRecord* start = m_pixels.data() + m_pixelCount;
         m_pixelCount += count;
         return start;
@@ -74,7 +74,7 @@ public:
     glm::vec3* addColours(int count) // smooth shading: each write's colour, in order
     {
         if (m_colourCount + count > m_colours.size())
-            growColours(m_colourCount + count);
+            m_colours.resize(grownCapacity(m_colours, m_colourCount + count));
         glm::vec3* start = m_colours.data() + m_colourCount;
         m_colourCount += count;
         return start;
@@ -121,10 +121,16 @@ private:
         const uint32_t x = row.firstPixel % static_cast<uint32_t>(m_width);
         return depthAlong(row.xL, row.zL, row.dzdx, x + 0.5 + k);
     }
-    void growPixels(size_t atLeast);
-    void growColours(size_t atLeast);
-    void growRows();
-    void growBits(size_t more);
+    // Grown by a fifth at a time, reserved exactly (resize or push_back alone would double):
+    // a long log is not copied at every row, and holds at most a fifth more than it needs (8
+    // bytes a write become at most 9.6). Returns the new capacity.
+    template <class V>
+    static size_t grownCapacity(V& v, size_t atLeast)
+    {
+        if (atLeast > v.capacity())
+            v.reserve(std::max(v.capacity() + v.capacity() / 5 + 16, atLeast));
+        return v.capacity();
+    }
     // The polygon's row holding its write `position`.
     const RowRecord* rowOf(int polygon, size_t position) const;
     bool keepsRowsOf(int polygon) const
@@ -153,8 +159,7 @@ template <class PassedAt>
 void WriteLog::addRow(uint32_t firstPixel, int count, double xL, double zL, double dzdx,
                       uint32_t passed, PassedAt passedAt)
 {
-    if (m_rows.size() == m_rows.capacity())
-        growRows();
+    grownCapacity(m_rows, m_rows.size() + 1);
     RowRecord& row = m_rows.emplace_back();
     row.firstPixel = firstPixel;
     row.firstWrite = 0; // counted when the polygon ends
@@ -169,9 +174,7 @@ void WriteLog::addRow(uint32_t firstPixel, int count, double xL, double zL, doub
         return;
     }
     row.passed = Passed::Some;
-    const size_t words = (static_cast<size_t>(count) + 63) / 64;
-    if (m_bits.size() + words > m_bits.capacity())
-        growBits(words);
+    grownCapacity(m_bits, m_bits.size() + (static_cast<size_t>(count) + 63) / 64);
     for (int k0 = 0; k0 < count; k0 += 64) {
         uint64_t word = 0;
         for (int k = k0; k < std::min(count, k0 + 64); ++k)

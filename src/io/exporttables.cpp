@@ -5,15 +5,8 @@
 
 namespace pipestep {
 
-namespace {
 // The tables are written field by field into one string: a million polygons' worth of small
 // temporary arrays cost more than the numbers.
-void appendWhole(std::string& out, long long value)
-{
-    out += std::to_string(value);
-}
-} // namespace
-
 QByteArray verticesCsv(const Trace& trace, int64_t step)
 {
     // Polygons from 0 as everywhere; vertices from 1, the lecture's v1, v2, v3.
@@ -23,9 +16,9 @@ QByteArray verticesCsv(const Trace& trace, int64_t step)
     for (int p = 0; p < trace.polygonCount(); ++p) {
         for (int k = 0; k < trace.polygonVertexCount(p); ++k) {
             const glm::dvec3& v = trace.screenVertex(p, k);
-            appendWhole(csv, p);
+            appendWholeText(csv, p);
             csv += ',';
-            appendWhole(csv, k + 1);
+            appendWholeText(csv, k + 1);
             csv += ',';
             if (fitted) {
                 appendNumberText(csv, v.x);
@@ -54,7 +47,7 @@ QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint3
     for (int p = 0; p < trace.polygonCount(); ++p) {
         const PolygonRecord& record = trace.polygons[p];
         const bool visible = Cursor::shadedAt(trace, step, p);
-        appendWhole(csv, p);
+        appendWholeText(csv, p);
         csv += ',';
         if (culled)
             csv += statusName(record.status);
@@ -76,9 +69,9 @@ QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint3
                 appendNumberText(csv, record.colour[c]);
         }
         csv += ',';
-        appendWhole(csv, pixelsDrawn[p]);
+        appendWholeText(csv, pixelsDrawn[p]);
         csv += ',';
-        appendWhole(csv, pixelsOwned[p]);
+        appendWholeText(csv, pixelsOwned[p]);
         csv += '\n';
     }
     return QByteArray::fromStdString(csv);

@@ -1,5 +1,7 @@
 #include "runlimits.h"
 
+#include "numbertext.h"
+
 #include <unistd.h>
 
 namespace pipestep {
@@ -19,6 +21,19 @@ RunLimits defaultRunLimits()
     if (const uint64_t memory = machineMemoryBytes())
         limits.maxTraceBytes = memory / 4;
     return limits;
+}
+
+bool readTraceLimit(const QString& megabytesText, RunLimits& limits, QString& error)
+{
+    long long megabytes = 0;
+    if (readWholeNumber(megabytesText.trimmed().toStdString(), megabytes) != NumberProblem::None ||
+        megabytes < 1 || megabytes > 1LL << 40) {
+        error = QStringLiteral("--trace-limit must be a whole number of MB, 1 or more, got '%1'")
+                    .arg(megabytesText);
+        return false;
+    }
+    limits.maxTraceBytes = static_cast<uint64_t>(megabytes) * 1000000u;
+    return true;
 }
 
 } // namespace pipestep

@@ -2,6 +2,8 @@
 
 #include "pipeline.h"
 
+#include <QString>
+
 #include <cstdint>
 
 namespace pipestep {
@@ -12,5 +14,9 @@ uint64_t machineMemoryBytes();
 // What a traced run may take unless the user says otherwise: a quarter of the machine's
 // memory, so a run too large for it is refused before it starts rather than taking it all.
 RunLimits defaultRunLimits();
+
+// The limits with a trace limit given in MB ("--trace-limit MB", for the CLI and the window):
+// false, with why, unless it is a whole number from 1 to 2^40.
+bool readTraceLimit(const QString& megabytesText, RunLimits& limits, QString& error);
 
 } // namespace pipestep
