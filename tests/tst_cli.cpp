@@ -96,6 +96,8 @@ private slots:
     void untilPolygonStopsPartWay();
     void twoLightsGiveTwoCosines();
     void smoothShading();
+    void aManifestMakesItsSnapshotAgain();
+    void aSettingsFileIsCheckedLikeALesson();
     void checkPrintsCountsAndWarnings();
     void checkFailsOnABadFile();
     void bench();
@@ -168,12 +170,15 @@ void TestCli::renderWritesEveryFile()
                  counts["clipped"].toInt(),
              4);
     const QJsonObject settings = manifest["settings"].toObject();
-    QCOMPARE(settings["size"].toObject()["width"].toInt(), 600);
+    QCOMPARE(settings["size"].toArray(), (QJsonArray{600, 600}));
     QCOMPARE(settings["fit"].toBool(), true);
     QCOMPARE(settings["shading"].toString(), QStringLiteral("flat"));
     QCOMPARE(settings["ambient"].toArray(), (QJsonArray{0.5, 0.5, 0.5}));
-    const QJsonObject light = settings["lights"].toArray()[0].toObject();
-    QCOMPARE(light["direction_scene"].toArray(), (QJsonArray{0.7, -0.5, -0.509905}));
+    QVERIFY(!settings.contains("lights")); // the scene's own
+    const QJsonObject inEffect = manifest["lights_in_effect"].toObject();
+    QCOMPARE(inEffect["from"].toString(), QStringLiteral("scene"));
+    const QJsonObject light = inEffect["lights"].toArray()[0].toObject();
+    QCOMPARE(light["direction"].toArray(), (QJsonArray{0.7, -0.5, -0.509905}));
     QCOMPARE(manifest["step"].toObject()["stage"].toString(), QStringLiteral("image"));
 
     const auto polygons = lines(out + "/polygons.csv");
@@ -225,7 +230,7 @@ void TestCli::renderOptionsAreEchoed()
     QCOMPARE(matrix["operations"].toArray().size(), 2);
     QCOMPARE(matrix["fit"].toObject()["enabled"].toBool(), false);
     const QJsonObject settings = json(out + "/manifest.json")["settings"].toObject();
-    QCOMPARE(settings["size"].toObject()["height"].toInt(), 240);
+    QCOMPARE(settings["size"].toArray(), (QJsonArray{320, 240}));
     QCOMPARE(settings["operations"].toArray()[1].toObject()["degrees"].toDouble(), 90.0);
     QCOMPARE(settings["ambient"].toArray(), (QJsonArray{0.1, 0.2, 0.3}));
     QCOMPARE(QImage(out + "/image.png").size(), QSize(320, 240));
@@ -264,8 +269,12 @@ void TestCli::twoLightsGiveTwoCosines()
                  .exitCode,
              0);
     QVERIFY(lines(out + "/polygons.csv")[0].startsWith("polygon,status,nx,ny,nz,cos,cos2,r,g,b"));
-    const QJsonObject settings = json(out + "/manifest.json")["settings"].toObject();
-    QCOMPARE(settings["lights_from"].toString(), QStringLiteral("settings"));
+    const QJsonObject manifest = json(out + "/manifest.json");
+    QCOMPARE(manifest["lights_in_effect"].toObject()["from"].toString(),
+             QStringLiteral("settings"));
+    const QJsonObject settings = manifest["settings"].toObject();
+    QCOMPARE(settings["lights"].toArray()[0].toObject()["direction"].toArray(),
+             (QJsonArray{0, 0, -1}));
     QCOMPARE(settings["lights"].toArray()[0].toObject()["intensity"].toArray(),
              (QJsonArray{1, 0, 0}));
 }
@@ -278,6 +287,103 @@ void TestCli::smoothShading()
         QCOMPARE(json(out + "/manifest.json")["settings"].toObject()["shading"].toString(),
                  QString(mode));
     }
+}
+
+void TestCli::aManifestMakesItsSnapshotAgain()
+{
+    // Every kind of setting away from its default, and a step part way.
+    const QString first = m_dir.filePath("settings-first");
+    QCOMPARE(cli({"render",
+                  m_tetras,
+                  "--out",
+                  first,
+                  "--size",
+                  "320x240",
+                  "--op",
+                  "translate:1,2,3",
+                  "--op",
+                  "rotate-y:30",
+                  "--op",
+                  "scale:1.5,1.5,1.5",
+                  "--rotate-x",
+                  "12.5",
+                  "--rotate-y",
+                  "-7",
+                  "--light",
+                  "0,0,-1:1,0.5,0",
+                  "--light",
+                  "1,-1,-1",
+                  "--ambient",
+                  "0.1,0.2,0.3",
+                  "--shading",
+                  "gouraud",
+                  "--until-polygon",
+                  "3"})
+                 .exitCode,
+             0);
+    const QString again = m_dir.filePath("settings-again");
+    const Result r = cli({"render", m_tetras, "--out", again, "--settings",
+                          first + "/manifest.json", "--until-polygon", "3"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QMap<QString, QByteArray> before = filesUnder(first), after = filesUnder(again);
+    QCOMPARE(after.keys(), before.keys());
+    for (const QString& name : before.keys())
+        QVERIFY2(after[name] == before[name], qPrintable(name + " differs"));
+
+    // An option given with the file changes only what it names.
+    const QString larger = m_dir.filePath("settings-larger");
+    QCOMPARE(cli({"render", m_tetras, "--out", larger, "--settings", first + "/manifest.json",
+                  "--size", "100x80"})
+                 .exitCode,
+             0);
+    QJsonObject expected = json(first + "/manifest.json")["settings"].toObject();
+    expected["size"] = QJsonArray{100, 80};
+    QCOMPARE(json(larger + "/manifest.json")["settings"].toObject(), expected);
+    QCOMPARE(QImage(larger + "/image.png").size(), QSize(100, 80));
+
+    // A settings object as a lesson writes it: what it leaves out stays at the defaults.
+    const QString own = scene("own-settings.json", R"({"fit": false, "shading": "phong"})");
+    const QString fromObject = m_dir.filePath("settings-object");
+    QCOMPARE(cli({"render", m_tetras, "--out", fromObject, "--settings", own}).exitCode, 0);
+    const QJsonObject read = json(fromObject + "/manifest.json")["settings"].toObject();
+    QCOMPARE(read["fit"].toBool(true), false);
+    QCOMPARE(read["shading"].toString(), QStringLiteral("phong"));
+    QCOMPARE(read["size"].toArray(), (QJsonArray{600, 600}));
+    QCOMPARE(read["ambient"].toArray(), (QJsonArray{0.5, 0.5, 0.5}));
+}
+
+void TestCli::aSettingsFileIsCheckedLikeALesson()
+{
+    const struct {
+        const char* bytes;
+        const char* message;
+    } files[] = {
+        {R"({"size": [0, 5]})", "size: a window is 1 to 16384 pixels a side"},
+        {R"({"size": [10.5, 5]})", "size: size must be [width, height], whole numbers"},
+        {R"({"operations": [{"operation": "translate", "x": 1, "y": 2, "z": 3},
+                             {"operation": "shear", "degrees": 3}]})",
+         "operations[2]: an operation must be translate, scale, rotate-x, rotate-y or rotate-z, "
+         "not 'shear'"},
+        {R"({"lights": [{"direction": [0, 0, 0]}]})", "lights[1]: a light's direction (0, 0, 0) "
+                                                      "points nowhere"},
+        {R"({"ambient": [2, 0, 0]})", "ambient: ambient light is 0 to 1 in each channel, not 2"},
+        {R"({"view": {"rotate_z_degrees": 3}})", "view.rotate_z_degrees: the view has"},
+        {R"({"colour": "red"})", "colour: settings has no field 'colour'"},
+        {R"([1, 2])", "not a JSON object"},
+        {"{\"fit\": tru", "not a JSON object"},
+    };
+    const QString out = m_dir.filePath("settings-bad");
+    for (const auto& file : files) {
+        const QString path = scene("bad-settings.json", file.bytes);
+        const Result r = cli({"render", m_tetras, "--out", out, "--settings", path});
+        QCOMPARE(r.exitCode, 2);
+        QVERIFY2(r.err.contains(path + ": " + file.message), qPrintable(r.err));
+        QVERIFY(!QFileInfo::exists(out));
+    }
+    const Result missing =
+        cli({"render", m_tetras, "--out", out, "--settings", m_dir.filePath("none.json")});
+    QCOMPARE(missing.exitCode, 2);
+    QVERIFY2(missing.err.contains("none.json"), qPrintable(missing.err));
 }
 
 void TestCli::checkPrintsCountsAndWarnings()
@@ -461,7 +567,7 @@ void TestCli::hostileButReadableFiles()
         QVERIFY2(r.exitCode == 0, qPrintable(file.name + (": " + r.err)));
         QCOMPARE(lines(out + "/vertices.csv").size(), file.vertices + 1);
     }
-    QVERIFY(json(m_dir.filePath("readable-tiny-light.txt/manifest.json"))["settings"]
+    QVERIFY(json(m_dir.filePath("readable-tiny-light.txt/manifest.json"))["lights_in_effect"]
                 .toObject()["lights"]
                 .toArray()[0]
                 .toObject()["direction_view"]
@@ -890,14 +996,15 @@ void TestCli::hostileLessons()
 "settings": {"operations": [{"operation": "scale", "x": 1e300, "y": 1, "z": 1}]},
 "steps": [{"at": {"stage": "cull"}, "text": "a"}]})")});
     QCOMPARE(r.exitCode, 2);
-    QVERIFY2(r.err.contains("lesson.json:2: error: scale: a scale factor is at most 1e+06 either "
-                            "way, not 1e+300"),
+    QVERIFY2(r.err.contains(
+                 "lesson.json:2: error: operations[1]: a scale factor is at most 1e+06 either "
+                 "way, not 1e+300"),
              qPrintable(r.err));
     r = cli({"check", lesson("far-light", R"({"title": "t", "scene": "tetras.txt",
 "steps": [{"at": {"stage": "cull"}, "text": "a",
  "settings": {"lights": [{"direction": [0, 0, -1], "intensity": [1e300, 1, 1]}]}}]})")});
     QCOMPARE(r.exitCode, 2);
-    QVERIFY2(r.err.contains("lesson.json:3: error: lights: a light's intensity is 0 to 100"),
+    QVERIFY2(r.err.contains("lesson.json:3: error: lights[1]: a light's intensity is 0 to 100"),
              qPrintable(r.err));
 }
 

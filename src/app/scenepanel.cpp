@@ -31,6 +31,12 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
     m_ui->lightTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_ui->lightTable->horizontalHeader()->setStretchLastSection(true);
 
+    // Core's limits, the ones lessons and options have: a lesson's view at 120 degrees shows as
+    // 120 here, and another edit does not quietly clamp it.
+    for (QDoubleSpinBox* spin : {m_ui->pitchSpin, m_ui->yawSpin})
+        spin->setRange(-maxDegrees, maxDegrees);
+    for (QSpinBox* spin : {m_ui->widthSpin, m_ui->heightSpin})
+        spin->setRange(1, maxWindowSide);
     for (QDoubleSpinBox* spin :
          {m_ui->pitchSpin, m_ui->yawSpin, m_ui->ambientRed, m_ui->ambientGreen, m_ui->ambientBlue})
         connect(spin, &QDoubleSpinBox::valueChanged, this, &ScenePanel::apply);

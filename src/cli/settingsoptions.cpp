@@ -2,6 +2,7 @@
 
 #include "numbertext.h"
 #include "runlimits.h"
+#include "settingsjson.h"
 #include "textlines.h"
 
 namespace pipestep {
@@ -80,6 +81,10 @@ bool light(const QString& text, Light& light, QString& error)
 void SettingsOptions::addTo(QCommandLineParser& parser)
 {
     parser.addOptions({
+        {"settings",
+         "Start from the settings in FILE: a snapshot's manifest.json or a settings object as "
+         "lessons write it; the options given with it change it.",
+         "FILE"},
         {"size", "Window size (default 600x600).", "WxH"},
         {"rotate-x", "View rotation about x (pitch) in degrees; turns polygons and lights.", "DEG"},
         {"rotate-y", "View rotation about y (yaw) in degrees; turns polygons and lights.", "DEG"},
@@ -159,6 +164,8 @@ bool SettingsOptions::readSize(const QString& text, int& width, int& height, QSt
 bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
                            QString& error) const
 {
+    if (parser.isSet("settings") && !readSettingsFile(parser.value("settings"), settings, error))
+        return false;
     if (parser.isSet("size") &&
         !readSize(parser.value("size"), settings.width, settings.height, error))
         return false;
@@ -192,7 +199,8 @@ bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
             !within(ambientProblem(settings.ambient), what, error))
             return false;
     }
-    settings.fit = !parser.isSet("no-fit");
+    if (parser.isSet("no-fit"))
+        settings.fit = false;
     if (parser.isSet("shading")) {
         const auto shading = shadingFromName(parser.value("shading").toStdString());
         if (!shading) {

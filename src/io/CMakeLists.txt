@@ -21,6 +21,7 @@ add_library(pipestep_io STATIC
     loadcontrol.h
     regularfile.cpp regularfile.h
     runlimits.cpp runlimits.h
+    settingsjson.cpp settingsjson.h
     sceneloader.cpp sceneloader.h
     textlines.cpp textlines.h
 )

@@ -2,6 +2,7 @@
 
 #include "cursor.h"
 #include "numbertext.h"
+#include "settingsjson.h"
 
 #include <QCoreApplication>
 #include <QJsonDocument>
@@ -115,12 +116,9 @@ QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthR
                         const QString& colormap, const QStringList& files)
 {
     const Settings& s = trace.settings;
-    QJsonArray operations;
-    for (const Operation& op : s.operations)
-        operations.append(operationJson(op));
     QJsonArray lights;
     for (size_t k = 0; k < trace.lights.size(); ++k)
-        lights.append(QJsonObject{{"direction_scene", vector3(trace.lights[k].direction)},
+        lights.append(QJsonObject{{"direction", vector3(trace.lights[k].direction)},
                                   {"direction_view", vector3(trace.viewLights[k].direction)},
                                   {"intensity", vector3(trace.lights[k].intensity)}});
     QJsonObject step{
@@ -138,16 +136,11 @@ QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthR
                               {"format", QString::fromStdString(scene.format)},
                               {"polygons", trace.polygonCount()},
                               {"vertices", static_cast<qint64>(scene.vertices.size())}}},
-        {"settings",
-         QJsonObject{{"size", QJsonObject{{"width", s.width}, {"height", s.height}}},
-                     {"operations", operations},
-                     {"view", QJsonObject{{"rotate_x_degrees", jsonNumber(s.viewPitchDegrees)},
-                                          {"rotate_y_degrees", jsonNumber(s.viewYawDegrees)}}},
-                     {"lights", lights},
-                     {"lights_from", s.lights ? "settings" : "scene"},
-                     {"ambient", vector3(s.ambient)},
-                     {"fit", s.fit},
-                     {"shading", QString::fromStdString(shadingName(s.shading))}}},
+        // The settings in the form lessons and `render --settings` read: fed back, they
+        // make this snapshot again.
+        {"settings", settingsJson(s)},
+        {"lights_in_effect",
+         QJsonObject{{"from", s.lights ? "settings" : "scene"}, {"lights", lights}}},
         {"step", step},
         {"counts", countsJson(trace, Cursor::culledAt(at.index))},
         {"depth_range", range.empty || !Cursor::culledAt(at.index)

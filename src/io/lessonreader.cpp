@@ -2,6 +2,7 @@
 
 #include "numbertext.h"
 #include "regularfile.h"
+#include "settingsjson.h"
 
 #include <QDir>
 #include <QFile>
@@ -198,19 +199,6 @@ public:
         out = static_cast<int>(d);
         return true;
     }
-    bool vector3(const QJsonValue& v, glm::dvec3& out, int line, const QString& what)
-    {
-        const QJsonArray a = v.toArray();
-        if (!v.isArray() || a.size() != 3)
-            return fail(line, QStringLiteral("%1 must be three numbers [x, y, z]").arg(what));
-        for (int i = 0; i < 3; ++i) {
-            double d;
-            if (!number(a[i], d, line, what))
-                return false;
-            out[i] = d;
-        }
-        return true;
-    }
     bool text(const QJsonValue& v, std::string& out, int line, const QString& what)
     {
         // A string, or lines as an array of strings (easier to write in JSON).
@@ -232,98 +220,18 @@ public:
         return fail(line, QStringLiteral("%1 must be text or a list of lines").arg(what));
     }
 
-    // A value outside the limits every setting has (core's), at its line.
-    bool within(const std::optional<std::string>& problem, int line, const QString& what)
+    // Settings in their one JSON form (settingsjson.h); what is wrong names the field.
+    bool settings(const QJsonValue& v, Settings& s, int line)
     {
-        return !problem ||
-               fail(line, QStringLiteral("%1: %2").arg(what, QString::fromStdString(*problem)));
-    }
-
-    bool settings(const QJsonObject& o, Settings& s, int line)
-    {
-        static const std::set<QString> known = {"size",    "operations", "view",   "lights",
-                                                "ambient", "fit",        "shading"};
-        for (const QString& key : o.keys())
-            if (!known.count(key))
-                return fail(line, QStringLiteral("settings has no field '%1'").arg(key));
-        if (o.contains("size")) {
-            const QJsonArray size = o["size"].toArray();
-            double w = 0, h = 0;
-            if (size.size() != 2 || !number(size[0], w, line, "size") ||
-                !number(size[1], h, line, "size") || w != std::floor(w) || h != std::floor(h))
-                return fail(line, QStringLiteral("size must be [width, height], whole numbers"));
-            if (!within(windowSizeProblem(std::abs(w) < 1e9 ? static_cast<long long>(w) : -1,
-                                          std::abs(h) < 1e9 ? static_cast<long long>(h) : -1),
-                        line, "size"))
-                return false;
-            s.width = static_cast<int>(w);
-            s.height = static_cast<int>(h);
-        }
-        if (o.contains("operations"))
-            s.operations.clear(); // a step's list replaces the lesson's
-        for (const QJsonValue& v : o["operations"].toArray()) {
-            const QJsonObject op = v.toObject();
-            const QString kind = op["operation"].toString();
-            const auto named = operationFromName(kind.toStdString());
-            if (!named)
-                return fail(line, QStringLiteral("an operation must be translate, scale, "
-                                                 "rotate-x, rotate-y or rotate-z, not '%1'")
-                                      .arg(kind));
-            Operation operation;
-            operation.kind = *named;
-            if (!operation.isRotation()) {
-                for (int i = 0; i < 3; ++i)
-                    if (!number(op[QString(QChar("xyz"[i]))], operation.amount[i], line,
-                                kind + " x, y and z"))
-                        return false;
-            } else if (!number(op["degrees"], operation.degrees, line, kind + " degrees")) {
-                return false;
-            }
-            if (!within(operationProblem(operation), line, kind))
-                return false;
-            s.operations.push_back(operation);
-        }
-        if (o.contains("view")) {
-            const QJsonObject view = o["view"].toObject();
-            const std::pair<const char*, double*> angles[] = {
-                {"rotate_x_degrees", &s.viewPitchDegrees}, {"rotate_y_degrees", &s.viewYawDegrees}};
-            for (const auto& [key, angle] : angles)
-                if (view.contains(key) && (!number(view[key], *angle, line, key) ||
-                                           !within(degreesProblem(*angle), line, key)))
-                    return false;
-        }
-        if (o.contains("lights")) {
-            std::vector<Light> lights;
-            for (const QJsonValue& v : o["lights"].toArray()) {
-                Light light;
-                if (!vector3(v.toObject()["direction"], light.direction, line,
-                             "a light's direction"))
-                    return false;
-                if (v.toObject().contains("intensity") &&
-                    !vector3(v.toObject()["intensity"], light.intensity, line,
-                             "a light's intensity"))
-                    return false;
-                if (!within(lightProblem(light), line, "lights"))
-                    return false;
-                lights.push_back(light);
-            }
-            s.lights = lights;
-        }
-        if (o.contains("ambient") && (!vector3(o["ambient"], s.ambient, line, "ambient") ||
-                                      !within(ambientProblem(s.ambient), line, "ambient")))
-            return false;
-        if (o.contains("fit")) {
-            if (!o["fit"].isBool())
-                return fail(line, QStringLiteral("fit must be true or false"));
-            s.fit = o["fit"].toBool();
-        }
-        if (o.contains("shading")) {
-            const auto shading = shadingFromName(o["shading"].toString().toStdString());
-            if (!shading)
-                return fail(line, QStringLiteral("shading must be flat, gouraud or phong"));
-            s.shading = *shading;
-        }
-        return true;
+        if (!v.isObject())
+            return fail(line, QStringLiteral("settings must be a JSON object"));
+        const auto problem = readSettingsJson(v.toObject(), s);
+        if (!problem)
+            return true;
+        const QString what = QString::fromStdString(problem->what);
+        const QString field = QString::fromStdString(problem->field);
+        // A message that starts with the field's own name needs it only once.
+        return fail(line, what.startsWith(field.section('.', -1)) ? what : field + ": " + what);
     }
 
     bool quantity(const QJsonObject& o, Quantity& q, int line)
@@ -390,7 +298,7 @@ public:
         // A step may change the lesson's settings: the lesson then runs again for it.
         if (o.contains("settings")) {
             s.settingsLine = fieldLine("settings", true);
-            if (!settings(o["settings"].toObject(), s.settings, s.settingsLine))
+            if (!settings(o["settings"], s.settings, s.settingsLine))
                 return false;
             s.ownSettings = true;
         }
@@ -575,7 +483,7 @@ bool readLesson(const QString& path, Lesson& lesson, LoadError& error)
     read.scene = scene.toStdString();
     read.settingsLine = parser.keyLine("settings");
     if (root.contains("settings") &&
-        !parser.settings(root["settings"].toObject(), read.settings, read.settingsLine)) {
+        !parser.settings(root["settings"], read.settings, read.settingsLine)) {
         error = parser.m_error;
         return false;
     }
