@@ -18,6 +18,7 @@
 
 #include <QAbstractItemView>
 #include <QApplication>
+#include <QCheckBox>
 #include <QClipboard>
 #include <QComboBox>
 #include <QDialog>
@@ -187,6 +188,7 @@ private slots:
     void badFileKeepsTheOldScene();
     void changingASettingKeepsTheStep();
     void undoingASettingComesBackToTheStep();
+    void everyEditCanBeUndone();
     void keysWorkWhateverHasFocus();
     void timelineScrubs();
     void timelineStaysPutAsTheStepChanges();
@@ -861,6 +863,80 @@ void TestMainWindow::undoingASettingComesBackToTheStep()
     s.width *= 2;
     c.setSettings(s);
     QCOMPARE(c.step(), (Step{Stage::ZBuffer, p, y}));
+}
+
+void TestMainWindow::everyEditCanBeUndone()
+{
+    // Edits through the real controls, one of each kind; then Ctrl+Z takes them back one by
+    // one, newest first, each at the step the cursor was at, and Ctrl+Shift+Z brings them again.
+    StepController& c = m_window->controller();
+    const int p = c.trace().visiblePolygons[1];
+    c.goTo({Stage::Shade, p});
+    const Step at = c.step();
+    ScenePanel* scene = m_window->scenePanel();
+    scene->show();
+    scene->raise();
+    QList<Settings> history{c.settings()};
+    auto edited = [&](const char* what) {
+        QVERIFY2(!(c.settings() == history.last()), what);
+        QCOMPARE(c.trace().settings, c.settings());
+        QCOMPARE(c.step(), at);
+        history << c.settings();
+    };
+    scene->findChild<QDoubleSpinBox*>("ambientRed")->setValue(0.25);
+    edited("ambient");
+    scene->findChild<QCheckBox*>("fitCheck")->click();
+    edited("fit");
+    scene->findChild<QSpinBox*>("widthSpin")->setValue(300);
+    edited("width");
+    scene->findChild<QComboBox*>("shadingChoice")->setCurrentIndex(2);
+    edited("shading");
+    LightTableModel& lights = scene->lights();
+    QVERIFY(lights.setData(lights.index(0, LightTableModel::X), 0.25));
+    edited("light");
+    m_window->matrixPanel()->model().addOperation(OperationKind::RotateY);
+    edited("operation");
+    QCOMPARE(m_window->findChild<QAction*>("actionUndo")->text(),
+             QStringLiteral("&Undo add rotate-y 0"));
+    // Three quick turns of the view with the keys are one edit.
+    m_window->viewportPanel()->setViewChoice(2);
+    auto* view = m_window->viewportPanel()->findChild<RasterView*>("sceneView");
+    QTRY_VERIFY(view->isVisible());
+    view->setFocus();
+    for (int i = 0; i < 3; ++i)
+        QTest::keyClick(view, Qt::Key_Left);
+    QCOMPARE(c.settings().viewYawDegrees, 15.0);
+    edited("view");
+
+    QAction* undo = m_window->findChild<QAction*>("actionUndo");
+    QAction* redo = m_window->findChild<QAction*>("actionRedo");
+    QCOMPARE(undo->shortcut(), QKeySequence(QKeySequence::Undo));
+    for (int i = history.size() - 2; i >= 0; --i) {
+        QVERIFY(undo->isEnabled());
+        QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier);
+        QCOMPARE(c.settings(), history[i]);
+        QCOMPARE(c.trace().settings, history[i]);
+        QCOMPARE(c.step(), at);
+    }
+    QVERIFY(!undo->isEnabled());
+    for (int i = 1; i < history.size(); ++i) {
+        QTest::keyClick(view, Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
+        QCOMPARE(c.settings(), history[i]);
+        QCOMPARE(c.step(), at);
+    }
+    QVERIFY(!redo->isEnabled());
+
+    // A control changes its own setting only: a lesson's 12.25 degrees, shown as 12.3, stays.
+    Settings lesson = c.settings();
+    lesson.viewYawDegrees = 12.25;
+    c.setSettings(lesson);
+    scene->findChild<QDoubleSpinBox*>("ambientGreen")->setValue(0.75);
+    QCOMPARE(c.settings().viewYawDegrees, 12.25);
+    QCOMPARE(c.settings().ambient.g, 0.75);
+
+    // Another scene: nothing of this one's to undo.
+    QVERIFY(m_window->openScene(courseScene()));
+    QVERIFY(!undo->isEnabled());
 }
 
 void TestMainWindow::keysWorkWhateverHasFocus()

@@ -28,6 +28,7 @@ add_library(pipestep_app STATIC
     rasterview.cpp rasterview.h
     sceneopener.cpp sceneopener.h
     scenepanel.cpp scenepanel.h
+    settingsedit.cpp settingsedit.h
     shadingpanel.cpp shadingpanel.h
     stepcontroller.cpp stepcontroller.h
     viewportpanel.cpp viewportpanel.h

@@ -152,6 +152,15 @@ MainWindow::MainWindow(QWidget* parent)
     statusBar()->addPermanentWidget(m_progress);
     statusBar()->addPermanentWidget(m_cancel);
 
+    // Edit: every change to the settings, undone and redone (the stack names each one).
+    QAction* undo = m_controller.edits()->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName("actionUndo");
+    undo->setShortcuts(QKeySequence::Undo);
+    QAction* redo = m_controller.edits()->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName("actionRedo");
+    redo->setShortcuts(QKeySequence::Redo);
+    m_ui->menuEdit->addActions({undo, redo});
+
     connect(m_ui->actionOpen, &QAction::triggered, this, &MainWindow::openSceneDialog);
     connect(m_ui->actionExport, &QAction::triggered, this, &MainWindow::exportSnapshot);
     connect(m_ui->actionCopyViewport, &QAction::triggered, this, &MainWindow::copyViewport);
@@ -184,7 +193,7 @@ MainWindow::MainWindow(QWidget* parent)
     connect(m_ui->actionResetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
     connect(m_ui->actionResetSettings, &QAction::triggered, this, [this] {
         if (m_controller.hasTrace())
-            m_controller.setSettings(Settings());
+            m_controller.editSettings(Settings(), tr("reset settings"));
     });
     connect(m_ui->actionShortcuts, &QAction::triggered, this, &MainWindow::showShortcuts);
     connect(m_ui->actionAbout, &QAction::triggered, this, [this] {
@@ -505,6 +514,7 @@ void MainWindow::closeLesson()
         m_controller.setScene(m_beforeLesson->scene, m_beforeLesson->settings);
         setWindowTitle(m_beforeLesson->title);
     } else if (m_controller.hasTrace()) {
+        m_controller.edits()->clear(); // edits made in the lesson were of its settings
         m_controller.setSettings(Settings());
         setWindowTitle(
             tr("%1 - PipeStep")

@@ -9,6 +9,8 @@
 #include <QScrollBar>
 #include <QSplitter>
 
+#include <algorithm>
+
 namespace pipestep {
 
 namespace {
@@ -124,8 +126,22 @@ void MatrixPanel::editOperations(const std::vector<Operation>& operations)
     if (!m_controller->hasTrace())
         return;
     Settings settings = m_controller->settings();
+    const std::vector<Operation>& before = settings.operations;
+    // The Edit menu names the change: "Undo add rotate-y 0".
+    QString what = tr("operations");
+    if (operations.size() == before.size() + 1)
+        what = tr("add %1").arg(QString::fromStdString(operationText(operations.back())));
+    else if (operations.size() + 1 == before.size())
+        what = tr("remove an operation");
+    else if (operations.size() == before.size() &&
+             std::is_permutation(operations.begin(), operations.end(), before.begin()))
+        what = tr("move an operation");
+    else if (operations.size() == before.size())
+        for (size_t i = 0; i < operations.size(); ++i)
+            if (!(operations[i] == before[i]))
+                what = tr("change to %1").arg(QString::fromStdString(operationText(operations[i])));
     settings.operations = operations;
-    m_controller->setSettings(settings);
+    m_controller->editSettings(settings, what);
 }
 
 void MatrixPanel::traceChanged()

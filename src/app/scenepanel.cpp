@@ -37,14 +37,32 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
         spin->setRange(-maxDegrees, maxDegrees);
     for (QSpinBox* spin : {m_ui->widthSpin, m_ui->heightSpin})
         spin->setRange(1, maxWindowSide);
-    for (QDoubleSpinBox* spin :
-         {m_ui->pitchSpin, m_ui->yawSpin, m_ui->ambientRed, m_ui->ambientGreen, m_ui->ambientBlue})
-        connect(spin, &QDoubleSpinBox::valueChanged, this, &ScenePanel::apply);
-    for (QSpinBox* spin : {m_ui->widthSpin, m_ui->heightSpin})
-        connect(spin, &QSpinBox::valueChanged, this, &ScenePanel::apply);
-    connect(m_ui->fitCheck, &QCheckBox::toggled, this, &ScenePanel::apply);
-    connect(m_ui->shadingChoice, &QComboBox::currentIndexChanged, this, &ScenePanel::apply);
-    connect(&m_lights, &LightTableModel::lightsEdited, this, &ScenePanel::apply);
+    // Each control changes its own setting only, so a value a control shows rounded (a
+    // lesson's 12.25 degrees at one decimal) stays as it is while another is edited.
+    connect(m_ui->pitchSpin, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        change(
+            tr("view rotate-x"), [v](Settings& s) { s.viewPitchDegrees = v; }, true);
+    });
+    connect(m_ui->yawSpin, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        change(
+            tr("view rotate-y"), [v](Settings& s) { s.viewYawDegrees = v; }, true);
+    });
+    connect(m_ui->widthSpin, &QSpinBox::valueChanged, this,
+            [this](int v) { change(tr("window width"), [v](Settings& s) { s.width = v; }); });
+    connect(m_ui->heightSpin, &QSpinBox::valueChanged, this,
+            [this](int v) { change(tr("window height"), [v](Settings& s) { s.height = v; }); });
+    const std::pair<QDoubleSpinBox*, int> ambient[] = {
+        {m_ui->ambientRed, 0}, {m_ui->ambientGreen, 1}, {m_ui->ambientBlue, 2}};
+    for (const auto& [spin, channel] : ambient)
+        connect(spin, &QDoubleSpinBox::valueChanged, this, [this, channel = channel](double v) {
+            change(tr("ambient"), [v, channel](Settings& s) { s.ambient[channel] = v; });
+        });
+    connect(m_ui->fitCheck, &QCheckBox::toggled, this,
+            [this](bool on) { change(tr("fit"), [on](Settings& s) { s.fit = on; }); });
+    connect(m_ui->shadingChoice, &QComboBox::currentIndexChanged, this, [this](int index) {
+        change(tr("shading"), [index](Settings& s) { s.shading = static_cast<Shading>(index); });
+    });
+    connect(&m_lights, &LightTableModel::lightsEdited, this, &ScenePanel::editLights);
     connect(m_ui->addLightButton, &QToolButton::clicked, this, [this] { m_lights.addLight(); });
     connect(m_ui->removeLightButton, &QToolButton::clicked, this, [this] {
         const QModelIndex current = m_ui->lightTable->currentIndex();
@@ -53,9 +71,7 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
     connect(m_ui->sceneLightsButton, &QToolButton::clicked, this, [this] {
         if (!m_controller->hasTrace())
             return;
-        Settings settings = m_controller->settings();
-        settings.lights.reset();
-        m_controller->setSettings(settings);
+        change(tr("the scene's lights"), [](Settings& s) { s.lights.reset(); });
     });
     connect(controller, &StepController::traceChanged, this, &ScenePanel::traceChanged);
     traceChanged();
@@ -95,30 +111,25 @@ void ScenePanel::traceChanged()
     m_showing = false;
 }
 
-void ScenePanel::apply()
+void ScenePanel::change(const QString& what, const std::function<void(Settings&)>& apply,
+                        bool viewChange)
 {
     if (m_showing || !m_controller->hasTrace())
         return;
     Settings s = m_controller->settings();
-    s.viewPitchDegrees = m_ui->pitchSpin->value();
-    s.viewYawDegrees = m_ui->yawSpin->value();
-    s.width = m_ui->widthSpin->value();
-    s.height = m_ui->heightSpin->value();
-    s.fit = m_ui->fitCheck->isChecked();
-    s.shading = static_cast<Shading>(m_ui->shadingChoice->currentIndex());
-    s.ambient = glm::dvec3(m_ui->ambientRed->value(), m_ui->ambientGreen->value(),
-                           m_ui->ambientBlue->value());
-    const std::vector<Light>& sceneLights = m_controller->scene().lights;
+    apply(s);
+    m_controller->editSettings(s, what, viewChange);
+}
+
+void ScenePanel::editLights()
+{
+    // Lights edited back to the scene's own are still the scene's: the settings keep none.
     const std::vector<Light>& edited = m_lights.lights();
-    const bool same =
-        edited.size() == sceneLights.size() &&
-        std::equal(edited.begin(), edited.end(), sceneLights.begin(),
-                   [](const Light& a, const Light& b) {
-                       return a.direction == b.direction && a.intensity == b.intensity;
-                   });
-    if (!same || s.lights)
-        s.lights = edited;
-    m_controller->setSettings(s);
+    const bool scenes = edited == m_controller->scene().lights;
+    change(tr("lights"), [&](Settings& s) {
+        if (!scenes || s.lights)
+            s.lights = edited;
+    });
 }
 
 } // namespace pipestep

@@ -1,8 +1,11 @@
 #pragma once
 
 #include "lighttablemodel.h"
+#include "settings.h"
 
 #include <QDockWidget>
+
+#include <functional>
 
 class QScrollArea;
 
@@ -29,7 +32,10 @@ protected:
 
 private:
     void traceChanged();
-    void apply(); // the controls -> the controller's settings
+    // One control's edit of the settings, for the controller to run and undo.
+    void change(const QString& what, const std::function<void(Settings&)>& apply,
+                bool viewChange = false);
+    void editLights();
 
     Ui::ScenePanel* m_ui;
     StepController* m_controller;

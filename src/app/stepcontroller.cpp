@@ -1,6 +1,7 @@
 #include "stepcontroller.h"
 
 #include "runlimits.h"
+#include "settingsedit.h"
 
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
@@ -45,6 +46,7 @@ StepController::~StepController()
 
 void StepController::setScene(std::shared_ptr<const Scene> scene, const Settings& settings)
 {
+    m_edits.clear(); // the edits were of another scene
     m_scene = std::move(scene);
     m_settings = settings;
     m_keep = Step{Stage::Input};
@@ -56,6 +58,7 @@ void StepController::setScene(std::shared_ptr<const Scene> scene, const Settings
 void StepController::showRun(std::shared_ptr<const Scene> scene, std::shared_ptr<const Trace> trace)
 {
     cancelRun();
+    m_edits.clear();
     m_scene = std::move(scene);
     m_settings = trace->settings;
     m_keep = Step{Stage::Input};
@@ -68,6 +71,19 @@ void StepController::setSettings(const Settings& settings)
     // scanline the polygon no longer has) brings it back.
     m_settings = settings;
     startRun();
+}
+
+void StepController::editSettings(const Settings& settings, const QString& what, bool viewChange)
+{
+    if (!m_scene || settings == m_settings)
+        return;
+    // Settings out of core's limits are refused by the run, saying why; nothing to undo.
+    if (validate(settings)) {
+        setSettings(settings);
+        return;
+    }
+    m_edits.push(new SettingsEdit(this, m_settings, settings, what,
+                                  viewChange ? SettingsEdit::View : SettingsEdit::Other));
 }
 
 void StepController::cancelRun()

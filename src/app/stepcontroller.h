@@ -9,6 +9,7 @@
 #include <QObject>
 #include <QPoint>
 #include <QTimer>
+#include <QUndoStack>
 
 #include <memory>
 #include <optional>
@@ -47,6 +48,12 @@ public:
     // What a run may cost; a larger one is refused and the run before it stays.
     void setLimits(const RunLimits& limits) { m_limits = limits; }
     const RunLimits& limits() const { return m_limits; }
+    // The user's edits of the settings of this scene, for Edit > Undo and Redo; a new scene or
+    // a lesson's run starts it afresh.
+    QUndoStack* edits() { return &m_edits; }
+    // The user changed the settings: they run, and the change can be undone. `what` names it
+    // for the Edit menu ("Undo ambient"); a view change merges with the one just before.
+    void editSettings(const Settings& settings, const QString& what, bool viewChange = false);
 
 public slots:
     void setScene(std::shared_ptr<const Scene> scene, const Settings& settings);
@@ -111,6 +118,7 @@ private:
     bool m_rerunWanted = false;
     bool m_running = false;
     QTimer* m_progressTimer = nullptr;
+    QUndoStack m_edits;
 };
 
 } // namespace pipestep

@@ -169,7 +169,7 @@ void ViewportPanel::rotate(double yawDegrees, double pitchDegrees)
     Settings settings = m_controller->settings();
     settings.viewYawDegrees = std::remainder(settings.viewYawDegrees + yawDegrees, 360.0);
     settings.viewPitchDegrees = std::clamp(settings.viewPitchDegrees + pitchDegrees, -90.0, 90.0);
-    m_controller->setSettings(settings);
+    m_controller->editSettings(settings, tr("view rotation"), true);
 }
 
 void ViewportPanel::setGuard(const AnswerGuard& guard)
