@@ -200,6 +200,7 @@ private slots:
     void largeFilesAreReadOnAWorker();
     void presentationModeScalesTheFonts();
     void presentationGivesAnOpenLessonItsOwnPlace();
+    void quittingInPresentationKeepsTheNormalLayout();
     void onAProjector();
     void recentFilesAreRemembered();
     void lessonPanelStepsTheDebugger();
@@ -1261,6 +1262,44 @@ void TestMainWindow::presentationModeScalesTheFonts()
     QVERIFY(QSettings().value("presentation").toBool());
     QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(QApplication::font().pointSizeF(), normal);
+}
+
+// Where each panel is: its area, the panels it shares tabs with, shown or not.
+QStringList layoutOf(MainWindow* window)
+{
+    QStringList layout;
+    for (QDockWidget* panel : window->panels()) {
+        QStringList tabs;
+        for (QDockWidget* other : window->tabifiedDockWidgets(panel))
+            tabs << other->objectName();
+        tabs.sort();
+        layout << QStringLiteral("%1 area %2 %3 tabs %4")
+                      .arg(panel->objectName())
+                      .arg(window->dockWidgetArea(panel))
+                      .arg(panel->isHidden() ? "hidden" : "shown", tabs.join(' '));
+    }
+    return layout;
+}
+
+void TestMainWindow::quittingInPresentationKeepsTheNormalLayout()
+{
+    // The Polygons panel closed and the Scene panel moved: a layout of the user's own.
+    m_window->polygonsPanel()->close();
+    m_window->addDockWidget(Qt::LeftDockWidgetArea, m_window->scenePanel());
+    const QStringList normal = layoutOf(m_window);
+    QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(layoutOf(m_window) != normal);
+    m_window->close(); // quit in presentation mode
+    delete m_window;
+
+    m_window = new MainWindow; // and start again: presentation mode comes back
+    m_window->resize(1400, 900);
+    m_window->show();
+    QVERIFY(QTest::qWaitForWindowExposed(m_window));
+    QVERIFY(m_window->findChild<QAction*>("actionPresentation")->isChecked());
+    QVERIFY(layoutOf(m_window) != normal);
+    m_window->setPresentation(false);
+    QCOMPARE(layoutOf(m_window), normal);
 }
 
 void TestMainWindow::presentationGivesAnOpenLessonItsOwnPlace()

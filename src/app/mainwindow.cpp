@@ -1057,8 +1057,10 @@ void MainWindow::loadSettings()
 void MainWindow::saveSettings()
 {
     QSettings settings;
-    settings.setValue("geometry", saveGeometry());
-    settings.setValue("windowState", saveState());
+    // In presentation mode the layout to keep is the one it will go back to: the next start
+    // arranges the presentation again from it.
+    settings.setValue("geometry", m_presenting ? m_normalGeometry : saveGeometry());
+    settings.setValue("windowState", m_presenting ? m_normalState : saveState());
     settings.setValue("colormap", colormapName(m_viewport->colormap()));
     settings.setValue("viewChoice", m_viewport->viewChoice());
     settings.setValue("lastExportFolder", m_lastExportFolder);
