@@ -31,6 +31,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QListView>
+#include <QMenuBar>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -190,6 +191,7 @@ private slots:
     void undoingASettingComesBackToTheStep();
     void everyEditCanBeUndone();
     void keysWorkWhateverHasFocus();
+    void theKeysListedAreTheActionsKeys();
     void timelineScrubs();
     void timelineStaysPutAsTheStepChanges();
     void matrixPanelKeepsItsPlace();
@@ -938,6 +940,42 @@ void TestMainWindow::everyEditCanBeUndone()
     // Another scene: nothing of this one's to undo.
     QVERIFY(m_window->openScene(courseScene()));
     QVERIFY(!undo->isEnabled());
+}
+
+void TestMainWindow::theKeysListedAreTheActionsKeys()
+{
+    // F1's list is read from the actions: every key any menu's action has is in it, beside
+    // that action's name, the ones people reach for first among them.
+    QString listed;
+    QTimer::singleShot(100, this, [&] {
+        auto* dialog = m_window->findChild<QDialog*>("shortcutsDialog");
+        if (!dialog)
+            return;
+        listed = dialog->findChild<QLabel*>("shortcutsList")->text();
+        dialog->accept();
+    });
+    QTest::keyClick(m_window, Qt::Key_F1);
+    QVERIFY(!listed.isEmpty());
+    int keys = 0;
+    QList<QAction*> actions = m_window->menuBar()->actions();
+    for (int i = 0; i < actions.size(); ++i) {
+        QAction* action = actions[i];
+        if (action->menu())
+            actions << action->menu()->actions();
+        for (const QKeySequence& key : action->shortcuts()) {
+            QVERIFY2(listed.contains(key.toString(QKeySequence::NativeText).toHtmlEscaped()),
+                     qPrintable(key.toString()));
+            ++keys;
+        }
+    }
+    QVERIFY(keys >= 25);
+    for (const char* key : {"Ctrl+Q", "F1", "Alt+Left", "Alt+Right", "Ctrl+Z", "Ctrl+Shift+Z",
+                            "Ctrl+O", "PgDown", "F10", "Alt+4"})
+        QVERIFY2(listed.contains(QStringLiteral("<b>%1").arg(key)) ||
+                     listed.contains(QStringLiteral(" or %1").arg(key)),
+                 key);
+    QVERIFY(listed.contains("<b>Ctrl+Q</b></td><td>Quit"));
+    QVERIFY(listed.contains("<b>F1</b></td><td>Keyboard shortcuts"));
 }
 
 void TestMainWindow::keysWorkWhateverHasFocus()

@@ -30,6 +30,7 @@ add_library(pipestep_app STATIC
     scenepanel.cpp scenepanel.h
     settingsedit.cpp settingsedit.h
     shadingpanel.cpp shadingpanel.h
+    shortcutsdialog.cpp shortcutsdialog.h
     stepcontroller.cpp stepcontroller.h
     viewportpanel.cpp viewportpanel.h
 )

@@ -16,6 +16,7 @@
 #include "sceneloader.h"
 #include "scenepanel.h"
 #include "shadingpanel.h"
+#include "shortcutsdialog.h"
 #include "snapshot.h"
 #include "ui_mainwindow.h"
 #include "viewportpanel.h"
@@ -160,6 +161,13 @@ MainWindow::MainWindow(QWidget* parent)
     redo->setObjectName("actionRedo");
     redo->setShortcuts(QKeySequence::Redo);
     m_ui->menuEdit->addActions({undo, redo});
+    // The platform's own keys for what every program has.
+    m_ui->actionOpen->setShortcuts(QKeySequence::Open);
+    // (Qt knows Quit's key on KDE and GNOME only; everywhere else it is Ctrl+Q as well.)
+    const QList<QKeySequence> quit = QKeySequence::keyBindings(QKeySequence::Quit);
+    m_ui->actionQuit->setShortcuts(quit.isEmpty() ? QList{QKeySequence(Qt::CTRL | Qt::Key_Q)}
+                                                  : quit);
+    m_ui->actionShortcuts->setShortcuts(QKeySequence::HelpContents);
 
     connect(m_ui->actionOpen, &QAction::triggered, this, &MainWindow::openSceneDialog);
     connect(m_ui->actionExport, &QAction::triggered, this, &MainWindow::exportSnapshot);
@@ -914,50 +922,7 @@ void MainWindow::setPresentation(bool on)
 
 void MainWindow::showShortcuts()
 {
-    const std::pair<const char*, const char*> keys[] = {
-        {"F10", QT_TR_NOOP("step (by the chosen granularity)")},
-        {"Shift+F10", QT_TR_NOOP("step back")},
-        {"F5", QT_TR_NOOP("run to the end")},
-        {"Home", QT_TR_NOOP("reset to the input")},
-        {"Ctrl+Right / Left", QT_TR_NOOP("next / previous stage")},
-        {"Ctrl+1 / 2 / 3", QT_TR_NOOP("step by stage / polygon / scanline")},
-        {"Page Down / Up", QT_TR_NOOP("next / previous lesson step (a presentation clicker "
-                                      "sends these)")},
-        {"Ctrl+Shift+P", QT_TR_NOOP("presentation mode")},
-        {"Ctrl+O", QT_TR_NOOP("open a scene")},
-        {"Ctrl+E", QT_TR_NOOP("export a snapshot of this step")},
-        {"Ctrl+Shift+C", QT_TR_NOOP("copy the viewport")},
-        {"Alt+1 / 2 / 3 / 4", QT_TR_NOOP("show the image / depth heatmap / scene wireframe / "
-                                         "all three")},
-        {"+ / - / 0", QT_TR_NOOP("zoom in / out / fit (in a view)")},
-        {"arrows", QT_TR_NOOP("pan a view; in the scene view, turn the view (Shift pans)")},
-    };
-    // Two columns of keys, stepping on the left: short enough for a 720-line projector.
-    const int rows = (std::size(keys) + 1) / 2;
-    QString table = "<table cellpadding='3'>";
-    for (int row = 0; row < rows; ++row) {
-        table += "<tr>";
-        for (int column = 0; column < 2; ++column) {
-            const size_t k = row + column * rows;
-            if (k < std::size(keys))
-                table += QStringLiteral("<td><b>%1</b></td><td>%2</td><td width='16'></td>")
-                             .arg(keys[k].first, tr(keys[k].second));
-        }
-        table += "</tr>";
-    }
-    // A dialog of its own: a message box would wrap the table into a narrow, tall column.
-    QDialog dialog(this);
-    dialog.setObjectName("shortcutsDialog");
-    dialog.setWindowTitle(tr("Keyboard shortcuts"));
-    auto* layout = new QVBoxLayout(&dialog);
-    auto* list = new QLabel(table + "</table>", &dialog);
-    list->setWordWrap(true);
-    layout->addWidget(list);
-    if (const QScreen* s = screen())
-        dialog.setMaximumSize(s->availableGeometry().size() * 95 / 100);
-    auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok, &dialog);
-    connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
-    layout->addWidget(buttons);
+    ShortcutsDialog dialog(menuBar(), this);
     dialog.exec();
 }
 
