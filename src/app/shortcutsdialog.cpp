@@ -85,6 +85,7 @@ ShortcutsDialog::ShortcutsDialog(const QMenuBar* menus, QWidget* parent) : QDial
                                 .arg(column(0, split), column(split, all.size())),
                             this);
     list->setObjectName("shortcutsList");
+    list->setWordWrap(true); // a narrow screen wraps the longer names
     auto* layout = new QVBoxLayout(this);
     layout->addWidget(list);
     if (const QScreen* s = parent ? parent->screen() : nullptr)
