@@ -13,6 +13,7 @@ add_library(pipestep_app STATIC
     fittedcolumns.cpp fittedcolumns.h
     answercover.cpp answercover.h
     answerguard.cpp answerguard.h
+    lessoncatalogue.cpp lessoncatalogue.h
     lessonpanel.cpp lessonpanel.h
     lighttablemodel.cpp lighttablemodel.h
     mainwindow.cpp mainwindow.h
@@ -25,7 +26,9 @@ add_library(pipestep_app STATIC
     pixelpanel.cpp pixelpanel.h
     polygonspanel.cpp polygonspanel.h
     polygontablemodel.cpp polygontablemodel.h
+    presentationmode.cpp presentationmode.h
     rasterview.cpp rasterview.h
+    recentfiles.cpp recentfiles.h
     sceneopener.cpp sceneopener.h
     scenepanel.cpp scenepanel.h
     settingsedit.cpp settingsedit.h

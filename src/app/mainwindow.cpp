@@ -3,6 +3,7 @@
 #include "answercover.h"
 #include "answerguard.h"
 #include "edgelistpanel.h"
+#include "lessoncatalogue.h"
 #include "lessonhandout.h"
 #include "lessonpanel.h"
 #include "lessonreader.h"
@@ -12,7 +13,9 @@
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
 #include "polygonspanel.h"
+#include "presentationmode.h"
 #include "rasterview.h"
+#include "recentfiles.h"
 #include "sceneloader.h"
 #include "scenepanel.h"
 #include "shadingpanel.h"
@@ -54,7 +57,6 @@
 namespace pipestep {
 
 namespace {
-constexpr int maxRecentFiles = 8;
 constexpr uint64_t kBigTraceBytes = 100'000'000; // a trace this big is shown in the status bar
 
 // A panel as lessons name it: edgeListPanel is "edge-list", shadingPanel "shading".
@@ -65,11 +67,9 @@ QString panelName(const QDockWidget* panel)
         name += c.isUpper() ? QStringLiteral("-") + c.toLower() : QString(c);
     return name;
 }
-constexpr double presentationScale = 1.5;
 } // namespace
 
-MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), m_ui(new Ui::MainWindow), m_baseFont(QApplication::font())
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::MainWindow)
 {
     m_ui->setupUi(this);
     // Numbers as the lecture writes them, '.' the decimal point, in every spin box and table of
@@ -85,6 +85,10 @@ MainWindow::MainWindow(QWidget* parent)
     m_scene = new ScenePanel(&m_controller, this);
     m_lesson = new LessonPanel(&m_controller, this);
     arrangePanels();
+    m_presentation = new PresentationMode(
+        this, m_viewport, m_lesson,
+        {m_shading, m_pipeline, m_matrix, m_edgeList, m_pixel, m_polygons, m_scene},
+        [this] { return panelNamed(m_lessonPanel); });
     for (QDockWidget* panel : panels())
         m_ui->menuPanels->addAction(panel->toggleViewAction());
     // The viewport's views, from the keyboard too.
@@ -308,25 +312,20 @@ MainWindow::MainWindow(QWidget* parent)
         if (views.contains(view))
             m_viewport->setViewChoice(views.indexOf(view));
     });
-    // On a projector the lesson's words are read whole: its panel takes the height they need,
-    // up to three quarters of the column, the panels below it the rest.
-    connect(m_lesson, &LessonPanel::contentsChanged, this, [this] {
-        if (m_presenting && m_lesson->hasLesson() &&
-            !tabifiedDockWidgets(m_shading).contains(m_lesson))
-            QTimer::singleShot(0, this, &MainWindow::fitLessonHeight);
-    });
     connect(m_lesson, &LessonPanel::pastTheEnd, this, &MainWindow::nextLesson);
     connect(m_lesson, &LessonPanel::beforeTheStart, this, &MainWindow::previousLesson);
-    connect(m_lesson, &LessonPanel::lessonOpened, this, [this](const QString& title) {
-        setWindowTitle(tr("%1 - PipeStep").arg(title));
-        if (m_presenting)
-            arrangeForPresentation(); // the lesson's words now get their own place
-    });
-    buildLessonsMenu();
+    connect(m_lesson, &LessonPanel::lessonOpened, this,
+            [this](const QString& title) { setWindowTitle(tr("%1 - PipeStep").arg(title)); });
+    m_catalogue = new LessonCatalogue(m_ui->menuLessons, m_lesson, this);
+    connect(m_catalogue, &LessonCatalogue::openWanted, this, &MainWindow::openLesson);
+    connect(m_catalogue, &LessonCatalogue::openFolderWanted, this, &MainWindow::openLessonDialog);
+    connect(m_catalogue, &LessonCatalogue::handoutWanted, this, &MainWindow::writeHandoutDialog);
+    connect(m_catalogue, &LessonCatalogue::closeWanted, this, &MainWindow::closeLesson);
+    m_recent = new RecentFiles(m_ui->menuRecent, this);
+    connect(m_recent, &RecentFiles::openWanted, this, &MainWindow::openScene);
     qApp->installEventFilter(this);
 
     loadSettings();
-    updateRecentMenu();
     updateStepInfo();
 }
 
@@ -358,80 +357,6 @@ void MainWindow::arrangePanels()
     addDockWidget(Qt::BottomDockWidgetArea, m_polygons);
     resizeDocks({m_pipeline, m_viewport, m_matrix}, {330, 700, 420}, Qt::Horizontal);
     resizeDocks({m_viewport, m_polygons}, {560, 300}, Qt::Vertical);
-}
-
-QString MainWindow::lessonsFolder()
-{
-    const QString fromEnvironment = qEnvironmentVariable("PIPESTEP_LESSONS");
-    if (!fromEnvironment.isEmpty())
-        return fromEnvironment;
-    // Built in a checkout: build/src/app/pipestep, lessons/ at the top. Installed: share/.
-    const QDir program(QApplication::applicationDirPath());
-    for (const QString& candidate :
-         {program.filePath("../../../lessons"), program.filePath("../share/pipestep/lessons"),
-          QStringLiteral(PIPESTEP_LESSONS_DIR)})
-        if (QFileInfo(candidate).isDir())
-            return QDir(candidate).canonicalPath();
-    return QStringLiteral(PIPESTEP_LESSONS_DIR);
-}
-
-QStringList MainWindow::lessons()
-{
-    QStringList found;
-    const QDir folder(lessonsFolder());
-    for (const QString& name : folder.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
-        if (QFileInfo::exists(folder.filePath(name + "/lesson.json")))
-            found << folder.filePath(name);
-    return found;
-}
-
-void MainWindow::buildLessonsMenu()
-{
-    QMenu* menu = m_ui->menuLessons;
-    menu->clear();
-    QAction* next = menu->addAction(tr("&Next lesson step"), m_lesson, &LessonPanel::next);
-    next->setObjectName("actionNextLessonStep");
-    next->setShortcuts({QKeySequence(Qt::Key_PageDown), QKeySequence(Qt::ALT | Qt::Key_Right)});
-    QAction* back = menu->addAction(tr("&Previous lesson step"), m_lesson, &LessonPanel::back);
-    back->setObjectName("actionPreviousLessonStep");
-    back->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::ALT | Qt::Key_Left)});
-    for (QAction* stepping : {next, back}) {
-        stepping->setEnabled(m_lesson->hasLesson());
-        connect(m_lesson, &LessonPanel::lessonOpened, stepping,
-                [stepping] { stepping->setEnabled(true); });
-        connect(m_lesson, &LessonPanel::lessonClosed, stepping,
-                [stepping] { stepping->setEnabled(false); });
-    }
-    menu->addSeparator();
-    const QStringList all = lessons();
-    for (int i = 0; i < all.size(); ++i) {
-        Lesson lesson;
-        LoadError error;
-        const QString title = readLesson(all[i], lesson, error)
-                                  ? QString::fromStdString(lesson.title)
-                                  : QFileInfo(all[i]).fileName();
-        menu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(title), this,
-                        [this, path = all[i]] { openLesson(path); });
-    }
-    if (all.isEmpty())
-        menu->addAction(tr("(no lessons found in %1)").arg(lessonsFolder()))->setEnabled(false);
-    menu->addSeparator();
-    menu->addAction(tr("&Open a lesson folder..."), this, &MainWindow::openLessonDialog);
-    QAction* handout = menu->addAction(tr("Write the &handout (answers at the end)..."), this,
-                                       [this] { writeHandoutDialog(true); });
-    QAction* worksheet = menu->addAction(tr("Write a &worksheet (no answers)..."), this,
-                                         [this] { writeHandoutDialog(false); });
-    handout->setObjectName("actionWriteHandout");
-    worksheet->setObjectName("actionWriteWorksheet");
-    QAction* close = menu->addAction(tr("&Close the lesson"), this, &MainWindow::closeLesson);
-    close->setObjectName("actionCloseLesson");
-    for (QAction* needsLesson : {handout, worksheet, close}) {
-        needsLesson->setEnabled(m_lesson->hasLesson());
-        connect(m_lesson, &LessonPanel::lessonOpened, needsLesson,
-                [needsLesson] { needsLesson->setEnabled(true); });
-        connect(m_lesson, &LessonPanel::lessonClosed, needsLesson,
-                [needsLesson] { needsLesson->setEnabled(false); });
-    }
 }
 
 QDockWidget* MainWindow::panelNamed(const QString& name) const
@@ -504,9 +429,8 @@ bool MainWindow::openLesson(const QString& path)
         m_beforeLesson = before;
     m_lesson->show();
     m_lesson->raise();
-    const QStringList all = lessons();
-    const int at = all.indexOf(QFileInfo(path).canonicalFilePath());
-    m_lesson->setNeighbours(at > 0, at >= 0 && at + 1 < all.size());
+    m_lesson->setNeighbours(!LessonCatalogue::before(path).isEmpty(),
+                            !LessonCatalogue::after(path).isEmpty());
     QSettings().setValue("lastLesson", path);
     return true;
 }
@@ -534,18 +458,17 @@ void MainWindow::closeLesson()
 
 void MainWindow::openLessonDialog()
 {
-    const QString folder =
-        QFileDialog::getExistingDirectory(this, tr("Open a lesson folder"), lessonsFolder());
+    const QString folder = QFileDialog::getExistingDirectory(this, tr("Open a lesson folder"),
+                                                             LessonCatalogue::folder());
     if (!folder.isEmpty())
         openLesson(folder);
 }
 
 void MainWindow::nextLesson()
 {
-    const QStringList all = lessons();
-    const int at = all.indexOf(QFileInfo(m_lesson->path()).canonicalFilePath());
-    if (at >= 0 && at + 1 < all.size())
-        openLesson(all[at + 1]);
+    const QString next = LessonCatalogue::after(m_lesson->path());
+    if (!next.isEmpty())
+        openLesson(next);
     else
         statusBar()->showMessage(tr("That was the last lesson."), 4000);
 }
@@ -553,9 +476,8 @@ void MainWindow::nextLesson()
 void MainWindow::previousLesson()
 {
     // Back from a lesson's first step: the previous lesson, at its last step.
-    const QStringList all = lessons();
-    const int at = all.indexOf(QFileInfo(m_lesson->path()).canonicalFilePath());
-    if (at > 0 && openLesson(all[at - 1]))
+    const QString before = LessonCatalogue::before(m_lesson->path());
+    if (!before.isEmpty() && openLesson(before))
         m_lesson->showStep(m_lesson->stepCount() - 1);
 }
 
@@ -565,7 +487,7 @@ void MainWindow::openFirstLessonOnFirstStart()
     if (settings.value("lessonOffered", false).toBool())
         return;
     settings.setValue("lessonOffered", true);
-    const QStringList all = lessons();
+    const QStringList all = LessonCatalogue::lessons();
     if (!all.isEmpty())
         openLesson(all.first());
 }
@@ -610,7 +532,7 @@ bool MainWindow::showScene(const QString& path, std::shared_ptr<const Scene> sce
         m_beforeLesson.reset();
     }
     setWindowTitle(tr("%1 - PipeStep").arg(QFileInfo(path).fileName()));
-    addRecent(QFileInfo(path).absoluteFilePath());
+    m_recent->add(QFileInfo(path).absoluteFilePath());
     statusBar()->showMessage(tr("Opened %1: %2 polygons").arg(path).arg(scene->polygons.size()),
                              4000);
     return true;
@@ -736,20 +658,6 @@ void MainWindow::copyViewport()
     statusBar()->showMessage(tr("Viewport copied to the clipboard."), 3000);
 }
 
-void MainWindow::fitLessonHeight()
-{
-    // The panel in front below the lesson (its tab group's others are hidden behind it).
-    QDockWidget* below = m_shading;
-    QList<QDockWidget*> group = tabifiedDockWidgets(m_shading);
-    group.append(m_shading);
-    for (QDockWidget* panel : group)
-        if (panel != m_lesson && !panel->visibleRegion().isEmpty())
-            below = panel;
-    const int column = m_lesson->height() + below->height();
-    const int wanted = std::min(m_lesson->wantedHeight(), column * 3 / 4);
-    resizeDocks({m_lesson, below}, {wanted, column - wanted}, Qt::Vertical);
-}
-
 bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 {
     if (watched == m_stepLabel && event->type() == QEvent::FontChange)
@@ -823,30 +731,6 @@ void MainWindow::fitOnScreen()
         move(frame.topLeft());
 }
 
-void MainWindow::arrangeForPresentation()
-{
-    // Two columns for a projector: the viewport, and every other panel as a tab beside it;
-    // with a lesson open, its words above them, so both are in sight.
-    for (QDockWidget* panel : panels())
-        panel->setFloating(false);
-    addDockWidget(Qt::LeftDockWidgetArea, m_viewport);
-    addDockWidget(Qt::RightDockWidgetArea, m_lesson);
-    addDockWidget(Qt::RightDockWidgetArea, m_shading);
-    splitDockWidget(m_lesson, m_shading, Qt::Vertical);
-    for (QDockWidget* panel : std::initializer_list<QDockWidget*>{m_pipeline, m_matrix, m_edgeList,
-                                                                  m_pixel, m_polygons, m_scene})
-        tabifyDockWidget(m_shading, panel);
-    if (m_lesson->hasLesson()) // the words and the question first, the numbers below
-        resizeDocks({m_lesson, m_shading}, {height() * 55 / 100, height() * 45 / 100},
-                    Qt::Vertical);
-    else
-        tabifyDockWidget(m_shading, m_lesson); // nothing to say yet: one tab among the rest
-    // In front: the panel the lesson's step brought forward, else the shading.
-    QDockWidget* front = panelNamed(m_lessonPanel);
-    (front && front != m_lesson && m_lesson->hasLesson() ? front : m_shading)->raise();
-    resizeDocks({m_viewport, m_shading}, {width() / 2, width() / 2}, Qt::Horizontal);
-}
-
 void MainWindow::hideStaleTabBars()
 {
     // Moving panels from one tab group to another can leave the old group's tab bar on screen,
@@ -880,36 +764,7 @@ void MainWindow::hideStaleTabBars()
 
 void MainWindow::setPresentation(bool on)
 {
-    // Fonts 1.5 times, thick lines, and plain black on white for a projector; set first, so
-    // that the panels are laid out and the window sized with them.
-    QFont font = m_baseFont;
-    if (on)
-        font.setPointSizeF(m_baseFont.pointSizeF() * presentationScale);
-    QApplication::setFont(font);
-    QPalette palette = QApplication::style()->standardPalette();
-    if (on) {
-        palette.setColor(QPalette::Window, Qt::white);
-        palette.setColor(QPalette::Base, Qt::white);
-        palette.setColor(QPalette::AlternateBase, QColor(235, 235, 235));
-        palette.setColor(QPalette::WindowText, Qt::black);
-        palette.setColor(QPalette::Text, Qt::black);
-        palette.setColor(QPalette::ButtonText, Qt::black);
-        palette.setColor(QPalette::Highlight, QColor(0, 60, 180));
-        palette.setColor(QPalette::HighlightedText, Qt::white);
-    }
-    QApplication::setPalette(palette);
-    // Leaving puts every panel back where it was.
-    if (on && !m_presenting) {
-        m_normalState = saveState();
-        m_normalGeometry = saveGeometry();
-        arrangeForPresentation();
-        if (m_lesson->hasLesson()) // the step on screen keeps its words whole
-            QTimer::singleShot(0, this, &MainWindow::fitLessonHeight);
-    } else if (!on && m_presenting) {
-        restoreState(m_normalState);
-        restoreGeometry(m_normalGeometry);
-    }
-    m_presenting = on;
+    m_presentation->setOn(on);
     // Larger fonts ask for more room than a projector has: the window stays on the screen
     // (event() keeps it there once the new fonts have been laid out).
     fitOnScreen();
@@ -979,28 +834,6 @@ void MainWindow::fitStepLabel()
                                m_stepLabel->contentsMargins().right() + 4);
 }
 
-void MainWindow::addRecent(const QString& path)
-{
-    QSettings settings;
-    QStringList recent = settings.value("recentFiles").toStringList();
-    recent.removeAll(path);
-    recent.prepend(path);
-    while (recent.size() > maxRecentFiles)
-        recent.removeLast();
-    settings.setValue("recentFiles", recent);
-    updateRecentMenu();
-}
-
-void MainWindow::updateRecentMenu()
-{
-    m_ui->menuRecent->clear();
-    const QStringList recent = QSettings().value("recentFiles").toStringList();
-    for (int i = 0; i < recent.size(); ++i)
-        m_ui->menuRecent->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(recent[i]), this,
-                                    [this, path = recent[i]] { openScene(path); });
-    m_ui->menuRecent->setEnabled(!recent.isEmpty());
-}
-
 void MainWindow::loadSettings()
 {
     QSettings settings;
@@ -1024,8 +857,8 @@ void MainWindow::saveSettings()
     QSettings settings;
     // In presentation mode the layout to keep is the one it will go back to: the next start
     // arranges the presentation again from it.
-    settings.setValue("geometry", m_presenting ? m_normalGeometry : saveGeometry());
-    settings.setValue("windowState", m_presenting ? m_normalState : saveState());
+    settings.setValue("geometry", m_presentation->normalGeometry());
+    settings.setValue("windowState", m_presentation->normalState());
     settings.setValue("colormap", colormapName(m_viewport->colormap()));
     settings.setValue("viewChoice", m_viewport->viewChoice());
     settings.setValue("lastExportFolder", m_lastExportFolder);

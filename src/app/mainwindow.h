@@ -28,6 +28,9 @@ class PipelinePanel;
 class PixelPanel;
 class PolygonsPanel;
 class ScenePanel;
+class LessonCatalogue;
+class RecentFiles;
+class PresentationMode;
 class ShadingPanel;
 class ViewportPanel;
 
@@ -78,11 +81,6 @@ public slots:
     // The first time the window opens, with nothing asked for, lesson 1 is opened.
     void openFirstLessonOnFirstStart();
 
-public:
-    // Where the lessons that come with PipeStep are: PIPESTEP_LESSONS, else beside the program.
-    static QString lessonsFolder();
-    static QStringList lessons(); // their folders, in order
-
 protected:
     bool event(QEvent* event) override;
     // The debugger's keys work whatever has focus; Escape leaves an editor for the viewport.
@@ -92,21 +90,16 @@ protected:
     void dropEvent(QDropEvent* event) override;
 
 private:
-    void arrangeForPresentation();
     void hideStaleTabBars();
     void fitStepLabel();
     void fitOnScreen();
-    void fitLessonHeight();
     QDockWidget* panelNamed(const QString& name) const;
     AnswerGuard guard() const; // what the lesson's unanswered questions keep off every view
     void refreshWithheld();
     void arrangePanels();
     void updateStepInfo();
-    void updateRecentMenu();
-    void addRecent(const QString& path);
     void showError(const QString& title, const QString& text);
     bool showScene(const QString& path, std::shared_ptr<const Scene> scene);
-    void buildLessonsMenu();
     void showPanel(const QString& name);
     void loadSettings();
     void saveSettings();
@@ -124,16 +117,15 @@ private:
     PixelPanel* m_pixel;
     ScenePanel* m_scene;
     LessonPanel* m_lesson;
+    LessonCatalogue* m_catalogue;
+    RecentFiles* m_recent;
+    PresentationMode* m_presentation;
     QSlider* m_timeline;
     QComboBox* m_granularity;
     QLabel* m_stepLabel;
     QProgressBar* m_progress;
     QPushButton* m_cancel;
-    QFont m_baseFont;
     QByteArray m_defaultState;
-    QByteArray m_normalState; // the layout before presentation mode
-    QByteArray m_normalGeometry;
-    bool m_presenting = false;
     // What the window showed before a lesson put its own scene and settings in: closing the
     // lesson gives it back.
     struct BeforeLesson {

@@ -1,0 +1,101 @@
+#include "lessoncatalogue.h"
+
+#include "lessonpanel.h"
+#include "lessonreader.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QMenu>
+
+namespace pipestep {
+
+LessonCatalogue::LessonCatalogue(QMenu* menu, LessonPanel* lesson, QObject* parent)
+    : QObject(parent), m_menu(menu), m_lesson(lesson)
+{
+    fill();
+}
+
+QString LessonCatalogue::folder()
+{
+    const QString fromEnvironment = qEnvironmentVariable("PIPESTEP_LESSONS");
+    if (!fromEnvironment.isEmpty())
+        return fromEnvironment;
+    // Built in a checkout: build/src/app/pipestep, lessons/ at the top. Installed: share/.
+    const QDir program(QApplication::applicationDirPath());
+    for (const QString& candidate :
+         {program.filePath("../../../lessons"), program.filePath("../share/pipestep/lessons"),
+          QStringLiteral(PIPESTEP_LESSONS_DIR)})
+        if (QFileInfo(candidate).isDir())
+            return QDir(candidate).canonicalPath();
+    return QStringLiteral(PIPESTEP_LESSONS_DIR);
+}
+
+QStringList LessonCatalogue::lessons()
+{
+    QStringList found;
+    const QDir all(folder());
+    for (const QString& name : all.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
+        if (QFileInfo::exists(all.filePath(name + "/lesson.json")))
+            found << all.filePath(name);
+    return found;
+}
+
+QString LessonCatalogue::after(const QString& path)
+{
+    const QStringList all = lessons();
+    const int at = all.indexOf(QFileInfo(path).canonicalFilePath());
+    return at >= 0 && at + 1 < all.size() ? all[at + 1] : QString();
+}
+
+QString LessonCatalogue::before(const QString& path)
+{
+    const QStringList all = lessons();
+    const int at = all.indexOf(QFileInfo(path).canonicalFilePath());
+    return at > 0 ? all[at - 1] : QString();
+}
+
+void LessonCatalogue::fill()
+{
+    m_menu->clear();
+    QAction* next = m_menu->addAction(tr("&Next lesson step"), m_lesson, &LessonPanel::next);
+    next->setObjectName("actionNextLessonStep");
+    next->setShortcuts({QKeySequence(Qt::Key_PageDown), QKeySequence(Qt::ALT | Qt::Key_Right)});
+    QAction* back = m_menu->addAction(tr("&Previous lesson step"), m_lesson, &LessonPanel::back);
+    back->setObjectName("actionPreviousLessonStep");
+    back->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::ALT | Qt::Key_Left)});
+    m_menu->addSeparator();
+    const QStringList all = lessons();
+    for (int i = 0; i < all.size(); ++i) {
+        Lesson lesson;
+        LoadError error;
+        const QString title = readLesson(all[i], lesson, error)
+                                  ? QString::fromStdString(lesson.title)
+                                  : QFileInfo(all[i]).fileName();
+        m_menu->addAction(QStringLiteral("&%1 %2").arg(i + 1).arg(title), this,
+                          [this, path = all[i]] { emit openWanted(path); });
+    }
+    if (all.isEmpty())
+        m_menu->addAction(tr("(no lessons found in %1)").arg(folder()))->setEnabled(false);
+    m_menu->addSeparator();
+    m_menu->addAction(tr("&Open a lesson folder..."), this, &LessonCatalogue::openFolderWanted);
+    QAction* handout = m_menu->addAction(tr("Write the &handout (answers at the end)..."), this,
+                                         [this] { emit handoutWanted(true); });
+    QAction* worksheet = m_menu->addAction(tr("Write a &worksheet (no answers)..."), this,
+                                           [this] { emit handoutWanted(false); });
+    handout->setObjectName("actionWriteHandout");
+    worksheet->setObjectName("actionWriteWorksheet");
+    QAction* close =
+        m_menu->addAction(tr("&Close the lesson"), this, &LessonCatalogue::closeWanted);
+    close->setObjectName("actionCloseLesson");
+    // What needs an open lesson waits for one.
+    for (QAction* needsLesson : {next, back, handout, worksheet, close}) {
+        needsLesson->setEnabled(m_lesson->hasLesson());
+        connect(m_lesson, &LessonPanel::lessonOpened, needsLesson,
+                [needsLesson] { needsLesson->setEnabled(true); });
+        connect(m_lesson, &LessonPanel::lessonClosed, needsLesson,
+                [needsLesson] { needsLesson->setEnabled(false); });
+    }
+}
+
+} // namespace pipestep
