@@ -5,6 +5,7 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 add_library(pipestep_app STATIC
     currentrow.h
     decimalspinbox.h
+    timelinebar.cpp timelinebar.h
     typednumber.h
     swatch.h
     drawordermodel.cpp drawordermodel.h
@@ -20,6 +21,7 @@ add_library(pipestep_app STATIC
     matrixpanel.cpp matrixpanel.h
     operationtablemodel.cpp operationtablemodel.h
     panelexport.cpp panelexport.h
+    panels.h
     pipelinemodel.cpp pipelinemodel.h
     pipelinepanel.cpp pipelinepanel.h
     pixelhistorymodel.cpp pixelhistorymodel.h
@@ -36,6 +38,7 @@ add_library(pipestep_app STATIC
     shortcutsdialog.cpp shortcutsdialog.h
     stepcontroller.cpp stepcontroller.h
     viewportpanel.cpp viewportpanel.h
+    windowexports.cpp windowexports.h
 )
 target_include_directories(pipestep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipestep_app PUBLIC pipestep_io Qt6::Widgets Qt6::Concurrent)

@@ -4,12 +4,10 @@
 #include "answerguard.h"
 #include "edgelistpanel.h"
 #include "lessoncatalogue.h"
-#include "lessonhandout.h"
 #include "lessonpanel.h"
 #include "lessonreader.h"
 #include "matrixpanel.h"
 #include "numbertext.h"
-#include "panelexport.h"
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
 #include "polygonspanel.h"
@@ -20,10 +18,10 @@
 #include "scenepanel.h"
 #include "shadingpanel.h"
 #include "shortcutsdialog.h"
-#include "snapshot.h"
+#include "timelinebar.h"
 #include "ui_mainwindow.h"
 #include "viewportpanel.h"
-#include "wireframe.h"
+#include "windowexports.h"
 
 #include <QAbstractItemView>
 #include <QAbstractSpinBox>
@@ -122,18 +120,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_ui->steppingToolBar->addWidget(m_granularity);
     // The timeline on a row of its own, so it stays long on a narrow projector.
     addToolBarBreak();
-    QToolBar* timelineBar = addToolBar(tr("Timeline"));
-    timelineBar->setObjectName("timelineToolBar");
-    m_stepLabel = new QLabel(tr("no scene"), this);
-    m_stepLabel->setObjectName("stepLabel");
-    m_stepLabel->setContentsMargins(4, 0, 8, 0);
-    timelineBar->addWidget(m_stepLabel);
-    m_timeline = new QSlider(Qt::Horizontal, this);
-    m_timeline->setObjectName("timeline");
-    m_timeline->setToolTip(tr("Every step of the run: drag to scrub"));
-    m_timeline->setEnabled(false);
-    m_timeline->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-    timelineBar->addWidget(m_timeline);
+    addToolBar(new TimelineBar(&m_controller, this));
 
     m_progress = new QProgressBar(this);
     m_progress->setMaximumWidth(240);
@@ -174,7 +161,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_ui->actionShortcuts->setShortcuts(QKeySequence::HelpContents);
 
     connect(m_ui->actionOpen, &QAction::triggered, this, &MainWindow::openSceneDialog);
-    connect(m_ui->actionExport, &QAction::triggered, this, &MainWindow::exportSnapshot);
+    m_exports = new WindowExports(this, &m_controller,
+                                  {m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
+                                   m_edgeList, m_pixel, m_scene, m_lesson});
+    connect(m_exports, &WindowExports::failed, this, &MainWindow::showError);
+    connect(m_exports, &WindowExports::written, this,
+            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+    connect(m_ui->actionExport, &QAction::triggered, m_exports, &WindowExports::exportSnapshot);
     connect(m_ui->actionCopyViewport, &QAction::triggered, this, &MainWindow::copyViewport);
     connect(m_ui->actionQuit, &QAction::triggered, this, &QWidget::close);
     connect(m_ui->actionStep, &QAction::triggered, &m_controller, &StepController::stepForward);
@@ -216,7 +209,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
                "export.</p>")
                 .arg(QApplication::applicationVersion()));
     });
-    connect(m_timeline, &QSlider::valueChanged, &m_controller, &StepController::seek);
 
     connect(&m_controller, &StepController::traceChanged, this, &MainWindow::updateStepInfo);
     connect(&m_controller, &StepController::traceChanged, this, [this] {
@@ -319,7 +311,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_catalogue = new LessonCatalogue(m_ui->menuLessons, m_lesson, this);
     connect(m_catalogue, &LessonCatalogue::openWanted, this, &MainWindow::openLesson);
     connect(m_catalogue, &LessonCatalogue::openFolderWanted, this, &MainWindow::openLessonDialog);
-    connect(m_catalogue, &LessonCatalogue::handoutWanted, this, &MainWindow::writeHandoutDialog);
+    connect(m_catalogue, &LessonCatalogue::handoutWanted, m_exports, &WindowExports::writeHandout);
     connect(m_catalogue, &LessonCatalogue::closeWanted, this, &MainWindow::closeLesson);
     m_recent = new RecentFiles(m_ui->menuRecent, this);
     connect(m_recent, &RecentFiles::openWanted, this, &MainWindow::openScene);
@@ -557,99 +549,14 @@ void MainWindow::showError(const QString& title, const QString& text)
     box->open();
 }
 
-void MainWindow::exportSnapshot()
-{
-    if (!m_controller.hasTrace())
-        return;
-    const QString folder = QFileDialog::getExistingDirectory(
-        this, tr("Export the snapshot into a folder"),
-        m_lastExportFolder.isEmpty() ? QDir::homePath() : m_lastExportFolder);
-    if (!folder.isEmpty())
-        exportSnapshotTo(folder);
-}
-
 bool MainWindow::exportSnapshotTo(const QString& folder)
 {
-    if (!m_controller.hasTrace())
-        return false;
-    SnapshotOptions options;
-    options.colormap = m_viewport->colormap();
-    // The panels as clean documents for slides, drawn from what they show, whether or not in
-    // front: the worked examples and the tables, never the window around them.
-    const QString at =
-        tr("at step %1 of %2").arg(m_controller.index() + 1).arg(m_controller.stepCount());
-    auto panel = [&](const QString& name, const QString& html, int width = 900) {
-        options.extraImages.emplace_back(QStringLiteral("panel-%1.png").arg(name),
-                                         documentImage(html, width));
-    };
-    options.extraImages.emplace_back(
-        "panel-scene.png",
-        wireframeImage(m_controller.trace(), m_controller.step(), m_controller.selectedPolygon()));
-    panel("shading", m_shading->html());
-    panel("matrix", m_matrix->html());
-    panel("pipeline", tableHtml(tr("The pipeline %1").arg(at), m_pipeline->model(), 0,
-                                m_pipeline->model().rowCount()));
-    panel("edge-list",
-          tableHtml(m_edgeList->heading(), m_edgeList->model(), 0, m_edgeList->model().rowCount()));
-    if (m_controller.selectedPixel())
-        panel("pixel",
-              tableHtml(m_pixel->heading(), m_pixel->model(), 0, m_pixel->model().rowCount()));
-    // The ledger in the order shown, 30 rows from the selected polygon's (all are in the CSVs).
-    const QSortFilterProxyModel& ledger = m_polygons->proxy();
-    const int selected =
-        m_controller.selectedPolygon() >= 0
-            ? ledger.mapFromSource(m_polygons->model().index(m_controller.selectedPolygon(), 0))
-                  .row()
-            : 0;
-    panel("polygons",
-          tableHtml(tr("Polygons %1").arg(at), ledger,
-                    std::max(0, std::min(selected - 5, ledger.rowCount() - 30)), 30),
-          1600);
-    QString error;
-    if (!writeExportFiles(folder, snapshotFiles(m_controller.cursor(), options), error)) {
-        showError(tr("Export failed"), error);
-        return false;
-    }
-    m_lastExportFolder = folder;
-    statusBar()->showMessage(tr("Snapshot written to %1").arg(folder), 6000);
-    return true;
-}
-
-void MainWindow::writeHandoutDialog(bool answers)
-{
-    if (!m_lesson->hasLesson())
-        return;
-    const QString folder = QFileDialog::getExistingDirectory(
-        this,
-        answers ? tr("Write the handout into a folder") : tr("Write the worksheet into a folder"),
-        m_lastExportFolder.isEmpty() ? QDir::homePath() : m_lastExportFolder);
-    if (!folder.isEmpty())
-        writeHandoutTo(folder, answers);
+    return m_exports->exportSnapshotTo(folder);
 }
 
 bool MainWindow::writeHandoutTo(const QString& folder, bool answers)
 {
-    if (!m_lesson->hasLesson())
-        return false;
-    LessonHandoutOptions options;
-    options.colormap = m_viewport->colormap();
-    options.answers = answers;
-    LessonHandoutReport report;
-    QString error;
-    QApplication::setOverrideCursor(Qt::WaitCursor);
-    const bool written = writeLessonHandout(m_lesson->run(), folder, options, report, error);
-    QApplication::restoreOverrideCursor();
-    if (!written) {
-        showError(tr("Writing the handout failed"), error);
-        return false;
-    }
-    m_lastExportFolder = folder;
-    statusBar()->showMessage(tr("%1 and %2 step folders written to %3")
-                                 .arg(report.written.join(", "))
-                                 .arg(report.stepFolders)
-                                 .arg(folder),
-                             8000);
-    return true;
+    return m_exports->writeHandoutTo(folder, answers);
 }
 
 void MainWindow::copyViewport()
@@ -660,8 +567,6 @@ void MainWindow::copyViewport()
 
 bool MainWindow::eventFilter(QObject* watched, QEvent* event)
 {
-    if (watched == m_stepLabel && event->type() == QEvent::FontChange)
-        fitStepLabel();
     if (event->type() != QEvent::ShortcutOverride && event->type() != QEvent::KeyPress)
         return QMainWindow::eventFilter(watched, event);
     auto* widget = qobject_cast<QWidget*>(watched);
@@ -793,45 +698,6 @@ void MainWindow::updateStepInfo()
                             m_ui->actionReset, m_ui->actionNextStage, m_ui->actionPreviousStage,
                             m_ui->actionExport, m_ui->actionCopyViewport})
         action->setEnabled(has);
-    m_timeline->setEnabled(has);
-    if (!has) {
-        m_stepLabel->setText(tr("no scene: File > Open"));
-        return;
-    }
-    const QSignalBlocker block(m_timeline);
-    m_timeline->setRange(0, static_cast<int>(std::min<int64_t>(m_controller.stepCount() - 1,
-                                                               std::numeric_limits<int>::max())));
-    // A click on the track jumps a fiftieth of the run, the arrow keys one step.
-    m_timeline->setPageStep(std::max(1, m_timeline->maximum() / 50));
-    m_timeline->setValue(static_cast<int>(m_controller.index()));
-    const Step step = m_controller.step();
-    QString text = tr("step %1 of %2: %3")
-                       .arg(m_controller.index() + 1)
-                       .arg(m_controller.stepCount())
-                       .arg(QString::fromStdString(stageTitle(step.stage)));
-    if (step.polygon >= 0)
-        text += tr(", polygon %1").arg(step.polygon);
-    if (step.scanline >= 0)
-        text += tr(", scanline %1").arg(step.scanline);
-    m_stepLabel->setText(text);
-    fitStepLabel();
-}
-
-void MainWindow::fitStepLabel()
-{
-    if (!m_controller.hasTrace())
-        return;
-    // As wide as the longest this run can write in the label's font, so the slider stays put
-    // as the text changes.
-    const QString digits(QString::number(m_controller.stepCount()).size(), '8');
-    const QString polygonDigits(QString::number(m_controller.trace().polygonCount()).size(), '8');
-    const QString widest =
-        tr("step %1 of %1: %2, polygon %3, scanline %4")
-            .arg(digits, tr("Edge list"), polygonDigits,
-                 QString(QString::number(m_controller.trace().height()).size(), '8'));
-    m_stepLabel->setFixedWidth(m_stepLabel->fontMetrics().horizontalAdvance(widest) +
-                               m_stepLabel->contentsMargins().left() +
-                               m_stepLabel->contentsMargins().right() + 4);
 }
 
 void MainWindow::loadSettings()
@@ -847,7 +713,7 @@ void MainWindow::loadSettings()
     if (const auto colormap = colormapFromName(settings.value("colormap").toString()))
         m_viewport->setColormap(*colormap);
     m_viewport->setViewChoice(settings.value("viewChoice", 3).toInt());
-    m_lastExportFolder = settings.value("lastExportFolder").toString();
+    m_exports->setLastFolder(settings.value("lastExportFolder").toString());
     if (settings.value("presentation", false).toBool())
         setPresentation(true);
 }
@@ -861,7 +727,7 @@ void MainWindow::saveSettings()
     settings.setValue("windowState", m_presentation->normalState());
     settings.setValue("colormap", colormapName(m_viewport->colormap()));
     settings.setValue("viewChoice", m_viewport->viewChoice());
-    settings.setValue("lastExportFolder", m_lastExportFolder);
+    settings.setValue("lastExportFolder", m_exports->lastFolder());
 }
 
 void MainWindow::closeEvent(QCloseEvent* event)

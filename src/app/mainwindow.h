@@ -31,6 +31,7 @@ class ScenePanel;
 class LessonCatalogue;
 class RecentFiles;
 class PresentationMode;
+class WindowExports;
 class ShadingPanel;
 class ViewportPanel;
 
@@ -62,7 +63,6 @@ public slots:
     // A large file is read on a worker (true: it is being read), with progress and Cancel.
     bool openScene(const QString& path);
     void openSceneDialog();
-    void exportSnapshot();
     bool exportSnapshotTo(const QString& folder);
     void copyViewport();
     void setPresentation(bool on);
@@ -74,7 +74,6 @@ public slots:
     void closeLesson();
     // The open lesson's handout (or, without answers, a worksheet) as pipestep-cli lesson
     // writes it.
-    void writeHandoutDialog(bool answers);
     bool writeHandoutTo(const QString& folder, bool answers);
     void nextLesson();
     void previousLesson();
@@ -91,7 +90,6 @@ protected:
 
 private:
     void hideStaleTabBars();
-    void fitStepLabel();
     void fitOnScreen();
     QDockWidget* panelNamed(const QString& name) const;
     AnswerGuard guard() const; // what the lesson's unanswered questions keep off every view
@@ -120,9 +118,8 @@ private:
     LessonCatalogue* m_catalogue;
     RecentFiles* m_recent;
     PresentationMode* m_presentation;
-    QSlider* m_timeline;
+    WindowExports* m_exports;
     QComboBox* m_granularity;
-    QLabel* m_stepLabel;
     QProgressBar* m_progress;
     QPushButton* m_cancel;
     QByteArray m_defaultState;
@@ -137,7 +134,6 @@ private:
     QLabel* m_settingsLabel;  // how the settings differ from the defaults
     QLabel* m_traceSizeLabel; // the memory a big run's trace holds
     QString m_lessonPanel;    // the panel the lesson's step brought forward last
-    QString m_lastExportFolder;
 };
 
 } // namespace pipestep

@@ -1,0 +1,122 @@
+#include "windowexports.h"
+
+#include "edgelistpanel.h"
+#include "lessonhandout.h"
+#include "lessonpanel.h"
+#include "matrixpanel.h"
+#include "panelexport.h"
+#include "pipelinepanel.h"
+#include "pixelpanel.h"
+#include "polygonspanel.h"
+#include "shadingpanel.h"
+#include "snapshot.h"
+#include "stepcontroller.h"
+#include "viewportpanel.h"
+#include "wireframe.h"
+
+#include <QApplication>
+#include <QDir>
+#include <QFileDialog>
+
+namespace pipestep {
+
+WindowExports::WindowExports(QWidget* window, StepController* controller, const Panels& panels)
+    : QObject(window), m_window(window), m_controller(controller), m_panels(panels)
+{
+}
+
+QString WindowExports::askForFolder(const QString& title)
+{
+    return QFileDialog::getExistingDirectory(
+        m_window, title, m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder);
+}
+
+void WindowExports::exportSnapshot()
+{
+    if (!m_controller->hasTrace())
+        return;
+    const QString folder = askForFolder(tr("Export the snapshot into a folder"));
+    if (!folder.isEmpty())
+        exportSnapshotTo(folder);
+}
+
+bool WindowExports::exportSnapshotTo(const QString& folder)
+{
+    if (!m_controller->hasTrace())
+        return false;
+    const StepController& c = *m_controller;
+    SnapshotOptions options;
+    options.colormap = m_panels.viewport->colormap();
+    // The panels as clean documents for slides, drawn from what they show, whether or not in
+    // front: the worked examples and the tables, never the window around them.
+    const QString at = tr("at step %1 of %2").arg(c.index() + 1).arg(c.stepCount());
+    auto panel = [&](const QString& name, const QString& html, int width = 900) {
+        options.extraImages.emplace_back(QStringLiteral("panel-%1.png").arg(name),
+                                         documentImage(html, width));
+    };
+    options.extraImages.emplace_back("panel-scene.png",
+                                     wireframeImage(c.trace(), c.step(), c.selectedPolygon()));
+    panel("shading", m_panels.shading->html());
+    panel("matrix", m_panels.matrix->html());
+    const PipelineModel& pipeline = m_panels.pipeline->model();
+    panel("pipeline", tableHtml(tr("The pipeline %1").arg(at), pipeline, 0, pipeline.rowCount()));
+    EdgeListPanel* edges = m_panels.edgeList;
+    panel("edge-list", tableHtml(edges->heading(), edges->model(), 0, edges->model().rowCount()));
+    PixelPanel* pixel = m_panels.pixel;
+    if (c.selectedPixel())
+        panel("pixel", tableHtml(pixel->heading(), pixel->model(), 0, pixel->model().rowCount()));
+    // The ledger in the order shown, 30 rows from the selected polygon's (all are in the CSVs).
+    const QSortFilterProxyModel& ledger = m_panels.polygons->proxy();
+    const int selected =
+        c.selectedPolygon() >= 0
+            ? ledger.mapFromSource(m_panels.polygons->model().index(c.selectedPolygon(), 0)).row()
+            : 0;
+    panel("polygons",
+          tableHtml(tr("Polygons %1").arg(at), ledger,
+                    std::max(0, std::min(selected - 5, ledger.rowCount() - 30)), 30),
+          1600);
+    QString error;
+    if (!writeExportFiles(folder, snapshotFiles(m_controller->cursor(), options), error)) {
+        emit failed(tr("Export failed"), error);
+        return false;
+    }
+    m_lastFolder = folder;
+    emit written(tr("Snapshot written to %1").arg(folder));
+    return true;
+}
+
+void WindowExports::writeHandout(bool answers)
+{
+    if (!m_panels.lesson->hasLesson())
+        return;
+    const QString folder = askForFolder(answers ? tr("Write the handout into a folder")
+                                                : tr("Write the worksheet into a folder"));
+    if (!folder.isEmpty())
+        writeHandoutTo(folder, answers);
+}
+
+bool WindowExports::writeHandoutTo(const QString& folder, bool answers)
+{
+    if (!m_panels.lesson->hasLesson())
+        return false;
+    LessonHandoutOptions options;
+    options.colormap = m_panels.viewport->colormap();
+    options.answers = answers;
+    LessonHandoutReport report;
+    QString error;
+    QApplication::setOverrideCursor(Qt::WaitCursor);
+    const bool done = writeLessonHandout(m_panels.lesson->run(), folder, options, report, error);
+    QApplication::restoreOverrideCursor();
+    if (!done) {
+        emit failed(tr("Writing the handout failed"), error);
+        return false;
+    }
+    m_lastFolder = folder;
+    emit written(tr("%1 and %2 step folders written to %3")
+                     .arg(report.written.join(", "))
+                     .arg(report.stepFolders)
+                     .arg(folder));
+    return true;
+}
+
+} // namespace pipestep
