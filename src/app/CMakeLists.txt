@@ -31,6 +31,7 @@ add_library(pipestep_app STATIC
     presentationmode.cpp presentationmode.h
     rasterview.cpp rasterview.h
     recentfiles.cpp recentfiles.h
+    statusreport.cpp statusreport.h
     sceneopener.cpp sceneopener.h
     scenepanel.cpp scenepanel.h
     settingsedit.cpp settingsedit.h

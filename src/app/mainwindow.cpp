@@ -18,6 +18,7 @@
 #include "scenepanel.h"
 #include "shadingpanel.h"
 #include "shortcutsdialog.h"
+#include "statusreport.h"
 #include "timelinebar.h"
 #include "ui_mainwindow.h"
 #include "viewportpanel.h"
@@ -55,7 +56,6 @@
 namespace pipestep {
 
 namespace {
-constexpr uint64_t kBigTraceBytes = 100'000'000; // a trace this big is shown in the status bar
 
 // A panel as lessons name it: edgeListPanel is "edge-list", shadingPanel "shading".
 QString panelName(const QDockWidget* panel)
@@ -122,27 +122,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     addToolBarBreak();
     addToolBar(new TimelineBar(&m_controller, this));
 
-    m_progress = new QProgressBar(this);
-    m_progress->setMaximumWidth(240);
-    m_progress->hide();
-    m_cancel = new QPushButton(tr("Cancel"), this);
-    m_cancel->setObjectName("cancelButton");
-    m_cancel->hide();
-    m_settingsLabel = new QLabel(this);
-    m_settingsLabel->setObjectName("settingsLabel");
-    m_settingsLabel->setToolTip(tr("How the settings differ from those a scene opens with "
-                                   "(Scene > Reset to the defaults)"));
-    m_traceSizeLabel = new QLabel(this);
-    m_traceSizeLabel->setObjectName("traceSizeLabel");
-    m_traceSizeLabel->setToolTip(
-        tr("The memory this run's trace holds: every z-buffer write, and copies of the "
-           "z-buffer to step back quickly. A run whose trace would not fit the limit (a quarter "
-           "of the machine's memory, or pipestep --trace-limit MB) is refused before it starts."));
-    m_traceSizeLabel->hide();
-    statusBar()->addPermanentWidget(m_settingsLabel);
-    statusBar()->addPermanentWidget(m_traceSizeLabel);
-    statusBar()->addPermanentWidget(m_progress);
-    statusBar()->addPermanentWidget(m_cancel);
+    new StatusReport(statusBar(), &m_controller, &m_opener);
 
     // Edit: every change to the settings, undone and redone (the stack names each one).
     QAction* undo = m_controller.edits()->createUndoAction(this, tr("&Undo"));
@@ -211,63 +191,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     });
 
     connect(&m_controller, &StepController::traceChanged, this, &MainWindow::updateStepInfo);
-    connect(&m_controller, &StepController::traceChanged, this, [this] {
-        // Only a big run's size is worth the room: it tells why the next one may be refused.
-        const uint64_t bytes = m_controller.hasTrace() ? m_controller.trace().bytes() : 0;
-        m_traceSizeLabel->setVisible(bytes >= kBigTraceBytes);
-        m_traceSizeLabel->setText(
-            tr("Trace: %1 MB").arg(QString::fromStdString(fixedText(bytes / 1e6, 0))));
-    });
     connect(&m_controller, &StepController::cursorChanged, this, &MainWindow::updateStepInfo);
-    connect(&m_controller, &StepController::runStarted, this, [this] {
-        m_progress->setRange(0, static_cast<int>(m_controller.scene().polygons.size()));
-        m_progress->setValue(0);
-        m_progress->show();
-        m_cancel->show();
-        statusBar()->showMessage(tr("Running the pipeline..."));
-    });
-    connect(&m_controller, &StepController::runProgress, m_progress, &QProgressBar::setValue);
-    connect(&m_controller, &StepController::runFinished, this, [this](bool cancelled) {
-        m_progress->hide();
-        m_cancel->hide();
-        statusBar()->showMessage(
-            cancelled ? tr("Cancelled: the previous run is still shown.") : tr("Done."), 4000);
-    });
-    // Cancel acts the moment it is pressed: a run that ends before the button is let go is
-    // still undone.
-    connect(m_cancel, &QPushButton::pressed, this, [this] {
-        if (m_opener.isOpening())
-            m_opener.cancel();
-        else
-            m_controller.cancelRun();
-    });
-    connect(&m_opener, &SceneOpener::started, this, [this](const QString& path) {
-        m_progress->setRange(0, 1000);
-        m_progress->setValue(0);
-        m_progress->show();
-        m_cancel->show();
-        statusBar()->showMessage(tr("Reading %1...").arg(QFileInfo(path).fileName()));
-    });
-    connect(&m_opener, &SceneOpener::progress, m_progress, &QProgressBar::setValue);
-    auto opened = [this] {
-        m_progress->hide();
-        m_cancel->hide();
-        statusBar()->clearMessage();
-    };
     connect(&m_opener, &SceneOpener::opened, this,
-            [this, opened](const QString& path, std::shared_ptr<const Scene> scene) {
-                opened();
+            [this](const QString& path, std::shared_ptr<const Scene> scene) {
                 showScene(path, std::move(scene));
             });
-    connect(&m_opener, &SceneOpener::failed, this, [this, opened](const LoadError& error) {
-        opened();
+    connect(&m_opener, &SceneOpener::failed, this, [this](const LoadError& error) {
         showError(tr("Cannot open %1").arg(QFileInfo(error.file).fileName()), error.message());
-    });
-    connect(&m_opener, &SceneOpener::cancelled, this, [this, opened](const QString& path) {
-        opened();
-        statusBar()->showMessage(tr("Opening %1 cancelled: the scene shown before stays.")
-                                     .arg(QFileInfo(path).fileName()),
-                                 6000);
     });
     connect(&m_controller, &StepController::runRefused, this, [this](const QString& why) {
         showError(tr("The pipeline cannot run this"),
@@ -689,11 +619,7 @@ void MainWindow::showShortcuts()
 void MainWindow::updateStepInfo()
 {
     const bool has = m_controller.hasTrace();
-    const QString changed =
-        has ? QString::fromStdString(settingsDifferences(m_controller.settings())) : QString();
-    m_settingsLabel->setText(changed.isEmpty() ? QString() : tr("Settings: %1").arg(changed));
-    m_settingsLabel->setVisible(!changed.isEmpty());
-    m_ui->actionResetSettings->setEnabled(has && !changed.isEmpty());
+    m_ui->actionResetSettings->setEnabled(has && !(m_controller.settings() == Settings()));
     for (QAction* action : {m_ui->actionStep, m_ui->actionStepBack, m_ui->actionRunToEnd,
                             m_ui->actionReset, m_ui->actionNextStage, m_ui->actionPreviousStage,
                             m_ui->actionExport, m_ui->actionCopyViewport})

@@ -120,8 +120,6 @@ private:
     PresentationMode* m_presentation;
     WindowExports* m_exports;
     QComboBox* m_granularity;
-    QProgressBar* m_progress;
-    QPushButton* m_cancel;
     QByteArray m_defaultState;
     // What the window showed before a lesson put its own scene and settings in: closing the
     // lesson gives it back.
@@ -131,9 +129,7 @@ private:
         QString title;
     };
     std::optional<BeforeLesson> m_beforeLesson;
-    QLabel* m_settingsLabel;  // how the settings differ from the defaults
-    QLabel* m_traceSizeLabel; // the memory a big run's trace holds
-    QString m_lessonPanel;    // the panel the lesson's step brought forward last
+    QString m_lessonPanel; // the panel the lesson's step brought forward last
 };
 
 } // namespace pipestep
