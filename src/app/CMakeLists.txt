@@ -8,11 +8,13 @@ add_library(pipestep_app STATIC
     timelinebar.cpp timelinebar.h
     typednumber.h
     swatch.h
+    debuggerkeys.cpp debuggerkeys.h
     drawordermodel.cpp drawordermodel.h
     edgelistmodel.cpp edgelistmodel.h
     edgelistpanel.cpp edgelistpanel.h
     fittedcolumns.cpp fittedcolumns.h
     answercover.cpp answercover.h
+    answercovering.cpp answercovering.h
     answerguard.cpp answerguard.h
     lessoncatalogue.cpp lessoncatalogue.h
     lessonpanel.cpp lessonpanel.h
@@ -38,8 +40,10 @@ add_library(pipestep_app STATIC
     shadingpanel.cpp shadingpanel.h
     shortcutsdialog.cpp shortcutsdialog.h
     stepcontroller.cpp stepcontroller.h
+    steppingcontrols.cpp steppingcontrols.h
     viewportpanel.cpp viewportpanel.h
     windowexports.cpp windowexports.h
+    windowtidy.cpp windowtidy.h
 )
 target_include_directories(pipestep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipestep_app PUBLIC pipestep_io Qt6::Widgets Qt6::Concurrent)

@@ -1,7 +1,7 @@
 #include "mainwindow.h"
 
-#include "answercover.h"
-#include "answerguard.h"
+#include "answercovering.h"
+#include "debuggerkeys.h"
 #include "edgelistpanel.h"
 #include "lessoncatalogue.h"
 #include "lessonpanel.h"
@@ -19,10 +19,12 @@
 #include "shadingpanel.h"
 #include "shortcutsdialog.h"
 #include "statusreport.h"
+#include "steppingcontrols.h"
 #include "timelinebar.h"
 #include "ui_mainwindow.h"
 #include "viewportpanel.h"
 #include "windowexports.h"
+#include "windowtidy.h"
 
 #include <QAbstractItemView>
 #include <QAbstractSpinBox>
@@ -55,18 +57,6 @@
 
 namespace pipestep {
 
-namespace {
-
-// A panel as lessons name it: edgeListPanel is "edge-list", shadingPanel "shading".
-QString panelName(const QDockWidget* panel)
-{
-    QString name;
-    for (const QChar c : panel->objectName().chopped(5)) // "Panel"
-        name += c.isUpper() ? QStringLiteral("-") + c.toLower() : QString(c);
-    return name;
-}
-} // namespace
-
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::MainWindow)
 {
     m_ui->setupUi(this);
@@ -82,6 +72,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_pixel = new PixelPanel(&m_controller, this);
     m_scene = new ScenePanel(&m_controller, this);
     m_lesson = new LessonPanel(&m_controller, this);
+    m_tidy = new WindowTidy(this, panels()); // before the panels make their tab bars
     arrangePanels();
     m_presentation = new PresentationMode(
         this, m_viewport, m_lesson,
@@ -108,16 +99,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
             [viewGroup](int i) { viewGroup->actions().value(i)->setChecked(true); });
     m_defaultState = saveState();
 
-    // The stepping toolbar: granularity, then the timeline over every step.
-    m_granularity = new QComboBox(this);
-    m_granularity->setObjectName("granularityChoice");
-    m_granularity->addItems({tr("by stage"), tr("by polygon"), tr("by scanline")});
-    m_granularity->setToolTip(tr("How far one step (F10) goes"));
-    m_granularity->setSizeAdjustPolicy(QComboBox::AdjustToContents); // whole in any font
-    m_granularity->setSizePolicy(QSizePolicy::Minimum, QSizePolicy::Fixed);
-    m_granularity->setCurrentIndex(static_cast<int>(m_controller.granularity()));
-    m_ui->steppingToolBar->addSeparator();
-    m_ui->steppingToolBar->addWidget(m_granularity);
+    // The stepping toolbar: the steps and granularity, then the timeline over every step.
+    new SteppingControls(&m_controller,
+                         {m_ui->actionStep,
+                          m_ui->actionStepBack,
+                          m_ui->actionRunToEnd,
+                          m_ui->actionReset,
+                          m_ui->actionNextStage,
+                          m_ui->actionPreviousStage,
+                          {m_ui->actionByStage, m_ui->actionByPolygon, m_ui->actionByScanline}},
+                         m_ui->steppingToolBar);
     // The timeline on a row of its own, so it stays long on a narrow projector.
     addToolBarBreak();
     addToolBar(new TimelineBar(&m_controller, this));
@@ -150,30 +141,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     connect(m_ui->actionExport, &QAction::triggered, m_exports, &WindowExports::exportSnapshot);
     connect(m_ui->actionCopyViewport, &QAction::triggered, this, &MainWindow::copyViewport);
     connect(m_ui->actionQuit, &QAction::triggered, this, &QWidget::close);
-    connect(m_ui->actionStep, &QAction::triggered, &m_controller, &StepController::stepForward);
-    connect(m_ui->actionStepBack, &QAction::triggered, &m_controller, &StepController::stepBack);
-    connect(m_ui->actionRunToEnd, &QAction::triggered, &m_controller, &StepController::runToEnd);
-    connect(m_ui->actionReset, &QAction::triggered, &m_controller, &StepController::reset);
-    connect(m_ui->actionNextStage, &QAction::triggered, &m_controller, &StepController::nextStage);
-    connect(m_ui->actionPreviousStage, &QAction::triggered, &m_controller,
-            &StepController::previousStage);
-    const QList<QAction*> granularities = {m_ui->actionByStage, m_ui->actionByPolygon,
-                                           m_ui->actionByScanline};
-    auto* group = new QActionGroup(this);
-    for (int i = 0; i < granularities.size(); ++i) {
-        group->addAction(granularities[i]);
-        connect(granularities[i], &QAction::triggered, this,
-                [this, i] { m_controller.setGranularity(static_cast<Granularity>(i)); });
-    }
-    granularities[static_cast<int>(m_controller.granularity())]->setChecked(true);
-    connect(m_granularity, &QComboBox::currentIndexChanged, this,
-            [this](int i) { m_controller.setGranularity(static_cast<Granularity>(i)); });
-    connect(&m_controller, &StepController::granularityChanged, this,
-            [this, granularities](Granularity g) {
-                granularities[static_cast<int>(g)]->setChecked(true);
-                const QSignalBlocker block(m_granularity);
-                m_granularity->setCurrentIndex(static_cast<int>(g));
-            });
     connect(m_ui->actionPresentation, &QAction::toggled, this, &MainWindow::setPresentation);
     connect(m_ui->actionResetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
     connect(m_ui->actionResetSettings, &QAction::triggered, this, [this] {
@@ -208,12 +175,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
         m_lessonPanel = name;
         showPanel(name);
     });
-    connect(m_lesson, &LessonPanel::questionsChanged, this, &MainWindow::refreshWithheld);
-    // What is shown changes with the step and the selection; what stays hidden follows it.
-    for (auto changed : {&StepController::traceChanged, &StepController::cursorChanged})
-        connect(&m_controller, changed, this, &MainWindow::refreshWithheld);
-    connect(&m_controller, &StepController::polygonSelected, this, &MainWindow::refreshWithheld);
-    connect(&m_controller, &StepController::pixelSelected, this, &MainWindow::refreshWithheld);
     // A clicked pixel's history comes to the front, and the polygon that shows there at this
     // step is selected everywhere (the ledger's row too), unless a question asks which it is.
     connect(&m_controller, &StepController::pixelSelected, this, [this](QPoint pixel) {
@@ -226,7 +187,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
             m_controller.cursor()
                 .buffers()
                 .owner[static_cast<size_t>(pixel.y()) * trace.width() + pixel.x()];
-        if (owner >= 0 && !guard().hidesPixel(pixel))
+        if (owner >= 0 && !m_covering->guard().hidesPixel(pixel))
             m_controller.selectPolygon(owner);
     });
     connect(m_lesson, &LessonPanel::viewWanted, this, [this](const QString& view) {
@@ -245,7 +206,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     connect(m_catalogue, &LessonCatalogue::closeWanted, this, &MainWindow::closeLesson);
     m_recent = new RecentFiles(m_ui->menuRecent, this);
     connect(m_recent, &RecentFiles::openWanted, this, &MainWindow::openScene);
-    qApp->installEventFilter(this);
+    m_covering = new AnswerCovering(&m_controller,
+                                    {m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
+                                     m_edgeList, m_pixel, m_scene, m_lesson},
+                                    panels(), this);
+    new DebuggerKeys(this, m_viewport->views().first());
 
     loadSettings();
     updateStepInfo();
@@ -287,36 +252,6 @@ QDockWidget* MainWindow::panelNamed(const QString& name) const
         if (panelName(panel) == name)
             return panel;
     return nullptr;
-}
-
-AnswerGuard MainWindow::guard() const
-{
-    return m_lesson->hasLesson()
-               ? AnswerGuard(m_lesson->openQuestion(), m_lesson->unansweredOnThisRun(),
-                             {m_controller.selectedPolygon(), m_controller.selectedPixel()})
-               : AnswerGuard();
-}
-
-void MainWindow::refreshWithheld()
-{
-    // What the lesson's unanswered questions ask is on no view: covered, or its cells hidden.
-    const AnswerGuard guard = this->guard();
-    m_polygons->model().setWithheld(guard.ledgerCells());
-    m_viewport->setGuard(guard);
-    const QStringList covered = guard.coveredPanels();
-    for (QDockWidget* panel : panels()) {
-        const QString name = panelName(panel);
-        const bool cover = covered.contains(name);
-        auto* sheet =
-            panel->widget()->findChild<AnswerCover*>(QString(), Qt::FindDirectChildrenOnly);
-        if (!sheet && cover)
-            sheet = new AnswerCover(panel->widget());
-        if (sheet) {
-            sheet->setLater(!guard.coversForTheOpenQuestion(name));
-            sheet->setVisible(cover);
-            sheet->raise();
-        }
-    }
 }
 
 void MainWindow::showPanel(const QString& name)
@@ -495,106 +430,12 @@ void MainWindow::copyViewport()
     statusBar()->showMessage(tr("Viewport copied to the clipboard."), 3000);
 }
 
-bool MainWindow::eventFilter(QObject* watched, QEvent* event)
-{
-    if (event->type() != QEvent::ShortcutOverride && event->type() != QEvent::KeyPress)
-        return QMainWindow::eventFilter(watched, event);
-    auto* widget = qobject_cast<QWidget*>(watched);
-    if (!widget || widget->window() != this)
-        return QMainWindow::eventFilter(watched, event);
-    const auto* key = static_cast<QKeyEvent*>(event);
-    // A field of free text keeps its own keys (Home, Ctrl+Left) for the text; the others
-    // (spin boxes, combo boxes, buttons, tables) let the debugger's through.
-    auto* line = qobject_cast<QLineEdit*>(widget);
-    const bool freeText = line && !qobject_cast<QAbstractSpinBox*>(line->parentWidget());
-    if (event->type() == QEvent::ShortcutOverride && !freeText) {
-        const QKeySequence pressed(key->keyCombination());
-        for (QAction* action : findChildren<QAction*>())
-            if (action->isEnabled() && action->shortcuts().contains(pressed))
-                return true; // not claimed by the editor: the action's shortcut goes ahead
-    }
-    bool inATable = false; // a cell's editor: Escape gives up the edit, as everywhere
-    for (QWidget* up = widget; up; up = up->parentWidget())
-        inATable |= qobject_cast<QAbstractItemView*>(up) != nullptr;
-    if (event->type() == QEvent::KeyPress && key->key() == Qt::Key_Escape && !inATable &&
-        (line || qobject_cast<QAbstractSpinBox*>(widget))) {
-        m_viewport->views().first()->setFocus(); // out of the editor, back to the picture
-        return true;
-    }
-    return QMainWindow::eventFilter(watched, event);
-}
-
 bool MainWindow::event(QEvent* event)
 {
     const bool done = QMainWindow::event(event);
-    // The tabs of panels stacked together read whole ("Shading", never "Shad..."): when they
-    // need more width than the column has, the bar scrolls.
-    if (event->type() == QEvent::ChildPolished)
-        if (auto* bar = qobject_cast<QTabBar*>(static_cast<QChildEvent*>(event)->child())) {
-            bar->setElideMode(Qt::ElideNone);
-            bar->setUsesScrollButtons(true);
-        }
-    if (event->type() == QEvent::LayoutRequest)
-        hideStaleTabBars();
-    // A panel that asks for more room (larger fonts, a longer question) may grow the window;
-    // it stays on the screen, where a projector shows it.
-    if (event->type() == QEvent::LayoutRequest && isVisible()) {
-        const QScreen* s = screen();
-        if (s && !s->availableGeometry().contains(frameGeometry()))
-            fitOnScreen();
-    }
+    if (m_tidy) // events come while the window is being built
+        m_tidy->handled(event);
     return done;
-}
-
-void MainWindow::fitOnScreen()
-{
-    const QScreen* s = screen();
-    if (!s)
-        return;
-    const QRect available = s->availableGeometry();
-    const QSize borders = frameGeometry().size() - size(); // the title bar and the edges
-    // No smaller than the panels allow: a screen smaller still keeps the window's top left.
-    const QSize fitted = size().boundedTo(available.size() - borders).expandedTo(minimumSizeHint());
-    if (fitted != size())
-        resize(fitted);
-    QRect frame = frameGeometry();
-    frame.moveRight(std::min(frame.right(), available.right()));
-    frame.moveBottom(std::min(frame.bottom(), available.bottom()));
-    frame.moveLeft(std::max(frame.left(), available.left()));
-    frame.moveTop(std::max(frame.top(), available.top()));
-    if (frame.topLeft() != frameGeometry().topLeft())
-        move(frame.topLeft());
-}
-
-void MainWindow::hideStaleTabBars()
-{
-    // Moving panels from one tab group to another can leave the old group's tab bar on screen,
-    // empty, a stray line across the new panels: a bar with no tabs, or whose tabs are no
-    // longer one group, is hidden.
-    const QList<QDockWidget*> all = panels();
-    for (QTabBar* bar : findChildren<QTabBar*>(QString(), Qt::FindDirectChildrenOnly)) {
-        if (!bar->isVisible())
-            continue;
-        if (bar->count() == 0) {
-            bar->hide();
-            continue;
-        }
-        QStringList tabs;
-        for (int i = 0; i < bar->count(); ++i)
-            tabs << bar->tabText(i);
-        QStringList group;
-        for (QDockWidget* panel : all)
-            if (panel->windowTitle() == tabs.first() && !panel->isHidden()) {
-                group << panel->windowTitle();
-                for (QDockWidget* other : tabifiedDockWidgets(panel))
-                    if (!other->isHidden())
-                        group << other->windowTitle();
-            }
-        tabs.sort();
-        group.sort();
-        if (tabs != group)
-            bar->hide();
-    }
 }
 
 void MainWindow::setPresentation(bool on)
@@ -602,7 +443,7 @@ void MainWindow::setPresentation(bool on)
     m_presentation->setOn(on);
     // Larger fonts ask for more room than a projector has: the window stays on the screen
     // (event() keeps it there once the new fonts have been laid out).
-    fitOnScreen();
+    WindowTidy::fitOnScreen(this);
     m_viewport->setPresentation(on);
     m_lesson->setCompact(on);
     const QSignalBlocker block(m_ui->actionPresentation);
@@ -620,9 +461,7 @@ void MainWindow::updateStepInfo()
 {
     const bool has = m_controller.hasTrace();
     m_ui->actionResetSettings->setEnabled(has && !(m_controller.settings() == Settings()));
-    for (QAction* action : {m_ui->actionStep, m_ui->actionStepBack, m_ui->actionRunToEnd,
-                            m_ui->actionReset, m_ui->actionNextStage, m_ui->actionPreviousStage,
-                            m_ui->actionExport, m_ui->actionCopyViewport})
+    for (QAction* action : {m_ui->actionExport, m_ui->actionCopyViewport})
         action->setEnabled(has);
 }
 
@@ -631,7 +470,8 @@ void MainWindow::loadSettings()
     QSettings settings;
     restoreGeometry(settings.value("geometry").toByteArray());
     const bool arranged = restoreState(settings.value("windowState").toByteArray());
-    fitOnScreen(); // a smaller screen than last time, or the first start on a projector
+    WindowTidy::fitOnScreen(
+        this);     // a smaller screen than last time, or the first start on a projector
     if (!arranged) // once shown: the ledger keeps a third of a smaller window too
         QTimer::singleShot(0, this, [this] {
             resizeDocks({m_viewport, m_polygons}, {height() * 2 / 3, height() / 3}, Qt::Vertical);

@@ -32,6 +32,8 @@ class LessonCatalogue;
 class RecentFiles;
 class PresentationMode;
 class WindowExports;
+class AnswerCovering;
+class WindowTidy;
 class ShadingPanel;
 class ViewportPanel;
 
@@ -82,18 +84,12 @@ public slots:
 
 protected:
     bool event(QEvent* event) override;
-    // The debugger's keys work whatever has focus; Escape leaves an editor for the viewport.
-    bool eventFilter(QObject* watched, QEvent* event) override;
     void closeEvent(QCloseEvent* event) override;
     void dragEnterEvent(QDragEnterEvent* event) override;
     void dropEvent(QDropEvent* event) override;
 
 private:
-    void hideStaleTabBars();
-    void fitOnScreen();
     QDockWidget* panelNamed(const QString& name) const;
-    AnswerGuard guard() const; // what the lesson's unanswered questions keep off every view
-    void refreshWithheld();
     void arrangePanels();
     void updateStepInfo();
     void showError(const QString& title, const QString& text);
@@ -119,7 +115,8 @@ private:
     RecentFiles* m_recent;
     PresentationMode* m_presentation;
     WindowExports* m_exports;
-    QComboBox* m_granularity;
+    AnswerCovering* m_covering;
+    WindowTidy* m_tidy = nullptr;
     QByteArray m_defaultState;
     // What the window showed before a lesson put its own scene and settings in: closing the
     // lesson gives it back.
