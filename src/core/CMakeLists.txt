@@ -4,6 +4,8 @@ add_library(pipestep_core STATIC
     cursor.cpp cursor.h
     edgelist.cpp edgelist.h
     flatrow.h
+    tracerecord.h
+    zbufferfill.h
     framebuffer.cpp framebuffer.h
     noinitallocator.h
     polygoncorners.h
