@@ -41,7 +41,9 @@ if(PIPESTEP_FUZZ)
 endif()
 
 add_subdirectory(src/core)
+add_subdirectory(src/draw)
 add_subdirectory(src/io)
+add_subdirectory(src/lesson)
 add_subdirectory(src/cli)
 add_subdirectory(src/app)
 

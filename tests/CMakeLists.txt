@@ -52,7 +52,7 @@ add_test(NAME mainwindow-projector COMMAND tst_mainwindow onAProjector)
 set_tests_properties(mainwindow-projector PROPERTIES ENVIRONMENT
     "${PIPESTEP_TEST_ENVIRONMENT};QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/projector.json;PIPESTEP_PROJECTOR_TEST=1")
 
-pipestep_test(lessons LIBS pipestep_io Qt6::Gui)
+pipestep_test(lessons LIBS pipestep_lesson Qt6::Gui)
 
 # The window's own options: a trace limit it cannot read stops it before any window opens.
 add_test(NAME app-bad-trace-limit COMMAND pipestep --trace-limit 12x)

@@ -46,7 +46,7 @@ add_library(pipestep_app STATIC
     windowtidy.cpp windowtidy.h
 )
 target_include_directories(pipestep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pipestep_app PUBLIC pipestep_io Qt6::Widgets Qt6::Concurrent)
+target_link_libraries(pipestep_app PUBLIC pipestep_lesson Qt6::Widgets Qt6::Concurrent)
 target_compile_definitions(pipestep_app PUBLIC PIPESTEP_VERSION="${PROJECT_VERSION}"
     PIPESTEP_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
 

@@ -8,5 +8,5 @@ add_executable(pipestep-cli
     rendercommand.cpp
     settingsoptions.cpp settingsoptions.h
 )
-target_link_libraries(pipestep-cli PRIVATE pipestep_io Qt6::Gui)
+target_link_libraries(pipestep-cli PRIVATE pipestep_lesson Qt6::Gui)
 target_compile_definitions(pipestep-cli PRIVATE PIPESTEP_VERSION="${PROJECT_VERSION}")

@@ -1,21 +1,13 @@
-# Files in and out: the scene readers and the export writers. QtCore and QtGui, no widgets.
+# Files in and out: the scene and lesson readers and the export writers. QtCore and QtGui,
+# no widgets.
 add_library(pipestep_io STATIC
-    colormap.cpp colormap.h
-    colormapdata.cpp colormapdata.h
-    colourimage.cpp colourimage.h
-    depthheatmap.cpp depthheatmap.h
     exportjson.cpp exportjson.h
     exporttables.cpp exporttables.h
     folderupdate.cpp folderupdate.h
     npy.cpp npy.h
     snapshot.cpp snapshot.h
-    wireframe.cpp wireframe.h
     comp261reader.cpp comp261reader.h
-    handout.cpp handout.h
-    labellayout.cpp labellayout.h
-    lessonhandout.cpp lessonhandout.h
     lessonreader.cpp lessonreader.h
-    lessonrun.cpp lessonrun.h
     loaderror.cpp loaderror.h
     objreader.cpp objreader.h
     loadcontrol.h
@@ -26,5 +18,5 @@ add_library(pipestep_io STATIC
     textlines.cpp textlines.h
 )
 target_include_directories(pipestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pipestep_io PUBLIC pipestep_core Qt6::Core Qt6::Gui
+target_link_libraries(pipestep_io PUBLIC pipestep_core pipestep_draw Qt6::Core Qt6::Gui
     PRIVATE tinyobjloader::tinyobjloader_double)

@@ -4,7 +4,7 @@
 # tests feed each corpus file through the same entry point.
 set(PIPESTEP_FUZZ_TARGETS scene lesson pipeline)
 set(PIPESTEP_FUZZ_LIBS_scene pipestep_io)
-set(PIPESTEP_FUZZ_LIBS_lesson pipestep_io)
+set(PIPESTEP_FUZZ_LIBS_lesson pipestep_lesson)
 set(PIPESTEP_FUZZ_LIBS_pipeline pipestep_core)
 
 foreach(target ${PIPESTEP_FUZZ_TARGETS})

@@ -1,0 +1,12 @@
+# Pictures of a run: the image and the depth heatmap with its legend, the wireframe with its
+# labels. QtGui painting, no files and no widgets.
+add_library(pipestep_draw STATIC
+    colormap.cpp colormap.h
+    colormapdata.cpp colormapdata.h
+    colourimage.cpp colourimage.h
+    depthheatmap.cpp depthheatmap.h
+    labellayout.cpp labellayout.h
+    wireframe.cpp wireframe.h
+)
+target_include_directories(pipestep_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(pipestep_draw PUBLIC pipestep_core Qt6::Core Qt6::Gui)
