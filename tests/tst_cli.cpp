@@ -762,10 +762,26 @@ void TestCli::lessonHandout()
     QVERIFY(text.contains("How many pixels does polygon 1 cover on row 4?"));
     QVERIFY(text.contains("<b>Answer: 6</b>"));
     QVERIFY(text.contains("Which pixels a polygon affects"));
+    // The PDF: the lesson's title, every picture the HTML has, and pages that add up.
     QFile pdf(out + "/handout.pdf");
     QVERIFY(pdf.open(QIODevice::ReadOnly));
-    QVERIFY(pdf.read(5) == "%PDF-");
-    QVERIFY(pdf.size() > 10000);
+    const QByteArray document = pdf.readAll();
+    QVERIFY(document.startsWith("%PDF-"));
+    const QString title =
+        QStringLiteral("Which pixels a polygon affects: edge lists, half-open spans");
+    QByteArray utf16("\xfe\xff");
+    for (const QChar c : title)
+        utf16 += QByteArray(1, static_cast<char>(c.unicode() >> 8)) +
+                 QByteArray(1, static_cast<char>(c.unicode() & 0xff));
+    QVERIFY(document.contains("/Title (" + utf16 + ")"));
+    QCOMPARE(document.count("/Subtype /Image"), images);
+    static const QRegularExpression page(R"(/Type\s*/Page\b)"), count(R"(/Count (\d+))");
+    const auto pages = page.globalMatch(QString::fromLatin1(document));
+    int pageObjects = 0;
+    for (auto it = pages; it.hasNext(); it.next())
+        ++pageObjects;
+    QVERIFY(pageObjects >= 2); // the answers start a page of their own
+    QCOMPARE(count.match(QString::fromLatin1(document)).captured(1).toInt(), pageObjects);
     // The 12 x 10 window's picture is enlarged in whole pixels (20 times: 240 x 200) and shown
     // 240 high, in proportion; the picture and the heatmap the same height, side by side.
     QVERIFY(text.contains("width='288' height='240'>"));

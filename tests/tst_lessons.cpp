@@ -7,6 +7,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -98,7 +99,20 @@ void TestLessons::everyLessonChecksAndRuns()
                                 .arg(i + 1)
                                 .arg(QString::fromStdString(answerText(step.prompt->answer)),
                                      QString::fromStdString(answerText(value.values)))));
-        QVERIFY(!value.worked.empty());
+        // The working shown after the answer arrives at that answer: each of its numbers is
+        // written in it, to the four decimals the working keeps at least.
+        const QString worked = QString::fromStdString(value.worked);
+        static const QRegularExpression number(QStringLiteral("-?\\d+(?:\\.\\d+)?(?:e[-+]?\\d+)?"));
+        for (const double wanted : value.values) {
+            bool written = false;
+            for (auto it = number.globalMatch(worked); it.hasNext() && !written;)
+                written = std::abs(it.next().captured(0).toDouble() - wanted) <=
+                          5e-5 + 1e-4 * std::abs(wanted);
+            QVERIFY2(written, qPrintable(QString("step %1: %2 is not in the working:\n%3")
+                                             .arg(i + 1)
+                                             .arg(wanted)
+                                             .arg(worked)));
+        }
     }
     QVERIFY(prompts >= 3);
 }

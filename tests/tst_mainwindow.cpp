@@ -37,6 +37,7 @@
 #include <QRegularExpression>
 #include <QScreen>
 #include <QScrollBar>
+#include <QSemaphore>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSlider>
@@ -55,12 +56,10 @@ using namespace pipestep;
 
 namespace {
 
+// The scene most tests open: the repository's own, so every checkout tests the same thing.
 QString courseScene()
 {
-    const QString monkey = QStringLiteral(PIPESTEP_SHARED_SCENES "/comp261-a-monkey.txt");
-    return QFileInfo::exists(monkey)
-               ? monkey
-               : QStringLiteral(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer/blocks.txt");
+    return QStringLiteral(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer/blocks.txt");
 }
 
 QString n4(float v)
@@ -1227,25 +1226,47 @@ void TestMainWindow::bigRunsGoToAWorkerAndCanBeCancelled()
     auto* cancel = m_window->findChild<QPushButton*>("cancelButton");
     QVERIFY(cancel);
     const auto shown = c.tracePointer();
-    QSignalSpy progress(&c, &StepController::runProgress);
-    for (int moment = 0; moment < 3; ++moment) {
-        s.viewYawDegrees = 60 + moment;
-        progress.clear();
-        c.setSettings(s);
-        QVERIFY(cancel->isVisible());
-        if (moment == 1)
-            QTRY_VERIFY(progress.count() > 0);
-        if (moment == 2)
-            QThreadPool::globalInstance()->waitForDone(); // done on the worker, not yet taken
-        if (cancel->isVisible())
-            QTest::mousePress(cancel, Qt::LeftButton);
+    auto shownAgain = [&] {
         QTRY_VERIFY(!c.isRunning());
         if (cancel->isDown())
             QTest::mouseRelease(cancel, Qt::LeftButton);
         QCOMPARE(c.tracePointer(), shown);
         QCOMPARE(c.settings().viewYawDegrees, 30.0);
         QCOMPARE(m_window->scenePanel()->findChild<QDoubleSpinBox*>("yawSpin")->value(), 30.0);
-    }
+    };
+    // At once: the worker is held, so the run has not started when Cancel goes down.
+    QThreadPool* pool = c.workers();
+    const int threads = pool->maxThreadCount();
+    QSemaphore held;
+    for (int i = 0; i < threads; ++i)
+        pool->start([&held] { held.acquire(); });
+    s.viewYawDegrees = 60;
+    c.setSettings(s);
+    QVERIFY(c.isRunning() && cancel->isVisible());
+    QTest::mousePress(cancel, Qt::LeftButton);
+    held.release(threads);
+    shownAgain();
+    // Once it has made progress: pressed as the first progress is reported, before the window
+    // can take a result.
+    bool pressed = false;
+    const auto onProgress = connect(&c, &StepController::runProgress, this, [&] {
+        if (!pressed && cancel->isVisible()) {
+            pressed = true;
+            QTest::mousePress(cancel, Qt::LeftButton);
+        }
+    });
+    s.viewYawDegrees = 61;
+    c.setSettings(s);
+    QTRY_VERIFY(pressed);
+    disconnect(onProgress);
+    shownAgain();
+    // Once it is done on the worker but not yet taken by the window.
+    s.viewYawDegrees = 62;
+    c.setSettings(s);
+    pool->waitForDone();
+    QVERIFY(c.isRunning() && cancel->isVisible());
+    QTest::mousePress(cancel, Qt::LeftButton);
+    shownAgain();
 }
 
 void TestMainWindow::largeFilesAreReadOnAWorker()

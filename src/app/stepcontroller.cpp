@@ -10,6 +10,7 @@ namespace pipestep {
 
 StepController::StepController(QObject* parent) : QObject(parent), m_limits(defaultRunLimits())
 {
+    m_workers.setMaxThreadCount(1); // one run at a time: a cancelled one stops first
     m_progressTimer = new QTimer(this);
     m_progressTimer->setInterval(50);
     connect(m_progressTimer, &QTimer::timeout, this, &StepController::pollProgress);
@@ -139,10 +140,10 @@ void StepController::startRun()
     m_running = true;
     emit runStarted();
     m_progressTimer->start();
-    m_watcher.setFuture(QtConcurrent::run(
-        [scene = m_scene, settings = m_settings, control = m_control, limits = m_limits]() {
-            return makeRun(scene, settings, control.get(), limits);
-        }));
+    m_watcher.setFuture(QtConcurrent::run(&m_workers, [scene = m_scene, settings = m_settings,
+                                                       control = m_control, limits = m_limits]() {
+        return makeRun(scene, settings, control.get(), limits);
+    }));
 }
 
 void StepController::pollProgress()

@@ -8,6 +8,7 @@
 #include <QFutureWatcher>
 #include <QObject>
 #include <QPoint>
+#include <QThreadPool>
 #include <QTimer>
 #include <QUndoStack>
 
@@ -43,6 +44,9 @@ public:
     // A run is on a worker and its result not yet taken (the worker may be done already).
     bool isRunning() const { return m_running; }
 
+    // The thread runs go to: one of the controller's own, so a run never waits behind the
+    // painting Qt does on its shared pool, nor holds it up.
+    QThreadPool* workers() { return &m_workers; }
     // Runs at or above this many polygons x pixels go to a worker thread.
     void setBackgroundWork(double polygonPixels) { m_backgroundWork = polygonPixels; }
     // What a run may cost; a larger one is refused and the run before it stays.
@@ -113,6 +117,7 @@ private:
 
     double m_backgroundWork = 2e9;
     RunLimits m_limits;
+    QThreadPool m_workers;
     QFutureWatcher<Result> m_watcher;
     std::shared_ptr<RunControl> m_control;
     bool m_rerunWanted = false;
