@@ -26,6 +26,12 @@ function(pipestep_test name)
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${PIPESTEP_TEST_ENVIRONMENT}")
 endfunction()
 
+# The lessons' answers against a pipeline of the test's own: Python, nothing built needed.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME lesson-oracle
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lesson_oracle.py
+            ${PROJECT_SOURCE_DIR}/lessons)
+
 pipestep_test(transforms LIBS pipestep_core)
 pipestep_test(cull LIBS pipestep_core)
 pipestep_test(shading LIBS pipestep_core)
