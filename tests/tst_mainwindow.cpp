@@ -189,6 +189,7 @@ private slots:
     void changingASettingKeepsTheStep();
     void undoingASettingComesBackToTheStep();
     void everyEditCanBeUndone();
+    void aDragWritesOverTheRunBefore();
     void keysWorkWhateverHasFocus();
     void theKeysListedAreTheActionsKeys();
     void timelineScrubs();
@@ -975,6 +976,44 @@ void TestMainWindow::theKeysListedAreTheActionsKeys()
                  key);
     QVERIFY(listed.contains("<b>Ctrl+Q</b></td><td>Quit"));
     QVERIFY(listed.contains("<b>F1</b></td><td>Keyboard shortcuts"));
+}
+
+void TestMainWindow::aDragWritesOverTheRunBefore()
+{
+    // Turn after turn, each run writes over the one shown two turns before, which nothing
+    // holds any more: the same Trace, and the same numbers as a run of its own.
+    StepController& c = m_window->controller();
+    c.runToEnd();
+    std::vector<const Trace*> shown;
+    auto* view = m_window->viewportPanel()->findChild<RasterView*>("sceneView");
+    for (int i = 0; i < 4; ++i) {
+        emit view->rotateRequested(-3.0, 2.0);
+        QTRY_VERIFY(!c.isRunning());
+        shown.push_back(c.tracePointer().get());
+    }
+    QCOMPARE(shown[2], shown[0]);
+    QCOMPARE(shown[3], shown[1]);
+    const auto fresh = run(c.trace().scene, c.settings());
+    QCOMPARE(c.trace().finalBuffers.owner, fresh->finalBuffers.owner);
+    QCOMPARE(c.trace().finalBuffers.depth, fresh->finalBuffers.depth);
+    QCOMPARE(c.trace().stepCount, fresh->stepCount);
+    QCOMPARE(c.trace().log.size(), fresh->log.size());
+    for (int p = 0; p < fresh->polygonCount(); ++p) {
+        QCOMPARE(c.trace().polygons[p].pixelsFinal, fresh->polygons[p].pixelsFinal);
+        QCOMPARE(c.trace().polygons[p].status, fresh->polygons[p].status);
+    }
+    QCOMPARE(c.index(), c.stepCount() - 1); // the cursor stayed at the image
+    // The ledger has the new run's numbers, in index order still.
+    const QSortFilterProxyModel& ledger = m_window->polygonsPanel()->proxy();
+    for (int r = 0; r < ledger.rowCount(); ++r)
+        QCOMPARE(ledger.index(r, PolygonTableModel::Index).data(Qt::UserRole).toInt(), r);
+    const int p = c.trace().visiblePolygons[0];
+    QCOMPARE(m_window->polygonsPanel()
+                 ->model()
+                 .index(p, PolygonTableModel::Nz)
+                 .data(Qt::UserRole)
+                 .toDouble(),
+             c.trace().polygons[p].unitNormal().z);
 }
 
 void TestMainWindow::keysWorkWhateverHasFocus()

@@ -33,6 +33,7 @@ add_library(pipestep_app STATIC
     presentationmode.cpp presentationmode.h
     rasterview.cpp rasterview.h
     recentfiles.cpp recentfiles.h
+    rerunmemory.cpp rerunmemory.h
     statusreport.cpp statusreport.h
     sceneopener.cpp sceneopener.h
     scenepanel.cpp scenepanel.h

@@ -1,5 +1,6 @@
 // pipestep: the step-through debugger for the z-buffer pipeline.
 #include "mainwindow.h"
+#include "rerunmemory.h"
 #include "runlimits.h"
 
 #include <QApplication>
@@ -10,6 +11,7 @@
 
 int main(int argc, char* argv[])
 {
+    pipestep::keepFreedMemoryForReRuns();
     QApplication app(argc, argv);
     QApplication::setApplicationName("PipeStep");
     QApplication::setOrganizationName("PipeStep");

@@ -25,6 +25,19 @@ PolygonTableModel::PolygonTableModel(QObject* parent) : QAbstractTableModel(pare
 
 void PolygonTableModel::setTrace(std::shared_ptr<const Trace> trace)
 {
+    // A re-run of the same scene with as many lights (the view turned, the ambient changed)
+    // changes the cells, not the table: the rows stay in their place, sorted by index as they
+    // were, and only what shows them is redrawn.
+    if (m_trace && trace && trace->polygonCount() == m_trace->polygonCount() &&
+        std::max(1, trace->lightCount()) == lightColumns()) {
+        m_trace = std::move(trace);
+        m_index = 0;
+        m_logPosition = 0;
+        m_owned.assign(m_trace->polygons.size(), 0);
+        if (rowCount() > 0)
+            emit dataChanged(index(0, Index + 1), index(rowCount() - 1, columnCount() - 1));
+        return;
+    }
     beginResetModel();
     m_trace = std::move(trace);
     m_index = 0;
@@ -158,10 +171,11 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     const PolygonRecord& record = m_trace->polygons[p];
     // What the step knows: nothing of stage 3 before Cull, no shading before the polygon's own.
     const bool culled = Cursor::culledAt(m_index);
-    const bool shaded = Cursor::shadedAt(*m_trace, m_index, p);
+    // (Looked up only for the columns it decides: sorting by index asks for every row.)
+    const bool shadedColumn = (column >= FirstCosine && column < reflectanceColumn()) ||
+                              (column >= colourColumn() && column <= swatchColumn());
     const bool notYet = (column >= Status && column <= Nz && !culled) ||
-                        (column >= FirstCosine && column < reflectanceColumn() && !shaded) ||
-                        (column >= colourColumn() && column <= swatchColumn() && !shaded);
+                        (shadedColumn && !Cursor::shadedAt(*m_trace, m_index, p));
     if (notYet) {
         if (role == Qt::ToolTipRole)
             return column < FirstCosine ? tr("Known from the Cull step on")

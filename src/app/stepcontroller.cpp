@@ -11,6 +11,10 @@ namespace pipestep {
 StepController::StepController(QObject* parent) : QObject(parent), m_limits(defaultRunLimits())
 {
     m_workers.setMaxThreadCount(1); // one run at a time: a cancelled one stops first
+    m_dropSpare = new QTimer(this);
+    m_dropSpare->setSingleShot(true);
+    m_dropSpare->setInterval(2000); // no re-run for a while: its memory goes back
+    connect(m_dropSpare, &QTimer::timeout, this, [this] { m_spare.reset(); });
     m_progressTimer = new QTimer(this);
     m_progressTimer->setInterval(50);
     connect(m_progressTimer, &QTimer::timeout, this, &StepController::pollProgress);
@@ -22,7 +26,7 @@ StepController::StepController(QObject* parent) : QObject(parent), m_limits(defa
             m_control->cancelled || result.outcome.status == RunStatus::Cancelled;
         emit runFinished(cancelled);
         if (!cancelled && result.trace) {
-            adopt(result.trace);
+            adopt(result.trace, result.trace);
         } else if (!cancelled && !m_rerunWanted) {
             refuse(result.outcome.refusal);
         } else if (!m_rerunWanted && m_cursor) {
@@ -96,10 +100,11 @@ void StepController::cancelRun()
 
 StepController::Result StepController::makeRun(std::shared_ptr<const Scene> scene,
                                                const Settings& settings, RunControl* control,
-                                               const RunLimits& limits)
+                                               const RunLimits& limits,
+                                               std::shared_ptr<Trace> reuse)
 {
     Result result;
-    auto trace = std::make_shared<Trace>();
+    std::shared_ptr<Trace> trace = reuse ? std::move(reuse) : std::make_shared<Trace>();
     result.outcome = run(std::move(scene), settings, *trace, control, limits);
     if (result.outcome.done())
         result.trace = std::move(trace);
@@ -129,9 +134,9 @@ void StepController::startRun()
     const double work =
         static_cast<double>(m_scene->polygons.size()) * m_settings.width * m_settings.height;
     if (work < m_backgroundWork) {
-        const Result result = makeRun(m_scene, m_settings, nullptr, m_limits);
+        const Result result = makeRun(m_scene, m_settings, nullptr, m_limits, std::move(m_spare));
         if (result.trace)
-            adopt(result.trace);
+            adopt(result.trace, result.trace);
         else
             refuse(result.outcome.refusal);
         return;
@@ -140,10 +145,11 @@ void StepController::startRun()
     m_running = true;
     emit runStarted();
     m_progressTimer->start();
-    m_watcher.setFuture(QtConcurrent::run(&m_workers, [scene = m_scene, settings = m_settings,
-                                                       control = m_control, limits = m_limits]() {
-        return makeRun(scene, settings, control.get(), limits);
-    }));
+    auto runIt = [scene = m_scene, settings = m_settings, control = m_control, limits = m_limits,
+                  reuse = std::move(m_spare)]() mutable {
+        return makeRun(scene, settings, control.get(), limits, std::move(reuse));
+    };
+    m_watcher.setFuture(QtConcurrent::run(&m_workers, std::move(runIt)));
 }
 
 void StepController::pollProgress()
@@ -152,8 +158,10 @@ void StepController::pollProgress()
         emit runProgress(m_control->polygonsDone, static_cast<int>(m_scene->polygons.size()));
 }
 
-void StepController::adopt(std::shared_ptr<const Trace> trace)
+void StepController::adopt(std::shared_ptr<const Trace> trace, std::shared_ptr<Trace> own)
 {
+    std::shared_ptr<Trace> before = std::move(m_shownOwn);
+    m_shownOwn = std::move(own);
     m_cursor.emplace(trace);
     m_cursor->seek(Cursor::nearestIndex(*trace, m_keep));
     if (m_selectedPolygon >= trace->polygonCount())
@@ -165,6 +173,12 @@ void StepController::adopt(std::shared_ptr<const Trace> trace)
     if (now.polygon >= 0)
         m_selectedPolygon = now.polygon;
     emit traceChanged();
+    // Every panel has let go of the run before: when nothing else holds it (a lesson's, an
+    // export's), the next run writes over it.
+    if (before && before.use_count() == 1) {
+        m_spare = std::move(before);
+        m_dropSpare->start();
+    }
 }
 
 void StepController::moved(int64_t before)

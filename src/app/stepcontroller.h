@@ -95,14 +95,16 @@ signals:
 private:
     // What a worker hands back.
     struct Result {
-        std::shared_ptr<const Trace> trace; // null unless done
+        std::shared_ptr<Trace> trace; // null unless done
         RunOutcome outcome;
     };
+    // Fills `reuse` when given (a Trace nobody shows any more), else a new Trace.
     static Result makeRun(std::shared_ptr<const Scene> scene, const Settings& settings,
-                          RunControl* control, const RunLimits& limits);
+                          RunControl* control, const RunLimits& limits,
+                          std::shared_ptr<Trace> reuse);
     void refuse(const std::string& why);
     void startRun();
-    void adopt(std::shared_ptr<const Trace> trace);
+    void adopt(std::shared_ptr<const Trace> trace, std::shared_ptr<Trace> own = nullptr);
     void step(bool forward, Granularity granularity);
     void moved(int64_t before);
     void pollProgress();
@@ -110,6 +112,12 @@ private:
     std::shared_ptr<const Scene> m_scene;
     Settings m_settings;
     std::optional<Cursor> m_cursor;
+    // The Trace shown, when this controller made it, and the one shown before it, kept a
+    // moment for the next run to write over: a drag of the view re-runs many times a second,
+    // and fresh memory costs more than the run (a 1080p z-buffer's first touch, ~38 ms).
+    std::shared_ptr<Trace> m_shownOwn;
+    std::shared_ptr<Trace> m_spare;
+    QTimer* m_dropSpare = nullptr;
     Granularity m_granularity = Granularity::Polygon;
     int m_selectedPolygon = -1;
     std::optional<QPoint> m_selectedPixel;

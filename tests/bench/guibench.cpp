@@ -1,7 +1,10 @@
-// How long a step or a scrub takes to redraw every visible panel of the real window, on a big
-// scene. Offscreen, so it measures the application's own drawing, not a display server's.
+// How long a step, a scrub or a drag of the view takes to redraw every visible panel of the
+// real window, on a big scene. Offscreen, so it measures the application's own drawing, not a
+// display server's.
 //   guibench SCENE [WxH]
 #include "mainwindow.h"
+#include "rasterview.h"
+#include "rerunmemory.h"
 #include "viewportpanel.h"
 
 #include <QApplication>
@@ -41,6 +44,7 @@ int main(int argc, char* argv[])
 {
     // Offscreen, on a desktop's 1920 x 1200 screen: the window keeps the size it is given.
     qputenv("QT_QPA_PLATFORM", "offscreen:configfile=" PIPESTEP_DESKTOP_SCREEN);
+    keepFreedMemoryForReRuns(); // as the application's main does
     QApplication app(argc, argv);
     if (argc < 2) {
         std::fprintf(stderr, "usage: guibench SCENE [WxH]\n");
@@ -75,6 +79,28 @@ int main(int argc, char* argv[])
                      c.trace().height(), width, height);
         return 1;
     }
+
+    // A drag of the view: 30 turns of one degree, each until the pipeline has run again and
+    // the window is redrawn, as the scene view asks for them when the mouse moves.
+    RasterView* sceneView = window.viewportPanel()->views().back();
+    std::vector<double> drag;
+    for (int i = 0; i < 30; ++i) {
+        const double yaw = c.settings().viewYawDegrees;
+        QElapsedTimer timer;
+        timer.start();
+        emit sceneView->rotateRequested(-1.0, 0.0);
+        settle();
+        window.repaint();
+        drag.push_back(timer.nsecsElapsed() / 1e6);
+        if (c.trace().settings.viewYawDegrees == yaw) {
+            std::fprintf(stderr, "the view did not turn\n");
+            return 1;
+        }
+    }
+    std::sort(drag.begin(), drag.end());
+    std::printf("polygons=%zu size=%dx%d drag_ms=%.1f/%.1f/%.1f (median/p95/max)\n",
+                c.scene().polygons.size(), c.trace().width(), c.trace().height(),
+                drag[drag.size() / 2], drag[drag.size() * 95 / 100], drag.back());
 
     std::mt19937_64 random(3);
     for (int choice : {0, 3}) {
