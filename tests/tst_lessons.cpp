@@ -133,9 +133,17 @@ void TestLessons::answersAreTyped()
     using Names = std::vector<std::string>;
     auto named = [](const char* name) {
         Quantity q;
-        q.name = name;
+        q.kind = quantityNamed(name)->kind;
         return q;
     };
+    // The table is in the kinds' order, each name once.
+    for (size_t k = 0; k < quantityTable().size(); ++k) {
+        const QuantityInfo& info = quantityTable()[k];
+        QCOMPARE(static_cast<size_t>(info.kind), k);
+        QCOMPARE(quantityNamed(info.name), &info);
+    }
+    QCOMPARE(quantityNamed("cosines"), nullptr);
+    QCOMPARE(fieldNames(quantityNamed("edge-row")->fields), (Names{"polygon", "scanline"}));
     QCOMPARE(partNames(named("screen-vertex"), 3), (Names{"x", "y", "z"}));
     QCOMPARE(partNames(named("colour"), 3), (Names{"r", "g", "b"}));
     QCOMPARE(partNames(named("edge-row"), 4), (Names{"xL", "zL", "xR", "zR"}));

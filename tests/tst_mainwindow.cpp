@@ -1684,7 +1684,7 @@ void TestMainWindow::noAnswerIsOnScreenBeforeItIsGiven()
         for (size_t t = s; t < run.lesson.steps.size(); ++t) {
             const LessonStep& asked = run.lesson.steps[t];
             if (!asked.prompt || !run.sameRun(s, t) ||
-                asked.prompt->quantity.name == "model-vertex")
+                asked.prompt->quantity.kind == QuantityKind::ModelVertex)
                 continue;
             const Quantity& q = asked.prompt->quantity;
             Cursor cursor = run.cursorAt(t);
@@ -1692,7 +1692,7 @@ void TestMainWindow::noAnswerIsOnScreenBeforeItIsGiven()
             // Hover the pixel a question asks about, as a student would.
             if (q.x >= 0)
                 emit m_window->viewportPanel()->views().first()->pixelHovered(QPoint(q.x, q.y));
-            const QString name = QString::fromStdString(q.name);
+            const QString name = quantityInfo(q.kind).name;
             // The ledger's columns that hold this kind of number.
             QStringList ownColumns;
             if (name == "cosine")

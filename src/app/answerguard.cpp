@@ -1,20 +1,15 @@
 #include "answerguard.h"
 
 #include "polygontablemodel.h"
+#include "quantity.h"
 
 namespace pipestep {
 
 namespace {
 
-bool isPolygonShading(const std::string& name)
+QStringList words(const char* text)
 {
-    return name == "cosine" || name == "colour" || name == "normal" || name == "normal-z" ||
-           name == "unit-normal";
-}
-
-bool isPixel(const std::string& name)
-{
-    return name == "depth" || name == "owner";
+    return QString::fromLatin1(text).split(' ', Qt::SkipEmptyParts);
 }
 
 } // namespace
@@ -24,23 +19,9 @@ AnswerGuard::AnswerGuard(std::optional<Quantity> open, std::vector<Quantity> lat
 {
 }
 
-QStringList AnswerGuard::panelsShowing(const std::string& q)
+QStringList AnswerGuard::panelsShowing(QuantityKind kind)
 {
-    if (isPolygonShading(q))
-        return {"shading", "polygons"};
-    if (q == "screen-vertex" || q == "combined-entry")
-        return {"matrix"};
-    if (q == "fit-scale")
-        return {"matrix", "pipeline"};
-    if (q == "view-light")
-        return {"shading"};
-    if (q == "count" || q == "pixels-drawn" || q == "pixels-kept")
-        return {"pipeline", "polygons"};
-    if (q == "edge-row" || q == "pixels-in-row")
-        return {"edge-list"};
-    if (isPixel(q))
-        return {"pixel"};
-    return {}; // model-vertex: the file's own numbers
+    return words(quantityInfo(kind).panels);
 }
 
 std::vector<Quantity> AnswerGuard::all() const
@@ -53,29 +34,23 @@ std::vector<Quantity> AnswerGuard::all() const
 
 bool AnswerGuard::coversForTheOpenQuestion(const QString& panel) const
 {
-    return m_open && panelsShowing(m_open->name).contains(panel);
+    return m_open && panelsShowing(m_open->kind).contains(panel);
 }
 
 QStringList AnswerGuard::coveredPanels() const
 {
-    QStringList covered = m_open ? panelsShowing(m_open->name) : QStringList();
+    QStringList covered = m_open ? panelsShowing(m_open->kind) : QStringList();
     for (const Quantity& q : m_later) {
         // A panel that shows every one of its kind at once is covered whole; one that shows a
         // polygon or a pixel at a time, while it shows that one.
-        if (isPolygonShading(q.name) && q.polygon == m_shown.polygon)
-            covered << "shading";
-        if (q.name == "view-light")
-            covered << "shading";
-        if (q.name == "screen-vertex" || q.name == "combined-entry" || q.name == "fit-scale")
-            covered << "matrix";
-        if (q.name == "fit-scale" || q.name == "count")
-            covered << "pipeline";
-        if (q.name == "count")
-            covered << "polygons"; // its statuses can be counted
-        if ((q.name == "edge-row" || q.name == "pixels-in-row") && q.polygon == m_shown.polygon)
-            covered << "edge-list";
-        if (isPixel(q.name) && m_shown.pixel && *m_shown.pixel == QPoint(q.x, q.y))
-            covered << "pixel";
+        const QuantityInfo& info = quantityInfo(q.kind);
+        const bool shown =
+            info.laterScope == QuantityScope::All ||
+            (info.laterScope == QuantityScope::ThePolygon && q.polygon == m_shown.polygon) ||
+            (info.laterScope == QuantityScope::ThePixel && m_shown.pixel &&
+             *m_shown.pixel == QPoint(q.x, q.y));
+        if (shown)
+            covered << words(info.laterPanels);
     }
     covered.removeDuplicates();
     return covered;
@@ -83,19 +58,18 @@ QStringList AnswerGuard::coveredPanels() const
 
 std::vector<std::pair<int, unsigned>> AnswerGuard::ledgerCells() const
 {
+    static const std::pair<unsigned, unsigned> parts[] = {
+        {ShowsLedgerNormal, PolygonTableModel::NormalPart},
+        {ShowsLedgerCosine, PolygonTableModel::CosinePart},
+        {ShowsLedgerColour, PolygonTableModel::ColourPart},
+        {ShowsLedgerDrawn, PolygonTableModel::DrawnPart},
+        {ShowsLedgerKept, PolygonTableModel::KeptPart}};
     std::vector<std::pair<int, unsigned>> cells;
     for (const Quantity& q : m_later) {
         unsigned part = 0;
-        if (q.name == "normal" || q.name == "normal-z" || q.name == "unit-normal")
-            part = PolygonTableModel::NormalPart;
-        else if (q.name == "cosine")
-            part = PolygonTableModel::CosinePart;
-        else if (q.name == "colour")
-            part = PolygonTableModel::ColourPart;
-        else if (q.name == "pixels-drawn")
-            part = PolygonTableModel::DrawnPart;
-        else if (q.name == "pixels-kept")
-            part = PolygonTableModel::KeptPart;
+        for (const auto& [shows, cell] : parts)
+            if (quantityInfo(q.kind).shows & shows)
+                part |= cell;
         if (part)
             cells.emplace_back(q.polygon, part);
     }
@@ -105,7 +79,7 @@ std::vector<std::pair<int, unsigned>> AnswerGuard::ledgerCells() const
 bool AnswerGuard::hidesPixel(QPoint pixel) const
 {
     for (const Quantity& q : all())
-        if (isPixel(q.name) && pixel == QPoint(q.x, q.y))
+        if ((quantityInfo(q.kind).shows & ShowsPixel) && pixel == QPoint(q.x, q.y))
             return true;
     return false;
 }
@@ -113,7 +87,7 @@ bool AnswerGuard::hidesPixel(QPoint pixel) const
 bool AnswerGuard::hidesLight(int light) const
 {
     for (const Quantity& q : all())
-        if (q.name == "view-light" && q.light - 1 == light)
+        if ((quantityInfo(q.kind).shows & ShowsViewLight) && q.light - 1 == light)
             return true;
     return false;
 }
@@ -121,8 +95,7 @@ bool AnswerGuard::hidesLight(int light) const
 bool AnswerGuard::hidesNormal(int polygon) const
 {
     for (const Quantity& q : all())
-        if ((q.name == "normal" || q.name == "normal-z" || q.name == "unit-normal") &&
-            q.polygon == polygon)
+        if ((quantityInfo(q.kind).shows & ShowsViewNormal) && q.polygon == polygon)
             return true;
     return false;
 }
@@ -130,7 +103,7 @@ bool AnswerGuard::hidesNormal(int polygon) const
 bool AnswerGuard::hidesStatuses() const
 {
     for (const Quantity& q : all())
-        if (q.name == "count")
+        if (quantityInfo(q.kind).shows & ShowsStatuses)
             return true;
     return false;
 }

@@ -41,8 +41,8 @@ public:
     // Whether a question counts the polygons of a status, so that no view may tell them apart.
     bool hidesStatuses() const;
 
-    // The panels that show, or work out, a kind of quantity.
-    static QStringList panelsShowing(const std::string& quantity);
+    // The panels that show, or work out, a kind of quantity (quantity.h's table).
+    static QStringList panelsShowing(QuantityKind kind);
 
 private:
     std::vector<Quantity> all() const; // the open one first

@@ -6,30 +6,6 @@
 
 namespace pipestep {
 
-const std::vector<std::pair<std::string, std::string>>& quantityNames()
-{
-    static const std::vector<std::pair<std::string, std::string>> names = {
-        {"model-vertex", "polygon, vertex"},
-        {"screen-vertex", "polygon, vertex"},
-        {"combined-entry", "row, column"},
-        {"fit-scale", ""},
-        {"view-light", "light"},
-        {"normal", "polygon"},
-        {"normal-z", "polygon"},
-        {"unit-normal", "polygon"},
-        {"cosine", "polygon, light"},
-        {"colour", "polygon"},
-        {"count", "status"},
-        {"edge-row", "polygon, scanline"},
-        {"pixels-in-row", "polygon, scanline"},
-        {"pixels-drawn", "polygon"},
-        {"pixels-kept", "polygon"},
-        {"depth", "x, y"},
-        {"owner", "x, y"},
-    };
-    return names;
-}
-
 namespace {
 
 // "0,83" or "-12,5": one number written with a decimal comma.

@@ -9,11 +9,32 @@
 
 namespace pipestep {
 
-// A number or vector of the run a prompt asks for, named as the lesson file names it.
-// Vertices and lights count from 1 as the lecture does (v1, v2, v3; light 1); polygons from 0
-// as everywhere else.
+// What a prompt asks for: one of the quantities of quantity.h's table.
+enum class QuantityKind {
+    ModelVertex,
+    ScreenVertex,
+    CombinedEntry,
+    FitScale,
+    ViewLight,
+    Normal,
+    NormalZ,
+    UnitNormal,
+    Cosine,
+    Colour,
+    Count,
+    EdgeRow,
+    PixelsInRow,
+    PixelsDrawn,
+    PixelsKept,
+    Depth,
+    Owner,
+};
+
+// A number or vector of the run a prompt asks for, with the fields its kind needs. Vertices
+// and lights count from 1 as the lecture does (v1, v2, v3; light 1); polygons from 0 as
+// everywhere else.
 struct Quantity {
-    std::string name; // "cosine", "unit-normal", "screen-vertex", ...
+    QuantityKind kind = QuantityKind::ModelVertex;
     int polygon = -1;
     int vertex = 0;
     int light = 1;
@@ -23,9 +44,6 @@ struct Quantity {
     std::string status;
     int component = -1; // 0, 1, 2 for x, y, z of a vector quantity; -1 for all of it
 };
-
-// Names a lesson may use, with the fields each needs, for messages.
-const std::vector<std::pair<std::string, std::string>>& quantityNames();
 
 struct Prompt {
     std::string question; // Markdown

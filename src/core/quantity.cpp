@@ -36,262 +36,379 @@ QuantityValue failed(std::string why)
     return q;
 }
 
-} // namespace
+QuantityValue vertexValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    const int p = q.polygon;
+    QuantityValue r;
+    if (q.vertex < 1 || q.vertex > t.polygonVertexCount(p))
+        return failed(std::string("polygon ") + std::to_string(p) + " has no vertex " +
+                      std::to_string(q.vertex));
+    const glm::dvec3 model = t.scene->vertex(p, q.vertex - 1);
+    const glm::dvec3 screen = t.screenVertex(p, q.vertex - 1);
+    if (q.kind == QuantityKind::ModelVertex) {
+        r.values = values(model);
+        r.worked = std::string("v") + std::to_string(q.vertex) + std::string(" of polygon ") +
+                   std::to_string(p) + std::string(" in the scene file: ") + vec(model);
+        return r;
+    }
+    r.values = values(screen);
+    // Every number whole (its shortest text), so the sums come out when worked by hand.
+    const glm::dmat4& m = t.combined;
+    const char* names[] = {"x'", "y'", "z'"};
+    r.worked = "M (x, y, z, 1) with (x, y, z) = (" + numberText(model.x) + ", " +
+               numberText(model.y) + ", " + numberText(model.z) + "):\n";
+    for (int row = 0; row < 3; ++row)
+        r.worked += std::string(names[row]) + " = " + numberText(m[0][row]) + " x " +
+                    numberText(model.x) + " + " + numberText(m[1][row]) + " x " +
+                    numberText(model.y) + " + " + numberText(m[2][row]) + " x " +
+                    numberText(model.z) + " + " + numberText(m[3][row]) + " = " +
+                    numberText(screen[row]) + "\n";
+    return r;
+}
 
-QuantityValue evaluateAll(const Quantity& q, Cursor& cursor);
+QuantityValue combinedEntryValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    QuantityValue r;
+    if (q.row < 1 || q.row > 4 || q.column < 1 || q.column > 4)
+        return failed("row and column are 1 to 4");
+    const double v = t.combined[q.column - 1][q.row - 1];
+    r.values = {v};
+    // The factors, so the product can be worked: row r of the left one, column c of the
+    // rest.
+    auto rows = [](const glm::dmat4& m) {
+        std::string text;
+        for (int row = 0; row < 4; ++row) {
+            text += row ? "; " : "[";
+            for (int c = 0; c < 4; ++c) {
+                if (c)
+                    text += ' ';
+                text.append(numberText(m[c][row]));
+            }
+        }
+        return text + "]";
+    };
+    r.worked = "M = F V Op_n ... Op_1, the first operation on the right:\n";
+    r.worked += std::string("F = ") + rows(t.fit) + "\nV = " + rows(t.view) + "\n";
+    for (size_t i = t.operationMatrices.size(); i > 0; --i)
+        r.worked += std::string("Op") + std::to_string(i) + " (" +
+                    operationText(t.settings.operations[i - 1]) +
+                    ") = " + rows(t.operationMatrices[i - 1]) + "\n";
+    r.worked += std::string("M = ") + rows(t.combined) + "\nrow " + std::to_string(q.row) +
+                ", column " + std::to_string(q.column) + ": " + numberText(v);
+    return r;
+}
+
+QuantityValue fitScaleValue(const Quantity&, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    QuantityValue r;
+    const double s = t.fit[0][0];
+    r.values = {s};
+    const glm::dvec3 size = t.viewBox.max - t.viewBox.min;
+    r.worked = t.settings.fit
+                   ? "s = min(W / width, H / height) = min(" + std::to_string(t.width()) +
+                         std::string(" / ") + f4(size.x) + ", " + std::to_string(t.height()) +
+                         std::string(" / ") + f4(size.y) + std::string(") = ") + f4(s)
+                   : "fit is off: s = 1";
+    return r;
+}
+
+QuantityValue viewLightValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    QuantityValue r;
+    if (q.light < 1 || q.light > t.lightCount())
+        return failed(std::string("there is no light ") + std::to_string(q.light));
+    const glm::dvec3 d = t.viewLights[q.light - 1].direction;
+    r.values = values(d);
+    r.worked = std::string("d = ") + vec(t.lights[q.light - 1].direction) +
+               std::string(" in the world, turned by V and made unit length: ") + vec(d);
+    return r;
+}
+
+QuantityValue countValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    QuantityValue r;
+    for (PolygonStatus s : {PolygonStatus::Visible, PolygonStatus::Culled,
+                            PolygonStatus::Degenerate, PolygonStatus::Clipped})
+        if (statusName(s) == q.status) {
+            r.values = {static_cast<double>(t.statusCount(s))};
+            r.worked = std::to_string(t.statusCount(s)) + " of the " +
+                       std::to_string(t.polygonCount()) + " polygons are " + q.status;
+            return r;
+        }
+    return failed("status must be visible, culled, degenerate or clipped");
+}
+
+QuantityValue pixelValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    QuantityValue r;
+    if (q.x < 0 || q.y < 0 || q.x >= t.width() || q.y >= t.height())
+        return failed(std::string("pixel (") + std::to_string(q.x) + std::string(", ") +
+                      std::to_string(q.y) + ") is outside the window");
+    const FrameBuffer& b = cursor.buffers();
+    const size_t i = static_cast<size_t>(q.y) * t.width() + q.x;
+    r.values = {q.kind == QuantityKind::Depth ? static_cast<double>(b.depth[i])
+                                              : static_cast<double>(b.owner[i])};
+    const PixelHistory h = cursor.pixelHistory(q.x, q.y);
+    r.worked = std::string("pixel (") + std::to_string(q.x) + std::string(", ") +
+               std::to_string(q.y) + "):";
+    if (h.attempts.empty())
+        r.worked += " no polygon has covered it yet: depth +inf, no owner (-1)";
+    for (const PixelAttempt& a : h.attempts)
+        r.worked += std::string("\npolygon ") + std::to_string(a.polygon) +
+                    " at z = " + numberText(a.depth) + (a.passed ? " < " : " >= ") +
+                    numberText(a.depthBefore) + (a.passed ? ": written" : ": kept");
+    return r;
+}
+
+QuantityValue normalValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    const int p = q.polygon;
+    QuantityValue r;
+    const PolygonRecord& record = t.polygons[p];
+    const glm::dvec3 v1 = t.screenVertex(p, 0), v2 = t.screenVertex(p, 1),
+                     v3 = t.screenVertex(p, 2);
+    const glm::dvec3 a = v2 - v1, b = v3 - v2;
+    r.values = q.kind == QuantityKind::Normal ? values(record.normal)
+                                              : std::vector<double>{record.normal.z};
+    r.worked =
+        std::string("a = v2 - v1 = ") + vec(a) + std::string(", b = v3 - v2 = ") + vec(b) + "\n";
+    if (q.kind == QuantityKind::Normal)
+        r.worked +=
+            "n = a x b = (ay bz - az by, az bx - ax bz, ax by - ay bx) = " + vec(record.normal);
+    else
+        r.worked += std::string("n.z = ax by - ay bx = ") + f4(a.x) + std::string(" x ") + f4(b.y) +
+                    std::string(" - ") + f4(a.y) + std::string(" x ") + f4(b.x) +
+                    std::string(" = ") + f4(record.normal.z) +
+                    (record.normal.z > 0 ? " > 0: faces away, culled" : " <= 0: kept");
+    return r;
+}
+
+QuantityValue unitNormalValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    const int p = q.polygon;
+    QuantityValue r;
+    const PolygonRecord& record = t.polygons[p];
+    if (record.status == PolygonStatus::Degenerate)
+        return failed(std::string("polygon ") + std::to_string(p) +
+                      " is degenerate: it has no normal");
+    r.values = values(record.unitNormal());
+    r.worked = std::string("n = ") + vec(record.normal) + std::string(", |n| = ") +
+               f4(glm::length(record.normal)) + std::string(", n^ = n / |n| = ") +
+               vec(record.unitNormal());
+    return r;
+}
+
+QuantityValue cosineValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    const int p = q.polygon;
+    QuantityValue r;
+    const PolygonRecord& record = t.polygons[p];
+    if (q.light < 1 || q.light > t.lightCount())
+        return failed(std::string("there is no light ") + std::to_string(q.light));
+    const glm::dvec3 n = record.unitNormal(), d = t.viewLights[q.light - 1].direction;
+    const double c = t.cosine(p, q.light - 1);
+    r.values = {c};
+    r.worked = std::string("n^ = ") + vec(n) + std::string(", d^ = ") + vec(d) +
+               std::string("\ncos = ") + f4(n.x) + " x " + f4(d.x) + std::string(" + ") + f4(n.y) +
+               std::string(" x ") + f4(d.y) + std::string(" + ") + f4(n.z) + " x " + f4(d.z) +
+               std::string(" = ") + f4(c);
+    return r;
+}
+
+QuantityValue colourValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    const int p = q.polygon;
+    QuantityValue r;
+    const PolygonRecord& record = t.polygons[p];
+    const ShadingBreakdown s = shadingBreakdown(t, p);
+    r.values = values(record.colour);
+    const char* channels[] = {"red", "green", "blue"};
+    for (int c = 0; c < 3; ++c) {
+        r.worked += std::string(channels[c]) + std::string(": min(1, (") + f4(s.ambient[c]);
+        for (const LightTerm& term : s.lights)
+            r.worked +=
+                std::string(" + ") + f4(term.intensity[c]) + std::string(" x ") + f4(term.lit);
+        r.worked += std::string(") x ") + numberText(s.reflectance[c]) + "/255) = min(1, " +
+                    f4(s.unclamped[c]) + std::string(") = ") + f4(s.colour[c]) + "\n";
+    }
+    return r;
+}
+
+QuantityValue rowValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    const int p = q.polygon;
+    QuantityValue r;
+    for (const EdgeRow& row : cursor.edgeList(p)) {
+        if (row.y != q.scanline)
+            continue;
+        const PixelSpan span = coveredPixels(row, t.width());
+        if (q.kind == QuantityKind::EdgeRow) {
+            r.values = {row.xL, row.zL, row.xR, row.zR};
+            const double centre = row.y + 0.5;
+            r.worked = std::string("scanline ") + std::to_string(row.y) +
+                       ", centre y + 0.5 = " + f4(centre) + "\n";
+            // Each crossing along its edge, a to b downwards: t = (y - a.y) / (b.y - a.y).
+            const int count = t.polygonVertexCount(p);
+            const std::pair<const char*, int> sides[] = {{"left", row.leftEdge},
+                                                         {"right", row.rightEdge}};
+            for (const auto& [side, edge] : sides) {
+                glm::dvec3 a = t.screenVertex(p, edge);
+                glm::dvec3 b = t.screenVertex(p, (edge + 1) % count);
+                if (a.y > b.y)
+                    std::swap(a, b);
+                const double along = (centre - a.y) / (b.y - a.y);
+                r.worked += std::string(side) + " edge from " + vec(a) + " to " + vec(b) +
+                            ": t = (" + f4(centre) + " - " + f4(a.y) + ") / (" + f4(b.y) + " - " +
+                            f4(a.y) + ") = " + f4(along) + ", x = " + f4(a.x) + " + t (" + f4(b.x) +
+                            " - " + f4(a.x) + ") = " + f4(a.x + along * (b.x - a.x)) +
+                            ", z = " + f4(a.z + along * (b.z - a.z)) + "\n";
+            }
+        } else {
+            r.values = {static_cast<double>(span.count())};
+            r.worked = std::string("xL = ") + f4(row.xL) + std::string(", xR = ") + f4(row.xR) +
+                       ": the centres x + 0.5 with xL <= x + 0.5 < xR are x = " +
+                       std::to_string(span.first) + std::string(" to ") +
+                       std::to_string(span.end - 1) + std::string(", ") +
+                       std::to_string(span.count()) + " pixels";
+        }
+        return r;
+    }
+    return failed(std::string("polygon ") + std::to_string(p) + " has no scanline " +
+                  std::to_string(q.scanline));
+}
+
+QuantityValue pixelsValue(const Quantity& q, Cursor& cursor)
+{
+    const int p = q.polygon;
+    QuantityValue r;
+    const uint32_t n =
+        q.kind == QuantityKind::PixelsDrawn ? cursor.pixelsDrawnSoFar(p) : cursor.pixelsOwned()[p];
+    r.values = {static_cast<double>(n)};
+    r.worked = std::string("polygon ") + std::to_string(p) +
+               (q.kind == QuantityKind::PixelsDrawn ? " has passed the depth test at "
+                                                    : " owns, in the z-buffer at this step, ") +
+               std::to_string(n) + " pixels";
+    return r;
+}
+
+} // namespace
 
 QuantityValue evaluate(const Quantity& q, Cursor& cursor)
 {
-    QuantityValue value = evaluateAll(q, cursor);
+    const QuantityInfo& info = quantityInfo(q.kind);
+    const Trace& t = cursor.trace();
+    if ((info.fields & PolygonField) && (q.polygon < 0 || q.polygon >= t.polygonCount()))
+        return failed(std::string("polygon ") + std::to_string(q.polygon) +
+                      " does not exist (the scene has " + std::to_string(t.polygonCount()) + ")");
+    if (info.drawnOnly && t.polygons[q.polygon].status != PolygonStatus::Visible)
+        return failed(std::string("polygon ") + std::to_string(q.polygon) + " is " +
+                      statusName(t.polygons[q.polygon].status) +
+                      ": only visible polygons reach stage 4");
+    QuantityValue value = info.evaluate(q, cursor);
     if (!value.ok() || q.component < 0)
         return value;
     if (q.component >= static_cast<int>(value.values.size()))
-        return failed("'" + q.name + "' has no component " + "xyzw"[q.component]);
+        return failed(std::string("'") + quantityInfo(q.kind).name + "' has no component " +
+                      "xyzw"[q.component]);
     value.values = {value.values[q.component]};
     value.worked +=
         std::string("\nits ") + "xyzw"[q.component] + " component: " + answerText(value.values);
     return value;
 }
 
-QuantityValue evaluateAll(const Quantity& q, Cursor& cursor)
+const std::vector<QuantityInfo>& quantityTable()
 {
-    const Trace& t = cursor.trace();
-    const std::string& name = q.name;
-    const bool needsPolygon = name != "combined-entry" && name != "fit-scale" &&
-                              name != "view-light" && name != "count" && name != "depth" &&
-                              name != "owner";
-    if (needsPolygon && (q.polygon < 0 || q.polygon >= t.polygonCount()))
-        return failed(std::string("polygon ") + std::to_string(q.polygon) +
-                      " does not exist (the scene has " + std::to_string(t.polygonCount()) + ")");
-    const int p = q.polygon;
-    QuantityValue r;
+    using S = QuantityScope;
+    using K = QuantityKind;
+    constexpr unsigned polygon = PolygonField;
+    // kind, name, fields, parts, panels, later panels, later scope, shows, drawn only, evaluate
+    static const std::vector<QuantityInfo> table = {
+        {K::ModelVertex, "model-vertex", polygon | VertexField, "x y z", "", "", S::All, 0, false,
+         vertexValue},
+        {K::ScreenVertex, "screen-vertex", polygon | VertexField, "x y z", "matrix", "matrix",
+         S::All, 0, false, vertexValue},
+        {K::CombinedEntry, "combined-entry", RowField | ColumnField, "", "matrix", "matrix", S::All,
+         0, false, combinedEntryValue},
+        {K::FitScale, "fit-scale", 0, "", "matrix pipeline", "matrix pipeline", S::All, 0, false,
+         fitScaleValue},
+        {K::ViewLight, "view-light", LightField, "x y z", "shading", "shading", S::All,
+         ShowsViewLight, false, viewLightValue},
+        {K::Normal, "normal", polygon, "x y z", "shading polygons", "shading", S::ThePolygon,
+         ShowsLedgerNormal | ShowsViewNormal, false, normalValue},
+        {K::NormalZ, "normal-z", polygon, "", "shading polygons", "shading", S::ThePolygon,
+         ShowsLedgerNormal | ShowsViewNormal, false, normalValue},
+        {K::UnitNormal, "unit-normal", polygon, "x y z", "shading polygons", "shading",
+         S::ThePolygon, ShowsLedgerNormal | ShowsViewNormal, false, unitNormalValue},
+        {K::Cosine, "cosine", polygon | LightField, "", "shading polygons", "shading",
+         S::ThePolygon, ShowsLedgerCosine, true, cosineValue},
+        {K::Colour, "colour", polygon, "r g b", "shading polygons", "shading", S::ThePolygon,
+         ShowsLedgerColour, true, colourValue},
+        {K::Count, "count", StatusField, "", "pipeline polygons", "pipeline polygons", S::All,
+         ShowsStatuses, false, countValue},
+        {K::EdgeRow, "edge-row", polygon | ScanlineField, "xL zL xR zR", "edge-list", "edge-list",
+         S::ThePolygon, 0, true, rowValue},
+        {K::PixelsInRow, "pixels-in-row", polygon | ScanlineField, "", "edge-list", "edge-list",
+         S::ThePolygon, 0, true, rowValue},
+        {K::PixelsDrawn, "pixels-drawn", polygon, "", "pipeline polygons", "", S::All,
+         ShowsLedgerDrawn, false, pixelsValue},
+        {K::PixelsKept, "pixels-kept", polygon, "", "pipeline polygons", "", S::All,
+         ShowsLedgerKept, false, pixelsValue},
+        {K::Depth, "depth", XField | YField, "", "pixel", "pixel", S::ThePixel, ShowsPixel, false,
+         pixelValue},
+        {K::Owner, "owner", XField | YField, "", "pixel", "pixel", S::ThePixel, ShowsPixel, false,
+         pixelValue},
+    };
+    return table;
+}
 
-    if (name == "model-vertex" || name == "screen-vertex") {
-        if (q.vertex < 1 || q.vertex > t.polygonVertexCount(p))
-            return failed(std::string("polygon ") + std::to_string(p) + " has no vertex " +
-                          std::to_string(q.vertex));
-        const glm::dvec3 model = t.scene->vertex(p, q.vertex - 1);
-        const glm::dvec3 screen = t.screenVertex(p, q.vertex - 1);
-        if (name == "model-vertex") {
-            r.values = values(model);
-            r.worked = std::string("v") + std::to_string(q.vertex) + std::string(" of polygon ") +
-                       std::to_string(p) + std::string(" in the scene file: ") + vec(model);
-            return r;
-        }
-        r.values = values(screen);
-        // Every number whole (its shortest text), so the sums come out when worked by hand.
-        const glm::dmat4& m = t.combined;
-        const char* names[] = {"x'", "y'", "z'"};
-        r.worked = "M (x, y, z, 1) with (x, y, z) = (" + numberText(model.x) + ", " +
-                   numberText(model.y) + ", " + numberText(model.z) + "):\n";
-        for (int row = 0; row < 3; ++row)
-            r.worked += std::string(names[row]) + " = " + numberText(m[0][row]) + " x " +
-                        numberText(model.x) + " + " + numberText(m[1][row]) + " x " +
-                        numberText(model.y) + " + " + numberText(m[2][row]) + " x " +
-                        numberText(model.z) + " + " + numberText(m[3][row]) + " = " +
-                        numberText(screen[row]) + "\n";
-        return r;
-    }
-    if (name == "combined-entry") {
-        if (q.row < 1 || q.row > 4 || q.column < 1 || q.column > 4)
-            return failed("row and column are 1 to 4");
-        const double v = t.combined[q.column - 1][q.row - 1];
-        r.values = {v};
-        // The factors, so the product can be worked: row r of the left one, column c of the
-        // rest.
-        auto rows = [](const glm::dmat4& m) {
-            std::string text;
-            for (int row = 0; row < 4; ++row) {
-                text += row ? "; " : "[";
-                for (int c = 0; c < 4; ++c) {
-                    if (c)
-                        text += ' ';
-                    text.append(numberText(m[c][row]));
-                }
-            }
-            return text + "]";
-        };
-        r.worked = "M = F V Op_n ... Op_1, the first operation on the right:\n";
-        r.worked += std::string("F = ") + rows(t.fit) + "\nV = " + rows(t.view) + "\n";
-        for (size_t i = t.operationMatrices.size(); i > 0; --i)
-            r.worked += std::string("Op") + std::to_string(i) + " (" +
-                        operationText(t.settings.operations[i - 1]) +
-                        ") = " + rows(t.operationMatrices[i - 1]) + "\n";
-        r.worked += std::string("M = ") + rows(t.combined) + "\nrow " + std::to_string(q.row) +
-                    ", column " + std::to_string(q.column) + ": " + numberText(v);
-        return r;
-    }
-    if (name == "fit-scale") {
-        const double s = t.fit[0][0];
-        r.values = {s};
-        const glm::dvec3 size = t.viewBox.max - t.viewBox.min;
-        r.worked = t.settings.fit
-                       ? "s = min(W / width, H / height) = min(" + std::to_string(t.width()) +
-                             std::string(" / ") + f4(size.x) + ", " + std::to_string(t.height()) +
-                             std::string(" / ") + f4(size.y) + std::string(") = ") + f4(s)
-                       : "fit is off: s = 1";
-        return r;
-    }
-    if (name == "view-light") {
-        if (q.light < 1 || q.light > t.lightCount())
-            return failed(std::string("there is no light ") + std::to_string(q.light));
-        const glm::dvec3 d = t.viewLights[q.light - 1].direction;
-        r.values = values(d);
-        r.worked = std::string("d = ") + vec(t.lights[q.light - 1].direction) +
-                   std::string(" in the world, turned by V and made unit length: ") + vec(d);
-        return r;
-    }
-    if (name == "count") {
-        for (PolygonStatus s : {PolygonStatus::Visible, PolygonStatus::Culled,
-                                PolygonStatus::Degenerate, PolygonStatus::Clipped})
-            if (statusName(s) == q.status) {
-                r.values = {static_cast<double>(t.statusCount(s))};
-                r.worked = std::to_string(t.statusCount(s)) + " of the " +
-                           std::to_string(t.polygonCount()) + " polygons are " + q.status;
-                return r;
-            }
-        return failed("status must be visible, culled, degenerate or clipped");
-    }
-    if (name == "depth" || name == "owner") {
-        if (q.x < 0 || q.y < 0 || q.x >= t.width() || q.y >= t.height())
-            return failed(std::string("pixel (") + std::to_string(q.x) + std::string(", ") +
-                          std::to_string(q.y) + ") is outside the window");
-        const FrameBuffer& b = cursor.buffers();
-        const size_t i = static_cast<size_t>(q.y) * t.width() + q.x;
-        r.values = {name == "depth" ? static_cast<double>(b.depth[i])
-                                    : static_cast<double>(b.owner[i])};
-        const PixelHistory h = cursor.pixelHistory(q.x, q.y);
-        r.worked = std::string("pixel (") + std::to_string(q.x) + std::string(", ") +
-                   std::to_string(q.y) + "):";
-        if (h.attempts.empty())
-            r.worked += " no polygon has covered it yet: depth +inf, no owner (-1)";
-        for (const PixelAttempt& a : h.attempts)
-            r.worked += std::string("\npolygon ") + std::to_string(a.polygon) +
-                        " at z = " + numberText(a.depth) + (a.passed ? " < " : " >= ") +
-                        numberText(a.depthBefore) + (a.passed ? ": written" : ": kept");
-        return r;
-    }
+const QuantityInfo& quantityInfo(QuantityKind kind)
+{
+    return quantityTable()[static_cast<size_t>(kind)];
+}
 
-    const PolygonRecord& record = t.polygons[p];
-    const glm::dvec3 v1 = t.screenVertex(p, 0), v2 = t.screenVertex(p, 1),
-                     v3 = t.screenVertex(p, 2);
-    const glm::dvec3 a = v2 - v1, b = v3 - v2;
-    if (name == "normal" || name == "normal-z") {
-        r.values = name == "normal" ? values(record.normal) : std::vector<double>{record.normal.z};
-        r.worked = std::string("a = v2 - v1 = ") + vec(a) + std::string(", b = v3 - v2 = ") +
-                   vec(b) + "\n";
-        if (name == "normal")
-            r.worked +=
-                "n = a x b = (ay bz - az by, az bx - ax bz, ax by - ay bx) = " + vec(record.normal);
-        else
-            r.worked += std::string("n.z = ax by - ay bx = ") + f4(a.x) + std::string(" x ") +
-                        f4(b.y) + std::string(" - ") + f4(a.y) + std::string(" x ") + f4(b.x) +
-                        std::string(" = ") + f4(record.normal.z) +
-                        (record.normal.z > 0 ? " > 0: faces away, culled" : " <= 0: kept");
-        return r;
-    }
-    if (name == "unit-normal") {
-        if (record.status == PolygonStatus::Degenerate)
-            return failed(std::string("polygon ") + std::to_string(p) +
-                          " is degenerate: it has no normal");
-        r.values = values(record.unitNormal());
-        r.worked = std::string("n = ") + vec(record.normal) + std::string(", |n| = ") +
-                   f4(glm::length(record.normal)) + std::string(", n^ = n / |n| = ") +
-                   vec(record.unitNormal());
-        return r;
-    }
-    if (record.status != PolygonStatus::Visible &&
-        (name == "cosine" || name == "colour" || name == "edge-row" || name == "pixels-in-row"))
-        return failed(std::string("polygon ") + std::to_string(p) + " is " +
-                      statusName(record.status) + ": only visible polygons reach stage 4");
-    if (name == "cosine") {
-        if (q.light < 1 || q.light > t.lightCount())
-            return failed(std::string("there is no light ") + std::to_string(q.light));
-        const glm::dvec3 n = record.unitNormal(), d = t.viewLights[q.light - 1].direction;
-        const double c = t.cosine(p, q.light - 1);
-        r.values = {c};
-        r.worked = std::string("n^ = ") + vec(n) + std::string(", d^ = ") + vec(d) +
-                   std::string("\ncos = ") + f4(n.x) + " x " + f4(d.x) + std::string(" + ") +
-                   f4(n.y) + std::string(" x ") + f4(d.y) + std::string(" + ") + f4(n.z) + " x " +
-                   f4(d.z) + std::string(" = ") + f4(c);
-        return r;
-    }
-    if (name == "colour") {
-        const ShadingBreakdown s = shadingBreakdown(t, p);
-        r.values = values(record.colour);
-        const char* channels[] = {"red", "green", "blue"};
-        for (int c = 0; c < 3; ++c) {
-            r.worked += std::string(channels[c]) + std::string(": min(1, (") + f4(s.ambient[c]);
-            for (const LightTerm& term : s.lights)
-                r.worked +=
-                    std::string(" + ") + f4(term.intensity[c]) + std::string(" x ") + f4(term.lit);
-            r.worked += std::string(") x ") + numberText(s.reflectance[c]) + "/255) = min(1, " +
-                        f4(s.unclamped[c]) + std::string(") = ") + f4(s.colour[c]) + "\n";
-        }
-        return r;
-    }
-    if (name == "edge-row" || name == "pixels-in-row") {
-        for (const EdgeRow& row : cursor.edgeList(p)) {
-            if (row.y != q.scanline)
-                continue;
-            const PixelSpan span = coveredPixels(row, t.width());
-            if (name == "edge-row") {
-                r.values = {row.xL, row.zL, row.xR, row.zR};
-                const double centre = row.y + 0.5;
-                r.worked = std::string("scanline ") + std::to_string(row.y) +
-                           ", centre y + 0.5 = " + f4(centre) + "\n";
-                // Each crossing along its edge, a to b downwards: t = (y - a.y) / (b.y - a.y).
-                const int count = t.polygonVertexCount(p);
-                const std::pair<const char*, int> sides[] = {{"left", row.leftEdge},
-                                                             {"right", row.rightEdge}};
-                for (const auto& [side, edge] : sides) {
-                    glm::dvec3 a = t.screenVertex(p, edge);
-                    glm::dvec3 b = t.screenVertex(p, (edge + 1) % count);
-                    if (a.y > b.y)
-                        std::swap(a, b);
-                    const double along = (centre - a.y) / (b.y - a.y);
-                    r.worked += std::string(side) + " edge from " + vec(a) + " to " + vec(b) +
-                                ": t = (" + f4(centre) + " - " + f4(a.y) + ") / (" + f4(b.y) +
-                                " - " + f4(a.y) + ") = " + f4(along) + ", x = " + f4(a.x) +
-                                " + t (" + f4(b.x) + " - " + f4(a.x) +
-                                ") = " + f4(a.x + along * (b.x - a.x)) +
-                                ", z = " + f4(a.z + along * (b.z - a.z)) + "\n";
-                }
-            } else {
-                r.values = {static_cast<double>(span.count())};
-                r.worked = std::string("xL = ") + f4(row.xL) + std::string(", xR = ") + f4(row.xR) +
-                           ": the centres x + 0.5 with xL <= x + 0.5 < xR are x = " +
-                           std::to_string(span.first) + std::string(" to ") +
-                           std::to_string(span.end - 1) + std::string(", ") +
-                           std::to_string(span.count()) + " pixels";
-            }
-            return r;
-        }
-        return failed(std::string("polygon ") + std::to_string(p) + " has no scanline " +
-                      std::to_string(q.scanline));
-    }
-    if (name == "pixels-drawn" || name == "pixels-kept") {
-        const uint32_t n =
-            name == "pixels-drawn" ? cursor.pixelsDrawnSoFar(p) : cursor.pixelsOwned()[p];
-        r.values = {static_cast<double>(n)};
-        r.worked = std::string("polygon ") + std::to_string(p) +
-                   (name == "pixels-drawn" ? " has passed the depth test at "
-                                           : " owns, in the z-buffer at this step, ") +
-                   std::to_string(n) + " pixels";
-        return r;
-    }
-    return failed("'" + name + "' is not a quantity");
+const QuantityInfo* quantityNamed(std::string_view name)
+{
+    for (const QuantityInfo& info : quantityTable())
+        if (name == info.name)
+            return &info;
+    return nullptr;
+}
+
+std::vector<std::string> fieldNames(unsigned fields)
+{
+    static const std::pair<unsigned, const char*> names[] = {
+        {PolygonField, "polygon"},   {VertexField, "vertex"}, {LightField, "light"},
+        {RowField, "row"},           {ColumnField, "column"}, {StatusField, "status"},
+        {ScanlineField, "scanline"}, {XField, "x"},           {YField, "y"}};
+    std::vector<std::string> out;
+    for (const auto& [bit, name] : names)
+        if (fields & bit)
+            out.push_back(name);
+    return out;
 }
 
 std::vector<std::string> partNames(const Quantity& quantity, size_t count)
 {
     std::vector<std::string> names;
-    if (quantity.name == "colour" && count == 3)
-        names = {"r", "g", "b"};
-    else if (quantity.name == "edge-row" && count == 4)
-        names = {"xL", "zL", "xR", "zR"};
-    else if (count == 3)
-        names = {"x", "y", "z"};
+    const std::string parts = quantityInfo(quantity.kind).parts;
+    for (size_t at = 0; at < parts.size();) {
+        const size_t space = std::min(parts.find(' ', at), parts.size());
+        names.push_back(parts.substr(at, space - at));
+        at = space + 1;
+    }
+    if (names.size() != count)
+        names.clear(); // one part of a vector, or a quantity of plain numbers
     for (size_t i = names.size(); i < count; ++i)
         names.push_back("part " + std::to_string(i + 1));
     return names;

@@ -4,6 +4,7 @@
 #include "lesson.h"
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace pipestep {
@@ -20,6 +21,58 @@ struct QuantityValue {
 };
 
 QuantityValue evaluate(const Quantity& quantity, Cursor& cursor);
+
+// The fields a quantity needs, as bits.
+enum QuantityField : unsigned {
+    PolygonField = 1,
+    VertexField = 2,
+    LightField = 4,
+    RowField = 8,
+    ColumnField = 16,
+    StatusField = 32,
+    ScanlineField = 64,
+    XField = 128,
+    YField = 256,
+};
+
+// Where else than its panels a quantity can be read: the ledger's cells of its polygon, and
+// the viewport's marks (a light's arrow, a polygon's normal, a pixel's readout, the statuses
+// the wireframe draws).
+enum QuantityShows : unsigned {
+    ShowsLedgerNormal = 1,
+    ShowsLedgerCosine = 2,
+    ShowsLedgerColour = 4,
+    ShowsLedgerDrawn = 8,
+    ShowsLedgerKept = 16,
+    ShowsViewLight = 32,
+    ShowsViewNormal = 64,
+    ShowsPixel = 128,
+    ShowsStatuses = 256,
+};
+
+// How the panels show a question still to come: always, or while they show its polygon or
+// its pixel.
+enum class QuantityScope { All, ThePolygon, ThePixel };
+
+// One quantity a lesson may ask for: the one place its name, fields, parts, the panels that
+// reveal it and its evaluation are written. The lesson reader, the Lesson panel's "Predict
+// first" covers, the handouts and the CLI read this table.
+struct QuantityInfo {
+    QuantityKind kind;
+    const char* name;         // as lesson files write it: "screen-vertex"
+    unsigned fields;          // QuantityField bits it needs
+    const char* parts;        // its numbers' names, "x y z", "xL zL xR zR"; "" for one number
+    const char* panels;       // the panels that show it, as lessons name them, space separated
+    const char* laterPanels;  // those covered for a question still to come...
+    QuantityScope laterScope; // ...always, or while they show its polygon or pixel
+    unsigned shows;           // QuantityShows bits: what else is withheld while it is asked
+    bool drawnOnly;           // only a visible polygon has it
+    QuantityValue (*evaluate)(const Quantity&, Cursor&);
+};
+const std::vector<QuantityInfo>& quantityTable(); // in QuantityKind's order
+const QuantityInfo& quantityInfo(QuantityKind kind);
+const QuantityInfo* quantityNamed(std::string_view name); // null when there is none
+std::vector<std::string> fieldNames(unsigned fields);     // {"polygon", "vertex"}
 
 // What each of a quantity's `count` numbers is called, for a student's feedback: x, y, z of a
 // vector, r, g, b of a colour, xL, zL, xR, zR of an edge row; "part k" otherwise.

@@ -1,6 +1,7 @@
 #include "lessonreader.h"
 
 #include "numbertext.h"
+#include "quantity.h"
 #include "regularfile.h"
 #include "settingsjson.h"
 
@@ -236,17 +237,16 @@ public:
 
     bool quantity(const QJsonObject& o, Quantity& q, int line)
     {
-        q.name = o["name"].toString().toStdString();
-        const auto& names = quantityNames();
-        const auto known = std::find_if(names.begin(), names.end(),
-                                        [&](const auto& n) { return n.first == q.name; });
-        if (known == names.end()) {
+        const QString name = o["name"].toString();
+        const QuantityInfo* known = quantityNamed(name.toStdString());
+        if (!known) {
             QStringList all;
-            for (const auto& n : names)
-                all << QString::fromStdString(n.first);
+            for (const QuantityInfo& info : quantityTable())
+                all << info.name;
             return fail(line, QStringLiteral("the prompt's quantity '%1' is not one of: %2")
-                                  .arg(QString::fromStdString(q.name), all.join(", ")));
+                                  .arg(name, all.join(", ")));
         }
+        q.kind = known->kind;
         if (o.contains("component")) {
             const QString c = o["component"].toString();
             if (c.size() != 1 || !QStringLiteral("xyz").contains(c))
@@ -254,12 +254,13 @@ public:
             q.component = QStringLiteral("xyz").indexOf(c);
         }
         // Every field the quantity needs.
-        for (const QString& field :
-             QString::fromStdString(known->second).split(", ", Qt::SkipEmptyParts)) {
+        QStringList needs;
+        for (const std::string& field : fieldNames(known->fields))
+            needs << QString::fromStdString(field);
+        for (const QString& field : needs) {
             if (!o.contains(field))
-                return fail(line, QStringLiteral("the quantity '%1' needs %2")
-                                      .arg(QString::fromStdString(q.name),
-                                           QString::fromStdString(known->second)));
+                return fail(
+                    line, QStringLiteral("the quantity '%1' needs %2").arg(name, needs.join(", ")));
             if (field == "status") {
                 q.status = o["status"].toString().toStdString();
                 continue;

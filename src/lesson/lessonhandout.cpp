@@ -2,6 +2,7 @@
 
 #include "folderupdate.h"
 #include "handout.h"
+#include "quantity.h"
 #include "snapshot.h"
 
 #include <QDir>
@@ -25,9 +26,10 @@ WireframeHidden askedOnTheWorksheet(const Lesson& lesson)
         if (!step.prompt)
             continue;
         const Quantity& q = step.prompt->quantity;
-        if (q.name == "view-light")
+        const unsigned shows = quantityInfo(q.kind).shows;
+        if (shows & ShowsViewLight)
             hidden.lights.push_back(q.light - 1);
-        if (q.name == "count")
+        if (shows & ShowsStatuses)
             hidden.statuses = true;
     }
     return hidden;

@@ -132,9 +132,10 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
         cursor.seek(index);
         const QuantityValue value = evaluate(step.prompt->quantity, cursor);
         if (!value.ok()) {
-            problem(step.quantityLine, QStringLiteral("its prompt asks for %1, but %2")
-                                           .arg(QString::fromStdString(step.prompt->quantity.name),
-                                                QString::fromStdString(value.error)));
+            problem(step.quantityLine,
+                    QStringLiteral("its prompt asks for %1, but %2")
+                        .arg(QString(quantityInfo(step.prompt->quantity.kind).name),
+                             QString::fromStdString(value.error)));
         } else if (!answerMatches(step.prompt->answer, value.values, step.prompt->tolerance)) {
             problem(step.answerLine,
                     QStringLiteral("the prompt's answer %1 is not the run's %2 (tolerance %3)")

@@ -139,9 +139,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         cursor.pixelsDrawnSoFar(polygon);
         cursor.edgeList(polygon);
         trace->statusReason(polygon);
-        for (const auto& [name, fields] : quantityNames()) {
+        for (const QuantityInfo& info : quantityTable()) {
             Quantity q;
-            q.name = name;
+            q.kind = info.kind;
             q.polygon = polygon;
             q.vertex = in.upTo(5);
             q.light = in.upTo(3);
