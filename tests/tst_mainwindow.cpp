@@ -14,6 +14,7 @@
 #include "scenepanel.h"
 #include "shadingbreakdown.h"
 #include "shadingpanel.h"
+#include "shortcutsdialog.h"
 #include "viewportpanel.h"
 
 #include <QAbstractItemView>
@@ -963,6 +964,8 @@ void TestMainWindow::theKeysListedAreTheActionsKeys()
         if (action->menu())
             actions << action->menu()->actions();
         for (const QKeySequence& key : action->shortcuts()) {
+            if (ShortcutsDialog::onFewKeyboards(key))
+                continue;
             QVERIFY2(listed.contains(key.toString(QKeySequence::NativeText).toHtmlEscaped()),
                      qPrintable(key.toString()));
             ++keys;
@@ -976,6 +979,7 @@ void TestMainWindow::theKeysListedAreTheActionsKeys()
                  key);
     QVERIFY(listed.contains("<b>Ctrl+Q</b></td><td>Quit"));
     QVERIFY(listed.contains("<b>F1</b></td><td>Keyboard shortcuts"));
+    QVERIFY(!listed.contains("F14"));
 }
 
 void TestMainWindow::aDragWritesOverTheRunBefore()

@@ -32,7 +32,8 @@ void addRows(const QMenu* menu, const QString& title, QList<ShortcutsDialog::Row
             continue;
         QStringList keys;
         for (const QKeySequence& key : action->shortcuts())
-            keys << key.toString(QKeySequence::NativeText);
+            if (!ShortcutsDialog::onFewKeyboards(key))
+                keys << key.toString(QKeySequence::NativeText);
         // Undo and Redo carry what they would undo: the list names the action itself.
         QString what = plainText(action->text());
         if (action->objectName() == "actionUndo" || action->objectName() == "actionRedo")
@@ -42,6 +43,13 @@ void addRows(const QMenu* menu, const QString& title, QList<ShortcutsDialog::Row
 }
 
 } // namespace
+
+bool ShortcutsDialog::onFewKeyboards(const QKeySequence& key)
+{
+    // Undo's F14 of an old Sun keyboard, among the platform's standard keys.
+    const Qt::Key first = key.isEmpty() ? Qt::Key_unknown : key[0].key();
+    return first >= Qt::Key_F13 && first <= Qt::Key_F35;
+}
 
 QList<ShortcutsDialog::Row> ShortcutsDialog::rows(const QMenuBar* menus)
 {

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <QDialog>
+#include <QKeySequence>
 
 class QMenuBar;
 
@@ -19,6 +20,8 @@ public:
         QString menu, what, keys;
     };
     static QList<Row> rows(const QMenuBar* menus);
+    // A key few keyboards have (F13 and up), left out of the list.
+    static bool onFewKeyboards(const QKeySequence& key);
 };
 
 } // namespace pipestep
