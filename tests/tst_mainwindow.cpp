@@ -361,8 +361,16 @@ void TestMainWindow::polygonsPanelShowsTheTrace()
     QTest::mouseClick(copy, Qt::LeftButton);
     const QStringList lines = QApplication::clipboard()->text().trimmed().split('\n');
     QCOMPARE(lines.size(), 1 + t.statusCount(PolygonStatus::Culled));
-    QVERIFY(lines[0].startsWith("#,status,reason,n,n^x"));
-    QVERIFY2(lines[1].contains(",culled,culled: n.z = "), qPrintable(lines[1]));
+    QVERIFY(lines[0].startsWith("polygon,status,nx,ny,nz,cos"));
+    QVERIFY2(lines[1].contains(",culled,"), qPrintable(lines[1]));
+    // Every row, unsorted: the very bytes of the snapshot's polygons.csv at this step.
+    filter->setCurrentIndex(0);
+    QTest::mouseClick(copy, Qt::LeftButton);
+    QTemporaryDir folder;
+    QVERIFY(m_window->exportSnapshotTo(folder.path()));
+    QFile file(folder.filePath("polygons.csv"));
+    QVERIFY(file.open(QIODevice::ReadOnly));
+    QCOMPARE(QApplication::clipboard()->text().toUtf8(), file.readAll());
 }
 
 void TestMainWindow::selectingARowSelectsThePolygonEverywhere()
@@ -1816,6 +1824,15 @@ void TestMainWindow::lessonBringsItsPanelForward()
     QCOMPARE(ledger.index(3, PolygonTableModel::FirstCosine).data().toString(), QString("?"));
     QCOMPARE(ledger.index(3, PolygonTableModel::FirstCosine).data(Qt::UserRole).toString(),
              QString("?")); // not by sorting or copying either
+    m_window->polygonsPanel()->findChild<QTableView*>("polygonTable")->clearSelection();
+    QTest::mouseClick(m_window->polygonsPanel()->findChild<QPushButton*>("copyButton"),
+                      Qt::LeftButton);
+    const QStringList copied = QApplication::clipboard()->text().split('\n');
+    QVERIFY(copied.size() > 4);
+    // Polygon 3's cosine: kept back ("?"), or not yet worked out at this step (empty).
+    const QString kept = copied[1 + 3].split(',').value(5);
+    QVERIFY2(kept.isEmpty() || kept == "?", qPrintable(kept));
+    QCOMPARE(copied[1 + 0].split(',').value(5), QString("0.8"));
     QVERIFY(!covered(m_window->shadingPanel()));
     // Selecting polygon 1, whose colour a later question asks for, covers its shading.
     m_window->controller().selectPolygon(1);

@@ -118,6 +118,17 @@ void TestWriters::polygonsCsvLeavesOutWhatDoesNotApply()
     QCOMPARE(lines[1], QByteArray("0,visible,0,0,-1,,,,,,0,0"));
     lines = csvAt(8); // rows 0, 1 and 2: 0 + 1 + 2 pixels
     QCOMPARE(lines[1], QByteArray("0,visible,0,0,-1,1,-1,1,0.5019607843137255,0,3,3"));
+
+    // The ledger's rows, in its order, with what a lesson still asks kept back.
+    cursor.seek(10);
+    const std::vector<uint32_t> drawn = {cursor.pixelsDrawnSoFar(0), 0, 0};
+    PolygonsCsvRows rows;
+    rows.polygons = {2, 0};
+    rows.withheld = {{0, CsvCosine | CsvKept}, {2, CsvColour}};
+    lines = polygonsCsv(*trace, 10, drawn, cursor.pixelsOwned(), rows).split('\n');
+    QCOMPARE(lines.size(), 4); // the header, two rows and the end of the last line
+    QCOMPARE(lines[1], QByteArray("2,degenerate,,,,,,,,,0,0")); // no colour to keep back
+    QCOMPARE(lines[2], QByteArray("0,visible,0,0,-1,?,?,1,0.5019607843137255,0,6,?"));
 }
 
 void TestWriters::verticesTable()

@@ -1,5 +1,6 @@
 #include "polygonspanel.h"
 
+#include "exporttables.h"
 #include "numbertext.h"
 #include "stepcontroller.h"
 #include "ui_polygonspanel.h"
@@ -104,7 +105,10 @@ void PolygonsPanel::showSelected(int polygon)
 
 void PolygonsPanel::copyAsCsv()
 {
-    // The selected rows, or every row shown; exact values, in the order shown.
+    // polygons.csv's table, written by the same writer, for the selected rows or every row
+    // shown, in the order shown; what a lesson's question keeps back stays "?".
+    if (!m_controller->hasTrace())
+        return;
     QList<int> rows;
     for (const QModelIndex& index : m_ui->polygonTable->selectionModel()->selectedRows())
         rows << index.row();
@@ -112,25 +116,17 @@ void PolygonsPanel::copyAsCsv()
         for (int r = 0; r < m_proxy.rowCount(); ++r)
             rows << r;
     std::sort(rows.begin(), rows.end());
-    QStringList lines;
-    QStringList header;
-    for (int c = 0; c < m_model.columnCount(); ++c)
-        header << m_model.headerData(c, Qt::Horizontal).toString();
-    lines << header.join(',');
-    for (int r : rows) {
-        QStringList cells;
-        for (int c = 0; c < m_model.columnCount(); ++c) {
-            const QVariant value = m_proxy.index(r, c).data(Qt::UserRole);
-            QString cell = value.typeId() == QMetaType::Double
-                               ? QString::fromStdString(numberText(value.toDouble()))
-                               : value.toString();
-            if (cell.contains(',') || cell.contains('"'))
-                cell = '"' + cell.replace('"', "\"\"") + '"';
-            cells << cell;
-        }
-        lines << cells.join(',');
-    }
-    QGuiApplication::clipboard()->setText(lines.join('\n') + '\n');
+    PolygonsCsvRows chosen;
+    for (int r : rows)
+        chosen.polygons.push_back(m_proxy.mapToSource(m_proxy.index(r, 0)).row());
+    chosen.withheld = m_model.withheld();
+    Cursor& cursor = m_controller->cursor();
+    std::vector<uint32_t> drawn(cursor.trace().polygons.size());
+    for (size_t p = 0; p < drawn.size(); ++p)
+        drawn[p] = cursor.pixelsDrawnSoFar(static_cast<int>(p));
+    const QByteArray csv =
+        polygonsCsv(cursor.trace(), cursor.index(), drawn, cursor.pixelsOwned(), chosen);
+    QGuiApplication::clipboard()->setText(QString::fromUtf8(csv));
 }
 
 } // namespace pipestep

@@ -2,6 +2,7 @@
 
 #include "colourimage.h"
 #include "cursor.h"
+#include "exporttables.h"
 #include "numbertext.h"
 #include "swatch.h"
 

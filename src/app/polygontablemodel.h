@@ -1,5 +1,6 @@
 #pragma once
 
+#include "exporttables.h"
 #include "trace.h"
 
 #include <QAbstractTableModel>
@@ -27,14 +28,15 @@ public:
     // What a lesson's unanswered questions ask for stays hidden ("?"), shown, sorted and
     // copied alike: a polygon and the parts of its row.
     enum Part : unsigned {
-        NormalPart = 1,
-        CosinePart = 2,
-        ColourPart = 4,
-        DrawnPart = 8,
-        KeptPart = 16
+        NormalPart = CsvNormal, // the parts polygons.csv keeps back too
+        CosinePart = CsvCosine,
+        ColourPart = CsvColour,
+        DrawnPart = CsvDrawn,
+        KeptPart = CsvKept
     };
     void setWithheld(std::vector<std::pair<int, unsigned>> parts);
     bool isWithheld(int polygon, int column) const;
+    const std::vector<std::pair<int, unsigned>>& withheld() const { return m_withheld; }
 
     int rowCount(const QModelIndex& parent = {}) const override;
     int columnCount(const QModelIndex& parent = {}) const override;

@@ -36,15 +36,37 @@ QByteArray verticesCsv(const Trace& trace, int64_t step)
 }
 
 QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32_t>& pixelsDrawn,
-                       const std::vector<uint32_t>& pixelsOwned)
+                       const std::vector<uint32_t>& pixelsOwned, const PolygonsCsvRows& rows)
 {
-    const bool culled = Cursor::culledAt(step);
+    auto withheld = [&](int p, unsigned part) {
+        for (const auto& [polygon, parts] : rows.withheld)
+            if (polygon == p && (parts & part))
+                return true;
+        return false;
+    };
     std::string csv = "polygon,status,nx,ny,nz,cos";
+    // A number, or "?" where a question keeps it back.
+    auto number = [&csv](bool held, double value) {
+        if (held)
+            csv += '?';
+        else
+            appendNumberText(csv, value);
+    };
+    auto whole = [&csv](bool held, long long value) {
+        if (held)
+            csv += '?';
+        else
+            appendWholeText(csv, value);
+    };
+    const bool culled = Cursor::culledAt(step);
     for (int k = 1; k < trace.lightCount(); ++k)
         csv += ",cos" + std::to_string(k + 1);
     csv += ",r,g,b,pixels_drawn,pixels_final\n";
     csv.reserve(trace.polygons.size() * (120 + 20 * trace.lightCount()));
-    for (int p = 0; p < trace.polygonCount(); ++p) {
+    const int count =
+        rows.polygons.empty() ? trace.polygonCount() : static_cast<int>(rows.polygons.size());
+    for (int row = 0; row < count; ++row) {
+        const int p = rows.polygons.empty() ? row : rows.polygons[row];
         const PolygonRecord& record = trace.polygons[p];
         const bool visible = Cursor::shadedAt(trace, step, p);
         appendWholeText(csv, p);
@@ -53,25 +75,28 @@ QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint3
             csv += statusName(record.status);
         const bool normal = culled && record.status != PolygonStatus::Degenerate;
         const glm::dvec3 unit = normal ? record.unitNormal() : glm::dvec3(0.0);
+        const bool normalWithheld = withheld(p, CsvNormal);
         for (int c = 0; c < 3; ++c) {
             csv += ',';
             if (normal)
-                appendNumberText(csv, unit[c]);
+                number(normalWithheld, unit[c]);
         }
+        const bool cosineWithheld = withheld(p, CsvCosine);
         for (int k = 0; k < std::max(1, trace.lightCount()); ++k) {
             csv += ',';
             if (visible && k < trace.lightCount())
-                appendNumberText(csv, trace.cosine(p, k));
+                number(cosineWithheld, trace.cosine(p, k));
         }
+        const bool colourWithheld = withheld(p, CsvColour);
         for (int c = 0; c < 3; ++c) {
             csv += ',';
             if (visible)
-                appendNumberText(csv, record.colour[c]);
+                number(colourWithheld, record.colour[c]);
         }
         csv += ',';
-        appendWholeText(csv, pixelsDrawn[p]);
+        whole(withheld(p, CsvDrawn), pixelsDrawn[p]);
         csv += ',';
-        appendWholeText(csv, pixelsOwned[p]);
+        whole(withheld(p, CsvKept), pixelsOwned[p]);
         csv += '\n';
     }
     return QByteArray::fromStdString(csv);

@@ -5,6 +5,7 @@
 #include <QByteArray>
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 namespace pipestep {
@@ -16,7 +17,21 @@ QByteArray verticesCsv(const Trace& trace, int64_t step);
 // polygons.csv: polygon,status,nx,ny,nz,cos[,cos2...],r,g,b,pixels_drawn,pixels_final with the
 // unit normal, as known at `step`: status and normal from Cull on, cosines and colour from the
 // polygon's Shade step on, the pixel counts as of the step.
+// The ledger's Copy as CSV writes the same table, for the rows it shows: `polygons` in their
+// order (empty: every polygon in file order), and what a lesson's question still keeps back
+// written as "?" (`withheld`: a polygon and its PolygonsCsvPart bits).
+enum PolygonsCsvPart : unsigned {
+    CsvNormal = 1,
+    CsvCosine = 2,
+    CsvColour = 4,
+    CsvDrawn = 8,
+    CsvKept = 16,
+};
+struct PolygonsCsvRows {
+    std::vector<int> polygons;
+    std::vector<std::pair<int, unsigned>> withheld;
+};
 QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32_t>& pixelsDrawn,
-                       const std::vector<uint32_t>& pixelsOwned);
+                       const std::vector<uint32_t>& pixelsOwned, const PolygonsCsvRows& rows = {});
 
 } // namespace pipestep
