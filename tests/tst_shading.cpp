@@ -1,4 +1,5 @@
 // Stage 4a: O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c), R_c = reflectance / 255.
+#include "explanation.h"
 #include "pipeline.h"
 #include "shading.h"
 #include "shadingbreakdown.h"
@@ -28,6 +29,7 @@ private slots:
     void lightsTurnWithTheViewNotWithTheModel();
     void nonUnitLightIsNormalised();
     void breakdownShowsEachTerm();
+    void theExplanationShowsTheBreakdown();
 };
 
 void TestShading::ambientOnly()
@@ -148,6 +150,46 @@ void TestShading::breakdownShowsEachTerm()
     QVERIFY(std::abs(c.unclamped.r - 1.3f) < 1e-6f);
     QCOMPARE(c.colour.r, 1.0f);
     QCOMPARE(c.colour, bright->polygons[0].colour);
+}
+
+void TestShading::theExplanationShowsTheBreakdown()
+{
+    // The scene above with ambient 0.9: light 1 cos 0.8 adds 0.4, light 2 from behind adds 0;
+    // light = 1.3 per channel; R = (255, 51, 0)/255 = (1, 0.2, 0): 1.3, 0.26, 0 before the
+    // clamp, (1, 0.26, 0) after it, red clamped.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 0}, {0, 10, 0}, {10, 10, 0}}, {255, 51, 0});
+    Settings settings;
+    settings.ambient = glm::dvec3(0.9);
+    settings.lights = std::vector<Light>{{{0, 0.6, -0.8}, glm::dvec3(0.5)}, {{0, 0, 1}, {1, 1, 1}}};
+    const auto trace = run(scene, settings);
+    const Explanation e = shadingExplanation(*trace, 0);
+    QCOMPARE(e.blocks.size(), size_t(3));
+    const auto& lights = e.blocks[0].rows;
+    QCOMPARE(lights.size(), size_t(2));
+    QCOMPARE(lights[0][3].text, std::string("0.8000"));
+    QCOMPARE(lights[1][3].text, std::string("-1.0000"));
+    QCOMPARE(lights[1][4].text, std::string("0.0000"));
+    QCOMPARE(lights[1][4].note, std::string("lit from behind"));
+    const auto& sum = e.blocks[2].rows;
+    QCOMPARE(sum.size(), size_t(7)); // ambient, two lights, light, R, before the clamp, O
+    QCOMPARE(sum[1][1].text, std::string("+ 0.5000 \u00d7 0.8000"));
+    QCOMPARE(sum[3][1].text, std::string("1.3000"));
+    QCOMPARE(sum[4][2].text, std::string("51/255 = 0.2000"));
+    QCOMPARE(sum[5][2].text, std::string("0.2600"));
+    const std::vector<ExplanationCell>& result = sum[6];
+    QCOMPARE(result[1].text, std::string("1.0000"));
+    QCOMPARE(result[1].note, std::string("clamped"));
+    QVERIFY(result[1].result && result[2].note.empty());
+    QCOMPARE(result[2].text, std::string("0.2600"));
+    // One renderer, two forms.
+    const std::string html = explanationHtml(e), text = explanationText(e);
+    QVERIFY(html.find("O<sub>c</sub> = min(1") != std::string::npos);
+    QVERIFY(html.find("<b>1.0000</b> (clamped)") != std::string::npos);
+    QVERIFY(text.find("O_c = min(1") != std::string::npos);
+    QVERIFY2(text.find("O = min(1, \u00b7): 1.0000 (clamped), 0.2600, 0.0000\n") !=
+                 std::string::npos,
+             text.c_str());
 }
 
 QTEST_APPLESS_MAIN(TestShading)

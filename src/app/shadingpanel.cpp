@@ -1,7 +1,7 @@
 #include "shadingpanel.h"
 
+#include "explanation.h"
 #include "numbertext.h"
-#include "shadingbreakdown.h"
 #include "stepcontroller.h"
 #include "ui_shadingpanel.h"
 
@@ -92,51 +92,8 @@ void ShadingPanel::refresh()
         showHtml(html);
         return;
     }
-    const ShadingBreakdown b = shadingBreakdown(trace, p);
-    html +=
-        "<table cellspacing='0' cellpadding='3' border='1'><tr><th>light</th><th>d^ (after the "
-        "view rotation)</th><th>I (r, g, b)</th><th>cos = n^ . d^</th><th>max(0, cos)</th></tr>";
-    for (size_t k = 0; k < b.lights.size(); ++k) {
-        const LightTerm& t = b.lights[k];
-        html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5%6</td></tr>")
-                    .arg(k + 1)
-                    .arg(vector4(trace.viewLights[k].direction), vector4(t.intensity), n4(t.cosine),
-                         n4(t.lit), t.cosine < 0 ? tr(" (lit from behind)") : QString());
-    }
-    html += "</table>";
-    html += tr("<p><b>O<sub>c</sub> = min(1, (a<sub>c</sub> + &Sigma;<sub>k</sub> "
-               "I<sub>kc</sub> max(0, cos<sub>k</sub>)) &times; R<sub>c</sub>)</b>, "
-               "R<sub>c</sub> = reflectance / 255</p>");
-    // A column per channel and a row per term, so the table stays narrow.
-    auto row = [](const QString& term, const QString& r, const QString& g, const QString& bl) {
-        return QStringLiteral("<tr><td>%1</td><td align='right'>%2</td><td align='right'>%3</td>"
-                              "<td align='right'>%4</td></tr>")
-            .arg(term, r, g, bl);
-    };
-    html += "<table cellspacing='0' cellpadding='3' border='1'><tr><th></th><th>red</th>"
-            "<th>green</th><th>blue</th></tr>";
-    html += row(tr("ambient a"), n4(b.ambient.r), n4(b.ambient.g), n4(b.ambient.b));
-    for (size_t k = 0; k < b.lights.size(); ++k) {
-        const LightTerm& t = b.lights[k];
-        auto term = [&](int c) {
-            return QStringLiteral("+ %1 &times; %2").arg(n4(t.intensity[c]), n4(t.lit));
-        };
-        html += row(tr("+ I<sub>%1</sub> max(0, cos<sub>%1</sub>)").arg(k + 1), term(0), term(1),
-                    term(2));
-    }
-    html += row(tr("= light"), n4(b.light.r), n4(b.light.g), n4(b.light.b));
-    auto fraction = [&](int c) {
-        return QStringLiteral("%1/255 = %2")
-            .arg(QString::fromStdString(numberText(b.reflectance[c])), n4(b.fraction[c]));
-    };
-    html += row(tr("&times; R"), fraction(0), fraction(1), fraction(2));
-    html += row(tr("= before the clamp"), n4(b.unclamped.r), n4(b.unclamped.g), n4(b.unclamped.b));
-    auto result = [&](int c) {
-        return QStringLiteral("<b>%1</b>%2")
-            .arg(n4(b.colour[c]), b.clamped[c] ? tr(" (clamped)") : QString());
-    };
-    html += row(tr("O = min(1, &middot;)"), result(0), result(1), result(2));
-    html += "</table>";
+    // The working as core explains it, the same tables a handout shows.
+    html += QString::fromStdString(explanationHtml(shadingExplanation(trace, p)));
     if (trace.settings.shading != Shading::Flat) {
         const Polygon& polygon = trace.scene->polygons[p];
         html += trace.settings.shading == Shading::Gouraud

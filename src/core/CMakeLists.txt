@@ -3,6 +3,7 @@ add_library(pipestep_core STATIC
     cull.cpp cull.h
     cursor.cpp cursor.h
     edgelist.cpp edgelist.h
+    explanation.cpp explanation.h
     flatrow.h
     tracerecord.h
     zbufferfill.h

@@ -1,7 +1,7 @@
 #include "quantity.h"
 
+#include "explanation.h"
 #include "numbertext.h"
-#include "shadingbreakdown.h"
 
 #include <glm/geometric.hpp>
 
@@ -230,17 +230,8 @@ QuantityValue colourValue(const Quantity& q, Cursor& cursor)
     const int p = q.polygon;
     QuantityValue r;
     const PolygonRecord& record = t.polygons[p];
-    const ShadingBreakdown s = shadingBreakdown(t, p);
     r.values = values(record.colour);
-    const char* channels[] = {"red", "green", "blue"};
-    for (int c = 0; c < 3; ++c) {
-        r.worked += std::string(channels[c]) + std::string(": min(1, (") + f4(s.ambient[c]);
-        for (const LightTerm& term : s.lights)
-            r.worked +=
-                std::string(" + ") + f4(term.intensity[c]) + std::string(" x ") + f4(term.lit);
-        r.worked += std::string(") x ") + numberText(s.reflectance[c]) + "/255) = min(1, " +
-                    f4(s.unclamped[c]) + std::string(") = ") + f4(s.colour[c]) + "\n";
-    }
+    r.worked = explanationText(shadingExplanation(t, p));
     return r;
 }
 

@@ -2,9 +2,9 @@
 
 #include "colourimage.h"
 #include "depthheatmap.h"
+#include "explanation.h"
 #include "numbertext.h"
 #include "quantity.h"
-#include "shadingbreakdown.h"
 #include "snapshot.h"
 #include "wireframe.h"
 
@@ -122,25 +122,12 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
         return html;
     }
     case Stage::Shade: {
-        const ShadingBreakdown b = shadingBreakdown(t, step.polygon);
         html += QStringLiteral("<p>n^ = (%1, %2, %3)</p>")
                     .arg(n4(t.polygons[step.polygon].unitNormal().x),
                          n4(t.polygons[step.polygon].unitNormal().y),
                          n4(t.polygons[step.polygon].unitNormal().z));
-        html +=
-            "<table><tr><th></th><th>a</th><th>+ &Sigma; I max(0, cos)</th><th>&times; R/255</th>"
-            "<th>before the clamp</th><th>O</th></tr>";
-        const char* channels[] = {"red", "green", "blue"};
-        for (int c = 0; c < 3; ++c) {
-            QStringList terms;
-            for (const LightTerm& term : b.lights)
-                terms << QStringLiteral("%1 &times; %2").arg(n4(term.intensity[c]), n4(term.lit));
-            html += QStringLiteral("<tr><td>%1</td><td>%2</td><td>%3</td><td>%4</td><td>%5</td>"
-                                   "<td>%6</td></tr>")
-                        .arg(channels[c], n4(b.ambient[c]), terms.join(" + "), n4(b.fraction[c]),
-                             n4(b.unclamped[c]), n4(b.colour[c]));
-        }
-        return html + "</table>";
+        // The working the Shading panel shows, from the same explanation.
+        return html + QString::fromStdString(explanationHtml(shadingExplanation(t, step.polygon)));
     }
     case Stage::EdgeList:
     case Stage::ZBuffer: {

@@ -1,0 +1,171 @@
+#include "explanation.h"
+
+#include "numbertext.h"
+#include "shadingbreakdown.h"
+
+namespace pipestep {
+
+namespace {
+
+std::string n4(double v)
+{
+    return fixedText(v, 4);
+}
+
+std::string vector4(glm::dvec3 v)
+{
+    std::string text("(");
+    text.append(n4(v.x)).append(", ").append(n4(v.y)).append(", ").append(n4(v.z)).append(")");
+    return text;
+}
+
+std::string escaped(const std::string& text)
+{
+    std::string out;
+    for (const char c : text) {
+        if (c == '<')
+            out += "&lt;";
+        else if (c == '>')
+            out += "&gt;";
+        else if (c == '&')
+            out += "&amp;";
+        else
+            out += c;
+    }
+    return out;
+}
+
+// `_{c}` as a subscript in HTML, as `_c` in text.
+std::string subscripts(const std::string& text, bool html)
+{
+    std::string out;
+    for (size_t i = 0; i < text.size(); ++i) {
+        if (text.compare(i, 2, "_{") == 0) {
+            const size_t close = text.find('}', i);
+            if (close != std::string::npos) {
+                const std::string inner = text.substr(i + 2, close - i - 2);
+                out += html ? "<sub>" + escaped(inner) + "</sub>" : "_" + inner;
+                i = close;
+                continue;
+            }
+        }
+        out += html ? escaped(std::string(1, text[i])) : std::string(1, text[i]);
+    }
+    return out;
+}
+
+ExplanationCell cell(std::string text)
+{
+    return {std::move(text), false, {}};
+}
+
+} // namespace
+
+Explanation shadingExplanation(const Trace& trace, int polygon)
+{
+    const ShadingBreakdown b = shadingBreakdown(trace, polygon);
+    Explanation e;
+    ExplanationBlock lights;
+    lights.headings = {"light", "d^ (after the view rotation)", "I (r, g, b)", "cos = n^ . d^",
+                       "max(0, cos)"};
+    for (size_t k = 0; k < b.lights.size(); ++k) {
+        const LightTerm& t = b.lights[k];
+        lights.rows.push_back({cell(std::to_string(k + 1)),
+                               cell(vector4(trace.viewLights[k].direction)),
+                               cell(vector4(t.intensity)),
+                               cell(n4(t.cosine)),
+                               {n4(t.lit), false, t.cosine < 0 ? "lit from behind" : ""}});
+    }
+    e.blocks.push_back(lights);
+    ExplanationBlock formula;
+    formula.paragraph = "O_{c} = min(1, (a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c}), "
+                        "R_{c} = reflectance / 255";
+    formula.strong = true;
+    e.blocks.push_back(formula);
+    // A column per channel and a row per term, so the table stays narrow.
+    ExplanationBlock sum;
+    sum.headings = {"", "red", "green", "blue"};
+    auto row = [&](const std::string& term, auto each) {
+        std::vector<ExplanationCell> cells{cell(term)};
+        for (int c = 0; c < 3; ++c)
+            cells.push_back(each(c));
+        sum.rows.push_back(cells);
+    };
+    row("ambient a", [&](int c) { return cell(n4(b.ambient[c])); });
+    for (size_t k = 0; k < b.lights.size(); ++k) {
+        const LightTerm& t = b.lights[k];
+        const std::string light = std::to_string(k + 1);
+        row("+ I_{" + light + "} max(0, cos_{" + light + "})",
+            [&](int c) { return cell("+ " + n4(t.intensity[c]) + " \u00d7 " + n4(t.lit)); });
+    }
+    row("= light", [&](int c) { return cell(n4(b.light[c])); });
+    row("\u00d7 R",
+        [&](int c) { return cell(numberText(b.reflectance[c]) + "/255 = " + n4(b.fraction[c])); });
+    row("= before the clamp", [&](int c) { return cell(n4(b.unclamped[c])); });
+    row("O = min(1, \u00b7)", [&](int c) {
+        return ExplanationCell{n4(b.colour[c]), true, b.clamped[c] ? "clamped" : ""};
+    });
+    e.blocks.push_back(sum);
+    return e;
+}
+
+std::string explanationHtml(const Explanation& explanation)
+{
+    std::string html;
+    for (const ExplanationBlock& block : explanation.blocks) {
+        if (!block.isTable()) {
+            const std::string text = subscripts(block.paragraph, true);
+            html += block.strong ? "<p><b>" + text + "</b></p>" : "<p>" + text + "</p>";
+            continue;
+        }
+        html += "<table cellspacing='0' cellpadding='3' border='1'><tr>";
+        for (const std::string& heading : block.headings)
+            html += "<th>" + subscripts(heading, true) + "</th>";
+        html += "</tr>";
+        for (const auto& cells : block.rows) {
+            html += "<tr>";
+            for (size_t i = 0; i < cells.size(); ++i) {
+                const ExplanationCell& c = cells[i];
+                std::string text = subscripts(c.text, true);
+                if (c.result)
+                    text = "<b>" + text + "</b>";
+                if (!c.note.empty())
+                    text += " (" + escaped(c.note) + ")";
+                html += (i == 0 ? "<td>" : "<td align='right'>") + text + "</td>";
+            }
+            html += "</tr>";
+        }
+        html += "</table>";
+    }
+    return html;
+}
+
+std::string explanationText(const Explanation& explanation)
+{
+    std::string text;
+    for (const ExplanationBlock& block : explanation.blocks) {
+        if (!block.isTable()) {
+            text += subscripts(block.paragraph, false) + "\n";
+            continue;
+        }
+        // A row a line: its first cell, then the others under their headings.
+        for (const auto& cells : block.rows) {
+            std::string line;
+            for (size_t i = 0; i < cells.size(); ++i) {
+                const ExplanationCell& c = cells[i];
+                if (i > 0)
+                    line += i == 1 ? ": " : ", ";
+                if (i > 0 && i < block.headings.size() && !block.headings[i].empty() &&
+                    !block.headings[0].empty())
+                    line += subscripts(block.headings[i], false) + " = ";
+                line += subscripts(c.text, false);
+                if (!c.note.empty())
+                    line += " (" + c.note + ")";
+            }
+            text += line + "\n";
+        }
+    }
+    return text;
+}
+
+} // namespace pipestep

@@ -1,0 +1,42 @@
+#pragma once
+
+#include "trace.h"
+
+#include <string>
+#include <vector>
+
+namespace pipestep {
+
+// One cell of a worked table: its text as written (a number to four decimals, a term
+// "+ 1.0000 x 0.8000", a name), whether it is a result, and a note beside it ("clamped").
+struct ExplanationCell {
+    std::string text;
+    bool result = false;
+    std::string note;
+};
+
+// A paragraph (`_{...}` marks a subscript, as in O_{c}) or a table with its headings.
+struct ExplanationBlock {
+    std::string paragraph;
+    bool strong = false;
+    std::vector<std::string> headings;
+    std::vector<std::vector<ExplanationCell>> rows;
+    bool isTable() const { return !headings.empty(); }
+};
+
+// Something the debugger works out for the student, as terms and numbers taken from the
+// Trace, never recomputed. Panels and handouts show it through explanationHtml, a prompt's
+// working through explanationText.
+struct Explanation {
+    std::vector<ExplanationBlock> blocks;
+};
+
+// Stage 4a for a visible polygon: each light's cosine, then the Lambert sum per channel
+// with the reflectance and the clamp.
+Explanation shadingExplanation(const Trace& trace, int polygon);
+
+// The one renderer: HTML for the panels and handouts, plain text (a line a row) for prompts.
+std::string explanationHtml(const Explanation& explanation);
+std::string explanationText(const Explanation& explanation);
+
+} // namespace pipestep
