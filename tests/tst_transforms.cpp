@@ -1,5 +1,7 @@
 // Stage 1 and 2 matrices, checked against values worked out by hand from the lecture's
 // formulas (cos 0.3 = 0.955336, sin 0.3 = 0.295520, cos 0.6 = 0.825336, sin 0.6 = 0.564642).
+#include "explanation.h"
+#include "pipeline.h"
 #include "transforms.h"
 
 #include <QTest>
@@ -50,6 +52,7 @@ bool nearMatrix(const glm::dmat4& a, const glm::dmat4& b)
 class TestTransforms : public QObject {
     Q_OBJECT
 private slots:
+    void aVertexThroughMIsWorkedRowByRow();
     void onePoint_data();
     void onePoint();
     void translationIsInTheLastColumn();
@@ -166,6 +169,33 @@ void TestTransforms::fitOfAFlatBoxUsesTheOtherSide()
     const glm::dmat4 f = fitToWindow(box, 800, 600);
     QVERIFY(near(transformPoint(f, {5, 0, 0}), {400, 0, 0}));
     QVERIFY(near(transformPoint(f, {5, 10, 0}), {400, 600, 0}));
+}
+
+void TestTransforms::aVertexThroughMIsWorkedRowByRow()
+{
+    // Fit off, translate (1, -2, 3) then scale 2: M = S T, rows (2, 0, 0, 2), (0, 2, 0, -4),
+    // (0, 0, 2, 6). v1 = (10, -5, 5): x' = 2 x 10 + 2 = 22, y' = 2 x (-5) - 4 = -14,
+    // z' = 2 x 5 + 6 = 16.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{10, -5, 5}, {10, 25, 5}, {30, 25, 5}}, {200, 200, 200});
+    Settings settings;
+    settings.fit = false;
+    settings.operations = {Operation::translate({1, -2, 3}), Operation::scale({2, 2, 2})};
+    const auto trace = run(scene, settings);
+    const std::string text = explanationText(vertexExplanation(*trace, 0, 0));
+    const std::string x = "x' = 2.0000 \u00d7 10.0000 + 0.0000 \u00d7 (-5.0000) + 0.0000 \u00d7 "
+                          "5.0000 + 2.0000 = 22.0000\n";
+    const std::string y = "y' = 0.0000 \u00d7 10.0000 + 2.0000 \u00d7 (-5.0000) + 0.0000 \u00d7 "
+                          "5.0000 - 4.0000 = -14.0000\n";
+    QVERIFY2(text.find("Polygon 0, vertex 1: M (x, y, z, 1)\n(x, y, z, 1) = (10.0000, -5.0000, "
+                       "5.0000, 1)\n") == 0,
+             text.c_str());
+    QVERIFY2(text.find(x) != std::string::npos, text.c_str());
+    QVERIFY2(text.find(y) != std::string::npos, text.c_str());
+    QVERIFY2(text.find("= 16.0000\n") != std::string::npos, text.c_str());
+    // The result in bold where it is shown as HTML.
+    QVERIFY(explanationHtml(vertexExplanation(*trace, 0, 0)).find("= <b>22.0000</b>") !=
+            std::string::npos);
 }
 
 QTEST_APPLESS_MAIN(TestTransforms)

@@ -1,5 +1,6 @@
 #include "matrixpanel.h"
 
+#include "explanation.h"
 #include "numbertext.h"
 #include "stepcontroller.h"
 #include "ui_matrixpanel.h"
@@ -216,27 +217,8 @@ void MatrixPanel::showMatrices()
         const QSignalBlocker block(m_ui->vertexSpin);
         m_ui->vertexSpin->setRange(1, count);
         const int k = m_ui->vertexSpin->value() - 1;
-        const glm::dvec3 model = trace.scene->vertex(p, k);
-        const glm::dvec3 screen = trace.screenVertex(p, k);
-        const glm::dmat4& m = trace.combined;
-        html += tr("<p><b>Polygon %1, vertex %2: M (x, y, z, 1)</b></p>").arg(p).arg(k + 1);
-        html += QStringLiteral("<p>(x, y, z, 1) = (%1, %2, %3, 1)</p><p>")
-                    .arg(n4(model.x), n4(model.y), n4(model.z));
-        const char* names[] = {"x'", "y'", "z'"};
-        // "+ -4.3" reads badly: the sign goes into the operator.
-        auto term = [](double value) {
-            return (value < 0 ? QStringLiteral(" - ") : QStringLiteral(" + ")) +
-                   n4(std::abs(value));
-        };
-        auto factor = [](double value) {
-            return value < 0 ? QStringLiteral("(%1)").arg(n4(value)) : n4(value);
-        };
-        for (int r = 0; r < 3; ++r)
-            html += QStringLiteral("%1 = %2 &times; %3 + %4 &times; %5 + %6 &times; %7%8 = "
-                                   "<b>%9</b><br>")
-                        .arg(names[r], n4(m[0][r]), factor(model.x), n4(m[1][r]), factor(model.y),
-                             n4(m[2][r]), factor(model.z), term(m[3][r]), n4(screen[r]));
-        html += QStringLiteral("w' = 1 (the last row is 0 0 0 1)</p>");
+        // The working as core explains it, the same a prompt's answer shows.
+        html += QString::fromStdString(explanationHtml(vertexExplanation(trace, p, k)));
     }
     showHtml(html);
 }

@@ -35,11 +35,19 @@ std::string escaped(const std::string& text)
     return out;
 }
 
-// `_{c}` as a subscript in HTML, as `_c` in text.
+// `_{c}` as a subscript in HTML, as `_c` in text; `**...**` bold in HTML, plain in text.
 std::string subscripts(const std::string& text, bool html)
 {
     std::string out;
+    bool bold = false;
     for (size_t i = 0; i < text.size(); ++i) {
+        if (text.compare(i, 2, "**") == 0) {
+            if (html)
+                out += bold ? "</b>" : "<b>";
+            bold = !bold;
+            ++i;
+            continue;
+        }
         if (text.compare(i, 2, "_{") == 0) {
             const size_t close = text.find('}', i);
             if (close != std::string::npos) {
@@ -106,6 +114,44 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
         return ExplanationCell{n4(b.colour[c]), true, b.clamped[c] ? "clamped" : ""};
     });
     e.blocks.push_back(sum);
+    return e;
+}
+
+Explanation vertexExplanation(const Trace& trace, int polygon, int vertex)
+{
+    const glm::dvec3 model = trace.scene->vertex(polygon, vertex);
+    const glm::dvec3 screen = trace.screenVertex(polygon, vertex);
+    const glm::dmat4& m = trace.combined;
+    Explanation e;
+    auto line = [&e](std::string text, bool strong = false) {
+        ExplanationBlock block;
+        block.paragraph = std::move(text);
+        block.strong = strong;
+        e.blocks.push_back(block);
+    };
+    line("Polygon " + std::to_string(polygon) + ", vertex " + std::to_string(vertex + 1) +
+             ": M (x, y, z, 1)",
+         true);
+    line("(x, y, z, 1) = (" + n4(model.x) + ", " + n4(model.y) + ", " + n4(model.z) + ", 1)");
+    // "+ -4.3" reads badly: the sign goes into the operator, a negative factor in brackets.
+    // (Appended piece by piece: GCC 12 warns, wrongly, about a chain of + on a literal.)
+    auto term = [](double value) {
+        return std::string(value < 0 ? " - " : " + ").append(n4(std::abs(value)));
+    };
+    auto factor = [](double value) {
+        return value < 0 ? std::string("(").append(n4(value)).append(")") : n4(value);
+    };
+    const char* names[] = {"x'", "y'", "z'"};
+    const char* times = " \u00d7 ";
+    for (int r = 0; r < 3; ++r) {
+        std::string text(names[r]);
+        text.append(" = ").append(n4(m[0][r])).append(times).append(factor(model.x));
+        text.append(" + ").append(n4(m[1][r])).append(times).append(factor(model.y));
+        text.append(" + ").append(n4(m[2][r])).append(times).append(factor(model.z));
+        text.append(term(m[3][r])).append(" = **").append(n4(screen[r])).append("**");
+        line(text);
+    }
+    line("w' = 1 (the last row is 0 0 0 1)");
     return e;
 }
 

@@ -15,7 +15,8 @@ struct ExplanationCell {
     std::string note;
 };
 
-// A paragraph (`_{...}` marks a subscript, as in O_{c}) or a table with its headings.
+// A paragraph (`_{...}` marks a subscript, as in O_{c}, `**...**` bold) or a table with its
+// headings.
 struct ExplanationBlock {
     std::string paragraph;
     bool strong = false;
@@ -34,6 +35,10 @@ struct Explanation {
 // Stage 4a for a visible polygon: each light's cosine, then the Lambert sum per channel
 // with the reflectance and the clamp.
 Explanation shadingExplanation(const Trace& trace, int polygon);
+
+// A vertex of a polygon (from 0) through the combined matrix M, row by row, to its screen
+// position: x' = m00 x + m01 y + m02 z + m03, and so on.
+Explanation vertexExplanation(const Trace& trace, int polygon, int vertex);
 
 // The one renderer: HTML for the panels and handouts, plain text (a line a row) for prompts.
 std::string explanationHtml(const Explanation& explanation);

@@ -53,17 +53,7 @@ QuantityValue vertexValue(const Quantity& q, Cursor& cursor)
         return r;
     }
     r.values = values(screen);
-    // Every number whole (its shortest text), so the sums come out when worked by hand.
-    const glm::dmat4& m = t.combined;
-    const char* names[] = {"x'", "y'", "z'"};
-    r.worked = "M (x, y, z, 1) with (x, y, z) = (" + numberText(model.x) + ", " +
-               numberText(model.y) + ", " + numberText(model.z) + "):\n";
-    for (int row = 0; row < 3; ++row)
-        r.worked += std::string(names[row]) + " = " + numberText(m[0][row]) + " x " +
-                    numberText(model.x) + " + " + numberText(m[1][row]) + " x " +
-                    numberText(model.y) + " + " + numberText(m[2][row]) + " x " +
-                    numberText(model.z) + " + " + numberText(m[3][row]) + " = " +
-                    numberText(screen[row]) + "\n";
+    r.worked = explanationText(vertexExplanation(t, p, q.vertex - 1));
     return r;
 }
 
