@@ -1,5 +1,6 @@
 // Stage 3 on triangles drawn by hand on the y-down screen (x right, y down, z away).
 #include "cull.h"
+#include "explanation.h"
 #include "pipeline.h"
 
 #include <QTest>
@@ -11,6 +12,7 @@ Q_DECLARE_METATYPE(pipestep::PolygonStatus)
 class TestCull : public QObject {
     Q_OBJECT
 private slots:
+    void theNormalAndTheDecisionAreWorkedOut();
     void normalIsTheLecturesCrossProduct();
     void decisions_data();
     void decisions();
@@ -119,6 +121,26 @@ void TestCull::reasonsGiveTheDecidingNumbers()
     QCOMPARE(trace->statusCount(PolygonStatus::Culled), 2);
     QCOMPARE(trace->statusCount(PolygonStatus::Degenerate), 1);
     QCOMPARE(trace->statusCount(PolygonStatus::Clipped), 1);
+}
+
+void TestCull::theNormalAndTheDecisionAreWorkedOut()
+{
+    // Fit off: v1 (0, 0, 0), v2 (0, 10, 0), v3 (10, 10, 0). a = (0, 10, 0), b = (10, 0, 0):
+    // n = (10 x 0 - 0 x 0, 0 x 10 - 0 x 0, 0 x 0 - 10 x 10) = (0, 0, -100), |n| = 100,
+    // n^ = (0, 0, -1): n.z <= 0, visible.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 0}, {0, 10, 0}, {10, 10, 0}}, {200, 200, 200});
+    Settings settings;
+    settings.fit = false;
+    const auto trace = run(scene, settings);
+    const std::string text = explanationText(normalExplanation(*trace, 0));
+    for (const char* line :
+         {"a = v2 - v1 = (0.0000, 10.0000, 0.0000), b = v3 - v2 = (10.0000, 0.0000, 0.0000)\n",
+          "= (0.0000, 0.0000, -100.0000)\n",
+          "n.z = a_x b_y - a_y b_x = 0.0000 \u00d7 0.0000 - 10.0000 \u00d7 10.0000 = -100.0000\n",
+          "|n| = 100.0000, n^ = n / |n| = (0.0000, 0.0000, -1.0000)\n",
+          "visible: n.z = -100 <= 0\n"})
+        QVERIFY2(text.find(line) != std::string::npos, text.c_str());
 }
 
 QTEST_APPLESS_MAIN(TestCull)

@@ -73,18 +73,15 @@ void ShadingPanel::refresh()
                 .arg(p));
         return;
     }
-    QString html = tr("<h3>Polygon %1</h3><p>%2</p>")
-                       .arg(p)
-                       .arg(QString::fromStdString(trace.statusReason(p)).toHtmlEscaped());
+    // n, |n| and the decision as core explains them, as the normal prompts show them too.
+    QString html = tr("<h3>Polygon %1</h3>").arg(p) +
+                   QString::fromStdString(explanationHtml(normalExplanation(trace, p)));
     if (record.status != PolygonStatus::Visible) {
         html +=
             tr("<p>Only visible polygons are shaded (stage 4a), so this one has no colour.</p>");
         showHtml(html);
         return;
     }
-    html += tr("<p>n = (v2 - v1) x (v3 - v2) = %1, |n| = %2<br>unit normal n^ = n / |n| = %3</p>")
-                .arg(vector4(record.normal), n4(glm::length(record.normal)),
-                     vector4(record.unitNormal()));
     if (!cursor.hasShaded(p)) {
         html += tr("<p>It is shaded at its own Shade step, step %1; at this step it has no "
                    "cosine or colour yet.</p>")

@@ -3,6 +3,8 @@
 #include "numbertext.h"
 #include "shadingbreakdown.h"
 
+#include <glm/geometric.hpp>
+
 namespace pipestep {
 
 namespace {
@@ -152,6 +154,46 @@ Explanation vertexExplanation(const Trace& trace, int polygon, int vertex)
         line(text);
     }
     line("w' = 1 (the last row is 0 0 0 1)");
+    return e;
+}
+
+Explanation normalExplanation(const Trace& trace, int polygon)
+{
+    const PolygonRecord& record = trace.polygons[polygon];
+    const glm::dvec3 v1 = trace.screenVertex(polygon, 0), v2 = trace.screenVertex(polygon, 1),
+                     v3 = trace.screenVertex(polygon, 2);
+    const glm::dvec3 a = v2 - v1, b = v3 - v2;
+    const glm::dvec3& n = record.normal;
+    Explanation e;
+    auto line = [&e](std::string text) {
+        ExplanationBlock block;
+        block.paragraph = std::move(text);
+        e.blocks.push_back(block);
+    };
+    line(std::string("a = v2 - v1 = ")
+             .append(vector4(a))
+             .append(", b = v3 - v2 = ")
+             .append(vector4(b)));
+    line(std::string("n = a \u00d7 b = (a_{y} b_{z} - a_{z} b_{y}, a_{z} b_{x} - a_{x} b_{z}, "
+                     "a_{x} b_{y} - a_{y} b_{x}) = ")
+             .append(vector4(n)));
+    line(std::string("n.z = a_{x} b_{y} - a_{y} b_{x} = ")
+             .append(n4(a.x))
+             .append(" \u00d7 ")
+             .append(n4(b.y))
+             .append(" - ")
+             .append(n4(a.y))
+             .append(" \u00d7 ")
+             .append(n4(b.x))
+             .append(" = ")
+             .append(n4(n.z)));
+    if (record.status != PolygonStatus::Degenerate)
+        line(std::string("|n| = ")
+                 .append(n4(glm::length(n)))
+                 .append(", n^ = n / |n| = ")
+                 .append(vector4(record.unitNormal())));
+    // The decision, as the Cull stage made it (n.z > 0 faces away).
+    line("**" + trace.statusReason(polygon) + "**");
     return e;
 }
 

@@ -40,6 +40,10 @@ Explanation shadingExplanation(const Trace& trace, int polygon);
 // position: x' = m00 x + m01 y + m02 z + m03, and so on.
 Explanation vertexExplanation(const Trace& trace, int polygon, int vertex);
 
+// Stage 3 for a polygon: a = v2 - v1, b = v3 - v2, n = a x b and its z, |n| and the unit
+// normal (none when degenerate), and the status the Cull stage gave it, with its reason.
+Explanation normalExplanation(const Trace& trace, int polygon);
+
 // The one renderer: HTML for the panels and handouts, plain text (a line a row) for prompts.
 std::string explanationHtml(const Explanation& explanation);
 std::string explanationText(const Explanation& explanation);

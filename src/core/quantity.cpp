@@ -162,21 +162,9 @@ QuantityValue normalValue(const Quantity& q, Cursor& cursor)
     const int p = q.polygon;
     QuantityValue r;
     const PolygonRecord& record = t.polygons[p];
-    const glm::dvec3 v1 = t.screenVertex(p, 0), v2 = t.screenVertex(p, 1),
-                     v3 = t.screenVertex(p, 2);
-    const glm::dvec3 a = v2 - v1, b = v3 - v2;
     r.values = q.kind == QuantityKind::Normal ? values(record.normal)
                                               : std::vector<double>{record.normal.z};
-    r.worked =
-        std::string("a = v2 - v1 = ") + vec(a) + std::string(", b = v3 - v2 = ") + vec(b) + "\n";
-    if (q.kind == QuantityKind::Normal)
-        r.worked +=
-            "n = a x b = (ay bz - az by, az bx - ax bz, ax by - ay bx) = " + vec(record.normal);
-    else
-        r.worked += std::string("n.z = ax by - ay bx = ") + f4(a.x) + std::string(" x ") + f4(b.y) +
-                    std::string(" - ") + f4(a.y) + std::string(" x ") + f4(b.x) +
-                    std::string(" = ") + f4(record.normal.z) +
-                    (record.normal.z > 0 ? " > 0: faces away, culled" : " <= 0: kept");
+    r.worked = explanationText(normalExplanation(t, p));
     return r;
 }
 
@@ -190,9 +178,7 @@ QuantityValue unitNormalValue(const Quantity& q, Cursor& cursor)
         return failed(std::string("polygon ") + std::to_string(p) +
                       " is degenerate: it has no normal");
     r.values = values(record.unitNormal());
-    r.worked = std::string("n = ") + vec(record.normal) + std::string(", |n| = ") +
-               f4(glm::length(record.normal)) + std::string(", n^ = n / |n| = ") +
-               vec(record.unitNormal());
+    r.worked = explanationText(normalExplanation(t, p));
     return r;
 }
 
