@@ -1,5 +1,8 @@
 // Stage 4b on triangles drawn by hand: which scanlines, and where their centres cross the edges.
+#include "cursor.h"
 #include "edgelist.h"
+#include "explanation.h"
+#include "pipeline.h"
 
 #include <QTest>
 
@@ -26,6 +29,7 @@ void verifyRow(const EdgeRow& row, int y, double xL, double zL, double xR, doubl
 class TestEdgeList : public QObject {
     Q_OBJECT
 private slots:
+    void aRowIsWorkedOut();
     void rowsOfAHandDrawnTriangle();
     void halfOpenRows();
     void centresOnAnEdgeBelongToOneSide();
@@ -126,6 +130,40 @@ void TestEdgeList::coveredPixelsOfARow()
     row.xL = 2.6f;
     row.xR = 3.4f;
     QCOMPARE(coveredPixels(row, 10).count(), 0);
+}
+
+void TestEdgeList::aRowIsWorkedOut()
+{
+    // Lesson 7's polygon 0, fit off in a 12 x 10 window: (1, 1, 1), (1, 9, 1), (10, 9, 10).
+    // Row 4, centre 4.5: the left edge v1 - v2 is x = 1, z = 1 (t = 3.5 / 8 = 0.4375); the
+    // right edge v3 - v1, from (1, 1, 1) down to (10, 9, 10): x = z = 1 + 0.4375 x 9 = 4.9375.
+    // Centres 1.5 .. 4.5 lie in [1, 4.9375): pixels 1 to 4.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{1, 1, 1}, {1, 9, 1}, {10, 9, 10}}, {230, 120, 40});
+    Settings settings;
+    settings.fit = false;
+    settings.width = 12;
+    settings.height = 10;
+    const auto trace = run(scene, settings);
+    Cursor cursor(trace);
+    cursor.seek(cursor.stepCount() - 1);
+    EdgeRow four;
+    for (const EdgeRow& row : cursor.edgeList(0))
+        if (row.y == 4)
+            four = row;
+    QCOMPARE(four.y, 4);
+    const std::string text = explanationText(rowExplanation(*trace, 0, four));
+    for (const char* line :
+         {"Scanline 4, centre y + 0.5 = 4.5000\n",
+          "left edge v1 - v2, from (1.0000, 1.0000, 1.0000) down to (1.0000, 9.0000, 1.0000): "
+          "t = (4.5000 - 1.0000) / (9.0000 - 1.0000) = 0.4375, x = 1.0000 + t (1.0000 - 1.0000) "
+          "= 1.0000, z = 1.0000 + t (1.0000 - 1.0000) = 1.0000\n",
+          "right edge v3 - v1, from (1.0000, 1.0000, 1.0000) down to (10.0000, 9.0000, 10.0000): "
+          "t = (4.5000 - 1.0000) / (9.0000 - 1.0000) = 0.4375, x = 1.0000 + t (10.0000 - 1.0000) "
+          "= 4.9375, z = 1.0000 + t (10.0000 - 1.0000) = 4.9375\n",
+          "xL = 1.0000, xR = 4.9375: the centres with xL <= x + 0.5 < xR are x = 1 to 4, 4 "
+          "pixels\n"})
+        QVERIFY2(text.find(line) != std::string::npos, text.c_str());
 }
 
 QTEST_APPLESS_MAIN(TestEdgeList)

@@ -434,6 +434,21 @@ void TestMainWindow::edgeListPanelFollowsTheScanline()
     QCOMPARE(model.index(1, EdgeListModel::ZRight).data().toString(), n4(rows[1].zR));
     QVERIFY(model.index(1, 0).data(Qt::BackgroundRole).isValid());
     QVERIFY(m_window->edgeListPanel()->heading().contains(QString("scanline %1").arg(y)));
+    // The row being drawn, worked out under the table: its crossings are the row's, its span
+    // the pixels counted.
+    auto* working = m_window->edgeListPanel()->findChild<QTextBrowser*>("working");
+    const QString worked = working->toPlainText();
+    QVERIFY2(worked.contains(QString("Scanline %1, centre y + 0.5 = %2").arg(y).arg(n4(y + 0.5))),
+             qPrintable(worked));
+    QVERIFY(worked.contains(") = " + n4(rows[1].xL) + ", z = "));
+    QVERIFY(worked.contains(") = " + n4(rows[1].zR)));
+    const PixelSpan span = coveredPixels(rows[1], t.width());
+    QVERIFY2(
+        worked.contains(
+            QString("x = %1 to %2, %3 pixel").arg(span.first).arg(span.end - 1).arg(span.count())),
+        qPrintable(worked));
+    c.goTo({Stage::EdgeList, p}); // no row is being drawn: nothing worked out
+    QVERIFY(working->isHidden());
 
     // A late row of a tall polygon, stepped to while the panel was behind another tab: raised,
     // the panel shows that row.

@@ -1,5 +1,6 @@
 #include "edgelistpanel.h"
 
+#include "explanation.h"
 #include "stepcontroller.h"
 #include "ui_edgelistpanel.h"
 
@@ -18,6 +19,12 @@ EdgeListPanel::EdgeListPanel(StepController* controller, QWidget* parent)
     m_ui->setupUi(contents);
     setWidget(contents);
     m_ui->edgeTable->setModel(&m_model);
+    // The row's working takes what room the table leaves, and scrolls: it never pushes a
+    // lesson's words above it out of sight.
+    m_ui->working->setMinimumHeight(0);
+    m_ui->working->setSizePolicy(QSizePolicy::Preferred, QSizePolicy::Expanding);
+    m_ui->layout->setStretch(1, 3); // the table
+    m_ui->layout->setStretch(2, 2); // the working
     m_columns = new FittedColumns(m_ui->edgeTable);
     m_ui->edgeTable->verticalHeader()->hide();
     m_ui->edgeTable->horizontalHeader()->setStretchLastSection(false); // every column whole
@@ -44,6 +51,8 @@ QString EdgeListPanel::heading() const
 
 void EdgeListPanel::refresh()
 {
+    m_ui->working->clear(); // a row is worked out only while the z-buffer draws it
+    m_ui->working->hide();
     const int p = m_controller->selectedPolygon();
     if (!m_controller->hasTrace() || p < 0) {
         m_model.setRows({}, 0, -1, -1);
@@ -96,6 +105,13 @@ void EdgeListPanel::refresh()
                   .arg(record.firstRow)
                   .arg(record.firstRow + record.rowCount - 1)
                   .arg(record.rowCount);
+    // The scanline being drawn, worked out: its crossings and the pixels its span covers.
+    if (current >= 0)
+        for (const EdgeRow& row : m_controller->cursor().edgeList(p))
+            if (row.y == current)
+                m_ui->working->setHtml(
+                    QString::fromStdString(explanationHtml(rowExplanation(trace, p, row))));
+    m_ui->working->setVisible(!m_ui->working->toPlainText().isEmpty());
     if (current >= 0)
         text += tr(" The z-buffer is at scanline %1.").arg(current);
     else if (drawnUpTo == INT_MAX)

@@ -5,6 +5,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <tuple>
+
 namespace pipestep {
 
 namespace {
@@ -194,6 +196,58 @@ Explanation normalExplanation(const Trace& trace, int polygon)
                  .append(vector4(record.unitNormal())));
     // The decision, as the Cull stage made it (n.z > 0 faces away).
     line("**" + trace.statusReason(polygon) + "**");
+    return e;
+}
+
+Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
+{
+    Explanation e;
+    auto line = [&e](std::string text, bool strong = false) {
+        ExplanationBlock block;
+        block.paragraph = std::move(text);
+        block.strong = strong;
+        e.blocks.push_back(block);
+    };
+    const double centre = row.y + 0.5;
+    line("Scanline " + std::to_string(row.y) + ", centre y + 0.5 = " + n4(centre), true);
+    // Each crossing along its edge, a to b downwards: t = (y + 0.5 - a.y) / (b.y - a.y); x and
+    // z are the row's own, as stage 4b found them.
+    const int count = static_cast<int>(trace.scene->polygons[polygon].vertexCount);
+    const std::tuple<const char*, int, double, double> sides[] = {
+        {"left", row.leftEdge, row.xL, row.zL}, {"right", row.rightEdge, row.xR, row.zR}};
+    for (const auto& [side, edge, x, z] : sides) {
+        if (edge < 0)
+            continue;
+        glm::dvec3 a = trace.screenVertex(polygon, edge);
+        glm::dvec3 b = trace.screenVertex(polygon, (edge + 1) % count);
+        if (a.y > b.y)
+            std::swap(a, b);
+        const double along = (centre - a.y) / (b.y - a.y);
+        std::string text(side);
+        text.append(" edge v").append(std::to_string(edge + 1)).append(" - v");
+        text.append(std::to_string((edge + 1) % count + 1)).append(", from ").append(vector4(a));
+        text.append(" down to ").append(vector4(b)).append(": t = (").append(n4(centre));
+        text.append(" - ").append(n4(a.y)).append(") / (").append(n4(b.y)).append(" - ");
+        text.append(n4(a.y)).append(") = ").append(n4(along)).append(", x = ").append(n4(a.x));
+        text.append(" + t (").append(n4(b.x)).append(" - ").append(n4(a.x)).append(") = **");
+        text.append(n4(x)).append("**, z = ").append(n4(a.z)).append(" + t (").append(n4(b.z));
+        text.append(" - ").append(n4(a.z)).append(") = **").append(n4(z)).append("**");
+        line(text);
+    }
+    const PixelSpan span = coveredPixels(row, trace.width());
+    std::string covered = "xL = " + n4(row.xL) + ", xR = " + n4(row.xR) +
+                          ": the centres with xL <= x + 0.5 < xR are ";
+    if (span.count() > 0)
+        covered.append("x = ")
+            .append(std::to_string(span.first))
+            .append(" to ")
+            .append(std::to_string(span.end - 1))
+            .append(", **")
+            .append(std::to_string(span.count()))
+            .append(span.count() == 1 ? " pixel**" : " pixels**");
+    else
+        covered.append("**none**");
+    line(covered);
     return e;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "edgelist.h"
 #include "trace.h"
 
 #include <string>
@@ -43,6 +44,10 @@ Explanation vertexExplanation(const Trace& trace, int polygon, int vertex);
 // Stage 3 for a polygon: a = v2 - v1, b = v3 - v2, n = a x b and its z, |n| and the unit
 // normal (none when degenerate), and the status the Cull stage gave it, with its reason.
 Explanation normalExplanation(const Trace& trace, int polygon);
+
+// Stages 4b and 4c for one row of a visible polygon: where the scanline's centre crosses
+// each edge (x and z the row's own), and the pixel centres the half-open span covers.
+Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row);
 
 // The one renderer: HTML for the panels and handouts, plain text (a line a row) for prompts.
 std::string explanationHtml(const Explanation& explanation);

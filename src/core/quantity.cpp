@@ -219,36 +219,12 @@ QuantityValue rowValue(const Quantity& q, Cursor& cursor)
     for (const EdgeRow& row : cursor.edgeList(p)) {
         if (row.y != q.scanline)
             continue;
-        const PixelSpan span = coveredPixels(row, t.width());
-        if (q.kind == QuantityKind::EdgeRow) {
-            r.values = {row.xL, row.zL, row.xR, row.zR};
-            const double centre = row.y + 0.5;
-            r.worked = std::string("scanline ") + std::to_string(row.y) +
-                       ", centre y + 0.5 = " + f4(centre) + "\n";
-            // Each crossing along its edge, a to b downwards: t = (y - a.y) / (b.y - a.y).
-            const int count = t.polygonVertexCount(p);
-            const std::pair<const char*, int> sides[] = {{"left", row.leftEdge},
-                                                         {"right", row.rightEdge}};
-            for (const auto& [side, edge] : sides) {
-                glm::dvec3 a = t.screenVertex(p, edge);
-                glm::dvec3 b = t.screenVertex(p, (edge + 1) % count);
-                if (a.y > b.y)
-                    std::swap(a, b);
-                const double along = (centre - a.y) / (b.y - a.y);
-                r.worked += std::string(side) + " edge from " + vec(a) + " to " + vec(b) +
-                            ": t = (" + f4(centre) + " - " + f4(a.y) + ") / (" + f4(b.y) + " - " +
-                            f4(a.y) + ") = " + f4(along) + ", x = " + f4(a.x) + " + t (" + f4(b.x) +
-                            " - " + f4(a.x) + ") = " + f4(a.x + along * (b.x - a.x)) +
-                            ", z = " + f4(a.z + along * (b.z - a.z)) + "\n";
-            }
-        } else {
-            r.values = {static_cast<double>(span.count())};
-            r.worked = std::string("xL = ") + f4(row.xL) + std::string(", xR = ") + f4(row.xR) +
-                       ": the centres x + 0.5 with xL <= x + 0.5 < xR are x = " +
-                       std::to_string(span.first) + std::string(" to ") +
-                       std::to_string(span.end - 1) + std::string(", ") +
-                       std::to_string(span.count()) + " pixels";
-        }
+        // The crossings and the span, as the Edge list panel shows them.
+        r.values =
+            q.kind == QuantityKind::EdgeRow
+                ? std::vector<double>{row.xL, row.zL, row.xR, row.zR}
+                : std::vector<double>{static_cast<double>(coveredPixels(row, t.width()).count())};
+        r.worked = explanationText(rowExplanation(t, p, row));
         return r;
     }
     return failed(std::string("polygon ") + std::to_string(p) + " has no scanline " +
