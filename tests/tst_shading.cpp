@@ -164,14 +164,21 @@ void TestShading::theExplanationShowsTheBreakdown()
     settings.lights = std::vector<Light>{{{0, 0.6, -0.8}, glm::dvec3(0.5)}, {{0, 0, 1}, {1, 1, 1}}};
     const auto trace = run(scene, settings);
     const Explanation e = shadingExplanation(*trace, 0);
-    QCOMPARE(e.blocks.size(), size_t(3));
+    // The lights' table, a dot product a light, the formula, the sum.
+    QCOMPARE(e.blocks.size(), size_t(5));
+    QCOMPARE(e.blocks[1].paragraph, std::string("cos_{1} = n^ . d^_{1} = 0.0000 \u00d7 0.0000 + "
+                                                "0.0000 \u00d7 0.6000 - 1.0000 \u00d7 (-0.8000) "
+                                                "= **0.8000**"));
+    QCOMPARE(e.blocks[2].paragraph, std::string("cos_{2} = n^ . d^_{2} = 0.0000 \u00d7 0.0000 + "
+                                                "0.0000 \u00d7 0.0000 - 1.0000 \u00d7 1.0000 = "
+                                                "**-1.0000**"));
     const auto& lights = e.blocks[0].rows;
     QCOMPARE(lights.size(), size_t(2));
     QCOMPARE(lights[0][3].text, std::string("0.8000"));
     QCOMPARE(lights[1][3].text, std::string("-1.0000"));
     QCOMPARE(lights[1][4].text, std::string("0.0000"));
     QCOMPARE(lights[1][4].note, std::string("lit from behind"));
-    const auto& sum = e.blocks[2].rows;
+    const auto& sum = e.blocks.back().rows;
     QCOMPARE(sum.size(), size_t(7)); // ambient, two lights, light, R, before the clamp, O
     QCOMPARE(sum[1][1].text, std::string("+ 0.5000 \u00d7 0.8000"));
     QCOMPARE(sum[3][1].text, std::string("1.3000"));

@@ -5,6 +5,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <cmath>
 #include <tuple>
 
 namespace pipestep {
@@ -66,6 +67,24 @@ std::string subscripts(const std::string& text, bool html)
     return out;
 }
 
+// cos_k = n^ . d^ written out, its value the Trace's.
+std::string cosineLine(const Trace& trace, int polygon, int light)
+{
+    const glm::dvec3 n = trace.polygons[polygon].unitNormal();
+    const glm::dvec3 d = trace.viewLights[light].direction;
+    const std::string k = std::to_string(light + 1);
+    std::string text = "cos_{" + k + "} = n^ . d^_{" + k + "} = ";
+    for (int i = 0; i < 3; ++i) {
+        // "+ -1" reads badly: the sign goes into the operator, a negative factor in brackets.
+        if (i)
+            text.append(n[i] < 0 ? " - " : " + ").append(n4(std::abs(n[i])));
+        else
+            text.append(n4(n[i]));
+        text.append(" \u00d7 ").append(d[i] < 0 ? "(" + n4(d[i]) + ")" : n4(d[i]));
+    }
+    return text.append(" = **").append(n4(trace.cosine(polygon, light))).append("**");
+}
+
 ExplanationCell cell(std::string text)
 {
     return {std::move(text), false, {}};
@@ -89,6 +108,11 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
                                {n4(t.lit), false, t.cosine < 0 ? "lit from behind" : ""}});
     }
     e.blocks.push_back(lights);
+    for (size_t k = 0; k < b.lights.size(); ++k) {
+        ExplanationBlock dot;
+        dot.paragraph = cosineLine(trace, polygon, static_cast<int>(k));
+        e.blocks.push_back(dot);
+    }
     ExplanationBlock formula;
     formula.paragraph = "O_{c} = min(1, (a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c}), "
                         "R_{c} = reflectance / 255";
@@ -118,6 +142,24 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
         return ExplanationCell{n4(b.colour[c]), true, b.clamped[c] ? "clamped" : ""};
     });
     e.blocks.push_back(sum);
+    return e;
+}
+
+Explanation cosineExplanation(const Trace& trace, int polygon, int light)
+{
+    Explanation e;
+    ExplanationBlock vectors;
+    vectors.paragraph = std::string("n^ = ")
+                            .append(vector4(trace.polygons[polygon].unitNormal()))
+                            .append(", d^_{")
+                            .append(std::to_string(light + 1))
+                            .append("} = ")
+                            .append(vector4(trace.viewLights[light].direction))
+                            .append(" (towards the light, after the view rotation)");
+    e.blocks.push_back(vectors);
+    ExplanationBlock dot;
+    dot.paragraph = cosineLine(trace, polygon, light);
+    e.blocks.push_back(dot);
     return e;
 }
 

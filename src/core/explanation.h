@@ -37,6 +37,9 @@ struct Explanation {
 // with the reflectance and the clamp.
 Explanation shadingExplanation(const Trace& trace, int polygon);
 
+// One light's cosine (light from 0) for a visible polygon: n^ . d^ written out.
+Explanation cosineExplanation(const Trace& trace, int polygon, int light);
+
 // A vertex of a polygon (from 0) through the combined matrix M, row by row, to its screen
 // position: x' = m00 x + m01 y + m02 z + m03, and so on.
 Explanation vertexExplanation(const Trace& trace, int polygon, int vertex);

@@ -187,16 +187,10 @@ QuantityValue cosineValue(const Quantity& q, Cursor& cursor)
     const Trace& t = cursor.trace();
     const int p = q.polygon;
     QuantityValue r;
-    const PolygonRecord& record = t.polygons[p];
     if (q.light < 1 || q.light > t.lightCount())
         return failed(std::string("there is no light ") + std::to_string(q.light));
-    const glm::dvec3 n = record.unitNormal(), d = t.viewLights[q.light - 1].direction;
-    const double c = t.cosine(p, q.light - 1);
-    r.values = {c};
-    r.worked = std::string("n^ = ") + vec(n) + std::string(", d^ = ") + vec(d) +
-               std::string("\ncos = ") + f4(n.x) + " x " + f4(d.x) + std::string(" + ") + f4(n.y) +
-               std::string(" x ") + f4(d.y) + std::string(" + ") + f4(n.z) + " x " + f4(d.z) +
-               std::string(" = ") + f4(c);
+    r.values = {t.cosine(p, q.light - 1)};
+    r.worked = explanationText(cosineExplanation(t, p, q.light - 1));
     return r;
 }
 
