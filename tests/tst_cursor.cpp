@@ -39,6 +39,7 @@ using Steps = std::vector<int64_t>;
 class TestCursor : public QObject {
     Q_OBJECT
 private slots:
+    void aStepIsNamedAsTheLectureNamesIt();
     void stepCount();
     void stepsDecode();
     void indexOfIsTheInverse();
@@ -207,6 +208,14 @@ void TestCursor::nearestStepInAnotherRun()
     QCOMPARE(Cursor::indexAfterPolygons(*t, 0), int64_t(3));
     QCOMPARE(Cursor::indexAfterPolygons(*t, 3), int64_t(12));
     QCOMPARE(Cursor::indexAfterPolygons(*t, 4), int64_t(17));
+}
+
+void TestCursor::aStepIsNamedAsTheLectureNamesIt()
+{
+    QCOMPARE(stepTitle({Stage::Cull}), std::string("Cull"));
+    QCOMPARE(stepTitle({Stage::Shade, 4}), std::string("Shade, polygon 4"));
+    QCOMPARE(stepTitle({Stage::ZBuffer, 3, 7}), std::string("Z-buffer, polygon 3, scanline 7"));
+    QCOMPARE(stepTitle({Stage::EdgeList, 0}), std::string("Edge list, polygon 0"));
 }
 
 QTEST_APPLESS_MAIN(TestCursor)

@@ -53,15 +53,10 @@ void TimelineBar::update()
     m_timeline->setPageStep(std::max(1, m_timeline->maximum() / 50));
     m_timeline->setValue(static_cast<int>(m_controller->index()));
     const Step step = m_controller->step();
-    QString text = tr("step %1 of %2: %3")
-                       .arg(m_controller->index() + 1)
-                       .arg(m_controller->stepCount())
-                       .arg(QString::fromStdString(stageTitle(step.stage)));
-    if (step.polygon >= 0)
-        text += tr(", polygon %1").arg(step.polygon);
-    if (step.scanline >= 0)
-        text += tr(", scanline %1").arg(step.scanline);
-    m_label->setText(text);
+    m_label->setText(tr("step %1 of %2: %3")
+                         .arg(m_controller->index() + 1)
+                         .arg(m_controller->stepCount())
+                         .arg(QString::fromStdString(stepTitle(step))));
     fitLabel();
 }
 

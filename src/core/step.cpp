@@ -17,6 +17,16 @@ std::string stageName(Stage stage)
     return names[static_cast<int>(stage)];
 }
 
+std::string stepTitle(const Step& step)
+{
+    std::string title = stageTitle(step.stage);
+    if (step.polygon >= 0)
+        title.append(", polygon ").append(std::to_string(step.polygon));
+    if (step.scanline >= 0)
+        title.append(", scanline ").append(std::to_string(step.scanline));
+    return title;
+}
+
 std::string stageTitle(Stage stage)
 {
     return titles[static_cast<int>(stage)];

@@ -25,6 +25,9 @@ struct Step {
 
 std::string stageName(Stage stage);  // "input", "transform", ..., "edge-list", "z-buffer"
 std::string stageTitle(Stage stage); // "Input", "Transform", ..., "Edge list", "Z-buffer"
+// What a step is, as the window, the handouts and the lessons name it: "Z-buffer, polygon 3,
+// scanline 7", "Cull".
+std::string stepTitle(const Step& step);
 std::optional<Stage> stageFromName(const std::string& name);
 std::string granularityName(Granularity granularity); // "stage", "polygon", "scanline"
 std::optional<Granularity> granularityFromName(const std::string& name);

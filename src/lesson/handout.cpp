@@ -158,14 +158,7 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
 
 QString stepHeading(int number, const Step& step)
 {
-    QString heading = QStringLiteral("Step %1: %2")
-                          .arg(number)
-                          .arg(QString::fromStdString(stageTitle(step.stage)));
-    if (step.polygon >= 0)
-        heading += QStringLiteral(", polygon %1").arg(step.polygon);
-    if (step.scanline >= 0)
-        heading += QStringLiteral(", scanline %1").arg(step.scanline);
-    return heading;
+    return QStringLiteral("Step %1: %2").arg(number).arg(QString::fromStdString(stepTitle(step)));
 }
 
 } // namespace
