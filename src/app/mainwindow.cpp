@@ -132,9 +132,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_ui->actionShortcuts->setShortcuts(QKeySequence::HelpContents);
 
     connect(m_ui->actionOpen, &QAction::triggered, this, &MainWindow::openSceneDialog);
-    m_exports = new WindowExports(this, &m_controller,
-                                  {m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
-                                   m_edgeList, m_pixel, m_scene, m_lesson});
+    const Panels named{m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
+                       m_edgeList, m_pixel,    m_scene,    m_lesson};
+    m_exports = new WindowExports(this, &m_controller, named);
     connect(m_exports, &WindowExports::failed, this, &MainWindow::showError);
     connect(m_exports, &WindowExports::written, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
@@ -206,10 +206,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     connect(m_catalogue, &LessonCatalogue::closeWanted, this, &MainWindow::closeLesson);
     m_recent = new RecentFiles(m_ui->menuRecent, this);
     connect(m_recent, &RecentFiles::openWanted, this, &MainWindow::openScene);
-    m_covering = new AnswerCovering(&m_controller,
-                                    {m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
-                                     m_edgeList, m_pixel, m_scene, m_lesson},
-                                    panels(), this);
+    m_covering = new AnswerCovering(&m_controller, named, panels(), this);
     new DebuggerKeys(this, m_viewport->views().first());
 
     loadSettings();

@@ -1,19 +1,12 @@
 #pragma once
 
-#include "answerguard.h"
+#include "panels.h"
 #include "sceneopener.h"
 #include "stepcontroller.h"
 
 #include <QMainWindow>
-#include <QToolBar>
 
 #include <optional>
-
-class QComboBox;
-class QLabel;
-class QProgressBar;
-class QPushButton;
-class QSlider;
 
 namespace Ui {
 class MainWindow;
@@ -21,21 +14,12 @@ class MainWindow;
 
 namespace pipestep {
 
-class EdgeListPanel;
-class LessonPanel;
-class MatrixPanel;
-class PipelinePanel;
-class PixelPanel;
-class PolygonsPanel;
-class ScenePanel;
 class LessonCatalogue;
 class RecentFiles;
 class PresentationMode;
 class WindowExports;
 class AnswerCovering;
 class WindowTidy;
-class ShadingPanel;
-class ViewportPanel;
 
 // The debugger: menus, the stepping toolbar with its timeline, and the panels, every one
 // following the one StepController.

@@ -85,6 +85,15 @@ std::string cosineLine(const Trace& trace, int polygon, int light)
     return text.append(" = **").append(n4(trace.cosine(polygon, light))).append("**");
 }
 
+// One paragraph more: a line of working.
+void addLine(Explanation& e, std::string text, bool strong = false)
+{
+    ExplanationBlock block;
+    block.paragraph = std::move(text);
+    block.strong = strong;
+    e.blocks.push_back(std::move(block));
+}
+
 ExplanationCell cell(std::string text)
 {
     return {std::move(text), false, {}};
@@ -108,16 +117,12 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
                                {n4(t.lit), false, t.cosine < 0 ? "lit from behind" : ""}});
     }
     e.blocks.push_back(lights);
-    for (size_t k = 0; k < b.lights.size(); ++k) {
-        ExplanationBlock dot;
-        dot.paragraph = cosineLine(trace, polygon, static_cast<int>(k));
-        e.blocks.push_back(dot);
-    }
-    ExplanationBlock formula;
-    formula.paragraph = "O_{c} = min(1, (a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c}), "
-                        "R_{c} = reflectance / 255";
-    formula.strong = true;
-    e.blocks.push_back(formula);
+    for (size_t k = 0; k < b.lights.size(); ++k)
+        addLine(e, cosineLine(trace, polygon, static_cast<int>(k)));
+    addLine(e,
+            "O_{c} = min(1, (a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c}), "
+            "R_{c} = reflectance / 255",
+            true);
     // A column per channel and a row per term, so the table stays narrow.
     ExplanationBlock sum;
     sum.headings = {"", "red", "green", "blue"};
@@ -148,18 +153,14 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
 Explanation cosineExplanation(const Trace& trace, int polygon, int light)
 {
     Explanation e;
-    ExplanationBlock vectors;
-    vectors.paragraph = std::string("n^ = ")
-                            .append(vector4(trace.polygons[polygon].unitNormal()))
-                            .append(", d^_{")
-                            .append(std::to_string(light + 1))
-                            .append("} = ")
-                            .append(vector4(trace.viewLights[light].direction))
-                            .append(" (towards the light, after the view rotation)");
-    e.blocks.push_back(vectors);
-    ExplanationBlock dot;
-    dot.paragraph = cosineLine(trace, polygon, light);
-    e.blocks.push_back(dot);
+    addLine(e, std::string("n^ = ")
+                   .append(vector4(trace.polygons[polygon].unitNormal()))
+                   .append(", d^_{")
+                   .append(std::to_string(light + 1))
+                   .append("} = ")
+                   .append(vector4(trace.viewLights[light].direction))
+                   .append(" (towards the light, after the view rotation)"));
+    addLine(e, cosineLine(trace, polygon, light));
     return e;
 }
 
@@ -169,16 +170,11 @@ Explanation vertexExplanation(const Trace& trace, int polygon, int vertex)
     const glm::dvec3 screen = trace.screenVertex(polygon, vertex);
     const glm::dmat4& m = trace.combined;
     Explanation e;
-    auto line = [&e](std::string text, bool strong = false) {
-        ExplanationBlock block;
-        block.paragraph = std::move(text);
-        block.strong = strong;
-        e.blocks.push_back(block);
-    };
-    line("Polygon " + std::to_string(polygon) + ", vertex " + std::to_string(vertex + 1) +
-             ": M (x, y, z, 1)",
-         true);
-    line("(x, y, z, 1) = (" + n4(model.x) + ", " + n4(model.y) + ", " + n4(model.z) + ", 1)");
+    addLine(e,
+            "Polygon " + std::to_string(polygon) + ", vertex " + std::to_string(vertex + 1) +
+                ": M (x, y, z, 1)",
+            true);
+    addLine(e, "(x, y, z, 1) = (" + n4(model.x) + ", " + n4(model.y) + ", " + n4(model.z) + ", 1)");
     // "+ -4.3" reads badly: the sign goes into the operator, a negative factor in brackets.
     // (Appended piece by piece: GCC 12 warns, wrongly, about a chain of + on a literal.)
     auto term = [](double value) {
@@ -195,9 +191,9 @@ Explanation vertexExplanation(const Trace& trace, int polygon, int vertex)
         text.append(" + ").append(n4(m[1][r])).append(times).append(factor(model.y));
         text.append(" + ").append(n4(m[2][r])).append(times).append(factor(model.z));
         text.append(term(m[3][r])).append(" = **").append(n4(screen[r])).append("**");
-        line(text);
+        addLine(e, text);
     }
-    line("w' = 1 (the last row is 0 0 0 1)");
+    addLine(e, "w' = 1 (the last row is 0 0 0 1)");
     return e;
 }
 
@@ -209,49 +205,39 @@ Explanation normalExplanation(const Trace& trace, int polygon)
     const glm::dvec3 a = v2 - v1, b = v3 - v2;
     const glm::dvec3& n = record.normal;
     Explanation e;
-    auto line = [&e](std::string text) {
-        ExplanationBlock block;
-        block.paragraph = std::move(text);
-        e.blocks.push_back(block);
-    };
-    line(std::string("a = v2 - v1 = ")
-             .append(vector4(a))
-             .append(", b = v3 - v2 = ")
-             .append(vector4(b)));
-    line(std::string("n = a \u00d7 b = (a_{y} b_{z} - a_{z} b_{y}, a_{z} b_{x} - a_{x} b_{z}, "
-                     "a_{x} b_{y} - a_{y} b_{x}) = ")
-             .append(vector4(n)));
-    line(std::string("n.z = a_{x} b_{y} - a_{y} b_{x} = ")
-             .append(n4(a.x))
-             .append(" \u00d7 ")
-             .append(n4(b.y))
-             .append(" - ")
-             .append(n4(a.y))
-             .append(" \u00d7 ")
-             .append(n4(b.x))
-             .append(" = ")
-             .append(n4(n.z)));
+    addLine(e, std::string("a = v2 - v1 = ")
+                   .append(vector4(a))
+                   .append(", b = v3 - v2 = ")
+                   .append(vector4(b)));
+    addLine(e,
+            std::string("n = a \u00d7 b = (a_{y} b_{z} - a_{z} b_{y}, a_{z} b_{x} - a_{x} b_{z}, "
+                        "a_{x} b_{y} - a_{y} b_{x}) = ")
+                .append(vector4(n)));
+    addLine(e, std::string("n.z = a_{x} b_{y} - a_{y} b_{x} = ")
+                   .append(n4(a.x))
+                   .append(" \u00d7 ")
+                   .append(n4(b.y))
+                   .append(" - ")
+                   .append(n4(a.y))
+                   .append(" \u00d7 ")
+                   .append(n4(b.x))
+                   .append(" = ")
+                   .append(n4(n.z)));
     if (record.status != PolygonStatus::Degenerate)
-        line(std::string("|n| = ")
-                 .append(n4(glm::length(n)))
-                 .append(", n^ = n / |n| = ")
-                 .append(vector4(record.unitNormal())));
+        addLine(e, std::string("|n| = ")
+                       .append(n4(glm::length(n)))
+                       .append(", n^ = n / |n| = ")
+                       .append(vector4(record.unitNormal())));
     // The decision, as the Cull stage made it (n.z > 0 faces away).
-    line("**" + trace.statusReason(polygon) + "**");
+    addLine(e, "**" + trace.statusReason(polygon) + "**");
     return e;
 }
 
 Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
 {
     Explanation e;
-    auto line = [&e](std::string text, bool strong = false) {
-        ExplanationBlock block;
-        block.paragraph = std::move(text);
-        block.strong = strong;
-        e.blocks.push_back(block);
-    };
     const double centre = row.y + 0.5;
-    line("Scanline " + std::to_string(row.y) + ", centre y + 0.5 = " + n4(centre), true);
+    addLine(e, "Scanline " + std::to_string(row.y) + ", centre y + 0.5 = " + n4(centre), true);
     // Each crossing along its edge, a to b downwards: t = (y + 0.5 - a.y) / (b.y - a.y); x and
     // z are the row's own, as stage 4b found them.
     const int count = static_cast<int>(trace.scene->polygons[polygon].vertexCount);
@@ -274,7 +260,7 @@ Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
         text.append(" + t (").append(n4(b.x)).append(" - ").append(n4(a.x)).append(") = **");
         text.append(n4(x)).append("**, z = ").append(n4(a.z)).append(" + t (").append(n4(b.z));
         text.append(" - ").append(n4(a.z)).append(") = **").append(n4(z)).append("**");
-        line(text);
+        addLine(e, text);
     }
     const PixelSpan span = coveredPixels(row, trace.width());
     std::string covered = "xL = " + n4(row.xL) + ", xR = " + n4(row.xR) +
@@ -289,7 +275,7 @@ Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
             .append(span.count() == 1 ? " pixel**" : " pixels**");
     else
         covered.append("**none**");
-    line(covered);
+    addLine(e, covered);
     return e;
 }
 
