@@ -101,6 +101,7 @@ private slots:
     void checkPrintsCountsAndWarnings();
     void checkFailsOnABadFile();
     void bench();
+    void explainPrintsTheWorking();
     void badSceneWritesNothing_data();
     void badSceneWritesNothing();
     void hostileButReadableFiles();
@@ -407,6 +408,42 @@ void TestCli::checkFailsOnABadFile()
     QVERIFY(r.out.contains(m_tetras)); // the good file is still reported
     QVERIFY2(r.err.contains(bad + ":2: error: expected 3 numbers for each vertex"),
              qPrintable(r.err));
+}
+
+void TestCli::explainPrintsTheWorking()
+{
+    // One triangle (0,0,0), (0,10,0), (10,10,0), colour (200, 100, 50), light (0,0,-1), fit
+    // off. n = (0,10,0) x (10,0,0) = (0, 0, -100): visible. n^ . d^ = 1, so light = 0.5 + 1 =
+    // 1.5 per channel; 1.5 x 200/255 = 1.1765 clamps to 1, 1.5 x 100/255 = 0.5882,
+    // 1.5 x 50/255 = 0.2941. Scanline 4's centre 4.5 crosses the left edge at x = 0 and the
+    // right one (v3 - v1) at x = 4.5: centres 0.5 ... 3.5, pixels 0 to 3.
+    const QString one = scene("explain.txt", "0 0 -1\n0 0 0 0 10 0 10 10 0 200 100 50\n");
+    const Result r = cli({"explain", one, "--no-fit", "--size", "12x12", "--polygon", "0", "--row",
+                          "4", "--pixel", "2,5"});
+    QCOMPARE(r.exitCode, 0);
+    for (const char* line :
+         {"Fit is off: F is the identity",
+          "y' = 0.0000 \u00d7 0.0000 + 1.0000 \u00d7 10.0000 + 0.0000 \u00d7 0.0000 + 0.0000 = "
+          "10.0000\n",
+          "n = a \u00d7 b = (a_y b_z - a_z b_y, a_z b_x - a_x b_z, a_x b_y - a_y b_x) = (0.0000, "
+          "0.0000, -100.0000)\n",
+          "visible: n.z = -100 <= 0\n", "= light: 1.5000, 1.5000, 1.5000\n",
+          "O = min(1, \u00b7): 1.0000 (clamped), 0.5882, 0.2941\n",
+          "xL = 0.0000, xR = 4.5000: the centres with xL <= x + 0.5 < xR are x = 0 to 3, 4 "
+          "pixels\n",
+          "1: polygon = 0, z at the centre = 0, z-buffer held = +inf, depth test = written, and "
+          "shown\n"})
+        QVERIFY2(r.out.contains(QString::fromUtf8(line)), qPrintable(r.out));
+    // The pixel before the polygon was drawn: nothing yet.
+    const Result before = cli(
+        {"explain", one, "--no-fit", "--size", "12x12", "--pixel", "2,5", "--until-polygon", "0"});
+    QVERIFY2(before.out.contains("No polygon has covered it up to this step"),
+             qPrintable(before.out));
+    // A polygon the scene does not have is refused, naming the range.
+    const Result bad = cli({"explain", one, "--polygon", "1"});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains("--polygon must be 0 to 0 (the scene has 1 polygons), got '1'"),
+             qPrintable(bad.err));
 }
 
 void TestCli::bench()

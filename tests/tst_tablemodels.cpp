@@ -137,7 +137,7 @@ void TestTableModels::pixelHistory()
     model.setHistory(cursor.pixelHistory(0, 3)); // p0 at z 5, then p2 at z 1
     QCOMPARE(model.rowCount(), 2);
     QCOMPARE(model.index(0, PixelHistoryModel::Polygon).data().toInt(), 0);
-    QCOMPARE(model.index(0, PixelHistoryModel::Held).data().toString(), QString("inf"));
+    QCOMPARE(model.index(0, PixelHistoryModel::Held).data().toString(), QString("+inf"));
     QCOMPARE(model.index(1, PixelHistoryModel::Held).data().toString(), QString("5"));
     QCOMPARE(model.index(1, PixelHistoryModel::Result).data().toString(),
              QString("written, and shown"));

@@ -52,6 +52,8 @@ bool nearMatrix(const glm::dmat4& a, const glm::dmat4& b)
 class TestTransforms : public QObject {
     Q_OBJECT
 private slots:
+    void theFitIsWorkedFromTheBox();
+    void eachOperationIsShownInMathsForm();
     void aVertexThroughMIsWorkedRowByRow();
     void onePoint_data();
     void onePoint();
@@ -169,6 +171,69 @@ void TestTransforms::fitOfAFlatBoxUsesTheOtherSide()
     const glm::dmat4 f = fitToWindow(box, 800, 600);
     QVERIFY(near(transformPoint(f, {5, 0, 0}), {400, 0, 0}));
     QVERIFY(near(transformPoint(f, {5, 10, 0}), {400, 600, 0}));
+}
+
+void TestTransforms::theFitIsWorkedFromTheBox()
+{
+    // The box x -1 to 1 (width 2), y 0 to 1 (height 1) in a 600 x 600 window:
+    // s = min(600 / 2, 600 / 1) = 300, t_x = (600 - 300 x 2) / 2 - 300 x (-1) = 300,
+    // t_y = (600 - 300 x 1) / 2 - 300 x 0 = 150.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{-1, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {200, 200, 200});
+    const auto trace = run(scene, Settings());
+    const std::string text = explanationText(fitExplanation(*trace));
+    QVERIFY2(text.find("s = min(W / width, H / height) = min(600 / 2.0000, 600 / 1.0000) = "
+                       "300.0000\n") != std::string::npos,
+             text.c_str());
+    QVERIFY2(text.find("t_x = (W - s width) / 2 - s x_min = (600 - 300.0000 \u00d7 2.0000) / 2 - "
+                       "300.0000 \u00d7 (-1.0000) = 300.0000\n") != std::string::npos,
+             text.c_str());
+    QVERIFY2(text.find("t_y = (H - s height) / 2 - s y_min = (600 - 300.0000 \u00d7 1.0000) / 2 - "
+                       "300.0000 \u00d7 0.0000 = 150.0000\n") != std::string::npos,
+             text.c_str());
+    // F in maths form: s on the diagonal, the shift in the last column, each column aligned.
+    QVERIFY2(text.find("| 300.0000   0.0000   0.0000 300.0000 |\n"
+                       "|   0.0000 300.0000   0.0000 150.0000 |\n"
+                       "|   0.0000   0.0000 300.0000   0.0000 |\n"
+                       "|   0.0000   0.0000   0.0000   1.0000 |\n") != std::string::npos,
+             text.c_str());
+    QVERIFY2(text.find("M = F V, the combined matrix") != std::string::npos, text.c_str());
+
+    Settings off;
+    off.fit = false;
+    const std::string none = explanationText(fitScaleExplanation(*run(scene, off)));
+    QVERIFY2(none.find("Fit is off: F is the identity") == 0, none.c_str());
+}
+
+void TestTransforms::eachOperationIsShownInMathsForm()
+{
+    // translate (1, -2, 3): the identity with (1, -2, 3) in the last column; then rotate-z 90
+    // about z: rows (0, -1, 0, 0), (1, 0, 0, 0).
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}, {200, 200, 200});
+    Settings settings;
+    settings.operations = {Operation::translate({1, -2, 3}),
+                           Operation::rotate(OperationKind::RotateZ, 90)};
+    const auto trace = run(scene, settings);
+    const std::string text = explanationText(transformExplanation(*trace));
+    QVERIFY2(text.find("Op 1: translate 1, -2, 3\n"
+                       "| 1.0000 0.0000 0.0000  1.0000 |\n"
+                       "| 0.0000 1.0000 0.0000 -2.0000 |\n"
+                       "| 0.0000 0.0000 1.0000  3.0000 |\n"
+                       "| 0.0000 0.0000 0.0000  1.0000 |\n") == 0,
+             text.c_str());
+    QVERIFY2(text.find("Op 2: rotate-z 90\n"
+                       "| 0.0000 -1.0000 0.0000 0.0000 |\n"
+                       "| 1.0000  0.0000 0.0000 0.0000 |\n") != std::string::npos,
+             text.c_str());
+    QVERIFY2(text.find("V = Rx(0\u00b0) Ry(0\u00b0), the view rotation\n") != std::string::npos,
+             text.c_str());
+    // The entries a table shows are read row by row: row 1, column 4 of Op 1 is t_y = -2.
+    QCOMPARE(mathsEntry(trace->operationMatrices[0], 1, 3), -2.0);
+    // In HTML the matrix is a table of its own, each number right-aligned.
+    const std::string html = explanationHtml(transformExplanation(*trace));
+    QVERIFY(html.find("<table class='matrix'") != std::string::npos);
+    QVERIFY(html.find("<td align='right'>-2.0000</td>") != std::string::npos);
 }
 
 void TestTransforms::aVertexThroughMIsWorkedRowByRow()

@@ -1,5 +1,6 @@
 // Stage 4c: two triangles that pass through each other.
 #include "cursor.h"
+#include "explanation.h"
 #include "flatrow.h"
 #include "pipeline.h"
 
@@ -38,6 +39,7 @@ private slots:
     void pixelCounts();
     void historyOfAContestedPixel();
     void equalDepthKeepsTheFirst();
+    void theDepthTestIsWorkedPerAttempt();
     void fourAtATimeMatchesOneAtATime();
 };
 
@@ -95,6 +97,39 @@ void TestZBuffer::historyOfAContestedPixel()
 
     QCOMPARE(cursor.pixelHistory(11, 0).attempts.size(), size_t(0));
     QCOMPARE(cursor.pixelHistory(11, 0).winner, -1);
+}
+
+void TestZBuffer::theDepthTestIsWorkedPerAttempt()
+{
+    // (2, 5): the first writes 2.5 over +inf; the second's 5 is not < 2.5, so the first shows.
+    Cursor cursor(crossingTriangles());
+    cursor.seek(cursor.stepCount() - 1);
+    const std::string text = explanationText(
+        depthTestExplanation(cursor.trace(), cursor.buffers(), cursor.pixelHistory(2, 5), 2, 5));
+    QVERIFY2(text.find("Pixel (2, 5), centre (2.5, 5.5). 2 polygon(s) covered it up to this step; "
+                       "it shows polygon 0 at depth 2.5") == 0,
+             text.c_str());
+    QVERIFY2(text.find("\n1: polygon = 0, z at the centre = 2.5, z-buffer held = ") !=
+                 std::string::npos,
+             text.c_str());
+    QVERIFY2(text.find("depth test = written, and shown\n") != std::string::npos, text.c_str());
+    QVERIFY2(text.find("\n2: polygon = 1, z at the centre = 5, z-buffer held = 2.5, depth test = "
+                       "not written: 5 is not < 2.5\n") != std::string::npos,
+             text.c_str());
+    // (7, 8): the second writes 5 over 7.5 and is shown; the first was written, then covered.
+    const std::string covered = explanationText(
+        depthTestExplanation(cursor.trace(), cursor.buffers(), cursor.pixelHistory(7, 8), 7, 8));
+    QVERIFY2(covered.find("depth test = written, later covered\n2: polygon = 1, z at the centre = "
+                          "5, z-buffer held = 7.5, depth test = written, and shown") !=
+                 std::string::npos,
+             covered.c_str());
+    // Before any polygon is drawn nothing has covered it.
+    cursor.seek(0);
+    const std::string empty = explanationText(
+        depthTestExplanation(cursor.trace(), cursor.buffers(), cursor.pixelHistory(2, 5), 2, 5));
+    QVERIFY2(empty.find("No polygon has covered it up to this step: depth +inf, no owner (-1)") !=
+                 std::string::npos,
+             empty.c_str());
 }
 
 void TestZBuffer::equalDepthKeepsTheFirst()

@@ -1,7 +1,6 @@
 #include "matrixpanel.h"
 
 #include "explanation.h"
-#include "numbertext.h"
 #include "stepcontroller.h"
 #include "ui_matrixpanel.h"
 
@@ -13,30 +12,6 @@
 #include <algorithm>
 
 namespace pipestep {
-
-namespace {
-
-QString n4(double value)
-{
-    return QString::fromStdString(fixedText(value, 4));
-}
-
-// A 4x4 as on the slides: row by row, translation in the last column.
-QString matrixHtml(const QString& title, const glm::dmat4& m)
-{
-    QString html = QStringLiteral("<p><b>%1</b></p><table cellspacing='0' cellpadding='4' "
-                                  "border='1'>")
-                       .arg(title);
-    for (int r = 0; r < 4; ++r) {
-        html += "<tr>";
-        for (int c = 0; c < 4; ++c)
-            html += QStringLiteral("<td align='right'>%1</td>").arg(n4(m[c][r]));
-        html += "</tr>";
-    }
-    return html + "</table>";
-}
-
-} // namespace
 
 MatrixPanel::MatrixPanel(StepController* controller, QWidget* parent)
     : QDockWidget(tr("Matrix"), parent), m_ui(new Ui::MatrixPanel), m_controller(controller)
@@ -170,7 +145,6 @@ void MatrixPanel::showMatrices()
     if (!m_controller->hasTrace())
         return;
     const Trace& trace = m_controller->trace();
-    const Settings& s = trace.settings;
     const Cursor& cursor = m_controller->cursor();
     // Only the matrices made by this step: the operations' and V at Transform, F and M at Fit.
     if (!cursor.hasTransformed()) {
@@ -180,35 +154,15 @@ void MatrixPanel::showMatrices()
                "(Fit). The operations above are the settings they will be made from.</p>"));
         return;
     }
-    QString html;
-    for (size_t i = 0; i < s.operations.size(); ++i)
-        html += matrixHtml(
-            tr("Op %1: %2").arg(i + 1).arg(QString::fromStdString(operationText(s.operations[i]))),
-            trace.operationMatrices[i]);
-    html += matrixHtml(tr("V = Rx(%1°) Ry(%2°), the view rotation")
-                           .arg(QString::fromStdString(numberText(s.viewPitchDegrees)),
-                                QString::fromStdString(numberText(s.viewYawDegrees))),
-                       trace.view);
+    // The matrices as core explains them, the same the handouts and prompts show.
+    QString html = QString::fromStdString(explanationHtml(transformExplanation(trace)));
     if (!cursor.hasFitted()) {
         html += tr("<p>F, the fit, and the combined matrix M = F V Op_n ... Op_1 come at step 3 "
                    "(Fit).</p>");
         showHtml(html);
         return;
     }
-    html += matrixHtml(s.fit ? tr("F, fit to the %1 x %2 window").arg(s.width).arg(s.height)
-                             : tr("F, fit switched off"),
-                       trace.fit);
-    const bool translates =
-        std::any_of(s.operations.begin(), s.operations.end(),
-                    [](const Operation& op) { return op.kind == OperationKind::Translate; });
-    if (s.fit && translates)
-        html += tr("<p><i>Fit is on: F centres the scene again, so a translation of the whole "
-                   "scene does not move it on the screen (look at F's last column). Switch fit "
-                   "off in the Scene panel to see it move.</i></p>");
-    QString product = "M = F V";
-    for (size_t i = s.operations.size(); i > 0; --i)
-        product += QStringLiteral(" Op%1").arg(i);
-    html += matrixHtml(tr("%1, the combined matrix").arg(product), trace.combined);
+    html += QString::fromStdString(explanationHtml(fitExplanation(trace)));
 
     // One vertex through M, row by row: x' = m00 x + m01 y + m02 z + m03, and so on.
     const int p = m_ui->polygonSpin->value();

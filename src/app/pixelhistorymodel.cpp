@@ -1,6 +1,7 @@
 #include "pixelhistorymodel.h"
 
 #include "colourimage.h"
+#include "explanation.h"
 #include "numbertext.h"
 #include "swatch.h"
 
@@ -81,15 +82,11 @@ QVariant PixelHistoryModel::data(const QModelIndex& index, int role) const
     case Polygon:
         return a.polygon;
     case Depth:
-        return QString::fromStdString(numberText(a.depth));
+        return QString::fromStdString(depthText(a.depth));
     case Held:
-        return QString::fromStdString(numberText(a.depthBefore));
+        return QString::fromStdString(depthText(a.depthBefore));
     case Result:
-        if (!a.passed)
-            return tr("not written: %1 is not < %2")
-                .arg(QString::fromStdString(numberText(a.depth)),
-                     QString::fromStdString(numberText(a.depthBefore)));
-        return winner ? tr("written, and shown") : tr("written, later covered");
+        return QString::fromStdString(depthTestResult(a, winner));
     case Colour:
         return QStringLiteral("(%1, %2, %3)")
             .arg(QString::fromStdString(fixedText(a.colour.r, 3)),

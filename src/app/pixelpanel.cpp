@@ -1,6 +1,6 @@
 #include "pixelpanel.h"
 
-#include "numbertext.h"
+#include "explanation.h"
 #include "stepcontroller.h"
 #include "ui_pixelpanel.h"
 
@@ -58,27 +58,9 @@ void PixelPanel::refresh()
     }
     Cursor& cursor = m_controller->cursor();
     PixelHistory history = cursor.pixelHistory(pixel->x(), pixel->y());
-    const Trace& trace = cursor.trace();
-    const size_t i = static_cast<size_t>(pixel->y()) * trace.width() + pixel->x();
-    const FrameBuffer& buffers = cursor.buffers();
-    QString text = tr("Pixel (%1, %2), centre (%3, %4).")
-                       .arg(pixel->x())
-                       .arg(pixel->y())
-                       .arg(QString::fromStdString(numberText(pixel->x() + 0.5)),
-                            QString::fromStdString(numberText(pixel->y() + 0.5)));
-    if (history.attempts.empty()) {
-        text += tr(" No polygon has covered it up to this step: depth +inf, background grey.");
-    } else {
-        const glm::dvec3 c = trace.pixelColour(buffers, i);
-        text += tr(" %1 polygon(s) covered it up to this step; it shows polygon %2 at depth %3, "
-                   "colour (%4, %5, %6).")
-                    .arg(history.attempts.size())
-                    .arg(buffers.owner[i])
-                    .arg(QString::fromStdString(numberText(buffers.depth[i])))
-                    .arg(QString::fromStdString(fixedText(c.r, 3)),
-                         QString::fromStdString(fixedText(c.g, 3)),
-                         QString::fromStdString(fixedText(c.b, 3)));
-    }
+    // The summary as core writes it, the same a depth or owner prompt's working starts with.
+    const QString text = QString::fromStdString(
+        pixelSummary(cursor.trace(), cursor.buffers(), history, pixel->x(), pixel->y()));
     m_ui->heading->setText(text);
     m_model.setHistory(std::move(history));
     m_columns->fit(false);

@@ -3,6 +3,7 @@ add_executable(pipestep-cli
     benchcommand.cpp
     checkcommand.cpp
     commands.h
+    explaincommand.cpp
     lessoncommand.cpp
     main.cpp
     rendercommand.cpp

@@ -14,6 +14,7 @@ int renderCommand(const QStringList& arguments);
 int checkCommand(const QStringList& arguments);
 int benchCommand(const QStringList& arguments);
 int lessonCommand(const QStringList& arguments);
+int explainCommand(const QStringList& arguments);
 
 // Parses `arguments` for `command`; prints help or the error itself. Returns -1 to go on,
 // else the exit code.

@@ -10,17 +10,19 @@ using namespace pipestep;
 
 namespace {
 
-const char* usage = "Usage: pipestep-cli COMMAND [options]\n"
-                    "\n"
-                    "Runs the z-buffer pipeline of the lecture without a window.\n"
-                    "\n"
-                    "Commands:\n"
-                    "  render SCENE --out DIR   export a snapshot of a step (PNG, CSV, JSON, NPY)\n"
-                    "  check FILE...            validate scene files and lessons\n"
-                    "  lesson LESSON --out DIR  a snapshot of every step and a handout\n"
-                    "  bench SCENE              time untraced and traced renders\n"
-                    "\n"
-                    "pipestep-cli COMMAND --help shows a command's options.\n";
+const char* usage =
+    "Usage: pipestep-cli COMMAND [options]\n"
+    "\n"
+    "Runs the z-buffer pipeline of the lecture without a window.\n"
+    "\n"
+    "Commands:\n"
+    "  render SCENE --out DIR   export a snapshot of a step (PNG, CSV, JSON, NPY)\n"
+    "  check FILE...            validate scene files and lessons\n"
+    "  lesson LESSON --out DIR  a snapshot of every step and a handout\n"
+    "  explain SCENE            print the working of each stage, a polygon or a pixel\n"
+    "  bench SCENE              time untraced and traced renders\n"
+    "\n"
+    "pipestep-cli COMMAND --help shows a command's options.\n";
 
 // Qt's notes about the environment (no XDG_RUNTIME_DIR on a bare machine) are not the user's
 // business; real warnings still go to stderr.
@@ -78,6 +80,8 @@ int main(int argc, char* argv[])
         return renderCommand(arguments);
     if (command == "check")
         return checkCommand(arguments);
+    if (command == "explain")
+        return explainCommand(arguments);
     if (command == "bench")
         return benchCommand(arguments);
     if (command == "lesson")

@@ -3,7 +3,8 @@ add_library(pipestep_core STATIC
     cull.cpp cull.h
     cursor.cpp cursor.h
     edgelist.cpp edgelist.h
-    explanation.cpp explanation.h
+    explanation.cpp explanation.h explanationparts.h explanationrender.cpp
+    matrixexplanation.cpp
     flatrow.h
     tracerecord.h
     zbufferfill.h

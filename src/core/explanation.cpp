@@ -1,6 +1,6 @@
 #include "explanation.h"
 
-#include "numbertext.h"
+#include "explanationparts.h"
 #include "shadingbreakdown.h"
 
 #include <glm/geometric.hpp>
@@ -10,62 +10,9 @@
 
 namespace pipestep {
 
+using namespace explain;
+
 namespace {
-
-std::string n4(double v)
-{
-    return fixedText(v, 4);
-}
-
-std::string vector4(glm::dvec3 v)
-{
-    std::string text("(");
-    text.append(n4(v.x)).append(", ").append(n4(v.y)).append(", ").append(n4(v.z)).append(")");
-    return text;
-}
-
-std::string escaped(const std::string& text)
-{
-    std::string out;
-    for (const char c : text) {
-        if (c == '<')
-            out += "&lt;";
-        else if (c == '>')
-            out += "&gt;";
-        else if (c == '&')
-            out += "&amp;";
-        else
-            out += c;
-    }
-    return out;
-}
-
-// `_{c}` as a subscript in HTML, as `_c` in text; `**...**` bold in HTML, plain in text.
-std::string subscripts(const std::string& text, bool html)
-{
-    std::string out;
-    bool bold = false;
-    for (size_t i = 0; i < text.size(); ++i) {
-        if (text.compare(i, 2, "**") == 0) {
-            if (html)
-                out += bold ? "</b>" : "<b>";
-            bold = !bold;
-            ++i;
-            continue;
-        }
-        if (text.compare(i, 2, "_{") == 0) {
-            const size_t close = text.find('}', i);
-            if (close != std::string::npos) {
-                const std::string inner = text.substr(i + 2, close - i - 2);
-                out += html ? "<sub>" + escaped(inner) + "</sub>" : "_" + inner;
-                i = close;
-                continue;
-            }
-        }
-        out += html ? escaped(std::string(1, text[i])) : std::string(1, text[i]);
-    }
-    return out;
-}
 
 // cos_k = n^ . d^ written out, its value the Trace's.
 std::string cosineLine(const Trace& trace, int polygon, int light)
@@ -75,28 +22,9 @@ std::string cosineLine(const Trace& trace, int polygon, int light)
     const std::string k = std::to_string(light + 1);
     std::string text = "cos_{" + k + "} = n^ . d^_{" + k + "} = ";
     for (int i = 0; i < 3; ++i) {
-        // "+ -1" reads badly: the sign goes into the operator, a negative factor in brackets.
-        if (i)
-            text.append(n[i] < 0 ? " - " : " + ").append(n4(std::abs(n[i])));
-        else
-            text.append(n4(n[i]));
-        text.append(" \u00d7 ").append(d[i] < 0 ? "(" + n4(d[i]) + ")" : n4(d[i]));
+        text.append(i ? signedTerm(n[i]) : n4(n[i])).append(" \u00d7 ").append(factor(d[i]));
     }
     return text.append(" = **").append(n4(trace.cosine(polygon, light))).append("**");
-}
-
-// One paragraph more: a line of working.
-void addLine(Explanation& e, std::string text, bool strong = false)
-{
-    ExplanationBlock block;
-    block.paragraph = std::move(text);
-    block.strong = strong;
-    e.blocks.push_back(std::move(block));
-}
-
-ExplanationCell cell(std::string text)
-{
-    return {std::move(text), false, {}};
 }
 
 } // namespace
@@ -164,39 +92,6 @@ Explanation cosineExplanation(const Trace& trace, int polygon, int light)
     return e;
 }
 
-Explanation vertexExplanation(const Trace& trace, int polygon, int vertex)
-{
-    const glm::dvec3 model = trace.scene->vertex(polygon, vertex);
-    const glm::dvec3 screen = trace.screenVertex(polygon, vertex);
-    const glm::dmat4& m = trace.combined;
-    Explanation e;
-    addLine(e,
-            "Polygon " + std::to_string(polygon) + ", vertex " + std::to_string(vertex + 1) +
-                ": M (x, y, z, 1)",
-            true);
-    addLine(e, "(x, y, z, 1) = (" + n4(model.x) + ", " + n4(model.y) + ", " + n4(model.z) + ", 1)");
-    // "+ -4.3" reads badly: the sign goes into the operator, a negative factor in brackets.
-    // (Appended piece by piece: GCC 12 warns, wrongly, about a chain of + on a literal.)
-    auto term = [](double value) {
-        return std::string(value < 0 ? " - " : " + ").append(n4(std::abs(value)));
-    };
-    auto factor = [](double value) {
-        return value < 0 ? std::string("(").append(n4(value)).append(")") : n4(value);
-    };
-    const char* names[] = {"x'", "y'", "z'"};
-    const char* times = " \u00d7 ";
-    for (int r = 0; r < 3; ++r) {
-        std::string text(names[r]);
-        text.append(" = ").append(n4(m[0][r])).append(times).append(factor(model.x));
-        text.append(" + ").append(n4(m[1][r])).append(times).append(factor(model.y));
-        text.append(" + ").append(n4(m[2][r])).append(times).append(factor(model.z));
-        text.append(term(m[3][r])).append(" = **").append(n4(screen[r])).append("**");
-        addLine(e, text);
-    }
-    addLine(e, "w' = 1 (the last row is 0 0 0 1)");
-    return e;
-}
-
 Explanation normalExplanation(const Trace& trace, int polygon)
 {
     const PolygonRecord& record = trace.polygons[polygon];
@@ -213,16 +108,10 @@ Explanation normalExplanation(const Trace& trace, int polygon)
             std::string("n = a \u00d7 b = (a_{y} b_{z} - a_{z} b_{y}, a_{z} b_{x} - a_{x} b_{z}, "
                         "a_{x} b_{y} - a_{y} b_{x}) = ")
                 .append(vector4(n)));
-    addLine(e, std::string("n.z = a_{x} b_{y} - a_{y} b_{x} = ")
-                   .append(n4(a.x))
-                   .append(" \u00d7 ")
-                   .append(n4(b.y))
-                   .append(" - ")
-                   .append(n4(a.y))
-                   .append(" \u00d7 ")
-                   .append(n4(b.x))
-                   .append(" = ")
-                   .append(n4(n.z)));
+    std::string z("n.z = a_{x} b_{y} - a_{y} b_{x} = ");
+    z.append(factor(a.x)).append(" \u00d7 ").append(factor(b.y)).append(" - ");
+    z.append(factor(a.y)).append(" \u00d7 ").append(factor(b.x)).append(" = ").append(n4(n.z));
+    addLine(e, z);
     if (record.status != PolygonStatus::Degenerate)
         addLine(e, std::string("|n| = ")
                        .append(n4(glm::length(n)))
@@ -255,11 +144,11 @@ Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
         text.append(" edge v").append(std::to_string(edge + 1)).append(" - v");
         text.append(std::to_string((edge + 1) % count + 1)).append(", from ").append(vector4(a));
         text.append(" down to ").append(vector4(b)).append(": t = (").append(n4(centre));
-        text.append(" - ").append(n4(a.y)).append(") / (").append(n4(b.y)).append(" - ");
-        text.append(n4(a.y)).append(") = ").append(n4(along)).append(", x = ").append(n4(a.x));
-        text.append(" + t (").append(n4(b.x)).append(" - ").append(n4(a.x)).append(") = **");
+        text.append(" - ").append(factor(a.y)).append(") / (").append(n4(b.y)).append(" - ");
+        text.append(factor(a.y)).append(") = ").append(n4(along)).append(", x = ").append(n4(a.x));
+        text.append(" + t (").append(n4(b.x)).append(" - ").append(factor(a.x)).append(") = **");
         text.append(n4(x)).append("**, z = ").append(n4(a.z)).append(" + t (").append(n4(b.z));
-        text.append(" - ").append(n4(a.z)).append(") = **").append(n4(z)).append("**");
+        text.append(" - ").append(factor(a.z)).append(") = **").append(n4(z)).append("**");
         addLine(e, text);
     }
     const PixelSpan span = coveredPixels(row, trace.width());
@@ -278,64 +167,128 @@ Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
     addLine(e, covered);
     return e;
 }
-
-std::string explanationHtml(const Explanation& explanation)
+Explanation inputExplanation(const Trace& trace)
 {
-    std::string html;
-    for (const ExplanationBlock& block : explanation.blocks) {
-        if (!block.isTable()) {
-            const std::string text = subscripts(block.paragraph, true);
-            html += block.strong ? "<p><b>" + text + "</b></p>" : "<p>" + text + "</p>";
-            continue;
-        }
-        html += "<table cellspacing='0' cellpadding='3' border='1'><tr>";
-        for (const std::string& heading : block.headings)
-            html += "<th>" + subscripts(heading, true) + "</th>";
-        html += "</tr>";
-        for (const auto& cells : block.rows) {
-            html += "<tr>";
-            for (size_t i = 0; i < cells.size(); ++i) {
-                const ExplanationCell& c = cells[i];
-                std::string text = subscripts(c.text, true);
-                if (c.result)
-                    text = "<b>" + text + "</b>";
-                if (!c.note.empty())
-                    text += " (" + escaped(c.note) + ")";
-                html += (i == 0 ? "<td>" : "<td align='right'>") + text + "</td>";
-            }
-            html += "</tr>";
-        }
-        html += "</table>";
-    }
-    return html;
+    const Settings& s = trace.settings;
+    Explanation e;
+    addLine(e, std::to_string(trace.polygonCount()) + " polygons; the window is " +
+                   std::to_string(s.width) + " x " + std::to_string(s.height) +
+                   "; ambient a = " + vector4(s.ambient) + ".");
+    ExplanationBlock lights;
+    lights.headings = {"light", "d (towards the light, in the world)", "I (r, g, b)"};
+    for (size_t k = 0; k < trace.lights.size(); ++k)
+        lights.rows.push_back({cell(std::to_string(k + 1)),
+                               cell(vector4(trace.lights[k].direction)),
+                               cell(vector4(trace.lights[k].intensity))});
+    if (!lights.rows.empty())
+        e.blocks.push_back(std::move(lights));
+    else
+        addLine(e, "No lights: every polygon gets the ambient light only.");
+    return e;
 }
 
-std::string explanationText(const Explanation& explanation)
+Explanation cullExplanation(const Trace& trace, int shown)
 {
-    std::string text;
-    for (const ExplanationBlock& block : explanation.blocks) {
-        if (!block.isTable()) {
-            text += subscripts(block.paragraph, false) + "\n";
-            continue;
-        }
-        // A row a line: its first cell, then the others under their headings.
-        for (const auto& cells : block.rows) {
-            std::string line;
-            for (size_t i = 0; i < cells.size(); ++i) {
-                const ExplanationCell& c = cells[i];
-                if (i > 0)
-                    line += i == 1 ? ": " : ", ";
-                if (i > 0 && i < block.headings.size() && !block.headings[i].empty() &&
-                    !block.headings[0].empty())
-                    line += subscripts(block.headings[i], false) + " = ";
-                line += subscripts(c.text, false);
-                if (!c.note.empty())
-                    line += " (" + c.note + ")";
-            }
-            text += line + "\n";
-        }
+    Explanation e;
+    addLine(e, std::to_string(trace.statusCount(PolygonStatus::Visible)) + " visible, " +
+                   std::to_string(trace.statusCount(PolygonStatus::Culled)) + " culled, " +
+                   std::to_string(trace.statusCount(PolygonStatus::Degenerate)) + " degenerate, " +
+                   std::to_string(trace.statusCount(PolygonStatus::Clipped)) + " clipped.");
+    ExplanationBlock table;
+    table.headings = {"polygon", "n = (v2 - v1) \u00d7 (v3 - v2)", "decision"};
+    const int count = std::min(trace.polygonCount(), std::max(0, shown));
+    for (int p = 0; p < count; ++p)
+        table.rows.push_back({cell(std::to_string(p)), cell(vector4(trace.polygons[p].normal)),
+                              cell(trace.statusReason(p))});
+    if (count > 0)
+        e.blocks.push_back(std::move(table));
+    if (count > 0 && count < trace.polygonCount())
+        addLine(e, "... and " + std::to_string(trace.polygonCount() - count) + " more.");
+    return e;
+}
+
+Explanation edgeListExplanation(const Trace& trace, const std::vector<EdgeRow>& rows, int currentY)
+{
+    Explanation e;
+    ExplanationBlock table;
+    table.headings = {"y", "xL", "zL", "xR", "zR", "pixels x"};
+    for (const EdgeRow& row : rows) {
+        const PixelSpan span = coveredPixels(row, trace.width());
+        std::vector<ExplanationCell> cells{
+            cell(std::to_string(row.y)),
+            cell(n4(row.xL)),
+            cell(n4(row.zL)),
+            cell(n4(row.xR)),
+            cell(n4(row.zR)),
+            cell(span.count() > 0
+                     ? std::to_string(span.first) + " to " + std::to_string(span.end - 1)
+                     : std::string("none"))};
+        // The step's own row in bold.
+        if (row.y == currentY)
+            for (ExplanationCell& c : cells)
+                c.result = true;
+        table.rows.push_back(std::move(cells));
     }
+    if (table.rows.empty())
+        addLine(e, "No scanline centre lies inside the polygon within the window: no rows.");
+    else
+        e.blocks.push_back(std::move(table));
+    return e;
+}
+
+std::string depthText(float depth)
+{
+    return std::isinf(depth) ? std::string(depth > 0 ? "+inf" : "-inf") : numberText(depth);
+}
+
+std::string depthTestResult(const PixelAttempt& attempt, bool shown)
+{
+    if (!attempt.passed)
+        return "not written: " + depthText(attempt.depth) + " is not < " +
+               depthText(attempt.depthBefore);
+    return shown ? "written, and shown" : "written, later covered";
+}
+
+std::string pixelSummary(const Trace& trace, const FrameBuffer& buffers,
+                         const PixelHistory& history, int x, int y)
+{
+    std::string text = "Pixel (" + std::to_string(x) + ", " + std::to_string(y) + "), centre (" +
+                       numberText(x + 0.5) + ", " + numberText(y + 0.5) + ").";
+    if (history.attempts.empty())
+        return text + " No polygon has covered it up to this step: depth +inf, no owner (-1), "
+                      "background grey.";
+    const size_t i = static_cast<size_t>(y) * trace.width() + x;
+    const glm::dvec3 c = trace.pixelColour(buffers, i);
+    text.append(" ").append(std::to_string(history.attempts.size()));
+    text.append(" polygon(s) covered it up to this step; it shows polygon ");
+    text.append(std::to_string(buffers.owner[i])).append(" at depth ");
+    text.append(depthText(buffers.depth[i])).append(", colour (").append(fixedText(c.r, 3));
+    text.append(", ").append(fixedText(c.g, 3)).append(", ").append(fixedText(c.b, 3)).append(").");
     return text;
+}
+
+Explanation depthTestExplanation(const Trace& trace, const FrameBuffer& buffers,
+                                 const PixelHistory& history, int x, int y)
+{
+    Explanation e;
+    addLine(e, pixelSummary(trace, buffers, history, x, y));
+    if (history.attempts.empty())
+        return e;
+    addLine(e, "A polygon writes the pixel when its z at the centre is nearer: z < the z-buffer's "
+               "value (+inf at first).");
+    ExplanationBlock table;
+    table.headings = {"attempt", "polygon", "z at the centre", "z-buffer held", "depth test"};
+    for (size_t k = 0; k < history.attempts.size(); ++k) {
+        const PixelAttempt& a = history.attempts[k];
+        const bool shown = static_cast<int>(k) == history.winner;
+        table.rows.push_back({cell(std::to_string(k + 1)),
+                              cell(std::to_string(a.polygon)),
+                              cell(depthText(a.depth)),
+                              cell(depthText(a.depthBefore)),
+                              {depthTestResult(a, shown), shown, {}}});
+    }
+    e.blocks.push_back(std::move(table));
+    return e;
 }
 
 } // namespace pipestep

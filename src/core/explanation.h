@@ -1,5 +1,6 @@
 #pragma once
 
+#include "cursor.h"
 #include "edgelist.h"
 #include "trace.h"
 
@@ -16,14 +17,15 @@ struct ExplanationCell {
     std::string note;
 };
 
-// A paragraph (`_{...}` marks a subscript, as in O_{c}, `**...**` bold) or a table with its
-// headings.
+// A paragraph (`_{...}` marks a subscript, as in O_{c}, `**...**` bold), a table with its
+// headings, or a 4x4 matrix (rows of numbers, no headings).
 struct ExplanationBlock {
     std::string paragraph;
     bool strong = false;
     std::vector<std::string> headings;
     std::vector<std::vector<ExplanationCell>> rows;
-    bool isTable() const { return !headings.empty(); }
+    bool matrix = false;
+    bool isTable() const { return !headings.empty() || matrix; }
 };
 
 // Something the debugger works out for the student, as terms and numbers taken from the
@@ -40,6 +42,16 @@ Explanation shadingExplanation(const Trace& trace, int polygon);
 // One light's cosine (light from 0) for a visible polygon: n^ . d^ written out.
 Explanation cosineExplanation(const Trace& trace, int polygon, int light);
 
+// Stage 1's matrices: each model operation's 4x4 under its name, then the view rotation V.
+Explanation transformExplanation(const Trace& trace);
+
+// Stage 2's scale and shift, worked from the box of the view-space vertices:
+// s = min(W / width, H / height), t_x and t_y centring the box (or why F is the identity).
+Explanation fitScaleExplanation(const Trace& trace);
+
+// Stage 2 whole: the scale and shift, F, and the combined M = F V Op_n ... Op_1.
+Explanation fitExplanation(const Trace& trace);
+
 // A vertex of a polygon (from 0) through the combined matrix M, row by row, to its screen
 // position: x' = m00 x + m01 y + m02 z + m03, and so on.
 Explanation vertexExplanation(const Trace& trace, int polygon, int vertex);
@@ -51,6 +63,26 @@ Explanation normalExplanation(const Trace& trace, int polygon);
 // Stages 4b and 4c for one row of a visible polygon: where the scanline's centre crosses
 // each edge (x and z the row's own), and the pixel centres the half-open span covers.
 Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row);
+
+// The scene going in: the window, the ambient light and each light in the world.
+Explanation inputExplanation(const Trace& trace);
+
+// Stage 3's decisions: the counts per status, then each of the first `shown` polygons' n and
+// the reason for its status (the rest counted).
+Explanation cullExplanation(const Trace& trace, int shown);
+
+// Stage 4b's table for a polygon: each scanline's xL, zL, xR, zR and the pixels it covers,
+// the row at `currentY` marked.
+Explanation edgeListExplanation(const Trace& trace, const std::vector<EdgeRow>& rows, int currentY);
+
+// The depth test at one pixel, as far as the step: each polygon that covered its centre, its
+// z, what the z-buffer held, and whether it wrote (z < held). `shown` is the pixel's owner.
+std::string depthText(float depth); // a z-buffer value: "2.5", "+inf" where nothing is yet
+std::string depthTestResult(const PixelAttempt& attempt, bool shown);
+std::string pixelSummary(const Trace& trace, const FrameBuffer& buffers,
+                         const PixelHistory& history, int x, int y);
+Explanation depthTestExplanation(const Trace& trace, const FrameBuffer& buffers,
+                                 const PixelHistory& history, int x, int y);
 
 // The one renderer: HTML for the panels and handouts, plain text (a line a row) for prompts.
 std::string explanationHtml(const Explanation& explanation);

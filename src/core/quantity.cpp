@@ -1,7 +1,7 @@
 #include "quantity.h"
 
 #include "explanation.h"
-#include "numbertext.h"
+#include "explanationparts.h"
 
 #include <glm/geometric.hpp>
 
@@ -9,20 +9,9 @@
 
 namespace pipestep {
 
+using explain::vector4;
+
 namespace {
-
-std::string f4(double v)
-{
-    return fixedText(v, 4);
-}
-
-std::string vec(glm::dvec3 v)
-{
-    // Appended piece by piece: GCC 12 warns, wrongly, about a chain of + on a literal.
-    std::string text("(");
-    text.append(f4(v.x)).append(", ").append(f4(v.y)).append(", ").append(f4(v.z)).append(")");
-    return text;
-}
 
 std::vector<double> values(glm::dvec3 v)
 {
@@ -49,7 +38,7 @@ QuantityValue vertexValue(const Quantity& q, Cursor& cursor)
     if (q.kind == QuantityKind::ModelVertex) {
         r.values = values(model);
         r.worked = std::string("v") + std::to_string(q.vertex) + std::string(" of polygon ") +
-                   std::to_string(p) + std::string(" in the scene file: ") + vec(model);
+                   std::to_string(p) + std::string(" in the scene file: ") + vector4(model);
         return r;
     }
     r.values = values(screen);
@@ -63,30 +52,12 @@ QuantityValue combinedEntryValue(const Quantity& q, Cursor& cursor)
     QuantityValue r;
     if (q.row < 1 || q.row > 4 || q.column < 1 || q.column > 4)
         return failed("row and column are 1 to 4");
-    const double v = t.combined[q.column - 1][q.row - 1];
+    const double v = mathsEntry(t.combined, q.row - 1, q.column - 1);
     r.values = {v};
-    // The factors, so the product can be worked: row r of the left one, column c of the
-    // rest.
-    auto rows = [](const glm::dmat4& m) {
-        std::string text;
-        for (int row = 0; row < 4; ++row) {
-            text += row ? "; " : "[";
-            for (int c = 0; c < 4; ++c) {
-                if (c)
-                    text += ' ';
-                text.append(numberText(m[c][row]));
-            }
-        }
-        return text + "]";
-    };
-    r.worked = "M = F V Op_n ... Op_1, the first operation on the right:\n";
-    r.worked += std::string("F = ") + rows(t.fit) + "\nV = " + rows(t.view) + "\n";
-    for (size_t i = t.operationMatrices.size(); i > 0; --i)
-        r.worked += std::string("Op") + std::to_string(i) + " (" +
-                    operationText(t.settings.operations[i - 1]) +
-                    ") = " + rows(t.operationMatrices[i - 1]) + "\n";
-    r.worked += std::string("M = ") + rows(t.combined) + "\nrow " + std::to_string(q.row) +
-                ", column " + std::to_string(q.column) + ": " + numberText(v);
+    // The factors, so the product can be worked: row r of the left one, column c of the rest.
+    r.worked = explanationText(transformExplanation(t)) + explanationText(fitExplanation(t)) +
+               "M row " + std::to_string(q.row) + ", column " + std::to_string(q.column) + ": " +
+               numberText(v);
     return r;
 }
 
@@ -94,14 +65,8 @@ QuantityValue fitScaleValue(const Quantity&, Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     QuantityValue r;
-    const double s = t.fit[0][0];
-    r.values = {s};
-    const glm::dvec3 size = t.viewBox.max - t.viewBox.min;
-    r.worked = t.settings.fit
-                   ? "s = min(W / width, H / height) = min(" + std::to_string(t.width()) +
-                         std::string(" / ") + f4(size.x) + ", " + std::to_string(t.height()) +
-                         std::string(" / ") + f4(size.y) + std::string(") = ") + f4(s)
-                   : "fit is off: s = 1";
+    r.values = {t.fit[0][0]};
+    r.worked = explanationText(fitScaleExplanation(t));
     return r;
 }
 
@@ -113,8 +78,8 @@ QuantityValue viewLightValue(const Quantity& q, Cursor& cursor)
         return failed(std::string("there is no light ") + std::to_string(q.light));
     const glm::dvec3 d = t.viewLights[q.light - 1].direction;
     r.values = values(d);
-    r.worked = std::string("d = ") + vec(t.lights[q.light - 1].direction) +
-               std::string(" in the world, turned by V and made unit length: ") + vec(d);
+    r.worked = std::string("d = ") + vector4(t.lights[q.light - 1].direction) +
+               std::string(" in the world, turned by V and made unit length: ") + vector4(d);
     return r;
 }
 
@@ -144,15 +109,7 @@ QuantityValue pixelValue(const Quantity& q, Cursor& cursor)
     const size_t i = static_cast<size_t>(q.y) * t.width() + q.x;
     r.values = {q.kind == QuantityKind::Depth ? static_cast<double>(b.depth[i])
                                               : static_cast<double>(b.owner[i])};
-    const PixelHistory h = cursor.pixelHistory(q.x, q.y);
-    r.worked = std::string("pixel (") + std::to_string(q.x) + std::string(", ") +
-               std::to_string(q.y) + "):";
-    if (h.attempts.empty())
-        r.worked += " no polygon has covered it yet: depth +inf, no owner (-1)";
-    for (const PixelAttempt& a : h.attempts)
-        r.worked += std::string("\npolygon ") + std::to_string(a.polygon) +
-                    " at z = " + numberText(a.depth) + (a.passed ? " < " : " >= ") +
-                    numberText(a.depthBefore) + (a.passed ? ": written" : ": kept");
+    r.worked = explanationText(depthTestExplanation(t, b, cursor.pixelHistory(q.x, q.y), q.x, q.y));
     return r;
 }
 

@@ -14,6 +14,13 @@ namespace pipestep {
 // GLM stores them column-major; the comments show them in row-major maths form. Doubles
 // throughout, so every number a student reads agrees with working it out by hand.
 
+// Row r, column c (from 0) of M as the slides write it: GLM's m[c][r]. Every table, prompt
+// and file that shows a matrix reads its entries through this one convention.
+inline double mathsEntry(const glm::dmat4& m, int row, int column)
+{
+    return m[column][row];
+}
+
 glm::dmat4 translation(glm::dvec3 d);
 glm::dmat4 scaling(glm::dvec3 s);
 glm::dmat4 rotationX(double radians);

@@ -3,6 +3,7 @@
 #include "cursor.h"
 #include "numbertext.h"
 #include "settingsjson.h"
+#include "transforms.h"
 
 #include <QCoreApplication>
 #include <QJsonDocument>
@@ -63,8 +64,8 @@ QJsonArray matrixRows(const glm::dmat4& m)
 {
     QJsonArray rows;
     for (int r = 0; r < 4; ++r)
-        rows.append(QJsonArray{jsonNumber(m[0][r]), jsonNumber(m[1][r]), jsonNumber(m[2][r]),
-                               jsonNumber(m[3][r])});
+        rows.append(QJsonArray{jsonNumber(mathsEntry(m, r, 0)), jsonNumber(mathsEntry(m, r, 1)),
+                               jsonNumber(mathsEntry(m, r, 2)), jsonNumber(mathsEntry(m, r, 3))});
     return rows;
 }
 

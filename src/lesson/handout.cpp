@@ -18,11 +18,6 @@ namespace pipestep {
 
 namespace {
 
-QString n4(double v)
-{
-    return QString::fromStdString(fixedText(v, 4));
-}
-
 QString escaped(const std::string& text)
 {
     return QString::fromStdString(text).toHtmlEscaped();
@@ -40,18 +35,6 @@ QString markdownHtml(const std::string& markdown)
     return body < 0 || end < start ? html : html.mid(start, end - start);
 }
 
-QString matrixTable(const QString& title, const glm::dmat4& m)
-{
-    QString html = QStringLiteral("<p><b>%1</b></p><table class='matrix'>").arg(title);
-    for (int r = 0; r < 4; ++r) {
-        html += "<tr>";
-        for (int c = 0; c < 4; ++c)
-            html += QStringLiteral("<td>%1</td>").arg(n4(m[c][r]));
-        html += "</tr>";
-    }
-    return html + "</table>";
-}
-
 // An image at a height, its width in proportion: the picture and the heatmap side by side.
 QString imageTag(const QImage& image, const QString& name, bool inlined, int height)
 {
@@ -65,95 +48,39 @@ QString imageTag(const QImage& image, const QString& name, bool inlined, int hei
         .arg(height);
 }
 
-// The numbers of the stage the step is at.
+QString html(const Explanation& explanation)
+{
+    return QString::fromStdString(explanationHtml(explanation));
+}
+
+// The numbers of the stage the step is at, as core explains them: the same working the
+// panels show.
 QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
 {
-    const Settings& s = t.settings;
-    QString html;
     switch (step.stage) {
-    case Stage::Input: {
-        html += QStringLiteral("<p>%1 polygons; the window is %2 x %3; ambient (%4, %5, %6).</p>")
-                    .arg(t.polygonCount())
-                    .arg(s.width)
-                    .arg(s.height)
-                    .arg(n4(s.ambient.r), n4(s.ambient.g), n4(s.ambient.b));
-        html += "<table><tr><th>light</th><th>direction (world)</th><th>intensity</th></tr>";
-        for (size_t k = 0; k < t.lights.size(); ++k) {
-            const glm::dvec3 d = t.lights[k].direction, i = t.lights[k].intensity;
-            html += QStringLiteral("<tr><td>%1</td><td>(%2, %3, %4)</td><td>(%5, %6, %7)</td></tr>")
-                        .arg(k + 1)
-                        .arg(n4(d.x), n4(d.y), n4(d.z), n4(i.r), n4(i.g), n4(i.b));
-        }
-        return html + "</table>";
-    }
+    case Stage::Input:
+        return html(inputExplanation(t));
     case Stage::Transform:
-        for (size_t i = 0; i < s.operations.size(); ++i)
-            html += matrixTable(QStringLiteral("Op %1: %2")
-                                    .arg(i + 1)
-                                    .arg(QString::fromStdString(operationText(s.operations[i]))),
-                                t.operationMatrices[i]);
-        return html + matrixTable(QStringLiteral("V = Rx(%1) Ry(%2)")
-                                      .arg(n4(s.viewPitchDegrees), n4(s.viewYawDegrees)),
-                                  t.view);
+        return html(transformExplanation(t));
     case Stage::Fit:
-        return matrixTable(s.fit ? QStringLiteral("F, fit to the window")
-                                 : QStringLiteral("F (fit off)"),
-                           t.fit) +
-               matrixTable(QStringLiteral("M = F V Op_n ... Op_1"), t.combined);
-    case Stage::Cull: {
-        html += QStringLiteral("<p>%1 visible, %2 culled, %3 degenerate, %4 clipped.</p>")
-                    .arg(t.statusCount(PolygonStatus::Visible))
-                    .arg(t.statusCount(PolygonStatus::Culled))
-                    .arg(t.statusCount(PolygonStatus::Degenerate))
-                    .arg(t.statusCount(PolygonStatus::Clipped));
-        html +=
-            "<table><tr><th>polygon</th><th>n = (v2 - v1) x (v3 - v2)</th><th>decision</th></tr>";
-        const int shown = std::min(t.polygonCount(), 48);
-        for (int p = 0; p < shown; ++p) {
-            const glm::dvec3 n = t.polygons[p].normal;
-            html += QStringLiteral("<tr><td>%1</td><td>(%2, %3, %4)</td><td>%5</td></tr>")
-                        .arg(p)
-                        .arg(n4(n.x), n4(n.y), n4(n.z), escaped(t.statusReason(p)));
-        }
-        html += "</table>";
-        if (shown < t.polygonCount())
-            html += QStringLiteral("<p>... and %1 more in polygons.csv.</p>")
-                        .arg(t.polygonCount() - shown);
-        return html;
-    }
-    case Stage::Shade: {
-        html += QStringLiteral("<p>n^ = (%1, %2, %3)</p>")
-                    .arg(n4(t.polygons[step.polygon].unitNormal().x),
-                         n4(t.polygons[step.polygon].unitNormal().y),
-                         n4(t.polygons[step.polygon].unitNormal().z));
-        // The working the Shading panel shows, from the same explanation.
-        return html + QString::fromStdString(explanationHtml(shadingExplanation(t, step.polygon)));
-    }
+        return html(fitExplanation(t));
+    case Stage::Cull:
+        // A page's worth; polygons.csv beside the handout has them all.
+        return html(cullExplanation(t, 48));
+    case Stage::Shade:
+        return html(normalExplanation(t, step.polygon)) + html(shadingExplanation(t, step.polygon));
     case Stage::EdgeList:
-    case Stage::ZBuffer: {
-        html += "<table><tr><th>y</th><th>xL</th><th>zL</th><th>xR</th><th>zR</th>"
-                "<th>pixels x</th></tr>";
-        for (const EdgeRow& row : cursor.edgeList(step.polygon)) {
-            const PixelSpan span = coveredPixels(row, t.width());
-            const bool current = row.y == step.scanline;
-            html +=
-                QStringLiteral("<tr%1><td>%2</td><td>%3</td><td>%4</td><td>%5</td><td>%6</td>"
-                               "<td>%7</td></tr>")
-                    .arg(current ? " class='current'" : "")
-                    .arg(row.y)
-                    .arg(n4(row.xL), n4(row.zL), n4(row.xR), n4(row.zR),
-                         span.count() ? QStringLiteral("%1 to %2").arg(span.first).arg(span.end - 1)
-                                      : QStringLiteral("none"));
-        }
-        return html + "</table>";
-    }
-    case Stage::Image:
+    case Stage::ZBuffer:
+        return html(edgeListExplanation(t, cursor.edgeList(step.polygon), step.scanline));
+    case Stage::Image: {
+        const auto drawn = std::count_if(t.finalBuffers.owner.begin(), t.finalBuffers.owner.end(),
+                                         [](int32_t o) { return o >= 0; });
         return QStringLiteral("<p>%1 of %2 pixels drawn.</p>")
-            .arg(std::count_if(t.finalBuffers.owner.begin(), t.finalBuffers.owner.end(),
-                               [](int32_t o) { return o >= 0; }))
+            .arg(drawn)
             .arg(t.finalBuffers.pixelCount());
     }
-    return html;
+    }
+    return {};
 }
 
 QString stepHeading(int number, const Step& step)
@@ -201,7 +128,7 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
             "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #999;padding:2px "
             "6px;"
             "text-align:right}th{background:#eee}table.matrix td{min-width:5em}"
-            "tr.current td{background:#fbd}.prompt{border-left:4px solid #36c;padding:0.3em 0.8em;"
+            ".prompt{border-left:4px solid #36c;padding:0.3em 0.8em;"
             "background:#f3f6fc}.slide{color:#555}img{margin:0.3em;border:1px solid #ccc}"
             "h2{border-bottom:1px solid #ccc;margin-top:1.6em}</style></head><body>")
             .arg(escaped(lesson.title));

@@ -1,0 +1,136 @@
+#include "commands.h"
+#include "explanation.h"
+#include "pipeline.h"
+#include "sceneloader.h"
+#include "settingsoptions.h"
+
+#include <QCommandLineParser>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace pipestep {
+
+namespace {
+
+void print(const char* heading, const Explanation& explanation)
+{
+    std::printf("== %s ==\n%s\n", heading, explanationText(explanation).c_str());
+}
+
+// A whole number in [low, high].
+bool readIndex(const QString& text, int low, int high, int& value)
+{
+    bool ok = false;
+    value = text.toInt(&ok);
+    return ok && value >= low && value <= high;
+}
+
+} // namespace
+
+int explainCommand(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "Prints how the pipeline works SCENE out, step by step, with the numbers a student "
+        "checks by hand: the scene, each matrix and the fit, the polygon counts. --polygon P adds "
+        "that polygon's vertices through M, its normal and decision, its shading and each row of "
+        "its edge list; --pixel X,Y the depth test at that pixel.");
+    parser.addPositionalArgument("SCENE", "A COMP261 scene (format A or B) or an OBJ file.");
+    parser.addOption({"polygon", "Explain polygon P (from 0, in file order).", "P"});
+    parser.addOption({"row", "With --polygon, only scanline Y of its edge list.", "Y"});
+    parser.addOption({"pixel", "Explain the depth test at pixel X,Y of the image.", "X,Y"});
+    parser.addOption(
+        {"until-polygon", "The depth test as it stood after polygons 0..K-1 were drawn.", "K"});
+    SettingsOptions::addTraceLimit(parser);
+    SettingsOptions options;
+    options.addTo(parser);
+    if (const int done = parseCommandLine(parser, "explain", arguments); done >= 0)
+        return done;
+
+    const QStringList scenes = parser.positionalArguments();
+    if (scenes.size() != 1)
+        return fail("explain", "give exactly one SCENE file (see pipestep-cli explain --help)");
+    Settings settings;
+    RunLimits limits;
+    QString error;
+    if (!options.read(parser, settings, error) ||
+        !SettingsOptions::readTraceLimit(parser, limits, error))
+        return fail("explain", error);
+    auto scene = std::make_shared<Scene>();
+    LoadError loadError;
+    if (!loadScene(scenes[0], *scene, loadError)) {
+        std::fprintf(stderr, "%s\n", qPrintable(loadError.message()));
+        return BadInput;
+    }
+    const int count = static_cast<int>(scene->polygons.size());
+    int polygon = -1, row = -1, x = -1, y = -1, until = count;
+    if (parser.isSet("polygon") && !readIndex(parser.value("polygon"), 0, count - 1, polygon))
+        return fail("explain", QStringLiteral("--polygon must be 0 to %1 (the scene has %2 "
+                                              "polygons), got '%3'")
+                                   .arg(count - 1)
+                                   .arg(count)
+                                   .arg(parser.value("polygon")));
+    if (parser.isSet("row") && polygon < 0)
+        return fail("explain", "--row needs --polygon");
+    if (parser.isSet("row") && !readIndex(parser.value("row"), 0, settings.height - 1, row))
+        return fail("explain", QStringLiteral("--row must be a scanline 0 to %1, got '%2'")
+                                   .arg(settings.height - 1)
+                                   .arg(parser.value("row")));
+    if (parser.isSet("pixel")) {
+        const QStringList parts = parser.value("pixel").split(',');
+        if (parts.size() != 2 || !readIndex(parts[0], 0, settings.width - 1, x) ||
+            !readIndex(parts[1], 0, settings.height - 1, y))
+            return fail("explain", QStringLiteral("--pixel must be X,Y inside the %1 x %2 "
+                                                  "window, got '%3'")
+                                       .arg(settings.width)
+                                       .arg(settings.height)
+                                       .arg(parser.value("pixel")));
+    }
+    if (parser.isSet("until-polygon") && !readIndex(parser.value("until-polygon"), 0, count, until))
+        return fail("explain", QStringLiteral("--until-polygon must be 0 to %1, got '%2'")
+                                   .arg(count)
+                                   .arg(parser.value("until-polygon")));
+
+    auto trace = std::make_shared<Trace>();
+    const RunOutcome outcome = run(scene, settings, *trace, nullptr, limits);
+    if (!outcome.done())
+        return fail("explain", QStringLiteral("%1: %2").arg(
+                                   scenes[0], QString::fromStdString(outcome.refusal)));
+    Cursor cursor(trace);
+    const Trace& t = cursor.trace();
+    print("Input", inputExplanation(t));
+    print("Stage 1, Transform", transformExplanation(t));
+    print("Stage 2, Fit", fitExplanation(t));
+    // Every polygon's decision only when asked for one; else the counts.
+    print("Stage 3, Cull", cullExplanation(t, 0));
+    if (polygon >= 0) {
+        for (int k = 0; k < t.polygonVertexCount(polygon); ++k)
+            print("Vertex through M", vertexExplanation(t, polygon, k));
+        print("Stage 3, the normal", normalExplanation(t, polygon));
+        if (t.polygons[polygon].status == PolygonStatus::Visible) {
+            print("Stage 4a, Shade", shadingExplanation(t, polygon));
+            // The whole table, or one row of it worked out.
+            const std::vector<EdgeRow> rows = cursor.edgeList(polygon);
+            if (row < 0)
+                print("Stage 4b, Edge list", edgeListExplanation(t, rows, -1));
+            const auto at = std::find_if(rows.begin(), rows.end(),
+                                         [row](const EdgeRow& r) { return r.y == row; });
+            if (row >= 0 && at == rows.end())
+                std::printf("== Stage 4b, scanline %d ==\nPolygon %d has no row at scanline %d: "
+                            "its rows are %d to %d.\n\n",
+                            row, polygon, row, rows.empty() ? 0 : rows.front().y,
+                            rows.empty() ? -1 : rows.back().y);
+            else if (row >= 0)
+                print("Stage 4b and 4c, one scanline", rowExplanation(t, polygon, *at));
+        }
+    }
+    if (x >= 0) {
+        cursor.seek(until < count ? Cursor::indexAfterPolygons(t, until) : cursor.stepCount() - 1);
+        print("Stage 4c, the depth test",
+              depthTestExplanation(t, cursor.buffers(), cursor.pixelHistory(x, y), x, y));
+    }
+    return Success;
+}
+
+} // namespace pipestep
