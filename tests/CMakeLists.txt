@@ -52,9 +52,13 @@ target_link_libraries(tst_cli PRIVATE Qt6::Gui)
 
 pipestep_test(tablemodels LIBS pipestep_app)
 
-pipestep_test(mainwindow LIBS pipestep_app)
+# The window, driven as a user drives it, in five parts that share windowtest.cpp.
+foreach(name mainwindow stepping windowruns presentation lessonwindow)
+    pipestep_test(${name} LIBS pipestep_app)
+    target_sources(tst_${name} PRIVATE windowtest.cpp windowtest.h)
+endforeach()
 # The window on a 1280 x 720 projector, the screen the classroom has.
-add_test(NAME mainwindow-projector COMMAND tst_mainwindow onAProjector)
+add_test(NAME mainwindow-projector COMMAND tst_presentation onAProjector)
 set_tests_properties(mainwindow-projector PROPERTIES ENVIRONMENT
     "${PIPESTEP_TEST_ENVIRONMENT};QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/projector.json;PIPESTEP_PROJECTOR_TEST=1")
 
@@ -67,7 +71,7 @@ set_tests_properties(app-bad-trace-limit PROPERTIES ENVIRONMENT "${PIPESTEP_TEST
 
 # What a student reads does not depend on the locale: the CLI, the lessons and the window again
 # under a comma-decimal one (./build.sh test generates it). Each checks that it took effect.
-foreach(name cli lessons mainwindow)
+foreach(name cli lessons mainwindow stepping windowruns presentation lessonwindow)
     add_test(NAME ${name}-de_DE COMMAND tst_${name})
     set_tests_properties(${name}-de_DE PROPERTIES ENVIRONMENT
         "${PIPESTEP_TEST_ENVIRONMENT};LC_ALL=de_DE.UTF-8;PIPESTEP_EXPECT_LOCALE=de_DE")

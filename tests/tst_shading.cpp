@@ -197,6 +197,17 @@ void TestShading::theExplanationShowsTheBreakdown()
     QVERIFY2(text.find("O = min(1, \u00b7): 1.0000 (clamped), 0.2600, 0.0000\n") !=
                  std::string::npos,
              text.c_str());
+
+    // Flat shading has no vertex normals to show. Gouraud: a lone triangle's vertices have its
+    // own normal (0, 0, -1) and its own colour (1, 0.26, 0) at each corner.
+    QVERIFY(smoothShadingExplanation(*trace, 0).blocks.empty());
+    settings.shading = Shading::Gouraud;
+    const std::string smooth = explanationText(smoothShadingExplanation(*run(scene, settings), 0));
+    for (const char* vertex : {"v1", "v2", "v3"})
+        QVERIFY2(smooth.find(std::string(vertex) +
+                             ": n^ at the vertex = (0.0000, 0.0000, -1.0000), colour there = "
+                             "(1.0000, 0.2600, 0.0000)\n") != std::string::npos,
+                 smooth.c_str());
 }
 
 QTEST_APPLESS_MAIN(TestShading)

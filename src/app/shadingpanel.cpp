@@ -9,20 +9,6 @@
 
 namespace pipestep {
 
-namespace {
-
-QString n4(double value)
-{
-    return QString::fromStdString(fixedText(value, 4));
-}
-
-QString vector4(glm::dvec3 v)
-{
-    return QStringLiteral("(%1, %2, %3)").arg(n4(v.x), n4(v.y), n4(v.z));
-}
-
-} // namespace
-
 ShadingPanel::ShadingPanel(StepController* controller, QWidget* parent)
     : QDockWidget(tr("Shading"), parent), m_ui(new Ui::ShadingPanel), m_controller(controller)
 {
@@ -91,24 +77,7 @@ void ShadingPanel::refresh()
     }
     // The working as core explains it, the same tables a handout shows.
     html += QString::fromStdString(explanationHtml(shadingExplanation(trace, p)));
-    if (trace.settings.shading != Shading::Flat) {
-        const Polygon& polygon = trace.scene->polygons[p];
-        html += trace.settings.shading == Shading::Gouraud
-                    ? tr("<p>Gouraud shading interpolates the colour at each vertex, worked out "
-                         "with the vertex normal:</p><ul>")
-                    : tr("<p>Phong shading interpolates the vertex normals and applies the "
-                         "formula at every pixel. The vertex normals:</p><ul>");
-        for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
-            const uint32_t vertex = trace.scene->vertexIndex(p, static_cast<int>(k));
-            html += QStringLiteral("<li>v%1: n^ = %2")
-                        .arg(k + 1)
-                        .arg(vector4(trace.vertexNormals[vertex]));
-            if (trace.settings.shading == Shading::Gouraud)
-                html += tr(", colour %1").arg(vector4(trace.cornerColours[polygon.firstIndex + k]));
-            html += "</li>";
-        }
-        html += "</ul>";
-    }
+    html += QString::fromStdString(explanationHtml(smoothShadingExplanation(trace, p)));
     showHtml(html);
 }
 

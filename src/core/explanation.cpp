@@ -78,6 +78,35 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
     return e;
 }
 
+Explanation smoothShadingExplanation(const Trace& trace, int polygon)
+{
+    Explanation e;
+    const Shading shading = trace.settings.shading;
+    if (shading == Shading::Flat)
+        return e;
+    addLine(e, shading == Shading::Gouraud
+                   ? "Gouraud shading interpolates the colour at each vertex, worked out with the "
+                     "vertex normal (the unit normals of the polygons that share the vertex, added and made unit length):"
+                   : "Phong shading interpolates the vertex normals and applies the formula at "
+                     "every pixel. The vertex normals:");
+    ExplanationBlock table;
+    table.headings = {"vertex", "n^ at the vertex"};
+    if (shading == Shading::Gouraud)
+        table.headings.push_back("colour there");
+    const Polygon& p = trace.scene->polygons[polygon];
+    for (uint32_t k = 0; k < p.vertexCount; ++k) {
+        const uint32_t vertex = trace.scene->vertexIndex(polygon, static_cast<int>(k));
+        // (Appended, not "v" + ...: GCC 12 warns, wrongly, about a + on a literal.)
+        std::vector<ExplanationCell> cells{cell(std::string("v").append(std::to_string(k + 1))),
+                                           cell(vector4(trace.vertexNormals[vertex]))};
+        if (shading == Shading::Gouraud)
+            cells.push_back(cell(vector4(trace.cornerColours[p.firstIndex + k])));
+        table.rows.push_back(std::move(cells));
+    }
+    e.blocks.push_back(std::move(table));
+    return e;
+}
+
 Explanation cosineExplanation(const Trace& trace, int polygon, int light)
 {
     Explanation e;

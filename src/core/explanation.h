@@ -39,6 +39,10 @@ struct Explanation {
 // with the reflectance and the clamp.
 Explanation shadingExplanation(const Trace& trace, int polygon);
 
+// Gouraud and Phong: each vertex's normal, and for Gouraud the colour worked out there.
+// Empty for flat shading.
+Explanation smoothShadingExplanation(const Trace& trace, int polygon);
+
 // One light's cosine (light from 0) for a visible polygon: n^ . d^ written out.
 Explanation cosineExplanation(const Trace& trace, int polygon, int light);
 
