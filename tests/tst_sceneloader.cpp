@@ -24,6 +24,7 @@ private slots:
     void objTriangulatedWithMaterials();
     void objWithoutMaterialIsGrey();
     void objByContentWhateverTheName();
+    void objOfTrianglesIsReadAsTinyobjloaderReadsIt();
     void badInput_data();
     void badInput();
     void missingFile();
@@ -168,6 +169,40 @@ void TestSceneLoader::objByContentWhateverTheName()
     LoadError error;
     QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
     QCOMPARE(scene.format, std::string("obj"));
+}
+
+void TestSceneLoader::objOfTrianglesIsReadAsTinyobjloaderReadsIt()
+{
+    // Triangles only, no materials: read without tinyobjloader. The same file with a
+    // "usemtl" it cannot find (every face stays grey) goes through tinyobjloader: the scenes
+    // must be the same, corner for corner. Negative and v/vt/vn corners, groups, lines and a
+    // comment between the faces.
+    const QByteArray body = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 -2\n"
+                            "vt 0 0\nvn 0 0 1\n"
+                            "g first\nf 1 2 3\n# between\nf 1/1 -2/1 -1/1\n"
+                            "o second\nf 2//1 3//1 5//1\nl 1 2\nf -5/1/1 -3/1/1 -1/1/1\n";
+    Scene fast, viaTinyobj;
+    LoadError error;
+    QVERIFY2(loadScene(write("fast.obj", body), fast, error), qPrintable(error.message()));
+    QVERIFY2(loadScene(write("tiny.obj", "usemtl none\n" + body), viaTinyobj, error),
+             qPrintable(error.message()));
+    QCOMPARE(fast.polygons.size(), size_t(4));
+    QCOMPARE(fast.vertices, viaTinyobj.vertices);
+    QCOMPARE(fast.indices, viaTinyobj.indices);
+    // By hand: -2 and -1 after five vertices are 4 and 5; then 1, 3, 5.
+    QCOMPARE(fast.indices, (std::vector<uint32_t>{0, 1, 2, 0, 3, 4, 1, 2, 4, 0, 2, 4}));
+    QCOMPARE(fast.vertices[4], glm::dvec3(0.5, -0.5, 2)); // y up and z turned
+    for (size_t p = 0; p < fast.polygons.size(); ++p) {
+        QCOMPARE(fast.polygons[p].firstIndex, viaTinyobj.polygons[p].firstIndex);
+        QCOMPARE(fast.polygons[p].vertexCount, 3u);
+        QCOMPARE(fast.polygons[p].reflectance, glm::dvec3(200));
+        QCOMPARE(fast.polygons[p].reflectance, viaTinyobj.polygons[p].reflectance);
+        QCOMPARE(fast.polygons[p].sourceLine + 1, viaTinyobj.polygons[p].sourceLine);
+    }
+    QCOMPARE(fast.polygons[1].sourceLine, 11);
+    QCOMPARE(fast.polygons[3].sourceLine, 15);
+    QCOMPARE(fast.lights.size(), viaTinyobj.lights.size());
+    QCOMPARE(fast.lights[0].direction, viaTinyobj.lights[0].direction);
 }
 
 void TestSceneLoader::badInput_data()

@@ -4,6 +4,7 @@
 #include <charconv>
 #include <cmath>
 #include <fast_float/fast_float.h>
+#include <fmt/compile.h>
 #include <fmt/format.h>
 #include <iterator>
 
@@ -39,20 +40,21 @@ std::string numberText(double value)
     return fmt::format("{}", value);
 }
 
-void appendNumberText(std::string& out, double value)
+// The format compiled in: the same text as numberText's, without parsing "{}" a million times.
+char* writeNumberText(char* out, double value)
 {
     if (std::isinf(value)) {
-        out += infinityText(value);
-        return;
+        const std::string text = infinityText(value);
+        return std::copy(text.begin(), text.end(), out);
     }
     if (value == 0.0)
         value = 0.0;
-    fmt::format_to(std::back_inserter(out), "{}", value);
+    return fmt::format_to(out, FMT_COMPILE("{}"), value);
 }
 
-void appendWholeText(std::string& out, long long value)
+char* writeWholeText(char* out, long long value)
 {
-    fmt::format_to(std::back_inserter(out), "{}", value);
+    return fmt::format_to(out, FMT_COMPILE("{}"), value);
 }
 
 std::string numberText(float value)

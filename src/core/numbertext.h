@@ -14,9 +14,11 @@ namespace pipestep {
 // exact copies hold, so a number a student copies is the one the pipeline used.
 std::string numberText(double value);
 std::string numberText(float value);
-// The same text appended to `out`, for files of millions of numbers; and a whole number.
-void appendNumberText(std::string& out, double value);
-void appendWholeText(std::string& out, long long value);
+// The same text written at `out`, which has room for numberTextRoom characters, returning its
+// end: for files of millions of numbers, with no string made for each. And a whole number.
+constexpr int numberTextRoom = 32;
+char* writeNumberText(char* out, double value);
+char* writeWholeText(char* out, long long value);
 
 // Rounded for reading, e.g. fixedText(0.30901, 2) == "0.31". Never "-0.00".
 std::string fixedText(double value, int decimals);

@@ -5,34 +5,52 @@
 
 namespace pipestep {
 
-// The tables are written field by field into one string: a million polygons' worth of small
+namespace {
+
+// Appended where they are written: no string is made for a number, and the table is not
+// copied once it is done (a million polygons' tables are 250 MB).
+void appendNumber(QByteArray& out, double value)
+{
+    char text[numberTextRoom];
+    out.append(text, writeNumberText(text, value) - text);
+}
+
+void appendWhole(QByteArray& out, long long value)
+{
+    char text[numberTextRoom];
+    out.append(text, writeWholeText(text, value) - text);
+}
+
+} // namespace
+
+// The tables are written field by field into one array: a million polygons' worth of small
 // temporary arrays cost more than the numbers.
 QByteArray verticesCsv(const Trace& trace, int64_t step)
 {
     // Polygons from 0 as everywhere; vertices from 1, the lecture's v1, v2, v3.
     const bool fitted = Cursor::fittedAt(step);
-    std::string csv = "polygon,vertex,x,y,z\n";
+    QByteArray csv = "polygon,vertex,x,y,z\n";
     csv.reserve(trace.scene->indices.size() * 64);
     for (int p = 0; p < trace.polygonCount(); ++p) {
         for (int k = 0; k < trace.polygonVertexCount(p); ++k) {
             const glm::dvec3& v = trace.screenVertex(p, k);
-            appendWholeText(csv, p);
+            appendWhole(csv, p);
             csv += ',';
-            appendWholeText(csv, k + 1);
+            appendWhole(csv, k + 1);
             csv += ',';
             if (fitted) {
-                appendNumberText(csv, v.x);
+                appendNumber(csv, v.x);
                 csv += ',';
-                appendNumberText(csv, v.y);
+                appendNumber(csv, v.y);
                 csv += ',';
-                appendNumberText(csv, v.z);
+                appendNumber(csv, v.z);
             } else {
                 csv += ",,";
             }
             csv += '\n';
         }
     }
-    return QByteArray::fromStdString(csv);
+    return csv;
 }
 
 QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32_t>& pixelsDrawn,
@@ -44,23 +62,23 @@ QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint3
                 return true;
         return false;
     };
-    std::string csv = "polygon,status,nx,ny,nz,cos";
+    QByteArray csv = "polygon,status,nx,ny,nz,cos";
     // A number, or "?" where a question keeps it back.
     auto number = [&csv](bool held, double value) {
         if (held)
             csv += '?';
         else
-            appendNumberText(csv, value);
+            appendNumber(csv, value);
     };
     auto whole = [&csv](bool held, long long value) {
         if (held)
             csv += '?';
         else
-            appendWholeText(csv, value);
+            appendWhole(csv, value);
     };
     const bool culled = Cursor::culledAt(step);
     for (int k = 1; k < trace.lightCount(); ++k)
-        csv += ",cos" + std::to_string(k + 1);
+        csv += (",cos" + std::to_string(k + 1)).c_str();
     csv += ",r,g,b,pixels_drawn,pixels_final\n";
     csv.reserve(trace.polygons.size() * (120 + 20 * trace.lightCount()));
     const int count =
@@ -69,10 +87,10 @@ QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint3
         const int p = rows.polygons.empty() ? row : rows.polygons[row];
         const PolygonRecord& record = trace.polygons[p];
         const bool visible = Cursor::shadedAt(trace, step, p);
-        appendWholeText(csv, p);
+        appendWhole(csv, p);
         csv += ',';
         if (culled)
-            csv += statusName(record.status);
+            csv += statusName(record.status).c_str();
         const bool normal = culled && record.status != PolygonStatus::Degenerate;
         const glm::dvec3 unit = normal ? record.unitNormal() : glm::dvec3(0.0);
         const bool normalWithheld = withheld(p, CsvNormal);
@@ -99,7 +117,7 @@ QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint3
         whole(withheld(p, CsvKept), pixelsOwned[p]);
         csv += '\n';
     }
-    return QByteArray::fromStdString(csv);
+    return csv;
 }
 
 } // namespace pipestep

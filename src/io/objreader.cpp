@@ -28,7 +28,9 @@ const std::set<std::string_view> objKeywords = {"v",      "vt",  "vn",   "vp",  
                                                 "cstype", "deg", "curv", "surf"};
 
 // What the check of the text found: every vertex as the file wrote it (read exactly here,
-// not by tinyobjloader's own number parser) and each face's line and corner count.
+// not by tinyobjloader's own number parser), each face's line and corner count and the
+// vertex (from 0) of each corner, and whether the file needs tinyobjloader: faces of more than
+// three corners, which it triangulates, or materials.
 struct ObjText {
     std::vector<glm::dvec3> vertices;
     struct Face {
@@ -36,13 +38,16 @@ struct ObjText {
         int vertexCount;
     };
     std::vector<Face> faces;
+    std::vector<uint32_t> corners;
     size_t triangles = 0;
+    bool needsTinyObj = false;
 };
 
 // One corner of a face, "v", "v/vt", "v//vn" or "v/vt/vn": the vertex must be one that comes
 // before the face (negative indices count back from it). Texture coordinates and normals are
 // not drawn: they need only be whole numbers other than 0, as tinyobjloader takes them.
-bool checkCorner(std::string_view corner, long long vertices, const char* statement, QString& why)
+bool checkCorner(std::string_view corner, long long vertices, const char* statement,
+                 long long& vertex, QString& why)
 {
     static const char* names[] = {"vertex", "texture coordinate", "normal"};
     size_t start = 0;
@@ -72,6 +77,8 @@ bool checkCorner(std::string_view corner, long long vertices, const char* statem
                           .arg(statement);
                 return false;
             }
+            if (part == 0)
+                vertex = resolved - 1;
         }
         if (slash == std::string_view::npos)
             return true;
@@ -91,11 +98,17 @@ bool checkObjText(const std::vector<TextLine>& lines, const QString& file, ObjTe
         error = {file, line, what};
         return false;
     };
+    // Room for every line to be a vertex, or a triangle: only what is written is touched, and a
+    // million-line file is not copied as it grows.
+    text.vertices.reserve(lines.size());
+    text.faces.reserve(lines.size());
+    text.corners.reserve(3 * lines.size());
+    std::vector<std::string_view> fields;
     for (const TextLine& line : lines) {
         if (line.number % 4096 == 0 &&
             !carryOn(control, 150, 500, static_cast<size_t>(line.number), lines.size()))
             return fail(0, QStringLiteral("cancelled"));
-        const auto fields = splitWhitespace(line.text);
+        splitWhitespace(line.text, fields);
         if (fields.empty() || fields[0].front() == '#')
             continue;
         const std::string_view keyword = fields[0];
@@ -130,19 +143,26 @@ bool checkObjText(const std::vector<TextLine>& lines, const QString& file, ObjTe
                                                  "has %1")
                                       .arg(fields.size() - 1)
                                 : QStringLiteral("a line or point statement needs a vertex"));
-            for (size_t i = 1; i < fields.size(); ++i)
+            for (size_t i = 1; i < fields.size(); ++i) {
+                long long vertex = 0;
                 if (!checkCorner(fields[i], static_cast<long long>(text.vertices.size()),
-                                 keyword == "f" ? "face" : "line", why))
+                                 keyword == "f" ? "face" : "line", vertex, why))
                     return fail(line.number, why);
+                if (keyword == "f")
+                    text.corners.push_back(static_cast<uint32_t>(vertex));
+            }
             if (keyword != "f")
                 continue; // lines and points are read, not drawn
+            text.needsTinyObj |= fields.size() != 4;
             text.faces.push_back({line.number, static_cast<int>(fields.size()) - 1});
             text.triangles += fields.size() - 3;
             if (text.triangles > maxScenePolygons)
                 return fail(line.number, QStringLiteral("the file has more than %1 triangles, "
                                                         "more than PipeStep draws")
                                              .arg(maxScenePolygons));
-        } // other statements (groups, materials, smoothing...) do not matter here
+        } else if (keyword == "mtllib" || keyword == "usemtl") {
+            text.needsTinyObj = true;
+        } // other statements (groups, smoothing...) do not matter here
     }
     if (text.faces.empty())
         return fail(lines.empty() ? 1 : lines.back().number,
@@ -232,6 +252,39 @@ private:
     LoadError m_problem;
 };
 
+// OBJ is y-up with z towards the viewer; the lecture's y points down the screen and the
+// viewer looks along +z: a half turn about x.
+glm::dvec3 turned(const glm::dvec3& v)
+{
+    return {v.x, -v.y, -v.z};
+}
+
+// Triangles only and no materials: the scene is what the check read, each face one grey
+// polygon in file order, as tinyobjloader would give it (it is not needed, and reading the file
+// a second time was most of the time a big mesh took).
+bool trianglesAsRead(ObjText& text, const QString& file, Scene& scene)
+{
+    Scene read;
+    read.sourcePath = file.toStdString();
+    read.format = "obj";
+    for (glm::dvec3& v : text.vertices)
+        v = turned(v);
+    read.vertices = std::move(text.vertices);
+    read.indices = std::move(text.corners);
+    read.polygons.reserve(text.faces.size());
+    for (size_t f = 0; f < text.faces.size(); ++f) {
+        Polygon polygon;
+        polygon.firstIndex = static_cast<uint32_t>(3 * f);
+        polygon.vertexCount = 3;
+        polygon.reflectance = glm::dvec3(noMaterialGrey);
+        polygon.sourceLine = text.faces[f].line;
+        read.polygons.push_back(polygon);
+    }
+    read.lights.push_back(towardsTheViewer);
+    scene = std::move(read);
+    return true;
+}
+
 } // namespace
 
 bool looksLikeObj(const QByteArray& bytes)
@@ -255,6 +308,8 @@ bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadErr
     ObjText text;
     if (!checkObjText(lines, file, text, error, control))
         return false;
+    if (!text.needsTinyObj)
+        return trianglesAsRead(text, file, scene);
 
     tinyobj::attrib_t attributes;
     std::vector<tinyobj::shape_t> shapes;
@@ -282,7 +337,7 @@ bool readObj(const QByteArray& bytes, const QString& file, Scene& scene, LoadErr
     read.sourcePath = file.toStdString();
     read.format = "obj";
     for (const glm::dvec3& v : text.vertices)
-        read.vertices.emplace_back(v.x, -v.y, -v.z);
+        read.vertices.push_back(turned(v));
     // Each face line became (vertex count - 2) triangles, in file order.
     std::vector<int> triangleLines;
     for (const ObjText::Face& face : text.faces)

@@ -2,6 +2,8 @@
 
 #include "numbertext.h"
 
+#include <algorithm>
+
 namespace pipestep {
 
 namespace {
@@ -18,6 +20,7 @@ std::string_view trimmed(std::string_view s)
 std::vector<TextLine> splitLines(const QByteArray& bytes)
 {
     std::vector<TextLine> lines;
+    lines.reserve(static_cast<size_t>(bytes.count('\n')) + 1);
     forEachLine(bytes, [&](const TextLine& line) {
         lines.push_back(line);
         return true;
@@ -28,6 +31,13 @@ std::vector<TextLine> splitLines(const QByteArray& bytes)
 std::vector<std::string_view> splitWhitespace(std::string_view text)
 {
     std::vector<std::string_view> fields;
+    splitWhitespace(text, fields);
+    return fields;
+}
+
+void splitWhitespace(std::string_view text, std::vector<std::string_view>& fields)
+{
+    fields.clear();
     size_t i = 0;
     while (i < text.size()) {
         while (i < text.size() && isBlank(text[i]))
@@ -38,7 +48,6 @@ std::vector<std::string_view> splitWhitespace(std::string_view text)
         if (i > start)
             fields.push_back(text.substr(start, i - start));
     }
-    return fields;
 }
 
 std::vector<std::string_view> splitCommas(std::string_view text)

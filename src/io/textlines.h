@@ -3,6 +3,7 @@
 #include <QByteArray>
 #include <QString>
 
+#include <cstring>
 #include <string_view>
 #include <vector>
 
@@ -30,9 +31,13 @@ void forEachLine(const QByteArray& bytes, F f)
     size_t start = 0;
     int number = 1;
     while (start < all.size()) {
-        size_t end = all.find_first_of("\r\n", start);
+        // The LF by memchr, then a CR before it: find_first_of("\r\n") looks for both at
+        // every byte, which was most of the time a big file took.
+        size_t end = all.find('\n', start);
         if (end == std::string_view::npos)
             end = all.size();
+        if (const void* cr = std::memchr(all.data() + start, '\r', end - start))
+            end = static_cast<size_t>(static_cast<const char*>(cr) - all.data());
         std::string_view line = all.substr(start, end - start);
         while (!line.empty() && isBlank(line.back()))
             line.remove_suffix(1);
@@ -48,6 +53,9 @@ std::vector<TextLine> splitLines(const QByteArray& bytes);
 
 // Splits at runs of blanks.
 std::vector<std::string_view> splitWhitespace(std::string_view text);
+// The same into `fields`, whose room is kept from line to line: a reader of a million lines
+// allocates once.
+void splitWhitespace(std::string_view text, std::vector<std::string_view>& fields);
 
 // Splits at commas, trimming the blanks around each field.
 std::vector<std::string_view> splitCommas(std::string_view text);
