@@ -4,22 +4,27 @@
 #include "depthheatmap.h"
 #include "exportjson.h"
 #include "exporttables.h"
+#include "folderupdate.h"
 #include "labellayout.h"
 #include "npy.h"
 #include "pipeline.h"
 #include "wireframe.h"
 
+#include <QDir>
 #include <QFontMetricsF>
 #include <QGuiApplication>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QPainter>
+#include <QTemporaryDir>
 #include <QTest>
 
+#include <csignal>
 #include <cstring>
 #include <limits>
 #include <random>
+#include <sys/resource.h>
 
 using namespace pipestep;
 
@@ -47,6 +52,8 @@ private slots:
     void npyOfInts();
     void polygonsCsvLeavesOutWhatDoesNotApply();
     void verticesTable();
+    void aLargeTableGoesOutInPieces();
+    void aTableTheDiskCutsShortLeavesNothing();
     void matrixJsonRowsAreMathsForm();
     void colourImageRoundsToBytes();
     void heatmapColoursAndLegend();
@@ -142,6 +149,79 @@ void TestWriters::verticesTable()
     QCOMPARE(lines.size(), 11); // header, 9 vertices, and the empty string after the last \n
     // Before the Fit step there are no screen vertices yet.
     QCOMPARE(verticesCsv(*trace, 1).split('\n')[1], QByteArray("0,1,,,"));
+}
+
+namespace {
+// 60,000 triangles, unfitted, polygon p at x = p: each row of vertices.csv is about 20 bytes,
+// so the table (3 MB) takes more than one piece.
+std::shared_ptr<const Trace> manyTriangles()
+{
+    auto scene = std::make_shared<Scene>();
+    for (int p = 0; p < 60000; ++p)
+        scene->addPolygon({{double(p), 0, 1}, {double(p), 4, 1}, {p + 4.0, 4, 1}}, {9, 9, 9});
+    Settings settings;
+    settings.fit = false;
+    settings.width = 64;
+    settings.height = 64;
+    return run(scene, settings);
+}
+} // namespace
+
+void TestWriters::aLargeTableGoesOutInPieces()
+{
+    const auto trace = manyTriangles();
+    const int64_t last = trace->stepCount - 1;
+    QByteArray pieces;
+    int count = 0;
+    QVERIFY(writeVerticesCsv(*trace, last, [&](const char* data, size_t size) {
+        pieces.append(data, qsizetype(size));
+        ++count;
+        return true;
+    }));
+    QVERIFY2(count >= 2, qPrintable(QString::number(count)));
+    QCOMPARE(pieces, verticesCsv(*trace, last));
+    const QList<QByteArray> lines = pieces.split('\n');
+    QCOMPARE(lines.size(), 3 * 60000 + 2); // the header, every vertex, "" after the last \n
+    QCOMPARE(lines[3 * 12345 + 3], QByteArray("12345,3,12349,4,1")); // v3 of polygon 12345
+    // A sink that says no stops the table.
+    int offered = 0;
+    QVERIFY(!writeVerticesCsv(*trace, last,
+                              [&](const char*, size_t) { return ++offered > 1 ? false : true; }));
+    QCOMPARE(offered, 2);
+}
+
+void TestWriters::aTableTheDiskCutsShortLeavesNothing()
+{
+    // Files of at most 512 KB for this process: the table's second piece fails (EFBIG), the
+    // write says so, and the folder keeps only what it had.
+    QTemporaryDir dir;
+    QFile old(dir.filePath("old.txt"));
+    QVERIFY(old.open(QIODevice::WriteOnly) && old.write("kept") == 4);
+    old.close();
+    const auto trace = manyTriangles();
+    rlimit before{};
+    QVERIFY(::getrlimit(RLIMIT_FSIZE, &before) == 0);
+    rlimit small = before;
+    small.rlim_cur = 512 * 1024;
+    const auto signal = std::signal(SIGXFSZ, SIG_IGN);
+    QVERIFY(::setrlimit(RLIMIT_FSIZE, &small) == 0);
+    QString error;
+    bool written = false;
+    {
+        FolderUpdate update(dir.path());
+        written = update.write(
+            "vertices.csv",
+            [&](const WriteSink& sink) {
+                return writeVerticesCsv(*trace, trace->stepCount - 1, sink);
+            },
+            error);
+    }
+    ::setrlimit(RLIMIT_FSIZE, &before);
+    std::signal(SIGXFSZ, signal);
+    QVERIFY(!written);
+    QVERIFY2(error.contains("vertices.csv: cannot write: File too large"), qPrintable(error));
+    QCOMPARE(QDir(dir.path()).entryList(QDir::AllEntries | QDir::NoDotAndDotDot | QDir::Hidden),
+             QStringList{"old.txt"});
 }
 
 void TestWriters::matrixJsonRowsAreMathsForm()

@@ -3,58 +3,110 @@
 #include "cursor.h"
 #include "numbertext.h"
 
+#include <algorithm>
+#include <string>
+
 namespace pipestep {
 
 namespace {
 
-// Appended where they are written: no string is made for a number, and the table is not
-// copied once it is done (a million polygons' tables are 250 MB).
-void appendNumber(QByteArray& out, double value)
-{
-    char text[numberTextRoom];
-    out.append(text, writeNumberText(text, value) - text);
-}
+// A table's text, made a piece of a megabyte at a time and handed to a sink: a million
+// polygons' tables (250 MB) go to the disk without ever being in memory whole, and no string
+// is made for a number.
+class TableText {
+public:
+    explicit TableText(const WriteSink& sink) : m_sink(sink), m_piece(1 << 20) {}
 
-void appendWhole(QByteArray& out, long long value)
-{
-    char text[numberTextRoom];
-    out.append(text, writeWholeText(text, value) - text);
-}
+    void add(char c)
+    {
+        room(1);
+        m_piece[m_used++] = c;
+    }
+    void add(std::string_view text)
+    {
+        room(text.size());
+        std::copy(text.begin(), text.end(), m_piece.data() + m_used);
+        m_used += text.size();
+    }
+    void number(double value)
+    {
+        room(numberTextRoom);
+        m_used = writeNumberText(m_piece.data() + m_used, value) - m_piece.data();
+    }
+    void whole(long long value)
+    {
+        room(numberTextRoom);
+        m_used = writeWholeText(m_piece.data() + m_used, value) - m_piece.data();
+    }
+    // The last piece out; false if the sink refused any.
+    bool finish()
+    {
+        flush();
+        return m_ok;
+    }
+
+private:
+    void room(size_t size)
+    {
+        if (m_used + size > m_piece.size())
+            flush();
+        if (size > m_piece.size())
+            m_piece.resize(size);
+    }
+    void flush()
+    {
+        if (m_used > 0 && m_ok)
+            m_ok = m_sink(m_piece.data(), m_used);
+        m_used = 0;
+    }
+
+    const WriteSink& m_sink;
+    std::vector<char> m_piece;
+    size_t m_used = 0;
+    bool m_ok = true;
+};
 
 } // namespace
 
 // The tables are written field by field into one array: a million polygons' worth of small
 // temporary arrays cost more than the numbers.
-QByteArray verticesCsv(const Trace& trace, int64_t step)
+bool writeVerticesCsv(const Trace& trace, int64_t step, const WriteSink& sink)
 {
     // Polygons from 0 as everywhere; vertices from 1, the lecture's v1, v2, v3.
     const bool fitted = Cursor::fittedAt(step);
-    QByteArray csv = "polygon,vertex,x,y,z\n";
-    csv.reserve(trace.scene->indices.size() * 64);
+    TableText csv(sink);
+    csv.add("polygon,vertex,x,y,z\n");
     for (int p = 0; p < trace.polygonCount(); ++p) {
         for (int k = 0; k < trace.polygonVertexCount(p); ++k) {
             const glm::dvec3& v = trace.screenVertex(p, k);
-            appendWhole(csv, p);
-            csv += ',';
-            appendWhole(csv, k + 1);
-            csv += ',';
+            csv.whole(p);
+            csv.add(',');
+            csv.whole(k + 1);
+            csv.add(',');
             if (fitted) {
-                appendNumber(csv, v.x);
-                csv += ',';
-                appendNumber(csv, v.y);
-                csv += ',';
-                appendNumber(csv, v.z);
+                csv.number(v.x);
+                csv.add(',');
+                csv.number(v.y);
+                csv.add(',');
+                csv.number(v.z);
             } else {
-                csv += ",,";
+                csv.add(",,");
             }
-            csv += '\n';
+            csv.add('\n');
         }
     }
-    return csv;
+    return csv.finish();
 }
 
-QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32_t>& pixelsDrawn,
-                       const std::vector<uint32_t>& pixelsOwned, const PolygonsCsvRows& rows)
+QByteArray verticesCsv(const Trace& trace, int64_t step)
+{
+    return collectPieces(
+        [&](const WriteSink& sink) { return writeVerticesCsv(trace, step, sink); });
+}
+
+bool writePolygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32_t>& pixelsDrawn,
+                      const std::vector<uint32_t>& pixelsOwned, const PolygonsCsvRows& rows,
+                      const WriteSink& sink)
 {
     auto withheld = [&](int p, unsigned part) {
         for (const auto& [polygon, parts] : rows.withheld)
@@ -62,62 +114,70 @@ QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint3
                 return true;
         return false;
     };
-    QByteArray csv = "polygon,status,nx,ny,nz,cos";
+    TableText csv(sink);
+    csv.add("polygon,status,nx,ny,nz,cos");
     // A number, or "?" where a question keeps it back.
     auto number = [&csv](bool held, double value) {
         if (held)
-            csv += '?';
+            csv.add('?');
         else
-            appendNumber(csv, value);
+            csv.number(value);
     };
     auto whole = [&csv](bool held, long long value) {
         if (held)
-            csv += '?';
+            csv.add('?');
         else
-            appendWhole(csv, value);
+            csv.whole(value);
     };
     const bool culled = Cursor::culledAt(step);
     for (int k = 1; k < trace.lightCount(); ++k)
-        csv += (",cos" + std::to_string(k + 1)).c_str();
-    csv += ",r,g,b,pixels_drawn,pixels_final\n";
-    csv.reserve(trace.polygons.size() * (120 + 20 * trace.lightCount()));
+        csv.add(",cos" + std::to_string(k + 1));
+    csv.add(",r,g,b,pixels_drawn,pixels_final\n");
     const int count =
         rows.polygons.empty() ? trace.polygonCount() : static_cast<int>(rows.polygons.size());
     for (int row = 0; row < count; ++row) {
         const int p = rows.polygons.empty() ? row : rows.polygons[row];
         const PolygonRecord& record = trace.polygons[p];
         const bool visible = Cursor::shadedAt(trace, step, p);
-        appendWhole(csv, p);
-        csv += ',';
+        csv.whole(p);
+        csv.add(',');
         if (culled)
-            csv += statusName(record.status).c_str();
+            csv.add(statusName(record.status));
         const bool normal = culled && record.status != PolygonStatus::Degenerate;
         const glm::dvec3 unit = normal ? record.unitNormal() : glm::dvec3(0.0);
         const bool normalWithheld = withheld(p, CsvNormal);
         for (int c = 0; c < 3; ++c) {
-            csv += ',';
+            csv.add(',');
             if (normal)
                 number(normalWithheld, unit[c]);
         }
         const bool cosineWithheld = withheld(p, CsvCosine);
         for (int k = 0; k < std::max(1, trace.lightCount()); ++k) {
-            csv += ',';
+            csv.add(',');
             if (visible && k < trace.lightCount())
                 number(cosineWithheld, trace.cosine(p, k));
         }
         const bool colourWithheld = withheld(p, CsvColour);
         for (int c = 0; c < 3; ++c) {
-            csv += ',';
+            csv.add(',');
             if (visible)
                 number(colourWithheld, record.colour[c]);
         }
-        csv += ',';
+        csv.add(',');
         whole(withheld(p, CsvDrawn), pixelsDrawn[p]);
-        csv += ',';
+        csv.add(',');
         whole(withheld(p, CsvKept), pixelsOwned[p]);
-        csv += '\n';
+        csv.add('\n');
     }
-    return csv;
+    return csv.finish();
+}
+
+QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32_t>& pixelsDrawn,
+                       const std::vector<uint32_t>& pixelsOwned, const PolygonsCsvRows& rows)
+{
+    return collectPieces([&](const WriteSink& sink) {
+        return writePolygonsCsv(trace, step, pixelsDrawn, pixelsOwned, rows, sink);
+    });
 }
 
 } // namespace pipestep

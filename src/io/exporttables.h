@@ -1,5 +1,6 @@
 #pragma once
 
+#include "folderupdate.h"
 #include "trace.h"
 
 #include <QByteArray>
@@ -12,6 +13,8 @@ namespace pipestep {
 
 // vertices.csv: polygon,vertex,x,y,z in screen space, every polygon in file order; the
 // coordinates from the Fit step on (empty before: there are no screen vertices yet).
+// Written into `sink` a piece at a time (false if it refused one), or made whole.
+bool writeVerticesCsv(const Trace& trace, int64_t step, const WriteSink& sink);
 QByteArray verticesCsv(const Trace& trace, int64_t step);
 
 // polygons.csv: polygon,status,nx,ny,nz,cos[,cos2...],r,g,b,pixels_drawn,pixels_final with the
@@ -31,6 +34,9 @@ struct PolygonsCsvRows {
     std::vector<int> polygons;
     std::vector<std::pair<int, unsigned>> withheld;
 };
+bool writePolygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32_t>& pixelsDrawn,
+                      const std::vector<uint32_t>& pixelsOwned, const PolygonsCsvRows& rows,
+                      const WriteSink& sink);
 QByteArray polygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32_t>& pixelsDrawn,
                        const std::vector<uint32_t>& pixelsOwned, const PolygonsCsvRows& rows = {});
 

@@ -36,24 +36,32 @@ Kind kindAt(const QString& path)
     return S_ISREG(info.st_mode) ? Kind::File : Kind::Other;
 }
 
-bool writeWhole(const QString& path, const QByteArray& bytes, int& why)
+bool writePieces(const QString& path, const WritePieces& pieces, int& why)
 {
     const int fd = ::open(native(path).constData(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) {
         why = errno;
         return false;
     }
-    qsizetype done = 0;
-    while (done < bytes.size()) {
-        const ssize_t n = ::write(fd, bytes.constData() + done, bytes.size() - done);
-        if (n < 0 && errno == EINTR)
-            continue;
-        if (n <= 0) {
-            why = n < 0 ? errno : ENOSPC;
-            ::close(fd);
-            return false;
+    const WriteSink sink = [&](const char* data, size_t size) {
+        size_t done = 0;
+        while (done < size) {
+            const ssize_t n = ::write(fd, data + done, size - done);
+            if (n < 0 && errno == EINTR)
+                continue;
+            if (n <= 0) {
+                why = n < 0 ? errno : ENOSPC;
+                return false;
+            }
+            done += static_cast<size_t>(n);
         }
-        done += n;
+        return true;
+    };
+    if (!pieces(sink)) {
+        if (why == 0)
+            why = EIO;
+        ::close(fd);
+        return false;
     }
     // On disk before it is moved into place: a full disk or a failing one shows here.
     if (::fsync(fd) != 0 || ::close(fd) != 0) {
@@ -163,7 +171,27 @@ bool FolderUpdate::begin(QString& error)
     return true;
 }
 
+QByteArray collectPieces(const WritePieces& pieces)
+{
+    QByteArray bytes;
+    pieces([&bytes](const char* data, size_t size) {
+        bytes.append(data, static_cast<qsizetype>(size));
+        return true;
+    });
+    return bytes;
+}
+
 bool FolderUpdate::write(const QString& path, const QByteArray& bytes, QString& error)
+{
+    return write(
+        path,
+        [&bytes](const WriteSink& sink) {
+            return sink(bytes.constData(), static_cast<size_t>(bytes.size()));
+        },
+        error);
+}
+
+bool FolderUpdate::write(const QString& path, const WritePieces& pieces, QString& error)
 {
     if (!isPlainPath(path)) {
         error = QStringLiteral("%1: not a file inside %2").arg(path, m_folder);
@@ -175,7 +203,7 @@ bool FolderUpdate::write(const QString& path, const QByteArray& bytes, QString& 
     QString inTheWay;
     int why = 0;
     if (!makeFolders(m_staging, path, made, inTheWay) ||
-        !writeWhole(m_staging + '/' + path, bytes, why)) {
+        !writePieces(m_staging + '/' + path, pieces, why)) {
         error = QStringLiteral("%1/%2: cannot write: %3")
                     .arg(m_folder, path, systemReason(why ? why : errno));
         return false;

@@ -4,7 +4,18 @@
 #include <QString>
 #include <QStringList>
 
+#include <cstddef>
+#include <functional>
+
 namespace pipestep {
+
+// Where a file's bytes go as it is written, a piece at a time; false when they could not be
+// written (the caller stops).
+using WriteSink = std::function<bool(const char* data, size_t size)>;
+// What writes a file in pieces into a sink; false when the sink said no.
+using WritePieces = std::function<bool(const WriteSink& sink)>;
+// The pieces made into one array, for a file wanted whole (the clipboard, a test).
+QByteArray collectPieces(const WritePieces& pieces);
 
 // Puts a set of files into a folder as one change, so that after any failure the folder holds
 // what it held before and never a mix of two snapshots. Each file is written whole beside its
@@ -22,6 +33,9 @@ public:
     // Writes a file at `path` inside the folder ("image.png", "step-01/image.png") to its
     // staging place now, so the caller need not keep it in memory.
     bool write(const QString& path, const QByteArray& bytes, QString& error);
+    // The same for a file too large to hold whole (a million polygons' table): its pieces go
+    // to the disk as they are made.
+    bool write(const QString& path, const WritePieces& pieces, QString& error);
     // A file an earlier run of PipeStep wrote there: it goes, unless the new set has it.
     void retire(const QString& path);
     // Moves the new files into place. `error` names the file and the system's reason.

@@ -40,8 +40,16 @@ std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& opt
     std::vector<ExportFile> files;
     const int64_t step = cursor.index();
     files.push_back({"matrix.json", matrixJson(trace, step)});
-    files.push_back({"vertices.csv", verticesCsv(trace, step)});
-    files.push_back({"polygons.csv", polygonsCsv(trace, step, drawn, cursor.pixelsOwned())});
+    // The tables as they are written, never whole in memory.
+    files.push_back({"vertices.csv", {}, [&trace, step](const WriteSink& sink) {
+                         return writeVerticesCsv(trace, step, sink);
+                     }});
+    files.push_back({"polygons.csv",
+                     {},
+                     [&trace, step, drawn = std::move(drawn),
+                      owned = cursor.pixelsOwned()](const WriteSink& sink) {
+                         return writePolygonsCsv(trace, step, drawn, owned, {}, sink);
+                     }});
     files.push_back({"depth.npy", npyFloat32(buffers.depth.data(), buffers.height, buffers.width)});
     files.push_back({"owner.npy", npyInt32(buffers.owner.data(), buffers.height, buffers.width)});
     const QImage image = colourImage(trace, buffers).convertToFormat(QImage::Format_RGB888);
@@ -90,9 +98,19 @@ bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& file
     for (const QString& earlier : earlierSnapshotFiles(folder))
         update.retire(earlier);
     for (const ExportFile& file : files)
-        if (!update.write(file.name, file.bytes, error))
+        if (!file.writeTo(update, file.name, error))
             return false;
     return update.commit(error);
+}
+
+QByteArray ExportFile::whole() const
+{
+    return pieces ? collectPieces(pieces) : bytes;
+}
+
+bool ExportFile::writeTo(FolderUpdate& update, const QString& path, QString& error) const
+{
+    return pieces ? update.write(path, pieces, error) : update.write(path, bytes, error);
 }
 
 } // namespace pipestep

@@ -2,6 +2,7 @@
 
 #include "colormap.h"
 #include "cursor.h"
+#include "folderupdate.h"
 
 #include <QByteArray>
 #include <QImage>
@@ -12,9 +13,15 @@
 
 namespace pipestep {
 
+// A file of a snapshot: its bytes, or, for the tables, what writes them a piece at a time as
+// they go to the disk (valid while the Trace they read lives).
 struct ExportFile {
     QString name;
     QByteArray bytes;
+    WritePieces pieces{};
+
+    QByteArray whole() const; // the bytes, made from the pieces if need be
+    bool writeTo(FolderUpdate& update, const QString& path, QString& error) const;
 };
 
 struct SnapshotOptions {
@@ -23,7 +30,7 @@ struct SnapshotOptions {
     std::vector<std::pair<QString, QImage>> extraImages; // e.g. panels as displayed
 };
 
-// Every file of a snapshot of the run at the cursor, in memory: manifest.json, matrix.json,
+// Every file of a snapshot of the run at the cursor, ready to write: manifest.json, matrix.json,
 // vertices.csv, polygons.csv, depth.npy, owner.npy, image.png, zbuffer.png and the extras.
 std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& options);
 

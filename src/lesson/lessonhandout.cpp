@@ -57,7 +57,7 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
         for (const QString& earlier : earlierSnapshotFiles(out.filePath(name)))
             update.retire(name + '/' + earlier);
         for (const ExportFile& file : snapshotFiles(cursor, snapshot))
-            if (!update.write(name + '/' + file.name, file.bytes, error))
+            if (!file.writeTo(update, name + '/' + file.name, error))
                 return false;
         const LessonStep& step = run.lesson.steps[i];
         handout.push_back(handoutStep(cursor, options.colormap,
