@@ -7,6 +7,7 @@
 #include "pipeline.h"
 #include "pipelinemodel.h"
 #include "pixelhistorymodel.h"
+#include "polygonsortmodel.h"
 #include "polygontablemodel.h"
 
 #include <QAbstractItemModelTester>
@@ -36,6 +37,7 @@ class TestTableModels : public QObject {
     Q_OBJECT
 private slots:
     void polygonLedger();
+    void ledgerOrder();
     void edgeList();
     void pixelHistory();
     void operations();
@@ -109,6 +111,40 @@ void TestTableModels::polygonLedger()
     QCOMPARE(model.index(0, PolygonTableModel::Nz).data(Qt::UserRole).toDouble(), -1.0);
     model.setTrace(nullptr);
     QCOMPARE(model.rowCount(), 0);
+}
+
+void TestTableModels::ledgerOrder()
+{
+    // At the end p2 owns all 6 pixels, p0 and p1 none. By the number up: file order, 0 1 2;
+    // down: 2 1 0; by the pixels kept, most first: p2 first; by the number again: 0 1 2.
+    PolygonTableModel model;
+    const auto trace = smallTrace();
+    model.setTrace(trace);
+    Cursor cursor(trace);
+    cursor.seek(16);
+    model.setStep(16, cursor.pixelsOwned());
+    PolygonSortModel proxy;
+    proxy.setSourceModel(&model);
+    proxy.setSortRole(Qt::UserRole);
+    QAbstractItemModelTester tester(&proxy, QAbstractItemModelTester::FailureReportingMode::QtTest);
+    auto order = [&] {
+        QList<int> rows;
+        for (int r = 0; r < proxy.rowCount(); ++r)
+            rows << proxy.mapToSource(proxy.index(r, 0)).row();
+        return rows;
+    };
+    proxy.sort(PolygonTableModel::Index, Qt::AscendingOrder);
+    QCOMPARE(order(), (QList<int>{0, 1, 2}));
+    proxy.sort(PolygonTableModel::Index, Qt::DescendingOrder);
+    QCOMPARE(order(), (QList<int>{2, 1, 0}));
+    proxy.sort(model.keptColumn(), Qt::DescendingOrder);
+    QCOMPARE(order().first(), 2);
+    proxy.sort(PolygonTableModel::Index, Qt::AscendingOrder);
+    QCOMPARE(order(), (QList<int>{0, 1, 2}));
+    // The status filter keeps that order.
+    proxy.setFilterKeyColumn(PolygonTableModel::Status);
+    proxy.setFilterFixedString("visible");
+    QCOMPARE(order(), (QList<int>{0, 2}));
 }
 
 void TestTableModels::edgeList()

@@ -1,10 +1,10 @@
 #pragma once
 
 #include "fittedcolumns.h"
+#include "polygonsortmodel.h"
 #include "polygontablemodel.h"
 
 #include <QDockWidget>
-#include <QSortFilterProxyModel>
 
 namespace Ui {
 class PolygonsPanel;
@@ -40,7 +40,7 @@ private:
     FittedColumns* m_columns = nullptr;
     StepController* m_controller;
     PolygonTableModel m_model;
-    QSortFilterProxyModel m_proxy;
+    PolygonSortModel m_proxy;
     bool m_selecting = false;
 };
 

@@ -57,15 +57,23 @@ int main(int argc, char* argv[])
     MainWindow window;
     window.resize(1600, 1000);
     window.show();
-    if (!window.openScene(argv[1]))
-        return 1;
     StepController& c = window.controller();
-    // Big scenes run on a worker: wait for the first run, then time a re-run at the size asked.
+    // Big scenes are read and run on a worker: wait for the first run, then time a re-run at
+    // the size asked.
     auto settle = [&] {
         while (c.isRunning() || !c.hasTrace())
             QTest::qWait(1);
     };
+    // File > Open until the scene is in the window: read, run at the default size, drawn.
+    QElapsedTimer opening;
+    opening.start();
+    if (!window.openScene(argv[1]))
+        return 1;
     settle();
+    window.repaint();
+    std::printf("polygons=%zu open_ms=%.1f (read, run at %dx%d and drawn)\n",
+                c.scene().polygons.size(), opening.nsecsElapsed() / 1e6, c.trace().width(),
+                c.trace().height());
     Settings settings = c.settings();
     settings.width = width;
     settings.height = height;
