@@ -28,6 +28,7 @@ add_library(pipestep_app STATIC
     pipelinepanel.cpp pipelinepanel.h
     pixelhistorymodel.cpp pixelhistorymodel.h
     pixelpanel.cpp pixelpanel.h
+    lazyrefresh.cpp lazyrefresh.h
     polygonsortmodel.cpp polygonsortmodel.h
     polygonspanel.cpp polygonspanel.h
     polygontablemodel.cpp polygontablemodel.h

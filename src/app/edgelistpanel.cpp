@@ -12,7 +12,8 @@
 namespace pipestep {
 
 EdgeListPanel::EdgeListPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Edge list"), parent), m_ui(new Ui::EdgeListPanel), m_controller(controller)
+    : QDockWidget(tr("Edge list"), parent), m_ui(new Ui::EdgeListPanel), m_controller(controller),
+      m_refresh(new LazyRefresh(this, [this] { refreshNow(); }))
 {
     setObjectName("edgeListPanel");
     auto* contents = new QWidget(this);
@@ -46,13 +47,32 @@ EdgeListPanel::~EdgeListPanel()
 
 QString EdgeListPanel::heading() const
 {
+    m_refresh->current();
     return m_ui->heading->text();
 }
 
 void EdgeListPanel::refresh()
 {
+    // Whether a row is worked out under the table sets the panel's least height, which the
+    // column's layout needs even while the panel is behind another tab: decided at once.
+    m_ui->working->setVisible(rowBeingDrawn() >= 0);
+    m_refresh->request();
+}
+
+int EdgeListPanel::rowBeingDrawn() const
+{
+    const int p = m_controller->selectedPolygon();
+    if (!m_controller->hasTrace() || p < 0 ||
+        m_controller->trace().polygons[p].status != PolygonStatus::Visible)
+        return -1;
+    const Step step = m_controller->step();
+    return step.polygon == p && step.stage == Stage::ZBuffer ? step.scanline : -1;
+}
+
+void EdgeListPanel::refreshNow()
+{
     m_ui->working->clear(); // a row is worked out only while the z-buffer draws it
-    m_ui->working->hide();
+    m_ui->working->setVisible(rowBeingDrawn() >= 0);
     const int p = m_controller->selectedPolygon();
     if (!m_controller->hasTrace() || p < 0) {
         m_model.setRows({}, 0, -1, -1);
@@ -93,7 +113,8 @@ void EdgeListPanel::refresh()
     } else if (m_controller->index() > end) {
         drawnUpTo = INT_MAX;
     }
-    m_model.setRows(m_controller->cursor().edgeList(p), trace.width(), drawnUpTo, current);
+    const std::vector<EdgeRow> rows = m_controller->cursor().edgeList(p);
+    m_model.setRows(rows, trace.width(), drawnUpTo, current);
     m_columns->fit(false);
     QString text =
         record.rowCount == 0
@@ -107,11 +128,10 @@ void EdgeListPanel::refresh()
                   .arg(record.rowCount);
     // The scanline being drawn, worked out: its crossings and the pixels its span covers.
     if (current >= 0)
-        for (const EdgeRow& row : m_controller->cursor().edgeList(p))
+        for (const EdgeRow& row : rows)
             if (row.y == current)
                 m_ui->working->setHtml(
                     QString::fromStdString(explanationHtml(rowExplanation(trace, p, row))));
-    m_ui->working->setVisible(!m_ui->working->toPlainText().isEmpty());
     if (current >= 0)
         text += tr(" The z-buffer is at scanline %1.").arg(current);
     else if (drawnUpTo == INT_MAX)

@@ -2,6 +2,7 @@
 
 #include "edgelistmodel.h"
 #include "fittedcolumns.h"
+#include "lazyrefresh.h"
 
 #include <QDockWidget>
 
@@ -21,17 +22,24 @@ public:
     explicit EdgeListPanel(StepController* controller, QWidget* parent = nullptr);
     ~EdgeListPanel() override;
 
-    EdgeListModel& model() { return m_model; }
+    EdgeListModel& model()
+    {
+        m_refresh->current();
+        return m_model;
+    }
     QString heading() const;
 
 private:
     void refresh();
+    void refreshNow();
+    int rowBeingDrawn() const; // the scanline worked out under the table, or -1
     void scrollToCurrentRow();
 
     Ui::EdgeListPanel* m_ui;
     FittedColumns* m_columns = nullptr;
     StepController* m_controller;
     EdgeListModel m_model;
+    LazyRefresh* m_refresh;
 };
 
 } // namespace pipestep

@@ -14,7 +14,8 @@
 namespace pipestep {
 
 MatrixPanel::MatrixPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Matrix"), parent), m_ui(new Ui::MatrixPanel), m_controller(controller)
+    : QDockWidget(tr("Matrix"), parent), m_ui(new Ui::MatrixPanel), m_controller(controller),
+      m_refresh(new LazyRefresh(this, [this] { showMatricesNow(); }))
 {
     setObjectName("matrixPanel");
     auto* contents = new QWidget(this);
@@ -94,7 +95,14 @@ void MatrixPanel::showHtml(const QString& html)
 
 QString MatrixPanel::text() const
 {
+    m_refresh->current();
     return m_ui->matrixText->toPlainText();
+}
+
+QString MatrixPanel::html() const
+{
+    m_refresh->current();
+    return m_html;
 }
 
 void MatrixPanel::editOperations(const std::vector<Operation>& operations)
@@ -141,6 +149,11 @@ void MatrixPanel::traceChanged()
 }
 
 void MatrixPanel::showMatrices()
+{
+    m_refresh->request();
+}
+
+void MatrixPanel::showMatricesNow()
 {
     if (!m_controller->hasTrace())
         return;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "lazyrefresh.h"
 #include "operationtablemodel.h"
 
 #include <QDockWidget>
@@ -22,8 +23,8 @@ public:
     ~MatrixPanel() override;
 
     OperationTableModel& model() { return m_model; }
-    QString text() const;                   // what it shows, as plain text
-    QString html() const { return m_html; } // and as the document it is
+    QString text() const; // what it shows, as plain text
+    QString html() const; // and as the document it is
 
 protected:
     void resizeEvent(QResizeEvent* event) override;
@@ -32,6 +33,7 @@ private:
     void showHtml(const QString& html);
     void traceChanged();
     void showMatrices();
+    void showMatricesNow();
     void editOperations(const std::vector<Operation>& operations);
 
     Ui::MatrixPanel* m_ui;
@@ -39,6 +41,7 @@ private:
     OperationTableModel m_model;
     bool m_splitByHand = false; // the user dragged the handle: keep their split
     QString m_html;             // what the matrices show now
+    LazyRefresh* m_refresh;
 };
 
 } // namespace pipestep

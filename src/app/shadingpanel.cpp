@@ -10,7 +10,8 @@
 namespace pipestep {
 
 ShadingPanel::ShadingPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Shading"), parent), m_ui(new Ui::ShadingPanel), m_controller(controller)
+    : QDockWidget(tr("Shading"), parent), m_ui(new Ui::ShadingPanel), m_controller(controller),
+      m_refresh(new LazyRefresh(this, [this] { refreshNow(); }))
 {
     setObjectName("shadingPanel");
     auto* contents = new QWidget(this);
@@ -33,12 +34,24 @@ void ShadingPanel::showHtml(const QString& html)
     m_ui->shadingText->setHtml(html);
 }
 
+QString ShadingPanel::html() const
+{
+    m_refresh->current();
+    return m_html;
+}
+
 QString ShadingPanel::text() const
 {
+    m_refresh->current();
     return m_ui->shadingText->toPlainText();
 }
 
 void ShadingPanel::refresh()
+{
+    m_refresh->request();
+}
+
+void ShadingPanel::refreshNow()
 {
     const int p = m_controller->selectedPolygon();
     if (!m_controller->hasTrace() || p < 0) {

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "lazyrefresh.h"
+
 #include <QDockWidget>
 
 namespace Ui {
@@ -18,16 +20,18 @@ public:
     explicit ShadingPanel(StepController* controller, QWidget* parent = nullptr);
     ~ShadingPanel() override;
 
-    QString text() const;                   // what it shows, as plain text
-    QString html() const { return m_html; } // and as the document it is
+    QString text() const; // what it shows, as plain text
+    QString html() const; // and as the document it is
 
 private:
     void showHtml(const QString& html);
     void refresh();
+    void refreshNow();
 
     Ui::ShadingPanel* m_ui;
     StepController* m_controller;
     QString m_html;
+    LazyRefresh* m_refresh;
 };
 
 } // namespace pipestep

@@ -21,21 +21,24 @@ namespace {
 
 struct Figures {
     double median = 0, p95 = 0, worst = 0;
+    double updateMedian = 0; // of which the panels' update, before any painting
 };
 
 template <class Move>
 Figures time(MainWindow& window, int rounds, Move move)
 {
-    std::vector<double> ms;
+    std::vector<double> ms, update;
     for (int i = 0; i < rounds; ++i) {
         QElapsedTimer timer;
         timer.start();
         move(i);
+        update.push_back(timer.nsecsElapsed() / 1e6);
         window.repaint(); // every visible widget, now
         ms.push_back(timer.nsecsElapsed() / 1e6);
     }
     std::sort(ms.begin(), ms.end());
-    return {ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back()};
+    std::sort(update.begin(), update.end());
+    return {ms[ms.size() / 2], ms[ms.size() * 95 / 100], ms.back(), update[update.size() / 2]};
 }
 
 } // namespace
@@ -122,10 +125,12 @@ int main(int argc, char* argv[])
             c.seek(static_cast<int64_t>(random() % static_cast<uint64_t>(c.stepCount())));
         });
         std::printf("polygons=%zu size=%dx%d views=%s rerun_ms=%.1f step_ms=%.2f/%.2f/%.2f "
-                    "back_ms=%.2f/%.2f/%.2f scrub_ms=%.2f/%.2f/%.2f (median/p95/max)\n",
+                    "back_ms=%.2f/%.2f/%.2f scrub_ms=%.2f/%.2f/%.2f (median/p95/max) "
+                    "update_ms=%.2f/%.2f/%.2f (step/back/scrub median, before painting)\n",
                     c.scene().polygons.size(), c.trace().width(), c.trace().height(),
                     choice == 3 ? "all" : "image", rerunMs, step.median, step.p95, step.worst,
-                    back.median, back.p95, back.worst, scrub.median, scrub.p95, scrub.worst);
+                    back.median, back.p95, back.worst, scrub.median, scrub.p95, scrub.worst,
+                    step.updateMedian, back.updateMedian, scrub.updateMedian);
     }
     return 0;
 }

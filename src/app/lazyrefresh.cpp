@@ -1,0 +1,48 @@
+#include "lazyrefresh.h"
+
+#include <QDockWidget>
+#include <QEvent>
+
+namespace pipestep {
+
+LazyRefresh::LazyRefresh(QDockWidget* panel, std::function<void()> refresh)
+    : QObject(panel), m_panel(panel), m_refresh(std::move(refresh))
+{
+    // A tab brought forward, a panel shown again: it catches up before it is painted.
+    connect(panel, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+        if (visible)
+            current();
+    });
+    // A panel squeezed to nothing and then given room again is resized, not shown.
+    panel->installEventFilter(this);
+}
+
+bool LazyRefresh::eventFilter(QObject* watched, QEvent* event)
+{
+    if (m_stale && (event->type() == QEvent::Resize || event->type() == QEvent::Show) && inSight())
+        current();
+    return QObject::eventFilter(watched, event);
+}
+
+bool LazyRefresh::inSight() const
+{
+    // A tab behind another is "visible" to Qt, with nothing of it in sight.
+    return m_panel->isVisible() && !m_panel->visibleRegion().isEmpty();
+}
+
+void LazyRefresh::request()
+{
+    m_stale = true;
+    if (inSight())
+        current();
+}
+
+void LazyRefresh::current() const
+{
+    if (!m_stale)
+        return;
+    m_stale = false;
+    m_refresh();
+}
+
+} // namespace pipestep
