@@ -43,6 +43,7 @@ private slots:
     void selectingARowSelectsThePolygonEverywhere();
     void shadingPanelShowsTheTrace();
     void edgeListPanelFollowsTheScanline();
+    void aPanelBehindATabCatchesUpWhenRaised();
     void editingAnOperationChangesTheCombinedMatrix();
     void eachPanelShowsOnlyItsStep();
     void numbersAreTheLecturesInAnyLocale();
@@ -254,6 +255,29 @@ void TestMainWindow::edgeListPanelFollowsTheScanline()
     QVERIFY(t.polygons[tall].rowCount * table->rowHeight(0) > 2 * table->viewport()->height());
     QTRY_VERIFY(table->viewport()->rect().contains(
         table->visualRect(model.index(model.rowOf(late), 0)).center()));
+}
+
+void TestMainWindow::aPanelBehindATabCatchesUpWhenRaised()
+{
+    // The Shading panel behind the Matrix panel's tab is not worked out at each step; raised,
+    // it shows the polygon of the step it was raised at.
+    StepController& c = m_window->controller();
+    ShadingPanel* shading = m_window->shadingPanel();
+    MatrixPanel* matrix = m_window->matrixPanel();
+    QVERIFY(m_window->tabifiedDockWidgets(shading).contains(matrix));
+    auto* page = shading->findChild<QTextBrowser*>("shadingText");
+    const std::vector<int32_t>& visible = c.trace().visiblePolygons;
+    QVERIFY(visible.size() >= 2);
+    c.goTo({Stage::Shade, visible[0]});
+    shading->raise();
+    QTRY_VERIFY(!shading->visibleRegion().isEmpty());
+    QVERIFY(page->toPlainText().startsWith(QString("Polygon %1").arg(visible[0])));
+    matrix->raise();
+    QTRY_VERIFY(shading->visibleRegion().isEmpty());
+    c.goTo({Stage::Shade, visible[1]});
+    QVERIFY(page->toPlainText().startsWith(QString("Polygon %1").arg(visible[0]))); // not yet
+    shading->raise();
+    QTRY_VERIFY(page->toPlainText().startsWith(QString("Polygon %1").arg(visible[1])));
 }
 
 void TestMainWindow::editingAnOperationChangesTheCombinedMatrix()
