@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <random>
 
 using namespace pipestep;
 
@@ -193,6 +194,14 @@ void TestProperties::steppingMatchesRunningStraightThere()
         const FrameBuffer byHand = replayByHand(*trace, walker.logPosition());
         QVERIFY(sameBuffers(walker.buffers(), byHand));
         QVERIFY(sameBuffers(straight.buffers(), byHand));
+        // The pixels each polygon owns, counted as the replay goes, against a count of every
+        // pixel of the buffers made by hand.
+        std::vector<uint32_t> counted(trace->polygons.size(), 0);
+        for (const int32_t owner : byHand.owner)
+            if (owner >= 0)
+                ++counted[owner];
+        QVERIFY(walker.pixelsOwned() == counted);
+        QVERIFY(straight.pixelsOwned() == counted);
         ++visited;
     };
     check();
@@ -210,6 +219,15 @@ void TestProperties::steppingMatchesRunningStraightThere()
     }
     QCOMPARE(walker.index(), int64_t(0));
     QVERIFY(visited > 8);
+
+    // Jumps anywhere, back across checkpoints and forward past them, counted as they go.
+    std::mt19937 random(5);
+    for (int jump = 0; jump < 40; ++jump) {
+        walker.seek(static_cast<int64_t>(random() % static_cast<uint32_t>(walker.stepCount())));
+        check();
+        if (QTest::currentTestFailed())
+            return;
+    }
 }
 
 void TestProperties::checkpointsStayFewWhateverTheOverdraw()

@@ -250,11 +250,7 @@ uint32_t Cursor::pixelsDrawnAt(const Trace& t, size_t position, int polygon)
 
 std::vector<uint32_t> Cursor::pixelsOwned()
 {
-    std::vector<uint32_t> owned(m_trace->polygons.size(), 0);
-    for (int32_t owner : buffers().owner)
-        if (owner >= 0)
-            ++owned[owner];
-    return owned;
+    return m_replay.ownedAt(*m_trace, logPosition());
 }
 
 std::vector<EdgeRow> Cursor::edgeList(int polygon) const

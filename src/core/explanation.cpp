@@ -86,7 +86,8 @@ Explanation smoothShadingExplanation(const Trace& trace, int polygon)
         return e;
     addLine(e, shading == Shading::Gouraud
                    ? "Gouraud shading interpolates the colour at each vertex, worked out with the "
-                     "vertex normal (the unit normals of the polygons that share the vertex, added and made unit length):"
+                     "vertex normal (the unit normals of the polygons that share the vertex, added "
+                     "and made unit length):"
                    : "Phong shading interpolates the vertex normals and applies the formula at "
                      "every pixel. The vertex normals:");
     ExplanationBlock table;

@@ -119,7 +119,18 @@ uint32_t WriteLog::passedBefore(int polygon, size_t position) const
     return passed;
 }
 
-void WriteLog::replay(FrameBuffer& buffers, size_t from, size_t to) const
+void WriteLog::replay(FrameBuffer& buffers, size_t from, size_t to, uint32_t* owned) const
+{
+    if (owned)
+        replayWrites<true>(buffers, from, to, owned);
+    else
+        replayWrites<false>(buffers, from, to, nullptr);
+}
+
+// Counting, each write that passes takes its pixel from the owner before: the counts follow the
+// buffers without a look at every pixel.
+template <bool Count>
+void WriteLog::replayWrites(FrameBuffer& buffers, size_t from, size_t to, uint32_t* owned) const
 {
     to = std::min(to, size());
     float* depth = buffers.depth.data();
@@ -135,6 +146,8 @@ void WriteLog::replay(FrameBuffer& buffers, size_t from, size_t to) const
                 if (!r.passed)
                     continue;
                 depth[r.pixel] = r.depth;
+                if constexpr (Count)
+                    take(owned, owner[r.pixel], p);
                 owner[r.pixel] = p;
                 if (colour)
                     colour[r.pixel] = m_colours[i];
@@ -161,12 +174,16 @@ void WriteLog::replay(FrameBuffer& buffers, size_t from, size_t to) const
                 double centre = first + k0;
                 for (uint32_t k = k0; k < k1; ++k, centre += 1.0) {
                     rowDepth[k] = depthAlong(xL, zL, dzdx, centre);
+                    if constexpr (Count)
+                        take(owned, rowOwner[k], p);
                     rowOwner[k] = p;
                 }
             } else {
                 for (uint32_t k = k0; k < k1; ++k) {
                     if (rowPassed(*row, k)) {
                         rowDepth[k] = depthAlong(xL, zL, dzdx, first + k);
+                        if constexpr (Count)
+                            take(owned, rowOwner[k], p);
                         rowOwner[k] = p;
                     }
                 }

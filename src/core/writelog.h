@@ -93,14 +93,24 @@ public:
     size_t endOfRow(int polygon, int y) const;
     // How many of the polygon's writes before `position` passed.
     uint32_t passedBefore(int polygon, size_t position) const;
-    // Puts writes from .. to - 1 that passed into the buffers, as the pipeline did.
-    void replay(FrameBuffer& buffers, size_t from, size_t to) const;
+    // Puts writes from .. to - 1 that passed into the buffers, as the pipeline did; with
+    // `owned` (a count per polygon of the pixels it owns in the buffers), keeps it up to date.
+    void replay(FrameBuffer& buffers, size_t from, size_t to, uint32_t* owned = nullptr) const;
     // Calls f(position, polygon, write) for each attempt at `pixel` before `end`, in order.
     template <class F>
     void forEachAttempt(uint32_t pixel, size_t end, F f) const;
     uint64_t bytes() const; // the memory the log holds
 
 private:
+    template <bool Count>
+    void replayWrites(FrameBuffer& buffers, size_t from, size_t to, uint32_t* owned) const;
+    static void take(uint32_t* owned, int32_t before, int32_t polygon)
+    {
+        if (before >= 0)
+            --owned[before];
+        ++owned[polygon];
+    }
+
     enum class Passed : uint8_t { None, All, Some };
     struct RowRecord {
         uint32_t firstPixel; // y * width + x of its first write

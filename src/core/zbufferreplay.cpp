@@ -18,19 +18,52 @@ const FrameBuffer& ZBufferReplay::moveTo(const Trace& trace, size_t logPosition)
     const size_t restartCost = pixels + logPosition - (checkpoint ? checkpoint->logPosition : 0);
 
     if (!(here && m_position <= logPosition && logPosition - m_position <= restartCost)) {
+        if (m_trace != &trace)
+            m_checkpointOwned.assign(trace.checkpoints.size(), {});
+        m_trace = &trace;
         if (checkpoint) {
             m_buffers = checkpoint->buffers;
             m_position = checkpoint->logPosition;
+            if (m_counting) {
+                std::vector<uint32_t>& kept =
+                    m_checkpointOwned[static_cast<size_t>(checkpoint - trace.checkpoints.data())];
+                if (kept.empty()) {
+                    countAll();
+                    kept = m_owned;
+                } else {
+                    m_owned = kept;
+                }
+            }
         } else {
             m_buffers.reset(trace.width(), trace.height(), trace.perPixelColour());
             m_position = 0;
+            if (m_counting)
+                m_owned.assign(trace.polygons.size(), 0);
         }
-        m_trace = &trace;
     }
 
-    trace.log.replay(m_buffers, m_position, logPosition);
+    trace.log.replay(m_buffers, m_position, logPosition, m_counting ? m_owned.data() : nullptr);
     m_position = logPosition;
     return m_buffers;
+}
+
+const std::vector<uint32_t>& ZBufferReplay::ownedAt(const Trace& trace, size_t logPosition)
+{
+    if (!m_counting || m_trace != &trace) {
+        moveTo(trace, logPosition);
+        countAll();
+        m_counting = true;
+    }
+    moveTo(trace, logPosition);
+    return m_owned;
+}
+
+void ZBufferReplay::countAll()
+{
+    m_owned.assign(m_trace->polygons.size(), 0);
+    for (const int32_t owner : m_buffers.owner)
+        if (owner >= 0)
+            ++m_owned[owner];
 }
 
 } // namespace pipestep
