@@ -1,0 +1,383 @@
+// pipestep-cli lesson and check LESSON: handouts, worksheets, the lessons checked, hostile
+// lessons refused.
+#include "clitest.h"
+
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QProcess>
+#include <QRegularExpression>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace clitest;
+
+class TestCliLesson : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void lessonHandout();
+    void aWorksheetDrawsCountedPolygonsAlike();
+    void noWorksheetPrintsAnAnswer();
+    void checkTheLessons();
+    void lessonSceneErrorIsNamedLikeTheLesson();
+    void aShorterHandoutLeavesNothingOfTheLongerOne();
+    void hostileLessons();
+    void aHandoutFollowsNoLinkOutOfItsFolder();
+    void badLessonWritesNothing();
+
+private:
+    QString scene(const QString& name, const QByteArray& bytes)
+    {
+        return writeFile(m_dir, name, bytes);
+    }
+    QTemporaryDir m_dir;
+    QString m_tetras;
+};
+
+void TestCliLesson::initTestCase()
+{
+    const QString problem = prepareCliTests(m_dir);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    m_tetras = writeTetras(m_dir);
+}
+
+void TestCliLesson::lessonHandout()
+{
+    const QString out = m_dir.filePath("handout");
+    const Result r = cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out", out});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("handout.html, handout.pdf, and 5 step folders"), qPrintable(r.out));
+    for (int i = 1; i <= 5; ++i)
+        for (const char* name : {"manifest.json", "image.png", "polygons.csv"})
+            QVERIFY(QFile::exists(
+                QStringLiteral("%1/step-%2/%3").arg(out).arg(i, 2, 10, QChar('0')).arg(name)));
+    QFile html(out + "/handout.html");
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(html.readAll());
+    // One file: every image is inside it.
+    static const QRegularExpression source(R"(src='([^']*)')");
+    int images = 0;
+    for (auto it = source.globalMatch(text); it.hasNext(); ++images)
+        QVERIFY(it.next().captured(1).startsWith("data:image/png;base64,"));
+    QVERIFY(images >= 5);
+    QVERIFY(text.contains(">Answers</h2>")); // on a page of its own
+    QVERIFY(text.contains("How many pixels does polygon 1 cover on row 4?"));
+    QVERIFY(text.contains("<b>Answer: 6</b>"));
+    QVERIFY(text.contains("Which pixels a polygon affects"));
+    // The PDF: the lesson's title, every picture the HTML has, and pages that add up.
+    QFile pdf(out + "/handout.pdf");
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    const QByteArray document = pdf.readAll();
+    QVERIFY(document.startsWith("%PDF-"));
+    const QString title =
+        QStringLiteral("Which pixels a polygon affects: edge lists, half-open spans");
+    QByteArray utf16("\xfe\xff");
+    for (const QChar c : title)
+        utf16 += QByteArray(1, static_cast<char>(c.unicode() >> 8)) +
+                 QByteArray(1, static_cast<char>(c.unicode() & 0xff));
+    QVERIFY(document.contains("/Title (" + utf16 + ")"));
+    QCOMPARE(document.count("/Subtype /Image"), images);
+    static const QRegularExpression page(R"(/Type\s*/Page\b)"), count(R"(/Count (\d+))");
+    const auto pages = page.globalMatch(QString::fromLatin1(document));
+    int pageObjects = 0;
+    for (auto it = pages; it.hasNext(); it.next())
+        ++pageObjects;
+    QVERIFY(pageObjects >= 2); // the answers start a page of their own
+    QCOMPARE(count.match(QString::fromLatin1(document)).captured(1).toInt(), pageObjects);
+    // The 12 x 10 window's picture is enlarged in whole pixels (20 times: 240 x 200) and shown
+    // 240 high, in proportion; the picture and the heatmap the same height, side by side.
+    QVERIFY(text.contains("width='288' height='240'>"));
+    static const QRegularExpression pair(
+        R"(<img src='[^']*' width='\d+' height='(\d+)'>&nbsp;&nbsp;&nbsp;<img src='[^']*' )"
+        R"(width='\d+' height='(\d+)'>)");
+    const QRegularExpressionMatch sideBySide = pair.match(text);
+    QVERIFY(sideBySide.hasMatch());
+    QCOMPARE(sideBySide.captured(1), sideBySide.captured(2));
+
+    // A worksheet: the questions without the answers.
+    const QString sheet = m_dir.filePath("worksheet");
+    QCOMPARE(cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out", sheet,
+                  "--no-answers", "--no-pdf"})
+                 .exitCode,
+             0);
+    QFile worksheet(sheet + "/handout.html");
+    QVERIFY(worksheet.open(QIODevice::ReadOnly));
+    const QString questions = QString::fromUtf8(worksheet.readAll());
+    QVERIFY(questions.contains("How many pixels does polygon 1 cover on row 4?"));
+    QVERIFY(!questions.contains(">Answers</h2>"));
+    QVERIFY(!questions.contains("<b>Answer: "));
+}
+
+void TestCliLesson::aWorksheetDrawsCountedPolygonsAlike()
+{
+    // Lesson 5 asks how many of the cube's triangles are culled. The handout's first picture
+    // (the Cull step's wireframe) marks the culled ones blue and dashed; the worksheet's, with
+    // the question still to answer, draws every outline alike.
+    auto firstPicture = [&](const QString& folder, bool answers) {
+        QStringList args = {"lesson", PIPESTEP_SOURCE_DIR "/lessons/05-hidden-polygons", "--out",
+                            m_dir.filePath(folder), "--no-pdf"};
+        if (!answers)
+            args << "--no-answers";
+        if (cli(args).exitCode != 0)
+            return QImage();
+        QFile html(m_dir.filePath(folder) + "/handout.html");
+        html.open(QIODevice::ReadOnly);
+        static const QRegularExpression source(R"(src='data:image/png;base64,([^']*)')");
+        const QRegularExpressionMatch first = source.match(QString::fromUtf8(html.readAll()));
+        return QImage::fromData(QByteArray::fromBase64(first.captured(1).toLatin1()), "PNG");
+    };
+    auto bluePixels = [](const QImage& image) {
+        int blue = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x) {
+                const QRgb c = image.pixel(x, y);
+                blue += qBlue(c) - qRed(c) > 100;
+            }
+        return blue;
+    };
+    const QImage handout = firstPicture("cube-handout", true);
+    const QImage worksheet = firstPicture("cube-worksheet", false);
+    QVERIFY(!handout.isNull() && !worksheet.isNull());
+    QVERIFY(bluePixels(handout) > 100);
+    QCOMPARE(bluePixels(worksheet), 0);
+}
+
+void TestCliLesson::noWorksheetPrintsAnAnswer()
+{
+    // A worksheet has every step on paper at once: no answer of three significant digits or
+    // more (a round 6 or 1 is everywhere) may be printed anywhere in it, in a table, a
+    // heading or the narration of another step.
+    const QDir folder(PIPESTEP_SOURCE_DIR "/lessons");
+    QStringList leaks;
+    int answers = 0;
+    for (const QString& name : folder.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        const QString out = m_dir.filePath("sheet-" + name);
+        QCOMPARE(cli({"lesson", folder.filePath(name), "--out", out, "--no-answers", "--no-pdf"})
+                     .exitCode,
+                 0);
+        QFile html(out + "/handout.html");
+        QVERIFY(html.open(QIODevice::ReadOnly));
+        QString text = QString::fromUtf8(html.readAll());
+        text.remove(QRegularExpression("src='data:[^']*'")).remove(QRegularExpression("<[^>]*>"));
+        QList<double> printed;
+        static const QRegularExpression number(R"((?<![\w.])-?\d+(?:\.\d+)?)");
+        for (auto it = number.globalMatch(text); it.hasNext();)
+            printed << it.next().captured(0).toDouble();
+        QFile json(folder.filePath(name) + "/lesson.json");
+        QVERIFY(json.open(QIODevice::ReadOnly));
+        const QJsonArray steps = QJsonDocument::fromJson(json.readAll())["steps"].toArray();
+        for (int i = 0; i < steps.size(); ++i) {
+            const QJsonValue answer = steps[i]["prompt"]["answer"];
+            const QJsonArray values =
+                answer.isArray() ? answer.toArray() : QJsonArray{answer.toDouble()};
+            for (const QJsonValue& value : values) {
+                const double v = value.toDouble();
+                // Three significant digits or more: 4.9375, 0.809, 285; not 6, 0.5 or 150.
+                QString digits = QString::number(std::abs(v), 'g', 6).remove('.');
+                while (digits.startsWith('0'))
+                    digits.remove(0, 1);
+                while (digits.endsWith('0'))
+                    digits.chop(1);
+                if (answer.isUndefined() || digits.size() < 3)
+                    continue;
+                ++answers;
+                for (double p : printed)
+                    if (std::abs(p - v) <= std::max(5e-4, std::abs(v) * 1e-4))
+                        leaks << QString("%1 step %2: %3 printed as %4")
+                                     .arg(name)
+                                     .arg(i + 1)
+                                     .arg(v)
+                                     .arg(p);
+            }
+        }
+    }
+    QVERIFY(answers > 20);
+    leaks.removeDuplicates();
+    QVERIFY2(leaks.isEmpty(), qPrintable(leaks.join("\n")));
+}
+
+void TestCliLesson::checkTheLessons()
+{
+    QStringList lessons;
+    const QDir folder(PIPESTEP_SOURCE_DIR "/lessons");
+    for (const QString& name : folder.entryList(QDir::Dirs | QDir::NoDotAndDotDot))
+        lessons << folder.filePath(name);
+    const Result r = cli(QStringList{"check"} + lessons);
+    QCOMPARE(r.exitCode, 0);
+    QCOMPARE(r.out.count(": lesson \""), 9);
+}
+
+void TestCliLesson::lessonSceneErrorIsNamedLikeTheLesson()
+{
+    const QString folder = m_dir.filePath("badscene");
+    QDir().mkpath(folder);
+    QFile scene(folder + "/scene.txt");
+    scene.open(QIODevice::WriteOnly);
+    scene.write("0 0 -1\n0 0 0 1 0 0 0 1 0 255 0\n");
+    scene.close();
+    QFile json(folder + "/lesson.json");
+    json.open(QIODevice::WriteOnly);
+    json.write("{\"title\": \"t\", \"scene\": \"scene.txt\", \"steps\": [{\"at\": "
+               "{\"stage\": \"input\"}, \"text\": \"a\"}]}");
+    json.close();
+    // Checked from its folder, the lesson is lesson.json and its scene scene.txt.
+    const Result here = cli({"check", "lesson.json"}, folder);
+    QCOMPARE(here.exitCode, 2);
+    QVERIFY2(here.err.startsWith("scene.txt:2: error: "), qPrintable(here.err));
+    const Result above = cli({"check", "badscene"}, m_dir.path());
+    QVERIFY2(above.err.startsWith("badscene/scene.txt:2: error: "), qPrintable(above.err));
+}
+
+void TestCliLesson::aShorterHandoutLeavesNothingOfTheLongerOne()
+{
+    const QString out = m_dir.filePath("handout-twice");
+    QCOMPARE(
+        cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/09-whole-pipeline", "--out", out}).exitCode,
+        0);
+    QVERIFY(QFileInfo::exists(out + "/step-10/manifest.json"));
+    QVERIFY(QFileInfo::exists(out + "/handout.pdf"));
+    QFile mine(out + "/step-08/notes.txt"); // something of the user's own
+    QVERIFY(mine.open(QIODevice::WriteOnly));
+    mine.close();
+
+    // Lesson 7 has 5 steps: steps 6 to 10 of lesson 9 go, and its PDF, --no-pdf asked.
+    const Result r =
+        cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out", out, "--no-pdf"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("removed handout.pdf, step-06, step-07, step-09, step-10 of an "
+                            "earlier run; kept step-08, which holds other files"),
+             qPrintable(r.out));
+    QStringList expected = {"handout.html", "step-01", "step-02", "step-03",
+                            "step-04",      "step-05", "step-08"};
+    QCOMPARE(QDir(out).entryList(QDir::AllEntries | QDir::NoDotAndDotDot, QDir::Name), expected);
+    QCOMPARE(QDir(out + "/step-08").entryList(QDir::Files), QStringList{"notes.txt"});
+    QVERIFY(json(out + "/step-05/manifest.json")["scene"].toObject()["path"].toString().endsWith(
+        "pair.txt")); // lesson 7's, not lesson 9's
+}
+
+void TestCliLesson::hostileLessons()
+{
+    auto lesson = [&](const QString& name, const QByteArray& json) {
+        const QString folder = m_dir.filePath(name);
+        QDir().mkpath(folder);
+        QFile::copy(m_tetras, folder + "/tetras.txt");
+        QFile file(folder + "/lesson.json");
+        file.open(QIODevice::WriteOnly | QIODevice::Truncate);
+        file.write(json);
+        return folder;
+    };
+    // Fifty thousand steps are checked in linear time (it took minutes when each field's line
+    // was counted from the top).
+    QByteArray steps;
+    for (int i = 0; i < 50000; ++i)
+        steps += QByteArray(i ? ",\n" : "") + R"({"at": {"stage": "cull"}, "text": "a"})";
+    Result r = cli({"check", lesson("many-steps", R"({"title": "t", "scene": "tetras.txt",
+"steps": [)" + steps + "]}")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("50000 steps"), qPrintable(r.out));
+
+    // Twenty steps, each with a large window of its own: one trace at a time, so the check
+    // fits in far less memory than twenty would take (each about 100 MB).
+    steps.clear();
+    for (int i = 0; i < 20; ++i)
+        steps += QByteArray(i ? ",\n" : "") + R"({"at": {"stage": "image"}, "text": "a",
+"settings": {"size": [)" +
+                 QByteArray::number(2048 - i) + ", 2048]}}";
+    const QString large = lesson("large-steps", R"({"title": "t", "scene": "tetras.txt",
+"steps": [)" + steps + "]}");
+    if (qEnvironmentVariableIsSet("ASAN_OPTIONS")) {
+        r = cli({"check", large}); // AddressSanitizer needs the address space a limit takes
+    } else {
+        QProcess process;
+        process.start("sh",
+                      {"-c", "ulimit -v 1200000; exec \"$0\" check \"$1\"", PIPESTEP_CLI, large});
+        process.waitForFinished(120000);
+        r = {process.exitCode(), QString::fromUtf8(process.readAllStandardOutput()),
+             QString::fromUtf8(process.readAllStandardError())};
+    }
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+
+    // An answer of a million numbers is refused in a sentence, not echoed.
+    QByteArray numbers = "0";
+    for (int i = 1; i < 1000000; ++i)
+        numbers += ", 0";
+    r = cli({"check", lesson("long-answer", R"({"title": "t", "scene": "tetras.txt", "steps": [
+{"at": {"stage": "cull"}, "text": "a", "prompt": {"question": "q",
+ "quantity": {"name": "count", "status": "culled"}, "answer": [)" +
+                                                numbers + "]}}]}")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.size() < 300 && r.err.contains("a list of at most 16 numbers"),
+             qPrintable(r.err));
+
+    // Settings past what the arithmetic holds, at their line.
+    r = cli({"check", lesson("far-settings", R"({"title": "t", "scene": "tetras.txt",
+"settings": {"operations": [{"operation": "scale", "x": 1e300, "y": 1, "z": 1}]},
+"steps": [{"at": {"stage": "cull"}, "text": "a"}]})")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(
+                 "lesson.json:2: error: operations[1]: a scale factor is at most 1e+06 either "
+                 "way, not 1e+300"),
+             qPrintable(r.err));
+    r = cli({"check", lesson("far-light", R"({"title": "t", "scene": "tetras.txt",
+"steps": [{"at": {"stage": "cull"}, "text": "a",
+ "settings": {"lights": [{"direction": [0, 0, -1], "intensity": [1e300, 1, 1]}]}}]})")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("lesson.json:3: error: lights[1]: a light's intensity is 0 to 100"),
+             qPrintable(r.err));
+}
+
+void TestCliLesson::aHandoutFollowsNoLinkOutOfItsFolder()
+{
+    // Two folders of someone's, each holding files with a snapshot's names, linked into the
+    // handout's folder as step-02 and step-99: neither loses a file.
+    const QString victim = m_dir.filePath("victim"), other = m_dir.filePath("victim-too");
+    QCOMPARE(cli({"render", m_tetras, "--out", victim}).exitCode, 0);
+    QCOMPARE(cli({"render", m_tetras, "--out", other}).exitCode, 0);
+    const QMap<QString, QByteArray> victimFiles = filesUnder(victim),
+                                    otherFiles = filesUnder(other);
+    const QString out = m_dir.filePath("linked-handout");
+    QDir().mkpath(out);
+    QVERIFY(QFile::link(other, out + "/step-02"));
+    QVERIFY(QFile::link(victim, out + "/step-99"));
+    const QString lesson = PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists";
+    Result r = cli({"lesson", lesson, "--out", out, "--no-pdf"});
+    QCOMPARE(r.exitCode, 1);
+    QVERIFY2(r.err.contains("step-02: cannot write: it is a link"), qPrintable(r.err));
+    QCOMPARE(QDir(out).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+             (QStringList{"step-02", "step-99"})); // nothing written
+    QVERIFY(QFile::remove(out + "/step-02"));
+    r = cli({"lesson", lesson, "--out", out, "--no-pdf"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("kept step-99"), qPrintable(r.out));
+    QVERIFY(QFileInfo(out + "/step-99").isSymLink());
+    QCOMPARE(filesUnder(victim), victimFiles);
+    QCOMPARE(filesUnder(other), otherFiles);
+}
+
+void TestCliLesson::badLessonWritesNothing()
+{
+    const QString folder = m_dir.filePath("badlesson");
+    QDir().mkpath(folder);
+    QFile::copy(m_tetras, folder + "/tetras.txt");
+    QFile json(folder + "/lesson.json");
+    json.open(QIODevice::WriteOnly);
+    json.write("{\"title\": \"t\", \"scene\": \"tetras.txt\", \"steps\": [\n"
+               "{\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": {\"question\": "
+               "\"q\", \"quantity\": {\"name\": \"count\", \"status\": \"culled\"}, "
+               "\"answer\": 99}}]}");
+    json.close();
+    const QString out = m_dir.filePath("badlesson-out");
+    const Result r = cli({"lesson", folder, "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.startsWith(folder + "/lesson.json:2: error: step 1: the prompt's answer 99 is "
+                                       "not the run's"),
+             qPrintable(r.err));
+    QVERIFY(!QFileInfo::exists(out));
+    QCOMPARE(cli({"check", folder}).exitCode, 2);
+}
+
+QTEST_APPLESS_MAIN(TestCliLesson)
+#include "tst_clilesson.moc"
