@@ -160,6 +160,38 @@ void TestMainWindow::polygonsPanelShowsTheTrace()
     QFile file(folder.filePath("polygons.csv"));
     QVERIFY(file.open(QIODevice::ReadOnly));
     QCOMPARE(QApplication::clipboard()->text().toUtf8(), file.readAll());
+
+    // The filter and the order follow the steps: before Cull no polygon has a status, so the
+    // visible ones' filter shows none, and they come back after it; sorted by the pixels kept,
+    // most first, the order is the step's own.
+    StepController& c = m_window->controller();
+    QLabel* count = m_window->polygonsPanel()->findChild<QLabel*>("countLabel");
+    filter->setCurrentIndex(1);
+    QCOMPARE(shown->rowCount(), t.statusCount(PolygonStatus::Visible));
+    c.seek(0);
+    QCOMPARE(shown->rowCount(), 0);
+    QCOMPARE(count->text(), QString("0 of %1").arg(t.polygonCount()));
+    c.runToEnd();
+    QCOMPARE(shown->rowCount(), t.statusCount(PolygonStatus::Visible));
+    filter->setCurrentIndex(0);
+    table->sortByColumn(model.keptColumn(), Qt::DescendingOrder);
+    auto mostKeptFirst = [&] {
+        for (int r = 1; r < shown->rowCount(); ++r)
+            if (shown->index(r - 1, model.keptColumn()).data(Qt::UserRole).toUInt() <
+                shown->index(r, model.keptColumn()).data(Qt::UserRole).toUInt())
+                return false;
+        return true;
+    };
+    QVERIFY(mostKeptFirst());
+    c.goTo({Stage::ZBuffer, t.visiblePolygons[2], -1}); // fewer drawn, another order
+    QVERIFY(mostKeptFirst());
+    QCOMPARE(m_window->polygonsPanel()->proxy().mapToSource(shown->index(0, 0)).row(), [&] {
+        const std::vector<uint32_t> kept = c.cursor().pixelsOwned();
+        return int(std::max_element(kept.begin(), kept.end()) - kept.begin());
+    }());
+    table->sortByColumn(PolygonTableModel::Index, Qt::AscendingOrder);
+    for (int r = 0; r < shown->rowCount(); ++r)
+        QCOMPARE(m_window->polygonsPanel()->proxy().mapToSource(shown->index(r, 0)).row(), r);
 }
 
 void TestMainWindow::selectingARowSelectsThePolygonEverywhere()

@@ -24,6 +24,9 @@ PolygonsPanel::PolygonsPanel(StepController* controller, QWidget* parent)
 
     m_proxy.setSourceModel(&m_model);
     m_proxy.setSortRole(Qt::UserRole); // numbers sort as numbers
+    // Re-sorted and re-filtered when what they read changes (cursorChanged), not by the proxy
+    // at every change of any cell: that looked at a million rows at each step.
+    m_proxy.setDynamicSortFilter(false);
     m_proxy.setFilterKeyColumn(PolygonTableModel::Status);
     m_ui->polygonTable->setModel(&m_proxy);
     m_ui->polygonTable->verticalHeader()->hide();
@@ -60,6 +63,7 @@ PolygonsPanel::~PolygonsPanel()
 void PolygonsPanel::traceChanged()
 {
     m_model.setTrace(m_controller->tracePointer());
+    m_culled = -1; // sorted and filtered again at once
     cursorChanged();
     m_columns->fit(false);
     updateCount();
@@ -70,7 +74,17 @@ void PolygonsPanel::cursorChanged()
 {
     if (!m_controller->hasTrace())
         return;
-    m_model.setStep(m_controller->index(), m_controller->cursor().pixelsOwned());
+    const int64_t index = m_controller->index();
+    m_model.setStep(index, m_controller->cursor().pixelsOwned());
+    // The statuses a filter reads are known from the Cull step on; a column sorted by (but the
+    // number, which never changes) may change at any step.
+    const int culled = Cursor::culledAt(index) ? 1 : 0;
+    const int column = m_proxy.sortColumn();
+    if (culled != m_culled || (column >= 0 && column != PolygonTableModel::Index)) {
+        m_proxy.invalidate();
+        updateCount();
+    }
+    m_culled = culled;
     // The step fills cells in (n from Cull on, the cosines from each Shade step).
     m_columns->fit(true);
 }

@@ -42,6 +42,7 @@ private:
     PolygonTableModel m_model;
     PolygonSortModel m_proxy;
     bool m_selecting = false;
+    int m_culled = -1; // whether the step the proxy was sorted and filtered at knew statuses
 };
 
 } // namespace pipestep
