@@ -47,7 +47,7 @@ void PolygonTableModel::setTrace(std::shared_ptr<const Trace> trace)
     endResetModel();
 }
 
-void PolygonTableModel::setStep(int64_t step, std::vector<uint32_t> owned)
+void PolygonTableModel::setStep(int64_t step, const std::vector<uint32_t>& owned)
 {
     if (!m_trace)
         return;
@@ -57,7 +57,8 @@ void PolygonTableModel::setStep(int64_t step, std::vector<uint32_t> owned)
     const bool statusesChanged = Cursor::culledAt(m_index) != Cursor::culledAt(step);
     m_index = step;
     m_logPosition = Cursor::logPositionAt(*m_trace, step);
-    m_owned = std::move(owned);
+    // Copied into the room of the step before: a million counts are not fresh memory each step.
+    m_owned.assign(owned.begin(), owned.end());
     m_owned.resize(m_trace->polygons.size());
     if (rowCount() > 0)
         emit dataChanged(index(0, statusesChanged ? 0 : FirstCosine),

@@ -23,7 +23,7 @@ public:
 
     void setTrace(std::shared_ptr<const Trace> trace);
     // The step shown, and the pixels each polygon owns in the z-buffer there.
-    void setStep(int64_t index, std::vector<uint32_t> owned);
+    void setStep(int64_t index, const std::vector<uint32_t>& owned);
 
     // What a lesson's unanswered questions ask for stays hidden ("?"), shown, sorted and
     // copied alike: a polygon and the parts of its row.

@@ -248,7 +248,7 @@ uint32_t Cursor::pixelsDrawnAt(const Trace& t, size_t position, int polygon)
     return t.log.passedBefore(polygon, position);
 }
 
-std::vector<uint32_t> Cursor::pixelsOwned()
+const std::vector<uint32_t>& Cursor::pixelsOwned()
 {
     return m_replay.ownedAt(*m_trace, logPosition());
 }

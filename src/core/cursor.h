@@ -61,7 +61,8 @@ public:
     }
     // The writes of a polygon that passed the depth test among the log's first `logPosition`.
     static uint32_t pixelsDrawnAt(const Trace& trace, size_t logPosition, int polygon);
-    std::vector<uint32_t> pixelsOwned(); // per polygon, in the z-buffer at this step
+    // Per polygon, the pixels it owns in the z-buffer at this step; valid until the cursor moves.
+    const std::vector<uint32_t>& pixelsOwned();
     // The polygon's edge list as stage 4b made it (the crossings; the smooth shadings'
     // attributes are left out, as nothing shows them).
     std::vector<EdgeRow> edgeList(int polygon) const;
