@@ -103,11 +103,6 @@ bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& file
     return update.commit(error);
 }
 
-QByteArray ExportFile::whole() const
-{
-    return pieces ? collectPieces(pieces) : bytes;
-}
-
 bool ExportFile::writeTo(FolderUpdate& update, const QString& path, QString& error) const
 {
     return pieces ? update.write(path, pieces, error) : update.write(path, bytes, error);

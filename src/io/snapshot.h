@@ -20,7 +20,6 @@ struct ExportFile {
     QByteArray bytes;
     WritePieces pieces{};
 
-    QByteArray whole() const; // the bytes, made from the pieces if need be
     bool writeTo(FolderUpdate& update, const QString& path, QString& error) const;
 };
 

@@ -64,9 +64,14 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
         return html(transformExplanation(t));
     case Stage::Fit:
         return html(fitExplanation(t));
-    case Stage::Cull:
+    case Stage::Cull: {
         // A page's worth; polygons.csv beside the handout has them all.
-        return html(cullExplanation(t, 48));
+        constexpr int shown = 48;
+        QString tables = html(cullExplanation(t, shown));
+        if (t.polygonCount() > shown)
+            tables += QStringLiteral("<p>All of them are in the step's polygons.csv.</p>");
+        return tables;
+    }
     case Stage::Shade:
         return html(normalExplanation(t, step.polygon)) + html(shadingExplanation(t, step.polygon));
     case Stage::EdgeList:
