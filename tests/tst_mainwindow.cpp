@@ -20,13 +20,16 @@
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QListView>
+#include <QPaintEvent>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollBar>
+#include <QSignalSpy>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
+#include <QTextDocument>
 
 using namespace pipestep;
 using namespace pipestep::windowtest;
@@ -44,6 +47,8 @@ private slots:
     void shadingPanelShowsTheTrace();
     void edgeListPanelFollowsTheScanline();
     void aPanelBehindATabCatchesUpWhenRaised();
+    void aPanelInSightIsWorkedOutOnceAStep();
+    void theDrawOrderRepaintsTheCountsInSight();
     void editingAnOperationChangesTheCombinedMatrix();
     void eachPanelShowsOnlyItsStep();
     void numbersAreTheLecturesInAnyLocale();
@@ -303,13 +308,71 @@ void TestMainWindow::aPanelBehindATabCatchesUpWhenRaised()
     c.goTo({Stage::Shade, visible[0]});
     shading->raise();
     QTRY_VERIFY(!shading->visibleRegion().isEmpty());
-    QVERIFY(page->toPlainText().startsWith(QString("Polygon %1").arg(visible[0])));
+    QTRY_VERIFY(page->toPlainText().startsWith(QString("Polygon %1").arg(visible[0])));
     matrix->raise();
     QTRY_VERIFY(shading->visibleRegion().isEmpty());
     c.goTo({Stage::Shade, visible[1]});
     QVERIFY(page->toPlainText().startsWith(QString("Polygon %1").arg(visible[0]))); // not yet
     shading->raise();
     QTRY_VERIFY(page->toPlainText().startsWith(QString("Polygon %1").arg(visible[1])));
+}
+
+void TestMainWindow::aPanelInSightIsWorkedOutOnceAStep()
+{
+    // A step to another polygon tells the Shading panel twice (the polygon selected, the
+    // cursor moved); its page is laid out once, before the window is painted.
+    StepController& c = m_window->controller();
+    ShadingPanel* shading = m_window->shadingPanel();
+    shading->raise();
+    QTRY_VERIFY(!shading->visibleRegion().isEmpty());
+    const std::vector<int32_t>& visible = c.trace().visiblePolygons;
+    QVERIFY(visible.size() >= 2);
+    auto* page = shading->findChild<QTextBrowser*>("shadingText");
+    c.goTo({Stage::Shade, visible[0]});
+    QTRY_VERIFY(page->toPlainText().startsWith(QString("Polygon %1").arg(visible[0])));
+    QSignalSpy laidOut(page->document(), &QTextDocument::contentsChanged);
+    c.goTo({Stage::Shade, visible[1]});
+    QTRY_VERIFY(page->toPlainText().startsWith(QString("Polygon %1").arg(visible[1])));
+    QCOMPARE(laidOut.count(), 1);
+}
+
+namespace {
+
+// Everything of a widget painted since it was watched.
+struct PaintedRegion : QObject {
+    QRegion painted;
+    bool eventFilter(QObject*, QEvent* event) override
+    {
+        if (event->type() == QEvent::Paint)
+            painted += static_cast<QPaintEvent*>(event)->region();
+        return false;
+    }
+};
+
+} // namespace
+
+void TestMainWindow::theDrawOrderRepaintsTheCountsInSight()
+{
+    // A jump over a polygon changes its row in the draw order, which is current neither before
+    // nor after the jump: it is painted again with what the step knows.
+    StepController& c = m_window->controller();
+    m_window->pipelinePanel()->raise();
+    auto* list = m_window->pipelinePanel()->findChild<QListView*>("orderList");
+    QTRY_VERIFY(list->isVisible() && !list->viewport()->visibleRegion().isEmpty());
+    const std::vector<int32_t>& visible = c.trace().visiblePolygons;
+    QVERIFY(visible.size() >= 3);
+    c.goTo({Stage::Shade, visible[0]});
+    QCoreApplication::processEvents();
+    const QAbstractItemModel& order = m_window->pipelinePanel()->drawOrder();
+    const QRect jumpedOver = list->visualRect(order.index(1, 0));
+    QVERIFY(list->viewport()->rect().contains(jumpedOver.center()));
+    QVERIFY(order.index(1, 0).data().toString().endsWith("still to come"));
+    PaintedRegion painted;
+    list->viewport()->installEventFilter(&painted);
+    c.goTo({Stage::ZBuffer, visible[2], -1});
+    QVERIFY(order.index(1, 0).data().toString().endsWith("drawn so far"));
+    QTRY_VERIFY(painted.painted.contains(jumpedOver.center()));
+    list->viewport()->removeEventFilter(&painted);
 }
 
 void TestMainWindow::editingAnOperationChangesTheCombinedMatrix()

@@ -47,10 +47,11 @@ void DrawOrderModel::setStep(int64_t index, int polygon)
     m_index = index;
     m_logPosition = Cursor::logPositionAt(*m_trace, index);
     m_current = polygon;
+    // Every row's count may change with the step, and so says no signal: any change of data
+    // makes the list lay all its rows out again (1.5 ms at each step for 34,000 rows, 10 ms for
+    // a million). The list repaints the rows in sight instead (PipelinePanel).
     if (rowsChange)
         endResetModel();
-    else if (rowCount() > 0)
-        emit dataChanged(this->index(0), this->index(rowCount() - 1));
 }
 
 int DrawOrderModel::rowCount(const QModelIndex& parent) const

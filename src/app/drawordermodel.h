@@ -18,8 +18,9 @@ public:
     explicit DrawOrderModel(QObject* parent = nullptr);
 
     void setTrace(std::shared_ptr<const Trace> trace);
-    void setStep(int64_t index, int polygon); // the cursor's step and the polygon it draws
-    int rowOf(int polygon) const;             // -1 when it is not drawn
+    // The cursor's step and the polygon it draws; no signal unless the rows come or go.
+    void setStep(int64_t index, int polygon);
+    int rowOf(int polygon) const; // -1 when it is not drawn
     int polygonAt(int row) const;
 
     int rowCount(const QModelIndex& parent = {}) const override;

@@ -33,8 +33,19 @@ bool LazyRefresh::inSight() const
 void LazyRefresh::request()
 {
     m_stale = true;
-    if (inSight())
-        current();
+    // Once for all the requests of one move (a step asks for the polygon and the cursor),
+    // before the window is painted: a posted call comes before the paint's low-priority one.
+    if (m_posted || !inSight())
+        return;
+    m_posted = true;
+    QMetaObject::invokeMethod(
+        this,
+        [this] {
+            m_posted = false;
+            if (inSight())
+                current();
+        },
+        Qt::QueuedConnection);
 }
 
 void LazyRefresh::current() const

@@ -60,6 +60,7 @@ void PipelinePanel::cursorChanged()
     const Step step = m_controller->step();
     m_model.setCurrent(step);
     m_order.setStep(m_controller->index(), step.polygon);
+    m_ui->orderList->viewport()->update(); // the counts of the rows in sight
     const QModelIndex stage = m_model.index(PipelineModel::rowOf(step.stage), 0);
     m_ui->stageTable->setCurrentIndex(stage);
     const int row = m_order.rowOf(step.polygon);

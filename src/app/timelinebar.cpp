@@ -25,6 +25,10 @@ TimelineBar::TimelineBar(StepController* controller, QWidget* parent)
     m_timeline->setEnabled(false);
     m_timeline->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     addWidget(m_timeline);
+    // Both change at every step; painting their own background spares the toolbar's beneath
+    // them (its lines, the width of the window, were a millisecond of each step).
+    m_label->setAutoFillBackground(true);
+    m_timeline->setAutoFillBackground(true);
     connect(m_timeline, &QSlider::valueChanged, controller, &StepController::seek);
     connect(controller, &StepController::traceChanged, this, &TimelineBar::update);
     connect(controller, &StepController::cursorChanged, this, &TimelineBar::update);

@@ -24,8 +24,10 @@ struct Figures {
     double updateMedian = 0; // of which the panels' update, before any painting
 };
 
+// Each move until the window is redrawn: what changed, as the event loop redraws it (the
+// update requests the move posted), or, with whole, every visible widget of the window.
 template <class Move>
-Figures time(MainWindow& window, int rounds, Move move)
+Figures time(MainWindow& window, int rounds, bool whole, Move move)
 {
     std::vector<double> ms, update;
     for (int i = 0; i < rounds; ++i) {
@@ -33,7 +35,10 @@ Figures time(MainWindow& window, int rounds, Move move)
         timer.start();
         move(i);
         update.push_back(timer.nsecsElapsed() / 1e6);
-        window.repaint(); // every visible widget, now
+        if (whole)
+            window.repaint();
+        else
+            QCoreApplication::sendPostedEvents();
         ms.push_back(timer.nsecsElapsed() / 1e6);
     }
     std::sort(ms.begin(), ms.end());
@@ -119,18 +124,23 @@ int main(int argc, char* argv[])
         c.setGranularity(Granularity::Polygon);
         c.seek(c.stepCount() / 3);
         window.repaint();
-        const Figures step = time(window, 100, [&](int) { c.stepForward(); });
-        const Figures back = time(window, 100, [&](int) { c.stepBack(); });
-        const Figures scrub = time(window, 100, [&](int) {
+        QCoreApplication::sendPostedEvents();
+        const Figures step = time(window, 100, false, [&](int) { c.stepForward(); });
+        const Figures back = time(window, 100, false, [&](int) { c.stepBack(); });
+        auto jump = [&](int) {
             c.seek(static_cast<int64_t>(random() % static_cast<uint64_t>(c.stepCount())));
-        });
+        };
+        const Figures scrub = time(window, 100, false, jump);
+        const Figures whole = time(window, 100, true, jump);
         std::printf("polygons=%zu size=%dx%d views=%s rerun_ms=%.1f step_ms=%.2f/%.2f/%.2f "
                     "back_ms=%.2f/%.2f/%.2f scrub_ms=%.2f/%.2f/%.2f (median/p95/max) "
-                    "update_ms=%.2f/%.2f/%.2f (step/back/scrub median, before painting)\n",
+                    "update_ms=%.2f/%.2f/%.2f (step/back/scrub median, before painting) "
+                    "whole_window_jump_ms=%.2f/%.2f/%.2f\n",
                     c.scene().polygons.size(), c.trace().width(), c.trace().height(),
                     choice == 3 ? "all" : "image", rerunMs, step.median, step.p95, step.worst,
                     back.median, back.p95, back.worst, scrub.median, scrub.p95, scrub.worst,
-                    step.updateMedian, back.updateMedian, scrub.updateMedian);
+                    step.updateMedian, back.updateMedian, scrub.updateMedian, whole.median,
+                    whole.p95, whole.worst);
     }
     return 0;
 }
