@@ -99,6 +99,10 @@ void SettingsOptions::addTo(QCommandLineParser& parser)
         {"ambient", "Ambient light per channel, 0-1 (default 0.5,0.5,0.5).", "R,G,B"},
         {"no-fit", "Do not scale and centre the scene to the window."},
         {"shading", "flat (default), gouraud or phong.", "MODE"},
+        {"specular",
+         "Shiny surfaces: a highlight of strength KS (0-1) and exponent P (1 or more, larger "
+         "for a sharper highlight), Phong's reflection model. Default off (matte).",
+         "KS,P"},
     });
 }
 
@@ -209,6 +213,20 @@ bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
             return false;
         }
         settings.shading = *shading;
+    }
+    if (parser.isSet("specular")) {
+        const QString text = parser.value("specular");
+        const QString what = QStringLiteral("--specular %1").arg(text);
+        const QStringList parts = text.split(',');
+        if (parts.size() != 2) {
+            error = QStringLiteral("%1 needs two numbers KS,P (strength and exponent)").arg(what);
+            return false;
+        }
+        if (!number(parts[0], what, settings.specular.strength, error) ||
+            !number(parts[1], what, settings.specular.exponent, error) ||
+            !within(specularStrengthProblem(settings.specular.strength), what, error) ||
+            !within(specularExponentProblem(settings.specular.exponent), what, error))
+            return false;
     }
     return true;
 }

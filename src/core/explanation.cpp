@@ -27,6 +27,35 @@ std::string cosineLine(const Trace& trace, int polygon, int light)
     return text.append(" = **").append(n4(trace.cosine(polygon, light))).append("**");
 }
 
+// r_k = 2 (n^ . d^_k) n^ - d^_k and r_k . v written out, its values the Trace's.
+void mirrorLines(Explanation& e, const Trace& trace, int polygon, int light, const LightTerm& t)
+{
+    const glm::dvec3 n = trace.polygons[polygon].unitNormal();
+    const glm::dvec3 d = trace.viewLights[light].direction;
+    const std::string k = std::to_string(light + 1);
+    addLine(e, std::string("r_{")
+                   .append(k)
+                   .append("} = 2 (n^ . d^_{")
+                   .append(k)
+                   .append("}) n^ - d^_{")
+                   .append(k)
+                   .append("} = 2 \u00d7 ")
+                   .append(factor(t.cosine))
+                   .append(" \u00d7 ")
+                   .append(vector4(n))
+                   .append(" - ")
+                   .append(vector4(d))
+                   .append(" = ")
+                   .append(vector4(t.mirror)));
+    std::string towards = std::string("r_{") + k + "} . v = -r_{z} = **" + n4(t.rDotV) + "**";
+    if (t.cosine <= 0.0)
+        towards += ": the light is behind the surface (n^ . d^ <= 0), so no highlight";
+    else
+        towards += ", max(0, r . v)^{p} = " + n4(glm::max(0.0, t.rDotV)) + "^{" +
+                   numberText(trace.settings.specular.exponent) + "} = " + n4(t.power);
+    addLine(e, towards);
+}
+
 } // namespace
 
 Explanation shadingExplanation(const Trace& trace, int polygon)
@@ -34,23 +63,44 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
     const ShadingBreakdown b = shadingBreakdown(trace, polygon);
     Explanation e;
     ExplanationBlock lights;
+    const bool shiny = b.specular.on();
     lights.headings = {"light", "d^ (after the view rotation)", "I (r, g, b)", "cos = n^ . d^",
                        "max(0, cos)"};
+    if (shiny)
+        lights.headings.insert(lights.headings.end(), {"r . v", "max(0, r . v)^p"});
     for (size_t k = 0; k < b.lights.size(); ++k) {
         const LightTerm& t = b.lights[k];
-        lights.rows.push_back({cell(std::to_string(k + 1)),
-                               cell(vector4(trace.viewLights[k].direction)),
-                               cell(vector4(t.intensity)),
-                               cell(n4(t.cosine)),
-                               {n4(t.lit), false, t.cosine < 0 ? "lit from behind" : ""}});
+        std::vector<ExplanationCell> cells{
+            cell(std::to_string(k + 1)),
+            cell(vector4(trace.viewLights[k].direction)),
+            cell(vector4(t.intensity)),
+            cell(n4(t.cosine)),
+            {n4(t.lit), false, t.cosine < 0 ? "lit from behind" : ""}};
+        if (shiny) {
+            cells.push_back(cell(n4(t.rDotV)));
+            cells.push_back({n4(t.power), false, t.cosine <= 0 ? "behind: none" : ""});
+        }
+        lights.rows.push_back(std::move(cells));
     }
     e.blocks.push_back(lights);
-    for (size_t k = 0; k < b.lights.size(); ++k)
+    for (size_t k = 0; k < b.lights.size(); ++k) {
         addLine(e, cosineLine(trace, polygon, static_cast<int>(k)));
-    addLine(e,
-            "O_{c} = min(1, (a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c}), "
-            "R_{c} = reflectance / 255",
-            true);
+        if (shiny)
+            mirrorLines(e, trace, polygon, static_cast<int>(k), b.lights[k]);
+    }
+    if (shiny)
+        addLine(e,
+                "O_{c} = min(1, (a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c} + "
+                "\u03a3_{k} k_{s} I_{kc} max(0, r_{k} . v)^{p}), R_{c} = reflectance / 255, "
+                "k_{s} = " +
+                    numberText(b.specular.strength) + ", p = " + numberText(b.specular.exponent) +
+                    ", v = (0, 0, -1) towards the viewer",
+                true);
+    else
+        addLine(e,
+                "O_{c} = min(1, (a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c}), "
+                "R_{c} = reflectance / 255",
+                true);
     // A column per channel and a row per term, so the table stays narrow.
     ExplanationBlock sum;
     sum.headings = {"", "red", "green", "blue"};
@@ -70,6 +120,17 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
     row("= light", [&](int c) { return cell(n4(b.light[c])); });
     row("\u00d7 R",
         [&](int c) { return cell(numberText(b.reflectance[c]) + "/255 = " + n4(b.fraction[c])); });
+    if (shiny) {
+        row("= diffuse", [&](int c) { return cell(n4(b.diffuse[c])); });
+        for (size_t k = 0; k < b.lights.size(); ++k) {
+            const LightTerm& t = b.lights[k];
+            const std::string light = std::to_string(k + 1);
+            row("+ k_{s} I_{" + light + "} max(0, r_{" + light + "} . v)^{p}", [&](int c) {
+                return cell("+ " + n4(b.specular.strength) + " \u00d7 " + n4(t.intensity[c]) +
+                            " \u00d7 " + n4(t.power));
+            });
+        }
+    }
     row("= before the clamp", [&](int c) { return cell(n4(b.unclamped[c])); });
     row("O = min(1, \u00b7)", [&](int c) {
         return ExplanationCell{n4(b.colour[c]), true, b.clamped[c] ? "clamped" : ""};

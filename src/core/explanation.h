@@ -17,8 +17,8 @@ struct ExplanationCell {
     std::string note;
 };
 
-// A paragraph (`_{...}` marks a subscript, as in O_{c}, `**...**` bold), a table with its
-// headings, or a 4x4 matrix (rows of numbers, no headings).
+// A paragraph (`_{...}` marks a subscript, as in O_{c}, `^{...}` a superscript, `**...**` bold), a
+// table with its headings, or a 4x4 matrix (rows of numbers, no headings).
 struct ExplanationBlock {
     std::string paragraph;
     bool strong = false;

@@ -22,7 +22,8 @@ std::string escaped(const std::string& text)
     return out;
 }
 
-// `_{c}` as a subscript in HTML, as `_c` in text; `**...**` bold in HTML, plain in text.
+// `_{c}` as a subscript in HTML, as `_c` in text, `^{p}` a superscript, `^p` in text;
+// `**...**` bold in HTML, plain in text.
 std::string subscripts(const std::string& text, bool html)
 {
     std::string out;
@@ -35,11 +36,14 @@ std::string subscripts(const std::string& text, bool html)
             ++i;
             continue;
         }
-        if (text.compare(i, 2, "_{") == 0) {
+        const bool sub = text.compare(i, 2, "_{") == 0, sup = text.compare(i, 2, "^{") == 0;
+        if (sub || sup) {
             const size_t close = text.find('}', i);
             if (close != std::string::npos) {
                 const std::string inner = text.substr(i + 2, close - i - 2);
-                out += html ? "<sub>" + escaped(inner) + "</sub>" : "_" + inner;
+                const std::string tag = sub ? "sub" : "sup";
+                out += html ? "<" + tag + ">" + escaped(inner) + "</" + tag + ">"
+                            : (sub ? "_" : "^") + inner;
                 i = close;
                 continue;
             }

@@ -143,6 +143,7 @@ void computeVertexNormals(const Scene& scene, const std::vector<glm::dvec3>& scr
 struct Scratch {
     std::vector<EdgeRow>& rows;
     std::vector<double>& cosines;
+    std::vector<double>& reflections; // r_k . v, for shiny surfaces
 };
 
 PolygonCorners cornersOf(const Scene& scene, const std::vector<glm::dvec3>& screenVertices,
@@ -200,6 +201,7 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
 {
     const int width = settings.width, height = settings.height;
     scratch.cosines.resize(m.viewLights.size());
+    scratch.reflections.resize(m.viewLights.size());
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
         if (control && p % 1024 == 0) {
             control->polygonsDone = static_cast<int>(p);
@@ -212,15 +214,18 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         // Stage 3: remove what cannot be seen.
         PolygonRecord record = cull(screen, width, height);
         std::fill(scratch.cosines.begin(), scratch.cosines.end(), 0.0);
+        std::fill(scratch.reflections.begin(), scratch.reflections.end(), 0.0);
         if (record.status != PolygonStatus::Visible) {
-            recorder.polygon(static_cast<int>(p), record, scratch.cosines.data());
+            recorder.polygon(static_cast<int>(p), record, scratch.cosines.data(),
+                             scratch.reflections.data());
             recorder.polygonDone(static_cast<int>(p), buffers);
             continue;
         }
 
-        // Stage 4a: flat Lambert shading.
-        record.colour = lambert(record.unitNormal(), m.viewLights, settings.ambient,
-                                polygon.reflectance, scratch.cosines);
+        // Stage 4a: flat shading, Lambert's with Phong's highlight on shiny surfaces.
+        record.colour =
+            illumination(record.unitNormal(), m.viewLights, settings.ambient, polygon.reflectance,
+                         settings.specular, scratch.cosines, scratch.reflections);
         if (polygonColours)
             (*polygonColours)[p] = record.colour;
 
@@ -250,10 +255,10 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         case Shading::Phong:
             record.pixelsDrawn =
                 zBuffer<Shading::Phong>(index, scratch.rows, m.viewLights, settings.ambient,
-                                        polygon.reflectance, buffers, recorder);
+                                        polygon.reflectance, buffers, recorder, settings.specular);
             break;
         }
-        recorder.polygon(index, record, scratch.cosines.data());
+        recorder.polygon(index, record, scratch.cosines.data(), scratch.reflections.data());
         recorder.polygonDone(index, buffers);
     }
 }
@@ -280,7 +285,7 @@ LogSize countWrites(const Scene& scene, const Settings& settings,
 }
 
 // What smooth shading interpolates at each polygon corner (Scene::indices order): Gouraud the
-// Lambert colour there, Phong the vertex normal itself.
+// colour there (with the highlight on shiny surfaces), Phong the vertex normal itself.
 void cornerAttributes(const Scene& scene, const Settings& settings, const Matrices& m,
                       const std::vector<glm::dvec3>& vertexNormals, std::vector<glm::dvec3>& out)
 {
@@ -289,10 +294,10 @@ void cornerAttributes(const Scene& scene, const Settings& settings, const Matric
         for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
             const uint32_t corner = polygon.firstIndex + k;
             const glm::dvec3& normal = vertexNormals[scene.indices[corner]];
-            out[corner] =
-                settings.shading == Shading::Phong
-                    ? normal
-                    : lambert(normal, m.viewLights, settings.ambient, polygon.reflectance);
+            out[corner] = settings.shading == Shading::Phong
+                              ? normal
+                              : illumination(normal, m.viewLights, settings.ambient,
+                                             polygon.reflectance, settings.specular);
         }
 }
 
@@ -330,8 +335,9 @@ uint64_t traceBytesBesidesLog(const Scene& scene, const Settings& settings, uint
     const uint64_t checkpoints = std::min<uint64_t>(
         Trace::kMaxCheckpoints, pixels ? writes / (Trace::kCheckpointWindows * pixels) : 0);
     const uint64_t lights = effectiveLights(scene, settings).size();
-    const uint64_t perPolygon =
-        sizeof(PolygonRecord) + lights * sizeof(double) + 3 * sizeof(size_t) + 2 * sizeof(int64_t);
+    const uint64_t perPolygon = sizeof(PolygonRecord) +
+                                lights * sizeof(double) * (settings.specular.on() ? 2 : 1) +
+                                3 * sizeof(size_t) + 2 * sizeof(int64_t);
     const uint64_t perVertex = sizeof(glm::dvec3) * (smooth ? 3 : 2);
     return (checkpoints + 1) * pixels * perPixel + scene.polygons.size() * perPolygon +
            scene.vertices.size() * perVertex +
@@ -372,7 +378,7 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         trace.screenBox = {m.viewBox.min * scale + shift, m.viewBox.max * scale + shift};
 
     std::vector<EdgeRow> rows;
-    std::vector<double> cosines;
+    std::vector<double> cosines, reflections;
     // A trace too large for the limit is refused before it is made. The boxes of every 64th
     // polygon (of all, in a small scene) estimate its writes at almost no cost; a run the
     // estimate puts near the limit is counted exactly, and refused if it would not fit. While
@@ -425,6 +431,10 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         // arrays need the right size only, not clearing: a reused Trace does not write them
         // twice.
         trace.cosines.resize(n * m.viewLights.size());
+        if (settings.specular.on())
+            trace.reflections.resize(n * m.viewLights.size());
+        else
+            trace.reflections.clear();
         trace.log.clear(n, settings.width, smooth);
         // The last run's checkpoints are written over, when the window has kept its size.
         const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
@@ -450,8 +460,9 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         recorder.ownersCountedAtEnd = estimate.writes > 4 * pixels;
         trace.polygons.resize(n);
         polygonStages(scene, settings, m, trace.screenVertices,
-                      attributes.empty() ? nullptr : attributes.data(), Scratch{rows, cosines},
-                      trace.finalBuffers, nullptr, recorder, control);
+                      attributes.empty() ? nullptr : attributes.data(),
+                      Scratch{rows, cosines, reflections}, trace.finalBuffers, nullptr, recorder,
+                      control);
         if (recorder.over)
             return tooLarge();
         recorder.finish(trace.finalBuffers);
@@ -491,9 +502,10 @@ bool render(const Scene& scene, const Settings& settings, Frame& frame)
     frame.polygonColours.assign(scene.polygons.size(), glm::dvec3(0.0));
     frame.buffers.reset(settings.width, settings.height, smooth);
     NoRecord recorder;
-    polygonStages(
-        scene, settings, m, frame.screenVertices, smooth ? frame.vertexAttributes.data() : nullptr,
-        Scratch{frame.rows, frame.cosines}, frame.buffers, &frame.polygonColours, recorder);
+    polygonStages(scene, settings, m, frame.screenVertices,
+                  smooth ? frame.vertexAttributes.data() : nullptr,
+                  Scratch{frame.rows, frame.cosines, frame.reflections}, frame.buffers,
+                  &frame.polygonColours, recorder);
     return true;
 }
 

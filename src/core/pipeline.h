@@ -55,6 +55,7 @@ struct Frame {
     std::vector<glm::dvec3> vertexAttributes; // scratch: smooth shading's, per corner
     std::vector<EdgeRow> rows;                // scratch
     std::vector<double> cosines;              // scratch
+    std::vector<double> reflections;          // scratch
 };
 
 // False, with nothing drawn, for the runs `run` refuses for their settings or vertices.

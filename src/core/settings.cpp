@@ -74,6 +74,21 @@ std::optional<std::string> ambientProblem(glm::dvec3 ambient)
     return std::nullopt;
 }
 
+std::optional<std::string> specularStrengthProblem(double strength)
+{
+    if (!std::isfinite(strength) || strength < 0 || strength > 1)
+        return "the highlight's strength ks is 0 to 1, not " + significantText(strength, 6);
+    return std::nullopt;
+}
+
+std::optional<std::string> specularExponentProblem(double exponent)
+{
+    if (!std::isfinite(exponent) || exponent < 1 || exponent > maxSpecularExponent)
+        return "the highlight's exponent p is 1 to " + numberText(maxSpecularExponent) + ", not " +
+               significantText(exponent, 6);
+    return std::nullopt;
+}
+
 std::optional<SettingsProblem> validate(const Settings& s)
 {
     if (auto why = windowSizeProblem(s.width, s.height))
@@ -91,6 +106,10 @@ std::optional<SettingsProblem> validate(const Settings& s)
                 return SettingsProblem{"lights[" + std::to_string(i + 1) + "]", *why};
     if (auto why = ambientProblem(s.ambient))
         return SettingsProblem{"ambient", *why};
+    if (auto why = specularStrengthProblem(s.specular.strength))
+        return SettingsProblem{"specular.strength", *why};
+    if (auto why = specularExponentProblem(s.specular.exponent))
+        return SettingsProblem{"specular.exponent", *why};
     return std::nullopt;
 }
 
@@ -115,6 +134,9 @@ std::string settingsDifferences(const Settings& s)
         parts.push_back("fit off");
     if (s.shading != defaults.shading)
         parts.push_back(shadingName(s.shading) + " shading");
+    if (s.specular.on())
+        parts.push_back("shiny (ks " + numberText(s.specular.strength) + ", p " +
+                        numberText(s.specular.exponent) + ")");
     std::string text;
     for (size_t i = 0; i < parts.size(); ++i)
         text += (i ? ", " : "") + parts[i];

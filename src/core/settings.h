@@ -1,6 +1,7 @@
 #pragma once
 
 #include "scene.h"
+#include "shading.h"
 
 #include <glm/vec3.hpp>
 
@@ -41,6 +42,7 @@ struct Settings {
     glm::dvec3 ambient{0.5, 0.5, 0.5};        // the course's ambient slider default, 128 of 255
     bool fit = true;
     Shading shading = Shading::Flat;
+    Specular specular; // off: the lecture's matte surfaces
 
     bool operator==(const Settings&) const = default;
 };
@@ -53,6 +55,7 @@ constexpr double maxCoordinate = 1e15; // a vertex, a translation, a light direc
 constexpr double maxScaleFactor = 1e6; // each of a scale's x, y, z
 constexpr double maxDegrees = 1e6;     // a rotation, the view's angles
 constexpr double maxIntensity = 100.0; // a light's intensity per channel; ambient is 0-1
+constexpr double maxSpecularExponent = 10000.0;
 
 // What is wrong with one setting: `field` names it as the settings' JSON does ("size",
 // "ambient", "operations[2]", "lights[1].intensity"), `what` says why.
@@ -67,6 +70,8 @@ std::optional<std::string> operationProblem(const Operation& op);
 std::optional<std::string> lightProblem(const Light& light);
 std::optional<std::string> ambientProblem(glm::dvec3 ambient);
 std::optional<std::string> degreesProblem(double degrees);
+std::optional<std::string> specularStrengthProblem(double strength);
+std::optional<std::string> specularExponentProblem(double exponent);
 
 // What differs from the defaults, in words ("12 x 12 window, fit off, 2 operations"); empty
 // when nothing does.

@@ -4,6 +4,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include <cmath>
 #include <span>
 
 namespace pipestep {
@@ -14,22 +15,74 @@ struct ViewLight {
     glm::dvec3 intensity{1.0, 1.0, 1.0};
 };
 
-// Flat Lambert shading: O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c), R_c = reflectance/255.
-// Writes cos_k = n^ . d^_k into `cosines` when it is given (one per light); per-pixel (Phong)
-// shading passes none.
+// Shiny surfaces: Phong's reflection model, a highlight of strength ks (0-1, 0 for the
+// lecture's matte surfaces) and exponent p (>= 1, larger for a smaller, sharper highlight).
+struct Specular {
+    double strength = 0.0;  // ks
+    double exponent = 20.0; // p
+    bool on() const { return strength > 0.0; }
+    bool operator==(const Specular&) const = default;
+};
+
+// The viewer looks along +z, so the direction towards the viewer is v = (0, 0, -1). For the
+// light's unit direction d and the unit normal n, the mirror direction is r = 2 (n . d) n - d,
+// worked out in that order wherever it is shown.
+inline glm::dvec3 mirrorDirection(glm::dvec3 unitNormal, glm::dvec3 direction, double nDotD)
+{
+    return 2.0 * nDotD * unitNormal - direction;
+}
+inline double dotView(glm::dvec3 r)
+{
+    return -r.z; // r . (0, 0, -1)
+}
+// max(0, r . v)^p, none when the light is behind the surface (n . d <= 0).
+inline double highlightPower(const Specular& specular, double nDotD, double rDotV)
+{
+    return nDotD > 0.0 ? std::pow(glm::max(0.0, rDotV), specular.exponent) : 0.0;
+}
+// A light's highlight per channel: ks I max(0, r . v)^p.
+inline glm::dvec3 highlight(const Specular& specular, glm::dvec3 intensity, double nDotD,
+                            double rDotV)
+{
+    return specular.strength * intensity * highlightPower(specular, nDotD, rDotV);
+}
+
+// Illumination at one point of a surface:
+//   O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c + sum_k ks I_kc max(0, r_k . v)^p),
+// R_c = reflectance / 255; the highlight takes the light's colour, not the surface's, and is
+// left out (not added as zero) when ks = 0, so a matte run is the lecture's Lambert formula.
+// Writes cos_k = n^ . d^_k into `cosines` and r_k . v into `reflections` when they are given
+// (one per light); per-pixel (Phong) shading passes none.
 // Inline: it runs for every polygon, and for every pixel under Phong shading.
-inline glm::dvec3 lambert(glm::dvec3 unitNormal, std::span<const ViewLight> lights,
-                          glm::dvec3 ambient, glm::dvec3 reflectance,
-                          std::span<double> cosines = {})
+inline glm::dvec3 illumination(glm::dvec3 unitNormal, std::span<const ViewLight> lights,
+                               glm::dvec3 ambient, glm::dvec3 reflectance, const Specular& specular,
+                               std::span<double> cosines = {}, std::span<double> reflections = {})
 {
     glm::dvec3 light = ambient;
+    glm::dvec3 shine(0.0);
     for (size_t k = 0; k < lights.size(); ++k) {
         const double cosine = glm::dot(unitNormal, lights[k].direction);
         if (!cosines.empty())
             cosines[k] = cosine;
         light += lights[k].intensity * glm::max(0.0, cosine); // a face lit from behind gets none
+        if (specular.on()) {
+            const double rDotV = dotView(mirrorDirection(unitNormal, lights[k].direction, cosine));
+            if (!reflections.empty())
+                reflections[k] = rDotV;
+            shine += highlight(specular, lights[k].intensity, cosine, rDotV);
+        }
     }
-    return glm::min(glm::dvec3(1.0), light * (reflectance / 255.0));
+    const glm::dvec3 diffuse = light * (reflectance / 255.0);
+    return glm::min(glm::dvec3(1.0), specular.on() ? diffuse + shine : diffuse);
+}
+
+// Flat Lambert shading, the lecture's matte surfaces: O_c = min(1, (a_c + sum_k I_kc
+// max(0, cos_k)) R_c).
+inline glm::dvec3 lambert(glm::dvec3 unitNormal, std::span<const ViewLight> lights,
+                          glm::dvec3 ambient, glm::dvec3 reflectance,
+                          std::span<double> cosines = {})
+{
+    return illumination(unitNormal, lights, ambient, reflectance, Specular{}, cosines);
 }
 
 // The background of the image where no polygon was drawn: the course's grey.

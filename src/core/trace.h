@@ -70,6 +70,7 @@ struct Trace {
     // Stages 3 and 4a, per polygon in file order.
     std::vector<PolygonRecord> polygons;
     std::vector<double> cosines;       // cos_k of polygon p at p * lightCount() + k
+    std::vector<double> reflections;   // r_k . v, the same way; empty for matte surfaces
     std::array<int, 4> statusCounts{}; // indexed by PolygonStatus
 
     // Stage 4c: every z-buffer write attempt, and the z-buffer after some of them, so any
@@ -95,6 +96,16 @@ struct Trace {
     int polygonCount() const { return static_cast<int>(polygons.size()); }
     int statusCount(PolygonStatus s) const { return statusCounts[static_cast<int>(s)]; }
     double cosine(int polygon, int k) const { return cosines[polygon * viewLights.size() + k]; }
+    bool shiny() const { return settings.specular.on(); }
+    double reflection(int polygon, int k) const // shiny only
+    {
+        return reflections[polygon * viewLights.size() + k];
+    }
+    double highlightPower(int polygon, int k) const // max(0, r_k . v)^p, shiny only
+    {
+        return pipestep::highlightPower(settings.specular, cosine(polygon, k),
+                                        reflection(polygon, k));
+    }
     const glm::dvec3& screenVertex(int polygon, int k) const
     {
         return screenVertices[scene->vertexIndex(polygon, k)];

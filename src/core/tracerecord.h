@@ -61,7 +61,7 @@ struct NoRecord {
         Log log;
         return draw(log);
     }
-    void polygon(int, const PolygonRecord&, const double*) {}
+    void polygon(int, const PolygonRecord&, const double*, const double*) {}
     void polygonDone(int, const FrameBuffer&) {}
 };
 
@@ -201,7 +201,8 @@ struct TraceRecord {
             trace.polygons[current].pixelsFinal += run;
     }
 
-    void polygon(int p, const PolygonRecord& record, const double* cosines)
+    void polygon(int p, const PolygonRecord& record, const double* cosines,
+                 const double* reflections)
     {
         ++trace.statusCounts[static_cast<int>(record.status)];
         if (record.status == PolygonStatus::Visible) {
@@ -215,6 +216,9 @@ struct TraceRecord {
         trace.polygons[p].pixelsFinal = record.pixelsDrawn; // until later polygons take some
         std::copy(cosines, cosines + trace.viewLights.size(),
                   trace.cosines.begin() + p * trace.viewLights.size());
+        if (!trace.reflections.empty())
+            std::copy(reflections, reflections + trace.viewLights.size(),
+                      trace.reflections.begin() + p * trace.viewLights.size());
     }
 
     void polygonDone(int p, const FrameBuffer& buffers)

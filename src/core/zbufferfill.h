@@ -19,7 +19,8 @@ namespace pipestep {
 template <Shading S, class Log>
 uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double dzdx,
                     glm::dvec3 dadx, const std::vector<ViewLight>& lights, glm::dvec3 ambient,
-                    glm::dvec3 reflectance, FrameBuffer& buffers, Log& log)
+                    glm::dvec3 reflectance, const Specular& specular, FrameBuffer& buffers,
+                    Log& log)
 {
     if constexpr (S == Shading::Flat && !Log::kEachWrite)
         return flatRow<Log::kTracksOwners>(
@@ -38,8 +39,8 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
         if constexpr (S == Shading::Gouraud)
             colour = glm::vec3(row.aL + (centre - row.xL) * dadx);
         if constexpr (S == Shading::Phong)
-            colour = glm::vec3(lambert(glm::normalize(row.aL + (centre - row.xL) * dadx), lights,
-                                       ambient, reflectance));
+            colour = glm::vec3(illumination(glm::normalize(row.aL + (centre - row.xL) * dadx),
+                                            lights, ambient, reflectance, specular));
         const float before = depth[i];
         const bool passed = z < before; // keep the nearest surface
         if (passed) {
@@ -63,7 +64,7 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
 template <Shading S, class Recorder>
 uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
                  const std::vector<ViewLight>& lights, glm::dvec3 ambient, glm::dvec3 reflectance,
-                 FrameBuffer& buffers, Recorder& recorder)
+                 FrameBuffer& buffers, Recorder& recorder, const Specular& specular = {})
 {
     uint32_t drawn = 0;
     for (size_t r = 0; r < rows.size(); ++r) {
@@ -78,11 +79,11 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
             dadx = (row.aR - row.aL) / span;
         const uint32_t firstPixel =
             static_cast<uint32_t>(static_cast<size_t>(row.y) * buffers.width + covered.first);
-        drawn += recorder.row(polygon, buffers, firstPixel, covered.count(), row.xL, row.zL, dzdx,
-                              [&](auto& log) {
-                                  return zBufferRow<S>(polygon, row, covered, dzdx, dadx, lights,
-                                                       ambient, reflectance, buffers, log);
-                              });
+        drawn += recorder.row(
+            polygon, buffers, firstPixel, covered.count(), row.xL, row.zL, dzdx, [&](auto& log) {
+                return zBufferRow<S>(polygon, row, covered, dzdx, dadx, lights, ambient,
+                                     reflectance, specular, buffers, log);
+            });
     }
     return drawn;
 }

@@ -132,6 +132,10 @@ bool writePolygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32
     const bool culled = Cursor::culledAt(step);
     for (int k = 1; k < trace.lightCount(); ++k)
         csv.add(",cos" + std::to_string(k + 1));
+    // Shiny surfaces: each light's max(0, r_k . v)^p, its highlight being ks I_k times it.
+    const bool shiny = trace.shiny();
+    for (int k = 0; shiny && k < std::max(1, trace.lightCount()); ++k)
+        csv.add(k ? ",spec" + std::to_string(k + 1) : std::string(",spec"));
     csv.add(",r,g,b,pixels_drawn,pixels_final\n");
     const int count =
         rows.polygons.empty() ? trace.polygonCount() : static_cast<int>(rows.polygons.size());
@@ -156,6 +160,11 @@ bool writePolygonsCsv(const Trace& trace, int64_t step, const std::vector<uint32
             csv.add(',');
             if (visible && k < trace.lightCount())
                 number(cosineWithheld, trace.cosine(p, k));
+        }
+        for (int k = 0; shiny && k < std::max(1, trace.lightCount()); ++k) {
+            csv.add(',');
+            if (visible && k < trace.lightCount())
+                number(cosineWithheld, trace.highlightPower(p, k));
         }
         const bool colourWithheld = withheld(p, CsvColour);
         for (int c = 0; c < 3; ++c) {

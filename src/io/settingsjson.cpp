@@ -84,8 +84,8 @@ public:
     }
     bool read(const QJsonObject& o, Settings& s)
     {
-        static const QStringList known = {"size",    "operations", "view",   "lights",
-                                          "ambient", "fit",        "shading"};
+        static const QStringList known = {"size", "operations", "view",    "lights",
+                                          "ambient", "fit",     "shading", "specular"};
         for (const QString& key : o.keys())
             if (!known.contains(key))
                 return fail(key, QStringLiteral("settings has no field '%1' (it has %2)")
@@ -146,6 +146,25 @@ public:
                 return fail("shading", QStringLiteral("shading must be flat, gouraud or phong"));
             s.shading = *shading;
         }
+        if (o.contains("specular")) {
+            const QJsonObject specular = o["specular"].toObject();
+            if (!o["specular"].isObject())
+                return fail("specular", QStringLiteral("specular must be {\"strength\": KS, "
+                                                       "\"exponent\": P}"));
+            for (const QString& key : specular.keys())
+                if (key != "strength" && key != "exponent")
+                    return fail("specular." + key,
+                                QStringLiteral("specular has strength and exponent, not '%1'")
+                                    .arg(key));
+            if (specular.contains("strength") &&
+                !number(specular["strength"], s.specular.strength, "specular.strength",
+                        "the highlight's strength"))
+                return false;
+            if (specular.contains("exponent") &&
+                !number(specular["exponent"], s.specular.exponent, "specular.exponent",
+                        "the highlight's exponent"))
+                return false;
+        }
         return true;
     }
 };
@@ -180,6 +199,9 @@ QJsonObject settingsJson(const Settings& s)
                                       {"intensity", vector3(light.intensity)}});
         o["lights"] = lights;
     }
+    if (s.specular.on()) // matte surfaces, the lecture's, say nothing of it
+        o["specular"] = QJsonObject{{"strength", jsonNumber(s.specular.strength)},
+                                    {"exponent", jsonNumber(s.specular.exponent)}};
     return o;
 }
 
