@@ -43,6 +43,7 @@ pipestep_test(cursor LIBS pipestep_core)
 pipestep_test(pipeline LIBS pipestep_core)
 pipestep_test(sceneloader LIBS pipestep_io)
 pipestep_test(coursescenes LIBS pipestep_io)
+pipestep_test(specular LIBS pipestep_io)
 pipestep_test(precision LIBS pipestep_io)
 pipestep_test(writers LIBS pipestep_io Qt6::Gui)
 # pipestep-cli end to end, in three parts that share clitest.cpp.
