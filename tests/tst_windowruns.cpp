@@ -42,6 +42,7 @@ private slots:
     void exportThroughTheDialog();
     void badFileKeepsTheOldScene();
     void changingASettingKeepsTheStep();
+    void aShinySurfaceFromTheScenePanel();
     void undoingASettingComesBackToTheStep();
     void everyEditCanBeUndone();
     void aDragWritesOverTheRunBefore();
@@ -193,6 +194,47 @@ void TestWindowRuns::changingASettingKeepsTheStep()
     QVERIFY(m_window->shadingPanel()->text().contains("0.2500"));
 }
 
+void TestWindowRuns::aShinySurfaceFromTheScenePanel()
+{
+    // ks typed into the Scene panel: the run is shiny, the Shading panel works out each
+    // light's r and its power, the ledger has a spec column a light with the run's numbers.
+    StepController& c = m_window->controller();
+    const int p = c.trace().visiblePolygons[0];
+    c.goTo({Stage::Shade, p});
+    ScenePanel* scene = m_window->scenePanel();
+    scene->show();
+    scene->raise();
+    auto* strength = scene->findChild<QDoubleSpinBox*>("specularStrength");
+    auto* exponent = scene->findChild<QDoubleSpinBox*>("specularExponent");
+    QCOMPARE(strength->value(), 0.0); // matte, the lecture's, unless asked
+    QVERIFY(!m_window->shadingPanel()->text().contains("r_"));
+    strength->setFocus();
+    strength->selectAll();
+    QTest::keyClicks(strength, "0.6");
+    QTest::keyClick(strength, Qt::Key_Return);
+    exponent->setFocus();
+    exponent->selectAll();
+    QTest::keyClicks(exponent, "30");
+    QTest::keyClick(exponent, Qt::Key_Return);
+    QCOMPARE(c.trace().settings.specular, (Specular{0.6, 30}));
+    QCOMPARE(c.step(), (Step{Stage::Shade, p}));
+    const QString shading = m_window->shadingPanel()->text();
+    QVERIFY2(shading.contains("r1 = 2 (n^ . d^1) n^ - d^1 = 2 \u00d7 ") &&
+                 shading.contains("r1 . v = -rz = "),
+             qPrintable(shading));
+    QVERIFY(shading.contains("ks = 0.6, p = 30"));
+    const PolygonTableModel& ledger = m_window->polygonsPanel()->model();
+    const int spec = PolygonTableModel::FirstCosine + 1; // one light: cos, then spec
+    QCOMPARE(ledger.headerData(spec, Qt::Horizontal).toString(), QString("spec"));
+    QCOMPARE(ledger.index(p, spec).data(Qt::UserRole).toDouble(), c.trace().highlightPower(p, 0));
+    QCOMPARE(ledger.index(p, ledger.colourColumn()).data(Qt::UserRole).toDouble(),
+             c.trace().polygons[p].colour.r);
+    // Back to matte: no spec column.
+    strength->setValue(0);
+    QVERIFY(!c.trace().shiny());
+    QCOMPARE(ledger.headerData(spec, Qt::Horizontal).toString(), QString("R"));
+}
+
 void TestWindowRuns::undoingASettingComesBackToTheStep()
 {
     // Half the window height squeezes the polygon's rows; the scanline asked for is not there
@@ -243,6 +285,10 @@ void TestWindowRuns::everyEditCanBeUndone()
     edited("width");
     scene->findChild<QComboBox*>("shadingChoice")->setCurrentIndex(2);
     edited("shading");
+    scene->findChild<QDoubleSpinBox*>("specularStrength")->setValue(0.5);
+    edited("highlight strength");
+    scene->findChild<QDoubleSpinBox*>("specularExponent")->setValue(40);
+    edited("highlight exponent");
     LightTableModel& lights = scene->lights();
     QVERIFY(lights.setData(lights.index(0, LightTableModel::X), 0.25));
     edited("light");

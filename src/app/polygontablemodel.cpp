@@ -30,7 +30,7 @@ void PolygonTableModel::setTrace(std::shared_ptr<const Trace> trace)
     // changes the cells, not the table: the rows stay in their place, sorted by index as they
     // were, and only what shows them is redrawn.
     if (m_trace && trace && trace->polygonCount() == m_trace->polygonCount() &&
-        std::max(1, trace->lightCount()) == lightColumns()) {
+        lightColumns(trace.get()) == lightColumns()) {
         m_trace = std::move(trace);
         m_index = 0;
         m_logPosition = 0;
@@ -65,9 +65,16 @@ void PolygonTableModel::setStep(int64_t step, const std::vector<uint32_t>& owned
                          index(rowCount() - 1, columnCount() - 1));
 }
 
+int PolygonTableModel::lightColumns(const Trace* trace)
+{
+    // A cosine a light, and on shiny surfaces each light's max(0, r . v)^p after them.
+    const int lights = trace ? std::max(1, trace->lightCount()) : 1;
+    return trace && trace->shiny() ? 2 * lights : lights;
+}
+
 int PolygonTableModel::lightColumns() const
 {
-    return m_trace ? std::max(1, m_trace->lightCount()) : 1;
+    return lightColumns(m_trace.get());
 }
 
 int PolygonTableModel::rowCount(const QModelIndex& parent) const
@@ -90,11 +97,15 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
         if (section >= Nx && section <= Nz)
             return tr("The unit normal n^ = n / |n|, n = (v2 - v1) x (v3 - v2)");
         if (section >= FirstCosine && section < reflectanceColumn())
-            return tr("cos = n^ . d^ for this light; only visible polygons are shaded");
+            return section < FirstCosine + cosineColumns()
+                       ? tr("cos = n^ . d^ for this light; only visible polygons are shaded")
+                       : tr("max(0, r . v)^p for this light, r = 2 (n^ . d^) n^ - d^, 0 when "
+                            "the light is behind: its highlight is ks I times it");
         if (section >= reflectanceColumn() && section < colourColumn())
             return tr("Reflectance 0-255, from the scene file");
         if (section >= colourColumn() && section <= swatchColumn())
-            return tr("The Lambert colour, 0-1");
+            return m_trace && m_trace->shiny() ? tr("The colour, Lambert's and the highlight, 0-1")
+                                               : tr("The Lambert colour, 0-1");
         if (section == drawnColumn())
             return tr("Pixels it has written up to this step (z < depth: the depth test passed)");
         if (section == keptColumn())
@@ -122,8 +133,13 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
     default:
         break;
     }
-    if (section < reflectanceColumn())
-        return lightColumns() == 1 ? tr("cos") : tr("cos %1").arg(section - FirstCosine + 1);
+    if (section < reflectanceColumn()) {
+        const int k = (section - FirstCosine) % cosineColumns();
+        const bool cosine = section < FirstCosine + cosineColumns();
+        if (cosineColumns() == 1)
+            return cosine ? tr("cos") : tr("spec");
+        return (cosine ? tr("cos %1") : tr("spec %1")).arg(k + 1);
+    }
     const char* rest[] = {"R", "G", "B", "r", "g", "b", "colour", "written", "owned"};
     return tr(rest[section - reflectanceColumn()]);
 }
@@ -223,8 +239,11 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
         break;
     }
     if (column < reflectanceColumn()) {
-        const int k = column - FirstCosine;
-        return visible && k < m_trace->lightCount() ? number(m_trace->cosine(p, k)) : QVariant();
+        const int k = (column - FirstCosine) % cosineColumns();
+        if (!visible || k >= m_trace->lightCount())
+            return {};
+        return number(column < FirstCosine + cosineColumns() ? m_trace->cosine(p, k)
+                                                             : m_trace->highlightPower(p, k));
     }
     if (column < colourColumn()) {
         const double reflectance =

@@ -44,7 +44,7 @@ public:
     QVariant headerData(int section, Qt::Orientation orientation,
                         int role = Qt::DisplayRole) const override;
 
-    // Where the columns after the cosines start.
+    // Where the columns after the cosines (and on shiny surfaces the highlights) start.
     int reflectanceColumn() const { return FirstCosine + lightColumns(); }
     int colourColumn() const { return reflectanceColumn() + 3; }
     int swatchColumn() const { return colourColumn() + 3; }
@@ -52,7 +52,9 @@ public:
     int keptColumn() const { return drawnColumn() + 1; }
 
 private:
+    static int lightColumns(const Trace* trace);
     int lightColumns() const;
+    int cosineColumns() const { return m_trace ? std::max(1, m_trace->lightCount()) : 1; }
     std::shared_ptr<const Trace> m_trace;
     int64_t m_index = 0;
     size_t m_logPosition = 0;

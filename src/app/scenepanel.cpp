@@ -37,6 +37,7 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
         spin->setRange(-maxDegrees, maxDegrees);
     for (QSpinBox* spin : {m_ui->widthSpin, m_ui->heightSpin})
         spin->setRange(1, maxWindowSide);
+    m_ui->specularExponent->setRange(1, maxSpecularExponent);
     // Each control changes its own setting only, so a value a control shows rounded (a
     // lesson's 12.25 degrees at one decimal) stays as it is while another is edited.
     connect(m_ui->pitchSpin, &QDoubleSpinBox::valueChanged, this, [this](double v) {
@@ -57,6 +58,12 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
         connect(spin, &QDoubleSpinBox::valueChanged, this, [this, channel = channel](double v) {
             change(tr("ambient"), [v, channel](Settings& s) { s.ambient[channel] = v; });
         });
+    connect(m_ui->specularStrength, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        change(tr("highlight strength"), [v](Settings& s) { s.specular.strength = v; });
+    });
+    connect(m_ui->specularExponent, &QDoubleSpinBox::valueChanged, this, [this](double v) {
+        change(tr("highlight exponent"), [v](Settings& s) { s.specular.exponent = v; });
+    });
     connect(m_ui->fitCheck, &QCheckBox::toggled, this,
             [this](bool on) { change(tr("fit"), [on](Settings& s) { s.fit = on; }); });
     connect(m_ui->shadingChoice, &QComboBox::currentIndexChanged, this, [this](int index) {
@@ -106,6 +113,8 @@ void ScenePanel::traceChanged()
     m_ui->ambientRed->setValue(s.ambient.r);
     m_ui->ambientGreen->setValue(s.ambient.g);
     m_ui->ambientBlue->setValue(s.ambient.b);
+    m_ui->specularStrength->setValue(s.specular.strength);
+    m_ui->specularExponent->setValue(s.specular.exponent);
     m_lights.setLights(effectiveLights(m_controller->scene(), s));
     m_ui->sceneLightsButton->setEnabled(s.lights.has_value());
     m_showing = false;
