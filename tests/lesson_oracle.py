@@ -150,6 +150,9 @@ class Run:
         self.lights = [(unit(transform_direction(v, l["direction"])), l.get("intensity", [1, 1, 1]))
                        for l in lights]
         ambient = settings.get("ambient", [0.5, 0.5, 0.5])
+        specular = settings.get("specular", {})
+        ks, exponent = specular.get("strength", 0.0), specular.get("exponent", 20.0)
+        self.flat = settings.get("shading", "flat") == "flat"
         self.model = [poly for poly, _ in scene["polygons"]]
         self.polygons = []
         for poly, reflectance in scene["polygons"]:
@@ -173,7 +176,18 @@ class Run:
                 lit = [ambient[c] + sum(i[c] * max(0.0, k) for (_, i), k in zip(self.lights, cosines))
                        for c in range(3)]
                 record["cosines"] = cosines
-                record["colour"] = [min(1.0, lit[c] * reflectance[c] / 255) for c in range(3)]
+                colour = [lit[c] * reflectance[c] / 255 for c in range(3)]
+                if ks > 0:
+                    # Phong's highlight: r = 2 (n . d) n - d, r . v = -r_z, v = (0, 0, -1).
+                    n = record["unit"]
+                    record["reflections"] = []
+                    for (d, i), k in zip(self.lights, cosines):
+                        r = [2 * k * n[j] - d[j] for j in range(3)]
+                        record["reflections"].append(-r[2])
+                        if k > 0:
+                            colour = [colour[c] + ks * i[c] * max(0.0, -r[2]) ** exponent
+                                      for c in range(3)]
+                record["colour"] = [min(1.0, c) for c in colour]
                 record["rows"] = self.edge_list(screen)
             self.polygons.append(record)
 
@@ -267,6 +281,8 @@ def evaluate(run, q, at):
         return [record["cosines"][q["light"] - 1]]
     if name == "colour":
         return record["colour"]
+    if name == "reflection":
+        return [record["reflections"][q["light"] - 1]]
     if name == "edge-row":
         return list(record["rows"][q["scanline"]])
     if name == "pixels-in-row":
@@ -280,6 +296,9 @@ def evaluate(run, q, at):
         return [depth[q["y"]][q["x"]]]
     if name == "owner":
         return [owner[q["y"]][q["x"]]]
+    if name == "pixel-colour" and run.flat:  # the owner's colour, the grey background
+        p = owner[q["y"]][q["x"]]
+        return run.polygons[p]["colour"] if p >= 0 else [0.5, 0.5, 0.5]
     raise ValueError(f"the oracle has no quantity '{name}'")
 
 

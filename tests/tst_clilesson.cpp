@@ -207,7 +207,7 @@ void TestCliLesson::checkTheLessons()
         lessons << folder.filePath(name);
     const Result r = cli(QStringList{"check"} + lessons);
     QCOMPARE(r.exitCode, 0);
-    QCOMPARE(r.out.count(": lesson \""), 9);
+    QCOMPARE(r.out.count(": lesson \""), 10);
 }
 
 void TestCliLesson::lessonSceneErrorIsNamedLikeTheLesson()

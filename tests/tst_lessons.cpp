@@ -63,7 +63,8 @@ void TestLessons::everyLessonChecksAndRuns_data()
     QTest::addColumn<QString>("folder");
     const QStringList names =
         QDir(lessonsDir).entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
-    QCOMPARE(names.size(), 9); // the lecture from homogeneous coordinates to the whole pipeline
+    QCOMPARE(names.size(), 10); // the lecture from homogeneous coordinates to the whole pipeline,
+                                // then shiny surfaces
     for (const QString& name : names)
         QTest::newRow(qPrintable(name)) << QDir(lessonsDir).filePath(name);
 }
@@ -191,7 +192,8 @@ void TestLessons::badLesson_data()
         << 5
         << "the prompt's quantity 'area' is not one of: model-vertex, screen-vertex, "
            "combined-entry, fit-scale, view-light, normal, normal-z, unit-normal, cosine, "
-           "colour, count, edge-row, pixels-in-row, pixels-drawn, pixels-kept, depth, owner";
+           "colour, count, edge-row, pixels-in-row, pixels-drawn, pixels-kept, depth, owner, "
+           "reflection, pixel-colour";
     QTest::newRow("quantity without its fields")
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
                   "{\"question\": \"q\", \"quantity\": {\"name\": \"cosine\", \"polygon\": 0}, "

@@ -28,6 +28,8 @@ enum class QuantityKind {
     PixelsKept,
     Depth,
     Owner,
+    Reflection,  // r_k . v of a polygon's light, on a shiny surface
+    PixelColour, // the colour a pixel shows at the step
 };
 
 // A number or vector of the run a prompt asks for, with the fields its kind needs. Vertices

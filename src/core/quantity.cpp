@@ -151,6 +151,37 @@ QuantityValue cosineValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
+QuantityValue reflectionValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    const int p = q.polygon;
+    QuantityValue r;
+    if (q.light < 1 || q.light > t.lightCount())
+        return failed(std::string("there is no light ") + std::to_string(q.light));
+    if (!t.shiny())
+        return failed("the surfaces are matte (ks = 0): no highlight, no r . v is worked out");
+    r.values = {t.reflection(p, q.light - 1)};
+    r.worked = explanationText(shadingExplanation(t, p));
+    return r;
+}
+
+QuantityValue pixelColourValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    QuantityValue r;
+    if (q.x < 0 || q.y < 0 || q.x >= t.width() || q.y >= t.height())
+        return failed(std::string("pixel (") + std::to_string(q.x) + std::string(", ") +
+                      std::to_string(q.y) + ") is outside the window");
+    const FrameBuffer& b = cursor.buffers();
+    const size_t i = static_cast<size_t>(q.y) * t.width() + q.x;
+    r.values = values(t.pixelColour(b, i));
+    r.worked = explanationText(depthTestExplanation(t, b, cursor.pixelHistory(q.x, q.y), q.x, q.y));
+    if (b.owner[i] >= 0 && !t.perPixelColour())
+        r.worked += "Flat shading: the pixel shows its owner's colour.\n" +
+                    explanationText(shadingExplanation(t, b.owner[i]));
+    return r;
+}
+
 QuantityValue colourValue(const Quantity& q, Cursor& cursor)
 {
     const Trace& t = cursor.trace();
@@ -262,6 +293,11 @@ const std::vector<QuantityInfo>& quantityTable()
          pixelValue},
         {K::Owner, "owner", XField | YField, "", "pixel", "pixel", S::ThePixel, ShowsPixel, false,
          pixelValue},
+        {K::Reflection, "reflection", polygon | LightField, "", "shading polygons", "shading",
+         S::ThePolygon, ShowsLedgerCosine, true, reflectionValue},
+        // (Its owner's colour is in the Shading panel and the ledger too.)
+        {K::PixelColour, "pixel-colour", XField | YField, "r g b", "pixel shading polygons",
+         "pixel", S::ThePixel, ShowsPixel, false, pixelColourValue},
     };
     return table;
 }
