@@ -35,10 +35,21 @@ inline double dotView(glm::dvec3 r)
 {
     return -r.z; // r . (0, 0, -1)
 }
-// max(0, r . v)^p, none when the light is behind the surface (n . d <= 0).
+// max(0, r . v)^p, none when the light is behind the surface (n . d <= 0). A whole p (the
+// usual 10, 20, 50) is multiplied out by squaring, a few multiplications where std::pow
+// took a third of a Phong pixel's time.
 inline double highlightPower(const Specular& specular, double nDotD, double rDotV)
 {
-    return nDotD > 0.0 ? std::pow(glm::max(0.0, rDotV), specular.exponent) : 0.0;
+    if (nDotD <= 0.0 || rDotV <= 0.0)
+        return 0.0;
+    const double p = specular.exponent;
+    if (p != std::floor(p) || p > 1024.0)
+        return std::pow(rDotV, p);
+    double power = 1.0, square = rDotV;
+    for (auto n = static_cast<unsigned>(p); n; n >>= 1, square *= square)
+        if (n & 1u)
+            power *= square;
+    return power;
 }
 // A light's highlight per channel: ks I max(0, r . v)^p.
 inline glm::dvec3 highlight(const Specular& specular, glm::dvec3 intensity, double nDotD,
