@@ -47,7 +47,7 @@ pipestep_test(specular LIBS pipestep_io)
 pipestep_test(precision LIBS pipestep_io)
 pipestep_test(writers LIBS pipestep_io Qt6::Gui)
 # pipestep-cli end to end, in three parts that share clitest.cpp.
-foreach(name cli clifailures clilesson)
+foreach(name cli clifailures clilesson clidiff)
     pipestep_test(${name})
     target_sources(tst_${name} PRIVATE clitest.cpp clitest.h)
     target_compile_definitions(tst_${name} PRIVATE PIPESTEP_CLI="$<TARGET_FILE:pipestep-cli>")
@@ -76,7 +76,7 @@ set_tests_properties(app-bad-trace-limit PROPERTIES ENVIRONMENT "${PIPESTEP_TEST
 
 # What a student reads does not depend on the locale: the CLI, the lessons and the window again
 # under a comma-decimal one (./build.sh test generates it). Each checks that it took effect.
-foreach(name cli clifailures clilesson lessons mainwindow stepping windowruns presentation lessonwindow)
+foreach(name cli clifailures clilesson clidiff lessons mainwindow stepping windowruns presentation lessonwindow)
     add_test(NAME ${name}-de_DE COMMAND tst_${name})
     set_tests_properties(${name}-de_DE PROPERTIES ENVIRONMENT
         "${PIPESTEP_TEST_ENVIRONMENT};LC_ALL=de_DE.UTF-8;PIPESTEP_EXPECT_LOCALE=de_DE")

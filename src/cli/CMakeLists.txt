@@ -4,6 +4,7 @@ add_executable(pipestep-cli
     checkcommand.cpp
     commands.h
     explaincommand.cpp
+    diffcommand.cpp
     lessoncommand.cpp
     main.cpp
     rendercommand.cpp

@@ -7,7 +7,7 @@ class QCommandLineParser;
 namespace pipestep {
 
 // Exit codes of every command.
-enum ExitCode { Success = 0, IoFailure = 1, BadInput = 2 };
+enum ExitCode { Success = 0, IoFailure = 1, BadInput = 2, Differ = 3 }; // 3: diff only
 
 // Each takes the arguments after its name.
 int renderCommand(const QStringList& arguments);
@@ -15,6 +15,7 @@ int checkCommand(const QStringList& arguments);
 int benchCommand(const QStringList& arguments);
 int lessonCommand(const QStringList& arguments);
 int explainCommand(const QStringList& arguments);
+int diffCommand(const QStringList& arguments);
 
 // Parses `arguments` for `command`; prints help or the error itself. Returns -1 to go on,
 // else the exit code.

@@ -20,6 +20,7 @@ const char* usage =
     "  check FILE...            validate scene files and lessons\n"
     "  lesson LESSON --out DIR  a snapshot of every step and a handout\n"
     "  explain SCENE            print the working of each stage, a polygon or a pixel\n"
+    "  diff A B --out DIR       what differs between two runs: pixels, polygons, matrices\n"
     "  bench SCENE              time untraced and traced renders\n"
     "\n"
     "pipestep-cli COMMAND --help shows a command's options.\n";
@@ -82,6 +83,8 @@ int main(int argc, char* argv[])
         return checkCommand(arguments);
     if (command == "explain")
         return explainCommand(arguments);
+    if (command == "diff")
+        return diffCommand(arguments);
     if (command == "bench")
         return benchCommand(arguments);
     if (command == "lesson")

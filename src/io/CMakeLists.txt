@@ -6,6 +6,7 @@ add_library(pipestep_io STATIC
     folderupdate.cpp folderupdate.h
     npy.cpp npy.h
     snapshot.cpp snapshot.h
+    snapshotdiff.cpp snapshotdiff.h
     comp261reader.cpp comp261reader.h
     lessonreader.cpp lessonreader.h
     loaderror.cpp loaderror.h

@@ -1,0 +1,202 @@
+// pipestep-cli diff end to end: two runs compared pixel by pixel, polygon by polygon and
+// matrix by matrix, each count checked against the snapshots' own files read here.
+#include "clitest.h"
+
+#include <QDir>
+#include <QFile>
+#include <QImage>
+#include <QJsonArray>
+#include <QJsonObject>
+#include <QTemporaryDir>
+#include <QTest>
+
+using namespace clitest;
+
+class TestCliDiff : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void aSnapshotWithItselfIsIdentical();
+    void flatAgainstGouraudCountsTheColoursThatDiffer();
+    void theOrderOfOperationsShowsInEveryPart();
+    void eachKindOfPixelHasItsColour();
+    void badInputIsRefused();
+
+private:
+    QString render(const QString& name, const QStringList& options)
+    {
+        const QString out = m_dir.filePath(name);
+        const Result r = cli(QStringList{"render", m_tetras, "--out", out} + options);
+        if (r.exitCode != 0)
+            qWarning("%s", qPrintable(r.err));
+        return out;
+    }
+    QTemporaryDir m_dir;
+    QString m_tetras;
+};
+
+void TestCliDiff::initTestCase()
+{
+    const QString problem = prepareCliTests(m_dir);
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+    m_tetras = writeTetras(m_dir);
+}
+
+void TestCliDiff::aSnapshotWithItselfIsIdentical()
+{
+    const QString a = render("same", {});
+    const QString out = m_dir.filePath("same-diff");
+    const Result r = cli({"diff", a, a, "--out", out});
+    QCOMPARE(r.exitCode, 0);
+    QCOMPARE(r.out, QString("pixels_differ=0 of 360000 polygons_differ=0 matrices_differ=no\n"));
+    for (const char* name : {"diff.png", "diff.csv", "summary.json"})
+        QVERIFY2(QFile::exists(QDir(out).filePath(name)), name);
+    QCOMPARE(lines(QDir(out).filePath("diff.csv")), QList<QByteArray>{"polygon,field,a,b"});
+    const QJsonObject summary = json(QDir(out).filePath("summary.json"));
+    QVERIFY(summary["identical"].toBool());
+    QCOMPARE(summary["pixels"].toObject()["differ"].toInt(), 0);
+    // A scene run with no settings file is the same run as render's defaults.
+    const Result scene = cli({"diff", a, m_tetras, "--out", m_dir.filePath("scene-diff")});
+    QCOMPARE(scene.exitCode, 0);
+}
+
+void TestCliDiff::flatAgainstGouraudCountsTheColoursThatDiffer()
+{
+    const QDir scenes(PIPESTEP_SHARED_SCENES);
+    if (!scenes.exists())
+        QSKIP("../shared/scenes is not beside the project");
+    const QString ball = scenes.filePath("comp261-a-ball.txt");
+    const QString flat = m_dir.filePath("ball-flat"), gouraud = m_dir.filePath("ball-gouraud");
+    QCOMPARE(cli({"render", ball, "--out", flat}).exitCode, 0);
+    QCOMPARE(cli({"render", ball, "--out", gouraud, "--shading", "gouraud"}).exitCode, 0);
+    // The same polygons cover the same pixels; only colours can differ. Counted here from the
+    // two images themselves.
+    const QImage a(QDir(flat).filePath("image.png")), b(QDir(gouraud).filePath("image.png"));
+    QCOMPARE(a.size(), b.size());
+    int differ = 0;
+    for (int y = 0; y < a.height(); ++y)
+        for (int x = 0; x < a.width(); ++x)
+            differ += a.pixel(x, y) != b.pixel(x, y);
+    QVERIFY(differ > 1000);
+    const QString out = m_dir.filePath("ball-diff");
+    const Result r = cli({"diff", flat, gouraud, "--out", out});
+    QCOMPARE(r.exitCode, 3);
+    QCOMPARE(
+        r.out,
+        QString("pixels_differ=%1 of 360000 polygons_differ=0 matrices_differ=no\n").arg(differ));
+    const QJsonObject pixels = json(QDir(out).filePath("summary.json"))["pixels"].toObject();
+    QCOMPARE(pixels["another_colour"].toInt(), differ);
+    QCOMPARE(pixels["another_polygon"].toInt(), 0);
+    QCOMPARE(pixels["drawn_in_a_only"].toInt(), 0);
+    QCOMPARE(pixels["drawn_in_b_only"].toInt(), 0);
+}
+
+void TestCliDiff::theOrderOfOperationsShowsInEveryPart()
+{
+    // T(100, 0, 0) then S(0.5) against S(0.5) then T(100, 0, 0), unfitted. Worked by hand in
+    // maths form: S T (x, y, z, 1) = (0.5 x + 50, ...), T S (x, y, z, 1) = (0.5 x + 100, ...):
+    // M's first row ends in 50 against 100 and nothing else differs. The tetrahedra land 50
+    // pixels apart, so their pixels differ.
+    const QString st = m_dir.filePath("s-t.json"), ts = m_dir.filePath("t-s.json");
+    writeFile(m_dir, "s-t.json",
+              R"({"fit": false, "operations": [{"operation": "translate", "x": 100, "y": 0,
+                  "z": 0}, {"operation": "scale", "x": 0.5, "y": 0.5, "z": 0.5}]})");
+    writeFile(m_dir, "t-s.json",
+              R"({"fit": false, "operations": [{"operation": "scale", "x": 0.5, "y": 0.5,
+                  "z": 0.5}, {"operation": "translate", "x": 100, "y": 0, "z": 0}]})");
+    const QString out = m_dir.filePath("order-diff");
+    const Result r =
+        cli({"diff", m_tetras, m_tetras, "--a-settings", st, "--b-settings", ts, "--out", out});
+    QCOMPARE(r.exitCode, 3);
+    QVERIFY2(r.out.endsWith("matrices_differ=yes\n"), qPrintable(r.out));
+    const QJsonObject summary = json(QDir(out).filePath("summary.json"));
+    const QJsonArray entries = summary["combined_entries"].toArray();
+    QCOMPARE(entries.size(), 1);
+    QCOMPARE(entries[0].toObject()["row"].toInt(), 1);
+    QCOMPARE(entries[0].toObject()["column"].toInt(), 4);
+    QCOMPARE(entries[0].toObject()["a"].toDouble(), 50.0);
+    QCOMPARE(entries[0].toObject()["b"].toDouble(), 100.0);
+    // Halving and moving by whole pixels are exact in binary: every polygon keeps its unit
+    // normal, cosine, colour and pixel counts to the last bit, so no polygon differs, and
+    // diff.csv has its header alone; the pixels they cover are elsewhere.
+    QVERIFY2(r.out.contains(" polygons_differ=0 "), qPrintable(r.out));
+    QCOMPARE(lines(QDir(out).filePath("diff.csv")).size(), 1);
+    QVERIFY(summary["pixels"].toObject()["differ"].toInt() > 0);
+    QVERIFY(summary["pixels"].toObject()["drawn_in_a_only"].toInt() > 0);
+}
+
+void TestCliDiff::eachKindOfPixelHasItsColour()
+{
+    // All four polygons against the first two drawn: where A has a polygon and B nothing the
+    // pixel is orange in diff.png, where B's polygon 1 was later covered in A it is purple.
+    const QString all = render("all", {}), two = render("two", {"--until-polygon", "2"});
+    const QString out = m_dir.filePath("kinds-diff");
+    const Result r = cli({"diff", all, two, "--out", out});
+    QCOMPARE(r.exitCode, 3);
+    QByteArray ownersAll, ownersTwo;
+    npyHeader(QDir(all).filePath("owner.npy"), &ownersAll);
+    npyHeader(QDir(two).filePath("owner.npy"), &ownersTwo);
+    const auto* a = reinterpret_cast<const int32_t*>(ownersAll.constData());
+    const auto* b = reinterpret_cast<const int32_t*>(ownersTwo.constData());
+    const QImage diff(QDir(out).filePath("diff.png"));
+    QCOMPARE(diff.width(), 600);
+    QVERIFY(diff.height() > 600); // the legend below
+    int onlyInA = 0, other = 0;
+    for (int i = 0; i < 600 * 600; ++i) {
+        const QRgb shown = diff.pixel(i % 600, i / 600);
+        if (a[i] >= 0 && b[i] < 0) {
+            ++onlyInA;
+            QCOMPARE(shown, qRgb(230, 159, 0));
+        } else if (a[i] >= 0 && b[i] >= 0 && a[i] != b[i]) {
+            ++other;
+            QCOMPARE(shown, qRgb(204, 121, 167));
+        }
+    }
+    QVERIFY(onlyInA > 0);
+    const QJsonObject pixels = json(QDir(out).filePath("summary.json"))["pixels"].toObject();
+    QCOMPARE(pixels["drawn_in_a_only"].toInt(), onlyInA);
+    QCOMPARE(pixels["another_polygon"].toInt(), other);
+    QCOMPARE(pixels["drawn_in_b_only"].toInt(), 0);
+
+    // Each row of diff.csv is a cell of A's polygons.csv against the same cell of B's, and
+    // every cell that differs has its row: polygons 2 and 3 are not drawn yet in B.
+    const QList<QByteArray> tableA = lines(QDir(all).filePath("polygons.csv"));
+    const QList<QByteArray> tableB = lines(QDir(two).filePath("polygons.csv"));
+    QCOMPARE(tableA[0], tableB[0]);
+    const QList<QByteArray> header = tableA[0].split(',');
+    QList<QByteArray> expected{"polygon,field,a,b"};
+    for (int p = 1; p < tableA.size(); ++p) {
+        const QList<QByteArray> ca = tableA[p].split(','), cb = tableB[p].split(',');
+        for (int c = 1; c < header.size(); ++c)
+            if (ca[c] != cb[c])
+                expected << ca[0] + ',' + header[c] + ',' + ca[c] + ',' + cb[c];
+    }
+    QVERIFY(expected.size() > 2);
+    QCOMPARE(lines(QDir(out).filePath("diff.csv")), expected);
+}
+
+void TestCliDiff::badInputIsRefused()
+{
+    const QString a = render("bad-a", {}), small = render("bad-small", {"--size", "300x300"});
+    const QString out = m_dir.filePath("bad-diff");
+    Result r = cli({"diff", a, small, "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("A is 600 x 600 pixels and B 300 x 300"), qPrintable(r.err));
+    QVERIFY(!QFile::exists(out)); // nothing written
+    r = cli({"diff", a, m_dir.filePath("nowhere"), "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("nowhere (B): no such snapshot folder or scene file"),
+             qPrintable(r.err));
+    QDir(m_dir.path()).mkdir("empty");
+    r = cli({"diff", m_dir.filePath("empty"), a, "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("owner.npy") && r.err.contains("render wrote"), qPrintable(r.err));
+    r = cli({"diff", a, a, "--a-settings", m_dir.filePath("x.json"), "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("--a-settings goes with a scene"), qPrintable(r.err));
+    r = cli({"diff", a, "--out", out});
+    QCOMPARE(r.exitCode, 2);
+}
+
+QTEST_GUILESS_MAIN(TestCliDiff)
+#include "tst_clidiff.moc"
