@@ -3,7 +3,7 @@
 # 800x600 and 1920x1080 windows; then depth complexity at 1920x1080, unfitted: one quad (two
 # triangles) covering the window, and 10 and 50 such quads back to front (every write passes)
 # and front to back (only the first quad's do). Timed by pipestep-cli bench; build first
-# (./build.sh build).
+# (./build.sh build). Last, shiny against matte surfaces.
 #   tests/bench/run-bench.sh [FRAMES]
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -24,5 +24,14 @@ for layers in 1 10 50; do
         file=$spheres/layers-$layers-$order.obj
         [ -f "$file" ] || ./build/tests/bench/makelayers "$layers" "$order" 1920 1080 "$file"
         ./build/src/cli/pipestep-cli bench "$file" --no-fit --size 1920x1080 --frames "$frames"
+    done
+done
+# Shiny surfaces against matte ones, taking turns, on the 100k sphere: flat (once a polygon)
+# and Phong (at every pixel).
+for shading in flat phong; do
+    for specular in "" "--specular 0.6,20"; do
+        # shellcheck disable=SC2086 # the option and its value are two words
+        ./build/src/cli/pipestep-cli bench "$spheres/sphere-100000.obj" --size 1920x1080 \
+            --frames "$frames" --shading "$shading" $specular
     done
 done
