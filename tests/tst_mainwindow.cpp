@@ -2,6 +2,7 @@
 #include "edgelistpanel.h"
 #include "lessonpanel.h"
 #include "matrixpanel.h"
+#include "numbertext.h"
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
 #include "polygonspanel.h"
@@ -553,9 +554,28 @@ void TestMainWindow::clickingAPixelShowsItsHistory()
     const int owner = t.finalBuffers.owner[pixel.y() * t.width() + pixel.x()];
     QCOMPARE(model.index(expected.winner, PixelHistoryModel::Polygon).data().toInt(), owner);
     QVERIFY(m_window->pixelPanel()->heading().contains(QString("it shows polygon %1").arg(owner)));
+    // Flat: the colour is the polygon's, worked out in the Shading panel. Phong on a shiny
+    // surface: the Pixel panel works the pixel's own normal and colour out, highlight and all,
+    // ending in the colour the z-buffer holds.
+    QVERIFY(m_window->pixelPanel()->colourWorking().isEmpty());
+    Settings shiny = c.settings();
+    shiny.shading = Shading::Phong;
+    shiny.specular = {0.5, 10};
+    c.setSettings(shiny);
+    QCOMPARE(c.selectedPixel(), std::optional<QPoint>(pixel));
+    const QString working = m_window->pixelPanel()->colourWorking();
+    QVERIFY2(working.contains("n^ = a / |a| = ") && working.contains("r1 . v = -rz = "),
+             qPrintable(working));
+    const glm::vec3 stored = c.cursor().buffers().colour[pixel.y() * t.width() + pixel.x()];
+    QVERIFY2(working.contains(QString("Stored as floats: (%1, %2, %3)")
+                                  .arg(QString::fromStdString(fixedText(stored.r, 4)),
+                                       QString::fromStdString(fixedText(stored.g, 4)),
+                                       QString::fromStdString(fixedText(stored.b, 4)))),
+             qPrintable(working));
     // Back at the start, nothing has been drawn there yet.
     c.reset();
     QCOMPARE(model.rowCount(), 0);
+    QVERIFY(m_window->pixelPanel()->colourWorking().isEmpty());
 }
 
 void TestMainWindow::aWriteOfAPixelLeadsToItsStep()

@@ -2,6 +2,7 @@
 // v = (0, 0, -1), and O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c
 // + sum_k ks I_kc max(0, r_k . v)^p), the highlight only where n . d_k > 0.
 #include "explanation.h"
+#include "numbertext.h"
 #include "pipeline.h"
 #include "sceneloader.h"
 #include "settingsjson.h"
@@ -69,6 +70,7 @@ private slots:
     void flatHighlightOnTheCourseBall();
     void phongHighlightPixelByPixel();
     void gouraudAndPhongAgreeWhereTheNormalsAreEqual();
+    void aPixelsWorkingIsItsColour();
     void settingsReadAndWriteIt();
 };
 
@@ -290,6 +292,54 @@ void TestSpecular::gouraudAndPhongAgreeWhereTheNormalsAreEqual()
         QVERIFY(near(g, {1.0, 0.32, 0.52}, 1e-6));
     }
     QCOMPARE(drawn, 40 * 40);
+}
+
+void TestSpecular::aPixelsWorkingIsItsColour()
+{
+    // The Pixel panel's working under Phong: the normal interpolated at the pixel's centre and
+    // the whole formula with it end in the colour the z-buffer holds there; under Gouraud, the
+    // interpolated colour is that colour. Every 97th drawn pixel of the shiny ball.
+    const auto ball = courseBall();
+    if (!ball)
+        QSKIP("../shared/scenes is not beside the project");
+    Settings settings;
+    settings.width = settings.height = 200;
+    settings.specular = {0.6, 20};
+    for (const Shading shading : {Shading::Phong, Shading::Gouraud}) {
+        settings.shading = shading;
+        const auto trace = run(ball, settings);
+        const FrameBuffer& buffers = trace->finalBuffers;
+        int checked = 0;
+        for (size_t i = 0; i < buffers.owner.size(); i += 97) {
+            if (buffers.owner[i] < 0)
+                continue;
+            const int x = static_cast<int>(i % 200), y = static_cast<int>(i / 200);
+            const std::string text =
+                explanationText(pixelShadingExplanation(*trace, buffers, x, y));
+            const glm::dvec3 c(buffers.colour[i]);
+            auto four = [](double v) { return fixedText(v, 4); };
+            const std::string expected =
+                shading == Shading::Phong
+                    ? "O = min(1, \u00b7): " + four(c.r) + ", " + four(c.g) + ", " + four(c.b)
+                    : "O = (" + four(c.r) + ", " + four(c.g) + ", " + four(c.b) + ")";
+            // A clamped channel says so after its number: "1.0000 (clamped), ...".
+            std::string found = text;
+            for (size_t at; (at = found.find(" (clamped)")) != std::string::npos;)
+                found.erase(at, 10);
+            QVERIFY2(found.find(expected) != std::string::npos,
+                     qPrintable(QString::fromStdString(expected + "\n---\n" + text)));
+            ++checked;
+        }
+        QVERIFY(checked > 50);
+    }
+    // Flat shading has the Shading panel's working instead; an empty pixel has none.
+    settings.shading = Shading::Flat;
+    const auto flat = run(ball, settings);
+    QVERIFY(pixelShadingExplanation(*flat, flat->finalBuffers, 100, 100).blocks.empty());
+    settings.shading = Shading::Phong;
+    const auto phong = run(ball, settings);
+    QCOMPARE(phong->finalBuffers.owner[0], -1);
+    QVERIFY(pixelShadingExplanation(*phong, phong->finalBuffers, 0, 0).blocks.empty());
 }
 
 void TestSpecular::settingsReadAndWriteIt()

@@ -17,6 +17,7 @@ PixelPanel::PixelPanel(StepController* controller, QWidget* parent)
     m_ui->setupUi(contents);
     setWidget(contents);
     m_ui->historyTable->setModel(&m_model);
+    m_ui->colourWorking->hide(); // until a pixel of a smooth-shaded run is chosen
     m_columns = new FittedColumns(m_ui->historyTable);
     m_columns->fit(false);
     m_ui->historyTable->verticalHeader()->hide();
@@ -47,6 +48,11 @@ QString PixelPanel::heading() const
     return m_ui->heading->text();
 }
 
+QString PixelPanel::colourWorking() const
+{
+    return m_ui->colourWorking->isHidden() ? QString() : m_ui->colourWorking->toPlainText();
+}
+
 void PixelPanel::refresh()
 {
     const auto pixel = m_controller->selectedPixel();
@@ -54,6 +60,7 @@ void PixelPanel::refresh()
         m_model.setHistory({});
         m_ui->heading->setText(
             tr("Click a pixel in the viewport to see every polygon that wrote to it."));
+        m_ui->colourWorking->hide();
         return;
     }
     Cursor& cursor = m_controller->cursor();
@@ -64,6 +71,12 @@ void PixelPanel::refresh()
     m_ui->heading->setText(text);
     m_model.setHistory(std::move(history));
     m_columns->fit(false);
+    // Smooth shading works each pixel's colour out on its own (flat: the Shading panel's).
+    const Explanation colour =
+        pixelShadingExplanation(cursor.trace(), cursor.buffers(), pixel->x(), pixel->y());
+    m_ui->colourWorking->setVisible(!colour.blocks.empty());
+    if (!colour.blocks.empty())
+        m_ui->colourWorking->setHtml(QString::fromStdString(explanationHtml(colour)));
 }
 
 } // namespace pipestep

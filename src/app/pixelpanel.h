@@ -23,6 +23,7 @@ public:
 
     PixelHistoryModel& model() { return m_model; }
     QString heading() const;
+    QString colourWorking() const; // Gouraud and Phong: the pixel's colour worked out; else ""
 
 private:
     void refresh();

@@ -35,7 +35,8 @@ int explainCommand(const QStringList& arguments)
         "Prints how the pipeline works SCENE out, step by step, with the numbers a student "
         "checks by hand: the scene, each matrix and the fit, the polygon counts. --polygon P adds "
         "that polygon's vertices through M, its normal and decision, its shading and each row of "
-        "its edge list; --pixel X,Y the depth test at that pixel.");
+        "its edge list; --pixel X,Y the depth test at that pixel (and, for Gouraud and Phong "
+        "shading, its colour worked out there).");
     parser.addPositionalArgument("SCENE", "A COMP261 scene (format A or B) or an OBJ file.");
     parser.addOption({"polygon", "Explain polygon P (from 0, in file order).", "P"});
     parser.addOption({"row", "With --polygon, only scanline Y of its edge list.", "Y"});
@@ -129,6 +130,9 @@ int explainCommand(const QStringList& arguments)
         cursor.seek(until < count ? Cursor::indexAfterPolygons(t, until) : cursor.stepCount() - 1);
         print("Stage 4c, the depth test",
               depthTestExplanation(t, cursor.buffers(), cursor.pixelHistory(x, y), x, y));
+        const Explanation smooth = pixelShadingExplanation(t, cursor.buffers(), x, y);
+        if (!smooth.blocks.empty())
+            print("The pixel's colour", smooth);
     }
     return Success;
 }

@@ -4,7 +4,7 @@ add_library(pipestep_core STATIC
     cursor.cpp cursor.h
     edgelist.cpp edgelist.h
     explanation.cpp explanation.h explanationparts.h explanationrender.cpp
-    matrixexplanation.cpp
+    matrixexplanation.cpp pixelshading.cpp
     flatrow.h
     tracerecord.h
     zbufferfill.h

@@ -14,23 +14,26 @@ using namespace explain;
 
 namespace {
 
-// cos_k = n^ . d^ written out, its value the Trace's.
-std::string cosineLine(const Trace& trace, int polygon, int light)
+// cos_k = n^ . d^ written out, its value the pipeline's.
+std::string cosineLine(glm::dvec3 n, glm::dvec3 d, int light, double cosine)
 {
-    const glm::dvec3 n = trace.polygons[polygon].unitNormal();
-    const glm::dvec3 d = trace.viewLights[light].direction;
     const std::string k = std::to_string(light + 1);
     std::string text = "cos_{" + k + "} = n^ . d^_{" + k + "} = ";
     for (int i = 0; i < 3; ++i) {
         text.append(i ? signedTerm(n[i]) : n4(n[i])).append(" \u00d7 ").append(factor(d[i]));
     }
-    return text.append(" = **").append(n4(trace.cosine(polygon, light))).append("**");
+    return text.append(" = **").append(n4(cosine)).append("**");
 }
 
-// r_k = 2 (n^ . d^_k) n^ - d^_k and r_k . v written out, its values the Trace's.
-void mirrorLines(Explanation& e, const Trace& trace, int polygon, int light, const LightTerm& t)
+std::string cosineLine(const Trace& trace, int polygon, int light)
 {
-    const glm::dvec3 n = trace.polygons[polygon].unitNormal();
+    return cosineLine(trace.polygons[polygon].unitNormal(), trace.viewLights[light].direction,
+                      light, trace.cosine(polygon, light));
+}
+
+// r_k = 2 (n^ . d^_k) n^ - d^_k and r_k . v written out, its values the pipeline's.
+void mirrorLines(Explanation& e, const Trace& trace, glm::dvec3 n, int light, const LightTerm& t)
+{
     const glm::dvec3 d = trace.viewLights[light].direction;
     const std::string k = std::to_string(light + 1);
     addLine(e, std::string("r_{")
@@ -58,10 +61,9 @@ void mirrorLines(Explanation& e, const Trace& trace, int polygon, int light, con
 
 } // namespace
 
-Explanation shadingExplanation(const Trace& trace, int polygon)
+void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n,
+                                const ShadingBreakdown& b)
 {
-    const ShadingBreakdown b = shadingBreakdown(trace, polygon);
-    Explanation e;
     ExplanationBlock lights;
     const bool shiny = b.specular.on();
     lights.headings = {"light", "d^ (after the view rotation)", "I (r, g, b)", "cos = n^ . d^",
@@ -84,9 +86,10 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
     }
     e.blocks.push_back(lights);
     for (size_t k = 0; k < b.lights.size(); ++k) {
-        addLine(e, cosineLine(trace, polygon, static_cast<int>(k)));
+        const int light = static_cast<int>(k);
+        addLine(e, cosineLine(n, trace.viewLights[k].direction, light, b.lights[k].cosine));
         if (shiny)
-            mirrorLines(e, trace, polygon, static_cast<int>(k), b.lights[k]);
+            mirrorLines(e, trace, n, light, b.lights[k]);
     }
     if (shiny)
         addLine(e,
@@ -136,6 +139,13 @@ Explanation shadingExplanation(const Trace& trace, int polygon)
         return ExplanationCell{n4(b.colour[c]), true, b.clamped[c] ? "clamped" : ""};
     });
     e.blocks.push_back(sum);
+}
+
+Explanation shadingExplanation(const Trace& trace, int polygon)
+{
+    Explanation e;
+    addShadingWorking(e, trace, trace.polygons[polygon].unitNormal(),
+                      shadingBreakdown(trace, polygon));
     return e;
 }
 

@@ -88,6 +88,11 @@ std::string pixelSummary(const Trace& trace, const FrameBuffer& buffers,
 Explanation depthTestExplanation(const Trace& trace, const FrameBuffer& buffers,
                                  const PixelHistory& history, int x, int y);
 
+// Gouraud and Phong at one pixel of the z-buffer `buffers` (as of a step): its owner's row,
+// the colour (Gouraud) or normal (Phong) interpolated at the pixel's centre, and for Phong the
+// whole formula with that normal, highlight and all. Empty for flat shading or an empty pixel.
+Explanation pixelShadingExplanation(const Trace& trace, const FrameBuffer& buffers, int x, int y);
+
 // The one renderer: HTML for the panels and handouts, plain text (a line a row) for prompts.
 std::string explanationHtml(const Explanation& explanation);
 std::string explanationText(const Explanation& explanation);

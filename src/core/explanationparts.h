@@ -5,6 +5,7 @@
 
 #include "explanation.h"
 #include "numbertext.h"
+#include "shadingbreakdown.h"
 #include "transforms.h"
 
 #include <glm/mat4x4.hpp>
@@ -67,5 +68,10 @@ inline void addMatrix(Explanation& e, std::string title, const glm::dmat4& m)
     }
     e.blocks.push_back(std::move(block));
 }
+
+// Stage 4a's working for a unit normal n^ with its breakdown: the lights' table, each cosine
+// (and r and r . v on shiny surfaces), the formula, then the sum per channel and the clamp.
+// A polygon's n^ (explanation.cpp) or a pixel's under Phong shading (pixelshading.cpp).
+void addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n, const ShadingBreakdown& b);
 
 } // namespace pipestep::explain

@@ -6,24 +6,27 @@
 
 namespace pipestep {
 
-ShadingBreakdown shadingBreakdown(const Trace& trace, int polygon)
+namespace {
+
+// The sum of the terms once each light's cosine and r . v are known.
+ShadingBreakdown sum(const Trace& trace, glm::dvec3 n, glm::dvec3 reflectance,
+                     const std::vector<double>& cosines, const std::vector<double>& reflections)
 {
     ShadingBreakdown b;
     b.ambient = trace.settings.ambient;
-    b.reflectance = trace.scene->polygons[polygon].reflectance;
+    b.reflectance = reflectance;
     b.light = b.ambient;
     b.specular = trace.settings.specular;
-    const glm::dvec3 n = trace.polygons[polygon].unitNormal();
     for (int k = 0; k < trace.lightCount(); ++k) {
         LightTerm term;
         term.intensity = trace.viewLights[k].intensity;
-        term.cosine = trace.cosine(polygon, k);
+        term.cosine = cosines[k];
         term.lit = glm::max(0.0, term.cosine);
         term.contribution = term.intensity * term.lit;
         b.light += term.contribution;
         if (b.specular.on()) {
             term.mirror = mirrorDirection(n, trace.viewLights[k].direction, term.cosine);
-            term.rDotV = trace.reflection(polygon, k);
+            term.rDotV = reflections[k];
             term.highlight = highlight(b.specular, term.intensity, term.cosine, term.rDotV);
             term.power = highlightPower(b.specular, term.cosine, term.rDotV);
             b.highlight += term.highlight;
@@ -38,6 +41,28 @@ ShadingBreakdown shadingBreakdown(const Trace& trace, int polygon)
     for (int c = 0; c < 3; ++c)
         b.clamped[c] = b.unclamped[c] > 1.0;
     return b;
+}
+
+} // namespace
+
+ShadingBreakdown shadingBreakdownAt(const Trace& trace, glm::dvec3 unitNormal,
+                                    glm::dvec3 reflectance)
+{
+    std::vector<double> cosines(trace.lightCount()), reflections(trace.lightCount());
+    illumination(unitNormal, trace.viewLights, trace.settings.ambient, reflectance,
+                 trace.settings.specular, cosines, reflections);
+    return sum(trace, unitNormal, reflectance, cosines, reflections);
+}
+
+ShadingBreakdown shadingBreakdown(const Trace& trace, int polygon)
+{
+    std::vector<double> cosines(trace.lightCount()), reflections(trace.lightCount());
+    for (int k = 0; k < trace.lightCount(); ++k) {
+        cosines[k] = trace.cosine(polygon, k);
+        reflections[k] = trace.shiny() ? trace.reflection(polygon, k) : 0.0;
+    }
+    return sum(trace, trace.polygons[polygon].unitNormal(),
+               trace.scene->polygons[polygon].reflectance, cosines, reflections);
 }
 
 } // namespace pipestep

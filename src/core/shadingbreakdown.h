@@ -41,4 +41,10 @@ struct ShadingBreakdown {
 // colour.
 ShadingBreakdown shadingBreakdown(const Trace& trace, int polygon);
 
+// The same at one point of a surface with its own unit normal n^ (Phong's at a pixel): the
+// cosines and r . v worked out as illumination() works them, in its order, so `colour` is the
+// colour the pipeline wrote there, before it was stored as floats.
+ShadingBreakdown shadingBreakdownAt(const Trace& trace, glm::dvec3 unitNormal,
+                                    glm::dvec3 reflectance);
+
 } // namespace pipestep
