@@ -5,6 +5,7 @@ add_library(pipestep_draw STATIC
     colormapdata.cpp colormapdata.h
     colourimage.cpp colourimage.h
     depthheatmap.cpp depthheatmap.h
+    pixeldifference.cpp pixeldifference.h
     labellayout.cpp labellayout.h
     wireframe.cpp wireframe.h
 )

@@ -109,59 +109,7 @@ QJsonValue json(double value)
     return jsonNumber(value);
 }
 
-// The Okabe-Ito colours, told apart with any colour vision.
-QRgb kindColour(PixelDifference kind)
-{
-    switch (kind) {
-    case PixelDifference::Same:
-        return qRgb(0, 0, 0);
-    case PixelDifference::OnlyInA:
-        return qRgb(230, 159, 0); // orange
-    case PixelDifference::OnlyInB:
-        return qRgb(86, 180, 233); // sky blue
-    case PixelDifference::OtherPolygon:
-        return qRgb(204, 121, 167); // reddish purple
-    case PixelDifference::OtherColour:
-        return qRgb(240, 228, 66); // yellow
-    }
-    return 0;
-}
-
 } // namespace
-
-const char* pixelDifferenceName(PixelDifference kind)
-{
-    switch (kind) {
-    case PixelDifference::Same:
-        return "the same";
-    case PixelDifference::OnlyInA:
-        return "drawn in A only";
-    case PixelDifference::OnlyInB:
-        return "drawn in B only";
-    case PixelDifference::OtherPolygon:
-        return "another polygon won";
-    case PixelDifference::OtherColour:
-        return "same polygon, another colour";
-    }
-    return "?";
-}
-
-const char* pixelDifferenceKey(PixelDifference kind)
-{
-    switch (kind) {
-    case PixelDifference::Same:
-        return "same";
-    case PixelDifference::OnlyInA:
-        return "drawn_in_a_only";
-    case PixelDifference::OnlyInB:
-        return "drawn_in_b_only";
-    case PixelDifference::OtherPolygon:
-        return "another_polygon";
-    case PixelDifference::OtherColour:
-        return "another_colour";
-    }
-    return "?";
-}
 
 bool readSnapshotTables(const QString& name, const SnapshotFile& file, SnapshotTables& t,
                         QString& error)
@@ -231,25 +179,7 @@ std::optional<QString> compareSnapshots(const SnapshotTables& a, const SnapshotT
             .arg(a.polygons.size())
             .arg(b.polygons.size());
 
-    d.pixels.resize(a.owner.size());
-    for (int y = 0; y < a.height; ++y) {
-        const auto* rowA = reinterpret_cast<const QRgb*>(a.image.constScanLine(y));
-        const auto* rowB = reinterpret_cast<const QRgb*>(b.image.constScanLine(y));
-        for (int x = 0; x < a.width; ++x) {
-            const size_t i = static_cast<size_t>(y) * a.width + x;
-            const int32_t ownerA = a.owner[i], ownerB = b.owner[i];
-            PixelDifference kind = PixelDifference::Same;
-            if ((ownerA >= 0) != (ownerB >= 0))
-                kind = ownerA >= 0 ? PixelDifference::OnlyInA : PixelDifference::OnlyInB;
-            else if (ownerA != ownerB)
-                kind = PixelDifference::OtherPolygon;
-            else if (qRed(rowA[x]) != qRed(rowB[x]) || qGreen(rowA[x]) != qGreen(rowB[x]) ||
-                     qBlue(rowA[x]) != qBlue(rowB[x]))
-                kind = PixelDifference::OtherColour;
-            d.pixels[i] = kind;
-            ++d.pixelCounts[static_cast<int>(kind)];
-        }
-    }
+    comparePixels(a.owner.data(), a.image, b.owner.data(), b.image, d.pixels, d.pixelCounts);
 
     // The columns of either, in A's order then B's own (a shiny run has spec columns).
     QStringList columns = a.columns;
@@ -293,17 +223,7 @@ QImage differenceImage(const SnapshotTables& a, const SnapshotDifference& d)
     // A small window is enlarged by a whole factor, as zbuffer.png is, to about 600 pixels.
     const int factor = std::max(1, 600 / std::max(a.width, a.height));
     const int width = a.width * factor, height = a.height * factor;
-    QImage picture(a.width, a.height, QImage::Format_RGB32);
-    for (int y = 0; y < a.height; ++y) {
-        const auto* source = reinterpret_cast<const QRgb*>(a.image.constScanLine(y));
-        auto* out = reinterpret_cast<QRgb*>(picture.scanLine(y));
-        for (int x = 0; x < a.width; ++x) {
-            const PixelDifference kind = d.pixels[static_cast<size_t>(y) * a.width + x];
-            // What is the same stays in sight, dimmed to a grey, so the differences stand out.
-            const int grey = qGray(source[x]) / 3 + 40;
-            out[x] = kind == PixelDifference::Same ? qRgb(grey, grey, grey) : kindColour(kind);
-        }
-    }
+    const QImage picture = differencePicture(a.image, d.pixels);
     const int line = 22, legendHeight = line * (kPixelDifferences - 1) + 12;
     QImage image(std::max(width, 360), height + legendHeight, QImage::Format_RGB32);
     image.fill(qRgb(255, 255, 255));
@@ -315,7 +235,7 @@ QImage differenceImage(const SnapshotTables& a, const SnapshotDifference& d)
     for (int k = 1; k < kPixelDifferences; ++k) {
         const auto kind = static_cast<PixelDifference>(k);
         const int top = height + 6 + (k - 1) * line;
-        painter.fillRect(QRect(8, top + 3, 14, 14), QColor(kindColour(kind)));
+        painter.fillRect(QRect(8, top + 3, 14, 14), QColor(pixelDifferenceColour(kind)));
         painter.drawRect(QRect(8, top + 3, 14, 14));
         painter.setPen(Qt::black);
         painter.drawText(QRect(30, top, image.width() - 36, line), Qt::AlignVCenter,

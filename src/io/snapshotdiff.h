@@ -1,5 +1,7 @@
 #pragma once
 
+#include "pixeldifference.h"
+
 #include <QByteArray>
 #include <QImage>
 #include <QString>
@@ -33,13 +35,6 @@ bool readSnapshotTables(const QString& name, const SnapshotFile& file, SnapshotT
                         QString& error);
 // The same from a folder `render` wrote.
 bool readSnapshotFolder(const QString& folder, SnapshotTables& tables, QString& error);
-
-// How a pixel differs, drawn in A and B: not at all, drawn in one only, owned by another
-// polygon, or the same polygon with another 8-bit colour.
-enum class PixelDifference { Same, OnlyInA, OnlyInB, OtherPolygon, OtherColour };
-constexpr int kPixelDifferences = 5;
-const char* pixelDifferenceName(PixelDifference kind); // "drawn in A only", ...
-const char* pixelDifferenceKey(PixelDifference kind);  // "drawn_in_a_only", ...
 
 // Everything that differs between two snapshots of the same window and polygon count.
 // Differences are exact: a colour when its 8-bit value differs, a number when it differs at all.
