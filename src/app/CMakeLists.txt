@@ -45,6 +45,9 @@ add_library(pipestep_app STATIC
     stepcontroller.cpp stepcontroller.h
     steppingcontrols.cpp steppingcontrols.h
     viewportpanel.cpp viewportpanel.h
+    comparerun.cpp comparerun.h
+    compareview.cpp compareview.h
+    compareactions.cpp compareactions.h
     windowexports.cpp windowexports.h
     windowtidy.cpp windowtidy.h
 )

@@ -1,6 +1,8 @@
 #include "mainwindow.h"
 
 #include "answercovering.h"
+#include "compareactions.h"
+#include "comparerun.h"
 #include "debuggerkeys.h"
 #include "edgelistpanel.h"
 #include "lessoncatalogue.h"
@@ -64,6 +66,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     // the window, whatever the user's locale (the window's locale is its panels' too).
     setLocale(QLocale::c());
     m_viewport = new ViewportPanel(&m_controller, this);
+    m_compare = new CompareRun(&m_controller, this);
+    m_viewport->setCompare(m_compare);
     m_pipeline = new PipelinePanel(&m_controller, this);
     m_polygons = new PolygonsPanel(&m_controller, this);
     m_matrix = new MatrixPanel(&m_controller, this);
@@ -132,6 +136,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_ui->actionShortcuts->setShortcuts(QKeySequence::HelpContents);
 
     connect(m_ui->actionOpen, &QAction::triggered, this, &MainWindow::openSceneDialog);
+    m_compareActions =
+        new CompareActions(&m_controller, m_compare, this, m_ui->menuFile, m_ui->actionExport);
     const Panels named{m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
                        m_edgeList, m_pixel,    m_scene,    m_lesson};
     m_exports = new WindowExports(this, &m_controller, named);

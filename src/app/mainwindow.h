@@ -18,6 +18,8 @@ class LessonCatalogue;
 class RecentFiles;
 class PresentationMode;
 class WindowExports;
+class CompareRun;
+class CompareActions;
 class AnswerCovering;
 class WindowTidy;
 
@@ -34,6 +36,8 @@ public:
     // Files this large or larger are read on a worker thread.
     void setBackgroundOpening(qint64 bytes) { m_backgroundOpening = bytes; }
     ViewportPanel* viewportPanel() const { return m_viewport; }
+    CompareRun* compareRun() const { return m_compare; }
+    CompareActions* compareActions() const { return m_compareActions; }
     PipelinePanel* pipelinePanel() const { return m_pipeline; }
     PolygonsPanel* polygonsPanel() const { return m_polygons; }
     MatrixPanel* matrixPanel() const { return m_matrix; }
@@ -85,6 +89,8 @@ private:
     Ui::MainWindow* m_ui;
     StepController m_controller;
     SceneOpener m_opener;
+    CompareRun* m_compare = nullptr;
+    CompareActions* m_compareActions = nullptr;
     qint64 m_backgroundOpening = 8 << 20;
     ViewportPanel* m_viewport;
     PipelinePanel* m_pipeline;

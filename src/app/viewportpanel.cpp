@@ -1,12 +1,16 @@
 #include "viewportpanel.h"
 
+#include "comparerun.h"
+#include "compareview.h"
 #include "numbertext.h"
 #include "rasterview.h"
 #include "stepcontroller.h"
 #include "ui_viewportpanel.h"
 
+#include <QApplication>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QTimer>
 
 namespace pipestep {
 
@@ -143,6 +147,35 @@ void ViewportPanel::showViews(int choice)
     m_ui->depthView->setLegendBeside(choice != 3);
     refresh();
     emit viewChoiceChanged(choice);
+}
+
+void ViewportPanel::setCompare(CompareRun* compare)
+{
+    m_compare = compare;
+    m_compareView = new CompareView(compare, widget());
+    m_compareView->hide();
+    m_ui->layout->insertWidget(m_ui->layout->indexOf(m_ui->views) + 1, m_compareView, 1);
+    connect(compare, &CompareRun::changed, this, [this] {
+        const bool on = m_compare->active();
+        m_ui->views->setVisible(!on);
+        m_compareView->setVisible(on);
+        m_ui->viewChoice->setEnabled(!on);
+        if (!on)
+            refresh();
+        // The keyboard stays with the viewport when the view it had goes out of sight (once
+        // the dialog that started it has handed the focus back).
+        QTimer::singleShot(0, this, [this] {
+            const QWidget* focus = QApplication::focusWidget();
+            if (focus && focus->isVisible())
+                return;
+            QWidget* next = m_compareView->isVisible() ? m_compareView : nullptr;
+            for (RasterView* view : views())
+                if (!next && view->isVisible())
+                    next = view;
+            if (next && isVisible())
+                next->setFocus();
+        });
+    });
 }
 
 void ViewportPanel::syncView(RasterView* from, double zoom, QPointF centre, bool fitted)

@@ -16,6 +16,8 @@ class ViewportPanel;
 namespace pipestep {
 
 class RasterView;
+class CompareRun;
+class CompareView;
 class StepController;
 
 // The window the pipeline draws into, at the current step: the image, the depth heatmap and
@@ -31,6 +33,9 @@ public:
     void setColormap(Colormap colormap);
     int viewChoice() const;
     void setViewChoice(int choice);
+    // Compare mode: while it is on, the viewport shows A, B and their difference.
+    void setCompare(CompareRun* compare);
+    CompareView* compareView() const { return m_compareView; }
     void setPresentation(bool on);
     QImage snapshot(); // the views as shown
     QList<RasterView*> views() const;
@@ -58,6 +63,8 @@ private:
     QHBoxLayout* m_secondRow = nullptr; // the controls that do not fit on the first
     bool m_twoRows = false;
     AnswerGuard m_guard;
+    CompareRun* m_compare = nullptr;
+    CompareView* m_compareView = nullptr;
 };
 
 } // namespace pipestep

@@ -1,0 +1,109 @@
+#include "compareactions.h"
+
+#include "comparerun.h"
+#include "sceneloader.h"
+#include "stepcontroller.h"
+
+#include <QAction>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMainWindow>
+#include <QMenu>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QStatusBar>
+
+namespace pipestep {
+
+CompareActions::CompareActions(StepController* controller, CompareRun* compare, QMainWindow* window,
+                               QMenu* menu, QAction* before)
+    : QObject(window), m_controller(controller), m_run(compare), m_window(window)
+{
+    m_compare = new QAction(tr("Co&mpare with..."), this);
+    m_compare->setObjectName("actionCompare");
+    m_compare->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
+    m_compare->setToolTip(tr("Keep this run as A and compare it with B: other settings, or "
+                             "another scene of as many polygons"));
+    m_stop = new QAction(tr("S&top comparing"), this);
+    m_stop->setObjectName("actionStopComparing");
+    m_stop->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_D));
+    m_stop->setToolTip(tr("Back to run A alone, its settings as they were"));
+    menu->insertActions(before, {m_compare, m_stop});
+    menu->insertSeparator(before);
+    window->addAction(m_compare);
+    window->addAction(m_stop);
+    connect(m_compare, &QAction::triggered, this, &CompareActions::choose);
+    connect(m_stop, &QAction::triggered, compare, &CompareRun::stop);
+    connect(compare, &CompareRun::changed, this, &CompareActions::update);
+    connect(controller, &StepController::traceChanged, this, &CompareActions::update);
+    update();
+}
+
+void CompareActions::update()
+{
+    m_compare->setEnabled(m_controller->hasTrace() && !m_run->active());
+    m_stop->setEnabled(m_run->active());
+}
+
+void CompareActions::choose()
+{
+    if (!m_controller->hasTrace() || m_run->active())
+        return;
+    QMessageBox box(QMessageBox::Question, tr("Compare with..."),
+                    tr("The run shown now becomes A, and stays as it is. What is B?"),
+                    QMessageBox::Cancel, m_window);
+    box.setInformativeText(
+        tr("The same scene: every change you make from now on (shading, operations and their "
+           "order, the view, lights, ambient, fit, highlight) is B's.\nAnother scene: a file of "
+           "%1 polygons, with these settings.")
+            .arg(m_controller->trace().polygonCount()));
+    QPushButton* settings =
+        box.addButton(tr("The same scene, other &settings"), QMessageBox::AcceptRole);
+    settings->setObjectName("compareSettingsButton");
+    QPushButton* scene = box.addButton(tr("&Another scene..."), QMessageBox::ActionRole);
+    scene->setObjectName("compareSceneButton");
+    box.setDefaultButton(settings);
+    box.setObjectName("compareDialog");
+    box.exec();
+    if (box.clickedButton() == settings) {
+        compareWithSettings();
+    } else if (box.clickedButton() == scene) {
+        const QString path = QFileDialog::getOpenFileName(
+            m_window, tr("Scene B"), QString(), tr("Scenes (*.txt *.obj);;All files (*)"));
+        if (!path.isEmpty())
+            compareWithScene(path);
+    }
+}
+
+void CompareActions::compareWithSettings()
+{
+    m_run->start();
+    m_window->statusBar()->showMessage(
+        tr("Comparing: A is kept; change B's settings in the panels. Ctrl+Shift+D stops."), 8000);
+}
+
+bool CompareActions::compareWithScene(const QString& path)
+{
+    auto scene = std::make_shared<Scene>();
+    LoadError error;
+    const QString name = QFileInfo(path).fileName();
+    if (!loadScene(path, *scene, error)) {
+        QMessageBox::warning(m_window, tr("Cannot compare with %1").arg(name), error.message());
+        return false;
+    }
+    const int a = m_controller->trace().polygonCount();
+    if (static_cast<int>(scene->polygons.size()) != a) {
+        QMessageBox::warning(m_window, tr("Cannot compare with %1").arg(name),
+                             tr("%1 has %2 polygons and A %3: scenes compare polygon by polygon "
+                                "only when they have as many.")
+                                 .arg(name)
+                                 .arg(scene->polygons.size())
+                                 .arg(a));
+        return false;
+    }
+    m_run->start();
+    m_controller->setScene(scene, m_controller->settings());
+    return true;
+}
+
+} // namespace pipestep

@@ -1,0 +1,41 @@
+#pragma once
+
+#include <QObject>
+
+class QAction;
+class QMainWindow;
+class QMenu;
+
+namespace pipestep {
+
+class CompareRun;
+class StepController;
+
+// File > Compare with... (Ctrl+D) and File > Stop comparing (Ctrl+Shift+D): the run shown
+// becomes A, and B is the same scene with the settings edited from then on, or another scene
+// of as many polygons.
+class CompareActions : public QObject {
+    Q_OBJECT
+public:
+    CompareActions(StepController* controller, CompareRun* compare, QMainWindow* window,
+                   QMenu* menu, QAction* before);
+
+    QAction* compareAction() const { return m_compare; }
+    QAction* stopAction() const { return m_stop; }
+
+public slots:
+    void compareWithSettings();                 // B: the same scene, edited from here
+    bool compareWithScene(const QString& path); // B: that scene (false, and why, if it cannot)
+
+private:
+    void choose();
+    void update();
+
+    StepController* m_controller;
+    CompareRun* m_run;
+    QMainWindow* m_window;
+    QAction* m_compare;
+    QAction* m_stop;
+};
+
+} // namespace pipestep

@@ -1,0 +1,155 @@
+// Compare mode, driven by keys: Ctrl+D keeps the run as A, B changes in the panels, the
+// viewport shows A, B and their difference in step, Ctrl+Shift+D goes back to A alone.
+#include "colourimage.h"
+#include "compareactions.h"
+#include "comparerun.h"
+#include "compareview.h"
+#include "rasterview.h"
+#include "scenepanel.h"
+#include "viewportpanel.h"
+#include "windowtest.h"
+
+#include <QComboBox>
+#include <QMessageBox>
+#include <QPushButton>
+#include <QTemporaryDir>
+#include <QTest>
+#include <QTimer>
+
+using namespace pipestep;
+using namespace pipestep::windowtest;
+
+class TestCompare : public QObject {
+    Q_OBJECT
+private slots:
+    void initTestCase();
+    void init();
+    void cleanup();
+    void flatAgainstGouraudByKeys();
+    void anotherSceneMustHaveAsManyPolygons();
+
+private:
+    // Ctrl+D, and in its dialog the button named `button`.
+    void compareWith(const char* button);
+    QTemporaryDir m_settings;
+    MainWindow* m_window = nullptr;
+};
+
+void TestCompare::initTestCase()
+{
+    const QString problem = prepareWindowTests(m_settings.path());
+    QVERIFY2(problem.isEmpty(), qPrintable(problem));
+}
+
+void TestCompare::init()
+{
+    m_window = openWindow();
+    QVERIFY(m_window);
+}
+
+void TestCompare::cleanup()
+{
+    delete m_window;
+    m_window = nullptr;
+}
+
+void TestCompare::compareWith(const char* button)
+{
+    QTimer::singleShot(0, m_window, [this, button] {
+        auto* dialog = m_window->findChild<QMessageBox*>("compareDialog");
+        QVERIFY(dialog);
+        dialog->findChild<QPushButton*>(button)->click();
+    });
+    QWidget* focus = m_window->viewportPanel()->views()[0];
+    focus->setFocus();
+    QTest::keyClick(focus, Qt::Key_D, Qt::ControlModifier);
+    // The dialog gone, the window is the active one again (a window manager's part).
+    m_window->activateWindow();
+    QVERIFY(QTest::qWaitForWindowActive(m_window));
+}
+
+void TestCompare::flatAgainstGouraudByKeys()
+{
+    StepController& c = m_window->controller();
+    CompareRun* compare = m_window->compareRun();
+    c.runToEnd();
+    const Settings a = c.settings();
+    compareWith("compareSettingsButton");
+    QVERIFY(compare->active());
+    CompareView* view = m_window->viewportPanel()->compareView();
+    QTRY_VERIFY(view->isVisible());
+    QVERIFY(!m_window->viewportPanel()->views()[0]->isVisible());
+    QVERIFY(view->legendText().startsWith("0 of "));
+
+    // B: Gouraud, through the Scene panel.
+    m_window->scenePanel()->findChild<QComboBox*>("shadingChoice")->setCurrentIndex(1);
+    QCOMPARE(c.settings().shading, Shading::Gouraud);
+    QCOMPARE(compare->a().settings.shading, Shading::Flat);
+    // The same polygons cover the same pixels; the colours differ wherever an 8-bit channel
+    // does, counted here from the two runs' buffers.
+    const Trace& ta = compare->a();
+    const Trace& tb = c.trace();
+    const FrameBuffer& fa = ta.finalBuffers;
+    const FrameBuffer& fb = tb.finalBuffers;
+    int differ = 0;
+    for (size_t i = 0; i < fa.pixelCount(); ++i) {
+        QCOMPARE(fa.owner[i], fb.owner[i]);
+        differ += toRgb(ta.pixelColour(fa, i)) != toRgb(tb.pixelColour(fb, i));
+    }
+    QVERIFY(differ > 0);
+    QCOMPARE(compare->counts()[static_cast<int>(PixelDifference::OtherColour)], differ);
+    QVERIFY2(view->legendText().startsWith(
+                 QString("%1 of %2 pixels differ").arg(differ).arg(fa.pixelCount())),
+             qPrintable(view->legendText()));
+    QVERIFY(compare->whatDiffers().contains("gouraud shading, not flat"));
+
+    // Stepping moves both: each F10 a step of B, and A at the same step.
+    for (int i = 0; i < 5; ++i)
+        QTest::keyClick(m_window, Qt::Key_F10);
+    QCOMPARE(compare->aCursor().step(), c.step());
+    QVERIFY(compare->aHasTheStep());
+
+    // Ctrl+Shift+D: A alone again, its settings as they were, the viewport's views back.
+    QTRY_COMPARE(QApplication::focusWidget(), view); // the keys stay with the viewport
+    QTest::keyClick(view, Qt::Key_D, Qt::ControlModifier | Qt::ShiftModifier);
+    QVERIFY(!compare->active());
+    QCOMPARE(c.settings(), a);
+    QTRY_VERIFY(m_window->viewportPanel()->views()[0]->isVisible() ||
+                m_window->viewportPanel()->views()[2]->isVisible());
+    QVERIFY(!view->isVisible());
+}
+
+void TestCompare::anotherSceneMustHaveAsManyPolygons()
+{
+    StepController& c = m_window->controller();
+    CompareRun* compare = m_window->compareRun();
+    const int polygons = c.trace().polygonCount();
+    QTemporaryDir dir;
+    // One triangle is not the course scene's count: refused, said why, A alone as it was.
+    const QString one = dir.filePath("one.txt");
+    QFile file(one);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write("0 0 -1\n0 0 0 0 10 0 10 10 0 200 0 0\n");
+    file.close();
+    QTimer::singleShot(0, m_window, [this] {
+        QTRY_VERIFY(QApplication::activeModalWidget());
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        QVERIFY(box && box->text().contains("has 1 polygons and A"));
+        box->close();
+    });
+    QVERIFY(!m_window->compareActions()->compareWithScene(one));
+    QVERIFY(!compare->active());
+    QCOMPARE(c.trace().polygonCount(), polygons);
+
+    // The same scene file again, as B: nothing differs.
+    QVERIFY(m_window->compareActions()->compareWithScene(courseScene()));
+    QVERIFY(compare->active());
+    QCOMPARE(compare->whatDiffers(), QString("another scene"));
+    QCOMPARE(compare->counts()[0], static_cast<int64_t>(c.trace().finalBuffers.pixelCount()));
+    // Another scene opened as usual ends compare mode.
+    QVERIFY(m_window->openScene(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer/crossing.txt"));
+    QVERIFY(!compare->active());
+}
+
+QTEST_MAIN(TestCompare)
+#include "tst_compare.moc"
