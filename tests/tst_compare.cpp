@@ -4,6 +4,8 @@
 #include "compareactions.h"
 #include "comparerun.h"
 #include "compareview.h"
+#include "matrixpanel.h"
+#include "operationtablemodel.h"
 #include "rasterview.h"
 #include "scenepanel.h"
 #include "viewportpanel.h"
@@ -27,6 +29,7 @@ private slots:
     void cleanup();
     void flatAgainstGouraudByKeys();
     void anotherSceneMustHaveAsManyPolygons();
+    void theMatrixPanelShowsBothMatrices();
 
 private:
     // Ctrl+D, and in its dialog the button named `button`.
@@ -149,6 +152,32 @@ void TestCompare::anotherSceneMustHaveAsManyPolygons()
     // Another scene opened as usual ends compare mode.
     QVERIFY(m_window->openScene(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer/crossing.txt"));
     QVERIFY(!compare->active());
+}
+
+void TestCompare::theMatrixPanelShowsBothMatrices()
+{
+    // Unfitted, B adds translate (100, 0, 0): M = T, so only row 1, column 4 differs, 0 in A
+    // and 100 in B, worked by hand.
+    StepController& c = m_window->controller();
+    Settings unfitted = c.settings();
+    unfitted.fit = false;
+    c.setSettings(unfitted);
+    c.runToEnd();
+    compareWith("compareSettingsButton");
+    QVERIFY(m_window->compareRun()->active());
+    MatrixPanel* matrix = m_window->matrixPanel();
+    QVERIFY(matrix->text().contains("The combined matrices of A and B are the same"));
+    OperationTableModel& operations = matrix->model();
+    operations.addOperation(OperationKind::Translate);
+    QVERIFY(operations.setData(operations.index(0, OperationTableModel::X), 100.0));
+    QCOMPARE(c.settings().operations.size(), size_t(1));
+    const QString text = matrix->text();
+    QVERIFY2(text.contains("M differs at row 1, column 4: 0 in A, 100 in B"), qPrintable(text));
+    QCOMPARE(text.count("M differs at"), 1);
+    QVERIFY(matrix->html().contains("<b>100.0000</b>"));
+    // Back to A alone: no comparison.
+    m_window->compareRun()->stop();
+    QVERIFY(!matrix->text().contains("M of run A"));
 }
 
 QTEST_MAIN(TestCompare)

@@ -71,6 +71,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_pipeline = new PipelinePanel(&m_controller, this);
     m_polygons = new PolygonsPanel(&m_controller, this);
     m_matrix = new MatrixPanel(&m_controller, this);
+    m_matrix->setCompare(m_compare);
     m_shading = new ShadingPanel(&m_controller, this);
     m_edgeList = new EdgeListPanel(&m_controller, this);
     m_pixel = new PixelPanel(&m_controller, this);

@@ -1,5 +1,6 @@
 #include "matrixpanel.h"
 
+#include "comparerun.h"
 #include "explanation.h"
 #include "stepcontroller.h"
 #include "ui_matrixpanel.h"
@@ -153,6 +154,12 @@ void MatrixPanel::showMatrices()
     m_refresh->request();
 }
 
+void MatrixPanel::setCompare(CompareRun* compare)
+{
+    m_compare = compare;
+    connect(compare, &CompareRun::changed, this, &MatrixPanel::showMatrices);
+}
+
 void MatrixPanel::showMatricesNow()
 {
     if (!m_controller->hasTrace())
@@ -176,6 +183,9 @@ void MatrixPanel::showMatricesNow()
         return;
     }
     html += QString::fromStdString(explanationHtml(fitExplanation(trace)));
+    if (m_compare && m_compare->active() && m_compare->aCursor().hasFitted())
+        html += QString::fromStdString(
+            explanationHtml(combinedComparisonExplanation(m_compare->a(), trace)));
 
     // One vertex through M, row by row: x' = m00 x + m01 y + m02 z + m03, and so on.
     const int p = m_ui->polygonSpin->value();

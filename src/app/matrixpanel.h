@@ -11,6 +11,8 @@ class MatrixPanel;
 
 namespace pipestep {
 
+class CompareRun;
+
 class StepController;
 
 // Stage 1 and 2 as matrices: the model operations in order, each editable, with its 4x4; the
@@ -23,6 +25,8 @@ public:
     ~MatrixPanel() override;
 
     OperationTableModel& model() { return m_model; }
+    // Compare mode: the combined matrices of A and B, the entries that differ marked.
+    void setCompare(CompareRun* compare);
     QString text() const; // what it shows, as plain text
     QString html() const; // and as the document it is
 
@@ -42,6 +46,7 @@ private:
     bool m_splitByHand = false; // the user dragged the handle: keep their split
     QString m_html;             // what the matrices show now
     LazyRefresh* m_refresh;
+    CompareRun* m_compare = nullptr;
 };
 
 } // namespace pipestep

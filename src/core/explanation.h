@@ -56,6 +56,10 @@ Explanation fitScaleExplanation(const Trace& trace);
 // Stage 2 whole: the scale and shift, F, and the combined M = F V Op_n ... Op_1.
 Explanation fitExplanation(const Trace& trace);
 
+// Compare mode: the combined matrix M of run A and of run B, the entries that differ marked
+// (bold) and listed exactly.
+Explanation combinedComparisonExplanation(const Trace& a, const Trace& b);
+
 // A vertex of a polygon (from 0) through the combined matrix M, row by row, to its screen
 // position: x' = m00 x + m01 y + m02 z + m03, and so on.
 Explanation vertexExplanation(const Trace& trace, int polygon, int vertex);

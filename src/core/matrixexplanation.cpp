@@ -119,4 +119,30 @@ Explanation vertexExplanation(const Trace& trace, int polygon, int vertex)
     return e;
 }
 
+Explanation combinedComparisonExplanation(const Trace& a, const Trace& b)
+{
+    Explanation e;
+    std::vector<std::string> differ;
+    for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c)
+            if (mathsEntry(a.combined, r, c) != mathsEntry(b.combined, r, c))
+                differ.push_back("row " + std::to_string(r + 1) + ", column " +
+                                 std::to_string(c + 1) + ": " +
+                                 numberText(mathsEntry(a.combined, r, c)) + " in A, " +
+                                 numberText(mathsEntry(b.combined, r, c)) + " in B");
+    for (const auto& [title, trace] : {std::pair{"M of run A", &a}, std::pair{"M of run B", &b}}) {
+        addMatrix(e, title, trace->combined);
+        // The entries that differ in bold (the HTML's; the text lists them below).
+        for (int r = 0; r < 4; ++r)
+            for (int c = 0; c < 4; ++c)
+                e.blocks.back().rows[r][c].result =
+                    mathsEntry(a.combined, r, c) != mathsEntry(b.combined, r, c);
+    }
+    if (differ.empty())
+        addLine(e, "The combined matrices of A and B are the same, entry for entry.");
+    for (const std::string& entry : differ)
+        addLine(e, "M differs at " + entry);
+    return e;
+}
+
 } // namespace pipestep
