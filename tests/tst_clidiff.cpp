@@ -196,6 +196,30 @@ void TestCliDiff::badInputIsRefused()
     QVERIFY2(r.err.contains("--a-settings goes with a scene"), qPrintable(r.err));
     r = cli({"diff", a, "--out", out});
     QCOMPARE(r.exitCode, 2);
+
+    // Hostile snapshots: a truncated owner.npy, a row of polygons.csv short of a cell, a
+    // matrix.json without its matrix. Each refused, named, nothing written.
+    auto broken = [&](const QString& name, const QString& file, auto spoil) {
+        const QString folder = render(name, {});
+        QFile f(QDir(folder).filePath(file));
+        QVERIFY(f.open(QIODevice::ReadOnly));
+        QByteArray bytes = f.readAll();
+        f.close();
+        spoil(bytes);
+        QVERIFY(f.open(QIODevice::WriteOnly | QIODevice::Truncate));
+        f.write(bytes);
+        f.close();
+        const Result bad = cli({"diff", a, folder, "--out", out});
+        QCOMPARE(bad.exitCode, 2);
+        QVERIFY2(bad.err.contains(file), qPrintable(bad.err));
+        QVERIFY(!QFile::exists(out));
+    };
+    broken("short-npy", "owner.npy", [](QByteArray& b) { b.chop(4); });
+    broken("short-csv", "polygons.csv", [](QByteArray& b) {
+        const qsizetype secondLine = b.indexOf('\n') + 1; // the header stays whole
+        b.remove(b.indexOf(',', secondLine), 1);          // the first row a cell short
+    });
+    broken("no-matrix", "matrix.json", [](QByteArray& b) { b = "{}"; });
 }
 
 QTEST_GUILESS_MAIN(TestCliDiff)
