@@ -4,6 +4,7 @@
 #include "explanation.h"
 #include "numbertext.h"
 #include "pipeline.h"
+#include "quantity.h"
 #include "sceneloader.h"
 #include "settingsjson.h"
 #include "shading.h"
@@ -332,6 +333,22 @@ void TestSpecular::aPixelsWorkingIsItsColour()
         }
         QVERIFY(checked > 50);
     }
+    // A prompt on a pixel's colour shows the same working, and the colour the image has.
+    settings.shading = Shading::Phong;
+    auto phongTrace = run(ball, settings);
+    Cursor cursor(phongTrace);
+    cursor.seek(cursor.stepCount() - 1);
+    Quantity colour;
+    colour.kind = QuantityKind::PixelColour;
+    colour.x = colour.y = 100;
+    const size_t centre = 100 * 200 + 100;
+    QVERIFY(phongTrace->finalBuffers.owner[centre] >= 0);
+    const QuantityValue value = evaluate(colour, cursor);
+    QVERIFY(value.ok());
+    QCOMPARE(value.values.size(), size_t(3));
+    QCOMPARE(value.values[1], static_cast<double>(phongTrace->finalBuffers.colour[centre].g));
+    QVERIFY(value.worked.find("n^ = a / |a| = ") != std::string::npos);
+
     // Flat shading has the Shading panel's working instead; an empty pixel has none.
     settings.shading = Shading::Flat;
     const auto flat = run(ball, settings);

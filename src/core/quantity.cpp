@@ -107,9 +107,20 @@ QuantityValue pixelValue(const Quantity& q, Cursor& cursor)
                       std::to_string(q.y) + ") is outside the window");
     const FrameBuffer& b = cursor.buffers();
     const size_t i = static_cast<size_t>(q.y) * t.width() + q.x;
-    r.values = {q.kind == QuantityKind::Depth ? static_cast<double>(b.depth[i])
-                                              : static_cast<double>(b.owner[i])};
+    if (q.kind == QuantityKind::PixelColour)
+        r.values = values(t.pixelColour(b, i));
+    else
+        r.values = {q.kind == QuantityKind::Depth ? static_cast<double>(b.depth[i])
+                                                  : static_cast<double>(b.owner[i])};
     r.worked = explanationText(depthTestExplanation(t, b, cursor.pixelHistory(q.x, q.y), q.x, q.y));
+    if (q.kind != QuantityKind::PixelColour || b.owner[i] < 0)
+        return r;
+    // The colour it shows: its owner's under flat shading, its own worked out under smooth.
+    if (t.perPixelColour())
+        r.worked += explanationText(pixelShadingExplanation(t, b, q.x, q.y));
+    else
+        r.worked += "Flat shading: the pixel shows its owner's colour.\n" +
+                    explanationText(shadingExplanation(t, b.owner[i]));
     return r;
 }
 
@@ -162,23 +173,6 @@ QuantityValue reflectionValue(const Quantity& q, Cursor& cursor)
         return failed("the surfaces are matte (ks = 0): no highlight, no r . v is worked out");
     r.values = {t.reflection(p, q.light - 1)};
     r.worked = explanationText(shadingExplanation(t, p));
-    return r;
-}
-
-QuantityValue pixelColourValue(const Quantity& q, Cursor& cursor)
-{
-    const Trace& t = cursor.trace();
-    QuantityValue r;
-    if (q.x < 0 || q.y < 0 || q.x >= t.width() || q.y >= t.height())
-        return failed(std::string("pixel (") + std::to_string(q.x) + std::string(", ") +
-                      std::to_string(q.y) + ") is outside the window");
-    const FrameBuffer& b = cursor.buffers();
-    const size_t i = static_cast<size_t>(q.y) * t.width() + q.x;
-    r.values = values(t.pixelColour(b, i));
-    r.worked = explanationText(depthTestExplanation(t, b, cursor.pixelHistory(q.x, q.y), q.x, q.y));
-    if (b.owner[i] >= 0 && !t.perPixelColour())
-        r.worked += "Flat shading: the pixel shows its owner's colour.\n" +
-                    explanationText(shadingExplanation(t, b.owner[i]));
     return r;
 }
 
@@ -297,7 +291,7 @@ const std::vector<QuantityInfo>& quantityTable()
          S::ThePolygon, ShowsLedgerCosine, true, reflectionValue},
         // (Its owner's colour is in the Shading panel and the ledger too.)
         {K::PixelColour, "pixel-colour", XField | YField, "r g b", "pixel shading polygons",
-         "pixel", S::ThePixel, ShowsPixel, false, pixelColourValue},
+         "pixel", S::ThePixel, ShowsPixel, false, pixelValue},
     };
     return table;
 }
