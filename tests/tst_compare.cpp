@@ -30,6 +30,7 @@ private slots:
     void flatAgainstGouraudByKeys();
     void anotherSceneMustHaveAsManyPolygons();
     void theMatrixPanelShowsBothMatrices();
+    void noComparingInALesson();
 
 private:
     // Ctrl+D, and in its dialog the button named `button`.
@@ -178,6 +179,22 @@ void TestCompare::theMatrixPanelShowsBothMatrices()
     // Back to A alone: no comparison.
     m_window->compareRun()->stop();
     QVERIFY(!matrix->text().contains("M of run A"));
+}
+
+void TestCompare::noComparingInALesson()
+{
+    // Run A would show what a lesson's questions ask: a lesson opened ends compare mode, and
+    // Compare with... waits until it is closed.
+    compareWith("compareSettingsButton");
+    QVERIFY(m_window->compareRun()->active());
+    QAction* compare = m_window->compareActions()->compareAction();
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/10-matte-and-shiny"));
+    QVERIFY(!m_window->compareRun()->active());
+    QVERIFY(!compare->isEnabled());
+    m_window->compareActions()->compareWithSettings();
+    QVERIFY(!m_window->compareRun()->active());
+    m_window->closeLesson();
+    QVERIFY(compare->isEnabled());
 }
 
 QTEST_MAIN(TestCompare)

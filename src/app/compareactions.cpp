@@ -39,15 +39,28 @@ CompareActions::CompareActions(StepController* controller, CompareRun* compare, 
     update();
 }
 
+void CompareActions::setLessonOpen(bool open)
+{
+    m_lessonOpen = open;
+    if (open)
+        m_run->abandon();
+    update();
+}
+
 void CompareActions::update()
 {
-    m_compare->setEnabled(m_controller->hasTrace() && !m_run->active());
+    m_compare->setEnabled(m_controller->hasTrace() && !m_run->active() && !m_lessonOpen);
+    m_compare->setToolTip(
+        m_lessonOpen ? tr("Close the lesson to compare runs: the other run would show what its "
+                          "questions ask")
+                     : tr("Keep this run as A and compare it with B: other settings, or "
+                          "another scene of as many polygons"));
     m_stop->setEnabled(m_run->active());
 }
 
 void CompareActions::choose()
 {
-    if (!m_controller->hasTrace() || m_run->active())
+    if (!m_controller->hasTrace() || m_run->active() || m_lessonOpen)
         return;
     QMessageBox box(QMessageBox::Question, tr("Compare with..."),
                     tr("The run shown now becomes A, and stays as it is. What is B?"),
@@ -77,6 +90,8 @@ void CompareActions::choose()
 
 void CompareActions::compareWithSettings()
 {
+    if (m_lessonOpen)
+        return;
     m_run->start();
     m_window->statusBar()->showMessage(
         tr("Comparing: A is kept; change B's settings in the panels. Ctrl+Shift+D stops."), 8000);
@@ -84,6 +99,8 @@ void CompareActions::compareWithSettings()
 
 bool CompareActions::compareWithScene(const QString& path)
 {
+    if (m_lessonOpen)
+        return false;
     auto scene = std::make_shared<Scene>();
     LoadError error;
     const QString name = QFileInfo(path).fileName();

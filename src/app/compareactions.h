@@ -22,6 +22,8 @@ public:
 
     QAction* compareAction() const { return m_compare; }
     QAction* stopAction() const { return m_stop; }
+    // A lesson open: no comparing, for run A would show the answers its questions ask for.
+    void setLessonOpen(bool open);
 
 public slots:
     void compareWithSettings();                 // B: the same scene, edited from here
@@ -36,6 +38,7 @@ private:
     QMainWindow* m_window;
     QAction* m_compare;
     QAction* m_stop;
+    bool m_lessonOpen = false;
 };
 
 } // namespace pipestep

@@ -44,6 +44,16 @@ void CompareRun::stop()
     emit changed();
 }
 
+void CompareRun::abandon()
+{
+    if (!active())
+        return;
+    m_cursor.reset();
+    m_kinds.clear();
+    m_imageA = m_imageB = m_difference = QImage();
+    emit changed();
+}
+
 QString CompareRun::whatDiffers() const
 {
     if (!active() || !m_controller->hasTrace())
@@ -80,10 +90,7 @@ void CompareRun::follow()
     if (!active() || !m_controller->hasTrace())
         return;
     if (m_controller->trace().polygonCount() != a().polygonCount()) {
-        // Another scene opened as usual, not as B: compare mode ends, and it is shown alone.
-        m_cursor.reset();
-        m_kinds.clear();
-        emit changed();
+        abandon(); // another scene opened as usual, not as B: it is shown alone
         return;
     }
     // A at B's step where it has it, else at the nearest one (a polygon culled in A only).

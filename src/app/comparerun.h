@@ -27,7 +27,8 @@ public:
 
     bool active() const { return m_cursor.has_value(); }
     void start();
-    void stop();
+    void stop();    // back to A alone, its settings or scene as they were
+    void abandon(); // compare mode ends, and the run shown stays shown
 
     const Trace& a() const { return m_cursor->trace(); }
     Cursor& aCursor() { return *m_cursor; }

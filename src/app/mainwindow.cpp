@@ -139,6 +139,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     connect(m_ui->actionOpen, &QAction::triggered, this, &MainWindow::openSceneDialog);
     m_compareActions =
         new CompareActions(&m_controller, m_compare, this, m_ui->menuFile, m_ui->actionExport);
+    connect(m_lesson, &LessonPanel::lessonOpened, m_compareActions,
+            [this] { m_compareActions->setLessonOpen(true); });
+    connect(m_lesson, &LessonPanel::lessonClosed, m_compareActions,
+            [this] { m_compareActions->setLessonOpen(false); });
+    m_compareActions->setLessonOpen(m_lesson->hasLesson());
     const Panels named{m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
                        m_edgeList, m_pixel,    m_scene,    m_lesson};
     m_exports = new WindowExports(this, &m_controller, named);
