@@ -5,7 +5,10 @@
 #include "comparerun.h"
 #include "compareview.h"
 #include "matrixpanel.h"
+#include "numbertext.h"
 #include "operationtablemodel.h"
+#include "polygonspanel.h"
+#include "polygontablemodel.h"
 #include "rasterview.h"
 #include "scenepanel.h"
 #include "viewportpanel.h"
@@ -31,6 +34,7 @@ private slots:
     void anotherSceneMustHaveAsManyPolygons();
     void theMatrixPanelShowsBothMatrices();
     void noComparingInALesson();
+    void theLedgerShowsAWhereItDiffers();
 
 private:
     // Ctrl+D, and in its dialog the button named `button`.
@@ -195,6 +199,56 @@ void TestCompare::noComparingInALesson()
     QVERIFY(!m_window->compareRun()->active());
     m_window->closeLesson();
     QVERIFY(compare->isEnabled());
+}
+
+void TestCompare::theLedgerShowsAWhereItDiffers()
+{
+    // B with more ambient light: the same statuses, cosines and pixels, other colours. The
+    // ledger gains A's columns, filled only where A differs: the colour of each polygon whose
+    // colour changed (not every one: a clamped channel stays 1), nothing else.
+    StepController& c = m_window->controller();
+    c.runToEnd();
+    PolygonsPanel* polygons = m_window->polygonsPanel();
+    const PolygonTableModel& ledger = polygons->model();
+    const int plain = ledger.columnCount();
+    compareWith("compareSettingsButton");
+    QCOMPARE(ledger.columnCount(), plain + 5);
+    const int first = ledger.otherColumn();
+    QCOMPARE(ledger.headerData(first + 2, Qt::Horizontal).toString(), QString("colour in A"));
+    Settings brighter = c.settings();
+    brighter.ambient = glm::dvec3(0.9);
+    c.setSettings(brighter);
+    const Trace& a = m_window->compareRun()->a();
+    const Trace& b = c.trace();
+    int differ = 0;
+    for (int p = 0; p < b.polygonCount(); ++p) {
+        const bool changed = a.polygons[p].colour != b.polygons[p].colour;
+        differ += changed;
+        for (int q : {0, 1, 3, 4}) // status, cos, written, owned: the same
+            QVERIFY(ledger.index(p, first + q).data().isNull());
+        const QVariant colour = ledger.index(p, first + 2).data();
+        if (!changed) {
+            QVERIFY(colour.isNull());
+            continue;
+        }
+        const glm::dvec3 was = a.polygons[p].colour;
+        QCOMPARE(colour.toString(), QString("(%1, %2, %3)")
+                                        .arg(QString::fromStdString(fixedText(was.r, 4)),
+                                             QString::fromStdString(fixedText(was.g, 4)),
+                                             QString::fromStdString(fixedText(was.b, 4))));
+    }
+    QVERIFY(differ > 0);
+    // Show: differing from A keeps exactly those rows.
+    auto* show = polygons->findChild<QComboBox*>("statusFilter");
+    QCOMPARE(show->itemText(5), QString("differing from A"));
+    show->setCurrentIndex(5);
+    QCOMPARE(polygons->proxy().rowCount(), differ);
+    // Back to A alone: the columns and the choice go.
+    QTest::keyClick(m_window->viewportPanel()->compareView(), Qt::Key_D,
+                    Qt::ControlModifier | Qt::ShiftModifier);
+    QCOMPARE(ledger.columnCount(), plain);
+    QCOMPARE(show->count(), 5);
+    QCOMPARE(polygons->proxy().rowCount(), c.trace().polygonCount()); // B's run is gone
 }
 
 QTEST_MAIN(TestCompare)

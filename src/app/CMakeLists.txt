@@ -48,6 +48,7 @@ add_library(pipestep_app STATIC
     comparerun.cpp comparerun.h
     compareview.cpp compareview.h
     compareactions.cpp compareactions.h
+    ledgercompare.cpp ledgercompare.h
     windowexports.cpp windowexports.h
     windowtidy.cpp windowtidy.h
 )

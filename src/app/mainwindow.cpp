@@ -70,6 +70,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_viewport->setCompare(m_compare);
     m_pipeline = new PipelinePanel(&m_controller, this);
     m_polygons = new PolygonsPanel(&m_controller, this);
+    m_polygons->setCompare(m_compare);
     m_matrix = new MatrixPanel(&m_controller, this);
     m_matrix->setCompare(m_compare);
     m_shading = new ShadingPanel(&m_controller, this);

@@ -20,4 +20,15 @@ bool PolygonSortModel::lessThan(const QModelIndex& left, const QModelIndex& righ
     return QSortFilterProxyModel::lessThan(left, right);
 }
 
+void PolygonSortModel::setRowTest(std::function<bool(int)> keep)
+{
+    m_keep = std::move(keep);
+    invalidateFilter();
+}
+
+bool PolygonSortModel::filterAcceptsRow(int row, const QModelIndex& parent) const
+{
+    return (!m_keep || m_keep(row)) && QSortFilterProxyModel::filterAcceptsRow(row, parent);
+}
+
 } // namespace pipestep

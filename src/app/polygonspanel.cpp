@@ -1,5 +1,6 @@
 #include "polygonspanel.h"
 
+#include "comparerun.h"
 #include "exporttables.h"
 #include "numbertext.h"
 #include "stepcontroller.h"
@@ -91,11 +92,39 @@ void PolygonsPanel::cursorChanged()
 
 void PolygonsPanel::filter(int choice)
 {
+    // The statuses, then in compare mode the rows that differ from run A.
     static const char* statuses[] = {"", "visible", "culled", "degenerate", "clipped"};
+    const bool differing = choice == kDiffering;
+    m_proxy.setRowTest(differing ? std::function<bool(int)>(
+                                       [this](int row) { return m_model.differsFromOther(row); })
+                                 : nullptr);
     m_proxy.setFilterRegularExpression(
-        choice == 0 ? QRegularExpression()
-                    : QRegularExpression(QStringLiteral("^%1$").arg(statuses[choice])));
+        choice == 0 || differing
+            ? QRegularExpression()
+            : QRegularExpression(QStringLiteral("^%1$").arg(statuses[choice])));
     updateCount();
+}
+
+void PolygonsPanel::setCompare(CompareRun* compare)
+{
+    connect(compare, &CompareRun::changed, this, [this, compare] {
+        QComboBox* show = m_ui->statusFilter;
+        if (compare->active() && m_controller->hasTrace()) {
+            m_model.setOther(compare->aCursor().tracePointer(), compare->aCursor().index(),
+                             compare->aCursor().pixelsOwned());
+            if (show->count() == kDiffering)
+                show->addItem(tr("differing from A"));
+        } else {
+            m_model.clearOther();
+            if (show->currentIndex() == kDiffering)
+                show->setCurrentIndex(0);
+            if (show->count() > kDiffering)
+                show->removeItem(kDiffering);
+        }
+        if (show->currentIndex() == kDiffering)
+            filter(kDiffering); // what differs changes with the step
+        m_columns->fit(true);
+    });
 }
 
 void PolygonsPanel::updateCount()

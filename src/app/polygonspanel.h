@@ -12,6 +12,8 @@ class PolygonsPanel;
 
 namespace pipestep {
 
+class CompareRun;
+
 class StepController;
 
 // The ledger: a row per polygon with its status and why, unit normal, cosines, reflectance,
@@ -25,11 +27,14 @@ public:
 
     PolygonTableModel& model() { return m_model; }
     QSortFilterProxyModel& proxy() { return m_proxy; }
+    // Compare mode: run A's columns beside B's, and a filter for the rows that differ.
+    void setCompare(CompareRun* compare);
 
 public slots:
     void copyAsCsv();
 
 private:
+    static constexpr int kDiffering = 5; // the "Show" choice after the four statuses
     void traceChanged();
     void cursorChanged();
     void showSelected(int polygon);

@@ -84,7 +84,46 @@ int PolygonTableModel::rowCount(const QModelIndex& parent) const
 
 int PolygonTableModel::columnCount(const QModelIndex& parent) const
 {
-    return parent.isValid() ? 0 : keptColumn() + 1;
+    return parent.isValid() ? 0 : keptColumn() + 1 + (m_other ? kLedgerQuantities : 0);
+}
+
+void PolygonTableModel::setOther(std::shared_ptr<const Trace> a, int64_t index,
+                                 const std::vector<uint32_t>& owned)
+{
+    const bool columnsCome = !m_other;
+    if (columnsCome)
+        beginInsertColumns({}, otherColumn(), otherColumn() + kLedgerQuantities - 1);
+    m_other = std::move(a);
+    m_otherIndex = index;
+    m_otherLog = Cursor::logPositionAt(*m_other, index);
+    m_otherOwned.assign(owned.begin(), owned.end());
+    if (columnsCome)
+        endInsertColumns();
+    else if (rowCount() > 0)
+        emit dataChanged(this->index(0, otherColumn()),
+                         this->index(rowCount() - 1, columnCount() - 1));
+}
+
+void PolygonTableModel::clearOther()
+{
+    if (!m_other)
+        return;
+    beginRemoveColumns({}, otherColumn(), otherColumn() + kLedgerQuantities - 1);
+    m_other.reset();
+    m_otherOwned.clear();
+    endRemoveColumns();
+}
+
+bool PolygonTableModel::differsFromOther(int p) const
+{
+    if (!m_other || !m_trace || p >= m_other->polygonCount())
+        return false;
+    for (int q = 0; q < kLedgerQuantities; ++q) {
+        const auto quantity = static_cast<LedgerQuantity>(q);
+        if (ledgerValue(shown(), p, quantity, true) != ledgerValue(other(), p, quantity, true))
+            return true;
+    }
+    return false;
 }
 
 QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation, int role) const
@@ -115,6 +154,8 @@ QVariant PolygonTableModel::headerData(int section, Qt::Orientation orientation,
     }
     if (role != Qt::DisplayRole)
         return {};
+    if (m_other && section >= otherColumn())
+        return ledgerHeading(static_cast<LedgerQuantity>(section - otherColumn()));
     switch (section) {
     case Index:
         return tr("#");
@@ -177,6 +218,18 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     if (!m_trace || !index.isValid())
         return {};
     const int p = index.row(), column = index.column();
+    if (m_other && column >= otherColumn()) {
+        // A's value where it differs from B's, exactly; nothing where they agree.
+        const auto quantity = static_cast<LedgerQuantity>(column - otherColumn());
+        if (role != Qt::DisplayRole && role != Qt::UserRole && role != Qt::ToolTipRole)
+            return {};
+        const QString a = ledgerValue(other(), p, quantity, true);
+        if (a == ledgerValue(shown(), p, quantity, true))
+            return {};
+        if (role == Qt::ToolTipRole)
+            return tr("In run A: %1").arg(a.isEmpty() ? tr("not known at this step") : a);
+        return role == Qt::UserRole ? a : ledgerValue(other(), p, quantity, false);
+    }
     if (!m_withheld.empty() && isWithheld(p, column)) {
         if (role == Qt::DisplayRole || role == Qt::UserRole)
             return QStringLiteral("?");

@@ -1,6 +1,7 @@
 #pragma once
 
 #include "exporttables.h"
+#include "ledgercompare.h"
 #include "trace.h"
 
 #include <QAbstractTableModel>
@@ -35,6 +36,15 @@ public:
         KeptPart = CsvKept
     };
     void setWithheld(std::vector<std::pair<int, unsigned>> parts);
+
+    // Compare mode: run A at its step beside this run (B), a column a quantity after the
+    // others, A's value where it differs from B's (ledgercompare.h).
+    void setOther(std::shared_ptr<const Trace> a, int64_t index,
+                  const std::vector<uint32_t>& owned);
+    void clearOther();
+    bool hasOther() const { return m_other != nullptr; }
+    int otherColumn() const { return keptColumn() + 1; }
+    bool differsFromOther(int polygon) const;
     bool isWithheld(int polygon, int column) const;
     const std::vector<std::pair<int, unsigned>>& withheld() const { return m_withheld; }
 
@@ -60,6 +70,12 @@ private:
     size_t m_logPosition = 0;
     std::vector<uint32_t> m_owned;
     std::vector<std::pair<int, unsigned>> m_withheld; // a lesson's few questions
+    LedgerStep shown() const { return {m_trace.get(), m_index, m_logPosition, &m_owned}; }
+    LedgerStep other() const { return {m_other.get(), m_otherIndex, m_otherLog, &m_otherOwned}; }
+    std::shared_ptr<const Trace> m_other; // compare mode's run A
+    int64_t m_otherIndex = 0;
+    size_t m_otherLog = 0;
+    std::vector<uint32_t> m_otherOwned;
 };
 
 } // namespace pipestep

@@ -1,0 +1,31 @@
+#pragma once
+
+#include "trace.h"
+
+#include <QString>
+
+#include <memory>
+#include <vector>
+
+namespace pipestep {
+
+// Compare mode in the ledger: what it shows of run A beside B's row. One column a quantity
+// (status, cos of light 1, colour, pixels written, pixels owned), A's value written only where
+// it differs from B's, exactly.
+enum class LedgerQuantity { Status, Cosine, Colour, Drawn, Kept };
+constexpr int kLedgerQuantities = 5;
+
+// A run at a step, as the ledger reads it.
+struct LedgerStep {
+    const Trace* trace = nullptr;
+    int64_t index = 0;
+    size_t logPosition = 0;
+    const std::vector<uint32_t>* owned = nullptr; // pixels each polygon owns there
+};
+
+// A quantity of a polygon as known at the step: exact (every digit, for comparing) or rounded
+// to 4 decimals (for reading); empty where the step does not know it yet, or it has none.
+QString ledgerValue(const LedgerStep& run, int polygon, LedgerQuantity quantity, bool exact);
+QString ledgerHeading(LedgerQuantity quantity); // "status in A", ...
+
+} // namespace pipestep
