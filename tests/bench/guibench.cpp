@@ -2,6 +2,7 @@
 // real window, on a big scene. Offscreen, so it measures the application's own drawing, not a
 // display server's.
 //   guibench SCENE [WxH]
+#include "compareactions.h"
 #include "mainwindow.h"
 #include "rasterview.h"
 #include "rerunmemory.h"
@@ -142,5 +143,23 @@ int main(int argc, char* argv[])
                     step.updateMedian, back.updateMedian, scrub.updateMedian, whole.median,
                     whole.p95, whole.worst);
     }
+    // Compare mode: B Gouraud against A flat, each move making both images and their
+    // difference again.
+    window.compareActions()->compareWithSettings();
+    Settings gouraud = c.settings();
+    gouraud.shading = Shading::Gouraud;
+    c.setSettings(gouraud);
+    settle();
+    c.seek(c.stepCount() / 3);
+    QCoreApplication::sendPostedEvents();
+    const Figures compareStep = time(window, 100, false, [&](int) { c.stepForward(); });
+    const Figures compareJump = time(window, 100, false, [&](int) {
+        c.seek(static_cast<int64_t>(random() % static_cast<uint64_t>(c.stepCount())));
+    });
+    std::printf("polygons=%zu size=%dx%d compare_step_ms=%.2f/%.2f/%.2f "
+                "compare_jump_ms=%.2f/%.2f/%.2f (median/p95/max)\n",
+                c.scene().polygons.size(), c.trace().width(), c.trace().height(),
+                compareStep.median, compareStep.p95, compareStep.worst, compareJump.median,
+                compareJump.p95, compareJump.worst);
     return 0;
 }
