@@ -77,12 +77,14 @@ void comparePixels(const int32_t* ownersA, const QImage& imageA, const int32_t* 
 QImage differencePicture(const QImage& imageA, const std::vector<PixelDifference>& kinds)
 {
     const QImage a = imageA.convertToFormat(QImage::Format_RGB32);
-    QImage picture(a.width(), a.height(), QImage::Format_RGB32);
-    for (int y = 0; y < a.height(); ++y) {
+    const int width = a.width(), height = a.height(); // (not asked at every pixel)
+    QImage picture(width, height, QImage::Format_RGB32);
+    for (int y = 0; y < height; ++y) {
         const auto* source = reinterpret_cast<const QRgb*>(a.constScanLine(y));
         auto* out = reinterpret_cast<QRgb*>(picture.scanLine(y));
-        for (int x = 0; x < a.width(); ++x) {
-            const PixelDifference kind = kinds[static_cast<size_t>(y) * a.width() + x];
+        const PixelDifference* row = kinds.data() + static_cast<size_t>(y) * width;
+        for (int x = 0; x < width; ++x) {
+            const PixelDifference kind = row[x];
             const int grey = qGray(source[x]) / 3 + 40;
             out[x] = kind == PixelDifference::Same ? qRgb(grey, grey, grey)
                                                    : pixelDifferenceColour(kind);
