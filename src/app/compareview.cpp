@@ -14,7 +14,14 @@ CompareView::CompareView(CompareRun* compare, QWidget* parent) : QWidget(parent)
     setObjectName("compareView");
     setMinimumSize(240, 160);
     setFocusPolicy(Qt::StrongFocus); // the viewport's keys stay with it in compare mode
-    connect(compare, &CompareRun::changed, this, qOverload<>(&QWidget::update));
+    connect(compare, &CompareRun::changed, this, [this] {
+        // B's caption may be cut short in a narrow viewport: whole in the tooltip.
+        setToolTip(m_compare->active() ? tr("A: the run as it was. B: %1. The difference: each "
+                                            "pixel that differs in its kind's colour.")
+                                             .arg(m_compare->whatDiffers())
+                                       : QString());
+        update();
+    });
 }
 
 QString CompareView::legendText() const
@@ -68,6 +75,7 @@ void CompareView::paintEvent(QPaintEvent*)
     const bool sideBySide = scaleIn(across) >= scaleIn(down);
     const QSize pane = sideBySide ? across : down;
     const double scale = scaleIn(pane);
+    int bottom = 0; // of the pictures: the legend comes right under them
     for (int i = 0; i < 3; ++i) {
         const QPoint corner = sideBySide ? QPoint(i * (pane.width() + gap), 0)
                                          : QPoint(0, i * (pane.height() + line + gap));
@@ -79,11 +87,12 @@ void CompareView::paintEvent(QPaintEvent*)
             continue;
         const QSize shown(std::max(1, static_cast<int>(image.width() * scale)),
                           std::max(1, static_cast<int>(image.height() * scale)));
-        painter.drawImage(QRect(corner + QPoint((pane.width() - shown.width()) / 2, line), shown),
-                          image);
+        const QRect target(corner + QPoint((pane.width() - shown.width()) / 2, line), shown);
+        painter.drawImage(target, image);
+        bottom = std::max(bottom, target.bottom() + 1);
     }
     // The legend: a swatch of each kind's colour and its count.
-    int top = height() - legendHeight + gap;
+    int top = std::min(height() - legendHeight, bottom) + gap;
     for (qsizetype k = 0; k < legend.size(); ++k, top += line) {
         int left = 0;
         if (k > 0 && m_compare->comparable()) {
