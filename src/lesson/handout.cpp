@@ -183,7 +183,9 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                         .arg(markdownHtml(step.prompt->question));
             const QuantityValue value = evaluate(step.prompt->quantity, cursor);
             answers += QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
-                                      "<pre>%5</pre>%6")
+                                      // (Wrapped: a long line of working is not cut at
+                                      // the page's edge.)
+                                      "<pre style='white-space: pre-wrap'>%5</pre>%6")
                            .arg(question)
                            .arg(i + 1)
                            .arg(markdownHtml(step.prompt->question),
