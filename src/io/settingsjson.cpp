@@ -84,8 +84,8 @@ public:
     }
     bool read(const QJsonObject& o, Settings& s)
     {
-        static const QStringList known = {"size", "operations", "view",    "lights",
-                                          "ambient", "fit",     "shading", "specular"};
+        static const QStringList known = {"size",    "operations", "view",    "lights",
+                                          "ambient", "fit",        "shading", "specular"};
         for (const QString& key : o.keys())
             if (!known.contains(key))
                 return fail(key, QStringLiteral("settings has no field '%1' (it has %2)")
@@ -153,9 +153,9 @@ public:
                                                        "\"exponent\": P}"));
             for (const QString& key : specular.keys())
                 if (key != "strength" && key != "exponent")
-                    return fail("specular." + key,
-                                QStringLiteral("specular has strength and exponent, not '%1'")
-                                    .arg(key));
+                    return fail(
+                        "specular." + key,
+                        QStringLiteral("specular has strength and exponent, not '%1'").arg(key));
             if (specular.contains("strength") &&
                 !number(specular["strength"], s.specular.strength, "specular.strength",
                         "the highlight's strength"))
