@@ -29,9 +29,7 @@ void CompareRun::stop()
     const Step step = m_controller->step();
     const std::shared_ptr<const Scene> scene = m_scene;
     const Settings settings = m_settings;
-    m_cursor.reset();
-    m_kinds.clear();
-    m_imageA = m_imageB = m_difference = QImage();
+    forget();
     // Back to A alone, at the step: the same scene takes A's settings back as an edit (so
     // Undo returns to B), another scene is A's again.
     if (scene.get() == m_controller->trace().scene.get()) {
@@ -48,10 +46,15 @@ void CompareRun::abandon()
 {
     if (!active())
         return;
+    forget();
+    emit changed();
+}
+
+void CompareRun::forget()
+{
     m_cursor.reset();
     m_kinds.clear();
     m_imageA = m_imageB = m_difference = QImage();
-    emit changed();
 }
 
 QString CompareRun::whatDiffers() const

@@ -48,6 +48,7 @@ signals:
 
 private:
     void follow();
+    void forget(); // run A and its pictures
 
     StepController* m_controller;
     std::shared_ptr<const Scene> m_scene; // A's

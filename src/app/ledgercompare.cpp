@@ -16,30 +16,61 @@ QString number(double value, bool exact)
 
 } // namespace
 
-QString ledgerValue(const LedgerStep& run, int p, LedgerQuantity quantity, bool exact)
+LedgerNumbers ledgerNumbers(const LedgerStep& run, int p, LedgerQuantity quantity)
 {
     const Trace& t = *run.trace;
+    LedgerNumbers n;
     if (p < 0 || p >= t.polygonCount() || !Cursor::culledAt(run.index))
-        return {};
+        return n;
     const PolygonRecord& record = t.polygons[p];
     const bool shaded =
         record.status == PolygonStatus::Visible && Cursor::shadedAt(t, run.index, p);
+    auto one = [&n](double v) {
+        n.count = 1;
+        n.values[0] = v;
+    };
     switch (quantity) {
     case LedgerQuantity::Status:
-        return QString::fromStdString(statusName(record.status));
+        one(static_cast<double>(record.status));
+        break;
     case LedgerQuantity::Cosine:
-        return shaded && t.lightCount() > 0 ? number(t.cosine(p, 0), exact) : QString();
+        if (shaded && t.lightCount() > 0)
+            one(t.cosine(p, 0));
+        break;
     case LedgerQuantity::Colour:
-        return shaded ? QStringLiteral("(%1, %2, %3)")
-                            .arg(number(record.colour.r, exact), number(record.colour.g, exact),
-                                 number(record.colour.b, exact))
-                      : QString();
+        if (shaded) {
+            n.count = 3;
+            for (int c = 0; c < 3; ++c)
+                n.values[c] = record.colour[c];
+        }
+        break;
     case LedgerQuantity::Drawn:
-        return QString::number(Cursor::pixelsDrawnAt(t, run.logPosition, p));
+        one(Cursor::pixelsDrawnAt(t, run.logPosition, p));
+        break;
     case LedgerQuantity::Kept:
-        return run.owned && p < static_cast<int>(run.owned->size())
-                   ? QString::number((*run.owned)[p])
-                   : QString();
+        if (run.owned && p < static_cast<int>(run.owned->size()))
+            one((*run.owned)[p]);
+        break;
+    }
+    return n;
+}
+
+QString ledgerText(const LedgerNumbers& n, LedgerQuantity quantity, bool exact)
+{
+    if (n.count == 0)
+        return {};
+    switch (quantity) {
+    case LedgerQuantity::Status:
+        return QString::fromStdString(statusName(static_cast<PolygonStatus>(n.values[0])));
+    case LedgerQuantity::Cosine:
+        return number(n.values[0], exact);
+    case LedgerQuantity::Colour:
+        return QStringLiteral("(%1, %2, %3)")
+            .arg(number(n.values[0], exact), number(n.values[1], exact),
+                 number(n.values[2], exact));
+    case LedgerQuantity::Drawn:
+    case LedgerQuantity::Kept:
+        return QString::number(static_cast<qulonglong>(n.values[0]));
     }
     return {};
 }

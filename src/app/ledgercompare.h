@@ -23,9 +23,17 @@ struct LedgerStep {
     const std::vector<uint32_t>* owned = nullptr; // pixels each polygon owns there
 };
 
-// A quantity of a polygon as known at the step: exact (every digit, for comparing) or rounded
-// to 4 decimals (for reading); empty where the step does not know it yet, or it has none.
-QString ledgerValue(const LedgerStep& run, int polygon, LedgerQuantity quantity, bool exact);
+// A quantity of a polygon as known at the step: none where the step does not know it yet, or it
+// has none (a culled polygon's cosine); else its numbers (a status as its enum's value),
+// compared exactly.
+struct LedgerNumbers {
+    int count = 0;
+    double values[3] = {};
+    bool operator==(const LedgerNumbers&) const = default;
+};
+LedgerNumbers ledgerNumbers(const LedgerStep& run, int polygon, LedgerQuantity quantity);
+// Written out: exact (every digit) or rounded to 4 decimals (for reading); empty for none.
+QString ledgerText(const LedgerNumbers& numbers, LedgerQuantity quantity, bool exact);
 QString ledgerHeading(LedgerQuantity quantity); // "status in A", ...
 
 } // namespace pipestep

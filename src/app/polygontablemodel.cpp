@@ -120,7 +120,7 @@ bool PolygonTableModel::differsFromOther(int p) const
         return false;
     for (int q = 0; q < kLedgerQuantities; ++q) {
         const auto quantity = static_cast<LedgerQuantity>(q);
-        if (ledgerValue(shown(), p, quantity, true) != ledgerValue(other(), p, quantity, true))
+        if (!(ledgerNumbers(shown(), p, quantity) == ledgerNumbers(other(), p, quantity)))
             return true;
     }
     return false;
@@ -223,12 +223,13 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
         const auto quantity = static_cast<LedgerQuantity>(column - otherColumn());
         if (role != Qt::DisplayRole && role != Qt::UserRole && role != Qt::ToolTipRole)
             return {};
-        const QString a = ledgerValue(other(), p, quantity, true);
-        if (a == ledgerValue(shown(), p, quantity, true))
+        const LedgerNumbers a = ledgerNumbers(other(), p, quantity);
+        if (a == ledgerNumbers(shown(), p, quantity))
             return {};
+        const QString exact = ledgerText(a, quantity, true);
         if (role == Qt::ToolTipRole)
-            return tr("In run A: %1").arg(a.isEmpty() ? tr("not known at this step") : a);
-        return role == Qt::UserRole ? a : ledgerValue(other(), p, quantity, false);
+            return tr("In run A: %1").arg(exact.isEmpty() ? tr("not known at this step") : exact);
+        return role == Qt::UserRole ? exact : ledgerText(a, quantity, false);
     }
     if (!m_withheld.empty() && isWithheld(p, column)) {
         if (role == Qt::DisplayRole || role == Qt::UserRole)

@@ -156,7 +156,10 @@ void ViewportPanel::setCompare(CompareRun* compare)
     m_compareView->hide();
     m_ui->layout->insertWidget(m_ui->layout->indexOf(m_ui->views) + 1, m_compareView, 1);
     connect(compare, &CompareRun::changed, this, [this] {
+        // Only as compare mode starts or stops: a step in it changes the pictures alone.
         const bool on = m_compare->active();
+        if (on == m_compareView->isVisibleTo(widget()))
+            return;
         m_ui->views->setVisible(!on);
         m_compareView->setVisible(on);
         m_ui->viewChoice->setEnabled(!on);

@@ -27,8 +27,8 @@ ShadingBreakdown sum(const Trace& trace, glm::dvec3 n, glm::dvec3 reflectance,
         if (b.specular.on()) {
             term.mirror = mirrorDirection(n, trace.viewLights[k].direction, term.cosine);
             term.rDotV = reflections[k];
-            term.highlight = highlight(b.specular, term.intensity, term.cosine, term.rDotV);
             term.power = highlightPower(b.specular, term.cosine, term.rDotV);
+            term.highlight = b.specular.strength * term.intensity * term.power; // as highlight()
             b.highlight += term.highlight;
         }
         b.lights.push_back(term);
