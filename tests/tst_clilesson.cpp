@@ -20,6 +20,7 @@ private slots:
     void initTestCase();
     void lessonHandout();
     void aWorksheetDrawsCountedPolygonsAlike();
+    void aComparingStepShowsRunAOnPaper();
     void noWorksheetPrintsAnAnswer();
     void checkTheLessons();
     void lessonSceneErrorIsNamedLikeTheLesson();
@@ -109,6 +110,38 @@ void TestCliLesson::lessonHandout()
     QVERIFY(questions.contains("How many pixels does polygon 1 cover on row 4?"));
     QVERIFY(!questions.contains(">Answers</h2>"));
     QVERIFY(!questions.contains("<b>Answer: "));
+}
+
+void TestCliLesson::aComparingStepShowsRunAOnPaper()
+{
+    // Lesson 2's last step compares T Rx (B) with Rx T (A). Worked by hand (as in the window's
+    // test): 14 rows of 200 pixels are drawn in A only, 14 in B only, and the step says so, with
+    // A's picture and the difference beside B's.
+    const QString out = m_dir.filePath("compared");
+    const Result r =
+        cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/02-combining-transformations", "--out", out});
+    QCOMPARE(r.exitCode, 0);
+    QFile html(out + "/handout.html");
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(html.readAll());
+    QCOMPARE(text.count("Compared with run A</b>"), 1);
+    QVERIFY(text.contains("Compared with run A</b>, which has the operations translate 50, "
+                          "100, 0, then rotate-x 30; B, the run above, has the operations "
+                          "rotate-x 30, then translate 50, 100, 0."));
+    QVERIFY(text.contains("2800 drawn in A only"));
+    QVERIFY(text.contains("2800 drawn in B only"));
+    QVERIFY(!text.contains("another colour"));
+    const qsizetype compared = text.indexOf("Compared with run A</b>");
+    QCOMPARE(text.mid(compared).count("<img src='data:image/png;base64,"), 2); // A, difference
+    // The PDF holds them as well: every picture of the HTML.
+    QFile pdf(out + "/handout.pdf");
+    QVERIFY(pdf.open(QIODevice::ReadOnly));
+    QCOMPARE(pdf.readAll().count("/Subtype /Image"), text.count("<img src="));
+    // What lesson check says of it.
+    const Result check =
+        cli({"check", PIPESTEP_SOURCE_DIR "/lessons/02-combining-transformations"});
+    QVERIFY2(check.out.contains("7 steps, 6 prompts, 1 comparison, scene square.txt"),
+             qPrintable(check.out));
 }
 
 void TestCliLesson::aWorksheetDrawsCountedPolygonsAlike()

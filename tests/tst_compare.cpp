@@ -4,6 +4,7 @@
 #include "compareactions.h"
 #include "comparerun.h"
 #include "compareview.h"
+#include "lessonpanel.h"
 #include "matrixpanel.h"
 #include "numbertext.h"
 #include "operationtablemodel.h"
@@ -14,12 +15,18 @@
 #include "viewportpanel.h"
 #include "windowtest.h"
 
+#include <QAction>
 #include <QComboBox>
+#include <QFile>
 #include <QMessageBox>
 #include <QPushButton>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTimer>
+
+#include <cmath>
+#include <tuple>
 
 using namespace pipestep;
 using namespace pipestep::windowtest;
@@ -35,6 +42,9 @@ private slots:
     void theMatrixPanelShowsBothMatrices();
     void noComparingInALesson();
     void theLedgerShowsAWhereItDiffers();
+    void aLessonStepComparesItsTwoRuns();
+    void theCaptionsNameEachSettingThatDiffers();
+    void runAHidesTheAnswersOfItsRun();
 
 private:
     // Ctrl+D, and in its dialog the button named `button`.
@@ -109,7 +119,8 @@ void TestCompare::flatAgainstGouraudByKeys()
     QVERIFY2(view->legendText().startsWith(
                  QString("%1 of %2 pixels differ").arg(differ).arg(fa.pixelCount())),
              qPrintable(view->legendText()));
-    QVERIFY(compare->whatDiffers().contains("gouraud shading, not flat"));
+    QCOMPARE(compare->whatDiffers(), QString("gouraud shading"));
+    QCOMPARE(compare->whatAHas(), QString("flat shading"));
 
     // Stepping moves both: each F10 a step of B, and A at the same step.
     for (int i = 0; i < 5; ++i)
@@ -153,6 +164,7 @@ void TestCompare::anotherSceneMustHaveAsManyPolygons()
     QVERIFY(m_window->compareActions()->compareWithScene(courseScene()));
     QVERIFY(compare->active());
     QCOMPARE(compare->whatDiffers(), QString("another scene"));
+    QCOMPARE(compare->whatAHas(), QString("as it was"));
     QCOMPARE(compare->counts()[0], static_cast<int64_t>(c.trace().finalBuffers.pixelCount()));
     // Another scene opened as usual ends compare mode.
     QVERIFY(m_window->openScene(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer/crossing.txt"));
@@ -249,6 +261,149 @@ void TestCompare::theLedgerShowsAWhereItDiffers()
     QCOMPARE(ledger.columnCount(), plain);
     QCOMPARE(show->count(), 5);
     QCOMPARE(polygons->proxy().rowCount(), c.trace().polygonCount()); // B's run is gone
+}
+
+void TestCompare::aLessonStepComparesItsTwoRuns()
+{
+    // Lesson 2 ends with B = T Rx (the step's run) against A = Rx T. Worked by hand: unfitted,
+    // the square's corners (100 or 300, 100 or 300, 0) go under Rx T to y = 0.866025 (y + 100)
+    // = 173.205 .. 346.410 and under T Rx to y = 0.866025 y + 100 = 186.603 .. 359.808; x is
+    // 150 .. 350 in both. With pixel centres at +0.5 and half-open spans, A covers rows 173 ..
+    // 345 and B rows 187 .. 359, both columns 150 .. 349: 14 rows of 200 pixels in A only,
+    // 14 in B only.
+    StepController& c = m_window->controller();
+    const Settings before = c.settings();
+    CompareRun* compare = m_window->compareRun();
+    LessonPanel* lesson = m_window->lessonPanel();
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/02-combining-transformations"));
+    QVERIFY(!compare->active());
+    const int last = lesson->stepCount() - 1;
+    lesson->showStep(last);
+    QVERIFY(compare->active());
+    QTRY_VERIFY(m_window->viewportPanel()->compareView()->isVisible());
+    QCOMPARE(c.settings().operations[0].kind, OperationKind::RotateX); // B: T Rx
+    QCOMPARE(compare->a().settings.operations[0].kind, OperationKind::Translate);
+    QCOMPARE(compare->whatDiffers(), QString("the operations rotate-x 30, then translate 50, "
+                                             "100, 0"));
+    QCOMPARE(compare->whatAHas(), QString("the operations translate 50, 100, 0, then rotate-x 30"));
+    const auto& counts = compare->counts();
+    QCOMPARE(counts[int(PixelDifference::OnlyInA)], int64_t(14 * 200));
+    QCOMPARE(counts[int(PixelDifference::OnlyInB)], int64_t(14 * 200));
+    // The same rotation turns both normals alike: one colour for the square in both runs.
+    QCOMPARE(counts[int(PixelDifference::OtherColour)], int64_t(0));
+    // Where both are drawn, the diagonal from corner (100, 100) to (300, 300) splits the
+    // triangles, A's 13.3975 rows above B's: the centres between the two lines are the other
+    // triangle's. Counted centre by centre.
+    const double c30 = std::sqrt(3.0) / 2; // cos 30
+    int64_t between = 0;
+    for (int y = 187; y <= 345; ++y)
+        for (int x = 150; x < 350; ++x) {
+            const double u = (x + 0.5 - 150) * c30; // the diagonal's y above its first corner
+            const bool lowerInA = y + 0.5 - 200 * c30 > u,
+                       lowerInB = y + 0.5 - (100 * c30 + 100) > u;
+            between += lowerInA != lowerInB;
+        }
+    QCOMPARE(counts[int(PixelDifference::OtherPolygon)], between);
+
+    // A follows B back through the stages.
+    // B's last z-buffer step is polygon 1's last row, 359; A's square ends at row 345, its
+    // nearest step.
+    QWidget* view = m_window->viewportPanel()->compareView();
+    QTest::keyClick(view, Qt::Key_Left, Qt::ControlModifier);
+    QCOMPARE(c.step(), (Step{Stage::ZBuffer, 1, 359}));
+    QVERIFY(!compare->aHasTheStep());
+    QCOMPARE(compare->aCursor().step(), (Step{Stage::ZBuffer, 1, 345}));
+    // At the fit stage, where M is made, the Matrix panel shows the two: Rx T's translation
+    // column is (50, 86.6025, 50) and T Rx's (50, 100, 0), so rows 2 and 3 of column 4 differ.
+    QTest::keyClick(view, Qt::Key_Home);
+    QTest::keyClick(view, Qt::Key_Right, Qt::ControlModifier);
+    QTest::keyClick(view, Qt::Key_Right, Qt::ControlModifier);
+    QCOMPARE(c.step().stage, Stage::Fit);
+    QVERIFY(compare->aHasTheStep());
+    QCOMPARE(compare->aCursor().step(), c.step());
+    const QString matrices = m_window->matrixPanel()->text();
+    // (Written exactly: 100 sin 30 is 49.99999999999999 in doubles.)
+    for (const auto& [row, a, b] : {std::tuple{2, 100 * c30, 100.0}, std::tuple{3, 50.0, 0.0}}) {
+        const QRegularExpressionMatch m =
+            QRegularExpression(
+                QString("M differs at row %1, column 4: (\\S+) in A, (\\S+) in B").arg(row))
+                .match(matrices);
+        QVERIFY2(m.hasMatch(), qPrintable(matrices.right(600)));
+        QVERIFY(std::abs(m.captured(1).toDouble() - a) < 1e-9);
+        QVERIFY(std::abs(m.captured(2).toDouble() - b) < 1e-9);
+    }
+    QCOMPARE(matrices.count("M differs at"), 2);
+    // The step before compares nothing; the comparison comes back with its step.
+    lesson->showStep(last - 1);
+    QVERIFY(!compare->active());
+    QTRY_VERIFY(!m_window->viewportPanel()->compareView()->isVisible());
+    lesson->showStep(last);
+    QVERIFY(compare->active());
+    // Stop comparing, in a lesson, shows the step's own run alone.
+    m_window->compareActions()->stopAction()->trigger();
+    QVERIFY(!compare->active());
+    QCOMPARE(c.settings().operations[0].kind, OperationKind::RotateX);
+    // Closing the lesson ends a comparison and gives the settings back.
+    lesson->showStep(last);
+    QVERIFY(compare->active());
+    m_window->closeLesson();
+    QVERIFY(!compare->active());
+    QVERIFY(c.settings() == before);
+}
+
+void TestCompare::theCaptionsNameEachSettingThatDiffers()
+{
+    Settings a;
+    QCOMPARE(settingsChange(a, a), std::string());
+    Settings b = a;
+    b.height = 300;
+    b.viewYawDegrees = 30;
+    b.ambient = {0.2, 0.2, 0.2};
+    b.fit = false;
+    b.shading = Shading::Phong;
+    b.specular = {0.6, 20};
+    b.lights = std::vector<Light>{};
+    QCOMPARE(settingsChange(a, b), std::string("a 600 x 300 window; the view rotate-x 0, rotate-y "
+                                               "30; lights of its own; ambient 0.2, 0.2, 0.2; fit "
+                                               "off; phong shading; a highlight of ks 0.6, p 20"));
+    QCOMPARE(settingsChange(b, a), std::string("a 600 x 600 window; the view rotate-x 0, rotate-y "
+                                               "0; the scene's lights; ambient 0.5, 0.5, 0.5; fit "
+                                               "on; flat shading; no highlight"));
+    b = a;
+    b.operations = {Operation::scale({2, 2, 2})};
+    QCOMPARE(settingsChange(b, a), std::string("no operations"));
+}
+
+void TestCompare::runAHidesTheAnswersOfItsRun()
+{
+    // Step 1 compares B (Gouraud) with A (flat, the lesson's run); step 2 asks polygon 104's
+    // flat colour. While step 1 shows A, its numbers of polygon 104 are withheld.
+    QTemporaryDir dir;
+    QVERIFY(QFile::copy(PIPESTEP_SOURCE_DIR "/lessons/10-matte-and-shiny/ball.txt",
+                        dir.filePath("ball.txt")));
+    QFile file(dir.filePath("lesson.json"));
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    file.write(R"({"title": "t", "scene": "ball.txt", "steps": [
+        {"at": {"stage": "image"}, "text": "a", "settings": {"shading": "gouraud"},
+         "compare": {"shading": "flat"}},
+        {"at": {"stage": "image"}, "text": "b", "prompt": {"question": "q",
+         "quantity": {"name": "colour", "polygon": 104}, "answer": [0.5, 0.5, 0.5],
+         "tolerance": 1}}]})");
+    file.close();
+    QVERIFY(m_window->openLesson(dir.path()));
+    QVERIFY(m_window->compareRun()->active());
+    const PolygonTableModel& ledger = m_window->polygonsPanel()->model();
+    const int a = ledger.otherColumn();
+    QCOMPARE(ledger.columnCount(), a + 5);
+    QCOMPARE(ledger.index(104, a + 2).data().toString(), QString("?"));
+    QCOMPARE(ledger.index(104, a + 1).data().toString(), QString("?"));
+    // Polygon 0 is asked about nowhere: A's colour shows where it differs from B's.
+    QVERIFY(!ledger.index(0, a + 2).data().toString().contains('?'));
+    // Step 2 shows the flat run alone: no comparison, no A columns.
+    m_window->lessonPanel()->showStep(1);
+    QVERIFY(!m_window->compareRun()->active());
+    QCOMPARE(ledger.columnCount(), a);
+    m_window->closeLesson();
 }
 
 QTEST_MAIN(TestCompare)

@@ -227,6 +227,25 @@ void TestLessons::badLesson_data()
         << 5
         << "step 1: its prompt asks for cosine, but polygon 1 is culled: only visible "
            "polygons reach stage 4";
+    QTest::newRow("compare not an object")
+        << head + "    {\"at\": {\"stage\": \"image\"}, \"text\": \"a\",\n"
+                  "     \"compare\": \"flat\"}\n  ]\n}"
+        << 6 << "settings must be a JSON object";
+    QTest::newRow("compare that changes nothing")
+        << head + "    {\"at\": {\"stage\": \"image\"}, \"text\": \"a\",\n"
+                  "     \"settings\": {\"shading\": \"gouraud\"},\n"
+                  "     \"compare\": {\"shading\": \"gouraud\"}}\n  ]\n}"
+        << 7
+        << "\"compare\" changes nothing: give the settings in which run A differs from this "
+           "step's";
+    QTest::newRow("compare of another size")
+        << head + "    {\"at\": {\"stage\": \"image\"}, \"text\": \"a\",\n"
+                  "     \"compare\": {\"size\": [300, 300]}}\n  ]\n}"
+        << 6 << "\"compare\" changes the window's size: pixels compare only in windows of one size";
+    QTest::newRow("compare with a bad setting")
+        << head + "    {\"at\": {\"stage\": \"image\"}, \"text\": \"a\",\n"
+                  "     \"compare\": {\"shading\": \"toon\"}}\n  ]\n}"
+        << 6 << "shading must be flat, gouraud or phong";
     // Laid out a field a line, as lessons are written: the message names the field's line.
     const QByteArray tall = head + "    {\n"
                                    "      \"polygon\": 0,\n"

@@ -33,7 +33,9 @@ CompareActions::CompareActions(StepController* controller, CompareRun* compare, 
     window->addAction(m_compare);
     window->addAction(m_stop);
     connect(m_compare, &QAction::triggered, this, &CompareActions::choose);
-    connect(m_stop, &QAction::triggered, compare, &CompareRun::stop);
+    // In a lesson the comparison is a step's: stopping it shows the step's own run alone.
+    connect(m_stop, &QAction::triggered, compare,
+            [this] { m_lessonOpen ? m_run->abandon() : m_run->stop(); });
     connect(compare, &CompareRun::changed, this, &CompareActions::update);
     connect(controller, &StepController::traceChanged, this, &CompareActions::update);
     update();

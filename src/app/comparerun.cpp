@@ -22,6 +22,16 @@ void CompareRun::start()
     follow();
 }
 
+void CompareRun::startWith(std::shared_ptr<const Trace> a)
+{
+    if (!a)
+        return;
+    m_scene = a->scene;
+    m_settings = a->settings;
+    m_cursor.emplace(std::move(a));
+    follow();
+}
+
 void CompareRun::stop()
 {
     if (!active())
@@ -57,35 +67,25 @@ void CompareRun::forget()
     m_imageA = m_imageB = m_difference = QImage();
 }
 
+QString CompareRun::whatAHas() const
+{
+    if (!active() || !m_controller->hasTrace())
+        return {};
+    const std::string change = m_controller->trace().scene.get() == m_scene.get()
+                                   ? settingsChange(m_controller->settings(), m_settings)
+                                   : std::string();
+    return change.empty() ? tr("as it was") : QString::fromStdString(change);
+}
+
 QString CompareRun::whatDiffers() const
 {
     if (!active() || !m_controller->hasTrace())
         return {};
     if (m_controller->trace().scene.get() != m_scene.get())
         return tr("another scene");
-    const Settings& a = m_settings;
-    const Settings& b = m_controller->settings();
-    QStringList parts;
-    if (a.width != b.width || a.height != b.height)
-        parts << tr("the window");
-    if (!(a.operations == b.operations))
-        parts << tr("the operations");
-    if (a.viewPitchDegrees != b.viewPitchDegrees || a.viewYawDegrees != b.viewYawDegrees)
-        parts << tr("the view");
-    if (!(a.lights == b.lights))
-        parts << tr("the lights");
-    if (a.ambient != b.ambient)
-        parts << tr("the ambient light");
-    if (a.fit != b.fit)
-        parts << tr("the fit");
-    if (a.shading != b.shading)
-        parts << tr("%1 shading, not %2")
-                     .arg(QString::fromStdString(shadingName(b.shading)),
-                          QString::fromStdString(shadingName(a.shading)));
-    if (!(a.specular == b.specular))
-        parts << tr("the highlight");
-    return parts.isEmpty() ? tr("nothing yet: change B's settings in the panels")
-                           : parts.join(", ");
+    const std::string change = settingsChange(m_settings, m_controller->settings());
+    return change.empty() ? tr("nothing yet: change B's settings in the panels")
+                          : QString::fromStdString(change);
 }
 
 void CompareRun::follow()

@@ -27,6 +27,8 @@ public:
 
     bool active() const { return m_cursor.has_value(); }
     void start();
+    // A is a run of the controller's scene made elsewhere (a lesson's step compares with it).
+    void startWith(std::shared_ptr<const Trace> a);
     void stop();    // back to A alone, its settings or scene as they were
     void abandon(); // compare mode ends, and the run shown stays shown
 
@@ -40,8 +42,10 @@ public:
     const QImage& imageB() const { return m_imageB; }
     const QImage& difference() const { return m_difference; }
     const std::array<int64_t, kPixelDifferences>& counts() const { return m_counts; }
-    // What B changes from A, in words ("gouraud shading"), or "another scene".
+    // What B changes from A, in words, with B's values ("gouraud shading"), or "another scene".
     QString whatDiffers() const;
+    // The same of A ("flat shading"); "as it was" when B changes nothing yet or its scene.
+    QString whatAHas() const;
 
 signals:
     void changed(); // started, stopped, or A, B or their difference moved on

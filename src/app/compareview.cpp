@@ -15,10 +15,10 @@ CompareView::CompareView(CompareRun* compare, QWidget* parent) : QWidget(parent)
     setMinimumSize(240, 160);
     setFocusPolicy(Qt::StrongFocus); // the viewport's keys stay with it in compare mode
     connect(compare, &CompareRun::changed, this, [this] {
-        // B's caption may be cut short in a narrow viewport: whole in the tooltip.
-        setToolTip(m_compare->active() ? tr("A: the run as it was. B: %1. The difference: each "
-                                            "pixel that differs in its kind's colour.")
-                                             .arg(m_compare->whatDiffers())
+        // A caption may be cut short in a narrow viewport: whole in the tooltip.
+        setToolTip(m_compare->active() ? tr("A: %1.\nB: %2.\nThe difference: each pixel that "
+                                            "differs in its kind's colour.")
+                                             .arg(m_compare->whatAHas(), m_compare->whatDiffers())
                                        : QString());
         update();
     });
@@ -57,8 +57,8 @@ void CompareView::paintEvent(QPaintEvent*)
     const int line = metrics.height(), gap = line / 2;
     const QStringList legend = legendText().split('\n');
     const int legendHeight = static_cast<int>(legend.size()) * line + gap;
-    const QString captions[] = {tr("A (as it was)"), tr("B: %1").arg(m_compare->whatDiffers()),
-                                tr("difference")};
+    const QString captions[] = {tr("A: %1").arg(m_compare->whatAHas()),
+                                tr("B: %1").arg(m_compare->whatDiffers()), tr("difference")};
     const QImage* images[] = {&m_compare->imageA(), &m_compare->imageB(), &m_compare->difference()};
     // Side by side or one above another, whichever shows the pictures larger.
     const QSize picture = m_compare->imageA().size();

@@ -1,5 +1,6 @@
 #include "lessonpanel.h"
 
+#include "comparerun.h"
 #include "numbertext.h"
 #include "quantity.h"
 #include "stepcontroller.h"
@@ -135,8 +136,12 @@ std::vector<Quantity> LessonPanel::unansweredOnThisRun() const
     std::vector<Quantity> open;
     if (!m_run)
         return open;
+    // Run A of a comparison shows its numbers too.
+    const bool comparing = m_compare && m_compare->active();
     for (size_t i = m_step + 1; i < m_run->lesson.steps.size(); ++i)
-        if (m_run->lesson.steps[i].prompt && !m_settled[i] && showsRunOf(i))
+        if (m_run->lesson.steps[i].prompt && !m_settled[i] &&
+            (showsRunOf(i) || (comparing && m_compare->a().scene == m_run->scene &&
+                               m_compare->a().settings == m_run->settingsOf(i))))
             open.push_back(m_run->lesson.steps[i].prompt->quantity);
     return open;
 }
@@ -169,6 +174,8 @@ void LessonPanel::closeLesson()
 {
     if (!m_run)
         return;
+    if (m_compare)
+        m_compare->abandon(); // the step's comparison ends with the lesson
     m_run.reset();
     m_path.clear();
     m_step = 0;
@@ -190,6 +197,9 @@ void LessonPanel::showStep(int index)
         return;
     m_step = index;
     const LessonStep& step = m_run->lesson.steps[index];
+    // A comparison is the step's own: the next step starts its own or none.
+    if (m_compare)
+        m_compare->abandon();
     // The run this step needs, then its cursor: the debugger moves with the lesson.
     if (!showsRunOf(index))
         m_controller->showRun(m_run->scene, m_run->trace(index));
@@ -200,6 +210,8 @@ void LessonPanel::showStep(int index)
         m_controller->selectPixel(QPoint(step.pixel->first, step.pixel->second));
     else
         m_controller->clearPixel();
+    if (step.compare && m_compare)
+        m_compare->startWith(m_run->compareTrace(index));
 
     m_ui->narration->setMarkdown(QString::fromStdString(step.text));
     // A step's heading one size up, not three: on a projector the words need the room.

@@ -12,6 +12,7 @@ class LessonPanel;
 
 namespace pipestep {
 
+class CompareRun;
 class StepController;
 
 // A guided lesson: its narration, step n of m, back and next (the debugger moves with them),
@@ -32,6 +33,8 @@ public:
     int stepIndex() const { return m_step; }
     // Whether Next on the last step has a lesson to go on to, and Back on the first one.
     void setNeighbours(bool previous, bool next);
+    // Compare mode, which a step with "compare" starts and every other step ends.
+    void setCompare(CompareRun* compare) { m_compare = compare; }
     int stepCount() const;
     QString narration() const;
     QString feedback() const;
@@ -76,6 +79,7 @@ private:
 
     Ui::LessonPanel* m_ui;
     StepController* m_controller;
+    CompareRun* m_compare = nullptr;
     std::optional<LessonRun> m_run;
     QString m_path;
     int m_step = 0;

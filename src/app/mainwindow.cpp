@@ -78,6 +78,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_pixel = new PixelPanel(&m_controller, this);
     m_scene = new ScenePanel(&m_controller, this);
     m_lesson = new LessonPanel(&m_controller, this);
+    m_lesson->setCompare(m_compare);
     m_tidy = new WindowTidy(this, panels()); // before the panels make their tab bars
     arrangePanels();
     m_presentation = new PresentationMode(

@@ -197,7 +197,9 @@ void PolygonTableModel::setWithheld(std::vector<std::pair<int, unsigned>> parts)
 bool PolygonTableModel::isWithheld(int polygon, int column) const
 {
     unsigned part = 0;
-    if (column >= Reason && column <= Nz)
+    if (m_other && column >= otherColumn())
+        part = ~0u; // run A's numbers of the polygon could tell a question of its run
+    else if (column >= Reason && column <= Nz)
         part = NormalPart; // the reason quotes n.z
     else if (column >= FirstCosine && column < reflectanceColumn())
         part = CosinePart;
@@ -218,6 +220,15 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     if (!m_trace || !index.isValid())
         return {};
     const int p = index.row(), column = index.column();
+    if (!m_withheld.empty() && isWithheld(p, column)) {
+        if (role == Qt::DisplayRole || role == Qt::UserRole)
+            return QStringLiteral("?");
+        if (role == Qt::ToolTipRole)
+            return tr("A question of the lesson asks for this: answer it first.");
+        if (role == Qt::TextAlignmentRole)
+            return QVariant(Qt::AlignCenter);
+        return {};
+    }
     if (m_other && column >= otherColumn()) {
         // A's value where it differs from B's, exactly; nothing where they agree.
         const auto quantity = static_cast<LedgerQuantity>(column - otherColumn());
@@ -230,15 +241,6 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
         if (role == Qt::ToolTipRole)
             return tr("In run A: %1").arg(exact.isEmpty() ? tr("not known at this step") : exact);
         return role == Qt::UserRole ? exact : ledgerText(a, quantity, false);
-    }
-    if (!m_withheld.empty() && isWithheld(p, column)) {
-        if (role == Qt::DisplayRole || role == Qt::UserRole)
-            return QStringLiteral("?");
-        if (role == Qt::ToolTipRole)
-            return tr("A question of the lesson asks for this: answer it first.");
-        if (role == Qt::TextAlignmentRole)
-            return QVariant(Qt::AlignCenter);
-        return {};
     }
     const PolygonRecord& record = m_trace->polygons[p];
     // What the step knows: nothing of stage 3 before Cull, no shading before the polygon's own.

@@ -51,13 +51,19 @@ int checkCommand(const QStringList& arguments)
                 result = BadInput;
                 continue;
             }
-            int prompts = 0;
-            for (const LessonStep& step : run.lesson.steps)
+            int prompts = 0, comparisons = 0;
+            for (const LessonStep& step : run.lesson.steps) {
                 prompts += step.prompt.has_value();
-            std::printf("%s: lesson \"%s\", %zu steps, %d prompts, scene %s with %zu polygons\n",
+                comparisons += step.compare.has_value();
+            }
+            const std::string compared =
+                comparisons ? ", " + std::to_string(comparisons) +
+                                  (comparisons == 1 ? " comparison" : " comparisons")
+                            : std::string();
+            std::printf("%s: lesson \"%s\", %zu steps, %d prompts%s, scene %s with %zu polygons\n",
                         qPrintable(lessonFile(path)), run.lesson.title.c_str(),
-                        run.lesson.steps.size(), prompts, run.lesson.scene.c_str(),
-                        run.scene->polygons.size());
+                        run.lesson.steps.size(), prompts, compared.c_str(),
+                        run.lesson.scene.c_str(), run.scene->polygons.size());
             continue;
         }
         Scene scene;

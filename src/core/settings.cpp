@@ -143,6 +143,48 @@ std::string settingsDifferences(const Settings& s)
     return text;
 }
 
+namespace {
+std::string operationsText(const std::vector<Operation>& operations)
+{
+    if (operations.empty())
+        return "no operations";
+    std::string text = "the operations ";
+    for (size_t i = 0; i < operations.size(); ++i)
+        text += (i ? ", then " : "") + operationText(operations[i]);
+    return text;
+}
+} // namespace
+
+std::string settingsChange(const Settings& a, const Settings& b)
+{
+    std::vector<std::string> parts;
+    if (a.width != b.width || a.height != b.height)
+        parts.push_back("a " + std::to_string(b.width) + " x " + std::to_string(b.height) +
+                        " window");
+    if (a.operations != b.operations)
+        parts.push_back(operationsText(b.operations));
+    if (a.viewPitchDegrees != b.viewPitchDegrees || a.viewYawDegrees != b.viewYawDegrees)
+        parts.push_back("the view rotate-x " + numberText(b.viewPitchDegrees) + ", rotate-y " +
+                        numberText(b.viewYawDegrees));
+    if (a.lights != b.lights)
+        parts.push_back(b.lights ? "lights of its own" : "the scene's lights");
+    if (a.ambient != b.ambient)
+        parts.push_back("ambient " + numberText(b.ambient.r) + ", " + numberText(b.ambient.g) +
+                        ", " + numberText(b.ambient.b));
+    if (a.fit != b.fit)
+        parts.push_back(b.fit ? "fit on" : "fit off");
+    if (a.shading != b.shading)
+        parts.push_back(shadingName(b.shading) + " shading");
+    if (!(a.specular == b.specular))
+        parts.push_back(b.specular.on() ? "a highlight of ks " + numberText(b.specular.strength) +
+                                              ", p " + numberText(b.specular.exponent)
+                                        : std::string("no highlight"));
+    std::string text;
+    for (size_t i = 0; i < parts.size(); ++i)
+        text += (i ? "; " : "") + parts[i];
+    return text;
+}
+
 std::string operationName(OperationKind kind)
 {
     switch (kind) {

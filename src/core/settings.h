@@ -76,6 +76,9 @@ std::optional<std::string> specularExponentProblem(double exponent);
 // What differs from the defaults, in words ("12 x 12 window, fit off, 2 operations"); empty
 // when nothing does.
 std::string settingsDifferences(const Settings& settings);
+// What `b` changes from `a`, in words, with b's values ("gouraud shading; fit off"); empty
+// when nothing differs. settingsChange(b, a) says the same of `a`.
+std::string settingsChange(const Settings& a, const Settings& b);
 
 std::string operationName(OperationKind kind); // "translate", "rotate-x", ...
 std::optional<OperationKind> operationFromName(const std::string& name);

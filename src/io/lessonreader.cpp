@@ -303,6 +303,22 @@ public:
                 return false;
             s.ownSettings = true;
         }
+        // Compared with a run A: the step's settings with what "compare" changes.
+        if (o.contains("compare")) {
+            s.compareLine = fieldLine("compare", true);
+            Settings a = s.settings;
+            if (!settings(o["compare"], a, s.compareLine))
+                return false;
+            if (a == s.settings)
+                return fail(s.compareLine,
+                            QStringLiteral("\"compare\" changes nothing: give the settings in "
+                                           "which run A differs from this step's"));
+            if (a.width != s.settings.width || a.height != s.settings.height)
+                return fail(s.compareLine,
+                            QStringLiteral("\"compare\" changes the window's size: pixels "
+                                           "compare only in windows of one size"));
+            s.compare = a;
+        }
         const QJsonObject at = o["at"].toObject();
         int line = s.atLine;
         if (!o["at"].isObject())

@@ -88,6 +88,39 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
     return {};
 }
 
+// Run A beside the step's run B: A's picture, the difference, and what it counts.
+QString comparisonHtml(const HandoutStep& step, const QString& number, bool inlineImages,
+                       int height, bool drawing)
+{
+    QString text =
+        QStringLiteral("<p><b>Compared with run A</b>, which has %1; B, the run above, has %2.")
+            .arg(escaped(step.aHas), escaped(step.bHas));
+    if (!drawing)
+        return text + "</p><p>" +
+               imageTag(step.compareA, "step" + number + "-a.png", inlineImages, height) +
+               "<br>A</p>";
+    int64_t total = 0;
+    for (const int64_t c : step.counts)
+        total += c;
+    QStringList kinds;
+    for (int k = 1; k < kPixelDifferences; ++k)
+        if (step.counts[k] > 0)
+            kinds << QStringLiteral("<span style='color:#%1'>&#9632;</span> %2 %3")
+                         .arg(pixelDifferenceColour(static_cast<PixelDifference>(k)) & 0xffffff, 6,
+                              16, QChar('0'))
+                         .arg(step.counts[k])
+                         .arg(pixelDifferenceName(static_cast<PixelDifference>(k)));
+    text += QStringLiteral(" %1 of %2 pixels differ%3</p>")
+                .arg(total - step.counts[0])
+                .arg(total)
+                .arg(kinds.isEmpty() ? QString(".") : ": " + kinds.join(", ") + ".");
+    return text + "<p>" +
+           imageTag(step.compareA, "step" + number + "-a.png", inlineImages, height) +
+           "&nbsp;&nbsp;&nbsp;" +
+           imageTag(step.difference, "step" + number + "-difference.png", inlineImages, height) +
+           "<br>A, and the difference</p>";
+}
+
 QString stepHeading(int number, const Step& step)
 {
     return QStringLiteral("Step %1: %2").arg(number).arg(QString::fromStdString(stepTitle(step)));
@@ -112,10 +145,32 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
 {
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
-    return {forThePage(sharpEnlarged(colourImage(trace, buffers), 240)),
-            forThePage(depthHeatmapWithLegend(
-                buffers, cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange(), colormap)),
-            forThePage(wireframeImage(trace, cursor.step(), highlight, hidden))};
+    HandoutStep step;
+    step.image = forThePage(sharpEnlarged(colourImage(trace, buffers), 240));
+    step.zbuffer = forThePage(depthHeatmapWithLegend(
+        buffers, cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange(), colormap));
+    step.wireframe = forThePage(wireframeImage(trace, cursor.step(), highlight, hidden));
+    return step;
+}
+
+void addComparison(HandoutStep& step, Cursor& b, const std::shared_ptr<const Trace>& a,
+                   int highlight, const WireframeHidden& hidden)
+{
+    Cursor cursor(a);
+    const int64_t same = Cursor::indexOf(*a, b.step());
+    cursor.seek(same >= 0 ? same : Cursor::nearestIndex(*a, b.step()));
+    const QImage imageA = colourImage(*a, cursor.buffers());
+    const QImage imageB = colourImage(b.trace(), b.buffers());
+    std::vector<PixelDifference> kinds;
+    comparePixels(cursor.buffers().owner.data(), imageA, b.buffers().owner.data(), imageB, kinds,
+                  step.counts);
+    const bool drawing = b.step().stage >= Stage::ZBuffer;
+    step.compares = true;
+    step.compareA = forThePage(drawing ? sharpEnlarged(imageA, 240)
+                                       : wireframeImage(*a, cursor.step(), highlight, hidden));
+    step.difference = forThePage(sharpEnlarged(differencePicture(imageA, kinds), 240));
+    step.aHas = settingsChange(b.trace().settings, a->settings);
+    step.bHas = settingsChange(a->settings, b.trace().settings);
 }
 
 QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
@@ -172,6 +227,8 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                     imageTag(steps[i].wireframe, "step" + number + "-wireframe.png", inlineImages,
                              options.forPdf ? 230 : 280) +
                     "</p>";
+        if (i < steps.size() && steps[i].compares)
+            html += comparisonHtml(steps[i], number, inlineImages, pictureHeight, drawing);
         // A question's step keeps its numbers for the answers, at the end.
         if (!step.prompt)
             html += stageTables(cursor.trace(), cursor, at);
@@ -209,6 +266,12 @@ QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& step
                         steps[i].zbuffer);
         doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-wireframe.png"),
                         steps[i].wireframe);
+        if (steps[i].compares) {
+            doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-a.png"),
+                            steps[i].compareA);
+            doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-difference.png"),
+                            steps[i].difference);
+        }
     }
     doc.setHtml(handoutHtml(run, steps, {true, answers}));
     QByteArray bytes;

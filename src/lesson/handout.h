@@ -2,12 +2,14 @@
 
 #include "colormap.h"
 #include "lessonrun.h"
+#include "pixeldifference.h"
 #include "wireframe.h"
 
 #include <QByteArray>
 #include <QImage>
 #include <QString>
 
+#include <array>
 #include <vector>
 
 namespace pipestep {
@@ -17,11 +19,21 @@ struct HandoutStep {
     QImage image;     // the colour image at the step
     QImage zbuffer;   // the depth heatmap with its legend
     QImage wireframe; // the transformed polygons, shown until the z-buffer begins
+    // A step that compares: run A's picture (its image, or its wireframe before the z-buffer),
+    // the difference of the images, how their settings differ and the pixels of each kind.
+    bool compares = false;
+    QImage compareA, difference;
+    std::string aHas, bHas; // what each has that the other has not, in words
+    std::array<int64_t, kPixelDifferences> counts{};
 };
 
 // The pictures of a step at a cursor, leaving out what `hidden` names.
 HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
                         const WireframeHidden& hidden = {});
+
+// Adds run A of a step's comparison, at B's step or the nearest one A has.
+void addComparison(HandoutStep& step, Cursor& b, const std::shared_ptr<const Trace>& a,
+                   int highlight, const WireframeHidden& hidden = {});
 
 struct HandoutOptions {
     // For the PDF: the images named stepNN-image.png, stepNN-zbuffer.png and

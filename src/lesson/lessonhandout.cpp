@@ -60,9 +60,10 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
             if (!file.writeTo(update, name + '/' + file.name, error))
                 return false;
         const LessonStep& step = run.lesson.steps[i];
-        handout.push_back(handoutStep(cursor, options.colormap,
-                                      step.polygon ? *step.polygon : cursor.step().polygon,
-                                      hidden));
+        const int highlight = step.polygon ? *step.polygon : cursor.step().polygon;
+        handout.push_back(handoutStep(cursor, options.colormap, highlight, hidden));
+        if (step.compare)
+            addComparison(handout.back(), cursor, run.compareTrace(i), highlight, hidden);
     }
     if (!update.write("handout.html", handoutHtml(run, handout, {false, options.answers}).toUtf8(),
                       error))

@@ -44,6 +44,23 @@ std::shared_ptr<const Trace> LessonRun::trace(size_t step) const
     return m_trace;
 }
 
+std::shared_ptr<const Trace> LessonRun::compareTrace(size_t step) const
+{
+    const std::optional<Settings>& a = lesson.steps[step].compare;
+    if (!a)
+        return nullptr;
+    if (!m_compareTrace || !(*lesson.steps[m_compareStep].compare == *a)) {
+        m_compareTrace.reset();
+        auto made = std::make_shared<Trace>();
+        const RunOutcome outcome = run(scene, *a, *made, nullptr, limits);
+        m_refusal = outcome.refusal;
+        if (outcome.done())
+            m_compareTrace = std::move(made);
+        m_compareStep = step;
+    }
+    return m_compareTrace;
+}
+
 Cursor LessonRun::cursorAt(size_t step) const
 {
     Cursor cursor(trace(step));
@@ -91,6 +108,9 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
             indices.push_back(0);
             continue;
         }
+        if (step.compare && !checked.compareTrace(i))
+            problem(step.compareLine, QStringLiteral("run A of \"compare\": %1")
+                                          .arg(QString::fromStdString(checked.refusal())));
         Cursor cursor(trace);
         const int64_t index = Cursor::indexOf(*trace, step.at);
         indices.push_back(std::max<int64_t>(0, index));

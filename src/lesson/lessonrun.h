@@ -28,6 +28,8 @@ public:
     bool sameRun(size_t a, size_t b) const { return settingsOf(a) == settingsOf(b); }
     // Step `step`'s run (null only if it is refused, which loadLesson has ruled out).
     std::shared_ptr<const Trace> trace(size_t step) const;
+    // Run A of a step that compares (null for one that does not, or if it is refused).
+    std::shared_ptr<const Trace> compareTrace(size_t step) const;
     // A cursor at step `step`.
     Cursor cursorAt(size_t step) const;
     // Why the latest run asked for was refused, if it was.
@@ -36,6 +38,8 @@ public:
 private:
     mutable std::shared_ptr<const Trace> m_trace; // the latest run, for the steps like it
     mutable size_t m_traceStep = 0;
+    mutable std::shared_ptr<const Trace> m_compareTrace; // the latest run A
+    mutable size_t m_compareStep = 0;
     mutable std::string m_refusal;
 };
 
