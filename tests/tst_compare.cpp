@@ -26,6 +26,7 @@
 #include <QTimer>
 
 #include <cmath>
+#include <random>
 #include <tuple>
 
 using namespace pipestep;
@@ -44,6 +45,7 @@ private slots:
     void theLedgerShowsAWhereItDiffers();
     void aLessonStepComparesItsTwoRuns();
     void theCaptionsNameEachSettingThatDiffers();
+    void picturesMadeAgainRowByRowAreTheWholeOnes();
     void runAHidesTheAnswersOfItsRun();
 
 private:
@@ -372,6 +374,58 @@ void TestCompare::theCaptionsNameEachSettingThatDiffers()
     b = a;
     b.operations = {Operation::scale({2, 2, 2})};
     QCOMPARE(settingsChange(b, a), std::string("no operations"));
+}
+
+void TestCompare::picturesMadeAgainRowByRowAreTheWholeOnes()
+{
+    // A move makes again only the rows the two runs wrote since the last one. After each of
+    // many moves (scanline by scanline, back, jumps, a new B), the pictures and counts are
+    // those made whole from fresh cursors, by colourImage, comparePixels and
+    // differencePicture.
+    StepController& c = m_window->controller();
+    CompareRun* compare = m_window->compareRun();
+    compareWith("compareSettingsButton");
+    Settings b = c.settings();
+    b.shading = Shading::Gouraud;
+    b.operations = {Operation::rotate(OperationKind::RotateZ, 20)}; // other rows than A's
+    c.setSettings(b);
+    auto check = [&](const char* what) {
+        Cursor a(compare->aCursor().tracePointer());
+        a.seek(compare->aCursor().index());
+        Cursor bb(c.tracePointer());
+        bb.seek(c.cursor().index());
+        const QImage imageA = colourImage(a.trace(), a.buffers());
+        const QImage imageB = colourImage(bb.trace(), bb.buffers());
+        std::vector<PixelDifference> kinds;
+        std::array<int64_t, kPixelDifferences> counts{};
+        comparePixels(a.buffers().owner.data(), imageA, bb.buffers().owner.data(), imageB, kinds,
+                      counts);
+        QVERIFY2(compare->imageA() == imageA, what);
+        QVERIFY2(compare->imageB() == imageB, what);
+        QVERIFY2(compare->difference() == differencePicture(imageA, kinds), what);
+        QVERIFY2(compare->counts() == counts, what);
+    };
+    c.setGranularity(Granularity::Scanline);
+    c.seek(c.stepCount() / 2);
+    check("a jump");
+    for (int i = 0; i < 40; ++i) {
+        c.stepForward();
+        check("forward");
+    }
+    for (int i = 0; i < 15; ++i) {
+        c.stepBack();
+        check("back");
+    }
+    std::mt19937 random(7);
+    for (int i = 0; i < 15; ++i) {
+        c.seek(static_cast<int64_t>(random() % static_cast<uint32_t>(c.stepCount())));
+        check("a random jump");
+    }
+    b.ambient = glm::dvec3(0.8);
+    c.setSettings(b);
+    check("another B");
+    c.runToEnd();
+    check("the end");
 }
 
 void TestCompare::runAHidesTheAnswersOfItsRun()

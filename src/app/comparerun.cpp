@@ -12,23 +12,48 @@ CompareRun::CompareRun(StepController* controller, QObject* parent)
     connect(controller, &StepController::cursorChanged, this, &CompareRun::follow);
 }
 
+namespace {
+// The rows the writes between two log positions are on, y0 .. y1 - 1: every row of each
+// polygon that made one (empty when the positions are the same).
+std::pair<int, int> rowsWritten(const Trace& trace, size_t from, size_t to)
+{
+    if (from == to)
+        return {0, 0};
+    const size_t lo = std::min(from, to), hi = std::max(from, to);
+    int y0 = trace.height(), y1 = 0;
+    for (int p = trace.log.polygonOf(lo), last = trace.log.polygonOf(hi - 1); p <= last; ++p) {
+        const PolygonRecord& polygon = trace.polygons[p];
+        if (polygon.rowCount <= 0)
+            continue;
+        y0 = std::min(y0, polygon.firstRow);
+        y1 = std::max(y1, polygon.firstRow + polygon.rowCount);
+    }
+    return {y0, y1};
+}
+} // namespace
+
 void CompareRun::start()
 {
-    if (!m_controller->hasTrace())
-        return;
-    m_scene = m_controller->trace().scene;
-    m_settings = m_controller->settings();
-    m_cursor.emplace(m_controller->tracePointer());
-    follow();
+    if (m_controller->hasTrace()) {
+        m_settings = m_controller->settings();
+        begin(m_controller->tracePointer());
+    }
 }
 
 void CompareRun::startWith(std::shared_ptr<const Trace> a)
 {
-    if (!a)
-        return;
+    if (a) {
+        m_settings = a->settings;
+        begin(std::move(a));
+    }
+}
+
+void CompareRun::begin(std::shared_ptr<const Trace> a)
+{
     m_scene = a->scene;
-    m_settings = a->settings;
+    m_paletteA = ownerPalette(*a);
     m_cursor.emplace(std::move(a));
+    m_madeB.reset();
     follow();
 }
 
@@ -65,6 +90,9 @@ void CompareRun::forget()
     m_cursor.reset();
     m_kinds.clear();
     m_imageA = m_imageB = m_difference = QImage();
+    m_paletteA.clear();
+    m_paletteB.clear();
+    m_madeB.reset();
 }
 
 QString CompareRun::whatAHas() const
@@ -103,16 +131,38 @@ void CompareRun::follow()
     m_cursor->seek(m_sameStep ? index : Cursor::nearestIndex(a(), step));
     const Trace& b = m_controller->trace();
     Cursor& bCursor = m_controller->cursor();
-    m_imageA = colourImage(a(), m_cursor->buffers());
-    m_imageB = colourImage(b, bCursor.buffers());
-    m_kinds.clear();
-    m_counts = {};
-    m_difference = QImage();
-    if (a().width() == b.width() && a().height() == b.height()) {
-        comparePixels(m_cursor->buffers().owner.data(), m_imageA, bCursor.buffers().owner.data(),
-                      m_imageB, m_kinds, m_counts);
-        m_difference = differencePicture(m_imageA, m_kinds);
+    const FrameBuffer& bufferA = m_cursor->buffers();
+    const FrameBuffer& bufferB = bCursor.buffers();
+    if (a().width() != b.width() || a().height() != b.height()) {
+        // Nothing compares pixel by pixel: each run's image alone.
+        m_imageA = colourImage(a(), bufferA, m_paletteA);
+        m_imageB = colourImage(b, bufferB);
+        m_kinds.clear();
+        m_counts = {};
+        m_difference = QImage();
+        m_madeB.reset();
+        emit changed();
+        return;
     }
+    // Made again where either run wrote since the last move; all of it for another B.
+    const size_t at[2] = {m_cursor->logPosition(), bCursor.logPosition()};
+    std::pair<int, int> rows{0, b.height()};
+    if (m_madeB.get() != &b) {
+        m_madeB = m_controller->tracePointer();
+        m_paletteB = ownerPalette(b);
+        m_kinds.clear(); // every row
+    } else {
+        const auto [a0, a1] = rowsWritten(a(), m_madeAt[0], at[0]);
+        const auto [b0, b1] = rowsWritten(b, m_madeAt[1], at[1]);
+        rows = a0 >= a1   ? std::pair(b0, b1)
+               : b0 >= b1 ? std::pair(a0, a1)
+                          : std::pair(std::min(a0, b0), std::max(a1, b1));
+    }
+    m_madeAt[0] = at[0];
+    m_madeAt[1] = at[1];
+    if (rows.first < rows.second || m_kinds.empty())
+        compareRows(bufferA, m_paletteA, bufferB, m_paletteB, rows.first, rows.second, m_imageA,
+                    m_imageB, m_difference, m_kinds, m_counts);
     emit changed();
 }
 

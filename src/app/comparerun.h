@@ -53,6 +53,7 @@ signals:
 private:
     void follow();
     void forget(); // run A and its pictures
+    void begin(std::shared_ptr<const Trace> a);
 
     StepController* m_controller;
     std::shared_ptr<const Scene> m_scene; // A's
@@ -60,6 +61,10 @@ private:
     std::optional<Cursor> m_cursor;
     bool m_sameStep = true;
     QImage m_imageA, m_imageB, m_difference;
+    // What the pictures were made from, so that a move makes again only the rows it wrote.
+    std::vector<QRgb> m_paletteA, m_paletteB;
+    std::shared_ptr<const Trace> m_madeB;
+    size_t m_madeAt[2] = {0, 0}; // A's and B's log positions
     std::vector<PixelDifference> m_kinds;
     std::array<int64_t, kPixelDifferences> m_counts{};
 };

@@ -10,4 +10,5 @@ add_library(pipestep_draw STATIC
     wireframe.cpp wireframe.h
 )
 target_include_directories(pipestep_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pipestep_draw PUBLIC pipestep_core Qt6::Core Qt6::Gui)
+find_package(Threads REQUIRED)
+target_link_libraries(pipestep_draw PUBLIC pipestep_core Qt6::Core Qt6::Gui PRIVATE Threads::Threads)

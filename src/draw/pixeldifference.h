@@ -1,5 +1,7 @@
 #pragma once
 
+#include "framebuffer.h"
+
 #include <QImage>
 
 #include <array>
@@ -30,6 +32,16 @@ inline PixelDifference pixelDifference(int32_t ownerA, int32_t ownerB, QRgb a, Q
 void comparePixels(const int32_t* ownersA, const QImage& imageA, const int32_t* ownersB,
                    const QImage& imageB, std::vector<PixelDifference>& kinds,
                    std::array<int64_t, kPixelDifferences>& counts);
+
+// Compare mode's pictures of two runs' buffers of one size, rows y0 .. y1 - 1 made again: A's
+// and B's images (from their owner palettes, colourimage.h), each pixel's kind with `counts`
+// kept up to date, and the difference picture. Every row is made when `kinds` is not one a
+// pixel (empty, the first time) or an image is not of the buffers' size; nothing is allocated
+// when they are.
+void compareRows(const FrameBuffer& a, const std::vector<QRgb>& paletteA, const FrameBuffer& b,
+                 const std::vector<QRgb>& paletteB, int y0, int y1, QImage& imageA, QImage& imageB,
+                 QImage& difference, std::vector<PixelDifference>& kinds,
+                 std::array<int64_t, kPixelDifferences>& counts);
 
 // The differing pixels in their kind's colour over A's image greyed (what is the same stays in
 // sight, dimmed), one pixel a pixel.
