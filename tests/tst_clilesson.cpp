@@ -7,6 +7,7 @@
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonDocument>
+#include <QJsonObject>
 #include <QProcess>
 #include <QRegularExpression>
 #include <QTemporaryDir>
@@ -137,6 +138,16 @@ void TestCliLesson::aComparingStepShowsRunAOnPaper()
     QFile pdf(out + "/handout.pdf");
     QVERIFY(pdf.open(QIODevice::ReadOnly));
     QCOMPARE(pdf.readAll().count("/Subtype /Image"), text.count("<img src="));
+    // The step's folder holds run A's snapshot too, and diff finds in it what the page says.
+    QVERIFY(QFile::exists(out + "/step-07/run-a/manifest.json"));
+    const Result diff = cli({"diff", out + "/step-07/run-a", out + "/step-07", "--out",
+                             m_dir.filePath("compared-diff")});
+    QCOMPARE(diff.exitCode, 3);
+    QFile summary(m_dir.filePath("compared-diff/summary.json"));
+    QVERIFY(summary.open(QIODevice::ReadOnly));
+    const QJsonObject pixels = QJsonDocument::fromJson(summary.readAll())["pixels"].toObject();
+    QCOMPARE(pixels["drawn_in_a_only"].toInt(), 2800);
+    QCOMPARE(pixels["drawn_in_b_only"].toInt(), 2800);
     // What lesson check says of it.
     const Result check =
         cli({"check", PIPESTEP_SOURCE_DIR "/lessons/02-combining-transformations"});

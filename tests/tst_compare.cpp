@@ -18,6 +18,9 @@
 #include <QAction>
 #include <QComboBox>
 #include <QFile>
+#include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -46,6 +49,7 @@ private slots:
     void aLessonStepComparesItsTwoRuns();
     void theCaptionsNameEachSettingThatDiffers();
     void picturesMadeAgainRowByRowAreTheWholeOnes();
+    void aSnapshotOfAComparisonHoldsBothRuns();
     void runAHidesTheAnswersOfItsRun();
 
 private:
@@ -426,6 +430,48 @@ void TestCompare::picturesMadeAgainRowByRowAreTheWholeOnes()
     check("another B");
     c.runToEnd();
     check("the end");
+}
+
+void TestCompare::aSnapshotOfAComparisonHoldsBothRuns()
+{
+    StepController& c = m_window->controller();
+    CompareRun* compare = m_window->compareRun();
+    c.runToEnd();
+    compareWith("compareSettingsButton");
+    Settings b = c.settings();
+    b.shading = Shading::Gouraud;
+    c.setSettings(b);
+    auto manifest = [](const QString& path) {
+        QFile file(path);
+        return file.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(file.readAll()).object()
+                                              : QJsonObject();
+    };
+    QTemporaryDir folder;
+    QVERIFY(m_window->exportSnapshotTo(folder.path()));
+    const QDir out(folder.path());
+    // B's snapshot, with the comparison as shown and the difference pixel for pixel.
+    QCOMPARE(manifest(out.filePath("manifest.json"))["settings"].toObject()["shading"].toString(),
+             QString("gouraud"));
+    QCOMPARE(QImage(out.filePath("difference.png")).convertToFormat(QImage::Format_RGB32),
+             compare->difference());
+    QCOMPARE(QImage(out.filePath("compare.png")).size(), QSize(1800, 760));
+    // A's own in run-a/, at the same step.
+    const QJsonObject a = manifest(out.filePath("run-a/manifest.json"));
+    QCOMPARE(a["settings"].toObject()["shading"].toString(), QString("flat"));
+    QCOMPARE(a["step"], manifest(out.filePath("manifest.json"))["step"]);
+    QVERIFY(a["step"].isObject());
+    QCOMPARE(QImage(out.filePath("run-a/image.png")).convertToFormat(QImage::Format_RGB32),
+             compare->imageA());
+    // The clipboard's picture of the viewport is the comparison too.
+    QCOMPARE(m_window->viewportPanel()->snapshot().size(),
+             m_window->viewportPanel()->compareView()->size());
+
+    // Compare mode over, a snapshot into the same folder leaves no run A, no comparison.
+    compare->stop();
+    QVERIFY(m_window->exportSnapshotTo(folder.path()));
+    QVERIFY(QFile::exists(out.filePath("manifest.json")));
+    for (const char* gone : {"compare.png", "difference.png", "run-a"})
+        QVERIFY2(!QFileInfo::exists(out.filePath(gone)), gone);
 }
 
 void TestCompare::runAHidesTheAnswersOfItsRun()

@@ -50,10 +50,24 @@ QString CompareView::legendText() const
 void CompareView::paintEvent(QPaintEvent*)
 {
     QPainter painter(this);
-    painter.fillRect(rect(), palette().window());
+    paintComparison(painter, size());
+}
+
+QImage CompareView::picture(QSize size) const
+{
+    QImage image(size, QImage::Format_RGB32);
+    QPainter painter(&image);
+    painter.setFont(font());
+    paintComparison(painter, size);
+    return image;
+}
+
+void CompareView::paintComparison(QPainter& painter, QSize size) const
+{
+    painter.fillRect(QRect(QPoint(0, 0), size), palette().window());
     if (!m_compare->active())
         return;
-    const QFontMetrics metrics(font());
+    const QFontMetrics metrics(painter.font());
     const int line = metrics.height(), gap = line / 2;
     const QStringList legend = legendText().split('\n');
     const int legendHeight = static_cast<int>(legend.size()) * line + gap;
@@ -62,9 +76,9 @@ void CompareView::paintEvent(QPaintEvent*)
     const QImage* images[] = {&m_compare->imageA(), &m_compare->imageB(), &m_compare->difference()};
     // Side by side or one above another, whichever shows the pictures larger.
     const QSize picture = m_compare->imageA().size();
-    const int room = height() - legendHeight;
-    const QSize across((width() - 2 * gap) / 3, room - line - gap);
-    const QSize down(width(), (room - 3 * (line + gap)) / 3);
+    const int room = size.height() - legendHeight;
+    const QSize across((size.width() - 2 * gap) / 3, room - line - gap);
+    const QSize down(size.width(), (room - 3 * (line + gap)) / 3);
     auto scaleIn = [&](QSize pane) {
         if (picture.isEmpty() || pane.width() <= 0 || pane.height() <= 0)
             return 0.0;
@@ -92,7 +106,7 @@ void CompareView::paintEvent(QPaintEvent*)
         bottom = std::max(bottom, target.bottom() + 1);
     }
     // The legend: a swatch of each kind's colour and its count.
-    int top = std::min(height() - legendHeight, bottom) + gap;
+    int top = std::min(size.height() - legendHeight, bottom) + gap;
     for (qsizetype k = 0; k < legend.size(); ++k, top += line) {
         int left = 0;
         if (k > 0 && m_compare->comparable()) {
@@ -103,8 +117,8 @@ void CompareView::paintEvent(QPaintEvent*)
             left = line;
         }
         painter.setPen(palette().windowText().color());
-        painter.drawText(QRect(left, top, width() - left, line), Qt::AlignLeft | Qt::AlignVCenter,
-                         legend[k]);
+        painter.drawText(QRect(left, top, size.width() - left, line),
+                         Qt::AlignLeft | Qt::AlignVCenter, legend[k]);
     }
 }
 

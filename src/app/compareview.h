@@ -1,6 +1,9 @@
 #pragma once
 
+#include <QImage>
 #include <QWidget>
+
+class QPainter;
 
 namespace pipestep {
 
@@ -14,11 +17,14 @@ class CompareView : public QWidget {
 public:
     CompareView(CompareRun* compare, QWidget* parent = nullptr);
     QString legendText() const; // the legend's lines, as shown
+    // The same, drawn at `size` for a slide (a snapshot's compare.png).
+    QImage picture(QSize size) const;
 
 protected:
     void paintEvent(QPaintEvent* event) override;
 
 private:
+    void paintComparison(QPainter& painter, QSize size) const;
     CompareRun* m_compare;
 };
 

@@ -249,6 +249,9 @@ void ViewportPanel::showReadout(QPoint pixel)
 
 QImage ViewportPanel::snapshot()
 {
+    // What the viewport shows: the comparison, in compare mode.
+    if (m_compareView && m_compareView->isVisibleTo(widget()))
+        return m_compareView->grab().toImage();
     return m_ui->views->grab().toImage();
 }
 

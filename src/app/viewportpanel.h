@@ -36,6 +36,7 @@ public:
     // Compare mode: while it is on, the viewport shows A, B and their difference.
     void setCompare(CompareRun* compare);
     CompareView* compareView() const { return m_compareView; }
+    CompareRun* compareRun() const { return m_compare; }
     void setPresentation(bool on);
     QImage snapshot(); // the views as shown
     QList<RasterView*> views() const;

@@ -1,5 +1,7 @@
 #include "windowexports.h"
 
+#include "comparerun.h"
+#include "compareview.h"
 #include "edgelistpanel.h"
 #include "lessonhandout.h"
 #include "lessonpanel.h"
@@ -75,8 +77,27 @@ bool WindowExports::exportSnapshotTo(const QString& folder)
           tableHtml(tr("Polygons %1").arg(at), ledger,
                     std::max(0, std::min(selected - 5, ledger.rowCount() - 30)), 30),
           1600);
+    // Comparing: the comparison as shown, the difference pixel for pixel, and run A's own
+    // snapshot in run-a/ (pipestep-cli diff reads the two folders).
+    CompareRun* compare = m_panels.viewport->compareRun();
+    const bool comparing = compare && compare->active();
+    if (comparing) {
+        options.extraImages.emplace_back("compare.png",
+                                         m_panels.viewport->compareView()->picture({1800, 760}));
+        if (compare->comparable())
+            options.extraImages.emplace_back("difference.png", compare->difference());
+    }
+    std::vector<ExportFile> files = snapshotFiles(m_controller->cursor(), options);
+    if (comparing) {
+        SnapshotOptions a;
+        a.colormap = options.colormap;
+        for (ExportFile& file : snapshotFiles(compare->aCursor(), a)) {
+            file.name = QStringLiteral("%1/%2").arg(runAFolder, file.name);
+            files.push_back(std::move(file));
+        }
+    }
     QString error;
-    if (!writeExportFiles(folder, snapshotFiles(m_controller->cursor(), options), error)) {
+    if (!writeExportFiles(folder, files, error)) {
         emit failed(tr("Export failed"), error);
         return false;
     }

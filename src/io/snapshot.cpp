@@ -10,6 +10,7 @@
 
 #include <QBuffer>
 #include <QDir>
+#include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -97,10 +98,23 @@ bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& file
     FolderUpdate update(folder);
     for (const QString& earlier : earlierSnapshotFiles(folder))
         update.retire(earlier);
-    for (const ExportFile& file : files)
+    // An earlier comparison's run A goes with it: beside another B it would mislead.
+    const QString runA = QDir(folder).filePath(runAFolder);
+    const bool linked = QFileInfo(runA).isSymLink(); // not PipeStep's, wherever it leads
+    if (!linked)
+        for (const QString& earlier : earlierSnapshotFiles(runA))
+            update.retire(runAFolder + '/' + earlier);
+    bool comparing = false;
+    for (const ExportFile& file : files) {
         if (!file.writeTo(update, file.name, error))
             return false;
-    return update.commit(error);
+        comparing = comparing || file.name.startsWith(runAFolder + '/');
+    }
+    if (!update.commit(error))
+        return false;
+    if (!comparing && !linked)
+        QDir(folder).rmdir(runAFolder); // once empty; a folder of other files stays
+    return true;
 }
 
 bool ExportFile::writeTo(FolderUpdate& update, const QString& path, QString& error) const

@@ -37,9 +37,12 @@ std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& opt
 // names PipeStep writes, nothing else.
 QStringList earlierSnapshotFiles(const QString& folder);
 
+// A snapshot taken in compare mode holds run A's own in this folder of it.
+inline const QString runAFolder = QStringLiteral("run-a");
+
 // Writes a snapshot into `folder` (made if missing) as one change: afterwards it holds the new
-// snapshot, the files of an earlier one it replaces gone, or, after any failure, what it held
-// before. `error` names the file and the system's reason.
+// snapshot, the files of an earlier one it replaces gone (its run A's too), or, after any
+// failure, what it held before. `error` names the file and the system's reason.
 bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& files, QString& error);
 
 QByteArray pngBytes(const QImage& image);

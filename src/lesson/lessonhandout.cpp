@@ -56,10 +56,21 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
         Cursor cursor = run.cursorAt(i);
         for (const QString& earlier : earlierSnapshotFiles(out.filePath(name)))
             update.retire(name + '/' + earlier);
+        for (const QString& earlier : earlierSnapshotFiles(out.filePath(name + '/' + runAFolder)))
+            update.retire(name + '/' + runAFolder + '/' + earlier);
         for (const ExportFile& file : snapshotFiles(cursor, snapshot))
             if (!file.writeTo(update, name + '/' + file.name, error))
                 return false;
         const LessonStep& step = run.lesson.steps[i];
+        // A step that compares: run A's snapshot beside it, at B's step or the nearest.
+        if (const std::shared_ptr<const Trace> a = run.compareTrace(i)) {
+            Cursor aCursor(a);
+            const int64_t same = Cursor::indexOf(*a, cursor.step());
+            aCursor.seek(same >= 0 ? same : Cursor::nearestIndex(*a, cursor.step()));
+            for (const ExportFile& file : snapshotFiles(aCursor, snapshot))
+                if (!file.writeTo(update, name + '/' + runAFolder + '/' + file.name, error))
+                    return false;
+        }
         const int highlight = step.polygon ? *step.polygon : cursor.step().polygon;
         handout.push_back(handoutStep(cursor, options.colormap, highlight, hidden));
         if (step.compare)
