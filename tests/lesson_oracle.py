@@ -14,6 +14,7 @@ named by folder and step.
 """
 import copy
 import json
+import re
 import math
 import pathlib
 import shutil
@@ -302,8 +303,27 @@ def evaluate(run, q, at):
     raise ValueError(f"the oracle has no quantity '{name}'")
 
 
+NUMBER = re.compile(r"(?<![\w.])-?\d+(?:\.\d+)?")
+
+
+def telling(value):
+    """Whether a number says enough to give an answer away: three significant digits or more
+    (4.9375, 0.809, 285; not 6, 0.5 or 150, which any text has)."""
+    digits = f"{abs(value):.6g}".replace(".", "").lstrip("0").rstrip("0")
+    return "e" not in digits and len(digits) >= 3
+
+
+def given_away(step, answer):
+    """The answer's numbers that the step's own words (its text and question) already print."""
+    text = step["text"] if isinstance(step["text"], str) else "\n".join(step["text"])
+    printed = [float(n) for n in NUMBER.findall(text + "\n" + step["prompt"]["question"])]
+    return [a for a in answer if telling(a)
+            and any(abs(p - a) <= max(5e-4, abs(a) * 1e-4) for p in printed)]
+
+
 def check_lesson(folder):
-    """Every prompt's answer against the oracle's; a list of what differs."""
+    """Every prompt's answer against the oracle's, and not in its own step's words; a list of
+    what is wrong."""
     lesson = json.loads((folder / "lesson.json").read_text())
     scene = read_scene(folder / lesson["scene"])
     base = lesson.get("settings", {})
@@ -324,6 +344,10 @@ def check_lesson(folder):
                          f"({type(why).__name__}: {why})")
             continue
         answer = prompt["answer"] if isinstance(prompt["answer"], list) else [prompt["answer"]]
+        told = given_away(step, answer)
+        if told:
+            wrong.append(f"{folder.name}: step {number}: the step's own words print its answer "
+                         f"({', '.join(f'{v:g}' for v in told)}): nothing is left to predict")
         tolerance = prompt.get("tolerance", 0.01)
         if len(answer) != len(values) or any(abs(a - v) > tolerance for a, v in zip(answer, values)):
             shown = ", ".join(f"{v:.6g}" for v in values)
@@ -347,6 +371,15 @@ def self_check(lessons):
         expected = f"{source.name}: step {number}: "
         if len(wrong) != 1 or not wrong[0].startswith(expected):
             sys.exit(f"lesson-oracle: a wrong answer in step {number} was not caught: {wrong}")
+        # An answer its own step's text prints is caught too.
+        step["prompt"]["answer"] = answer
+        told = next(a for a in (answer if isinstance(answer, list) else [answer]) if telling(a))
+        step["text"] = [f"The answer is {told:.4f}."]
+        (copied / "lesson.json").write_text(json.dumps(lesson))
+        wrong, _ = check_lesson(copied)
+        if len(wrong) != 1 or "print its answer" not in wrong[0]:
+            sys.exit(f"lesson-oracle: an answer printed in step {number}'s text was not caught: "
+                     f"{wrong}")
 
 
 def main():

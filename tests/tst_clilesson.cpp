@@ -117,7 +117,8 @@ void TestCliLesson::aComparingStepShowsRunAOnPaper()
 {
     // Lesson 2's last step compares T Rx (B) with Rx T (A). Worked by hand (as in the window's
     // test): 14 rows of 200 pixels are drawn in A only, 14 in B only, and the step says so, with
-    // A's picture and the difference beside B's.
+    // A's picture and the difference beside B's. (Its step 4 compares the slide's rotation
+    // matrix with Rx too.)
     const QString out = m_dir.filePath("compared");
     const Result r =
         cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/02-combining-transformations", "--out", out});
@@ -125,22 +126,22 @@ void TestCliLesson::aComparingStepShowsRunAOnPaper()
     QFile html(out + "/handout.html");
     QVERIFY(html.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(html.readAll());
-    QCOMPARE(text.count("Compared with run A</b>"), 1);
+    QCOMPARE(text.count("Compared with run A</b>"), 2);
     QVERIFY(text.contains("Compared with run A</b>, which has the operations translate 50, "
                           "100, 0, then rotate-x 30; B, the run above, has the operations "
                           "rotate-x 30, then translate 50, 100, 0."));
     QVERIFY(text.contains("2800 drawn in A only"));
     QVERIFY(text.contains("2800 drawn in B only"));
-    QVERIFY(!text.contains("another colour"));
-    const qsizetype compared = text.indexOf("Compared with run A</b>");
+    const qsizetype compared = text.lastIndexOf("Compared with run A</b>");
+    QVERIFY(!text.mid(compared).contains("another colour")); // one colour for the square
     QCOMPARE(text.mid(compared).count("<img src='data:image/png;base64,"), 2); // A, difference
     // The PDF holds them as well: every picture of the HTML.
     QFile pdf(out + "/handout.pdf");
     QVERIFY(pdf.open(QIODevice::ReadOnly));
     QCOMPARE(pdf.readAll().count("/Subtype /Image"), text.count("<img src="));
     // The step's folder holds run A's snapshot too, and diff finds in it what the page says.
-    QVERIFY(QFile::exists(out + "/step-07/run-a/manifest.json"));
-    const Result diff = cli({"diff", out + "/step-07/run-a", out + "/step-07", "--out",
+    QVERIFY(QFile::exists(out + "/step-08/run-a/manifest.json"));
+    const Result diff = cli({"diff", out + "/step-08/run-a", out + "/step-08", "--out",
                              m_dir.filePath("compared-diff")});
     QCOMPARE(diff.exitCode, 3);
     QFile summary(m_dir.filePath("compared-diff/summary.json"));
@@ -151,7 +152,7 @@ void TestCliLesson::aComparingStepShowsRunAOnPaper()
     // What lesson check says of it.
     const Result check =
         cli({"check", PIPESTEP_SOURCE_DIR "/lessons/02-combining-transformations"});
-    QVERIFY2(check.out.contains("7 steps, 6 prompts, 1 comparison, scene square.txt"),
+    QVERIFY2(check.out.contains("8 steps, 6 prompts, 2 comparisons, scene square.txt"),
              qPrintable(check.out));
 }
 

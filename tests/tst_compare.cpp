@@ -230,9 +230,13 @@ void TestCompare::theLedgerShowsAWhereItDiffers()
     const PolygonTableModel& ledger = polygons->model();
     const int plain = ledger.columnCount();
     compareWith("compareSettingsButton");
-    QCOMPARE(ledger.columnCount(), plain + 5);
+    QCOMPARE(ledger.columnCount(), plain + 7);
     const int first = ledger.otherColumn();
-    QCOMPARE(ledger.headerData(first + 2, Qt::Horizontal).toString(), QString("colour in A"));
+    QStringList headings;
+    for (int q = 0; q < 7; ++q)
+        headings << ledger.headerData(first + q, Qt::Horizontal).toString();
+    QCOMPARE(headings.join(", "), QString("status in A, n^ in A, cos in A, spec in A, colour in A, "
+                                          "written in A, owned in A"));
     Settings brighter = c.settings();
     brighter.ambient = glm::dvec3(0.9);
     c.setSettings(brighter);
@@ -242,9 +246,9 @@ void TestCompare::theLedgerShowsAWhereItDiffers()
     for (int p = 0; p < b.polygonCount(); ++p) {
         const bool changed = a.polygons[p].colour != b.polygons[p].colour;
         differ += changed;
-        for (int q : {0, 1, 3, 4}) // status, cos, written, owned: the same
+        for (int q : {0, 1, 2, 3, 5, 6}) // all but the colour: the same, or none (spec: matte)
             QVERIFY(ledger.index(p, first + q).data().isNull());
-        const QVariant colour = ledger.index(p, first + 2).data();
+        const QVariant colour = ledger.index(p, first + 4).data();
         if (!changed) {
             QVERIFY(colour.isNull());
             continue;
@@ -378,6 +382,15 @@ void TestCompare::theCaptionsNameEachSettingThatDiffers()
     b = a;
     b.operations = {Operation::scale({2, 2, 2})};
     QCOMPARE(settingsChange(b, a), std::string("no operations"));
+    // One operation of the same list changed: that one alone, by its number.
+    a.operations = {Operation::translate({50, 100, 0}),
+                    Operation::rotate(OperationKind::RotateX, 30)};
+    b.operations = {a.operations[0], Operation::rotate(OperationKind::RotateX, 60)};
+    QCOMPARE(settingsChange(a, b), std::string("operation 2 rotate-x 60"));
+    QCOMPARE(settingsChange(b, a), std::string("operation 2 rotate-x 30"));
+    std::swap(b.operations[0], b.operations[1]);
+    QCOMPARE(settingsChange(a, b),
+             std::string("the operations rotate-x 60, then translate 50, 100, 0"));
 }
 
 void TestCompare::picturesMadeAgainRowByRowAreTheWholeOnes()
@@ -494,11 +507,11 @@ void TestCompare::runAHidesTheAnswersOfItsRun()
     QVERIFY(m_window->compareRun()->active());
     const PolygonTableModel& ledger = m_window->polygonsPanel()->model();
     const int a = ledger.otherColumn();
-    QCOMPARE(ledger.columnCount(), a + 5);
-    QCOMPARE(ledger.index(104, a + 2).data().toString(), QString("?"));
-    QCOMPARE(ledger.index(104, a + 1).data().toString(), QString("?"));
+    QCOMPARE(ledger.columnCount(), a + 7);
+    for (int q = 0; q < 7; ++q)
+        QCOMPARE(ledger.index(104, a + q).data().toString(), QString("?"));
     // Polygon 0 is asked about nowhere: A's colour shows where it differs from B's.
-    QVERIFY(!ledger.index(0, a + 2).data().toString().contains('?'));
+    QVERIFY(!ledger.index(0, a + 4).data().toString().contains('?'));
     // Step 2 shows the flat run alone: no comparison, no A columns.
     m_window->lessonPanel()->showStep(1);
     QVERIFY(!m_window->compareRun()->active());

@@ -29,20 +29,30 @@ LedgerNumbers ledgerNumbers(const LedgerStep& run, int p, LedgerQuantity quantit
         n.count = 1;
         n.values[0] = v;
     };
+    auto three = [&n](glm::dvec3 v) {
+        n.count = 3;
+        for (int c = 0; c < 3; ++c)
+            n.values[c] = v[c];
+    };
     switch (quantity) {
     case LedgerQuantity::Status:
         one(static_cast<double>(record.status));
+        break;
+    case LedgerQuantity::Normal:
+        if (record.status != PolygonStatus::Degenerate)
+            three(record.unitNormal());
         break;
     case LedgerQuantity::Cosine:
         if (shaded && t.lightCount() > 0)
             one(t.cosine(p, 0));
         break;
+    case LedgerQuantity::Highlight:
+        if (shaded && t.lightCount() > 0 && t.shiny())
+            one(t.highlightPower(p, 0));
+        break;
     case LedgerQuantity::Colour:
-        if (shaded) {
-            n.count = 3;
-            for (int c = 0; c < 3; ++c)
-                n.values[c] = record.colour[c];
-        }
+        if (shaded)
+            three(record.colour);
         break;
     case LedgerQuantity::Drawn:
         one(Cursor::pixelsDrawnAt(t, run.logPosition, p));
@@ -63,7 +73,9 @@ QString ledgerText(const LedgerNumbers& n, LedgerQuantity quantity, bool exact)
     case LedgerQuantity::Status:
         return QString::fromStdString(statusName(static_cast<PolygonStatus>(n.values[0])));
     case LedgerQuantity::Cosine:
+    case LedgerQuantity::Highlight:
         return number(n.values[0], exact);
+    case LedgerQuantity::Normal:
     case LedgerQuantity::Colour:
         return QStringLiteral("(%1, %2, %3)")
             .arg(number(n.values[0], exact), number(n.values[1], exact),
@@ -80,8 +92,12 @@ QString ledgerHeading(LedgerQuantity quantity)
     switch (quantity) {
     case LedgerQuantity::Status:
         return QObject::tr("status in A");
+    case LedgerQuantity::Normal:
+        return QObject::tr("n^ in A");
     case LedgerQuantity::Cosine:
         return QObject::tr("cos in A");
+    case LedgerQuantity::Highlight:
+        return QObject::tr("spec in A");
     case LedgerQuantity::Colour:
         return QObject::tr("colour in A");
     case LedgerQuantity::Drawn:

@@ -10,10 +10,10 @@
 namespace pipestep {
 
 // Compare mode in the ledger: what it shows of run A beside B's row. One column a quantity
-// (status, cos of light 1, colour, pixels written, pixels owned), A's value written only where
-// it differs from B's, exactly.
-enum class LedgerQuantity { Status, Cosine, Colour, Drawn, Kept };
-constexpr int kLedgerQuantities = 5;
+// (status, the unit normal, cos and the highlight's max(0, r . v)^p of light 1, colour, pixels
+// written, pixels owned), A's value written only where it differs from B's, exactly.
+enum class LedgerQuantity { Status, Normal, Cosine, Highlight, Colour, Drawn, Kept };
+constexpr int kLedgerQuantities = 7;
 
 // A run at a step, as the ledger reads it.
 struct LedgerStep {

@@ -60,10 +60,11 @@ int checkCommand(const QStringList& arguments)
                 comparisons ? ", " + std::to_string(comparisons) +
                                   (comparisons == 1 ? " comparison" : " comparisons")
                             : std::string();
-            std::printf("%s: lesson \"%s\", %zu steps, %d prompts%s, scene %s with %zu polygons\n",
+            std::printf("%s: lesson \"%s\", %zu steps, %d prompts%s, scene %s with %zu polygon%s\n",
                         qPrintable(lessonFile(path)), run.lesson.title.c_str(),
                         run.lesson.steps.size(), prompts, compared.c_str(),
-                        run.lesson.scene.c_str(), run.scene->polygons.size());
+                        run.lesson.scene.c_str(), run.scene->polygons.size(),
+                        run.scene->polygons.size() == 1 ? "" : "s");
             continue;
         }
         Scene scene;

@@ -161,8 +161,17 @@ std::string settingsChange(const Settings& a, const Settings& b)
     if (a.width != b.width || a.height != b.height)
         parts.push_back("a " + std::to_string(b.width) + " x " + std::to_string(b.height) +
                         " window");
-    if (a.operations != b.operations)
-        parts.push_back(operationsText(b.operations));
+    if (a.operations != b.operations) {
+        // One operation changed: that one, by its number; else the whole list.
+        std::vector<size_t> changed;
+        for (size_t i = 0; i < a.operations.size() && a.operations.size() == b.operations.size();
+             ++i)
+            if (!(a.operations[i] == b.operations[i]))
+                changed.push_back(i);
+        parts.push_back(changed.size() == 1 ? "operation " + std::to_string(changed[0] + 1) + " " +
+                                                  operationText(b.operations[changed[0]])
+                                            : operationsText(b.operations));
+    }
     if (a.viewPitchDegrees != b.viewPitchDegrees || a.viewYawDegrees != b.viewYawDegrees)
         parts.push_back("the view rotate-x " + numberText(b.viewPitchDegrees) + ", rotate-y " +
                         numberText(b.viewYawDegrees));
