@@ -153,24 +153,20 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
     return step;
 }
 
-void addComparison(HandoutStep& step, Cursor& b, const std::shared_ptr<const Trace>& a,
-                   int highlight, const WireframeHidden& hidden)
+void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
+                   const WireframeHidden& hidden)
 {
-    Cursor cursor(a);
-    const int64_t same = Cursor::indexOf(*a, b.step());
-    cursor.seek(same >= 0 ? same : Cursor::nearestIndex(*a, b.step()));
-    const QImage imageA = colourImage(*a, cursor.buffers());
-    const QImage imageB = colourImage(b.trace(), b.buffers());
+    QImage imageA, imageB, difference;
     std::vector<PixelDifference> kinds;
-    comparePixels(cursor.buffers().owner.data(), imageA, b.buffers().owner.data(), imageB, kinds,
-                  step.counts);
+    compareRows(a.buffers(), ownerPalette(a.trace()), b.buffers(), ownerPalette(b.trace()), 0,
+                b.trace().height(), imageA, imageB, difference, kinds, step.counts);
     const bool drawing = b.step().stage >= Stage::ZBuffer;
     step.compares = true;
     step.compareA = forThePage(drawing ? sharpEnlarged(imageA, 240)
-                                       : wireframeImage(*a, cursor.step(), highlight, hidden));
-    step.difference = forThePage(sharpEnlarged(differencePicture(imageA, kinds), 240));
-    step.aHas = settingsChange(b.trace().settings, a->settings);
-    step.bHas = settingsChange(a->settings, b.trace().settings);
+                                       : wireframeImage(a.trace(), a.step(), highlight, hidden));
+    step.difference = forThePage(sharpEnlarged(difference, 240));
+    step.aHas = settingsChange(b.trace().settings, a.trace().settings);
+    step.bHas = settingsChange(a.trace().settings, b.trace().settings);
 }
 
 QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,

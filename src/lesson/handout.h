@@ -31,9 +31,9 @@ struct HandoutStep {
 HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
                         const WireframeHidden& hidden = {});
 
-// Adds run A of a step's comparison, at B's step or the nearest one A has.
-void addComparison(HandoutStep& step, Cursor& b, const std::shared_ptr<const Trace>& a,
-                   int highlight, const WireframeHidden& hidden = {});
+// Adds run A of a step's comparison, its cursor at B's step or the nearest one A has.
+void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
+                   const WireframeHidden& hidden = {});
 
 struct HandoutOptions {
     // For the PDF: the images named stepNN-image.png, stepNN-zbuffer.png and

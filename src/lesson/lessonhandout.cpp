@@ -62,19 +62,18 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
             if (!file.writeTo(update, name + '/' + file.name, error))
                 return false;
         const LessonStep& step = run.lesson.steps[i];
-        // A step that compares: run A's snapshot beside it, at B's step or the nearest.
+        const int highlight = step.polygon ? *step.polygon : cursor.step().polygon;
+        handout.push_back(handoutStep(cursor, options.colormap, highlight, hidden));
+        // A step that compares: run A's snapshot beside it, at B's step or the nearest (the
+        // step itself where A has it).
         if (const std::shared_ptr<const Trace> a = run.compareTrace(i)) {
             Cursor aCursor(a);
-            const int64_t same = Cursor::indexOf(*a, cursor.step());
-            aCursor.seek(same >= 0 ? same : Cursor::nearestIndex(*a, cursor.step()));
+            aCursor.seek(Cursor::nearestIndex(*a, cursor.step()));
             for (const ExportFile& file : snapshotFiles(aCursor, snapshot))
                 if (!file.writeTo(update, name + '/' + runAFolder + '/' + file.name, error))
                     return false;
+            addComparison(handout.back(), cursor, aCursor, highlight, hidden);
         }
-        const int highlight = step.polygon ? *step.polygon : cursor.step().polygon;
-        handout.push_back(handoutStep(cursor, options.colormap, highlight, hidden));
-        if (step.compare)
-            addComparison(handout.back(), cursor, run.compareTrace(i), highlight, hidden);
     }
     if (!update.write("handout.html", handoutHtml(run, handout, {false, options.answers}).toUtf8(),
                       error))

@@ -30,35 +30,29 @@ const Settings& LessonRun::settingsOf(size_t step) const
     return s.ownSettings ? s.settings : lesson.settings;
 }
 
+std::shared_ptr<const Trace> LessonRun::runOf(const Settings& settings,
+                                              std::shared_ptr<const Trace>& kept) const
+{
+    if (kept && kept->settings == settings)
+        return kept;
+    kept.reset(); // the one before goes first: one trace at a time
+    auto made = std::make_shared<Trace>();
+    const RunOutcome outcome = run(scene, settings, *made, nullptr, limits);
+    m_refusal = outcome.refusal;
+    if (outcome.done())
+        kept = std::move(made);
+    return kept;
+}
+
 std::shared_ptr<const Trace> LessonRun::trace(size_t step) const
 {
-    if (!m_trace || !sameRun(step, m_traceStep)) {
-        m_trace.reset(); // the one before goes first: one trace at a time
-        auto made = std::make_shared<Trace>();
-        const RunOutcome outcome = run(scene, settingsOf(step), *made, nullptr, limits);
-        m_refusal = outcome.refusal;
-        if (outcome.done())
-            m_trace = std::move(made);
-        m_traceStep = step;
-    }
-    return m_trace;
+    return runOf(settingsOf(step), m_trace);
 }
 
 std::shared_ptr<const Trace> LessonRun::compareTrace(size_t step) const
 {
     const std::optional<Settings>& a = lesson.steps[step].compare;
-    if (!a)
-        return nullptr;
-    if (!m_compareTrace || !(*lesson.steps[m_compareStep].compare == *a)) {
-        m_compareTrace.reset();
-        auto made = std::make_shared<Trace>();
-        const RunOutcome outcome = run(scene, *a, *made, nullptr, limits);
-        m_refusal = outcome.refusal;
-        if (outcome.done())
-            m_compareTrace = std::move(made);
-        m_compareStep = step;
-    }
-    return m_compareTrace;
+    return a ? runOf(*a, m_compareTrace) : nullptr;
 }
 
 Cursor LessonRun::cursorAt(size_t step) const

@@ -36,10 +36,11 @@ public:
     const std::string& refusal() const { return m_refusal; }
 
 private:
-    mutable std::shared_ptr<const Trace> m_trace; // the latest run, for the steps like it
-    mutable size_t m_traceStep = 0;
+    // The run of `settings`: `kept` when it is that run, else made anew and kept there.
+    std::shared_ptr<const Trace> runOf(const Settings& settings,
+                                       std::shared_ptr<const Trace>& kept) const;
+    mutable std::shared_ptr<const Trace> m_trace;        // the latest run, for the steps like it
     mutable std::shared_ptr<const Trace> m_compareTrace; // the latest run A
-    mutable size_t m_compareStep = 0;
     mutable std::string m_refusal;
 };
 
