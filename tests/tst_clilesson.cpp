@@ -89,15 +89,21 @@ void TestCliLesson::lessonHandout()
         ++pageObjects;
     QVERIFY(pageObjects >= 2); // the answers start a page of their own
     QCOMPARE(count.match(QString::fromLatin1(document)).captured(1).toInt(), pageObjects);
-    // The 12 x 10 window's picture is enlarged in whole pixels (20 times: 240 x 200) and shown
-    // 240 high, in proportion; the picture and the heatmap the same height, side by side.
-    QVERIFY(text.contains("width='288' height='240'>"));
+    // Each picture is made at twice the size it is shown: 192 to the inch on paper. The
+    // 12 x 10 window's is enlarged in whole pixels, 440 / 12 = 36 times, with its pixels
+    // numbered in a margin; the picture and the heatmap the same height, side by side.
     static const QRegularExpression pair(
-        R"(<img src='[^']*' width='\d+' height='(\d+)'>&nbsp;&nbsp;&nbsp;<img src='[^']*' )"
-        R"(width='\d+' height='(\d+)'>)");
+        R"(<img src='data:image/png;base64,([^']*)' width='(\d+)' height='(\d+)'>)"
+        R"(&nbsp;&nbsp;&nbsp;<img src='[^']*' width='\d+' height='(\d+)'>)");
     const QRegularExpressionMatch sideBySide = pair.match(text);
     QVERIFY(sideBySide.hasMatch());
-    QCOMPARE(sideBySide.captured(1), sideBySide.captured(2));
+    QCOMPARE(sideBySide.captured(3), sideBySide.captured(4));
+    const QImage picture =
+        QImage::fromData(QByteArray::fromBase64(sideBySide.captured(1).toLatin1()));
+    QCOMPARE(sideBySide.captured(2).toInt(), picture.width() / 2);
+    QCOMPARE(sideBySide.captured(3).toInt(), picture.height() / 2);
+    QVERIFY(picture.width() > 12 * 36 && picture.width() < 12 * 36 + 80);
+    QVERIFY(picture.height() > 10 * 36 && picture.height() < 10 * 36 + 60);
 
     // A worksheet: the questions without the answers.
     const QString sheet = m_dir.filePath("worksheet");

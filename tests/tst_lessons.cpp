@@ -190,7 +190,7 @@ void TestLessons::badLesson_data()
                "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
                "{\"question\": \"q\", \"quantity\": {\"name\": \"area\"}, \"answer\": 1}}\n  ]\n}"
         << 5
-        << "the prompt's quantity 'area' is not one of: model-vertex, screen-vertex, "
+        << "the quantity 'area' is not one of: model-vertex, screen-vertex, "
            "combined-entry, fit-scale, view-light, normal, normal-z, unit-normal, cosine, "
            "colour, count, edge-row, pixels-in-row, pixels-drawn, pixels-kept, depth, owner, "
            "reflection, pixel-colour";

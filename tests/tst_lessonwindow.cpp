@@ -124,7 +124,7 @@ void TestLessonWindow::lessonPanelStepsTheDebugger()
     QTest::keyClick(answer, Qt::Key_Return);
     QCOMPARE(lesson->feedback(), QString("Right: 45."));
     QTest::mouseClick(lesson->findChild<QPushButton*>("revealButton"), Qt::LeftButton);
-    QCOMPARE(lesson->feedback(), QString("The answer: 45"));
+    QCOMPARE(lesson->feedback(), QString("The answer: 45."));
     QVERIFY(lesson->worked().contains("polygon 1 has passed the depth test at"));
 
     QTest::keyClick(m_window, Qt::Key_PageUp);

@@ -8,6 +8,7 @@
 #include "labellayout.h"
 #include "npy.h"
 #include "pipeline.h"
+#include "printedpixels.h"
 #include "wireframe.h"
 
 #include <QDir>
@@ -65,6 +66,7 @@ private slots:
     void aCountedStatusIsDrawnAlike();
     void emptyPixelsAreCheckeredWhenEnlarged();
     void smallImagesEnlargeInWholePixels();
+    void printedPixelsAreNumberedSquares();
 };
 
 void TestWriters::npyHeaderIsWhatNumpyReads()
@@ -536,6 +538,63 @@ void TestWriters::smallImagesEnlargeInWholePixels()
     const QImage heatmap = depthHeatmapWithLegend(buffers, DepthRange{}, Colormap::Viridis);
     QCOMPARE(heatmap.height(), 220); // the legend's height; the map 190 of it
     QVERIFY(heatmap.width() > 228);
+}
+
+void TestWriters::printedPixelsAreNumberedSquares()
+{
+    // 36 picture pixels on the longer side of a 3 x 2 window: 36 / 3 = 12 a pixel, the least
+    // that has a grid and numbers.
+    QImage small(3, 2, QImage::Format_RGB32);
+    small.fill(Qt::white);
+    small.setPixel(2, 1, qRgb(255, 0, 0));
+    QCOMPARE(printedPixels(small.size(), 36).factor, 12);
+    QVERIFY(printedPixels(small.size(), 36).grid);
+    const QImage printed = printedWindowPicture(small, 36, 10);
+    // The squares sit right and below the margins of the numbers, with one line beyond them.
+    const int left = printed.width() - 36 - 1, top = printed.height() - 24 - 1;
+    QVERIFY(left > 0 && top > 0);
+    QCOMPARE(printed.pixel(left + 2 * 12 + 6, top + 12 + 6), qRgb(255, 0, 0));
+    QCOMPARE(printed.pixel(left + 1 * 12 + 6, top + 12 + 6), qRgb(255, 255, 255));
+    // A line between pixels 0 and 1 of row 0, darker than either.
+    QVERIFY(qRed(printed.pixel(left + 12, top + 6)) < 255);
+    // The x numbers above column 0 and 2: dark text in the top margin over each.
+    auto inked = [&](QRect area) {
+        for (int y = area.top(); y <= area.bottom(); ++y)
+            for (int x = area.left(); x <= area.right(); ++x)
+                if (qGray(printed.pixel(x, y)) < 128)
+                    return true;
+        return false;
+    };
+    QVERIFY(inked(QRect(left, 0, 12, top - 2)));
+    QVERIFY(inked(QRect(left + 24, 0, 12, top - 2)));
+    QVERIFY(inked(QRect(0, top + 12, left - 2, 12))); // y = 1 at the left
+
+    // 11 picture pixels a pixel: squares without a grid; a window larger than the side: made
+    // smaller, smoothly.
+    QCOMPARE(printedPixels(QSize(4, 2), 44).factor, 11);
+    QVERIFY(!printedPixels(QSize(4, 2), 44).grid);
+    QCOMPARE(printedWindowPicture(QImage(4, 2, QImage::Format_RGB32), 44, 10).size(),
+             QSize(44, 22));
+    QCOMPARE(printedPixels(QSize(600, 400), 440).factor, 0);
+    QCOMPARE(printedWindowPicture(QImage(600, 400, QImage::Format_RGB32), 440, 10).size(),
+             QSize(440, 293));
+
+    // The image on paper: where nothing is drawn, the heatmap's empty checkerboard, never the
+    // background's flat grey.
+    Scene scene;
+    scene.lights = {{glm::dvec3(0, 0, -1), glm::dvec3(1)}};
+    FrameBuffer buffers;
+    buffers.reset(3, 2, false);
+    Trace trace;
+    trace.scene = std::make_shared<Scene>(scene);
+    const QImage image = printedColourImage(trace, buffers, 36, 10);
+    const int l = image.width() - 37, t = image.height() - 25;
+    QSet<QRgb> inPixel;
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 12; ++x)
+            inPixel.insert(image.pixel(l + 1 + x % 11, t + 1 + y % 11));
+    QVERIFY(inPixel.contains(emptyDepthColour(0, 0)));
+    QVERIFY(inPixel.contains(emptyDepthColour(8, 0)));
 }
 
 QTEST_MAIN(TestWriters)

@@ -241,7 +241,7 @@ void LessonPanel::showStep(int index)
     if (step.prompt) {
         m_ui->question->setText(QString::fromStdString(step.prompt->question));
         // What to type, and how near is near enough.
-        Cursor cursor = m_run->cursorAt(index);
+        Cursor cursor = m_run->answerCursorAt(index);
         const size_t parts = evaluate(step.prompt->quantity, cursor).values.size();
         // One number may have a decimal comma; in a vector the commas part the numbers.
         QStringList names;
@@ -303,8 +303,8 @@ void LessonPanel::check()
     if (!m_run || !m_run->lesson.steps[m_step].prompt)
         return;
     const Prompt& prompt = *m_run->lesson.steps[m_step].prompt;
-    // Checked against the run itself: what the Trace holds at this step.
-    Cursor cursor = m_run->cursorAt(m_step);
+    // Checked against the run itself: what the Trace holds where the answer is taken.
+    Cursor cursor = m_run->answerCursorAt(m_step);
     const QuantityValue value = evaluate(prompt.quantity, cursor);
     const std::vector<double> given =
         parseAnswer(m_ui->answerEdit->text().toStdString(), value.values.size());
@@ -319,7 +319,8 @@ void LessonPanel::check()
     }
     if (answerMatches(value.values, given, prompt.tolerance)) {
         m_ui->feedback->setText(
-            tr("Right: %1.").arg(QString::fromStdString(answerText(value.values))));
+            tr("Right: %1.").arg(QString::fromStdString(answerText(value.values))) +
+            moveToTheReveal());
         m_settled[m_step] = true;
         emit questionsChanged(); // now the panels may show how it is worked out
         return;
@@ -340,14 +341,25 @@ void LessonPanel::check()
                                 .arg(QString::fromStdString(numberText(prompt.tolerance))));
 }
 
+QString LessonPanel::moveToTheReveal()
+{
+    const std::optional<Step>& reveal = m_run->lesson.steps[m_step].prompt->reveal;
+    if (!reveal)
+        return {};
+    // A prediction is of what comes next: the run goes on to show it.
+    m_controller->seek(m_run->answerIndex[m_step]);
+    return tr(" The run is now at %1.").arg(QString::fromStdString(stepTitle(*reveal)));
+}
+
 void LessonPanel::reveal()
 {
     if (!m_run || !m_run->lesson.steps[m_step].prompt)
         return;
-    Cursor cursor = m_run->cursorAt(m_step);
+    Cursor cursor = m_run->answerCursorAt(m_step);
     const QuantityValue value = evaluate(m_run->lesson.steps[m_step].prompt->quantity, cursor);
     m_ui->feedback->setText(
-        tr("The answer: %1").arg(QString::fromStdString(answerText(value.values))));
+        tr("The answer: %1.").arg(QString::fromStdString(answerText(value.values))) +
+        moveToTheReveal());
     m_ui->worked->setPlainText(QString::fromStdString(value.worked));
     m_ui->worked->show();
     m_settled[m_step] = true;

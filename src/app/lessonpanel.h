@@ -75,6 +75,9 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
+    // Moves the run on to where the prompt's answer is taken, if that is a later step; what to
+    // add to the feedback about it.
+    QString moveToTheReveal();
     void showTitle();
 
     Ui::LessonPanel* m_ui;

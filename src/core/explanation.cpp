@@ -288,7 +288,8 @@ Explanation inputExplanation(const Trace& trace)
     return e;
 }
 
-Explanation cullExplanation(const Trace& trace, int shown)
+namespace {
+Explanation cullTable(const Trace& trace, const std::vector<int>& polygons)
 {
     Explanation e;
     addLine(e, std::to_string(trace.statusCount(PolygonStatus::Visible)) + " visible, " +
@@ -297,15 +298,31 @@ Explanation cullExplanation(const Trace& trace, int shown)
                    std::to_string(trace.statusCount(PolygonStatus::Clipped)) + " clipped.");
     ExplanationBlock table;
     table.headings = {"polygon", "n = (v2 - v1) \u00d7 (v3 - v2)", "decision"};
-    const int count = std::min(trace.polygonCount(), std::max(0, shown));
-    for (int p = 0; p < count; ++p)
-        table.rows.push_back({cell(std::to_string(p)), cell(vector4(trace.polygons[p].normal)),
-                              cell(trace.statusReason(p))});
-    if (count > 0)
+    for (const int p : polygons)
+        if (p >= 0 && p < trace.polygonCount())
+            table.rows.push_back({cell(std::to_string(p)), cell(vector4(trace.polygons[p].normal)),
+                                  cell(trace.statusReason(p))});
+    if (!table.rows.empty())
         e.blocks.push_back(std::move(table));
+    return e;
+}
+} // namespace
+
+Explanation cullExplanation(const Trace& trace, int shown)
+{
+    const int count = std::min(trace.polygonCount(), std::max(0, shown));
+    std::vector<int> polygons(count);
+    for (int p = 0; p < count; ++p)
+        polygons[p] = p;
+    Explanation e = cullTable(trace, polygons);
     if (count > 0 && count < trace.polygonCount())
         addLine(e, "... and " + std::to_string(trace.polygonCount() - count) + " more.");
     return e;
+}
+
+Explanation cullExplanation(const Trace& trace, const std::vector<int>& polygons)
+{
+    return cullTable(trace, polygons);
 }
 
 Explanation edgeListExplanation(const Trace& trace, const std::vector<EdgeRow>& rows, int currentY)

@@ -78,6 +78,8 @@ Explanation inputExplanation(const Trace& trace);
 // Stage 3's decisions: the counts per status, then each of the first `shown` polygons' n and
 // the reason for its status (the rest counted).
 Explanation cullExplanation(const Trace& trace, int shown);
+// The same with the rows of `polygons` only (a large scene's few a lesson names).
+Explanation cullExplanation(const Trace& trace, const std::vector<int>& polygons);
 
 // Stage 4b's table for a polygon: each scanline's xL, zL, xR, zR and the pixels it covers,
 // the row at `currentY` marked.

@@ -52,13 +52,17 @@ struct Prompt {
     Quantity quantity;
     std::vector<double> answer; // as the author worked it out: one number or a vector
     double tolerance = 0.01;    // absolute, on every component
+    // Predict, then reveal: where the answer is taken, a step after the one that asks. The
+    // student sees the run before it happens; once answered, the window moves on to it.
+    // Without one, the answer is the asking step's own.
+    std::optional<Step> reveal;
 };
 
 struct LessonStep {
     int line = 0; // where it starts in lesson.json
     // Where its fields are, for messages about them.
     int atLine = 0, polygonLine = 0, pixelLine = 0, quantityLine = 0, answerLine = 0;
-    int settingsLine = 0, compareLine = 0;
+    int settingsLine = 0, compareLine = 0, revealLine = 0, givenLine = 0;
     Settings settings; // the lesson's, with what this step changes
     bool ownSettings = false;
     // Run A of a comparison: this step's settings with what "compare" changes. The step's own
@@ -70,6 +74,11 @@ struct LessonStep {
     std::string panel; // to bring forward: "pipeline", "viewport", "matrix", ...
     std::string view;  // the viewport's: "image", "depth", "scene" or "all"
     std::string text;  // Markdown
+    // The text on paper, where `text` tells what to do in the window (empty: `text` serves).
+    std::string handout;
+    // Numbers of the run a handout prints with the step, so that a worksheet has the data its
+    // question needs (in the window the panels show them).
+    std::vector<Quantity> given;
     std::optional<Prompt> prompt;
 };
 

@@ -22,6 +22,10 @@ struct QuantityValue {
 
 QuantityValue evaluate(const Quantity& quantity, Cursor& cursor);
 
+// What a quantity is, in words: "v1 of polygon 2 on the screen", "n of polygon 112",
+// "the depth at pixel (6, 7)"; for one component, "its z" after it.
+std::string quantityLabel(const Quantity& quantity);
+
 // The fields a quantity needs, as bits.
 enum QuantityField : unsigned {
     PolygonField = 1,

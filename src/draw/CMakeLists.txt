@@ -6,6 +6,7 @@ add_library(pipestep_draw STATIC
     colourimage.cpp colourimage.h
     depthheatmap.cpp depthheatmap.h
     pixeldifference.cpp pixeldifference.h
+    printedpixels.cpp printedpixels.h
     labellayout.cpp labellayout.h
     wireframe.cpp wireframe.h
 )

@@ -1,5 +1,8 @@
 #include "colourimage.h"
 
+#include "depthheatmap.h"
+#include "printedpixels.h"
+
 #include <algorithm>
 
 namespace pipestep {
@@ -29,6 +32,26 @@ QImage colourImage(const Trace& trace, const FrameBuffer& buffers, const std::ve
 QImage colourImage(const Trace& trace, const FrameBuffer& buffers)
 {
     return colourImage(trace, buffers, ownerPalette(trace));
+}
+
+QImage printedColourImage(const Trace& trace, const FrameBuffer& buffers, int longSide,
+                          int fontPixels)
+{
+    const QImage image = colourImage(trace, buffers);
+    const PrintedPixels how = printedPixels(image.size(), longSide);
+    if (!how.grid)
+        return printedWindowPicture(image, longSide, fontPixels);
+    const int f = how.factor;
+    const int cell = emptyCheckerCell(f);
+    QImage enlarged(image.size() * f, QImage::Format_RGB32);
+    for (int y = 0; y < enlarged.height(); ++y) {
+        auto* line = reinterpret_cast<QRgb*>(enlarged.scanLine(y));
+        const size_t row = static_cast<size_t>(y / f) * buffers.width;
+        for (int x = 0; x < enlarged.width(); ++x)
+            line[x] = buffers.owner[row + x / f] < 0 ? emptyDepthColour(x, y, cell)
+                                                     : image.pixel(x / f, y / f);
+    }
+    return printedPicture(enlarged, how, longSide, fontPixels);
 }
 
 int enlargement(QSize size, int atLeast)

@@ -45,6 +45,12 @@ QImage colourImage(const Trace& trace, const FrameBuffer& buffers,
                    const std::vector<QRgb>& palette);
 QImage colourImage(const Trace& trace, const FrameBuffer& buffers);
 
+// The image on paper (printedpixels.h): `longSide` picture pixels on its longer side; a small
+// window's with its pixels numbered, and where no polygon was drawn, the heatmap's empty
+// checkerboard over the background, so that an empty pixel never reads as a grey polygon.
+QImage printedColourImage(const Trace& trace, const FrameBuffer& buffers, int longSide,
+                          int fontPixels);
+
 // A small image made at least `atLeast` pixels on its longer side by a whole factor, each
 // pixel a sharp square (a 12 x 10 window for a slide or a page); larger ones as they are.
 QImage sharpEnlarged(const QImage& image, int atLeast);

@@ -2,6 +2,7 @@
 
 #include "colourimage.h"
 #include "numbertext.h"
+#include "printedpixels.h"
 
 #include <QFont>
 #include <QFontMetrics>
@@ -193,6 +194,26 @@ QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colo
     font.setPixelSize(13);
     const int legendWidth = depthLegendWidth(QFontMetrics(font), false);
     const int height = std::max(heatmap.height(), 220);
+    QImage image(heatmap.width() + legendWidth, height, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    painter.drawImage(0, 0, heatmap);
+    painter.setFont(font);
+    drawDepthLegend(painter, QRect(heatmap.width(), 0, legendWidth, height), range, colormap);
+    return image;
+}
+
+QImage printedDepthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap,
+                           int longSide, int fontPixels)
+{
+    const PrintedPixels how = printedPixels(QSize(buffers.width, buffers.height), longSide);
+    const QImage heatmap = printedPicture(
+        depthHeatmap(buffers, range, colormap, std::max(1, how.factor)), how, longSide, fontPixels);
+    QFont font(QStringLiteral("DejaVu Sans"));
+    font.setPixelSize(fontPixels);
+    const QFontMetrics metrics(font);
+    const int legendWidth = depthLegendWidth(metrics, false);
+    const int height = std::max(heatmap.height(), depthLegendLeastHeight(metrics, legendWidth));
     QImage image(heatmap.width() + legendWidth, height, QImage::Format_RGB32);
     image.fill(Qt::white);
     QPainter painter(&image);

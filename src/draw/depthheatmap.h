@@ -44,6 +44,11 @@ int emptyCheckerCell(double pixelSize);
 // the empty swatch.
 QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colormap colormap);
 
+// The heatmap on paper: `longSide` picture pixels on its longer side (printedpixels.h), a small
+// window's with its pixels numbered, and the legend beside it in text of `fontPixels`.
+QImage printedDepthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap,
+                           int longSide, int fontPixels);
+
 // The legend alone, in `area`, sized by the painter's font; and the width it needs.
 void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Colormap colormap);
 // `compact`: the bar and its end values only, for a narrow view.

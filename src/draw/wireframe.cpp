@@ -299,7 +299,7 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
 }
 
 QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
-                      const WireframeHidden& hidden)
+                      const WireframeHidden& hidden, const PrintSize& size)
 {
     WireframeStyle style;
     style.space = wireframeSpace(step.stage);
@@ -307,22 +307,35 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
     style.hiddenLights = hidden.lights;
     style.paper = true;
     style.background = QColor(250, 250, 250);
+    style.lineWidth = size.lineWidth;
     const QRectF bounds = wireframeBounds(trace, style.space);
     style.seen = bounds;
-    // About 400 pixels across, small windows (the edge-list lessons use 12 x 10) enlarged.
-    const double scale = 400.0 / std::max(bounds.width(), bounds.height());
+    // Small windows (the edge-list lessons use 12 x 10) enlarged.
+    const double scale = size.longSide / std::max(bounds.width(), bounds.height());
     QImage image(static_cast<int>(bounds.width() * scale) + 1,
                  static_cast<int>(bounds.height() * scale) + 1, QImage::Format_RGB32);
     image.fill(Qt::white);
     QPainter painter(&image);
+    if (size.fontPixels > 0) {
+        QFont font(QStringLiteral("DejaVu Sans"));
+        font.setPixelSize(size.fontPixels);
+        painter.setFont(font);
+    }
     const WindowToDevice map{scale, -bounds.topLeft() * scale};
     LabelLayout labels(QRectF(image.rect()), labelBacking(style));
-    drawWireframe(painter, trace, map, style, 20000, &labels);
+    QPolygonF corners;
     if (highlight >= 0 && highlight < trace.polygonCount()) {
         const auto& positions = wireframePositions(trace, style.space);
-        QPolygonF corners;
         for (int k = 0; k < trace.polygonVertexCount(highlight); ++k)
             corners << map(positions[trace.scene->vertexIndex(highlight, k)]);
+        // Its outline is what the page is about: no label over it, while there is room
+        // beside it.
+        const QRectF box = corners.boundingRect();
+        if (box.width() * box.height() < 0.4 * image.width() * image.height())
+            labels.reserve(box);
+    }
+    drawWireframe(painter, trace, map, style, 20000, &labels);
+    if (!corners.isEmpty()) {
         painter.setRenderHint(QPainter::Antialiasing, true);
         const PolygonRecord& record = trace.polygons[highlight];
         // Filled with its colour from its own Shade step on.
@@ -332,7 +345,7 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
             const glm::dvec3 c = record.colour;
             painter.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
         }
-        painter.setPen(QPen(QColor(230, 150, 0), 3));
+        painter.setPen(QPen(QColor(230, 150, 0), 3 * size.lineWidth));
         painter.drawPolygon(corners);
     }
     labels.paint(painter);

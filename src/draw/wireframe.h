@@ -60,9 +60,18 @@ struct WireframeHidden {
     bool statuses = false;   // polygons of a status are counted: all drawn alike
 };
 
+// How large a picture for print is: its longer side, its lines' width and its text's height
+// in the picture's pixels (0: the painter's own font).
+struct PrintSize {
+    int longSide = 400;
+    double lineWidth = 1.0;
+    int fontPixels = 0;
+};
+
 // The wireframe at a step as an image, for handouts, on paper colours, with one polygon
-// outlined (none when -1) and, from its shade step on, filled with its colour.
+// outlined (none when -1) and, from its shade step on, filled with its colour; the labels
+// keep clear of it.
 QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
-                      const WireframeHidden& hidden = {});
+                      const WireframeHidden& hidden = {}, const PrintSize& size = {});
 
 } // namespace pipestep

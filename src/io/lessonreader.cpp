@@ -243,8 +243,9 @@ public:
             QStringList all;
             for (const QuantityInfo& info : quantityTable())
                 all << info.name;
-            return fail(line, QStringLiteral("the prompt's quantity '%1' is not one of: %2")
-                                  .arg(name, all.join(", ")));
+            return fail(
+                line,
+                QStringLiteral("the quantity '%1' is not one of: %2").arg(name, all.join(", ")));
         }
         q.kind = known->kind;
         if (o.contains("component")) {
@@ -288,6 +289,41 @@ public:
         return true;
     }
 
+    // A step of the run, {"stage": ..., "polygon": ..., "scanline": ...}: a lesson step's "at",
+    // a prompt's "reveal".
+    bool place(const QJsonValue& v, Step& out, int line, int stageLine, int polygonLine,
+               int scanlineLine, const QString& what)
+    {
+        if (!v.isObject())
+            return fail(line, QStringLiteral("%1: {\"stage\": ...}").arg(what));
+        const QJsonObject at = v.toObject();
+        const auto stage = stageFromName(at["stage"].toString().toStdString());
+        if (!stage)
+            return fail(stageLine, QStringLiteral("\"stage\" must be input, transform, fit, cull, "
+                                                  "shade, edge-list, z-buffer or image, not '%1'")
+                                       .arg(at["stage"].toString()));
+        out = Step{};
+        out.stage = *stage;
+        const bool perPolygon =
+            *stage == Stage::Shade || *stage == Stage::EdgeList || *stage == Stage::ZBuffer;
+        if (perPolygon && !at.contains("polygon"))
+            return fail(line, QStringLiteral("the %1 stage is per polygon: give \"polygon\"")
+                                  .arg(at["stage"].toString()));
+        if (at.contains("polygon") && !integer(at["polygon"], out.polygon, polygonLine, "polygon"))
+            return false;
+        if (at.contains("scanline")) {
+            if (*stage != Stage::ZBuffer)
+                return fail(scanlineLine, QStringLiteral("only the z-buffer stage has a scanline"));
+            if (!integer(at["scanline"], out.scanline, scanlineLine, "scanline"))
+                return false;
+        }
+        if (!perPolygon) {
+            out.polygon = -1;
+            out.scanline = -1;
+        }
+        return true;
+    }
+
     bool step(const QJsonObject& o, LessonStep& s)
     {
         s.line = stepLine();
@@ -319,36 +355,10 @@ public:
                                            "compare only in windows of one size"));
             s.compare = a;
         }
-        const QJsonObject at = o["at"].toObject();
-        int line = s.atLine;
-        if (!o["at"].isObject())
-            return fail(line, QStringLiteral("a step needs \"at\": {\"stage\": ...}"));
-        const auto stage = stageFromName(at["stage"].toString().toStdString());
-        if (!stage)
-            return fail(fieldLine("at", "stage"),
-                        QStringLiteral("\"stage\" must be input, transform, fit, cull, "
-                                       "shade, edge-list, z-buffer or image, not '%1'")
-                            .arg(at["stage"].toString()));
-        s.at.stage = *stage;
-        const bool perPolygon =
-            *stage == Stage::Shade || *stage == Stage::EdgeList || *stage == Stage::ZBuffer;
-        if (perPolygon && !at.contains("polygon"))
-            return fail(line, QStringLiteral("the %1 stage is per polygon: give \"polygon\"")
-                                  .arg(at["stage"].toString()));
-        if (at.contains("polygon") &&
-            !integer(at["polygon"], s.at.polygon, fieldLine("at", "polygon"), "polygon"))
+        if (!place(o["at"], s.at, s.atLine, fieldLine("at", "stage"), fieldLine("at", "polygon"),
+                   fieldLine("at", "scanline"), "a step needs \"at\""))
             return false;
-        if (at.contains("scanline")) {
-            line = fieldLine("at", "scanline");
-            if (*stage != Stage::ZBuffer)
-                return fail(line, QStringLiteral("only the z-buffer stage has a scanline"));
-            if (!integer(at["scanline"], s.at.scanline, line, "scanline"))
-                return false;
-        }
-        if (!perPolygon) {
-            s.at.polygon = -1;
-            s.at.scanline = -1;
-        }
+        int line = s.atLine;
         if (o.contains("polygon")) {
             int polygon;
             if (!integer(o["polygon"], polygon, s.polygonLine, "the polygon to select"))
@@ -378,6 +388,25 @@ public:
                         QStringLiteral("view must be image, depth, scene or all"));
         if (!text(o["text"], s.text, fieldLine("text", true), "a step's \"text\""))
             return false;
+        if (o.contains("handout") &&
+            !text(o["handout"], s.handout, fieldLine("handout", true), "a step's \"handout\""))
+            return false;
+        if (o.contains("given")) {
+            s.givenLine = fieldLine("given", true);
+            const QJsonValue given = o["given"];
+            if (!given.isArray() || given.toArray().isEmpty())
+                return fail(s.givenLine, QStringLiteral("\"given\" is a list of quantities, "
+                                                        "[{\"name\": ...}, ...]"));
+            for (const QJsonValue& g : given.toArray()) {
+                Quantity q;
+                if (!g.isObject())
+                    return fail(s.givenLine,
+                                QStringLiteral("each of \"given\" is a quantity, {\"name\": ...}"));
+                if (!quantity(g.toObject(), q, s.givenLine))
+                    return false;
+                s.given.push_back(q);
+            }
+        }
         if (o.contains("prompt")) {
             const QJsonObject p = o["prompt"].toObject();
             Prompt prompt;
@@ -412,6 +441,14 @@ public:
                  prompt.tolerance <= 0))
                 return fail(fieldLine("prompt", "tolerance"),
                             QStringLiteral("tolerance must be a number above 0"));
+            if (p.contains("reveal")) {
+                s.revealLine = fieldLine("prompt", "reveal");
+                Step reveal;
+                if (!place(p["reveal"], reveal, s.revealLine, s.revealLine, s.revealLine,
+                           s.revealLine, "a prompt's \"reveal\" is a step"))
+                    return false;
+                prompt.reveal = reveal;
+            }
             s.prompt = prompt;
         }
         return true;

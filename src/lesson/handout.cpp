@@ -4,15 +4,19 @@
 #include "depthheatmap.h"
 #include "explanation.h"
 #include "numbertext.h"
+#include "printedpixels.h"
 #include "quantity.h"
 #include "snapshot.h"
 #include "wireframe.h"
 
 #include <QBuffer>
+#include <QHash>
 #include <QPageSize>
 #include <QPdfWriter>
 #include <QTextDocument>
 #include <QUrl>
+
+#include <set>
 
 namespace pipestep {
 
@@ -35,17 +39,26 @@ QString markdownHtml(const std::string& markdown)
     return body < 0 || end < start ? html : html.mid(start, end - start);
 }
 
-// An image at a height, its width in proportion: the picture and the heatmap side by side.
-QString imageTag(const QImage& image, const QString& name, bool inlined, int height)
+// Pictures are made at twice the size they are printed at (kPaper pixels to a CSS pixel, 192
+// to the inch on paper), so that lines and text are sharp; their text is kPaperFont, 8.25 pt
+// printed.
+constexpr int kPaper = 2;
+constexpr int kPaperFont = 11 * kPaper;
+// The longer side of a picture of the window beside another (the image and its heatmap, run A
+// and the difference) and of a picture alone (the wireframe), in picture pixels: two of the
+// first and a legend fill an A4 page's width.
+constexpr int kBesideSide = 220 * kPaper;
+constexpr int kAloneSide = 360 * kPaper;
+
+QString imageTag(const QImage& image, const QString& name, bool inlined)
 {
     const QString source = inlined ? QStringLiteral("data:image/png;base64,") +
                                          QString::fromLatin1(pngBytes(image).toBase64())
                                    : name;
-    const int width = image.height() > 0 ? image.width() * height / image.height() : height;
     return QStringLiteral("<img src='%1' width='%2' height='%3'>")
         .arg(source)
-        .arg(width)
-        .arg(height);
+        .arg(image.width() / kPaper)
+        .arg(image.height() / kPaper);
 }
 
 QString html(const Explanation& explanation)
@@ -53,9 +66,31 @@ QString html(const Explanation& explanation)
     return QString::fromStdString(explanationHtml(explanation));
 }
 
+// An edge list's rows on a page: all of a short one, else those around the step's scanline.
+QString edgeRowsHtml(const Trace& t, const std::vector<EdgeRow>& rows, int scanline)
+{
+    constexpr size_t most = 16;
+    if (rows.size() <= most)
+        return html(edgeListExplanation(t, rows, scanline));
+    size_t first = 0;
+    for (size_t r = 0; r < rows.size(); ++r)
+        if (rows[r].y == scanline)
+            first = r >= most / 2 ? r - most / 2 : 0;
+    first = std::min(first, rows.size() - most);
+    const std::vector<EdgeRow> shown(rows.begin() + static_cast<std::ptrdiff_t>(first),
+                                     rows.begin() + static_cast<std::ptrdiff_t>(first + most));
+    return html(edgeListExplanation(t, shown, scanline)) +
+           QStringLiteral("<p>Rows y = %1 to %2 of its %3 (y = %4 to %5).</p>")
+               .arg(shown.front().y)
+               .arg(shown.back().y)
+               .arg(rows.size())
+               .arg(rows.front().y)
+               .arg(rows.back().y);
+}
+
 // The numbers of the stage the step is at, as core explains them: the same working the
-// panels show.
-QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
+// panels show. A large scene's cull table has the rows of the polygons the lesson names.
+QString stageTables(const Trace& t, Cursor& cursor, const Step& step, const std::vector<int>& named)
 {
     switch (step.stage) {
     case Stage::Input:
@@ -65,18 +100,19 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
     case Stage::Fit:
         return html(fitExplanation(t));
     case Stage::Cull: {
-        // A page's worth; polygons.csv beside the handout has them all.
-        constexpr int shown = 48;
-        QString tables = html(cullExplanation(t, shown));
-        if (t.polygonCount() > shown)
-            tables += QStringLiteral("<p>All of them are in the step's polygons.csv.</p>");
-        return tables;
+        constexpr int most = 24;
+        if (t.polygonCount() <= most)
+            return html(cullExplanation(t, most));
+        return html(cullExplanation(t, named)) +
+               QStringLiteral("<p>The polygons this lesson names; all %1 are in the step's "
+                              "polygons.csv.</p>")
+                   .arg(t.polygonCount());
     }
     case Stage::Shade:
         return html(normalExplanation(t, step.polygon)) + html(shadingExplanation(t, step.polygon));
     case Stage::EdgeList:
     case Stage::ZBuffer:
-        return html(edgeListExplanation(t, cursor.edgeList(step.polygon), step.scanline));
+        return edgeRowsHtml(t, cursor.edgeList(step.polygon), step.scanline);
     case Stage::Image: {
         const auto drawn = std::count_if(t.finalBuffers.owner.begin(), t.finalBuffers.owner.end(),
                                          [](int32_t o) { return o >= 0; });
@@ -88,17 +124,52 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step)
     return {};
 }
 
+// The polygons a lesson names: those it selects, steps at and asks or gives about.
+std::vector<int> namedPolygons(const Lesson& lesson)
+{
+    std::set<int> named;
+    for (const LessonStep& step : lesson.steps) {
+        if (step.polygon)
+            named.insert(*step.polygon);
+        if (step.at.polygon >= 0)
+            named.insert(step.at.polygon);
+        if (step.prompt && step.prompt->quantity.polygon >= 0)
+            named.insert(step.prompt->quantity.polygon);
+        for (const Quantity& q : step.given)
+            if (q.polygon >= 0)
+                named.insert(q.polygon);
+    }
+    return {named.begin(), named.end()};
+}
+
+// Tables printed once: a later page that would repeat them says where they are.
+class PrintedOnce {
+public:
+    QString operator()(const QString& tables, const QString& where)
+    {
+        if (tables.isEmpty())
+            return tables;
+        const auto at = m_where.constFind(tables);
+        if (at != m_where.constEnd())
+            return QStringLiteral("<p class='slide'>The numbers are as on %1.</p>").arg(*at);
+        m_where.insert(tables, where);
+        return tables;
+    }
+
+private:
+    QHash<QString, QString> m_where;
+};
+
 // Run A beside the step's run B: A's picture, the difference, and what it counts.
 QString comparisonHtml(const HandoutStep& step, const QString& number, bool inlineImages,
-                       int height, bool drawing)
+                       bool drawing)
 {
     QString text =
         QStringLiteral("<p><b>Compared with run A</b>, which has %1; B, the run above, has %2.")
             .arg(escaped(step.aHas), escaped(step.bHas));
     if (!drawing)
         return text + "</p><p>" +
-               imageTag(step.compareA, "step" + number + "-a.png", inlineImages, height) +
-               "<br>A</p>";
+               imageTag(step.compareA, "step" + number + "-a.png", inlineImages) + "<br>A</p>";
     int64_t total = 0;
     for (const int64_t c : step.counts)
         total += c;
@@ -114,30 +185,42 @@ QString comparisonHtml(const HandoutStep& step, const QString& number, bool inli
                 .arg(total - step.counts[0])
                 .arg(total)
                 .arg(kinds.isEmpty() ? QString(".") : ": " + kinds.join(", ") + ".");
-    return text + "<p>" +
-           imageTag(step.compareA, "step" + number + "-a.png", inlineImages, height) +
+    return text + "<p>" + imageTag(step.compareA, "step" + number + "-a.png", inlineImages) +
            "&nbsp;&nbsp;&nbsp;" +
-           imageTag(step.difference, "step" + number + "-difference.png", inlineImages, height) +
+           imageTag(step.difference, "step" + number + "-difference.png", inlineImages) +
            "<br>A, and the difference</p>";
 }
 
-QString stepHeading(int number, const Step& step)
+// The step as the lesson puts it: a polygon drawn whole is not named by its last scanline,
+// and a fit that is off says so.
+QString stepHeading(int number, const Step& at, const Settings& settings)
 {
-    return QStringLiteral("Step %1: %2").arg(number).arg(QString::fromStdString(stepTitle(step)));
+    QString title = QString::fromStdString(stageTitle(at.stage));
+    if (at.stage == Stage::Fit && !settings.fit)
+        title += QStringLiteral(" (off: the coordinates are the window's as they are)");
+    if (at.polygon >= 0)
+        title += QStringLiteral(", polygon %1").arg(at.polygon);
+    if (at.scanline >= 0)
+        title += QStringLiteral(", scanline %1").arg(at.scanline);
+    else if (at.stage == Stage::ZBuffer)
+        title += QStringLiteral(", all its rows");
+    return QStringLiteral("Step %1: %2").arg(number).arg(title);
 }
 
-} // namespace
-
-namespace {
-// A page shows a picture a few hundred pixels wide: a larger window's (the step's folder has
-// it whole) comes down to that, so a lesson of large windows keeps its handout small.
-QImage forThePage(const QImage& image)
+// What a worksheet gives with a step: the numbers of the run its question needs.
+QString givenHtml(const LessonStep& step, Cursor& cursor)
 {
-    constexpr int largest = 800;
-    if (std::max(image.width(), image.height()) <= largest)
-        return image;
-    return image.scaled(largest, largest, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+    if (step.given.empty())
+        return {};
+    QString items;
+    for (const Quantity& q : step.given) {
+        const QuantityValue value = evaluate(q, cursor);
+        items += QStringLiteral("<li>%1 = %2</li>")
+                     .arg(escaped(quantityLabel(q)), escaped(answerText(value.values)));
+    }
+    return QStringLiteral("<p><b>Given</b>, from the run:</p><ul>%1</ul>").arg(items);
 }
+
 } // namespace
 
 HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
@@ -146,10 +229,12 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
     HandoutStep step;
-    step.image = forThePage(sharpEnlarged(colourImage(trace, buffers), 240));
-    step.zbuffer = forThePage(depthHeatmapWithLegend(
-        buffers, cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange(), colormap));
-    step.wireframe = forThePage(wireframeImage(trace, cursor.step(), highlight, hidden));
+    step.image = printedColourImage(trace, buffers, kBesideSide, kPaperFont);
+    step.zbuffer =
+        printedDepthHeatmap(buffers, cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange(),
+                            colormap, kBesideSide, kPaperFont);
+    step.wireframe = wireframeImage(trace, cursor.step(), highlight, hidden,
+                                    {kAloneSide, 1.0 * kPaper, kPaperFont});
     return step;
 }
 
@@ -162,9 +247,10 @@ void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
                 b.trace().height(), imageA, imageB, difference, kinds, step.counts);
     const bool drawing = b.step().stage >= Stage::ZBuffer;
     step.compares = true;
-    step.compareA = forThePage(drawing ? sharpEnlarged(imageA, 240)
-                                       : wireframeImage(a.trace(), a.step(), highlight, hidden));
-    step.difference = forThePage(sharpEnlarged(difference, 240));
+    step.compareA = drawing ? printedColourImage(a.trace(), a.buffers(), kBesideSide, kPaperFont)
+                            : wireframeImage(a.trace(), a.step(), highlight, hidden,
+                                             {kAloneSide, 1.0 * kPaper, kPaperFont});
+    step.difference = printedWindowPicture(difference, kBesideSide, kPaperFont);
     step.aHas = settingsChange(b.trace().settings, a.trace().settings);
     step.bHas = settingsChange(a.trace().settings, b.trace().settings);
 }
@@ -173,8 +259,6 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                     const HandoutOptions& options)
 {
     const bool inlineImages = !options.forPdf;
-    // The picture and the heatmap side by side: a browser's page is wider than A4's.
-    const int pictureHeight = options.forPdf ? 170 : 240;
     const Lesson& lesson = run.lesson;
     QString html =
         QStringLiteral(
@@ -198,52 +282,72 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
 
     QString answers;
     int question = 0;
+    const std::vector<int> named = namedPolygons(lesson);
+    PrintedOnce once;
     for (size_t i = 0; i < lesson.steps.size(); ++i) {
         const LessonStep& step = lesson.steps[i];
         Cursor cursor = run.cursorAt(i);
         const Step at = cursor.step();
+        const QString where = QStringLiteral("step %1's page").arg(i + 1);
         // A step a page: a heading never strands at the foot of one, a table never splits.
         html += QStringLiteral("<h2%1>%2</h2>")
                     .arg(i ? " style='page-break-before: always'" : "")
-                    .arg(stepHeading(static_cast<int>(i + 1), at));
-        html += markdownHtml(step.text);
+                    .arg(stepHeading(static_cast<int>(i + 1), step.at, cursor.trace().settings));
+        // On paper, the words without the window's keys and panels.
+        html += markdownHtml(step.handout.empty() ? step.text : step.handout);
+        html += givenHtml(step, cursor);
         const QString number = QStringLiteral("%1").arg(i + 1, 2, 10, QChar('0'));
         // Before the z-buffer there is nothing in the image yet: the polygons are the picture.
         const bool drawing = at.stage == Stage::ZBuffer || at.stage == Stage::Image;
-        if (i < steps.size() && drawing)
-            html += "<p>" +
-                    imageTag(steps[i].image, "step" + number + "-image.png", inlineImages,
-                             pictureHeight) +
+        if (i < steps.size() && drawing) {
+            html += "<p>" + imageTag(steps[i].image, "step" + number + "-image.png", inlineImages) +
                     "&nbsp;&nbsp;&nbsp;" + // a gap a PDF keeps too (it has no image margins)
-                    imageTag(steps[i].zbuffer, "step" + number + "-zbuffer.png", inlineImages,
-                             pictureHeight) +
+                    imageTag(steps[i].zbuffer, "step" + number + "-zbuffer.png", inlineImages) +
                     "</p>";
-        else if (i < steps.size())
+            if (printedPixels(QSize(cursor.trace().width(), cursor.trace().height()), kBesideSide)
+                    .grid)
+                html += QStringLiteral(
+                    "<p class='slide'>Pixels are numbered x across, y down. Checked squares: "
+                    "no polygon is drawn there yet (the image shows the background).</p>");
+        } else if (i < steps.size()) {
             html += "<p>" +
-                    imageTag(steps[i].wireframe, "step" + number + "-wireframe.png", inlineImages,
-                             options.forPdf ? 230 : 280) +
+                    imageTag(steps[i].wireframe, "step" + number + "-wireframe.png", inlineImages) +
                     "</p>";
+        }
         if (i < steps.size() && steps[i].compares)
-            html += comparisonHtml(steps[i], number, inlineImages, pictureHeight, drawing);
+            html += comparisonHtml(steps[i], number, inlineImages, drawing);
         // A question's step keeps its numbers for the answers, at the end.
         if (!step.prompt)
-            html += stageTables(cursor.trace(), cursor, at);
+            html += once(stageTables(cursor.trace(), cursor, at, named), where);
         if (step.prompt) {
             ++question;
             html += QStringLiteral("<div class='prompt'><p><b>Question %1.</b></p>%2"
                                    "<p>Your answer: ______________________</p></div>")
                         .arg(question)
                         .arg(markdownHtml(step.prompt->question));
-            const QuantityValue value = evaluate(step.prompt->quantity, cursor);
-            answers += QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
-                                      // (Wrapped: a long line of working is not cut at
-                                      // the page's edge.)
-                                      "<pre style='white-space: pre-wrap'>%5</pre>%6")
-                           .arg(question)
-                           .arg(i + 1)
-                           .arg(markdownHtml(step.prompt->question),
-                                QString::fromStdString(answerText(value.values)),
-                                escaped(value.worked), stageTables(cursor.trace(), cursor, at));
+            // Taken where the prompt reveals it, as the window checks it.
+            Cursor answer = run.answerCursorAt(i);
+            const QuantityValue value = evaluate(step.prompt->quantity, answer);
+            const QString revealed = step.prompt->reveal
+                                         ? QStringLiteral("<p>At %1, after the step:</p>")
+                                               .arg(escaped(stepTitle(*step.prompt->reveal)))
+                                         : QString();
+            answers +=
+                QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
+                               "%5"
+                               // (Wrapped: a long line of working is not cut at
+                               // the page's edge.)
+                               "<pre style='white-space: pre-wrap'>%6</pre>%7")
+                    .arg(question)
+                    .arg(i + 1)
+                    .arg(markdownHtml(step.prompt->question),
+                         QString::fromStdString(answerText(value.values)), revealed,
+                         escaped(value.worked),
+                         // (A worksheet has no answers to point back to.)
+                         options.answers
+                             ? once(stageTables(answer.trace(), answer, answer.step(), named),
+                                    QStringLiteral("question %1").arg(question))
+                             : QString());
         }
     }
     if (!answers.isEmpty() && options.answers)

@@ -62,6 +62,13 @@ Cursor LessonRun::cursorAt(size_t step) const
     return cursor;
 }
 
+Cursor LessonRun::answerCursorAt(size_t step) const
+{
+    Cursor cursor(trace(step));
+    cursor.seek(step < answerIndex.size() ? answerIndex[step] : stepIndex[step]);
+    return cursor;
+}
+
 bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors,
                 const RunLimits& limits)
 {
@@ -86,7 +93,7 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
     checked.scene = scene;
     checked.limits = limits;
     const Lesson& read = checked.lesson;
-    std::vector<int64_t> indices;
+    std::vector<int64_t> indices, answers;
     const size_t before = errors.size();
     for (size_t i = 0; i < read.steps.size(); ++i) {
         const LessonStep& step = read.steps[i];
@@ -106,27 +113,32 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
             problem(step.compareLine, QStringLiteral("run A of \"compare\": %1")
                                           .arg(QString::fromStdString(checked.refusal())));
         Cursor cursor(trace);
-        const int64_t index = Cursor::indexOf(*trace, step.at);
-        indices.push_back(std::max<int64_t>(0, index));
-        if (index < 0) {
-            const int p = step.at.polygon;
+        // Why a step of the run is not in it.
+        auto notInRun = [&](const Step& at, int line) {
+            const int p = at.polygon;
             if (p < 0 || p >= trace->polygonCount())
-                problem(step.atLine, QStringLiteral("polygon %1 does not exist: the scene has %2")
-                                         .arg(p)
-                                         .arg(trace->polygonCount()));
+                problem(line, QStringLiteral("polygon %1 does not exist: the scene has %2")
+                                  .arg(p)
+                                  .arg(trace->polygonCount()));
             else if (trace->polygons[p].status != PolygonStatus::Visible)
-                problem(step.atLine,
+                problem(line,
                         QStringLiteral("polygon %1 is %2 in this run, so it has no %3 step")
                             .arg(p)
                             .arg(QString::fromStdString(statusName(trace->polygons[p].status)),
-                                 stepText({step.at.stage})));
+                                 stepText({at.stage})));
             else
-                problem(step.atLine,
+                problem(line,
                         QStringLiteral("scanline %1 is not one of polygon %2's rows (%3 to %4)")
-                            .arg(step.at.scanline)
+                            .arg(at.scanline)
                             .arg(p)
                             .arg(trace->polygons[p].firstRow)
                             .arg(trace->polygons[p].firstRow + trace->polygons[p].rowCount - 1));
+        };
+        const int64_t index = Cursor::indexOf(*trace, step.at);
+        indices.push_back(std::max<int64_t>(0, index));
+        answers.push_back(indices.back());
+        if (index < 0) {
+            notInRun(step.at, step.atLine);
             continue;
         }
         if (step.polygon && (*step.polygon < 0 || *step.polygon >= trace->polygonCount()))
@@ -141,9 +153,32 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
                                         .arg(step.pixel->second)
                                         .arg(trace->width())
                                         .arg(trace->height()));
+        for (const Quantity& given : step.given) {
+            cursor.seek(index);
+            const QuantityValue value = evaluate(given, cursor);
+            if (!value.ok())
+                problem(step.givenLine, QStringLiteral("it gives %1, but %2")
+                                            .arg(QString(quantityInfo(given.kind).name),
+                                                 QString::fromStdString(value.error)));
+        }
         if (!step.prompt)
             continue;
-        cursor.seek(index);
+        if (const std::optional<Step>& reveal = step.prompt->reveal) {
+            const int64_t at = Cursor::indexOf(*trace, *reveal);
+            if (at < 0) {
+                notInRun(*reveal, step.revealLine);
+                continue;
+            }
+            if (at <= index) {
+                problem(step.revealLine,
+                        QStringLiteral("its prompt reveals at %1, which is not after the step "
+                                       "itself: a prediction is of what comes next")
+                            .arg(stepText(*reveal)));
+                continue;
+            }
+            answers.back() = at;
+        }
+        cursor.seek(answers.back());
         const QuantityValue value = evaluate(step.prompt->quantity, cursor);
         if (!value.ok()) {
             problem(step.quantityLine,
@@ -161,6 +196,7 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
     if (errors.size() != before)
         return false;
     checked.stepIndex = std::move(indices);
+    checked.answerIndex = std::move(answers);
     run = std::move(checked);
     return true;
 }

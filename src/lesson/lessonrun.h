@@ -19,7 +19,8 @@ class LessonRun {
 public:
     Lesson lesson;
     std::shared_ptr<const Scene> scene;
-    std::vector<int64_t> stepIndex; // one per step
+    std::vector<int64_t> stepIndex;   // one per step
+    std::vector<int64_t> answerIndex; // where each step's answer is taken: its reveal, or itself
     RunLimits limits;
 
     // The settings step `step` runs with: its own, or the lesson's.
@@ -32,6 +33,8 @@ public:
     std::shared_ptr<const Trace> compareTrace(size_t step) const;
     // A cursor at step `step`.
     Cursor cursorAt(size_t step) const;
+    // A cursor where step `step`'s answer is taken: its prompt's reveal, or the step itself.
+    Cursor answerCursorAt(size_t step) const;
     // Why the latest run asked for was refused, if it was.
     const std::string& refusal() const { return m_refusal; }
 
@@ -45,8 +48,9 @@ private:
 };
 
 // Reads, loads and runs a lesson and checks what only a run can tell: each step's run can be
-// made, its cursor is in the run, its polygon and pixel exist, and every prompt's answer is
-// what the Trace holds at its step, within the tolerance. Every problem found goes into
+// made, its cursor is in the run, its polygon and pixel exist, a prompt's reveal comes after
+// its step, every given quantity has a value, and every prompt's answer is what the Trace
+// holds where it is taken, within the tolerance. Every problem found goes into
 // `errors`; true when none.
 bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors,
                 const RunLimits& limits = {});
