@@ -313,12 +313,35 @@ def telling(value):
     return "e" not in digits and len(digits) >= 3
 
 
+def lines(text):
+    return text if isinstance(text, str) else "\n".join(text)
+
+
 def given_away(step, answer):
-    """The answer's numbers that the step's own words (its text and question) already print."""
-    text = step["text"] if isinstance(step["text"], str) else "\n".join(step["text"])
-    printed = [float(n) for n in NUMBER.findall(text + "\n" + step["prompt"]["question"])]
+    """The answer's numbers that the step's own words (its text, its handout text and its
+    question) already print."""
+    words = lines(step["text"]) + "\n" + lines(step.get("handout", "")) + "\n"
+    printed = [float(n) for n in NUMBER.findall(words + step["prompt"]["question"])]
     return [a for a in answer if telling(a)
             and any(abs(p - a) <= max(5e-4, abs(a) * 1e-4) for p in printed)]
+
+
+# What the step's pictures show (the image, the heatmap, the scene drawn): a pixel's owner,
+# its depth and colour, and the pixels a polygon has drawn or kept, as far as the step.
+PICTURED = ("owner", "depth", "pixel-colour", "pixels-drawn", "pixels-kept")
+
+
+def pictured(run, q, at):
+    """Whether the pictures at step `at` already show the quantity's value: for the pixels of
+    one row, whether the row is drawn by then."""
+    if q["name"] in PICTURED:
+        return evaluate(run, q, at)
+    if q["name"] == "pixels-in-row" and at["stage"] in ("z-buffer", "image"):
+        drawn_by = at.get("polygon", math.inf) if at["stage"] == "z-buffer" else math.inf
+        if q["polygon"] < drawn_by or (q["polygon"] == drawn_by
+                                        and at.get("scanline", math.inf) >= q["scanline"]):
+            return evaluate(run, q, at)
+    return None
 
 
 def check_lesson(folder):
@@ -334,10 +357,14 @@ def check_lesson(folder):
         prompts += 1
         prompt = step["prompt"]
         q = prompt["quantity"]
+        run = Run(scene, merged(base, step.get("settings", {})))
         try:
-            values = evaluate(Run(scene, merged(base, step.get("settings", {}))), q, step["at"])
+            # Where the answer is taken: the step the prompt reveals, or its own.
+            values = evaluate(run, q, prompt.get("reveal", step["at"]))
             if "component" in q:
                 values = [values["xyz".index(q["component"])]]
+            shown = pictured(run, q, step["at"])
+            given = [evaluate(run, g, step["at"]) for g in step.get("given", [])]
         except (KeyError, IndexError, ValueError) as why:
             # A polygon that is not drawn has no rows, cosine or colour; a row it has not.
             wrong.append(f"{folder.name}: step {number}: the oracle has no {q['name']} here "
@@ -349,6 +376,15 @@ def check_lesson(folder):
             wrong.append(f"{folder.name}: step {number}: the step's own words print its answer "
                          f"({', '.join(f'{v:g}' for v in told)}): nothing is left to predict")
         tolerance = prompt.get("tolerance", 0.01)
+
+        def same(values):
+            return len(answer) == len(values) and all(
+                abs(a - v) <= tolerance for a, v in zip(answer, values))
+        if shown is not None and same(shown):
+            wrong.append(f"{folder.name}: step {number}: its pictures already show the answer "
+                         f"({q['name']}): ask before it is drawn, with \"reveal\"")
+        if any(same(g) for g in given):
+            wrong.append(f"{folder.name}: step {number}: a number it gives is its answer")
         if len(answer) != len(values) or any(abs(a - v) > tolerance for a, v in zip(answer, values)):
             shown = ", ".join(f"{v:.6g}" for v in values)
             wrong.append(f"{folder.name}: step {number}: the answer {answer} is not the oracle's "
@@ -379,6 +415,21 @@ def self_check(lessons):
         wrong, _ = check_lesson(copied)
         if len(wrong) != 1 or "print its answer" not in wrong[0]:
             sys.exit(f"lesson-oracle: an answer printed in step {number}'s text was not caught: "
+                     f"{wrong}")
+    # A question asked where its picture already shows the answer is caught: lesson 8's
+    # owner of a pixel, asked at the step it reveals.
+    source = lessons / "08-z-buffer"
+    with tempfile.TemporaryDirectory() as temporary:
+        copied = pathlib.Path(temporary) / source.name
+        shutil.copytree(source, copied)
+        lesson = json.loads((copied / "lesson.json").read_text())
+        number, step = next((i, s) for i, s in enumerate(lesson["steps"], 1)
+                            if s.get("prompt", {}).get("quantity", {}).get("name") == "owner")
+        step["at"] = step["prompt"].pop("reveal")
+        (copied / "lesson.json").write_text(json.dumps(lesson))
+        wrong, _ = check_lesson(copied)
+        if len(wrong) != 1 or "pictures already show" not in wrong[0]:
+            sys.exit(f"lesson-oracle: an answer step {number}'s picture shows was not caught: "
                      f"{wrong}")
 
 

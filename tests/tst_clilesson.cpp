@@ -66,7 +66,7 @@ void TestCliLesson::lessonHandout()
         QVERIFY(it.next().captured(1).startsWith("data:image/png;base64,"));
     QVERIFY(images >= 5);
     QVERIFY(text.contains(">Answers</h2>")); // on a page of its own
-    QVERIFY(text.contains("How many pixels does polygon 1 cover on row 4?"));
+    QVERIFY(text.contains("How many pixels will polygon 1 cover on row 4?"));
     QVERIFY(text.contains("<b>Answer: 6</b>"));
     QVERIFY(text.contains("Which pixels a polygon affects"));
     // The PDF: the lesson's title, every picture the HTML has, and pages that add up.
@@ -114,7 +114,7 @@ void TestCliLesson::lessonHandout()
     QFile worksheet(sheet + "/handout.html");
     QVERIFY(worksheet.open(QIODevice::ReadOnly));
     const QString questions = QString::fromUtf8(worksheet.readAll());
-    QVERIFY(questions.contains("How many pixels does polygon 1 cover on row 4?"));
+    QVERIFY(questions.contains("How many pixels will polygon 1 cover on row 4?"));
     QVERIFY(!questions.contains(">Answers</h2>"));
     QVERIFY(!questions.contains("<b>Answer: "));
 }

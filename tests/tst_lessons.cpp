@@ -92,8 +92,13 @@ void TestLessons::everyLessonChecksAndRuns()
         if (!step.prompt)
             continue;
         ++prompts;
-        // The author's answer is what the Trace holds at the step.
-        const QuantityValue value = evaluate(step.prompt->quantity, cursor);
+        // The author's answer is what the Trace holds where it is taken: the step the prompt
+        // reveals, after the step itself, or the step.
+        Cursor answer = run.answerCursorAt(i);
+        if (step.prompt->reveal)
+            QVERIFY(Cursor::indexOf(answer.trace(), *step.prompt->reveal) >
+                    Cursor::indexOf(answer.trace(), cursor.step()));
+        const QuantityValue value = evaluate(step.prompt->quantity, answer);
         QVERIFY2(value.ok(), value.error.c_str());
         QVERIFY2(answerMatches(step.prompt->answer, value.values, step.prompt->tolerance),
                  qPrintable(QString("step %1: %2 against %3")
@@ -203,6 +208,29 @@ void TestLessons::badLesson_data()
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
                   "{\"question\": \"q\", \"quantity\": {\"name\": \"fit-scale\"}}}\n  ]\n}"
         << 5 << "a prompt needs its \"answer\": a number or a list of at most 16 numbers";
+    QTest::newRow("reveal not after the step")
+        << head + "    {\"at\": {\"stage\": \"image\"}, \"text\": \"a\", \"prompt\": "
+                  "{\"question\": \"q\", \"quantity\": {\"name\": \"fit-scale\"}, "
+                  "\"answer\": 1, \"reveal\": {\"stage\": \"cull\"}}}\n  ]\n}"
+        << 5
+        << "step 1: its prompt reveals at cull, which is not after the step itself: a "
+           "prediction is of what comes next";
+    QTest::newRow("reveal at a polygon's step it has not")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
+                  "{\"question\": \"q\", \"quantity\": {\"name\": \"fit-scale\"}, "
+                  "\"answer\": 1, \"reveal\": {\"stage\": \"shade\", \"polygon\": 1}}}\n  ]\n}"
+        << 5 << "step 1: polygon 1 is culled in this run, so it has no shade step";
+    QTest::newRow("given that is not a list")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"given\": 3}\n  ]\n}" << 5
+        << "\"given\" is a list of quantities, [{\"name\": ...}, ...]";
+    QTest::newRow("given that the run has not")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"given\": "
+                  "[{\"name\": \"cosine\", \"polygon\": 1, \"light\": 1}]}\n  ]\n}"
+        << 5
+        << "step 1: it gives cosine, but polygon 1 is culled: only visible polygons reach stage 4";
+    QTest::newRow("handout that is not text")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"handout\": 3}\n  ]\n}"
+        << 5 << "a step's \"handout\" must be text or a list of lines";
     QTest::newRow("polygon that is culled")
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\"},\n"
                   "    {\"at\": {\"stage\": \"shade\", \"polygon\": 1}, \"text\": \"b\"}\n  ]\n}"

@@ -107,11 +107,9 @@ void TestLessonWindow::lessonPanelStepsTheDebugger()
 
     // Page Down, as a presentation clicker sends it, moves the lesson and the debugger.
     QTest::keyClick(m_window, Qt::Key_PageDown);
-    QCOMPARE(lesson->stepIndex(), 1);
+    QCOMPARE(lesson->stepIndex(), 1); // "How many pixels will polygon 1 write?"
     QCOMPARE(c.step(), (Step{Stage::ZBuffer, 0, 11}));
     QCOMPARE(c.selectedPixel(), std::optional<QPoint>(QPoint(6, 7)));
-    QTest::keyClick(m_window, Qt::Key_PageDown);
-    QCOMPARE(lesson->stepIndex(), 2); // "How many pixels has polygon 1 written?"
     QTRY_VERIFY(m_window->pixelPanel()->isVisible());
 
     auto* answer = lesson->findChild<QLineEdit*>("answerEdit");
@@ -119,14 +117,20 @@ void TestLessonWindow::lessonPanelStepsTheDebugger()
     QTest::keyClicks(answer, "40");
     QTest::keyClick(answer, Qt::Key_Return);
     QVERIFY(lesson->feedback().startsWith("Not quite"));
+    QCOMPARE(c.step(), (Step{Stage::ZBuffer, 0, 11})); // still before polygon 1
     answer->clear();
+    // Polygon 1 covers x < y on rows 0 to 9: 0 + 1 + ... + 9 = 45 pixels, all nearer than 9.
     QTest::keyClicks(answer, "45");
     QTest::keyClick(answer, Qt::Key_Return);
-    QCOMPARE(lesson->feedback(), QString("Right: 45."));
+    // Predicted, then revealed: the run goes on to polygon 1 drawn (its last row is 9).
+    QCOMPARE(lesson->feedback(), QString("Right: 45. The run is now at Z-buffer, polygon 1."));
+    QCOMPARE(c.step(), (Step{Stage::ZBuffer, 1, 9}));
     QTest::mouseClick(lesson->findChild<QPushButton*>("revealButton"), Qt::LeftButton);
-    QCOMPARE(lesson->feedback(), QString("The answer: 45."));
+    QCOMPARE(lesson->feedback(), QString("The answer: 45. The run is now at Z-buffer, polygon 1."));
     QVERIFY(lesson->worked().contains("polygon 1 has passed the depth test at"));
 
+    QTest::keyClick(m_window, Qt::Key_PageDown);
+    QCOMPARE(lesson->stepIndex(), 2);
     QTest::keyClick(m_window, Qt::Key_PageUp);
     QCOMPARE(lesson->stepIndex(), 1);
     QCOMPARE(c.step(), (Step{Stage::ZBuffer, 0, 11}));
@@ -163,7 +167,7 @@ void TestLessonWindow::noAnswerIsOnScreenBeforeItIsGiven()
                 asked.prompt->quantity.kind == QuantityKind::ModelVertex)
                 continue;
             const Quantity& q = asked.prompt->quantity;
-            Cursor cursor = run.cursorAt(t);
+            Cursor cursor = run.answerCursorAt(t);
             const std::vector<double> answer = evaluate(q, cursor).values;
             // Hover the pixel a question asks about, as a student would.
             if (q.x >= 0)
@@ -436,7 +440,7 @@ void TestLessonWindow::lessonHandoutFromTheMenu()
     QFile html(folder.filePath("handout.html"));
     QVERIFY(html.open(QIODevice::ReadOnly));
     const QString text = QString::fromUtf8(html.readAll());
-    QVERIFY(text.contains("How many pixels does polygon 1 cover on row 4?"));
+    QVERIFY(text.contains("How many pixels will polygon 1 cover on row 4?"));
     QVERIFY(!text.contains(">Answers</h2>")); // a worksheet
     QVERIFY(m_window->statusBar()->currentMessage().contains("5 step folders"));
 }
