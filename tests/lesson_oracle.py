@@ -351,8 +351,11 @@ def check_lesson(folder):
     scene = read_scene(folder / lesson["scene"])
     base = lesson.get("settings", {})
     wrong, prompts = [], 0
+    givens, answers = [], []
     for number, step in enumerate(lesson["steps"], 1):
         if "prompt" not in step:
+            if step.get("given"):
+                givens.append((number, Run(scene, merged(base, step.get("settings", {}))), step))
             continue
         prompts += 1
         prompt = step["prompt"]
@@ -385,10 +388,21 @@ def check_lesson(folder):
                          f"({q['name']}): ask before it is drawn, with \"reveal\"")
         if any(same(g) for g in given):
             wrong.append(f"{folder.name}: step {number}: a number it gives is its answer")
+        givens.append((number, run, step))
+        answers.append((number, answer, tolerance))
         if len(answer) != len(values) or any(abs(a - v) > tolerance for a, v in zip(answer, values)):
             shown = ", ".join(f"{v:.6g}" for v in values)
             wrong.append(f"{folder.name}: step {number}: the answer {answer} is not the oracle's "
                          f"({shown}) for {q['name']} (tolerance {tolerance})")
+    # A worksheet prints every page at once: no step gives another's answer.
+    for number, run, step in givens:
+        for g in step.get("given", []):
+            value = evaluate(run, g, step["at"])
+            for asked, answer, tolerance in answers:
+                if asked != number and len(answer) == len(value) and all(
+                        abs(a - v) <= tolerance for a, v in zip(answer, value)):
+                    wrong.append(f"{folder.name}: step {number} gives {g['name']}, the answer "
+                                 f"of step {asked}")
     return wrong, prompts
 
 

@@ -13,6 +13,10 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <glm/vec3.hpp>
+
+#include <cmath>
+
 using namespace clitest;
 
 class TestCliLesson : public QObject {
@@ -23,6 +27,7 @@ private slots:
     void aWorksheetDrawsCountedPolygonsAlike();
     void aComparingStepShowsRunAOnPaper();
     void noWorksheetPrintsAnAnswer();
+    void aWorksheetCarriesTheDataItsQuestionsNeed();
     void checkTheLessons();
     void lessonSceneErrorIsNamedLikeTheLesson();
     void aShorterHandoutLeavesNothingOfTheLongerOne();
@@ -194,6 +199,46 @@ void TestCliLesson::aWorksheetDrawsCountedPolygonsAlike()
     QVERIFY(!handout.isNull() && !worksheet.isNull());
     QVERIFY(bluePixels(handout) > 100);
     QCOMPARE(bluePixels(worksheet), 0);
+}
+
+void TestCliLesson::aWorksheetCarriesTheDataItsQuestionsNeed()
+{
+    // Lesson 5 asks for polygon 2's n and polygon 0's n.z: on paper, with no Matrix panel,
+    // the worksheet prints their vertices on the screen. Worked from the printed numbers here,
+    // n = (v2 - v1) x (v3 - v2) is the lesson's answer; and no step tells to use a panel.
+    const QString out = m_dir.filePath("sheet-given");
+    QCOMPARE(cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/05-hidden-polygons", "--out", out,
+                  "--no-answers", "--no-pdf"})
+                 .exitCode,
+             0);
+    QFile html(out + "/handout.html");
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(html.readAll());
+    auto vertex = [&](int polygon, int k) {
+        const QRegularExpression given(
+            QStringLiteral(R"(v%1 of polygon %2 on the screen \(M v\) = \(([-\d.]+), ([-\d.]+), )"
+                           R"(([-\d.]+)\))")
+                .arg(k)
+                .arg(polygon));
+        const QRegularExpressionMatch m = given.match(text);
+        return m.hasMatch() ? glm::dvec3(m.captured(1).toDouble(), m.captured(2).toDouble(),
+                                         m.captured(3).toDouble())
+                            : glm::dvec3(std::nan(""));
+    };
+    auto normal = [&](int polygon) {
+        const glm::dvec3 a = vertex(polygon, 2) - vertex(polygon, 1);
+        const glm::dvec3 b = vertex(polygon, 3) - vertex(polygon, 2);
+        return glm::dvec3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
+    };
+    // The lesson's answers (the lesson oracle works them out on its own), to the printed
+    // vertices' four decimals.
+    const glm::dvec3 n2 = normal(2);
+    QVERIFY2(std::abs(n2.x - 49883.0571) < 1 && std::abs(n2.y - 12171.408) < 1 &&
+                 std::abs(n2.z - -26101.668) < 1,
+             qPrintable(QStringLiteral("%1 %2 %3").arg(n2.x).arg(n2.y).arg(n2.z)));
+    QVERIFY(std::abs(normal(0).z - 26101.668) < 1);
+    for (const char* window : {"Matrix panel", "vertices.csv", "Once you have answered"})
+        QVERIFY2(!text.contains(window), window);
 }
 
 void TestCliLesson::noWorksheetPrintsAnAnswer()

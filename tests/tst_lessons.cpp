@@ -84,6 +84,18 @@ void TestLessons::everyLessonChecksAndRuns()
     for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
         const LessonStep& step = run.lesson.steps[i];
         QVERIFY(!step.text.empty());
+        // On paper there is no window: its keys, panels and views are in the window's words
+        // only, and a step that names them has words for paper.
+        static const QRegularExpression window(
+            QStringLiteral(R"(\bF\d+\b|Page (Up|Down)|\bCtrl\+|Shift\+|\bpanel\b|\bclick|)"
+                           R"(once you have answered|\bhover|\bdrag\b|arrow keys|the scene view|)"
+                           R"(\bviewport\b|toolbar|\.csv\b|\bexport\b|\bmenu\b|\bbutton)"),
+            QRegularExpression::CaseInsensitiveOption);
+        const std::string& paper = step.handout.empty() ? step.text : step.handout;
+        const QRegularExpressionMatch told = window.match(QString::fromStdString(paper));
+        QVERIFY2(!told.hasMatch(),
+                 qPrintable(
+                     QStringLiteral("step %1 on paper: \"%2\"").arg(i + 1).arg(told.captured(0))));
         Cursor cursor = run.cursorAt(i);
         QCOMPARE(cursor.step().stage, step.at.stage); // the step is where the file says
         if (step.at.polygon >= 0)
