@@ -169,11 +169,11 @@ void TestCliLesson::aComparingStepShowsRunAOnPaper()
 
 void TestCliLesson::aWorksheetDrawsCountedPolygonsAlike()
 {
-    // Lesson 5 asks how many of the cube's triangles are culled. The handout's first picture
-    // (the Cull step's wireframe) marks the culled ones blue and dashed; the worksheet's, with
-    // the question still to answer, draws every outline alike.
-    auto firstPicture = [&](const QString& folder, bool answers) {
-        QStringList args = {"lesson", PIPESTEP_SOURCE_DIR "/lessons/05-hidden-polygons", "--out",
+    // Lesson 9 asks how many of the torus's triangles are culled, at its step 4. The handout's
+    // fourth picture (that Cull step's wireframe) marks the culled ones blue and dashed; the
+    // worksheet's, with the question still to answer, draws every outline alike.
+    auto cullPicture = [&](const QString& folder, bool answers) {
+        QStringList args = {"lesson", PIPESTEP_SOURCE_DIR "/lessons/09-whole-pipeline", "--out",
                             m_dir.filePath(folder), "--no-pdf"};
         if (!answers)
             args << "--no-answers";
@@ -182,8 +182,12 @@ void TestCliLesson::aWorksheetDrawsCountedPolygonsAlike()
         QFile html(m_dir.filePath(folder) + "/handout.html");
         html.open(QIODevice::ReadOnly);
         static const QRegularExpression source(R"(src='data:image/png;base64,([^']*)')");
-        const QRegularExpressionMatch first = source.match(QString::fromUtf8(html.readAll()));
-        return QImage::fromData(QByteArray::fromBase64(first.captured(1).toLatin1()), "PNG");
+        auto it = source.globalMatch(QString::fromUtf8(html.readAll()));
+        for (int k = 0; k < 3 && it.hasNext(); ++k)
+            it.next();
+        return it.hasNext() ? QImage::fromData(
+                                  QByteArray::fromBase64(it.next().captured(1).toLatin1()), "PNG")
+                            : QImage();
     };
     auto bluePixels = [](const QImage& image) {
         int blue = 0;
@@ -194,8 +198,8 @@ void TestCliLesson::aWorksheetDrawsCountedPolygonsAlike()
             }
         return blue;
     };
-    const QImage handout = firstPicture("cube-handout", true);
-    const QImage worksheet = firstPicture("cube-worksheet", false);
+    const QImage handout = cullPicture("torus-handout", true);
+    const QImage worksheet = cullPicture("torus-worksheet", false);
     QVERIFY(!handout.isNull() && !worksheet.isNull());
     QVERIFY(bluePixels(handout) > 100);
     QCOMPARE(bluePixels(worksheet), 0);

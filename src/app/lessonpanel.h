@@ -90,6 +90,10 @@ private:
     bool m_hasNext = false;
     bool m_compact = false;
     std::vector<bool> m_settled; // each step's question answered right or shown
+    // Each question's quantity with every polygon that has the same value (a square's two
+    // triangles share a normal, a cosine and a colour): a later question hides them all.
+    std::vector<Quantity> alike(size_t step) const;
+    mutable std::vector<std::optional<std::vector<Quantity>>> m_alike;
 };
 
 } // namespace pipestep

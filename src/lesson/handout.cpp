@@ -13,6 +13,7 @@
 #include <QHash>
 #include <QPageSize>
 #include <QPdfWriter>
+#include <QRegularExpression>
 #include <QTextDocument>
 #include <QUrl>
 
@@ -140,6 +141,46 @@ std::vector<int> namedPolygons(const Lesson& lesson)
                 named.insert(q.polygon);
     }
     return {named.begin(), named.end()};
+}
+
+// A question's answer, to keep off the pages before it (and off a worksheet's every page).
+struct Asked {
+    int question = 0;
+    size_t step = 0;
+    std::vector<double> values;
+};
+
+// Whether a number says enough to give an answer away: three significant digits or more
+// (4.9375, 0.809, 285; not 6, 0.5 or 150, which any page has).
+bool telling(double value)
+{
+    QString digits = QString::number(std::abs(value), 'g', 6).remove('.');
+    while (digits.startsWith('0'))
+        digits.remove(0, 1);
+    while (digits.endsWith('0'))
+        digits.chop(1);
+    return !digits.contains('e') && digits.size() >= 3;
+}
+
+// The questions whose answers a page's tables print.
+QStringList answersIn(const QString& tables, const std::vector<Asked>& asked)
+{
+    static const QRegularExpression tag(QStringLiteral("<[^>]*>"));
+    static const QRegularExpression number(QStringLiteral(R"((?<![\w.])-?\d+(?:\.\d+)?)"));
+    std::vector<double> printed;
+    const QString text = QString(tables).replace(tag, QStringLiteral(" "));
+    for (auto it = number.globalMatch(text); it.hasNext();)
+        printed.push_back(it.next().captured(0).toDouble());
+    QStringList questions;
+    for (const Asked& a : asked)
+        for (const double v : a.values)
+            if (telling(v) && std::any_of(printed.begin(), printed.end(), [v](double p) {
+                    return std::abs(p - v) <= std::max(5e-4, std::abs(v) * 1e-4);
+                })) {
+                questions << QString::number(a.question);
+                break;
+            }
+    return questions;
 }
 
 // Tables printed once: a later page that would repeat them says where they are.
@@ -284,6 +325,13 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
     int question = 0;
     const std::vector<int> named = namedPolygons(lesson);
     PrintedOnce once;
+    std::vector<Asked> asked;
+    for (size_t i = 0; i < lesson.steps.size(); ++i)
+        if (lesson.steps[i].prompt) {
+            Cursor answer = run.answerCursorAt(i);
+            asked.push_back({static_cast<int>(asked.size()) + 1, i,
+                             evaluate(lesson.steps[i].prompt->quantity, answer).values});
+        }
     for (size_t i = 0; i < lesson.steps.size(); ++i) {
         const LessonStep& step = lesson.steps[i];
         Cursor cursor = run.cursorAt(i);
@@ -316,9 +364,21 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
         }
         if (i < steps.size() && steps[i].compares)
             html += comparisonHtml(steps[i], number, inlineImages, drawing);
-        // A question's step keeps its numbers for the answers, at the end.
-        if (!step.prompt)
-            html += once(stageTables(cursor.trace(), cursor, at, named), where);
+        // A question's step keeps its numbers for the answers, at the end; another step's
+        // numbers that answer a question still to come (on a worksheet, any) are left out.
+        if (!step.prompt) {
+            std::vector<Asked> open;
+            for (const Asked& a : asked)
+                if (!options.answers || a.step > i)
+                    open.push_back(a);
+            const QString tables = stageTables(cursor.trace(), cursor, at, named);
+            const QStringList answering = answersIn(tables, open);
+            html += answering.isEmpty()
+                        ? once(tables, where)
+                        : QStringLiteral("<p class='slide'>This step's table is left out: it "
+                                         "answers question%1 %2.</p>")
+                              .arg(answering.size() == 1 ? "" : "s", answering.join(", "));
+        }
         if (step.prompt) {
             ++question;
             html += QStringLiteral("<div class='prompt'><p><b>Question %1.</b></p>%2"
