@@ -284,6 +284,16 @@ def evaluate(run, q, at):
         return record["colour"]
     if name == "reflection":
         return [record["reflections"][q["light"] - 1]]
+    if name == "vertex-normal":
+        # The normalised sum of the unit normals of every polygon with a vertex at that place.
+        if run.flat:
+            raise ValueError("flat shading has no vertex normals")
+        at = run.model[q["polygon"]][q["vertex"] - 1]
+        total = [0.0, 0.0, 0.0]
+        for p, r in enumerate(run.polygons):
+            if r["status"] != "degenerate" and any(v == at for v in run.model[p]):
+                total = [t + u for t, u in zip(total, r["unit"])]
+        return unit(total)
     if name == "edge-row":
         return list(record["rows"][q["scanline"]])
     if name == "pixels-in-row":

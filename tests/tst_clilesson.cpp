@@ -139,13 +139,14 @@ void TestCliLesson::aComparingStepShowsRunAOnPaper()
     const QString text = QString::fromUtf8(html.readAll());
     QCOMPARE(text.count("Compared with run A</b>"), 2);
     QVERIFY(text.contains("Compared with run A</b>, which has the operations translate 50, "
-                          "100, 0, then rotate-x 30; B, the run above, has the operations "
+                          "100, 0, then rotate-x 30; B, this step's run, has the operations "
                           "rotate-x 30, then translate 50, 100, 0."));
     QVERIFY(text.contains("2800 drawn in A only"));
     QVERIFY(text.contains("2800 drawn in B only"));
     const qsizetype compared = text.lastIndexOf("Compared with run A</b>");
     QVERIFY(!text.mid(compared).contains("another colour")); // one colour for the square
-    QCOMPARE(text.mid(compared).count("<img src='data:image/png;base64,"), 2); // A, difference
+    // A, B and the difference, in a row.
+    QCOMPARE(text.mid(compared).count("<img src='data:image/png;base64,"), 3);
     // The PDF holds them as well: every picture of the HTML.
     QFile pdf(out + "/handout.pdf");
     QVERIFY(pdf.open(QIODevice::ReadOnly));
@@ -307,7 +308,8 @@ void TestCliLesson::checkTheLessons()
         lessons << folder.filePath(name);
     const Result r = cli(QStringList{"check"} + lessons);
     QCOMPARE(r.exitCode, 0);
-    QCOMPARE(r.out.count(": lesson \""), 10);
+    QCOMPARE(r.out.count(": lesson \""), lessons.size());
+    QVERIFY(lessons.size() >= 13);
 }
 
 void TestCliLesson::lessonSceneErrorIsNamedLikeTheLesson()

@@ -210,7 +210,7 @@ void TestLessons::badLesson_data()
         << "the quantity 'area' is not one of: model-vertex, screen-vertex, "
            "combined-entry, fit-scale, view-light, normal, normal-z, unit-normal, cosine, "
            "colour, count, edge-row, pixels-in-row, pixels-drawn, pixels-kept, depth, owner, "
-           "reflection, pixel-colour";
+           "reflection, pixel-colour, vertex-normal";
     QTest::newRow("quantity without its fields")
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
                   "{\"question\": \"q\", \"quantity\": {\"name\": \"cosine\", \"polygon\": 0}, "

@@ -272,7 +272,8 @@ Explanation inputExplanation(const Trace& trace)
 {
     const Settings& s = trace.settings;
     Explanation e;
-    addLine(e, std::to_string(trace.polygonCount()) + " polygons; the window is " +
+    addLine(e, std::to_string(trace.polygonCount()) +
+                   (trace.polygonCount() == 1 ? " polygon" : " polygons") + "; the window is " +
                    std::to_string(s.width) + " x " + std::to_string(s.height) +
                    "; ambient a = " + vector4(s.ambient) + ".");
     ExplanationBlock lights;

@@ -30,6 +30,7 @@ enum class QuantityKind {
     Owner,
     Reflection,  // r_k . v of a polygon's light, on a shiny surface
     PixelColour, // the colour a pixel shows at the step
+    VertexNormal, // a vertex's unit normal, under Gouraud and Phong shading
 };
 
 // A number or vector of the run a prompt asks for, with the fields its kind needs. Vertices

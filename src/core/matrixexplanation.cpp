@@ -7,12 +7,28 @@ namespace pipestep {
 
 using namespace explain;
 
+namespace {
+// An operation as a heading reads it: degrees to four decimals at most (0.3 radians are
+// 17.1887 degrees, not 17.188733853924695).
+std::string operationHeading(const Operation& op)
+{
+    if (!op.isRotation())
+        return operationText(op);
+    std::string degrees = fixedText(op.degrees, 4);
+    while (degrees.find('.') != std::string::npos && degrees.back() == '0')
+        degrees.pop_back();
+    if (degrees.back() == '.')
+        degrees.pop_back();
+    return operationName(op.kind) + " " + degrees;
+}
+} // namespace
+
 Explanation transformExplanation(const Trace& trace)
 {
     const Settings& s = trace.settings;
     Explanation e;
     for (size_t i = 0; i < s.operations.size(); ++i)
-        addMatrix(e, "Op " + std::to_string(i + 1) + ": " + operationText(s.operations[i]),
+        addMatrix(e, "Op " + std::to_string(i + 1) + ": " + operationHeading(s.operations[i]),
                   trace.operationMatrices[i]);
     std::string view("V = Rx(");
     view.append(numberText(s.viewPitchDegrees)).append("\u00b0) Ry(");

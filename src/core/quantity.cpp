@@ -57,7 +57,7 @@ QuantityValue combinedEntryValue(const Quantity& q, Cursor& cursor)
     // The factors, so the product can be worked: row r of the left one, column c of the rest.
     r.worked = explanationText(transformExplanation(t)) + explanationText(fitExplanation(t)) +
                "M row " + std::to_string(q.row) + ", column " + std::to_string(q.column) + ": " +
-               numberText(v);
+               explain::n4(v);
     return r;
 }
 
@@ -159,6 +159,41 @@ QuantityValue cosineValue(const Quantity& q, Cursor& cursor)
         return failed(std::string("there is no light ") + std::to_string(q.light));
     r.values = {t.cosine(p, q.light - 1)};
     r.worked = explanationText(cosineExplanation(t, p, q.light - 1));
+    return r;
+}
+
+QuantityValue vertexNormalValue(const Quantity& q, Cursor& cursor)
+{
+    const Trace& t = cursor.trace();
+    const int p = q.polygon;
+    if (q.vertex < 1 || q.vertex > t.polygonVertexCount(p))
+        return failed(std::string("polygon ") + std::to_string(p) + " has no vertex " +
+                      std::to_string(q.vertex));
+    if (t.vertexNormals.empty())
+        return failed("flat shading has no vertex normals: Gouraud and Phong shading make them");
+    QuantityValue r;
+    const glm::dvec3 normal = t.vertexNormals[t.scene->vertexIndex(p, q.vertex - 1)];
+    r.values = values(normal);
+    // The polygons with a vertex at the same place, each of whose unit normals counts once.
+    const glm::dvec3 at = t.scene->vertex(p, q.vertex - 1);
+    std::string worked = std::string("v") + std::to_string(q.vertex) + " of polygon " +
+                         std::to_string(p) + " is at " + vector4(at) + " in the scene file.\n";
+    glm::dvec3 sum(0.0);
+    for (int other = 0; other < t.polygonCount(); ++other) {
+        if (t.polygons[other].status == PolygonStatus::Degenerate)
+            continue;
+        for (int k = 0; k < t.polygonVertexCount(other); ++k)
+            if (t.scene->vertex(other, k) == at) {
+                const glm::dvec3 unit = t.polygons[other].unitNormal();
+                sum += unit;
+                worked += "polygon " + std::to_string(other) +
+                          " has a vertex there: n^ = " + vector4(unit) + "\n";
+                break;
+            }
+    }
+    worked += "sum of the unit normals = " + vector4(sum) + ", length " +
+              numberText(glm::length(sum)) + "\nvertex normal = sum / length = " + vector4(normal);
+    r.worked = worked;
     return r;
 }
 
@@ -292,6 +327,8 @@ const std::vector<QuantityInfo>& quantityTable()
         // (Its owner's colour is in the Shading panel and the ledger too.)
         {K::PixelColour, "pixel-colour", XField | YField, "r g b", "pixel shading polygons",
          "pixel", S::ThePixel, ShowsPixel, false, pixelValue},
+        {K::VertexNormal, "vertex-normal", polygon | VertexField, "x y z", "shading", "shading",
+         S::ThePolygon, 0, false, vertexNormalValue},
     };
     return table;
 }
@@ -361,6 +398,9 @@ std::string quantityLabel(const Quantity& q)
         break;
     case K::PixelColour:
         label = "the colour of " + pixel + " (r, g, b)";
+        break;
+    case K::VertexNormal:
+        label = "the vertex normal at v" + to_string(q.vertex) + " of " + polygon;
         break;
     }
     if (q.component >= 0)

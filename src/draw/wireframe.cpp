@@ -53,12 +53,9 @@ const std::vector<glm::dvec3>& wireframePositions(const Trace& trace, WireframeS
     return trace.screenVertices;
 }
 
-QRectF wireframeBounds(const Trace& trace, WireframeSpace space)
+namespace {
+QRectF extent(const std::vector<glm::dvec3>& positions)
 {
-    QRectF bounds(0, 0, trace.width(), trace.height());
-    const auto& positions = wireframePositions(trace, space);
-    if (space == WireframeSpace::Screen || positions.empty())
-        return bounds; // on the screen the window is what counts
     double minX = positions[0].x, maxX = minX, minY = positions[0].y, maxY = minY;
     for (const glm::dvec3& p : positions) {
         minX = std::min(minX, p.x);
@@ -66,7 +63,17 @@ QRectF wireframeBounds(const Trace& trace, WireframeSpace space)
         minY = std::min(minY, p.y);
         maxY = std::max(maxY, p.y);
     }
-    return bounds.united(QRectF(QPointF(minX, minY), QPointF(maxX, maxY)));
+    return QRectF(QPointF(minX, minY), QPointF(maxX, maxY));
+}
+} // namespace
+
+QRectF wireframeBounds(const Trace& trace, WireframeSpace space)
+{
+    QRectF bounds(0, 0, trace.width(), trace.height());
+    const auto& positions = wireframePositions(trace, space);
+    if (space == WireframeSpace::Screen || positions.empty())
+        return bounds; // on the screen the window is what counts
+    return bounds.united(extent(positions));
 }
 
 QColor labelBacking(const WireframeStyle& style)
@@ -200,8 +207,9 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     painter.setRenderHint(QPainter::Antialiasing, true);
     // The window, where the pipeline will draw: before the fit the scene may be far from it.
     const QRectF window(map(QPointF(0, 0)), map(QPointF(trace.width(), trace.height())));
-    painter.fillRect(window, style.background);
-    if (style.space != WireframeSpace::Screen) {
+    if (style.windowFrame)
+        painter.fillRect(window, style.background);
+    if (style.space != WireframeSpace::Screen && style.windowFrame) {
         painter.setPen(QPen(style.paper ? Qt::black : Qt::white, w, Qt::DotLine));
         painter.drawRect(window);
     }
@@ -264,7 +272,7 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     if (drawn && style.statuses)
         drawLegend(painter, trace, style, normals, allCorners, *labels);
     // Labelled after the polygons, so that no line crosses its words.
-    if (style.space != WireframeSpace::Screen) {
+    if (style.space != WireframeSpace::Screen && style.windowFrame) {
         painter.setPen(style.paper ? Qt::black : Qt::white);
         labels->place(painter, window.topLeft(),
                       QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
@@ -308,7 +316,14 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
     style.paper = true;
     style.background = QColor(250, 250, 250);
     style.lineWidth = size.lineWidth;
-    const QRectF bounds = wireframeBounds(trace, style.space);
+    style.windowFrame = style.space == WireframeSpace::Screen;
+    const auto& positions = wireframePositions(trace, style.space);
+    QRectF bounds = style.windowFrame || positions.empty() ? wireframeBounds(trace, style.space)
+                                                           : extent(positions);
+    // A margin for the lights' arrows and the labels round the model.
+    if (!style.windowFrame)
+        bounds.adjust(-0.08 * bounds.width(), -0.08 * bounds.height(), 0.08 * bounds.width(),
+                      0.08 * bounds.height());
     style.seen = bounds;
     // Small windows (the edge-list lessons use 12 x 10) enlarged.
     const double scale = size.longSide / std::max(bounds.width(), bounds.height());
@@ -325,7 +340,6 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
     LabelLayout labels(QRectF(image.rect()), labelBacking(style));
     QPolygonF corners;
     if (highlight >= 0 && highlight < trace.polygonCount()) {
-        const auto& positions = wireframePositions(trace, style.space);
         for (int k = 0; k < trace.polygonVertexCount(highlight); ++k)
             corners << map(positions[trace.scene->vertexIndex(highlight, k)]);
         // Its outline is what the page is about: no label over it, while there is room
@@ -333,18 +347,23 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
         const QRectF box = corners.boundingRect();
         if (box.width() * box.height() < 0.4 * image.width() * image.height())
             labels.reserve(box);
-    }
-    drawWireframe(painter, trace, map, style, 20000, &labels);
-    if (!corners.isEmpty()) {
-        painter.setRenderHint(QPainter::Antialiasing, true);
+        // Filled with its colour from its own Shade step on, under the lines and the legend.
         const PolygonRecord& record = trace.polygons[highlight];
-        // Filled with its colour from its own Shade step on.
         const int64_t index = Cursor::indexOf(trace, step);
         if (record.status == PolygonStatus::Visible && index >= 0 &&
             Cursor::shadedAt(trace, index, highlight)) {
             const glm::dvec3 c = record.colour;
+            painter.setRenderHint(QPainter::Antialiasing, true);
+            painter.setPen(Qt::NoPen);
             painter.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
+            painter.drawPolygon(corners);
+            painter.setBrush(Qt::NoBrush);
         }
+    }
+    drawWireframe(painter, trace, map, style, 20000, &labels);
+    if (!corners.isEmpty()) {
+        painter.setRenderHint(QPainter::Antialiasing, true);
+        painter.setBrush(Qt::NoBrush);
         painter.setPen(QPen(QColor(230, 150, 0), 3 * size.lineWidth));
         painter.drawPolygon(corners);
     }

@@ -39,6 +39,9 @@ struct WireframeStyle {
     QRectF seen; // the part in sight (in the space's coordinates)
     QColor background{64, 64, 64};
     std::vector<int> hiddenLights; // lights (from 0) whose numbers a question asks: "?"
+    // Before the fit the window's frame, dotted, where the pipeline will draw. A page leaves it
+    // out: there the model's own coordinates are the picture.
+    bool windowFrame = true;
 };
 
 // The transformed polygons as the scene view draws them: outlines (culled dashed), normals,

@@ -50,6 +50,9 @@ constexpr int kPaperFont = 11 * kPaper;
 // first and a legend fill an A4 page's width.
 constexpr int kBesideSide = 220 * kPaper;
 constexpr int kAloneSide = 360 * kPaper;
+// Three in a row (runs A and B and their difference), and two wireframes side by side.
+constexpr int kThreeSide = 180 * kPaper;
+constexpr int kPairSide = 270 * kPaper;
 
 QString imageTag(const QImage& image, const QString& name, bool inlined)
 {
@@ -143,6 +146,15 @@ std::vector<int> namedPolygons(const Lesson& lesson)
     return {named.begin(), named.end()};
 }
 
+// Whether an answer's working needs its stage's table beside it: a count its cull table, a row
+// its edge list. The others' working has every number it uses (the matrices, the normal, the
+// pixel's history), so the table would print them twice.
+bool workedNeedsTables(QuantityKind kind)
+{
+    return kind == QuantityKind::Count || kind == QuantityKind::EdgeRow ||
+           kind == QuantityKind::PixelsInRow;
+}
+
 // A question's answer, to keep off the pages before it (and off a worksheet's every page).
 struct Asked {
     int question = 0;
@@ -202,15 +214,29 @@ private:
 };
 
 // Run A beside the step's run B: A's picture, the difference, and what it counts.
+// Pictures in a row, each with its caption under it.
+QString pictureRow(const std::vector<std::pair<QString, QString>>& pictures)
+{
+    QString images, captions;
+    for (const auto& [tag, caption] : pictures) {
+        images += "<td>" + tag + "</td>";
+        captions += "<td class='caption'>" + caption + "</td>";
+    }
+    return "<table class='pictures'><tr>" + images + "</tr><tr>" + captions + "</tr></table>";
+}
+
+// Run A beside the step's run B: the two pictures in the order the window shows them, the
+// difference after them, and what it counts.
 QString comparisonHtml(const HandoutStep& step, const QString& number, bool inlineImages,
                        bool drawing)
 {
     QString text =
-        QStringLiteral("<p><b>Compared with run A</b>, which has %1; B, the run above, has %2.")
+        QStringLiteral("<p><b>Compared with run A</b>, which has %1; B, this step's run, has %2.")
             .arg(escaped(step.aHas), escaped(step.bHas));
+    const QString a = imageTag(step.compareA, "step" + number + "-a.png", inlineImages);
+    const QString b = imageTag(step.compareB, "step" + number + "-b.png", inlineImages);
     if (!drawing)
-        return text + "</p><p>" +
-               imageTag(step.compareA, "step" + number + "-a.png", inlineImages) + "<br>A</p>";
+        return text + "</p>" + pictureRow({{a, "A"}, {b, "B"}});
     int64_t total = 0;
     for (const int64_t c : step.counts)
         total += c;
@@ -226,10 +252,11 @@ QString comparisonHtml(const HandoutStep& step, const QString& number, bool inli
                 .arg(total - step.counts[0])
                 .arg(total)
                 .arg(kinds.isEmpty() ? QString(".") : ": " + kinds.join(", ") + ".");
-    return text + "<p>" + imageTag(step.compareA, "step" + number + "-a.png", inlineImages) +
-           "&nbsp;&nbsp;&nbsp;" +
-           imageTag(step.difference, "step" + number + "-difference.png", inlineImages) +
-           "<br>A, and the difference</p>";
+    return text + pictureRow({{a, "A"},
+                              {b, "B"},
+                              {imageTag(step.difference, "step" + number + "-difference.png",
+                                        inlineImages),
+                               "the difference"}});
 }
 
 // The step as the lesson puts it: a polygon drawn whole is not named by its last scanline,
@@ -238,11 +265,11 @@ QString stepHeading(int number, const Step& at, const Settings& settings)
 {
     QString title = QString::fromStdString(stageTitle(at.stage));
     if (at.stage == Stage::Fit && !settings.fit)
-        title += QStringLiteral(" (off: the coordinates are the window's as they are)");
+        title += QStringLiteral(", switched off");
     if (at.polygon >= 0)
         title += QStringLiteral(", polygon %1").arg(at.polygon);
     if (at.scanline >= 0)
-        title += QStringLiteral(", scanline %1").arg(at.scanline);
+        title += QStringLiteral(", rows up to scanline %1").arg(at.scanline);
     else if (at.stage == Stage::ZBuffer)
         title += QStringLiteral(", all its rows");
     return QStringLiteral("Step %1: %2").arg(number).arg(title);
@@ -288,10 +315,12 @@ void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
                 b.trace().height(), imageA, imageB, difference, kinds, step.counts);
     const bool drawing = b.step().stage >= Stage::ZBuffer;
     step.compares = true;
-    step.compareA = drawing ? printedColourImage(a.trace(), a.buffers(), kBesideSide, kPaperFont)
-                            : wireframeImage(a.trace(), a.step(), highlight, hidden,
-                                             {kAloneSide, 1.0 * kPaper, kPaperFont});
-    step.difference = printedWindowPicture(difference, kBesideSide, kPaperFont);
+    const PrintSize pair{kPairSide, 1.0 * kPaper, kPaperFont};
+    step.compareA = drawing ? printedColourImage(a.trace(), a.buffers(), kThreeSide, kPaperFont)
+                            : wireframeImage(a.trace(), a.step(), highlight, hidden, pair);
+    step.compareB = drawing ? printedColourImage(b.trace(), b.buffers(), kThreeSide, kPaperFont)
+                            : wireframeImage(b.trace(), b.step(), highlight, hidden, pair);
+    step.difference = printedWindowPicture(difference, kThreeSide, kPaperFont);
     step.aHas = settingsChange(b.trace().settings, a.trace().settings);
     step.bHas = settingsChange(a.trace().settings, b.trace().settings);
 }
@@ -311,7 +340,9 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
             "text-align:right}th{background:#eee}table.matrix td{min-width:5em}"
             ".prompt{border-left:4px solid #36c;padding:0.3em 0.8em;"
             "background:#f3f6fc}.slide{color:#555}img{margin:0.3em;border:1px solid #ccc}"
-            "h2{border-bottom:1px solid #ccc;margin-top:1.6em}</style></head><body>")
+            "h2{border-bottom:1px solid #ccc;margin-top:1.6em}"
+            "table.pictures td{border:none;padding:0 4px;text-align:center}"
+            "td.caption{color:#555}</style></head><body>")
             .arg(escaped(lesson.title));
     html += QStringLiteral("<h1>%1</h1>").arg(escaped(lesson.title));
     if (!lesson.slide.empty())
@@ -347,7 +378,11 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
         const QString number = QStringLiteral("%1").arg(i + 1, 2, 10, QChar('0'));
         // Before the z-buffer there is nothing in the image yet: the polygons are the picture.
         const bool drawing = at.stage == Stage::ZBuffer || at.stage == Stage::Image;
-        if (i < steps.size() && drawing) {
+        // A comparison's pictures are the step's: A, B and their difference in a row.
+        const bool compares = i < steps.size() && steps[i].compares;
+        if (compares) {
+            html += comparisonHtml(steps[i], number, inlineImages, drawing);
+        } else if (i < steps.size() && drawing) {
             html += "<p>" + imageTag(steps[i].image, "step" + number + "-image.png", inlineImages) +
                     "&nbsp;&nbsp;&nbsp;" + // a gap a PDF keeps too (it has no image margins)
                     imageTag(steps[i].zbuffer, "step" + number + "-zbuffer.png", inlineImages) +
@@ -362,8 +397,6 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                     imageTag(steps[i].wireframe, "step" + number + "-wireframe.png", inlineImages) +
                     "</p>";
         }
-        if (i < steps.size() && steps[i].compares)
-            html += comparisonHtml(steps[i], number, inlineImages, drawing);
         // A question's step keeps its numbers for the answers, at the end; another step's
         // numbers that answer a question still to come (on a worksheet, any) are left out.
         if (!step.prompt) {
@@ -404,7 +437,7 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                          QString::fromStdString(answerText(value.values)), revealed,
                          escaped(value.worked),
                          // (A worksheet has no answers to point back to.)
-                         options.answers
+                         options.answers && workedNeedsTables(step.prompt->quantity.kind)
                              ? once(stageTables(answer.trace(), answer, answer.step(), named),
                                     QStringLiteral("question %1").arg(question))
                              : QString());
@@ -429,6 +462,8 @@ QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& step
         if (steps[i].compares) {
             doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-a.png"),
                             steps[i].compareA);
+            doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-b.png"),
+                            steps[i].compareB);
             doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-difference.png"),
                             steps[i].difference);
         }

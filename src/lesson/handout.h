@@ -19,10 +19,11 @@ struct HandoutStep {
     QImage image;     // the colour image at the step
     QImage zbuffer;   // the depth heatmap with its legend
     QImage wireframe; // the transformed polygons, shown until the z-buffer begins
-    // A step that compares: run A's picture (its image, or its wireframe before the z-buffer),
-    // the difference of the images, how their settings differ and the pixels of each kind.
+    // A step that compares: run A's and B's pictures (their images, or their wireframes before
+    // the z-buffer), the difference of the images, how their settings differ and the pixels of each
+    // kind.
     bool compares = false;
-    QImage compareA, difference;
+    QImage compareA, compareB, difference;
     std::string aHas, bHas; // what each has that the other has not, in words
     std::array<int64_t, kPixelDifferences> counts{};
 };
