@@ -576,6 +576,10 @@ void TestWriters::printedPixelsAreNumberedSquares()
     QCOMPARE(printedWindowPicture(QImage(4, 2, QImage::Format_RGB32), 44, 10).size(),
              QSize(44, 22));
     QCOMPARE(printedPixels(QSize(600, 400), 440).factor, 0);
+    // Not twice as large in whole pixels: made the side's size all the same.
+    QCOMPARE(printedPixels(QSize(200, 200), 360).factor, 0);
+    QCOMPARE(printedWindowPicture(QImage(200, 200, QImage::Format_RGB32), 360, 10).size(),
+             QSize(360, 360));
     QCOMPARE(printedWindowPicture(QImage(600, 400, QImage::Format_RGB32), 440, 10).size(),
              QSize(440, 293));
 

@@ -15,6 +15,9 @@ PrintedPixels printedPixels(QSize window, int longSide)
     if (longer <= 0)
         return how;
     how.factor = longSide / longer;
+    // Not even twice as large: made the side's size smoothly, as a larger window is.
+    if (how.factor < 2)
+        how.factor = 0;
     // Below 12 picture pixels a pixel's square is too small for its number beside it.
     how.grid = how.factor >= 12;
     return how;

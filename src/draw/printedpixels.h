@@ -9,7 +9,9 @@ namespace pipestep {
 // pixels; a small window's also with the lines between its pixels and their x and y numbers in
 // a margin, so that a student finds pixel (6, 7) on the page as in the window.
 struct PrintedPixels {
-    int factor = 1;    // picture pixels per window pixel; 0: too large, smoothly made smaller
+    // Picture pixels per window pixel; 0: a window too large for two, made the picture's size
+    // smoothly.
+    int factor = 1;
     bool grid = false; // lines and numbers
 };
 PrintedPixels printedPixels(QSize window, int longSide);

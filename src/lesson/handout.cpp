@@ -49,7 +49,7 @@ constexpr int kPaperFont = 11 * kPaper;
 // and the difference) and of a picture alone (the wireframe), in picture pixels: two of the
 // first and a legend fill an A4 page's width.
 constexpr int kBesideSide = 220 * kPaper;
-constexpr int kAloneSide = 360 * kPaper;
+constexpr int kAloneSide = 320 * kPaper;
 // Three in a row (runs A and B and their difference), and two wireframes side by side.
 constexpr int kThreeSide = 180 * kPaper;
 constexpr int kPairSide = 270 * kPaper;
@@ -73,7 +73,7 @@ QString html(const Explanation& explanation)
 // An edge list's rows on a page: all of a short one, else those around the step's scanline.
 QString edgeRowsHtml(const Trace& t, const std::vector<EdgeRow>& rows, int scanline)
 {
-    constexpr size_t most = 16;
+    constexpr size_t most = 12;
     if (rows.size() <= most)
         return html(edgeListExplanation(t, rows, scanline));
     size_t first = 0;
@@ -356,6 +356,7 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
     int question = 0;
     const std::vector<int> named = namedPolygons(lesson);
     PrintedOnce once;
+    std::vector<QStringList> workings; // each answer's, one line a line
     std::vector<Asked> asked;
     for (size_t i = 0; i < lesson.steps.size(); ++i)
         if (lesson.steps[i].prompt) {
@@ -425,17 +426,38 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                                          ? QStringLiteral("<p>At %1, after the step:</p>")
                                                .arg(escaped(stepTitle(*step.prompt->reveal)))
                                          : QString();
+            // Working that starts as an earlier answer's did (the same matrices) says so
+            // instead of printing them again.
+            QStringList lines = QString::fromStdString(value.worked).split('\n');
+            int sameAs = 0;
+            qsizetype same = 0;
+            for (size_t k = 0; k < workings.size(); ++k) {
+                qsizetype n = 0;
+                while (n < lines.size() - 1 && n < workings[k].size() && lines[n] == workings[k][n])
+                    ++n;
+                if (n > same) {
+                    same = n;
+                    sameAs = static_cast<int>(k) + 1;
+                }
+            }
+            workings.push_back(lines);
+            QString worked;
+            if (same >= 4)
+                worked = QStringLiteral("<p class='slide'>The working starts as under question "
+                                        "%1; then:</p>")
+                             .arg(sameAs);
+            else
+                same = 0;
+            // (Wrapped: a long line of working is not cut at the page's edge.)
+            worked += "<pre style='white-space: pre-wrap'>" +
+                      lines.mid(same).join('\n').toHtmlEscaped() + "</pre>";
             answers +=
                 QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
-                               "%5"
-                               // (Wrapped: a long line of working is not cut at
-                               // the page's edge.)
-                               "<pre style='white-space: pre-wrap'>%6</pre>%7")
+                               "%5%6%7")
                     .arg(question)
                     .arg(i + 1)
                     .arg(markdownHtml(step.prompt->question),
-                         QString::fromStdString(answerText(value.values)), revealed,
-                         escaped(value.worked),
+                         QString::fromStdString(answerText(value.values)), revealed, worked,
                          // (A worksheet has no answers to point back to.)
                          options.answers && workedNeedsTables(step.prompt->quantity.kind)
                              ? once(stageTables(answer.trace(), answer, answer.step(), named),
