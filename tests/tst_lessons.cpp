@@ -63,8 +63,9 @@ void TestLessons::everyLessonChecksAndRuns_data()
     QTest::addColumn<QString>("folder");
     const QStringList names =
         QDir(lessonsDir).entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
-    QCOMPARE(names.size(), 10); // the lecture from homogeneous coordinates to the whole pipeline,
-                                // then shiny surfaces
+    // The lecture from homogeneous coordinates to the whole pipeline, then shiny surfaces, the
+    // pipeline slide, unit vectors and vertex normals.
+    QCOMPARE(names.size(), 13);
     for (const QString& name : names)
         QTest::newRow(qPrintable(name)) << QDir(lessonsDir).filePath(name);
 }

@@ -290,8 +290,10 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
         const QPointF tip = middle + QPointF(d.x, d.y) * reach;
         drawArrow(painter, middle, tip, 10 * w);
         // Labelled half way along, clear of the polygons' labels at the ends.
-        const bool hidden = std::find(style.hiddenLights.begin(), style.hiddenLights.end(), k) !=
-                            style.hiddenLights.end();
+        // (A question asks the direction after V: the world's, before it, is the scene's own.)
+        const bool hidden = style.space != WireframeSpace::Model &&
+                            std::find(style.hiddenLights.begin(), style.hiddenLights.end(), k) !=
+                                style.hiddenLights.end();
         labels->place(painter, (middle + tip) / 2,
                       hidden ? QStringLiteral("light %1 (?, ?, ?)").arg(k + 1)
                              : QStringLiteral("light %1 (%2, %3, %4)")
