@@ -396,7 +396,10 @@ def check_lesson(folder):
         if shown is not None and same(shown):
             wrong.append(f"{folder.name}: step {number}: its pictures already show the answer "
                          f"({q['name']}): ask before it is drawn, with \"reveal\"")
-        if any(same(g) for g in given):
+        # (A one-number answer given away as a part of a vector, or its negative, counts too.)
+        if any(same(g) or (len(answer) == 1 and telling(answer[0])
+                           and any(abs(abs(v) - abs(answer[0])) <= tolerance for v in g))
+               for g in given):
             wrong.append(f"{folder.name}: step {number}: a number it gives is its answer")
         givens.append((number, run, step))
         answers.append((number, answer, tolerance))

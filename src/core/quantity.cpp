@@ -192,7 +192,7 @@ QuantityValue vertexNormalValue(const Quantity& q, Cursor& cursor)
             }
     }
     worked += "sum of the unit normals = " + vector4(sum) + ", length " +
-              numberText(glm::length(sum)) + "\nvertex normal = sum / length = " + vector4(normal);
+              explain::n4(glm::length(sum)) + "\nvertex normal = sum / length = " + vector4(normal);
     r.worked = worked;
     return r;
 }

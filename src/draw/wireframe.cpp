@@ -320,8 +320,14 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
     style.lineWidth = size.lineWidth;
     style.windowFrame = style.space == WireframeSpace::Screen;
     const auto& positions = wireframePositions(trace, style.space);
+    const QRectF window(0, 0, trace.width(), trace.height());
     QRectF bounds = style.windowFrame || positions.empty() ? wireframeBounds(trace, style.space)
                                                            : extent(positions);
+    // On the screen, polygons beyond the window too: a page about clipping shows them.
+    const bool beyond =
+        style.windowFrame && !positions.empty() && !window.contains(extent(positions));
+    if (beyond)
+        bounds = bounds.united(extent(positions));
     // A margin for the lights' arrows and the labels round the model.
     if (!style.windowFrame)
         bounds.adjust(-0.08 * bounds.width(), -0.08 * bounds.height(), 0.08 * bounds.width(),
@@ -363,6 +369,15 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
         }
     }
     drawWireframe(painter, trace, map, style, 20000, &labels);
+    if (beyond) {
+        painter.setRenderHint(QPainter::Antialiasing, true);
+        painter.setBrush(Qt::NoBrush);
+        painter.setPen(QPen(Qt::black, size.lineWidth, Qt::DotLine));
+        const QRectF frame(map(window.topLeft()), map(window.bottomRight()));
+        painter.drawRect(frame);
+        labels.place(painter, frame.topLeft(),
+                     QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
+    }
     if (!corners.isEmpty()) {
         painter.setRenderHint(QPainter::Antialiasing, true);
         painter.setBrush(Qt::NoBrush);

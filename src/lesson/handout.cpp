@@ -49,7 +49,7 @@ constexpr int kPaperFont = 11 * kPaper;
 // and the difference) and of a picture alone (the wireframe), in picture pixels: two of the
 // first and a legend fill an A4 page's width.
 constexpr int kBesideSide = 220 * kPaper;
-constexpr int kAloneSide = 320 * kPaper;
+constexpr int kAloneSide = 300 * kPaper;
 // Three in a row (runs A and B and their difference), and two wireframes side by side.
 constexpr int kThreeSide = 180 * kPaper;
 constexpr int kPairSide = 270 * kPaper;
@@ -94,7 +94,8 @@ QString edgeRowsHtml(const Trace& t, const std::vector<EdgeRow>& rows, int scanl
 
 // The numbers of the stage the step is at, as core explains them: the same working the
 // panels show. A large scene's cull table has the rows of the polygons the lesson names.
-QString stageTables(const Trace& t, Cursor& cursor, const Step& step, const std::vector<int>& named)
+QString stageTables(const Trace& t, Cursor& cursor, const Step& step, const std::vector<int>& named,
+                    int row = -1)
 {
     switch (step.stage) {
     case Stage::Input:
@@ -116,7 +117,7 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step, const std:
         return html(normalExplanation(t, step.polygon)) + html(shadingExplanation(t, step.polygon));
     case Stage::EdgeList:
     case Stage::ZBuffer:
-        return edgeRowsHtml(t, cursor.edgeList(step.polygon), step.scanline);
+        return edgeRowsHtml(t, cursor.edgeList(step.polygon), row >= 0 ? row : step.scanline);
     case Stage::Image: {
         const auto drawn = std::count_if(t.finalBuffers.owner.begin(), t.finalBuffers.owner.end(),
                                          [](int32_t o) { return o >= 0; });
@@ -429,11 +430,13 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
             // Working that starts as an earlier answer's did (the same matrices) says so
             // instead of printing them again.
             QStringList lines = QString::fromStdString(value.worked).split('\n');
+            while (!lines.isEmpty() && lines.last().trimmed().isEmpty())
+                lines.removeLast();
             int sameAs = 0;
             qsizetype same = 0;
             for (size_t k = 0; k < workings.size(); ++k) {
                 qsizetype n = 0;
-                while (n < lines.size() - 1 && n < workings[k].size() && lines[n] == workings[k][n])
+                while (n < lines.size() && n < workings[k].size() && lines[n] == workings[k][n])
                     ++n;
                 if (n > same) {
                     same = n;
@@ -442,27 +445,32 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
             }
             workings.push_back(lines);
             QString worked;
-            if (same >= 4)
+            if (same >= 4 && same == lines.size())
+                worked = QStringLiteral("<p class='slide'>The working is as under question "
+                                        "%1.</p>")
+                             .arg(sameAs);
+            else if (same >= 4)
                 worked = QStringLiteral("<p class='slide'>The working starts as under question "
                                         "%1; then:</p>")
                              .arg(sameAs);
             else
                 same = 0;
             // (Wrapped: a long line of working is not cut at the page's edge.)
-            worked += "<pre style='white-space: pre-wrap'>" +
-                      lines.mid(same).join('\n').toHtmlEscaped() + "</pre>";
-            answers +=
-                QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
-                               "%5%6%7")
-                    .arg(question)
-                    .arg(i + 1)
-                    .arg(markdownHtml(step.prompt->question),
-                         QString::fromStdString(answerText(value.values)), revealed, worked,
-                         // (A worksheet has no answers to point back to.)
-                         options.answers && workedNeedsTables(step.prompt->quantity.kind)
-                             ? once(stageTables(answer.trace(), answer, answer.step(), named),
-                                    QStringLiteral("question %1").arg(question))
-                             : QString());
+            if (same < lines.size())
+                worked += "<pre style='white-space: pre-wrap'>" +
+                          lines.mid(same).join('\n').toHtmlEscaped() + "</pre>";
+            answers += QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
+                                      "%5%6%7")
+                           .arg(question)
+                           .arg(i + 1)
+                           .arg(markdownHtml(step.prompt->question),
+                                QString::fromStdString(answerText(value.values)), revealed, worked,
+                                // (A worksheet has no answers to point back to.)
+                                options.answers && workedNeedsTables(step.prompt->quantity.kind)
+                                    ? once(stageTables(answer.trace(), answer, answer.step(), named,
+                                                       step.prompt->quantity.scanline),
+                                           QStringLiteral("question %1").arg(question))
+                                    : QString());
         }
     }
     if (!answers.isEmpty() && options.answers)
