@@ -6,6 +6,7 @@
 #include <QFile>
 #include <QImage>
 #include <QJsonArray>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QRegularExpression>
@@ -25,6 +26,7 @@ private slots:
     void smoothShading();
     void aManifestMakesItsSnapshotAgain();
     void aSettingsFileIsCheckedLikeALesson();
+    void aMistakeOnPurposeIsNamedInTheSnapshot();
     void checkPrintsCountsAndWarnings();
     void checkFailsOnABadFile();
     void explainPrintsTheWorking();
@@ -265,6 +267,10 @@ void TestCli::aSettingsFileIsCheckedLikeALesson()
         {R"({"ambient": [2, 0, 0]})", "ambient: ambient light is 0 to 1 in each channel, not 2"},
         {R"({"view": {"rotate_z_degrees": 3}})", "view.rotate_z_degrees: the view has"},
         {R"({"colour": "red"})", "colour: settings has no field 'colour'"},
+        {R"({"mistakes": ["cull-sine"]})",
+         "mistakes: 'cull-sine' is not a mistake PipeStep makes on purpose (it makes "
+         "rounded-spans, truncated-spans, slide-nz)"},
+        {R"({"mistakes": "rounded-spans"})", "mistakes: mistakes must be a list of names"},
         {R"([1, 2])", "not a JSON object"},
         {"{\"fit\": tru", "not a JSON object"},
     };
@@ -280,6 +286,32 @@ void TestCli::aSettingsFileIsCheckedLikeALesson()
         cli({"render", m_tetras, "--out", out, "--settings", m_dir.filePath("none.json")});
     QCOMPARE(missing.exitCode, 2);
     QVERIFY2(missing.err.contains("none.json"), qPrintable(missing.err));
+}
+
+void TestCli::aMistakeOnPurposeIsNamedInTheSnapshot()
+{
+    // --mistake turns one on; the manifest names it, and reading the manifest back as settings
+    // gives the same run. A name it does not know is refused with the list.
+    const QString out = m_dir.filePath("mistaken");
+    const Result r = cli(
+        {"render", m_tetras, "--out", out, "--mistake", "rounded-spans", "--mistake", "slide-nz"});
+    QCOMPARE(r.exitCode, 0);
+    QFile manifest(out + "/manifest.json");
+    QVERIFY(manifest.open(QIODevice::ReadOnly));
+    const QJsonObject settings = QJsonDocument::fromJson(manifest.readAll())["settings"].toObject();
+    QCOMPARE(settings["mistakes"].toArray(), (QJsonArray{"rounded-spans", "slide-nz"}));
+    const QString again = m_dir.filePath("mistaken-again");
+    QCOMPARE(
+        cli({"render", m_tetras, "--out", again, "--settings", out + "/manifest.json"}).exitCode,
+        0);
+    QFile image(out + "/image.png"), imageAgain(again + "/image.png");
+    QVERIFY(image.open(QIODevice::ReadOnly) && imageAgain.open(QIODevice::ReadOnly));
+    QCOMPARE(image.readAll(), imageAgain.readAll());
+    const Result bad = cli({"render", m_tetras, "--out", m_dir.filePath("x"), "--mistake", "oops"});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains("--mistake oops: not a mistake PipeStep makes on purpose (it makes "
+                              "rounded-spans, truncated-spans, slide-nz)"),
+             qPrintable(bad.err));
 }
 
 void TestCli::checkPrintsCountsAndWarnings()

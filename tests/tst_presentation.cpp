@@ -223,7 +223,7 @@ void TestPresentation::onAProjector()
         QTest::keyClick(m_window, Qt::Key_PageDown);
     }
     seen.removeDuplicates();
-    QCOMPARE(seen.size(), 83); // the 13 lessons' steps, each once
+    QCOMPARE(seen.size(), 86); // the 13 lessons' steps, each once
     QVERIFY2(scrolled.isEmpty(), qPrintable("the narration scrolls at " + scrolled.join(", ")));
     QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
     QVERIFY(onScreen());

@@ -11,11 +11,12 @@ namespace pipestep {
 EdgeListModel::EdgeListModel(QObject* parent) : QAbstractTableModel(parent) {}
 
 void EdgeListModel::setRows(std::vector<EdgeRow> rows, int width, int drawnUpTo,
-                            int currentScanline)
+                            int currentScanline, SpanRule rule)
 {
     beginResetModel();
     m_rows = std::move(rows);
     m_width = width;
+    m_rule = rule;
     m_drawnUpTo = drawnUpTo;
     m_current = currentScanline;
     endResetModel();
@@ -76,7 +77,7 @@ QVariant EdgeListModel::data(const QModelIndex& index, int role) const
         const double values[] = {static_cast<double>(row.y), row.xL, row.zL, row.xR, row.zR};
         if (index.column() < Pixels)
             return values[index.column()];
-        return coveredPixels(row, m_width).count();
+        return coveredPixels(row, m_width, m_rule).count();
     }
     if (role != Qt::DisplayRole)
         return {};
@@ -92,7 +93,7 @@ QVariant EdgeListModel::data(const QModelIndex& index, int role) const
     case ZRight:
         return QString::fromStdString(fixedText(row.zR, 4));
     case Pixels: {
-        const PixelSpan span = coveredPixels(row, m_width);
+        const PixelSpan span = coveredPixels(row, m_width, m_rule);
         if (span.count() == 0)
             return tr("none");
         if (span.count() == 1)

@@ -19,7 +19,8 @@ public:
     explicit EdgeListModel(QObject* parent = nullptr);
 
     // `drawnUpTo`: rows with y <= it are in the z-buffer at this step (INT_MAX: all, -1: none).
-    void setRows(std::vector<EdgeRow> rows, int width, int drawnUpTo, int currentScanline);
+    void setRows(std::vector<EdgeRow> rows, int width, int drawnUpTo, int currentScanline,
+                 SpanRule rule = SpanRule::Centres);
     int rowOf(int scanline) const;                    // -1 when the polygon has no such row
     int currentScanline() const { return m_current; } // -1 when none is marked
 
@@ -32,6 +33,7 @@ public:
 private:
     std::vector<EdgeRow> m_rows;
     int m_width = 0;
+    SpanRule m_rule = SpanRule::Centres; // a mistaken run's spans
     int m_drawnUpTo = -1;
     int m_current = -1;
 };

@@ -114,7 +114,7 @@ void EdgeListPanel::refreshNow()
         drawnUpTo = INT_MAX;
     }
     const std::vector<EdgeRow> rows = m_controller->cursor().edgeList(p);
-    m_model.setRows(rows, trace.width(), drawnUpTo, current);
+    m_model.setRows(rows, trace.width(), drawnUpTo, current, spanRule(trace.settings.mistakes));
     m_columns->fit(false);
     QString text =
         record.rowCount == 0

@@ -103,6 +103,10 @@ void SettingsOptions::addTo(QCommandLineParser& parser)
          "Shiny surfaces: a highlight of strength KS (0-1) and exponent P (1 or more, larger "
          "for a sharper highlight), Phong's reflection model. Default off (matte).",
          "KS,P"},
+        {"mistake",
+         "Run with a classic mistake on purpose, repeatable: rounded-spans, truncated-spans or "
+         "slide-nz (see the README).",
+         "NAME"},
     });
 }
 
@@ -227,6 +231,22 @@ bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
             !within(specularStrengthProblem(settings.specular.strength), what, error) ||
             !within(specularExponentProblem(settings.specular.exponent), what, error))
             return false;
+    }
+    if (parser.isSet("mistake")) {
+        settings.mistakes = 0;
+        for (const QString& name : parser.values("mistake")) {
+            const auto m = mistakeNamed(name.toStdString());
+            if (!m) {
+                QStringList all;
+                for (const MistakeInfo& info : mistakeTable())
+                    all << info.name;
+                error = QStringLiteral("--mistake %1: not a mistake PipeStep makes on purpose "
+                                       "(it makes %2)")
+                            .arg(name, all.join(", "));
+                return false;
+            }
+            settings.mistakes |= mistakeBit(*m);
+        }
     }
     return true;
 }

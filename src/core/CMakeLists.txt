@@ -14,6 +14,7 @@ add_library(pipestep_core STATIC
     positionkey.h
     numbertext.cpp numbertext.h
     lesson.cpp lesson.h
+    mistakes.cpp mistakes.h
     pipeline.cpp pipeline.h
     quantity.cpp quantity.h
     scene.cpp scene.h

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "mistakes.h"
 #include "polygoncorners.h"
 
 #include <glm/geometric.hpp>
@@ -66,15 +67,16 @@ inline bool isOutsideWindow(PolygonCorners screen, int width, int height)
     return maxX <= 0.0 || minX >= width || maxY <= 0.0 || minY >= height;
 }
 
-// Stage 3 for one polygon in screen space; `normal` receives n whatever the outcome.
+// Stage 3 for one polygon in screen space; `normal` receives n whatever the outcome. With the
+// slide-nz mistake the facing test reads n.y, the slide's shifted 'nz'.
 inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int height,
-                                     glm::dvec3& normal)
+                                     glm::dvec3& normal, Mistakes mistakes = 0)
 {
     const glm::dvec3 &v1 = screen[0], &v2 = screen[1], &v3 = screen[2];
     normal = polygonNormal(v1, v2, v3);
     if (isDegenerate(normal, v1, v2, v3))
         return PolygonStatus::Degenerate;
-    if (isFacingAway(normal))
+    if (has(mistakes, Mistake::SlideNz) ? normal.y > 0.0 : isFacingAway(normal))
         return PolygonStatus::Culled;
     if (isOutsideWindow(screen, width, height))
         return PolygonStatus::Clipped;

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "mistakes.h"
 #include "polygoncorners.h"
 
 #include <glm/vec3.hpp>
@@ -44,10 +45,44 @@ struct PixelSpan {
     int end = 0;
     int count() const { return end > first ? end - first : 0; }
 };
-inline PixelSpan coveredPixels(const EdgeRow& row, int width)
+
+// Which pixels a row covers: the lecture's pixel centres, or a mistaken renderer's whole-number
+// ends (mistakes.h): rounded, both ends drawn; or cut, from the first whole x after xL to the
+// last before xR.
+enum class SpanRule : uint8_t { Centres, Rounded, Cut };
+
+// The whole number nearest v (halves up), clamped as firstCentreAtOrAfter is.
+inline int roundedWithin(double v, int limit)
 {
-    const int first = firstCentreAtOrAfter(row.xL, width);
-    const int end = firstCentreAtOrAfter(row.xR, width);
+    const double high = static_cast<double>(limit) + 1.0;
+    const double clamped = v < -1.0 ? -1.0 : (v > high ? high : v);
+    return static_cast<int>(std::floor(clamped + 0.5));
+}
+
+inline SpanRule spanRule(Mistakes mistakes)
+{
+    return has(mistakes, Mistake::RoundedSpans)     ? SpanRule::Rounded
+           : has(mistakes, Mistake::TruncatedSpans) ? SpanRule::Cut
+                                                    : SpanRule::Centres;
+}
+
+inline PixelSpan coveredPixels(const EdgeRow& row, int width, SpanRule rule = SpanRule::Centres)
+{
+    int first = 0, end = 0;
+    switch (rule) {
+    case SpanRule::Centres:
+        first = firstCentreAtOrAfter(row.xL, width);
+        end = firstCentreAtOrAfter(row.xR, width);
+        break;
+    case SpanRule::Rounded: // round(xL) to round(xR), both drawn
+        first = roundedWithin(row.xL, width);
+        end = roundedWithin(row.xR, width) + 1;
+        break;
+    case SpanRule::Cut: // ceil(xL) up to, not including, (int) xR
+        first = roundedWithin(std::ceil(row.xL), width);
+        end = roundedWithin(std::floor(row.xR), width);
+        break;
+    }
     return {first < 0 ? 0 : first, end > width ? width : end};
 }
 

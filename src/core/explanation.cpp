@@ -252,7 +252,7 @@ Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
         text.append(" - ").append(factor(a.z)).append(") = **").append(n4(z)).append("**");
         addLine(e, text);
     }
-    const PixelSpan span = coveredPixels(row, trace.width());
+    const PixelSpan span = coveredPixels(row, trace.width(), spanRule(trace.settings.mistakes));
     std::string covered = "xL = " + n4(row.xL) + ", xR = " + n4(row.xR) +
                           ": the centres with xL <= x + 0.5 < xR are ";
     if (span.count() > 0)
@@ -332,7 +332,7 @@ Explanation edgeListExplanation(const Trace& trace, const std::vector<EdgeRow>& 
     ExplanationBlock table;
     table.headings = {"y", "xL", "zL", "xR", "zR", "pixels x"};
     for (const EdgeRow& row : rows) {
-        const PixelSpan span = coveredPixels(row, trace.width());
+        const PixelSpan span = coveredPixels(row, trace.width(), spanRule(trace.settings.mistakes));
         std::vector<ExplanationCell> cells{
             cell(std::to_string(row.y)),
             cell(n4(row.xL)),

@@ -28,8 +28,8 @@ enum class QuantityKind {
     PixelsKept,
     Depth,
     Owner,
-    Reflection,  // r_k . v of a polygon's light, on a shiny surface
-    PixelColour, // the colour a pixel shows at the step
+    Reflection,   // r_k . v of a polygon's light, on a shiny surface
+    PixelColour,  // the colour a pixel shows at the step
     VertexNormal, // a vertex's unit normal, under Gouraud and Phong shading
 };
 

@@ -154,10 +154,10 @@ PolygonCorners cornersOf(const Scene& scene, const std::vector<glm::dvec3>& scre
 }
 
 // Stage 3 for one polygon: n, and what it decides.
-PolygonRecord cull(PolygonCorners screen, int width, int height)
+PolygonRecord cull(PolygonCorners screen, int width, int height, Mistakes mistakes)
 {
     PolygonRecord record;
-    record.status = classifyPolygon(screen, width, height, record.normal);
+    record.status = classifyPolygon(screen, width, height, record.normal, mistakes);
     return record;
 }
 
@@ -169,7 +169,7 @@ struct LogSize {
 
 // The most z-buffer writes a polygon can make and their log: its rows times the pixel centres
 // across its box. Cheap, and never less than the edge lists will give.
-LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth)
+LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth, SpanRule rule)
 {
     double minX = screen[0].x, maxX = minX, minY = screen[0].y, maxY = minY;
     for (int k = 1; k < screen.count; ++k) {
@@ -179,8 +179,10 @@ LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth)
         minY = v.y < minY ? v.y : minY;
         maxY = v.y > maxY ? v.y : maxY;
     }
-    const int columns = std::min(width, firstCentreAtOrAfter(maxX, width)) -
-                        std::max(0, firstCentreAtOrAfter(minX, width));
+    // (Rounded spans draw up to a pixel more at each end.)
+    const int more = rule == SpanRule::Rounded ? 1 : 0;
+    const int columns = std::min(width, firstCentreAtOrAfter(maxX, width) + more) -
+                        std::max(0, firstCentreAtOrAfter(minX, width) - more);
     const int rows = std::min(height, firstCentreAtOrAfter(maxY, height)) -
                      std::max(0, firstCentreAtOrAfter(minY, height));
     if (columns <= 0 || rows <= 0)
@@ -212,7 +214,7 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         const PolygonCorners screen = cornersOf(scene, screenVertices, polygon);
 
         // Stage 3: remove what cannot be seen.
-        PolygonRecord record = cull(screen, width, height);
+        PolygonRecord record = cull(screen, width, height, settings.mistakes);
         std::fill(scratch.cosines.begin(), scratch.cosines.end(), 0.0);
         std::fill(scratch.reflections.begin(), scratch.reflections.end(), 0.0);
         if (record.status != PolygonStatus::Visible) {
@@ -273,11 +275,11 @@ LogSize countWrites(const Scene& scene, const Settings& settings,
     glm::dvec3 normal;
     for (const Polygon& polygon : scene.polygons) {
         const PolygonCorners screen = cornersOf(scene, screenVertices, polygon);
-        if (classifyPolygon(screen, settings.width, settings.height, normal) !=
+        if (classifyPolygon(screen, settings.width, settings.height, normal, settings.mistakes) !=
             PolygonStatus::Visible)
             continue;
         edgeList(screen, settings.height, rows);
-        const RowCounts counts = countRows(rows, settings.width);
+        const RowCounts counts = countRows(rows, settings.width, spanRule(settings.mistakes));
         size.writes += counts.writes;
         size.bytes += counts.mostBytes(settings.shading != Shading::Flat);
     }
@@ -394,10 +396,11 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
     for (size_t p = 0; p < n; p += stride) {
         const PolygonCorners screen = cornersOf(scene, trace.screenVertices, scene.polygons[p]);
         // What is not drawn makes no writes: a closed mesh's far side halves the estimate.
-        if (classifyPolygon(screen, settings.width, settings.height, normal) !=
+        if (classifyPolygon(screen, settings.width, settings.height, normal, settings.mistakes) !=
             PolygonStatus::Visible)
             continue;
-        const LogSize most = mostWrites(screen, settings.width, settings.height, smooth);
+        const LogSize most = mostWrites(screen, settings.width, settings.height, smooth,
+                                        spanRule(settings.mistakes));
         estimate.writes += stride * most.writes;
         estimate.bytes += stride * most.bytes;
     }
@@ -502,6 +505,7 @@ bool render(const Scene& scene, const Settings& settings, Frame& frame)
     frame.polygonColours.assign(scene.polygons.size(), glm::dvec3(0.0));
     frame.buffers.reset(settings.width, settings.height, smooth);
     NoRecord recorder;
+    recorder.rule = spanRule(settings.mistakes);
     polygonStages(scene, settings, m, frame.screenVertices,
                   smooth ? frame.vertexAttributes.data() : nullptr,
                   Scratch{frame.rows, frame.cosines, frame.reflections}, frame.buffers,

@@ -137,6 +137,8 @@ std::string settingsDifferences(const Settings& s)
     if (s.specular.on())
         parts.push_back("shiny (ks " + numberText(s.specular.strength) + ", p " +
                         numberText(s.specular.exponent) + ")");
+    if (s.mistakes)
+        parts.push_back("mistakes on purpose: " + mistakesText(s.mistakes));
     std::string text;
     for (size_t i = 0; i < parts.size(); ++i)
         text += (i ? ", " : "") + parts[i];
@@ -188,6 +190,12 @@ std::string settingsChange(const Settings& a, const Settings& b)
         parts.push_back(b.specular.on() ? "a highlight of ks " + numberText(b.specular.strength) +
                                               ", p " + numberText(b.specular.exponent)
                                         : std::string("no highlight"));
+    if (a.mistakes != b.mistakes) {
+        const std::string names = mistakesText(b.mistakes);
+        const bool several = names.find(',') != std::string::npos;
+        parts.push_back(b.mistakes ? (several ? "the mistakes " : "the mistake ") + names
+                                   : std::string("no mistakes"));
+    }
     std::string text;
     for (size_t i = 0; i < parts.size(); ++i)
         text += (i ? "; " : "") + parts[i];

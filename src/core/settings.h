@@ -1,5 +1,6 @@
 #pragma once
 
+#include "mistakes.h"
 #include "scene.h"
 #include "shading.h"
 
@@ -42,7 +43,8 @@ struct Settings {
     glm::dvec3 ambient{0.5, 0.5, 0.5};        // the course's ambient slider default, 128 of 255
     bool fit = true;
     Shading shading = Shading::Flat;
-    Specular specular; // off: the lecture's matte surfaces
+    Specular specular;     // off: the lecture's matte surfaces
+    Mistakes mistakes = 0; // none: the lecture's pipeline
 
     bool operator==(const Settings&) const = default;
 };

@@ -21,14 +21,14 @@ struct RowCounts {
     }
 };
 
-inline RowCounts countRows(const std::vector<EdgeRow>& rows, int width,
+inline RowCounts countRows(const std::vector<EdgeRow>& rows, int width, SpanRule rule,
                            std::vector<PixelSpan>* spans = nullptr)
 {
     RowCounts counts;
     if (spans)
         spans->resize(rows.size());
     for (size_t r = 0; r < rows.size(); ++r) {
-        const PixelSpan covered = coveredPixels(rows[r], width);
+        const PixelSpan covered = coveredPixels(rows[r], width, rule);
         if (spans)
             (*spans)[r] = covered;
         const uint64_t count = static_cast<uint64_t>(covered.count());
@@ -53,8 +53,12 @@ struct NoRecord {
         void write(uint32_t, float, bool, glm::vec3) {}
         void overwrite(int32_t, uint32_t) {}
     };
+    SpanRule rule = SpanRule::Centres;
     bool room(const std::vector<EdgeRow>&, int) { return true; }
-    PixelSpan covered(size_t, const EdgeRow& row, int width) { return coveredPixels(row, width); }
+    PixelSpan covered(size_t, const EdgeRow& row, int width)
+    {
+        return coveredPixels(row, width, rule);
+    }
     template <class Draw>
     uint32_t row(int, const FrameBuffer&, uint32_t, int, double, double, double, Draw draw)
     {
@@ -135,7 +139,7 @@ struct TraceRecord {
     // too how the log keeps them.
     bool room(const std::vector<EdgeRow>& rows, int width)
     {
-        const RowCounts counts = countRows(rows, width, &spans);
+        const RowCounts counts = countRows(rows, width, spanRule(trace.settings.mistakes), &spans);
         const uint64_t more = counts.mostBytes(trace.log.hasColours());
         over = logBytes + more + copiesBytes() > allowedBytes;
         logBytes += more;

@@ -84,14 +84,35 @@ public:
     }
     bool read(const QJsonObject& o, Settings& s)
     {
-        static const QStringList known = {"size",    "operations", "view",    "lights",
-                                          "ambient", "fit",        "shading", "specular"};
+        static const QStringList known = {"size", "operations", "view",     "lights",  "ambient",
+                                          "fit",  "shading",    "specular", "mistakes"};
         for (const QString& key : o.keys())
             if (!known.contains(key))
                 return fail(key, QStringLiteral("settings has no field '%1' (it has %2)")
                                      .arg(key, known.join(", ")));
         if (o.contains("size") && !size(o["size"], s))
             return false;
+        if (o.contains("mistakes")) {
+            // Mistakes on purpose, by name: ["rounded-spans"]; a list given replaces the one
+            // before, and [] is none.
+            QStringList all;
+            for (const MistakeInfo& info : mistakeTable())
+                all << info.name;
+            if (!o["mistakes"].isArray())
+                return fail(
+                    "mistakes",
+                    QStringLiteral("mistakes must be a list of names (%1)").arg(all.join(", ")));
+            s.mistakes = 0;
+            for (const QJsonValue& name : o["mistakes"].toArray()) {
+                const auto m = mistakeNamed(name.toString().toStdString());
+                if (!name.isString() || !m)
+                    return fail("mistakes",
+                                QStringLiteral("'%1' is not a mistake PipeStep makes on purpose "
+                                               "(it makes %2)")
+                                    .arg(name.toVariant().toString(), all.join(", ")));
+                s.mistakes |= mistakeBit(*m);
+            }
+        }
         if (o.contains("operations")) {
             if (!o["operations"].isArray())
                 return fail("operations", QStringLiteral("operations must be a list"));
@@ -202,6 +223,13 @@ QJsonObject settingsJson(const Settings& s)
     if (s.specular.on()) // matte surfaces, the lecture's, say nothing of it
         o["specular"] = QJsonObject{{"strength", jsonNumber(s.specular.strength)},
                                     {"exponent", jsonNumber(s.specular.exponent)}};
+    if (s.mistakes) { // the lecture's pipeline says nothing of them
+        QJsonArray names;
+        for (const MistakeInfo& info : mistakeTable())
+            if (has(s.mistakes, info.mistake))
+                names.append(QString::fromLatin1(info.name));
+        o["mistakes"] = names;
+    }
     return o;
 }
 
