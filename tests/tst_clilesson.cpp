@@ -95,7 +95,7 @@ void TestCliLesson::lessonHandout()
     QVERIFY(pageObjects >= 2); // the answers start a page of their own
     QCOMPARE(count.match(QString::fromLatin1(document)).captured(1).toInt(), pageObjects);
     // Each picture is made at twice the size it is shown: 192 to the inch on paper. The
-    // 12 x 10 window's is enlarged in whole pixels, 440 / 12 = 36 times, with its pixels
+    // 12 x 10 window's is enlarged in whole pixels, 400 / 12 = 33 times, with its pixels
     // numbered in a margin; the picture and the heatmap the same height, side by side.
     static const QRegularExpression pair(
         R"(<img src='data:image/png;base64,([^']*)' width='(\d+)' height='(\d+)'>)"
@@ -107,8 +107,8 @@ void TestCliLesson::lessonHandout()
         QImage::fromData(QByteArray::fromBase64(sideBySide.captured(1).toLatin1()));
     QCOMPARE(sideBySide.captured(2).toInt(), picture.width() / 2);
     QCOMPARE(sideBySide.captured(3).toInt(), picture.height() / 2);
-    QVERIFY(picture.width() > 12 * 36 && picture.width() < 12 * 36 + 80);
-    QVERIFY(picture.height() > 10 * 36 && picture.height() < 10 * 36 + 60);
+    QVERIFY(picture.width() > 12 * 33 && picture.width() < 12 * 33 + 80);
+    QVERIFY(picture.height() > 10 * 33 && picture.height() < 10 * 33 + 60);
 
     // A worksheet: the questions without the answers.
     const QString sheet = m_dir.filePath("worksheet");

@@ -33,7 +33,8 @@ QImage printedPicture(const QImage& enlarged, const PrintedPixels& how, int long
     const int f = how.factor;
     const int columns = enlarged.width() / f, rows = enlarged.height() / f;
     QFont font(QStringLiteral("DejaVu Sans"));
-    font.setPixelSize(fontPixels);
+    // A size down from the legend's, so that a 12-pixel window numbers every pixel.
+    font.setPixelSize(std::max(1, fontPixels * 9 / 10));
     const QFontMetrics metrics(font);
     // Numbers every 1, 2, 5 or 10 pixels, as many as fit side by side.
     const int wide = metrics.horizontalAdvance(QString::number(std::max(columns, rows) - 1)) + 4;

@@ -351,10 +351,21 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
         for (int k = 0; k < trace.polygonVertexCount(highlight); ++k)
             corners << map(positions[trace.scene->vertexIndex(highlight, k)]);
         // Its outline is what the page is about: no label over it, while there is room
-        // beside it.
+        // beside it; a large one keeps at least its edges clear.
         const QRectF box = corners.boundingRect();
-        if (box.width() * box.height() < 0.4 * image.width() * image.height())
+        if (box.width() * box.height() < 0.4 * image.width() * image.height()) {
             labels.reserve(box);
+        } else {
+            const double step = 16.0 * size.lineWidth;
+            for (qsizetype k = 0; k < corners.size(); ++k) {
+                const QPointF a = corners[k], b = corners[(k + 1) % corners.size()];
+                const int pieces = std::max(1, static_cast<int>(QLineF(a, b).length() / step));
+                for (int i = 0; i <= pieces; ++i) {
+                    const QPointF p = a + (b - a) * (static_cast<double>(i) / pieces);
+                    labels.reserve(QRectF(p - QPointF(step / 2, step / 2), QSizeF(step, step)));
+                }
+            }
+        }
         // Filled with its colour from its own Shade step on, under the lines and the legend.
         const PolygonRecord& record = trace.polygons[highlight];
         const int64_t index = Cursor::indexOf(trace, step);

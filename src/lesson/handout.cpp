@@ -41,14 +41,14 @@ QString markdownHtml(const std::string& markdown)
 }
 
 // Pictures are made at twice the size they are printed at (kPaper pixels to a CSS pixel, 192
-// to the inch on paper), so that lines and text are sharp; their text is kPaperFont, 8.25 pt
+// to the inch on paper), so that lines and text are sharp; their text is kPaperFont, 9 pt
 // printed.
 constexpr int kPaper = 2;
-constexpr int kPaperFont = 11 * kPaper;
+constexpr int kPaperFont = 12 * kPaper;
 // The longer side of a picture of the window beside another (the image and its heatmap, run A
 // and the difference) and of a picture alone (the wireframe), in picture pixels: two of the
 // first and a legend fill an A4 page's width.
-constexpr int kBesideSide = 220 * kPaper;
+constexpr int kBesideSide = 200 * kPaper;
 constexpr int kAloneSide = 300 * kPaper;
 // Three in a row (runs A and B and their difference), and two wireframes side by side.
 constexpr int kThreeSide = 180 * kPaper;
