@@ -353,7 +353,11 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                 .arg(run.scene->polygons.size())
                 .arg(run.scene->polygons.size() == 1 ? "" : "s");
 
-    QString answers;
+    struct AnswerPart {
+        QString text, tables;
+        int question;
+    };
+    std::vector<AnswerPart> answerParts;
     int question = 0;
     const std::vector<int> named = namedPolygons(lesson);
     PrintedOnce once;
@@ -459,20 +463,25 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
             if (same < lines.size())
                 worked += "<pre style='white-space: pre-wrap'>" +
                           lines.mid(same).join('\n').toHtmlEscaped() + "</pre>";
-            answers += QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>"
-                                      "%5%6%7")
-                           .arg(question)
-                           .arg(i + 1)
-                           .arg(markdownHtml(step.prompt->question),
-                                QString::fromStdString(answerText(value.values)), revealed, worked,
-                                // (A worksheet has no answers to point back to.)
-                                options.answers && workedNeedsTables(step.prompt->quantity.kind)
-                                    ? once(stageTables(answer.trace(), answer, answer.step(), named,
-                                                       step.prompt->quantity.scanline),
-                                           QStringLiteral("question %1").arg(question))
-                                    : QString());
+            // Its table is placed after the steps' pages are: a table both print is on the
+            // step's page, and the answer points to it.
+            answerParts.push_back(
+                {QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>%5%6")
+                     .arg(question)
+                     .arg(i + 1)
+                     .arg(markdownHtml(step.prompt->question),
+                          QString::fromStdString(answerText(value.values)), revealed, worked),
+                 // (A worksheet has no answers to point back to.)
+                 options.answers && workedNeedsTables(step.prompt->quantity.kind)
+                     ? stageTables(answer.trace(), answer, answer.step(), named,
+                                   step.prompt->quantity.scanline)
+                     : QString(),
+                 question});
         }
     }
+    QString answers;
+    for (const auto& [text, tables, number] : answerParts)
+        answers += text + once(tables, QStringLiteral("question %1").arg(number));
     if (!answers.isEmpty() && options.answers)
         html += "<h2 style='page-break-before: always'>Answers</h2>" + answers;
     return html + "</body></html>";
