@@ -43,6 +43,7 @@ private slots:
     void badFileKeepsTheOldScene();
     void changingASettingKeepsTheStep();
     void aShinySurfaceFromTheScenePanel();
+    void aMistakeFromTheScenePanel();
     void undoingASettingComesBackToTheStep();
     void everyEditCanBeUndone();
     void aDragWritesOverTheRunBefore();
@@ -233,6 +234,42 @@ void TestWindowRuns::aShinySurfaceFromTheScenePanel()
     strength->setValue(0);
     QVERIFY(!c.trace().shiny());
     QCOMPARE(ledger.headerData(spec, Qt::Horizontal).toString(), QString("R"));
+}
+
+void TestWindowRuns::aMistakeFromTheScenePanel()
+{
+    // What if...: a mistake ticked in the Scene panel runs the pipeline with it; the status bar
+    // names it, and unticking it (or undoing) gives the lecture's run back, pixel for pixel.
+    StepController& c = m_window->controller();
+    const std::vector<int32_t> lecture = c.trace().finalBuffers.owner;
+    ScenePanel* scene = m_window->scenePanel();
+    scene->show();
+    scene->raise();
+    auto* cut = scene->findChild<QCheckBox*>("mistake-truncated-spans");
+    QVERIFY(cut);
+    QVERIFY(!cut->isChecked());
+    QVERIFY(cut->toolTip().contains("ceil(xL)"));
+    cut->click();
+    QCOMPARE(c.trace().settings.mistakes, mistakeBit(Mistake::TruncatedSpans));
+    QVERIFY(m_window->statusBar()->findChild<QLabel*>() != nullptr);
+    bool named = false;
+    for (const QLabel* label : m_window->statusBar()->findChildren<QLabel*>())
+        named = named || label->text().contains("mistakes on purpose: truncated-spans");
+    QVERIFY(named);
+    // Cut spans draw fewer pixels, never more: at least one pixel of each row's end is lost.
+    const std::vector<int32_t>& mistaken = c.trace().finalBuffers.owner;
+    const auto drawn = [](const std::vector<int32_t>& owner) {
+        return std::count_if(owner.begin(), owner.end(), [](int32_t o) { return o >= 0; });
+    };
+    QVERIFY(drawn(mistaken) < drawn(lecture));
+    cut->click();
+    QCOMPARE(c.trace().settings.mistakes, Mistakes{0});
+    QVERIFY(c.trace().finalBuffers.owner == lecture);
+    cut->click();
+    QVERIFY(c.trace().settings.mistakes != 0);
+    QTest::keySequence(m_window, QKeySequence::Undo);
+    QCOMPARE(c.trace().settings.mistakes, Mistakes{0});
+    QVERIFY(!cut->isChecked());
 }
 
 void TestWindowRuns::undoingASettingComesBackToTheStep()

@@ -6,6 +6,7 @@
 
 #include <QEvent>
 #include <QHeaderView>
+#include <QLabel>
 #include <QScrollArea>
 #include <QScrollBar>
 
@@ -80,6 +81,30 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
             return;
         change(tr("the scene's lights"), [](Settings& s) { s.lights.reset(); });
     });
+    // What if...: each mistake on purpose, with the line a student would have written.
+    for (const MistakeInfo& info : mistakeTable()) {
+        auto* box = new QCheckBox(QString::fromLatin1(info.name), contents);
+        box->setObjectName(QStringLiteral("mistake-%1").arg(info.name));
+        box->setToolTip(QString::fromLatin1(info.wrote));
+        auto* line = new QLabel(QString::fromLatin1(info.wrote).toHtmlEscaped(), contents);
+        line->setWordWrap(true);
+        line->setIndent(20);
+        QFont quiet = line->font(); // the words under the box, in their own voice
+        quiet.setItalic(true);
+        line->setFont(quiet);
+        m_ui->mistakesLayout->addWidget(box);
+        m_ui->mistakesLayout->addWidget(line);
+        const Mistake mistake = info.mistake;
+        connect(box, &QCheckBox::toggled, this, [this, mistake](bool on) {
+            change(on ? tr("the mistake %1").arg(QString::fromStdString(mistakeName(mistake)))
+                      : tr("no mistake %1").arg(QString::fromStdString(mistakeName(mistake))),
+                   [mistake, on](Settings& s) {
+                       s.mistakes = on ? s.mistakes | mistakeBit(mistake)
+                                       : s.mistakes & ~mistakeBit(mistake);
+                   });
+        });
+        m_mistakes.emplace_back(mistake, box);
+    }
     connect(controller, &StepController::traceChanged, this, &ScenePanel::traceChanged);
     traceChanged();
 }
@@ -117,6 +142,8 @@ void ScenePanel::traceChanged()
     m_ui->specularExponent->setValue(s.specular.exponent);
     m_lights.setLights(effectiveLights(m_controller->scene(), s));
     m_ui->sceneLightsButton->setEnabled(s.lights.has_value());
+    for (const auto& [mistake, box] : m_mistakes)
+        box->setChecked(has(s.mistakes, mistake));
     m_showing = false;
 }
 

@@ -3,6 +3,7 @@
 #include "lighttablemodel.h"
 #include "settings.h"
 
+#include <QCheckBox>
 #include <QDockWidget>
 
 #include <functional>
@@ -41,6 +42,7 @@ private:
     StepController* m_controller;
     LightTableModel m_lights;
     bool m_showing = false; // the controls are being set from the trace
+    std::vector<std::pair<Mistake, QCheckBox*>> m_mistakes; // the "What if..." list
     QScrollArea* m_area;
 };
 
