@@ -1,6 +1,7 @@
 // Mistakes on purpose: each changes exactly what a student's renderer with it would.
 #include "cursor.h"
 #include "edgelist.h"
+#include "explanation.h"
 #include "pipeline.h"
 
 #include <QTest>
@@ -102,6 +103,11 @@ void TestMistakes::roundedSpansWriteTheSharedEdgeTwice()
     QCOMPARE(right.buffers().owner[at(11, 4)], -1);
     QCOMPARE(rounded.buffers().owner[at(11, 4)], 1);
     QCOMPARE(rounded.trace().settings.mistakes, mistakeBit(Mistake::RoundedSpans));
+    // Explained, the run says first that it is mistaken; the lecture's says nothing of it.
+    QVERIFY(explanationText(inputExplanation(rounded.trace()))
+                .find("A mistake on purpose, rounded-spans: for (x = round(xL);") !=
+            std::string::npos);
+    QVERIFY(explanationText(inputExplanation(right.trace())).find("mistake") == std::string::npos);
 }
 
 void TestMistakes::truncatedSpansLeaveACrack()

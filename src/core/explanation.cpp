@@ -276,6 +276,11 @@ Explanation inputExplanation(const Trace& trace)
                    (trace.polygonCount() == 1 ? " polygon" : " polygons") + "; the window is " +
                    std::to_string(s.width) + " x " + std::to_string(s.height) +
                    "; ambient a = " + vector4(s.ambient) + ".");
+    // A mistaken run says so first, wherever it is explained.
+    for (const MistakeInfo& info : mistakeTable())
+        if (has(s.mistakes, info.mistake))
+            addLine(e, std::string("A mistake on purpose, ") + info.name + ": " + info.wrote + ".",
+                    true);
     ExplanationBlock lights;
     lights.headings = {"light", "d (towards the light, in the world)", "I (r, g, b)"};
     for (size_t k = 0; k < trace.lights.size(); ++k)
