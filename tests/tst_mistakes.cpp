@@ -154,6 +154,21 @@ void TestMistakes::slideNzCullsOnNy()
     QCOMPARE(slide->polygons[1].status, PolygonStatus::Culled);
     QCOMPARE(slide->statusReason(1), std::string("culled (slide-nz mistake): n.y = 100 > 0"));
     QCOMPARE(slide->statusReason(0), std::string("visible (slide-nz mistake): n.y = -100 <= 0"));
+
+    // cull-sign: the test the wrong way round, n.z < 0, keeps polygon 0 and culls polygon 1.
+    settings.mistakes = mistakeBit(Mistake::CullSign);
+    const auto sign = run(scene, settings);
+    QCOMPARE(sign->polygons[0].status, PolygonStatus::Visible);
+    QCOMPARE(sign->polygons[1].status, PolygonStatus::Culled);
+    QCOMPARE(sign->statusReason(1), std::string("culled (cull-sign mistake): n.z = -100 < 0"));
+    QCOMPARE(sign->statusReason(0), std::string("visible (cull-sign mistake): n.z = 100 >= 0"));
+    // no-cull: both drawn, the facing never tested.
+    settings.mistakes = mistakeBit(Mistake::NoCull);
+    const auto none = run(scene, settings);
+    QCOMPARE(none->polygons[0].status, PolygonStatus::Visible);
+    QCOMPARE(none->polygons[1].status, PolygonStatus::Visible);
+    QCOMPARE(none->statusReason(0),
+             std::string("visible (no-cull mistake): n.z = 100, not tested"));
 }
 
 QTEST_MAIN(TestMistakes)

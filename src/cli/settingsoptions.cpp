@@ -104,8 +104,8 @@ void SettingsOptions::addTo(QCommandLineParser& parser)
          "for a sharper highlight), Phong's reflection model. Default off (matte).",
          "KS,P"},
         {"mistake",
-         "Run with a classic mistake on purpose, repeatable: rounded-spans, truncated-spans or "
-         "slide-nz (see the README).",
+         "Run with a classic mistake on purpose, repeatable: rounded-spans, truncated-spans, "
+         "slide-nz, cull-sign or no-cull (see the README).",
          "NAME"},
     });
 }

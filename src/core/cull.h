@@ -67,8 +67,9 @@ inline bool isOutsideWindow(PolygonCorners screen, int width, int height)
     return maxX <= 0.0 || minX >= width || maxY <= 0.0 || minY >= height;
 }
 
-// Stage 3 for one polygon in screen space; `normal` receives n whatever the outcome. With the
-// slide-nz mistake the facing test reads n.y, the slide's shifted 'nz'.
+// Stage 3 for one polygon in screen space; `normal` receives n whatever the outcome. The
+// mistakes on purpose change the facing test: n.y > 0 (slide-nz, the slide's shifted 'nz'),
+// n.z < 0 (cull-sign), none (no-cull).
 inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int height,
                                      glm::dvec3& normal, Mistakes mistakes = 0)
 {
@@ -76,7 +77,11 @@ inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int heigh
     normal = polygonNormal(v1, v2, v3);
     if (isDegenerate(normal, v1, v2, v3))
         return PolygonStatus::Degenerate;
-    if (has(mistakes, Mistake::SlideNz) ? normal.y > 0.0 : isFacingAway(normal))
+    const bool away = has(mistakes, Mistake::NoCull)     ? false
+                      : has(mistakes, Mistake::SlideNz)  ? normal.y > 0.0
+                      : has(mistakes, Mistake::CullSign) ? normal.z < 0.0
+                                                         : isFacingAway(normal);
+    if (away)
         return PolygonStatus::Culled;
     if (isOutsideWindow(screen, width, height))
         return PolygonStatus::Clipped;

@@ -11,6 +11,8 @@ const std::vector<MistakeInfo>& mistakeTable()
          "for (x = ceil(xL); x < (int) xR; x++): both ends cut, a crack along a shared edge"},
         {Mistake::SlideNz, "slide-nz",
          "cull if a3 b1 - a1 b3 > 0, the slide's 'nz', which is really n.y"},
+        {Mistake::CullSign, "cull-sign", "cull if n.z < 0: the faces turned to the viewer go"},
+        {Mistake::NoCull, "no-cull", "no cull at all: the z-buffer alone hides the far side"},
     };
     return table;
 }

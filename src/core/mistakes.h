@@ -14,6 +14,8 @@ enum class Mistake : uint8_t {
     RoundedSpans,   // rounds xL and xR and draws both ends
     TruncatedSpans, // starts at the first whole x after xL and stops at the last before xR
     SlideNz,        // culls on the slide's shifted 'nz', which is really n.y
+    CullSign,       // culls n.z < 0 instead of n.z > 0
+    NoCull,         // culls nothing, leaving the hiding to the z-buffer
 };
 
 // A set of mistakes, one bit each.
