@@ -47,11 +47,26 @@ inline double degenerateBound(const glm::dvec3& v1, const glm::dvec3& v2, const 
     return degenerateTolerance * glm::length(v2 - v1) * glm::length(v3 - v2);
 }
 
-// The viewer looks along +z, so a face whose normal has n.z > 0 faces away.
-inline bool isFacingAway(const glm::dvec3& normal)
-{
-    return normal.z > 0.0;
-}
+// The facing test a run makes: the lecture's n.z > 0 (the viewer looks along +z), or a mistake's on
+// purpose (n.y > 0 for slide-nz, the slide's shifted 'nz'; n.z < 0 for cull-sign; none for
+// no-cull). The one place it is decided: stage 3 culls by it, and the ledger's reason words it.
+struct FacingTest {
+    int component = 2;             // of n: 1 for y, 2 for z
+    int sign = 1;                  // away iff sign * n[component] > 0; 0: never away
+    const char* mistake = nullptr; // the mistake's name, or none
+
+    static FacingTest of(Mistakes mistakes)
+    {
+        if (has(mistakes, Mistake::NoCull))
+            return {2, 0, "no-cull"};
+        if (has(mistakes, Mistake::SlideNz))
+            return {1, 1, "slide-nz"};
+        if (has(mistakes, Mistake::CullSign))
+            return {2, -1, "cull-sign"};
+        return {};
+    }
+    bool away(const glm::dvec3& normal) const { return sign * normal[component] > 0.0; }
+};
 
 // Wholly outside 0 <= x < W, 0 <= y < H: no part of the polygon has area in the window.
 inline bool isOutsideWindow(PolygonCorners screen, int width, int height)
@@ -67,9 +82,8 @@ inline bool isOutsideWindow(PolygonCorners screen, int width, int height)
     return maxX <= 0.0 || minX >= width || maxY <= 0.0 || minY >= height;
 }
 
-// Stage 3 for one polygon in screen space; `normal` receives n whatever the outcome. The
-// mistakes on purpose change the facing test: n.y > 0 (slide-nz, the slide's shifted 'nz'),
-// n.z < 0 (cull-sign), none (no-cull).
+// Stage 3 for one polygon in screen space; `normal` receives n whatever the outcome, and the
+// facing test is the run's (FacingTest).
 inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int height,
                                      glm::dvec3& normal, Mistakes mistakes = 0)
 {
@@ -77,11 +91,7 @@ inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int heigh
     normal = polygonNormal(v1, v2, v3);
     if (isDegenerate(normal, v1, v2, v3))
         return PolygonStatus::Degenerate;
-    const bool away = has(mistakes, Mistake::NoCull)     ? false
-                      : has(mistakes, Mistake::SlideNz)  ? normal.y > 0.0
-                      : has(mistakes, Mistake::CullSign) ? normal.z < 0.0
-                                                         : isFacingAway(normal);
-    if (away)
+    if (FacingTest::of(mistakes).away(normal))
         return PolygonStatus::Culled;
     if (isOutsideWindow(screen, width, height))
         return PolygonStatus::Clipped;

@@ -231,10 +231,10 @@ QuantityValue rowValue(const Quantity& q, Cursor& cursor)
         if (row.y != q.scanline)
             continue;
         // The crossings and the span, as the Edge list panel shows them.
-        r.values =
-            q.kind == QuantityKind::EdgeRow
-                ? std::vector<double>{row.xL, row.zL, row.xR, row.zR}
-                : std::vector<double>{static_cast<double>(coveredPixels(row, t.width(), spanRule(t.settings.mistakes)).count())};
+        r.values = q.kind == QuantityKind::EdgeRow
+                       ? std::vector<double>{row.xL, row.zL, row.xR, row.zR}
+                       : std::vector<double>{static_cast<double>(
+                             coveredPixels(row, t.width(), spanRule(t.settings.mistakes)).count())};
         r.worked = explanationText(rowExplanation(t, p, row));
         return r;
     }

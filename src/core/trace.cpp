@@ -58,24 +58,18 @@ std::string Trace::statusReason(int polygon) const
     switch (record.status) {
     // The lecture's n, not the unit normal: the number a student gets by hand.
     case PolygonStatus::Visible:
-        if (has(settings.mistakes, Mistake::NoCull))
-            return "visible (no-cull mistake): n.z = " + significantText(record.normal.z, 6) +
-                   ", not tested";
-        if (has(settings.mistakes, Mistake::SlideNz))
-            return "visible (slide-nz mistake): n.y = " + significantText(record.normal.y, 6) +
-                   " <= 0";
-        if (has(settings.mistakes, Mistake::CullSign))
-            return "visible (cull-sign mistake): n.z = " + significantText(record.normal.z, 6) +
-                   " >= 0";
-        return "visible: n.z = " + significantText(record.normal.z, 6) + " <= 0";
-    case PolygonStatus::Culled:
-        if (has(settings.mistakes, Mistake::SlideNz))
-            return "culled (slide-nz mistake): n.y = " + significantText(record.normal.y, 6) +
-                   " > 0";
-        if (has(settings.mistakes, Mistake::CullSign))
-            return "culled (cull-sign mistake): n.z = " + significantText(record.normal.z, 6) +
-                   " < 0";
-        return "culled: n.z = " + significantText(record.normal.z, 6) + " > 0";
+    case PolygonStatus::Culled: {
+        const FacingTest test = FacingTest::of(settings.mistakes);
+        const bool culled = record.status == PolygonStatus::Culled;
+        std::string reason = culled ? "culled" : "visible";
+        if (test.mistake)
+            reason += std::string(" (") + test.mistake + " mistake)";
+        reason += std::string(": n.") + "xyz"[test.component] + " = " +
+                  significantText(record.normal[test.component], 6);
+        if (test.sign == 0)
+            return reason + ", not tested";
+        return reason + (test.sign > 0 ? (culled ? " > 0" : " <= 0") : (culled ? " < 0" : " >= 0"));
+    }
     case PolygonStatus::Degenerate: {
         const double bound = degenerateBound(v[0], v[1], v[2]);
         return "degenerate: |n| = " + significantText(glm::length(record.normal)) +

@@ -184,6 +184,23 @@ void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Col
     painter.restore();
 }
 
+namespace {
+// A heatmap with its legend on the right in `font`, at least `leastHeight` tall.
+QImage withLegend(const QImage& heatmap, DepthRange range, Colormap colormap, const QFont& font,
+                  int leastHeight)
+{
+    const int legendWidth = depthLegendWidth(QFontMetrics(font), false);
+    const int height = std::max(heatmap.height(), leastHeight);
+    QImage image(heatmap.width() + legendWidth, height, QImage::Format_RGB32);
+    image.fill(Qt::white);
+    QPainter painter(&image);
+    painter.drawImage(0, 0, heatmap);
+    painter.setFont(font);
+    drawDepthLegend(painter, QRect(heatmap.width(), 0, legendWidth, height), range, colormap);
+    return image;
+}
+} // namespace
+
 QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colormap colormap)
 {
     // A small window's map as large as its legend, in sharp squares: on a slide it is the map
@@ -192,15 +209,7 @@ QImage depthHeatmapWithLegend(const FrameBuffer& buffers, DepthRange range, Colo
                                         enlargement(QSize(buffers.width, buffers.height), 220));
     QFont font(QStringLiteral("DejaVu Sans"));
     font.setPixelSize(13);
-    const int legendWidth = depthLegendWidth(QFontMetrics(font), false);
-    const int height = std::max(heatmap.height(), 220);
-    QImage image(heatmap.width() + legendWidth, height, QImage::Format_RGB32);
-    image.fill(Qt::white);
-    QPainter painter(&image);
-    painter.drawImage(0, 0, heatmap);
-    painter.setFont(font);
-    drawDepthLegend(painter, QRect(heatmap.width(), 0, legendWidth, height), range, colormap);
-    return image;
+    return withLegend(heatmap, range, colormap, font, 220);
 }
 
 QImage printedDepthHeatmap(const FrameBuffer& buffers, DepthRange range, Colormap colormap,
@@ -212,15 +221,8 @@ QImage printedDepthHeatmap(const FrameBuffer& buffers, DepthRange range, Colorma
     QFont font(QStringLiteral("DejaVu Sans"));
     font.setPixelSize(fontPixels);
     const QFontMetrics metrics(font);
-    const int legendWidth = depthLegendWidth(metrics, false);
-    const int height = std::max(heatmap.height(), depthLegendLeastHeight(metrics, legendWidth));
-    QImage image(heatmap.width() + legendWidth, height, QImage::Format_RGB32);
-    image.fill(Qt::white);
-    QPainter painter(&image);
-    painter.drawImage(0, 0, heatmap);
-    painter.setFont(font);
-    drawDepthLegend(painter, QRect(heatmap.width(), 0, legendWidth, height), range, colormap);
-    return image;
+    return withLegend(heatmap, range, colormap, font,
+                      depthLegendLeastHeight(metrics, depthLegendWidth(metrics, false)));
 }
 
 } // namespace pipestep

@@ -298,12 +298,17 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
     HandoutStep step;
-    step.image = printedColourImage(trace, buffers, kBesideSide, kPaperFont);
-    step.zbuffer =
-        printedDepthHeatmap(buffers, cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange(),
-                            colormap, kBesideSide, kPaperFont);
-    step.wireframe = wireframeImage(trace, cursor.step(), highlight, hidden,
-                                    {kAloneSide, 1.0 * kPaper, kPaperFont});
+    // Only the pictures its page prints: before the z-buffer there is nothing in the image yet,
+    // and the polygons are the picture.
+    if (cursor.step().stage >= Stage::ZBuffer) {
+        step.image = printedColourImage(trace, buffers, kBesideSide, kPaperFont);
+        step.zbuffer = printedDepthHeatmap(
+            buffers, cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange(), colormap,
+            kBesideSide, kPaperFont);
+    } else {
+        step.wireframe = wireframeImage(trace, cursor.step(), highlight, hidden,
+                                        {kAloneSide, 1.0 * kPaper, kPaperFont});
+    }
     return step;
 }
 
@@ -492,20 +497,17 @@ QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& step
     QTextDocument doc;
     for (size_t i = 0; i < steps.size(); ++i) {
         const QString number = QStringLiteral("%1").arg(i + 1, 2, 10, QChar('0'));
-        doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-image.png"),
-                        steps[i].image);
-        doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-zbuffer.png"),
-                        steps[i].zbuffer);
-        doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-wireframe.png"),
-                        steps[i].wireframe);
-        if (steps[i].compares) {
-            doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-a.png"),
-                            steps[i].compareA);
-            doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-b.png"),
-                            steps[i].compareB);
-            doc.addResource(QTextDocument::ImageResource, QUrl("step" + number + "-difference.png"),
-                            steps[i].difference);
-        }
+        auto add = [&](const char* name, const QImage& image) {
+            if (!image.isNull())
+                doc.addResource(QTextDocument::ImageResource,
+                                QUrl("step" + number + "-" + name + ".png"), image);
+        };
+        add("image", steps[i].image);
+        add("zbuffer", steps[i].zbuffer);
+        add("wireframe", steps[i].wireframe);
+        add("a", steps[i].compareA);
+        add("b", steps[i].compareB);
+        add("difference", steps[i].difference);
     }
     doc.setHtml(handoutHtml(run, steps, {true, answers}));
     QByteArray bytes;

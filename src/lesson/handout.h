@@ -16,9 +16,9 @@ namespace pipestep {
 
 // What a handout shows of one step besides the lesson's words.
 struct HandoutStep {
-    QImage image;     // the colour image at the step
+    QImage image;     // the colour image at the step, from the z-buffer on (else null)
     QImage zbuffer;   // the depth heatmap with its legend
-    QImage wireframe; // the transformed polygons, shown until the z-buffer begins
+    QImage wireframe; // the transformed polygons, until the z-buffer begins (else null)
     // A step that compares: run A's and B's pictures (their images, or their wireframes before
     // the z-buffer), the difference of the images, how their settings differ and the pixels of each
     // kind.
