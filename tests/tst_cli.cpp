@@ -269,7 +269,10 @@ void TestCli::aSettingsFileIsCheckedLikeALesson()
         {R"({"colour": "red"})", "colour: settings has no field 'colour'"},
         {R"({"mistakes": ["cull-sine"]})",
          "mistakes: 'cull-sine' is not a mistake PipeStep makes on purpose (it makes "
-         "rounded-spans, truncated-spans, slide-nz, cull-sign, no-cull)"},
+         "rounded-spans, truncated-spans, slide-nz, cull-sign, no-cull, light-not-rotated, "
+         "light-translated, "
+         "light-not-normalised, normal-not-normalised, clamp-before-reflectance, depth-reversed, "
+         "depth-starts-at-zero, last-row-drawn, y-up)"},
         {R"({"mistakes": "rounded-spans"})", "mistakes: mistakes must be a list of names"},
         {R"([1, 2])", "not a JSON object"},
         {"{\"fit\": tru", "not a JSON object"},
@@ -310,7 +313,8 @@ void TestCli::aMistakeOnPurposeIsNamedInTheSnapshot()
     const Result bad = cli({"render", m_tetras, "--out", m_dir.filePath("x"), "--mistake", "oops"});
     QCOMPARE(bad.exitCode, 2);
     QVERIFY2(bad.err.contains("--mistake oops: not a mistake PipeStep makes on purpose (it makes "
-                              "rounded-spans, truncated-spans, slide-nz, cull-sign, no-cull)"),
+                              "rounded-spans, truncated-spans, slide-nz, cull-sign, no-cull, "
+                              "light-not-rotated, light-translated"),
              qPrintable(bad.err));
 }
 

@@ -42,7 +42,270 @@ private slots:
     void roundedSpansWriteTheSharedEdgeTwice();
     void truncatedSpansLeaveACrack();
     void slideNzCullsOnNy();
+    void lightNotRotatedStaysAsTheFileGaveIt();
+    void lightTranslatedMovesWithTheFit();
+    void lightNotNormalisedScalesTheCosine();
+    void normalNotNormalisedScalesTheCosine();
+    void clampBeforeReflectance();
+    void depthReversedKeepsTheFarthest();
+    void depthStartsAtZeroDrawsOnlyNegativeZ();
+    void lastRowDrawnAddsTheBottom();
+    void yUpFlipsTheImage();
 };
+
+namespace {
+// One triangle in the plane z = 5, its corners as given, with one light of intensity 1 and the
+// given direction; window 20 x 20, no fit unless asked.
+struct OneTriangle {
+    std::shared_ptr<Scene> scene = std::make_shared<Scene>();
+    Settings settings;
+    OneTriangle(std::initializer_list<glm::dvec3> corners, glm::dvec3 reflectance, glm::dvec3 light,
+                glm::dvec3 ambient)
+    {
+        scene->addPolygon(corners, reflectance);
+        Light l;
+        l.direction = light;
+        scene->lights.push_back(l);
+        settings.width = 20;
+        settings.height = 20;
+        settings.fit = false;
+        settings.ambient = ambient;
+    }
+    std::shared_ptr<const Trace> with(Mistakes mistakes)
+    {
+        Settings s = settings;
+        s.mistakes = mistakes;
+        return run(scene, s);
+    }
+};
+
+void compareColour(glm::dvec3 actual, glm::dvec3 expected)
+{
+    for (int c = 0; c < 3; ++c)
+        QVERIFY2(std::abs(actual[c] - expected[c]) < 1e-6,
+                 qPrintable(QStringLiteral("channel %1: %2, expected %3")
+                                .arg(c)
+                                .arg(actual[c], 0, 'g', 9)
+                                .arg(expected[c], 0, 'g', 9)));
+}
+} // namespace
+
+void TestMistakes::lightNotRotatedStaysAsTheFileGaveIt()
+{
+    // Yaw 180 turns (x, y, z) to (-x, y, -z): the file's triangle at z = -5, facing +z, comes
+    // to z = 5 at (0, 0) (0, 10) (10, 0), n = (0, 10, 0) x (10, -10, 0) = (0, 0, -100): seen.
+    // The file's light (0, 0, -1) turns with the view to (0, 0, 1), behind the triangle:
+    // cos = -1, O = a R = 0.2 (200, 100, 50) / 255. Left unturned it stays (0, 0, -1):
+    // cos = 1, O = 1.2 R / 255 = (240, 120, 60) / 255.
+    OneTriangle t({{0, 0, -5}, {0, 10, -5}, {-10, 0, -5}}, {200, 100, 50}, {0, 0, -1},
+                  glm::dvec3(0.2));
+    t.settings.viewYawDegrees = 180.0;
+    const auto lecture = t.with(0);
+    const auto mistaken = t.with(mistakeBit(Mistake::LightNotRotated));
+    QVERIFY(lecture && mistaken);
+    QCOMPARE(lecture->polygons[0].status, PolygonStatus::Visible);
+    QVERIFY(std::abs(lecture->cosine(0, 0) + 1.0) < 1e-12);
+    QVERIFY(std::abs(mistaken->cosine(0, 0) - 1.0) < 1e-12);
+    QCOMPARE(mistaken->viewLights[0].direction, glm::dvec3(0, 0, -1));
+    compareColour(lecture->polygons[0].colour, glm::dvec3(40, 20, 10) / 255.0);
+    compareColour(mistaken->polygons[0].colour, glm::dvec3(240, 120, 60) / 255.0);
+    // The explanation says whose light it is.
+    QVERIFY(explanationText(shadingExplanation(*mistaken, 0))
+                .find("as the file gave it: light-not-rotated") != std::string::npos);
+}
+
+void TestMistakes::lightTranslatedMovesWithTheFit()
+{
+    // (10, 10) (10, 20) (20, 10) in a 20 x 20 window: the box is 10 x 10 from (10, 10), so
+    // s = 2 and t = (0 - 2 x 10, 0 - 2 x 10) = (-20, -20). The light (0, 0, -1) moved by t
+    // is (-20, -20, -1), of length sqrt(801); n^ = (0, 0, -1), so cos = 1 / sqrt(801).
+    OneTriangle t({{10, 10, 5}, {10, 20, 5}, {20, 10, 5}}, {255, 255, 255}, {0, 0, -1},
+                  glm::dvec3(0.0));
+    t.settings.fit = true;
+    const auto lecture = t.with(0);
+    const auto mistaken = t.with(mistakeBit(Mistake::LightTranslated));
+    QVERIFY(lecture && mistaken);
+    QCOMPARE(lecture->fit[3][0], -20.0);
+    QVERIFY(std::abs(lecture->cosine(0, 0) - 1.0) < 1e-12);
+    const double cosine = 1.0 / std::sqrt(801.0);
+    QVERIFY(std::abs(mistaken->cosine(0, 0) - cosine) < 1e-12);
+    compareColour(mistaken->polygons[0].colour, glm::dvec3(cosine));
+    // With the fit off there is nothing to move it by.
+    t.settings.fit = false;
+    QVERIFY(std::abs(t.with(mistakeBit(Mistake::LightTranslated))->cosine(0, 0) - 1.0) < 1e-12);
+}
+
+void TestMistakes::lightNotNormalisedScalesTheCosine()
+{
+    // d = (0, 0, -2), twice unit length: cos = n^ . d = 2 instead of 1, so with no ambient
+    // O = 2 R / 255 = (200, 100, 40) / 255 instead of (100, 50, 20) / 255.
+    OneTriangle t({{0, 0, 5}, {0, 10, 5}, {10, 0, 5}}, {100, 50, 20}, {0, 0, -2}, glm::dvec3(0.0));
+    const auto lecture = t.with(0);
+    const auto mistaken = t.with(mistakeBit(Mistake::LightNotNormalised));
+    QVERIFY(std::abs(lecture->cosine(0, 0) - 1.0) < 1e-12);
+    QVERIFY(std::abs(mistaken->cosine(0, 0) - 2.0) < 1e-12);
+    compareColour(lecture->polygons[0].colour, glm::dvec3(100, 50, 20) / 255.0);
+    compareColour(mistaken->polygons[0].colour, glm::dvec3(200, 100, 40) / 255.0);
+    QVERIFY(explanationText(shadingExplanation(*mistaken, 0)).find("cos = n^ . d") !=
+            std::string::npos);
+}
+
+void TestMistakes::normalNotNormalisedScalesTheCosine()
+{
+    // (0, 0) (0, 1) (0.5, 0): n = (0, 1, 0) x (0.5, -1, 0) = (0, 0, -0.5), |n| = 0.5. With the
+    // light (0, 0, -1): cos = n . d^ = 0.5 instead of n^ . d^ = 1; O = 0.5 R / 255.
+    OneTriangle t({{0, 0, 5}, {0, 1, 5}, {0.5, 0, 5}}, {255, 102, 51}, {0, 0, -1}, glm::dvec3(0.0));
+    const auto lecture = t.with(0);
+    const auto mistaken = t.with(mistakeBit(Mistake::NormalNotNormalised));
+    QVERIFY(std::abs(lecture->cosine(0, 0) - 1.0) < 1e-12);
+    QVERIFY(std::abs(mistaken->cosine(0, 0) - 0.5) < 1e-12);
+    compareColour(mistaken->polygons[0].colour, glm::dvec3(0.5, 0.2, 0.1));
+    // A large polygon's raw n saturates: the lecture's triangle of n = (0, 0, -100).
+    OneTriangle big({{0, 0, 5}, {0, 10, 5}, {10, 0, 5}}, {100, 50, 20}, {0, 0, -1},
+                    glm::dvec3(0.0));
+    const auto white = big.with(mistakeBit(Mistake::NormalNotNormalised));
+    QVERIFY(std::abs(white->cosine(0, 0) - 100.0) < 1e-9);
+    compareColour(white->polygons[0].colour, glm::dvec3(1.0));
+}
+
+void TestMistakes::clampBeforeReflectance()
+{
+    // a = 0.5, cos = 1: the light is 1.5. The lecture: O = min(1, 1.5 R / 255) with
+    // R = (200, 100, 50): (1, 150 / 255, 75 / 255), red clamped. Clamped first:
+    // O = min(1, 1.5) R / 255 = (200, 100, 50) / 255.
+    OneTriangle t({{0, 0, 5}, {0, 10, 5}, {10, 0, 5}}, {200, 100, 50}, {0, 0, -1}, glm::dvec3(0.5));
+    const auto lecture = t.with(0);
+    const auto mistaken = t.with(mistakeBit(Mistake::ClampBeforeReflectance));
+    compareColour(lecture->polygons[0].colour, glm::dvec3(1.0, 150 / 255.0, 75 / 255.0));
+    compareColour(mistaken->polygons[0].colour, glm::dvec3(200, 100, 50) / 255.0);
+    const std::string working = explanationText(shadingExplanation(*mistaken, 0));
+    QVERIFY(working.find("clamp-before-reflectance") != std::string::npos);
+    // Gouraud's corners are shaded the same way.
+    t.settings.shading = Shading::Gouraud;
+    const auto smooth = t.with(mistakeBit(Mistake::ClampBeforeReflectance));
+    compareColour(smooth->cornerColours[0], glm::dvec3(200, 100, 50) / 255.0);
+}
+
+void TestMistakes::depthReversedKeepsTheFarthest()
+{
+    // Two squares over the same pixels, at z = 5 (polygon 0) and z = 10 (polygon 1): the
+    // lecture keeps the nearer, 0; reversed, the farther, 1, the empty pixels at -inf.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 5}, {0, 10, 5}, {10, 10, 5}, {10, 0, 5}}, {200, 0, 0});
+    scene->addPolygon({{0, 0, 10}, {0, 10, 10}, {10, 10, 10}, {10, 0, 10}}, {0, 200, 0});
+    scene->lights.push_back(Light{});
+    Settings settings;
+    settings.width = 20;
+    settings.height = 20;
+    settings.fit = false;
+    const auto lecture = run(scene, settings);
+    settings.mistakes = mistakeBit(Mistake::DepthReversed);
+    const auto reversed = run(scene, settings);
+    QVERIFY(lecture && reversed);
+    QCOMPARE(lecture->finalBuffers.owner[105], 0);
+    QCOMPARE(reversed->finalBuffers.owner[105], 1);
+    QCOMPARE(reversed->finalBuffers.depth[105], 10.0f);
+    QCOMPARE(reversed->finalBuffers.depth[15], -std::numeric_limits<float>::infinity());
+    QCOMPARE(lecture->polygons[1].pixelsFinal, 0u);
+    QCOMPARE(reversed->polygons[0].pixelsFinal, 0u);
+    QCOMPARE(reversed->polygons[1].pixelsFinal, 100u);
+    // The pixel's history tells the test the wrong way round.
+    Cursor cursor(reversed);
+    cursor.seek(cursor.stepCount() - 1);
+    const PixelHistory history = cursor.pixelHistory(5, 5);
+    QCOMPARE(history.attempts.size(), size_t(2));
+    QCOMPARE(history.attempts[0].depthBefore, -std::numeric_limits<float>::infinity());
+    QVERIFY(history.attempts[1].passed);
+    const std::string text =
+        explanationText(depthTestExplanation(*reversed, cursor.buffers(), history, 5, 5));
+    QVERIFY(text.find("z > the z-buffer's value (-inf at first)") != std::string::npos);
+}
+
+void TestMistakes::depthStartsAtZeroDrawsOnlyNegativeZ()
+{
+    // A square at z = 5 and one beside it at z = -3: starting at 0, only z < 0 passes.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 5}, {0, 10, 5}, {10, 10, 5}, {10, 0, 5}}, {200, 0, 0});
+    scene->addPolygon({{10, 0, -3}, {10, 10, -3}, {20, 10, -3}, {20, 0, -3}}, {0, 200, 0});
+    scene->lights.push_back(Light{});
+    Settings settings;
+    settings.width = 20;
+    settings.height = 20;
+    settings.fit = false;
+    const auto lecture = run(scene, settings);
+    settings.mistakes = mistakeBit(Mistake::DepthStartsAtZero);
+    const auto zero = run(scene, settings);
+    QCOMPARE(lecture->polygons[0].pixelsDrawn, 100u);
+    QCOMPARE(lecture->polygons[1].pixelsDrawn, 100u);
+    QCOMPARE(zero->polygons[0].pixelsDrawn, 0u);
+    QCOMPARE(zero->polygons[1].pixelsDrawn, 100u);
+    QCOMPARE(zero->polygons[1].pixelsFinal, 100u);
+    QCOMPARE(zero->finalBuffers.depth[5 * 20 + 5], 0.0f);
+    QCOMPARE(zero->finalBuffers.owner[5 * 20 + 5], -1);
+}
+
+void TestMistakes::lastRowDrawnAddsTheBottom()
+{
+    // (0, 0) (0, 10) (10, 0): rows 0 to 9 (centres 0.5 .. 9.5 < 10). The row at ymax = 10 is
+    // row 10, holding the vertex (0, 10): pixel (0, 10), a whisker.
+    OneTriangle pointed({{0, 0, 5}, {0, 10, 5}, {10, 0, 5}}, {200, 200, 200}, {0, 0, -1},
+                        glm::dvec3(0.5));
+    const auto lecture = pointed.with(0);
+    const auto mistaken = pointed.with(mistakeBit(Mistake::LastRowDrawn));
+    QCOMPARE(lecture->polygons[0].rowCount, 10);
+    QCOMPARE(mistaken->polygons[0].rowCount, 11);
+    QCOMPARE(lecture->finalBuffers.owner[10 * 20 + 0], -1);
+    QCOMPARE(mistaken->finalBuffers.owner[10 * 20 + 0], 0);
+    QCOMPARE(mistaken->polygons[0].pixelsDrawn, lecture->polygons[0].pixelsDrawn + 1);
+    // (2, 2) (2, 8) (8, 8): the bottom is the edge y = 8 from x = 2 to 8; the extra row 8
+    // draws the pixels 2 to 8 it touches, 7 of them.
+    OneTriangle flat({{2, 2, 5}, {2, 8, 5}, {8, 8, 5}}, {200, 200, 200}, {0, 0, -1},
+                     glm::dvec3(0.5));
+    const auto flatLecture = flat.with(0);
+    const auto flatMistaken = flat.with(mistakeBit(Mistake::LastRowDrawn));
+    const auto inRow8 = [](const Trace& t) {
+        return std::count(t.finalBuffers.owner.begin() + 8 * 20,
+                          t.finalBuffers.owner.begin() + 9 * 20, 0);
+    };
+    QCOMPARE(inRow8(*flatLecture), 0);
+    QCOMPARE(inRow8(*flatMistaken), 7);
+    Cursor cursor(flatMistaken);
+    const std::vector<EdgeRow> rows = cursor.edgeList(0);
+    QVERIFY(rows.back().lastRow);
+    QCOMPARE(rows.back().y, 8);
+    QCOMPARE(rows.back().xL, 2.0);
+    QCOMPARE(rows.back().xR, 8.0);
+}
+
+void TestMistakes::yUpFlipsTheImage()
+{
+    // The lecture's pair, rows counted from the bottom: every pixel (x, y) of the lecture's
+    // z-buffer is at (x, 9 - y), and the step at a scanline is where its pixels went.
+    const auto lecture = pair(0);
+    const auto up = pair(mistakeBit(Mistake::YUp));
+    QVERIFY(lecture && up);
+    int drawn = 0;
+    for (int y = 0; y < 10; ++y)
+        for (int x = 0; x < 12; ++x) {
+            QCOMPARE(up->finalBuffers.owner[at(x, 9 - y)], lecture->finalBuffers.owner[at(x, y)]);
+            QCOMPARE(up->finalBuffers.depth[at(x, 9 - y)], lecture->finalBuffers.depth[at(x, y)]);
+            drawn += lecture->finalBuffers.owner[at(x, y)] >= 0;
+        }
+    QVERIFY(drawn > 40);
+    // Polygon 0 up to its scanline 4 has drawn into rows 9 - 1 .. 9 - 4 of the buffer.
+    Cursor cursor(up);
+    Cursor right(lecture);
+    for (int k = 0; k < cursor.stepCount(); ++k) {
+        cursor.seek(k);
+        if (cursor.step().stage == Stage::ZBuffer && cursor.step().polygon == 0 &&
+            cursor.step().scanline == 4)
+            break;
+    }
+    QCOMPARE(cursor.step().scanline, 4);
+    QCOMPARE(cursor.buffers().owner[at(2, 9 - 4)], 0);
+    QCOMPARE(cursor.buffers().owner[at(2, 9 - 5)], -1);
+    QCOMPARE(cursor.pixelHistory(2, 9 - 4).attempts.size(), size_t(1));
+}
 
 void TestMistakes::namesReadBack()
 {

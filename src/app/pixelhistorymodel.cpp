@@ -86,7 +86,7 @@ QVariant PixelHistoryModel::data(const QModelIndex& index, int role) const
     case Held:
         return QString::fromStdString(depthText(a.depthBefore));
     case Result:
-        return QString::fromStdString(depthTestResult(a, winner));
+        return QString::fromStdString(depthTestResult(a, winner, m_history.rule.farthest));
     case Colour:
         return QStringLiteral("(%1, %2, %3)")
             .arg(QString::fromStdString(fixedText(a.colour.r, 3)),

@@ -228,7 +228,8 @@ PixelHistory Cursor::pixelHistory(int x, int y) const
     if (x < 0 || y < 0 || x >= t.width() || y >= t.height())
         return history;
     const uint32_t pixel = static_cast<uint32_t>(y) * t.width() + x;
-    float depth = std::numeric_limits<float>::infinity();
+    history.rule = zBufferRule(t.settings.mistakes);
+    float depth = history.rule.empty;
     t.log.forEachAttempt(pixel, logPosition(), [&](size_t i, int polygon, const DepthWrite& w) {
         history.attempts.push_back(
             {polygon, w.depth, depth, w.passed,
@@ -260,7 +261,8 @@ std::vector<EdgeRow> Cursor::edgeList(int polygon) const
     const PolygonCorners screen{t.screenVertices.data(),
                                 &t.scene->indices[t.scene->polygons[polygon].firstIndex],
                                 t.polygonVertexCount(polygon)};
-    pipestep::edgeList(screen, t.height(), rows);
+    pipestep::edgeList(screen, t.height(), rows, nullptr,
+                       has(t.settings.mistakes, Mistake::LastRowDrawn));
     return rows;
 }
 

@@ -25,6 +25,7 @@ struct PixelAttempt {
 struct PixelHistory {
     std::vector<PixelAttempt> attempts;
     int winner = -1;
+    ZBufferRule rule; // how the run's depth test went (the lecture's, or a mistaken one)
 };
 
 // A position in a Trace: one step index orders every (stage, polygon, scanline) of the run.

@@ -16,8 +16,48 @@ RowRange edgeListRows(PolygonCorners screen, int height)
     return {first, std::max(0, end - first)};
 }
 
+namespace {
+
+// The last-row-drawn mistake's row: the one after the edge list's last, with the bottom of the
+// polygon (its vertices at ymax) from left to right.
+void addLastRow(PolygonCorners screen, int height, const glm::dvec3* attributes,
+                std::vector<EdgeRow>& rows)
+{
+    double maxY = screen[0].y;
+    for (int k = 1; k < screen.count; ++k)
+        maxY = std::max(maxY, screen[k].y);
+    const int y = firstCentreAtOrAfter(maxY, height);
+    if (y < 0 || y >= height || (!rows.empty() && rows.back().y >= y))
+        return;
+    EdgeRow row;
+    row.y = y;
+    row.lastRow = true;
+    bool first = true;
+    for (int k = 0; k < screen.count; ++k) {
+        const glm::dvec3& v = screen[k];
+        if (v.y != maxY)
+            continue;
+        if (first || v.x < row.xL) {
+            row.xL = v.x;
+            row.zL = v.z;
+            if (attributes)
+                row.aL = attributes[k];
+        }
+        if (first || v.x > row.xR) {
+            row.xR = v.x;
+            row.zR = v.z;
+            if (attributes)
+                row.aR = attributes[k];
+        }
+        first = false;
+    }
+    rows.push_back(row);
+}
+
+} // namespace
+
 void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
-              const glm::dvec3* attributes)
+              const glm::dvec3* attributes, bool lastRowDrawn)
 {
     const RowRange range = edgeListRows(screen, height);
     rows.resize(static_cast<size_t>(range.count));
@@ -27,6 +67,7 @@ void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
         row.y = range.first + i;
         row.xL = row.zL = row.xR = row.zR = 0.0;
         row.leftEdge = row.rightEdge = -1;
+        row.lastRow = false;
     }
     const int end = range.first + range.count;
     const int count = screen.count;
@@ -66,6 +107,8 @@ void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
             }
         }
     }
+    if (lastRowDrawn)
+        addLastRow(screen, height, attributes, rows);
 }
 
 } // namespace pipestep

@@ -18,6 +18,9 @@ struct EdgeRow {
     double xL = 0.0, zL = 0.0, xR = 0.0, zR = 0.0;
     glm::dvec3 aL{0.0}, aR{0.0};
     int leftEdge = -1, rightEdge = -1; // edge k runs from vertex k to vertex k + 1
+    // The row at ymax a last-row-drawn run adds below the others: it holds the bottom vertex
+    // (or edge) itself, at y = ymax, and draws the pixels its span touches.
+    bool lastRow = false;
 };
 
 // The first whole number k whose centre k + 0.5 is at or after v. Coverage is half-open: the
@@ -35,8 +38,10 @@ inline int firstCentreAtOrAfter(double v, int limit)
 // Stage 4b: scanline y (0 <= y < height) is covered iff ymin <= y + 0.5 < ymax; an edge from a
 // to b (a.y < b.y) crosses it iff a.y <= y + 0.5 < b.y. `rows` is cleared and refilled, so a
 // caller that reuses it does not allocate. `attributes`, when given, has one per vertex.
+// `lastRowDrawn` is the mistake of that name: one more row, the one after the last, sampled
+// at ymax (see EdgeRow::lastRow).
 void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
-              const glm::dvec3* attributes = nullptr);
+              const glm::dvec3* attributes = nullptr, bool lastRowDrawn = false);
 
 // Stage 4c's coverage of one row: the pixels x in [first, end) with xL <= x + 0.5 < xR, inside
 // the window.
@@ -69,6 +74,11 @@ inline SpanRule spanRule(Mistakes mistakes)
 inline PixelSpan coveredPixels(const EdgeRow& row, int width, SpanRule rule = SpanRule::Centres)
 {
     int first = 0, end = 0;
+    if (row.lastRow) { // the pixels the bottom touches: floor(xL) to floor(xR), both drawn
+        first = roundedWithin(std::floor(row.xL), width);
+        end = roundedWithin(std::floor(row.xR), width) + 1;
+        return {first < 0 ? 0 : first, end > width ? width : end};
+    }
     switch (rule) {
     case SpanRule::Centres:
         first = firstCentreAtOrAfter(row.xL, width);

@@ -14,11 +14,31 @@ using namespace explain;
 
 namespace {
 
+// The lights' direction column: as the lecture has it, or as a mistaken run made it.
+std::string lightDirectionHeading(Mistakes m)
+{
+    std::string d = has(m, Mistake::LightNotNormalised) ? "d (not unit length)" : "d^";
+    if (has(m, Mistake::LightNotRotated))
+        return d + " (as the file gave it: light-not-rotated)";
+    if (has(m, Mistake::LightTranslated))
+        return d + " (after the view rotation, plus the fit's t: light-translated)";
+    return d + " (after the view rotation)";
+}
+
+std::string cosineHeading(Mistakes m)
+{
+    const bool rawN = has(m, Mistake::NormalNotNormalised);
+    const bool rawD = has(m, Mistake::LightNotNormalised);
+    return std::string("cos = ") + (rawN ? "n" : "n^") + " . " + (rawD ? "d" : "d^");
+}
+
 // cos_k = n^ . d^ written out, its value the pipeline's.
-std::string cosineLine(glm::dvec3 n, glm::dvec3 d, int light, double cosine)
+std::string cosineLine(glm::dvec3 n, glm::dvec3 d, int light, double cosine, Mistakes m)
 {
     const std::string k = std::to_string(light + 1);
-    std::string text = "cos_{" + k + "} = n^ . d^_{" + k + "} = ";
+    std::string text = "cos_{" + k + "} = " + (has(m, Mistake::NormalNotNormalised) ? "n" : "n^") +
+                       " . " + (has(m, Mistake::LightNotNormalised) ? "d" : "d^") + "_{" + k +
+                       "} = ";
     for (int i = 0; i < 3; ++i) {
         text.append(i ? signedTerm(n[i]) : n4(n[i])).append(" \u00d7 ").append(factor(d[i]));
     }
@@ -27,8 +47,9 @@ std::string cosineLine(glm::dvec3 n, glm::dvec3 d, int light, double cosine)
 
 std::string cosineLine(const Trace& trace, int polygon, int light)
 {
-    return cosineLine(trace.polygons[polygon].unitNormal(), trace.viewLights[light].direction,
-                      light, trace.cosine(polygon, light));
+    return cosineLine(trace.polygons[polygon].shadingNormal(trace.settings.mistakes),
+                      trace.viewLights[light].direction, light, trace.cosine(polygon, light),
+                      trace.settings.mistakes);
 }
 
 // r_k = 2 (n^ . d^_k) n^ - d^_k and r_k . v written out, its values the pipeline's.
@@ -66,8 +87,8 @@ void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n
 {
     ExplanationBlock lights;
     const bool shiny = b.specular.on();
-    lights.headings = {"light", "d^ (after the view rotation)", "I (r, g, b)", "cos = n^ . d^",
-                       "max(0, cos)"};
+    lights.headings = {"light", lightDirectionHeading(trace.settings.mistakes), "I (r, g, b)",
+                       cosineHeading(trace.settings.mistakes), "max(0, cos)"};
     if (shiny)
         lights.headings.insert(lights.headings.end(), {"r . v", "max(0, r . v)^p"});
     for (size_t k = 0; k < b.lights.size(); ++k) {
@@ -87,7 +108,8 @@ void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n
     e.blocks.push_back(lights);
     for (size_t k = 0; k < b.lights.size(); ++k) {
         const int light = static_cast<int>(k);
-        addLine(e, cosineLine(n, trace.viewLights[k].direction, light, b.lights[k].cosine));
+        addLine(e, cosineLine(n, trace.viewLights[k].direction, light, b.lights[k].cosine,
+                              trace.settings.mistakes));
         if (shiny)
             mirrorLines(e, trace, n, light, b.lights[k]);
     }
@@ -98,6 +120,12 @@ void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n
                 "k_{s} = " +
                     numberText(b.specular.strength) + ", p = " + numberText(b.specular.exponent) +
                     ", v = (0, 0, -1) towards the viewer",
+                true);
+    else if (b.clampFirst)
+        addLine(e,
+                "O_{c} = min(1, a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c}, "
+                "R_{c} = reflectance / 255: the light clamped before the reflectance "
+                "(the clamp-before-reflectance mistake)",
                 true);
     else
         addLine(e,
@@ -121,6 +149,10 @@ void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n
             [&](int c) { return cell("+ " + n4(t.intensity[c]) + " \u00d7 " + n4(t.lit)); });
     }
     row("= light", [&](int c) { return cell(n4(b.light[c])); });
+    if (b.clampFirst)
+        row("min(1, light), the clamp-before-reflectance mistake", [&](int c) {
+            return ExplanationCell{n4(b.lightUsed[c]), false, b.light[c] > 1.0 ? "clamped" : ""};
+        });
     row("\u00d7 R",
         [&](int c) { return cell(numberText(b.reflectance[c]) + "/255 = " + n4(b.fraction[c])); });
     if (shiny) {
@@ -144,7 +176,7 @@ void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n
 Explanation shadingExplanation(const Trace& trace, int polygon)
 {
     Explanation e;
-    addShadingWorking(e, trace, trace.polygons[polygon].unitNormal(),
+    addShadingWorking(e, trace, trace.polygons[polygon].shadingNormal(trace.settings.mistakes),
                       shadingBreakdown(trace, polygon));
     return e;
 }
@@ -182,13 +214,16 @@ Explanation smoothShadingExplanation(const Trace& trace, int polygon)
 Explanation cosineExplanation(const Trace& trace, int polygon, int light)
 {
     Explanation e;
-    addLine(e, std::string("n^ = ")
-                   .append(vector4(trace.polygons[polygon].unitNormal()))
-                   .append(", d^_{")
-                   .append(std::to_string(light + 1))
-                   .append("} = ")
-                   .append(vector4(trace.viewLights[light].direction))
-                   .append(" (towards the light, after the view rotation)"));
+    const Mistakes m = trace.settings.mistakes;
+    addLine(e,
+            std::string(has(m, Mistake::NormalNotNormalised) ? "n = " : "n^ = ")
+                .append(vector4(trace.polygons[polygon].shadingNormal(m)))
+                .append(has(m, Mistake::LightNotNormalised) ? ", d_{" : ", d^_{")
+                .append(std::to_string(light + 1))
+                .append("} = ")
+                .append(vector4(trace.viewLights[light].direction))
+                .append(" (towards the light, ")
+                .append(lightDirectionHeading(m).substr(lightDirectionHeading(m).find('(') + 1)));
     addLine(e, cosineLine(trace, polygon, light));
     return e;
 }
@@ -228,6 +263,11 @@ Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
     Explanation e;
     const double centre = row.y + 0.5;
     addLine(e, "Scanline " + std::to_string(row.y) + ", centre y + 0.5 = " + n4(centre), true);
+    if (row.lastRow)
+        addLine(e, "The row at y_{max}, drawn by the last-row-drawn mistake: no edge crosses "
+                   "its centre; it holds the polygon's bottom, from x = " +
+                       n4(row.xL) + " to " + n4(row.xR) +
+                       ", and draws every pixel that bottom touches (x = floor(xL) to floor(xR)).");
     // Each crossing along its edge, a to b downwards: t = (y + 0.5 - a.y) / (b.y - a.y); x and
     // z are the row's own, as stage 4b found them.
     const int count = static_cast<int>(trace.scene->polygons[polygon].vertexCount);
@@ -365,11 +405,11 @@ std::string depthText(float depth)
     return std::isinf(depth) ? std::string(depth > 0 ? "+inf" : "-inf") : numberText(depth);
 }
 
-std::string depthTestResult(const PixelAttempt& attempt, bool shown)
+std::string depthTestResult(const PixelAttempt& attempt, bool shown, bool farthest)
 {
     if (!attempt.passed)
-        return "not written: " + depthText(attempt.depth) + " is not < " +
-               depthText(attempt.depthBefore);
+        return "not written: " + depthText(attempt.depth) +
+               (farthest ? " is not > " : " is not < ") + depthText(attempt.depthBefore);
     return shown ? "written, and shown" : "written, later covered";
 }
 
@@ -379,8 +419,8 @@ std::string pixelSummary(const Trace& trace, const FrameBuffer& buffers,
     std::string text = "Pixel (" + std::to_string(x) + ", " + std::to_string(y) + "), centre (" +
                        numberText(x + 0.5) + ", " + numberText(y + 0.5) + ").";
     if (history.attempts.empty())
-        return text + " No polygon has covered it up to this step: depth +inf, no owner (-1), "
-                      "background grey.";
+        return text + " No polygon has covered it up to this step: depth " +
+               depthText(history.rule.empty) + ", no owner (-1), background grey.";
     const size_t i = static_cast<size_t>(y) * trace.width() + x;
     const glm::dvec3 c = trace.pixelColour(buffers, i);
     text.append(" ").append(std::to_string(history.attempts.size()));
@@ -398,8 +438,15 @@ Explanation depthTestExplanation(const Trace& trace, const FrameBuffer& buffers,
     addLine(e, pixelSummary(trace, buffers, history, x, y));
     if (history.attempts.empty())
         return e;
-    addLine(e, "A polygon writes the pixel when its z at the centre is nearer: z < the z-buffer's "
-               "value (+inf at first).");
+    if (history.rule.farthest)
+        addLine(e, "A polygon writes the pixel when its z at the centre is farther: z > the "
+                   "z-buffer's value (-inf at first), the depth-reversed mistake.");
+    else
+        addLine(e, "A polygon writes the pixel when its z at the centre is nearer: z < the "
+                   "z-buffer's value (" +
+                       depthText(history.rule.empty) +
+                       (history.rule.empty == 0.0f ? " at first, the depth-starts-at-zero mistake)."
+                                                   : " at first)."));
     ExplanationBlock table;
     table.headings = {"attempt", "polygon", "z at the centre", "z-buffer held", "depth test"};
     for (size_t k = 0; k < history.attempts.size(); ++k) {

@@ -88,7 +88,7 @@ Explanation edgeListExplanation(const Trace& trace, const std::vector<EdgeRow>& 
 // The depth test at one pixel, as far as the step: each polygon that covered its centre, its
 // z, what the z-buffer held, and whether it wrote (z < held). `shown` is the pixel's owner.
 std::string depthText(float depth); // a z-buffer value: "2.5", "+inf" where nothing is yet
-std::string depthTestResult(const PixelAttempt& attempt, bool shown);
+std::string depthTestResult(const PixelAttempt& attempt, bool shown, bool farthest = false);
 std::string pixelSummary(const Trace& trace, const FrameBuffer& buffers,
                          const PixelHistory& history, int x, int y);
 Explanation depthTestExplanation(const Trace& trace, const FrameBuffer& buffers,

@@ -35,9 +35,10 @@ uint32_t flatRow(int32_t polygon, const EdgeRow& row, PixelSpan covered, double 
         }
         lostPixels += pixels;
     };
-    float* depth = buffers.depth.data() + static_cast<size_t>(row.y) * buffers.width;
-    int32_t* owner = buffers.owner.data() + static_cast<size_t>(row.y) * buffers.width;
-    constexpr float empty = std::numeric_limits<float>::infinity();
+    float* depth = buffers.depth.data() + buffers.rowStart(row.y);
+    int32_t* owner = buffers.owner.data() + buffers.rowStart(row.y);
+    const float empty = buffers.rule.empty;
+    const bool farthest = buffers.rule.farthest;
     uint32_t drawn = 0;
     int x = covered.first;
     double centre = x + 0.5;
@@ -55,7 +56,8 @@ uint32_t flatRow(int32_t polygon, const EdgeRow& row, PixelSpan covered, double 
         centres23 = _mm_add_pd(centres23, four);
         const __m128 z = _mm_movelh_ps(_mm_cvtpd_ps(z01), _mm_cvtpd_ps(z23));
         const __m128 before = _mm_loadu_ps(depth + x);
-        const __m128 passed = _mm_cmplt_ps(z, before); // keep the nearest surface
+        // Keep the nearest surface (a depth-reversed run the farthest).
+        const __m128 passed = farthest ? _mm_cmplt_ps(before, z) : _mm_cmplt_ps(z, before);
         const int lanes = _mm_movemask_ps(passed);
         if (lanes == 0)
             continue;
@@ -89,7 +91,7 @@ uint32_t flatRow(int32_t polygon, const EdgeRow& row, PixelSpan covered, double 
     for (; x < covered.end; ++x, centre += 1.0) {
         const float z = depthAlong(row.xL, row.zL, dzdx, centre);
         const float before = depth[x];
-        if (z < before) {
+        if (farthest ? before < z : z < before) {
             if (TracksOwners && before != empty)
                 take(owner[x], 1);
             depth[x] = z;

@@ -5,14 +5,28 @@
 
 namespace pipestep {
 
-void FrameBuffer::reset(int newWidth, int newHeight, bool perPixelColour)
+ZBufferRule zBufferRule(Mistakes mistakes)
 {
+    ZBufferRule rule;
+    if (has(mistakes, Mistake::DepthReversed)) {
+        rule.empty = -std::numeric_limits<float>::infinity();
+        rule.farthest = true;
+    } else if (has(mistakes, Mistake::DepthStartsAtZero)) {
+        rule.empty = 0.0f;
+    }
+    rule.rowsFromBottom = has(mistakes, Mistake::YUp);
+    return rule;
+}
+
+void FrameBuffer::reset(int newWidth, int newHeight, bool perPixelColour, ZBufferRule newRule)
+{
+    rule = newRule;
     width = newWidth;
     height = newHeight;
     const size_t n = static_cast<size_t>(newWidth) * static_cast<size_t>(newHeight);
     depth.resize(n);
     owner.resize(n);
-    std::fill(depth.begin(), depth.end(), std::numeric_limits<float>::infinity());
+    std::fill(depth.begin(), depth.end(), rule.empty);
     std::fill(owner.begin(), owner.end(), -1);
     if (perPixelColour) {
         colour.resize(n);

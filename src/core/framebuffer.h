@@ -1,11 +1,28 @@
 #pragma once
 
+#include "mistakes.h"
+
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace pipestep {
+
+// What the z-buffer starts at, which surface it keeps and where a scanline's pixels go: the
+// lecture's +infinity, the nearest, row y at y; or a mistaken renderer's (depth-reversed:
+// -infinity and the farthest; depth-starts-at-zero: 0; y-up: row y at height - 1 - y, the
+// image upside down).
+struct ZBufferRule {
+    float empty = std::numeric_limits<float>::infinity();
+    bool farthest = false;
+    bool rowsFromBottom = false;
+
+    // Whether a write of depth z over `before` passes: z < before, or z > before.
+    bool passes(float z, float before) const { return farthest ? before < z : z < before; }
+};
+ZBufferRule zBufferRule(Mistakes mistakes);
 
 // The z-buffer: a depth and the polygon that wrote it for every pixel, index y * width + x.
 // Flat shading's pixel colour is its owner's colour, so a per-pixel colour is kept only for
@@ -13,12 +30,18 @@ namespace pipestep {
 struct FrameBuffer {
     int width = 0;
     int height = 0;
-    std::vector<float> depth;      // +infinity where nothing was drawn
+    std::vector<float> depth;      // rule.empty (+infinity) where nothing was drawn
     std::vector<int32_t> owner;    // polygon index, -1 where nothing was drawn
     std::vector<glm::vec3> colour; // empty for flat shading
+    ZBufferRule rule;
 
+    // The index of scanline y's first pixel in the buffers.
+    size_t rowStart(int y) const
+    {
+        return static_cast<size_t>(rule.rowsFromBottom ? height - 1 - y : y) * width;
+    }
     // Empties every pixel; allocates only when the size or the colour need changes.
-    void reset(int newWidth, int newHeight, bool perPixelColour);
+    void reset(int newWidth, int newHeight, bool perPixelColour, ZBufferRule newRule = {});
     size_t pixelCount() const { return depth.size(); }
 };
 

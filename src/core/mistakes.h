@@ -11,11 +11,20 @@ namespace pipestep {
 // The classic mistakes of a student's renderer, to run the lecture's pipeline with on purpose
 // and see what each does. Off by default; a run with one on is named so wherever it is shown.
 enum class Mistake : uint8_t {
-    RoundedSpans,   // rounds xL and xR and draws both ends
-    TruncatedSpans, // starts at the first whole x after xL and stops at the last before xR
-    SlideNz,        // culls on the slide's shifted 'nz', which is really n.y
-    CullSign,       // culls n.z < 0 instead of n.z > 0
-    NoCull,         // culls nothing, leaving the hiding to the z-buffer
+    RoundedSpans,           // rounds xL and xR and draws both ends
+    TruncatedSpans,         // starts at the first whole x after xL and stops at the last before xR
+    SlideNz,                // culls on the slide's shifted 'nz', which is really n.y
+    CullSign,               // culls n.z < 0 instead of n.z > 0
+    NoCull,                 // culls nothing, leaving the hiding to the z-buffer
+    LightNotRotated,        // leaves the light as the file gave it while the polygons turn
+    LightTranslated,        // moves the light by the fit's translation too
+    LightNotNormalised,     // takes cos = n^ . d with d as long as the file wrote it
+    NormalNotNormalised,    // takes cos = n . d^ with the cross product's own n
+    ClampBeforeReflectance, // O = min(1, a + I cos) R
+    DepthReversed,          // keeps the farthest surface
+    DepthStartsAtZero,      // starts the z-buffer at 0 instead of +inf
+    LastRowDrawn,           // draws the row at ymax too
+    YUp,                    // counts rows from the bottom
 };
 
 // A set of mistakes, one bit each.

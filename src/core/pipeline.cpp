@@ -53,11 +53,6 @@ Matrices transformStage(const Scene& scene, const Settings& settings,
     m.view = viewRotation(settings.viewPitchDegrees, settings.viewYawDegrees);
     const glm::dmat4 modelView = m.view * ops;
 
-    // Lights turn with the view only: they live in the world, not in the model.
-    for (const Light& light : effectiveLights(scene, settings))
-        m.viewLights.push_back(
-            {unitDirection(transformDirection(m.view, light.direction)), light.intensity});
-
     // Into the view vertices when they are kept (to show stage 1), else straight into the
     // screen vertices, which the fit then takes from there.
     std::vector<glm::dvec3>& view = viewVertices ? *viewVertices : screenVertices;
@@ -77,6 +72,20 @@ Matrices transformStage(const Scene& scene, const Settings& settings,
     screenVertices.resize(view.size());
     for (size_t i = 0; i < view.size(); ++i)
         screenVertices[i] = view[i] * scale + shift;
+
+    // Lights turn with the view only: they live in the world, not in the model. A mistaken
+    // run leaves them unturned, moves them with the fit, or leaves them their file length.
+    const Mistakes mistakes = settings.mistakes;
+    for (const Light& light : effectiveLights(scene, settings)) {
+        glm::dvec3 d = has(mistakes, Mistake::LightNotRotated)
+                           ? light.direction
+                           : transformDirection(m.view, light.direction);
+        if (has(mistakes, Mistake::LightTranslated))
+            d += shift;
+        if (!has(mistakes, Mistake::LightNotNormalised))
+            d = unitDirection(d);
+        m.viewLights.push_back({d, light.intensity});
+    }
     return m;
 }
 
@@ -104,7 +113,7 @@ std::string vertexRangeProblem(const Matrices& m)
 // Vertex normals for smooth shading: the normalised average of the unit face normals of every
 // non-degenerate polygon that has a vertex at that model position.
 void computeVertexNormals(const Scene& scene, const std::vector<glm::dvec3>& screenVertices,
-                          std::vector<glm::dvec3>& vertexNormals)
+                          std::vector<glm::dvec3>& vertexNormals, bool rawNormals)
 {
     // One group per distinct position: OBJ files repeat a position along texture seams.
     std::unordered_map<PositionKey, uint32_t, PositionHash> groupOf;
@@ -125,7 +134,8 @@ void computeVertexNormals(const Scene& scene, const std::vector<glm::dvec3>& scr
         const glm::dvec3 n = polygonNormal(v1, v2, v3);
         if (isDegenerate(n, v1, v2, v3))
             continue;
-        const glm::dvec3 unit = glm::normalize(n);
+        // (normal-not-normalised adds the cross products as they are, and keeps the sum.)
+        const glm::dvec3 unit = rawNormals ? n : glm::normalize(n);
         for (uint32_t k = 0; k < scene.polygons[p].vertexCount; ++k) {
             const uint32_t v = scene.vertexIndex(index, static_cast<int>(k));
             sums[group[v]] += unit;
@@ -136,7 +146,8 @@ void computeVertexNormals(const Scene& scene, const std::vector<glm::dvec3>& scr
     for (size_t v = 0; v < scene.vertices.size(); ++v) {
         const double length = glm::length(sums[group[v]]);
         // Opposite faces can cancel out; a face's own normal is the honest fallback.
-        vertexNormals[v] = length > 1e-9 ? sums[group[v]] / length : fallback[v];
+        vertexNormals[v] =
+            length > 1e-9 ? (rawNormals ? sums[group[v]] : sums[group[v]] / length) : fallback[v];
     }
 }
 
@@ -169,8 +180,10 @@ struct LogSize {
 
 // The most z-buffer writes a polygon can make and their log: its rows times the pixel centres
 // across its box. Cheap, and never less than the edge lists will give.
-LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth, SpanRule rule)
+LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth, Mistakes mistakes)
 {
+    const SpanRule rule = spanRule(mistakes);
+    const bool lastRow = has(mistakes, Mistake::LastRowDrawn);
     double minX = screen[0].x, maxX = minX, minY = screen[0].y, maxY = minY;
     for (int k = 1; k < screen.count; ++k) {
         const glm::dvec3& v = screen[k];
@@ -179,11 +192,11 @@ LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth, Sp
         minY = v.y < minY ? v.y : minY;
         maxY = v.y > maxY ? v.y : maxY;
     }
-    // (Rounded spans draw up to a pixel more at each end.)
-    const int more = rule == SpanRule::Rounded ? 1 : 0;
+    // (Rounded spans draw up to a pixel more at each end, the last row drawn one row more.)
+    const int more = rule == SpanRule::Rounded || lastRow ? 1 : 0;
     const int columns = std::min(width, firstCentreAtOrAfter(maxX, width) + more) -
                         std::max(0, firstCentreAtOrAfter(minX, width) - more);
-    const int rows = std::min(height, firstCentreAtOrAfter(maxY, height)) -
+    const int rows = std::min(height, firstCentreAtOrAfter(maxY, height) + (lastRow ? 1 : 0)) -
                      std::max(0, firstCentreAtOrAfter(minY, height));
     if (columns <= 0 || rows <= 0)
         return {};
@@ -225,15 +238,17 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         }
 
         // Stage 4a: flat shading, Lambert's with Phong's highlight on shiny surfaces.
-        record.colour =
-            illumination(record.unitNormal(), m.viewLights, settings.ambient, polygon.reflectance,
-                         settings.specular, scratch.cosines, scratch.reflections);
+        record.colour = illumination(record.shadingNormal(settings.mistakes), m.viewLights,
+                                     settings.ambient, polygon.reflectance, settings.specular,
+                                     scratch.cosines, scratch.reflections,
+                                     has(settings.mistakes, Mistake::ClampBeforeReflectance));
         if (polygonColours)
             (*polygonColours)[p] = record.colour;
 
         // Stage 4b: the edge list.
         edgeList(screen, height, scratch.rows,
-                 cornerAttributes ? cornerAttributes + polygon.firstIndex : nullptr);
+                 cornerAttributes ? cornerAttributes + polygon.firstIndex : nullptr,
+                 has(settings.mistakes, Mistake::LastRowDrawn));
         if (!scratch.rows.empty()) {
             record.firstRow = scratch.rows.front().y;
             record.rowCount = static_cast<int>(scratch.rows.size());
@@ -255,9 +270,9 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
                                           polygon.reflectance, buffers, recorder);
             break;
         case Shading::Phong:
-            record.pixelsDrawn =
-                zBuffer<Shading::Phong>(index, scratch.rows, m.viewLights, settings.ambient,
-                                        polygon.reflectance, buffers, recorder, settings.specular);
+            record.pixelsDrawn = zBuffer<Shading::Phong>(
+                index, scratch.rows, m.viewLights, settings.ambient, polygon.reflectance, buffers,
+                recorder, settings.specular, settings.mistakes);
             break;
         }
         recorder.polygon(index, record, scratch.cosines.data(), scratch.reflections.data());
@@ -278,7 +293,8 @@ LogSize countWrites(const Scene& scene, const Settings& settings,
         if (classifyPolygon(screen, settings.width, settings.height, normal, settings.mistakes) !=
             PolygonStatus::Visible)
             continue;
-        edgeList(screen, settings.height, rows);
+        edgeList(screen, settings.height, rows, nullptr,
+                 has(settings.mistakes, Mistake::LastRowDrawn));
         const RowCounts counts = countRows(rows, settings.width, spanRule(settings.mistakes));
         size.writes += counts.writes;
         size.bytes += counts.mostBytes(settings.shading != Shading::Flat);
@@ -296,10 +312,12 @@ void cornerAttributes(const Scene& scene, const Settings& settings, const Matric
         for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
             const uint32_t corner = polygon.firstIndex + k;
             const glm::dvec3& normal = vertexNormals[scene.indices[corner]];
-            out[corner] = settings.shading == Shading::Phong
-                              ? normal
-                              : illumination(normal, m.viewLights, settings.ambient,
-                                             polygon.reflectance, settings.specular);
+            out[corner] =
+                settings.shading == Shading::Phong
+                    ? normal
+                    : illumination(normal, m.viewLights, settings.ambient, polygon.reflectance,
+                                   settings.specular, {}, {},
+                                   has(settings.mistakes, Mistake::ClampBeforeReflectance));
         }
 }
 
@@ -399,8 +417,8 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         if (classifyPolygon(screen, settings.width, settings.height, normal, settings.mistakes) !=
             PolygonStatus::Visible)
             continue;
-        const LogSize most = mostWrites(screen, settings.width, settings.height, smooth,
-                                        spanRule(settings.mistakes));
+        const LogSize most =
+            mostWrites(screen, settings.width, settings.height, smooth, settings.mistakes);
         estimate.writes += stride * most.writes;
         estimate.bytes += stride * most.bytes;
     }
@@ -424,7 +442,8 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         trace.vertexNormals.clear();
         trace.cornerColours.clear();
         if (settings.shading != Shading::Flat) {
-            computeVertexNormals(scene, trace.screenVertices, trace.vertexNormals);
+            computeVertexNormals(scene, trace.screenVertices, trace.vertexNormals,
+                                 has(settings.mistakes, Mistake::NormalNotNormalised));
             cornerAttributes(scene, settings, m, trace.vertexNormals, attributes);
             if (settings.shading == Shading::Gouraud)
                 trace.cornerColours = attributes;
@@ -438,7 +457,8 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
             trace.reflections.resize(n * m.viewLights.size());
         else
             trace.reflections.clear();
-        trace.log.clear(n, settings.width, smooth);
+        trace.log.clear(n, settings.width, smooth, settings.height,
+                        has(settings.mistakes, Mistake::YUp));
         // The last run's checkpoints are written over, when the window has kept its size.
         const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
         for (Checkpoint& checkpoint : trace.checkpoints)
@@ -452,8 +472,8 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         trace.visibleFirstStep.clear();
         trace.stepCount = 4;
 
-        trace.finalBuffers.reset(settings.width, settings.height,
-                                 settings.shading != Shading::Flat);
+        trace.finalBuffers.reset(settings.width, settings.height, settings.shading != Shading::Flat,
+                                 zBufferRule(settings.mistakes));
         // Replaying four windows' worth from the checkpoint before costs a few milliseconds
         // at 1080p; taking copies more often would cost the run more than the replays save.
         TraceRecord recorder{trace, allowed, pixels * bufferBytesPerPixel(smooth),
@@ -499,11 +519,12 @@ bool render(const Scene& scene, const Settings& settings, Frame& frame)
     const bool smooth = settings.shading != Shading::Flat;
     if (smooth) {
         std::vector<glm::dvec3> normals;
-        computeVertexNormals(scene, frame.screenVertices, normals);
+        computeVertexNormals(scene, frame.screenVertices, normals,
+                             has(settings.mistakes, Mistake::NormalNotNormalised));
         cornerAttributes(scene, settings, m, normals, frame.vertexAttributes);
     }
     frame.polygonColours.assign(scene.polygons.size(), glm::dvec3(0.0));
-    frame.buffers.reset(settings.width, settings.height, smooth);
+    frame.buffers.reset(settings.width, settings.height, smooth, zBufferRule(settings.mistakes));
     NoRecord recorder;
     recorder.rule = spanRule(settings.mistakes);
     polygonStages(scene, settings, m, frame.screenVertices,

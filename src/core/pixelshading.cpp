@@ -31,24 +31,28 @@ Explanation pixelShadingExplanation(const Trace& trace, const FrameBuffer& buffe
                                 &trace.scene->indices[polygon.firstIndex],
                                 static_cast<int>(polygon.vertexCount)};
     std::vector<EdgeRow> rows;
-    edgeList(screen, trace.height(), rows, corners.data());
+    edgeList(screen, trace.height(), rows, corners.data(),
+             has(trace.settings.mistakes, Mistake::LastRowDrawn));
+    // (A y-up run put scanline y's pixels in row height - 1 - y.)
+    const int scanline = has(trace.settings.mistakes, Mistake::YUp) ? trace.height() - 1 - y : y;
     const EdgeRow* row = nullptr;
     for (const EdgeRow& r : rows)
-        if (r.y == y)
+        if (r.y == scanline)
             row = &r;
     if (!row)
         return e;
     // As the z-buffer works it: a = aL + (x + 0.5 - xL) (aR - aL) / (xR - xL).
     const double centre = x + 0.5;
-    const glm::dvec3 dadx = (row->aR - row->aL) / (row->xR - row->xL);
+    const double span = row->xR - row->xL;
+    const glm::dvec3 dadx = span > 0.0 ? (row->aR - row->aL) / span : glm::dvec3(0.0);
     const glm::dvec3 a = row->aL + (centre - row->xL) * dadx;
     const std::string what = shading == Shading::Gouraud ? "colour" : "normal";
     addLine(e,
             "Pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") of polygon " +
                 std::to_string(p) + ", " + shadingName(shading) + " shading: the " + what +
-                " at its centre x + 0.5 = " + n4(centre) + ", along row " + std::to_string(y) +
-                " from its left end (x_{L} = " + n4(row->xL) + ", " + what +
-                " a_{L} = " + vector4(row->aL) + ") to its right (x_{R} = " + n4(row->xR) +
+                " at its centre x + 0.5 = " + n4(centre) + ", along row " +
+                std::to_string(scanline) + " from its left end (x_{L} = " + n4(row->xL) + ", " +
+                what + " a_{L} = " + vector4(row->aL) + ") to its right (x_{R} = " + n4(row->xR) +
                 ", a_{R} = " + vector4(row->aR) + "):",
             true);
     addLine(e, "a = a_{L} + (x + 0.5 - x_{L}) (a_{R} - a_{L}) / (x_{R} - x_{L}) = " + vector4(a));
@@ -59,8 +63,11 @@ Explanation pixelShadingExplanation(const Trace& trace, const FrameBuffer& buffe
                        " (stored as floats: " + vector4(glm::dvec3(buffers.colour[i])) + ")");
         return e;
     }
-    const glm::dvec3 n = glm::normalize(a);
-    addLine(e, "n^ = a / |a| = " + vector4(n) + "; then the formula, at this pixel:");
+    const bool raw = has(trace.settings.mistakes, Mistake::NormalNotNormalised);
+    const glm::dvec3 n = raw ? a : glm::normalize(a);
+    addLine(e, raw ? "n = a, not made unit length (the normal-not-normalised mistake); then the "
+                     "formula, at this pixel:"
+                   : "n^ = a / |a| = " + vector4(n) + "; then the formula, at this pixel:");
     const ShadingBreakdown b = shadingBreakdownAt(trace, n, polygon.reflectance);
     addShadingWorking(e, trace, n, b);
     addLine(e, "Stored as floats: " + vector4(glm::dvec3(buffers.colour[i])));

@@ -63,11 +63,13 @@ inline glm::dvec3 highlight(const Specular& specular, glm::dvec3 intensity, doub
 // R_c = reflectance / 255; the highlight takes the light's colour, not the surface's, and is
 // left out (not added as zero) when ks = 0, so a matte run is the lecture's Lambert formula.
 // Writes cos_k = n^ . d^_k into `cosines` and r_k . v into `reflections` when they are given
-// (one per light); per-pixel (Phong) shading passes none.
+// (one per light); per-pixel (Phong) shading passes none. `clampFirst` is the mistake
+// clamp-before-reflectance: O_c = min(1, a_c + sum_k I_kc max(0, cos_k)) R_c.
 // Inline: it runs for every polygon, and for every pixel under Phong shading.
 inline glm::dvec3 illumination(glm::dvec3 unitNormal, std::span<const ViewLight> lights,
                                glm::dvec3 ambient, glm::dvec3 reflectance, const Specular& specular,
-                               std::span<double> cosines = {}, std::span<double> reflections = {})
+                               std::span<double> cosines = {}, std::span<double> reflections = {},
+                               bool clampFirst = false)
 {
     glm::dvec3 light = ambient;
     glm::dvec3 shine(0.0);
@@ -83,7 +85,8 @@ inline glm::dvec3 illumination(glm::dvec3 unitNormal, std::span<const ViewLight>
             shine += highlight(specular, lights[k].intensity, cosine, rDotV);
         }
     }
-    const glm::dvec3 diffuse = light * (reflectance / 255.0);
+    const glm::dvec3 diffuse =
+        (clampFirst ? glm::min(glm::dvec3(1.0), light) : light) * (reflectance / 255.0);
     return glm::min(glm::dvec3(1.0), specular.on() ? diffuse + shine : diffuse);
 }
 

@@ -34,8 +34,10 @@ ShadingBreakdown sum(const Trace& trace, glm::dvec3 n, glm::dvec3 reflectance,
         b.lights.push_back(term);
     }
     b.fraction = b.reflectance / 255.0;
+    b.clampFirst = has(trace.settings.mistakes, Mistake::ClampBeforeReflectance);
+    b.lightUsed = b.clampFirst ? glm::min(glm::dvec3(1.0), b.light) : b.light;
     // In the order stage 4a adds them, so the colour is the Trace's to the last bit.
-    b.diffuse = b.light * b.fraction;
+    b.diffuse = b.lightUsed * b.fraction;
     b.unclamped = b.specular.on() ? b.diffuse + b.highlight : b.diffuse;
     b.colour = glm::min(glm::dvec3(1.0), b.unclamped);
     for (int c = 0; c < 3; ++c)
@@ -50,7 +52,8 @@ ShadingBreakdown shadingBreakdownAt(const Trace& trace, glm::dvec3 unitNormal,
 {
     std::vector<double> cosines(trace.lightCount()), reflections(trace.lightCount());
     illumination(unitNormal, trace.viewLights, trace.settings.ambient, reflectance,
-                 trace.settings.specular, cosines, reflections);
+                 trace.settings.specular, cosines, reflections,
+                 has(trace.settings.mistakes, Mistake::ClampBeforeReflectance));
     return sum(trace, unitNormal, reflectance, cosines, reflections);
 }
 
@@ -61,7 +64,7 @@ ShadingBreakdown shadingBreakdown(const Trace& trace, int polygon)
         cosines[k] = trace.cosine(polygon, k);
         reflections[k] = trace.shiny() ? trace.reflection(polygon, k) : 0.0;
     }
-    return sum(trace, trace.polygons[polygon].unitNormal(),
+    return sum(trace, trace.polygons[polygon].shadingNormal(trace.settings.mistakes),
                trace.scene->polygons[polygon].reflectance, cosines, reflections);
 }
 

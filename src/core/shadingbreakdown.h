@@ -27,9 +27,11 @@ struct ShadingBreakdown {
     glm::dvec3 ambient{0.0};
     std::vector<LightTerm> lights;
     glm::dvec3 light{0.0};       // a + sum of the contributions
+    bool clampFirst = false;     // clamp-before-reflectance: the light clamped before x R
+    glm::dvec3 lightUsed{0.0};   // light, or min(1, light) when clampFirst
     glm::dvec3 reflectance{0.0}; // 0-255, as the file gives it
     glm::dvec3 fraction{0.0};    // R_c = reflectance / 255
-    glm::dvec3 diffuse{0.0};     // light * R
+    glm::dvec3 diffuse{0.0};     // lightUsed * R
     Specular specular;           // off for the lecture's matte surfaces
     glm::dvec3 highlight{0.0};   // the sum of the lights' highlights
     glm::dvec3 unclamped{0.0};   // diffuse + highlight
@@ -41,7 +43,8 @@ struct ShadingBreakdown {
 // colour.
 ShadingBreakdown shadingBreakdown(const Trace& trace, int polygon);
 
-// The same at one point of a surface with its own unit normal n^ (Phong's at a pixel): the
+// The same at one point of a surface with its own unit normal n^ (Phong's at a pixel; n as it
+// is in a normal-not-normalised run): the
 // cosines and r . v worked out as illumination() works them, in its order, so `colour` is the
 // colour the pipeline wrote there, before it was stored as floats.
 ShadingBreakdown shadingBreakdownAt(const Trace& trace, glm::dvec3 unitNormal,

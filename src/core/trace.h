@@ -37,6 +37,13 @@ struct PolygonRecord {
     {
         return status == PolygonStatus::Degenerate ? glm::dvec3(0.0) : glm::normalize(normal);
     }
+    // The normal stage 4a shades with: n^, or n itself in a run with normal-not-normalised.
+    glm::dvec3 shadingNormal(Mistakes mistakes) const
+    {
+        return has(mistakes, Mistake::NormalNotNormalised) && status != PolygonStatus::Degenerate
+                   ? normal
+                   : unitNormal();
+    }
 };
 
 // The z-buffer as it was after the first `logPosition` writes.

@@ -12,9 +12,11 @@ uint64_t WriteLog::mostBytes(uint64_t writes, uint64_t rows, uint64_t bitWords, 
     return writes * sizeof(PixelRecord) + colours;
 }
 
-void WriteLog::clear(size_t polygonCount, int width, bool smooth)
+void WriteLog::clear(size_t polygonCount, int width, bool smooth, int height, bool rowsFromBottom)
 {
     m_width = width;
+    m_height = height;
+    m_rowsFromBottom = rowsFromBottom;
     m_size = 0;
     m_smooth = smooth;
     m_keepingRows = false;
@@ -74,20 +76,18 @@ DepthWrite WriteLog::at(size_t position) const
 
 size_t WriteLog::endOfRow(int polygon, int y) const
 {
-    const uint32_t width = static_cast<uint32_t>(m_width);
     const size_t begin = m_writeOffsets[polygon], end = m_writeOffsets[polygon + 1];
     if (keepsRowsOf(polygon)) {
         const RowRecord* first = m_rows.data() + m_rowOffsets[polygon];
         const RowRecord* last = m_rows.data() + m_rowOffsets[polygon + 1];
-        const RowRecord* after = std::partition_point(first, last, [&](const RowRecord& r) {
-            return static_cast<int>(r.firstPixel / width) <= y;
-        });
+        const RowRecord* after = std::partition_point(
+            first, last, [&](const RowRecord& r) { return scanlineOf(r.firstPixel) <= y; });
         return after == last ? end : begin + after->firstWrite;
     }
     const PixelRecord* first = m_pixels.data() + m_pixelOffsets[polygon];
     const PixelRecord* last = first + (end - begin);
     const PixelRecord* after = std::partition_point(
-        first, last, [&](const PixelRecord& r) { return static_cast<int>(r.pixel / width) <= y; });
+        first, last, [&](const PixelRecord& r) { return scanlineOf(r.pixel) <= y; });
     return begin + static_cast<size_t>(after - first);
 }
 

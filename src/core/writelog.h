@@ -49,7 +49,9 @@ public:
     static uint64_t mostBytes(uint64_t writes, uint64_t rows, uint64_t bitWords, bool smooth);
 
     // Building, polygon by polygon in file order, each polygon's rows in scanline order.
-    void clear(size_t polygonCount, int width, bool smooth);
+    // `height` and `rowsFromBottom` say where scanline y's pixels are (FrameBuffer::rowStart).
+    void clear(size_t polygonCount, int width, bool smooth, int height = 0,
+               bool rowsFromBottom = false);
     void beginPolygon(bool keepRows) { m_keepingRows = keepRows; }
     bool keepingRows() const { return m_keepingRows; }
     struct PixelRecord {
@@ -148,7 +150,16 @@ private:
         return m_rowOffsets[polygon + 1] > m_rowOffsets[polygon];
     }
 
+    // The scanline a pixel index is on (a y-up run's rows go from the bottom).
+    int scanlineOf(uint32_t pixel) const
+    {
+        const int row = static_cast<int>(pixel / static_cast<uint32_t>(m_width));
+        return m_rowsFromBottom ? m_height - 1 - row : row;
+    }
+
     int m_width = 0;
+    int m_height = 0;
+    bool m_rowsFromBottom = false;
     size_t m_size = 0;
     bool m_smooth = false;
     bool m_keepingRows = false;
@@ -205,10 +216,16 @@ void WriteLog::forEachAttempt(uint32_t pixel, size_t end, F f) const
             const RowRecord* first = m_rows.data() + m_rowOffsets[p];
             const RowRecord* last = m_rows.data() + m_rowOffsets[p + 1];
             const uint32_t rowStart = static_cast<uint32_t>(y) * static_cast<uint32_t>(m_width);
+            // The rows are in scanline order: up the buffer in a y-up run.
             const RowRecord* row =
-                std::lower_bound(first, last, rowStart, [](const RowRecord& r, uint32_t start) {
-                    return r.firstPixel < start;
-                });
+                m_rowsFromBottom ? std::lower_bound(first, last, rowStart,
+                                                    [this](const RowRecord& r, uint32_t start) {
+                                                        return r.firstPixel >= start + m_width;
+                                                    })
+                                 : std::lower_bound(first, last, rowStart,
+                                                    [](const RowRecord& r, uint32_t start) {
+                                                        return r.firstPixel < start;
+                                                    });
             if (row == last || pixel < row->firstPixel || pixel >= row->firstPixel + row->count)
                 continue;
             const uint32_t k = pixel - row->firstPixel;

@@ -19,8 +19,8 @@ namespace pipestep {
 template <Shading S, class Log>
 uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double dzdx,
                     glm::dvec3 dadx, const std::vector<ViewLight>& lights, glm::dvec3 ambient,
-                    glm::dvec3 reflectance, const Specular& specular, FrameBuffer& buffers,
-                    Log& log)
+                    glm::dvec3 reflectance, const Specular& specular, Mistakes mistakes,
+                    FrameBuffer& buffers, Log& log)
 {
     if constexpr (S == Shading::Flat && !Log::kEachWrite)
         return flatRow<Log::kTracksOwners>(
@@ -28,26 +28,30 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
             [&](int32_t previousOwner, uint32_t pixels) { log.overwrite(previousOwner, pixels); });
     float* depth = buffers.depth.data();
     int32_t* owner = buffers.owner.data();
-    const size_t rowStart = static_cast<size_t>(row.y) * buffers.width;
+    const size_t rowStart = buffers.rowStart(row.y);
     uint32_t drawn = 0;
     // The pixel centre x + 0.5 counted in a double: exact, as whole and half numbers are.
     double centre = covered.first + 0.5;
+    const bool rawNormals = has(mistakes, Mistake::NormalNotNormalised);
+    const bool clampFirst = has(mistakes, Mistake::ClampBeforeReflectance);
     for (int x = covered.first; x < covered.end; ++x, centre += 1.0) {
         const float z = depthAlong(row.xL, row.zL, dzdx, centre);
         const size_t i = rowStart + x;
         glm::vec3 colour(0.0f);
         if constexpr (S == Shading::Gouraud)
             colour = glm::vec3(row.aL + (centre - row.xL) * dadx);
-        if constexpr (S == Shading::Phong)
-            colour = glm::vec3(illumination(glm::normalize(row.aL + (centre - row.xL) * dadx),
-                                            lights, ambient, reflectance, specular));
+        if constexpr (S == Shading::Phong) {
+            const glm::dvec3 n = row.aL + (centre - row.xL) * dadx;
+            colour = glm::vec3(illumination(rawNormals ? n : glm::normalize(n), lights, ambient,
+                                            reflectance, specular, {}, {}, clampFirst));
+        }
         const float before = depth[i];
-        const bool passed = z < before; // keep the nearest surface
+        const bool passed = buffers.rule.passes(z, before); // keep the nearest surface
         if (passed) {
             // Only a drawn pixel has an owner to lose; asking the others would fetch their
             // owners from memory for nothing.
             if constexpr (Log::kTracksOwners)
-                if (before != std::numeric_limits<float>::infinity())
+                if (before != buffers.rule.empty)
                     log.overwrite(owner[i], 1);
             depth[i] = z;
             owner[i] = polygon;
@@ -64,7 +68,8 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
 template <Shading S, class Recorder>
 uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
                  const std::vector<ViewLight>& lights, glm::dvec3 ambient, glm::dvec3 reflectance,
-                 FrameBuffer& buffers, Recorder& recorder, const Specular& specular = {})
+                 FrameBuffer& buffers, Recorder& recorder, const Specular& specular = {},
+                 Mistakes mistakes = 0)
 {
     uint32_t drawn = 0;
     for (size_t r = 0; r < rows.size(); ++r) {
@@ -72,17 +77,18 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
         const PixelSpan covered = recorder.covered(r, row, buffers.width);
         if (covered.first >= covered.end)
             continue;
+        // (Only a last-row-drawn row's span can be a single point, its vertex's.)
         const double span = row.xR - row.xL;
-        const double dzdx = (row.zR - row.zL) / span;
+        const double dzdx = span > 0.0 ? (row.zR - row.zL) / span : 0.0;
         glm::dvec3 dadx(0.0);
         if constexpr (S != Shading::Flat)
-            dadx = (row.aR - row.aL) / span;
-        const uint32_t firstPixel =
-            static_cast<uint32_t>(static_cast<size_t>(row.y) * buffers.width + covered.first);
+            if (span > 0.0)
+                dadx = (row.aR - row.aL) / span;
+        const uint32_t firstPixel = static_cast<uint32_t>(buffers.rowStart(row.y) + covered.first);
         drawn += recorder.row(
             polygon, buffers, firstPixel, covered.count(), row.xL, row.zL, dzdx, [&](auto& log) {
                 return zBufferRow<S>(polygon, row, covered, dzdx, dadx, lights, ambient,
-                                     reflectance, specular, buffers, log);
+                                     reflectance, specular, mistakes, buffers, log);
             });
     }
     return drawn;

@@ -35,7 +35,8 @@ const FrameBuffer& ZBufferReplay::moveTo(const Trace& trace, size_t logPosition)
                 }
             }
         } else {
-            m_buffers.reset(trace.width(), trace.height(), trace.perPixelColour());
+            m_buffers.reset(trace.width(), trace.height(), trace.perPixelColour(),
+                            zBufferRule(trace.settings.mistakes));
             m_position = 0;
             if (m_counting)
                 m_owned.assign(trace.polygons.size(), 0);
