@@ -47,6 +47,7 @@ pipestep_test(coursescenes LIBS pipestep_io)
 pipestep_test(specular LIBS pipestep_io)
 pipestep_test(precision LIBS pipestep_io)
 pipestep_test(writers LIBS pipestep_io Qt6::Gui)
+pipestep_test(imagecomparison LIBS pipestep_io Qt6::Gui)
 # pipestep-cli end to end, in three parts that share clitest.cpp.
 foreach(name cli clifailures clilesson clidiff)
     pipestep_test(${name})

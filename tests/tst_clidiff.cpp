@@ -4,6 +4,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QFileInfo>
 #include <QImage>
 #include <QJsonArray>
 #include <QJsonObject>
@@ -21,6 +22,7 @@ private slots:
     void theOrderOfOperationsShowsInEveryPart();
     void eachKindOfPixelHasItsColour();
     void badInputIsRefused();
+    void yourImageAgainstTheLectures();
 
 private:
     QString render(const QString& name, const QStringList& options)
@@ -220,6 +222,55 @@ void TestCliDiff::badInputIsRefused()
         b.remove(b.indexOf(',', secondLine), 1);          // the first row a cell short
     });
     broken("no-matrix", "matrix.json", [](QByteArray& b) { b = "{}"; });
+}
+
+void TestCliDiff::yourImageAgainstTheLectures()
+{
+    // A render's own image.png: nothing differs.
+    const QString a = render("lecture", {});
+    const QString own = QDir(a).filePath("image.png");
+    const Result same = cli({"diff", a, own, "--out", m_dir.filePath("own")});
+    QCOMPARE(same.exitCode, 0);
+    QCOMPARE(same.out, QString("pixels_differ=0 of 360000 holes=0 extra=0 wrong_colour=0 "
+                               "other_polygon=0 rounding=0\n"));
+    for (const char* name : {"diff.png", "diff.csv", "summary.json"})
+        QVERIFY2(QFile::exists(m_dir.filePath(QStringLiteral("own/") + name)), name);
+
+    // The image of a renderer that culls the wrong way round: diagnosed as that, with advice.
+    const QString wrong = render("cull-sign", {"--mistake", "cull-sign"});
+    const QString out = m_dir.filePath("diagnosed");
+    const Result r =
+        cli({"diff", a, QDir(wrong).filePath("image.png"), "--out", out, "--diagnose"});
+    QCOMPARE(r.exitCode, 3);
+    QVERIFY2(r.out.contains("\nbest=cull-sign explains=100.0%\n"), qPrintable(r.out));
+    QVERIFY2(r.out.contains("check the sign of n.z in your cull test"), qPrintable(r.out));
+    const QJsonObject summary = json(QDir(out).filePath("summary.json"));
+    QVERIFY(!summary["identical"].toBool());
+    const QJsonArray diagnosis = summary["diagnosis"].toArray();
+    QVERIFY(!diagnosis.isEmpty() && diagnosis.size() <= 5);
+    QCOMPARE(diagnosis[0].toObject()["mistakes"].toArray(), QJsonArray{"cull-sign"});
+    QCOMPARE(diagnosis[0].toObject()["explains"].toDouble(), 1.0);
+    // The pixels that differ are those of the two images that differ, counted here.
+    const QImage lecture(own), theirs(QDir(wrong).filePath("image.png"));
+    int differ = 0;
+    for (int y = 0; y < 600; ++y)
+        for (int x = 0; x < 600; ++x)
+            differ += lecture.pixel(x, y) != theirs.pixel(x, y);
+    const QJsonObject pixels = summary["pixels"].toObject();
+    QCOMPARE(pixels["differ"].toInt() + pixels["rounding"].toInt(), differ);
+    QVERIFY(QImage(QDir(out).filePath("diff.png")).width() > 1200);
+
+    // Another size is refused, and nothing written.
+    const QImage small = lecture.scaled(300, 300);
+    const QString smallPath = m_dir.filePath("small.png");
+    QVERIFY(small.save(smallPath));
+    const Result refused = cli({"diff", a, smallPath, "--out", m_dir.filePath("refused")});
+    QCOMPARE(refused.exitCode, 2);
+    QVERIFY2(refused.err.contains("small.png is 300 x 300 pixels, the lecture's window 600 x 600"),
+             qPrintable(refused.err));
+    QVERIFY(!QFileInfo::exists(m_dir.filePath("refused")));
+    // --diagnose with two runs is refused.
+    QCOMPARE(cli({"diff", a, a, "--out", m_dir.filePath("x"), "--diagnose"}).exitCode, 2);
 }
 
 QTEST_GUILESS_MAIN(TestCliDiff)

@@ -1,5 +1,6 @@
 #include "commands.h"
 #include "folderupdate.h"
+#include "imagecomparison.h"
 #include "pipeline.h"
 #include "sceneloader.h"
 #include "settingsjson.h"
@@ -8,7 +9,11 @@
 
 #include <QCommandLineParser>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
+#include <QImageReader>
+#include <QJsonDocument>
+#include <QJsonObject>
 
 #include <cstdio>
 
@@ -64,6 +69,174 @@ bool readSide(const QString& what, const QString& path, const QString& settingsF
         tables, error);
 }
 
+// Whether B is an image a student's renderer saved rather than a run.
+bool isImage(const QString& path)
+{
+    return QFileInfo(path).isFile() && QImageReader::imageFormat(path) == "png";
+}
+
+// A snapshot's scene and settings, to run its reference again: the manifest's settings and the
+// scene it names (as written, else beside the snapshot).
+bool snapshotRun(const QString& folder, std::shared_ptr<Scene>& scene, Settings& settings,
+                 QString& error)
+{
+    const QString manifest = QDir(folder).filePath(QStringLiteral("manifest.json"));
+    if (!readSettingsFile(manifest, settings, error))
+        return false;
+    QFile file(manifest);
+    if (!file.open(QIODevice::ReadOnly)) {
+        error = manifest + QStringLiteral(": cannot be read");
+        return false;
+    }
+    const QString path = QJsonDocument::fromJson(file.readAll())
+                             .object()
+                             .value(QStringLiteral("scene"))
+                             .toObject()
+                             .value(QStringLiteral("path"))
+                             .toString();
+    QString found = path;
+    if (!QFileInfo::exists(found))
+        found = QDir(folder).filePath(QFileInfo(path).fileName());
+    if (path.isEmpty() || !QFileInfo::exists(found)) {
+        error = QStringLiteral("%1: its scene %2 is not there any more, and a diagnosis or another "
+                               "fit runs it again: render the snapshot again from the scene")
+                    .arg(manifest, path.isEmpty() ? QStringLiteral("(none named)") : path);
+        return false;
+    }
+    scene = std::make_shared<Scene>();
+    LoadError loadError;
+    if (!loadScene(found, *scene, loadError)) {
+        error = loadError.message().replace(": error: ", ": ");
+        return false;
+    }
+    return true;
+}
+
+std::shared_ptr<Trace> runToEnd(std::shared_ptr<const Scene> scene, const Settings& settings,
+                                const QString& name, QString& error)
+{
+    auto trace = std::make_shared<Trace>();
+    const RunOutcome outcome = run(std::move(scene), settings, *trace);
+    if (!outcome.done()) {
+        error = QStringLiteral("%1: %2").arg(name, QString::fromStdString(outcome.refusal));
+        return nullptr;
+    }
+    return trace;
+}
+
+// diff SNAPSHOT IMAGE: a student's image against the lecture's run.
+int diffImage(const QCommandLineParser& parser, const QString& a, const QString& imagePath)
+{
+    QString error;
+    QImageReader reader(imagePath);
+    const QImage theirs = reader.read();
+    if (theirs.isNull())
+        return fail("diff", QStringLiteral("%1: cannot be read as a PNG image (%2)")
+                                .arg(imagePath, reader.errorString()));
+
+    // The reference: the snapshot as written; its scene runs again only when needed.
+    ReferenceImage reference;
+    std::shared_ptr<Scene> scene;
+    Settings settings;
+    std::shared_ptr<Trace> trace;
+    const bool folder = QFileInfo(a).isDir();
+    if (folder) {
+        SnapshotTables tables;
+        if (!readSnapshotFolder(a, tables, error))
+            return fail("diff", error);
+        reference.image = tables.image.convertToFormat(QImage::Format_RGB32);
+        reference.owner = tables.owner;
+        reference.polygonCount = static_cast<int>(tables.polygons.size());
+    } else {
+        if (!QFileInfo::exists(a))
+            return fail("diff", a + QStringLiteral(": no such snapshot folder or scene file"));
+        if (parser.isSet("a-settings") &&
+            !readSettingsFile(parser.value("a-settings"), settings, error))
+            return fail("diff", error);
+        scene = std::make_shared<Scene>();
+        LoadError loadError;
+        if (!loadScene(a, *scene, loadError))
+            return fail("diff", loadError.message().replace(": error: ", ": "));
+        if (!(trace = runToEnd(scene, settings, a, error)))
+            return fail("diff", error);
+        reference = referenceOf(*trace);
+    }
+    if (theirs.size() != reference.image.size())
+        return fail("diff", QStringLiteral("%1 is %2 x %3 pixels, the lecture's window %4 x %5: "
+                                           "render the snapshot at your renderer's size "
+                                           "(--size %2x%3)")
+                                .arg(imagePath)
+                                .arg(theirs.width())
+                                .arg(theirs.height())
+                                .arg(reference.image.width())
+                                .arg(reference.image.height()));
+
+    ImageComparison comparison = compareImages(reference, theirs);
+    const bool diagnosing = parser.isSet("diagnose");
+    std::optional<FitEstimate> fit = estimateFit(reference, theirs, comparison);
+    // Another fit, or a diagnosis, runs the scene again.
+    if ((fit || diagnosing) && !trace) {
+        if (!snapshotRun(a, scene, settings, error))
+            return fail("diff", error);
+        if (!(trace = runToEnd(scene, settings, a, error)))
+            return fail("diff", error);
+    }
+    if (fit) {
+        // Taken only when the lecture's run under their fit is much nearer their image: a
+        // mistake can change the drawn box too (the far side drawn, a polygon lost).
+        const Settings moved = settingsWithFit(*trace, *fit);
+        std::shared_ptr<Trace> refit = runToEnd(scene, moved, a, error);
+        ImageComparison again;
+        ReferenceImage movedReference;
+        if (refit) {
+            movedReference = referenceOf(*refit);
+            again = compareImages(movedReference, theirs);
+        }
+        if (refit && again.differing() * 2 < comparison.differing()) {
+            reference = std::move(movedReference);
+            comparison = std::move(again);
+            settings = moved;
+            std::printf("fit: your drawing covers (%d, %d) to (%d, %d), the lecture's (%d, %d) to "
+                        "(%d, %d): compared with the lecture's run scaled by %s and moved by (%s, "
+                        "%s), as your fit would\n",
+                        fit->theirs.left(), fit->theirs.top(), fit->theirs.right(),
+                        fit->theirs.bottom(), fit->reference.left(), fit->reference.top(),
+                        fit->reference.right(), fit->reference.bottom(),
+                        qPrintable(QString::number(fit->scale, 'g', 5)),
+                        qPrintable(QString::number(fit->dx, 'f', 1)),
+                        qPrintable(QString::number(fit->dy, 'f', 1)));
+        } else {
+            fit.reset();
+        }
+    }
+    std::vector<Candidate> diagnosis;
+    if (diagnosing && comparison.differing() > 0)
+        diagnosis = diagnose(*scene, settings, comparison, theirs);
+
+    const std::vector<ExportFile> files = {
+        {"diff.png", pngBytes(comparisonPicture(reference, theirs, comparison))},
+        {"diff.csv", comparisonCsv(comparison)},
+        {"summary.json",
+         comparisonSummary(a, imagePath, comparison, fit, diagnosing ? &diagnosis : nullptr)}};
+    if (!writeExportFiles(parser.value("out"), files, error))
+        return fail("diff", error, IoFailure);
+    const auto count = [&](ImageVerdict v) {
+        return static_cast<long long>(comparison.counts[static_cast<int>(v)]);
+    };
+    std::printf("pixels_differ=%lld of %lld holes=%lld extra=%lld wrong_colour=%lld "
+                "other_polygon=%lld rounding=%lld\n",
+                static_cast<long long>(comparison.differing()),
+                static_cast<long long>(comparison.total()), count(ImageVerdict::Hole),
+                count(ImageVerdict::Extra), count(ImageVerdict::WrongColour),
+                count(ImageVerdict::OtherPolygon), count(ImageVerdict::Rounding));
+    if (diagnosing && comparison.differing() > 0) {
+        std::printf("%s\n", qPrintable(diagnosisLine(diagnosis)));
+        if (!diagnosis.empty())
+            std::printf("%s\n", mistakesAdvice(diagnosis.front().mistakes).c_str());
+    }
+    return comparison.differing() == 0 ? Success : Differ;
+}
+
 } // namespace
 
 int diffCommand(const QStringList& arguments)
@@ -74,15 +247,27 @@ int diffCommand(const QStringList& arguments)
         "differ, coloured by kind, with a legend), diff.csv (polygon,field,a,b for every "
         "polygon's value that differs) and summary.json. A and B are snapshot folders written "
         "by render, or scene files run to the end with --a-settings / --b-settings. Exit 0 when "
-        "they are identical, 3 when they differ, 2 on bad input.");
+        "they are identical, 3 when they differ, 2 on bad input.\n\n"
+        "With a PNG image as B (the image your own renderer saved, of the same size), A is the "
+        "lecture's run and diff classes every pixel of B: the same (one 8-bit level off counts "
+        "as rounding), a hole, extra, another polygon's colour, or a wrong colour. It writes "
+        "diff.png (the lecture's, yours and the difference), diff.csv (per polygon: pixels it "
+        "should own, right, wrong, missing, its colour and the median you drew) and "
+        "summary.json. A drawing scaled or moved against the lecture's fit is compared with the "
+        "lecture's run under that fit, and said so. --diagnose runs the lecture's pipeline with "
+        "each mistake on purpose, and each pair, and names the one that draws most of the "
+        "differing pixels as yours does.");
     parser.addPositionalArgument("A", "A snapshot folder, or a scene file.");
-    parser.addPositionalArgument("B", "A snapshot folder, or a scene file.");
+    parser.addPositionalArgument("B", "A snapshot folder, a scene file, or a PNG image.");
     parser.addOption({"out", "The folder to write the difference to (created if missing).", "DIR"});
     parser.addOption({"a-settings",
                       "The settings A's scene runs with: a manifest.json or a settings object "
                       "as lessons write it.",
                       "FILE"});
     parser.addOption({"b-settings", "The settings B's scene runs with.", "FILE"});
+    parser.addOption({"diagnose",
+                      "B an image: rank the mistakes on purpose by how much of the difference "
+                      "each explains."});
     if (const int done = parseCommandLine(parser, "diff", arguments); done >= 0)
         return done;
     const QStringList sides = parser.positionalArguments();
@@ -90,6 +275,12 @@ int diffCommand(const QStringList& arguments)
         return fail("diff", "give two runs, A and B (see pipestep-cli diff --help)");
     if (!parser.isSet("out"))
         return fail("diff", "--out DIR is required: the folder the difference goes to");
+
+    if (isImage(sides[1]))
+        return diffImage(parser, sides[0], sides[1]);
+    if (parser.isSet("diagnose"))
+        return fail("diff",
+                    "--diagnose goes with an image as B: " + sides[1] + " is not a PNG image");
 
     SnapshotTables a, b;
     QString error;

@@ -6,31 +6,55 @@ const std::vector<MistakeInfo>& mistakeTable()
 {
     static const std::vector<MistakeInfo> table = {
         {Mistake::RoundedSpans, "rounded-spans",
-         "for (x = round(xL); x <= round(xR); x++): both ends drawn, a shared edge's pixels twice"},
+         "for (x = round(xL); x <= round(xR); x++): both ends drawn, a shared edge's pixels twice",
+         "Your spans draw both ends: go from the first pixel centre at or after xL up to, not "
+         "including, the one at xR."},
         {Mistake::TruncatedSpans, "truncated-spans",
-         "for (x = ceil(xL); x < (int) xR; x++): both ends cut, a crack along a shared edge"},
+         "for (x = ceil(xL); x < (int) xR; x++): both ends cut, a crack along a shared edge",
+         "Your spans lose a pixel at each end, leaving cracks between polygons: draw the pixels "
+         "whose centres x + 0.5 lie in [xL, xR)."},
         {Mistake::SlideNz, "slide-nz",
-         "cull if a3 b1 - a1 b3 > 0, the slide's 'nz', which is really n.y"},
-        {Mistake::CullSign, "cull-sign", "cull if n.z < 0: the faces turned to the viewer go"},
-        {Mistake::NoCull, "no-cull", "no cull at all: the z-buffer alone hides the far side"},
+         "cull if a3 b1 - a1 b3 > 0, the slide's 'nz', which is really n.y",
+         "You cull on the wrong component of the normal: n.z is a_x b_y - a_y b_x."},
+        {Mistake::CullSign, "cull-sign", "cull if n.z < 0: the faces turned to the viewer go",
+         "You draw the polygons facing away: check the sign of n.z in your cull test (cull when "
+         "n.z > 0)."},
+        {Mistake::NoCull, "no-cull", "no cull at all: the z-buffer alone hides the far side",
+         "You draw the polygons facing away too: cull those with n.z > 0 before shading them."},
         {Mistake::LightNotRotated, "light-not-rotated",
-         "rotate the polygons, not the light: the light stays where the file put it"},
+         "rotate the polygons, not the light: the light stays where the file put it",
+         "Your light stays put while the model turns: rotate the light's direction with the same "
+         "view rotation as the polygons."},
         {Mistake::LightTranslated, "light-translated",
-         "d = normalise(R d + t): the light moved by the fit's translation as if a point"},
+         "d = normalise(R d + t): the light moved by the fit's translation as if a point",
+         "Your light moves with the fit: a direction has no position, so translate the polygons "
+         "only, never the light."},
         {Mistake::LightNotNormalised, "light-not-normalised",
-         "cos = n^ . d with d as long as the file wrote it, not d / |d|"},
+         "cos = n^ . d with d as long as the file wrote it, not d / |d|",
+         "Your light is not unit length: divide d by |d| before taking cos = n^ . d^."},
         {Mistake::NormalNotNormalised, "normal-not-normalised",
-         "cos = n . d^ with n = a x b as the cross product gave it, not n / |n|"},
+         "cos = n . d^ with n = a x b as the cross product gave it, not n / |n|",
+         "Your normal is not unit length: divide n by |n| before taking cos = n^ . d^."},
         {Mistake::ClampBeforeReflectance, "clamp-before-reflectance",
-         "O = min(1, a + I cos) x R: the light clamped before the reflectance, not the colour"},
+         "O = min(1, a + I cos) x R: the light clamped before the reflectance, not the colour",
+         "You clamp the light before multiplying by the reflectance: clamp the colour, min(1, (a + "
+         "I cos) R), at the end."},
         {Mistake::DepthReversed, "depth-reversed",
-         "if (z > depth[x][y]) with depth starting at -inf: the farthest surface kept"},
+         "if (z > depth[x][y]) with depth starting at -inf: the farthest surface kept",
+         "Your z-buffer keeps the farthest surface: write a pixel when z < depth, with depth "
+         "starting at +infinity."},
         {Mistake::DepthStartsAtZero, "depth-starts-at-zero",
-         "depth[x][y] = 0 to start, not +inf: only what is nearer than z = 0 is drawn"},
+         "depth[x][y] = 0 to start, not +inf: only what is nearer than z = 0 is drawn",
+         "Your z-buffer starts at 0, so only surfaces nearer than z = 0 are drawn: start every "
+         "depth at +infinity."},
         {Mistake::LastRowDrawn, "last-row-drawn",
-         "for (y = ymin; y <= ymax; y++): the row at ymax drawn too, whiskers at the bottom"},
+         "for (y = ymin; y <= ymax; y++): the row at ymax drawn too, whiskers at the bottom",
+         "You draw the row at ymax too: a polygon's rows are those whose centre y + 0.5 lies in "
+         "[ymin, ymax)."},
         {Mistake::YUp, "y-up",
-         "image[x][height - 1 - y]: rows counted from the bottom, the image upside down"},
+         "image[x][height - 1 - y]: rows counted from the bottom, the image upside down",
+         "Your image is upside down: row 0 is the top of the image, so write scanline y to image "
+         "row y."},
     };
     return table;
 }
@@ -49,6 +73,19 @@ std::string mistakeName(Mistake m)
         if (info.mistake == m)
             return info.name;
     return "?";
+}
+
+std::string mistakesAdvice(Mistakes set)
+{
+    std::string text;
+    for (const MistakeInfo& info : mistakeTable())
+        if (has(set, info.mistake)) {
+            // (Appended in two, not " " + ...: GCC 12 warns, wrongly, about that.)
+            if (!text.empty())
+                text.append(" ");
+            text.append(info.advice);
+        }
+    return text;
 }
 
 std::string mistakesText(Mistakes set)

@@ -42,11 +42,14 @@ struct MistakeInfo {
     Mistake mistake;
     const char* name;  // as settings, lessons and the CLI write it: "rounded-spans"
     const char* wrote; // what a student would have written, in one line
+    const char* advice; // what to check when a renderer's image looks like it, in a sentence
 };
 const std::vector<MistakeInfo>& mistakeTable();
 std::optional<Mistake> mistakeNamed(std::string_view name);
 std::string mistakeName(Mistake m);
 // The names of a set, in the table's order, with ", " between: "rounded-spans, slide-nz".
 std::string mistakesText(Mistakes set);
+// The advice of each mistake of a set, in the table's order, a sentence each.
+std::string mistakesAdvice(Mistakes set);
 
 } // namespace pipestep

@@ -4,6 +4,7 @@ add_library(pipestep_io STATIC
     exportjson.cpp exportjson.h
     exporttables.cpp exporttables.h
     folderupdate.cpp folderupdate.h
+    imagecomparison.cpp imagecomparison.h
     npy.cpp npy.h
     snapshot.cpp snapshot.h
     snapshotdiff.cpp snapshotdiff.h

@@ -1,0 +1,561 @@
+#include "imagecomparison.h"
+
+#include "colourimage.h"
+#include "exportjson.h"
+#include "mistakes.h"
+#include "pixeldifference.h"
+#include "transforms.h"
+
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QPainter>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <unordered_map>
+
+namespace pipestep {
+
+const char* imageVerdictName(ImageVerdict verdict)
+{
+    switch (verdict) {
+    case ImageVerdict::Same:
+        return "the same";
+    case ImageVerdict::Rounding:
+        return "one 8-bit level off (rounding, not a difference)";
+    case ImageVerdict::Hole:
+        return "a hole (your background where the lecture's draws a polygon)";
+    case ImageVerdict::Extra:
+        return "extra (drawn where the lecture's has background)";
+    case ImageVerdict::OtherPolygon:
+        return "another polygon's colour";
+    case ImageVerdict::WrongColour:
+        return "the right polygon in a wrong colour";
+    }
+    return "";
+}
+
+const char* imageVerdictKey(ImageVerdict verdict)
+{
+    switch (verdict) {
+    case ImageVerdict::Same:
+        return "same";
+    case ImageVerdict::Rounding:
+        return "rounding";
+    case ImageVerdict::Hole:
+        return "holes";
+    case ImageVerdict::Extra:
+        return "extra";
+    case ImageVerdict::OtherPolygon:
+        return "other_polygon";
+    case ImageVerdict::WrongColour:
+        return "wrong_colour";
+    }
+    return "";
+}
+
+QRgb imageVerdictColour(ImageVerdict verdict)
+{
+    // The colours compare mode gives the same kinds, so one legend reads for both.
+    switch (verdict) {
+    case ImageVerdict::Same:
+    case ImageVerdict::Rounding:
+        return pixelDifferenceColour(PixelDifference::Same);
+    case ImageVerdict::Hole:
+        return pixelDifferenceColour(PixelDifference::OnlyInA);
+    case ImageVerdict::Extra:
+        return pixelDifferenceColour(PixelDifference::OnlyInB);
+    case ImageVerdict::OtherPolygon:
+        return pixelDifferenceColour(PixelDifference::OtherPolygon);
+    case ImageVerdict::WrongColour:
+        return pixelDifferenceColour(PixelDifference::OtherColour);
+    }
+    return 0;
+}
+
+ReferenceImage referenceOf(const Trace& trace)
+{
+    return {colourImage(trace, trace.finalBuffers), trace.finalBuffers.owner,
+            static_cast<int>(trace.polygons.size())};
+}
+
+ReferenceImage referenceOf(const Frame& frame, const Settings& settings, int polygonCount)
+{
+    const FrameBuffer& b = frame.buffers;
+    QImage image(settings.width, settings.height, QImage::Format_RGB32);
+    std::vector<QRgb> palette(frame.polygonColours.size() + 1);
+    palette[0] = toRgb(glm::dvec3(backgroundGrey));
+    for (size_t p = 0; p < frame.polygonColours.size(); ++p)
+        palette[p + 1] = toRgb(frame.polygonColours[p]);
+    for (int y = 0; y < settings.height; ++y) {
+        auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
+        const size_t row = static_cast<size_t>(y) * settings.width;
+        for (int x = 0; x < settings.width; ++x)
+            line[x] = pixelRgb(b, row + x, palette);
+    }
+    return {image, b.owner, polygonCount};
+}
+
+namespace {
+
+QRgb background()
+{
+    return toRgb(glm::dvec3(backgroundGrey));
+}
+
+// The commonest colour of their image where the reference has background: their background,
+// the course's grey unless they chose another.
+QRgb theirBackground(const ReferenceImage& reference, const QImage& theirs)
+{
+    std::unordered_map<QRgb, int64_t> seen;
+    const int width = theirs.width();
+    for (int y = 0; y < theirs.height(); ++y) {
+        const auto* line = reinterpret_cast<const QRgb*>(theirs.constScanLine(y));
+        for (int x = 0; x < width; ++x)
+            if (reference.owner[static_cast<size_t>(y) * width + x] < 0)
+                ++seen[line[x] | 0xff000000u];
+    }
+    QRgb most = background();
+    int64_t count = 0;
+    for (const auto& [colour, n] : seen)
+        if (n > count || (n == count && colour < most)) {
+            most = colour;
+            count = n;
+        }
+    // A background within a level of the grey is the grey.
+    return nearColour(most, background()) ? background() : most;
+}
+
+// The median of each channel of some colours (the lower middle of an even count).
+QRgb medianColour(std::vector<int>& scratch, const std::vector<QRgb>& colours)
+{
+    if (colours.empty())
+        return 0;
+    int channel[3];
+    for (int c = 0; c < 3; ++c) {
+        scratch.resize(colours.size());
+        for (size_t i = 0; i < colours.size(); ++i)
+            scratch[i] = (colours[i] >> (16 - 8 * c)) & 0xff;
+        const auto middle = scratch.begin() + static_cast<std::ptrdiff_t>((scratch.size() - 1) / 2);
+        std::nth_element(scratch.begin(), middle, scratch.end());
+        channel[c] = *middle;
+    }
+    return qRgb(channel[0], channel[1], channel[2]);
+}
+
+} // namespace
+
+ImageComparison compareImages(const ReferenceImage& reference, const QImage& theirsIn)
+{
+    const QImage theirs = theirsIn.convertToFormat(QImage::Format_RGB32);
+    ImageComparison c;
+    c.width = reference.image.width();
+    c.height = reference.image.height();
+    c.theirBackground = theirBackground(reference, theirs);
+    const size_t pixels = static_cast<size_t>(c.width) * c.height;
+    c.verdicts.assign(pixels, ImageVerdict::Same);
+
+    // Each polygon's pixels, by a counting sort on their owners.
+    const int n = reference.polygonCount;
+    std::vector<size_t> start(static_cast<size_t>(n) + 1, 0);
+    for (const int32_t owner : reference.owner)
+        if (owner >= 0)
+            ++start[owner + 1];
+    for (int p = 0; p < n; ++p)
+        start[p + 1] += start[p];
+    std::vector<uint32_t> order(start[n]);
+    std::vector<size_t> next(start.begin(), start.end() - 1);
+    for (size_t i = 0; i < pixels; ++i)
+        if (reference.owner[i] >= 0)
+            order[next[reference.owner[i]]++] = static_cast<uint32_t>(i);
+
+    auto referenceAt = [&](size_t i) {
+        return reinterpret_cast<const QRgb*>(
+                   reference.image.constScanLine(static_cast<int>(i / c.width)))[i % c.width] |
+               0xff000000u;
+    };
+    auto theirsAt = [&](size_t i) {
+        return reinterpret_cast<const QRgb*>(
+                   theirs.constScanLine(static_cast<int>(i / c.width)))[i % c.width] |
+               0xff000000u;
+    };
+
+    // Every polygon's colour in the reference, to tell another polygon's colour from a wrong one.
+    std::vector<int> scratch;
+    std::vector<QRgb> colours;
+    std::unordered_map<QRgb, int> polygonOfColour;
+    for (int p = 0; p < n; ++p) {
+        if (start[p + 1] == start[p])
+            continue;
+        ImageComparison::PolygonRow row;
+        row.polygon = p;
+        row.shouldOwn = static_cast<int64_t>(start[p + 1] - start[p]);
+        colours.clear();
+        for (size_t k = start[p]; k < start[p + 1]; ++k)
+            colours.push_back(referenceAt(order[k]));
+        row.reference = medianColour(scratch, colours);
+        polygonOfColour.try_emplace(row.reference, p);
+        colours.clear();
+        for (size_t k = start[p]; k < start[p + 1]; ++k)
+            colours.push_back(theirsAt(order[k]));
+        row.drawn = medianColour(scratch, colours);
+        c.polygons.push_back(row);
+    }
+    // Another polygon's colour: theirs, or within a level of it, is one the reference gave
+    // another polygon.
+    auto otherPolygon = [&](QRgb colour, int owner) {
+        for (int dr = -1; dr <= 1; ++dr)
+            for (int dg = -1; dg <= 1; ++dg)
+                for (int db = -1; db <= 1; ++db) {
+                    const int r = qRed(colour) + dr, g = qGreen(colour) + dg,
+                              b = qBlue(colour) + db;
+                    if (r < 0 || g < 0 || b < 0 || r > 255 || g > 255 || b > 255)
+                        continue;
+                    const auto found = polygonOfColour.find(qRgb(r, g, b));
+                    if (found != polygonOfColour.end() && found->second != owner)
+                        return true;
+                }
+        return false;
+    };
+
+    for (size_t i = 0; i < pixels; ++i) {
+        const int32_t owner = reference.owner[i];
+        const QRgb t = theirsAt(i);
+        ImageVerdict v = ImageVerdict::Same;
+        if (owner < 0) {
+            v = t == c.theirBackground             ? ImageVerdict::Same
+                : nearColour(t, c.theirBackground) ? ImageVerdict::Rounding
+                                                   : ImageVerdict::Extra;
+        } else {
+            const QRgb r = referenceAt(i);
+            if (t == r)
+                v = ImageVerdict::Same;
+            else if (nearColour(t, r))
+                v = ImageVerdict::Rounding;
+            else if (nearColour(t, c.theirBackground))
+                v = ImageVerdict::Hole;
+            else if (otherPolygon(t, owner))
+                v = ImageVerdict::OtherPolygon;
+            else
+                v = ImageVerdict::WrongColour;
+        }
+        c.verdicts[i] = v;
+        ++c.counts[static_cast<int>(v)];
+    }
+    for (ImageComparison::PolygonRow& row : c.polygons)
+        for (size_t k = start[row.polygon]; k < start[row.polygon + 1]; ++k) {
+            const ImageVerdict v = c.verdicts[order[k]];
+            if (v <= ImageVerdict::Rounding)
+                ++row.right;
+            else if (v == ImageVerdict::Hole)
+                ++row.missing;
+            else
+                ++row.wrong;
+        }
+    return c;
+}
+
+std::optional<FitEstimate> estimateFit(const ReferenceImage& reference, const QImage& theirsIn,
+                                       const ImageComparison& comparison)
+{
+    const QImage theirs = theirsIn.convertToFormat(QImage::Format_RGB32);
+    QRect mine, lecture;
+    const int width = comparison.width;
+    for (int y = 0; y < comparison.height; ++y) {
+        const auto* line = reinterpret_cast<const QRgb*>(theirs.constScanLine(y));
+        for (int x = 0; x < width; ++x) {
+            if (!nearColour(line[x], comparison.theirBackground))
+                mine |= QRect(x, y, 1, 1);
+            if (reference.owner[static_cast<size_t>(y) * width + x] >= 0)
+                lecture |= QRect(x, y, 1, 1);
+        }
+    }
+    if (mine.isEmpty() || lecture.isEmpty())
+        return std::nullopt;
+    // Within two pixels on every side, the boxes agree: the fit is the same.
+    if (std::abs(mine.left() - lecture.left()) <= 2 && std::abs(mine.top() - lecture.top()) <= 2 &&
+        std::abs(mine.right() - lecture.right()) <= 2 &&
+        std::abs(mine.bottom() - lecture.bottom()) <= 2)
+        return std::nullopt;
+    FitEstimate fit;
+    fit.theirs = mine;
+    fit.reference = lecture;
+    // Their x = k x + d over the boxes' edges (pixel edges: left and right + 1).
+    fit.scale = static_cast<double>(mine.width() + mine.height()) /
+                static_cast<double>(lecture.width() + lecture.height());
+    fit.dx = mine.left() - fit.scale * lecture.left();
+    fit.dy = mine.top() - fit.scale * lecture.top();
+    return fit;
+}
+
+Settings settingsWithFit(const Trace& reference, const FitEstimate& fit)
+{
+    // F' = k F + d, a scale k s and a shift k t + d. With the fit off, M = V Ops', and
+    // V X = F' V needs X = V^-1 F' V: the scale (a uniform one turns with V unchanged), then the
+    // shift turned back by V^-1 = V^T.
+    Settings s = reference.settings;
+    const double scale = fit.scale * reference.fit[0][0];
+    const glm::dvec3 shift(fit.scale * reference.fit[3][0] + fit.dx,
+                           fit.scale * reference.fit[3][1] + fit.dy, 0.0);
+    const glm::dmat3 back = glm::transpose(glm::dmat3(reference.view));
+    s.fit = false;
+    s.operations.push_back(Operation::scale(glm::dvec3(scale)));
+    s.operations.push_back(Operation::translate(back * shift));
+    return s;
+}
+
+double Candidate::explains() const
+{
+    return differing > 0 ? static_cast<double>(explained) / static_cast<double>(differing) : 0.0;
+}
+
+namespace {
+
+// Mistakes that cannot be made together: one cull test, one span rule, one depth start.
+bool together(Mistake a, Mistake b)
+{
+    const auto group = [](Mistake m) {
+        switch (m) {
+        case Mistake::SlideNz:
+        case Mistake::CullSign:
+        case Mistake::NoCull:
+            return 1;
+        case Mistake::RoundedSpans:
+        case Mistake::TruncatedSpans:
+            return 2;
+        case Mistake::DepthReversed:
+        case Mistake::DepthStartsAtZero:
+            return 3;
+        default:
+            return 0;
+        }
+    };
+    return group(a) == 0 || group(a) != group(b);
+}
+
+} // namespace
+
+std::vector<Candidate> diagnose(const Scene& scene, const Settings& settings,
+                                const ImageComparison& comparison, const QImage& theirsIn)
+{
+    const QImage theirs = theirsIn.convertToFormat(QImage::Format_RGB32);
+    const std::vector<MistakeInfo>& table = mistakeTable();
+    std::vector<Mistakes> sets;
+    for (size_t i = 0; i < table.size(); ++i)
+        sets.push_back(mistakeBit(table[i].mistake));
+    for (size_t i = 0; i < table.size(); ++i)
+        for (size_t j = i + 1; j < table.size(); ++j)
+            if (together(table[i].mistake, table[j].mistake))
+                sets.push_back(mistakeBit(table[i].mistake) | mistakeBit(table[j].mistake));
+
+    const int64_t differing = comparison.differing();
+    Frame frame;
+    std::vector<QRgb> palette;
+    std::vector<Candidate> all;
+    for (const Mistakes set : sets) {
+        Settings s = settings;
+        s.mistakes = settings.mistakes | set;
+        if (!render(scene, s, frame))
+            continue;
+        // Their background stands for the grey, so a chosen background is no difference.
+        palette.assign(frame.polygonColours.size() + 1, comparison.theirBackground);
+        for (size_t p = 0; p < frame.polygonColours.size(); ++p)
+            palette[p + 1] = toRgb(frame.polygonColours[p]);
+        Candidate candidate{set, 0, 0, differing};
+        const FrameBuffer& b = frame.buffers;
+        for (int y = 0; y < comparison.height; ++y) {
+            const auto* line = reinterpret_cast<const QRgb*>(theirs.constScanLine(y));
+            const size_t row = static_cast<size_t>(y) * comparison.width;
+            for (int x = 0; x < comparison.width; ++x) {
+                const size_t i = row + x;
+                const QRgb drawn = b.owner[i] >= 0 ? pixelRgb(b, i, palette) : palette[0];
+                const bool matches = nearColour(drawn, line[x]);
+                if (comparison.differs(i))
+                    candidate.explained += matches;
+                else
+                    candidate.broken += !matches;
+            }
+        }
+        if (candidate.explained > 0)
+            all.push_back(candidate);
+    }
+    auto score = [](const Candidate& c) { return c.explained - c.broken; };
+    // A pair is worth naming only when it does better than each of its mistakes alone.
+    std::vector<Candidate> kept;
+    for (const Candidate& c : all) {
+        bool better = true;
+        if (std::popcount(c.mistakes) > 1)
+            for (const Candidate& single : all)
+                if (std::popcount(single.mistakes) == 1 && (c.mistakes & single.mistakes) &&
+                    score(single) >= score(c))
+                    better = false;
+        if (better && score(c) > 0)
+            kept.push_back(c);
+    }
+    std::stable_sort(kept.begin(), kept.end(), [&](const Candidate& a, const Candidate& b) {
+        if (score(a) != score(b))
+            return score(a) > score(b);
+        return std::popcount(a.mistakes) < std::popcount(b.mistakes);
+    });
+    return kept;
+}
+
+namespace {
+
+// The three pictures' scale: a small window enlarged by a whole factor to about 400 pixels.
+int pictureFactor(int width, int height)
+{
+    return std::max(1, 400 / std::max(width, height));
+}
+
+QImage differenceOf(const ReferenceImage& reference, const QImage& theirs, const ImageComparison& c)
+{
+    QImage image(c.width, c.height, QImage::Format_RGB32);
+    for (int y = 0; y < c.height; ++y) {
+        auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
+        const auto* lecture = reinterpret_cast<const QRgb*>(reference.image.constScanLine(y));
+        for (int x = 0; x < c.width; ++x) {
+            const ImageVerdict v = c.verdicts[static_cast<size_t>(y) * c.width + x];
+            if (v > ImageVerdict::Rounding) {
+                line[x] = imageVerdictColour(v);
+            } else {
+                const int grey = qGray(lecture[x]) / 3 + 40; // the same, dimmed
+                line[x] = qRgb(grey, grey, grey);
+            }
+        }
+    }
+    (void)theirs;
+    return image;
+}
+
+} // namespace
+
+QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
+                         const ImageComparison& c)
+{
+    const int f = pictureFactor(c.width, c.height);
+    const int w = c.width * f, h = c.height * f, gap = 16, caption = 28;
+    const int line = 22, legendHeight = line * (kImageVerdicts - 1) + 12;
+    QImage image(3 * w + 4 * gap, caption + h + legendHeight + gap, QImage::Format_RGB32);
+    image.fill(qRgb(255, 255, 255));
+    QPainter painter(&image);
+    QFont font = painter.font();
+    font.setPixelSize(15);
+    painter.setFont(font);
+    painter.setPen(Qt::black);
+    const QImage pictures[3] = {reference.image, theirs.convertToFormat(QImage::Format_RGB32),
+                                differenceOf(reference, theirs, c)};
+    const QString captions[3] = {QStringLiteral("The lecture's pipeline"),
+                                 QStringLiteral("Your image"), QStringLiteral("The difference")};
+    for (int k = 0; k < 3; ++k) {
+        const int left = gap + k * (w + gap);
+        painter.drawText(QRect(left, 0, w, caption), Qt::AlignLeft | Qt::AlignVCenter, captions[k]);
+        painter.drawImage(QRect(left, caption, w, h), pictures[k]);
+    }
+    for (int k = 1; k < kImageVerdicts; ++k) {
+        const auto v = static_cast<ImageVerdict>(k);
+        const int top = caption + h + 6 + (k - 1) * line;
+        const QRect box(gap, top + 3, 14, 14);
+        if (v == ImageVerdict::Rounding)
+            painter.fillRect(box, QColor(80, 80, 80));
+        else
+            painter.fillRect(box, QColor(imageVerdictColour(v)));
+        painter.drawRect(box);
+        painter.drawText(QRect(gap + 22, top, image.width() - gap - 28, line), Qt::AlignVCenter,
+                         QStringLiteral("%1: %2 pixels%3")
+                             .arg(QString::fromLatin1(imageVerdictName(v)))
+                             .arg(c.counts[k])
+                             .arg(v == ImageVerdict::Rounding
+                                      ? QStringLiteral(", shown as the same")
+                                      : QString()));
+    }
+    return image;
+}
+
+QByteArray comparisonCsv(const ImageComparison& c)
+{
+    QByteArray csv("polygon,should_own,right,wrong,missing,reference_r,reference_g,reference_b,"
+                   "drawn_r,drawn_g,drawn_b\n");
+    for (const ImageComparison::PolygonRow& row : c.polygons) {
+        csv += QByteArray::number(row.polygon) + ',' + QByteArray::number(row.shouldOwn) + ',' +
+               QByteArray::number(row.right) + ',' + QByteArray::number(row.wrong) + ',' +
+               QByteArray::number(row.missing);
+        for (const QRgb colour : {row.reference, row.drawn})
+            csv += ',' + QByteArray::number(qRed(colour)) + ',' +
+                   QByteArray::number(qGreen(colour)) + ',' + QByteArray::number(qBlue(colour));
+        csv += '\n';
+    }
+    return csv;
+}
+
+namespace {
+QJsonArray rgbArray(QRgb colour)
+{
+    return {qRed(colour), qGreen(colour), qBlue(colour)};
+}
+} // namespace
+
+QByteArray comparisonSummary(const QString& reference, const QString& image,
+                             const ImageComparison& c, const std::optional<FitEstimate>& fit,
+                             const std::vector<Candidate>* diagnosis)
+{
+    QJsonObject pixels{{"total", static_cast<qint64>(c.total())},
+                       {"differ", static_cast<qint64>(c.differing())}};
+    for (int k = 1; k < kImageVerdicts; ++k)
+        pixels[imageVerdictKey(static_cast<ImageVerdict>(k))] = static_cast<qint64>(c.counts[k]);
+    QJsonObject summary{{"reference", reference},
+                        {"image", image},
+                        {"window", QJsonArray{c.width, c.height}},
+                        {"identical", c.differing() == 0},
+                        {"pixels", pixels},
+                        {"their_background", rgbArray(c.theirBackground)},
+                        {"rounding_tolerance", "one 8-bit level a channel"}};
+    if (fit) {
+        summary["fit_assumed"] = QJsonObject{
+            {"scale", jsonNumber(fit->scale)},
+            {"translation", QJsonArray{jsonNumber(fit->dx), jsonNumber(fit->dy)}},
+            {"their_box", QJsonArray{fit->theirs.left(), fit->theirs.top(), fit->theirs.right(),
+                                     fit->theirs.bottom()}},
+            {"reference_box", QJsonArray{fit->reference.left(), fit->reference.top(),
+                                         fit->reference.right(), fit->reference.bottom()}},
+            {"note", "their drawing covers another box than the lecture's fit: compared with the "
+                     "reference re-run with its fit scaled by 'scale' and moved by 'translation'"}};
+    } else {
+        summary["fit_assumed"] = QJsonValue();
+    }
+    if (diagnosis) {
+        QJsonArray ranked;
+        for (size_t k = 0; k < diagnosis->size() && k < 5; ++k) {
+            const Candidate& candidate = (*diagnosis)[k];
+            QJsonArray names;
+            for (const MistakeInfo& info : mistakeTable())
+                if (has(candidate.mistakes, info.mistake))
+                    names.append(QString::fromLatin1(info.name));
+            ranked.append(QJsonObject{
+                {"mistakes", names},
+                {"explains", jsonNumber(std::round(candidate.explains() * 10000.0) / 10000.0)},
+                {"explained_pixels", static_cast<qint64>(candidate.explained)},
+                {"pixels_it_gets_wrong", static_cast<qint64>(candidate.broken)},
+                {"advice", QString::fromStdString(mistakesAdvice(candidate.mistakes))}});
+        }
+        summary["diagnosis"] = ranked;
+    }
+    return QJsonDocument(summary).toJson(QJsonDocument::Indented);
+}
+
+QString diagnosisLine(const std::vector<Candidate>& diagnosis)
+{
+    if (diagnosis.empty())
+        return QStringLiteral("best=none: no mistake on purpose draws any of the differing "
+                              "pixels as your image does");
+    const Candidate& best = diagnosis.front();
+    QString names = QString::fromStdString(mistakesText(best.mistakes));
+    names.replace(QStringLiteral(", "), QStringLiteral("+"));
+    return QStringLiteral("best=%1 explains=%2%")
+        .arg(names)
+        .arg(QString::number(best.explains() * 100.0, 'f', 1));
+}
+
+} // namespace pipestep
