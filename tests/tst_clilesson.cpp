@@ -34,6 +34,7 @@ private slots:
     void hostileLessons();
     void aHandoutFollowsNoLinkOutOfItsFolder();
     void badLessonWritesNothing();
+    void aLessonMadeWithAMistake();
 
 private:
     QString scene(const QString& name, const QByteArray& bytes)
@@ -479,6 +480,26 @@ void TestCliLesson::badLessonWritesNothing()
              qPrintable(r.err));
     QVERIFY(!QFileInfo::exists(out));
     QCOMPARE(cli({"check", folder}).exitCode, 2);
+}
+
+void TestCliLesson::aLessonMadeWithAMistake()
+{
+    // Lesson 7 as a renderer that rounds its spans would run it: every step's run is made
+    // with the mistake, the title says so, and the answers are that run's.
+    const QString out = m_dir.filePath("mistaken");
+    const Result r = cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out", out,
+                          "--no-pdf", "--mistake", "rounded-spans"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("(made with the mistake on purpose rounded-spans)"), qPrintable(r.out));
+    const QJsonObject manifest = json(out + "/step-01/manifest.json");
+    QCOMPARE(manifest["settings"].toObject()["mistakes"].toArray(), QJsonArray{"rounded-spans"});
+    QFile html(out + "/handout.html");
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    QVERIFY(html.readAll().contains("made with the mistake on purpose rounded-spans"));
+    const Result bad = cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out",
+                            m_dir.filePath("x"), "--mistake", "rounded"});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY(bad.err.contains("--mistake rounded: not a mistake PipeStep makes on purpose"));
 }
 
 QTEST_APPLESS_MAIN(TestCliLesson)

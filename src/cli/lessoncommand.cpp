@@ -23,6 +23,10 @@ int lessonCommand(const QStringList& arguments)
     SettingsOptions::addTraceLimit(parser);
     parser.addOption({"no-pdf", "Write the HTML handout only."});
     parser.addOption({"no-answers", "Leave the answers out: a worksheet for the students."});
+    parser.addOption({"mistake",
+                      "Make every run of the lesson with a classic mistake on purpose, "
+                      "repeatable (see render --help); the answers are that run's.",
+                      "NAME"});
     if (const int done = parseCommandLine(parser, "lesson", arguments); done >= 0)
         return done;
     if (parser.positionalArguments().size() != 1)
@@ -40,9 +44,15 @@ int lessonCommand(const QStringList& arguments)
     options.pdf = !parser.isSet("no-pdf");
     options.answers = !parser.isSet("no-answers");
 
+    Mistakes mistakes = 0;
+    {
+        QString error;
+        if (!SettingsOptions::readMistakes(parser, mistakes, error))
+            return fail("lesson", error);
+    }
     LessonRun run;
     std::vector<LoadError> errors;
-    if (!loadLesson(parser.positionalArguments()[0], run, errors, limits)) {
+    if (!loadLesson(parser.positionalArguments()[0], run, errors, limits, mistakes)) {
         for (const LoadError& e : errors)
             std::fprintf(stderr, "%s\n", qPrintable(e.message()));
         return BadInput;

@@ -104,8 +104,8 @@ void SettingsOptions::addTo(QCommandLineParser& parser)
          "for a sharper highlight), Phong's reflection model. Default off (matte).",
          "KS,P"},
         {"mistake",
-         "Run with a classic mistake on purpose, repeatable: rounded-spans, truncated-spans, "
-         "slide-nz, cull-sign or no-cull (see the README).",
+         "Run with a classic mistake on purpose, repeatable (see the README): " + mistakeNames() +
+             ".",
          "NAME"},
     });
 }
@@ -232,23 +232,36 @@ bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
             !within(specularExponentProblem(settings.specular.exponent), what, error))
             return false;
     }
-    if (parser.isSet("mistake")) {
-        settings.mistakes = 0;
-        for (const QString& name : parser.values("mistake")) {
-            const auto m = mistakeNamed(name.toStdString());
-            if (!m) {
-                QStringList all;
-                for (const MistakeInfo& info : mistakeTable())
-                    all << info.name;
-                error = QStringLiteral("--mistake %1: not a mistake PipeStep makes on purpose "
-                                       "(it makes %2)")
-                            .arg(name, all.join(", "));
-                return false;
-            }
-            settings.mistakes |= mistakeBit(*m);
+    if (parser.isSet("mistake") && !readMistakes(parser, settings.mistakes, error))
+        return false;
+    return true;
+}
+
+bool SettingsOptions::readMistakes(const QCommandLineParser& parser, Mistakes& mistakes,
+                                   QString& error)
+{
+    if (!parser.isSet("mistake"))
+        return true;
+    mistakes = 0;
+    for (const QString& name : parser.values("mistake")) {
+        const auto m = mistakeNamed(name.toStdString());
+        if (!m) {
+            error = QStringLiteral("--mistake %1: not a mistake PipeStep makes on purpose "
+                                   "(it makes %2)")
+                        .arg(name, mistakeNames());
+            return false;
         }
+        mistakes |= mistakeBit(*m);
     }
     return true;
+}
+
+QString SettingsOptions::mistakeNames()
+{
+    QStringList all;
+    for (const MistakeInfo& info : mistakeTable())
+        all << info.name;
+    return all.join(", ");
 }
 
 } // namespace pipestep

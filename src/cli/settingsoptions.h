@@ -22,6 +22,9 @@ public:
     static void addColormap(QCommandLineParser& parser);
     static bool readColormap(const QCommandLineParser& parser, Colormap& colormap, QString& error);
     // --trace-limit, shared by the commands that run the pipeline traced.
+    // --mistake NAME, repeatable, into a set (left as it is when not given).
+    static bool readMistakes(const QCommandLineParser& parser, Mistakes& mistakes, QString& error);
+    static QString mistakeNames(); // "rounded-spans, truncated-spans, ..."
     static void addTraceLimit(QCommandLineParser& parser);
     static bool readTraceLimit(const QCommandLineParser& parser, RunLimits& limits, QString& error);
 };

@@ -70,13 +70,22 @@ Cursor LessonRun::answerCursorAt(size_t step) const
 }
 
 bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors,
-                const RunLimits& limits)
+                const RunLimits& limits, Mistakes mistakes)
 {
     LoadError error;
     Lesson lesson;
     if (!readLesson(path, lesson, error)) {
         errors.push_back(error);
         return false;
+    }
+    if (mistakes) {
+        lesson.title += " (made with the mistake on purpose " + mistakesText(mistakes) + ")";
+        lesson.settings.mistakes |= mistakes;
+        for (LessonStep& step : lesson.steps) {
+            step.settings.mistakes |= mistakes;
+            if (step.compare)
+                step.compare->mistakes |= mistakes;
+        }
     }
     const QString file = lessonFile(path);
     auto scene = std::make_shared<Scene>();
@@ -185,6 +194,9 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
                     QStringLiteral("its prompt asks for %1, but %2")
                         .arg(QString(quantityInfo(step.prompt->quantity.kind).name),
                              QString::fromStdString(value.error)));
+        } else if (mistakes) {
+            // A mistaken run's answers are its own.
+            checked.lesson.steps[i].prompt->answer = value.values;
         } else if (!answerMatches(step.prompt->answer, value.values, step.prompt->tolerance)) {
             problem(step.answerLine,
                     QStringLiteral("the prompt's answer %1 is not the run's %2 (tolerance %3)")

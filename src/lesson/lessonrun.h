@@ -52,7 +52,9 @@ private:
 // its step, every given quantity has a value, and every prompt's answer is what the Trace
 // holds where it is taken, within the tolerance. Every problem found goes into
 // `errors`; true when none.
+// `mistakes`, when any, are made in every run of the lesson (pipestep-cli lesson --mistake):
+// its title says so, and its prompts' answers are what those runs give.
 bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors,
-                const RunLimits& limits = {});
+                const RunLimits& limits = {}, Mistakes mistakes = 0);
 
 } // namespace pipestep
