@@ -4,10 +4,14 @@
 #include "compareactions.h"
 #include "comparerun.h"
 #include "compareview.h"
+#include "imagecompare.h"
+#include "imagecomparepanel.h"
 #include "lessonpanel.h"
 #include "matrixpanel.h"
 #include "numbertext.h"
 #include "operationtablemodel.h"
+#include "pipeline.h"
+#include "pixelpanel.h"
 #include "polygonspanel.h"
 #include "polygontablemodel.h"
 #include "rasterview.h"
@@ -21,6 +25,7 @@
 #include <QFileInfo>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QListWidget>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QRegularExpression>
@@ -51,6 +56,7 @@ private slots:
     void picturesMadeAgainRowByRowAreTheWholeOnes();
     void aSnapshotOfAComparisonHoldsBothRuns();
     void runAHidesTheAnswersOfItsRun();
+    void yourImageIsDiagnosedAndAMistakeTurnedOn();
 
 private:
     // Ctrl+D, and in its dialog the button named `button`.
@@ -517,6 +523,81 @@ void TestCompare::runAHidesTheAnswersOfItsRun()
     QVERIFY(!m_window->compareRun()->active());
     QCOMPARE(ledger.columnCount(), a);
     m_window->closeLesson();
+}
+
+void TestCompare::yourImageIsDiagnosedAndAMistakeTurnedOn()
+{
+    // A student's renderer that culls the wrong way round: its image made here from the course
+    // scene with that mistake, saved as their PNG.
+    StepController& c = m_window->controller();
+    Settings mistaken = c.settings();
+    mistaken.mistakes = mistakeBit(Mistake::CullSign);
+    const auto theirs = run(c.tracePointer()->scene, mistaken);
+    QVERIFY(theirs);
+    QTemporaryDir dir;
+    const QString path = dir.filePath("mine.png");
+    QVERIFY(colourImage(*theirs, theirs->finalBuffers).save(path));
+    // Another size is refused, said why, and nothing opened.
+    const QString small = dir.filePath("small.png");
+    QVERIFY(QImage(20, 10, QImage::Format_RGB32).save(small));
+    QTimer::singleShot(0, m_window, [] {
+        QTRY_VERIFY(QApplication::activeModalWidget());
+        auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget());
+        QVERIFY(box &&
+                box->text().contains("small.png is 20 x 10 pixels and the window 600 x 600"));
+        box->close();
+    });
+    QVERIFY(!m_window->compareWithImage(small));
+    QVERIFY(!m_window->imageCompare()->active());
+
+    // Opened: the run goes to its end, the viewport shows the difference, and the first
+    // candidate is the mistake itself.
+    QVERIFY(m_window->compareWithImage(path));
+    QCOMPARE(c.step().stage, Stage::Image);
+    QCOMPARE(m_window->viewportPanel()->viewChoice(), ViewportPanel::kDifferenceChoice);
+    ImageComparePanel* panel = m_window->imageComparePanel();
+    QVERIFY(panel->isVisible());
+    const ImageCompare* compare = m_window->imageCompare();
+    // What differs is what the two images differ in, counted here.
+    const QImage lecture = colourImage(c.trace(), c.trace().finalBuffers);
+    const QImage mine(path);
+    int64_t differ = 0;
+    for (int y = 0; y < mine.height(); ++y)
+        for (int x = 0; x < mine.width(); ++x)
+            differ += !nearColour(lecture.pixel(x, y), mine.pixel(x, y));
+    QVERIFY(differ > 1000);
+    QCOMPARE(compare->comparison().differing(), differ);
+    QVERIFY(panel->legendText().contains("another polygon's colour"));
+    const QStringList candidates = panel->candidates();
+    QVERIFY(!candidates.isEmpty());
+    QVERIFY2(candidates[0].startsWith("cull-sign: draws 100.0% of the differing pixels"),
+             qPrintable(candidates[0]));
+    // The Pixel panel says what a pixel of theirs is.
+    const auto owner = c.trace().finalBuffers.owner;
+    int pixel = 0;
+    while (pixel < static_cast<int>(owner.size()) &&
+           (owner[pixel] < 0 || compare->comparison().verdicts[pixel] <= ImageVerdict::Rounding))
+        ++pixel;
+    c.selectPixel(QPoint(pixel % c.trace().width(), pixel / c.trace().width()));
+    QVERIFY2(m_window->pixelPanel()->heading().contains("Your image here: ("),
+             qPrintable(m_window->pixelPanel()->heading()));
+    // Clicking the candidate makes the run with it: nothing differs any more; undone, it is
+    // the lecture's run again.
+    auto* list = panel->findChild<QListWidget*>("diagnosisList");
+    QVERIFY(list);
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
+                      list->visualItemRect(list->item(0)).center());
+    QCOMPARE(c.trace().settings.mistakes, mistakeBit(Mistake::CullSign));
+    QCOMPARE(compare->comparison().differing(), 0);
+    QAction* undo = m_window->findChild<QAction*>("actionUndo");
+    QVERIFY(undo && undo->isEnabled());
+    undo->trigger();
+    QCOMPARE(c.trace().settings.mistakes, Mistakes(0));
+    QCOMPARE(compare->comparison().differing(), differ);
+    // Closed, the difference view goes with it.
+    panel->findChild<QPushButton*>("closeButton")->click();
+    QVERIFY(!compare->active());
+    QVERIFY(m_window->viewportPanel()->viewChoice() != ViewportPanel::kDifferenceChoice);
 }
 
 QTEST_MAIN(TestCompare)

@@ -48,6 +48,8 @@ add_library(pipestep_app STATIC
     comparerun.cpp comparerun.h
     compareview.cpp compareview.h
     compareactions.cpp compareactions.h
+    imagecompare.cpp imagecompare.h
+    imagecomparepanel.cpp imagecomparepanel.h
     ledgercompare.cpp ledgercompare.h
     windowexports.cpp windowexports.h
     windowtidy.cpp windowtidy.h

@@ -5,6 +5,8 @@
 #include "comparerun.h"
 #include "debuggerkeys.h"
 #include "edgelistpanel.h"
+#include "imagecompare.h"
+#include "imagecomparepanel.h"
 #include "lessoncatalogue.h"
 #include "lessonpanel.h"
 #include "lessonreader.h"
@@ -79,6 +81,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_scene = new ScenePanel(&m_controller, this);
     m_lesson = new LessonPanel(&m_controller, this);
     m_lesson->setCompare(m_compare);
+    m_imageCompare = new ImageCompare(&m_controller, this);
+    m_imageComparePanel = new ImageComparePanel(&m_controller, m_imageCompare, this);
+    m_viewport->setImageCompare(m_imageCompare);
+    m_pixel->setImageCompare(m_imageCompare);
     m_tidy = new WindowTidy(this, panels()); // before the panels make their tab bars
     arrangePanels();
     m_presentation = new PresentationMode(
@@ -89,7 +95,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
         m_ui->menuPanels->addAction(panel->toggleViewAction());
     // The viewport's views, from the keyboard too.
     const QStringList views = {tr("&Image"), tr("&Depth heatmap"), tr("S&cene (wireframe)"),
-                               tr("&Side by side")};
+                               tr("&Side by side"), tr("&Your image: the difference")};
     auto* viewGroup = new QActionGroup(this);
     QAction* before = m_ui->menuView->actions().value(0);
     for (int i = 0; i < views.size(); ++i) {
@@ -102,8 +108,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
         connect(action, &QAction::triggered, this, [this, i] { m_viewport->setViewChoice(i); });
     }
     m_ui->menuView->insertSeparator(before);
-    connect(m_viewport, &ViewportPanel::viewChoiceChanged, this,
-            [viewGroup](int i) { viewGroup->actions().value(i)->setChecked(true); });
+    connect(m_viewport, &ViewportPanel::viewChoiceChanged, this, [viewGroup](int i) {
+        if (QAction* action = viewGroup->actions().value(i))
+            action->setChecked(true);
+    });
+    // Your image's difference is there while an image is open.
+    QAction* differenceAction = viewGroup->actions().value(ViewportPanel::kDifferenceChoice);
+    differenceAction->setEnabled(false);
+    connect(m_imageCompare, &ImageCompare::changed, differenceAction,
+            [this, differenceAction] { differenceAction->setEnabled(m_imageCompare->active()); });
     m_defaultState = saveState();
 
     // The stepping toolbar: the steps and granularity, then the timeline over every step.
@@ -146,6 +159,33 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     connect(m_lesson, &LessonPanel::lessonClosed, m_compareActions,
             [this] { m_compareActions->setLessonOpen(false); });
     m_compareActions->setLessonOpen(m_lesson->hasLesson());
+    // File > Compare with an image...: the PNG a student's renderer saved, against this run.
+    m_compareImageAction = new QAction(tr("Compare with an &image..."), this);
+    m_compareImageAction->setObjectName("actionCompareImage");
+    m_compareImageAction->setToolTip(
+        tr("Open the PNG your own renderer saved and compare it with this run, pixel by pixel, "
+           "with the mistakes that would draw it"));
+    m_ui->menuFile->insertAction(m_ui->actionExport, m_compareImageAction);
+    m_ui->menuFile->insertSeparator(m_ui->actionExport);
+    auto chooseImage = [this] {
+        const QString path = QFileDialog::getOpenFileName(this, tr("Your renderer's image"),
+                                                          QString(), tr("PNG images (*.png)"));
+        if (!path.isEmpty())
+            compareWithImage(path);
+    };
+    connect(m_compareImageAction, &QAction::triggered, this, chooseImage);
+    connect(m_imageComparePanel, &ImageComparePanel::openWanted, this, chooseImage);
+    auto imageActionState = [this] {
+        // In a lesson the diagnosis would give away what its questions ask.
+        const bool lesson = m_lesson->hasLesson();
+        m_compareImageAction->setEnabled(m_controller.hasTrace() && !lesson);
+        if (lesson && m_imageCompare->active())
+            m_imageCompare->close();
+    };
+    connect(m_lesson, &LessonPanel::lessonOpened, this, imageActionState);
+    connect(m_lesson, &LessonPanel::lessonClosed, this, imageActionState);
+    connect(&m_controller, &StepController::traceChanged, this, imageActionState);
+    imageActionState();
     const Panels named{m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
                        m_edgeList, m_pixel,    m_scene,    m_lesson};
     m_exports = new WindowExports(this, &m_controller, named);
@@ -232,10 +272,29 @@ MainWindow::~MainWindow()
     delete m_ui;
 }
 
+bool MainWindow::compareWithImage(const QString& path)
+{
+    QString error;
+    QApplication::setOverrideCursor(Qt::WaitCursor); // the diagnosis runs the pipeline often
+    const bool opened = m_imageCompare->open(path, error);
+    QApplication::restoreOverrideCursor();
+    if (!opened) {
+        QMessageBox::warning(this, tr("Cannot compare with %1").arg(QFileInfo(path).fileName()),
+                             error);
+        return false;
+    }
+    // Their image is a whole run's: it is compared with this run's end, so the run goes there.
+    m_controller.runToEnd();
+    m_imageComparePanel->show();
+    m_imageComparePanel->raise();
+    m_viewport->setViewChoice(ViewportPanel::kDifferenceChoice);
+    return true;
+}
+
 QList<QDockWidget*> MainWindow::panels() const
 {
     return {m_viewport, m_lesson,  m_pipeline, m_scene, m_polygons,
-            m_matrix,   m_shading, m_edgeList, m_pixel};
+            m_matrix,   m_shading, m_edgeList, m_pixel, m_imageComparePanel};
 }
 
 void MainWindow::arrangePanels()
@@ -251,6 +310,8 @@ void MainWindow::arrangePanels()
     tabifyDockWidget(m_matrix, m_shading);
     tabifyDockWidget(m_shading, m_edgeList);
     tabifyDockWidget(m_edgeList, m_pixel);
+    tabifyDockWidget(m_pixel, m_imageComparePanel);
+    m_imageComparePanel->hide(); // until an image is opened
     m_shading->raise();
     addDockWidget(Qt::BottomDockWidgetArea, m_polygons);
     resizeDocks({m_pipeline, m_viewport, m_matrix}, {330, 700, 420}, Qt::Horizontal);

@@ -14,6 +14,9 @@ class MainWindow;
 
 namespace pipestep {
 
+class ImageCompare;
+class ImageComparePanel;
+
 class LessonCatalogue;
 class RecentFiles;
 class PresentationMode;
@@ -44,6 +47,10 @@ public:
     ShadingPanel* shadingPanel() const { return m_shading; }
     EdgeListPanel* edgeListPanel() const { return m_edgeList; }
     PixelPanel* pixelPanel() const { return m_pixel; }
+    ImageComparePanel* imageComparePanel() const { return m_imageComparePanel; }
+    ImageCompare* imageCompare() const { return m_imageCompare; }
+    // File > Compare with an image...: false, and why in a message, when it cannot.
+    bool compareWithImage(const QString& path);
     ScenePanel* scenePanel() const { return m_scene; }
     LessonPanel* lessonPanel() const { return m_lesson; }
     QList<QDockWidget*> panels() const;
@@ -99,6 +106,9 @@ private:
     ShadingPanel* m_shading;
     EdgeListPanel* m_edgeList;
     PixelPanel* m_pixel;
+    ImageCompare* m_imageCompare = nullptr;
+    ImageComparePanel* m_imageComparePanel = nullptr;
+    QAction* m_compareImageAction = nullptr;
     ScenePanel* m_scene;
     LessonPanel* m_lesson;
     LessonCatalogue* m_catalogue;

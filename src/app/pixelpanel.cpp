@@ -1,6 +1,7 @@
 #include "pixelpanel.h"
 
 #include "explanation.h"
+#include "imagecompare.h"
 #include "stepcontroller.h"
 #include "ui_pixelpanel.h"
 
@@ -53,6 +54,12 @@ QString PixelPanel::colourWorking() const
     return m_ui->colourWorking->isHidden() ? QString() : m_ui->colourWorking->toPlainText();
 }
 
+void PixelPanel::setImageCompare(ImageCompare* compare)
+{
+    m_imageCompare = compare;
+    connect(compare, &ImageCompare::changed, this, &PixelPanel::refresh);
+}
+
 void PixelPanel::refresh()
 {
     const auto pixel = m_controller->selectedPixel();
@@ -66,8 +73,10 @@ void PixelPanel::refresh()
     Cursor& cursor = m_controller->cursor();
     PixelHistory history = cursor.pixelHistory(pixel->x(), pixel->y());
     // The summary as core writes it, the same a depth or owner prompt's working starts with.
-    const QString text = QString::fromStdString(
+    QString text = QString::fromStdString(
         pixelSummary(cursor.trace(), cursor.buffers(), history, pixel->x(), pixel->y()));
+    if (m_imageCompare && m_imageCompare->comparable())
+        text += ' ' + m_imageCompare->pixelText(pixel->x(), pixel->y());
     m_ui->heading->setText(text);
     m_model.setHistory(std::move(history));
     m_columns->fit(false);

@@ -11,6 +11,8 @@ class PixelPanel;
 
 namespace pipestep {
 
+class ImageCompare;
+
 class StepController;
 
 // A pixel's history: every polygon that covered it up to the current step, in order, its
@@ -22,6 +24,8 @@ public:
     ~PixelPanel() override;
 
     PixelHistoryModel& model() { return m_model; }
+    // Your image (File > Compare with an image...): the chosen pixel's class against the run's.
+    void setImageCompare(ImageCompare* compare);
     QString heading() const;
     QString colourWorking() const; // Gouraud and Phong: the pixel's colour worked out; else ""
 
@@ -29,6 +33,7 @@ private:
     void refresh();
 
     Ui::PixelPanel* m_ui;
+    ImageCompare* m_imageCompare = nullptr;
     FittedColumns* m_columns = nullptr;
     StepController* m_controller;
     PixelHistoryModel m_model;

@@ -2,6 +2,7 @@
 
 #include "colourimage.h"
 #include "depthheatmap.h"
+#include "imagecompare.h"
 #include "numbertext.h"
 #include "stepcontroller.h"
 #include "wireframe.h"
@@ -195,6 +196,22 @@ void RasterView::setGuard(const AnswerGuard& guard)
 void RasterView::paintRaster(QPainter& painter)
 {
     const Trace& trace = m_controller->trace();
+    if (m_mode == Mode::Difference &&
+        (!m_imageCompare || m_imageCompare->difference().size() != windowSize())) {
+        painter.setPen(Qt::white);
+        painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap,
+                         tr("File > Compare with an image... shows here how your renderer's "
+                            "image differs from this run's"));
+        return;
+    }
+    // Their image is compared with the run's end: before it, that end is not known yet.
+    if (m_mode == Mode::Difference && m_controller->step().stage != Stage::Image) {
+        painter.setPen(Qt::white);
+        painter.drawText(rect().adjusted(12, 0, -12, 0), Qt::AlignCenter | Qt::TextWordWrap,
+                         tr("Your image is compared with the image at the end of the run: step "
+                            "to 5 Image (End) to see the difference"));
+        return;
+    }
     if (m_paletteOf.lock().get() != &trace) {
         // What stays the same for the whole run is worked out once for it.
         m_palette = ownerPalette(trace);
@@ -229,13 +246,19 @@ void RasterView::paintRaster(QPainter& painter)
                                      seen.bottom());
             auto* line = reinterpret_cast<QRgb*>(m_image.scanLine(j));
             const size_t row = static_cast<size_t>(y) * trace.width();
-            if (m_mode == Mode::Image)
+            if (m_mode == Mode::Image) {
                 for (int i = 0; i < size.width(); ++i)
                     line[i] = pixelRgb(buffers, row + columns[i], m_palette);
-            else
+            } else if (m_mode == Mode::Difference) {
+                const auto* difference =
+                    reinterpret_cast<const QRgb*>(m_imageCompare->difference().constScanLine(y));
+                for (int i = 0; i < size.width(); ++i)
+                    line[i] = difference[columns[i]];
+            } else {
                 for (int i = 0; i < size.width(); ++i)
                     line[i] = depthColour(buffers.depth[row + columns[i]], m_range, m_colormap,
                                           target.left() + i, target.top() + j, cell);
+            }
         }
         m_stale = false;
         m_imageZoom = m_zoom;

@@ -16,6 +16,8 @@
 
 namespace pipestep {
 
+class ImageCompare;
+
 class StepController;
 
 // One view of the window the pipeline draws into, at the cursor's step: the transformed
@@ -25,7 +27,8 @@ class StepController;
 class RasterView : public QWidget {
     Q_OBJECT
 public:
-    enum class Mode { Scene, Image, Depth };
+    // Difference: your image against the run's (File > Compare with an image...).
+    enum class Mode { Scene, Image, Depth, Difference };
 
     explicit RasterView(QWidget* parent = nullptr);
 
@@ -35,6 +38,7 @@ public:
     void setColormap(Colormap colormap);
     void setPresentation(bool on);
     void setShowNormals(bool on);
+    void setImageCompare(const ImageCompare* compare) { m_imageCompare = compare; }
     // What a lesson's unanswered questions ask: the labels show "?" in its place.
     void setGuard(const AnswerGuard& guard);
     // The labels the last paint drew (the lights, v1 v2 v3, the normal): what a student reads.
@@ -86,6 +90,7 @@ private:
 
     StepController* m_controller = nullptr;
     Mode m_mode = Mode::Image;
+    const ImageCompare* m_imageCompare = nullptr;
     Colormap m_colormap = Colormap::Viridis;
     bool m_presentation = false;
     bool m_showNormals = false;

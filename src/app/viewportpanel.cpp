@@ -2,6 +2,7 @@
 
 #include "comparerun.h"
 #include "compareview.h"
+#include "imagecompare.h"
 #include "numbertext.h"
 #include "rasterview.h"
 #include "stepcontroller.h"
@@ -10,6 +11,7 @@
 #include <QApplication>
 #include <QEvent>
 #include <QHBoxLayout>
+#include <QStandardItemModel>
 #include <QTimer>
 
 namespace pipestep {
@@ -109,7 +111,45 @@ ViewportPanel::~ViewportPanel()
 
 QList<RasterView*> ViewportPanel::views() const
 {
+    if (m_differenceView)
+        return {m_ui->imageView, m_ui->depthView, m_ui->sceneView, m_differenceView};
     return {m_ui->imageView, m_ui->depthView, m_ui->sceneView};
+}
+
+void ViewportPanel::setImageCompare(ImageCompare* compare)
+{
+    m_imageCompare = compare;
+    m_differenceView = new RasterView(m_ui->views);
+    m_differenceView->setObjectName("differenceView");
+    m_differenceView->setMode(RasterView::Mode::Difference);
+    m_differenceView->setImageCompare(compare);
+    m_differenceView->setController(m_controller);
+    m_differenceView->setAccessibleName(tr("Your image: the difference"));
+    m_differenceView->setToolTip(
+        tr("Where your image differs from this run's at its end, each kind of pixel in its "
+           "colour (the Your image panel counts them); the same pixels dimmed. Click one for "
+           "its history"));
+    m_differenceView->hide();
+    m_ui->views->addWidget(m_differenceView);
+    RasterView* view = m_differenceView;
+    connect(view, &RasterView::viewChanged, this,
+            [this, view](double zoom, QPointF centre, bool fitted) {
+                syncView(view, zoom, centre, fitted);
+            });
+    connect(view, &RasterView::pixelHovered, this, &ViewportPanel::showReadout);
+    connect(view, &RasterView::pixelClicked, m_controller, &StepController::selectPixel);
+    m_ui->viewChoice->addItem(tr("Your image: the difference"));
+    auto update = [this] {
+        const bool on = m_imageCompare->active();
+        auto* model = qobject_cast<QStandardItemModel*>(m_ui->viewChoice->model());
+        if (QStandardItem* item = model ? model->item(kDifferenceChoice) : nullptr)
+            item->setEnabled(on);
+        if (!on && viewChoice() == kDifferenceChoice)
+            setViewChoice(0);
+        m_differenceView->refresh();
+    };
+    connect(compare, &ImageCompare::changed, this, update);
+    update();
 }
 
 Colormap ViewportPanel::colormap() const
@@ -129,6 +169,9 @@ int ViewportPanel::viewChoice() const
 
 void ViewportPanel::setViewChoice(int choice)
 {
+    // (The difference is there only while an image is open: a remembered choice of it is not.)
+    if (choice == kDifferenceChoice && !(m_imageCompare && m_imageCompare->active()))
+        choice = 0;
     m_ui->viewChoice->setCurrentIndex(choice);
 }
 
@@ -140,10 +183,10 @@ void ViewportPanel::setPresentation(bool on)
 
 void ViewportPanel::showViews(int choice)
 {
-    // 0-2: one view; 3: all three side by side.
+    // 0-2: one view; 3: all three side by side; 4: your image's difference.
     const QList<RasterView*> all = views();
     for (int i = 0; i < all.size(); ++i)
-        all[i]->setVisible(choice == 3 || choice == i);
+        all[i]->setVisible(i < 3 ? choice == 3 || choice == i : choice == kDifferenceChoice);
     m_ui->depthView->setLegendBeside(choice != 3);
     refresh();
     emit viewChoiceChanged(choice);

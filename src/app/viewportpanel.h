@@ -15,6 +15,7 @@ class ViewportPanel;
 
 namespace pipestep {
 
+class ImageCompare;
 class RasterView;
 class CompareRun;
 class CompareView;
@@ -37,6 +38,9 @@ public:
     void setCompare(CompareRun* compare);
     CompareView* compareView() const { return m_compareView; }
     CompareRun* compareRun() const { return m_compare; }
+    // Your image (File > Compare with an image...): a fifth choice of view, the difference.
+    void setImageCompare(ImageCompare* compare);
+    static constexpr int kDifferenceChoice = 4;
     void setPresentation(bool on);
     QImage snapshot(); // the views as shown
     QList<RasterView*> views() const;
@@ -66,6 +70,8 @@ private:
     AnswerGuard m_guard;
     CompareRun* m_compare = nullptr;
     CompareView* m_compareView = nullptr;
+    RasterView* m_differenceView = nullptr;
+    ImageCompare* m_imageCompare = nullptr;
 };
 
 } // namespace pipestep
