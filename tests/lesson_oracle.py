@@ -126,6 +126,7 @@ def merged(settings, change):
 class Run:
     def __init__(self, scene, settings):
         self.width, self.height = settings.get("size", [600, 600])
+        self.mistakes = settings.get("mistakes", [])
         ops = identity()
         for op in settings.get("operations", []):
             ops = matmul(operation_matrix(op), ops)  # the first to act on the right
@@ -260,6 +261,10 @@ class Run:
 def evaluate(run, q, at):
     name = q["name"]
     record = run.polygons[q["polygon"]] if "polygon" in q else None
+    if name == "mistake":  # which of the choices the run is made with, from 1
+        if len(run.mistakes) != 1:
+            raise ValueError(f"the run is made with {run.mistakes}, not one mistake")
+        return [q["choices"].index(run.mistakes[0]) + 1]
     if name == "model-vertex":
         return run.model[q["polygon"]][q["vertex"] - 1]
     if name == "screen-vertex":

@@ -64,8 +64,8 @@ void TestLessons::everyLessonChecksAndRuns_data()
     const QStringList names =
         QDir(lessonsDir).entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name);
     // The lecture from homogeneous coordinates to the whole pipeline, then shiny surfaces, the
-    // pipeline slide, unit vectors and vertex normals.
-    QCOMPARE(names.size(), 13);
+    // pipeline slide, unit vectors, vertex normals, and the classic mistakes recognised.
+    QCOMPARE(names.size(), 14);
     for (const QString& name : names)
         QTest::newRow(qPrintable(name)) << QDir(lessonsDir).filePath(name);
 }
@@ -211,7 +211,7 @@ void TestLessons::badLesson_data()
         << "the quantity 'area' is not one of: model-vertex, screen-vertex, "
            "combined-entry, fit-scale, view-light, normal, normal-z, unit-normal, cosine, "
            "colour, count, edge-row, pixels-in-row, pixels-drawn, pixels-kept, depth, owner, "
-           "reflection, pixel-colour, vertex-normal";
+           "reflection, pixel-colour, vertex-normal, mistake";
     QTest::newRow("quantity without its fields")
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"prompt\": "
                   "{\"question\": \"q\", \"quantity\": {\"name\": \"cosine\", \"polygon\": 0}, "

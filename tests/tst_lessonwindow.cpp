@@ -1,5 +1,6 @@
 // A lesson in the window: its panel steps the debugger, covers its answers, gives the settings
 // back.
+#include "compareview.h"
 #include "lessonpanel.h"
 #include "lessonrun.h"
 #include "matrixpanel.h"
@@ -27,6 +28,8 @@
 #include <QTest>
 #include <QTimer>
 
+#include <bit>
+
 using namespace pipestep;
 using namespace pipestep::windowtest;
 
@@ -39,6 +42,7 @@ private slots:
     void lessonSteppingNeedsALesson();
     void lessonPanelStepsTheDebugger();
     void noAnswerIsOnScreenBeforeItIsGiven();
+    void aMistakeAskedForIsNamedNowhere();
     void lessonBringsItsPanelForward();
     void openingASceneLeavesTheLesson();
     void settingsComeBackAfterALesson();
@@ -238,6 +242,60 @@ void TestLessonWindow::noAnswerIsOnScreenBeforeItIsGiven()
     QVERIFY(checked > 50);
     leaks.removeDuplicates();
     QVERIFY2(leaks.isEmpty(), qPrintable(leaks.mid(0, 30).join("\n")));
+}
+
+void TestLessonWindow::aMistakeAskedForIsNamedNowhere()
+{
+    // "Why does mine look wrong?": each picture's question asks which mistake B is made with.
+    // Until it is answered no text on screen names that mistake or the line it stands for (the
+    // status bar, the comparison's captions, the panels all left open); answered, it is named.
+    LessonPanel* lesson = m_window->lessonPanel();
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/14-why-does-mine-look-wrong"));
+    int asked = 0;
+    for (int s = 0; s < lesson->stepCount(); ++s) {
+        lesson->showStep(s);
+        for (int round = 0; round < 4; ++round) {
+            QCoreApplication::sendPostedEvents();
+            QCoreApplication::processEvents();
+        }
+        const LessonStep& step = lesson->run().lesson.steps[s];
+        if (!step.prompt || step.prompt->quantity.kind != QuantityKind::Mistake)
+            continue;
+        ++asked;
+        const Mistakes made = m_window->controller().trace().settings.mistakes;
+        QCOMPARE(std::popcount(made), 1);
+        const MistakeInfo* info = nullptr;
+        for (const MistakeInfo& i : mistakeTable())
+            if (mistakeBit(i.mistake) == made)
+                info = &i;
+        QVERIFY(info);
+        auto named = [&] {
+            QStringList where;
+            for (const OnScreen& seen : everythingOnScreen(m_window))
+                if (seen.text.contains(QLatin1String(info->name)) ||
+                    seen.text.contains(QLatin1String(info->wrote)))
+                    where << seen.where;
+            return where;
+        };
+        const QStringList before = named();
+        QVERIFY2(before.isEmpty(), qPrintable(QStringLiteral("step %1 names %2 in %3")
+                                                  .arg(s + 1)
+                                                  .arg(info->name, before.join(", "))));
+        QVERIFY(m_window->viewportPanel()->compareView()->toolTip().contains(
+            "B: a student's renderer"));
+        // Answered: the window says which it was.
+        auto* answer = lesson->findChild<QLineEdit*>("answerEdit");
+        QVERIFY(answer->isVisible());
+        QTest::keyClicks(answer, QString::number(step.prompt->answer[0]));
+        QTest::keyClick(answer, Qt::Key_Return);
+        QVERIFY2(lesson->feedback().startsWith("Right"), qPrintable(lesson->feedback()));
+        for (int round = 0; round < 4; ++round) {
+            QCoreApplication::sendPostedEvents();
+            QCoreApplication::processEvents();
+        }
+        QVERIFY2(!named().isEmpty(), info->name);
+    }
+    QCOMPARE(asked, 5);
 }
 
 void TestLessonWindow::lessonBringsItsPanelForward()

@@ -217,13 +217,13 @@ void TestPresentation::onAProjector()
             QCOMPARE(answer->geometry().center().y(), check->geometry().center().y());
             QVERIFY(answer->width() >= 120);
         }
-        if (lesson->path().endsWith("13-vertex-normals") &&
+        if (lesson->path().endsWith("14-why-does-mine-look-wrong") &&
             lesson->stepIndex() + 1 == lesson->stepCount())
             break;
         QTest::keyClick(m_window, Qt::Key_PageDown);
     }
     seen.removeDuplicates();
-    QCOMPARE(seen.size(), 86); // the 13 lessons' steps, each once
+    QCOMPARE(seen.size(), 93); // the 14 lessons' steps, each once
     QVERIFY2(scrolled.isEmpty(), qPrintable("the narration scrolls at " + scrolled.join(", ")));
     QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
     QVERIFY(onScreen());

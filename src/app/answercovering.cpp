@@ -58,6 +58,7 @@ void AnswerCovering::refresh()
             sheet->raise();
         }
     }
+    emit mistakesWithheld(guard.hidesMistakes());
 }
 
 } // namespace pipestep

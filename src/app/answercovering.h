@@ -24,6 +24,10 @@ public:
     AnswerGuard guard() const;
     void refresh();
 
+signals:
+    // Whether a question asks which mistake the run is made with, after each refresh.
+    void mistakesWithheld(bool withheld);
+
 private:
     StepController* m_controller;
     Panels m_panels;

@@ -100,6 +100,14 @@ bool AnswerGuard::hidesNormal(int polygon) const
     return false;
 }
 
+bool AnswerGuard::hidesMistakes() const
+{
+    for (const Quantity& q : all())
+        if (quantityInfo(q.kind).shows & ShowsMistakes)
+            return true;
+    return false;
+}
+
 bool AnswerGuard::hidesStatuses() const
 {
     for (const Quantity& q : all())

@@ -40,6 +40,8 @@ public:
     bool hidesNormal(int polygon) const;
     // Whether a question counts the polygons of a status, so that no view may tell them apart.
     bool hidesStatuses() const;
+    // Whether a question asks which mistake a run is made with: nothing may name it.
+    bool hidesMistakes() const;
 
     // The panels that show, or work out, a kind of quantity (quantity.h's table).
     static QStringList panelsShowing(QuantityKind kind);

@@ -16,12 +16,32 @@ CompareView::CompareView(CompareRun* compare, QWidget* parent) : QWidget(parent)
     setFocusPolicy(Qt::StrongFocus); // the viewport's keys stay with it in compare mode
     connect(compare, &CompareRun::changed, this, [this] {
         // A caption may be cut short in a narrow viewport: whole in the tooltip.
-        setToolTip(m_compare->active() ? tr("A: %1.\nB: %2.\nThe difference: each pixel that "
+        setToolTip(m_compare->active() ? tr("%1.\n%2.\nThe difference: each pixel that "
                                             "differs in its kind's colour.")
-                                             .arg(m_compare->whatAHas(), m_compare->whatDiffers())
+                                             .arg(captionA(), captionB())
                                        : QString());
         update();
     });
+}
+
+void CompareView::setMistakesWithheld(bool withheld)
+{
+    if (withheld == m_mistakesWithheld)
+        return;
+    m_mistakesWithheld = withheld;
+    update();
+}
+
+QString CompareView::captionA() const
+{
+    return m_mistakesWithheld ? tr("A: the lecture's pipeline")
+                              : tr("A: %1").arg(m_compare->whatAHas());
+}
+
+QString CompareView::captionB() const
+{
+    return m_mistakesWithheld ? tr("B: a student's renderer")
+                              : tr("B: %1").arg(m_compare->whatDiffers());
 }
 
 QString CompareView::legendText() const
@@ -71,8 +91,7 @@ void CompareView::paintComparison(QPainter& painter, QSize size) const
     const int line = metrics.height(), gap = line / 2;
     const QStringList legend = legendText().split('\n');
     const int legendHeight = static_cast<int>(legend.size()) * line + gap;
-    const QString captions[] = {tr("A: %1").arg(m_compare->whatAHas()),
-                                tr("B: %1").arg(m_compare->whatDiffers()), tr("difference")};
+    const QString captions[] = {captionA(), captionB(), tr("difference")};
     const QImage* images[] = {&m_compare->imageA(), &m_compare->imageB(), &m_compare->difference()};
     // Side by side or one above another, whichever shows the pictures larger.
     const QSize picture = m_compare->imageA().size();

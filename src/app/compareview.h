@@ -17,6 +17,8 @@ class CompareView : public QWidget {
 public:
     CompareView(CompareRun* compare, QWidget* parent = nullptr);
     QString legendText() const; // the legend's lines, as shown
+    // A lesson's question asks which mistake B is made with: the captions say only whose runs.
+    void setMistakesWithheld(bool withheld);
     // The same, drawn at `size` for a slide (a snapshot's compare.png).
     QImage picture(QSize size) const;
 
@@ -25,7 +27,10 @@ protected:
 
 private:
     void paintComparison(QPainter& painter, QSize size) const;
+    QString captionA() const;
+    QString captionB() const;
     CompareRun* m_compare;
+    bool m_mistakesWithheld = false;
 };
 
 } // namespace pipestep

@@ -3,6 +3,7 @@
 #include "answercovering.h"
 #include "compareactions.h"
 #include "comparerun.h"
+#include "compareview.h"
 #include "debuggerkeys.h"
 #include "edgelistpanel.h"
 #include "imagecompare.h"
@@ -133,7 +134,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     addToolBarBreak();
     addToolBar(new TimelineBar(&m_controller, this));
 
-    new StatusReport(statusBar(), &m_controller, &m_opener);
+    m_statusReport = new StatusReport(statusBar(), &m_controller, &m_opener);
 
     // Edit: every change to the settings, undone and redone (the stack names each one).
     QAction* undo = m_controller.edits()->createUndoAction(this, tr("&Undo"));
@@ -261,6 +262,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_recent = new RecentFiles(m_ui->menuRecent, this);
     connect(m_recent, &RecentFiles::openWanted, this, &MainWindow::openScene);
     m_covering = new AnswerCovering(&m_controller, named, panels(), this);
+    connect(m_covering, &AnswerCovering::mistakesWithheld, m_statusReport,
+            &StatusReport::setMistakesWithheld);
+    connect(m_covering, &AnswerCovering::mistakesWithheld, m_viewport->compareView(),
+            &CompareView::setMistakesWithheld);
     new DebuggerKeys(this, m_viewport->views().first());
 
     loadSettings();

@@ -15,6 +15,7 @@ class MainWindow;
 namespace pipestep {
 
 class ImageCompare;
+class StatusReport;
 class ImageComparePanel;
 
 class LessonCatalogue;
@@ -107,6 +108,7 @@ private:
     EdgeListPanel* m_edgeList;
     PixelPanel* m_pixel;
     ImageCompare* m_imageCompare = nullptr;
+    StatusReport* m_statusReport = nullptr;
     ImageComparePanel* m_imageComparePanel = nullptr;
     QAction* m_compareImageAction = nullptr;
     ScenePanel* m_scene;

@@ -94,11 +94,21 @@ void StatusReport::hideWork()
     m_cancel->hide();
 }
 
+void StatusReport::setMistakesWithheld(bool withheld)
+{
+    if (withheld == m_mistakesWithheld)
+        return;
+    m_mistakesWithheld = withheld;
+    showRun();
+}
+
 void StatusReport::showRun()
 {
     const bool has = m_controller->hasTrace();
-    const QString changed =
-        has ? QString::fromStdString(settingsDifferences(m_controller->settings())) : QString();
+    Settings shown = has ? m_controller->settings() : Settings();
+    if (m_mistakesWithheld)
+        shown.mistakes = 0; // named once the question is answered
+    const QString changed = has ? QString::fromStdString(settingsDifferences(shown)) : QString();
     m_settings->setText(changed.isEmpty() ? QString() : tr("Settings: %1").arg(changed));
     m_settings->setVisible(!changed.isEmpty());
     // Only a big run's size is worth the room: it tells why the next one may be refused.

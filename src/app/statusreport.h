@@ -19,6 +19,10 @@ class StatusReport : public QObject {
 public:
     StatusReport(QStatusBar* bar, StepController* controller, SceneOpener* opener);
 
+public slots:
+    // A lesson's question asks which mistake the run is made with: the settings leave it out.
+    void setMistakesWithheld(bool withheld);
+
 private:
     void showWork(int maximum, const QString& message);
     void hideWork();
@@ -31,6 +35,7 @@ private:
     QPushButton* m_cancel;
     QLabel* m_settings;  // how the settings differ from the defaults
     QLabel* m_traceSize; // the memory a big run's trace holds
+    bool m_mistakesWithheld = false;
 };
 
 } // namespace pipestep

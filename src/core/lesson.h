@@ -31,6 +31,7 @@ enum class QuantityKind {
     Reflection,   // r_k . v of a polygon's light, on a shiny surface
     PixelColour,  // the colour a pixel shows at the step
     VertexNormal, // a vertex's unit normal, under Gouraud and Phong shading
+    Mistake,      // which of a list of mistakes on purpose the run is made with
 };
 
 // A number or vector of the run a prompt asks for, with the fields its kind needs. Vertices
@@ -45,7 +46,8 @@ struct Quantity {
     int x = -1, y = -1;
     int scanline = -1;
     std::string status;
-    int component = -1; // 0, 1, 2 for x, y, z of a vector quantity; -1 for all of it
+    std::vector<std::string> choices; // mistake: the names offered, numbered from 1
+    int component = -1;               // 0, 1, 2 for x, y, z of a vector quantity; -1 for all of it
 };
 
 struct Prompt {

@@ -83,6 +83,27 @@ QuantityValue viewLightValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
+// The number, among the choices, of the one mistake the run is made with.
+QuantityValue mistakeValue(const Quantity& q, Cursor& cursor)
+{
+    const Mistakes made = cursor.trace().settings.mistakes;
+    for (size_t k = 0; k < q.choices.size(); ++k) {
+        const auto m = mistakeNamed(q.choices[k]);
+        if (m && made == mistakeBit(*m)) {
+            QuantityValue r;
+            r.values = {static_cast<double>(k + 1)};
+            for (const MistakeInfo& info : mistakeTable())
+                if (info.mistake == *m)
+                    r.worked = "Choice " + std::to_string(k + 1) + ", " + info.name + ": " +
+                               info.wrote + ".";
+            return r;
+        }
+    }
+    return failed(made ? "the run is made with " + mistakesText(made) +
+                             ", which is not one of the choices alone"
+                       : std::string("the run is made with no mistake on purpose"));
+}
+
 QuantityValue countValue(const Quantity& q, Cursor& cursor)
 {
     const Trace& t = cursor.trace();
@@ -329,6 +350,11 @@ const std::vector<QuantityInfo>& quantityTable()
          "pixel", S::ThePixel, ShowsPixel, false, pixelValue},
         {K::VertexNormal, "vertex-normal", polygon | VertexField, "x y z", "shading", "shading",
          S::ThePolygon, 0, false, vertexNormalValue},
+        // Every panel names a run's mistakes somewhere: only the pictures stay in sight.
+        {K::Mistake, "mistake", ChoicesField, "",
+         "scene pipeline polygons matrix shading edge-list pixel image-compare",
+         "scene pipeline polygons matrix shading edge-list pixel image-compare", S::All,
+         ShowsMistakes, false, mistakeValue},
     };
     return table;
 }
@@ -402,6 +428,9 @@ std::string quantityLabel(const Quantity& q)
     case K::VertexNormal:
         label = "the vertex normal at v" + to_string(q.vertex) + " of " + polygon;
         break;
+    case K::Mistake:
+        label = "the mistake the run is made with, by its number among the choices";
+        break;
     }
     if (q.component >= 0)
         label += std::string(", its ") + "xyz"[q.component];
@@ -423,10 +452,16 @@ const QuantityInfo* quantityNamed(std::string_view name)
 
 std::vector<std::string> fieldNames(unsigned fields)
 {
-    static const std::pair<unsigned, const char*> names[] = {
-        {PolygonField, "polygon"},   {VertexField, "vertex"}, {LightField, "light"},
-        {RowField, "row"},           {ColumnField, "column"}, {StatusField, "status"},
-        {ScanlineField, "scanline"}, {XField, "x"},           {YField, "y"}};
+    static const std::pair<unsigned, const char*> names[] = {{PolygonField, "polygon"},
+                                                             {VertexField, "vertex"},
+                                                             {LightField, "light"},
+                                                             {RowField, "row"},
+                                                             {ColumnField, "column"},
+                                                             {StatusField, "status"},
+                                                             {ChoicesField, "choices"},
+                                                             {ScanlineField, "scanline"},
+                                                             {XField, "x"},
+                                                             {YField, "y"}};
     std::vector<std::string> out;
     for (const auto& [bit, name] : names)
         if (fields & bit)

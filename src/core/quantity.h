@@ -37,6 +37,7 @@ enum QuantityField : unsigned {
     ScanlineField = 64,
     XField = 128,
     YField = 256,
+    ChoicesField = 512,
 };
 
 // Where else than its panels a quantity can be read: the ledger's cells of its polygon, and
@@ -52,6 +53,7 @@ enum QuantityShows : unsigned {
     ShowsViewNormal = 64,
     ShowsPixel = 128,
     ShowsStatuses = 256,
+    ShowsMistakes = 512, // the status bar's settings, which name a run's mistakes
 };
 
 // How the panels show a question still to come: always, or while they show its polygon or

@@ -266,6 +266,21 @@ public:
                 q.status = o["status"].toString().toStdString();
                 continue;
             }
+            if (field == "choices") {
+                const QJsonArray names = o["choices"].toArray();
+                if (!o["choices"].isArray() || names.size() < 2)
+                    return fail(line, QStringLiteral("choices must be a list of two or more "
+                                                     "mistakes on purpose"));
+                for (const QJsonValue& n : names) {
+                    const std::string choice = n.toString().toStdString();
+                    if (!mistakeNamed(choice))
+                        return fail(line, QStringLiteral("the choice '%1' is not a mistake "
+                                                         "PipeStep makes on purpose")
+                                              .arg(n.toString()));
+                    q.choices.push_back(choice);
+                }
+                continue;
+            }
             int value;
             if (!integer(o[field], value, line, field))
                 return false;

@@ -313,7 +313,7 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
 }
 
 void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
-                   const WireframeHidden& hidden)
+                   const WireframeHidden& hidden, bool withholdMistakes)
 {
     QImage imageA, imageB, difference;
     std::vector<PixelDifference> kinds;
@@ -327,8 +327,13 @@ void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
     step.compareB = drawing ? printedColourImage(b.trace(), b.buffers(), kThreeSide, kPaperFont)
                             : wireframeImage(b.trace(), b.step(), highlight, hidden, pair);
     step.difference = printedWindowPicture(difference, kThreeSide, kPaperFont);
-    step.aHas = settingsChange(b.trace().settings, a.trace().settings);
-    step.bHas = settingsChange(a.trace().settings, b.trace().settings);
+    if (withholdMistakes) {
+        step.aHas = "the lecture's pipeline";
+        step.bHas = "a student's renderer";
+    } else {
+        step.aHas = settingsChange(b.trace().settings, a.trace().settings);
+        step.bHas = settingsChange(a.trace().settings, b.trace().settings);
+    }
 }
 
 QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,

@@ -33,8 +33,10 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
                         const WireframeHidden& hidden = {});
 
 // Adds run A of a step's comparison, its cursor at B's step or the nearest one A has.
+// (`withholdMistakes`: the step asks which mistake B is made with, so the captions say only
+// whose runs they are.)
 void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
-                   const WireframeHidden& hidden = {});
+                   const WireframeHidden& hidden = {}, bool withholdMistakes = false);
 
 struct HandoutOptions {
     // For the PDF: the images named stepNN-image.png, stepNN-zbuffer.png and

@@ -72,7 +72,8 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
             for (const ExportFile& file : snapshotFiles(aCursor, snapshot))
                 if (!file.writeTo(update, name + '/' + runAFolder + '/' + file.name, error))
                     return false;
-            addComparison(handout.back(), cursor, aCursor, highlight, hidden);
+            addComparison(handout.back(), cursor, aCursor, highlight, hidden,
+                          step.prompt && step.prompt->quantity.kind == QuantityKind::Mistake);
         }
     }
     if (!update.write("handout.html", handoutHtml(run, handout, {false, options.answers}).toUtf8(),
