@@ -31,8 +31,9 @@ QByteArray npyHeader(const QString& path, QByteArray* data = nullptr);
 // Every file under a folder, by its path inside it, with its bytes.
 QMap<QString, QByteArray> filesUnder(const QString& folder);
 
-const QStringList snapshotNames = {"manifest.json", "matrix.json", "vertices.csv", "polygons.csv",
-                                   "depth.npy",     "owner.npy",   "image.png",    "zbuffer.png"};
+const QStringList snapshotNames = {"manifest.json", "matrix.json", "vertices.csv",
+                                   "polygons.csv",  "edges.csv",   "depth.npy",
+                                   "owner.npy",     "image.png",   "zbuffer.png"};
 
 QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArray& bytes);
 QString writeTetras(const QTemporaryDir& dir); // the course's tetrahedra, format A

@@ -127,6 +127,8 @@ class Run:
     def __init__(self, scene, settings):
         self.width, self.height = settings.get("size", [600, 600])
         self.mistakes = settings.get("mistakes", [])
+        # Where rows and pixels are sampled: centres, or whole numbers (the comp261 convention).
+        self.offset = 0.0 if settings.get("convention") == "comp261" else 0.5
         ops = identity()
         for op in settings.get("operations", []):
             ops = matmul(operation_matrix(op), ops)  # the first to act on the right
@@ -191,6 +193,7 @@ class Run:
                                       for c in range(3)]
                 record["colour"] = [min(1.0, c) for c in colour]
                 record["rows"] = self.edge_list(screen)
+                record["end"] = self.end_row(screen, record["rows"])
             self.polygons.append(record)
 
     def edge_list(self, screen):
@@ -204,9 +207,9 @@ class Run:
                 continue
             if a[1] > b[1]:
                 a, b = b, a
-            first = max(0, math.ceil(a[1] - 0.5))
+            first = max(0, math.ceil(a[1] - self.offset))
             for y in range(first, self.height):
-                centre = y + 0.5
+                centre = y + self.offset
                 if centre < a[1]:
                     continue
                 if centre >= b[1]:
@@ -219,11 +222,21 @@ class Run:
             out[y] = (xl, zl, xr, zr)
         return dict(sorted(out.items()))
 
+    def end_row(self, screen, rows):
+        """Under comp261 the row y = ymax, when ymax is whole, is in the edge list with the
+        polygon's bottom, and not drawn; its y, or None."""
+        ymax = max(v[1] for v in screen)
+        if self.offset or ymax != math.floor(ymax) or not 0 <= ymax < self.height:
+            return None
+        bottom = sorted((v[0], v[2]) for v in screen if v[1] == ymax)
+        rows[int(ymax)] = (bottom[0][0], bottom[0][1], bottom[-1][0], bottom[-1][1])
+        return int(ymax)
+
     def span(self, row):
-        """Pixel x is covered iff xL <= x + 0.5 < xR, inside the window."""
+        """Pixel x is covered iff xL <= x + 0.5 < xR (comp261: xL <= x < xR), in the window."""
         xl, _, xr, _ = row
-        first = max(0, math.ceil(xl - 0.5))
-        end = min(self.width, math.ceil(xr - 0.5))
+        first = max(0, math.ceil(xl - self.offset))
+        end = min(self.width, math.ceil(xr - self.offset))
         return range(first, max(first, end))
 
     def zbuffer(self, at):
@@ -243,9 +256,11 @@ class Run:
             for y, row in record["rows"].items():
                 if stage == "z-buffer" and p == until and scanline >= 0 and y > scanline:
                     break
+                if y == record.get("end"):
+                    continue  # listed, not drawn
                 xl, zl, xr, zr = row
                 for x in self.span(row):
-                    z = zl if xr == xl else zl + (x + 0.5 - xl) * (zr - zl) / (xr - xl)
+                    z = zl if xr == xl else zl + (x + self.offset - xl) * (zr - zl) / (xr - xl)
                     z = float32(z)
                     if z < depth[y][x]:
                         depth[y][x], owner[y][x] = z, p
@@ -302,6 +317,8 @@ def evaluate(run, q, at):
     if name == "edge-row":
         return list(record["rows"][q["scanline"]])
     if name == "pixels-in-row":
+        if q["scanline"] == record.get("end"):
+            return [0]  # the comp261 row at ymax: listed, not drawn
         return [len(run.span(record["rows"][q["scanline"]]))]
     depth, owner, passed = run.zbuffer(at)
     if name == "pixels-drawn":

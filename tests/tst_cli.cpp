@@ -27,6 +27,7 @@ private slots:
     void aManifestMakesItsSnapshotAgain();
     void aSettingsFileIsCheckedLikeALesson();
     void aMistakeOnPurposeIsNamedInTheSnapshot();
+    void theComp261ConventionWritesItsEdgeLists();
     void checkPrintsCountsAndWarnings();
     void checkFailsOnABadFile();
     void explainPrintsTheWorking();
@@ -447,6 +448,43 @@ void TestCli::anyLocaleWritesTheSameBytes()
     // And the numbers in them are whole: 1.5 is not cut to 1.
     QVERIFY(written[0]["render/matrix.json"].contains("[1.5, 0, 0, 0]"));
     QVERIFY(written[0]["render/manifest.json"].contains("[0.25, 0.5, 0.125]"));
+}
+
+void TestCli::theComp261ConventionWritesItsEdgeLists()
+{
+    // The course's nice triangle (0, 0) (0, 10) (10, 0): its right edge is x = 10 - y.
+    const QString scene = writeFile(m_dir, "nice.txt", "0 0 -1\n0 0 0 0 10 0 10 0 0 200 100 50\n");
+    const QString comp261 = m_dir.filePath("comp261");
+    QCOMPARE(cli({"render", scene, "--out", comp261, "--no-fit", "--size", "20x20", "--convention",
+                  "comp261"})
+                 .exitCode,
+             0);
+    // Sampled at whole y: rows 0 to 10, row 5 from 0 to 5, row 10 the vertex alone.
+    const QList<QByteArray> rows = lines(comp261 + "/edges.csv");
+    QCOMPARE(rows.size(), 12);
+    QCOMPARE(rows[0], QByteArray("polygon,y,xL,zL,xR,zR"));
+    QCOMPARE(rows[1], QByteArray("0,0,0,0,10,0"));
+    QCOMPARE(rows[6], QByteArray("0,5,0,0,5,0"));
+    QCOMPARE(rows[11], QByteArray("0,10,0,0,0,0"));
+    QCOMPARE(json(comp261 + "/manifest.json")["settings"].toObject()["convention"].toString(),
+             QString("comp261"));
+    // At pixel centres: rows 0 to 9, row 5 at y = 5.5, from 0 to 4.5.
+    const QString centres = m_dir.filePath("centres");
+    QCOMPARE(cli({"render", scene, "--out", centres, "--no-fit", "--size", "20x20"}).exitCode, 0);
+    const QList<QByteArray> centreRows = lines(centres + "/edges.csv");
+    QCOMPARE(centreRows.size(), 11);
+    QCOMPARE(centreRows[6], QByteArray("0,5,0,0,4.5,0"));
+    QVERIFY(!json(centres + "/manifest.json")["settings"].toObject().contains("convention"));
+    // Before the polygon is drawn there are no rows yet.
+    const QString early = m_dir.filePath("early");
+    QCOMPARE(cli({"render", scene, "--out", early, "--no-fit", "--size", "20x20", "--until-polygon",
+                  "0"})
+                 .exitCode,
+             0);
+    QCOMPARE(lines(early + "/edges.csv").size(), 1);
+    const Result bad = cli({"render", scene, "--out", m_dir.filePath("x"), "--convention", "gpu"});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY(bad.err.contains("--convention must be pixel-centres or comp261, got 'gpu'"));
 }
 
 QTEST_APPLESS_MAIN(TestCli)

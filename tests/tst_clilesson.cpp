@@ -57,7 +57,7 @@ void TestCliLesson::lessonHandout()
     const QString out = m_dir.filePath("handout");
     const Result r = cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out", out});
     QCOMPARE(r.exitCode, 0);
-    QVERIFY2(r.out.contains("handout.html, handout.pdf, and 7 step folders"), qPrintable(r.out));
+    QVERIFY2(r.out.contains("handout.html, handout.pdf, and 8 step folders"), qPrintable(r.out));
     for (int i = 1; i <= 5; ++i)
         for (const char* name : {"manifest.json", "image.png", "polygons.csv"})
             QVERIFY(QFile::exists(
@@ -342,21 +342,21 @@ void TestCliLesson::aShorterHandoutLeavesNothingOfTheLongerOne()
         0);
     QVERIFY(QFileInfo::exists(out + "/step-10/manifest.json"));
     QVERIFY(QFileInfo::exists(out + "/handout.pdf"));
-    QFile mine(out + "/step-08/notes.txt"); // something of the user's own
+    QFile mine(out + "/step-09/notes.txt"); // something of the user's own
     QVERIFY(mine.open(QIODevice::WriteOnly));
     mine.close();
 
-    // Lesson 7 has 7 steps: steps 8 to 10 of lesson 9 go, and its PDF, --no-pdf asked.
+    // Lesson 7 has 8 steps: steps 9 and 10 of lesson 9 go, and its PDF, --no-pdf asked.
     const Result r =
         cli({"lesson", PIPESTEP_SOURCE_DIR "/lessons/07-edge-lists", "--out", out, "--no-pdf"});
     QCOMPARE(r.exitCode, 0);
-    QVERIFY2(r.out.contains("removed handout.pdf, step-09, step-10 of an earlier run; kept "
-                            "step-08, which holds other files"),
+    QVERIFY2(r.out.contains("removed handout.pdf, step-10 of an earlier run; kept "
+                            "step-09, which holds other files"),
              qPrintable(r.out));
     QStringList expected = {"handout.html", "step-01", "step-02", "step-03", "step-04",
-                            "step-05",      "step-06", "step-07", "step-08"};
+                            "step-05",      "step-06", "step-07", "step-08", "step-09"};
     QCOMPARE(QDir(out).entryList(QDir::AllEntries | QDir::NoDotAndDotDot, QDir::Name), expected);
-    QCOMPARE(QDir(out + "/step-08").entryList(QDir::Files), QStringList{"notes.txt"});
+    QCOMPARE(QDir(out + "/step-09").entryList(QDir::Files), QStringList{"notes.txt"});
     QVERIFY(json(out + "/step-05/manifest.json")["scene"].toObject()["path"].toString().endsWith(
         "pair.txt")); // lesson 7's, not lesson 9's
 }

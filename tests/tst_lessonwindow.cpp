@@ -500,7 +500,7 @@ void TestLessonWindow::lessonHandoutFromTheMenu()
     const QString text = QString::fromUtf8(html.readAll());
     QVERIFY(text.contains("How many pixels will polygon 1 cover on row 4?"));
     QVERIFY(!text.contains(">Answers</h2>")); // a worksheet
-    QVERIFY(m_window->statusBar()->currentMessage().contains("7 step folders"));
+    QVERIFY(m_window->statusBar()->currentMessage().contains("8 step folders"));
 }
 
 void TestLessonWindow::firstStartOpensLessonOne()

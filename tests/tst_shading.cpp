@@ -179,7 +179,13 @@ void TestShading::theExplanationShowsTheBreakdown()
     QCOMPARE(lights[1][4].text, std::string("0.0000"));
     QCOMPARE(lights[1][4].note, std::string("lit from behind"));
     const auto& sum = e.blocks.back().rows;
-    QCOMPARE(sum.size(), size_t(7)); // ambient, two lights, light, R, before the clamp, O
+    // ambient, two lights, light, R, before the clamp, O, and O in the image's 8 bits
+    QCOMPARE(sum.size(), size_t(8));
+    // round(255 x 1) = 255, round(255 x 0.26) = round(66.3) = 66, 0.
+    QCOMPARE(sum[7][0].text, std::string("in 8 bits: round(255 O)"));
+    QCOMPARE(sum[7][1].text, std::string("255"));
+    QCOMPARE(sum[7][2].text, std::string("66"));
+    QCOMPARE(sum[7][3].text, std::string("0"));
     QCOMPARE(sum[1][1].text, std::string("+ 0.5000 \u00d7 0.8000"));
     QCOMPARE(sum[3][1].text, std::string("1.3000"));
     QCOMPARE(sum[4][2].text, std::string("51/255 = 0.2000"));

@@ -52,8 +52,16 @@ QVariant EdgeListModel::headerData(int section, Qt::Orientation orientation, int
                                  "The pixels x with xL <= x + 0.5 < xR (half-open)"};
     if (role == Qt::DisplayRole)
         return tr(names[section]);
+    static const char* wholeTips[] = {
+        "The row, sampled at y itself (comp261): listed for ceil(ymin) <= y <= floor(ymax), "
+        "drawn for y < ymax",
+        "Where the left edge crosses y",
+        "Depth of the left edge there",
+        "Where the right edge crosses y",
+        "Depth of the right edge there",
+        "The pixels x with xL <= x < xR at whole x (comp261)"};
     if (role == Qt::ToolTipRole)
-        return tr(tips[section]);
+        return tr(m_rule == SpanRule::Whole ? wholeTips[section] : tips[section]);
     return {};
 }
 

@@ -114,7 +114,8 @@ void EdgeListPanel::refreshNow()
         drawnUpTo = INT_MAX;
     }
     const std::vector<EdgeRow> rows = m_controller->cursor().edgeList(p);
-    m_model.setRows(rows, trace.width(), drawnUpTo, current, spanRule(trace.settings.mistakes));
+    m_model.setRows(rows, trace.width(), drawnUpTo, current,
+                    spanRule(trace.settings.mistakes, trace.settings.convention));
     m_columns->fit(false);
     QString text =
         record.rowCount == 0
@@ -126,6 +127,11 @@ void EdgeListPanel::refreshNow()
                   .arg(record.firstRow)
                   .arg(record.firstRow + record.rowCount - 1)
                   .arg(record.rowCount);
+    // Which samples these are, as the convention in force takes them.
+    text += trace.settings.convention == Convention::Comp261
+                ? tr(" The comp261 convention: each row sampled at whole y, pixels at whole x "
+                     "(xL <= x < xR); a row at y = ymax is listed, not drawn.")
+                : tr(" Sampled at pixel centres: y + 0.5, and pixels xL <= x + 0.5 < xR.");
     // The scanline being drawn, worked out: its crossings and the pixels its span covers.
     if (current >= 0)
         for (const EdgeRow& row : rows)

@@ -57,7 +57,9 @@ QVariant PixelHistoryModel::data(const QModelIndex& index, int role) const
         return bold;
     }
     if (role == Qt::DecorationRole && index.column() == Colour)
-        return swatch(QColor(toByte(a.colour.r), toByte(a.colour.g), toByte(a.colour.b)));
+        return swatch(QColor(toByte(a.colour.r, m_history.rule.wholeNumbers),
+                             toByte(a.colour.g, m_history.rule.wholeNumbers),
+                             toByte(a.colour.b, m_history.rule.wholeNumbers)));
     if (role == Qt::UserRole) {
         switch (index.column()) {
         case Order:

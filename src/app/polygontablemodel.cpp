@@ -260,8 +260,9 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     const bool degenerate = record.status == PolygonStatus::Degenerate;
     const bool exact = role == Qt::UserRole;
     if (role == Qt::DecorationRole && column == swatchColumn() && visible)
-        return swatch(
-            QColor(toByte(record.colour.r), toByte(record.colour.g), toByte(record.colour.b)));
+        return swatch(QColor(toByte(record.colour.r, truncates()),
+                             toByte(record.colour.g, truncates()),
+                             toByte(record.colour.b, truncates())));
     if (role == Qt::TextAlignmentRole && column != Status && column != Reason && column != Normal)
         return QVariant(Qt::AlignRight | Qt::AlignVCenter);
     if (role == Qt::ToolTipRole && column == Reason)
@@ -310,8 +311,9 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     if (column < swatchColumn())
         return visible ? number(record.colour[column - colourColumn()]) : QVariant();
     if (column == swatchColumn())
-        return visible ? QColor(toByte(record.colour.r), toByte(record.colour.g),
-                                toByte(record.colour.b))
+        return visible ? QColor(toByte(record.colour.r, truncates()),
+                                toByte(record.colour.g, truncates()),
+                                toByte(record.colour.b, truncates()))
                              .name()
                        : QVariant();
     if (column == drawnColumn())

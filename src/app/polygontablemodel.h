@@ -65,6 +65,11 @@ private:
     static int lightColumns(const Trace* trace);
     int lightColumns() const;
     int cosineColumns() const { return m_trace ? std::max(1, m_trace->lightCount()) : 1; }
+    // Colours go to 8 bits truncated under the comp261 convention.
+    bool truncates() const
+    {
+        return m_trace && m_trace->settings.convention == Convention::Comp261;
+    }
     std::shared_ptr<const Trace> m_trace;
     int64_t m_index = 0;
     size_t m_logPosition = 0;

@@ -67,6 +67,19 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
     });
     connect(m_ui->fitCheck, &QCheckBox::toggled, this,
             [this](bool on) { change(tr("fit"), [on](Settings& s) { s.fit = on; }); });
+    connect(m_ui->conventionChoice, &QComboBox::currentIndexChanged, this, [this](int index) {
+        const auto convention = static_cast<Convention>(index);
+        m_ui->conventionLine->setText(QString::fromStdString(conventionMeaning(convention)));
+        change(tr("the %1 convention").arg(QString::fromStdString(conventionName(convention))),
+               [convention](Settings& s) { s.convention = convention; });
+    });
+    {
+        QFont quiet = m_ui->conventionLine->font(); // as the mistakes' lines, in their own voice
+        quiet.setItalic(true);
+        m_ui->conventionLine->setFont(quiet);
+        m_ui->conventionLine->setText(
+            QString::fromStdString(conventionMeaning(Convention::PixelCentres)));
+    }
     connect(m_ui->shadingChoice, &QComboBox::currentIndexChanged, this, [this](int index) {
         change(tr("shading"), [index](Settings& s) { s.shading = static_cast<Shading>(index); });
     });
@@ -135,6 +148,8 @@ void ScenePanel::traceChanged()
     m_ui->heightSpin->setValue(s.height);
     m_ui->fitCheck->setChecked(s.fit);
     m_ui->shadingChoice->setCurrentIndex(static_cast<int>(s.shading));
+    m_ui->conventionChoice->setCurrentIndex(static_cast<int>(s.convention));
+    m_ui->conventionLine->setText(QString::fromStdString(conventionMeaning(s.convention)));
     m_ui->ambientRed->setValue(s.ambient.r);
     m_ui->ambientGreen->setValue(s.ambient.g);
     m_ui->ambientBlue->setValue(s.ambient.b);

@@ -18,7 +18,8 @@ int renderCommand(const QStringList& arguments)
     parser.setApplicationDescription(
         "Runs the pipeline on SCENE and writes a snapshot of the final image, or of the state "
         "after --until-polygon K, to DIR: manifest.json, matrix.json, vertices.csv, "
-        "polygons.csv, depth.npy, owner.npy, image.png and zbuffer.png.");
+        "polygons.csv, edges.csv (every row of the edge lists drawn so far, in the convention in "
+        "force), depth.npy, owner.npy, image.png and zbuffer.png.");
     parser.addPositionalArgument("SCENE", "A COMP261 scene (format A or B) or an OBJ file.");
     parser.addOption({"out", "The folder to write the snapshot to (created if missing).", "DIR"});
     parser.addOption(

@@ -99,6 +99,10 @@ void SettingsOptions::addTo(QCommandLineParser& parser)
         {"ambient", "Ambient light per channel, 0-1 (default 0.5,0.5,0.5).", "R,G,B"},
         {"no-fit", "Do not scale and centre the scene to the window."},
         {"shading", "flat (default), gouraud or phong.", "MODE"},
+        {"convention",
+         "pixel-centres (default: sample at pixel centres, round colours) or comp261 (the "
+         "assignment's: sample at whole x and y, truncate colours).",
+         "NAME"},
         {"specular",
          "Shiny surfaces: a highlight of strength KS (0-1) and exponent P (1 or more, larger "
          "for a sharper highlight), Phong's reflection model. Default off (matte).",
@@ -209,6 +213,15 @@ bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
     }
     if (parser.isSet("no-fit"))
         settings.fit = false;
+    if (parser.isSet("convention")) {
+        const auto convention = conventionFromName(parser.value("convention").toStdString());
+        if (!convention) {
+            error = QStringLiteral("--convention must be pixel-centres or comp261, got '%1'")
+                        .arg(parser.value("convention"));
+            return false;
+        }
+        settings.convention = *convention;
+    }
     if (parser.isSet("shading")) {
         const auto shading = shadingFromName(parser.value("shading").toStdString());
         if (!shading) {

@@ -228,7 +228,7 @@ PixelHistory Cursor::pixelHistory(int x, int y) const
     if (x < 0 || y < 0 || x >= t.width() || y >= t.height())
         return history;
     const uint32_t pixel = static_cast<uint32_t>(y) * t.width() + x;
-    history.rule = zBufferRule(t.settings.mistakes);
+    history.rule = zBufferRule(t.settings.mistakes, t.settings.convention);
     float depth = history.rule.empty;
     t.log.forEachAttempt(pixel, logPosition(), [&](size_t i, int polygon, const DepthWrite& w) {
         history.attempts.push_back(
@@ -262,7 +262,7 @@ std::vector<EdgeRow> Cursor::edgeList(int polygon) const
                                 &t.scene->indices[t.scene->polygons[polygon].firstIndex],
                                 t.polygonVertexCount(polygon)};
     pipestep::edgeList(screen, t.height(), rows, nullptr,
-                       has(t.settings.mistakes, Mistake::LastRowDrawn));
+                       edgeListRule(t.settings.mistakes, t.settings.convention));
     return rows;
 }
 

@@ -4,15 +4,15 @@
 
 namespace pipestep {
 
-RowRange edgeListRows(PolygonCorners screen, int height)
+RowRange edgeListRows(PolygonCorners screen, int height, double offset)
 {
     double minY = screen[0].y, maxY = minY;
     for (int k = 1; k < screen.count; ++k) {
         minY = std::min(minY, screen[k].y);
         maxY = std::max(maxY, screen[k].y);
     }
-    const int first = std::max(0, firstCentreAtOrAfter(minY, height));
-    const int end = std::min(height, firstCentreAtOrAfter(maxY, height));
+    const int first = std::max(0, firstSampleAtOrAfter(minY, height, offset));
+    const int end = std::min(height, firstSampleAtOrAfter(maxY, height, offset));
     return {first, std::max(0, end - first)};
 }
 
@@ -20,18 +20,26 @@ namespace {
 
 // The last-row-drawn mistake's row: the one after the edge list's last, with the bottom of the
 // polygon (its vertices at ymax) from left to right.
+// Under the comp261 convention, the row y = ymax when ymax is whole: the bottom, an end row
+// (not drawn) unless the last row is drawn by mistake.
 void addLastRow(PolygonCorners screen, int height, const glm::dvec3* attributes,
-                std::vector<EdgeRow>& rows)
+                std::vector<EdgeRow>& rows, EdgeListRule rule)
 {
     double maxY = screen[0].y;
     for (int k = 1; k < screen.count; ++k)
         maxY = std::max(maxY, screen[k].y);
-    const int y = firstCentreAtOrAfter(maxY, height);
+    int y = firstCentreAtOrAfter(maxY, height);
+    if (rule.wholeNumbers) {
+        if (maxY != std::floor(maxY) || maxY < 0.0 || maxY >= height)
+            return;
+        y = static_cast<int>(maxY);
+    }
     if (y < 0 || y >= height || (!rows.empty() && rows.back().y >= y))
         return;
     EdgeRow row;
     row.y = y;
-    row.lastRow = true;
+    row.lastRow = !rule.wholeNumbers;
+    row.endRow = rule.wholeNumbers && !rule.lastRowDrawn;
     bool first = true;
     for (int k = 0; k < screen.count; ++k) {
         const glm::dvec3& v = screen[k];
@@ -57,9 +65,10 @@ void addLastRow(PolygonCorners screen, int height, const glm::dvec3* attributes,
 } // namespace
 
 void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
-              const glm::dvec3* attributes, bool lastRowDrawn)
+              const glm::dvec3* attributes, EdgeListRule rule)
 {
-    const RowRange range = edgeListRows(screen, height);
+    const double offset = rule.wholeNumbers ? 0.0 : 0.5;
+    const RowRange range = edgeListRows(screen, height, offset);
     rows.resize(static_cast<size_t>(range.count));
     for (int i = 0; i < range.count; ++i) {
         // Field by field: a whole EdgeRow copied in costs more than the row's crossings.
@@ -67,7 +76,7 @@ void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
         row.y = range.first + i;
         row.xL = row.zL = row.xR = row.zR = 0.0;
         row.leftEdge = row.rightEdge = -1;
-        row.lastRow = false;
+        row.lastRow = row.endRow = false;
     }
     const int end = range.first + range.count;
     const int count = screen.count;
@@ -81,10 +90,10 @@ void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
         const glm::dvec3& b = screen[ib];
         // The rows whose centre y + 0.5 it crosses: a.y <= y + 0.5 < b.y (a horizontal edge
         // crosses none).
-        const int firstRow = std::max(range.first, firstCentreAtOrAfter(a.y, height));
-        const int endRow = std::min(end, firstCentreAtOrAfter(b.y, height));
+        const int firstRow = std::max(range.first, firstSampleAtOrAfter(a.y, height, offset));
+        const int endRow = std::min(end, firstSampleAtOrAfter(b.y, height, offset));
         for (int y = firstRow; y < endRow; ++y) {
-            const double t = (y + 0.5 - a.y) / (b.y - a.y);
+            const double t = (y + offset - a.y) / (b.y - a.y);
             const double x = a.x + t * (b.x - a.x);
             EdgeRow& row = rows[y - range.first];
             const bool first = row.leftEdge < 0;
@@ -107,8 +116,8 @@ void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
             }
         }
     }
-    if (lastRowDrawn)
-        addLastRow(screen, height, attributes, rows);
+    if (rule.lastRowDrawn || rule.wholeNumbers)
+        addLastRow(screen, height, attributes, rows, rule);
 }
 
 } // namespace pipestep

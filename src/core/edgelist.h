@@ -1,5 +1,6 @@
 #pragma once
 
+#include "convention.h"
 #include "mistakes.h"
 #include "polygoncorners.h"
 
@@ -21,7 +22,20 @@ struct EdgeRow {
     // The row at ymax a last-row-drawn run adds below the others: it holds the bottom vertex
     // (or edge) itself, at y = ymax, and draws the pixels its span touches.
     bool lastRow = false;
+    // The comp261 convention's row y = ymax (a whole number): in the edge list, as the course's
+    // tests ask for it, but not drawn (rows ymin <= y < ymax are).
+    bool endRow = false;
 };
+
+// How stage 4b samples: the convention, and the last-row-drawn mistake.
+struct EdgeListRule {
+    bool wholeNumbers = false; // comp261: rows sampled at y, not y + 0.5
+    bool lastRowDrawn = false;
+};
+inline EdgeListRule edgeListRule(Mistakes mistakes, Convention convention)
+{
+    return {convention == Convention::Comp261, has(mistakes, Mistake::LastRowDrawn)};
+}
 
 // The first whole number k whose centre k + 0.5 is at or after v. Coverage is half-open: the
 // centres from firstCentreAtOrAfter(lo) up to, not including, firstCentreAtOrAfter(hi); two
@@ -34,14 +48,24 @@ inline int firstCentreAtOrAfter(double v, int limit)
     const double clamped = v < -1.0 ? -1.0 : (v > high ? high : v);
     return static_cast<int>(std::ceil(clamped - 0.5));
 }
+// The same for samples at k + offset: centres (0.5), or whole numbers (0), the first k >= v.
+inline int firstSampleAtOrAfter(double v, int limit, double offset)
+{
+    const double high = static_cast<double>(limit) + 1.0;
+    const double clamped = v < -1.0 ? -1.0 : (v > high ? high : v);
+    return static_cast<int>(std::ceil(clamped - offset));
+}
 
 // Stage 4b: scanline y (0 <= y < height) is covered iff ymin <= y + 0.5 < ymax; an edge from a
 // to b (a.y < b.y) crosses it iff a.y <= y + 0.5 < b.y. `rows` is cleared and refilled, so a
 // caller that reuses it does not allocate. `attributes`, when given, has one per vertex.
 // `lastRowDrawn` is the mistake of that name: one more row, the one after the last, sampled
 // at ymax (see EdgeRow::lastRow).
+// Under the comp261 convention (`rule.wholeNumbers`) row y is sampled at y itself: rows
+// ceil(ymin) <= y < ymax are drawn, and the row y = ymax, when ymax is whole, is kept as an
+// end row (EdgeRow::endRow).
 void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
-              const glm::dvec3* attributes = nullptr, bool lastRowDrawn = false);
+              const glm::dvec3* attributes = nullptr, EdgeListRule rule = {});
 
 // Stage 4c's coverage of one row: the pixels x in [first, end) with xL <= x + 0.5 < xR, inside
 // the window.
@@ -54,7 +78,7 @@ struct PixelSpan {
 // Which pixels a row covers: the lecture's pixel centres, or a mistaken renderer's whole-number
 // ends (mistakes.h): rounded, both ends drawn; or cut, from the first whole x after xL to the
 // last before xR.
-enum class SpanRule : uint8_t { Centres, Rounded, Cut };
+enum class SpanRule : uint8_t { Centres, Rounded, Cut, Whole };
 
 // The whole number nearest v (halves up), clamped as firstCentreAtOrAfter is.
 inline int roundedWithin(double v, int limit)
@@ -64,16 +88,20 @@ inline int roundedWithin(double v, int limit)
     return static_cast<int>(std::floor(clamped + 0.5));
 }
 
-inline SpanRule spanRule(Mistakes mistakes)
+// (Whole: the comp261 convention's xL <= x < xR at whole x.)
+inline SpanRule spanRule(Mistakes mistakes, Convention convention = Convention::PixelCentres)
 {
     return has(mistakes, Mistake::RoundedSpans)     ? SpanRule::Rounded
            : has(mistakes, Mistake::TruncatedSpans) ? SpanRule::Cut
+           : convention == Convention::Comp261      ? SpanRule::Whole
                                                     : SpanRule::Centres;
 }
 
 inline PixelSpan coveredPixels(const EdgeRow& row, int width, SpanRule rule = SpanRule::Centres)
 {
     int first = 0, end = 0;
+    if (row.endRow)
+        return {};
     if (row.lastRow) { // the pixels the bottom touches: floor(xL) to floor(xR), both drawn
         first = roundedWithin(std::floor(row.xL), width);
         end = roundedWithin(std::floor(row.xR), width) + 1;
@@ -92,6 +120,10 @@ inline PixelSpan coveredPixels(const EdgeRow& row, int width, SpanRule rule = Sp
         first = roundedWithin(std::ceil(row.xL), width);
         end = roundedWithin(std::floor(row.xR), width);
         break;
+    case SpanRule::Whole: // xL <= x < xR: ceil(xL) up to, not including, ceil(xR)
+        first = firstSampleAtOrAfter(row.xL, width, 0.0);
+        end = firstSampleAtOrAfter(row.xR, width, 0.0);
+        break;
     }
     return {first < 0 ? 0 : first, end > width ? width : end};
 }
@@ -101,6 +133,6 @@ struct RowRange {
     int first = 0;
     int count = 0;
 };
-RowRange edgeListRows(PolygonCorners screen, int height);
+RowRange edgeListRows(PolygonCorners screen, int height, double offset = 0.5);
 
 } // namespace pipestep

@@ -170,6 +170,10 @@ void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n
     row("O = min(1, \u00b7)", [&](int c) {
         return ExplanationCell{n4(b.colour[c]), true, b.clamped[c] ? "clamped" : ""};
     });
+    // The image's 8 bits, as the convention in force writes them.
+    const bool truncate = trace.settings.convention == Convention::Comp261;
+    row(truncate ? "in 8 bits: (int) (255 O), comp261" : "in 8 bits: round(255 O)",
+        [&](int c) { return cell(std::to_string(colourByte(b.colour[c], truncate))); });
     e.blocks.push_back(sum);
 }
 
@@ -261,8 +265,20 @@ Explanation normalExplanation(const Trace& trace, int polygon)
 Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
 {
     Explanation e;
-    const double centre = row.y + 0.5;
-    addLine(e, "Scanline " + std::to_string(row.y) + ", centre y + 0.5 = " + n4(centre), true);
+    const bool whole = trace.settings.convention == Convention::Comp261;
+    const double centre = row.y + sampleOffset(trace.settings.convention);
+    addLine(
+        e,
+        "Scanline " + std::to_string(row.y) +
+            (whole ? ", sampled at y itself (the comp261 convention) = " : ", centre y + 0.5 = ") +
+            n4(centre),
+        true);
+    if (row.endRow)
+        addLine(e, "The row at y_{max} = " + n4(centre) +
+                       ": the comp261 convention keeps it in the edge list, as the course's tests "
+                       "ask for it, with the polygon's bottom from x = " +
+                       n4(row.xL) + " to " + n4(row.xR) +
+                       ", but does not draw it: the rows drawn are y_{min} <= y < y_{max}.");
     if (row.lastRow)
         addLine(e, "The row at y_{max}, drawn by the last-row-drawn mistake: no edge crosses "
                    "its centre; it holds the polygon's bottom, from x = " +
@@ -292,9 +308,11 @@ Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
         text.append(" - ").append(factor(a.z)).append(") = **").append(n4(z)).append("**");
         addLine(e, text);
     }
-    const PixelSpan span = coveredPixels(row, trace.width(), spanRule(trace.settings.mistakes));
+    const PixelSpan span = coveredPixels(
+        row, trace.width(), spanRule(trace.settings.mistakes, trace.settings.convention));
     std::string covered = "xL = " + n4(row.xL) + ", xR = " + n4(row.xR) +
-                          ": the centres with xL <= x + 0.5 < xR are ";
+                          (whole ? ": the whole x with xL <= x < xR are "
+                                 : ": the centres with xL <= x + 0.5 < xR are ");
     if (span.count() > 0)
         covered.append("x = ")
             .append(std::to_string(span.first))
@@ -377,7 +395,8 @@ Explanation edgeListExplanation(const Trace& trace, const std::vector<EdgeRow>& 
     ExplanationBlock table;
     table.headings = {"y", "xL", "zL", "xR", "zR", "pixels x"};
     for (const EdgeRow& row : rows) {
-        const PixelSpan span = coveredPixels(row, trace.width(), spanRule(trace.settings.mistakes));
+        const PixelSpan span = coveredPixels(
+            row, trace.width(), spanRule(trace.settings.mistakes, trace.settings.convention));
         std::vector<ExplanationCell> cells{
             cell(std::to_string(row.y)),
             cell(n4(row.xL)),
@@ -416,8 +435,10 @@ std::string depthTestResult(const PixelAttempt& attempt, bool shown, bool farthe
 std::string pixelSummary(const Trace& trace, const FrameBuffer& buffers,
                          const PixelHistory& history, int x, int y)
 {
-    std::string text = "Pixel (" + std::to_string(x) + ", " + std::to_string(y) + "), centre (" +
-                       numberText(x + 0.5) + ", " + numberText(y + 0.5) + ").";
+    const double offset = sampleOffset(trace.settings.convention);
+    std::string text = "Pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                       (offset > 0 ? "), centre (" : "), sampled at (") + numberText(x + offset) +
+                       ", " + numberText(y + offset) + ").";
     if (history.attempts.empty())
         return text + " No polygon has covered it up to this step: depth " +
                depthText(history.rule.empty) + ", no owner (-1), background grey.";

@@ -5,7 +5,7 @@
 
 namespace pipestep {
 
-ZBufferRule zBufferRule(Mistakes mistakes)
+ZBufferRule zBufferRule(Mistakes mistakes, Convention convention)
 {
     ZBufferRule rule;
     if (has(mistakes, Mistake::DepthReversed)) {
@@ -15,6 +15,7 @@ ZBufferRule zBufferRule(Mistakes mistakes)
         rule.empty = 0.0f;
     }
     rule.rowsFromBottom = has(mistakes, Mistake::YUp);
+    rule.wholeNumbers = convention == Convention::Comp261;
     return rule;
 }
 

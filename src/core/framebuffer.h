@@ -1,5 +1,6 @@
 #pragma once
 
+#include "convention.h"
 #include "mistakes.h"
 
 #include <glm/vec3.hpp>
@@ -18,11 +19,14 @@ struct ZBufferRule {
     float empty = std::numeric_limits<float>::infinity();
     bool farthest = false;
     bool rowsFromBottom = false;
+    // The comp261 convention: pixel x sampled at x itself, not x + 0.5, and colours truncated
+    // to 8 bits.
+    bool wholeNumbers = false;
 
     // Whether a write of depth z over `before` passes: z < before, or z > before.
     bool passes(float z, float before) const { return farthest ? before < z : z < before; }
 };
-ZBufferRule zBufferRule(Mistakes mistakes);
+ZBufferRule zBufferRule(Mistakes mistakes, Convention convention = Convention::PixelCentres);
 
 // The z-buffer: a depth and the polygon that wrote it for every pixel, index y * width + x.
 // Flat shading's pixel colour is its owner's colour, so a per-pixel colour is kept only for

@@ -180,10 +180,13 @@ struct LogSize {
 
 // The most z-buffer writes a polygon can make and their log: its rows times the pixel centres
 // across its box. Cheap, and never less than the edge lists will give.
-LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth, Mistakes mistakes)
+LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth,
+                   const Settings& settings)
 {
-    const SpanRule rule = spanRule(mistakes);
-    const bool lastRow = has(mistakes, Mistake::LastRowDrawn);
+    const SpanRule rule = spanRule(settings.mistakes, settings.convention);
+    // (Whole-number samples can take a row or a column the centres do not.)
+    const bool lastRow =
+        has(settings.mistakes, Mistake::LastRowDrawn) || settings.convention == Convention::Comp261;
     double minX = screen[0].x, maxX = minX, minY = screen[0].y, maxY = minY;
     for (int k = 1; k < screen.count; ++k) {
         const glm::dvec3& v = screen[k];
@@ -193,7 +196,7 @@ LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth, Mi
         maxY = v.y > maxY ? v.y : maxY;
     }
     // (Rounded spans draw up to a pixel more at each end, the last row drawn one row more.)
-    const int more = rule == SpanRule::Rounded || lastRow ? 1 : 0;
+    const int more = rule == SpanRule::Rounded || rule == SpanRule::Whole || lastRow ? 1 : 0;
     const int columns = std::min(width, firstCentreAtOrAfter(maxX, width) + more) -
                         std::max(0, firstCentreAtOrAfter(minX, width) - more);
     const int rows = std::min(height, firstCentreAtOrAfter(maxY, height) + (lastRow ? 1 : 0)) -
@@ -248,7 +251,7 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         // Stage 4b: the edge list.
         edgeList(screen, height, scratch.rows,
                  cornerAttributes ? cornerAttributes + polygon.firstIndex : nullptr,
-                 has(settings.mistakes, Mistake::LastRowDrawn));
+                 edgeListRule(settings.mistakes, settings.convention));
         if (!scratch.rows.empty()) {
             record.firstRow = scratch.rows.front().y;
             record.rowCount = static_cast<int>(scratch.rows.size());
@@ -294,8 +297,9 @@ LogSize countWrites(const Scene& scene, const Settings& settings,
             PolygonStatus::Visible)
             continue;
         edgeList(screen, settings.height, rows, nullptr,
-                 has(settings.mistakes, Mistake::LastRowDrawn));
-        const RowCounts counts = countRows(rows, settings.width, spanRule(settings.mistakes));
+                 edgeListRule(settings.mistakes, settings.convention));
+        const RowCounts counts =
+            countRows(rows, settings.width, spanRule(settings.mistakes, settings.convention));
         size.writes += counts.writes;
         size.bytes += counts.mostBytes(settings.shading != Shading::Flat);
     }
@@ -417,8 +421,7 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         if (classifyPolygon(screen, settings.width, settings.height, normal, settings.mistakes) !=
             PolygonStatus::Visible)
             continue;
-        const LogSize most =
-            mostWrites(screen, settings.width, settings.height, smooth, settings.mistakes);
+        const LogSize most = mostWrites(screen, settings.width, settings.height, smooth, settings);
         estimate.writes += stride * most.writes;
         estimate.bytes += stride * most.bytes;
     }
@@ -473,7 +476,7 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         trace.stepCount = 4;
 
         trace.finalBuffers.reset(settings.width, settings.height, settings.shading != Shading::Flat,
-                                 zBufferRule(settings.mistakes));
+                                 zBufferRule(settings.mistakes, settings.convention));
         // Replaying four windows' worth from the checkpoint before costs a few milliseconds
         // at 1080p; taking copies more often would cost the run more than the replays save.
         TraceRecord recorder{trace, allowed, pixels * bufferBytesPerPixel(smooth),
@@ -524,9 +527,10 @@ bool render(const Scene& scene, const Settings& settings, Frame& frame)
         cornerAttributes(scene, settings, m, normals, frame.vertexAttributes);
     }
     frame.polygonColours.assign(scene.polygons.size(), glm::dvec3(0.0));
-    frame.buffers.reset(settings.width, settings.height, smooth, zBufferRule(settings.mistakes));
+    frame.buffers.reset(settings.width, settings.height, smooth,
+                        zBufferRule(settings.mistakes, settings.convention));
     NoRecord recorder;
-    recorder.rule = spanRule(settings.mistakes);
+    recorder.rule = spanRule(settings.mistakes, settings.convention);
     polygonStages(scene, settings, m, frame.screenVertices,
                   smooth ? frame.vertexAttributes.data() : nullptr,
                   Scratch{frame.rows, frame.cosines, frame.reflections}, frame.buffers,

@@ -32,7 +32,7 @@ Explanation pixelShadingExplanation(const Trace& trace, const FrameBuffer& buffe
                                 static_cast<int>(polygon.vertexCount)};
     std::vector<EdgeRow> rows;
     edgeList(screen, trace.height(), rows, corners.data(),
-             has(trace.settings.mistakes, Mistake::LastRowDrawn));
+             edgeListRule(trace.settings.mistakes, trace.settings.convention));
     // (A y-up run put scanline y's pixels in row height - 1 - y.)
     const int scanline = has(trace.settings.mistakes, Mistake::YUp) ? trace.height() - 1 - y : y;
     const EdgeRow* row = nullptr;
@@ -42,7 +42,8 @@ Explanation pixelShadingExplanation(const Trace& trace, const FrameBuffer& buffe
     if (!row)
         return e;
     // As the z-buffer works it: a = aL + (x + 0.5 - xL) (aR - aL) / (xR - xL).
-    const double centre = x + 0.5;
+    const double offset = sampleOffset(trace.settings.convention);
+    const double centre = x + offset;
     const double span = row->xR - row->xL;
     const glm::dvec3 dadx = span > 0.0 ? (row->aR - row->aL) / span : glm::dvec3(0.0);
     const glm::dvec3 a = row->aL + (centre - row->xL) * dadx;
@@ -50,12 +51,15 @@ Explanation pixelShadingExplanation(const Trace& trace, const FrameBuffer& buffe
     addLine(e,
             "Pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") of polygon " +
                 std::to_string(p) + ", " + shadingName(shading) + " shading: the " + what +
-                " at its centre x + 0.5 = " + n4(centre) + ", along row " +
-                std::to_string(scanline) + " from its left end (x_{L} = " + n4(row->xL) + ", " +
-                what + " a_{L} = " + vector4(row->aL) + ") to its right (x_{R} = " + n4(row->xR) +
+                (offset > 0 ? " at its centre x + 0.5 = " : " at x itself (comp261) = ") +
+                n4(centre) + ", along row " + std::to_string(scanline) +
+                " from its left end (x_{L} = " + n4(row->xL) + ", " + what +
+                " a_{L} = " + vector4(row->aL) + ") to its right (x_{R} = " + n4(row->xR) +
                 ", a_{R} = " + vector4(row->aR) + "):",
             true);
-    addLine(e, "a = a_{L} + (x + 0.5 - x_{L}) (a_{R} - a_{L}) / (x_{R} - x_{L}) = " + vector4(a));
+    addLine(e,
+            std::string(offset > 0 ? "a = a_{L} + (x + 0.5 - x_{L})" : "a = a_{L} + (x - x_{L})") +
+                " (a_{R} - a_{L}) / (x_{R} - x_{L}) = " + vector4(a));
     if (shading == Shading::Gouraud) {
         addLine(e, "The colour is the corners' colours interpolated: a highlight no corner "
                    "catches is not here, one a corner catches spreads over its polygons.");

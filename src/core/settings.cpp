@@ -139,6 +139,8 @@ std::string settingsDifferences(const Settings& s)
                         numberText(s.specular.exponent) + ")");
     if (s.mistakes)
         parts.push_back("mistakes on purpose: " + mistakesText(s.mistakes));
+    if (s.convention != defaults.convention)
+        parts.push_back("the " + conventionName(s.convention) + " convention");
     std::string text;
     for (size_t i = 0; i < parts.size(); ++i)
         text += (i ? ", " : "") + parts[i];
@@ -196,6 +198,8 @@ std::string settingsChange(const Settings& a, const Settings& b)
         parts.push_back(b.mistakes ? (several ? "the mistakes " : "the mistake ") + names
                                    : std::string("no mistakes"));
     }
+    if (a.convention != b.convention)
+        parts.push_back("the " + conventionName(b.convention) + " convention");
     std::string text;
     for (size_t i = 0; i < parts.size(); ++i)
         text += (i ? "; " : "") + parts[i];
@@ -247,6 +251,29 @@ std::string shadingName(Shading shading)
         return "phong";
     }
     return "?";
+}
+
+std::string conventionName(Convention convention)
+{
+    return convention == Convention::Comp261 ? "comp261" : "pixel-centres";
+}
+
+std::optional<Convention> conventionFromName(const std::string& name)
+{
+    for (Convention c : {Convention::PixelCentres, Convention::Comp261})
+        if (conventionName(c) == name)
+            return c;
+    return std::nullopt;
+}
+
+std::string conventionMeaning(Convention convention)
+{
+    return convention == Convention::Comp261
+               ? "the COMP261 assignment's: rows and pixels sampled at whole y and x, rows "
+                 "ceil(ymin) to floor(ymax) in the edge list and ymin <= y < ymax drawn, pixels "
+                 "xL <= x < xR, colours truncated to 8 bits"
+               : "the lecture's: pixel (x, y) sampled at its centre (x + 0.5, y + 0.5), rows "
+                 "ymin <= y + 0.5 < ymax, pixels xL <= x + 0.5 < xR, colours rounded to 8 bits";
 }
 
 std::optional<Shading> shadingFromName(const std::string& name)

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "convention.h"
 #include "mistakes.h"
 #include "scene.h"
 #include "shading.h"
@@ -45,6 +46,7 @@ struct Settings {
     Shading shading = Shading::Flat;
     Specular specular;     // off: the lecture's matte surfaces
     Mistakes mistakes = 0; // none: the lecture's pipeline
+    Convention convention = Convention::PixelCentres;
 
     bool operator==(const Settings&) const = default;
 };
@@ -87,5 +89,8 @@ std::optional<OperationKind> operationFromName(const std::string& name);
 std::string operationText(const Operation& op); // "translate 10, 0, 0", "rotate-y 30"
 std::string shadingName(Shading shading);       // "flat", "gouraud", "phong"
 std::optional<Shading> shadingFromName(const std::string& name);
+std::string conventionName(Convention convention); // "pixel-centres", "comp261"
+std::optional<Convention> conventionFromName(const std::string& name);
+std::string conventionMeaning(Convention convention); // what it samples and rounds, a line
 
 } // namespace pipestep

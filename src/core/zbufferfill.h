@@ -72,11 +72,21 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
                  Mistakes mistakes = 0)
 {
     uint32_t drawn = 0;
+    EdgeRow shifted;
     for (size_t r = 0; r < rows.size(); ++r) {
-        const EdgeRow& row = rows[r];
-        const PixelSpan covered = recorder.covered(r, row, buffers.width);
+        const PixelSpan covered = recorder.covered(r, rows[r], buffers.width);
         if (covered.first >= covered.end)
             continue;
+        // Whole-number samples (comp261): pixel x at x is pixel x's centre x + 0.5 of the row
+        // moved half a pixel right, so the loops below, and the log's replay, stay one.
+        const EdgeRow* drawnRow = &rows[r];
+        if (buffers.rule.wholeNumbers) {
+            shifted = rows[r];
+            shifted.xL += 0.5;
+            shifted.xR += 0.5;
+            drawnRow = &shifted;
+        }
+        const EdgeRow& row = *drawnRow;
         // (Only a last-row-drawn row's span can be a single point, its vertex's.)
         const double span = row.xR - row.xL;
         const double dzdx = span > 0.0 ? (row.zR - row.zL) / span : 0.0;

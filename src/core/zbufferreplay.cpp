@@ -36,7 +36,7 @@ const FrameBuffer& ZBufferReplay::moveTo(const Trace& trace, size_t logPosition)
             }
         } else {
             m_buffers.reset(trace.width(), trace.height(), trace.perPixelColour(),
-                            zBufferRule(trace.settings.mistakes));
+                            zBufferRule(trace.settings.mistakes, trace.settings.convention));
             m_position = 0;
             if (m_counting)
                 m_owned.assign(trace.polygons.size(), 0);

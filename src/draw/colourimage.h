@@ -9,22 +9,28 @@
 
 namespace pipestep {
 
-// One channel, 0-1, as it is written: round(255 c). Inline: it runs for every pixel.
-inline int toByte(double channel)
+// One channel, 0-1, as it is written: round(255 c); truncated, (int) (255 c), under the
+// comp261 convention, as the course's getShading does. Inline: it runs for every pixel.
+inline int toByte(double channel, bool truncate = false)
 {
-    const double c = channel < 0.0 ? 0.0 : (channel > 1.0 ? 1.0 : channel);
-    return static_cast<int>(c * 255.0 + 0.5);
+    return colourByte(channel, truncate);
 }
 
-inline QRgb toRgb(glm::dvec3 colour)
+inline QRgb toRgb(glm::dvec3 colour, bool truncate = false)
 {
-    return qRgb(toByte(colour.r), toByte(colour.g), toByte(colour.b));
+    return qRgb(toByte(colour.r, truncate), toByte(colour.g, truncate), toByte(colour.b, truncate));
 }
 
 // A pixel's own colour (smooth shading), a float as the z-buffer holds it.
-inline QRgb toRgb(glm::vec3 colour)
+inline QRgb toRgb(glm::vec3 colour, bool truncate = false)
 {
-    return toRgb(glm::dvec3(colour));
+    return toRgb(glm::dvec3(colour), truncate);
+}
+
+// Whether a run writes its colours truncated (the comp261 convention).
+inline bool truncatesColours(const Trace& trace)
+{
+    return trace.settings.convention == Convention::Comp261;
 }
 
 // Every polygon's flat colour in 8 bits, at index p + 1, with the background at index 0: a
@@ -36,7 +42,7 @@ inline QRgb pixelRgb(const FrameBuffer& buffers, size_t pixel, const std::vector
 {
     const int32_t owner = buffers.owner[pixel];
     if (owner >= 0 && !buffers.colour.empty())
-        return toRgb(buffers.colour[pixel]);
+        return toRgb(buffers.colour[pixel], buffers.rule.wholeNumbers);
     return palette[owner + 1];
 }
 

@@ -1,6 +1,7 @@
 #include "exporttables.h"
 
 #include "cursor.h"
+#include "edgelist.h"
 #include "numbertext.h"
 
 #include <algorithm>
@@ -96,6 +97,46 @@ bool writeVerticesCsv(const Trace& trace, int64_t step, const WriteSink& sink)
         }
     }
     return csv.finish();
+}
+
+bool writeEdgesCsv(const Trace& trace, const Step& step, const WriteSink& sink)
+{
+    TableText csv(sink);
+    csv.add("polygon,y,xL,zL,xR,zR\n");
+    // The polygons are drawn in file order: those before the step's are done, its own up to
+    // the step's scanline, none after it (nor any before the first is drawn).
+    const bool all = step.stage == Stage::Image;
+    const EdgeListRule rule = edgeListRule(trace.settings.mistakes, trace.settings.convention);
+    std::vector<EdgeRow> rows;
+    for (const int p : trace.visiblePolygons) {
+        const bool current = !all && p == step.polygon;
+        if (!all && (step.stage < Stage::Shade || p > step.polygon ||
+                     (current && step.stage != Stage::ZBuffer)))
+            break;
+        const Polygon& polygon = trace.scene->polygons[p];
+        const PolygonCorners screen{trace.screenVertices.data(),
+                                    &trace.scene->indices[polygon.firstIndex],
+                                    static_cast<int>(polygon.vertexCount)};
+        edgeList(screen, trace.height(), rows, nullptr, rule);
+        for (const EdgeRow& row : rows) {
+            if (current && step.scanline >= 0 && row.y > step.scanline)
+                break;
+            csv.whole(p);
+            csv.add(',');
+            csv.whole(row.y);
+            for (const double v : {row.xL, row.zL, row.xR, row.zR}) {
+                csv.add(',');
+                csv.number(v);
+            }
+            csv.add('\n');
+        }
+    }
+    return csv.finish();
+}
+
+QByteArray edgesCsv(const Trace& trace, const Step& step)
+{
+    return collectPieces([&](const WriteSink& sink) { return writeEdgesCsv(trace, step, sink); });
 }
 
 QByteArray verticesCsv(const Trace& trace, int64_t step)

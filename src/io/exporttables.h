@@ -1,6 +1,7 @@
 #pragma once
 
 #include "folderupdate.h"
+#include "step.h"
 #include "trace.h"
 
 #include <QByteArray>
@@ -16,6 +17,12 @@ namespace pipestep {
 // Written into `sink` a piece at a time (false if it refused one), or made whole.
 bool writeVerticesCsv(const Trace& trace, int64_t step, const WriteSink& sink);
 QByteArray verticesCsv(const Trace& trace, int64_t step);
+
+// edges.csv: polygon,y,xL,zL,xR,zR for every row of the edge list of every visible polygon
+// drawn up to `step` (the one being drawn, its rows up to the step's scanline), in the
+// convention in force, for a spreadsheet beside a student's own edge lists.
+bool writeEdgesCsv(const Trace& trace, const Step& step, const WriteSink& sink);
+QByteArray edgesCsv(const Trace& trace, const Step& step);
 
 // polygons.csv: polygon,status,nx,ny,nz,cos[,cos2...],r,g,b,pixels_drawn,pixels_final with the
 // unit normal, as known at `step`: status and normal from Cull on, cosines and colour from the

@@ -88,7 +88,7 @@ ReferenceImage referenceOf(const Frame& frame, const Settings& settings, int pol
     std::vector<QRgb> palette(frame.polygonColours.size() + 1);
     palette[0] = toRgb(glm::dvec3(backgroundGrey));
     for (size_t p = 0; p < frame.polygonColours.size(); ++p)
-        palette[p + 1] = toRgb(frame.polygonColours[p]);
+        palette[p + 1] = toRgb(frame.polygonColours[p], frame.buffers.rule.wholeNumbers);
     for (int y = 0; y < settings.height; ++y) {
         auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
         const size_t row = static_cast<size_t>(y) * settings.width;
@@ -362,7 +362,7 @@ std::vector<Candidate> diagnose(const Scene& scene, const Settings& settings,
         // Their background stands for the grey, so a chosen background is no difference.
         palette.assign(frame.polygonColours.size() + 1, comparison.theirBackground);
         for (size_t p = 0; p < frame.polygonColours.size(); ++p)
-            palette[p + 1] = toRgb(frame.polygonColours[p]);
+            palette[p + 1] = toRgb(frame.polygonColours[p], frame.buffers.rule.wholeNumbers);
         Candidate candidate{set, 0, 0, differing};
         const FrameBuffer& b = frame.buffers;
         for (int y = 0; y < comparison.height; ++y) {

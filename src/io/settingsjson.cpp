@@ -84,8 +84,9 @@ public:
     }
     bool read(const QJsonObject& o, Settings& s)
     {
-        static const QStringList known = {"size", "operations", "view",     "lights",  "ambient",
-                                          "fit",  "shading",    "specular", "mistakes"};
+        static const QStringList known = {"size",     "operations", "view",    "lights",
+                                          "ambient",  "fit",        "shading", "specular",
+                                          "mistakes", "convention"};
         for (const QString& key : o.keys())
             if (!known.contains(key))
                 return fail(key, QStringLiteral("settings has no field '%1' (it has %2)")
@@ -161,6 +162,13 @@ public:
                 return fail("fit", QStringLiteral("fit must be true or false"));
             s.fit = o["fit"].toBool();
         }
+        if (o.contains("convention")) {
+            const auto convention = conventionFromName(o["convention"].toString().toStdString());
+            if (!convention)
+                return fail("convention",
+                            QStringLiteral("convention must be pixel-centres or comp261"));
+            s.convention = *convention;
+        }
         if (o.contains("shading")) {
             const auto shading = shadingFromName(o["shading"].toString().toStdString());
             if (!shading)
@@ -223,6 +231,8 @@ QJsonObject settingsJson(const Settings& s)
     if (s.specular.on()) // matte surfaces, the lecture's, say nothing of it
         o["specular"] = QJsonObject{{"strength", jsonNumber(s.specular.strength)},
                                     {"exponent", jsonNumber(s.specular.exponent)}};
+    if (s.convention != Convention::PixelCentres) // the lecture's says nothing of it
+        o["convention"] = QString::fromStdString(conventionName(s.convention));
     if (s.mistakes) { // the lecture's pipeline says nothing of them
         QJsonArray names;
         for (const MistakeInfo& info : mistakeTable())

@@ -51,6 +51,9 @@ std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& opt
                       owned = cursor.pixelsOwned()](const WriteSink& sink) {
                          return writePolygonsCsv(trace, step, drawn, owned, {}, sink);
                      }});
+    files.push_back({"edges.csv", {}, [&trace, at = cursor.step()](const WriteSink& sink) {
+                         return writeEdgesCsv(trace, at, sink);
+                     }});
     files.push_back({"depth.npy", npyFloat32(buffers.depth.data(), buffers.height, buffers.width)});
     files.push_back({"owner.npy", npyInt32(buffers.owner.data(), buffers.height, buffers.width)});
     const QImage image = colourImage(trace, buffers).convertToFormat(QImage::Format_RGB888);

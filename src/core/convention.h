@@ -1,0 +1,24 @@
+#pragma once
+
+namespace pipestep {
+
+// Where the pipeline samples and how it writes a colour in 8 bits: at pixel centres, rounded
+// (the lecture's, as GPUs do), or as the COMP261 assignment and its tests do, at whole x and y
+// with rows from ceil(ymin) to floor(ymax) (the last one not drawn) and colours truncated.
+enum class Convention { PixelCentres, Comp261 };
+
+// Where pixel or row k is sampled: k + 0.5, or k itself.
+inline double sampleOffset(Convention convention)
+{
+    return convention == Convention::Comp261 ? 0.0 : 0.5;
+}
+
+// One colour channel, 0-1, in 8 bits: round(255 c), or truncated, (int) (255 c), under the
+// comp261 convention as the course's getShading does. Inline: it runs for every pixel.
+inline int colourByte(double channel, bool truncate)
+{
+    const double c = channel < 0.0 ? 0.0 : (channel > 1.0 ? 1.0 : channel);
+    return static_cast<int>(c * 255.0 + (truncate ? 0.0 : 0.5));
+}
+
+} // namespace pipestep
