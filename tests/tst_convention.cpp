@@ -158,19 +158,39 @@ void TestConvention::shadingIsTruncatedToEightBits()
     };
     const Case cases[] = {
         // Ambient only: 10 / 255 of 255: 10 either way.
-        {"ambient only", {255, 255, 255}, {0, 0, -1}, {0, 0, 0}, {10, 10, 10}, qRgb(10, 10, 10),
+        {"ambient only",
+         {255, 255, 255},
+         {0, 0, -1},
+         {0, 0, 0},
+         {10, 10, 10},
+         qRgb(10, 10, 10),
          qRgb(10, 10, 10)},
         // Straight on, cos = 1: r = 255 x (100 / 255) (100 / 255) = 39.2 -> 39; g and b 100.
-        {"straight on", {100, 100, 255}, {0, 0, -1}, {100, 255, 100}, {0, 0, 0},
-         qRgb(39, 100, 100), qRgb(39, 100, 100)},
+        {"straight on",
+         {100, 100, 255},
+         {0, 0, -1},
+         {100, 255, 100},
+         {0, 0, 0},
+         qRgb(39, 100, 100),
+         qRgb(39, 100, 100)},
         // From behind, cos = -1: the light adds nothing, the ambient 10 stays.
-        {"backlit", {255, 255, 255}, {0, 0, 1}, {255, 0, 0}, {10, 10, 10}, qRgb(10, 10, 10),
+        {"backlit",
+         {255, 255, 255},
+         {0, 0, 1},
+         {255, 0, 0},
+         {10, 10, 10},
+         qRgb(10, 10, 10),
          qRgb(10, 10, 10)},
         // Angled: cos = 1 / |(-2.5, -1, -1)| = 1 / sqrt(8.25) = 0.348155. r = 255 x 0.392157 x
         // 0.348155 x 0.392157 = 13.65; g = 255 x 0.348155 x 0.392157 = 34.82; b the same.
         // Truncated (13, 34, 34), the course's; rounded (14, 35, 35).
-        {"angled", {100, 100, 255}, {-2.5, -1, -1}, {100, 255, 100}, {0, 0, 0},
-         qRgb(13, 34, 34), qRgb(14, 35, 35)},
+        {"angled",
+         {100, 100, 255},
+         {-2.5, -1, -1},
+         {100, 255, 100},
+         {0, 0, 0},
+         qRgb(13, 34, 34),
+         qRgb(14, 35, 35)},
     };
     for (const Case& k : cases)
         for (const Convention c : both) {

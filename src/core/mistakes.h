@@ -40,8 +40,8 @@ constexpr bool has(Mistakes set, Mistake m)
 
 struct MistakeInfo {
     Mistake mistake;
-    const char* name;  // as settings, lessons and the CLI write it: "rounded-spans"
-    const char* wrote; // what a student would have written, in one line
+    const char* name;   // as settings, lessons and the CLI write it: "rounded-spans"
+    const char* wrote;  // what a student would have written, in one line
     const char* advice; // what to check when a renderer's image looks like it, in a sentence
 };
 const std::vector<MistakeInfo>& mistakeTable();
