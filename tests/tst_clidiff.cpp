@@ -260,6 +260,29 @@ void TestCliDiff::yourImageAgainstTheLectures()
     QCOMPARE(pixels["differ"].toInt() + pixels["rounding"].toInt(), differ);
     QVERIFY(QImage(QDir(out).filePath("diff.png")).width() > 1200);
 
+    // A renderer of the course's own convention (whole-number samples, truncated colours) is
+    // told apart from a mistaken one: its image is compared under that convention, and the
+    // mistake it makes as well is still found whole.
+    const QString course = render("comp261", {"--convention", "comp261"});
+    const Result same261 =
+        cli({"diff", a, QDir(course).filePath("image.png"), "--out", m_dir.filePath("c261")});
+    QCOMPARE(same261.exitCode, 0);
+    QVERIFY2(same261.out.startsWith("convention: your image follows the comp261 convention"),
+             qPrintable(same261.out));
+    QCOMPARE(json(m_dir.filePath("c261/summary.json"))["convention_assumed"].toString(),
+             QString("comp261"));
+    const QString both =
+        render("comp261-cull-sign", {"--convention", "comp261", "--mistake", "cull-sign"});
+    const Result mistaken = cli({"diff", a, QDir(both).filePath("image.png"), "--out",
+                                 m_dir.filePath("c261-cs"), "--diagnose"});
+    QCOMPARE(mistaken.exitCode, 3);
+    QVERIFY2(mistaken.out.contains("convention: your image follows the comp261 convention") &&
+                 mistaken.out.contains("\nbest=cull-sign explains=100.0%\n"),
+             qPrintable(mistaken.out));
+    // The lecture's own image is not taken for the other convention.
+    QVERIFY(!same.out.contains("convention:"));
+    QVERIFY(json(m_dir.filePath("own/summary.json"))["convention_assumed"].isNull());
+
     // Another size is refused, and nothing written.
     const QImage small = lecture.scaled(300, 300);
     const QString smallPath = m_dir.filePath("small.png");

@@ -598,6 +598,18 @@ void TestCompare::yourImageIsDiagnosedAndAMistakeTurnedOn()
     panel->findChild<QPushButton*>("closeButton")->click();
     QVERIFY(!compare->active());
     QVERIFY(m_window->viewportPanel()->viewChoice() != ViewportPanel::kDifferenceChoice);
+
+    // A renderer of the course's own convention: told so, not sent after a mistake.
+    Settings course = c.settings();
+    course.convention = Convention::Comp261;
+    const auto courses = run(c.tracePointer()->scene, course);
+    const QString coursePath = dir.filePath("course.png");
+    QVERIFY(colourImage(*courses, courses->finalBuffers).save(coursePath));
+    QVERIFY(m_window->compareWithImage(coursePath));
+    QVERIFY(compare->comparison().differing() > 0);
+    QVERIFY2(compare->fitNote().startsWith("Your image follows the comp261 convention: made so, "
+                                           "this run differs in 0 pixels"),
+             qPrintable(compare->fitNote()));
 }
 
 QTEST_MAIN(TestCompare)

@@ -51,6 +51,8 @@ bool ImageCompare::open(const QString& path, QString& error)
     const std::shared_ptr<const Trace> run = m_controller->tracePointer();
     Settings lecture = t.settings;
     lecture.mistakes = 0;
+    if (m_otherConvention) // as their renderer samples
+        lecture.convention = *m_otherConvention;
     Frame frame;
     if (render(*run->scene, lecture, frame)) {
         const ImageComparison fromLecture = compareImages(
@@ -95,7 +97,32 @@ void ImageCompare::compare()
             line[x] = v > ImageVerdict::Rounding ? imageVerdictColour(v) : qRgb(grey, grey, grey);
         }
     }
-    if (const auto fit = estimateFit(reference, m_theirs, m_comparison))
+    // The other convention: a renderer of the course's (or the lecture's) differs along
+    // every edge and a level off in colour without a mistake; say so when it fits better.
+    m_otherConvention.reset();
+    if (m_comparison.differing() > 0) {
+        Settings other = t.settings;
+        other.convention = t.settings.convention == Convention::Comp261 ? Convention::PixelCentres
+                                                                        : Convention::Comp261;
+        Frame frame;
+        if (render(*t.scene, other, frame)) {
+            const ImageComparison again = compareImages(
+                referenceOf(frame, other, static_cast<int>(t.scene->polygons.size())), m_theirs);
+            const auto exact = [](const ImageComparison& c) {
+                return c.counts[static_cast<int>(ImageVerdict::Same)];
+            };
+            if (again.differing() <= m_comparison.differing() &&
+                exact(again) > exact(m_comparison)) {
+                m_otherConvention = other.convention;
+                m_fitNote = tr("Your image follows the %1 convention: made so, this run differs "
+                               "in %2 pixels, not %3. The Scene panel's Convention sets it.")
+                                .arg(QString::fromStdString(conventionName(other.convention)))
+                                .arg(again.differing())
+                                .arg(m_comparison.differing());
+            }
+        }
+    }
+    if (const auto fit = estimateFit(reference, m_theirs, m_comparison); fit && !m_otherConvention)
         m_fitNote = tr("Your drawing covers (%1, %2) to (%3, %4), the lecture's (%5, %6) to "
                        "(%7, %8): about %9 times its size, moved by (%10, %11). Another fit rule? "
                        "pipestep-cli diff compares under your fit.")

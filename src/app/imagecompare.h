@@ -34,7 +34,8 @@ public:
     const ImageComparison& comparison() const { return m_comparison; }
     const QImage& difference() const { return m_difference; } // a pixel a pixel
     const std::vector<Candidate>& diagnosis() const { return m_diagnosis; }
-    // The drawn boxes' disagreement, when there is one: another fit rule, in a sentence.
+    // The drawn boxes' disagreement, when there is one: another fit rule, in a sentence; or
+    // that their image follows the other convention.
     const QString& fitNote() const { return m_fitNote; }
     // What pixel (x, y) of their image is against the lecture's, in words.
     QString pixelText(int x, int y) const;
@@ -52,6 +53,7 @@ private:
     QImage m_difference;
     std::vector<Candidate> m_diagnosis;
     QString m_fitNote;
+    std::optional<Convention> m_otherConvention; // the one their image fits better, if so
 };
 
 } // namespace pipestep

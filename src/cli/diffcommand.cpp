@@ -209,6 +209,44 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
             fit.reset();
         }
     }
+    // The other convention: a renderer that samples at whole numbers and truncates (the
+    // course's), or at centres and rounds, differs from the other along every edge and in
+    // colours a level off, without a mistake. Taken when it has no more differing pixels and
+    // more exactly equal.
+    std::optional<Convention> conventionAssumed;
+    if (comparison.differing() > 0 && !trace) {
+        QString why; // without the scene there is nothing to run: the comparison stands
+        if (snapshotRun(a, scene, settings, why))
+            trace = runToEnd(scene, settings, a, why);
+    }
+    if (comparison.differing() > 0 && trace) {
+        Settings other = settings;
+        other.convention = settings.convention == Convention::Comp261 ? Convention::PixelCentres
+                                                                      : Convention::Comp261;
+        if (const std::shared_ptr<Trace> run = runToEnd(scene, other, a, error)) {
+            ReferenceImage otherReference = referenceOf(*run);
+            ImageComparison again = compareImages(otherReference, theirs);
+            // Under its own convention a renderer's right pixels are exact, not a level off.
+            const auto exact = [](const ImageComparison& c) {
+                return c.counts[static_cast<int>(ImageVerdict::Same)];
+            };
+            if (again.differing() <= comparison.differing() && exact(again) > exact(comparison)) {
+                std::printf("convention: your image follows the %s convention (%s): compared "
+                            "with the lecture's run under it (%lld pixels differ under %s, %lld "
+                            "under %s)\n",
+                            conventionName(other.convention).c_str(),
+                            conventionMeaning(other.convention).c_str(),
+                            static_cast<long long>(comparison.differing()),
+                            conventionName(settings.convention).c_str(),
+                            static_cast<long long>(again.differing()),
+                            conventionName(other.convention).c_str());
+                reference = std::move(otherReference);
+                comparison = std::move(again);
+                settings = other;
+                conventionAssumed = other.convention;
+            }
+        }
+    }
     std::vector<Candidate> diagnosis;
     if (diagnosing && comparison.differing() > 0)
         diagnosis = diagnose(*scene, settings, comparison, theirs);
@@ -216,8 +254,8 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
     const std::vector<ExportFile> files = {
         {"diff.png", pngBytes(comparisonPicture(reference, theirs, comparison))},
         {"diff.csv", comparisonCsv(comparison)},
-        {"summary.json",
-         comparisonSummary(a, imagePath, comparison, fit, diagnosing ? &diagnosis : nullptr)}};
+        {"summary.json", comparisonSummary(a, imagePath, comparison, fit,
+                                           diagnosing ? &diagnosis : nullptr, conventionAssumed)}};
     if (!writeExportFiles(parser.value("out"), files, error))
         return fail("diff", error, IoFailure);
     const auto count = [&](ImageVerdict v) {

@@ -499,7 +499,8 @@ QJsonArray rgbArray(QRgb colour)
 
 QByteArray comparisonSummary(const QString& reference, const QString& image,
                              const ImageComparison& c, const std::optional<FitEstimate>& fit,
-                             const std::vector<Candidate>* diagnosis)
+                             const std::vector<Candidate>* diagnosis,
+                             std::optional<Convention> conventionAssumed)
 {
     QJsonObject pixels{{"total", static_cast<qint64>(c.total())},
                        {"differ", static_cast<qint64>(c.differing())}};
@@ -525,6 +526,9 @@ QByteArray comparisonSummary(const QString& reference, const QString& image,
     } else {
         summary["fit_assumed"] = QJsonValue();
     }
+    summary["convention_assumed"] =
+        conventionAssumed ? QJsonValue(QString::fromStdString(conventionName(*conventionAssumed)))
+                          : QJsonValue();
     if (diagnosis) {
         QJsonArray ranked;
         for (size_t k = 0; k < diagnosis->size() && k < 5; ++k) {

@@ -97,7 +97,8 @@ QByteArray comparisonCsv(const ImageComparison& comparison);
 QByteArray comparisonSummary(const QString& reference, const QString& image,
                              const ImageComparison& comparison,
                              const std::optional<FitEstimate>& fit,
-                             const std::vector<Candidate>* diagnosis);
+                             const std::vector<Candidate>* diagnosis,
+                             std::optional<Convention> conventionAssumed = std::nullopt);
 // "best=cull-sign explains=99.7%", or why there is none.
 QString diagnosisLine(const std::vector<Candidate>& diagnosis);
 
