@@ -87,40 +87,17 @@ void ImageCompare::compare()
     }
     const ReferenceImage reference = referenceOf(t);
     m_comparison = compareImages(reference, m_theirs);
-    m_difference = QImage(t.width(), t.height(), QImage::Format_RGB32);
-    for (int y = 0; y < t.height(); ++y) {
-        auto* line = reinterpret_cast<QRgb*>(m_difference.scanLine(y));
-        const auto* lecture = reinterpret_cast<const QRgb*>(reference.image.constScanLine(y));
-        for (int x = 0; x < t.width(); ++x) {
-            const ImageVerdict v = m_comparison.verdicts[static_cast<size_t>(y) * t.width() + x];
-            const int grey = qGray(lecture[x]) / 3 + 40; // the same, dimmed
-            line[x] = v > ImageVerdict::Rounding ? imageVerdictColour(v) : qRgb(grey, grey, grey);
-        }
-    }
+    m_difference = differencePicture(reference, m_comparison);
     // The other convention: a renderer of the course's (or the lecture's) differs along
     // every edge and a level off in colour without a mistake; say so when it fits better.
     m_otherConvention.reset();
-    if (m_comparison.differing() > 0) {
-        Settings other = t.settings;
-        other.convention = t.settings.convention == Convention::Comp261 ? Convention::PixelCentres
-                                                                        : Convention::Comp261;
-        Frame frame;
-        if (render(*t.scene, other, frame)) {
-            const ImageComparison again = compareImages(
-                referenceOf(frame, other, static_cast<int>(t.scene->polygons.size())), m_theirs);
-            const auto exact = [](const ImageComparison& c) {
-                return c.counts[static_cast<int>(ImageVerdict::Same)];
-            };
-            if (again.differing() <= m_comparison.differing() &&
-                exact(again) > exact(m_comparison)) {
-                m_otherConvention = other.convention;
-                m_fitNote = tr("Your image follows the %1 convention: made so, this run differs "
-                               "in %2 pixels, not %3. The Scene panel's Convention sets it.")
-                                .arg(QString::fromStdString(conventionName(other.convention)))
-                                .arg(again.differing())
-                                .arg(m_comparison.differing());
-            }
-        }
+    if (const auto other = otherConvention(*t.scene, t.settings, m_theirs, m_comparison)) {
+        m_otherConvention = other->settings.convention;
+        m_fitNote = tr("Your image follows the %1 convention: made so, this run differs in %2 "
+                       "pixels, not %3. The Scene panel's Convention sets it.")
+                        .arg(QString::fromStdString(conventionName(*m_otherConvention)))
+                        .arg(other->comparison.differing())
+                        .arg(m_comparison.differing());
     }
     if (const auto fit = estimateFit(reference, m_theirs, m_comparison); fit && !m_otherConvention)
         m_fitNote = tr("Your drawing covers (%1, %2) to (%3, %4), the lecture's (%5, %6) to "

@@ -75,7 +75,8 @@ void PixelPanel::refresh()
     // The summary as core writes it, the same a depth or owner prompt's working starts with.
     QString text = QString::fromStdString(
         pixelSummary(cursor.trace(), cursor.buffers(), history, pixel->x(), pixel->y()));
-    if (m_imageCompare && m_imageCompare->comparable())
+    // Their image is compared with the run's end: before it, that end is not known yet.
+    if (m_imageCompare && m_imageCompare->comparable() && cursor.step().stage == Stage::Image)
         text += ' ' + m_imageCompare->pixelText(pixel->x(), pixel->y());
     m_ui->heading->setText(text);
     m_model.setHistory(std::move(history));

@@ -219,34 +219,23 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
         if (snapshotRun(a, scene, settings, why))
             trace = runToEnd(scene, settings, a, why);
     }
-    if (comparison.differing() > 0 && trace) {
-        Settings other = settings;
-        other.convention = settings.convention == Convention::Comp261 ? Convention::PixelCentres
-                                                                      : Convention::Comp261;
-        if (const std::shared_ptr<Trace> run = runToEnd(scene, other, a, error)) {
-            ReferenceImage otherReference = referenceOf(*run);
-            ImageComparison again = compareImages(otherReference, theirs);
-            // Under its own convention a renderer's right pixels are exact, not a level off.
-            const auto exact = [](const ImageComparison& c) {
-                return c.counts[static_cast<int>(ImageVerdict::Same)];
-            };
-            if (again.differing() <= comparison.differing() && exact(again) > exact(comparison)) {
-                std::printf("convention: your image follows the %s convention (%s): compared "
-                            "with the lecture's run under it (%lld pixels differ under %s, %lld "
-                            "under %s)\n",
-                            conventionName(other.convention).c_str(),
-                            conventionMeaning(other.convention).c_str(),
-                            static_cast<long long>(comparison.differing()),
-                            conventionName(settings.convention).c_str(),
-                            static_cast<long long>(again.differing()),
-                            conventionName(other.convention).c_str());
-                reference = std::move(otherReference);
-                comparison = std::move(again);
-                settings = other;
-                conventionAssumed = other.convention;
-            }
+    if (trace)
+        if (std::optional<OtherConvention> other =
+                otherConvention(*scene, settings, theirs, comparison)) {
+            std::printf("convention: your image follows the %s convention (%s): compared with "
+                        "the lecture's run under it (%lld pixels differ under %s, %lld under "
+                        "%s)\n",
+                        conventionName(other->settings.convention).c_str(),
+                        conventionMeaning(other->settings.convention).c_str(),
+                        static_cast<long long>(comparison.differing()),
+                        conventionName(settings.convention).c_str(),
+                        static_cast<long long>(other->comparison.differing()),
+                        conventionName(other->settings.convention).c_str());
+            reference = std::move(other->reference);
+            comparison = std::move(other->comparison);
+            settings = other->settings;
+            conventionAssumed = settings.convention;
         }
-    }
     std::vector<Candidate> diagnosis;
     if (diagnosing && comparison.differing() > 0)
         diagnosis = diagnose(*scene, settings, comparison, theirs);

@@ -75,26 +75,30 @@ std::string mistakeName(Mistake m)
     return "?";
 }
 
-std::string mistakesAdvice(Mistakes set)
+namespace {
+// One field of each mistake of a set, in the table's order, `separator` between them.
+std::string joined(Mistakes set, const char* MistakeInfo::*field, const char* separator)
 {
     std::string text;
     for (const MistakeInfo& info : mistakeTable())
         if (has(set, info.mistake)) {
-            // (Appended in two, not " " + ...: GCC 12 warns, wrongly, about that.)
+            // (Appended in two, not separator + ...: GCC 12 warns, wrongly, about that.)
             if (!text.empty())
-                text.append(" ");
-            text.append(info.advice);
+                text.append(separator);
+            text.append(info.*field);
         }
     return text;
+}
+} // namespace
+
+std::string mistakesAdvice(Mistakes set)
+{
+    return joined(set, &MistakeInfo::advice, " ");
 }
 
 std::string mistakesText(Mistakes set)
 {
-    std::string text;
-    for (const MistakeInfo& info : mistakeTable())
-        if (has(set, info.mistake))
-            text += (text.empty() ? "" : ", ") + std::string(info.name);
-    return text;
+    return joined(set, &MistakeInfo::name, ", ");
 }
 
 } // namespace pipestep

@@ -410,7 +410,9 @@ int pictureFactor(int width, int height)
     return std::max(1, 400 / std::max(width, height));
 }
 
-QImage differenceOf(const ReferenceImage& reference, const QImage& theirs, const ImageComparison& c)
+} // namespace
+
+QImage differencePicture(const ReferenceImage& reference, const ImageComparison& c)
 {
     QImage image(c.width, c.height, QImage::Format_RGB32);
     for (int y = 0; y < c.height; ++y) {
@@ -426,11 +428,30 @@ QImage differenceOf(const ReferenceImage& reference, const QImage& theirs, const
             }
         }
     }
-    (void)theirs;
     return image;
 }
 
-} // namespace
+std::optional<OtherConvention> otherConvention(const Scene& scene, const Settings& settings,
+                                               const QImage& theirs,
+                                               const ImageComparison& comparison)
+{
+    OtherConvention other;
+    other.settings = settings;
+    other.settings.convention =
+        settings.convention == Convention::Comp261 ? Convention::PixelCentres : Convention::Comp261;
+    Frame frame;
+    if (comparison.differing() == 0 || !render(scene, other.settings, frame))
+        return std::nullopt;
+    other.reference = referenceOf(frame, other.settings, static_cast<int>(scene.polygons.size()));
+    other.comparison = compareImages(other.reference, theirs);
+    const auto exact = [](const ImageComparison& c) {
+        return c.counts[static_cast<int>(ImageVerdict::Same)];
+    };
+    if (other.comparison.differing() > comparison.differing() ||
+        exact(other.comparison) <= exact(comparison))
+        return std::nullopt;
+    return other;
+}
 
 QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
                          const ImageComparison& c)
@@ -446,7 +467,7 @@ QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
     painter.setFont(font);
     painter.setPen(Qt::black);
     const QImage pictures[3] = {reference.image, theirs.convertToFormat(QImage::Format_RGB32),
-                                differenceOf(reference, theirs, c)};
+                                differencePicture(reference, c)};
     const QString captions[3] = {QStringLiteral("The lecture's pipeline"),
                                  QStringLiteral("Your image"), QStringLiteral("The difference")};
     for (int k = 0; k < 3; ++k) {
