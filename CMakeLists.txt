@@ -14,6 +14,7 @@ find_package(glm REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(fmt REQUIRED)
 find_package(FastFloat REQUIRED)
+find_package(GIF 5 REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)
 qt_standard_project_setup()
 

@@ -1,5 +1,6 @@
 # pipestep-cli: the headless tool, for scripts, slides and marking.
 add_executable(pipestep-cli
+    animatecommand.cpp
     benchcommand.cpp
     checkcommand.cpp
     commands.h

@@ -16,6 +16,7 @@ int benchCommand(const QStringList& arguments);
 int lessonCommand(const QStringList& arguments);
 int explainCommand(const QStringList& arguments);
 int diffCommand(const QStringList& arguments);
+int animateCommand(const QStringList& arguments);
 
 // Parses `arguments` for `command`; prints help or the error itself. Returns -1 to go on,
 // else the exit code.

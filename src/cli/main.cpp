@@ -21,6 +21,7 @@ const char* usage =
     "  lesson LESSON --out DIR  a snapshot of every step and a handout\n"
     "  explain SCENE            print the working of each stage, a polygon or a pixel\n"
     "  diff A B --out DIR       what differs between two runs: pixels, polygons, matrices\n"
+    "  animate SCENE --out GIF  the run in motion, for slides: a GIF, frame by frame\n"
     "  bench SCENE              time untraced and traced renders\n"
     "\n"
     "pipestep-cli COMMAND --help shows a command's options.\n";
@@ -85,6 +86,8 @@ int main(int argc, char* argv[])
         return explainCommand(arguments);
     if (command == "diff")
         return diffCommand(arguments);
+    if (command == "animate")
+        return animateCommand(arguments);
     if (command == "bench")
         return benchCommand(arguments);
     if (command == "lesson")

@@ -61,6 +61,16 @@ struct Prompt {
     std::optional<Step> reveal;
 };
 
+// An animation of a step's run for slides, from the step's "at" to `to` (pipestep-cli animate
+// LESSON, the handout's animations).
+struct LessonAnimation {
+    Step to;
+    Granularity by = Granularity::Polygon;
+    int fps = 10;
+    std::string view; // the viewport's view; empty: the step's own, else the image
+    int line = 0;     // where "animate" is in lesson.json
+};
+
 struct LessonStep {
     int line = 0; // where it starts in lesson.json
     // Where its fields are, for messages about them.
@@ -83,6 +93,7 @@ struct LessonStep {
     // question needs (in the window the panels show them).
     std::vector<Quantity> given;
     std::optional<Prompt> prompt;
+    std::optional<LessonAnimation> animate;
 };
 
 // A guided walk through the lecture on one scene of its own.

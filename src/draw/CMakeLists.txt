@@ -1,6 +1,7 @@
 # Pictures of a run: the image and the depth heatmap with its legend, the wireframe with its
 # labels. QtGui painting, no files and no widgets.
 add_library(pipestep_draw STATIC
+    animationframes.cpp animationframes.h
     colormap.cpp colormap.h
     colormapdata.cpp colormapdata.h
     colourimage.cpp colourimage.h

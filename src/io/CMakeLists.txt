@@ -1,9 +1,12 @@
 # Files in and out: the scene and lesson readers and the export writers. QtCore and QtGui,
 # no widgets.
 add_library(pipestep_io STATIC
+    animation.cpp animation.h
     exportjson.cpp exportjson.h
     exporttables.cpp exporttables.h
     folderupdate.cpp folderupdate.h
+    gifencoder.cpp gifencoder.h
+    gifpalette.cpp gifpalette.h
     imagecomparison.cpp imagecomparison.h
     npy.cpp npy.h
     snapshot.cpp snapshot.h
@@ -21,4 +24,4 @@ add_library(pipestep_io STATIC
 )
 target_include_directories(pipestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipestep_io PUBLIC pipestep_core pipestep_draw Qt6::Core Qt6::Gui
-    PRIVATE tinyobjloader::tinyobjloader_double)
+    PRIVATE tinyobjloader::tinyobjloader_double GIF::GIF)

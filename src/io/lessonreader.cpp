@@ -339,6 +339,41 @@ public:
         return true;
     }
 
+    // "animate": {"to": {...}, "by": "scanline", "fps": 10, "view": "depth"}.
+    bool animation(const QJsonValue& v, LessonStep& s)
+    {
+        LessonAnimation a;
+        a.line = fieldLine("animate", true);
+        if (!v.isObject())
+            return fail(a.line, QStringLiteral("\"animate\" is {\"to\": {\"stage\": ...}, \"by\": "
+                                               "\"polygon\"}"));
+        const QJsonObject o = v.toObject();
+        const int toLine = fieldLine("animate", "to");
+        if (!place(o["to"], a.to, toLine, toLine, toLine, toLine,
+                   "an animation needs \"to\", the step it ends at"))
+            return false;
+        if (o.contains("by")) {
+            const auto by = granularityFromName(o["by"].toString().toStdString());
+            if (!by)
+                return fail(fieldLine("animate", "by"),
+                            QStringLiteral("\"by\" must be stage, polygon or scanline"));
+            a.by = *by;
+        }
+        if (o.contains("fps") && (!integer(o["fps"], a.fps, fieldLine("animate", "fps"), "fps") ||
+                                  a.fps < 1 || a.fps > 50))
+            return fail(fieldLine("animate", "fps"),
+                        QStringLiteral("\"fps\" must be 1 to 50 frames a second"));
+        if (o.contains("view")) {
+            a.view = o["view"].toString().toStdString();
+            if (a.view != "image" && a.view != "depth" && a.view != "scene" && a.view != "all")
+                return fail(fieldLine("animate", "view"),
+                            QStringLiteral("an animation's view must be image, depth, scene or "
+                                           "all"));
+        }
+        s.animate = a;
+        return true;
+    }
+
     bool step(const QJsonObject& o, LessonStep& s)
     {
         s.line = stepLine();
@@ -422,6 +457,8 @@ public:
                 s.given.push_back(q);
             }
         }
+        if (o.contains("animate") && !animation(o["animate"], s))
+            return false;
         if (o.contains("prompt")) {
             const QJsonObject p = o["prompt"].toObject();
             Prompt prompt;

@@ -2,6 +2,7 @@
 # the handout and worksheet written from it.
 add_library(pipestep_lesson STATIC
     handout.cpp handout.h
+    lessonanimations.cpp lessonanimations.h
     lessonhandout.cpp lessonhandout.h
     lessonrun.cpp lessonrun.h
 )

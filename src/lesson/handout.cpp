@@ -413,6 +413,18 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                     imageTag(steps[i].wireframe, "step" + number + "-wireframe.png", inlineImages) +
                     "</p>";
         }
+        if (i < steps.size() && !steps[i].animation.isEmpty()) {
+            // A page cannot play it: there it is named, beside the handout.
+            const QString file = QStringLiteral("step-%1/animation.gif").arg(number);
+            if (inlineImages)
+                html += QStringLiteral("<p><img src='data:image/gif;base64,%1' "
+                                       "style='max-width:100%'></p>")
+                            .arg(QString::fromLatin1(steps[i].animation.toBase64()));
+            html += QStringLiteral("<p class='slide'>Animation: %1 (%2).</p>")
+                        .arg(steps[i].animationCaption.toHtmlEscaped(),
+                             inlineImages ? QStringLiteral("also %1").arg(file)
+                                          : QStringLiteral("in %1 beside this handout").arg(file));
+        }
         // A question's step keeps its numbers for the answers, at the end; another step's
         // numbers that answer a question still to come (on a worksheet, any) are left out.
         if (!step.prompt) {

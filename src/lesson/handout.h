@@ -26,6 +26,9 @@ struct HandoutStep {
     QImage compareA, compareB, difference;
     std::string aHas, bHas; // what each has that the other has not, in words
     std::array<int64_t, kPixelDifferences> counts{};
+    // A step that names an animation: the GIF (step-NN/animation.gif) and what it shows.
+    QByteArray animation;
+    QString animationCaption;
 };
 
 // The pictures of a step at a cursor, leaving out what `hidden` names.

@@ -2,6 +2,7 @@
 
 #include "folderupdate.h"
 #include "handout.h"
+#include "lessonanimations.h"
 #include "quantity.h"
 #include "snapshot.h"
 
@@ -64,6 +65,30 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
         const LessonStep& step = run.lesson.steps[i];
         const int highlight = step.polygon ? *step.polygon : cursor.step().polygon;
         handout.push_back(handoutStep(cursor, options.colormap, highlight, hidden));
+        // Its animation plays on past the step: a worksheet, every question open, leaves it out.
+        AnimationOptions animate;
+        if (options.answers && lessonAnimationOptions(run, i, options.colormap, animate)) {
+            Animation animation(run.trace(i), animate);
+            AnimationReport written;
+            QByteArray gif;
+            QString why;
+            const bool made = animation.writeGif(
+                [&gif](const char* data, size_t size) {
+                    gif.append(data, static_cast<qsizetype>(size));
+                    return true;
+                },
+                {}, written, why);
+            if (!made) {
+                error = QStringLiteral("step %1's animation: %2").arg(i + 1).arg(why);
+                return false;
+            }
+            if (!update.write(name + "/animation.gif", gif, error))
+                return false;
+            handout.back().animation = gif;
+            handout.back().animationCaption = animationCaption(run, i, animation);
+        } else {
+            update.retire(name + "/animation.gif");
+        }
         // A step that compares: run A's snapshot beside it, at B's step or the nearest (the
         // step itself where A has it).
         if (const std::shared_ptr<const Trace> a = run.compareTrace(i)) {

@@ -1,5 +1,6 @@
 #include "lessonrun.h"
 
+#include "animation.h"
 #include "lessonreader.h"
 #include "pipeline.h"
 #include "quantity.h"
@@ -162,6 +163,30 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
                                         .arg(step.pixel->second)
                                         .arg(trace->width())
                                         .arg(trace->height()));
+        if (step.animate) {
+            // It runs forwards from the step, within what a slide can play.
+            const int64_t to = Cursor::indexOf(*trace, step.animate->to);
+            QString why;
+            AnimationOptions options;
+            options.from = index;
+            options.to = to;
+            options.by = step.animate->by;
+            options.fps = step.animate->fps;
+            if (step.prompt)
+                problem(step.animate->line,
+                        QStringLiteral("it asks a question and names an animation, which plays on "
+                                       "past the step and would show the answer: animate a step "
+                                       "without a prompt"));
+            else if (to < 0)
+                notInRun(step.animate->to, step.animate->line);
+            else if (to < index)
+                problem(step.animate->line,
+                        QStringLiteral("its animation ends at %1, before the step itself: an "
+                                       "animation runs forwards from \"at\"")
+                            .arg(stepText(step.animate->to)));
+            else if (Animation animation(trace, options); !animation.check(why))
+                problem(step.animate->line, QStringLiteral("its animation: %1").arg(why));
+        }
         for (const Quantity& given : step.given) {
             cursor.seek(index);
             const QuantityValue value = evaluate(given, cursor);

@@ -1,0 +1,234 @@
+#include "animation.h"
+#include "commands.h"
+#include "lessonanimations.h"
+#include "lessonreader.h"
+#include "sceneloader.h"
+#include "settingsoptions.h"
+#include "snapshot.h"
+
+#include <QCommandLineParser>
+#include <QDir>
+#include <QFileInfo>
+
+#include <cstdio>
+
+namespace pipestep {
+
+namespace {
+QString sizeText(int64_t bytes)
+{
+    if (bytes < 1024 * 1024)
+        return QStringLiteral("%1 KB").arg(QString::number(bytes / 1024.0, 'f', 1));
+    return QStringLiteral("%1 MB").arg(QString::number(bytes / (1024.0 * 1024.0), 'f', 1));
+}
+
+QString reportText(const AnimationReport& report, QSize size)
+{
+    return QStringLiteral("%1 frames of %2x%3, %4 s a play, %5 (%6 bytes); %7")
+        .arg(report.frames)
+        .arg(size.width())
+        .arg(size.height())
+        .arg(QString::number(report.seconds, 'f', 2))
+        .arg(sizeText(report.bytes))
+        .arg(report.bytes)
+        .arg(report.exactFrames == report.frames
+                 ? QStringLiteral("every frame in its exact colours")
+                 : QStringLiteral("%1 frames in exact colours, the others in the animation's "
+                                  "256")
+                       .arg(report.exactFrames));
+}
+
+// The options that shape an animation, read into `options` for `trace`.
+bool readAnimationOptions(const QCommandLineParser& parser, const Trace& trace,
+                          AnimationOptions& options, QString& error)
+{
+    if (parser.isSet("by")) {
+        const auto by = granularityFromName(parser.value("by").toStdString());
+        if (!by) {
+            error = QStringLiteral("--by must be stage, polygon or scanline, not '%1'")
+                        .arg(parser.value("by"));
+            return false;
+        }
+        options.by = *by;
+    }
+    if (parser.isSet("view")) {
+        const auto view = animationViewFromName(parser.value("view").toStdString());
+        if (!view) {
+            error = QStringLiteral("--view must be image, depth, scene or all, not '%1'")
+                        .arg(parser.value("view"));
+            return false;
+        }
+        options.view = *view;
+    }
+    if (parser.isSet("fps")) {
+        bool ok = false;
+        options.fps = parser.value("fps").toInt(&ok);
+        if (!ok) {
+            error = QStringLiteral("--fps is a whole number of frames a second, not '%1'")
+                        .arg(parser.value("fps"));
+            return false;
+        }
+    }
+    if (parser.isSet("hold-last")) {
+        bool ok = false;
+        options.holdLast = parser.value("hold-last").toDouble(&ok);
+        if (!ok) {
+            error =
+                QStringLiteral("--hold-last is seconds, not '%1'").arg(parser.value("hold-last"));
+            return false;
+        }
+    }
+    if (parser.isSet("turntable")) {
+        if (parser.isSet("from") || parser.isSet("to") || parser.isSet("by")) {
+            error = QStringLiteral("--turntable shows each angle's finished image: --from, --to "
+                                   "and --by are for the steps of one run");
+            return false;
+        }
+        Turntable turntable;
+        if (!parseTurntable(parser.value("turntable"), turntable, error))
+            return false;
+        options.turntable = turntable;
+        return true;
+    }
+    if (parser.isSet("from") &&
+        !parseAnimationStep(trace, parser.value("from"), options.from, error)) {
+        error = "--from: " + error;
+        return false;
+    }
+    if (parser.isSet("to") && !parseAnimationStep(trace, parser.value("to"), options.to, error)) {
+        error = "--to: " + error;
+        return false;
+    }
+    return true;
+}
+// One GIF per lesson step that names an animation, into `folder`.
+int animateLessonCommand(const QString& path, const QString& folder, Colormap colormap,
+                         const RunLimits& limits)
+{
+    LessonRun run;
+    std::vector<LoadError> errors;
+    if (!loadLesson(path, run, errors, limits)) {
+        for (const LoadError& e : errors)
+            std::fprintf(stderr, "%s\n", qPrintable(e.message()));
+        return BadInput;
+    }
+    FolderUpdate update(folder);
+    QStringList written;
+    QString error;
+    if (!writeLessonAnimations(run, update, colormap, written, error) || !update.commit(error))
+        return fail("animate", error, IoFailure);
+    if (written.isEmpty()) {
+        std::printf("\"%s\" names no animation: no step has \"animate\"\n",
+                    run.lesson.title.c_str());
+        return Success;
+    }
+    std::printf("animations of \"%s\" written to %s: %s\n", run.lesson.title.c_str(),
+                qPrintable(QDir(folder).absolutePath()), qPrintable(written.join(", ")));
+    return Success;
+}
+} // namespace
+
+int animateCommand(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    parser.setApplicationDescription(
+        "Writes an animated GIF of SCENE's run, one frame per step from --from to --to at the "
+        "granularity of --by (the whole run by polygon unless told), drawn as the viewport "
+        "draws it with a caption below; or a turntable, one frame per view angle. Plays in "
+        "slide programs and browsers. Of a LESSON, one GIF per step that names an animation "
+        "(\"animate\" in lesson.json), into the folder --out: step-03.gif, ...");
+    parser.addPositionalArgument("SCENE", "A scene file, or a lesson folder (or its lesson.json).");
+    parser.addOption({"out", "The GIF to write (a folder for a lesson).", "FILE"});
+    parser.addOption({"frames",
+                      "Also (or only) a PNG per frame into this folder: "
+                      "frame-0001.png, ...",
+                      "DIR"});
+    parser.addOption({"from",
+                      "The first step: its number as the timeline shows it, or "
+                      "stage:polygon:scanline (z-buffer:4:296, shade:4, cull). Default: input.",
+                      "STEP"});
+    parser.addOption({"to", "The last step, as --from. Default: the image at the end.", "STEP"});
+    parser.addOption({"by", "A frame per stage, polygon (default) or scanline.", "GRANULARITY"});
+    parser.addOption({"view", "image (default), depth, scene or all three side by side.", "VIEW"});
+    parser.addOption({"fps", "Frames a second, 1 to 50 (default 10).", "N"});
+    parser.addOption({"hold-last",
+                      "Seconds the last frame stays before it plays again "
+                      "(default 2).",
+                      "SECONDS"});
+    parser.addOption({"turntable",
+                      "One frame per view angle instead: FRAMES yaw angles from FROM to TO "
+                      "degrees, both included (0:360:36).",
+                      "FROM:TO:FRAMES"});
+    SettingsOptions::addColormap(parser);
+    SettingsOptions::addTraceLimit(parser);
+    SettingsOptions settingsOptions;
+    settingsOptions.addTo(parser);
+    if (const int done = parseCommandLine(parser, "animate", arguments); done >= 0)
+        return done;
+
+    const QStringList positional = parser.positionalArguments();
+    if (positional.size() != 1)
+        return fail("animate", "give exactly one SCENE file or LESSON folder (see pipestep-cli "
+                               "animate --help)");
+    if (!parser.isSet("out") && !parser.isSet("frames"))
+        return fail("animate", "--out FILE.gif (or --frames DIR) is required: where the "
+                               "animation goes");
+    RunLimits limits;
+    AnimationOptions options;
+    QString error;
+    if (!SettingsOptions::readColormap(parser, options.colormap, error) ||
+        !SettingsOptions::readTraceLimit(parser, limits, error))
+        return fail("animate", error);
+    options.limits = limits;
+
+    if (isLessonPath(positional[0])) {
+        if (!parser.isSet("out"))
+            return fail("animate", "--out DIR is required: the folder the lesson's animations "
+                                   "go to");
+        return animateLessonCommand(positional[0], parser.value("out"), options.colormap, limits);
+    }
+
+    Settings settings;
+    if (!settingsOptions.read(parser, settings, error))
+        return fail("animate", error);
+    auto scene = std::make_shared<Scene>();
+    LoadError loadError;
+    if (!loadScene(positional[0], *scene, loadError)) {
+        std::fprintf(stderr, "%s\n", qPrintable(loadError.message()));
+        return BadInput;
+    }
+    auto trace = std::make_shared<Trace>();
+    const RunOutcome outcome = run(scene, settings, *trace, nullptr, limits);
+    if (!outcome.done())
+        return fail("animate", QStringLiteral("%1: %2").arg(
+                                   positional[0], QString::fromStdString(outcome.refusal)));
+    if (!readAnimationOptions(parser, *trace, options, error))
+        return fail("animate", error);
+    Animation animation(trace, options);
+    if (!animation.check(error))
+        return fail("animate", error);
+
+    if (parser.isSet("out")) {
+        AnimationReport report;
+        if (!writeAnimationFile(animation, parser.value("out"), {}, report, error))
+            return fail("animate", error, IoFailure);
+        std::printf("animation written to %s: %s\n",
+                    qPrintable(QFileInfo(parser.value("out")).absoluteFilePath()),
+                    qPrintable(reportText(report, animation.frameSize())));
+    }
+    if (parser.isSet("frames")) {
+        const QString folder = parser.value("frames");
+        FolderUpdate update(folder);
+        for (const QString& earlier : earlierSnapshotFiles(folder))
+            update.retire(earlier);
+        if (!animation.writePngFrames(update, {}, {}, error) ||
+            !update.write("manifest.json", animationFramesManifest(animation), error) ||
+            !update.commit(error))
+            return fail("animate", error, IoFailure);
+        std::printf("frames written to %s: frame-0001.png to frame-%04d.png, %d a second\n",
+                    qPrintable(QDir(folder).absolutePath()), animation.frameCount(), options.fps);
+    }
+    return Success;
+}
+
+} // namespace pipestep

@@ -1,0 +1,62 @@
+#include "lessonanimations.h"
+
+namespace pipestep {
+
+bool lessonAnimationOptions(const LessonRun& run, size_t step, Colormap colormap,
+                            AnimationOptions& options)
+{
+    const LessonStep& s = run.lesson.steps[step];
+    if (!s.animate)
+        return false;
+    const std::shared_ptr<const Trace> trace = run.trace(step);
+    options = {};
+    options.from = run.stepIndex[step];
+    options.to = trace ? Cursor::indexOf(*trace, s.animate->to) : -1;
+    options.by = s.animate->by;
+    options.fps = s.animate->fps;
+    const std::string& view = !s.animate->view.empty() ? s.animate->view : s.view;
+    options.view = animationViewFromName(view).value_or(AnimationView::Image);
+    options.colormap = colormap;
+    options.limits = run.limits;
+    return true;
+}
+
+QString animationCaption(const LessonRun& run, size_t step, const Animation& animation)
+{
+    const LessonStep& s = run.lesson.steps[step];
+    return QStringLiteral("from %1 to %2, a frame per %3, %4 frames at %5 a second")
+        .arg(QString::fromStdString(stepTitle(s.at)),
+             QString::fromStdString(stepTitle(s.animate->to)),
+             QString::fromStdString(granularityName(s.animate->by)))
+        .arg(animation.frameCount())
+        .arg(s.animate->fps);
+}
+
+bool writeLessonAnimations(const LessonRun& run, FolderUpdate& update, Colormap colormap,
+                           QStringList& written, QString& error)
+{
+    for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
+        AnimationOptions options;
+        if (!lessonAnimationOptions(run, i, colormap, options))
+            continue;
+        Animation animation(run.trace(i), options);
+        const QString name = QStringLiteral("step-%1.gif").arg(i + 1, 2, 10, QChar('0'));
+        AnimationReport report;
+        QString why;
+        const bool done =
+            animation.check(why) &&
+            update.write(
+                name,
+                [&](const WriteSink& sink) { return animation.writeGif(sink, {}, report, why); },
+                error);
+        if (!done) {
+            if (!why.isEmpty())
+                error = QStringLiteral("step %1's animation: %2").arg(i + 1).arg(why);
+            return false;
+        }
+        written << name;
+    }
+    return true;
+}
+
+} // namespace pipestep
