@@ -1,5 +1,6 @@
 // The window's runs, edits and files: exports, a bad file, undo, a drag, runs too large or slow,
 // recent files.
+#include "animationdialog.h"
 #include "edgelistpanel.h"
 #include "matrixpanel.h"
 #include "polygonspanel.h"
@@ -7,21 +8,27 @@
 #include "scenepanel.h"
 #include "shadingpanel.h"
 #include "viewportpanel.h"
+#include "windowexports.h"
 #include "windowtest.h"
 
 #include <QApplication>
 #include <QCheckBox>
 #include <QComboBox>
+#include <QDialogButtonBox>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileDialog>
+#include <QImageReader>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMessageBox>
+#include <QProgressDialog>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QSemaphore>
 #include <QSettings>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStatusBar>
 #include <QTemporaryDir>
 #include <QTest>
@@ -40,6 +47,8 @@ private slots:
     void exportFromTheGui();
     void aFailedExportLeavesTheEarlierSnapshot();
     void exportThroughTheDialog();
+    void anAnimationThroughItsDialog();
+    void anAnimationCanBeCancelled();
     void badFileKeepsTheOldScene();
     void changingASettingKeepsTheStep();
     void aShinySurfaceFromTheScenePanel();
@@ -157,6 +166,98 @@ void TestWindowRuns::exportThroughTheDialog()
     answer.start();
     QTest::keyClick(m_window, Qt::Key_E, Qt::ControlModifier);
     QTRY_VERIFY(QFileInfo::exists(folder.filePath("manifest.json")));
+}
+
+void TestWindowRuns::anAnimationThroughItsDialog()
+{
+    QTemporaryDir folder;
+    const QString gif = folder.filePath("blocks.gif");
+    StepController& c = m_window->controller();
+    c.seek(static_cast<int>(Stage::Cull));
+    const int visible = c.trace().statusCount(PolygonStatus::Visible);
+    auto* action = m_window->findChild<QAction*>("actionExportAnimation");
+    QVERIFY(action && action->isEnabled());
+    // The dialog, then the file dialog, each in a loop of its own: answered as they come.
+    QString from, summary;
+    int frames = -1;
+    QTimer answer;
+    answer.setInterval(100);
+    connect(&answer, &QTimer::timeout, this, [&] {
+        for (QWidget* w : QApplication::topLevelWidgets()) {
+            if (!w->isVisible())
+                continue;
+            if (auto* dialog = qobject_cast<AnimationDialog*>(w)) {
+                from = dialog->findChild<QLabel*>("fromLabel")->text();
+                // A frame per scanline, typed; then back to one per polygon with the keyboard.
+                auto* by = dialog->findChild<QComboBox*>("byCombo");
+                by->setFocus();
+                QTest::keyClick(by, Qt::Key_Down);
+                QCOMPARE(by->currentText(), QString("scanline"));
+                const int scanlines = dialog->frameCount();
+                QTest::keyClick(by, Qt::Key_Up);
+                QVERIFY(dialog->frameCount() < scanlines);
+                frames = dialog->frameCount();
+                summary = dialog->summary();
+                QTest::mouseClick(
+                    dialog->findChild<QDialogButtonBox*>("buttons")->button(QDialogButtonBox::Save),
+                    Qt::LeftButton);
+            } else if (auto* files = qobject_cast<QFileDialog*>(w)) {
+                answer.stop();
+                // Typed into its file name box, as a user does.
+                auto* name = files->findChild<QLineEdit*>("fileNameEdit");
+                QVERIFY(name);
+                name->clear();
+                QTest::keyClicks(name, gif);
+                QMetaObject::invokeMethod(files, "accept", Qt::QueuedConnection);
+            }
+        }
+    });
+    answer.start();
+    QTest::keyClick(m_window, Qt::Key_E, Qt::ControlModifier | Qt::ShiftModifier);
+    QTRY_VERIFY(QFileInfo::exists(gif));
+    QCOMPARE(from, QString("step 4 of %1: Cull").arg(c.stepCount()));
+    // From the cull step, by polygon: it, each visible polygon drawn, the image.
+    QCOMPARE(frames, 1 + visible + 1);
+    QVERIFY2(summary.startsWith(QString("%1 frames of ").arg(frames)), qPrintable(summary));
+    QImageReader reader(gif, "gif");
+    QCOMPARE(reader.imageCount(), frames);
+    QTRY_VERIFY(m_window->statusBar()->currentMessage().startsWith("Animation written to"));
+
+    // In a lesson it would play past what the questions ask: not offered there.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/05-hidden-polygons"));
+    QVERIFY(!action->isEnabled());
+    m_window->closeLesson();
+    QVERIFY(action->isEnabled());
+}
+
+void TestWindowRuns::anAnimationCanBeCancelled()
+{
+    // A turntable of the monkey, 300 runs: long enough to be cancelled half way.
+    QVERIFY(m_window->openScene(PIPESTEP_SHARED_SCENES "/comp261-a-monkey.txt"));
+    QTemporaryDir folder;
+    const QString gif = folder.filePath("turn.gif");
+    AnimationOptions options;
+    options.turntable = Turntable{0, 359, 300};
+    QTimer cancel;
+    cancel.setInterval(50);
+    int seen = -1;
+    connect(&cancel, &QTimer::timeout, this, [&] {
+        auto* progress = m_window->findChild<QProgressDialog*>("animationProgress");
+        if (!progress || !progress->isVisible() || progress->value() < 2)
+            return;
+        cancel.stop();
+        seen = progress->value();
+        QCOMPARE(progress->maximum(), 300);
+        QTest::mouseClick(progress->findChild<QPushButton*>(), Qt::LeftButton);
+    });
+    cancel.start();
+    QVERIFY(!m_window->exports()->exportAnimationTo(gif, options));
+    QVERIFY2(seen >= 2 && seen < 300, qPrintable(QString::number(seen)));
+    QVERIFY(!QFileInfo::exists(gif));
+    QCOMPARE(QDir(folder.path()).entryList(QDir::AllEntries | QDir::Hidden | QDir::NoDotAndDotDot),
+             QStringList());
+    QCOMPARE(m_window->statusBar()->currentMessage(),
+             QString("Animation cancelled: nothing written"));
 }
 
 void TestWindowRuns::badFileKeepsTheOldScene()

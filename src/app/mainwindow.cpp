@@ -194,6 +194,22 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     connect(m_exports, &WindowExports::written, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
     connect(m_ui->actionExport, &QAction::triggered, m_exports, &WindowExports::exportSnapshot);
+    // File > Export animation...: after the snapshot, for slides.
+    m_animationAction = new QAction(tr("Export &animation..."), this);
+    m_animationAction->setObjectName("actionExportAnimation");
+    m_animationAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
+    m_animationAction->setToolTip(
+        tr("Write an animated GIF of the run from this step on, frame by frame, for slides"));
+    m_ui->menuFile->insertAction(m_ui->actionCopyViewport, m_animationAction);
+    connect(m_animationAction, &QAction::triggered, m_exports, &WindowExports::exportAnimation);
+    auto animationActionState = [this] {
+        // It plays on past the step: in a lesson it would show what its questions ask.
+        m_animationAction->setEnabled(m_controller.hasTrace() && !m_lesson->hasLesson());
+    };
+    connect(m_lesson, &LessonPanel::lessonOpened, this, animationActionState);
+    connect(m_lesson, &LessonPanel::lessonClosed, this, animationActionState);
+    connect(&m_controller, &StepController::traceChanged, this, animationActionState);
+    animationActionState();
     connect(m_ui->actionCopyViewport, &QAction::triggered, this, &MainWindow::copyViewport);
     connect(m_ui->actionQuit, &QAction::triggered, this, &QWidget::close);
     connect(m_ui->actionPresentation, &QAction::toggled, this, &MainWindow::setPresentation);

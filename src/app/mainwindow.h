@@ -62,6 +62,7 @@ public slots:
     bool openScene(const QString& path);
     void openSceneDialog();
     bool exportSnapshotTo(const QString& folder);
+    WindowExports* exports() const { return m_exports; }
     void copyViewport();
     void setPresentation(bool on);
     void resetLayout();
@@ -111,6 +112,7 @@ private:
     StatusReport* m_statusReport = nullptr;
     ImageComparePanel* m_imageComparePanel = nullptr;
     QAction* m_compareImageAction = nullptr;
+    QAction* m_animationAction = nullptr;
     ScenePanel* m_scene;
     LessonPanel* m_lesson;
     LessonCatalogue* m_catalogue;

@@ -1,5 +1,6 @@
 #include "windowexports.h"
 
+#include "animationdialog.h"
 #include "comparerun.h"
 #include "compareview.h"
 #include "edgelistpanel.h"
@@ -19,6 +20,13 @@
 #include <QApplication>
 #include <QDir>
 #include <QFileDialog>
+#include <QFileInfo>
+#include <QFutureWatcher>
+#include <QProgressDialog>
+#include <QTimer>
+#include <QtConcurrent>
+
+#include <atomic>
 
 namespace pipestep {
 
@@ -137,6 +145,88 @@ bool WindowExports::writeHandoutTo(const QString& folder, bool answers)
                      .arg(report.written.join(", "))
                      .arg(report.stepFolders)
                      .arg(folder));
+    return true;
+}
+
+void WindowExports::exportAnimation()
+{
+    if (!m_controller->hasTrace())
+        return;
+    AnimationDialog dialog(m_controller->tracePointer(), m_controller->index(),
+                           m_panels.viewport->viewChoice(), m_panels.viewport->colormap(),
+                           m_window);
+    if (dialog.exec() != QDialog::Accepted)
+        return;
+    const QString start = m_lastAnimation.isEmpty()
+                              ? QDir(m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder)
+                                    .filePath("pipestep.gif")
+                              : m_lastAnimation;
+    QString path = QFileDialog::getSaveFileName(m_window, tr("Export the animation"), start,
+                                                tr("GIF animations (*.gif)"));
+    if (path.isEmpty())
+        return;
+    if (QFileInfo(path).suffix().isEmpty())
+        path += ".gif";
+    m_lastAnimation = path;
+    exportAnimationTo(path, dialog.options());
+}
+
+bool WindowExports::exportAnimationTo(const QString& path, const AnimationOptions& options)
+{
+    if (!m_controller->hasTrace())
+        return false;
+    Animation animation(m_controller->tracePointer(), options);
+    QString error;
+    if (!animation.check(error)) {
+        emit failed(tr("Cannot export the animation"), error);
+        return false;
+    }
+    // Made in the background from the run as it is now (the Trace is kept while it works);
+    // the frames done so far come back to the progress bar, and Cancel stops it.
+    QProgressDialog progress(tr("Writing %1...").arg(QFileInfo(path).fileName()), tr("Cancel"), 0,
+                             animation.frameCount(), m_window);
+    progress.setObjectName("animationProgress");
+    progress.setWindowTitle(tr("Export animation"));
+    progress.setWindowModality(Qt::WindowModal);
+    progress.setMinimumDuration(0);
+    progress.setValue(0);
+    std::atomic<int> done{0};
+    std::atomic<bool> cancelled{false};
+    AnimationReport report;
+    QFutureWatcher<bool> watcher;
+    QEventLoop loop;
+    connect(&watcher, &QFutureWatcher<bool>::finished, &loop, &QEventLoop::quit);
+    connect(&progress, &QProgressDialog::canceled, &loop, [&] { cancelled = true; });
+    QTimer tick;
+    connect(&tick, &QTimer::timeout, &progress, [&] {
+        if (!cancelled)
+            progress.setValue(done.load());
+    });
+    tick.start(50);
+    watcher.setFuture(QtConcurrent::run([&] {
+        return writeAnimationFile(
+            animation, path,
+            [&](int frames, int) {
+                done = frames;
+                return !cancelled.load();
+            },
+            report, error);
+    }));
+    if (!watcher.isFinished())
+        loop.exec();
+    tick.stop();
+    progress.reset();
+    if (!watcher.result()) {
+        if (cancelled)
+            emit written(tr("Animation cancelled: nothing written"));
+        else
+            emit failed(tr("Cannot export the animation"), error);
+        return false;
+    }
+    emit written(tr("Animation written to %1: %2 frames, %3 KB")
+                     .arg(QDir::toNativeSeparators(path))
+                     .arg(report.frames)
+                     .arg(report.bytes / 1024));
     return true;
 }
 

@@ -1,5 +1,6 @@
 #pragma once
 
+#include "animation.h"
 #include "panels.h"
 
 #include <QObject>
@@ -22,6 +23,11 @@ public:
     void exportSnapshot();
     bool exportSnapshotTo(const QString& folder);
     void writeHandout(bool answers);
+    // File > Export animation...: the dialog, then a GIF, with a progress bar and Cancel.
+    void exportAnimation();
+    // The GIF of `options` at `path`, made in the background while a progress dialog shows how
+    // far it is and can cancel it (nothing is written then); false if it was not written.
+    bool exportAnimationTo(const QString& path, const AnimationOptions& options);
     bool writeHandoutTo(const QString& folder, bool answers);
 
     QString lastFolder() const { return m_lastFolder; }
@@ -38,6 +44,7 @@ private:
     StepController* m_controller;
     Panels m_panels;
     QString m_lastFolder;
+    QString m_lastAnimation;
 };
 
 } // namespace pipestep
