@@ -1,6 +1,7 @@
 // fuzz_lesson: any bytes as a lesson.json beside two small scenes, read and checked as
 // `pipestep-cli check` does: every step's run made (within a small limit), every prompt's
 // quantity evaluated against it.
+#include "lessonanimations.h"
 #include "lessonrun.h"
 
 #include <QDir>
@@ -42,7 +43,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     pipestep::RunLimits limits;
     limits.maxTraceBytes = 64 << 20;
     if (pipestep::loadLesson(path, run, errors, limits))
-        for (size_t i = 0; i < run.lesson.steps.size(); ++i)
+        for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
             run.cursorAt(i).buffers();
+            // A step's animation drawn and encoded, for windows small enough to stay quick.
+            pipestep::AnimationOptions options;
+            const auto trace = run.trace(i);
+            if (trace && trace->width() * trace->height() <= 128 * 128 &&
+                pipestep::lessonAnimationOptions(run, i, pipestep::Colormap::Viridis, options)) {
+                pipestep::Animation animation(trace, options);
+                pipestep::AnimationReport report;
+                QString error;
+                animation.writeGif([](const char*, size_t) { return true; }, {}, report, error);
+            }
+        }
     return 0;
 }
