@@ -241,6 +241,21 @@ void TestLessons::badLesson_data()
                   "[{\"name\": \"cosine\", \"polygon\": 1, \"light\": 1}]}\n  ]\n}"
         << 5
         << "step 1: it gives cosine, but polygon 1 is culled: only visible polygons reach stage 4";
+    QTest::newRow("animation by a step that is no granularity")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"animate\": "
+                  "{\"to\": {\"stage\": \"image\"}, \"by\": \"row\"}}\n  ]\n}"
+        << 5 << "\"by\" must be stage, polygon or scanline";
+    QTest::newRow("animation without its end")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"animate\": {}}\n  ]\n}"
+        << 5 << "an animation needs \"to\", the step it ends at: {\"stage\": ...}";
+    QTest::newRow("animation faster than a GIF plays")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"animate\": "
+                  "{\"to\": {\"stage\": \"image\"}, \"fps\": 60}}\n  ]\n}"
+        << 5 << "\"fps\" must be 1 to 50 frames a second";
+    QTest::newRow("animation to a step the run has not")
+        << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"animate\": "
+                  "{\"to\": {\"stage\": \"shade\", \"polygon\": 1}}}\n  ]\n}"
+        << 5 << "step 1: polygon 1 is culled in this run, so it has no shade step";
     QTest::newRow("handout that is not text")
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"handout\": 3}\n  ]\n}"
         << 5 << "a step's \"handout\" must be text or a list of lines";

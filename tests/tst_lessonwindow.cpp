@@ -47,6 +47,7 @@ private slots:
     void openingASceneLeavesTheLesson();
     void settingsComeBackAfterALesson();
     void lessonHandoutFromTheMenu();
+    void aHandoutCarriesTheLessonsAnimations();
     void firstStartOpensLessonOne();
 
 private:
@@ -501,6 +502,33 @@ void TestLessonWindow::lessonHandoutFromTheMenu()
     QVERIFY(text.contains("How many pixels will polygon 1 cover on row 4?"));
     QVERIFY(!text.contains(">Answers</h2>")); // a worksheet
     QVERIFY(m_window->statusBar()->currentMessage().contains("8 step folders"));
+}
+
+void TestLessonWindow::aHandoutCarriesTheLessonsAnimations()
+{
+    // Lesson 8's first step animates the z-buffer filling in, row by row.
+    QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
+    QTemporaryDir folder;
+    QTimer answer;
+    answer.setInterval(100);
+    connect(&answer, &QTimer::timeout, this, [&] {
+        for (QWidget* w : QApplication::topLevelWidgets())
+            if (auto* dialog = qobject_cast<QFileDialog*>(w); dialog && dialog->isVisible()) {
+                answer.stop();
+                dialog->setDirectory(folder.path());
+                QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
+            }
+    });
+    answer.start();
+    m_window->findChild<QAction*>("actionWriteHandout")->trigger();
+    QTRY_VERIFY(QFileInfo::exists(folder.filePath("handout.pdf")));
+    QVERIFY(QFileInfo::exists(folder.filePath("step-01/animation.gif")));
+    QVERIFY(!QFileInfo::exists(folder.filePath("step-02/animation.gif")));
+    QFile html(folder.filePath("handout.html"));
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(html.readAll());
+    QVERIFY(text.contains("data:image/gif;base64,"));
+    QVERIFY(text.contains("Animation: from Cull to Image, a frame per scanline"));
 }
 
 void TestLessonWindow::firstStartOpensLessonOne()
