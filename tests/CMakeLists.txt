@@ -80,8 +80,8 @@ set_tests_properties(app-bad-trace-limit PROPERTIES ENVIRONMENT "${PIPESTEP_TEST
 
 # What a student reads does not depend on the locale: the CLI, the lessons and the window again
 # under a comma-decimal one (./build.sh test generates it). Each checks that it took effect.
-foreach(name cli clifailures clilesson clidiff lessons mainwindow stepping windowruns presentation lessonwindow
-             compare)
+foreach(name cli clifailures clilesson clidiff clianimate lessons mainwindow stepping windowruns
+             presentation lessonwindow compare)
     add_test(NAME ${name}-de_DE COMMAND tst_${name})
     set_tests_properties(${name}-de_DE PROPERTIES ENVIRONMENT
         "${PIPESTEP_TEST_ENVIRONMENT};LC_ALL=de_DE.UTF-8;PIPESTEP_EXPECT_LOCALE=de_DE")
