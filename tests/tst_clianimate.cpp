@@ -176,6 +176,8 @@ void TestCliAnimate::badOptionsAreRefused()
         {{"--turntable", "0:360"}, "--turntable is FROM:TO:FRAMES"},
         {{"--turntable", "0:360:0"}, "a turntable has 1 to 5000 frames"},
         {{"--turntable", "0:90:4", "--by", "stage"}, "--turntable shows each angle's finished"},
+        {{"--size", "3000x3000", "--view", "all"},
+         "a frame of the 3000 x 3000 window three times over is more than a slide shows"},
     };
     for (const auto& [options, message] : cases) {
         const Result r = cli(QStringList{"animate", m_tetras, "--out", gif} + options);

@@ -126,6 +126,17 @@ bool Animation::check(QString& error)
         error = QStringLiteral("the last frame is held 0 to 60 seconds, not %1").arg(o.holdLast);
         return false;
     }
+    // Three frames of this size are held at once: a slide's worth, not a poster's.
+    const int64_t views = o.view == AnimationView::All ? 3 : 1;
+    if (int64_t(m_trace->width()) * m_trace->height() * views > kMostFramePixels) {
+        error = QStringLiteral("a frame of the %1 x %2 window%3 is more than a slide shows (at "
+                               "most %4 million pixels): take a smaller --size")
+                    .arg(m_trace->width())
+                    .arg(m_trace->height())
+                    .arg(views > 1 ? QStringLiteral(" three times over") : QString())
+                    .arg(kMostFramePixels / 1000000);
+        return false;
+    }
     if (o.turntable) {
         if (o.turntable->frames < 1 || o.turntable->frames > kMostAnimationFrames) {
             error = QStringLiteral("a turntable has 1 to %1 frames, not %2")

@@ -38,6 +38,7 @@ struct AnimationOptions {
 // More frames than a slide can use, and than a GIF of reasonable size holds.
 constexpr int kMostAnimationFrames = 5000;
 constexpr int kMostFramesPerSecond = 50; // GIF counts in hundredths; browsers slow faster ones
+constexpr int64_t kMostFramePixels = 16000000; // a 4000 x 4000 window, or three of 2300 x 2300
 
 // Reads a step as the timeline shows it, "57" (from 1), or as stage:polygon:scanline,
 // "z-buffer:4:296", "z-buffer:4" (polygon 4 drawn), "shade:4", "cull", "image".
