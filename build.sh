@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Sets up a Debian 12 machine for PipeStep, builds it, and then runs it or its tests.
 #
 #   ./build.sh run       install what is missing, build, open the debugger on a lesson scene
@@ -6,6 +7,7 @@
 #   ./build.sh build     install what is missing and build, nothing more
 #   ./build.sh sanitize  the whole test suite again, built with AddressSanitizer and
 #                        UndefinedBehaviorSanitizer, in build-sanitize/
+#   ./build.sh package   build, then the Debian package: build/pipestep_VERSION_ARCH.deb
 #
 # Works as root or as a user with sudo. The build goes to build/ (Ninja, Release).
 set -euo pipefail
@@ -14,8 +16,9 @@ cd "$(dirname "$0")"
 packages=(cmake ninja-build g++ qt6-base-dev libglm-dev libtinyobjloader-dev libfmt-dev
           libfast-float-dev libgif-dev libgl-dev fonts-dejavu-core
           python3) # the lesson-oracle test
-# The tests also run under a comma-decimal locale.
-test_packages=(locales)
+# The tests also run under a comma-decimal locale, and check the desktop entry, the AppStream
+# metainfo and the manual pages with the distributions' own tools.
+test_packages=(locales desktop-file-utils appstream man-db)
 
 as_root() {
     if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi
@@ -67,12 +70,17 @@ sanitize)
     cmake --build build-sanitize --parallel 2
     cd build-sanitize && ctest --output-on-failure --timeout 1200
     ;;
+package)
+    install_missing "${packages[@]}" dpkg-dev
+    build
+    cd build && rm -f pipestep_*.deb && cpack -G DEB
+    ;;
 build)
     install_missing "${packages[@]}"
     build
     ;;
 *)
-    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '3,12p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # What every test runs with: no display, and under the sanitizers their options (leaks
 # suppressed only inside Qt and the system libraries, each with its reason, in the file).
 # A home of their own in the build tree, so a run leaves nothing in the user's (the file
@@ -88,3 +89,54 @@ foreach(name cli clifailures clilesson clidiff clianimate lessons mainwindow ste
 endforeach()
 add_subdirectory(fuzz)
 add_subdirectory(bench)
+
+# What a package installs: its desktop entry, AppStream metainfo and manual pages, checked by
+# the tools the distributions check them with, where the machine has them; every source file
+# with its licence line.
+find_program(DESKTOP_FILE_VALIDATE desktop-file-validate)
+if(DESKTOP_FILE_VALIDATE)
+    add_test(NAME desktop-entry COMMAND ${DESKTOP_FILE_VALIDATE}
+        ${PROJECT_SOURCE_DIR}/data/pipestep.desktop)
+endif()
+find_program(APPSTREAMCLI appstreamcli)
+if(APPSTREAMCLI)
+    add_test(NAME appstream-metainfo COMMAND ${APPSTREAMCLI} validate --no-net
+        ${PROJECT_SOURCE_DIR}/data/org.pipestep.PipeStep.metainfo.xml)
+endif()
+find_program(MAN man)
+if(MAN)
+    foreach(page pipestep pipestep-cli)
+        add_test(NAME man-${page} COMMAND sh -c
+            "MANWIDTH=80 MANPAGER=cat \"$0\" --warnings -l \"$1\" 2>&1 >/dev/null | (! grep .)"
+            ${MAN} ${PROJECT_SOURCE_DIR}/data/${page}.1)
+    endforeach()
+endif()
+add_test(NAME spdx-lines COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tools/check-spdx.py)
+# The programs' own conventions: --help and --version, and a shipped lesson found by its name.
+add_test(NAME app-version COMMAND pipestep --version)
+set_tests_properties(app-version PROPERTIES ENVIRONMENT "${PIPESTEP_TEST_ENVIRONMENT}"
+    PASS_REGULAR_EXPRESSION "PipeStep ${PROJECT_VERSION}")
+add_test(NAME app-opens-a-shipped-lesson COMMAND pipestep --lesson 05-hidden-polygons
+    --quit-after-load)
+set_tests_properties(app-opens-a-shipped-lesson PROPERTIES ENVIRONMENT
+    "${PIPESTEP_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "pipestep: opened ")
+add_test(NAME app-refuses-a-missing-lesson COMMAND pipestep --lesson no-such-lesson
+    --quit-after-load)
+set_tests_properties(app-refuses-a-missing-lesson PROPERTIES ENVIRONMENT
+    "${PIPESTEP_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION
+    "pipestep: error: --lesson: 'no-such-lesson' is neither a lesson folder nor the name of a lesson that comes with PipeStep: 01-homogeneous-coordinates, 02-")
+add_test(NAME cli-checks-a-shipped-lesson COMMAND pipestep-cli check 05-hidden-polygons)
+set_tests_properties(cli-checks-a-shipped-lesson PROPERTIES ENVIRONMENT
+    "${PIPESTEP_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "lesson \"")
+
+# Installed anywhere, with a prefix or staged under DESTDIR, the programs find the installed
+# lessons beside them, not the build's.
+add_test(NAME install-prefix COMMAND sh -c
+    "rm -rf \"$0\" && \"$2\" --install \"$1\" --prefix \"$0\" >/dev/null && env -u PIPESTEP_LESSONS \"$0/bin/pipestep-cli\" check 05-hidden-polygons | grep -F \"$0/share/pipestep/lessons/05-hidden-polygons/lesson.json: lesson\""
+    ${CMAKE_CURRENT_BINARY_DIR}/installed ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND})
+add_test(NAME install-destdir COMMAND sh -c
+    "rm -rf \"$0\" && DESTDIR=\"$0\" \"$2\" --install \"$1\" >/dev/null && env -u PIPESTEP_LESSONS \"$0$3/bin/pipestep-cli\" check 05-hidden-polygons | grep -F \"$0$3/share/pipestep/lessons/05-hidden-polygons/lesson.json: lesson\""
+    ${CMAKE_CURRENT_BINARY_DIR}/staged ${CMAKE_BINARY_DIR} ${CMAKE_COMMAND} ${CMAKE_INSTALL_PREFIX})
+set_tests_properties(install-prefix install-destdir PROPERTIES ENVIRONMENT
+    "${PIPESTEP_TEST_ENVIRONMENT}")
+

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 
 // A z-buffer worked out the slow way, sharing nothing with the pipeline's: for each pixel

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the pipestep-cli tests share; see clitest.h.
 #include "clitest.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 
 // What the pipestep-cli tests share: running it as a script would, on a machine with no

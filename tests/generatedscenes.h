@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 // Scenes made up for the property tests: drawn straight in screen space (fit off), so a
 // reference can work on exactly the pipeline's input.

@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: MIT
 """The lessons' answers, worked out again by a pipeline of this file's own.
 
 For every prompt of every lesson (lessons/NN-topic/lesson.json) the prompt's quantity is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Animations for slides: the GIF's palette and frames, and the frames an animation draws,
 // checked against hand-drawn scenes and against the stills the snapshot writes.
 #include "animation.h"

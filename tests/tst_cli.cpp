@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pipestep-cli end to end, run as a script would run it: on a machine with no display. Render,
 // check, explain and bench; help; the same bytes in any locale.
 #include "clitest.h"

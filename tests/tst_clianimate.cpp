@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pipestep-cli animate end to end: the GIF decoded as any program plays it, against the stills
 // render writes; its limits, its bad input and a disk that fills up.
 #include "clitest.h"

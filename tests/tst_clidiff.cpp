@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pipestep-cli diff end to end: two runs compared pixel by pixel, polygon by polygon and
 // matrix by matrix, each count checked against the snapshots' own files read here.
 #include "clitest.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pipestep-cli given what it must refuse: bad and hostile files, bad usage, a trace too large, a
 // folder or a disk that will not take the export. Exit 2 or 1, and nothing half written.
 #include "clitest.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pipestep-cli lesson and check LESSON: handouts, worksheets, the lessons checked, hostile
 // lessons refused.
 #include "clitest.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Compare mode, driven by keys: Ctrl+D keeps the run as A, B changes in the panels, the
 // viewport shows A, B and their difference in step, Ctrl+Shift+D goes back to A alone.
 #include "colourimage.h"

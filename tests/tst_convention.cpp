@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The convention setting, held to the figures of the COMP261 assignment's own unit tests
 // (EdgeListTests, ZBufferTests, ShadingTests, PolygonHidingTests, RotationTests), each worked
 // out again here by hand: under comp261 where the figure is the convention's, under both where

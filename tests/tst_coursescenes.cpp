@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Scene files as users open them: the lessons' own (always) and the course's (when
 // ../shared/scenes is beside the project), each loaded with its polygon count and rendered,
 // every pixel's owner and depth checked against a brute-force z-buffer.

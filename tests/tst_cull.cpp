@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Stage 3 on triangles drawn by hand on the y-down screen (x right, y down, z away).
 #include "cull.h"
 #include "explanation.h"

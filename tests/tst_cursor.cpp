@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The timeline of a small hand-made run, step by step in every granularity and direction.
 #include "cursor.h"
 #include "pipeline.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Stage 4b on triangles drawn by hand: which scanlines, and where their centres cross the edges.
 #include "cursor.h"
 #include "edgelist.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A student's image against the lecture's: each pixel's class worked by hand, a run against
 // its own image, colours truncated rather than rounded, and every mistake on purpose diagnosed
 // as itself on the course's scenes.

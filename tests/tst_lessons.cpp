@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The lessons that ship, held to the runs they describe; and every way a lesson file can be
 // wrong, each with its FILE:LINE message.
 #include "expectedlocale.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // A lesson in the window: its panel steps the debugger, covers its answers, gives the settings
 // back.
 #include "compareview.h"

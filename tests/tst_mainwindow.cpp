@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The debugger window's panels driven as a user drives them: real widgets, keys and clicks.
 #include "edgelistpanel.h"
 #include "lessonpanel.h"

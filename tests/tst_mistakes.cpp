@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Mistakes on purpose: each changes exactly what a student's renderer with it would.
 #include "cursor.h"
 #include "edgelist.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Whole runs on small hand-made scenes: the matrices the Trace keeps, fit, and smooth shading.
 #include "pipeline.h"
 #include "transforms.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What a student reads agrees with working the lecture's formulas out in double precision:
 // every screen vertex, unit normal, cosine, colour and edge crossing of whole runs, held to a
 // computation of its own written here from the formulas (plain arrays, none of the pipeline's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The window in front of a class: presentation mode, its layout kept apart, a 1280 x 720 projector.
 #include "lessonpanel.h"
 #include "pixelpanel.h"

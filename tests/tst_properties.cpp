@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Properties of whole runs on generated scenes, each checked against something that does not
 // share the code under test: a brute-force z-buffer, a write count, an untraced render.
 #include "bruteforce.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The scene readers: what the course files look like, and every kind of bad input, each with
 // the message a user sees and nothing loaded.
 #include "scenecheck.h"

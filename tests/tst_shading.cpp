@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Stage 4a: O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c), R_c = reflectance / 255.
 #include "explanation.h"
 #include "pipeline.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Shiny surfaces, Phong's reflection model in view space: r_k = 2 (n . d_k) n - d_k,
 // v = (0, 0, -1), and O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c
 // + sum_k ks I_kc max(0, r_k . v)^p), the highlight only where n . d_k > 0.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Stepping the window as a user does: the keys, whatever has focus; the keys the shortcuts
 // list shows; the timeline.
 #include "edgelistpanel.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The table and tree models of the panels: Qt's model tester, and what each shows and takes.
 #include "cursor.h"
 #include "drawordermodel.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Stage 1 and 2 matrices, checked against values worked out by hand from the lecture's
 // formulas (cos 0.3 = 0.955336, sin 0.3 = 0.295520, cos 0.6 = 0.825336, sin 0.6 = 0.564642).
 #include "explanation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The window's runs, edits and files: exports, a bad file, undo, a drag, runs too large or slow,
 // recent files.
 #include "animationdialog.h"

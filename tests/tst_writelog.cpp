@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The write log gives back every attempt as it was made, whichever way it keeps a polygon's
 // writes: write by write, or a row at a time with its depth formula and pass bits.
 #include "writelog.h"

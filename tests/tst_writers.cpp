@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // The export formats, byte for byte where a reader depends on it.
 #include "colourimage.h"
 #include "cursor.h"

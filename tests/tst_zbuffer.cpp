@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Stage 4c: two triangles that pass through each other.
 #include "cursor.h"
 #include "explanation.h"

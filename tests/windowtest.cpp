@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // What the window tests share; see windowtest.h.
 #include "windowtest.h"
 

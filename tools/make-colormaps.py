@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: MIT
 """Writes src/draw/colormapdata.cpp: the viridis and cividis colormaps as 256 8-bit RGB entries.
 
 Both are public domain (CC0) colormaps designed to read correctly with colour-blindness and in

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # Starts the real application under Xvfb, drives it with the keyboard as a user would, and
 # saves screenshots into docs/screenshots/ (the README shows them). Needs xvfb, imagemagick
 # and xdotool: apt-get install xvfb imagemagick xdotool. Build first: ./build.sh build

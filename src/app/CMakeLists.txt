@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # pipestep: the Qt Widgets debugger. Panels are a class here and a Designer form in ui/.
 set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 
@@ -57,8 +58,15 @@ add_library(pipestep_app STATIC
 )
 target_include_directories(pipestep_app PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipestep_app PUBLIC pipestep_lesson Qt6::Widgets Qt6::Concurrent)
-target_compile_definitions(pipestep_app PUBLIC PIPESTEP_VERSION="${PROJECT_VERSION}"
-    PIPESTEP_LESSONS_DIR="${PROJECT_SOURCE_DIR}/lessons")
+target_compile_definitions(pipestep_app PUBLIC PIPESTEP_VERSION="${PROJECT_VERSION}")
+
+# The icon the window shows, the one the desktop menu shows when installed.
+set(PIPESTEP_ICONS)
+foreach(size 16 24 32 48 64 128 256)
+    list(APPEND PIPESTEP_ICONS ${PROJECT_SOURCE_DIR}/data/icons/pipestep-${size}.png)
+endforeach()
+qt_add_resources(pipestep_app "icons" PREFIX "/icons" BASE ${PROJECT_SOURCE_DIR}/data/icons
+    FILES ${PIPESTEP_ICONS})
 
 add_executable(pipestep main.cpp)
 target_link_libraries(pipestep PRIVATE pipestep_app)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "animationdialog.h"
 
 #include "ui_animationdialog.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "answercover.h"
 
 #include <QEvent>

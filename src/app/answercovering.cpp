@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "answercovering.h"
 
 #include "answercover.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "answerguard.h"
 
 #include "polygontablemodel.h"

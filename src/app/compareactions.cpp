@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "compareactions.h"
 
 #include "comparerun.h"

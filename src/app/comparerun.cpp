@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "comparerun.h"
 
 #include "colourimage.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "drawordermodel.h"
 
 #include "currentrow.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "edgelistmodel.h"
 
 #include "numbertext.h"

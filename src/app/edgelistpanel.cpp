@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "edgelistpanel.h"
 
 #include "explanation.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "fittedcolumns.h"
 
 #include <QEvent>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "imagecompare.h"
 
 #include "stepcontroller.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "imagecomparepanel.h"
 
 #include "imagecompare.h"

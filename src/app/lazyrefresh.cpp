@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lazyrefresh.h"
 
 #include <QDockWidget>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "ledgercompare.h"
 
 #include "cursor.h"

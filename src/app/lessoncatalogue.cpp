@@ -1,7 +1,9 @@
+// SPDX-License-Identifier: MIT
 #include "lessoncatalogue.h"
 
 #include "lessonpanel.h"
 #include "lessonreader.h"
+#include "shippedlessons.h"
 
 #include <QApplication>
 #include <QDir>
@@ -18,27 +20,12 @@ LessonCatalogue::LessonCatalogue(QMenu* menu, LessonPanel* lesson, QObject* pare
 
 QString LessonCatalogue::folder()
 {
-    const QString fromEnvironment = qEnvironmentVariable("PIPESTEP_LESSONS");
-    if (!fromEnvironment.isEmpty())
-        return fromEnvironment;
-    // Built in a checkout: build/src/app/pipestep, lessons/ at the top. Installed: share/.
-    const QDir program(QApplication::applicationDirPath());
-    for (const QString& candidate :
-         {program.filePath("../../../lessons"), program.filePath("../share/pipestep/lessons"),
-          QStringLiteral(PIPESTEP_LESSONS_DIR)})
-        if (QFileInfo(candidate).isDir())
-            return QDir(candidate).canonicalPath();
-    return QStringLiteral(PIPESTEP_LESSONS_DIR);
+    return shippedLessonsFolder();
 }
 
 QStringList LessonCatalogue::lessons()
 {
-    QStringList found;
-    const QDir all(folder());
-    for (const QString& name : all.entryList(QDir::Dirs | QDir::NoDotAndDotDot, QDir::Name))
-        if (QFileInfo::exists(all.filePath(name + "/lesson.json")))
-            found << all.filePath(name);
-    return found;
+    return shippedLessons();
 }
 
 QString LessonCatalogue::after(const QString& path)

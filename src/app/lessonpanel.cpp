@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lessonpanel.h"
 
 #include "comparerun.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lighttablemodel.h"
 
 #include "numbertext.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "matrixpanel.h"
 
 #include "comparerun.h"

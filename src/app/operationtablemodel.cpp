@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "operationtablemodel.h"
 
 #include "numbertext.h"

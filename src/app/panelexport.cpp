@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "panelexport.h"
 
 #include <QPainter>

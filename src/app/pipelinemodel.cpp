@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pipelinemodel.h"
 
 #include "currentrow.h"

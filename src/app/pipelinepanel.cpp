@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pipelinepanel.h"
 
 #include "stepcontroller.h"

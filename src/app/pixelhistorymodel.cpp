@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pixelhistorymodel.h"
 
 #include "colourimage.h"

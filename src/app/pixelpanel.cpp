@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pixelpanel.h"
 
 #include "explanation.h"

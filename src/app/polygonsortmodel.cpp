@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "polygonsortmodel.h"
 
 #include "polygontablemodel.h"

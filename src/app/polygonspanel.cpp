@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "polygonspanel.h"
 
 #include "comparerun.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "polygontablemodel.h"
 
 #include "colourimage.h"

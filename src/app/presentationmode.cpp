@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "presentationmode.h"
 
 #include "lessonpanel.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "rasterview.h"
 
 #include "colourimage.h"

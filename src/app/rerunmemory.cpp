@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "rerunmemory.h"
 
 #include <cstdlib> // says whether the C library is glibc

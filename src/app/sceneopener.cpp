@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "sceneopener.h"
 
 #include "sceneloader.h"

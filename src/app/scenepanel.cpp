@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenepanel.h"
 
 #include "pipeline.h"

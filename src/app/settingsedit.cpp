@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "settingsedit.h"
 
 #include "stepcontroller.h"

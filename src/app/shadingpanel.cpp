@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "shadingpanel.h"
 
 #include "explanation.h"

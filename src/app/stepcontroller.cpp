@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "stepcontroller.h"
 
 #include "runlimits.h"

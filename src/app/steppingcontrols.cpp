@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "steppingcontrols.h"
 
 #include "stepcontroller.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "timelinebar.h"
 
 #include "stepcontroller.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "viewportpanel.h"
 
 #include "comparerun.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "windowexports.h"
 
 #include "animationdialog.h"

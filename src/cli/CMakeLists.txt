@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # pipestep-cli: the headless tool, for scripts, slides and marking.
 add_executable(pipestep-cli
     animatecommand.cpp

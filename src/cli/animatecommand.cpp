@@ -1,9 +1,11 @@
+// SPDX-License-Identifier: MIT
 #include "animation.h"
 #include "commands.h"
 #include "lessonanimations.h"
 #include "lessonreader.h"
 #include "sceneloader.h"
 #include "settingsoptions.h"
+#include "shippedlessons.h"
 #include "snapshot.h"
 
 #include <QCommandLineParser>
@@ -181,11 +183,12 @@ int animateCommand(const QStringList& arguments)
         return fail("animate", error);
     options.limits = limits;
 
-    if (isLessonPath(positional[0])) {
+    if (isLessonPath(findLesson(positional[0]))) {
         if (!parser.isSet("out"))
             return fail("animate", "--out DIR is required: the folder the lesson's animations "
                                    "go to");
-        return animateLessonCommand(positional[0], parser.value("out"), options.colormap, limits);
+        return animateLessonCommand(findLesson(positional[0]), parser.value("out"),
+                                    options.colormap, limits);
     }
 
     Settings settings;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "commands.h"
 #include "lessonreader.h"
 #include "lessonrun.h"
@@ -5,6 +6,7 @@
 #include "scenecheck.h"
 #include "sceneloader.h"
 #include "settingsoptions.h"
+#include "shippedlessons.h"
 #include "transforms.h"
 
 #include <QCommandLineParser>
@@ -41,7 +43,8 @@ int checkCommand(const QStringList& arguments)
         return fail("check", "give at least one FILE to check");
 
     int result = Success;
-    for (const QString& path : files) {
+    for (const QString& given : files) {
+        const QString path = findLesson(given); // a shipped lesson may go by its name
         if (isLessonPath(path)) {
             LessonRun run;
             std::vector<LoadError> errors;

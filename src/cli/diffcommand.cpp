@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "commands.h"
 #include "folderupdate.h"
 #include "imagecomparison.h"

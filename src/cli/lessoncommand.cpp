@@ -1,6 +1,8 @@
+// SPDX-License-Identifier: MIT
 #include "commands.h"
 #include "lessonhandout.h"
 #include "settingsoptions.h"
+#include "shippedlessons.h"
 
 #include <QCommandLineParser>
 #include <QDir>
@@ -50,9 +52,11 @@ int lessonCommand(const QStringList& arguments)
         if (!SettingsOptions::readMistakes(parser, mistakes, error))
             return fail("lesson", error);
     }
+    if (const QString why = lessonNotFound(parser.positionalArguments()[0]); !why.isEmpty())
+        return fail("lesson", why);
     LessonRun run;
     std::vector<LoadError> errors;
-    if (!loadLesson(parser.positionalArguments()[0], run, errors, limits, mistakes)) {
+    if (!loadLesson(findLesson(parser.positionalArguments()[0]), run, errors, limits, mistakes)) {
         for (const LoadError& e : errors)
             std::fprintf(stderr, "%s\n", qPrintable(e.message()));
         return BadInput;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // pipestep-cli: the pipeline without a window, for scripts, slides and marking.
 #include "commands.h"
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "settingsoptions.h"
 
 #include "numbertext.h"

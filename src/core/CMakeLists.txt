@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # The pipeline itself: C++20 and GLM, no Qt, so it can be read and tested on its own.
 add_library(pipestep_core STATIC
     cull.cpp cull.h

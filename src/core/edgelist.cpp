@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "edgelist.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 
 // The pieces the explanations are written with, shared by the files that build them: numbers

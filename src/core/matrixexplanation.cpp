@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "explanation.h"
 #include "explanationparts.h"
 

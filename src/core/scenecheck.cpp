@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "scenecheck.h"
 
 #include "cull.h"

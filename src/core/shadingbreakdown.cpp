@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "shadingbreakdown.h"
 
 #include <glm/common.hpp>

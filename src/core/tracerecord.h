@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 
 // What a run records as it goes, for pipeline.cpp alone: nothing (the untraced render), or

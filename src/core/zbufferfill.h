@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #pragma once
 
 // The z-buffer's inner loops, for pipeline.cpp alone: one row of a polygon, and a polygon row

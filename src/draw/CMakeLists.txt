@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Pictures of a run: the image and the depth heatmap with its legend, the wireframe with its
 # labels. QtGui painting, no files and no widgets.
 add_library(pipestep_draw STATIC

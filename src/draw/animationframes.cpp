@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "animationframes.h"
 
 #include "colourimage.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "colourimage.h"
 
 #include "depthheatmap.h"

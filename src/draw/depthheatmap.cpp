@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "depthheatmap.h"
 
 #include "colourimage.h"

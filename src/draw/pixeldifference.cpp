@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "pixeldifference.h"
 
 #include "colourimage.h"

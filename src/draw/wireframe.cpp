@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "wireframe.h"
 
 #include "cursor.h"

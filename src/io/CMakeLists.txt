@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Files in and out: the scene and lesson readers and the export writers. QtCore and QtGui,
 # no widgets.
 add_library(pipestep_io STATIC
@@ -19,6 +20,7 @@ add_library(pipestep_io STATIC
     regularfile.cpp regularfile.h
     runlimits.cpp runlimits.h
     settingsjson.cpp settingsjson.h
+    shippedlessons.cpp shippedlessons.h
     sceneloader.cpp sceneloader.h
     textlines.cpp textlines.h
 )

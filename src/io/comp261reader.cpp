@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "comp261reader.h"
 
 #include "numbertext.h"

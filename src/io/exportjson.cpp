@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "exportjson.h"
 
 #include "cursor.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "exporttables.h"
 
 #include "cursor.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "folderupdate.h"
 
 #include "regularfile.h"

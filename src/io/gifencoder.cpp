@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "gifencoder.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "imagecomparison.h"
 
 #include "colourimage.h"

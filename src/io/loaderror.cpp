@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "loaderror.h"
 
 namespace pipestep {

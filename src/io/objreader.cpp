@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "objreader.h"
 
 #include "numbertext.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "runlimits.h"
 
 #include "numbertext.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "sceneloader.h"
 
 #include "comp261reader.h"

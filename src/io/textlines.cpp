@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "textlines.h"
 
 #include "numbertext.h"

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # A lesson run: each step's own run of the pipeline, its prompts checked against the Trace, and
 # the handout and worksheet written from it.
 add_library(pipestep_lesson STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "handout.h"
 
 #include "colourimage.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lessonanimations.h"
 
 namespace pipestep {

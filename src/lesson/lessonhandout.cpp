@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lessonhandout.h"
 
 #include "folderupdate.h"

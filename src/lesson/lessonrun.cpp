@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 #include "lessonrun.h"
 
 #include "animation.h"

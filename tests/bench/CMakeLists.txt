@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Benchmarks are not tests: run-bench.sh builds spheres and layers with makesphere and
 # makelayers and times them with pipestep-cli bench. Nothing here runs under ctest.
 add_executable(makesphere makesphere.cpp)

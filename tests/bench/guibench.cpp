@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // How long a step, a scrub or a drag of the view takes to redraw every visible panel of the
 // real window, on a big scene. Offscreen, so it measures the application's own drawing, not a
 // display server's.

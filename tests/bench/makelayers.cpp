@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Writes N quads that each cover a W x H window, for the depth-complexity benchmarks: in screen
 // coordinates, so they are drawn with --no-fit, one behind another 10 units apart.
 //   makelayers N back-to-front|front-to-back W H FILE.obj

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Writes a UV sphere of about N triangles as an OBJ file, for the benchmarks.
 //   makesphere N FILE
 #include <cmath>

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
 # The README's Performance figures: spheres of about 1k, 10k, 100k and 1M triangles, fitted to
 # 800x600 and 1920x1080 windows; then depth complexity at 1920x1080, unfitted: one quad (two
 # triangles) covering the window, and 10 and 50 such quads back to front (every write passes)

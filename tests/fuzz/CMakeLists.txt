@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: MIT
 # Fuzz targets: fuzz_scene (every scene reader, from bytes), fuzz_lesson (lesson.json and its
 # checks), fuzz_pipeline (a fuzzed scene run traced, a Cursor moved and asked everything) and
 # fuzz_snapshot (the snapshot files pipestep-cli diff reads).

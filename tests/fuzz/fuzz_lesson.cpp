@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_lesson: any bytes as a lesson.json beside two small scenes, read and checked as
 // `pipestep-cli check` does: every step's run made (within a small limit), every prompt's
 // quantity evaluated against it.

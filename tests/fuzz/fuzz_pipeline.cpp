@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_pipeline: a small scene and its settings made from the bytes (polygons of any shape,
 // anywhere, any window up to 48 x 48, operations, lights, shading), run traced; then a Cursor
 // moved to steps the bytes choose, every query asked there and every quantity a lesson may ask

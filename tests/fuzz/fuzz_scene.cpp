@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_scene: any bytes as a scene file. The format is told from the text (and, for the second
 // reading, from an .obj name), then read whole; nothing may crash, hang or read out of bounds,
 // and what loads must hold together (every index in range), as the pipeline assumes.

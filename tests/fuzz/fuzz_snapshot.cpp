@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // fuzz_snapshot: any bytes as the four files pipestep-cli diff reads of a snapshot, in turn
 // owner.npy, image.png, polygons.csv and matrix.json, cut apart at "\n--8<--\n" (a file not
 // given is missing). What reads is compared with itself: it must be identical, and nothing may

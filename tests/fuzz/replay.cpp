@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // Replays every file of a fuzz target's corpus through the target's entry point, without
 // libFuzzer: each crash a fuzzer once found is a file there, so it stays fixed.
 //   fuzz_replay_<target> FOLDER...
