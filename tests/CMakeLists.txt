@@ -67,6 +67,10 @@ foreach(name mainwindow stepping windowruns presentation lessonwindow compare)
     pipestep_test(${name} LIBS pipestep_app)
     target_sources(tst_${name} PRIVATE windowtest.cpp windowtest.h)
 endforeach()
+# The window on a screen of twice the density: the viewport drawn at its device pixels.
+add_test(NAME mainwindow-scale-2 COMMAND tst_mainwindow theViewportIsSharpOnADenseScreen)
+set_tests_properties(mainwindow-scale-2 PROPERTIES ENVIRONMENT
+    "${PIPESTEP_TEST_ENVIRONMENT};QT_SCALE_FACTOR=2")
 # The window on a 1280 x 720 projector, the screen the classroom has.
 add_test(NAME mainwindow-projector COMMAND tst_presentation onAProjector)
 set_tests_properties(mainwindow-projector PROPERTIES ENVIRONMENT

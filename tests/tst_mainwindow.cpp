@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The debugger window's panels driven as a user drives them: real widgets, keys and clicks.
+#include "colourimage.h"
 #include "edgelistpanel.h"
 #include "lessonpanel.h"
 #include "matrixpanel.h"
@@ -43,6 +44,7 @@ private slots:
     void init();
     void cleanup();
     void opensACourseScene();
+    void theViewportIsSharpOnADenseScreen();
     void pipelinePanelShowsTheTrace();
     void polygonsPanelShowsTheTrace();
     void selectingARowSelectsThePolygonEverywhere();
@@ -91,6 +93,38 @@ void TestMainWindow::opensACourseScene()
     QVERIFY(m_window->windowTitle().startsWith(QFileInfo(courseScene()).fileName()));
     auto* label = m_window->findChild<QLabel*>("stepLabel");
     QVERIFY2(label->text().startsWith("step 1 of "), qPrintable(label->text()));
+}
+
+void TestMainWindow::theViewportIsSharpOnADenseScreen()
+{
+    // Run with QT_SCALE_FACTOR=2 (the mainwindow-scale-2 test): two device pixels to a
+    // widget's pixel each way.
+    RasterView* view = m_window->viewportPanel()->views().first();
+    if (view->devicePixelRatioF() < 2)
+        QSKIP("a screen of device pixel ratio 2 only (QT_SCALE_FACTOR=2)");
+    m_window->viewportPanel()->setViewChoice(0); // the image alone
+    StepController& c = m_window->controller();
+    c.seek(c.stepCount() - 1);
+    const Trace& t = c.trace();
+    // Half a widget pixel to a window pixel: every window pixel has a device pixel of its own,
+    // so the device picture is the image itself, not one sample of every two stretched.
+    view->setView(0.5, QPointF(t.width() / 2.0, t.height() / 2.0), false);
+    const QImage grabbed = view->grab().toImage().convertToFormat(QImage::Format_RGB32);
+    QCOMPARE(grabbed.devicePixelRatio(), 2.0);
+    const QImage image = colourImage(t, t.finalBuffers).convertToFormat(QImage::Format_RGB32);
+    const QPointF corner = view->toWidget(QPointF(0, 0)) * 2.0;
+    const int x0 = static_cast<int>(std::lround(corner.x())),
+              y0 = static_cast<int>(std::lround(corner.y()));
+    int same = 0, checked = 0;
+    // The part of the window in sight, a few pixels in from its edges.
+    for (int y = std::max(2, 2 - y0); y < std::min(t.height(), grabbed.height() - y0) - 2; y += 3)
+        for (int x = std::max(2, 2 - x0); x < std::min(t.width(), grabbed.width() - x0) - 2;
+             x += 3) {
+            ++checked;
+            same += grabbed.pixel(x0 + x, y0 + y) == image.pixel(x, y);
+        }
+    QVERIFY(checked > 1000);
+    QVERIFY2(same == checked, qPrintable(QString("%1 of %2").arg(same).arg(checked)));
 }
 
 void TestMainWindow::pipelinePanelShowsTheTrace()

@@ -229,22 +229,27 @@ void RasterView::paintRaster(QPainter& painter)
                        toWidget(QPointF(seen.bottomRight() + QPoint(1, 1))));
     const QRect target = shown.toAlignedRect().intersected(rect());
 
-    // Only what is in sight, one sample per screen pixel, however large the window the
+    // Only what is in sight, one sample per screen pixel (a device pixel: on a screen of twice
+    // the density, twice as many each way, so it stays sharp), however large the window the
     // pipeline drew; enlarged, each pixel a sharp square (nearest sample, never smoothed). An
     // empty depth's checkerboard is the screen's, finer than a pixel once pixels are large.
-    const QSize size = target.size();
+    const double ratio = devicePixelRatioF();
+    const QSize size(static_cast<int>(std::ceil(target.width() * ratio)),
+                     static_cast<int>(std::ceil(target.height() * ratio)));
     if (m_stale || m_image.size() != size || m_imageZoom != m_zoom || m_imageCentre != m_centre ||
         m_imageSize != this->size()) {
         const FrameBuffer& buffers = m_controller->cursor().buffers();
         m_image = QImage(size, QImage::Format_RGB32);
-        const int cell = emptyCheckerCell(m_zoom);
+        const int cell = emptyCheckerCell(m_zoom * ratio);
         std::vector<int> columns(size.width());
         for (int i = 0; i < size.width(); ++i)
-            columns[i] = std::clamp(pixelAt(QPointF(target.left() + i + 0.5, 0)).x(), seen.left(),
-                                    seen.right());
+            columns[i] = std::clamp(pixelAt(QPointF(target.left() + (i + 0.5) / ratio, 0)).x(),
+                                    seen.left(), seen.right());
+        const int left = static_cast<int>(std::lround(target.left() * ratio));
+        const int top = static_cast<int>(std::lround(target.top() * ratio));
         for (int j = 0; j < size.height(); ++j) {
-            const int y = std::clamp(pixelAt(QPointF(0, target.top() + j + 0.5)).y(), seen.top(),
-                                     seen.bottom());
+            const int y = std::clamp(pixelAt(QPointF(0, target.top() + (j + 0.5) / ratio)).y(),
+                                     seen.top(), seen.bottom());
             auto* line = reinterpret_cast<QRgb*>(m_image.scanLine(j));
             const size_t row = static_cast<size_t>(y) * trace.width();
             if (m_mode == Mode::Image) {
@@ -258,9 +263,10 @@ void RasterView::paintRaster(QPainter& painter)
             } else {
                 for (int i = 0; i < size.width(); ++i)
                     line[i] = depthColour(buffers.depth[row + columns[i]], m_range, m_colormap,
-                                          target.left() + i, target.top() + j, cell);
+                                          left + i, top + j, cell);
             }
         }
+        m_image.setDevicePixelRatio(ratio);
         m_stale = false;
         m_imageZoom = m_zoom;
         m_imageCentre = m_centre;
