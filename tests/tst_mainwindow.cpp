@@ -16,23 +16,34 @@
 #include "viewportpanel.h"
 #include "windowtest.h"
 
+#include <QAbstractButton>
 #include <QAbstractItemView>
+#include <QAbstractSlider>
+#include <QAbstractSpinBox>
+#include <QAccessible>
 #include <QApplication>
 #include <QClipboard>
 #include <QComboBox>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
+#include <QHeaderView>
 #include <QLabel>
+#include <QLineEdit>
 #include <QListView>
 #include <QPaintEvent>
 #include <QPushButton>
 #include <QRegularExpression>
 #include <QScrollBar>
 #include <QSignalSpy>
+#include <QTabBar>
 #include <QTableView>
 #include <QTemporaryDir>
 #include <QTest>
 #include <QTextBrowser>
 #include <QTextDocument>
+#include <QTextEdit>
+#include <QToolBar>
+#include <QToolButton>
 
 using namespace pipestep;
 using namespace pipestep::windowtest;
@@ -45,6 +56,7 @@ private slots:
     void cleanup();
     void opensACourseScene();
     void theViewportIsSharpOnADenseScreen();
+    void everyControlHasANameAndTheKeyboard();
     void pipelinePanelShowsTheTrace();
     void polygonsPanelShowsTheTrace();
     void selectingARowSelectsThePolygonEverywhere();
@@ -125,6 +137,45 @@ void TestMainWindow::theViewportIsSharpOnADenseScreen()
         }
     QVERIFY(checked > 1000);
     QVERIFY2(same == checked, qPrintable(QString("%1 of %2").arg(same).arg(checked)));
+}
+
+void TestMainWindow::everyControlHasANameAndTheKeyboard()
+{
+    // Every panel and every control in it as a screen reader names it, and each one a user
+    // works reachable by Tab: nothing only a mouse can use.
+    m_window->controller().seek(static_cast<int>(Stage::Cull));
+    QStringList unnamed, unreachable;
+    const QList<QWidget*> all = m_window->findChildren<QWidget*>();
+    for (QWidget* w : all) {
+        if (w->isWindow())
+            continue;
+        const bool control = qobject_cast<QAbstractButton*>(w) || qobject_cast<QComboBox*>(w) ||
+                             qobject_cast<QAbstractSpinBox*>(w) || qobject_cast<QLineEdit*>(w) ||
+                             qobject_cast<QAbstractSlider*>(w) ||
+                             qobject_cast<QAbstractItemView*>(w) || qobject_cast<RasterView*>(w) ||
+                             qobject_cast<QDockWidget*>(w) || qobject_cast<QTextEdit*>(w);
+        if (!control || qobject_cast<QScrollBar*>(w) || qobject_cast<QHeaderView*>(w) ||
+            QByteArray(w->metaObject()->className()) == "QTableCornerButton" ||
+            QByteArray(w->metaObject()->className()) == "QComboBoxListView")
+            continue; // Qt's own parts of a table or a scroll area
+        if (w->parentWidget() && qobject_cast<QAbstractSpinBox*>(w->parentWidget()))
+            continue; // a spin box's own line edit
+        if (qobject_cast<QAbstractButton*>(w) && w->parentWidget() &&
+            (qobject_cast<QTabBar*>(w->parentWidget()) || w->objectName().startsWith("qt_")))
+            continue; // Qt's own scroll, float and close buttons, named and keyed by Qt
+        QAccessibleInterface* face = QAccessible::queryAccessibleInterface(w);
+        const QString name = face ? face->text(QAccessible::Name) : QString();
+        const QString what = QString("%1 %2 in %3")
+                                 .arg(w->metaObject()->className(), w->objectName(),
+                                      w->parentWidget() ? w->parentWidget()->objectName() : "");
+        if (name.trimmed().isEmpty())
+            unnamed << what;
+        if (!qobject_cast<QDockWidget*>(w) && !(w->focusPolicy() & Qt::TabFocus) &&
+            !qobject_cast<QToolButton*>(w))
+            unreachable << what;
+    }
+    QVERIFY2(unnamed.isEmpty(), qPrintable("no accessible name: " + unnamed.join("; ")));
+    QVERIFY2(unreachable.isEmpty(), qPrintable("not reached by Tab: " + unreachable.join("; ")));
 }
 
 void TestMainWindow::pipelinePanelShowsTheTrace()

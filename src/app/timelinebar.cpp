@@ -23,6 +23,7 @@ TimelineBar::TimelineBar(StepController* controller, QWidget* parent)
     m_timeline = new QSlider(Qt::Horizontal, this);
     m_timeline->setObjectName("timeline");
     m_timeline->setToolTip(tr("Every step of the run: drag to scrub"));
+    m_timeline->setAccessibleName(tr("Timeline: every step of the run"));
     m_timeline->setEnabled(false);
     m_timeline->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
     addWidget(m_timeline);
