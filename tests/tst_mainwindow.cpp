@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The debugger window's panels driven as a user drives them: real widgets, keys and clicks.
+#include "appicon.h"
 #include "colourimage.h"
 #include "edgelistpanel.h"
 #include "lessonpanel.h"
@@ -57,6 +58,7 @@ private slots:
     void opensACourseScene();
     void theViewportIsSharpOnADenseScreen();
     void everyControlHasANameAndTheKeyboard();
+    void theIconComesInTheDesktopsSizes();
     void pipelinePanelShowsTheTrace();
     void polygonsPanelShowsTheTrace();
     void selectingARowSelectsThePolygonEverywhere();
@@ -176,6 +178,21 @@ void TestMainWindow::everyControlHasANameAndTheKeyboard()
     }
     QVERIFY2(unnamed.isEmpty(), qPrintable("no accessible name: " + unnamed.join("; ")));
     QVERIFY2(unreachable.isEmpty(), qPrintable("not reached by Tab: " + unreachable.join("; ")));
+}
+
+void TestMainWindow::theIconComesInTheDesktopsSizes()
+{
+    const QIcon icon = applicationIcon();
+    for (int size : {16, 24, 32, 48, 64, 128, 256})
+        QVERIFY2(icon.availableSizes().contains(QSize(size, size)),
+                 qPrintable(QString::number(size)));
+    // The drawing: the dark tile, the yellow edge of the triangle down its left side at
+    // (0.4, 7.6) to (3.2, 0.5) of the 8 x 8 grid, the magenta scanline across at row 4.5.
+    const QImage large = icon.pixmap(QSize(256, 256)).toImage();
+    QCOMPARE(large.size(), QSize(256, 256));
+    QCOMPARE(QColor(large.pixel(128, 12)), QColor(0x1d, 0x22, 0x30));
+    QCOMPARE(QColor(large.pixel(22, 140)), QColor(0xff, 0x3c, 0xc8));
+    QCOMPARE(qAlpha(large.pixel(1, 1)), 0); // outside the rounded tile
 }
 
 void TestMainWindow::pipelinePanelShowsTheTrace()

@@ -4,6 +4,7 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 
 # Everything but main.cpp, so the GUI tests link the real panels.
 add_library(pipestep_app STATIC
+    appicon.cpp appicon.h
     animationdialog.cpp animationdialog.h
     currentrow.h
     decimalspinbox.h

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // pipestep: the step-through debugger for the z-buffer pipeline.
+#include "appicon.h"
 #include "mainwindow.h"
 #include "rerunmemory.h"
 #include "runlimits.h"
@@ -7,7 +8,6 @@
 
 #include <QApplication>
 #include <QCommandLineParser>
-#include <QIcon>
 #include <QMessageBox>
 #include <QStyleFactory>
 
@@ -72,10 +72,7 @@ int main(int argc, char* argv[])
     QApplication::setStyle(QStyleFactory::create("Fusion")); // the same look on every desktop
     // The desktop entry it is started from (pipestep.desktop), so the dock shows its icon.
     QGuiApplication::setDesktopFileName("pipestep");
-    QIcon icon;
-    for (int size : {16, 24, 32, 48, 64, 128, 256})
-        icon.addFile(QStringLiteral(":/icons/pipestep-%1.png").arg(size), QSize(size, size));
-    QApplication::setWindowIcon(icon);
+    QApplication::setWindowIcon(pipestep::applicationIcon());
 
     QCommandLineParser parser;
     describe(parser);

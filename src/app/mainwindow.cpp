@@ -225,7 +225,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
             this, tr("About PipeStep"),
             tr("<p><b>PipeStep %1</b></p><p>A step-through debugger for the z-buffer rendering "
                "pipeline of the lecture: every number a student can see, check by hand and "
-               "export.</p>")
+               "export.</p><p>Free software under the MIT licence. Its README (installed in "
+               "/usr/share/doc/pipestep) credits the course and the colormaps.</p>")
                 .arg(QApplication::applicationVersion()));
     });
 
