@@ -59,6 +59,7 @@ private slots:
     void theViewportIsSharpOnADenseScreen();
     void everyControlHasANameAndTheKeyboard();
     void theIconComesInTheDesktopsSizes();
+    void aPixelIsChosenWithTheKeyboard();
     void pipelinePanelShowsTheTrace();
     void polygonsPanelShowsTheTrace();
     void selectingARowSelectsThePolygonEverywhere();
@@ -193,6 +194,30 @@ void TestMainWindow::theIconComesInTheDesktopsSizes()
     QCOMPARE(QColor(large.pixel(128, 12)), QColor(0x1d, 0x22, 0x30));
     QCOMPARE(QColor(large.pixel(22, 140)), QColor(0xff, 0x3c, 0xc8));
     QCOMPARE(qAlpha(large.pixel(1, 1)), 0); // outside the rounded tile
+}
+
+void TestMainWindow::aPixelIsChosenWithTheKeyboard()
+{
+    m_window->viewportPanel()->setViewChoice(0); // the image alone
+    StepController& c = m_window->controller();
+    c.seek(c.stepCount() - 1);
+    RasterView* view = m_window->viewportPanel()->views().first();
+    view->setFocus();
+    QVERIFY(!c.selectedPixel());
+    // Enter: the pixel in the middle of the view, as a click there would take it.
+    QTest::keyClick(view, Qt::Key_Return);
+    const QPoint middle = view->pixelAt(QPointF(view->width() / 2.0, view->height() / 2.0));
+    QCOMPARE(c.selectedPixel(), std::optional<QPoint>(middle));
+    QTest::keyClick(view, Qt::Key_Right, Qt::AltModifier);
+    QCOMPARE(c.selectedPixel(), std::optional<QPoint>(middle + QPoint(1, 0)));
+    QTest::keyClick(view, Qt::Key_Down, Qt::AltModifier | Qt::ShiftModifier);
+    QCOMPARE(c.selectedPixel(), std::optional<QPoint>(middle + QPoint(1, 10)));
+    QVERIFY(m_window->pixelPanel()->heading().contains(
+        QString("(%1, %2)").arg(middle.x() + 1).arg(middle.y() + 10)));
+    // It stays in the window.
+    for (int k = 0; k < 80; ++k)
+        QTest::keyClick(view, Qt::Key_Left, Qt::AltModifier | Qt::ShiftModifier);
+    QCOMPARE(c.selectedPixel()->x(), 0);
 }
 
 void TestMainWindow::pipelinePanelShowsTheTrace()

@@ -67,7 +67,8 @@ void PixelPanel::refresh()
     if (!m_controller->hasTrace() || !pixel) {
         m_model.setHistory({});
         m_ui->heading->setText(
-            tr("Click a pixel in the viewport to see every polygon that wrote to it."));
+            tr("Click a pixel in the viewport to see every polygon that wrote to it (or, in the "
+               "viewport, Enter, then Alt+arrows)."));
         m_ui->colourWorking->hide();
         return;
     }

@@ -451,6 +451,41 @@ void RasterView::mouseReleaseEvent(QMouseEvent* event)
 
 void RasterView::keyPressEvent(QKeyEvent* event)
 {
+    // A pixel chosen with the keyboard alone: Enter takes the one in the middle of the view,
+    // Alt+arrows move it by a pixel (with Shift, by ten), as a click would choose it.
+    const QSize window = windowSize();
+    if (space() == WireframeSpace::Screen && !window.isEmpty()) {
+        const auto chosen = m_controller->selectedPixel();
+        QPoint pixel = chosen ? *chosen : pixelAt(QPointF(width() / 2.0, height() / 2.0));
+        const int by = (event->modifiers() & Qt::ShiftModifier) ? 10 : 1;
+        bool choose = event->key() == Qt::Key_Return || event->key() == Qt::Key_Enter;
+        if (event->modifiers() & Qt::AltModifier) {
+            choose = true;
+            switch (event->key()) {
+            case Qt::Key_Left:
+                pixel.rx() -= by;
+                break;
+            case Qt::Key_Right:
+                pixel.rx() += by;
+                break;
+            case Qt::Key_Up:
+                pixel.ry() -= by;
+                break;
+            case Qt::Key_Down:
+                pixel.ry() += by;
+                break;
+            default:
+                choose = false;
+            }
+        }
+        if (choose) {
+            pixel.setX(std::clamp(pixel.x(), 0, window.width() - 1));
+            pixel.setY(std::clamp(pixel.y(), 0, window.height() - 1));
+            emit pixelClicked(pixel);
+            update();
+            return;
+        }
+    }
     const double step = 40.0 / m_zoom;
     const bool turn = m_mode == Mode::Scene && !(event->modifiers() & Qt::ShiftModifier);
     switch (event->key()) {
