@@ -181,13 +181,17 @@ void TestWindowRuns::anAnimationThroughItsDialog()
     // The dialog, then the file dialog, each in a loop of its own: answered as they come.
     QString from, summary;
     int frames = -1;
+    bool chosen = false;
     QTimer answer;
     answer.setInterval(100);
+    // Each dialog answered as it comes, however slowly it comes up: the file dialog again at
+    // every tick until the GIF is there.
     connect(&answer, &QTimer::timeout, this, [&] {
         for (QWidget* w : QApplication::topLevelWidgets()) {
             if (!w->isVisible())
                 continue;
-            if (auto* dialog = qobject_cast<AnimationDialog*>(w)) {
+            if (auto* dialog = qobject_cast<AnimationDialog*>(w); dialog && !chosen) {
+                chosen = true;
                 from = dialog->findChild<QLabel*>("fromLabel")->text();
                 // A frame per scanline, typed; then back to one per polygon with the keyboard.
                 auto* by = dialog->findChild<QComboBox*>("byCombo");
@@ -203,12 +207,13 @@ void TestWindowRuns::anAnimationThroughItsDialog()
                     dialog->findChild<QDialogButtonBox*>("buttons")->button(QDialogButtonBox::Save),
                     Qt::LeftButton);
             } else if (auto* files = qobject_cast<QFileDialog*>(w)) {
-                answer.stop();
                 // Typed into its file name box, as a user does.
                 auto* name = files->findChild<QLineEdit*>("fileNameEdit");
                 QVERIFY(name);
-                name->clear();
-                QTest::keyClicks(name, gif);
+                if (name->text() != gif) {
+                    name->clear();
+                    QTest::keyClicks(name, gif);
+                }
                 QMetaObject::invokeMethod(files, "accept", Qt::QueuedConnection);
             }
         }
@@ -216,6 +221,7 @@ void TestWindowRuns::anAnimationThroughItsDialog()
     answer.start();
     QTest::keyClick(m_window, Qt::Key_E, Qt::ControlModifier | Qt::ShiftModifier);
     QTRY_VERIFY(QFileInfo::exists(gif));
+    answer.stop();
     QCOMPARE(from, QString("step 4 of %1: Cull").arg(c.stepCount()));
     // From the cull step, by polygon: it, each visible polygon drawn, the image.
     QCOMPARE(frames, 1 + visible + 1);

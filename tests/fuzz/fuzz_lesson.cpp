@@ -7,6 +7,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QGuiApplication>
 #include <QTemporaryDir>
 
 #include <cstdint>
@@ -29,10 +30,24 @@ QString folder()
     return dir.path();
 }
 
+// A step's animation draws its captions and legend in a font: that takes a GUI application
+// (offscreen), made once, before the first input.
+void guiApplication()
+{
+    if (QCoreApplication::instance())
+        return;
+    qputenv("QT_QPA_PLATFORM", "offscreen");
+    static int argc = 1;
+    static char name[] = "fuzz_lesson";
+    static char* argv[] = {name, nullptr};
+    static QGuiApplication app(argc, argv);
+}
+
 } // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
+    guiApplication();
     const QString path = folder();
     QFile lesson(QDir(path).filePath("lesson.json"));
     if (!lesson.open(QIODevice::WriteOnly | QIODevice::Truncate))
