@@ -194,11 +194,13 @@ void TestAnimation::aFrameOfTooManyColoursTakesTheNearest()
     QVERIFY(encoder.begin(error));
     QVERIFY(encoder.add(ramp, 10, error));
     QVERIFY(encoder.add(fewer, 10, error));
+    QVERIFY(encoder.add(ramp, 10, error)); // the palette's again, after a table of its own
     QVERIFY(encoder.finish(error));
     QCOMPARE(encoder.framesExact(), 1);
     QCOMPARE(encoder.framesWithOwnTable(), 1);
     const std::vector<QImage> frames = decoded(bytes);
-    QCOMPARE(frames.size(), size_t(2));
+    QCOMPARE(frames.size(), size_t(3));
+    QCOMPARE(frames[2], frames[0]);
     // The palette's greens are 0, 5, ..., 250: at most 2 off, and 5 above 252.
     for (int x = 0; x < 300; ++x) {
         const int green = qGreen(ramp.pixel(x, 0));

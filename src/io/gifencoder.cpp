@@ -250,6 +250,11 @@ bool GifEncoder::add(const QImage& given, int centiseconds, QString& error)
         GIF_ERROR)
         return failed("frame", m_gif->Error, error);
     ColorMapObject* map = own ? colourMap(m_own) : nullptr;
+    // giflib drops the table of the frame before without freeing it when this one has none.
+    if (!map && m_gif->Image.ColorMap) {
+        GifFreeMapObject(m_gif->Image.ColorMap);
+        m_gif->Image.ColorMap = nullptr;
+    }
     const int put =
         EGifPutImageDesc(m_gif, rect.left(), rect.top(), width, rect.height(), false, map);
     if (map)
