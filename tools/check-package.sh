@@ -30,18 +30,18 @@ pipestep-cli lesson 08-z-buffer --out "$out/handout" --no-pdf
 QT_QPA_PLATFORM=offscreen HOME="$out" XDG_CONFIG_HOME="$out/.config" \
     pipestep --lesson 05-hidden-polygons --quit-after-load
 for page in pipestep pipestep-cli; do
-    dpkg -L pipestep | grep -q "/man1/$page.1"
+    dpkg -L pipestep | grep "/man1/$page.1" >/dev/null
     # A minimal image's dpkg may leave manual pages out (path-exclude): then there is none to
     # read, though the package has it.
     if [ -e "/usr/share/man/man1/$page.1" ]; then
-        MANPAGER=cat MANWIDTH=80 man "$page" | grep -q "^NAME"
+        MANPAGER=cat MANWIDTH=80 man "$page" | grep "^NAME" >/dev/null
     else
         echo "check-package: $page(1) is in the package; this machine's dpkg leaves it out"
     fi
 done
 desktop-file-validate /usr/share/applications/pipestep.desktop 2>&1 | grep -v "hint:" || true
 [ -f /usr/share/icons/hicolor/48x48/apps/pipestep.png ]
-dpkg -L pipestep | grep -q /usr/share/doc/pipestep/copyright
+dpkg -L pipestep | grep /usr/share/doc/pipestep/copyright >/dev/null
 rm -rf "$out"
 
 trap - EXIT
