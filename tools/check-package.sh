@@ -39,7 +39,7 @@ for page in pipestep pipestep-cli; do
         echo "check-package: $page(1) is in the package; this machine's dpkg leaves it out"
     fi
 done
-desktop-file-validate /usr/share/applications/pipestep.desktop 2>&1 | grep -v "hint:" || true
+desktop-file-validate /usr/share/applications/pipestep.desktop >/dev/null # hints, no errors
 [ -f /usr/share/icons/hicolor/48x48/apps/pipestep.png ]
 dpkg -L pipestep | grep /usr/share/doc/pipestep/copyright >/dev/null
 rm -rf "$out"
