@@ -483,16 +483,7 @@ void TestLessonWindow::lessonHandoutFromTheMenu()
 
     QTemporaryDir folder;
     QTimer answer; // the folder dialog, answered as a user would
-    answer.setInterval(100);
-    connect(&answer, &QTimer::timeout, this, [&] {
-        for (QWidget* w : QApplication::topLevelWidgets())
-            if (auto* dialog = qobject_cast<QFileDialog*>(w); dialog && dialog->isVisible()) {
-                answer.stop();
-                dialog->setDirectory(folder.path());
-                QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
-            }
-    });
-    answer.start();
+    answerFolderDialogs(answer, folder.path());
     worksheet->trigger();
     QTRY_VERIFY(QFileInfo::exists(folder.filePath("handout.pdf")));
     for (int step = 1; step <= 5; ++step)
@@ -510,17 +501,8 @@ void TestLessonWindow::aHandoutCarriesTheLessonsAnimations()
     // Lesson 8's first step animates the z-buffer filling in, row by row.
     QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
     QTemporaryDir folder;
-    QTimer answer;
-    answer.setInterval(100);
-    connect(&answer, &QTimer::timeout, this, [&] {
-        for (QWidget* w : QApplication::topLevelWidgets())
-            if (auto* dialog = qobject_cast<QFileDialog*>(w); dialog && dialog->isVisible()) {
-                answer.stop();
-                dialog->setDirectory(folder.path());
-                QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
-            }
-    });
-    answer.start();
+    QTimer answer; // the folder dialog, answered as a user would
+    answerFolderDialogs(answer, folder.path());
     m_window->findChild<QAction*>("actionWriteHandout")->trigger();
     QTRY_VERIFY(QFileInfo::exists(folder.filePath("handout.pdf")));
     QVERIFY(QFileInfo::exists(folder.filePath("step-01/animation.gif")));

@@ -154,17 +154,8 @@ void TestWindowRuns::exportThroughTheDialog()
 {
     QTemporaryDir folder;
     // The dialog blocks in its own loop: look for it until it is there, however slow.
-    QTimer answer;
-    answer.setInterval(100);
-    connect(&answer, &QTimer::timeout, this, [&] {
-        for (QWidget* w : QApplication::topLevelWidgets())
-            if (auto* dialog = qobject_cast<QFileDialog*>(w); dialog && dialog->isVisible()) {
-                answer.stop();
-                dialog->setDirectory(folder.path()); // a folder dialog selects where it is
-                QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
-            }
-    });
-    answer.start();
+    QTimer answer; // the folder dialog, answered as a user would
+    answerFolderDialogs(answer, folder.path());
     QTest::keyClick(m_window, Qt::Key_E, Qt::ControlModifier);
     QTRY_VERIFY(QFileInfo::exists(folder.filePath("manifest.json")));
 }

@@ -11,6 +11,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QDockWidget>
+#include <QFileDialog>
 #include <QLabel>
 #include <QRegularExpression>
 #include <QSettings>
@@ -159,6 +160,19 @@ MainWindow* openWindow()
         return nullptr;
     }
     return window;
+}
+
+void answerFolderDialogs(QTimer& timer, const QString& folder)
+{
+    timer.setInterval(100);
+    QObject::connect(&timer, &QTimer::timeout, &timer, [folder] {
+        for (QWidget* w : QApplication::topLevelWidgets())
+            if (auto* dialog = qobject_cast<QFileDialog*>(w); dialog && dialog->isVisible()) {
+                dialog->setDirectory(folder); // a folder dialog selects where it is
+                QMetaObject::invokeMethod(dialog, "accept", Qt::QueuedConnection);
+            }
+    });
+    timer.start();
 }
 
 } // namespace pipestep::windowtest

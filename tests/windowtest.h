@@ -8,6 +8,7 @@
 
 #include <QList>
 #include <QString>
+#include <QTimer>
 
 #include <utility>
 
@@ -41,5 +42,9 @@ QString prepareWindowTests(const QString& settingsPath);
 // For init: a window of 1400 x 900, shown and active, with the course scene open; nullptr if
 // any of that failed.
 MainWindow* openWindow();
+
+// Answers every folder dialog that comes up with `folder`, as a user would, from now until
+// `timer` stops: a dialog blocks in a loop of its own, and may come up slowly.
+void answerFolderDialogs(QTimer& timer, const QString& folder);
 
 } // namespace pipestep::windowtest
