@@ -187,6 +187,10 @@ void TestCliAnimate::badOptionsAreRefused()
     }
     QVERIFY(!QFile::exists(gif));
     QCOMPARE(cli({"animate", m_tetras}).exitCode, 2);
+    const Result help = cli({"animate", "--help"});
+    QCOMPARE(help.exitCode, 0);
+    QVERIFY2(help.out.startsWith("Usage: pipestep-cli animate [options] SCENE\n"),
+             qPrintable(help.out.left(80)));
     QVERIFY(cli({"animate", m_tetras, "--out", m_dir.path()}).err.contains("is a folder"));
 }
 

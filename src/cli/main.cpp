@@ -4,6 +4,7 @@
 
 #include <QCommandLineParser>
 #include <QGuiApplication>
+#include <QRegularExpression>
 
 #include <cstdio>
 
@@ -53,7 +54,11 @@ int pipestep::parseCommandLine(QCommandLineParser& parser, const QString& comman
     if (!parser.parse(QStringList{"pipestep-cli " + command} + arguments))
         return fail(command, parser.errorText() + " (see pipestep-cli " + command + " --help)");
     if (parser.isSet(help)) {
-        std::fputs(qPrintable(parser.helpText()), stdout);
+        // Named as it is typed, not by the path the program was started from.
+        QString text = parser.helpText();
+        text.replace(QRegularExpression(QStringLiteral("^Usage: \\S+")),
+                     QStringLiteral("Usage: pipestep-cli ") + command);
+        std::fputs(qPrintable(text), stdout);
         return Success;
     }
     return -1;
