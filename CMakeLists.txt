@@ -76,7 +76,7 @@ foreach(size 16 24 32 48 64 128 256)
 endforeach()
 install(FILES data/pipestep.1 data/pipestep-cli.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
 install(FILES README.md LICENSE data/copyright DESTINATION ${PIPESTEP_DOCDIR})
-install(DIRECTORY docs/screenshots DESTINATION ${PIPESTEP_DOCDIR})
+install(DIRECTORY docs/screenshots DESTINATION ${PIPESTEP_DOCDIR}/docs) # as README.md links them
 
 # cpack -G DEB in the build folder: pipestep_VERSION_ARCH.deb, its dependencies worked out from
 # the programs (dpkg-shlibdeps), and the font the pictures' text is drawn in.

@@ -298,6 +298,17 @@ void TestAnimation::theFramesShowWhatTheStepKnows()
     QVERIFY(AnimationFrames::stepCaption(*trace, 9).startsWith("Z-buffer, polygon 0 (1 of 2)"));
     QCOMPARE(AnimationFrames::stepCaption(*trace, 3), QString("Cull: 2 of 2 polygons visible"));
 
+    // By polygon, a polygon's last step stands for it drawn whole: captioned so, and its last
+    // row (7, at y = 7.5 window pixels) not marked as a scanline being drawn.
+    QCOMPARE(AnimationFrames::stepCaption(*trace, 12, true),
+             QString("Z-buffer, polygon 0 (1 of 2) drawn"));
+    QCOMPARE(AnimationFrames::stepCaption(*trace, 12), QString("Z-buffer, polygon 0 (1 of 2), "
+                                                               "scanline 7"));
+    QVERIFY(frames.frameAt(12).pixel(230, 150) == scanline);
+    frames.showWholePolygons(true);
+    QVERIFY(frames.frameAt(12).pixel(230, 150) != scanline);
+    QVERIFY(frames.frameAt(9).pixel(230, 90) == scanline); // mid-polygon, still marked
+
     // Stepping back draws the earlier step whole again.
     QVERIFY(allOf(frames.frameAt(0), image, qRgb(128, 128, 128)));
 }

@@ -105,8 +105,10 @@ void TestCliAnimate::framesAsPngsReplaceTheEarlierOnes()
     // The same frames as the GIF's, a flat run's being exact.
     QCOMPARE(png(folder + "/frame-0001.png"), frames.front());
     QCOMPARE(png(folder + "/" + written.last()), frames.back());
-    const QJsonObject manifest = json(folder + "/manifest.json");
-    QCOMPARE(manifest["animation_frames"].toInt(), static_cast<int>(frames.size()));
+    const QJsonObject manifest = json(folder + "/frames.json");
+    QCOMPARE(manifest["frames"].toArray().size(), static_cast<qsizetype>(frames.size()));
+    QCOMPARE(manifest["centiseconds"].toArray().size(), static_cast<qsizetype>(frames.size()));
+    QCOMPARE(manifest["frames"].toArray().last().toString(), written.last());
     QCOMPARE(manifest["centiseconds"].toArray().first().toInt(), 10);      // 10 a second
     QCOMPARE(manifest["centiseconds"].toArray().last().toInt(), 10 + 200); // and 2 s held
 
@@ -122,6 +124,20 @@ void TestCliAnimate::framesAsPngsReplaceTheEarlierOnes()
              (QStringList{"frame-0001.png", "frame-0002.png", "frame-0003.png", "frame-0004.png",
                           "frame-0005.png"}));
     QVERIFY(QFile::exists(folder + "/notes.txt"));
+
+    // Frames into a snapshot's folder: the snapshot stays whole beside them, and frames
+    // written there again replace only the frames.
+    const QString snapshot = m_dir.filePath("snapshot-and-frames");
+    QCOMPARE(cli({"render", m_tetras, "--out", snapshot}).exitCode, 0);
+    const QMap<QString, QByteArray> before = filesUnder(snapshot);
+    QCOMPARE(cli({"animate", m_tetras, "--frames", snapshot, "--to", "cull"}).exitCode, 0);
+    QCOMPARE(cli({"animate", m_tetras, "--frames", snapshot, "--to", "fit"}).exitCode, 0);
+    QMap<QString, QByteArray> after = filesUnder(snapshot);
+    for (const QString& name : before.keys())
+        QCOMPARE(after.take(name), before[name]);
+    QCOMPARE(after.keys(),
+             (QStringList{"frame-0001.png", "frame-0002.png", "frame-0003.png", "frames.json"}));
+
     const QString still = m_dir.filePath("first-drawn");
     QCOMPARE(cli({"render", m_tetras, "--out", still, "--until-polygon", "1"}).exitCode, 0);
     const QImage heatmap = png(folder + "/frame-0005.png");
@@ -177,6 +193,7 @@ void TestCliAnimate::badOptionsAreRefused()
         {{"--turntable", "0:360"}, "--turntable is FROM:TO:FRAMES"},
         {{"--turntable", "0:360:0"}, "a turntable has 1 to 5000 frames"},
         {{"--turntable", "0:90:4", "--by", "stage"}, "--turntable shows each angle's finished"},
+        {{"--out", m_dir.filePath("slide.png")}, "the animation is a GIF, FILE.gif"},
         {{"--size", "3000x3000", "--view", "all"},
          "a frame of the 3000 x 3000 window three times over is more than a slide shows"},
     };
@@ -191,7 +208,9 @@ void TestCliAnimate::badOptionsAreRefused()
     QCOMPARE(help.exitCode, 0);
     QVERIFY2(help.out.startsWith("Usage: pipestep-cli animate [options] SCENE\n"),
              qPrintable(help.out.left(80)));
-    QVERIFY(cli({"animate", m_tetras, "--out", m_dir.path()}).err.contains("is a folder"));
+    const Result folder = cli({"animate", m_tetras, "--out", m_dir.path()});
+    QCOMPARE(folder.exitCode, 2);
+    QVERIFY(folder.err.contains("is a folder"));
 }
 
 void TestCliAnimate::aFullDiskLeavesTheEarlierFile()
@@ -253,6 +272,19 @@ void TestCliAnimate::aLessonsAnimations()
     QFile html(handout + "/handout.html");
     QVERIFY(html.open(QIODevice::ReadOnly));
     QVERIFY(html.readAll().contains("data:image/gif;base64,"));
+
+    // What shapes a scene's animation is the lesson's own for a lesson: refused, not ignored.
+    const Result shaped = cli({"animate", folder, "--out", out, "--from", "cull"});
+    QCOMPARE(shaped.exitCode, 2);
+    QVERIFY2(shaped.err.contains("--from is for a scene's animation"), qPrintable(shaped.err));
+    QCOMPARE(cli({"animate", folder, "--out", out + "/x.gif"}).exitCode, 2);
+    // A lesson that names none: said so, and no folder made.
+    const QString none = m_dir.filePath("no-animations");
+    const Result nothing =
+        cli({"animate", PIPESTEP_SOURCE_DIR "/lessons/05-hidden-polygons", "--out", none});
+    QCOMPARE(nothing.exitCode, 0);
+    QVERIFY2(nothing.out.contains("names no animation"), qPrintable(nothing.out));
+    QVERIFY(!QFileInfo::exists(none));
 
     // One that would run backwards is refused with its line.
     writeLesson("{\"stage\": \"fit\"}");

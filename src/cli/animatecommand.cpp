@@ -12,6 +12,7 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace pipestep {
@@ -26,8 +27,9 @@ QString sizeText(int64_t bytes)
 
 QString reportText(const AnimationReport& report, QSize size)
 {
-    return QStringLiteral("%1 frames of %2x%3, %4 s a play, %5 (%6 bytes); %7")
-        .arg(report.frames)
+    return QStringLiteral("%1 of %2x%3, %4 s a play, %5 (%6 bytes); %7")
+        .arg(report.frames == 1 ? QStringLiteral("1 frame")
+                                : QStringLiteral("%1 frames").arg(report.frames))
         .arg(size.width())
         .arg(size.height())
         .arg(QString::number(report.seconds, 'f', 2))
@@ -114,16 +116,18 @@ int animateLessonCommand(const QString& path, const QString& folder, Colormap co
             std::fprintf(stderr, "%s\n", qPrintable(e.message()));
         return BadInput;
     }
+    if (std::none_of(run.lesson.steps.begin(), run.lesson.steps.end(),
+                     [](const LessonStep& step) { return step.animate.has_value(); })) {
+        // Nothing to write, and no folder made for it.
+        std::printf("\"%s\" names no animation: no step has \"animate\"\n",
+                    run.lesson.title.c_str());
+        return Success;
+    }
     FolderUpdate update(folder);
     QStringList written;
     QString error;
     if (!writeLessonAnimations(run, update, colormap, written, error) || !update.commit(error))
         return fail("animate", error, IoFailure);
-    if (written.isEmpty()) {
-        std::printf("\"%s\" names no animation: no step has \"animate\"\n",
-                    run.lesson.title.c_str());
-        return Success;
-    }
     std::printf("animations of \"%s\" written to %s: %s\n", run.lesson.title.c_str(),
                 qPrintable(QDir(folder).absolutePath()), qPrintable(written.join(", ")));
     return Success;
@@ -139,8 +143,12 @@ int animateCommand(const QStringList& arguments)
         "draws it with a caption below; or a turntable, one frame per view angle. Plays in "
         "slide programs and browsers. Of a LESSON, one GIF per step that names an animation "
         "(\"animate\" in lesson.json), into the folder --out: step-03.gif, ...");
-    parser.addPositionalArgument("SCENE", "A scene file, or a lesson folder (or its lesson.json).");
-    parser.addOption({"out", "The GIF to write (a folder for a lesson).", "FILE"});
+    parser.addPositionalArgument("SCENE", "A scene file, or a lesson: its folder, its lesson.json "
+                                          "or the name of one that comes with PipeStep.");
+    parser.addOption({"out",
+                      "The GIF to write, FILE.gif, its folder made if missing (for a lesson, "
+                      "the folder its animations go to).",
+                      "FILE"});
     parser.addOption({"frames",
                       "Also (or only) a PNG per frame into this folder: "
                       "frame-0001.png, ...",
@@ -150,7 +158,10 @@ int animateCommand(const QStringList& arguments)
                       "stage:polygon:scanline (z-buffer:4:296, shade:4, cull). Default: input.",
                       "STEP"});
     parser.addOption({"to", "The last step, as --from. Default: the image at the end.", "STEP"});
-    parser.addOption({"by", "A frame per stage, polygon (default) or scanline.", "GRANULARITY"});
+    parser.addOption({"by",
+                      "A frame per polygon drawn (default), per scanline, or per stage (each "
+                      "polygon's shade, edge list and z-buffer: finer than by polygon).",
+                      "GRANULARITY"});
     parser.addOption({"view", "image (default), depth, scene or all three side by side.", "VIEW"});
     parser.addOption({"fps", "Frames a second, 1 to 50 (default 10).", "N"});
     parser.addOption({"hold-last",
@@ -187,10 +198,32 @@ int animateCommand(const QStringList& arguments)
         if (!parser.isSet("out"))
             return fail("animate", "--out DIR is required: the folder the lesson's animations "
                                    "go to");
+        // A lesson's animations are its own: what shapes a scene's would be ignored.
+        for (const QString& option : parser.optionNames())
+            if (option != "out" && option != "colormap" && option != "trace-limit")
+                return fail("animate", QStringLiteral("--%1 is for a scene's animation: a "
+                                                      "lesson's are as its lesson.json names them")
+                                           .arg(option));
+        if (parser.value("out").endsWith(".gif", Qt::CaseInsensitive))
+            return fail("animate", "--out for a lesson is a folder (its animations are "
+                                   "step-NN.gif in it), not a .gif");
         return animateLessonCommand(findLesson(positional[0]), parser.value("out"),
                                     options.colormap, limits);
     }
 
+    if (parser.isSet("out")) {
+        const QFileInfo out(parser.value("out"));
+        if (out.isDir())
+            return fail("animate", QStringLiteral("%1 is a folder: give the GIF's file name")
+                                       .arg(parser.value("out")));
+        if (!out.suffix().isEmpty() && out.suffix().compare("gif", Qt::CaseInsensitive) != 0)
+            return fail("animate", QStringLiteral("--out %1: the animation is a GIF, FILE.gif")
+                                       .arg(parser.value("out")));
+    }
+    if (!QFileInfo::exists(positional[0]) && QFileInfo(positional[0]).suffix().isEmpty()) {
+        if (const QString why = lessonNotFound(positional[0]); !why.isEmpty())
+            return fail("animate", why + " (nor a scene file)");
+    }
     Settings settings;
     if (!settingsOptions.read(parser, settings, error))
         return fail("animate", error);
@@ -222,10 +255,10 @@ int animateCommand(const QStringList& arguments)
     if (parser.isSet("frames")) {
         const QString folder = parser.value("frames");
         FolderUpdate update(folder);
-        for (const QString& earlier : earlierSnapshotFiles(folder))
+        for (const QString& earlier : earlierAnimationFrames(folder))
             update.retire(earlier);
         if (!animation.writePngFrames(update, {}, {}, error) ||
-            !update.write("manifest.json", animationFramesManifest(animation), error) ||
+            !update.write("frames.json", animationFramesManifest(animation), error) ||
             !update.commit(error))
             return fail("animate", error, IoFailure);
         std::printf("frames written to %s: frame-0001.png to frame-%04d.png, %d a second\n",

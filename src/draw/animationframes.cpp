@@ -71,8 +71,15 @@ AnimationFrames::AnimationFrames(std::shared_ptr<const Trace> trace, AnimationVi
         QStringLiteral("Z-buffer, polygon %1 (%1 of %1), scanline %1").arg(nines);
     const QString number = QStringLiteral("step %1 of %1").arg(nines);
     const int pad = m_font.pixelSize() / 2;
-    m_captionLines =
-        metrics.horizontalAdvance(longest + "    " + number) + 2 * pad <= x - kGap ? 1 : 2;
+    const int room = x - kGap - 2 * pad;
+    if (metrics.horizontalAdvance(longest + "    " + number) <= room) {
+        m_captionLines = 1;
+    } else {
+        // Word-wrapped on as many lines as the narrowest frame needs, never cut.
+        const QRect wrapped =
+            metrics.boundingRect(QRect(0, 0, std::max(room, 1), 100000), Qt::TextWordWrap, longest);
+        m_captionLines = (wrapped.height() + metrics.height() - 1) / metrics.height() + 1;
+    }
     m_captionHeight = metrics.height() * m_captionLines + pad;
     m_base = QImage(x - kGap, height + m_captionHeight, QImage::Format_RGB32);
     m_base.fill(frameBackground);
@@ -169,6 +176,8 @@ void AnimationFrames::drawOverlays(int64_t index)
 {
     const Trace& t = *m_trace;
     const Step step = Cursor::stepAt(t, index);
+    const bool whole = m_wholePolygons && step.stage == Stage::ZBuffer &&
+                       Cursor::indexOf(t, {Stage::ZBuffer, step.polygon, -1}) == index;
     QPainter painter(&m_frame);
     // Not smoothed: the marks stay in their own few colours, so that a frame stays exact.
     painter.setRenderHint(QPainter::Antialiasing, false);
@@ -189,7 +198,7 @@ void AnimationFrames::drawOverlays(int64_t index)
             painter.drawPolygon(outline);
         }
         // The scanline being drawn.
-        if (step.stage == Stage::ZBuffer && step.scanline >= 0) {
+        if (step.stage == Stage::ZBuffer && step.scanline >= 0 && !whole) {
             painter.setPen(QPen(QColor(255, 60, 200), width * 1.5));
             const double y = origin.y() + (step.scanline + 0.5) * m_factor;
             painter.drawLine(QPointF(panel.left(), y), QPointF(panel.right() + 1, y));
@@ -215,11 +224,11 @@ void AnimationFrames::drawCaption(const QString& left, const QString& right)
         painter.drawText(room, Qt::AlignVCenter | Qt::AlignLeft,
                          metrics.elidedText(left, Qt::ElideRight, room.width()));
     } else {
-        const QRect first(text.left(), text.top(), text.width(), metrics.height());
-        painter.drawText(first, Qt::AlignVCenter | Qt::AlignLeft,
-                         metrics.elidedText(left, Qt::ElideRight, first.width()));
-        painter.drawText(first.translated(0, metrics.height()), Qt::AlignVCenter | Qt::AlignLeft,
-                         right);
+        const int nameLines = m_captionLines - 1;
+        const QRect name(text.left(), text.top(), text.width(), metrics.height() * nameLines);
+        painter.drawText(name, Qt::AlignTop | Qt::AlignLeft | Qt::TextWordWrap, left);
+        painter.drawText(QRect(text.left(), name.bottom() + 1, text.width(), metrics.height()),
+                         Qt::AlignVCenter | Qt::AlignLeft, right);
     }
     painter.end();
     // Its text in 16 greys: smoothed edges, yet few colours, so that the frames stay exact in
@@ -285,12 +294,12 @@ const QImage& AnimationFrames::frameAt(int64_t index, const QString& caption)
     else
         std::memcpy(m_frame.bits(), m_base.constBits(), m_base.sizeInBytes());
     drawOverlays(index);
-    drawCaption(caption.isEmpty() ? stepCaption(t, index) : caption,
+    drawCaption(caption.isEmpty() ? stepCaption(t, index, m_wholePolygons) : caption,
                 QStringLiteral("step %1 of %2").arg(index + 1).arg(t.stepCount));
     return m_frame;
 }
 
-QString AnimationFrames::stepCaption(const Trace& trace, int64_t index)
+QString AnimationFrames::stepCaption(const Trace& trace, int64_t index, bool wholePolygons)
 {
     const Step step = Cursor::stepAt(trace, index);
     QString caption = QString::fromStdString(stageTitle(step.stage));
@@ -307,6 +316,9 @@ QString AnimationFrames::stepCaption(const Trace& trace, int64_t index)
                        .arg(at - visible.begin() + 1)
                        .arg(visible.size());
     }
+    if (wholePolygons && step.stage == Stage::ZBuffer &&
+        Cursor::indexOf(trace, {Stage::ZBuffer, step.polygon, -1}) == index)
+        return caption + QStringLiteral(" drawn");
     if (step.scanline >= 0)
         caption += QStringLiteral(", scanline %1").arg(step.scanline);
     return caption;

@@ -40,13 +40,17 @@ public:
     int factor() const { return m_factor; }
     int captionHeight() const { return m_captionHeight; }
 
+    // For an animation a frame per polygon (or stage): a polygon's last step stands for the
+    // polygon drawn whole, so it is captioned "drawn" and its last scanline is not marked.
+    void showWholePolygons(bool on) { m_wholePolygons = on; }
+
     // The frame at step `index` (RGB32), captioned with `caption`, or the step's own caption.
     // Valid until the next call.
     const QImage& frameAt(int64_t index, const QString& caption = {});
 
     // "Z-buffer, polygon 3 (4 of 12), scanline 296": the 4th of 12 visible polygons; "Cull: 12
     // of 20 polygons visible".
-    static QString stepCaption(const Trace& trace, int64_t index);
+    static QString stepCaption(const Trace& trace, int64_t index, bool wholePolygons = false);
 
 private:
     void drawPixels(const QRect& window);
@@ -63,7 +67,9 @@ private:
     int m_factor = 1;
     QFont m_font;
     int m_captionHeight = 0;
-    int m_captionLines = 1;
+    int m_captionLines = 1; // the step's name and its number on one line, or the name on
+                            // m_captionLines - 1 and the number below
+    bool m_wholePolygons = false;
     QRect m_image, m_depth, m_legend, m_scene; // in the frame; empty when not shown
     QImage m_base;                             // the pictures without what marks the step
     QImage m_frame;                            // m_base with the marks and the caption

@@ -9,10 +9,12 @@
 
 #include <QCoreApplication>
 #include <QDir>
+#include <QFile>
 #include <QFileInfo>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QRegularExpression>
 #include <QSaveFile>
 
 #include <cerrno>
@@ -165,10 +167,11 @@ bool Animation::check(QString& error)
     while (cursor.index() < to && cursor.stepForward(o.by)) {
         m_steps.push_back(std::min(cursor.index(), to));
         if (static_cast<int64_t>(m_steps.size()) > kMostAnimationFrames) {
-            const QString coarser =
-                o.by == Granularity::Scanline  ? QStringLiteral("--by polygon (or stage)")
-                : o.by == Granularity::Polygon ? QStringLiteral("--by stage")
-                                               : QStringLiteral("a coarser granularity");
+            // Polygon is the coarsest: a stage step is each polygon's shade, edge list and
+            // z-buffer.
+            const QString coarser = o.by == Granularity::Polygon
+                                        ? QStringLiteral("a scene of fewer polygons")
+                                        : QStringLiteral("--by polygon");
             error =
                 QStringLiteral("steps %1 to %2 by %3 make more than %4 frames (%5 at least): "
                                "animate a shorter range, or take %6")
@@ -240,8 +243,10 @@ bool Animation::forEachFrame(const std::function<bool(int, const QImage&)>& fram
         return false;
     const int count = frameCount();
     std::optional<AnimationFrames> frames;
-    if (!m_options.turntable)
+    if (!m_options.turntable) {
         frames.emplace(m_trace, m_options.view, m_options.colormap);
+        frames->showWholePolygons(m_options.by != Granularity::Scanline);
+    }
     for (int k = 0; k < count; ++k) {
         if (m_options.turntable) {
             const std::shared_ptr<const Trace> trace = turntableRun(k, error);
@@ -284,6 +289,7 @@ bool Animation::writeGif(const WriteSink& sink, const AnimationProgress& progres
         }
     } else {
         AnimationFrames frames(m_trace, m_options.view, m_options.colormap);
+        frames.showWholePolygons(m_options.by != Granularity::Scanline);
         for (int s = 0; s < samples; ++s)
             palette.add(frames.frameAt(m_steps[samples > 1 ? s * (count - 1) / (samples - 1) : 0]));
     }
@@ -328,19 +334,34 @@ bool Animation::writePngFrames(FolderUpdate& update, const QString& prefix,
 
 QByteArray animationFramesManifest(const Animation& animation)
 {
-    QJsonArray files, times;
+    QJsonArray frames, times;
     for (int k = 0; k < animation.frameCount(); ++k) {
-        files << QStringLiteral("frame-%1.png").arg(k + 1, 4, 10, QChar('0'));
+        frames << QStringLiteral("frame-%1.png").arg(k + 1, 4, 10, QChar('0'));
         times << animation.centiseconds(k);
     }
-    files.prepend(QStringLiteral("manifest.json"));
     const QJsonObject manifest{
         {"generator", QStringLiteral("PipeStep %1").arg(QCoreApplication::applicationVersion())},
-        {"animation_frames", animation.frameCount()},
+        {"frames", frames},
         {"centiseconds", times},
-        {"files", files},
     };
     return QJsonDocument(manifest).toJson();
+}
+
+QStringList earlierAnimationFrames(const QString& folder)
+{
+    QFile file(QDir(folder).filePath(QStringLiteral("frames.json")));
+    if (!file.open(QIODevice::ReadOnly) || file.size() > (1 << 22))
+        return {};
+    const QJsonObject manifest = QJsonDocument::fromJson(file.readAll()).object();
+    if (!manifest["generator"].toString().startsWith("PipeStep"))
+        return {};
+    // Only names of the kind it writes: an edited list naming "../notes" names nothing.
+    static const QRegularExpression ours(QStringLiteral(R"(^frame-\d{4,}\.png$)"));
+    QStringList frames{QStringLiteral("frames.json")};
+    for (const QJsonValue& name : manifest["frames"].toArray())
+        if (ours.match(name.toString()).hasMatch())
+            frames << name.toString();
+    return frames;
 }
 
 bool writeAnimationFile(Animation& animation, const QString& path,

@@ -7,6 +7,7 @@
 
 #include <QImage>
 #include <QString>
+#include <QStringList>
 
 #include <cstdint>
 #include <functional>
@@ -97,9 +98,12 @@ private:
     bool m_checked = false;
 };
 
-// manifest.json of a folder of PNG frames: the frames in order and each one's time on screen,
-// for whoever makes a video of them (and for the next export there, to replace them).
+// frames.json of a folder of PNG frames: the frames in order and each one's time on screen,
+// for whoever makes a video of them (and for the next export there, to replace them). A
+// snapshot's manifest.json in the same folder is another's and stays.
 QByteArray animationFramesManifest(const Animation& animation);
+// The files an earlier export of frames wrote into `folder` (frames.json and its frames).
+QStringList earlierAnimationFrames(const QString& folder);
 
 // Writes `animation` as a GIF at `path`, whole or not at all (a failure, a cancel or a full
 // disk leaves what was there before), making its folder if missing.

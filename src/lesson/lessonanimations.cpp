@@ -51,8 +51,11 @@ bool writeLessonAnimations(const LessonRun& run, FolderUpdate& update, Colormap 
                 [&](const WriteSink& sink) { return animation.writeGif(sink, {}, report, why); },
                 error);
         if (!done) {
-            if (!why.isEmpty())
-                error = QStringLiteral("step %1's animation: %2").arg(i + 1).arg(why);
+            // The folder's own reason names the file and the system's reason (a full disk);
+            // else it is the animation's.
+            error = QStringLiteral("step %1's animation: %2")
+                        .arg(i + 1)
+                        .arg(error.isEmpty() ? why : error);
             return false;
         }
         written << name;
