@@ -64,12 +64,16 @@ AnimationFrames::AnimationFrames(std::shared_ptr<const Trace> trace, AnimationVi
         m_scene = QRect(QPoint(x, 0), picture);
         x += picture.width() + kGap;
     }
-    // One line for the step and its number when the longest this run can have fits, else two.
-    const int digits = static_cast<int>(QString::number(t.stepCount).size());
-    const QString nines(digits, QChar('9'));
-    const QString longest =
-        QStringLiteral("Z-buffer, polygon %1 (%1 of %1), scanline %1").arg(nines);
-    const QString number = QStringLiteral("step %1 of %1").arg(nines);
+    // One line for the step and its number when the longest this run can have fits, else the
+    // name on as many lines as it takes and the number below.
+    // The longest caption this run can have, each number as wide as its largest.
+    auto nines = [](int64_t largest) {
+        return QString(static_cast<int>(QString::number(largest).size()), QChar('9'));
+    };
+    const QString polygons = nines(t.polygonCount());
+    const QString longest = QStringLiteral("Z-buffer, polygon %1 (%1 of %1), scanline %2")
+                                .arg(polygons, nines(t.height()));
+    const QString number = QStringLiteral("step %1 of %1").arg(nines(t.stepCount));
     const int pad = m_font.pixelSize() / 2;
     const int room = x - kGap - 2 * pad;
     if (metrics.horizontalAdvance(longest + "    " + number) <= room) {

@@ -293,6 +293,13 @@ bool Animation::writeGif(const WriteSink& sink, const AnimationProgress& progres
         for (int s = 0; s < samples; ++s)
             palette.add(frames.frameAt(m_steps[samples > 1 ? s * (count - 1) / (samples - 1) : 0]));
     }
+    // What every frame draws in fixed colours stays exact when the rest is cut: the legend's
+    // white and black, the caption's 16 greys, the marks, the backgrounds.
+    for (int grey = 0; grey <= 255; grey += 17)
+        palette.keep(qRgb(grey, grey, grey));
+    for (QRgb fixed : {qRgb(255, 235, 0), qRgb(255, 60, 200), qRgb(32, 32, 32), qRgb(48, 48, 48),
+                       qRgb(64, 64, 64), qRgb(128, 128, 128)})
+        palette.keep(fixed);
     if (m_options.view != AnimationView::Scene && !m_trace->perPixelColour()) {
         const std::vector<QRgb> colours = ownerPalette(*m_trace);
         for (size_t p = 1; p < colours.size(); ++p)

@@ -62,12 +62,21 @@ struct Box {
 };
 } // namespace
 
+void GifPalette::keep(QRgb colour)
+{
+    colour &= 0xffffff;
+    if (std::find(m_kept.begin(), m_kept.end(), colour) == m_kept.end() &&
+        static_cast<int>(m_kept.size()) < kMostColours / 4)
+        m_kept.push_back(colour);
+}
+
 std::vector<QRgb> GifPalette::colours() const
 {
     std::vector<Counted> colours;
     colours.reserve(m_counts.size());
     for (const auto& [colour, pixels] : m_counts)
-        colours.push_back({colour, pixels});
+        if (exact() || std::find(m_kept.begin(), m_kept.end(), colour) == m_kept.end())
+            colours.push_back({colour, pixels});
     // In one order whatever the hash's, so that the same frames make the same file.
     std::sort(colours.begin(), colours.end(),
               [](const Counted& a, const Counted& b) { return a.colour < b.colour; });
@@ -78,9 +87,15 @@ std::vector<QRgb> GifPalette::colours() const
         return palette;
     }
 
+    // The kept colours first, as they are; the others cut into the rest of the palette.
+    for (QRgb colour : m_kept)
+        palette.push_back(0xff000000 | colour);
+    const int room = kMostColours - static_cast<int>(m_kept.size());
+    if (colours.empty())
+        return palette;
     std::vector<Box> boxes{{0, colours.size()}};
     boxes[0].measure(colours);
-    while (static_cast<int>(boxes.size()) < kMostColours) {
+    while (static_cast<int>(boxes.size()) < room) {
         // The box with the widest spread of colours is cut next.
         auto widest = std::max_element(boxes.begin(), boxes.end(), [](const Box& a, const Box& b) {
             return a.range < b.range;

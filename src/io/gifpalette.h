@@ -21,6 +21,9 @@ public:
     // Counts the colours of a frame (RGB32), or of a colour known to appear `pixels` times.
     void add(const QImage& frame);
     void add(QRgb colour, uint64_t pixels);
+    // A colour the palette holds exactly whatever else it cuts: the pictures' fixed ones (a
+    // legend's white, the caption's greys, the marks), at most a quarter of the palette.
+    void keep(QRgb colour);
     int distinctColours() const { return static_cast<int>(m_counts.size()); }
     bool exact() const { return distinctColours() <= kMostColours; }
 
@@ -29,6 +32,7 @@ public:
 
 private:
     std::unordered_map<QRgb, uint64_t> m_counts; // 0xRRGGBB
+    std::vector<QRgb> m_kept;
 };
 
 } // namespace pipestep
