@@ -127,6 +127,14 @@ void TestAnimation::manyColoursAreCutToTheirMedians()
             worst = std::max(worst, best);
         }
     QVERIFY2(worst <= 2, qPrintable(QString::number(worst)));
+
+    // A colour kept is held as it is, whatever the cut makes of the others near it.
+    palette.add(qRgb(255, 255, 254), 1000);
+    palette.keep(qRgb(255, 255, 255));
+    const std::vector<QRgb> kept = palette.colours();
+    QCOMPARE(static_cast<int>(kept.size()), GifPalette::kMostColours);
+    QCOMPARE(kept.front(), qRgb(255, 255, 255));
+    QVERIFY(std::find(kept.begin(), kept.end(), qRgb(255, 255, 254)) != kept.end());
 }
 
 void TestAnimation::aFrameStoresOnlyWhatChanged()
