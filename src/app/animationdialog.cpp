@@ -84,9 +84,7 @@ void AnimationDialog::update()
     if (m_frames < 0) {
         m_ui->summary->setText(tr("Cannot be made: %1.").arg(why));
     } else {
-        double seconds = 0;
-        for (int k = 0; k < m_frames; ++k)
-            seconds += animation.centiseconds(k) / 100.0;
+        const double seconds = animation.playSeconds();
         const QSize size = animation.frameSize();
         const QString frames = m_frames == 1 ? tr("1 frame") : tr("%1 frames").arg(m_frames);
         m_ui->summary->setText(tr("%1 of %2 x %3 pixels, %4 s a play.")

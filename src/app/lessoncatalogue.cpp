@@ -18,26 +18,16 @@ LessonCatalogue::LessonCatalogue(QMenu* menu, LessonPanel* lesson, QObject* pare
     fill();
 }
 
-QString LessonCatalogue::folder()
-{
-    return shippedLessonsFolder();
-}
-
-QStringList LessonCatalogue::lessons()
-{
-    return shippedLessons();
-}
-
 QString LessonCatalogue::after(const QString& path)
 {
-    const QStringList all = lessons();
+    const QStringList all = shippedLessons();
     const int at = all.indexOf(QFileInfo(path).canonicalFilePath());
     return at >= 0 && at + 1 < all.size() ? all[at + 1] : QString();
 }
 
 QString LessonCatalogue::before(const QString& path)
 {
-    const QStringList all = lessons();
+    const QStringList all = shippedLessons();
     const int at = all.indexOf(QFileInfo(path).canonicalFilePath());
     return at > 0 ? all[at - 1] : QString();
 }
@@ -52,7 +42,7 @@ void LessonCatalogue::fill()
     back->setObjectName("actionPreviousLessonStep");
     back->setShortcuts({QKeySequence(Qt::Key_PageUp), QKeySequence(Qt::ALT | Qt::Key_Left)});
     m_menu->addSeparator();
-    const QStringList all = lessons();
+    const QStringList all = shippedLessons();
     for (int i = 0; i < all.size(); ++i) {
         Lesson lesson;
         LoadError error;
@@ -63,7 +53,8 @@ void LessonCatalogue::fill()
                           [this, path = all[i]] { emit openWanted(path); });
     }
     if (all.isEmpty())
-        m_menu->addAction(tr("(no lessons found in %1)").arg(folder()))->setEnabled(false);
+        m_menu->addAction(tr("(no lessons found in %1)").arg(shippedLessonsFolder()))
+            ->setEnabled(false);
     m_menu->addSeparator();
     m_menu->addAction(tr("&Open a lesson folder..."), this, &LessonCatalogue::openFolderWanted);
     QAction* handout = m_menu->addAction(tr("Write the &handout (answers at the end)..."), this,

@@ -18,10 +18,8 @@ class LessonCatalogue : public QObject {
 public:
     LessonCatalogue(QMenu* menu, LessonPanel* lesson, QObject* parent);
 
-    // Where the lessons are: PIPESTEP_LESSONS, else beside the program (built or installed).
-    static QString folder();
-    static QStringList lessons(); // their folders, in order
-    // The lesson after / before the one at `path` in that order; empty at either end.
+    // The shipped lesson after / before the one at `path` (shippedlessons.h); empty at either
+    // end.
     static QString after(const QString& path);
     static QString before(const QString& path);
 

@@ -23,6 +23,7 @@
 #include "sceneloader.h"
 #include "scenepanel.h"
 #include "shadingpanel.h"
+#include "shippedlessons.h"
 #include "shortcutsdialog.h"
 #include "statusreport.h"
 #include "steppingcontrols.h"
@@ -410,8 +411,8 @@ void MainWindow::closeLesson()
 
 void MainWindow::openLessonDialog()
 {
-    const QString folder = QFileDialog::getExistingDirectory(this, tr("Open a lesson folder"),
-                                                             LessonCatalogue::folder());
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, tr("Open a lesson folder"), shippedLessonsFolder());
     if (!folder.isEmpty())
         openLesson(folder);
 }
@@ -439,7 +440,7 @@ void MainWindow::openFirstLessonOnFirstStart()
     if (settings.value("lessonOffered", false).toBool())
         return;
     settings.setValue("lessonOffered", true);
-    const QStringList all = LessonCatalogue::lessons();
+    const QStringList all = shippedLessons();
     if (!all.isEmpty())
         openLesson(all.first());
 }

@@ -6,7 +6,6 @@
 #include "sceneloader.h"
 #include "settingsoptions.h"
 #include "shippedlessons.h"
-#include "snapshot.h"
 
 #include <QCommandLineParser>
 #include <QDir>

@@ -180,8 +180,7 @@ void AnimationFrames::drawOverlays(int64_t index)
 {
     const Trace& t = *m_trace;
     const Step step = Cursor::stepAt(t, index);
-    const bool whole = m_wholePolygons && step.stage == Stage::ZBuffer &&
-                       Cursor::indexOf(t, {Stage::ZBuffer, step.polygon, -1}) == index;
+    const bool whole = m_wholePolygons && polygonDrawn(t, index);
     QPainter painter(&m_frame);
     // Not smoothed: the marks stay in their own few colours, so that a frame stays exact.
     painter.setRenderHint(QPainter::Antialiasing, false);
@@ -303,6 +302,13 @@ const QImage& AnimationFrames::frameAt(int64_t index, const QString& caption)
     return m_frame;
 }
 
+bool AnimationFrames::polygonDrawn(const Trace& trace, int64_t index)
+{
+    const Step step = Cursor::stepAt(trace, index);
+    return step.stage == Stage::ZBuffer &&
+           Cursor::indexOf(trace, {Stage::ZBuffer, step.polygon, -1}) == index;
+}
+
 QString AnimationFrames::stepCaption(const Trace& trace, int64_t index, bool wholePolygons)
 {
     const Step step = Cursor::stepAt(trace, index);
@@ -320,8 +326,7 @@ QString AnimationFrames::stepCaption(const Trace& trace, int64_t index, bool who
                        .arg(at - visible.begin() + 1)
                        .arg(visible.size());
     }
-    if (wholePolygons && step.stage == Stage::ZBuffer &&
-        Cursor::indexOf(trace, {Stage::ZBuffer, step.polygon, -1}) == index)
+    if (wholePolygons && polygonDrawn(trace, index))
         return caption + QStringLiteral(" drawn");
     if (step.scanline >= 0)
         caption += QStringLiteral(", scanline %1").arg(step.scanline);

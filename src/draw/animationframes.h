@@ -53,6 +53,8 @@ public:
     static QString stepCaption(const Trace& trace, int64_t index, bool wholePolygons = false);
 
 private:
+    // Whether step `index` is the last of its polygon's z-buffer steps: the polygon drawn whole.
+    static bool polygonDrawn(const Trace& trace, int64_t index);
     void drawPixels(const QRect& window);
     void drawScene();
     void drawLegend();

@@ -233,7 +233,17 @@ QString Animation::turntableCaption(int frame, const Trace& trace) const
 
 QSize Animation::frameSize()
 {
-    return AnimationFrames(m_trace, m_options.view, m_options.colormap).size();
+    if (m_frameSize.isEmpty())
+        m_frameSize = AnimationFrames(m_trace, m_options.view, m_options.colormap).size();
+    return m_frameSize;
+}
+
+double Animation::playSeconds() const
+{
+    int total = 0;
+    for (int k = 0; k < frameCount(); ++k)
+        total += centiseconds(k);
+    return total / 100.0;
 }
 
 bool Animation::forEachFrame(const std::function<bool(int, const QImage&)>& frame,
@@ -310,12 +320,8 @@ bool Animation::writeGif(const WriteSink& sink, const AnimationProgress& progres
     GifEncoder encoder(frameSize(), palette.colours(), sink);
     if (!encoder.begin(error))
         return false;
-    double seconds = 0;
     const bool done = forEachFrame(
-        [&](int k, const QImage& image) {
-            seconds += centiseconds(k) / 100.0;
-            return encoder.add(image, centiseconds(k), error);
-        },
+        [&](int k, const QImage& image) { return encoder.add(image, centiseconds(k), error); },
         progress, error);
     if (!done || !encoder.finish(error))
         return false;
@@ -323,7 +329,7 @@ bool Animation::writeGif(const WriteSink& sink, const AnimationProgress& progres
     report.bytes = encoder.bytes();
     report.exactFrames = encoder.framesExact();
     report.paletteExact = palette.exact();
-    report.seconds = seconds;
+    report.seconds = playSeconds();
     return true;
 }
 

@@ -72,9 +72,10 @@ public:
     int frameCount() const { return static_cast<int>(m_count); }
     // The run's steps the frames show (empty for a turntable).
     const std::vector<int64_t>& steps() const { return m_steps; }
-    QSize frameSize();
+    QSize frameSize(); // the first call lays out a frame
     // A frame's time on screen, in hundredths of a second (the last one's with its hold).
     int centiseconds(int frame) const;
+    double playSeconds() const; // one play, the hold included
 
     // Every frame in order, to `frame` (false from it stops); false with `error` when a
     // turntable's run is refused or `progress` cancels.
@@ -96,6 +97,7 @@ private:
     std::vector<int64_t> m_steps;
     int64_t m_count = 0;
     bool m_checked = false;
+    QSize m_frameSize; // worked out when first asked
 };
 
 // frames.json of a folder of PNG frames: the frames in order and each one's time on screen,

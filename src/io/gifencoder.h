@@ -51,7 +51,6 @@ private:
 
     QSize m_size;
     std::vector<QRgb> m_palette;
-    bool m_paletteExact = false;
     WriteSink m_sink;
     GifFileType* m_gif = nullptr;
     int64_t m_bytes = 0;

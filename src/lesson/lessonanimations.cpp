@@ -7,19 +7,26 @@ bool lessonAnimationOptions(const LessonRun& run, size_t step, Colormap colormap
                             AnimationOptions& options)
 {
     const LessonStep& s = run.lesson.steps[step];
-    if (!s.animate)
-        return false;
     const std::shared_ptr<const Trace> trace = run.trace(step);
-    options = {};
-    options.from = run.stepIndex[step];
-    options.to = trace ? Cursor::indexOf(*trace, s.animate->to) : -1;
-    options.by = s.animate->by;
-    options.fps = s.animate->fps;
-    const std::string& view = !s.animate->view.empty() ? s.animate->view : s.view;
+    if (!s.animate || !trace)
+        return false;
+    options = stepAnimationOptions(s, *trace, run.stepIndex[step], colormap, run.limits);
+    return true;
+}
+
+AnimationOptions stepAnimationOptions(const LessonStep& step, const Trace& trace, int64_t from,
+                                      Colormap colormap, const RunLimits& limits)
+{
+    AnimationOptions options;
+    options.from = from;
+    options.to = Cursor::indexOf(trace, step.animate->to);
+    options.by = step.animate->by;
+    options.fps = step.animate->fps;
+    const std::string& view = !step.animate->view.empty() ? step.animate->view : step.view;
     options.view = animationViewFromName(view).value_or(AnimationView::Image);
     options.colormap = colormap;
-    options.limits = run.limits;
-    return true;
+    options.limits = limits;
+    return options;
 }
 
 QString animationCaption(const LessonRun& run, size_t step, const Animation& animation)

@@ -14,6 +14,10 @@ namespace pipestep {
 // names none.
 bool lessonAnimationOptions(const LessonRun& run, size_t step, Colormap colormap,
                             AnimationOptions& options);
+// The same from a step itself, in `trace`, from its step index `from` (as the lesson's check
+// has them before the run is whole); `to` is -1 when its end is not in the run.
+AnimationOptions stepAnimationOptions(const LessonStep& step, const Trace& trace, int64_t from,
+                                      Colormap colormap, const RunLimits& limits);
 
 // What a step's animation shows, for a caption: "from Cull to Image, a frame per polygon,
 // 7 frames at 10 a second".

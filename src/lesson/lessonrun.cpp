@@ -2,6 +2,7 @@
 #include "lessonrun.h"
 
 #include "animation.h"
+#include "lessonanimations.h"
 #include "lessonreader.h"
 #include "pipeline.h"
 #include "quantity.h"
@@ -165,14 +166,11 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
                                         .arg(trace->width())
                                         .arg(trace->height()));
         if (step.animate) {
-            // It runs forwards from the step, within what a slide can play.
-            const int64_t to = Cursor::indexOf(*trace, step.animate->to);
+            // It runs forwards from the step, within what a slide can play, in its own view.
+            const AnimationOptions options =
+                stepAnimationOptions(step, *trace, index, Colormap::Viridis, limits);
+            const int64_t to = options.to;
             QString why;
-            AnimationOptions options;
-            options.from = index;
-            options.to = to;
-            options.by = step.animate->by;
-            options.fps = step.animate->fps;
             if (step.prompt)
                 problem(step.animate->line,
                         QStringLiteral("it asks a question and names an animation, which plays on "
