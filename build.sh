@@ -16,9 +16,10 @@ cd "$(dirname "$0")"
 packages=(cmake ninja-build g++ qt6-base-dev libglm-dev libtinyobjloader-dev libfmt-dev
           libfast-float-dev libgif-dev libgl-dev fonts-dejavu-core
           python3) # the lesson-oracle test
-# The tests also run under a comma-decimal locale, and check the desktop entry, the AppStream
-# metainfo and the manual pages with the distributions' own tools.
-test_packages=(locales desktop-file-utils appstream man-db)
+# The tests also run under a comma-decimal locale, check the desktop entry, the AppStream
+# metainfo and the manual pages with the distributions' own tools, and stop a write part way
+# with strace (a kill at a chosen rename, a signal at a chosen fsync).
+test_packages=(locales desktop-file-utils appstream man-db strace)
 
 as_root() {
     if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi

@@ -211,7 +211,7 @@ void TestWriters::aTableTheDiskCutsShortLeavesNothing()
     QString error;
     bool written = false;
     {
-        FolderUpdate update(dir.path());
+        FolderUpdate update(dir.path(), OutputSet::Snapshot);
         written = update.write(
             "vertices.csv",
             [&](const WriteSink& sink) {

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 #include "imagecompare.h"
 
+#include "pngfile.h"
 #include "stepcontroller.h"
 
 #include <QFileInfo>
-#include <QImageReader>
 
 namespace pipestep {
 
@@ -23,14 +23,9 @@ bool ImageCompare::open(const QString& path, QString& error)
         error = tr("Open a scene first: your image is compared with its run.");
         return false;
     }
-    QImageReader reader(path);
-    if (reader.format() != "png") {
-        error = tr("%1 is not a PNG image.").arg(QFileInfo(path).fileName());
-        return false;
-    }
-    const QImage image = reader.read();
-    if (image.isNull()) {
-        error = tr("%1 cannot be read: %2.").arg(QFileInfo(path).fileName(), reader.errorString());
+    QImage image;
+    if (!readPngFile(path, image, error)) {
+        error = QFileInfo(path).fileName() + error.mid(path.size()) + '.';
         return false;
     }
     const Trace& t = m_controller->trace();

@@ -5,6 +5,7 @@
 #include "rerunmemory.h"
 #include "runlimits.h"
 #include "shippedlessons.h"
+#include "stopsignals.h"
 
 #include <QApplication>
 #include <QCommandLineParser>
@@ -66,6 +67,7 @@ void answerWithoutADisplay(int argc, char* argv[])
 int main(int argc, char* argv[])
 {
     answerWithoutADisplay(argc, argv);
+    pipestep::cleanUpOnStopSignals(); // before any thread: an export's staging never stays
     pipestep::keepFreedMemoryForReRuns();
     QApplication app(argc, argv);
     name();

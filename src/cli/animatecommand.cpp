@@ -122,7 +122,7 @@ int animateLessonCommand(const QString& path, const QString& folder, Colormap co
                     run.lesson.title.c_str());
         return Success;
     }
-    FolderUpdate update(folder);
+    FolderUpdate update(folder, OutputSet::LessonAnimations);
     QStringList written;
     QString error;
     if (!writeLessonAnimations(run, update, colormap, written, error) || !update.commit(error))
@@ -245,7 +245,7 @@ int animateCommand(const QStringList& arguments)
 
     if (parser.isSet("out")) {
         AnimationReport report;
-        if (!writeAnimationFile(animation, parser.value("out"), {}, report, error))
+        if (!writeAnimationFile(animation, parser.value("out"), {}, report, error, {positional[0]}))
             return fail("animate", error, IoFailure);
         std::printf("animation written to %s: %s\n",
                     qPrintable(QFileInfo(parser.value("out")).absoluteFilePath()),
@@ -253,7 +253,8 @@ int animateCommand(const QStringList& arguments)
     }
     if (parser.isSet("frames")) {
         const QString folder = parser.value("frames");
-        FolderUpdate update(folder);
+        FolderUpdate update(folder, OutputSet::Frames);
+        update.keepInput(positional[0]);
         for (const QString& earlier : earlierAnimationFrames(folder))
             update.retire(earlier);
         if (!animation.writePngFrames(update, {}, {}, error) ||

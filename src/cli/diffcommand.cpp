@@ -2,7 +2,10 @@
 #include "commands.h"
 #include "folderupdate.h"
 #include "imagecomparison.h"
+#include "outputnames.h"
 #include "pipeline.h"
+#include "pngfile.h"
+#include "regularfile.h"
 #include "sceneloader.h"
 #include "settingsjson.h"
 #include "snapshot.h"
@@ -12,7 +15,6 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QImageReader>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -70,10 +72,27 @@ bool readSide(const QString& what, const QString& path, const QString& settingsF
         tables, error);
 }
 
-// Whether B is an image a student's renderer saved rather than a run.
-bool isImage(const QString& path)
+// Whether B is a PNG image (a student's renderer saved it), read as a file like any other
+// (never a pipe or a device).
+bool isPng(const QString& path)
 {
-    return QFileInfo(path).isFile() && QImageReader::imageFormat(path) == "png";
+    QByteArray head;
+    QString why;
+    return QFileInfo(path).isFile() &&
+           readRegularFile(path, maxSnapshotFileBytes(QStringLiteral("image.png")), head, why) &&
+           looksLikePng(head);
+}
+
+// What a comparison reads, so that it never writes over one: each side, and a snapshot
+// folder's files.
+QStringList comparisonInputs(const QStringList& sides)
+{
+    QStringList inputs = sides;
+    for (const QString& side : sides)
+        if (QFileInfo(side).isDir())
+            for (const QString& name : snapshotFileNames())
+                inputs << QDir(side).filePath(name);
+    return inputs;
 }
 
 // A snapshot's scene and settings, to run its reference again: the manifest's settings and the
@@ -84,12 +103,12 @@ bool snapshotRun(const QString& folder, std::shared_ptr<Scene>& scene, Settings&
     const QString manifest = QDir(folder).filePath(QStringLiteral("manifest.json"));
     if (!readSettingsFile(manifest, settings, error))
         return false;
-    QFile file(manifest);
-    if (!file.open(QIODevice::ReadOnly)) {
-        error = manifest + QStringLiteral(": cannot be read");
+    QByteArray bytes;
+    if (!readRegularFile(manifest, 1 << 20, bytes, error)) {
+        error = manifest + ": " + error;
         return false;
     }
-    const QString path = QJsonDocument::fromJson(file.readAll())
+    const QString path = QJsonDocument::fromJson(bytes)
                              .object()
                              .value(QStringLiteral("scene"))
                              .toObject()
@@ -129,11 +148,9 @@ std::shared_ptr<Trace> runToEnd(std::shared_ptr<const Scene> scene, const Settin
 int diffImage(const QCommandLineParser& parser, const QString& a, const QString& imagePath)
 {
     QString error;
-    QImageReader reader(imagePath);
-    const QImage theirs = reader.read();
-    if (theirs.isNull())
-        return fail("diff", QStringLiteral("%1: cannot be read as a PNG image (%2)")
-                                .arg(imagePath, reader.errorString()));
+    QImage theirs;
+    if (!readPngFile(imagePath, theirs, error))
+        return fail("diff", error);
 
     // The reference: the snapshot as written; its scene runs again only when needed.
     ReferenceImage reference;
@@ -246,7 +263,8 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
         {"diff.csv", comparisonCsv(comparison)},
         {"summary.json", comparisonSummary(a, imagePath, comparison, fit,
                                            diagnosing ? &diagnosis : nullptr, conventionAssumed)}};
-    if (!writeExportFiles(parser.value("out"), files, error))
+    if (!writeExportFiles(parser.value("out"), files, error, OutputSet::Comparison,
+                          comparisonInputs({a, imagePath})))
         return fail("diff", error, IoFailure);
     const auto count = [&](ImageVerdict v) {
         return static_cast<long long>(comparison.counts[static_cast<int>(v)]);
@@ -304,7 +322,7 @@ int diffCommand(const QStringList& arguments)
     if (!parser.isSet("out"))
         return fail("diff", "--out DIR is required: the folder the difference goes to");
 
-    if (isImage(sides[1]))
+    if (isPng(sides[1]))
         return diffImage(parser, sides[0], sides[1]);
     if (parser.isSet("diagnose"))
         return fail("diff",
@@ -322,7 +340,8 @@ int diffCommand(const QStringList& arguments)
     const std::vector<ExportFile> files = {{"diff.png", pngBytes(differenceImage(a, difference))},
                                            {"diff.csv", differenceCsv(difference)},
                                            {"summary.json", differenceSummary(a, b, difference)}};
-    if (!writeExportFiles(parser.value("out"), files, error))
+    if (!writeExportFiles(parser.value("out"), files, error, OutputSet::Comparison,
+                          comparisonInputs(sides)))
         return fail("diff", error, IoFailure);
     std::printf("pixels_differ=%lld of %lld polygons_differ=%d matrices_differ=%s\n",
                 static_cast<long long>(difference.pixelsDiffering()),

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // pipestep-cli: the pipeline without a window, for scripts, slides and marking.
 #include "commands.h"
+#include "stopsignals.h"
 
 #include <QCommandLineParser>
 #include <QGuiApplication>
@@ -69,6 +70,8 @@ int main(int argc, char* argv[])
     // No window is ever shown; the offscreen platform still gives fonts for the legends, on a
     // machine with no display at all.
     qputenv("QT_QPA_PLATFORM", "offscreen");
+    cleanUpOnStopSignals(); // before any thread: a write's staging never stays
+
     qInstallMessageHandler(messages);
     QGuiApplication app(argc, argv);
     QCoreApplication::setApplicationName("pipestep-cli");

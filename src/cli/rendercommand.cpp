@@ -76,7 +76,10 @@ int renderCommand(const QStringList& arguments)
                                   : cursor.stepCount() - 1);
     const std::vector<ExportFile> files = snapshotFiles(cursor, snapshot);
     const QString folder = parser.value("out");
-    if (!writeExportFiles(folder, files, error))
+    QStringList inputs{scenes[0]};
+    if (parser.isSet("settings"))
+        inputs << parser.value("settings");
+    if (!writeExportFiles(folder, files, error, OutputSet::Snapshot, inputs))
         return fail("render", error, IoFailure);
 
     QStringList names;

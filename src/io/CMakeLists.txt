@@ -5,13 +5,18 @@ add_library(pipestep_io STATIC
     animation.cpp animation.h
     exportjson.cpp exportjson.h
     exporttables.cpp exporttables.h
+    folderjournal.cpp folderjournal.h
     folderupdate.cpp folderupdate.h
     gifencoder.cpp gifencoder.h
     gifpalette.cpp gifpalette.h
     imagecomparison.cpp imagecomparison.h
     npy.cpp npy.h
+    outputnames.cpp outputnames.h
+    pathkind.cpp pathkind.h
+    pngfile.cpp pngfile.h
     snapshot.cpp snapshot.h
     snapshotdiff.cpp snapshotdiff.h
+    stopsignals.cpp stopsignals.h
     comp261reader.cpp comp261reader.h
     lessonreader.cpp lessonreader.h
     loaderror.cpp loaderror.h
@@ -23,6 +28,8 @@ add_library(pipestep_io STATIC
     shippedlessons.cpp shippedlessons.h
     sceneloader.cpp sceneloader.h
     textlines.cpp textlines.h
+    wholefile.cpp wholefile.h
+    writepieces.h
 )
 target_include_directories(pipestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipestep_io PUBLIC pipestep_core pipestep_draw Qt6::Core Qt6::Gui

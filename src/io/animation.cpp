@@ -4,8 +4,10 @@
 #include "colourimage.h"
 #include "gifencoder.h"
 #include "gifpalette.h"
+#include "outputnames.h"
 #include "regularfile.h"
 #include "snapshot.h"
+#include "wholefile.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -14,8 +16,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QRegularExpression>
-#include <QSaveFile>
 
 #include <cerrno>
 #include <cmath>
@@ -362,61 +362,38 @@ QByteArray animationFramesManifest(const Animation& animation)
 
 QStringList earlierAnimationFrames(const QString& folder)
 {
-    QFile file(QDir(folder).filePath(QStringLiteral("frames.json")));
-    if (!file.open(QIODevice::ReadOnly) || file.size() > (1 << 22))
+    QByteArray bytes;
+    QString why;
+    if (!readRegularFile(QDir(folder).filePath(QStringLiteral("frames.json")), 1 << 22, bytes, why))
         return {};
-    const QJsonObject manifest = QJsonDocument::fromJson(file.readAll()).object();
+    const QJsonObject manifest = QJsonDocument::fromJson(bytes).object();
     if (!manifest["generator"].toString().startsWith("PipeStep"))
         return {};
-    // Only names of the kind it writes: an edited list naming "../notes" names nothing.
-    static const QRegularExpression ours(QStringLiteral(R"(^frame-\d{4,}\.png$)"));
+    // Only names of the frames' own set: an edited list naming "../notes" names nothing.
     QStringList frames{QStringLiteral("frames.json")};
     for (const QJsonValue& name : manifest["frames"].toArray())
-        if (ours.match(name.toString()).hasMatch())
+        if (isOutputName(OutputSet::Frames, name.toString()))
             frames << name.toString();
     return frames;
 }
 
 bool writeAnimationFile(Animation& animation, const QString& path,
-                        const AnimationProgress& progress, AnimationReport& report, QString& error)
+                        const AnimationProgress& progress, AnimationReport& report, QString& error,
+                        const QStringList& inputs)
 {
-    const QFileInfo info(path);
-    if (info.isDir()) {
+    if (QFileInfo(path).isDir()) {
         error = QStringLiteral("%1 is a folder: give the GIF's file name").arg(path);
         return false;
     }
     if (!animation.check(error))
         return false;
-    if (!QDir().mkpath(info.absolutePath())) {
-        error = QStringLiteral("%1: cannot make the folder").arg(info.absolutePath());
-        return false;
-    }
-    // Written beside its place and moved there whole once complete; unbuffered, so that a
-    // write the disk refuses says why as it happens.
-    QSaveFile file(path);
-    if (!file.open(QIODevice::WriteOnly | QIODevice::Unbuffered)) {
-        error = QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
-        return false;
-    }
-    QString why;
-    const WriteSink sink = [&](const char* data, size_t size) {
-        errno = 0;
-        if (file.write(data, static_cast<qint64>(size)) == static_cast<qint64>(size))
-            return true;
-        why = errno ? systemReason(errno) : file.errorString();
-        return false;
-    };
-    if (!animation.writeGif(sink, progress, report, error)) {
-        if (!why.isEmpty())
-            error = QStringLiteral("%1: cannot write: %2").arg(path, why);
-        file.cancelWriting();
-        return false;
-    }
-    if (!file.commit()) {
-        error = QStringLiteral("%1: cannot write: %2").arg(path, file.errorString());
-        return false;
-    }
-    return true;
+    std::vector<FileIdentity> identities;
+    for (const QString& input : inputs)
+        identities.push_back(fileIdentity(input));
+    return writeWholeFile(
+        path,
+        [&](const WriteSink& sink) { return animation.writeGif(sink, progress, report, error); },
+        error, identities);
 }
 
 } // namespace pipestep

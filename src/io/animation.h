@@ -108,8 +108,10 @@ QByteArray animationFramesManifest(const Animation& animation);
 QStringList earlierAnimationFrames(const QString& folder);
 
 // Writes `animation` as a GIF at `path`, whole or not at all (a failure, a cancel or a full
-// disk leaves what was there before), making its folder if missing.
+// disk leaves what was there before), making its folder if missing; never over one of the
+// command's `inputs` (its scene).
 bool writeAnimationFile(Animation& animation, const QString& path,
-                        const AnimationProgress& progress, AnimationReport& report, QString& error);
+                        const AnimationProgress& progress, AnimationReport& report, QString& error,
+                        const QStringList& inputs = {});
 
 } // namespace pipestep

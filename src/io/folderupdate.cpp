@@ -3,14 +3,13 @@
 
 #include "regularfile.h"
 
-#include <QDir>
 #include <QFile>
 #include <QFileInfo>
 
+#include <algorithm>
 #include <cerrno>
-#include <cstdlib>
-#include <dirent.h>
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -18,32 +17,35 @@ namespace pipestep {
 
 namespace {
 
-QByteArray native(const QString& path)
-{
-    return QFile::encodeName(path);
-}
-
-// What stands at a path, without following a link there.
-enum class Kind { Nothing, File, Folder, Link, Other };
-Kind kindAt(const QString& path)
-{
-    struct stat info {};
-    if (::lstat(native(path).constData(), &info) != 0)
-        return Kind::Nothing;
-    if (S_ISLNK(info.st_mode))
-        return Kind::Link;
-    if (S_ISDIR(info.st_mode))
-        return Kind::Folder;
-    return S_ISREG(info.st_mode) ? Kind::File : Kind::Other;
-}
-
 bool writePieces(const QString& path, const WritePieces& pieces, int& why)
 {
-    const int fd = ::open(native(path).constData(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    const int fd =
+        ::open(nativePath(path).constData(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd < 0) {
         why = errno;
         return false;
     }
+    const bool written = writePiecesTo(fd, pieces, why);
+    if (!written && why == 0)
+        why = EIO;
+    if (::close(fd) != 0 && written) {
+        why = errno;
+        return false;
+    }
+    return written;
+}
+
+dev_t deviceOf(const QString& path)
+{
+    struct stat info {};
+    return ::stat(nativePath(path).constData(), &info) == 0 ? info.st_dev : 0;
+}
+
+} // namespace
+
+bool writePiecesTo(int fd, const WritePieces& pieces, int& why)
+{
+    why = 0;
     const WriteSink sink = [&](const char* data, size_t size) {
         size_t done = 0;
         while (done < size) {
@@ -51,135 +53,109 @@ bool writePieces(const QString& path, const WritePieces& pieces, int& why)
             if (n < 0 && errno == EINTR)
                 continue;
             if (n <= 0) {
-                why = n < 0 ? errno : ENOSPC;
+                why = n < 0 ? errno : ENOSPC; // EFBIG past `ulimit -f`, SIGXFSZ ignored
                 return false;
             }
             done += static_cast<size_t>(n);
         }
         return true;
     };
-    if (!pieces(sink)) {
-        if (why == 0)
-            why = EIO;
-        ::close(fd);
-        return false;
-    }
+    if (!pieces(sink))
+        return false; // `why` 0: the pieces failed for a reason of their own
+
     // On disk before it is moved into place: a full disk or a failing one shows here.
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+    if (::fsync(fd) != 0) {
         why = errno;
         return false;
     }
     return true;
 }
 
-bool moveTo(const QString& from, const QString& to)
+FolderUpdate::FolderUpdate(QString folder, OutputSet names)
+    : m_folder(std::move(folder)), m_names(names)
 {
-    return ::rename(native(from).constData(), native(to).constData()) == 0;
 }
-
-// The folders inside `root` that `path` needs, made as needed; the ones made are added to
-// `made`. Fails on a link or a file in the way.
-bool makeFolders(const QString& root, const QString& path, QStringList& made, QString& inTheWay)
-{
-    const QStringList parts = path.split('/');
-    QString at = root;
-    for (int i = 0; i + 1 < parts.size(); ++i) {
-        at += '/' + parts[i];
-        const Kind kind = kindAt(at);
-        if (kind == Kind::Folder)
-            continue;
-        if (kind != Kind::Nothing || ::mkdir(native(at).constData(), 0777) != 0) {
-            inTheWay = at;
-            return false;
-        }
-        made << at;
-    }
-    return true;
-}
-
-bool isPlainPath(const QString& path)
-{
-    if (path.isEmpty() || path.startsWith('/'))
-        return false;
-    for (const QString& part : path.split('/'))
-        if (part.isEmpty() || part == "." || part == "..")
-            return false;
-    return true;
-}
-
-} // namespace
-
-bool removeWithoutFollowing(const QString& path)
-{
-    const Kind kind = kindAt(path);
-    if (kind == Kind::Nothing)
-        return true;
-    if (kind != Kind::Folder)
-        return ::unlink(native(path).constData()) == 0;
-    bool removed = true;
-    if (DIR* dir = ::opendir(native(path).constData())) {
-        while (const dirent* entry = ::readdir(dir)) {
-            const QString name = QFile::decodeName(entry->d_name);
-            if (name != "." && name != "..")
-                removed = removeWithoutFollowing(path + '/' + name) && removed;
-        }
-        ::closedir(dir);
-    }
-    return ::rmdir(native(path).constData()) == 0 && removed;
-}
-
-FolderUpdate::FolderUpdate(QString folder) : m_folder(std::move(folder)) {}
 
 FolderUpdate::~FolderUpdate()
 {
     if (!m_committed)
         discard();
+    if (m_lock >= 0)
+        ::close(m_lock); // and with it the lock
 }
 
 void FolderUpdate::discard()
 {
-    if (!m_staging.isEmpty())
-        removeWithoutFollowing(m_staging);
-    m_staging.clear();
+    if (!m_places.staging.isEmpty())
+        removeWithoutFollowing(m_places.staging);
+    m_stagedForRemoval.reset();
     if (m_madeFolder)
-        ::rmdir(native(m_folder).constData()); // only if nothing else came to be in it
+        ::rmdir(nativePath(m_resolved).constData()); // only if nothing else came to be in it
     m_madeFolder = false;
 }
 
 bool FolderUpdate::begin(QString& error)
 {
-    if (!m_staging.isEmpty())
+    if (m_lock >= 0)
         return true;
-    const Kind kind = kindAt(m_folder);
-    if (kind == Kind::Nothing) {
-        if (!QDir().mkpath(m_folder)) {
-            error = QStringLiteral("%1: cannot create the folder").arg(m_folder);
-            return false;
-        }
-        m_madeFolder = true;
-    } else if (!QFileInfo(m_folder).isDir()) { // a link to a folder is the user's choice
-        error = QStringLiteral("%1: cannot create the folder: a file of that name is there")
-                    .arg(m_folder);
+    if (m_folder.isEmpty()) {
+        error = QStringLiteral("no folder given");
         return false;
     }
-    QByteArray pattern = native(m_folder + "/.pipestep-new-XXXXXX");
-    if (!::mkdtemp(pattern.data())) {
+    const PathKind kind = pathKindAt(m_folder);
+    if (kind == PathKind::Nothing) {
+        if (!makeFolderPath(m_folder, error))
+            return false;
+        m_madeFolder = true;
+    } else if (!QFileInfo(m_folder).isDir()) { // a link to a folder is the user's choice
+        error = kind == PathKind::Link
+                    ? QStringLiteral("%1: cannot write: it is a link, and it leads to no folder")
+                          .arg(m_folder)
+                    : QStringLiteral("%1: cannot write: %2 of that name is there, not a folder")
+                          .arg(m_folder, pathKindText(kind));
+        return false;
+    }
+    m_resolved = QFileInfo(m_folder).canonicalFilePath();
+    m_lock = ::open(nativePath(m_resolved).constData(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (m_lock < 0) {
         error = QStringLiteral("%1: cannot write: %2").arg(m_folder, systemReason(errno));
         discard();
         return false;
     }
-    m_staging = QFile::decodeName(pattern);
+    if (::flock(m_lock, LOCK_EX | LOCK_NB) != 0) {
+        error = errno == EWOULDBLOCK
+                    ? QStringLiteral("%1: another PipeStep is writing into this folder now: try "
+                                     "again once it has finished")
+                          .arg(m_folder)
+                    : QStringLiteral("%1: cannot lock the folder: %2")
+                          .arg(m_folder, systemReason(errno));
+        ::close(m_lock);
+        m_lock = -1;
+        discard();
+        return false;
+    }
+    if (!recoverFolder(m_resolved, error)) {
+        discard();
+        return false;
+    }
+    // Beside the folder where its parent takes our files and is on the same disk (a rename
+    // moves a file only within one); inside it otherwise.
+    const QString parent = QFileInfo(m_resolved).absolutePath();
+    m_places = FolderPlaces::beside(m_resolved);
+    bool made = parent != m_resolved && deviceOf(parent) == deviceOf(m_resolved) &&
+                ::mkdir(nativePath(m_places.staging).constData(), 0777) == 0;
+    if (!made) {
+        m_places = FolderPlaces::inside(m_resolved);
+        made = ::mkdir(nativePath(m_places.staging).constData(), 0777) == 0;
+    }
+    if (!made) {
+        error = QStringLiteral("%1: cannot write: %2").arg(m_folder, systemReason(errno));
+        m_places = {};
+        discard();
+        return false;
+    }
+    m_stagedForRemoval = std::make_unique<StagedForRemoval>(m_places.staging);
     return true;
-}
-
-QByteArray collectPieces(const WritePieces& pieces)
-{
-    QByteArray bytes;
-    pieces([&bytes](const char* data, size_t size) {
-        bytes.append(data, static_cast<qsizetype>(size));
-        return true;
-    });
-    return bytes;
 }
 
 bool FolderUpdate::write(const QString& path, const QByteArray& bytes, QString& error)
@@ -194,17 +170,16 @@ bool FolderUpdate::write(const QString& path, const QByteArray& bytes, QString& 
 
 bool FolderUpdate::write(const QString& path, const WritePieces& pieces, QString& error)
 {
-    if (!isPlainPath(path)) {
-        error = QStringLiteral("%1: not a file inside %2").arg(path, m_folder);
+    if (!isPlainPath(path) || !isOutputName(m_names, path)) {
+        error = QStringLiteral("%1: not a file this command writes into %2").arg(path, m_folder);
         return false;
     }
     if (!begin(error))
         return false;
     QStringList made;
-    QString inTheWay;
     int why = 0;
-    if (!makeFolders(m_staging, path, made, inTheWay) ||
-        !writePieces(m_staging + '/' + path, pieces, why)) {
+    if (m_written.contains(path) || !makeFoldersFor(m_places.staging, path, made) ||
+        !writePieces(m_places.staging + '/' + path, pieces, why)) {
         error = QStringLiteral("%1/%2: cannot write: %3")
                     .arg(m_folder, path, systemReason(why ? why : errno));
         return false;
@@ -215,96 +190,125 @@ bool FolderUpdate::write(const QString& path, const WritePieces& pieces, QString
 
 void FolderUpdate::retire(const QString& path)
 {
-    if (isPlainPath(path) && !m_retired.contains(path))
+    if (isPlainPath(path) && isOutputName(m_names, path) && !m_retired.contains(path))
         m_retired << path;
+}
+
+void FolderUpdate::keepInput(const QString& path)
+{
+    if (const FileIdentity id = fileIdentity(path); id != FileIdentity())
+        m_inputs.push_back(id);
+}
+
+bool FolderUpdate::checkTargets(const QStringList& targets, QString& error) const
+{
+    for (const QString& path : targets) {
+        const QStringList parts = path.split('/');
+        QString at = m_resolved;
+        for (int i = 0; i < parts.size(); ++i) {
+            at += '/' + parts[i];
+            const QString shown = m_folder + '/' + parts.mid(0, i + 1).join('/');
+            const PathKind kind = pathKindAt(at);
+            const bool last = i + 1 == parts.size();
+            if (kind == PathKind::Nothing)
+                break;
+            if (kind == PathKind::Link) {
+                error = QStringLiteral("%1: cannot write: it is a link, and PipeStep replaces "
+                                       "no link nor writes through one: remove it or write "
+                                       "elsewhere")
+                            .arg(shown);
+                return false;
+            }
+            if ((last && kind != PathKind::File) || (!last && kind != PathKind::Folder)) {
+                error = QStringLiteral("%1: cannot write: %2 of that name is in the way")
+                            .arg(shown, pathKindText(kind));
+                return false;
+            }
+            if (last && std::find(m_inputs.begin(), m_inputs.end(), fileIdentity(at, false)) !=
+                            m_inputs.end()) {
+                error = QStringLiteral("%1: cannot write: it is one of this command's inputs: "
+                                       "write the output elsewhere")
+                            .arg(shown);
+                return false;
+            }
+        }
+    }
+    return true;
 }
 
 bool FolderUpdate::commit(QString& error)
 {
-    if (m_staging.isEmpty() && !begin(error))
+    if (!begin(error))
         return false;
-    // Every target is checked before anything moves: a folder where a file goes, or a link on
-    // the way to one, stops the whole update.
+    FolderJournal journal{m_names, m_written, {}};
     QStringList targets = m_written;
     for (const QString& path : m_retired)
-        if (!targets.contains(path) && kindAt(m_folder + '/' + path) == Kind::File)
+        if (!m_written.contains(path) && pathKindAt(m_resolved + '/' + path) == PathKind::File) {
+            journal.retired << path;
             targets << path; // a link or anything else of that name is not PipeStep's
-    for (const QString& path : targets) {
-        const QStringList parts = path.split('/');
-        QString at = m_folder;
-        for (int i = 0; i < parts.size(); ++i) {
-            at += '/' + parts[i];
-            const Kind kind = kindAt(at);
-            const bool last = i + 1 == parts.size();
-            if (kind == Kind::Link && !last) {
-                error = QStringLiteral("%1: cannot write: it is a link, and PipeStep writes only "
-                                       "into folders of its own here")
-                            .arg(at);
-                return false;
-            }
-            if (kind == Kind::Nothing)
-                break;
-            if ((last && kind == Kind::Folder) || (!last && kind != Kind::Folder)) {
-                error = QStringLiteral("%1: cannot write: a %2 of that name is in the way")
-                            .arg(at, kind == Kind::Folder ? QStringLiteral("folder")
-                                                          : QStringLiteral("file"));
-                return false;
-            }
         }
-    }
+    // Every target is checked before anything moves.
+    if (!checkTargets(targets, error))
+        return false;
 
-    QByteArray pattern = native(m_folder + "/.pipestep-old-XXXXXX");
-    if (!::mkdtemp(pattern.data())) {
-        error = QStringLiteral("%1: cannot write: %2").arg(m_folder, systemReason(errno));
+    const StopSignalsWait wait; // a stop signal now waits until the files are in place
+    syncFolder(m_places.staging);
+    int why = 0;
+    if (!writeJournal(m_places, journal, why)) {
+        error = QStringLiteral("%1: cannot write: %2").arg(m_folder, systemReason(why));
         return false;
     }
-    const QString aside = QFile::decodeName(pattern);
-    QStringList movedAside, placed, madeFolders, asideFolders;
+    JournalMoves moves;
     QString failed;
-    int why = 0;
-    auto undo = [&] {
-        for (const QString& path : placed)
-            ::unlink(native(m_folder + '/' + path).constData());
-        for (const QString& path : movedAside)
-            moveTo(aside + '/' + path, m_folder + '/' + path);
-        for (auto it = madeFolders.rbegin(); it != madeFolders.rend(); ++it)
-            ::rmdir(native(*it).constData());
-        removeWithoutFollowing(aside);
-    };
-    // What is replaced, or retired, goes aside first.
-    for (const QString& path : targets) {
-        if (kindAt(m_folder + '/' + path) == Kind::Nothing)
-            continue;
-        QString inTheWay;
-        if (!makeFolders(aside, path, asideFolders, inTheWay) ||
-            !moveTo(m_folder + '/' + path, aside + '/' + path)) {
-            why = errno;
-            failed = path;
-            undo();
-            error =
-                QStringLiteral("%1/%2: cannot write: %3").arg(m_folder, failed, systemReason(why));
-            return false;
+    if (!applyJournal(m_places, journal, moves, failed, why)) {
+        // Put back as it was; where even that fails, the journal stays, and the next update
+        // of the folder finishes this one.
+        error = QStringLiteral("%1/%2: cannot write: %3").arg(m_folder, failed, systemReason(why));
+        if (!undoJournal(m_places, moves)) {
+            error += QStringLiteral("; the next write into the folder finishes this one");
+            m_committed = true; // its staging is the journal's to finish, not to remove
+            m_stagedForRemoval.reset();
         }
-        movedAside << path;
+        return false;
     }
-    // Then the new files come in.
-    for (const QString& path : m_written) {
-        QString inTheWay;
-        if (!makeFolders(m_folder, path, madeFolders, inTheWay) ||
-            !moveTo(m_staging + '/' + path, m_folder + '/' + path)) {
-            why = errno;
-            undo();
-            error =
-                QStringLiteral("%1/%2: cannot write: %3").arg(m_folder, path, systemReason(why));
-            return false;
-        }
-        placed << path;
-    }
+    finishJournal(m_places);
     m_committed = true;
-    removeWithoutFollowing(aside);
-    removeWithoutFollowing(m_staging);
-    m_staging.clear();
+    m_stagedForRemoval.reset();
+    ::close(m_lock); // the next writer may come
+    m_lock = -1;
     return true;
+}
+
+FolderReadLock::FolderReadLock(const QString& folder)
+{
+    const QString resolved = QFileInfo(folder).canonicalFilePath();
+    if (resolved.isEmpty())
+        return; // nothing there: the reader says so
+    m_fd = ::open(nativePath(resolved).constData(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (m_fd < 0)
+        return;
+    if (::flock(m_fd, LOCK_SH | LOCK_NB) != 0 && errno == EWOULDBLOCK)
+        m_error = QStringLiteral("%1: another PipeStep is writing into this folder now: try "
+                                 "again once it has finished")
+                      .arg(folder);
+    else if (hasJournal(resolved))
+        m_error = QStringLiteral("%1: a write into this folder was stopped half way: the next "
+                                 "write into it (render, the window's export) finishes it")
+                      .arg(folder);
+}
+
+FolderReadLock::~FolderReadLock()
+{
+    if (m_fd >= 0)
+        ::close(m_fd);
+}
+
+bool FolderReadLock::held(QString& error) const
+{
+    if (m_error.isEmpty())
+        return true;
+    error = m_error;
+    return false;
 }
 
 } // namespace pipestep

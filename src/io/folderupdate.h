@@ -1,32 +1,34 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "folderjournal.h"
+#include "outputnames.h"
+#include "pathkind.h"
+#include "stopsignals.h"
+#include "writepieces.h"
+
 #include <QByteArray>
 #include <QString>
 #include <QStringList>
 
-#include <cstddef>
-#include <functional>
+#include <memory>
+#include <vector>
 
 namespace pipestep {
 
-// Where a file's bytes go as it is written, a piece at a time; false when they could not be
-// written (the caller stops).
-using WriteSink = std::function<bool(const char* data, size_t size)>;
-// What writes a file in pieces into a sink; false when the sink said no.
-using WritePieces = std::function<bool(const WriteSink& sink)>;
-// The pieces made into one array, for a file wanted whole (the clipboard, a test).
-QByteArray collectPieces(const WritePieces& pieces);
-
-// Puts a set of files into a folder as one change, so that after any failure the folder holds
-// what it held before and never a mix of two snapshots. Each file is written whole beside its
-// place first (in a hidden folder inside the target, on the same file system); commit() then
-// moves what it replaces aside, moves the new files in, and only then lets the old ones go,
-// putting everything back if a step fails. It follows no link out of the folder, and removes
-// nothing but what it is told PipeStep wrote there before.
+// Puts a set of files into a folder as one change: afterwards the folder holds the new files, or,
+// after any failure, what it held before, never a mix. Only names of the command's own set
+// (OutputSet) are written, replaced or deleted; a link, a device or a folder where a file goes
+// stops the update, and so does a file that is one of the command's inputs.
+//
+// The folder is locked while the update lasts (a second writer is refused). Each file is written
+// whole to a staging folder beside it first; commit() writes a journal of what it will move, moves
+// what it replaces aside, the new files in, and then lets the old ones go. A run stopped half way
+// (killed) leaves the journal, and the next update of the folder finishes it first; a stop signal
+// removes the staging (cleanUpOnStopSignals).
 class FolderUpdate {
 public:
-    explicit FolderUpdate(QString folder);
+    FolderUpdate(QString folder, OutputSet names);
     ~FolderUpdate(); // without a commit, leaves the folder as it was
     FolderUpdate(const FolderUpdate&) = delete;
     FolderUpdate& operator=(const FolderUpdate&) = delete;
@@ -37,8 +39,11 @@ public:
     // The same for a file too large to hold whole (a million polygons' table): its pieces go
     // to the disk as they are made.
     bool write(const QString& path, const WritePieces& pieces, QString& error);
-    // A file an earlier run of PipeStep wrote there: it goes, unless the new set has it.
+    // A file an earlier run of PipeStep wrote there: it goes, unless the new set has it. A name
+    // outside the command's set is never retired.
     void retire(const QString& path);
+    // A file the command reads: if the update would replace or remove it, it is refused.
+    void keepInput(const QString& path);
     // Moves the new files into place. `error` names the file and the system's reason.
     bool commit(QString& error);
 
@@ -46,18 +51,35 @@ public:
 
 private:
     bool begin(QString& error);
+    bool checkTargets(const QStringList& targets, QString& error) const;
     void discard();
 
-    QString m_folder;
-    QString m_staging; // empty until the first write
+    QString m_folder; // as given, for messages
+    OutputSet m_names;
+    QString m_resolved; // a link to a folder followed
+    FolderPlaces m_places;
+    int m_lock = -1; // the folder, open and locked
+    std::unique_ptr<StagedForRemoval> m_stagedForRemoval;
     bool m_madeFolder = false;
     bool m_committed = false;
     QStringList m_written;
     QStringList m_retired;
+    std::vector<FileIdentity> m_inputs;
 };
 
-// Removes a file or a folder with everything in it, never following a link (a link is removed,
-// not what it points to).
-bool removeWithoutFollowing(const QString& path);
+// A folder's files as one state to read: not while an update holds the folder, nor after one
+// was stopped half way (until the next update finishes it). `error` says which, after the name.
+class FolderReadLock {
+public:
+    explicit FolderReadLock(const QString& folder);
+    ~FolderReadLock();
+    FolderReadLock(const FolderReadLock&) = delete;
+    FolderReadLock& operator=(const FolderReadLock&) = delete;
+    bool held(QString& error) const;
+
+private:
+    int m_fd = -1;
+    QString m_error;
+};
 
 } // namespace pipestep

@@ -15,7 +15,6 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
-#include <QRegularExpression>
 
 namespace pipestep {
 
@@ -87,27 +86,29 @@ QStringList earlierSnapshotFiles(const QString& folder)
     const QJsonObject manifest = QJsonDocument::fromJson(bytes).object();
     if (!manifest["generator"].toString().startsWith("PipeStep"))
         return {};
-    // Only names of the kind PipeStep writes: a manifest edited to list "../notes" lists nothing.
-    static const QRegularExpression ours(
-        QStringLiteral(R"(^[a-z0-9][a-z0-9._-]*\.(json|csv|npy|png)$)"));
     QStringList files;
     for (const QJsonValue& name : manifest["files"].toArray())
-        if (ours.match(name.toString()).hasMatch())
+        if (isOutputName(OutputSet::Snapshot, name.toString()))
             files << name.toString();
     return files;
 }
 
-bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& files, QString& error)
+bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& files, QString& error,
+                      OutputSet names, const QStringList& inputs)
 {
-    FolderUpdate update(folder);
-    for (const QString& earlier : earlierSnapshotFiles(folder))
-        update.retire(earlier);
-    // An earlier comparison's run A goes with it: beside another B it would mislead.
+    FolderUpdate update(folder, names);
+    for (const QString& input : inputs)
+        update.keepInput(input);
     const QString runA = QDir(folder).filePath(runAFolder);
     const bool linked = QFileInfo(runA).isSymLink(); // not PipeStep's, wherever it leads
-    if (!linked)
-        for (const QString& earlier : earlierSnapshotFiles(runA))
-            update.retire(runAFolder + '/' + earlier);
+    if (names == OutputSet::Snapshot) {
+        for (const QString& earlier : earlierSnapshotFiles(folder))
+            update.retire(earlier);
+        // An earlier comparison's run A goes with it: beside another B it would mislead.
+        if (!linked)
+            for (const QString& earlier : earlierSnapshotFiles(runA))
+                update.retire(runAFolder + '/' + earlier);
+    }
     bool comparing = false;
     for (const ExportFile& file : files) {
         if (!file.writeTo(update, file.name, error))
@@ -116,7 +117,7 @@ bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& file
     }
     if (!update.commit(error))
         return false;
-    if (!comparing && !linked)
+    if (names == OutputSet::Snapshot && !comparing && !linked)
         QDir(folder).rmdir(runAFolder); // once empty; a folder of other files stays
     return true;
 }

@@ -4,6 +4,7 @@
 #include "colormap.h"
 #include "cursor.h"
 #include "folderupdate.h"
+#include "outputnames.h"
 
 #include <QByteArray>
 #include <QImage>
@@ -34,17 +35,16 @@ struct SnapshotOptions {
 // vertices.csv, polygons.csv, depth.npy, owner.npy, image.png, zbuffer.png and the extras.
 std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& options);
 
-// The files an earlier snapshot in `folder` consists of, as its manifest.json lists them: the
-// names PipeStep writes, nothing else.
+// The files an earlier snapshot in `folder` consists of, as its manifest.json lists them: only
+// names of a snapshot's own set, whatever else a manifest lists.
 QStringList earlierSnapshotFiles(const QString& folder);
-
-// A snapshot taken in compare mode holds run A's own in this folder of it.
-inline const QString runAFolder = QStringLiteral("run-a");
 
 // Writes a snapshot into `folder` (made if missing) as one change: afterwards it holds the new
 // snapshot, the files of an earlier one it replaces gone (its run A's too), or, after any
 // failure, what it held before. `error` names the file and the system's reason.
-bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& files, QString& error);
+// Files the command read (a scene, an image) are never replaced.
+bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& files, QString& error,
+                      OutputSet names = OutputSet::Snapshot, const QStringList& inputs = {});
 
 QByteArray pngBytes(const QImage& image);
 

@@ -2,10 +2,13 @@
 #include "snapshotdiff.h"
 
 #include "exportjson.h"
+#include "folderupdate.h"
 #include "numbertext.h"
+#include "regularfile.h"
+#include "sceneloader.h"
+#include "settings.h"
 
 #include <QDir>
-#include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
@@ -139,6 +142,20 @@ bool readSnapshotTables(const QString& name, const SnapshotFile& file, SnapshotT
     return matrix && readCombined(*matrix, t, error);
 }
 
+qint64 maxSnapshotFileBytes(const QString& name)
+{
+    // As large as the largest window's files can be: 4 bytes a pixel and a header, a PNG never
+    // larger than its pixels uncompressed, a row of text per polygon.
+    const qint64 pixels = maxWindowPixels;
+    if (name.endsWith(".npy"))
+        return pixels * 4 + 4096;
+    if (name.endsWith(".png"))
+        return pixels * 4 + (64 << 20);
+    if (name.endsWith(".csv"))
+        return qint64(maxScenePolygons) * 512;
+    return 64 << 20;
+}
+
 bool readSnapshotFolder(const QString& folder, SnapshotTables& tables, QString& error)
 {
     const QDir dir(folder);
@@ -146,16 +163,20 @@ bool readSnapshotFolder(const QString& folder, SnapshotTables& tables, QString& 
         error = QStringLiteral("%1: no such folder").arg(folder);
         return false;
     }
+    const FolderReadLock lock(folder);
+    if (!lock.held(error))
+        return false;
     const bool ok = readSnapshotTables(
         folder,
         [&dir](const QString& name, QString& why) -> std::optional<QByteArray> {
-            QFile f(dir.filePath(name));
-            if (!f.open(QIODevice::ReadOnly)) {
+            QByteArray bytes;
+            QString reason;
+            if (!readRegularFile(dir.filePath(name), maxSnapshotFileBytes(name), bytes, reason)) {
                 why = QStringLiteral("%1: %2 (is this a folder pipestep-cli render wrote?)")
-                          .arg(name, f.errorString());
+                          .arg(name, reason);
                 return std::nullopt;
             }
-            return f.readAll();
+            return bytes;
         },
         tables, error);
     if (!ok)

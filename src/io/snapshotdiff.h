@@ -36,6 +36,8 @@ bool readSnapshotTables(const QString& name, const SnapshotFile& file, SnapshotT
                         QString& error);
 // The same from a folder `render` wrote.
 bool readSnapshotFolder(const QString& folder, SnapshotTables& tables, QString& error);
+// The most a file of a snapshot may hold, by its name: what the largest window writes.
+qint64 maxSnapshotFileBytes(const QString& name);
 
 // Everything that differs between two snapshots of the same window and polygon count.
 // Differences are exact: a colour when its 8-bit value differs, a number when it differs at all.

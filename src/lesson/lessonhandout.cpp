@@ -46,7 +46,7 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
     SnapshotOptions snapshot;
     snapshot.colormap = options.colormap;
     const QDir out(folder);
-    FolderUpdate update(folder);
+    FolderUpdate update(folder, OutputSet::Handout);
     std::vector<HandoutStep> handout;
     const WireframeHidden hidden =
         options.answers ? WireframeHidden() : askedOnTheWorksheet(run.lesson);
