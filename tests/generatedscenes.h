@@ -61,7 +61,7 @@ inline std::shared_ptr<Scene> randomPolygons(unsigned seed, int count, int width
             v.push_back({x, y, a * x + b * y + c});
         }
         const glm::dvec3 n3 = polygonNormal(v[0], v[1], v[2]);
-        if (std::abs(n3.z) < 1.0f || isDegenerate(n3, v[0], v[1], v[2]))
+        if (std::abs(n3.z) < 1.0f || onOneLine(v[0], v[1], v[2]))
             continue; // nearly edge-on: nothing to compare
         faceTheViewer(v);
         add(*scene, v, {255 * unit(random), 255 * unit(random), 255 * unit(random)});

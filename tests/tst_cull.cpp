@@ -18,6 +18,9 @@ private slots:
     void decisions_data();
     void decisions();
     void reasonsGiveTheDecidingNumbers();
+    void nComesFromTheFirstThreeCornersNotOnALine();
+    void areaIsTheWholePolygons();
+    void theDecisionIsTheSameAtAnyScale();
 };
 
 void TestCull::normalIsTheLecturesCrossProduct()
@@ -142,6 +145,69 @@ void TestCull::theNormalAndTheDecisionAreWorkedOut()
           "|n| = 100.0000, n^ = n / |n| = (0.0000, 0.0000, -1.0000)\n",
           "visible: n.z = -100 <= 0\n"})
         QVERIFY2(text.find(line) != std::string::npos, text.c_str());
+}
+
+void TestCull::nComesFromTheFirstThreeCornersNotOnALine()
+{
+    // A rectangle 200 x 100 drawn anticlockwise on screen, with a corner v2 half way along its
+    // first side: v1, v2, v3 are on one line, so n is the lecture's from v2, v3, v4:
+    // a = v3 - v2 = (0, 50, 0), b = v4 - v3 = (200, 0, 0),
+    // n = (50 x 0 - 0 x 0, 0 x 200 - 0 x 0, 0 x 0 - 50 x 200) = (0, 0, -10000): visible.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{100, 100, 0}, {100, 150, 0}, {100, 200, 0}, {300, 200, 0}, {300, 100, 0}},
+                      {255, 0, 0});
+    scene->lights.push_back(Light{});
+    Settings settings;
+    settings.fit = false;
+    const auto trace = run(scene, settings);
+    QCOMPARE(statusName(trace->polygons[0].status), std::string("visible"));
+    QCOMPARE(trace->polygons[0].normal, glm::dvec3(0, 0, -10000));
+    QCOMPARE(trace->statusReason(0), std::string("visible: n.z = -10000 <= 0"));
+    const std::string text = explanationText(normalExplanation(*trace, 0));
+    for (const char* line : {"v1 to v3 lie on one line, so n is taken from v2, v3 and v4, the "
+                             "first three corners in turn that do not:\n",
+                             "a = v3 - v2 = (0.0000, 50.0000, 0.0000), b = v4 - v3 = (200.0000, "
+                             "0.0000, 0.0000)\n"})
+        QVERIFY2(text.find(line) != std::string::npos, text.c_str());
+}
+
+void TestCull::areaIsTheWholePolygons()
+{
+    // Four corners on one line: no area though v2 - v1 is not zero. Twice its area is 0; its
+    // two longest edges are 30 (v4 back to v1) and 10, so the bound is 1e-6 x 300 = 0.0003.
+    const glm::dvec3 line[] = {{0, 0, 0}, {10, 0, 0}, {20, 0, 0}, {30, 0, 0}};
+    const uint32_t corners[] = {0, 1, 2, 3};
+    QVERIFY(isDegenerate({line, corners, 4}));
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({line[0], line[1], line[2], line[3]}, {255, 0, 0});
+    Settings settings;
+    settings.fit = false;
+    const auto trace = run(scene, settings);
+    QCOMPARE(trace->statusReason(0),
+             std::string("degenerate: twice its area (Newell's |N|) = 0 <= 1e-6 times its two "
+                         "longest edges = 0.0003"));
+    // The same line with one corner 5 off it: area, and a normal from v2 v3 v4.
+    const glm::dvec3 bent[] = {{0, 0, 0}, {10, 0, 0}, {20, 0, 0}, {30, 5, 0}};
+    QVERIFY(!isDegenerate({bent, corners, 4}));
+    QCOMPARE(lectureNormal({bent, corners, 4}).from, 1);
+}
+
+void TestCull::theDecisionIsTheSameAtAnyScale()
+{
+    // The squares of a triangle 1e-300 across underflow a double; the test scales first, so a
+    // triangle decides as the same one of size 1 does.
+    for (const double scale : {1.0, 1e-300, 1e-150, 1e12}) {
+        const glm::dvec3 real[] = {glm::dvec3(0, 0, 0) * scale, glm::dvec3(0, 1, 0) * scale,
+                                   glm::dvec3(1, 1, 0) * scale};
+        const glm::dvec3 flat[] = {glm::dvec3(0, 0, 0) * scale, glm::dvec3(1, 1, 0) * scale,
+                                   glm::dvec3(2, 2, 0) * scale};
+        const uint32_t corners[] = {0, 1, 2};
+        QVERIFY2(!isDegenerate({real, corners, 3}), qPrintable(QString::number(scale)));
+        QVERIFY2(isDegenerate({flat, corners, 3}), qPrintable(QString::number(scale)));
+        const glm::dvec3 quad[] = {real[0], real[1], real[2], glm::dvec3(1, 0, 0) * scale};
+        const uint32_t four[] = {0, 1, 2, 3};
+        QVERIFY2(!isDegenerate({quad, four, 4}), qPrintable(QString::number(scale)));
+    }
 }
 
 QTEST_APPLESS_MAIN(TestCull)

@@ -255,11 +255,35 @@ void TestSceneLoader::badInput_data()
     QTest::newRow("a concave polygon")
         << "concave.txt" << light + "0 0 0 10 0 0 3 3 0 0 10 0 255 0 0\n"
         << 2 << "the polygon is not convex: it turns the other way at vertex 3";
-    // Plane of vertices 1-3: n = (10,0,0) x (0,10,5) = (0,-50,100); vertex 4 (0,10,0) lies
-    // |n^ . (0,10,0)| = 500 / sqrt(12500) = 4.47 off it.
+    // The whole polygon's plane: Newell's N = (-50, -50, 200) (N_x = sum (y_i - y_j)(z_i + z_j)
+    // = (0 - 10)(0 + 5) = -50, N_y = (0 - 5)(10 + 10) + (5 - 0)(10 + 0) = -50, N_z = (10 - 0)
+    // (10 + 10) = 200), |N| = sqrt(45000) = 212.13, through the mean (5, 5, 1.25): every
+    // corner lies 250 / 212.13 = 1.18 off it, the first of them vertex 1.
     QTest::newRow("a polygon that is not flat")
         << "bent.txt" << light + "0 0 0 10 0 0 10 10 5 0 10 0 255 0 0\n"
-        << 2 << "the polygon is not planar: vertex 4 is 4.47 off the plane of vertices 1 to 3";
+        << 2
+        << "the polygon is not planar: vertex 1 is 1.18 off the plane its corners lie in "
+           "most nearly";
+    // A five-pointed star: each point turns the same way, and it goes twice round.
+    QTest::newRow("a pentagram")
+        << "star.txt"
+        << light + "0 -100 0 58.78 80.9 0 -95.11 -30.9 0 95.11 -30.9 0 -58.78 80.9 0 255 0 0\n"
+        << 2
+        << "the polygon is not convex: its edges cross, going 2 times round (a star, not a "
+           "polygon the edge lists can fill)";
+    // v1, v2, v3 on one line, v4 lifted 50 off the plane of the rest: checked all the same.
+    // N = (-10000, -10000, 80000) (from v3 to v4 and v4 to v5 alone), |N| = 81240.4, the mean
+    // (100, 80, 10): v1 lies (1e6 + 8e5 - 8e5) / 81240.4 = 12.3 off, as far as any corner.
+    QTest::newRow("a bent pentagon whose first three corners are on one line")
+        << "bent5.txt" << light + "0 0 0 100 0 0 200 0 0 200 200 50 0 200 0 255 0 0\n"
+        << 2
+        << "the polygon is not planar: vertex 1 is 12.3 off the plane its corners lie in "
+           "most nearly";
+    QTest::newRow("a triangle too small to compute with")
+        << "tiny.txt" << light + "0 0 0 0 1e-300 0 1e-300 1e-300 0 255 0 0\n"
+        << 2
+        << "the polygon is too small to compute with: its edges are about 1e-300 long, and "
+           "its normal (v2 - v1) x (v3 - v2) is below what a double holds";
     QTest::newRow("an empty file") << "empty.txt" << QByteArray() << 1 << "the file is empty";
     QTest::newRow("only blank lines")
         << "blanks.txt" << QByteArray("\r\n  \r\n\r\n") << 1 << "the file is empty";

@@ -236,14 +236,24 @@ Explanation cosineExplanation(const Trace& trace, int polygon, int light)
 Explanation normalExplanation(const Trace& trace, int polygon)
 {
     const PolygonRecord& record = trace.polygons[polygon];
-    const glm::dvec3 v1 = trace.screenVertex(polygon, 0), v2 = trace.screenVertex(polygon, 1),
-                     v3 = trace.screenVertex(polygon, 2);
+    // The first three corners in turn that are not on one line: v1 v2 v3 nearly always.
+    const int k = record.normalFrom;
+    const glm::dvec3 v1 = trace.screenVertex(polygon, k), v2 = trace.screenVertex(polygon, k + 1),
+                     v3 = trace.screenVertex(polygon, k + 2);
     const glm::dvec3 a = v2 - v1, b = v3 - v2;
     const glm::dvec3& n = record.normal;
     Explanation e;
-    addLine(e, std::string("a = v2 - v1 = ")
+    const auto name = [](int corner) { return "v" + std::to_string(corner + 1); };
+    if (k > 0)
+        addLine(e, std::string("v1 to ")
+                       .append(name(k + 1))
+                       .append(" lie on one line, so n is taken from ")
+                       .append(name(k) + ", " + name(k + 1) + " and " + name(k + 2))
+                       .append(", the first three corners in turn that do not:"));
+    addLine(e, std::string("a = ")
+                   .append(name(k + 1) + " - " + name(k) + " = ")
                    .append(vector4(a))
-                   .append(", b = v3 - v2 = ")
+                   .append(", b = " + name(k + 2) + " - " + name(k + 1) + " = ")
                    .append(vector4(b)));
     addLine(e,
             std::string("n = a \u00d7 b = (a_{y} b_{z} - a_{z} b_{y}, a_{z} b_{x} - a_{x} b_{z}, "

@@ -111,6 +111,13 @@ std::string vertexRangeProblem(const Matrices& m)
            " the pipeline's arithmetic holds: use smaller operations or turn the fit on";
 }
 
+PolygonCorners cornersOf(const Scene& scene, const std::vector<glm::dvec3>& screenVertices,
+                         const Polygon& polygon)
+{
+    return {screenVertices.data(), &scene.indices[polygon.firstIndex],
+            static_cast<int>(polygon.vertexCount)};
+}
+
 // Vertex normals for smooth shading: the normalised average of the unit face normals of every
 // non-degenerate polygon that has a vertex at that model position.
 void computeVertexNormals(const Scene& scene, const std::vector<glm::dvec3>& screenVertices,
@@ -129,11 +136,9 @@ void computeVertexNormals(const Scene& scene, const std::vector<glm::dvec3>& scr
     std::vector<glm::dvec3> fallback(scene.vertices.size(), glm::dvec3(0.0, 0.0, -1.0));
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
         const int index = static_cast<int>(p);
-        const glm::dvec3 &v1 = screenVertices[scene.vertexIndex(index, 0)],
-                         &v2 = screenVertices[scene.vertexIndex(index, 1)],
-                         &v3 = screenVertices[scene.vertexIndex(index, 2)];
-        const glm::dvec3 n = polygonNormal(v1, v2, v3);
-        if (isDegenerate(n, v1, v2, v3))
+        const PolygonCorners corners = cornersOf(scene, screenVertices, scene.polygons[p]);
+        const glm::dvec3 n = lectureNormal(corners).n;
+        if (isDegenerate(corners) || n == glm::dvec3(0.0))
             continue;
         // (normal-not-normalised adds the cross products as they are, and keeps the sum.)
         const glm::dvec3 unit = rawNormals ? n : glm::normalize(n);
@@ -158,18 +163,13 @@ struct Scratch {
     std::vector<double>& reflections; // r_k . v, for shiny surfaces
 };
 
-PolygonCorners cornersOf(const Scene& scene, const std::vector<glm::dvec3>& screenVertices,
-                         const Polygon& polygon)
-{
-    return {screenVertices.data(), &scene.indices[polygon.firstIndex],
-            static_cast<int>(polygon.vertexCount)};
-}
-
 // Stage 3 for one polygon: n, and what it decides.
 PolygonRecord cull(PolygonCorners screen, int width, int height, Mistakes mistakes)
 {
     PolygonRecord record;
-    record.status = classifyPolygon(screen, width, height, record.normal, mistakes);
+    int from = 0;
+    record.status = classifyPolygon(screen, width, height, record.normal, mistakes, &from);
+    record.normalFrom = static_cast<uint16_t>(from);
     return record;
 }
 

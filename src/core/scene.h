@@ -23,6 +23,10 @@ struct Light {
     }
 };
 
+// The most corners a polygon may have: far beyond any real face, and a bound on the work each
+// face's shape check takes.
+constexpr uint32_t maxPolygonCorners = 1000;
+
 // A convex, planar polygon; its corners are Scene::indices[firstIndex ... + vertexCount).
 struct Polygon {
     uint32_t firstIndex = 0;

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace pipestep {
 
@@ -72,9 +73,22 @@ std::string Trace::statusReason(int polygon) const
         return reason + (test.sign > 0 ? (culled ? " > 0" : " <= 0") : (culled ? " < 0" : " >= 0"));
     }
     case PolygonStatus::Degenerate: {
-        const double bound = degenerateBound(v[0], v[1], v[2]);
-        return "degenerate: |n| = " + significantText(glm::length(record.normal)) +
-               " <= 1e-6 |v2 - v1| |v3 - v2| = " + significantText(bound);
+        if (v.size() == 3)
+            return "degenerate: |n| = " + significantText(glm::length(record.normal)) +
+                   " <= 1e-6 |v2 - v1| |v3 - v2| = " +
+                   significantText(degenerateTolerance * glm::length(v[1] - v[0]) *
+                                   glm::length(v[2] - v[1]));
+        std::vector<uint32_t> order(v.size());
+        for (size_t i = 0; i < order.size(); ++i)
+            order[i] = static_cast<uint32_t>(i);
+        const PolygonCorners corners{v.data(), order.data(), static_cast<int>(v.size())};
+        int exponent = 0;
+        const double area =
+            std::ldexp(glm::length(newellNormalScaled(corners, exponent)), exponent * 2);
+        const double bound =
+            std::ldexp(degenerateTolerance * areaScale(corners, exponent), exponent * 2);
+        return "degenerate: twice its area (Newell's |N|) = " + significantText(area) +
+               " <= 1e-6 times its two longest edges = " + significantText(bound);
     }
     case PolygonStatus::Clipped: {
         BoundingBox box;

@@ -24,13 +24,14 @@ namespace pipestep {
 // What the pipeline did to one polygon.
 // Doubles, as a student works them out by hand.
 struct PolygonRecord {
-    glm::dvec3 normal{0.0}; // n = (v2 - v1) x (v3 - v2) in screen space
+    glm::dvec3 normal{0.0}; // n = (v2 - v1) x (v3 - v2) in screen space (see normalFrom)
     glm::dvec3 colour{0.0}; // flat Lambert colour, 0-1; zero unless visible
     int firstRow = 0;       // the edge list's scanlines, within the window
     int rowCount = 0;
     uint32_t pixelsDrawn = 0; // writes that passed the depth test
     uint32_t pixelsFinal = 0; // pixels it still owns in the image
     PolygonStatus status = PolygonStatus::Visible;
+    uint16_t normalFrom = 0; // n's three corners start here: 0 for v1 v2 v3 (lectureNormal)
 
     // n^ = n / |n|, zero when degenerate: worked out from n when asked, by the one formula
     // stage 4a used (a million polygons' records stay small).
