@@ -243,18 +243,36 @@ Explanation normalExplanation(const Trace& trace, int polygon)
     const glm::dvec3 a = v2 - v1, b = v3 - v2;
     const glm::dvec3& n = record.normal;
     Explanation e;
-    const auto name = [](int corner) { return "v" + std::to_string(corner + 1); };
-    if (k > 0)
-        addLine(e, std::string("v1 to ")
-                       .append(name(k + 1))
-                       .append(" lie on one line, so n is taken from ")
-                       .append(name(k) + ", " + name(k + 1) + " and " + name(k + 2))
-                       .append(", the first three corners in turn that do not:"));
-    addLine(e, std::string("a = ")
-                   .append(name(k + 1) + " - " + name(k) + " = ")
-                   .append(vector4(a))
-                   .append(", b = " + name(k + 2) + " - " + name(k + 1) + " = ")
-                   .append(vector4(b)));
+    const auto name = [](int corner) {
+        std::string text = "v";
+        text += std::to_string(corner + 1);
+        return text;
+    };
+    if (k > 0) {
+        std::string line = "v1 to ";
+        line += name(k + 1);
+        line += " lie on one line, so n is taken from ";
+        line += name(k);
+        line += ", ";
+        line += name(k + 1);
+        line += " and ";
+        line += name(k + 2);
+        line += ", the first three corners in turn that do not:";
+        addLine(e, line);
+    }
+    std::string line = "a = ";
+    line += name(k + 1);
+    line += " - ";
+    line += name(k);
+    line += " = ";
+    line += vector4(a);
+    line += ", b = ";
+    line += name(k + 2);
+    line += " - ";
+    line += name(k + 1);
+    line += " = ";
+    line += vector4(b);
+    addLine(e, line);
     addLine(e,
             std::string("n = a \u00d7 b = (a_{y} b_{z} - a_{z} b_{y}, a_{z} b_{x} - a_{x} b_{z}, "
                         "a_{x} b_{y} - a_{y} b_{x}) = ")
