@@ -13,7 +13,7 @@
 set -euo pipefail
 cd "$(dirname "$0")"
 
-packages=(cmake ninja-build g++ qt6-base-dev libglm-dev libtinyobjloader-dev libfmt-dev
+packages=(cmake ninja-build g++ qt6-base-dev libglm-dev nlohmann-json3-dev libfmt-dev
           libfast-float-dev libgif-dev libgl-dev fonts-dejavu-core
           python3) # the lesson-oracle test
 # The tests also run under a comma-decimal locale, check the desktop entry, the AppStream

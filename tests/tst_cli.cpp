@@ -254,37 +254,40 @@ void TestCli::aManifestMakesItsSnapshotAgain()
 
 void TestCli::aSettingsFileIsCheckedLikeALesson()
 {
+    // Each refused with the line of the field that is wrong.
     const struct {
         const char* bytes;
         const char* message;
     } files[] = {
-        {R"({"size": [0, 5]})", "size: a window is 1 to 16384 pixels a side"},
-        {R"({"size": [10.5, 5]})", "size: size must be [width, height], whole numbers"},
+        {R"({"size": [0, 5]})", "1: size: a window is 1 to 16384 pixels a side"},
+        {R"({"size": [10.5, 5]})", "1: size: size must be [width, height], whole numbers"},
         {R"({"operations": [{"operation": "translate", "x": 1, "y": 2, "z": 3},
                              {"operation": "shear", "degrees": 3}]})",
-         "operations[2]: an operation must be translate, scale, rotate-x, rotate-y or rotate-z, "
-         "not 'shear'"},
-        {R"({"lights": [{"direction": [0, 0, 0]}]})", "lights[1]: a light's direction (0, 0, 0) "
-                                                      "points nowhere"},
-        {R"({"ambient": [2, 0, 0]})", "ambient: ambient light is 0 to 1 in each channel, not 2"},
-        {R"({"view": {"rotate_z_degrees": 3}})", "view.rotate_z_degrees: the view has"},
-        {R"({"colour": "red"})", "colour: settings has no field 'colour'"},
+         "2: operations[2]: an operation must be translate, scale, rotate-x, rotate-y or "
+         "rotate-z, not 'shear'"},
+        {"{\n\"fit\": true,\n\"lights\": [{\"direction\": [0, 0, 0]}]}",
+         "3: lights[1]: a light's direction (0, 0, 0) points nowhere"},
+        {R"({"ambient": [2, 0, 0]})", "1: ambient: ambient light is 0 to 1 in each channel, not 2"},
+        {R"({"view": {"rotate_z_degrees": 3}})", "1: view.rotate_z_degrees: the view has"},
+        {"{\n\n\"colour\": \"red\"}", "3: colour: settings has no field 'colour'"},
         {R"({"mistakes": ["cull-sine"]})",
-         "mistakes: 'cull-sine' is not a mistake PipeStep makes on purpose (it makes "
+         "1: mistakes: 'cull-sine' is not a mistake PipeStep makes on purpose (it makes "
          "rounded-spans, truncated-spans, slide-nz, cull-sign, no-cull, light-not-rotated, "
          "light-translated, "
          "light-not-normalised, normal-not-normalised, clamp-before-reflectance, depth-reversed, "
          "depth-starts-at-zero, last-row-drawn, y-up)"},
-        {R"({"mistakes": "rounded-spans"})", "mistakes: mistakes must be a list of names"},
-        {R"([1, 2])", "not a JSON object"},
-        {"{\"fit\": tru", "not a JSON object"},
+        {R"({"mistakes": "rounded-spans"})", "1: mistakes: mistakes must be a list of names"},
+        {R"([1, 2])", "1: not a JSON object of settings"},
+        {"{\"fit\": tru", "1: not valid JSON: not a JSON value"},
+        {"{\"fit\": true,\n \"fit\": false}",
+         "2: \"fit\" is given twice in one object, on lines 1 and 2: which is meant?"},
     };
     const QString out = m_dir.filePath("settings-bad");
     for (const auto& file : files) {
         const QString path = scene("bad-settings.json", file.bytes);
         const Result r = cli({"render", m_tetras, "--out", out, "--settings", path});
         QCOMPARE(r.exitCode, 2);
-        QVERIFY2(r.err.contains(path + ": " + file.message), qPrintable(r.err));
+        QVERIFY2(r.err.contains(path + ":" + file.message), qPrintable(r.err));
         QVERIFY(!QFileInfo::exists(out));
     }
     const Result missing =

@@ -373,15 +373,23 @@ void TestCliLesson::hostileLessons()
         file.write(json);
         return folder;
     };
-    // Fifty thousand steps are checked in linear time (it took minutes when each field's line
-    // was counted from the top).
+    // A thousand steps, the most a lesson takes, are checked in linear time (it took minutes
+    // when each field's line was counted from the top); fifty thousand are refused, by line.
     QByteArray steps;
-    for (int i = 0; i < 50000; ++i)
+    for (int i = 0; i < 1000; ++i)
         steps += QByteArray(i ? ",\n" : "") + R"({"at": {"stage": "cull"}, "text": "a"})";
     Result r = cli({"check", lesson("many-steps", R"({"title": "t", "scene": "tetras.txt",
 "steps": [)" + steps + "]}")});
     QCOMPARE(r.exitCode, 0);
-    QVERIFY2(r.out.contains("50000 steps"), qPrintable(r.out));
+    QVERIFY2(r.out.contains("1000 steps"), qPrintable(r.out));
+    for (int i = 1000; i < 50000; ++i)
+        steps += QByteArray(",\n") + R"({"at": {"stage": "cull"}, "text": "a"})";
+    r = cli({"check", lesson("too-many-steps", R"({"title": "t", "scene": "tetras.txt",
+"steps": [)" + steps + "]}")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("lesson.json:2: error: the lesson has 50000 steps, more than a "
+                            "lesson takes (at most 1000)"),
+             qPrintable(r.err));
 
     // Twenty steps, each with a large window of its own: one trace at a time, so the check
     // fits in far less memory than twenty would take (each about 100 MB).

@@ -177,7 +177,7 @@ void TestLessons::badLesson_data()
     QTest::addColumn<QString>("what");
     const QByteArray head = "{\n  \"title\": \"t\",\n  \"scene\": \"scene.txt\",\n  \"steps\": [\n";
     QTest::newRow("not JSON") << QByteArray("{\n  \"title\": \"t\",\n  \"scene\" \"x\"\n}") << 3
-                              << "not valid JSON: missing name separator";
+                              << "not valid JSON: a ':' is missing after a name";
     QTest::newRow("no title") << QByteArray("{\"scene\": \"scene.txt\", \"steps\": []}") << 1
                               << "a lesson needs a \"title\"";
     QTest::newRow("scene up and out")
@@ -236,7 +236,7 @@ void TestLessons::badLesson_data()
         << 5 << "step 1: polygon 1 is culled in this run, so it has no shade step";
     QTest::newRow("given that is not a list")
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"given\": 3}\n  ]\n}" << 5
-        << "\"given\" is a list of quantities, [{\"name\": ...}, ...]";
+        << "\"given\" is a list of quantities, [{\"name\": ...}, ...], at most 32";
     QTest::newRow("given that the run has not")
         << head + "    {\"at\": {\"stage\": \"cull\"}, \"text\": \"a\", \"given\": "
                   "[{\"name\": \"cosine\", \"polygon\": 1, \"light\": 1}]}\n  ]\n}"
@@ -358,10 +358,11 @@ void TestLessons::badLesson_data()
            "not 'raster'";
     QTest::newRow("a comma missing at the end of a line")
         << QByteArray("{\n  \"title\": \"t\"\n  \"scene\": \"scene.txt\"\n}") << 3
-        << "not valid JSON: unterminated object (is a comma missing at the end of line 2?)";
+        << "not valid JSON: a ',' is missing between values (is a comma missing at the end of "
+           "line 2?)";
     QTest::newRow("a comma missing in a line")
         << QByteArray("{\"title\": \"t\", \"steps\": [1 2]}") << 1
-        << "not valid JSON: missing value separator (is a comma missing on this line?)";
+        << "not valid JSON: a ',' is missing between values (is a comma missing on this line?)";
     QTest::newRow("no closing brace")
         << QByteArray("{\n  \"title\": \"t\",\n  \"steps\": []\n") << 4
         << "not valid JSON: unterminated object (the file ends before every { and [ is closed)";
@@ -369,6 +370,23 @@ void TestLessons::badLesson_data()
         << QByteArray("{\"title\": \"t\", \"scene\": \"scene.txt\",\n"
                       "\"settings\": {\"size\": [0, 10]}, \"steps\": []}")
         << 2 << "size: a window is 1 to 16384 pixels a side and at most 8192x8192 pixels in all";
+    // Refused with their lines: a key given twice (the last would win unseen), and words
+    // longer than a page shows (a 15 MB title took the window minutes).
+    QTest::newRow("a key given twice")
+        << QByteArray("{\"title\": \"t\",\n\"scene\": \"scene.txt\",\n\"title\": \"u\", "
+                      "\"steps\": []}")
+        << 3 << "\"title\" is given twice in one object, on lines 1 and 3: which is meant?";
+    QTest::newRow("a title of 15 MB")
+        << "{\"scene\": \"scene.txt\",\n\"title\": \"" + QByteArray(15 << 20, 'x') +
+               "\", \"steps\": []}"
+        << 2 << "the title is 15728640 characters long, more than a heading shows (at most 200)";
+    QTest::newRow("a step's text longer than a page")
+        << head + "    {\"at\": {\"stage\": \"cull\"},\n\"text\": \"" + QByteArray(8001, 'x') +
+               "\"}\n  ]\n}"
+        << 6 << "a step's \"text\" is 8001 characters long, more than a page shows (at most 8000)";
+    QTest::newRow("nested a million deep")
+        << "{\"title\": \"t\", \"scene\": \"scene.txt\", \"steps\": " + QByteArray(1000000, '[')
+        << 1 << "nested more than 200 deep: not a lesson or settings file";
     QTest::newRow("a control character in the scene's name")
         << QByteArray("{\"title\": \"t\",\n\"scene\": \"sce\\u0000ne.txt\", \"steps\": []}") << 2
         << "the scene's name has a control character in it: not a file's name";

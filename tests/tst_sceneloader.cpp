@@ -25,7 +25,10 @@ private slots:
     void objTriangulatedWithMaterials();
     void objWithoutMaterialIsGrey();
     void objByContentWhateverTheName();
-    void objOfTrianglesIsReadAsTinyobjloaderReadsIt();
+    void objWithOrWithoutMaterialsReadsTheSameCorners();
+    void aQuadIsSplitAlongItsShorterDiagonal();
+    void aMaterialFileThatCannotBeReadIsAWarning();
+    void aFaceThatIsNotFlatIsAWarning();
     void badInput_data();
     void badInput();
     void missingFile();
@@ -172,12 +175,11 @@ void TestSceneLoader::objByContentWhateverTheName()
     QCOMPARE(scene.format, std::string("obj"));
 }
 
-void TestSceneLoader::objOfTrianglesIsReadAsTinyobjloaderReadsIt()
+void TestSceneLoader::objWithOrWithoutMaterialsReadsTheSameCorners()
 {
-    // Triangles only, no materials: read without tinyobjloader. The same file with a
-    // "usemtl" it cannot find (every face stays grey) goes through tinyobjloader: the scenes
-    // must be the same, corner for corner. Negative and v/vt/vn corners, groups, lines and a
-    // comment between the faces.
+    // Triangles, without materials and with a "usemtl" no mtllib defines (every face stays
+    // grey): the scenes are the same, corner for corner. Negative and v/vt/vn corners, groups,
+    // lines and a comment between the faces.
     const QByteArray body = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0.5 0.5 -2\n"
                             "vt 0 0\nvn 0 0 1\n"
                             "g first\nf 1 2 3\n# between\nf 1/1 -2/1 -1/1\n"
@@ -204,6 +206,88 @@ void TestSceneLoader::objOfTrianglesIsReadAsTinyobjloaderReadsIt()
     QCOMPARE(fast.polygons[3].sourceLine, 15);
     QCOMPARE(fast.lights.size(), viaTinyobj.lights.size());
     QCOMPARE(fast.lights[0].direction, viaTinyobj.lights[0].direction);
+}
+
+void TestSceneLoader::aQuadIsSplitAlongItsShorterDiagonal()
+{
+    // A kite 4 wide and 1 high: the diagonal 1-3 is 4 long, 2-4 is 1, so the split is along
+    // 2-4: triangles (1, 2, 4) and (2, 3, 4). A pentagon is a fan from its first corner.
+    const QString path = write("kite.obj", "v -2 0 0\nv 0 -0.5 0\nv 2 0 0\nv 0 0.5 0\n"
+                                           "f 1 2 3 4\n"
+                                           "v 0 0 1\nv 2 0 1\nv 3 1 1\nv 1 2 1\nv -1 1 1\n"
+                                           "f 5 6 7 8 9\n");
+    Scene scene;
+    LoadError error;
+    QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+    QCOMPARE(scene.polygons.size(), size_t(5));
+    QCOMPARE(scene.indices, (std::vector<uint32_t>{0, 1, 3, 1, 2, 3, 4, 5, 6, 4, 6, 7, 4, 7, 8}));
+    QCOMPARE(scene.readWarnings.size(), size_t(0));
+    // A face of a hundred thousand corners is refused at once (ear clipping took a minute).
+    QByteArray big = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf";
+    for (int i = 0; i < 100000; ++i)
+        big += i % 3 == 0 ? " 1" : i % 3 == 1 ? " 2" : " 3";
+    QVERIFY(!loadScene(write("big.obj", big + "\n"), scene, error));
+    QCOMPARE(error.line, 4);
+    QCOMPARE(error.what, QStringLiteral("a face of 100000 corners, more than the 1000 a face "
+                                        "may have"));
+}
+
+void TestSceneLoader::aMaterialFileThatCannotBeReadIsAWarning()
+{
+    // Read all the same, grey, and the warning says why and which colour.
+    QDir().mkpath(m_dir.filePath("folder.mtl"));
+    QVERIFY(QFile::link(m_dir.filePath("loop-b.mtl"), m_dir.filePath("loop-a.mtl")));
+    QVERIFY(QFile::link(m_dir.filePath("loop-a.mtl"), m_dir.filePath("loop-b.mtl")));
+    const struct {
+        const char* mtllib;
+        const char* why;
+    } cases[] = {
+        {"missing.mtl", "cannot open the file: No such file or directory"},
+        {"/dev/zero", "is not a regular file (a device, a pipe or a socket), so it is not read"},
+        {"folder.mtl", "is a folder, not a file"},
+        {"loop-a.mtl", "cannot open the file: Too many levels of symbolic links"},
+    };
+    for (const auto& c : cases) {
+        const QString path = write("warned.obj", QByteArray("mtllib ") + c.mtllib +
+                                                     "\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\n"
+                                                     "f 1 2 3\n");
+        Scene scene;
+        LoadError error;
+        QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+        QCOMPARE(scene.polygons[0].reflectance, glm::dvec3(200));
+        const std::vector<SceneWarning> warnings = sceneWarnings(scene);
+        QCOMPARE(warnings.size(), size_t(1));
+        QCOMPARE(QString::fromStdString(warnings[0].what),
+                 QStringLiteral("mtllib '%1': %2; the faces it colours are grey (200 of 255)")
+                     .arg(c.mtllib, c.why));
+    }
+    // A usemtl that the mtllib does not define.
+    write("paint.mtl", "newmtl red\nKd 1 0 0\n");
+    Scene scene;
+    LoadError error;
+    QVERIFY(loadScene(write("other.obj", "mtllib paint.mtl\nusemtl blue\nv 0 0 0\nv 1 0 0\n"
+                                         "v 0 1 0\nf 1 2 3\n"),
+                      scene, error));
+    QCOMPARE(sceneWarnings(scene).size(), size_t(1));
+    QCOMPARE(sceneWarnings(scene)[0].what,
+             std::string("usemtl 'blue' names no material of the file's mtllib; its faces are "
+                         "grey (200 of 255)"));
+}
+
+void TestSceneLoader::aFaceThatIsNotFlatIsAWarning()
+{
+    // The bent quad of the COMP261 test, as an OBJ face: drawn as two triangles, and said.
+    const QString path = write("bent.obj", "v 0 0 0\nv 10 0 0\nv 10 10 5\nv 0 10 0\n"
+                                           "f 1 2 3 4\n");
+    Scene scene;
+    LoadError error;
+    QVERIFY2(loadScene(path, scene, error), qPrintable(error.message()));
+    QCOMPARE(scene.polygons.size(), size_t(2));
+    QCOMPARE(scene.readWarnings.size(), size_t(1));
+    QCOMPARE(scene.readWarnings[0].line, 5);
+    QCOMPARE(scene.readWarnings[0].what,
+             std::string("1 face is not flat (the first: not planar: vertex 1 is 1.18 off the "
+                         "plane its corners lie in most nearly); each is drawn as triangles"));
 }
 
 void TestSceneLoader::badInput_data()
@@ -326,6 +410,19 @@ void TestSceneLoader::badInput_data()
     QTest::newRow("OBJ face naming a vertex that is not there")
         << "index.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n") << 4
         << "vertex '9' does not exist: 3 vertices come before this face";
+    QTest::newRow("OBJ face that goes round twice")
+        << "twice.obj" << QByteArray("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 1 2 3\n") << 4
+        << "the face is not convex: its edges cross, going 2 times round (a star, not a polygon "
+           "the edge lists can fill)";
+    QTest::newRow("OBJ face that overlaps itself")
+        << "overlap.obj" << QByteArray("v 0 0 0\nv 2 0 0\nv 0 2 0\nv 2 2 0\nf 1 2 3 4\n") << 5
+        << "the face is not convex: its edges cross, so that its area cancels out (a bow tie)";
+    QTest::newRow("format B with no polygons")
+        << "zero.txt" << QByteArray("0\n0,0,-1\n") << 1
+        << "the count line says '0' polygons: it is a whole number of polygons, 1 or more";
+    QTest::newRow("format B with a count of -1")
+        << "minus.txt" << QByteArray("-1\n1,1,1,0,0,0,0,1,0,1,1,0\n0,0,-1\n") << 1
+        << "the count line says '-1' polygons: it is a whole number of polygons, 1 or more";
     QTest::newRow("OBJ without faces") << "nofaces.obj" << QByteArray("v 0 0 0\nv 1 0 0\n") << 2
                                        << "the file has no faces (f lines), so there is nothing "
                                           "to draw";

@@ -8,10 +8,12 @@
 #include "quantity.h"
 #include "sceneloader.h"
 #include "settingsjson.h"
+#include "settingsreader.h"
 #include "shading.h"
 #include "shadingbreakdown.h"
 
 #include <QDir>
+#include <QJsonDocument>
 #include <QJsonObject>
 #include <QTest>
 
@@ -370,26 +372,27 @@ void TestSpecular::settingsReadAndWriteIt()
     const QJsonObject json = settingsJson(settings);
     QCOMPARE(json["specular"].toObject()["strength"].toDouble(), 0.25);
     QCOMPARE(json["specular"].toObject()["exponent"].toDouble(), 40.0);
+    const auto reading = [](const QJsonObject& object, Settings& into) {
+        const QByteArray text = QJsonDocument(object).toJson();
+        ReadError error;
+        if (readSettingsText(std::string_view(text.constData(), text.size()), "s.json", into,
+                             error))
+            return std::string();
+        return error.what;
+    };
     Settings read;
-    std::optional<SettingsProblem> problem = readSettingsJson(json, read);
-    QVERIFY(!problem);
+    QCOMPARE(reading(json, read), std::string());
     QCOMPARE(read.specular, settings.specular);
 
     // Out of range or misspelt: the field is named.
     QJsonObject bad = json;
     bad["specular"] = QJsonObject{{"strength", 1.5}, {"exponent", 20}};
     Settings kept;
-    problem = readSettingsJson(bad, kept);
-    QVERIFY(problem);
-    QCOMPARE(problem->field, std::string("specular.strength"));
+    QVERIFY(reading(bad, kept).starts_with("specular.strength: "));
     bad["specular"] = QJsonObject{{"strength", 0.5}, {"exponent", 0.5}};
-    problem = readSettingsJson(bad, kept);
-    QVERIFY(problem);
-    QCOMPARE(problem->field, std::string("specular.exponent"));
+    QVERIFY(reading(bad, kept).starts_with("specular.exponent: "));
     bad["specular"] = QJsonObject{{"shininess", 10}};
-    problem = readSettingsJson(bad, kept);
-    QVERIFY(problem);
-    QCOMPARE(problem->field, std::string("specular.shininess"));
+    QVERIFY(reading(bad, kept).starts_with("specular.shininess: "));
 }
 
 QTEST_APPLESS_MAIN(TestSpecular)

@@ -13,9 +13,9 @@ namespace {
 bool number(const QString& text, const QString& what, double& value, QString& error)
 {
     const QByteArray bytes = text.trimmed().toUtf8();
-    QString why;
+    std::string why;
     if (!parseNumber(std::string_view(bytes.constData(), bytes.size()), value, why)) {
-        error = QStringLiteral("%1: %2").arg(what, why);
+        error = QStringLiteral("%1: %2").arg(what, QString::fromStdString(why));
         return false;
     }
     return true;

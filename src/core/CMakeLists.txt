@@ -11,6 +11,7 @@ add_library(pipestep_core STATIC
     zbufferfill.h
     framebuffer.cpp framebuffer.h
     noinitallocator.h
+    panelids.cpp panelids.h
     polygoncorners.h
     positionkey.h
     numbertext.cpp numbertext.h

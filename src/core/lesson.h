@@ -76,7 +76,7 @@ struct LessonStep {
     int line = 0; // where it starts in lesson.json
     // Where its fields are, for messages about them.
     int atLine = 0, polygonLine = 0, pixelLine = 0, quantityLine = 0, answerLine = 0;
-    int settingsLine = 0, compareLine = 0, revealLine = 0, givenLine = 0;
+    int settingsLine = 0, compareLine = 0, revealLine = 0, givenLine = 0, promptLine = 0;
     Settings settings; // the lesson's, with what this step changes
     bool ownSettings = false;
     // Run A of a comparison: this step's settings with what "compare" changes. The step's own

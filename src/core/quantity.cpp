@@ -453,23 +453,39 @@ const QuantityInfo* quantityNamed(std::string_view name)
     return nullptr;
 }
 
+const std::vector<QuantityFieldInfo>& quantityFieldTable()
+{
+    // In the order a message lists what a quantity needs.
+    static const std::vector<QuantityFieldInfo> table = {
+        {PolygonField, "polygon", &Quantity::polygon},
+        {VertexField, "vertex", &Quantity::vertex},
+        {LightField, "light", &Quantity::light},
+        {RowField, "row", &Quantity::row},
+        {ColumnField, "column", &Quantity::column},
+        {StatusField, "status", nullptr},
+        {ChoicesField, "choices", nullptr},
+        {ScanlineField, "scanline", &Quantity::scanline},
+        {XField, "x", &Quantity::x},
+        {YField, "y", &Quantity::y},
+    };
+    return table;
+}
+
 std::vector<std::string> fieldNames(unsigned fields)
 {
-    static const std::pair<unsigned, const char*> names[] = {{PolygonField, "polygon"},
-                                                             {VertexField, "vertex"},
-                                                             {LightField, "light"},
-                                                             {RowField, "row"},
-                                                             {ColumnField, "column"},
-                                                             {StatusField, "status"},
-                                                             {ChoicesField, "choices"},
-                                                             {ScanlineField, "scanline"},
-                                                             {XField, "x"},
-                                                             {YField, "y"}};
     std::vector<std::string> out;
-    for (const auto& [bit, name] : names)
-        if (fields & bit)
-            out.push_back(name);
+    for (const QuantityFieldInfo& field : quantityFieldTable())
+        if (fields & field.bit)
+            out.push_back(field.name);
     return out;
+}
+
+int* quantityFieldMember(Quantity& quantity, std::string_view name)
+{
+    for (const QuantityFieldInfo& field : quantityFieldTable())
+        if (name == field.name && field.member)
+            return &(quantity.*field.member);
+    return nullptr;
 }
 
 std::vector<std::string> partNames(const Quantity& quantity, size_t count)

@@ -81,6 +81,17 @@ const QuantityInfo& quantityInfo(QuantityKind kind);
 const QuantityInfo* quantityNamed(std::string_view name); // null when there is none
 std::vector<std::string> fieldNames(unsigned fields);     // {"polygon", "vertex"}
 
+// A field a quantity may need: its bit, its name in lesson files and the member it fills (none
+// for status and choices, which are not numbers). The one list of them.
+struct QuantityFieldInfo {
+    unsigned bit;
+    const char* name;
+    int Quantity::*member;
+};
+const std::vector<QuantityFieldInfo>& quantityFieldTable();
+// The member a number field of that name fills, or null.
+int* quantityFieldMember(Quantity& quantity, std::string_view name);
+
 // What each of a quantity's `count` numbers is called, for a student's feedback: x, y, z of a
 // vector, r, g, b of a colour, xL, zL, xR, zR of an edge row; "part k" otherwise.
 std::vector<std::string> partNames(const Quantity& quantity, size_t count);

@@ -35,6 +35,12 @@ struct Polygon {
     int sourceLine = 0;
 };
 
+// Something worth knowing about a scene that still loads, at a line of its file (0: the file).
+struct SceneWarning {
+    int line = 0;
+    std::string what;
+};
+
 // The input of the pipeline: polygons in model space and the lights of the file. A vertex
 // that several polygons share is stored once, so it is transformed once.
 struct Scene {
@@ -42,8 +48,9 @@ struct Scene {
     std::vector<uint32_t> indices;    // each polygon's corners, into `vertices`
     std::vector<Polygon> polygons;
     std::vector<Light> lights;
-    std::string sourcePath; // where it was read from, empty when built in code
-    std::string format;     // "comp261-a", "comp261-b", "obj" or "generated"
+    std::string sourcePath;                 // where it was read from, empty when built in code
+    std::string format;                     // "comp261-a", "comp261-b", "obj" or "generated"
+    std::vector<SceneWarning> readWarnings; // what the reader noticed and read anyway
 
     // Appends a polygon with vertices of its own (none shared).
     void addPolygon(std::initializer_list<glm::dvec3> modelVertices, glm::dvec3 reflectance,

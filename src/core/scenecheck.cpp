@@ -27,21 +27,14 @@ struct OwnCorners {
 
 } // namespace
 
-std::string polygonShapeProblem(const glm::dvec3* v, int count)
+std::string planarityProblem(const glm::dvec3* v, int count)
 {
     const OwnCorners own(v, count);
-    const PolygonCorners& c = own.corners;
-    if (isDegenerate(c))
-        return {}; // the pipeline reports it as degenerate
-    if (lectureNormal(c).n == glm::dvec3(0.0))
-        return "too small to compute with: its edges are about " +
-               significantText(largestComponent(v[1] - v[0]), 3) +
-               " long, and its normal (v2 - v1) x (v3 - v2) is below what a double holds";
-    if (count <= 3)
+    if (count <= 3 || isDegenerate(own.corners))
         return {};
     // The whole polygon's plane: Newell's normal through the mean of its corners.
     int exponent = 0;
-    const glm::dvec3 normal = glm::normalize(newellNormalScaled(c, exponent));
+    const glm::dvec3 normal = glm::normalize(newellNormalScaled(own.corners, exponent));
     glm::dvec3 centre(0.0);
     double size = 0.0;
     for (int k = 0; k < count; ++k) {
@@ -57,11 +50,39 @@ std::string polygonShapeProblem(const glm::dvec3* v, int count)
             farthest = k;
         }
     }
-    if (off > 1e-4 * size)
-        return "not planar: vertex " + std::to_string(farthest + 1) + " is " +
-               significantText(off, 3) + " off the plane its corners lie in most nearly";
+    if (off <= 1e-4 * size)
+        return {};
+    return "not planar: vertex " + std::to_string(farthest + 1) + " is " + significantText(off, 3) +
+           " off the plane its corners lie in most nearly";
+}
+
+std::string polygonShapeProblem(const glm::dvec3* v, int count, bool planarToo)
+{
+    const OwnCorners own(v, count);
+    const PolygonCorners& c = own.corners;
+    if (isDegenerate(c)) {
+        // No area though three corners in turn make a triangle: its halves cancel out.
+        for (int k = 0; k + 2 < count; ++k)
+            if (!onOneLine(v[k], v[k + 1], v[k + 2]))
+                return "not convex: its edges cross, so that its area cancels out (a bow tie)";
+        return {}; // on one line: the pipeline reports it as degenerate
+    }
+    if (lectureNormal(c).n == glm::dvec3(0.0))
+        return "too small to compute with: its edges are about " +
+               significantText(largestComponent(v[1] - v[0]), 3) +
+               " long, and its normal (v2 - v1) x (v3 - v2) is below what a double holds";
+    if (count <= 3)
+        return {};
+    if (planarToo)
+        if (std::string problem = planarityProblem(v, count); !problem.empty())
+            return problem;
     // Convex: it turns the same way at every corner, and once round in all (a star turns the
     // same way at each point, twice round).
+    int exponent = 0;
+    const glm::dvec3 normal = glm::normalize(newellNormalScaled(c, exponent));
+    double size = 0.0;
+    for (int k = 0; k < count; ++k)
+        size = std::max(size, glm::length(v[(k + 1) % count] - v[k]));
     double turning = 0.0;
     for (int k = 0; k < count; ++k) {
         const glm::dvec3 a = v[k], b = v[(k + 1) % count], e = v[(k + 2) % count];
@@ -81,7 +102,7 @@ std::string polygonShapeProblem(const glm::dvec3* v, int count)
 
 std::vector<SceneWarning> sceneWarnings(const Scene& scene)
 {
-    std::vector<SceneWarning> warnings;
+    std::vector<SceneWarning> warnings = scene.readWarnings;
     for (const Light& light : scene.lights) {
         const double length = glm::length(light.direction);
         if (std::abs(length - 1.0) > 1e-3)

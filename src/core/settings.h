@@ -67,6 +67,7 @@ constexpr double maxSpecularExponent = 10000.0;
 struct SettingsProblem {
     std::string field;
     std::string what;
+    int line = 0; // where a file gives the field, when it comes from one
 };
 std::optional<SettingsProblem> validate(const Settings& settings);
 // The same checks for the parts, for editors that take one value at a time.

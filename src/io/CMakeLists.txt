@@ -17,20 +17,16 @@ add_library(pipestep_io STATIC
     snapshot.cpp snapshot.h
     snapshotdiff.cpp snapshotdiff.h
     stopsignals.cpp stopsignals.h
-    comp261reader.cpp comp261reader.h
     lessonreader.cpp lessonreader.h
     loaderror.cpp loaderror.h
-    objreader.cpp objreader.h
-    loadcontrol.h
     regularfile.cpp regularfile.h
     runlimits.cpp runlimits.h
     settingsjson.cpp settingsjson.h
     shippedlessons.cpp shippedlessons.h
     sceneloader.cpp sceneloader.h
-    textlines.cpp textlines.h
     wholefile.cpp wholefile.h
     writepieces.h
 )
 target_include_directories(pipestep_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(pipestep_io PUBLIC pipestep_core pipestep_draw Qt6::Core Qt6::Gui
-    PRIVATE tinyobjloader::tinyobjloader_double GIF::GIF)
+target_link_libraries(pipestep_io PUBLIC pipestep_core pipestep_readers pipestep_draw Qt6::Core
+    Qt6::Gui PRIVATE GIF::GIF)

@@ -8,10 +8,9 @@
 
 namespace pipestep {
 
-// Reads a lesson: `path` is its folder or the lesson.json in it. Checks the file's shape (its
-// JSON, the fields and their types, stage and quantity names, that the scene is a file of the
-// lesson's own folder); what needs a run is checked by loadLesson. On failure `lesson` is left
-// as it was.
+// Reads a lesson: `path` is its folder or the lesson.json in it. Checks the file's shape
+// (readers' lessonreader.h) and that the scene is a file of the lesson's own folder, links
+// followed; what needs a run is checked by loadLesson. On failure `lesson` is left as it was.
 bool readLesson(const QString& path, Lesson& lesson, LoadError& error);
 
 // The lesson.json of a folder, or the path itself when it names a file.

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "readerror.h"
+
 #include <QString>
 
 namespace pipestep {
@@ -14,5 +16,11 @@ struct LoadError {
 
     QString message() const;
 };
+
+// A reader's error as the Qt side keeps it.
+inline LoadError loadErrorOf(const ReadError& error)
+{
+    return {QString::fromStdString(error.file), error.line, QString::fromStdString(error.what)};
+}
 
 } // namespace pipestep

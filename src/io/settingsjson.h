@@ -10,8 +10,7 @@
 
 namespace pipestep {
 
-// The one JSON form of Settings, written by manifest.json and read by lesson files and
-// `pipestep-cli render --settings`:
+// The one JSON form of Settings (settingsreader.h reads it), written by manifest.json:
 //   {"size": [W, H], "operations": [{"operation": "translate", "x": .., "y": .., "z": ..},
 //                                   {"operation": "rotate-y", "degrees": ..}],
 //    "view": {"rotate_x_degrees": .., "rotate_y_degrees": ..},
@@ -20,14 +19,8 @@ namespace pipestep {
 // "lights" is there only when the settings replace the scene's lights.
 QJsonObject settingsJson(const Settings& settings);
 
-// Reads that form over `settings`: each field given replaces the value, the others stay (a
-// lesson step changes only what it names). The result is checked against core's limits; what
-// is wrong names the field ("size", "operations[2]", "lights[1]") and leaves `settings` as it
-// was.
-std::optional<SettingsProblem> readSettingsJson(const QJsonObject& object, Settings& settings);
-
-// A settings file: a snapshot's manifest.json (its "settings") or a settings object of its
-// own. `error` says "FILE: what is wrong" when it cannot be read.
+// A settings file (settingsreader.h): a snapshot's manifest.json (its "settings") or a settings
+// object of its own. `error` says "FILE:LINE: what is wrong" when it cannot be read.
 bool readSettingsFile(const QString& path, Settings& settings, QString& error);
 
 } // namespace pipestep

@@ -6,7 +6,7 @@
 # With PIPESTEP_FUZZ=ON (clang) they are libFuzzer programs; in every build, fuzz-replay-*
 # tests feed each corpus file through the same entry point.
 set(PIPESTEP_FUZZ_TARGETS scene lesson pipeline snapshot folder)
-set(PIPESTEP_FUZZ_LIBS_scene pipestep_io)
+set(PIPESTEP_FUZZ_LIBS_scene pipestep_readers)
 set(PIPESTEP_FUZZ_LIBS_lesson pipestep_lesson)
 set(PIPESTEP_FUZZ_LIBS_pipeline pipestep_core)
 set(PIPESTEP_FUZZ_LIBS_snapshot pipestep_io)

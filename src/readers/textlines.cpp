@@ -3,7 +3,7 @@
 
 #include "numbertext.h"
 
-#include <algorithm>
+#include <cstdio>
 
 namespace pipestep {
 
@@ -18,15 +18,11 @@ std::string_view trimmed(std::string_view s)
 }
 } // namespace
 
-std::vector<TextLine> splitLines(const QByteArray& bytes)
+std::string_view withoutLeadingBlanks(std::string_view text)
 {
-    std::vector<TextLine> lines;
-    lines.reserve(static_cast<size_t>(bytes.count('\n')) + 1);
-    forEachLine(bytes, [&](const TextLine& line) {
-        lines.push_back(line);
-        return true;
-    });
-    return lines;
+    while (!text.empty() && isBlank(text.front()))
+        text.remove_prefix(1);
+    return text;
 }
 
 std::vector<std::string_view> splitWhitespace(std::string_view text)
@@ -51,9 +47,9 @@ void splitWhitespace(std::string_view text, std::vector<std::string_view>& field
     }
 }
 
-std::vector<std::string_view> splitCommas(std::string_view text)
+void splitCommas(std::string_view text, std::vector<std::string_view>& fields)
 {
-    std::vector<std::string_view> fields;
+    fields.clear();
     size_t start = 0;
     while (true) {
         const size_t comma = text.find(',', start);
@@ -62,44 +58,47 @@ std::vector<std::string_view> splitCommas(std::string_view text)
             break;
         start = comma + 1;
     }
-    return fields;
 }
 
-bool parseNumber(std::string_view token, double& value, QString& error)
+bool parseNumber(std::string_view token, double& value, std::string& error)
 {
     switch (readNumber(token, value)) {
     case NumberProblem::None:
         return true;
     case NumberProblem::Empty:
-        error = QStringLiteral("an empty field where a number belongs");
+        error = "an empty field where a number belongs";
         return false;
     case NumberProblem::TooLarge:
-        error = QStringLiteral("%1 is too large a number").arg(quoted(token));
+        error = quoted(token) + " is too large a number";
         return false;
     case NumberProblem::NotFinite:
-        error = QStringLiteral("%1 is not a finite number").arg(quoted(token));
+        error = quoted(token) + " is not a finite number";
         return false;
     case NumberProblem::NotANumber:
         break;
     }
-    error = QStringLiteral("%1 is not a number").arg(quoted(token));
+    error = quoted(token) + " is not a number";
     return false;
 }
 
-QString quoted(std::string_view token)
+std::string quoted(std::string_view token)
 {
     constexpr size_t shown = 40;
-    QString text;
+    std::string text = "'";
     for (size_t i = 0; i < token.size() && i < shown; ++i) {
         const unsigned char c = static_cast<unsigned char>(token[i]);
-        if (c >= 0x20 && c < 0x7f)
-            text += QChar(c);
-        else
-            text += QStringLiteral("\\x%1").arg(c, 2, 16, QChar('0'));
+        if (c >= 0x20 && c < 0x7f) {
+            text += static_cast<char>(c);
+        } else {
+            char escaped[5];
+            std::snprintf(escaped, sizeof escaped, "\\x%02x", c);
+            text += escaped;
+        }
     }
     if (token.size() > shown)
-        text += QStringLiteral("...");
-    return "'" + text + "'";
+        text += "...";
+    text += '\'';
+    return text;
 }
 
 } // namespace pipestep

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <QByteArray>
-#include <QString>
-
 #include <cstring>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -23,12 +21,10 @@ inline bool isBlank(char c)
 }
 
 // Calls f(line) for every line, at every line ending, LF, CRLF or a lone CR (old editors write
-// that), the trailing blanks dropped; f returns false to stop. Every reader, and what PipeStep
-// hands to tinyobjloader, sees these lines.
+// that), the trailing blanks dropped; f returns false to stop. Every reader sees these lines.
 template <class F>
-void forEachLine(const QByteArray& bytes, F f)
+void forEachLine(std::string_view all, F f)
 {
-    const std::string_view all(bytes.constData(), static_cast<size_t>(bytes.size()));
     size_t start = 0;
     int number = 1;
     while (start < all.size()) {
@@ -49,22 +45,21 @@ void forEachLine(const QByteArray& bytes, F f)
     }
 }
 
-// The lines of forEachLine, all of them.
-std::vector<TextLine> splitLines(const QByteArray& bytes);
-
-// Splits at runs of blanks.
-std::vector<std::string_view> splitWhitespace(std::string_view text);
-// The same into `fields`, whose room is kept from line to line: a reader of a million lines
-// allocates once.
+// Splits at runs of blanks into `fields`, whose room is kept from line to line: a reader of a
+// million lines allocates once.
 void splitWhitespace(std::string_view text, std::vector<std::string_view>& fields);
+std::vector<std::string_view> splitWhitespace(std::string_view text);
 
 // Splits at commas, trimming the blanks around each field.
-std::vector<std::string_view> splitCommas(std::string_view text);
+void splitCommas(std::string_view text, std::vector<std::string_view>& fields);
+
+// The text without the blanks at its start.
+std::string_view withoutLeadingBlanks(std::string_view text);
 
 // Reads a whole token as a finite number ("1", "-2.5", "+3e2"), or says why it is not one.
-bool parseNumber(std::string_view token, double& value, QString& error);
+bool parseNumber(std::string_view token, double& value, std::string& error);
 
 // A token as it appears in a message: quoted, shortened, control bytes escaped.
-QString quoted(std::string_view token);
+std::string quoted(std::string_view token);
 
 } // namespace pipestep
