@@ -130,6 +130,14 @@ add_test(NAME app-refuses-a-missing-lesson COMMAND pipestep --lesson no-such-les
 set_tests_properties(app-refuses-a-missing-lesson PROPERTIES ENVIRONMENT
     "${PIPESTEP_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION
     "pipestep: error: --lesson: 'no-such-lesson' is neither a lesson folder nor the name of a lesson that comes with PipeStep: 01-homogeneous-coordinates, 02-")
+# A bad file large enough to be read in the background (8 MB and more): waited for, refused,
+# exit 2.
+add_test(NAME app-waits-for-a-large-bad-file COMMAND sh -c
+    "head -c 9000000 /dev/zero | tr '\\0' '1' > \"$1\" && \"$0\" --quit-after-load \"$1\"; echo exit=$?"
+    $<TARGET_FILE:pipestep> ${CMAKE_CURRENT_BINARY_DIR}/large-bad-scene.txt)
+set_tests_properties(app-waits-for-a-large-bad-file PROPERTIES ENVIRONMENT
+    "${PIPESTEP_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION
+    "large-bad-scene.txt:1: error: the line is 9000000 characters long[^=]*exit=2")
 add_test(NAME cli-checks-a-shipped-lesson COMMAND pipestep-cli check 05-hidden-polygons)
 set_tests_properties(cli-checks-a-shipped-lesson PROPERTIES ENVIRONMENT
     "${PIPESTEP_TEST_ENVIRONMENT}" PASS_REGULAR_EXPRESSION "lesson \"")

@@ -5,6 +5,7 @@
 
 #include <QDir>
 #include <QFile>
+#include <QImage>
 #include <QJsonArray>
 #include <QProcess>
 #include <QTemporaryDir>
@@ -26,6 +27,11 @@ private slots:
     void outputFolderCannotBeMade();
     void failingExportLeavesNoHalfFile();
     void aFailedExportKeepsTheEarlierSnapshot();
+    void theFirstErrorOfAHugeFileIsSaidAtOnce();
+    void aRunLargerThanTheAddressSpaceIsRefused();
+    void checkAndRenderAgreeOnATinyTriangle();
+    void anImageThatDrawsNothingAssumesNothing();
+    void slipsGetTheirOwnMessages();
 
 private:
     QString scene(const QString& name, const QByteArray& bytes)
@@ -344,6 +350,114 @@ void TestCliFailures::aFailedExportKeepsTheEarlierSnapshot()
     QCOMPARE(after["notes.txt"], QByteArray("my own"));
     QVERIFY(after["polygons.csv"] != before["polygons.csv"]); // all four polygons now
     QCOMPARE(json(out + "/manifest.json")["step"].toObject()["until_polygon"], QJsonValue());
+}
+
+void TestCliFailures::theFirstErrorOfAHugeFileIsSaidAtOnce()
+{
+    // Fifty million lines "1" (100 MB): format B, the count 1 and then a polygon of one
+    // number, refused at line 2 as it is read, in the memory of the file and a little more (all
+    // its lines were kept first: 2.9 GB and 22 s).
+    const QString path = m_dir.filePath("fifty-million.txt");
+    QFile file(path);
+    QVERIFY(file.open(QIODevice::WriteOnly));
+    const QByteArray block = QByteArray("1\n").repeated(1 << 20);
+    for (int i = 0; i < 48; ++i)
+        QCOMPARE(file.write(block), block.size());
+    file.close();
+    QProcess process;
+    const bool limited = !qEnvironmentVariableIsSet("ASAN_OPTIONS"); // it reserves the space
+    process.start("sh",
+                  {"-c", QString(limited ? "ulimit -v 900000; " : "") + "exec \"$0\" check \"$1\"",
+                   PIPESTEP_CLI, path});
+    QVERIFY(process.waitForFinished(60000));
+    QCOMPARE(process.exitCode(), 2);
+    const QString err = QString::fromUtf8(process.readAllStandardError());
+    QVERIFY2(err.contains("fifty-million.txt:2: error: expected 3 numbers for each vertex"),
+             qPrintable(err));
+    QFile::remove(path);
+}
+
+void TestCliFailures::aRunLargerThanTheAddressSpaceIsRefused()
+{
+    // Under ulimit -v 1 GB an 8192 x 8192 window's run (a 547 MB trace, and its pictures) does
+    // not fit: refused before it starts, exit 2, nothing written; under the sanitizers the
+    // address space is theirs, and the limit is not tried.
+    if (qEnvironmentVariableIsSet("ASAN_OPTIONS"))
+        return;
+    const QString out = m_dir.filePath("too-large-for-ulimit");
+    QProcess process;
+    process.start("sh", {"-c",
+                         "ulimit -v 1000000; exec \"$0\" render \"$1\" --out \"$2\" "
+                         "--size 8192x8192",
+                         PIPESTEP_CLI, m_tetras, out});
+    QVERIFY(process.waitForFinished(120000));
+    QCOMPARE(process.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(process.exitCode(), 2);
+    const QString err = QString::fromUtf8(process.readAllStandardError());
+    QVERIFY2(err.contains("allowed (what ulimit -v leaves once the pictures are made)"),
+             qPrintable(err));
+    QVERIFY(!QFileInfo::exists(out));
+}
+
+void TestCliFailures::checkAndRenderAgreeOnATinyTriangle()
+{
+    // A triangle 1e-150 across has area as one of 1 does: check says nothing of it, render
+    // (fitted) draws it. One 1e-300 across is too small for its normal: both refuse it.
+    const QString small =
+        scene("tiny-150.txt", "0 0 -1\n0 0 0 0 1e-150 0 1e-150 1e-150 0 255 0 0\n");
+    Result r = cli({"check", small});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(!r.out.contains("no area"), qPrintable(r.out));
+    const QString out = m_dir.filePath("tiny-150");
+    QCOMPARE(cli({"render", small, "--out", out}).exitCode, 0);
+    QVERIFY(lines(out + "/polygons.csv")[1].startsWith("0,visible,"));
+    const QString tiny =
+        scene("tiny-300.txt", "0 0 -1\n0 0 0 0 1e-300 0 1e-300 1e-300 0 255 0 0\n");
+    QCOMPARE(cli({"check", tiny}).exitCode, 2);
+    r = cli({"render", tiny, "--out", m_dir.filePath("tiny-300")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(":2: error: the polygon is too small to compute with"),
+             qPrintable(r.err));
+}
+
+void TestCliFailures::anImageThatDrawsNothingAssumesNothing()
+{
+    // A uniformly grey PNG against the lecture's run: nothing is drawn, so no convention and no
+    // fit are taken from it (it was said to follow comp261, its grey matching that
+    // convention's background).
+    const QString out = m_dir.filePath("grey-reference");
+    QCOMPARE(cli({"render", m_tetras, "--out", out}).exitCode, 0);
+    QImage grey(600, 600, QImage::Format_RGB32);
+    grey.fill(qRgb(128, 128, 128));
+    const QString png = m_dir.filePath("grey.png");
+    QVERIFY(grey.save(png));
+    const Result r = cli({"diff", out, png, "--out", m_dir.filePath("grey-diff"), "--diagnose"});
+    QCOMPARE(r.exitCode, 3);
+    QVERIFY2(r.out.contains("nothing is drawn: every pixel of your image is (128, 128, 128); no "
+                            "convention, fit or mistake is assumed"),
+             qPrintable(r.out));
+    QVERIFY2(!r.out.contains("convention:"), qPrintable(r.out));
+    const QJsonObject summary = json(m_dir.filePath("grey-diff/summary.json"));
+    QVERIFY(summary.contains("convention_assumed"));
+    QVERIFY(summary["convention_assumed"].isNull());
+}
+
+void TestCliFailures::slipsGetTheirOwnMessages()
+{
+    const QString out = m_dir.filePath("slips-reference");
+    QCOMPARE(cli({"render", m_tetras, "--out", out}).exitCode, 0);
+    // A GIF named .png: said to be a GIF, not taken for a scene.
+    scene("gif-named.png", QByteArray("GIF89a\x58\x02\x58\x02\x00\x00\x00;", 14));
+    Result r = cli({"diff", out, m_dir.filePath("gif-named.png"), "--out", m_dir.filePath("x")});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("gif-named.png: is not a PNG image but a GIF image: save your image as "
+                            "PNG"),
+             qPrintable(r.err));
+    // An empty --out is a usage error, with no word from Qt.
+    r = cli({"render", m_tetras, "--out", ""});
+    QCOMPARE(r.exitCode, 2);
+    QCOMPARE(r.err, QString("pipestep-cli render: error: --out was given an empty value (see "
+                            "pipestep-cli render --help)\n"));
 }
 
 QTEST_APPLESS_MAIN(TestCliFailures)

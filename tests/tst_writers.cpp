@@ -73,7 +73,7 @@ private slots:
 void TestWriters::npyHeaderIsWhatNumpyReads()
 {
     const float values[] = {1.0f, 2.5f, -3.0f, 0.0f, std::numeric_limits<float>::infinity(), 6.0f};
-    const QByteArray npy = npyFloat32(values, 2, 3);
+    const QByteArray npy = collectPieces(npyFloat32(values, 2, 3));
     QVERIFY(npy.startsWith(QByteArray("\x93NUMPY\x01\x00", 8)));
     const int headerLength =
         static_cast<unsigned char>(npy[8]) | (static_cast<unsigned char>(npy[9]) << 8);
@@ -91,7 +91,7 @@ void TestWriters::npyHeaderIsWhatNumpyReads()
 void TestWriters::npyOfInts()
 {
     const int32_t values[] = {-1, 7};
-    const QByteArray npy = npyInt32(values, 1, 2);
+    const QByteArray npy = collectPieces(npyInt32(values, 1, 2));
     QVERIFY(npy.contains("'descr': '<i4'"));
     QVERIFY(npy.contains("'shape': (1, 2)"));
     QVERIFY(npy.endsWith(QByteArray("\xff\xff\xff\xff\x07\x00\x00\x00", 8)));

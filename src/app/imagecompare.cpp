@@ -53,7 +53,7 @@ bool ImageCompare::open(const QString& path, QString& error)
     if (render(*run->scene, lecture, frame)) {
         const ImageComparison fromLecture = compareImages(
             referenceOf(frame, lecture, static_cast<int>(run->scene->polygons.size())), m_theirs);
-        if (fromLecture.differing() > 0)
+        if (fromLecture.differing() > 0 && !drawsNothing(m_theirs))
             m_diagnosis = diagnose(*run->scene, lecture, fromLecture, m_theirs);
     }
     emit changed();
@@ -87,6 +87,14 @@ void ImageCompare::compare()
     // The other convention: a renderer of the course's (or the lecture's) differs along
     // every edge and a level off in colour without a mistake; say so when it fits better.
     m_otherConvention.reset();
+    if (drawsNothing(m_theirs)) {
+        const QRgb c = m_theirs.pixel(0, 0);
+        m_fitNote = tr("Nothing is drawn: every pixel of your image is (%1, %2, %3). No "
+                       "convention, fit or mistake is assumed.")
+                        .arg(qRed(c))
+                        .arg(qGreen(c))
+                        .arg(qBlue(c));
+    }
     if (const auto other = otherConvention(*t.scene, t.settings, m_theirs, m_comparison)) {
         m_otherConvention = other->settings.convention;
         m_fitNote = tr("Your image follows the %1 convention: made so, this run differs in %2 "

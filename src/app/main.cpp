@@ -22,7 +22,8 @@ const QCommandLineOption
            "LESSON");
 const QCommandLineOption quitAfterLoad(
     "quit-after-load",
-    "Open the scene or lesson, say whether it opened, and quit: exit 0 if it did, 1 if not.");
+    "Open the scene or lesson (a large file is waited for), say whether it opened, and quit: "
+    "exit 0 if it did, 2 if not.");
 const QCommandLineOption
     traceLimit("trace-limit",
                "The most memory a run's trace may take, in MB (default a quarter of the machine's "
@@ -107,7 +108,11 @@ int main(int argc, char* argv[])
     else if (!parser.isSet(quitAfterLoad))
         window.openFirstLessonOnFirstStart();
     if (parser.isSet(quitAfterLoad)) {
-        // For scripts and package checks: the window opened what it was given, or why not.
+        // For scripts and package checks: the window opened what it was given, or why not,
+        // once a large file read in the background and its run are done.
+        QApplication::processEvents();
+        while (window.opener().isOpening() || window.controller().isRunning())
+            QApplication::processEvents(QEventLoop::WaitForMoreEvents, 50);
         QApplication::processEvents();
         if (auto* box = window.findChild<QMessageBox*>("errorDialog")) {
             std::fprintf(stderr, "pipestep: error: %s\n%s\n", qPrintable(box->text()),
@@ -116,7 +121,7 @@ int main(int argc, char* argv[])
         }
         if (opened)
             std::printf("pipestep: opened %s\n", qPrintable(window.windowTitle()));
-        return opened ? 0 : 1;
+        return opened ? 0 : 2; // a file that cannot be opened is bad input
     }
     return app.exec();
 }

@@ -106,7 +106,14 @@ StepController::Result StepController::makeRun(std::shared_ptr<const Scene> scen
 {
     Result result;
     std::shared_ptr<Trace> trace = reuse ? std::move(reuse) : std::make_shared<Trace>();
-    result.outcome = run(std::move(scene), settings, *trace, control, limits);
+    try {
+        result.outcome = run(std::move(scene), settings, *trace, control, limits);
+    } catch (const std::bad_alloc&) {
+        // The system gave less than it said it had: refused like a run too large, the run
+        // shown before kept.
+        result.outcome = {RunStatus::Refused, notEnoughMemory};
+        trace.reset();
+    }
     if (result.outcome.done())
         result.trace = std::move(trace);
     return result;
@@ -134,8 +141,11 @@ void StepController::startRun()
     }
     const double work =
         static_cast<double>(m_scene->polygons.size()) * m_settings.width * m_settings.height;
+    // Room is kept for what the window draws and exports of it.
+    RunLimits limits = m_limits;
+    keepRoomForPictures(limits, static_cast<uint64_t>(m_settings.width) * m_settings.height);
     if (work < m_backgroundWork) {
-        const Result result = makeRun(m_scene, m_settings, nullptr, m_limits, std::move(m_spare));
+        const Result result = makeRun(m_scene, m_settings, nullptr, limits, std::move(m_spare));
         if (result.trace)
             adopt(result.trace, result.trace);
         else
@@ -146,7 +156,7 @@ void StepController::startRun()
     m_running = true;
     emit runStarted();
     m_progressTimer->start();
-    auto runIt = [scene = m_scene, settings = m_settings, control = m_control, limits = m_limits,
+    auto runIt = [scene = m_scene, settings = m_settings, control = m_control, limits,
                   reuse = std::move(m_spare)]() mutable {
         return makeRun(scene, settings, control.get(), limits, std::move(reuse));
     };

@@ -12,6 +12,7 @@
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
 #include "polygonspanel.h"
+#include "runlimits.h"
 #include "shadingpanel.h"
 #include "snapshot.h"
 #include "stepcontroller.h"
@@ -52,6 +53,16 @@ void WindowExports::exportSnapshot()
 }
 
 bool WindowExports::exportSnapshotTo(const QString& folder)
+{
+    try {
+        return exportSnapshotToFolder(folder);
+    } catch (const std::bad_alloc&) {
+        emit failed(tr("Export failed"), QString::fromStdString(notEnoughMemory));
+        return false;
+    }
+}
+
+bool WindowExports::exportSnapshotToFolder(const QString& folder)
 {
     if (!m_controller->hasTrace())
         return false;
@@ -135,7 +146,12 @@ bool WindowExports::writeHandoutTo(const QString& folder, bool answers)
     LessonHandoutReport report;
     QString error;
     QApplication::setOverrideCursor(Qt::WaitCursor);
-    const bool done = writeLessonHandout(m_panels.lesson->run(), folder, options, report, error);
+    bool done = false;
+    try {
+        done = writeLessonHandout(m_panels.lesson->run(), folder, options, report, error);
+    } catch (const std::bad_alloc&) {
+        error = QString::fromStdString(notEnoughMemory);
+    }
     QApplication::restoreOverrideCursor();
     if (!done) {
         emit failed(tr("Writing the handout failed"), error);
@@ -205,13 +221,18 @@ bool WindowExports::exportAnimationTo(const QString& path, const AnimationOption
     });
     tick.start(50);
     watcher.setFuture(QtConcurrent::run([&] {
-        return writeAnimationFile(
-            animation, path,
-            [&](int frames, int) {
-                done = frames;
-                return !cancelled.load();
-            },
-            report, error);
+        try {
+            return writeAnimationFile(
+                animation, path,
+                [&](int frames, int) {
+                    done = frames;
+                    return !cancelled.load();
+                },
+                report, error);
+        } catch (const std::bad_alloc&) {
+            error = QString::fromStdString(notEnoughMemory);
+            return false;
+        }
     }));
     if (!watcher.isFinished())
         loop.exec();

@@ -39,6 +39,7 @@ signals:
     void written(const QString& message);
 
 private:
+    bool exportSnapshotToFolder(const QString& folder);
     QString askForFolder(const QString& title);
 
     QWidget* m_window;

@@ -74,13 +74,15 @@ bool readSide(const QString& what, const QString& path, const QString& settingsF
 
 // Whether B is a PNG image (a student's renderer saved it), read as a file like any other
 // (never a pipe or a device).
-bool isPng(const QString& path)
+bool isImage(const QString& path)
 {
+    if (QFileInfo(path).suffix().compare("png", Qt::CaseInsensitive) == 0)
+        return true; // readPngFile says what it is if it is not one
     QByteArray head;
     QString why;
     return QFileInfo(path).isFile() &&
            readRegularFile(path, maxSnapshotFileBytes(QStringLiteral("image.png")), head, why) &&
-           looksLikePng(head);
+           (looksLikePng(head) || !otherImageKind(head).isEmpty());
 }
 
 // What a comparison reads, so that it never writes over one: each side, and a snapshot
@@ -190,7 +192,13 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
                                 .arg(reference.image.height()));
 
     ImageComparison comparison = compareImages(reference, theirs);
-    const bool diagnosing = parser.isSet("diagnose");
+    const bool diagnosing = parser.isSet("diagnose") && !drawsNothing(theirs);
+    if (drawsNothing(theirs)) {
+        const QRgb c = theirs.pixel(0, 0);
+        std::printf("nothing is drawn: every pixel of your image is (%d, %d, %d); no convention, "
+                    "fit or mistake is assumed\n",
+                    qRed(c), qGreen(c), qBlue(c));
+    }
     std::optional<FitEstimate> fit = estimateFit(reference, theirs, comparison);
     // Another fit, or a diagnosis, runs the scene again.
     if ((fit || diagnosing) && !trace) {
@@ -322,7 +330,7 @@ int diffCommand(const QStringList& arguments)
     if (!parser.isSet("out"))
         return fail("diff", "--out DIR is required: the folder the difference goes to");
 
-    if (isPng(sides[1]))
+    if (isImage(sides[1]))
         return diffImage(parser, sides[0], sides[1]);
     if (parser.isSet("diagnose"))
         return fail("diff",

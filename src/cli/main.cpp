@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // pipestep-cli: the pipeline without a window, for scripts, slides and marking.
 #include "commands.h"
+#include "runlimits.h"
 #include "stopsignals.h"
 
 #include <QCommandLineParser>
@@ -35,6 +36,10 @@ void messages(QtMsgType type, const QMessageLogContext& context, const QString& 
 {
     if (type == QtDebugMsg || type == QtInfoMsg || text.contains("XDG_RUNTIME_DIR"))
         return;
+    // What libpng thinks of a student's PNG (an sRGB profile it dislikes) is not an error of
+    // theirs nor ours: the image is read all the same.
+    if (text.startsWith("libpng warning"))
+        return;
     std::fprintf(stderr, "%s\n", qPrintable(qFormatLogMessage(type, context, text)));
 }
 
@@ -54,6 +59,12 @@ int pipestep::parseCommandLine(QCommandLineParser& parser, const QString& comman
     parser.addOption(help);
     if (!parser.parse(QStringList{"pipestep-cli " + command} + arguments))
         return fail(command, parser.errorText() + " (see pipestep-cli " + command + " --help)");
+    // An option given an empty value ("--out ''") is a slip of the shell, not a folder.
+    for (const QString& name : parser.optionNames())
+        if (parser.values(name).contains(QString()))
+            return fail(command, QStringLiteral("--%1 was given an empty value (see pipestep-cli "
+                                                "%2 --help)")
+                                     .arg(name, command));
     if (parser.isSet(help)) {
         // Named as it is typed, not by the path the program was started from.
         QString text = parser.helpText();
@@ -64,6 +75,8 @@ int pipestep::parseCommandLine(QCommandLineParser& parser, const QString& comman
     }
     return -1;
 }
+
+int runCommand(const QString& command, const QStringList& arguments);
 
 int main(int argc, char* argv[])
 {
@@ -87,6 +100,16 @@ int main(int argc, char* argv[])
         return Success;
     }
     const QString command = arguments.takeFirst();
+    try {
+        return runCommand(command, arguments);
+    } catch (const std::bad_alloc&) {
+        // Whatever was staged is gone with the objects that held it; the earlier files stay.
+        return fail(command, QString::fromStdString(notEnoughMemory));
+    }
+}
+
+int runCommand(const QString& command, const QStringList& arguments)
+{
     if (command == "render")
         return renderCommand(arguments);
     if (command == "check")

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "commands.h"
 #include "pipeline.h"
+#include "runlimits.h"
 #include "sceneloader.h"
 #include "settingsoptions.h"
 #include "snapshot.h"
@@ -46,6 +47,7 @@ int renderCommand(const QStringList& arguments)
     if (!SettingsOptions::readColormap(parser, snapshot.colormap, error) ||
         !SettingsOptions::readTraceLimit(parser, limits, error))
         return fail("render", error);
+    keepRoomForPictures(limits, static_cast<uint64_t>(settings.width) * settings.height);
 
     auto scene = std::make_shared<Scene>();
     LoadError loadError;

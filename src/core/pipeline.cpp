@@ -431,8 +431,8 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         return refused("the trace of this run would take up to " +
                        byteText(traceBytes(scene, settings, log)) + " (" +
                        std::to_string(log.writes) + " z-buffer writes), more than the " +
-                       byteText(limits.maxTraceBytes) +
-                       " allowed: try a smaller window, or fewer polygons covering each other");
+                       byteText(limits.maxTraceBytes) + " allowed" + limits.allowedBy +
+                       ": try a smaller window, or fewer polygons covering each other");
     };
     if ((fixed > limits.maxTraceBytes ||
          traceBytes(scene, settings, estimate) > limits.maxTraceBytes / 2) &&

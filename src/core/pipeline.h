@@ -26,6 +26,7 @@ struct RunControl {
 // made (the machine's memory is the caller's to know; core never asks the system).
 struct RunLimits {
     uint64_t maxTraceBytes = std::numeric_limits<uint64_t>::max();
+    std::string allowedBy; // where it comes from, for the refusal: " (what ulimit -v leaves...)"
 };
 
 enum class RunStatus { Done, Cancelled, Refused };

@@ -7,6 +7,16 @@ namespace pipestep {
 
 const FrameBuffer& ZBufferReplay::moveTo(const Trace& trace, size_t logPosition)
 {
+    // At the end the z-buffer is the run's own final one: no copy of a large window's.
+    if (logPosition >= trace.log.size() && !m_counting &&
+        trace.finalBuffers.pixelCount() ==
+            static_cast<size_t>(trace.width()) * static_cast<size_t>(trace.height()))
+        return trace.finalBuffers;
+    return replayTo(trace, logPosition);
+}
+
+const FrameBuffer& ZBufferReplay::replayTo(const Trace& trace, size_t logPosition)
+{
     logPosition = std::min(logPosition, trace.log.size());
     const size_t pixels = static_cast<size_t>(trace.width()) * trace.height();
     const bool here = m_trace == &trace && m_buffers.pixelCount() == pixels;
@@ -51,12 +61,19 @@ const FrameBuffer& ZBufferReplay::moveTo(const Trace& trace, size_t logPosition)
 
 const std::vector<uint32_t>& ZBufferReplay::ownedAt(const Trace& trace, size_t logPosition)
 {
+    // At the end, what the run counted: no replay into a copy of the z-buffer.
+    if (logPosition >= trace.log.size() && !m_counting) {
+        m_finalOwned.resize(trace.polygons.size());
+        for (size_t p = 0; p < trace.polygons.size(); ++p)
+            m_finalOwned[p] = trace.polygons[p].pixelsFinal;
+        return m_finalOwned;
+    }
     if (!m_counting || m_trace != &trace) {
-        moveTo(trace, logPosition);
+        replayTo(trace, logPosition);
         countAll();
         m_counting = true;
     }
-    moveTo(trace, logPosition);
+    replayTo(trace, logPosition);
     return m_owned;
 }
 

@@ -18,11 +18,13 @@ namespace pipestep {
 // it is restored, and kept.
 class ZBufferReplay {
 public:
+    // The z-buffer at that position: the trace's final one itself at the end (no copy), else
+    // its own, replayed.
     const FrameBuffer& moveTo(const Trace& trace, size_t logPosition);
-    const FrameBuffer& buffers() const { return m_buffers; }
     const std::vector<uint32_t>& ownedAt(const Trace& trace, size_t logPosition);
 
 private:
+    const FrameBuffer& replayTo(const Trace& trace, size_t logPosition);
     void countAll();
 
     FrameBuffer m_buffers;
@@ -30,6 +32,7 @@ private:
     size_t m_position = 0;
     bool m_counting = false;
     std::vector<uint32_t> m_owned;                        // valid while m_counting
+    std::vector<uint32_t> m_finalOwned;                   // the run's own counts, at its end
     std::vector<std::vector<uint32_t>> m_checkpointOwned; // by checkpoint, empty until counted
 };
 

@@ -35,6 +35,23 @@ QImage colourImage(const Trace& trace, const FrameBuffer& buffers)
     return colourImage(trace, buffers, ownerPalette(trace));
 }
 
+QImage colourImageForFile(const Trace& trace, const FrameBuffer& buffers)
+{
+    const std::vector<QRgb> palette = ownerPalette(trace);
+    QImage image(buffers.width, buffers.height, QImage::Format_RGB888);
+    for (int y = 0; y < buffers.height && !image.isNull(); ++y) {
+        uchar* line = image.scanLine(y);
+        const size_t row = static_cast<size_t>(y) * buffers.width;
+        for (int x = 0; x < buffers.width; ++x) {
+            const QRgb rgb = pixelRgb(buffers, row + x, palette);
+            line[3 * x] = static_cast<uchar>(qRed(rgb));
+            line[3 * x + 1] = static_cast<uchar>(qGreen(rgb));
+            line[3 * x + 2] = static_cast<uchar>(qBlue(rgb));
+        }
+    }
+    return image;
+}
+
 QImage printedColourImage(const Trace& trace, const FrameBuffer& buffers, int longSide,
                           int fontPixels)
 {

@@ -51,6 +51,9 @@ inline QRgb pixelRgb(const FrameBuffer& buffers, size_t pixel, const std::vector
 QImage colourImage(const Trace& trace, const FrameBuffer& buffers,
                    const std::vector<QRgb>& palette);
 QImage colourImage(const Trace& trace, const FrameBuffer& buffers);
+// The same as image.png holds it, RGB 8 bits a channel, made so without a copy of 4 bytes a
+// pixel on the way.
+QImage colourImageForFile(const Trace& trace, const FrameBuffer& buffers);
 
 // The image on paper (printedpixels.h): `longSide` picture pixels on its longer side; a small
 // window's with its pixels numbered, and where no polygon was drawn, the heatmap's empty

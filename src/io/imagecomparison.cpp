@@ -258,9 +258,26 @@ ImageComparison compareImages(const ReferenceImage& reference, const QImage& the
     return c;
 }
 
+bool drawsNothing(const QImage& image)
+{
+    const QImage rgb = image.convertToFormat(QImage::Format_RGB32);
+    if (rgb.isNull())
+        return true;
+    const QRgb first = rgb.pixel(0, 0) & 0xffffff;
+    for (int y = 0; y < rgb.height(); ++y) {
+        const QRgb* line = reinterpret_cast<const QRgb*>(rgb.constScanLine(y));
+        for (int x = 0; x < rgb.width(); ++x)
+            if ((line[x] & 0xffffff) != first)
+                return false;
+    }
+    return true;
+}
+
 std::optional<FitEstimate> estimateFit(const ReferenceImage& reference, const QImage& theirsIn,
                                        const ImageComparison& comparison)
 {
+    if (drawsNothing(theirsIn))
+        return std::nullopt; // nothing to take a fit from
     const QImage theirs = theirsIn.convertToFormat(QImage::Format_RGB32);
     QRect mine, lecture;
     const int width = comparison.width;
@@ -436,6 +453,8 @@ std::optional<OtherConvention> otherConvention(const Scene& scene, const Setting
                                                const QImage& theirs,
                                                const ImageComparison& comparison)
 {
+    if (drawsNothing(theirs))
+        return std::nullopt; // with nothing drawn, no convention shows
     OtherConvention other;
     other.settings = settings;
     other.settings.convention =

@@ -65,6 +65,10 @@ struct ImageComparison {
 // Their image against the reference, of the same size (the caller refuses another).
 ImageComparison compareImages(const ReferenceImage& reference, const QImage& theirs);
 
+// Whether an image is one colour all over (a renderer that drew nothing, its background): then
+// no fit, no convention and no mistake is taken from it.
+bool drawsNothing(const QImage& image);
+
 // When their drawing covers another box than the reference's (another fit rule): the scale k
 // and translation d with their x = k x + d, estimated from the boxes of the drawn pixels.
 struct FitEstimate {

@@ -11,6 +11,21 @@ bool looksLikePng(const QByteArray& bytes)
     return bytes.startsWith("\x89PNG\r\n\x1a\n");
 }
 
+QString otherImageKind(const QByteArray& bytes)
+{
+    if (bytes.startsWith("GIF87a") || bytes.startsWith("GIF89a"))
+        return QStringLiteral("a GIF image");
+    if (bytes.startsWith("\xFF\xD8\xFF"))
+        return QStringLiteral("a JPEG image");
+    if (bytes.startsWith("BM"))
+        return QStringLiteral("a BMP image");
+    if (bytes.startsWith("RIFF") && bytes.mid(8, 4) == "WEBP")
+        return QStringLiteral("a WebP image");
+    if (bytes.startsWith("P6") || bytes.startsWith("P3"))
+        return QStringLiteral("a PPM image");
+    return {};
+}
+
 bool readPngFile(const QString& path, QImage& image, QString& error)
 {
     QByteArray bytes;
@@ -20,7 +35,11 @@ bool readPngFile(const QString& path, QImage& image, QString& error)
         return false;
     }
     if (!looksLikePng(bytes)) {
-        error = QStringLiteral("%1: is not a PNG image").arg(path);
+        const QString kind = otherImageKind(bytes);
+        error = kind.isEmpty() ? QStringLiteral("%1: is not a PNG image").arg(path)
+                               : QStringLiteral("%1: is not a PNG image but %2: save your "
+                                                "image as PNG")
+                                     .arg(path, kind);
         return false;
     }
     image = QImage::fromData(bytes, "PNG");

@@ -20,6 +20,9 @@ namespace pipestep {
 
 QByteArray pngBytes(const QImage& image)
 {
+    // A picture Qt could not make is a null image: out of memory, as a failed new is.
+    if (image.isNull())
+        throw std::bad_alloc();
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);
@@ -54,13 +57,20 @@ std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& opt
     files.push_back({"edges.csv", {}, [&trace, at = cursor.step()](const WriteSink& sink) {
                          return writeEdgesCsv(trace, at, sink);
                      }});
-    files.push_back({"depth.npy", npyFloat32(buffers.depth.data(), buffers.height, buffers.width)});
-    files.push_back({"owner.npy", npyInt32(buffers.owner.data(), buffers.height, buffers.width)});
-    const QImage image = colourImage(trace, buffers).convertToFormat(QImage::Format_RGB888);
-    files.push_back({"image.png", pngBytes(image)});
-    // A small window's image for a slide too: enlarged by a whole factor, each pixel a square.
-    if (std::max(image.width(), image.height()) < 220)
-        files.push_back({"image-large.png", pngBytes(sharpEnlarged(image, 220))});
+    files.push_back(
+        {"depth.npy", {}, npyFloat32(buffers.depth.data(), buffers.height, buffers.width)});
+    files.push_back(
+        {"owner.npy", {}, npyInt32(buffers.owner.data(), buffers.height, buffers.width)});
+    {
+        // Each picture made, encoded and let go before the next: a large window's are hundreds
+        // of megabytes each.
+        const QImage image = colourImageForFile(trace, buffers);
+        files.push_back({"image.png", pngBytes(image)});
+        // A small window's image for a slide too: enlarged by a whole factor, each pixel a
+        // square.
+        if (std::max(image.width(), image.height()) < 220)
+            files.push_back({"image-large.png", pngBytes(sharpEnlarged(image, 220))});
+    }
     files.push_back(
         {"zbuffer.png", pngBytes(depthHeatmapWithLegend(buffers, range, options.colormap)
                                      .convertToFormat(QImage::Format_RGB888))});

@@ -15,8 +15,8 @@
 
 namespace pipestep {
 
-// A file of a snapshot: its bytes, or, for the tables, what writes them a piece at a time as
-// they go to the disk (valid while the Trace they read lives).
+// A file of a snapshot: its bytes, or, for the tables and arrays, what writes them a piece at a
+// time as they go to the disk (valid while the Trace they read lives and the Cursor stays).
 struct ExportFile {
     QString name;
     QByteArray bytes;

@@ -6,6 +6,7 @@
 #include "lessonreader.h"
 #include "pipeline.h"
 #include "quantity.h"
+#include "runlimits.h"
 #include "sceneloader.h"
 
 #include <QDir>
@@ -40,7 +41,9 @@ std::shared_ptr<const Trace> LessonRun::runOf(const Settings& settings,
         return kept;
     kept.reset(); // the one before goes first: one trace at a time
     auto made = std::make_shared<Trace>();
-    const RunOutcome outcome = run(scene, settings, *made, nullptr, limits);
+    RunLimits room = limits;
+    keepRoomForPictures(room, static_cast<uint64_t>(settings.width) * settings.height);
+    const RunOutcome outcome = run(scene, settings, *made, nullptr, room);
     m_refusal = outcome.refusal;
     if (outcome.done())
         kept = std::move(made);

@@ -192,6 +192,8 @@ bool readComp261(std::string_view bytes, const std::string& file, Scene& scene, 
     const TextLine first = firstContentLine(bytes);
     if (first.number == 0)
         return parser.fail(1, "the file is empty");
+    if (!lineIsText(first, bytes, file, error))
+        return false; // a line of megabytes is no count nor light, whatever it starts with
     const bool formatB = isCountLine(first.text);
     read.format = formatB ? "comp261-b" : "comp261-a";
     long long count = 0;
