@@ -62,6 +62,8 @@ private slots:
     void bigRunsGoToAWorkerAndCanBeCancelled();
     void largeFilesAreReadOnAWorker();
     void recentFilesAreRemembered();
+    void aReadersWarningIsInTheStatusBar();
+    void aSceneIsOpenedOnlyOnceItsRunIsThere();
 
 private:
     QTemporaryDir m_settings;
@@ -705,6 +707,39 @@ void TestWindowRuns::recentFilesAreRemembered()
 {
     const QStringList recent = QSettings().value("recentFiles").toStringList();
     QCOMPARE(recent.value(0), QFileInfo(courseScene()).absoluteFilePath());
+}
+
+void TestWindowRuns::aReadersWarningIsInTheStatusBar()
+{
+    // An OBJ whose material file is not there: opened, grey, and the status bar says why.
+    QTemporaryDir dir;
+    QFile obj(dir.filePath("painted.obj"));
+    QVERIFY(obj.open(QIODevice::WriteOnly));
+    obj.write("mtllib paint.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+    obj.close();
+    QVERIFY(m_window->openScene(obj.fileName()));
+    QTRY_VERIFY(m_window->controller().hasTrace() &&
+                m_window->controller().trace().scene->sourcePath == obj.fileName().toStdString());
+    QCOMPARE(m_window->statusBar()->currentMessage(),
+             "Opened " + obj.fileName() +
+                 ": 1 polygons. Warning: mtllib 'paint.mtl': cannot open the file: No such file "
+                 "or directory; the faces it colours are grey (200 of 255)");
+}
+
+void TestWindowRuns::aSceneIsOpenedOnlyOnceItsRunIsThere()
+{
+    // A run on the worker: "Opening ..." while it runs (the scene before still shown), and
+    // "Opened ..." once it is there.
+    StepController& c = m_window->controller();
+    c.setBackgroundWork(0); // every run goes to the worker
+    const QString blocks = PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer/blocks.txt";
+    QVERIFY(m_window->openScene(blocks));
+    QVERIFY(c.isRunning());
+    QVERIFY2(m_window->statusBar()->currentMessage().startsWith(
+                 "Opening " + blocks + ": 24 polygons read, running the pipeline"),
+             qPrintable(m_window->statusBar()->currentMessage()));
+    QTRY_VERIFY(!c.isRunning());
+    QCOMPARE(m_window->statusBar()->currentMessage(), "Opened " + blocks + ": 24 polygons");
 }
 
 QTEST_MAIN(TestWindowRuns)

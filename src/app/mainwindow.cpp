@@ -486,8 +486,32 @@ bool MainWindow::showScene(const QString& path, std::shared_ptr<const Scene> sce
     }
     setWindowTitle(tr("%1 - PipeStep").arg(QFileInfo(path).fileName()));
     m_recent->add(QFileInfo(path).absoluteFilePath());
-    statusBar()->showMessage(tr("Opened %1: %2 polygons").arg(path).arg(scene->polygons.size()),
-                             4000);
+    // What the reader noticed (a material file missing, faces not flat) is said with it, long
+    // enough to read; the rest is check's to list.
+    QString opened = tr("Opened %1: %2 polygons").arg(path).arg(scene->polygons.size());
+    const std::vector<SceneWarning>& warnings = scene->readWarnings;
+    if (!warnings.empty())
+        opened +=
+            tr(". Warning: %1").arg(QString::fromStdString(warnings.front().what)) +
+            (warnings.size() > 1
+                 ? tr(" (and %1 more: pipestep-cli check lists them)").arg(warnings.size() - 1)
+                 : QString());
+    const int shown = warnings.empty() ? 4000 : 15000;
+    if (m_controller.isRunning()) {
+        // Not opened until its run is there: the scene before is still shown.
+        statusBar()->showMessage(tr("Opening %1: %2 polygons read, running the pipeline...")
+                                     .arg(path)
+                                     .arg(scene->polygons.size()));
+        auto once = std::make_shared<QMetaObject::Connection>();
+        *once = connect(&m_controller, &StepController::runFinished, this,
+                        [this, once, opened, shown](bool cancelled) {
+                            disconnect(*once);
+                            if (!cancelled)
+                                statusBar()->showMessage(opened, shown);
+                        });
+        return true;
+    }
+    statusBar()->showMessage(opened, shown);
     return true;
 }
 
