@@ -14,6 +14,7 @@
 #include <QTextDocument>
 
 #include <cmath>
+#include <memory>
 
 namespace pipestep {
 
@@ -25,9 +26,13 @@ LessonPanel::LessonPanel(StepController* controller, QWidget* parent)
     m_ui->setupUi(contents);
     setWidget(contents);
     m_ui->promptBox->hide();
-    // Labels wrap instead of widening the window; the feedback line keeps its room.
-    for (QLabel* label : {m_ui->titleLabel, m_ui->question, m_ui->feedback})
-        label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    // Labels wrap instead of widening the window, as tall as their lines at the width they get;
+    // the feedback line keeps its room.
+    for (QLabel* label : {m_ui->titleLabel, m_ui->question, m_ui->feedback}) {
+        QSizePolicy policy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+        policy.setHeightForWidth(true);
+        label->setSizePolicy(policy);
+    }
     m_ui->feedback->setMinimumHeight(m_ui->feedback->fontMetrics().height());
     m_ui->backButton->setEnabled(false);
     m_ui->nextButton->setEnabled(false);
@@ -112,8 +117,21 @@ void LessonPanel::resizeEvent(QResizeEvent* event)
     QDockWidget::resizeEvent(event);
     // Narrower or wider, the words wrap anew and want another height (a change of height
     // alone is the user's, or the window's, to make).
-    if (event->size().width() != event->oldSize().width())
+    if (event->size().width() != event->oldSize().width()) {
+        keepQuestionWhole();
         emit contentsChanged();
+    }
+}
+
+void LessonPanel::keepQuestionWhole()
+{
+    // A panel in a dock is given a height, not asked for one at its width: the question (its
+    // choices one a line) is held to the height its lines take at the width it has, so the
+    // narration gives way rather than the last choice being cut.
+    QLabel* question = m_ui->question;
+    const QMargins margins = m_ui->promptLayout->contentsMargins();
+    const int width = m_ui->promptBox->contentsRect().width() - margins.left() - margins.right();
+    question->setMinimumHeight(width > 0 ? question->heightForWidth(width) : 0);
 }
 
 bool LessonPanel::showsRunOf(size_t step) const
@@ -179,10 +197,15 @@ std::vector<Quantity> LessonPanel::alike(size_t step) const
 
 int LessonPanel::wantedHeight() const
 {
-    // What the panel is now, with the narration's box as tall as its text.
-    QTextDocument* text = m_ui->narration->document();
-    const int frame = 2 * m_ui->narration->frameWidth() + 4;
-    return height() - m_ui->narration->height() + static_cast<int>(text->size().height()) + frame;
+    // What the panel is now, with the narration's box as tall as its text laid out across the
+    // whole box, as it is once no scroll bar takes its side: the same answer whether one shows
+    // now or not, so that fitting to it settles.
+    const QTextBrowser* narration = m_ui->narration;
+    const std::unique_ptr<QTextDocument> text(narration->document()->clone());
+    const int frame = 2 * narration->frameWidth();
+    text->setTextWidth(narration->width() - frame);
+    return height() - narration->height() + static_cast<int>(std::ceil(text->size().height())) +
+           frame + 4;
 }
 
 bool LessonPanel::openLesson(const QString& path, std::vector<LoadError>& errors)
@@ -272,6 +295,7 @@ void LessonPanel::showStep(int index)
     m_ui->worked->hide();
     if (step.prompt) {
         m_ui->question->setText(QString::fromStdString(step.prompt->question));
+        keepQuestionWhole();
         // What to type, and how near is near enough.
         Cursor cursor = m_run->answerCursorAt(index);
         const size_t parts = evaluate(step.prompt->quantity, cursor).values.size();
@@ -279,12 +303,22 @@ void LessonPanel::showStep(int index)
         QStringList names;
         for (const std::string& name : partNames(step.prompt->quantity, parts))
             names << QString::fromStdString(name);
+        // A choice is its number, of no tolerance worth saying.
+        const size_t choices = step.prompt->quantity.choices.size();
         m_ui->answerEdit->setPlaceholderText(
-            parts == 1
+            choices > 0 ? tr("its number, 1 to %1").arg(choices)
+            : parts == 1
                 ? tr("a number: 0.83, or 0,83")
                 : tr("%1 numbers, %2, with a comma between").arg(parts).arg(names.join(", ")));
+        m_ui->tolerance->setVisible(choices == 0);
         m_ui->tolerance->setText(
             tr("to within %1").arg(QString::fromStdString(numberText(step.prompt->tolerance))));
+        // Wide enough for what it asks to be typed, whatever the font (presentation's is larger).
+        const QFontMetrics metrics(m_ui->answerEdit->font());
+        m_ui->answerEdit->setMinimumWidth(
+            std::min(metrics.horizontalAdvance(m_ui->answerEdit->placeholderText()) +
+                         metrics.averageCharWidth() * 3,
+                     metrics.averageCharWidth() * 40));
     }
     // Until it is answered, what would give the answer away is covered.
     emit questionsChanged();

@@ -76,6 +76,7 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
+    void keepQuestionWhole();
     // Moves the run on to where the prompt's answer is taken, if that is a later step; what to
     // add to the feedback about it.
     QString moveToTheReveal();

@@ -58,6 +58,8 @@ void PresentationMode::setOn(bool on)
         if (m_lesson->hasLesson()) // the step on screen keeps its words whole
             QTimer::singleShot(0, this, &PresentationMode::fitLessonHeight);
     } else if (!on && m_on) {
+        for (QDockWidget* panel : m_beside)
+            panel->widget()->setMinimumHeight(0); // their contents' own minimum again
         m_window->restoreState(m_normalState);
         m_window->restoreGeometry(m_normalGeometry);
     }
@@ -79,6 +81,10 @@ void PresentationMode::arrange()
     m_window->splitDockWidget(m_lesson, first, Qt::Vertical);
     for (QDockWidget* panel : m_beside.mid(1))
         m_window->tabifyDockWidget(first, panel);
+    // The panels below the lesson may be shorter than their contents (which scroll or are
+    // cut at the bottom), so that the lesson above takes the height its words need.
+    for (QDockWidget* panel : m_beside)
+        panel->widget()->setMinimumHeight(1);
     const int height = m_window->height();
     if (m_lesson->hasLesson()) // the words and the question first, the numbers below
         m_window->resizeDocks({m_lesson, first}, {height * 55 / 100, height * 45 / 100},
@@ -102,8 +108,20 @@ void PresentationMode::fitLessonHeight()
         if (panel != m_lesson && !panel->visibleRegion().isEmpty())
             below = panel;
     const int column = m_lesson->height() + below->height();
-    const int wanted = std::min(m_lesson->wantedHeight(), column * 3 / 4);
+    // The words and the question take what they need, leaving the panels below their tabs
+    // and a few lines: a projector's column is short, and the question comes first.
+    const int wanted = std::min(m_lesson->wantedHeight(), column - column / 6);
+    if (std::abs(wanted - m_lesson->height()) <= 2) {
+        m_refits = 0; // settled
+        return;
+    }
     m_window->resizeDocks({m_lesson, below}, {wanted, column - wanted}, Qt::Vertical);
+    // Laid out at the new height the words may wrap and the panel lay out otherwise: look
+    // again once it has, a few times at most.
+    if (++m_refits < 4)
+        QTimer::singleShot(0, this, &PresentationMode::fitLessonHeight);
+    else
+        m_refits = 0;
 }
 
 QByteArray PresentationMode::normalState() const

@@ -32,7 +32,7 @@ public:
     void setOn(bool on);
     // The two columns again: a lesson opened gives its words their own place.
     void arrange();
-    // The lesson's panel as tall as its words, up to three quarters of the column.
+    // The lesson's panel as tall as its words, leaving the panels below a sixth of the column.
     void fitLessonHeight();
     // What to save for the next start: the layout to come back to, in presentation or not.
     QByteArray normalState() const;
@@ -47,6 +47,7 @@ private:
     QFont m_baseFont;
     QByteArray m_normalState, m_normalGeometry;
     bool m_on = false;
+    int m_refits = 0; // fits in a row, until the lesson's height settles
 };
 
 } // namespace pipestep
