@@ -20,6 +20,12 @@ find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets Concurrent Test)
 qt_standard_project_setup()
 
 add_compile_options(-Wall -Wextra)
+# ./build.sh (the test command, and so CI) builds with every warning an error; a build elsewhere,
+# with another compiler's new warnings, need not.
+option(PIPESTEP_WERROR "Treat compiler warnings as errors" OFF)
+if(PIPESTEP_WERROR)
+    add_compile_options(-Werror)
+endif()
 
 # The suite proves memory safety: everything built with AddressSanitizer (leaks included) and
 # UndefinedBehaviorSanitizer, the first finding fatal. ./build.sh sanitize builds and tests it.

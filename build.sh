@@ -46,7 +46,7 @@ ensure_test_locale() {
 }
 
 build() {
-    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPIPESTEP_WERROR=ON >/dev/null
     # Two jobs: the machines this is built on have two cores and the GUI sources are heavy.
     cmake --build build --parallel 2
 }
@@ -67,7 +67,7 @@ sanitize)
     install_missing "${packages[@]}" "${test_packages[@]}"
     ensure_test_locale
     cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DPIPESTEP_SANITIZE=ON \
-        >/dev/null
+        -DPIPESTEP_WERROR=ON >/dev/null
     cmake --build build-sanitize --parallel 2
     cd build-sanitize && ctest --output-on-failure --timeout 1200
     ;;

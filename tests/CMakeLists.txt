@@ -22,7 +22,7 @@ function(pipestep_test name)
     target_link_libraries(tst_${name} PRIVATE Qt6::Test ${ARG_LIBS})
     target_compile_definitions(tst_${name} PRIVATE
         PIPESTEP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-        PIPESTEP_SHARED_SCENES="${PROJECT_SOURCE_DIR}/../shared/scenes")
+        PIPESTEP_COURSE_SCENES="${CMAKE_CURRENT_SOURCE_DIR}/data/scenes")
     add_test(NAME ${name} COMMAND tst_${name})
     set_tests_properties(${name} PROPERTIES ENVIRONMENT "${PIPESTEP_TEST_ENVIRONMENT}")
 endfunction()

@@ -84,7 +84,7 @@ QString writeFile(const QTemporaryDir& dir, const QString& name, const QByteArra
 
 QString writeTetras(const QTemporaryDir& dir)
 {
-    // The course's tetrahedra, written out here so the tests do not need ../shared.
+    // The course's tetrahedra, written out where the tests write.
     return writeFile(dir, "tetras.txt",
                      "0.7 -0.5 -0.509905\r\n"
                      "300.0 20.0 100.0 370.0 200.0 150.0 390.0 110.0 10.0 200 0 0\r\n"

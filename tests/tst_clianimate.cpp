@@ -168,7 +168,7 @@ void TestCliAnimate::aTurntableFrameIsARenderAtItsAngle()
 
 void TestCliAnimate::tooManyFramesAreRefused()
 {
-    const QString monkey = QStringLiteral(PIPESTEP_SHARED_SCENES) + "/comp261-a-monkey.txt";
+    const QString monkey = QStringLiteral(PIPESTEP_COURSE_SCENES) + "/comp261-a-monkey.txt";
     QVERIFY2(QFile::exists(monkey), qPrintable(monkey));
     const QString gif = m_dir.filePath("many.gif");
     const Result r = cli({"animate", monkey, "--out", gif, "--by", "scanline"});

@@ -65,9 +65,9 @@ void TestCliDiff::aSnapshotWithItselfIsIdentical()
 
 void TestCliDiff::flatAgainstGouraudCountsTheColoursThatDiffer()
 {
-    const QDir scenes(PIPESTEP_SHARED_SCENES);
+    const QDir scenes(PIPESTEP_COURSE_SCENES);
     if (!scenes.exists())
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     const QString ball = scenes.filePath("comp261-a-ball.txt");
     const QString flat = m_dir.filePath("ball-flat"), gouraud = m_dir.filePath("ball-gouraud");
     QCOMPARE(cli({"render", ball, "--out", flat}).exitCode, 0);

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Scene files as users open them: the lessons' own (always) and the course's (when
-// ../shared/scenes is beside the project), each loaded with its polygon count and rendered,
+// Scene files as users open them: the lessons' own and the course's (tests/data/scenes), each
+// loaded with its polygon count and rendered,
 // every pixel's owner and depth checked against a brute-force z-buffer.
 #include "bruteforce.h"
 #include "pipeline.h"
@@ -125,9 +125,9 @@ void TestCourseScenes::loadsAndRenders()
     QFETCH(QString, file);
     QFETCH(int, polygons);
     QFETCH(QString, format);
-    const QDir scenes(PIPESTEP_SHARED_SCENES);
+    const QDir scenes(PIPESTEP_COURSE_SCENES);
     if (!scenes.exists())
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     auto scene = std::make_shared<Scene>();
     LoadError error;
     QVERIFY2(loadScene(scenes.filePath(file), *scene, error), qPrintable(error.message()));
@@ -155,9 +155,9 @@ void TestCourseScenes::loadsAndRenders()
 void TestCourseScenes::formatsAAndBAgree()
 {
     // The same tetrahedra in both formats: the same polygons, colours and light.
-    const QDir scenes(PIPESTEP_SHARED_SCENES);
+    const QDir scenes(PIPESTEP_COURSE_SCENES);
     if (!scenes.exists())
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     Scene a, b;
     LoadError error;
     QVERIFY(loadScene(scenes.filePath("comp261-a-tetras.txt"), a, error));

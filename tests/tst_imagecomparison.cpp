@@ -40,7 +40,7 @@ std::shared_ptr<Scene> courseScene(const QString& file)
 {
     auto scene = std::make_shared<Scene>();
     LoadError error;
-    if (!loadScene(QDir(PIPESTEP_SHARED_SCENES).filePath(file), *scene, error))
+    if (!loadScene(QDir(PIPESTEP_COURSE_SCENES).filePath(file), *scene, error))
         return nullptr;
     return scene;
 }
@@ -92,7 +92,7 @@ void TestImageComparison::aRunAgainstItsOwnImageFindsNothing()
 {
     const auto scene = courseScene("comp261-a-monkey.txt");
     if (!scene)
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     const auto trace = run(scene, Settings());
     const ReferenceImage reference = referenceOf(*trace);
     const ImageComparison c = compareImages(reference, reference.image);
@@ -107,7 +107,7 @@ void TestImageComparison::truncatedColoursAreRoundingOnly()
     // colour truncated by the test itself, from the Trace's 0-1 colours.
     const auto scene = courseScene("comp261-a-monkey.txt");
     if (!scene)
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     const auto trace = run(scene, Settings());
     const ReferenceImage reference = referenceOf(*trace);
     QImage truncated = reference.image;
@@ -135,7 +135,7 @@ void TestImageComparison::anotherFitIsEstimated()
     // draws it: the drawn box scales by 0.9 about (300, 300), so d = 300 - 0.9 x 300 = 30.
     const auto scene = courseScene("comp261-a-monkey.txt");
     if (!scene)
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     const auto trace = run(scene, Settings());
     const ReferenceImage reference = referenceOf(*trace);
     QImage smaller(600, 600, QImage::Format_RGB32);
@@ -170,7 +170,7 @@ void TestImageComparison::everyMistakeIsDiagnosedAsItself()
         if (auto scene = courseScene(file))
             scenes.push_back(scene);
     if (scenes.empty())
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     Settings settings;
     settings.viewYawDegrees = 30.0;
     for (const MistakeInfo& info : mistakeTable()) {

@@ -344,8 +344,8 @@ void TestPrecision::agreesWithDoublePrecision_data()
     QTest::newRow("slivers, unfitted") << sliverSoup(3000, 3) << unfitted;
     // The course's scenes, and the lessons' own, at 1920 x 1080.
     QStringList files;
-    for (const QString& name : QDir(PIPESTEP_SHARED_SCENES).entryList({"*.txt"}))
-        files << QDir(PIPESTEP_SHARED_SCENES).filePath(name);
+    for (const QString& name : QDir(PIPESTEP_COURSE_SCENES).entryList({"*.txt"}))
+        files << QDir(PIPESTEP_COURSE_SCENES).filePath(name);
     for (const QString& lesson :
          QDir(PIPESTEP_SOURCE_DIR "/lessons").entryList(QDir::Dirs | QDir::NoDotAndDotDot))
         for (const QString& name :

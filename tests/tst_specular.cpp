@@ -34,7 +34,7 @@ const glm::dvec3 towardsViewer(0, 0, -1); // a face turned to the viewer (n.z < 
 
 std::shared_ptr<Scene> courseBall()
 {
-    const QDir scenes(PIPESTEP_SHARED_SCENES);
+    const QDir scenes(PIPESTEP_COURSE_SCENES);
     if (!scenes.exists())
         return nullptr;
     auto scene = std::make_shared<Scene>();
@@ -178,7 +178,7 @@ void TestSpecular::flatHighlightOnTheCourseBall()
 {
     const auto ball = courseBall();
     if (!ball)
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     Settings settings;
     settings.specular = {0.6, 20};
     const auto trace = run(ball, settings);
@@ -209,7 +209,7 @@ void TestSpecular::phongHighlightPixelByPixel()
     // largest.
     const auto ball = courseBall();
     if (!ball)
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     for (Polygon& p : ball->polygons)
         p.reflectance = glm::dvec3(0.0);
     Settings settings;
@@ -305,7 +305,7 @@ void TestSpecular::aPixelsWorkingIsItsColour()
     // interpolated colour is that colour. Every 97th drawn pixel of the shiny ball.
     const auto ball = courseBall();
     if (!ball)
-        QSKIP("../shared/scenes is not beside the project");
+        QFAIL("the course scenes are missing from tests/data/scenes");
     Settings settings;
     settings.width = settings.height = 200;
     settings.specular = {0.6, 20};

@@ -233,7 +233,7 @@ void TestWindowRuns::anAnimationThroughItsDialog()
 void TestWindowRuns::anAnimationCanBeCancelled()
 {
     // A turntable of the monkey, 300 runs: long enough to be cancelled half way.
-    QVERIFY(m_window->openScene(PIPESTEP_SHARED_SCENES "/comp261-a-monkey.txt"));
+    QVERIFY(m_window->openScene(PIPESTEP_COURSE_SCENES "/comp261-a-monkey.txt"));
     QTemporaryDir folder;
     const QString gif = folder.filePath("turn.gif");
     AnimationOptions options;

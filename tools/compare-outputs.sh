@@ -11,7 +11,7 @@ set -uo pipefail
 cli=$(realpath "$1")
 out=$(realpath -m "$2")
 here=$(cd "$(dirname "$0")/.." && pwd)
-scenes=$(realpath "$here/tests/data/scenes" 2>/dev/null || realpath "$here/../shared/scenes")
+scenes=$here/tests/data/scenes
 work=${TMPDIR:-/tmp}/pipestep-compare-outputs
 rm -rf "$out" "$work" && mkdir -p "$work" && cd "$work" || exit 1
 cp -r "$here/lessons" lessons

@@ -39,7 +39,7 @@ done
 # Animations for slides (the README's figures): the course's 968-triangle monkey at 600x600,
 # the whole run a frame per polygon in the image view and in all three views, and a 36-frame
 # turntable; wall time of pipestep-cli animate, the GIF written.
-monkey=../shared/scenes/comp261-a-monkey.txt
+monkey=tests/data/scenes/comp261-a-monkey.txt
 if [ -f "$monkey" ]; then
     for args in "" "--view all" "--turntable 0:350:36" "--turntable 0:350:36 --view all"; do
         start=$(date +%s.%N)
