@@ -11,6 +11,17 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
     set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# The web page's build (emcmake cmake, ./build.sh web): core and the readers compiled to
+# WebAssembly, and the page around them; nothing of Qt.
+if(EMSCRIPTEN)
+    add_compile_options(-Wall -Wextra -Werror)
+    include(cmake/WebLibraries.cmake)
+    add_subdirectory(src/core)
+    add_subdirectory(src/readers)
+    add_subdirectory(web)
+    return()
+endif()
+
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(fmt REQUIRED)

@@ -8,6 +8,7 @@
 #   ./build.sh sanitize  the whole test suite again, built with AddressSanitizer and
 #                        UndefinedBehaviorSanitizer, in build-sanitize/
 #   ./build.sh package   build, then the Debian package: build/pipestep_VERSION_ARCH.deb
+#   ./build.sh web       core and the readers compiled to WebAssembly, in build-web/
 #
 # Works as root or as a user with sudo. The build goes to build/ (Ninja, Release).
 set -euo pipefail
@@ -80,8 +81,16 @@ build)
     install_missing "${packages[@]}"
     build
     ;;
+web)
+    install_missing emscripten cmake ninja-build libglm-dev libfmt-dev libfast-float-dev \
+        nlohmann-json3-dev
+    # Emscripten's optimizer finds Debian's acorn here, whichever Node runs it.
+    export NODE_PATH=/usr/share/nodejs
+    emcmake cmake -S . -B build-web -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+    cmake --build build-web --parallel 2
+    ;;
 *)
-    sed -n '3,12p' "$0" | sed 's/^# \{0,1\}//'
+    sed -n '3,13p' "$0" | sed 's/^# \{0,1\}//'
     exit 2
     ;;
 esac

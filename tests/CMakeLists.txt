@@ -153,3 +153,8 @@ add_test(NAME install-destdir COMMAND sh -c
 set_tests_properties(install-prefix install-destdir PROPERTIES ENVIRONMENT
     "${PIPESTEP_TEST_ENVIRONMENT}")
 
+
+# The web build's check program, built natively: tools/check-web-core.sh compares what the two
+# print for every course scene, number for number.
+add_executable(webcheck_native ${PROJECT_SOURCE_DIR}/web/webcheck.cpp)
+target_link_libraries(webcheck_native PRIVATE pipestep_readers pipestep_core)

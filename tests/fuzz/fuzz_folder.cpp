@@ -180,8 +180,10 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         for (const ExportFile& f : files)
             if (after.value("out/" + f.name) != f.bytes)
                 std::abort();
+        // Nothing of ours that it made stays (what the fuzzer put under our names, a folder
+        // called .pipestep-journal, is not ours to remove).
         for (const QString& path : after.keys())
-            if (ours(path))
+            if (ours(path) && !before.contains(path))
                 std::abort();
     } else if (error.isEmpty()) {
         std::abort(); // a refusal says why
