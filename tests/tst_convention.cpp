@@ -41,7 +41,7 @@ std::vector<EdgeRow> rowsOf(std::initializer_list<glm::dvec3> corners, Conventio
         indices.push_back(k);
     std::vector<EdgeRow> rows;
     edgeList({vertices.data(), indices.data(), static_cast<int>(vertices.size())}, 20, rows,
-             nullptr, edgeListRule(0, convention));
+             nullptr, runRules(0, convention).edgeList);
     return rows;
 }
 

@@ -4,6 +4,7 @@
 #include "edgelist.h"
 #include "explanation.h"
 #include "pipeline.h"
+#include "runrules.h"
 
 #include <QTest>
 
@@ -52,6 +53,9 @@ private slots:
     void depthStartsAtZeroDrawsOnlyNegativeZ();
     void lastRowDrawnAddsTheBottom();
     void yUpFlipsTheImage();
+    void eachMistakeChangesItsRule_data();
+    void eachMistakeChangesItsRule();
+    void mistakesDecidingOneRuleAreNotMadeTogether();
 };
 
 namespace {
@@ -433,6 +437,99 @@ void TestMistakes::slideNzCullsOnNy()
     QCOMPARE(none->polygons[1].status, PolygonStatus::Visible);
     QCOMPARE(none->statusReason(0),
              std::string("visible (no-cull mistake): n.z = 100, not tested"));
+}
+
+void TestMistakes::eachMistakeChangesItsRule_data()
+{
+    // What each mistake does to the rules a run's stages take, from the lecture's (the
+    // defaults), as its line of code says; every other rule stays the lecture's.
+    QTest::addColumn<QString>("name");
+    QTest::addColumn<QString>("changed");
+    QTest::newRow("rounded-spans: round(xL) to round(xR)") << "rounded-spans"
+                                                           << "span";
+    QTest::newRow("truncated-spans: ceil(xL) to (int) xR") << "truncated-spans"
+                                                           << "span";
+    QTest::newRow("slide-nz: cull on n.y") << "slide-nz"
+                                           << "facing";
+    QTest::newRow("cull-sign: cull on n.z < 0") << "cull-sign"
+                                                << "facing";
+    QTest::newRow("no-cull: no test") << "no-cull"
+                                      << "facing";
+    QTest::newRow("light-not-rotated") << "light-not-rotated"
+                                       << "light";
+    QTest::newRow("light-translated") << "light-translated"
+                                      << "light";
+    QTest::newRow("light-not-normalised") << "light-not-normalised"
+                                          << "light";
+    QTest::newRow("normal-not-normalised") << "normal-not-normalised"
+                                           << "shade";
+    QTest::newRow("clamp-before-reflectance") << "clamp-before-reflectance"
+                                              << "shade";
+    QTest::newRow("depth-reversed") << "depth-reversed"
+                                    << "z-buffer";
+    QTest::newRow("depth-starts-at-zero") << "depth-starts-at-zero"
+                                          << "z-buffer";
+    QTest::newRow("last-row-drawn") << "last-row-drawn"
+                                    << "edge list";
+    QTest::newRow("y-up") << "y-up"
+                          << "z-buffer";
+}
+
+void TestMistakes::eachMistakeChangesItsRule()
+{
+    QFETCH(QString, name);
+    QFETCH(QString, changed);
+    const RunRules lecture = runRules(0);
+    const RunRules made = runRules(mistakeBit(*mistakeNamed(name.toStdString())));
+    const std::pair<const char*, bool> same[] = {
+        {"span", made.span == lecture.span},
+        {"facing", made.facing == lecture.facing},
+        {"light", made.light.turnsWithView == lecture.light.turnsWithView &&
+                      made.light.movesWithFit == lecture.light.movesWithFit &&
+                      made.light.unitLength == lecture.light.unitLength},
+        {"shade", made.shade.unitNormal == lecture.shade.unitNormal &&
+                      made.shade.clampFirst == lecture.shade.clampFirst},
+        {"z-buffer", made.zBuffer == lecture.zBuffer},
+        {"edge list", made.edgeList == lecture.edgeList},
+    };
+    for (const auto& [rule, unchanged] : same)
+        QVERIFY2(unchanged == (changed != rule), rule);
+    // The lecture's own, by hand: n.z > 0 faces away, spans from the centres, depth from +inf.
+    QCOMPARE(lecture.facing.component, 2);
+    QCOMPARE(lecture.facing.sign, 1);
+    QVERIFY(lecture.span == SpanRule::Centres);
+    QVERIFY(std::isinf(lecture.zBuffer.empty) && lecture.zBuffer.empty > 0);
+    // The comp261 convention changes the sampling only.
+    const RunRules course = runRules(0, Convention::Comp261);
+    QVERIFY(course.span == SpanRule::Whole && course.edgeList.wholeNumbers &&
+            course.zBuffer.wholeNumbers && course.facing == lecture.facing);
+}
+
+void TestMistakes::mistakesDecidingOneRuleAreNotMadeTogether()
+{
+    const auto bits = [](std::initializer_list<const char*> names) {
+        Mistakes set = 0;
+        for (const char* name : names)
+            set |= mistakeBit(*mistakeNamed(name));
+        return set;
+    };
+    Settings settings;
+    settings.mistakes = bits({"cull-sign", "no-cull"});
+    const auto problem = validate(settings);
+    QVERIFY(problem);
+    QCOMPARE(problem->field, std::string("mistakes"));
+    QCOMPARE(problem->what, std::string("cull-sign and no-cull cannot be made together: both "
+                                        "decide which polygons face away"));
+    settings.mistakes = bits({"rounded-spans", "truncated-spans"});
+    QVERIFY(validate(settings));
+    settings.mistakes = bits({"depth-reversed", "depth-starts-at-zero"});
+    QVERIFY(validate(settings));
+    // Different rules go together.
+    settings.mistakes = bits({"cull-sign", "rounded-spans", "y-up", "light-translated"});
+    QVERIFY(!validate(settings));
+    // One added takes the place of one deciding the same.
+    QCOMPARE(withMistakes(bits({"truncated-spans", "y-up"}), bits({"rounded-spans"})),
+             bits({"rounded-spans", "y-up"}));
 }
 
 QTEST_MAIN(TestMistakes)

@@ -8,7 +8,7 @@ import sys
 
 LINE = "SPDX-License-Identifier: MIT"
 ROOT = pathlib.Path(__file__).resolve().parent.parent
-SKIP = {"build", "build-sanitize", "build-fuzz", "lessons", "docs", ".git"}
+SKIP = {"lessons", "docs", ".git", "node_modules"}
 
 
 def comment(path):
@@ -24,7 +24,9 @@ def comment(path):
 def sources():
     for path in sorted(ROOT.rglob("*")):
         parts = path.relative_to(ROOT).parts
-        if not path.is_file() or parts[0] in SKIP or "corpus" in parts:
+        # (Build folders, build*, are made, not written.)
+        if (not path.is_file() or parts[0] in SKIP or parts[0].startswith("build")
+                or "corpus" in parts):
             continue
         if (path.suffix in (".cpp", ".h", ".py", ".sh", ".ui", ".cmake", ".svg", ".1")
                 or path.name in ("CMakeLists.txt", "run", "build.sh")

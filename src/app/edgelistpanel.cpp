@@ -115,8 +115,7 @@ void EdgeListPanel::refreshNow()
         drawnUpTo = INT_MAX;
     }
     const std::vector<EdgeRow> rows = m_controller->cursor().edgeList(p);
-    m_model.setRows(rows, trace.width(), drawnUpTo, current,
-                    spanRule(trace.settings.mistakes, trace.settings.convention));
+    m_model.setRows(rows, trace.width(), drawnUpTo, current, trace.rules.span);
     m_columns->fit(false);
     QString text =
         record.rowCount == 0

@@ -2,6 +2,7 @@
 #include "scenepanel.h"
 
 #include "pipeline.h"
+#include "runrules.h"
 #include "stepcontroller.h"
 #include "ui_scenepanel.h"
 
@@ -113,7 +114,9 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
             change(on ? tr("the mistake %1").arg(QString::fromStdString(mistakeName(mistake)))
                       : tr("no mistake %1").arg(QString::fromStdString(mistakeName(mistake))),
                    [mistake, on](Settings& s) {
-                       s.mistakes = on ? s.mistakes | mistakeBit(mistake)
+                       // One on takes the place of one deciding the same rule (no-cull of
+                       // cull-sign): their boxes follow the settings.
+                       s.mistakes = on ? withMistakes(s.mistakes, mistakeBit(mistake))
                                        : s.mistakes & ~mistakeBit(mistake);
                    });
         });

@@ -19,6 +19,7 @@ add_library(pipestep_core STATIC
     mistakes.cpp mistakes.h
     pipeline.cpp pipeline.h
     quantity.cpp quantity.h
+    runrules.cpp runrules.h
     scene.cpp scene.h
     scenecheck.cpp scenecheck.h
     settings.cpp settings.h

@@ -134,16 +134,7 @@ struct FacingTest {
     int sign = 1;                  // away iff sign * n[component] > 0; 0: never away
     const char* mistake = nullptr; // the mistake's name, or none
 
-    static FacingTest of(Mistakes mistakes)
-    {
-        if (has(mistakes, Mistake::NoCull))
-            return {2, 0, "no-cull"};
-        if (has(mistakes, Mistake::SlideNz))
-            return {1, 1, "slide-nz"};
-        if (has(mistakes, Mistake::CullSign))
-            return {2, -1, "cull-sign"};
-        return {};
-    }
+    bool operator==(const FacingTest&) const = default;
     bool away(const glm::dvec3& normal) const { return sign * normal[component] > 0.0; }
 };
 
@@ -165,7 +156,8 @@ inline bool isOutsideWindow(PolygonCorners screen, int width, int height)
 // `from`, the first of the three corners it is taken from), and the facing test is the run's
 // (FacingTest).
 inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int height,
-                                     glm::dvec3& normal, Mistakes mistakes = 0, int* from = nullptr)
+                                     glm::dvec3& normal, const FacingTest& facing = {},
+                                     int* from = nullptr)
 {
     const LectureNormal lecture = lectureNormal(screen);
     normal = lecture.n;
@@ -175,7 +167,7 @@ inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int heigh
     // holds, and no direction can be told.)
     if (isDegenerate(screen) || normal == glm::dvec3(0.0))
         return PolygonStatus::Degenerate;
-    if (FacingTest::of(mistakes).away(normal))
+    if (facing.away(normal))
         return PolygonStatus::Culled;
     if (isOutsideWindow(screen, width, height))
         return PolygonStatus::Clipped;

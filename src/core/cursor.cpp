@@ -229,7 +229,7 @@ PixelHistory Cursor::pixelHistory(int x, int y) const
     if (x < 0 || y < 0 || x >= t.width() || y >= t.height())
         return history;
     const uint32_t pixel = static_cast<uint32_t>(y) * t.width() + x;
-    history.rule = zBufferRule(t.settings.mistakes, t.settings.convention);
+    history.rule = t.rules.zBuffer;
     float depth = history.rule.empty;
     t.log.forEachAttempt(pixel, logPosition(), [&](size_t i, int polygon, const DepthWrite& w) {
         history.attempts.push_back(
@@ -262,8 +262,7 @@ std::vector<EdgeRow> Cursor::edgeList(int polygon) const
     const PolygonCorners screen{t.screenVertices.data(),
                                 &t.scene->indices[t.scene->polygons[polygon].firstIndex],
                                 t.polygonVertexCount(polygon)};
-    pipestep::edgeList(screen, t.height(), rows, nullptr,
-                       edgeListRule(t.settings.mistakes, t.settings.convention));
+    pipestep::edgeList(screen, t.height(), rows, nullptr, t.rules.edgeList);
     return rows;
 }
 

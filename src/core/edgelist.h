@@ -32,11 +32,8 @@ struct EdgeRow {
 struct EdgeListRule {
     bool wholeNumbers = false; // comp261: rows sampled at y, not y + 0.5
     bool lastRowDrawn = false;
+    bool operator==(const EdgeListRule&) const = default;
 };
-inline EdgeListRule edgeListRule(Mistakes mistakes, Convention convention)
-{
-    return {convention == Convention::Comp261, has(mistakes, Mistake::LastRowDrawn)};
-}
 
 // The first whole number k whose centre k + 0.5 is at or after v. Coverage is half-open: the
 // centres from firstCentreAtOrAfter(lo) up to, not including, firstCentreAtOrAfter(hi); two
@@ -87,15 +84,6 @@ inline int roundedWithin(double v, int limit)
     const double high = static_cast<double>(limit) + 1.0;
     const double clamped = v < -1.0 ? -1.0 : (v > high ? high : v);
     return static_cast<int>(std::floor(clamped + 0.5));
-}
-
-// (Whole: the comp261 convention's xL <= x < xR at whole x.)
-inline SpanRule spanRule(Mistakes mistakes, Convention convention = Convention::PixelCentres)
-{
-    return has(mistakes, Mistake::RoundedSpans)     ? SpanRule::Rounded
-           : has(mistakes, Mistake::TruncatedSpans) ? SpanRule::Cut
-           : convention == Convention::Comp261      ? SpanRule::Whole
-                                                    : SpanRule::Centres;
 }
 
 inline PixelSpan coveredPixels(const EdgeRow& row, int width, SpanRule rule = SpanRule::Centres)

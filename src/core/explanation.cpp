@@ -16,30 +16,29 @@ using namespace explain;
 namespace {
 
 // The lights' direction column: as the lecture has it, or as a mistaken run made it.
-std::string lightDirectionHeading(Mistakes m)
+std::string lightDirectionHeading(const RunRules& m)
 {
-    std::string d = has(m, Mistake::LightNotNormalised) ? "d (not unit length)" : "d^";
-    if (has(m, Mistake::LightNotRotated))
+    std::string d = !m.light.unitLength ? "d (not unit length)" : "d^";
+    if (!m.light.turnsWithView)
         return d + " (as the file gave it: light-not-rotated)";
-    if (has(m, Mistake::LightTranslated))
+    if (m.light.movesWithFit)
         return d + " (after the view rotation, plus the fit's t: light-translated)";
     return d + " (after the view rotation)";
 }
 
-std::string cosineHeading(Mistakes m)
+std::string cosineHeading(const RunRules& m)
 {
-    const bool rawN = has(m, Mistake::NormalNotNormalised);
-    const bool rawD = has(m, Mistake::LightNotNormalised);
+    const bool rawN = !m.shade.unitNormal;
+    const bool rawD = !m.light.unitLength;
     return std::string("cos = ") + (rawN ? "n" : "n^") + " . " + (rawD ? "d" : "d^");
 }
 
 // cos_k = n^ . d^ written out, its value the pipeline's.
-std::string cosineLine(glm::dvec3 n, glm::dvec3 d, int light, double cosine, Mistakes m)
+std::string cosineLine(glm::dvec3 n, glm::dvec3 d, int light, double cosine, const RunRules& m)
 {
     const std::string k = std::to_string(light + 1);
-    std::string text = "cos_{" + k + "} = " + (has(m, Mistake::NormalNotNormalised) ? "n" : "n^") +
-                       " . " + (has(m, Mistake::LightNotNormalised) ? "d" : "d^") + "_{" + k +
-                       "} = ";
+    std::string text = "cos_{" + k + "} = " + (!m.shade.unitNormal ? "n" : "n^") + " . " +
+                       (!m.light.unitLength ? "d" : "d^") + "_{" + k + "} = ";
     for (int i = 0; i < 3; ++i) {
         text.append(i ? signedTerm(n[i]) : n4(n[i])).append(" \u00d7 ").append(factor(d[i]));
     }
@@ -48,9 +47,9 @@ std::string cosineLine(glm::dvec3 n, glm::dvec3 d, int light, double cosine, Mis
 
 std::string cosineLine(const Trace& trace, int polygon, int light)
 {
-    return cosineLine(trace.polygons[polygon].shadingNormal(trace.settings.mistakes),
+    return cosineLine(trace.polygons[polygon].shadingNormal(trace.rules.shade),
                       trace.viewLights[light].direction, light, trace.cosine(polygon, light),
-                      trace.settings.mistakes);
+                      trace.rules);
 }
 
 // r_k = 2 (n^ . d^_k) n^ - d^_k and r_k . v written out, its values the pipeline's.
@@ -88,8 +87,8 @@ void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n
 {
     ExplanationBlock lights;
     const bool shiny = b.specular.on();
-    lights.headings = {"light", lightDirectionHeading(trace.settings.mistakes), "I (r, g, b)",
-                       cosineHeading(trace.settings.mistakes), "max(0, cos)"};
+    lights.headings = {"light", lightDirectionHeading(trace.rules), "I (r, g, b)",
+                       cosineHeading(trace.rules), "max(0, cos)"};
     if (shiny)
         lights.headings.insert(lights.headings.end(), {"r . v", "max(0, r . v)^p"});
     for (size_t k = 0; k < b.lights.size(); ++k) {
@@ -110,7 +109,7 @@ void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n
     for (size_t k = 0; k < b.lights.size(); ++k) {
         const int light = static_cast<int>(k);
         addLine(e, cosineLine(n, trace.viewLights[k].direction, light, b.lights[k].cosine,
-                              trace.settings.mistakes));
+                              trace.rules));
         if (shiny)
             mirrorLines(e, trace, n, light, b.lights[k]);
     }
@@ -181,7 +180,7 @@ void explain::addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n
 Explanation shadingExplanation(const Trace& trace, int polygon)
 {
     Explanation e;
-    addShadingWorking(e, trace, trace.polygons[polygon].shadingNormal(trace.settings.mistakes),
+    addShadingWorking(e, trace, trace.polygons[polygon].shadingNormal(trace.rules.shade),
                       shadingBreakdown(trace, polygon));
     return e;
 }
@@ -219,11 +218,11 @@ Explanation smoothShadingExplanation(const Trace& trace, int polygon)
 Explanation cosineExplanation(const Trace& trace, int polygon, int light)
 {
     Explanation e;
-    const Mistakes m = trace.settings.mistakes;
+    const RunRules& m = trace.rules;
     addLine(e,
-            std::string(has(m, Mistake::NormalNotNormalised) ? "n = " : "n^ = ")
-                .append(vector4(trace.polygons[polygon].shadingNormal(m)))
-                .append(has(m, Mistake::LightNotNormalised) ? ", d_{" : ", d^_{")
+            std::string(!m.shade.unitNormal ? "n = " : "n^ = ")
+                .append(vector4(trace.polygons[polygon].shadingNormal(m.shade)))
+                .append(!m.light.unitLength ? ", d_{" : ", d^_{")
                 .append(std::to_string(light + 1))
                 .append("} = ")
                 .append(vector4(trace.viewLights[light].direction))
@@ -337,8 +336,7 @@ Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
         text.append(" - ").append(factor(a.z)).append(") = **").append(n4(z)).append("**");
         addLine(e, text);
     }
-    const PixelSpan span = coveredPixels(
-        row, trace.width(), spanRule(trace.settings.mistakes, trace.settings.convention));
+    const PixelSpan span = coveredPixels(row, trace.width(), trace.rules.span);
     std::string covered = "xL = " + n4(row.xL) + ", xR = " + n4(row.xR) +
                           (whole ? ": the whole x with xL <= x < xR are "
                                  : ": the centres with xL <= x + 0.5 < xR are ");
@@ -424,8 +422,7 @@ Explanation edgeListExplanation(const Trace& trace, const std::vector<EdgeRow>& 
     ExplanationBlock table;
     table.headings = {"y", "xL", "zL", "xR", "zR", "pixels x"};
     for (const EdgeRow& row : rows) {
-        const PixelSpan span = coveredPixels(
-            row, trace.width(), spanRule(trace.settings.mistakes, trace.settings.convention));
+        const PixelSpan span = coveredPixels(row, trace.width(), trace.rules.span);
         std::vector<ExplanationCell> cells{
             cell(std::to_string(row.y)),
             cell(n4(row.xL)),

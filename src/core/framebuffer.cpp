@@ -6,20 +6,6 @@
 
 namespace pipestep {
 
-ZBufferRule zBufferRule(Mistakes mistakes, Convention convention)
-{
-    ZBufferRule rule;
-    if (has(mistakes, Mistake::DepthReversed)) {
-        rule.empty = -std::numeric_limits<float>::infinity();
-        rule.farthest = true;
-    } else if (has(mistakes, Mistake::DepthStartsAtZero)) {
-        rule.empty = 0.0f;
-    }
-    rule.rowsFromBottom = has(mistakes, Mistake::YUp);
-    rule.wholeNumbers = convention == Convention::Comp261;
-    return rule;
-}
-
 void FrameBuffer::reset(int newWidth, int newHeight, bool perPixelColour, ZBufferRule newRule)
 {
     rule = newRule;

@@ -26,8 +26,8 @@ struct ZBufferRule {
 
     // Whether a write of depth z over `before` passes: z < before, or z > before.
     bool passes(float z, float before) const { return farthest ? before < z : z < before; }
+    bool operator==(const ZBufferRule&) const = default;
 };
-ZBufferRule zBufferRule(Mistakes mistakes, Convention convention = Convention::PixelCentres);
 
 // The z-buffer: a depth and the polygon that wrote it for every pixel, index y * width + x.
 // Flat shading's pixel colour is its owner's colour, so a per-pixel colour is kept only for

@@ -76,14 +76,13 @@ Matrices transformStage(const Scene& scene, const Settings& settings,
 
     // Lights turn with the view only: they live in the world, not in the model. A mistaken
     // run leaves them unturned, moves them with the fit, or leaves them their file length.
-    const Mistakes mistakes = settings.mistakes;
+    const LightRule rule = runRules(settings.mistakes, settings.convention).light;
     for (const Light& light : effectiveLights(scene, settings)) {
-        glm::dvec3 d = has(mistakes, Mistake::LightNotRotated)
-                           ? light.direction
-                           : transformDirection(m.view, light.direction);
-        if (has(mistakes, Mistake::LightTranslated))
+        glm::dvec3 d =
+            rule.turnsWithView ? transformDirection(m.view, light.direction) : light.direction;
+        if (rule.movesWithFit)
             d += shift;
-        if (!has(mistakes, Mistake::LightNotNormalised))
+        if (rule.unitLength)
             d = unitDirection(d);
         m.viewLights.push_back({d, light.intensity});
     }
@@ -164,11 +163,11 @@ struct Scratch {
 };
 
 // Stage 3 for one polygon: n, and what it decides.
-PolygonRecord cull(PolygonCorners screen, int width, int height, Mistakes mistakes)
+PolygonRecord cull(PolygonCorners screen, int width, int height, const FacingTest& facing)
 {
     PolygonRecord record;
     int from = 0;
-    record.status = classifyPolygon(screen, width, height, record.normal, mistakes, &from);
+    record.status = classifyPolygon(screen, width, height, record.normal, facing, &from);
     record.normalFrom = static_cast<uint16_t>(from);
     return record;
 }
@@ -181,13 +180,11 @@ struct LogSize {
 
 // The most z-buffer writes a polygon can make and their log: its rows times the pixel centres
 // across its box. Cheap, and never less than the edge lists will give.
-LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth,
-                   const Settings& settings)
+LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth, const RunRules& rules)
 {
-    const SpanRule rule = spanRule(settings.mistakes, settings.convention);
+    const SpanRule rule = rules.span;
     // (Whole-number samples can take a row or a column the centres do not.)
-    const bool lastRow =
-        has(settings.mistakes, Mistake::LastRowDrawn) || settings.convention == Convention::Comp261;
+    const bool lastRow = rules.edgeList.lastRowDrawn || rules.edgeList.wholeNumbers;
     double minX = screen[0].x, maxX = minX, minY = screen[0].y, maxY = minY;
     for (int k = 1; k < screen.count; ++k) {
         const glm::dvec3& v = screen[k];
@@ -219,6 +216,7 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
                    RunControl* control = nullptr)
 {
     const int width = settings.width, height = settings.height;
+    const RunRules rules = runRules(settings.mistakes, settings.convention);
     scratch.cosines.resize(m.viewLights.size());
     scratch.reflections.resize(m.viewLights.size());
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
@@ -231,7 +229,7 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         const PolygonCorners screen = cornersOf(scene, screenVertices, polygon);
 
         // Stage 3: remove what cannot be seen.
-        PolygonRecord record = cull(screen, width, height, settings.mistakes);
+        PolygonRecord record = cull(screen, width, height, rules.facing);
         std::fill(scratch.cosines.begin(), scratch.cosines.end(), 0.0);
         std::fill(scratch.reflections.begin(), scratch.reflections.end(), 0.0);
         if (record.status != PolygonStatus::Visible) {
@@ -242,17 +240,16 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         }
 
         // Stage 4a: flat shading, Lambert's with Phong's highlight on shiny surfaces.
-        record.colour = illumination(record.shadingNormal(settings.mistakes), m.viewLights,
+        record.colour = illumination(record.shadingNormal(rules.shade), m.viewLights,
                                      settings.ambient, polygon.reflectance, settings.specular,
-                                     scratch.cosines, scratch.reflections,
-                                     has(settings.mistakes, Mistake::ClampBeforeReflectance));
+                                     scratch.cosines, scratch.reflections, rules.shade.clampFirst);
         if (polygonColours)
             (*polygonColours)[p] = record.colour;
 
         // Stage 4b: the edge list.
         edgeList(screen, height, scratch.rows,
                  cornerAttributes ? cornerAttributes + polygon.firstIndex : nullptr,
-                 edgeListRule(settings.mistakes, settings.convention));
+                 rules.edgeList);
         if (!scratch.rows.empty()) {
             record.firstRow = scratch.rows.front().y;
             record.rowCount = static_cast<int>(scratch.rows.size());
@@ -276,7 +273,7 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
         case Shading::Phong:
             record.pixelsDrawn = zBuffer<Shading::Phong>(
                 index, scratch.rows, m.viewLights, settings.ambient, polygon.reflectance, buffers,
-                recorder, settings.specular, settings.mistakes);
+                recorder, settings.specular, rules.shade);
             break;
         }
         recorder.polygon(index, record, scratch.cosines.data(), scratch.reflections.data());
@@ -292,15 +289,14 @@ LogSize countWrites(const Scene& scene, const Settings& settings,
 {
     LogSize size;
     glm::dvec3 normal;
+    const RunRules rules = runRules(settings.mistakes, settings.convention);
     for (const Polygon& polygon : scene.polygons) {
         const PolygonCorners screen = cornersOf(scene, screenVertices, polygon);
-        if (classifyPolygon(screen, settings.width, settings.height, normal, settings.mistakes) !=
+        if (classifyPolygon(screen, settings.width, settings.height, normal, rules.facing) !=
             PolygonStatus::Visible)
             continue;
-        edgeList(screen, settings.height, rows, nullptr,
-                 edgeListRule(settings.mistakes, settings.convention));
-        const RowCounts counts =
-            countRows(rows, settings.width, spanRule(settings.mistakes, settings.convention));
+        edgeList(screen, settings.height, rows, nullptr, rules.edgeList);
+        const RowCounts counts = countRows(rows, settings.width, rules.span);
         size.writes += counts.writes;
         size.bytes += counts.mostBytes(settings.shading != Shading::Flat);
     }
@@ -313,6 +309,7 @@ void cornerAttributes(const Scene& scene, const Settings& settings, const Matric
                       const std::vector<glm::dvec3>& vertexNormals, std::vector<glm::dvec3>& out)
 {
     out.resize(scene.indices.size());
+    const bool clampFirst = runRules(settings.mistakes, settings.convention).shade.clampFirst;
     for (const Polygon& polygon : scene.polygons)
         for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
             const uint32_t corner = polygon.firstIndex + k;
@@ -321,8 +318,7 @@ void cornerAttributes(const Scene& scene, const Settings& settings, const Matric
                 settings.shading == Shading::Phong
                     ? normal
                     : illumination(normal, m.viewLights, settings.ambient, polygon.reflectance,
-                                   settings.specular, {}, {},
-                                   has(settings.mistakes, Mistake::ClampBeforeReflectance));
+                                   settings.specular, {}, {}, clampFirst);
         }
 }
 
@@ -384,6 +380,8 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
     const Scene& scene = *scenePtr;
     trace.scene = scenePtr;
     trace.settings = settings;
+    trace.rules = runRules(settings.mistakes, settings.convention);
+    const RunRules& rules = trace.rules;
     Matrices m = transformStage(scene, settings, trace.screenVertices, &trace.viewVertices);
     if (std::string problem = vertexRangeProblem(m); !problem.empty())
         return refused(problem);
@@ -419,10 +417,10 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
     for (size_t p = 0; p < n; p += stride) {
         const PolygonCorners screen = cornersOf(scene, trace.screenVertices, scene.polygons[p]);
         // What is not drawn makes no writes: a closed mesh's far side halves the estimate.
-        if (classifyPolygon(screen, settings.width, settings.height, normal, settings.mistakes) !=
+        if (classifyPolygon(screen, settings.width, settings.height, normal, rules.facing) !=
             PolygonStatus::Visible)
             continue;
-        const LogSize most = mostWrites(screen, settings.width, settings.height, smooth, settings);
+        const LogSize most = mostWrites(screen, settings.width, settings.height, smooth, rules);
         estimate.writes += stride * most.writes;
         estimate.bytes += stride * most.bytes;
     }
@@ -447,7 +445,7 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         trace.cornerColours.clear();
         if (settings.shading != Shading::Flat) {
             computeVertexNormals(scene, trace.screenVertices, trace.vertexNormals,
-                                 has(settings.mistakes, Mistake::NormalNotNormalised));
+                                 !rules.shade.unitNormal);
             cornerAttributes(scene, settings, m, trace.vertexNormals, attributes);
             if (settings.shading == Shading::Gouraud)
                 trace.cornerColours = attributes;
@@ -461,8 +459,7 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
             trace.reflections.resize(n * m.viewLights.size());
         else
             trace.reflections.clear();
-        trace.log.clear(n, settings.width, smooth, settings.height,
-                        has(settings.mistakes, Mistake::YUp));
+        trace.log.clear(n, settings.width, smooth, settings.height, rules.zBuffer.rowsFromBottom);
         // The last run's checkpoints are written over, when the window has kept its size.
         const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
         for (Checkpoint& checkpoint : trace.checkpoints)
@@ -477,7 +474,7 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         trace.stepCount = 4;
 
         trace.finalBuffers.reset(settings.width, settings.height, settings.shading != Shading::Flat,
-                                 zBufferRule(settings.mistakes, settings.convention));
+                                 rules.zBuffer);
         // Replaying four windows' worth from the checkpoint before costs a few milliseconds
         // at 1080p; taking copies more often would cost the run more than the replays save.
         TraceRecord recorder{trace, allowed, pixels * bufferBytesPerPixel(smooth),
@@ -521,17 +518,16 @@ bool render(const Scene& scene, const Settings& settings, Frame& frame)
     if (!vertexRangeProblem(m).empty())
         return false;
     const bool smooth = settings.shading != Shading::Flat;
+    const RunRules rules = runRules(settings.mistakes, settings.convention);
     if (smooth) {
         std::vector<glm::dvec3> normals;
-        computeVertexNormals(scene, frame.screenVertices, normals,
-                             has(settings.mistakes, Mistake::NormalNotNormalised));
+        computeVertexNormals(scene, frame.screenVertices, normals, !rules.shade.unitNormal);
         cornerAttributes(scene, settings, m, normals, frame.vertexAttributes);
     }
     frame.polygonColours.assign(scene.polygons.size(), glm::dvec3(0.0));
-    frame.buffers.reset(settings.width, settings.height, smooth,
-                        zBufferRule(settings.mistakes, settings.convention));
+    frame.buffers.reset(settings.width, settings.height, smooth, rules.zBuffer);
     NoRecord recorder;
-    recorder.rule = spanRule(settings.mistakes, settings.convention);
+    recorder.rule = rules.span;
     polygonStages(scene, settings, m, frame.screenVertices,
                   smooth ? frame.vertexAttributes.data() : nullptr,
                   Scratch{frame.rows, frame.cosines, frame.reflections}, frame.buffers,

@@ -32,10 +32,9 @@ Explanation pixelShadingExplanation(const Trace& trace, const FrameBuffer& buffe
                                 &trace.scene->indices[polygon.firstIndex],
                                 static_cast<int>(polygon.vertexCount)};
     std::vector<EdgeRow> rows;
-    edgeList(screen, trace.height(), rows, corners.data(),
-             edgeListRule(trace.settings.mistakes, trace.settings.convention));
+    edgeList(screen, trace.height(), rows, corners.data(), trace.rules.edgeList);
     // (A y-up run put scanline y's pixels in row height - 1 - y.)
-    const int scanline = has(trace.settings.mistakes, Mistake::YUp) ? trace.height() - 1 - y : y;
+    const int scanline = trace.rules.zBuffer.rowsFromBottom ? trace.height() - 1 - y : y;
     const EdgeRow* row = nullptr;
     for (const EdgeRow& r : rows)
         if (r.y == scanline)
@@ -68,7 +67,7 @@ Explanation pixelShadingExplanation(const Trace& trace, const FrameBuffer& buffe
                        " (stored as floats: " + vector4(glm::dvec3(buffers.colour[i])) + ")");
         return e;
     }
-    const bool raw = has(trace.settings.mistakes, Mistake::NormalNotNormalised);
+    const bool raw = !trace.rules.shade.unitNormal;
     const glm::dvec3 n = raw ? a : glm::normalize(a);
     addLine(e, raw ? "n = a, not made unit length (the normal-not-normalised mistake); then the "
                      "formula, at this pixel:"

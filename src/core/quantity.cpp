@@ -256,9 +256,7 @@ QuantityValue rowValue(const Quantity& q, Cursor& cursor)
         r.values = q.kind == QuantityKind::EdgeRow
                        ? std::vector<double>{row.xL, row.zL, row.xR, row.zR}
                        : std::vector<double>{static_cast<double>(
-                             coveredPixels(row, t.width(),
-                                           spanRule(t.settings.mistakes, t.settings.convention))
-                                 .count())};
+                             coveredPixels(row, t.width(), t.rules.span).count())};
         r.worked = explanationText(rowExplanation(t, p, row));
         return r;
     }

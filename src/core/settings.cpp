@@ -2,6 +2,7 @@
 #include "settings.h"
 
 #include "numbertext.h"
+#include "runrules.h"
 
 #include <cmath>
 
@@ -111,6 +112,8 @@ std::optional<SettingsProblem> validate(const Settings& s)
         return SettingsProblem{"specular.strength", *why};
     if (auto why = specularExponentProblem(s.specular.exponent))
         return SettingsProblem{"specular.exponent", *why};
+    if (auto why = mistakesConflict(s.mistakes))
+        return SettingsProblem{"mistakes", *why};
     return std::nullopt;
 }
 

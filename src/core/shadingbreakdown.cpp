@@ -35,7 +35,7 @@ ShadingBreakdown sum(const Trace& trace, glm::dvec3 n, glm::dvec3 reflectance,
         b.lights.push_back(term);
     }
     b.fraction = b.reflectance / 255.0;
-    b.clampFirst = has(trace.settings.mistakes, Mistake::ClampBeforeReflectance);
+    b.clampFirst = trace.rules.shade.clampFirst;
     b.lightUsed = b.clampFirst ? glm::min(glm::dvec3(1.0), b.light) : b.light;
     // In the order stage 4a adds them, so the colour is the Trace's to the last bit.
     b.diffuse = b.lightUsed * b.fraction;
@@ -53,8 +53,7 @@ ShadingBreakdown shadingBreakdownAt(const Trace& trace, glm::dvec3 unitNormal,
 {
     std::vector<double> cosines(trace.lightCount()), reflections(trace.lightCount());
     illumination(unitNormal, trace.viewLights, trace.settings.ambient, reflectance,
-                 trace.settings.specular, cosines, reflections,
-                 has(trace.settings.mistakes, Mistake::ClampBeforeReflectance));
+                 trace.settings.specular, cosines, reflections, trace.rules.shade.clampFirst);
     return sum(trace, unitNormal, reflectance, cosines, reflections);
 }
 
@@ -65,7 +64,7 @@ ShadingBreakdown shadingBreakdown(const Trace& trace, int polygon)
         cosines[k] = trace.cosine(polygon, k);
         reflections[k] = trace.shiny() ? trace.reflection(polygon, k) : 0.0;
     }
-    return sum(trace, trace.polygons[polygon].shadingNormal(trace.settings.mistakes),
+    return sum(trace, trace.polygons[polygon].shadingNormal(trace.rules.shade),
                trace.scene->polygons[polygon].reflectance, cosines, reflections);
 }
 

@@ -61,7 +61,7 @@ std::string Trace::statusReason(int polygon) const
     // The lecture's n, not the unit normal: the number a student gets by hand.
     case PolygonStatus::Visible:
     case PolygonStatus::Culled: {
-        const FacingTest test = FacingTest::of(settings.mistakes);
+        const FacingTest& test = rules.facing;
         const bool culled = record.status == PolygonStatus::Culled;
         std::string reason = culled ? "culled" : "visible";
         if (test.mistake)

@@ -3,6 +3,7 @@
 
 #include "cull.h"
 #include "framebuffer.h"
+#include "runrules.h"
 #include "scene.h"
 #include "settings.h"
 #include "shading.h"
@@ -40,11 +41,9 @@ struct PolygonRecord {
         return status == PolygonStatus::Degenerate ? glm::dvec3(0.0) : glm::normalize(normal);
     }
     // The normal stage 4a shades with: n^, or n itself in a run with normal-not-normalised.
-    glm::dvec3 shadingNormal(Mistakes mistakes) const
+    glm::dvec3 shadingNormal(const ShadeRule& rule) const
     {
-        return has(mistakes, Mistake::NormalNotNormalised) && status != PolygonStatus::Degenerate
-                   ? normal
-                   : unitNormal();
+        return !rule.unitNormal && status != PolygonStatus::Degenerate ? normal : unitNormal();
     }
 };
 
@@ -58,6 +57,7 @@ struct Checkpoint {
 struct Trace {
     std::shared_ptr<const Scene> scene;
     Settings settings;
+    RunRules rules; // the settings' mistakes and convention, as the stages took them
 
     // Stage 1 and 2: every matrix, for display.
     std::vector<glm::dmat4> operationMatrices; // Op_1 ... Op_n in the user's order

@@ -140,8 +140,7 @@ struct TraceRecord {
     // too how the log keeps them.
     bool room(const std::vector<EdgeRow>& rows, int width)
     {
-        const RowCounts counts = countRows(
-            rows, width, spanRule(trace.settings.mistakes, trace.settings.convention), &spans);
+        const RowCounts counts = countRows(rows, width, trace.rules.span, &spans);
         const uint64_t more = counts.mostBytes(trace.log.hasColours());
         over = logBytes + more + copiesBytes() > allowedBytes;
         logBytes += more;

@@ -6,6 +6,7 @@
 #include "edgelist.h"
 #include "flatrow.h"
 #include "framebuffer.h"
+#include "runrules.h"
 #include "shading.h"
 #include "trace.h"
 
@@ -20,7 +21,7 @@ namespace pipestep {
 template <Shading S, class Log>
 uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double dzdx,
                     glm::dvec3 dadx, const std::vector<ViewLight>& lights, glm::dvec3 ambient,
-                    glm::dvec3 reflectance, const Specular& specular, Mistakes mistakes,
+                    glm::dvec3 reflectance, const Specular& specular, const ShadeRule& shade,
                     FrameBuffer& buffers, Log& log)
 {
     if constexpr (S == Shading::Flat && !Log::kEachWrite)
@@ -33,8 +34,8 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
     uint32_t drawn = 0;
     // The pixel centre x + 0.5 counted in a double: exact, as whole and half numbers are.
     double centre = covered.first + 0.5;
-    const bool rawNormals = has(mistakes, Mistake::NormalNotNormalised);
-    const bool clampFirst = has(mistakes, Mistake::ClampBeforeReflectance);
+    const bool rawNormals = !shade.unitNormal;
+    const bool clampFirst = shade.clampFirst;
     for (int x = covered.first; x < covered.end; ++x, centre += 1.0) {
         const float z = depthAlong(row.xL, row.zL, dzdx, centre);
         const size_t i = rowStart + x;
@@ -70,7 +71,7 @@ template <Shading S, class Recorder>
 uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
                  const std::vector<ViewLight>& lights, glm::dvec3 ambient, glm::dvec3 reflectance,
                  FrameBuffer& buffers, Recorder& recorder, const Specular& specular = {},
-                 Mistakes mistakes = 0)
+                 const ShadeRule& shade = {})
 {
     uint32_t drawn = 0;
     EdgeRow shifted;
@@ -99,7 +100,7 @@ uint32_t zBuffer(int polygon, const std::vector<EdgeRow>& rows,
         drawn += recorder.row(
             polygon, buffers, firstPixel, covered.count(), row.xL, row.zL, dzdx, [&](auto& log) {
                 return zBufferRow<S>(polygon, row, covered, dzdx, dadx, lights, ambient,
-                                     reflectance, specular, mistakes, buffers, log);
+                                     reflectance, specular, shade, buffers, log);
             });
     }
     return drawn;

@@ -47,7 +47,7 @@ const FrameBuffer& ZBufferReplay::replayTo(const Trace& trace, size_t logPositio
             }
         } else {
             m_buffers.reset(trace.width(), trace.height(), trace.perPixelColour(),
-                            zBufferRule(trace.settings.mistakes, trace.settings.convention));
+                            trace.rules.zBuffer);
             m_position = 0;
             if (m_counting)
                 m_owned.assign(trace.polygons.size(), 0);

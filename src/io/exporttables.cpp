@@ -107,7 +107,7 @@ bool writeEdgesCsv(const Trace& trace, const Step& step, const WriteSink& sink)
     // The polygons are drawn in file order: those before the step's are done, its own up to
     // the step's scanline, none after it (nor any before the first is drawn).
     const bool all = step.stage == Stage::Image;
-    const EdgeListRule rule = edgeListRule(trace.settings.mistakes, trace.settings.convention);
+    const EdgeListRule rule = trace.rules.edgeList;
     std::vector<EdgeRow> rows;
     for (const int p : trace.visiblePolygons) {
         const bool current = !all && p == step.polygon;

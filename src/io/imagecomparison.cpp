@@ -5,6 +5,7 @@
 #include "exportjson.h"
 #include "mistakes.h"
 #include "pixeldifference.h"
+#include "runrules.h"
 #include "transforms.h"
 
 #include <QJsonArray>
@@ -331,26 +332,10 @@ double Candidate::explains() const
 
 namespace {
 
-// Mistakes that cannot be made together: one cull test, one span rule, one depth start.
+// Mistakes that can be made together: not two that decide the same rule (runrules.h).
 bool together(Mistake a, Mistake b)
 {
-    const auto group = [](Mistake m) {
-        switch (m) {
-        case Mistake::SlideNz:
-        case Mistake::CullSign:
-        case Mistake::NoCull:
-            return 1;
-        case Mistake::RoundedSpans:
-        case Mistake::TruncatedSpans:
-            return 2;
-        case Mistake::DepthReversed:
-        case Mistake::DepthStartsAtZero:
-            return 3;
-        default:
-            return 0;
-        }
-    };
-    return group(a) == 0 || group(a) != group(b);
+    return !mistakesConflict(mistakeBit(a) | mistakeBit(b));
 }
 
 } // namespace

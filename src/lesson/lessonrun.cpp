@@ -7,6 +7,7 @@
 #include "pipeline.h"
 #include "quantity.h"
 #include "runlimits.h"
+#include "runrules.h"
 #include "sceneloader.h"
 
 #include <QDir>
@@ -86,11 +87,11 @@ bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& err
     }
     if (mistakes) {
         lesson.title += " (made with the mistake on purpose " + mistakesText(mistakes) + ")";
-        lesson.settings.mistakes |= mistakes;
+        lesson.settings.mistakes = withMistakes(lesson.settings.mistakes, mistakes);
         for (LessonStep& step : lesson.steps) {
-            step.settings.mistakes |= mistakes;
+            step.settings.mistakes = withMistakes(step.settings.mistakes, mistakes);
             if (step.compare)
-                step.compare->mistakes |= mistakes;
+                step.compare->mistakes = withMistakes(step.compare->mistakes, mistakes);
         }
     }
     const QString file = lessonFile(path);
