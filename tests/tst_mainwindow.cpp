@@ -6,6 +6,8 @@
 #include "lessonpanel.h"
 #include "matrixpanel.h"
 #include "numbertext.h"
+#include "panel.h"
+#include "panelids.h"
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
 #include "polygonspanel.h"
@@ -59,6 +61,7 @@ private slots:
     void theViewportIsSharpOnADenseScreen();
     void everyControlHasANameAndTheKeyboard();
     void theIconComesInTheDesktopsSizes();
+    void everyPanelHasItsIdInOneRegistry();
     void aPixelIsChosenWithTheKeyboard();
     void pipelinePanelShowsTheTrace();
     void polygonsPanelShowsTheTrace();
@@ -179,6 +182,24 @@ void TestMainWindow::everyControlHasANameAndTheKeyboard()
     }
     QVERIFY2(unnamed.isEmpty(), qPrintable("no accessible name: " + unnamed.join("; ")));
     QVERIFY2(unreachable.isEmpty(), qPrintable("not reached by Tab: " + unreachable.join("; ")));
+}
+
+void TestMainWindow::everyPanelHasItsIdInOneRegistry()
+{
+    // Each dock of the window is a Panel with an id of its own, known to its object name; the
+    // ids lessons may name are all there; the window finds each by it.
+    QStringList ids;
+    for (QDockWidget* dock : m_window->findChildren<QDockWidget*>()) {
+        const auto* panel = qobject_cast<const Panel*>(dock);
+        QVERIFY2(panel, qPrintable(dock->objectName()));
+        QCOMPARE(dock->objectName(), Panel::objectNameOf(panel->id()));
+        QVERIFY2(!ids.contains(panel->id()), qPrintable(panel->id()));
+        ids << panel->id();
+    }
+    QCOMPARE(ids.size(), m_window->panels().size());
+    for (const std::string& id : panelIds())
+        QVERIFY2(ids.contains(QString::fromStdString(id)), id.c_str());
+    QCOMPARE(Panel::objectNameOf("edge-list"), QString("edgeListPanel"));
 }
 
 void TestMainWindow::theIconComesInTheDesktopsSizes()

@@ -25,6 +25,7 @@ add_library(pipestep_app STATIC
     mainwindow.cpp mainwindow.h
     matrixpanel.cpp matrixpanel.h
     operationtablemodel.cpp operationtablemodel.h
+    panel.cpp panel.h
     panelexport.cpp panelexport.h
     panels.h
     pipelinemodel.cpp pipelinemodel.h

@@ -3,6 +3,7 @@
 
 #include "answercover.h"
 #include "lessonpanel.h"
+#include "panel.h"
 #include "polygonspanel.h"
 #include "stepcontroller.h"
 #include "viewportpanel.h"
@@ -13,10 +14,8 @@ namespace pipestep {
 
 QString panelName(const QDockWidget* panel)
 {
-    QString name;
-    for (const QChar c : panel->objectName().chopped(5)) // "Panel"
-        name += c.isUpper() ? QStringLiteral("-") + c.toLower() : QString(c);
-    return name;
+    const auto* named = qobject_cast<const Panel*>(panel);
+    return named ? named->id() : QString();
 }
 
 AnswerCovering::AnswerCovering(StepController* controller, const Panels& panels,

@@ -2,6 +2,7 @@
 #include "edgelistpanel.h"
 
 #include "explanation.h"
+#include "panelexport.h"
 #include "stepcontroller.h"
 #include "ui_edgelistpanel.h"
 
@@ -13,10 +14,9 @@
 namespace pipestep {
 
 EdgeListPanel::EdgeListPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Edge list"), parent), m_ui(new Ui::EdgeListPanel), m_controller(controller),
-      m_refresh(new LazyRefresh(this, [this] { refreshNow(); }))
+    : Panel(QStringLiteral("edge-list"), tr("Edge list"), controller, parent),
+      m_ui(new Ui::EdgeListPanel), m_refresh(new LazyRefresh(this, [this] { refreshNow(); }))
 {
-    setObjectName("edgeListPanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
@@ -36,9 +36,7 @@ EdgeListPanel::EdgeListPanel(StepController* controller, QWidget* parent)
         if (visible)
             QTimer::singleShot(0, this, &EdgeListPanel::scrollToCurrentRow);
     });
-    connect(controller, &StepController::traceChanged, this, &EdgeListPanel::refresh);
-    connect(controller, &StepController::cursorChanged, this, &EdgeListPanel::refresh);
-    connect(controller, &StepController::polygonSelected, this, &EdgeListPanel::refresh);
+    follow(ThePolygon);
 }
 
 EdgeListPanel::~EdgeListPanel()
@@ -153,6 +151,12 @@ void EdgeListPanel::scrollToCurrentRow()
     const int row = m_model.rowOf(m_model.currentScanline());
     if (row >= 0)
         m_ui->edgeTable->scrollTo(m_model.index(row, 0), QAbstractItemView::PositionAtCenter);
+}
+
+std::optional<QImage> EdgeListPanel::snapshotPicture(const QString&) const
+{
+    const EdgeListModel& rows = const_cast<EdgeListPanel*>(this)->model();
+    return documentImage(tableHtml(heading(), rows, 0, rows.rowCount()));
 }
 
 } // namespace pipestep

@@ -4,8 +4,7 @@
 #include "edgelistmodel.h"
 #include "fittedcolumns.h"
 #include "lazyrefresh.h"
-
-#include <QDockWidget>
+#include "panel.h"
 
 namespace Ui {
 class EdgeListPanel;
@@ -17,9 +16,10 @@ class StepController;
 
 // The current polygon's edge list: y, xL, zL, xR, zR and the pixels covered, row by row,
 // with the scanline the z-buffer has reached marked and the rows still to come greyed.
-class EdgeListPanel : public QDockWidget {
+class EdgeListPanel : public Panel {
     Q_OBJECT
 public:
+    std::optional<QImage> snapshotPicture(const QString& at) const override;
     explicit EdgeListPanel(StepController* controller, QWidget* parent = nullptr);
     ~EdgeListPanel() override;
 
@@ -31,6 +31,7 @@ public:
     QString heading() const;
 
 private:
+    void showStep() override { refresh(); }
     void refresh();
     void refreshNow();
     int rowBeingDrawn() const; // the scanline worked out under the table, or -1
@@ -38,7 +39,6 @@ private:
 
     Ui::EdgeListPanel* m_ui;
     FittedColumns* m_columns = nullptr;
-    StepController* m_controller;
     EdgeListModel m_model;
     LazyRefresh* m_refresh;
 };

@@ -12,10 +12,9 @@ namespace pipestep {
 
 ImageComparePanel::ImageComparePanel(StepController* controller, ImageCompare* compare,
                                      QWidget* parent)
-    : QDockWidget(tr("Your image"), parent), m_ui(new Ui::ImageComparePanel),
-      m_controller(controller), m_compare(compare)
+    : Panel(QStringLiteral("image-compare"), tr("Your image"), controller, parent),
+      m_ui(new Ui::ImageComparePanel), m_compare(compare)
 {
-    setObjectName("imageComparePanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <QDockWidget>
+#include "panel.h"
 
 namespace Ui {
 class ImageComparePanel;
@@ -15,7 +15,7 @@ class StepController;
 // Your image: what File > Compare with an image... found, each kind of pixel counted with its
 // colour in the difference view, and the mistakes on purpose that would draw it, best first;
 // clicking one makes the run with it.
-class ImageComparePanel : public QDockWidget {
+class ImageComparePanel : public Panel {
     Q_OBJECT
 public:
     ImageComparePanel(StepController* controller, ImageCompare* compare, QWidget* parent = nullptr);
@@ -32,7 +32,6 @@ private:
     void turnOn(int row);
 
     Ui::ImageComparePanel* m_ui;
-    StepController* m_controller;
     ImageCompare* m_compare;
 };
 

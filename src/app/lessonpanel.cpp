@@ -19,9 +19,8 @@
 namespace pipestep {
 
 LessonPanel::LessonPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Lesson"), parent), m_ui(new Ui::LessonPanel), m_controller(controller)
+    : Panel(QStringLiteral("lesson"), tr("Lesson"), controller, parent), m_ui(new Ui::LessonPanel)
 {
-    setObjectName("lessonPanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
@@ -131,7 +130,7 @@ void LessonPanel::keepQuestionWhole()
     QLabel* question = m_ui->question;
     const QMargins margins = m_ui->promptLayout->contentsMargins();
     const int width = m_ui->promptBox->contentsRect().width() - margins.left() - margins.right();
-    question->setMinimumHeight(width > 0 ? question->heightForWidth(width) : 0);
+    question->setMinimumHeight(width > 0 ? std::max(0, question->heightForWidth(width)) : 0);
 }
 
 bool LessonPanel::showsRunOf(size_t step) const

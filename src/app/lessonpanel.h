@@ -2,8 +2,7 @@
 #pragma once
 
 #include "lessonrun.h"
-
-#include <QDockWidget>
+#include "panel.h"
 
 #include <optional>
 
@@ -18,7 +17,7 @@ class StepController;
 
 // A guided lesson: its narration, step n of m, back and next (the debugger moves with them),
 // and a prompt to answer before the worked answer is shown with the run's own numbers.
-class LessonPanel : public QDockWidget {
+class LessonPanel : public Panel {
     Q_OBJECT
 public:
     explicit LessonPanel(StepController* controller, QWidget* parent = nullptr);
@@ -83,7 +82,6 @@ private:
     void showTitle();
 
     Ui::LessonPanel* m_ui;
-    StepController* m_controller;
     CompareRun* m_compare = nullptr;
     std::optional<LessonRun> m_run;
     QString m_path;

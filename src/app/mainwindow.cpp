@@ -88,6 +88,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_imageComparePanel = new ImageComparePanel(&m_controller, m_imageCompare, this);
     m_viewport->setImageCompare(m_imageCompare);
     m_pixel->setImageCompare(m_imageCompare);
+    // In the View > Panels menu's order.
+    for (Panel* panel : std::initializer_list<Panel*>{m_viewport, m_lesson, m_pipeline, m_scene,
+                                                      m_polygons, m_matrix, m_shading, m_edgeList,
+                                                      m_pixel, m_imageComparePanel})
+        m_registry.add(panel);
     m_tidy = new WindowTidy(this, panels()); // before the panels make their tab bars
     arrangePanels();
     m_presentation = new PresentationMode(
@@ -191,7 +196,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     imageActionState();
     const Panels named{m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
                        m_edgeList, m_pixel,    m_scene,    m_lesson};
-    m_exports = new WindowExports(this, &m_controller, named);
+    m_exports = new WindowExports(this, &m_controller, named, &m_registry);
     connect(m_exports, &WindowExports::failed, this, &MainWindow::showError);
     connect(m_exports, &WindowExports::written, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
@@ -317,8 +322,10 @@ bool MainWindow::compareWithImage(const QString& path)
 
 QList<QDockWidget*> MainWindow::panels() const
 {
-    return {m_viewport, m_lesson,  m_pipeline, m_scene, m_polygons,
-            m_matrix,   m_shading, m_edgeList, m_pixel, m_imageComparePanel};
+    QList<QDockWidget*> docks;
+    for (Panel* panel : m_registry.all())
+        docks << panel;
+    return docks;
 }
 
 void MainWindow::arrangePanels()
@@ -344,10 +351,7 @@ void MainWindow::arrangePanels()
 
 QDockWidget* MainWindow::panelNamed(const QString& name) const
 {
-    for (QDockWidget* panel : panels())
-        if (panelName(panel) == name)
-            return panel;
-    return nullptr;
+    return m_registry.find(name);
 }
 
 void MainWindow::showPanel(const QString& name)

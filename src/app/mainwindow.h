@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "panelregistry.h"
 #include "panels.h"
 #include "sceneopener.h"
 #include "stepcontroller.h"
@@ -88,6 +89,7 @@ protected:
 
 private:
     QDockWidget* panelNamed(const QString& name) const;
+    PanelRegistry m_registry;
     void arrangePanels();
     void updateStepInfo();
     void showError(const QString& title, const QString& text);

@@ -3,6 +3,7 @@
 
 #include "comparerun.h"
 #include "explanation.h"
+#include "panelexport.h"
 #include "stepcontroller.h"
 #include "ui_matrixpanel.h"
 
@@ -16,10 +17,9 @@
 namespace pipestep {
 
 MatrixPanel::MatrixPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Matrix"), parent), m_ui(new Ui::MatrixPanel), m_controller(controller),
+    : Panel(QStringLiteral("matrix"), tr("Matrix"), controller, parent), m_ui(new Ui::MatrixPanel),
       m_refresh(new LazyRefresh(this, [this] { showMatricesNow(); }))
 {
-    setObjectName("matrixPanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
@@ -199,6 +199,11 @@ void MatrixPanel::showMatricesNow()
         html += QString::fromStdString(explanationHtml(vertexExplanation(trace, p, k)));
     }
     showHtml(html);
+}
+
+std::optional<QImage> MatrixPanel::snapshotPicture(const QString&) const
+{
+    return documentImage(html());
 }
 
 } // namespace pipestep

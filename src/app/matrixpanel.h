@@ -3,8 +3,7 @@
 
 #include "lazyrefresh.h"
 #include "operationtablemodel.h"
-
-#include <QDockWidget>
+#include "panel.h"
 
 namespace Ui {
 class MatrixPanel;
@@ -19,9 +18,10 @@ class StepController;
 // Stage 1 and 2 as matrices: the model operations in order, each editable, with its 4x4; the
 // view and fit matrices; the combined matrix; and one vertex multiplied out, (x, y, z, 1) to
 // its screen position, as the lecture's pseudocode does it.
-class MatrixPanel : public QDockWidget {
+class MatrixPanel : public Panel {
     Q_OBJECT
 public:
+    std::optional<QImage> snapshotPicture(const QString& at) const override;
     explicit MatrixPanel(StepController* controller, QWidget* parent = nullptr);
     ~MatrixPanel() override;
 
@@ -42,7 +42,6 @@ private:
     void editOperations(const std::vector<Operation>& operations);
 
     Ui::MatrixPanel* m_ui;
-    StepController* m_controller;
     OperationTableModel m_model;
     bool m_splitByHand = false; // the user dragged the handle: keep their split
     QString m_html;             // what the matrices show now

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "pipelinepanel.h"
 
+#include "panelexport.h"
 #include "stepcontroller.h"
 #include "ui_pipelinepanel.h"
 
@@ -9,9 +10,9 @@
 namespace pipestep {
 
 PipelinePanel::PipelinePanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Pipeline"), parent), m_ui(new Ui::PipelinePanel), m_controller(controller)
+    : Panel(QStringLiteral("pipeline"), tr("Pipeline"), controller, parent),
+      m_ui(new Ui::PipelinePanel)
 {
-    setObjectName("pipelinePanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
@@ -69,6 +70,11 @@ void PipelinePanel::cursorChanged()
         m_ui->orderList->setCurrentIndex(m_order.index(row));
         m_ui->orderList->scrollTo(m_order.index(row));
     }
+}
+
+std::optional<QImage> PipelinePanel::snapshotPicture(const QString& at) const
+{
+    return documentImage(tableHtml(tr("The pipeline %1").arg(at), m_model, 0, m_model.rowCount()));
 }
 
 } // namespace pipestep

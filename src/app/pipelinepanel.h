@@ -2,9 +2,8 @@
 #pragma once
 
 #include "drawordermodel.h"
+#include "panel.h"
 #include "pipelinemodel.h"
-
-#include <QDockWidget>
 
 namespace Ui {
 class PipelinePanel;
@@ -16,9 +15,10 @@ class StepController;
 
 // The stages in the lecture's order with their counts, and stage 4's polygons in the order it
 // draws them; the current step is marked, and a click on a stage or a polygon goes there.
-class PipelinePanel : public QDockWidget {
+class PipelinePanel : public Panel {
     Q_OBJECT
 public:
+    std::optional<QImage> snapshotPicture(const QString& at) const override;
     explicit PipelinePanel(StepController* controller, QWidget* parent = nullptr);
     ~PipelinePanel() override;
 
@@ -30,7 +30,6 @@ private:
     void cursorChanged();
 
     Ui::PipelinePanel* m_ui;
-    StepController* m_controller;
     PipelineModel m_model;
     DrawOrderModel m_order;
 };

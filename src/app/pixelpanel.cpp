@@ -3,6 +3,7 @@
 
 #include "explanation.h"
 #include "imagecompare.h"
+#include "panelexport.h"
 #include "stepcontroller.h"
 #include "ui_pixelpanel.h"
 
@@ -12,9 +13,8 @@
 namespace pipestep {
 
 PixelPanel::PixelPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Pixel"), parent), m_ui(new Ui::PixelPanel), m_controller(controller)
+    : Panel(QStringLiteral("pixel"), tr("Pixel"), controller, parent), m_ui(new Ui::PixelPanel)
 {
-    setObjectName("pixelPanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
@@ -35,9 +35,7 @@ PixelPanel::PixelPanel(StepController* controller, QWidget* parent)
                 m_controller->goTo({Stage::ZBuffer, polygon, pixel->y()});
                 m_controller->selectPolygon(polygon);
             });
-    connect(controller, &StepController::traceChanged, this, &PixelPanel::refresh);
-    connect(controller, &StepController::cursorChanged, this, &PixelPanel::refresh);
-    connect(controller, &StepController::pixelSelected, this, &PixelPanel::refresh);
+    follow(ThePixel);
 }
 
 PixelPanel::~PixelPanel()
@@ -89,6 +87,13 @@ void PixelPanel::refresh()
     m_ui->colourWorking->setVisible(!colour.blocks.empty());
     if (!colour.blocks.empty())
         m_ui->colourWorking->setHtml(QString::fromStdString(explanationHtml(colour)));
+}
+
+std::optional<QImage> PixelPanel::snapshotPicture(const QString&) const
+{
+    if (!m_controller->selectedPixel())
+        return std::nullopt; // no pixel chosen, no history to show
+    return documentImage(tableHtml(heading(), m_model, 0, m_model.rowCount()));
 }
 
 } // namespace pipestep

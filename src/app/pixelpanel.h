@@ -2,9 +2,8 @@
 #pragma once
 
 #include "fittedcolumns.h"
+#include "panel.h"
 #include "pixelhistorymodel.h"
-
-#include <QDockWidget>
 
 namespace Ui {
 class PixelPanel;
@@ -18,9 +17,10 @@ class StepController;
 
 // A pixel's history: every polygon that covered it up to the current step, in order, its
 // depth against what the z-buffer held, whether it was written, and the winner.
-class PixelPanel : public QDockWidget {
+class PixelPanel : public Panel {
     Q_OBJECT
 public:
+    std::optional<QImage> snapshotPicture(const QString& at) const override;
     explicit PixelPanel(StepController* controller, QWidget* parent = nullptr);
     ~PixelPanel() override;
 
@@ -31,12 +31,12 @@ public:
     QString colourWorking() const; // Gouraud and Phong: the pixel's colour worked out; else ""
 
 private:
+    void showStep() override { refresh(); }
     void refresh();
 
     Ui::PixelPanel* m_ui;
     ImageCompare* m_imageCompare = nullptr;
     FittedColumns* m_columns = nullptr;
-    StepController* m_controller;
     PixelHistoryModel m_model;
 };
 

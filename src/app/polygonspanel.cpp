@@ -4,6 +4,7 @@
 #include "comparerun.h"
 #include "exporttables.h"
 #include "numbertext.h"
+#include "panelexport.h"
 #include "stepcontroller.h"
 #include "ui_polygonspanel.h"
 
@@ -16,9 +17,9 @@
 namespace pipestep {
 
 PolygonsPanel::PolygonsPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Polygons"), parent), m_ui(new Ui::PolygonsPanel), m_controller(controller)
+    : Panel(QStringLiteral("polygons"), tr("Polygons"), controller, parent),
+      m_ui(new Ui::PolygonsPanel)
 {
-    setObjectName("polygonsPanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
@@ -171,6 +172,19 @@ void PolygonsPanel::copyAsCsv()
     const QByteArray csv =
         polygonsCsv(cursor.trace(), cursor.index(), drawn, cursor.pixelsOwned(), chosen);
     QGuiApplication::clipboard()->setText(QString::fromUtf8(csv));
+}
+
+std::optional<QImage> PolygonsPanel::snapshotPicture(const QString& at) const
+{
+    // The ledger in the order shown, 30 rows from the selected polygon's (all are in the CSVs).
+    const int selected =
+        m_controller->selectedPolygon() >= 0
+            ? m_proxy.mapFromSource(m_model.index(m_controller->selectedPolygon(), 0)).row()
+            : 0;
+    return documentImage(tableHtml(tr("Polygons %1").arg(at), m_proxy,
+                                   std::max(0, std::min(selected - 5, m_proxy.rowCount() - 30)),
+                                   30),
+                         1600);
 }
 
 } // namespace pipestep

@@ -2,10 +2,9 @@
 #pragma once
 
 #include "fittedcolumns.h"
+#include "panel.h"
 #include "polygonsortmodel.h"
 #include "polygontablemodel.h"
-
-#include <QDockWidget>
 
 namespace Ui {
 class PolygonsPanel;
@@ -20,9 +19,10 @@ class StepController;
 // The ledger: a row per polygon with its status and why, unit normal, cosines, reflectance,
 // colour and pixels. Sortable, filterable by status, copyable as CSV; selecting a row selects
 // the polygon everywhere.
-class PolygonsPanel : public QDockWidget {
+class PolygonsPanel : public Panel {
     Q_OBJECT
 public:
+    std::optional<QImage> snapshotPicture(const QString& at) const override;
     explicit PolygonsPanel(StepController* controller, QWidget* parent = nullptr);
     ~PolygonsPanel() override;
 
@@ -44,7 +44,6 @@ private:
 
     Ui::PolygonsPanel* m_ui;
     FittedColumns* m_columns = nullptr;
-    StepController* m_controller;
     PolygonTableModel m_model;
     PolygonSortModel m_proxy;
     bool m_selecting = false;

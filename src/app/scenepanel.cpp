@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #include "scenepanel.h"
 
+#include "panelexport.h"
 #include "pipeline.h"
 #include "runrules.h"
 #include "stepcontroller.h"
 #include "ui_scenepanel.h"
+#include "wireframe.h"
 
 #include <QEvent>
 #include <QHeaderView>
@@ -15,9 +17,8 @@
 namespace pipestep {
 
 ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Scene"), parent), m_ui(new Ui::ScenePanel), m_controller(controller)
+    : Panel(QStringLiteral("scene"), tr("Scene"), controller, parent), m_ui(new Ui::ScenePanel)
 {
-    setObjectName("scenePanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     // A form taller than a projector's column leaves it: it scrolls up and down, and is as
@@ -185,6 +186,13 @@ void ScenePanel::editLights()
         if (!scenes || s.lights)
             s.lights = edited;
     });
+}
+
+std::optional<QImage> ScenePanel::snapshotPicture(const QString&) const
+{
+    // The scene as the viewport's wireframe draws it, at the step.
+    const StepController& c = *m_controller;
+    return wireframeImage(c.trace(), c.step(), c.selectedPolygon());
 }
 
 } // namespace pipestep

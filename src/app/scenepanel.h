@@ -2,10 +2,10 @@
 #pragma once
 
 #include "lighttablemodel.h"
+#include "panel.h"
 #include "settings.h"
 
 #include <QCheckBox>
-#include <QDockWidget>
 
 #include <functional>
 
@@ -21,9 +21,10 @@ class StepController;
 
 // Everything around the scene a user can change: the view rotation, the window size, fit,
 // shading, ambient light and the lights. Each change re-runs the pipeline at the same step.
-class ScenePanel : public QDockWidget {
+class ScenePanel : public Panel {
     Q_OBJECT
 public:
+    std::optional<QImage> snapshotPicture(const QString& at) const override;
     explicit ScenePanel(StepController* controller, QWidget* parent = nullptr);
     ~ScenePanel() override;
 
@@ -40,7 +41,6 @@ private:
     void editLights();
 
     Ui::ScenePanel* m_ui;
-    StepController* m_controller;
     LightTableModel m_lights;
     bool m_showing = false; // the controls are being set from the trace
     std::vector<std::pair<Mistake, QCheckBox*>> m_mistakes; // the "What if..." list

@@ -3,6 +3,7 @@
 
 #include "explanation.h"
 #include "numbertext.h"
+#include "panelexport.h"
 #include "stepcontroller.h"
 #include "ui_shadingpanel.h"
 
@@ -11,16 +12,13 @@
 namespace pipestep {
 
 ShadingPanel::ShadingPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Shading"), parent), m_ui(new Ui::ShadingPanel), m_controller(controller),
-      m_refresh(new LazyRefresh(this, [this] { refreshNow(); }))
+    : Panel(QStringLiteral("shading"), tr("Shading"), controller, parent),
+      m_ui(new Ui::ShadingPanel), m_refresh(new LazyRefresh(this, [this] { refreshNow(); }))
 {
-    setObjectName("shadingPanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
-    connect(controller, &StepController::traceChanged, this, &ShadingPanel::refresh);
-    connect(controller, &StepController::cursorChanged, this, &ShadingPanel::refresh);
-    connect(controller, &StepController::polygonSelected, this, &ShadingPanel::refresh);
+    follow(ThePolygon);
     refresh();
 }
 
@@ -93,6 +91,11 @@ void ShadingPanel::refreshNow()
     html += QString::fromStdString(explanationHtml(shadingExplanation(trace, p)));
     html += QString::fromStdString(explanationHtml(smoothShadingExplanation(trace, p)));
     showHtml(html);
+}
+
+std::optional<QImage> ShadingPanel::snapshotPicture(const QString&) const
+{
+    return documentImage(html());
 }
 
 } // namespace pipestep

@@ -2,8 +2,7 @@
 #pragma once
 
 #include "lazyrefresh.h"
-
-#include <QDockWidget>
+#include "panel.h"
 
 namespace Ui {
 class ShadingPanel;
@@ -15,9 +14,10 @@ class StepController;
 
 // The lecture's Lambert formula with the current polygon's numbers put in, term by term, for
 // each colour channel, the clamp included. Every number comes from the Trace.
-class ShadingPanel : public QDockWidget {
+class ShadingPanel : public Panel {
     Q_OBJECT
 public:
+    std::optional<QImage> snapshotPicture(const QString& at) const override;
     explicit ShadingPanel(StepController* controller, QWidget* parent = nullptr);
     ~ShadingPanel() override;
 
@@ -25,12 +25,12 @@ public:
     QString html() const; // and as the document it is
 
 private:
+    void showStep() override { refresh(); }
     void showHtml(const QString& html);
     void refresh();
     void refreshNow();
 
     Ui::ShadingPanel* m_ui;
-    StepController* m_controller;
     QString m_html;
     LazyRefresh* m_refresh;
 };

@@ -18,9 +18,9 @@
 namespace pipestep {
 
 ViewportPanel::ViewportPanel(StepController* controller, QWidget* parent)
-    : QDockWidget(tr("Viewport"), parent), m_ui(new Ui::ViewportPanel), m_controller(controller)
+    : Panel(QStringLiteral("viewport"), tr("Viewport"), controller, parent),
+      m_ui(new Ui::ViewportPanel)
 {
-    setObjectName("viewportPanel");
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
@@ -54,10 +54,7 @@ ViewportPanel::ViewportPanel(StepController* controller, QWidget* parent)
             view->setView(1.0, centre, false);
     });
 
-    connect(controller, &StepController::traceChanged, this, &ViewportPanel::refresh);
-    connect(controller, &StepController::cursorChanged, this, &ViewportPanel::refresh);
-    connect(controller, &StepController::polygonSelected, this, &ViewportPanel::refresh);
-    connect(controller, &StepController::pixelSelected, this, &ViewportPanel::refresh);
+    follow(ThePolygon | ThePixel);
     setViewChoice(3); // all three at first: before the z-buffer the image is still empty
     showViews(3);
 

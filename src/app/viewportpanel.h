@@ -3,8 +3,8 @@
 
 #include "answerguard.h"
 #include "colormap.h"
+#include "panel.h"
 
-#include <QDockWidget>
 #include <QImage>
 #include <QPoint>
 
@@ -25,7 +25,7 @@ class StepController;
 // The window the pipeline draws into, at the current step: the image, the depth heatmap and
 // the transformed polygons, one at a time or side by side, zoomed and panned together, with
 // a readout of the pixel under the pointer.
-class ViewportPanel : public QDockWidget {
+class ViewportPanel : public Panel {
     Q_OBJECT
 public:
     explicit ViewportPanel(StepController* controller, QWidget* parent = nullptr);
@@ -56,6 +56,7 @@ signals:
     void viewChoiceChanged(int choice);
 
 private:
+    void showStep() override { refresh(); }
     void showViews(int choice);
     void arrangeControls();
     void syncView(RasterView* from, double zoom, QPointF centre, bool fitted);
@@ -64,7 +65,6 @@ private:
     void refresh();
 
     Ui::ViewportPanel* m_ui;
-    StepController* m_controller;
     QPoint m_hovered{-1, -1};
     QHBoxLayout* m_secondRow = nullptr; // the controls that do not fit on the first
     bool m_twoRows = false;

@@ -32,8 +32,10 @@
 
 namespace pipestep {
 
-WindowExports::WindowExports(QWidget* window, StepController* controller, const Panels& panels)
-    : QObject(window), m_window(window), m_controller(controller), m_panels(panels)
+WindowExports::WindowExports(QWidget* window, StepController* controller, const Panels& panels,
+                             const PanelRegistry* registry)
+    : QObject(window), m_window(window), m_controller(controller), m_panels(panels),
+      m_registry(registry)
 {
 }
 
@@ -72,31 +74,10 @@ bool WindowExports::exportSnapshotToFolder(const QString& folder)
     // The panels as clean documents for slides, drawn from what they show, whether or not in
     // front: the worked examples and the tables, never the window around them.
     const QString at = tr("at step %1 of %2").arg(c.index() + 1).arg(c.stepCount());
-    auto panel = [&](const QString& name, const QString& html, int width = 900) {
-        options.extraImages.emplace_back(QStringLiteral("panel-%1.png").arg(name),
-                                         documentImage(html, width));
-    };
-    options.extraImages.emplace_back("panel-scene.png",
-                                     wireframeImage(c.trace(), c.step(), c.selectedPolygon()));
-    panel("shading", m_panels.shading->html());
-    panel("matrix", m_panels.matrix->html());
-    const PipelineModel& pipeline = m_panels.pipeline->model();
-    panel("pipeline", tableHtml(tr("The pipeline %1").arg(at), pipeline, 0, pipeline.rowCount()));
-    EdgeListPanel* edges = m_panels.edgeList;
-    panel("edge-list", tableHtml(edges->heading(), edges->model(), 0, edges->model().rowCount()));
-    PixelPanel* pixel = m_panels.pixel;
-    if (c.selectedPixel())
-        panel("pixel", tableHtml(pixel->heading(), pixel->model(), 0, pixel->model().rowCount()));
-    // The ledger in the order shown, 30 rows from the selected polygon's (all are in the CSVs).
-    const QSortFilterProxyModel& ledger = m_panels.polygons->proxy();
-    const int selected =
-        c.selectedPolygon() >= 0
-            ? ledger.mapFromSource(m_panels.polygons->model().index(c.selectedPolygon(), 0)).row()
-            : 0;
-    panel("polygons",
-          tableHtml(tr("Polygons %1").arg(at), ledger,
-                    std::max(0, std::min(selected - 5, ledger.rowCount() - 30)), 30),
-          1600);
+    for (const Panel* panel : m_registry->all())
+        if (const std::optional<QImage> picture = panel->snapshotPicture(at))
+            options.extraImages.emplace_back(QStringLiteral("panel-%1.png").arg(panel->id()),
+                                             *picture);
     // Comparing: the comparison as shown, the difference pixel for pixel, and run A's own
     // snapshot in run-a/ (pipestep-cli diff reads the two folders).
     CompareRun* compare = m_panels.viewport->compareRun();

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "animation.h"
+#include "panelregistry.h"
 #include "panels.h"
 
 #include <QObject>
@@ -19,7 +20,8 @@ class StepController;
 class WindowExports : public QObject {
     Q_OBJECT
 public:
-    WindowExports(QWidget* window, StepController* controller, const Panels& panels);
+    WindowExports(QWidget* window, StepController* controller, const Panels& panels,
+                  const PanelRegistry* registry);
 
     void exportSnapshot();
     bool exportSnapshotTo(const QString& folder);
@@ -45,6 +47,7 @@ private:
     QWidget* m_window;
     StepController* m_controller;
     Panels m_panels;
+    const PanelRegistry* m_registry;
     QString m_lastFolder;
     QString m_lastAnimation;
 };

@@ -1,20 +1,24 @@
 // SPDX-License-Identifier: MIT
 #include "outputnames.h"
 
+#include "panelids.h"
+
 #include <QRegularExpression>
 
 namespace pipestep {
 
 namespace {
 
-// What the window adds to a snapshot: each panel as a picture, and a comparison's.
+// What the window adds to a snapshot: each panel as a picture (panel-ID.png, by the panels'
+// one list of ids), and a comparison's.
 const QStringList& windowPictureNames()
 {
-    static const QStringList names{
-        "panel-scene.png",    "panel-shading.png",   "panel-matrix.png",
-        "panel-pipeline.png", "panel-edge-list.png", "panel-pixel.png",
-        "panel-polygons.png", "compare.png",         "difference.png",
-    };
+    static const QStringList names = [] {
+        QStringList all{"compare.png", "difference.png"};
+        for (const std::string& id : panelIds())
+            all << QStringLiteral("panel-%1.png").arg(QString::fromStdString(id));
+        return all;
+    }();
     return names;
 }
 
