@@ -266,13 +266,13 @@ void TestAnimation::framesCountTheStepsOfTheRange()
 void TestAnimation::theFramesShowWhatTheStepKnows()
 {
     const auto trace = twoTriangles();
-    AnimationFrames frames(trace, AnimationView::All, Colormap::Viridis);
+    AnimationFrames frames(trace, ViewportView::All, Colormap::Viridis);
     QCOMPARE(frames.factor(), 20); // 12 x 10 made at least 240 wide, as zbuffer.png is
-    const QRect image = frames.pictureRect(AnimationView::Image);
-    const QRect depth = frames.pictureRect(AnimationView::Depth);
+    const QRect image = frames.pictureRect(ViewportView::Image);
+    const QRect depth = frames.pictureRect(ViewportView::Depth);
     QCOMPARE(image, QRect(0, 0, 240, 200));
     QCOMPARE(depth.size(), QSize(240, 200));
-    QVERIFY(frames.pictureRect(AnimationView::Scene).left() > depth.right());
+    QVERIFY(frames.pictureRect(ViewportView::Scene).left() > depth.right());
     QVERIFY(frames.size().height() >= 200 + frames.captionHeight());
 
     // The input step: nothing drawn, the background grey 0.5 -> 128, the heatmap empty.
@@ -325,7 +325,7 @@ void TestAnimation::theGifPlaysTheRunToItsImage()
 {
     const auto trace = twoTriangles();
     AnimationOptions options;
-    options.view = AnimationView::Image;
+    options.view = ViewportView::Image;
     Animation animation(trace, options);
     AnimationReport report;
     const std::vector<QImage> frames = decoded(gifOf(animation, report));

@@ -555,7 +555,7 @@ void TestCompare::yourImageIsDiagnosedAndAMistakeTurnedOn()
     // candidate is the mistake itself.
     QVERIFY(m_window->compareWithImage(path));
     QCOMPARE(c.step().stage, Stage::Image);
-    QCOMPARE(m_window->viewportPanel()->viewChoice(), ViewportPanel::kDifferenceChoice);
+    QCOMPARE(m_window->viewportPanel()->view(), ViewportView::Difference);
     ImageComparePanel* panel = m_window->imageComparePanel();
     QVERIFY(panel->isVisible());
     const ImageCompare* compare = m_window->imageCompare();
@@ -598,7 +598,7 @@ void TestCompare::yourImageIsDiagnosedAndAMistakeTurnedOn()
     // Closed, the difference view goes with it.
     panel->findChild<QPushButton*>("closeButton")->click();
     QVERIFY(!compare->active());
-    QVERIFY(m_window->viewportPanel()->viewChoice() != ViewportPanel::kDifferenceChoice);
+    QVERIFY(m_window->viewportPanel()->view() != ViewportView::Difference);
 
     // A renderer of the course's own convention: told so, not sent after a mistake.
     Settings course = c.settings();

@@ -120,7 +120,7 @@ void TestMainWindow::theViewportIsSharpOnADenseScreen()
     RasterView* view = m_window->viewportPanel()->views().first();
     if (view->devicePixelRatioF() < 2)
         QSKIP("a screen of device pixel ratio 2 only (QT_SCALE_FACTOR=2)");
-    m_window->viewportPanel()->setViewChoice(0); // the image alone
+    m_window->viewportPanel()->setView(ViewportView::Image); // the image alone
     StepController& c = m_window->controller();
     c.seek(c.stepCount() - 1);
     const Trace& t = c.trace();
@@ -219,7 +219,7 @@ void TestMainWindow::theIconComesInTheDesktopsSizes()
 
 void TestMainWindow::aPixelIsChosenWithTheKeyboard()
 {
-    m_window->viewportPanel()->setViewChoice(0); // the image alone
+    m_window->viewportPanel()->setView(ViewportView::Image); // the image alone
     StepController& c = m_window->controller();
     c.seek(c.stepCount() - 1);
     RasterView* view = m_window->viewportPanel()->views().first();
@@ -689,7 +689,7 @@ void TestMainWindow::clickingAPixelShowsItsHistory()
             pixel = QPoint(static_cast<int>(i % t.width()), static_cast<int>(i / t.width()));
     QVERIFY(pixel.x() >= 0);
     // The image alone, at one screen pixel a pixel or more, so a click hits one pixel.
-    m_window->viewportPanel()->setViewChoice(0);
+    m_window->viewportPanel()->setView(ViewportView::Image);
     RasterView* view = m_window->viewportPanel()->views()[0];
     QVERIFY(view->isVisible());
     view->setView(2.0, QPointF(pixel) + QPointF(0.5, 0.5), false);
@@ -746,7 +746,7 @@ void TestMainWindow::aWriteOfAPixelLeadsToItsStep()
     const PixelHistory history = c.cursor().pixelHistory(pixel.x(), pixel.y());
     const int owner = t.finalBuffers.owner[pixel.y() * t.width() + pixel.x()];
     QCOMPARE(history.attempts[history.winner].polygon, owner);
-    m_window->viewportPanel()->setViewChoice(0);
+    m_window->viewportPanel()->setView(ViewportView::Image);
     RasterView* view = m_window->viewportPanel()->views()[0];
     view->setView(2.0, QPointF(pixel) + QPointF(0.5, 0.5), false);
     QTest::mouseClick(view, Qt::LeftButton, {},

@@ -435,7 +435,7 @@ void TestWindowRuns::everyEditCanBeUndone()
     QCOMPARE(m_window->findChild<QAction*>("actionUndo")->text(),
              QStringLiteral("&Undo add rotate-y 0"));
     // Three quick turns of the view with the keys are one edit.
-    m_window->viewportPanel()->setViewChoice(2);
+    m_window->viewportPanel()->setView(ViewportView::Scene);
     auto* view = m_window->viewportPanel()->findChild<RasterView*>("sceneView");
     QTRY_VERIFY(view->isVisible());
     view->setFocus();

@@ -7,8 +7,8 @@
 
 namespace pipestep {
 
-AnimationDialog::AnimationDialog(std::shared_ptr<const Trace> trace, int64_t from, int view,
-                                 Colormap colormap, QWidget* parent)
+AnimationDialog::AnimationDialog(std::shared_ptr<const Trace> trace, int64_t from,
+                                 ViewportView view, Colormap colormap, QWidget* parent)
     : QDialog(parent), m_ui(std::make_unique<Ui::AnimationDialog>()), m_trace(std::move(trace)),
       m_from(from), m_colormap(colormap)
 {
@@ -27,7 +27,8 @@ AnimationDialog::AnimationDialog(std::shared_ptr<const Trace> trace, int64_t fro
     m_ui->toStep->setRange(first, last);
     m_ui->toStep->setValue(last);
     m_ui->byCombo->setCurrentIndex(static_cast<int>(Granularity::Polygon));
-    m_ui->viewCombo->setCurrentIndex(std::clamp(view, 0, 3));
+    // The viewport's view, or the image for its difference (not an animation's).
+    m_ui->viewCombo->setCurrentIndex(view == ViewportView::Difference ? 0 : static_cast<int>(view));
     m_ui->buttons->button(QDialogButtonBox::Save)->setText(tr("&Export..."));
 
     connect(m_ui->toSlider, &QSlider::valueChanged, m_ui->toStep, &QSpinBox::setValue);
@@ -54,7 +55,7 @@ AnimationOptions AnimationDialog::options() const
     o.from = m_from;
     o.to = m_ui->toStep->value() - 1;
     o.by = static_cast<Granularity>(m_ui->byCombo->currentIndex());
-    o.view = static_cast<AnimationView>(m_ui->viewCombo->currentIndex());
+    o.view = static_cast<ViewportView>(m_ui->viewCombo->currentIndex());
     o.colormap = m_colormap;
     o.fps = m_ui->fpsSpin->value();
     o.holdLast = m_ui->holdSpin->value();

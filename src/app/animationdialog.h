@@ -20,8 +20,8 @@ class AnimationDialog : public QDialog {
     Q_OBJECT
 public:
     // `view`: the viewport's (0 image, 1 depth, 2 scene, 3 all).
-    AnimationDialog(std::shared_ptr<const Trace> trace, int64_t from, int view, Colormap colormap,
-                    QWidget* parent = nullptr);
+    AnimationDialog(std::shared_ptr<const Trace> trace, int64_t from, ViewportView view,
+                    Colormap colormap, QWidget* parent = nullptr);
     ~AnimationDialog() override;
 
     AnimationOptions options() const;

@@ -101,27 +101,30 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
         [this] { return panelNamed(m_lessonPanel); });
     for (QDockWidget* panel : panels())
         m_ui->menuPanels->addAction(panel->toggleViewAction());
-    // The viewport's views, from the keyboard too.
-    const QStringList views = {tr("&Image"), tr("&Depth heatmap"), tr("S&cene (wireframe)"),
-                               tr("&Side by side"), tr("&Your image: the difference")};
+    // The viewport's views, from the keyboard too: Alt+1 ... in the table's order.
     auto* viewGroup = new QActionGroup(this);
     QAction* before = m_ui->menuView->actions().value(0);
-    for (int i = 0; i < views.size(); ++i) {
-        QAction* action = new QAction(views[i], this);
+    for (const ViewportViewInfo& info : viewportViews()) {
+        const int i = static_cast<int>(info.view);
+        QString title = tr(info.title);
+        title.insert(info.view == ViewportView::Scene ? 1 : 0, '&'); // S&cene: Alt+S is Step
+        QAction* action = new QAction(title, this);
         action->setObjectName(QStringLiteral("actionView%1").arg(i));
         action->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
         action->setCheckable(true);
         viewGroup->addAction(action);
         m_ui->menuView->insertAction(before, action);
-        connect(action, &QAction::triggered, this, [this, i] { m_viewport->setViewChoice(i); });
+        const ViewportView view = info.view;
+        connect(action, &QAction::triggered, this, [this, view] { m_viewport->setView(view); });
     }
     m_ui->menuView->insertSeparator(before);
-    connect(m_viewport, &ViewportPanel::viewChoiceChanged, this, [viewGroup](int i) {
-        if (QAction* action = viewGroup->actions().value(i))
+    connect(m_viewport, &ViewportPanel::viewChanged, this, [viewGroup](ViewportView view) {
+        if (QAction* action = viewGroup->actions().value(static_cast<int>(view)))
             action->setChecked(true);
     });
     // Your image's difference is there while an image is open.
-    QAction* differenceAction = viewGroup->actions().value(ViewportPanel::kDifferenceChoice);
+    QAction* differenceAction =
+        viewGroup->actions().value(static_cast<int>(ViewportView::Difference));
     differenceAction->setEnabled(false);
     connect(m_imageCompare, &ImageCompare::changed, differenceAction,
             [this, differenceAction] { differenceAction->setEnabled(m_imageCompare->active()); });
@@ -270,9 +273,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
             m_controller.selectPolygon(owner);
     });
     connect(m_lesson, &LessonPanel::viewWanted, this, [this](const QString& view) {
-        const QStringList views = {"image", "depth", "scene", "all"};
-        if (views.contains(view))
-            m_viewport->setViewChoice(views.indexOf(view));
+        if (const std::optional<ViewportView> named = viewportViewNamed(view.toStdString()))
+            m_viewport->setView(*named);
     });
     connect(m_lesson, &LessonPanel::pastTheEnd, this, &MainWindow::nextLesson);
     connect(m_lesson, &LessonPanel::beforeTheStart, this, &MainWindow::previousLesson);
@@ -316,7 +318,7 @@ bool MainWindow::compareWithImage(const QString& path)
     m_controller.runToEnd();
     m_imageComparePanel->show();
     m_imageComparePanel->raise();
-    m_viewport->setViewChoice(ViewportPanel::kDifferenceChoice);
+    m_viewport->setView(ViewportView::Difference);
     return true;
 }
 
@@ -602,7 +604,8 @@ void MainWindow::loadSettings()
         });
     if (const auto colormap = colormapFromName(settings.value("colormap").toString()))
         m_viewport->setColormap(*colormap);
-    m_viewport->setViewChoice(settings.value("viewChoice", 3).toInt());
+    m_viewport->setView(viewportViewNamed(settings.value("view", "all").toString().toStdString())
+                            .value_or(ViewportView::All));
     m_exports->setLastFolder(settings.value("lastExportFolder").toString());
     if (settings.value("presentation", false).toBool())
         setPresentation(true);
@@ -616,7 +619,7 @@ void MainWindow::saveSettings()
     settings.setValue("geometry", m_presentation->normalGeometry());
     settings.setValue("windowState", m_presentation->normalState());
     settings.setValue("colormap", colormapName(m_viewport->colormap()));
-    settings.setValue("viewChoice", m_viewport->viewChoice());
+    settings.setValue("view", QString::fromLatin1(viewportViewInfo(m_viewport->view()).name));
     settings.setValue("lastExportFolder", m_exports->lastFolder());
 }
 

@@ -24,6 +24,10 @@ ViewportPanel::ViewportPanel(StepController* controller, QWidget* parent)
     auto* contents = new QWidget(this);
     m_ui->setupUi(contents);
     setWidget(contents);
+    // The views' list is the one table of them (the difference joins it with your image).
+    for (const ViewportViewInfo& info : viewportViews())
+        if (info.everywhere)
+            m_ui->viewChoice->addItem(tr(info.title));
 
     m_ui->imageView->setMode(RasterView::Mode::Image);
     m_ui->depthView->setMode(RasterView::Mode::Depth);
@@ -55,8 +59,8 @@ ViewportPanel::ViewportPanel(StepController* controller, QWidget* parent)
     });
 
     follow(ThePolygon | ThePixel);
-    setViewChoice(3); // all three at first: before the z-buffer the image is still empty
-    showViews(3);
+    setView(ViewportView::All); // all three at first: before the z-buffer the image is empty
+    showViews(static_cast<int>(ViewportView::All));
 
     // Every choice whole, whatever the font: the combo boxes as wide as their longest item;
     // the controls go on two rows when one is too narrow for them (a projector's column).
@@ -129,21 +133,22 @@ void ViewportPanel::setImageCompare(ImageCompare* compare)
            "its history"));
     m_differenceView->hide();
     m_ui->views->addWidget(m_differenceView);
-    RasterView* view = m_differenceView;
-    connect(view, &RasterView::viewChanged, this,
-            [this, view](double zoom, QPointF centre, bool fitted) {
-                syncView(view, zoom, centre, fitted);
+    RasterView* difference = m_differenceView;
+    connect(difference, &RasterView::viewChanged, this,
+            [this, difference](double zoom, QPointF centre, bool fitted) {
+                syncView(difference, zoom, centre, fitted);
             });
-    connect(view, &RasterView::pixelHovered, this, &ViewportPanel::showReadout);
-    connect(view, &RasterView::pixelClicked, m_controller, &StepController::selectPixel);
-    m_ui->viewChoice->addItem(tr("Your image: the difference"));
+    connect(difference, &RasterView::pixelHovered, this, &ViewportPanel::showReadout);
+    connect(difference, &RasterView::pixelClicked, m_controller, &StepController::selectPixel);
+    m_ui->viewChoice->addItem(tr(viewportViewInfo(ViewportView::Difference).title));
     auto update = [this] {
         const bool on = m_imageCompare->active();
         auto* model = qobject_cast<QStandardItemModel*>(m_ui->viewChoice->model());
-        if (QStandardItem* item = model ? model->item(kDifferenceChoice) : nullptr)
+        if (QStandardItem* item =
+                model ? model->item(static_cast<int>(ViewportView::Difference)) : nullptr)
             item->setEnabled(on);
-        if (!on && viewChoice() == kDifferenceChoice)
-            setViewChoice(0);
+        if (!on && this->view() == ViewportView::Difference)
+            setView(ViewportView::Image);
         m_differenceView->refresh();
     };
     connect(compare, &ImageCompare::changed, this, update);
@@ -160,17 +165,17 @@ void ViewportPanel::setColormap(Colormap colormap)
     m_ui->colormapChoice->setCurrentIndex(static_cast<int>(colormap));
 }
 
-int ViewportPanel::viewChoice() const
+ViewportView ViewportPanel::view() const
 {
-    return m_ui->viewChoice->currentIndex();
+    return static_cast<ViewportView>(std::max(0, m_ui->viewChoice->currentIndex()));
 }
 
-void ViewportPanel::setViewChoice(int choice)
+void ViewportPanel::setView(ViewportView view)
 {
     // (The difference is there only while an image is open: a remembered choice of it is not.)
-    if (choice == kDifferenceChoice && !(m_imageCompare && m_imageCompare->active()))
-        choice = 0;
-    m_ui->viewChoice->setCurrentIndex(choice);
+    if (view == ViewportView::Difference && !(m_imageCompare && m_imageCompare->active()))
+        view = ViewportView::Image;
+    m_ui->viewChoice->setCurrentIndex(static_cast<int>(view));
 }
 
 void ViewportPanel::setPresentation(bool on)
@@ -181,13 +186,20 @@ void ViewportPanel::setPresentation(bool on)
 
 void ViewportPanel::showViews(int choice)
 {
-    // 0-2: one view; 3: all three side by side; 4: your image's difference.
+    // One view, all three side by side, or your image's difference (the views in the table's
+    // order, the difference last).
+    const ViewportView shown = static_cast<ViewportView>(std::max(0, choice));
     const QList<RasterView*> all = views();
-    for (int i = 0; i < all.size(); ++i)
-        all[i]->setVisible(i < 3 ? choice == 3 || choice == i : choice == kDifferenceChoice);
-    m_ui->depthView->setLegendBeside(choice != 3);
+    for (int i = 0; i < all.size(); ++i) {
+        // views(): the image, the heatmap, the scene, then the difference.
+        const ViewportView own = i < 3 ? static_cast<ViewportView>(i) : ViewportView::Difference;
+        all[i]->setVisible(own == ViewportView::Difference
+                               ? shown == ViewportView::Difference
+                               : shown == ViewportView::All || shown == own);
+    }
+    m_ui->depthView->setLegendBeside(shown != ViewportView::All);
     refresh();
-    emit viewChoiceChanged(choice);
+    emit viewChanged(shown);
 }
 
 void ViewportPanel::setCompare(CompareRun* compare)

@@ -4,6 +4,7 @@
 #include "answerguard.h"
 #include "colormap.h"
 #include "panel.h"
+#include "viewportview.h"
 
 #include <QImage>
 #include <QPoint>
@@ -33,15 +34,14 @@ public:
 
     Colormap colormap() const;
     void setColormap(Colormap colormap);
-    int viewChoice() const;
-    void setViewChoice(int choice);
+    ViewportView view() const;
+    void setView(ViewportView view);
     // Compare mode: while it is on, the viewport shows A, B and their difference.
     void setCompare(CompareRun* compare);
     CompareView* compareView() const { return m_compareView; }
     CompareRun* compareRun() const { return m_compare; }
     // Your image (File > Compare with an image...): a fifth choice of view, the difference.
     void setImageCompare(ImageCompare* compare);
-    static constexpr int kDifferenceChoice = 4;
     void setPresentation(bool on);
     QImage snapshot(); // the views as shown
     QList<RasterView*> views() const;
@@ -53,7 +53,7 @@ protected:
 
 signals:
     void colormapChanged(Colormap colormap);
-    void viewChoiceChanged(int choice);
+    void viewChanged(ViewportView view);
 
 private:
     void showStep() override { refresh(); }

@@ -151,7 +151,7 @@ void WindowExports::exportAnimation()
     if (!m_controller->hasTrace())
         return;
     AnimationDialog dialog(m_controller->tracePointer(), m_controller->index(),
-                           m_panels.viewport->viewChoice(), m_panels.viewport->colormap(),
+                           m_panels.viewport->view(), m_panels.viewport->colormap(),
                            m_window);
     if (dialog.exec() != QDialog::Accepted)
         return;

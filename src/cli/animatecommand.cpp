@@ -55,7 +55,7 @@ bool readAnimationOptions(const QCommandLineParser& parser, const Trace& trace,
         options.by = *by;
     }
     if (parser.isSet("view")) {
-        const auto view = animationViewFromName(parser.value("view").toStdString());
+        const auto view = viewportViewNamed(parser.value("view").toStdString());
         if (!view) {
             error = QStringLiteral("--view must be image, depth, scene or all, not '%1'")
                         .arg(parser.value("view"));

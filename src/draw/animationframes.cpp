@@ -18,22 +18,7 @@ const QColor sceneBackground(48, 48, 48); // around the window, as in the viewpo
 constexpr int kGap = 8;                   // between views side by side
 } // namespace
 
-std::string animationViewName(AnimationView view)
-{
-    static const char* names[] = {"image", "depth", "scene", "all"};
-    return names[static_cast<int>(view)];
-}
-
-std::optional<AnimationView> animationViewFromName(const std::string& name)
-{
-    for (AnimationView v :
-         {AnimationView::Image, AnimationView::Depth, AnimationView::Scene, AnimationView::All})
-        if (animationViewName(v) == name)
-            return v;
-    return std::nullopt;
-}
-
-AnimationFrames::AnimationFrames(std::shared_ptr<const Trace> trace, AnimationView view,
+AnimationFrames::AnimationFrames(std::shared_ptr<const Trace> trace, ViewportView view,
                                  Colormap colormap)
     : m_trace(std::move(trace)), m_cursor(m_trace), m_view(view), m_colormap(colormap)
 {
@@ -45,13 +30,13 @@ AnimationFrames::AnimationFrames(std::shared_ptr<const Trace> trace, AnimationVi
     m_font = QFont(QStringLiteral("DejaVu Sans"));
     m_font.setPixelSize(std::clamp(picture.height() / 30, 13, 28));
     const QFontMetrics metrics(m_font);
-    const bool all = view == AnimationView::All;
-    const bool depth = all || view == AnimationView::Depth;
+    const bool all = view == ViewportView::All;
+    const bool depth = all || view == ViewportView::Depth;
     const int legendWidth = depthLegendWidth(metrics, false);
     const int height =
         std::max(picture.height(), depth ? depthLegendLeastHeight(metrics, legendWidth) : 0);
     int x = 0;
-    if (all || view == AnimationView::Image) {
+    if (all || view == ViewportView::Image) {
         m_image = QRect(QPoint(x, 0), picture);
         x += picture.width() + kGap;
     }
@@ -60,7 +45,7 @@ AnimationFrames::AnimationFrames(std::shared_ptr<const Trace> trace, AnimationVi
         m_legend = QRect(x + picture.width(), 0, legendWidth, height);
         x += picture.width() + legendWidth + kGap;
     }
-    if (all || view == AnimationView::Scene) {
+    if (all || view == ViewportView::Scene) {
         m_scene = QRect(QPoint(x, 0), picture);
         x += picture.width() + kGap;
     }
@@ -91,16 +76,17 @@ AnimationFrames::AnimationFrames(std::shared_ptr<const Trace> trace, AnimationVi
     m_range = drawableDepthRange(t);
 }
 
-QRect AnimationFrames::pictureRect(AnimationView view) const
+QRect AnimationFrames::pictureRect(ViewportView view) const
 {
     switch (view) {
-    case AnimationView::Image:
+    case ViewportView::Image:
         return m_image;
-    case AnimationView::Depth:
+    case ViewportView::Depth:
         return m_depth;
-    case AnimationView::Scene:
+    case ViewportView::Scene:
         return m_scene;
-    case AnimationView::All:
+    case ViewportView::All:
+    case ViewportView::Difference: // (no animation's: it is the window's alone)
         break;
     }
     return QRect(QPoint(0, 0), QSize(m_base.width(), m_base.height() - m_captionHeight));

@@ -4,6 +4,7 @@
 #include "colormap.h"
 #include "cursor.h"
 #include "depthheatmap.h"
+#include "viewportview.h"
 #include "wireframe.h"
 
 #include <QFont>
@@ -18,11 +19,6 @@
 
 namespace pipestep {
 
-// What an animation shows: one of the viewport's views, or all three side by side.
-enum class AnimationView { Image, Depth, Scene, All };
-std::string animationViewName(AnimationView view); // "image", "depth", "scene", "all"
-std::optional<AnimationView> animationViewFromName(const std::string& name);
-
 // The frames of an animation of one run: each step drawn as the debugger's viewport draws it
 // (the current polygon outlined, the scanline being drawn, the heatmap with its legend of true
 // z, the wireframe with culled polygons dashed), one window pixel a picture pixel (a small
@@ -31,12 +27,12 @@ std::optional<AnimationView> animationViewFromName(const std::string& name);
 // wrote since the one before, and the wireframe when the stage changes what it shows.
 class AnimationFrames {
 public:
-    AnimationFrames(std::shared_ptr<const Trace> trace, AnimationView view, Colormap colormap);
+    AnimationFrames(std::shared_ptr<const Trace> trace, ViewportView view, Colormap colormap);
 
     QSize size() const { return m_base.size(); }
     // Where a view's picture (without the heatmap's legend) is in the frame; empty when the
     // frame does not show it.
-    QRect pictureRect(AnimationView view) const;
+    QRect pictureRect(ViewportView view) const;
     int factor() const { return m_factor; }
     int captionHeight() const { return m_captionHeight; }
 
@@ -64,7 +60,7 @@ private:
 
     std::shared_ptr<const Trace> m_trace;
     Cursor m_cursor;
-    AnimationView m_view;
+    ViewportView m_view;
     Colormap m_colormap;
     int m_factor = 1;
     QFont m_font;

@@ -130,7 +130,7 @@ bool Animation::check(QString& error)
         return false;
     }
     // Three frames of this size are held at once: a slide's worth, not a poster's.
-    const int64_t views = o.view == AnimationView::All ? 3 : 1;
+    const int64_t views = o.view == ViewportView::All ? 3 : 1;
     if (int64_t(m_trace->width()) * m_trace->height() * views > kMostFramePixels) {
         error = QStringLiteral("a frame of the %1 x %2 window%3 is more than a slide shows (at "
                                "most %4 million pixels): take a smaller --size")
@@ -310,7 +310,7 @@ bool Animation::writeGif(const WriteSink& sink, const AnimationProgress& progres
     for (QRgb fixed : {qRgb(255, 235, 0), qRgb(255, 60, 200), qRgb(32, 32, 32), qRgb(48, 48, 48),
                        qRgb(64, 64, 64), qRgb(128, 128, 128)})
         palette.keep(fixed);
-    if (m_options.view != AnimationView::Scene && !m_trace->perPixelColour()) {
+    if (m_options.view != ViewportView::Scene && !m_trace->perPixelColour()) {
         const std::vector<QRgb> colours = ownerPalette(*m_trace);
         for (size_t p = 1; p < colours.size(); ++p)
             if (m_trace->polygons[p - 1].pixelsDrawn > 0)

@@ -29,7 +29,7 @@ struct AnimationOptions {
     int64_t from = 0; // step indices of the run
     int64_t to = -1;  // -1: the run's end
     Granularity by = Granularity::Polygon;
-    AnimationView view = AnimationView::Image;
+    ViewportView view = ViewportView::Image;
     Colormap colormap = Colormap::Viridis;
     int fps = 10;
     double holdLast = 2.0; // seconds the last frame stays before it plays again

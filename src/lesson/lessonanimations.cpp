@@ -23,7 +23,7 @@ AnimationOptions stepAnimationOptions(const LessonStep& step, const Trace& trace
     options.by = step.animate->by;
     options.fps = step.animate->fps;
     const std::string& view = !step.animate->view.empty() ? step.animate->view : step.view;
-    options.view = animationViewFromName(view).value_or(AnimationView::Image);
+    options.view = viewportViewNamed(view).value_or(ViewportView::Image);
     options.colormap = colormap;
     options.limits = limits;
     return options;

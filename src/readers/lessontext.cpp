@@ -6,6 +6,7 @@
 #include "panelids.h"
 #include "quantity.h"
 #include "settingsreader.h"
+#include "viewportview.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,16 @@ std::string joined(const std::vector<std::string>& names, const char* between = 
     for (const std::string& name : names)
         all += (all.empty() ? "" : between) + name;
     return all;
+}
+
+// The views a lesson's step may show, by name.
+std::vector<std::string> viewNames()
+{
+    std::vector<std::string> names;
+    for (const ViewportViewInfo& info : viewportViews())
+        if (info.everywhere)
+            names.push_back(info.name);
+    return names;
 }
 
 // Characters, not bytes, of UTF-8 text: what a page shows.
@@ -207,9 +218,9 @@ public:
             return fail(fpsLine, "\"fps\" must be 1 to 50 frames a second");
         if (o.contains("view")) {
             a.view = o.string("view");
-            if (a.view != "image" && a.view != "depth" && a.view != "scene" && a.view != "all")
+            if (!viewportViewNamed(a.view))
                 return fail(o.keyLine("view", a.line),
-                            "an animation's view must be image, depth, scene or all");
+                            "an animation's view must be " + viewportViewNames());
         }
         s.animate = a;
         return true;
@@ -341,7 +352,7 @@ public:
             s.pixel = std::make_pair(x, y);
         }
         if (!choice(o, "panel", panelIds(), s.panel, s.line, "panel") ||
-            !choice(o, "view", {"image", "depth", "scene", "all"}, s.view, s.line, "view"))
+            !choice(o, "view", viewNames(), s.view, s.line, "view"))
             return false;
         if (!text(o.find("text"), s.text, o.keyLine("text", s.line), "a step's \"text\"",
                   LessonLimits::text))

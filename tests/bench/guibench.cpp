@@ -100,7 +100,8 @@ int main(int argc, char* argv[])
 
     // A drag of the view: 30 turns of one degree, each until the pipeline has run again and
     // the window is redrawn, as the scene view asks for them when the mouse moves.
-    RasterView* sceneView = window.viewportPanel()->views().back();
+    RasterView* sceneView =
+        window.viewportPanel()->views().at(static_cast<int>(ViewportView::Scene));
     std::vector<double> drag;
     for (int i = 0; i < 30; ++i) {
         const double yaw = c.settings().viewYawDegrees;
@@ -121,8 +122,8 @@ int main(int argc, char* argv[])
                 drag[drag.size() / 2], drag[drag.size() * 95 / 100], drag.back());
 
     std::mt19937_64 random(3);
-    for (int choice : {0, 3}) {
-        window.viewportPanel()->setViewChoice(choice);
+    for (const ViewportView choice : {ViewportView::Image, ViewportView::All}) {
+        window.viewportPanel()->setView(choice);
         c.setGranularity(Granularity::Polygon);
         c.seek(c.stepCount() / 3);
         window.repaint();
@@ -139,7 +140,7 @@ int main(int argc, char* argv[])
                     "update_ms=%.2f/%.2f/%.2f (step/back/scrub median, before painting) "
                     "whole_window_jump_ms=%.2f/%.2f/%.2f\n",
                     c.scene().polygons.size(), c.trace().width(), c.trace().height(),
-                    choice == 3 ? "all" : "image", rerunMs, step.median, step.p95, step.worst,
+                    viewportViewInfo(choice).name, rerunMs, step.median, step.p95, step.worst,
                     back.median, back.p95, back.worst, scrub.median, scrub.p95, scrub.worst,
                     step.updateMedian, back.updateMedian, scrub.updateMedian, whole.median,
                     whole.p95, whole.worst);

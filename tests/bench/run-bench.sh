@@ -6,20 +6,29 @@
 # and front to back (only the first quad's do). Timed by pipestep-cli bench; build first
 # (./build.sh build). Last, shiny against matte surfaces.
 #   tests/bench/run-bench.sh [FRAMES]
+#   tests/bench/run-bench.sh --short   each kind once, small and at one frame: that every
+#                                      benchmark still runs and measures (a ctest does this)
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 frames=${1:-10}
+sizes="800x600 1920x1080"
+counts="1000 10000 100000 1000000"
+layersList="1 10 50"
+if [ "$frames" = --short ]; then
+    frames=1 sizes=800x600 counts=1000 layersList="1 10"
+fi
 spheres=${TMPDIR:-/tmp}/pipestep-bench
 mkdir -p "$spheres"
-for n in 1000 10000 100000 1000000; do
+big=$spheres/sphere-$(echo "$counts" | tr ' ' '\n' | sed -n '$p').obj
+for n in $counts; do
     [ -f "$spheres/sphere-$n.obj" ] || ./build/tests/bench/makesphere "$n" "$spheres/sphere-$n.obj"
 done
-for size in 800x600 1920x1080; do
-    for n in 1000 10000 100000 1000000; do
+for size in $sizes; do
+    for n in $counts; do
         ./build/src/cli/pipestep-cli bench "$spheres/sphere-$n.obj" --size "$size" --frames "$frames"
     done
 done
-for layers in 1 10 50; do
+for layers in $layersList; do
     for order in back-to-front front-to-back; do
         [ "$layers" = 1 ] && [ "$order" = front-to-back ] && continue
         file=$spheres/layers-$layers-$order.obj
@@ -32,7 +41,7 @@ done
 for shading in flat phong; do
     for specular in "" "--specular 0.6,20"; do
         # shellcheck disable=SC2086 # the option and its value are two words
-        ./build/src/cli/pipestep-cli bench "$spheres/sphere-100000.obj" --size 1920x1080 \
+        ./build/src/cli/pipestep-cli bench "$big" --size 1920x1080 \
             --frames "$frames" --shading "$shading" $specular
     done
 done
@@ -40,11 +49,13 @@ done
 # the whole run a frame per polygon in the image view and in all three views, and a 36-frame
 # turntable; wall time of pipestep-cli animate, the GIF written.
 monkey=tests/data/scenes/comp261-a-monkey.txt
+animations=("" "--view all" "--turntable 0:350:36" "--turntable 0:350:36 --view all")
+[ "$frames" = 1 ] && animations=("" "--turntable 0:350:36")
 if [ -f "$monkey" ]; then
-    for args in "" "--view all" "--turntable 0:350:36" "--turntable 0:350:36 --view all"; do
+    for args in "${animations[@]}"; do
         start=$(date +%s.%N)
         # shellcheck disable=SC2086 # the options are words
         ./build/src/cli/pipestep-cli animate "$monkey" --out "$spheres/monkey.gif" $args
-        echo "animate ${args:-by polygon}: $(echo "$(date +%s.%N) - $start" | bc) s"
+        echo "animate ${args:-by polygon}: $(awk "BEGIN { print $(date +%s.%N) - $start }") s"
     done
 fi
