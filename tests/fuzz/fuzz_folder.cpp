@@ -121,6 +121,9 @@ void make(const QString& root, Bytes& in)
         ::mkfifo(QFile::encodeName(path).constData(), 0644);
         break;
     default: {
+        // (Not through a pipe or a device the fuzzer made there: opening one would wait.)
+        if (QFileInfo::exists(path) && !QFileInfo(path).isFile())
+            break;
         QFile file(path);
         if (file.open(QIODevice::WriteOnly))
             file.write(in.take(200)); // a forged manifest, journal or frames.json as it comes
