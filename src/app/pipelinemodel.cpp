@@ -39,14 +39,9 @@ void PipelineModel::setTrace(std::shared_ptr<const Trace> trace)
 {
     beginResetModel();
     m_trace = std::move(trace);
-    m_pixelsDrawn = 0;
-    m_polygonsSeen = 0;
-    if (m_trace) {
-        for (int32_t owner : m_trace->finalBuffers.owner)
-            m_pixelsDrawn += owner >= 0;
-        for (const PolygonRecord& record : m_trace->polygons)
-            m_polygonsSeen += record.pixelsFinal > 0;
-    }
+    // Stage 5's sentence, worked out once a run (the Image step is the run's end).
+    m_imageSummary =
+        m_trace ? QString::fromStdString(m_trace->imageSummary(m_trace->finalBuffers)) : QString();
     endResetModel();
 }
 
@@ -106,9 +101,8 @@ QVariant PipelineModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole && role != Qt::ToolTipRole)
         return {};
     if (index.column() == 0) {
-        static const char* names[] = {
-            "0 Input", "1 Transform", "2 Fit", "3 Cull", "4 Shade, edge list, z-buffer", "5 Image"};
-        return tr(names[index.row()]);
+        const LectureStep& step = lectureSteps()[static_cast<size_t>(index.row())];
+        return QStringLiteral("%1 %2").arg(QString::fromLatin1(step.number), tr(step.title));
     }
     return summary(index.row());
 }
@@ -163,9 +157,7 @@ QString PipelineModel::summary(int row) const
         return text;
     }
     default:
-        return tr("%1 pixels drawn; %2 polygons can be seen in it")
-            .arg(m_pixelsDrawn)
-            .arg(m_polygonsSeen);
+        return m_imageSummary;
     }
 }
 

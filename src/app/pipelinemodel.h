@@ -35,8 +35,7 @@ private:
 
     std::shared_ptr<const Trace> m_trace;
     Step m_current;
-    size_t m_pixelsDrawn = 0;
-    int m_polygonsSeen = 0;
+    QString m_imageSummary; // stage 5 in a sentence
 };
 
 } // namespace pipestep

@@ -76,7 +76,7 @@ void TimelineBar::fitLabel()
     const QString polygonDigits(QString::number(m_controller->trace().polygonCount()).size(), '8');
     const QString widest =
         tr("step %1 of %1: %2, polygon %3, scanline %4")
-            .arg(digits, tr("Edge list"), polygonDigits,
+            .arg(digits, QString::fromStdString(longestStageTitle()), polygonDigits,
                  QString(QString::number(m_controller->trace().height()).size(), '8'));
     m_label->setFixedWidth(m_label->fontMetrics().horizontalAdvance(widest) +
                            m_label->contentsMargins().left() + m_label->contentsMargins().right() +

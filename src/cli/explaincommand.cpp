@@ -102,20 +102,20 @@ int explainCommand(const QStringList& arguments)
     Cursor cursor(trace);
     const Trace& t = cursor.trace();
     print("Input", inputExplanation(t));
-    print("Stage 1, Transform", transformExplanation(t));
-    print("Stage 2, Fit", fitExplanation(t));
+    print(stageHeading(Stage::Transform).c_str(), transformExplanation(t));
+    print(stageHeading(Stage::Fit).c_str(), fitExplanation(t));
     // Every polygon's decision only when asked for one; else the counts.
-    print("Stage 3, Cull", cullExplanation(t, 0));
+    print(stageHeading(Stage::Cull).c_str(), cullExplanation(t, 0));
     if (polygon >= 0) {
         for (int k = 0; k < t.polygonVertexCount(polygon); ++k)
             print("Vertex through M", vertexExplanation(t, polygon, k));
         print("Stage 3, the normal", normalExplanation(t, polygon));
         if (t.polygons[polygon].status == PolygonStatus::Visible) {
-            print("Stage 4a, Shade", shadingExplanation(t, polygon));
+            print(stageHeading(Stage::Shade).c_str(), shadingExplanation(t, polygon));
             // The whole table, or one row of it worked out.
             const std::vector<EdgeRow> rows = cursor.edgeList(polygon);
             if (row < 0)
-                print("Stage 4b, Edge list", edgeListExplanation(t, rows, -1));
+                print(stageHeading(Stage::EdgeList).c_str(), edgeListExplanation(t, rows, -1));
             const auto at = std::find_if(rows.begin(), rows.end(),
                                          [row](const EdgeRow& r) { return r.y == row; });
             if (row >= 0 && at == rows.end())

@@ -10,6 +10,7 @@ constexpr std::array<const char*, stageCount> names = {"input", "transform", "fi
                                                        "shade", "edge-list", "z-buffer", "image"};
 constexpr std::array<const char*, stageCount> titles = {"Input", "Transform", "Fit",      "Cull",
                                                         "Shade", "Edge list", "Z-buffer", "Image"};
+constexpr std::array<const char*, stageCount> numbers = {"0", "1", "2", "3", "4a", "4b", "4c", "5"};
 constexpr std::array<const char*, 3> granularities = {"stage", "polygon", "scanline"};
 } // namespace
 
@@ -31,6 +32,44 @@ std::string stepTitle(const Step& step)
 std::string stageTitle(Stage stage)
 {
     return titles[static_cast<int>(stage)];
+}
+
+std::string lectureNumber(Stage stage)
+{
+    return numbers[static_cast<int>(stage)];
+}
+
+std::string stageHeading(Stage stage)
+{
+    if (stage == Stage::Input)
+        return stageTitle(stage);
+    std::string heading = "Stage ";
+    heading += lectureNumber(stage);
+    heading += ", ";
+    heading += stageTitle(stage);
+    return heading;
+}
+
+std::string longestStageTitle()
+{
+    std::string longest;
+    for (const char* title : titles)
+        if (std::string(title).size() > longest.size())
+            longest = title;
+    return longest;
+}
+
+const std::vector<LectureStep>& lectureSteps()
+{
+    static const std::vector<LectureStep> steps = {
+        {"0", "Input"},
+        {"1", "Transform"},
+        {"2", "Fit"},
+        {"3", "Cull"},
+        {"4", "Shade, edge list, z-buffer"},
+        {"5", "Image"},
+    };
+    return steps;
 }
 
 std::optional<Stage> stageFromName(const std::string& name)

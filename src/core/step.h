@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace pipestep {
 
@@ -26,6 +27,19 @@ struct Step {
 
 std::string stageName(Stage stage);  // "input", "transform", ..., "edge-list", "z-buffer"
 std::string stageTitle(Stage stage); // "Input", "Transform", ..., "Edge list", "Z-buffer"
+// The lecture's number of a stage: "0" for the input, "1" to "3", "4a" to "4c", "5".
+std::string lectureNumber(Stage stage);
+// A heading for a stage's working: "Stage 4b, Edge list"; the input's is "Input".
+std::string stageHeading(Stage stage);
+// The longest title a stage has, for a label that must not change width as the steps go.
+std::string longestStageTitle();
+
+// The lecture's six steps, as the Pipeline panel lists them: "4 Shade, edge list, z-buffer".
+struct LectureStep {
+    const char* number;
+    const char* title;
+};
+const std::vector<LectureStep>& lectureSteps();
 // What a step is, as the window, the handouts and the lessons name it: "Z-buffer, polygon 3,
 // scanline 7", "Cull".
 std::string stepTitle(const Step& step);

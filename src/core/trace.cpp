@@ -53,6 +53,20 @@ glm::dvec3 Trace::pixelColour(const FrameBuffer& buffers, size_t pixel) const
     return polygons[owner].colour;
 }
 
+std::string Trace::imageSummary(const FrameBuffer& buffers) const
+{
+    std::vector<bool> seen(polygons.size(), false);
+    long long drawn = 0;
+    for (const int32_t owner : buffers.owner)
+        if (owner >= 0) {
+            ++drawn;
+            seen[static_cast<size_t>(owner)] = true;
+        }
+    const auto visible = std::count(seen.begin(), seen.end(), true);
+    return std::to_string(drawn) + " of " + std::to_string(buffers.pixelCount()) +
+           " pixels drawn; " + std::to_string(visible) + " polygons can be seen in it";
+}
+
 std::string Trace::statusReason(int polygon) const
 {
     const PolygonRecord& record = polygons[polygon];

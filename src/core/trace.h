@@ -136,6 +136,9 @@ struct Trace {
     // Why the polygon has its status, with the numbers that decided it, n being the lecture's
     // (v2 - v1) x (v3 - v2): "culled: n.z = 57600 > 0".
     std::string statusReason(int polygon) const;
+    // Stage 5 in a sentence, of the z-buffer `buffers` (the final one at the Image step):
+    // "134888 of 360000 pixels drawn; 655 polygons can be seen in it".
+    std::string imageSummary(const FrameBuffer& buffers) const;
 };
 
 } // namespace pipestep

@@ -119,13 +119,9 @@ QString stageTables(const Trace& t, Cursor& cursor, const Step& step, const std:
     case Stage::EdgeList:
     case Stage::ZBuffer:
         return edgeRowsHtml(t, cursor.edgeList(step.polygon), row >= 0 ? row : step.scanline);
-    case Stage::Image: {
-        const auto drawn = std::count_if(t.finalBuffers.owner.begin(), t.finalBuffers.owner.end(),
-                                         [](int32_t o) { return o >= 0; });
-        return QStringLiteral("<p>%1 of %2 pixels drawn.</p>")
-            .arg(drawn)
-            .arg(t.finalBuffers.pixelCount());
-    }
+    case Stage::Image:
+        return QStringLiteral("<p>%1.</p>")
+            .arg(QString::fromStdString(t.imageSummary(t.finalBuffers)));
     }
     return {};
 }
