@@ -17,12 +17,16 @@ struct LightRule {
     bool turnsWithView = true; // false: light-not-rotated
     bool movesWithFit = false; // light-translated
     bool unitLength = true;    // false: light-not-normalised
+
+    bool operator==(const LightRule&) const = default;
 };
 
 // Stage 4a's shading: with n^, the colour clamped at the end.
 struct ShadeRule {
     bool unitNormal = true;  // false: normal-not-normalised
     bool clampFirst = false; // clamp-before-reflectance
+
+    bool operator==(const ShadeRule&) const = default;
 };
 
 // The rules each stage of a run takes, made once from its mistakes on purpose and its
