@@ -498,8 +498,35 @@ void TestLessonWindow::lessonHandoutFromTheMenu()
 
 void TestLessonWindow::aHandoutCarriesTheLessonsAnimations()
 {
-    // Lesson 8's first step animates the z-buffer filling in, row by row.
+    // Lesson 8's first step animates the z-buffer filling in, row by row: the depths and
+    // pixels its questions ask, so the window's handout leaves it out until they are answered.
     QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
+    {
+        QTemporaryDir open;
+        QTimer answer;
+        answerFolderDialogs(answer, open.path());
+        m_window->findChild<QAction*>("actionWriteHandout")->trigger();
+        QTRY_VERIFY(QFileInfo::exists(open.filePath("handout.pdf")));
+        QVERIFY(!QFileInfo::exists(open.filePath("step-01/animation.gif")));
+        QFile html(open.filePath("handout.html"));
+        QVERIFY(html.open(QIODevice::ReadOnly));
+        QVERIFY(QString::fromUtf8(html.readAll()).contains("Not answered in the window yet"));
+    }
+    LessonPanel* lesson = m_window->lessonPanel();
+    for (int s = 0; s < lesson->stepCount(); ++s) {
+        lesson->showStep(s);
+        const LessonStep& step = lesson->run().lesson.steps[size_t(s)];
+        if (!step.prompt)
+            continue;
+        auto* field = lesson->findChild<QLineEdit*>("answerEdit");
+        QStringList values;
+        for (double v : step.prompt->answer)
+            values << QString::number(v);
+        field->clear();
+        QTest::keyClicks(field, values.join(", "));
+        QTest::keyClick(field, Qt::Key_Return);
+        QVERIFY2(lesson->feedback().startsWith("Right"), qPrintable(lesson->feedback()));
+    }
     QTemporaryDir folder;
     QTimer answer; // the folder dialog, answered as a user would
     answerFolderDialogs(answer, folder.path());

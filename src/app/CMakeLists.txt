@@ -18,7 +18,6 @@ add_library(pipestep_app STATIC
     fittedcolumns.cpp fittedcolumns.h
     answercover.cpp answercover.h
     answercovering.cpp answercovering.h
-    answerguard.cpp answerguard.h
     lessoncatalogue.cpp lessoncatalogue.h
     lessonpanel.cpp lessonpanel.h
     lighttablemodel.cpp lighttablemodel.h

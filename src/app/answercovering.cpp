@@ -33,10 +33,13 @@ AnswerCovering::AnswerCovering(StepController* controller, const Panels& panels,
 AnswerGuard AnswerCovering::guard() const
 {
     const LessonPanel* lesson = m_panels.lesson;
-    return lesson->hasLesson()
-               ? AnswerGuard(lesson->openQuestion(), lesson->unansweredOnThisRun(),
-                             {m_controller->selectedPolygon(), m_controller->selectedPixel()})
-               : AnswerGuard();
+    if (!lesson->hasLesson())
+        return {};
+    AnswerGuard::Shown shown;
+    shown.polygon = m_controller->selectedPolygon();
+    if (const std::optional<QPoint> pixel = m_controller->selectedPixel())
+        shown.pixel = std::pair(pixel->x(), pixel->y());
+    return AnswerGuard(lesson->openQuestion(), lesson->unansweredOnThisRun(), shown);
 }
 
 void AnswerCovering::refresh()
@@ -44,10 +47,9 @@ void AnswerCovering::refresh()
     const AnswerGuard guard = this->guard();
     m_panels.polygons->model().setWithheld(guard.ledgerCells());
     m_panels.viewport->setGuard(guard);
-    const QStringList covered = guard.coveredPanels();
     for (QDockWidget* panel : m_all) {
-        const QString name = panelName(panel);
-        const bool cover = covered.contains(name);
+        const std::string name = panelName(panel).toStdString();
+        const bool cover = guard.covers(name);
         auto* sheet =
             panel->widget()->findChild<AnswerCover*>(QString(), Qt::FindDirectChildrenOnly);
         if (!sheet && cover)
@@ -57,6 +59,9 @@ void AnswerCovering::refresh()
             sheet->setVisible(cover);
             sheet->raise();
         }
+        // Under the sheet nothing takes the keyboard either: no Tab into a covered table and
+        // no Ctrl+C of its cells, no Copy as CSV by Space.
+        panel->widget()->setEnabled(!cover);
     }
     emit mistakesWithheld(guard.hidesMistakes());
 }

@@ -151,47 +151,16 @@ std::optional<Quantity> LessonPanel::openQuestion() const
 
 std::vector<Quantity> LessonPanel::unansweredOnThisRun() const
 {
-    std::vector<Quantity> open;
-    if (!m_run)
-        return open;
+    if (!m_run || !m_controller->hasTrace())
+        return {};
+    const Trace& shown = m_controller->trace();
+    if (shown.scene != m_run->scene)
+        return {};
     // Run A of a comparison shows its numbers too.
-    const bool comparing = m_compare && m_compare->active();
-    for (size_t i = m_step + 1; i < m_run->lesson.steps.size(); ++i)
-        if (m_run->lesson.steps[i].prompt && !m_settled[i] &&
-            (showsRunOf(i) || (comparing && m_compare->a().scene == m_run->scene &&
-                               m_compare->a().settings == m_run->settingsOf(i))))
-            for (const Quantity& q : alike(i))
-                open.push_back(q);
-    return open;
-}
-
-std::vector<Quantity> LessonPanel::alike(size_t step) const
-{
-    if (m_alike.size() != m_run->lesson.steps.size())
-        m_alike.assign(m_run->lesson.steps.size(), std::nullopt);
-    if (m_alike[step])
-        return *m_alike[step];
-    const Prompt& prompt = *m_run->lesson.steps[step].prompt;
-    std::vector<Quantity> same{prompt.quantity};
-    const unsigned polygonCells = ShowsLedgerNormal | ShowsLedgerCosine | ShowsLedgerColour;
-    // (Looked for in a lesson's small scenes; a very large one's few alike are left.)
-    constexpr int mostPolygons = 5000;
-    if (prompt.quantity.polygon >= 0 && (quantityInfo(prompt.quantity.kind).shows & polygonCells) &&
-        static_cast<int>(m_run->scene->polygons.size()) <= mostPolygons) {
-        Cursor cursor = m_run->answerCursorAt(step);
-        const std::vector<double> value = evaluate(prompt.quantity, cursor).values;
-        for (int p = 0; p < cursor.trace().polygonCount(); ++p) {
-            Quantity other = prompt.quantity;
-            other.polygon = p;
-            if (p == prompt.quantity.polygon)
-                continue;
-            const QuantityValue v = evaluate(other, cursor);
-            if (v.ok() && answerMatches(value, v.values, prompt.tolerance))
-                same.push_back(other);
-        }
-    }
-    m_alike[step] = same;
-    return same;
+    std::vector<Settings> runs{shown.settings};
+    if (m_compare && m_compare->active() && m_compare->a().scene == m_run->scene)
+        runs.push_back(m_compare->a().settings);
+    return m_run->unansweredAfter(static_cast<size_t>(m_step), m_settled, runs);
 }
 
 int LessonPanel::wantedHeight() const
@@ -215,7 +184,6 @@ bool LessonPanel::openLesson(const QString& path, std::vector<LoadError>& errors
     m_run = std::move(run);
     m_path = path;
     m_settled.assign(m_run->lesson.steps.size(), false);
-    m_alike.clear();
     const Lesson& lesson = m_run->lesson;
     showTitle();
     emit lessonOpened(QString::fromStdString(lesson.title));

@@ -42,6 +42,8 @@ public:
     // The questions further on, not yet answered (nor their answers shown), of the steps that
     // run on the trace the debugger shows: what stays hidden besides the open question's.
     std::vector<Quantity> unansweredOnThisRun() const;
+    // Which steps' questions are answered (or their answers shown), one a step.
+    const std::vector<bool>& answered() const { return m_settled; }
     // The question of the step shown, while it is not answered (nor its answer shown).
     std::optional<Quantity> openQuestion() const;
     // Whether the debugger shows the run of lesson step `step`.
@@ -90,10 +92,6 @@ private:
     bool m_hasNext = false;
     bool m_compact = false;
     std::vector<bool> m_settled; // each step's question answered right or shown
-    // Each question's quantity with every polygon that has the same value (a square's two
-    // triangles share a normal, a cosine and a colour): a later question hides them all.
-    std::vector<Quantity> alike(size_t step) const;
-    mutable std::vector<std::optional<std::vector<Quantity>>> m_alike;
 };
 
 } // namespace pipestep

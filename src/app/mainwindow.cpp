@@ -269,7 +269,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
             m_controller.cursor()
                 .buffers()
                 .owner[static_cast<size_t>(pixel.y()) * trace.width() + pixel.x()];
-        if (owner >= 0 && !m_covering->guard().hidesPixel(pixel))
+        if (owner >= 0 && !m_covering->guard().hidesPixel(pixel.x(), pixel.y()))
             m_controller.selectPolygon(owner);
     });
     connect(m_lesson, &LessonPanel::viewWanted, this, [this](const QString& view) {
@@ -288,6 +288,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_recent = new RecentFiles(m_ui->menuRecent, this);
     connect(m_recent, &RecentFiles::openWanted, this, &MainWindow::openScene);
     m_covering = new AnswerCovering(&m_controller, named, panels(), this);
+    m_exports->setCovering(m_covering);
     connect(m_covering, &AnswerCovering::mistakesWithheld, m_statusReport,
             &StatusReport::setMistakesWithheld);
     connect(m_covering, &AnswerCovering::mistakesWithheld, m_viewport->compareView(),

@@ -282,7 +282,7 @@ void ViewportPanel::showReadout(QPoint pixel)
     const int owner = buffers.owner[i];
     const glm::dvec3 c = trace.pixelColour(buffers, i);
     QString text = tr("pixel (%1, %2)").arg(pixel.x()).arg(pixel.y());
-    if (m_guard.hidesPixel(pixel)) {
+    if (m_guard.hidesPixel(pixel.x(), pixel.y())) {
         text += tr("   depth ?   colour ?   polygon ?   (the lesson asks: answer it first)");
     } else if (owner < 0) {
         text += tr("   empty: depth +inf, background (%1, %2, %3)")

@@ -2,6 +2,7 @@
 #include "windowexports.h"
 
 #include "animationdialog.h"
+#include "answercovering.h"
 #include "comparerun.h"
 #include "compareview.h"
 #include "edgelistpanel.h"
@@ -41,8 +42,15 @@ WindowExports::WindowExports(QWidget* window, StepController* controller, const 
 
 QString WindowExports::askForFolder(const QString& title)
 {
-    return QFileDialog::getExistingDirectory(
-        m_window, title, m_lastFolder.isEmpty() ? QDir::homePath() : m_lastFolder);
+    // The last folder written, or the nearest folder above it that is still there: a dialog
+    // opened at a folder since removed selects a name that no longer exists.
+    QString start = m_lastFolder;
+    while (!start.isEmpty() && !QFileInfo(start).isDir()) {
+        const QString above = QFileInfo(start).absolutePath();
+        start = above == start ? QString() : above;
+    }
+    return QFileDialog::getExistingDirectory(m_window, title,
+                                             start.isEmpty() ? QDir::homePath() : start);
 }
 
 void WindowExports::exportSnapshot()
@@ -71,6 +79,8 @@ bool WindowExports::exportSnapshotToFolder(const QString& folder)
     const StepController& c = *m_controller;
     SnapshotOptions options;
     options.colormap = m_panels.viewport->colormap();
+    if (m_covering)
+        options.guard = m_covering->guard();
     // The panels as clean documents for slides, drawn from what they show, whether or not in
     // front: the worked examples and the tables, never the window around them.
     const QString at = tr("at step %1 of %2").arg(c.index() + 1).arg(c.stepCount());
@@ -92,6 +102,7 @@ bool WindowExports::exportSnapshotToFolder(const QString& folder)
     if (comparing) {
         SnapshotOptions a;
         a.colormap = options.colormap;
+        a.guard = options.guard;
         for (ExportFile& file : snapshotFiles(compare->aCursor(), a)) {
             file.name = QStringLiteral("%1/%2").arg(runAFolder, file.name);
             files.push_back(std::move(file));
@@ -103,7 +114,11 @@ bool WindowExports::exportSnapshotToFolder(const QString& folder)
         return false;
     }
     m_lastFolder = folder;
-    emit written(tr("Snapshot written to %1").arg(folder));
+    emit written(options.guard.empty()
+                     ? tr("Snapshot written to %1").arg(folder)
+                     : tr("Snapshot written to %1, without what the lesson's open questions ask "
+                          "(manifest.json lists it)")
+                           .arg(folder));
     return true;
 }
 
@@ -124,6 +139,8 @@ bool WindowExports::writeHandoutTo(const QString& folder, bool answers)
     LessonHandoutOptions options;
     options.colormap = m_panels.viewport->colormap();
     options.answers = answers;
+    // Only the answers of the questions answered here: the rest stay closed on paper too.
+    options.answered = m_panels.lesson->answered();
     LessonHandoutReport report;
     QString error;
     QApplication::setOverrideCursor(Qt::WaitCursor);
@@ -139,10 +156,18 @@ bool WindowExports::writeHandoutTo(const QString& folder, bool answers)
         return false;
     }
     m_lastFolder = folder;
-    emit written(tr("%1 and %2 step folders written to %3")
-                     .arg(report.written.join(", "))
-                     .arg(report.stepFolders)
-                     .arg(folder));
+    int open = 0;
+    const Lesson& lesson = m_panels.lesson->run().lesson;
+    for (size_t i = 0; i < lesson.steps.size(); ++i)
+        open += lesson.steps[i].prompt && !options.answered[i];
+    QString message = tr("%1 and %2 step folders written to %3")
+                          .arg(report.written.join(", "))
+                          .arg(report.stepFolders)
+                          .arg(folder);
+    if (answers && open > 0)
+        message +=
+            tr("; the answers of the %n question(s) not answered here are left out", "", open);
+    emit written(message);
     return true;
 }
 
@@ -151,8 +176,7 @@ void WindowExports::exportAnimation()
     if (!m_controller->hasTrace())
         return;
     AnimationDialog dialog(m_controller->tracePointer(), m_controller->index(),
-                           m_panels.viewport->view(), m_panels.viewport->colormap(),
-                           m_window);
+                           m_panels.viewport->view(), m_panels.viewport->colormap(), m_window);
     if (dialog.exec() != QDialog::Accepted)
         return;
     const QString start = m_lastAnimation.isEmpty()

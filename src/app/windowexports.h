@@ -12,11 +12,13 @@ class QWidget;
 
 namespace pipestep {
 
+class AnswerCovering;
 class StepController;
 
 // What the window writes: a snapshot of the step (the files of pipestep-cli render, and each
 // panel as a clean document for slides) and the open lesson's handout or worksheet. Each
-// asks for a folder, starting where the last one went.
+// asks for a folder, starting where the last one went. While a lesson's question is open, each
+// holds only what the screen shows.
 class WindowExports : public QObject {
     Q_OBJECT
 public:
@@ -33,6 +35,9 @@ public:
     bool exportAnimationTo(const QString& path, const AnimationOptions& options);
     bool writeHandoutTo(const QString& folder, bool answers);
 
+    // What a lesson's unanswered questions keep back: no file holds it (set before any export).
+    void setCovering(const AnswerCovering* covering) { m_covering = covering; }
+
     QString lastFolder() const { return m_lastFolder; }
     void setLastFolder(const QString& folder) { m_lastFolder = folder; }
 
@@ -48,6 +53,7 @@ private:
     StepController* m_controller;
     Panels m_panels;
     const PanelRegistry* m_registry;
+    const AnswerCovering* m_covering = nullptr;
     QString m_lastFolder;
     QString m_lastAnimation;
 };

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # The pipeline itself: C++20 and GLM, no Qt, so it can be read and tested on its own.
 add_library(pipestep_core STATIC
+    answerguard.cpp answerguard.h
     cull.cpp cull.h
     cursor.cpp cursor.h
     edgelist.cpp edgelist.h

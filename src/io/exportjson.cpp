@@ -114,8 +114,55 @@ QByteArray matrixJson(const Trace& trace, int64_t step)
     return readableJson(root);
 }
 
+namespace {
+
+// The withheld entry, and the values it names taken out of the manifest.
+QJsonObject withheldJson(QJsonObject& root, const Trace& trace, const ManifestWithheld& kept)
+{
+    const AnswerGuard& guard = *kept.guard;
+    QJsonArray values;
+    if (guard.hidesMistakes()) {
+        QJsonObject settings = root["settings"].toObject();
+        settings["mistakes"] = QStringLiteral("withheld");
+        root["settings"] = settings;
+        values.append(QStringLiteral("settings.mistakes"));
+    }
+    if (guard.hidesCounts()) {
+        root["counts"] = QJsonValue();
+        values.append(QStringLiteral("counts"));
+    }
+    QJsonObject lights = root["lights_in_effect"].toObject();
+    QJsonArray list = lights["lights"].toArray();
+    for (int k = 0; k < trace.lightCount(); ++k)
+        if (guard.hidesLight(k)) {
+            QJsonObject light = list[k].toObject();
+            light["direction_view"] = QJsonValue();
+            list[k] = light;
+            values.append(QStringLiteral("lights_in_effect.lights[%1].direction_view").arg(k));
+        }
+    lights["lights"] = list;
+    root["lights_in_effect"] = lights;
+    for (const auto& [x, y] : guard.hiddenPixels())
+        values.append(
+            QStringLiteral("pixel (%1, %2) in depth.npy (NaN) and owner.npy (-2)").arg(x).arg(y));
+    if (!guard.ledgerCells().empty())
+        values.append(QStringLiteral("polygons.csv cells written as ?"));
+    QJsonArray questions;
+    for (const std::string& question : guard.questions())
+        questions.append(QString::fromStdString(question));
+    return {{"questions", questions},
+            {"files", QJsonArray::fromStringList(kept.files)},
+            {"values", values},
+            {"reproducible", false},
+            {"why", QStringLiteral("Taken while a lesson's question was unanswered: what it asks "
+                                   "is left out, so these files do not make the run again.")}};
+}
+
+} // namespace
+
 QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthRange& range,
-                        const QString& colormap, const QStringList& files)
+                        const QString& colormap, const QStringList& files,
+                        const ManifestWithheld& withheld)
 {
     const Settings& s = trace.settings;
     QJsonArray lights;
@@ -132,7 +179,7 @@ QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthR
         {"scanline", at.step.scanline >= 0 ? QJsonValue(at.step.scanline) : QJsonValue()},
         {"until_polygon", at.untilPolygon ? QJsonValue(*at.untilPolygon) : QJsonValue()}};
     const Scene& scene = *trace.scene;
-    const QJsonObject root{
+    QJsonObject root{
         {"generator", QStringLiteral("PipeStep %1").arg(QCoreApplication::applicationVersion())},
         {"scene", QJsonObject{{"path", QString::fromStdString(scene.sourcePath)},
                               {"format", QString::fromStdString(scene.format)},
@@ -152,6 +199,8 @@ QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthR
         {"heatmap_colormap", colormap},
         {"background", vector3(glm::dvec3(backgroundGrey))},
         {"files", QJsonArray::fromStringList(files)}};
+    if (withheld.guard)
+        root["withheld"] = withheldJson(root, trace, withheld);
     return readableJson(root);
 }
 

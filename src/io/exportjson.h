@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "answerguard.h"
 #include "depthheatmap.h"
 #include "step.h"
 #include "trace.h"
@@ -35,8 +36,18 @@ struct SnapshotStep {
     std::optional<int> untilPolygon; // when asked for as --until-polygon K
 };
 
-// manifest.json: every effective setting, the counts per status, the step and the files.
+// What a snapshot taken while a lesson's question is open leaves out: the guard's values, and
+// the files it kept back.
+struct ManifestWithheld {
+    const AnswerGuard* guard = nullptr; // none: nothing is withheld
+    QStringList files;
+};
+
+// manifest.json: every effective setting, the counts per status, the step and the files; with
+// a guard, "withheld" says what is left out and for which questions, and that the snapshot does
+// not make the run again.
 QByteArray manifestJson(const Trace& trace, const SnapshotStep& at, const DepthRange& range,
-                        const QString& colormap, const QStringList& files);
+                        const QString& colormap, const QStringList& files,
+                        const ManifestWithheld& withheld = {});
 
 } // namespace pipestep

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "folderupdate.h"
+#include "quantity.h"
 #include "step.h"
 #include "trace.h"
 
@@ -31,12 +32,13 @@ QByteArray edgesCsv(const Trace& trace, const Step& step);
 // The ledger's Copy as CSV writes the same table, for the rows it shows: `polygons` in their
 // order (empty: every polygon in file order), and what a lesson's question still keeps back
 // written as "?" (`withheld`: a polygon and its PolygonsCsvPart bits).
+// (The bits of the ledger's cells an AnswerGuard keeps back.)
 enum PolygonsCsvPart : unsigned {
-    CsvNormal = 1,
-    CsvCosine = 2,
-    CsvColour = 4,
-    CsvDrawn = 8,
-    CsvKept = 16,
+    CsvNormal = ShowsLedgerNormal,
+    CsvCosine = ShowsLedgerCosine,
+    CsvColour = ShowsLedgerColour,
+    CsvDrawn = ShowsLedgerDrawn,
+    CsvKept = ShowsLedgerKept,
 };
 struct PolygonsCsvRows {
     std::vector<int> polygons;

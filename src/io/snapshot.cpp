@@ -16,6 +16,9 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 
+#include <limits>
+#include <memory>
+
 namespace pipestep {
 
 QByteArray pngBytes(const QImage& image)
@@ -30,10 +33,39 @@ QByteArray pngBytes(const QImage& image)
     return bytes;
 }
 
+namespace {
+
+// The depth and owner arrays with the pixels a question asks marked unknown: NaN and -2 (as
+// no polygon's number and not the background's -1).
+std::vector<ExportFile> withheldArrays(const FrameBuffer& buffers,
+                                       const std::vector<std::pair<int, int>>& pixels)
+{
+    auto depth = std::make_shared<std::vector<float>>(buffers.depth.begin(), buffers.depth.end());
+    auto owner = std::make_shared<std::vector<int32_t>>(buffers.owner.begin(), buffers.owner.end());
+    for (const auto& [x, y] : pixels)
+        if (x >= 0 && y >= 0 && x < buffers.width && y < buffers.height) {
+            const size_t i = static_cast<size_t>(y) * buffers.width + x;
+            (*depth)[i] = std::numeric_limits<float>::quiet_NaN();
+            (*owner)[i] = withheldOwner;
+        }
+    const int rows = buffers.height, columns = buffers.width;
+    return {{"depth.npy",
+             {},
+             [depth, rows, columns](const WriteSink& sink) {
+                 return npyFloat32(depth->data(), rows, columns)(sink);
+             }},
+            {"owner.npy", {}, [owner, rows, columns](const WriteSink& sink) {
+                 return npyInt32(owner->data(), rows, columns)(sink);
+             }}};
+}
+
+} // namespace
+
 std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& options)
 {
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();
+    const AnswerGuard& guard = options.guard;
     // The heatmap's range is known from the Cull step on; before it the z-buffer is empty.
     const DepthRange range = cursor.hasCulled() ? drawableDepthRange(trace) : DepthRange();
 
@@ -41,49 +73,65 @@ std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& opt
     for (int p = 0; p < trace.polygonCount(); ++p)
         drawn[p] = cursor.pixelsDrawnSoFar(p);
 
+    // Every file but those a lesson's unanswered question keeps back.
     std::vector<ExportFile> files;
+    QStringList withheld;
+    auto add = [&](ExportFile file) {
+        if (guard.withholdsFile(file.name.toStdString()))
+            withheld << file.name;
+        else
+            files.push_back(std::move(file));
+    };
     const int64_t step = cursor.index();
-    files.push_back({"matrix.json", matrixJson(trace, step)});
+    add({"matrix.json", matrixJson(trace, step)});
     // The tables as they are written, never whole in memory.
-    files.push_back({"vertices.csv", {}, [&trace, step](const WriteSink& sink) {
-                         return writeVerticesCsv(trace, step, sink);
-                     }});
-    files.push_back({"polygons.csv",
-                     {},
-                     [&trace, step, drawn = std::move(drawn),
-                      owned = cursor.pixelsOwned()](const WriteSink& sink) {
-                         return writePolygonsCsv(trace, step, drawn, owned, {}, sink);
-                     }});
-    files.push_back({"edges.csv", {}, [&trace, at = cursor.step()](const WriteSink& sink) {
-                         return writeEdgesCsv(trace, at, sink);
-                     }});
-    files.push_back(
-        {"depth.npy", {}, npyFloat32(buffers.depth.data(), buffers.height, buffers.width)});
-    files.push_back(
-        {"owner.npy", {}, npyInt32(buffers.owner.data(), buffers.height, buffers.width)});
+    add({"vertices.csv", {}, [&trace, step](const WriteSink& sink) {
+             return writeVerticesCsv(trace, step, sink);
+         }});
+    add({"polygons.csv",
+         {},
+         [&trace, step, drawn = std::move(drawn), owned = cursor.pixelsOwned(),
+          rows = PolygonsCsvRows{{}, guard.ledgerCells()}](const WriteSink& sink) {
+             return writePolygonsCsv(trace, step, drawn, owned, rows, sink);
+         }});
+    add({"edges.csv", {}, [&trace, at = cursor.step()](const WriteSink& sink) {
+             return writeEdgesCsv(trace, at, sink);
+         }});
+    const std::vector<std::pair<int, int>> pixels = guard.hiddenPixels();
+    if (pixels.empty()) {
+        add({"depth.npy", {}, npyFloat32(buffers.depth.data(), buffers.height, buffers.width)});
+        add({"owner.npy", {}, npyInt32(buffers.owner.data(), buffers.height, buffers.width)});
+    } else {
+        for (ExportFile& file : withheldArrays(buffers, pixels))
+            add(std::move(file));
+    }
     {
         // Each picture made, encoded and let go before the next: a large window's are hundreds
         // of megabytes each.
         const QImage image = colourImageForFile(trace, buffers);
-        files.push_back({"image.png", pngBytes(image)});
+        add({"image.png", pngBytes(image)});
         // A small window's image for a slide too: enlarged by a whole factor, each pixel a
         // square.
         if (std::max(image.width(), image.height()) < 220)
-            files.push_back({"image-large.png", pngBytes(sharpEnlarged(image, 220))});
+            add({"image-large.png", pngBytes(sharpEnlarged(image, 220))});
     }
-    files.push_back(
-        {"zbuffer.png", pngBytes(depthHeatmapWithLegend(buffers, range, options.colormap)
+    add({"zbuffer.png", pngBytes(depthHeatmapWithLegend(buffers, range, options.colormap)
                                      .convertToFormat(QImage::Format_RGB888))});
     for (const auto& [name, image] : options.extraImages)
-        files.push_back({name, pngBytes(image)});
+        add({name, pngBytes(image)});
 
     QStringList names{"manifest.json"};
     for (const ExportFile& f : files)
         names << f.name;
     const SnapshotStep at{cursor.index(), cursor.step(), options.untilPolygon};
-    files.insert(
-        files.begin(),
-        {"manifest.json", manifestJson(trace, at, range, colormapName(options.colormap), names)});
+    ManifestWithheld kept;
+    if (!guard.empty()) {
+        kept.guard = &guard;
+        kept.files = withheld;
+    }
+    files.insert(files.begin(),
+                 {"manifest.json",
+                  manifestJson(trace, at, range, colormapName(options.colormap), names, kept)});
     return files;
 }
 

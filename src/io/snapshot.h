@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "answerguard.h"
 #include "colormap.h"
 #include "cursor.h"
 #include "folderupdate.h"
@@ -29,10 +30,15 @@ struct SnapshotOptions {
     Colormap colormap = Colormap::Viridis;
     std::optional<int> untilPolygon;
     std::vector<std::pair<QString, QImage>> extraImages; // e.g. panels as displayed
+    // What a lesson's unanswered questions keep back, as the window hides it.
+    AnswerGuard guard;
 };
 
 // Every file of a snapshot of the run at the cursor, ready to write: manifest.json, matrix.json,
 // vertices.csv, polygons.csv, depth.npy, owner.npy, image.png, zbuffer.png and the extras.
+// What the guard withholds is left out: whole files, polygons.csv's cells as "?", the asked
+// pixels in depth.npy and owner.npy as NaN and withheldOwner, and in manifest.json the values it
+// names, with a "withheld" entry that lists them all.
 std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& options);
 
 // The files an earlier snapshot in `folder` consists of, as its manifest.json lists them: only
@@ -47,5 +53,8 @@ bool writeExportFiles(const QString& folder, const std::vector<ExportFile>& file
                       OutputSet names = OutputSet::Snapshot, const QStringList& inputs = {});
 
 QByteArray pngBytes(const QImage& image);
+
+// owner.npy's value at a pixel a question asks about: neither a polygon nor the background.
+constexpr int32_t withheldOwner = -2;
 
 } // namespace pipestep

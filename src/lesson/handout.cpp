@@ -427,7 +427,7 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
         if (!step.prompt) {
             std::vector<Asked> open;
             for (const Asked& a : asked)
-                if (!options.answers || a.step > i)
+                if (!options.gives(a.step) || a.step > i)
                     open.push_back(a);
             const QString tables = stageTables(cursor.trace(), cursor, at, named);
             const QStringList answering = answersIn(tables, open);
@@ -443,6 +443,18 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                                    "<p>Your answer: ______________________</p></div>")
                         .arg(question)
                         .arg(markdownHtml(step.prompt->question));
+            if (!options.gives(i)) {
+                // Asked from the window before it was answered there.
+                answerParts.push_back(
+                    {QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p class='slide'>Not "
+                                    "answered in the window yet: its answer is left out. "
+                                    "<code>pipestep-cli handout</code> writes every answer.</p>")
+                         .arg(question)
+                         .arg(i + 1)
+                         .arg(markdownHtml(step.prompt->question)),
+                     QString(), question});
+                continue;
+            }
             // Taken where the prompt reveals it, as the window checks it.
             Cursor answer = run.answerCursorAt(i);
             const QuantityValue value = evaluate(step.prompt->quantity, answer);
@@ -506,7 +518,8 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
     return html + "</body></html>";
 }
 
-QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& steps, bool answers)
+QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& steps,
+                      HandoutOptions options)
 {
     QTextDocument doc;
     for (size_t i = 0; i < steps.size(); ++i) {
@@ -523,7 +536,8 @@ QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& step
         add("b", steps[i].compareB);
         add("difference", steps[i].difference);
     }
-    doc.setHtml(handoutHtml(run, steps, {true, answers}));
+    options.forPdf = true;
+    doc.setHtml(handoutHtml(run, steps, options));
     QByteArray bytes;
     QBuffer buffer(&bytes);
     buffer.open(QIODevice::WriteOnly);

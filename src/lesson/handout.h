@@ -49,6 +49,14 @@ struct HandoutOptions {
     bool forPdf = false;
     // The answers worked out at the end; without them, a worksheet.
     bool answers = true;
+    // Which steps' answers may be given (one a step; empty: all): from the window, only those
+    // answered there. The others are left out, their numbers too, as on a worksheet.
+    std::vector<bool> answered;
+
+    bool gives(size_t step) const
+    {
+        return answers && (answered.empty() || (step < answered.size() && answered[step]));
+    }
 };
 
 // The handout of a lesson: its narration, the images, the matrices and tables of each step,
@@ -58,6 +66,6 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
 
 // The same, as a PDF (A4).
 QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& steps,
-                      bool answers = true);
+                      HandoutOptions options = {});
 
 } // namespace pipestep

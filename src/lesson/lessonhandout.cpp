@@ -20,12 +20,14 @@ QString stepFolderName(int step)
 }
 
 // On a worksheet every question is open at once: its pictures leave out what any asks that a
-// picture shows (a light's direction after V, which polygons are culled).
-WireframeHidden askedOnTheWorksheet(const Lesson& lesson)
+// picture shows (a light's direction after V, which polygons are culled). So do the window's
+// handout's for the questions not answered there.
+WireframeHidden askedAndOpen(const Lesson& lesson, const std::vector<bool>& answered)
 {
     WireframeHidden hidden;
-    for (const LessonStep& step : lesson.steps) {
-        if (!step.prompt)
+    for (size_t i = 0; i < lesson.steps.size(); ++i) {
+        const LessonStep& step = lesson.steps[i];
+        if (!step.prompt || answered[i])
             continue;
         const Quantity& q = step.prompt->quantity;
         const unsigned shows = quantityInfo(q.kind).shows;
@@ -48,9 +50,15 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
     const QDir out(folder);
     FolderUpdate update(folder, OutputSet::Handout);
     std::vector<HandoutStep> handout;
-    const WireframeHidden hidden =
-        options.answers ? WireframeHidden() : askedOnTheWorksheet(run.lesson);
     const size_t count = run.lesson.steps.size();
+    // What each step may give: a worksheet's no answer, the window's those answered there.
+    std::vector<bool> answered(count, options.answers);
+    for (size_t i = 0; i < count && i < options.answered.size(); ++i)
+        answered[i] = options.answers && options.answered[i];
+    bool allAnswered = true;
+    for (size_t i = 0; i < count; ++i)
+        allAnswered = allAnswered && (!run.lesson.steps[i].prompt || answered[i]);
+    const WireframeHidden hidden = askedAndOpen(run.lesson, answered);
     // A step's snapshot is written as soon as it is made, so the lesson's files are never all
     // in memory at once.
     for (size_t i = 0; i < count; ++i) {
@@ -60,15 +68,21 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
             update.retire(name + '/' + earlier);
         for (const QString& earlier : earlierSnapshotFiles(out.filePath(name + '/' + runAFolder)))
             update.retire(name + '/' + runAFolder + '/' + earlier);
+        const LessonStep& step = run.lesson.steps[i];
+        const int highlight = step.polygon ? *step.polygon : cursor.step().polygon;
+        // The step's files keep back what its question and those to come on its run ask, as
+        // the window does at that step.
+        AnswerGuard::Shown shown{highlight, std::nullopt};
+        if (step.pixel)
+            shown.pixel = *step.pixel;
+        snapshot.guard = run.guardAt(i, answered, shown);
         for (const ExportFile& file : snapshotFiles(cursor, snapshot))
             if (!file.writeTo(update, name + '/' + file.name, error))
                 return false;
-        const LessonStep& step = run.lesson.steps[i];
-        const int highlight = step.polygon ? *step.polygon : cursor.step().polygon;
         handout.push_back(handoutStep(cursor, options.colormap, highlight, hidden));
-        // Its animation plays on past the step: a worksheet, every question open, leaves it out.
+        // Its animation plays on past the step: with any question open it is left out.
         AnimationOptions animate;
-        if (options.answers && lessonAnimationOptions(run, i, options.colormap, animate)) {
+        if (allAnswered && lessonAnimationOptions(run, i, options.colormap, animate)) {
             Animation animation(run.trace(i), animate);
             AnimationReport written;
             QByteArray gif;
@@ -102,11 +116,12 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
                           step.prompt && step.prompt->quantity.kind == QuantityKind::Mistake);
         }
     }
-    if (!update.write("handout.html", handoutHtml(run, handout, {false, options.answers}).toUtf8(),
-                      error))
+    HandoutOptions page;
+    page.answers = options.answers;
+    page.answered = answered;
+    if (!update.write("handout.html", handoutHtml(run, handout, page).toUtf8(), error))
         return false;
-    if (options.pdf &&
-        !update.write("handout.pdf", handoutPdf(run, handout, options.answers), error))
+    if (options.pdf && !update.write("handout.pdf", handoutPdf(run, handout, page), error))
         return false;
     if (!options.pdf)
         update.retire("handout.pdf");

@@ -13,6 +13,10 @@ struct LessonHandoutOptions {
     Colormap colormap = Colormap::Viridis;
     bool pdf = true;     // handout.pdf besides handout.html
     bool answers = true; // the answers worked out at the end; without them, a worksheet
+    // The steps whose answers may be given (one a step; empty: all). The window's handout gives
+    // only those answered there: the others' answers, and what would tell them (a step folder's
+    // files, a picture's labels, the animations), are left out as on a worksheet.
+    std::vector<bool> answered;
 };
 
 // What writing a handout did besides writing it.

@@ -13,6 +13,8 @@
 #include <QDir>
 #include <QFileInfo>
 
+#include <algorithm>
+
 namespace pipestep {
 
 namespace {
@@ -74,6 +76,62 @@ Cursor LessonRun::answerCursorAt(size_t step) const
     Cursor cursor(trace(step));
     cursor.seek(step < answerIndex.size() ? answerIndex[step] : stepIndex[step]);
     return cursor;
+}
+
+const std::vector<Quantity>& LessonRun::alike(size_t step) const
+{
+    if (m_alike.size() != lesson.steps.size())
+        m_alike.assign(lesson.steps.size(), std::nullopt);
+    if (m_alike[step])
+        return *m_alike[step];
+    const Prompt& prompt = *lesson.steps[step].prompt;
+    std::vector<Quantity> same{prompt.quantity};
+    const unsigned polygonCells = ShowsLedgerNormal | ShowsLedgerCosine | ShowsLedgerColour;
+    // (Looked for in a lesson's small scenes; a very large one's few alike are left.)
+    constexpr int mostPolygons = 5000;
+    if (prompt.quantity.polygon >= 0 && (quantityInfo(prompt.quantity.kind).shows & polygonCells) &&
+        static_cast<int>(scene->polygons.size()) <= mostPolygons) {
+        Cursor cursor = answerCursorAt(step);
+        const std::vector<double> value = evaluate(prompt.quantity, cursor).values;
+        for (int p = 0; p < cursor.trace().polygonCount(); ++p) {
+            Quantity other = prompt.quantity;
+            other.polygon = p;
+            if (p == prompt.quantity.polygon)
+                continue;
+            const QuantityValue v = evaluate(other, cursor);
+            if (v.ok() && answerMatches(value, v.values, prompt.tolerance))
+                same.push_back(other);
+        }
+    }
+    m_alike[step] = same;
+    return *m_alike[step];
+}
+
+std::vector<Quantity> LessonRun::unansweredAfter(size_t step, const std::vector<bool>& answered,
+                                                 const std::vector<Settings>& shown) const
+{
+    std::vector<Quantity> open;
+    for (size_t i = step + 1; i < lesson.steps.size(); ++i) {
+        if (!lesson.steps[i].prompt || (i < answered.size() && answered[i]))
+            continue;
+        if (std::find(shown.begin(), shown.end(), settingsOf(i)) == shown.end())
+            continue;
+        for (const Quantity& q : alike(i))
+            open.push_back(q);
+    }
+    return open;
+}
+
+AnswerGuard LessonRun::guardAt(size_t step, const std::vector<bool>& answered,
+                               AnswerGuard::Shown shown) const
+{
+    const LessonStep& s = lesson.steps[step];
+    const bool open = s.prompt && !(step < answered.size() && answered[step]);
+    std::vector<Settings> runs{settingsOf(step)};
+    if (const std::shared_ptr<const Trace> a = compareTrace(step))
+        runs.push_back(a->settings);
+    return AnswerGuard(open ? std::optional(s.prompt->quantity) : std::nullopt,
+                       unansweredAfter(step, answered, runs), shown);
 }
 
 bool loadLesson(const QString& path, LessonRun& run, std::vector<LoadError>& errors,

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "answerguard.h"
 #include "cursor.h"
 #include "lesson.h"
 #include "loaderror.h"
@@ -9,6 +10,7 @@
 #include <QString>
 
 #include <memory>
+#include <optional>
 #include <vector>
 
 namespace pipestep {
@@ -39,6 +41,19 @@ public:
     // Why the latest run asked for was refused, if it was.
     const std::string& refusal() const { return m_refusal; }
 
+    // Step `step`'s question with every polygon that has the same value (a square's two
+    // triangles share a normal, a cosine and a colour): a question still to come hides them all.
+    const std::vector<Quantity>& alike(size_t step) const;
+    // The questions after step `step` not yet answered (`answered`, one a step; empty: none
+    // is), of the steps whose run one of `shown` is: what a view of those runs keeps back
+    // besides the open question.
+    std::vector<Quantity> unansweredAfter(size_t step, const std::vector<bool>& answered,
+                                          const std::vector<Settings>& shown) const;
+    // What a view of step `step`'s own run keeps back while the questions not `answered` are
+    // open: its question (unless answered) and those after it on the same run.
+    AnswerGuard guardAt(size_t step, const std::vector<bool>& answered,
+                        AnswerGuard::Shown shown = {}) const;
+
 private:
     // The run of `settings`: `kept` when it is that run, else made anew and kept there.
     std::shared_ptr<const Trace> runOf(const Settings& settings,
@@ -46,6 +61,7 @@ private:
     mutable std::shared_ptr<const Trace> m_trace;        // the latest run, for the steps like it
     mutable std::shared_ptr<const Trace> m_compareTrace; // the latest run A
     mutable std::string m_refusal;
+    mutable std::vector<std::optional<std::vector<Quantity>>> m_alike;
 };
 
 // Reads, loads and runs a lesson and checks what only a run can tell: each step's run can be
