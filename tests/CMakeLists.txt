@@ -69,6 +69,14 @@ foreach(name mainwindow stepping windowruns presentation lessonwindow lessonexpo
     pipestep_test(${name} LIBS pipestep_app)
     target_sources(tst_${name} PRIVATE windowtest.cpp windowtest.h)
 endforeach()
+# The walks over every shipped prompt and every way to move check the lessons' rules, not
+# memory: the release build runs them, the sanitizers' build only the rest of the file.
+if(PIPESTEP_SANITIZE)
+    set_property(TEST lessonexports PROPERTY DISABLED TRUE)
+    add_test(NAME lessonexports-keys COMMAND tst_lessonexports showTheAnswerLetsTheRunGoOn
+        theWindowsKeysWorkFromTheAnswerField aLessonOpenedAtStartTakesTheAnswerAtOnce)
+    set_tests_properties(lessonexports-keys PROPERTIES ENVIRONMENT "${PIPESTEP_TEST_ENVIRONMENT}")
+endif()
 # The window on a screen of twice the density: the viewport drawn at its device pixels.
 add_test(NAME mainwindow-scale-2 COMMAND tst_mainwindow theViewportIsSharpOnADenseScreen)
 set_tests_properties(mainwindow-scale-2 PROPERTIES ENVIRONMENT

@@ -781,6 +781,7 @@ void TestMainWindow::emptyPixelsAreUnmistakableAtAnyZoom()
     QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
     StepController& c = m_window->controller();
     QCOMPARE(c.trace().width(), 12);
+    c.setStepLimit(std::nullopt); // past the lesson's questions, to the whole z-buffer
     c.runToEnd();
     c.selectPolygon(-1);
     const FrameBuffer& buffers = c.trace().finalBuffers;

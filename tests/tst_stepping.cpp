@@ -135,8 +135,17 @@ void TestStepping::keysWorkWhateverHasFocus()
     QTest::keyClick(answer, Qt::Key_Home);
     QCOMPARE(answer->cursorPosition(), 0);
     QCOMPARE(c.index(), at);
-    QTest::keyClick(answer, Qt::Key_F10); // not a key of text: it steps
-    QVERIFY(c.index() != at);
+    // Not a key of text: F10 is the window's, which holds the run at the open question and
+    // says why beside it.
+    QTest::keyClick(answer, Qt::Key_F10);
+    QCOMPARE(c.index(), at);
+    QVERIFY(m_window->lessonPanel()->feedback().startsWith("Held here"));
+    QTest::keyClick(answer, Qt::Key_End);
+    QCOMPARE(answer->cursorPosition(), 3);
+    QCOMPARE(c.index(), at);
+    QTest::keyClick(answer, Qt::Key_Home, Qt::ShiftModifier);
+    QTest::keyClick(answer, Qt::Key_Backspace);
+    QVERIFY(answer->text().isEmpty()); // the text's keys stay the text's
 }
 
 void TestStepping::theKeysListedAreTheActionsKeys()

@@ -11,6 +11,31 @@
 
 namespace pipestep {
 
+namespace {
+
+// The keys a field of free text needs for its text: typing and moving in it without Ctrl or
+// Alt, and the editing keys everyone knows. The rest (Ctrl+E, the F keys) are the window's,
+// though a line edit would take some of them (Ctrl+E is its end of line on X11).
+bool isTextKey(const QKeyEvent* key)
+{
+    const Qt::KeyboardModifiers held = key->modifiers() & ~(Qt::ShiftModifier | Qt::KeypadModifier);
+    if (key->key() >= Qt::Key_F1 && key->key() <= Qt::Key_F35)
+        return false;
+    if (held == Qt::NoModifier)
+        return true;
+    for (QKeySequence::StandardKey editing :
+         {QKeySequence::Copy, QKeySequence::Paste, QKeySequence::Cut, QKeySequence::Undo,
+          QKeySequence::Redo, QKeySequence::SelectAll, QKeySequence::MoveToNextWord,
+          QKeySequence::MoveToPreviousWord, QKeySequence::SelectNextWord,
+          QKeySequence::SelectPreviousWord, QKeySequence::DeleteStartOfWord,
+          QKeySequence::DeleteEndOfWord})
+        if (key->matches(editing))
+            return true;
+    return false;
+}
+
+} // namespace
+
 DebuggerKeys::DebuggerKeys(QMainWindow* window, QWidget* home)
     : QObject(window), m_window(window), m_home(home)
 {
@@ -27,7 +52,7 @@ bool DebuggerKeys::eventFilter(QObject* watched, QEvent* event)
     const auto* key = static_cast<QKeyEvent*>(event);
     auto* line = qobject_cast<QLineEdit*>(widget);
     const bool freeText = line && !qobject_cast<QAbstractSpinBox*>(line->parentWidget());
-    if (event->type() == QEvent::ShortcutOverride && !freeText) {
+    if (event->type() == QEvent::ShortcutOverride && !(freeText && isTextKey(key))) {
         const QKeySequence pressed(key->keyCombination());
         for (QAction* action : m_window->findChildren<QAction*>())
             if (action->isEnabled() && action->shortcuts().contains(pressed))

@@ -9,8 +9,9 @@ class QWidget;
 namespace pipestep {
 
 // The debugger's keys work whatever has focus: a spin box, a combo box or a table lets an
-// action's key through (only a field of free text keeps Home and Ctrl+Left for its text), and
-// Escape leaves an editor for `home`, the viewport.
+// action's key through; a field of free text keeps only its typing and editing keys (Home,
+// Ctrl+Left, Ctrl+C...) and lets the window's others through (Ctrl+E, F10); Escape leaves an
+// editor for `home`, the viewport.
 class DebuggerKeys : public QObject {
     Q_OBJECT
 public:

@@ -40,6 +40,10 @@ LessonPanel::LessonPanel(StepController* controller, QWidget* parent)
     connect(m_ui->checkButton, &QPushButton::clicked, this, &LessonPanel::check);
     connect(m_ui->answerEdit, &QLineEdit::returnPressed, this, &LessonPanel::check);
     connect(m_ui->revealButton, &QPushButton::clicked, this, &LessonPanel::reveal);
+    // A run of the user's own (settings changed) holds no question of the lesson's.
+    connect(controller, &StepController::traceChanged, this, &LessonPanel::holdAtTheQuestions);
+    // Said where the student looks, beside the question (the status bar may be out of sight).
+    connect(controller, &StepController::held, m_ui->feedback, &QLabel::setText);
     // The words as the fonts at hand really lay them out: once they need scrolling (a font
     // wider than the one the layout was made with, a late relayout), the panel asks again for
     // the height they need.
@@ -163,6 +167,42 @@ std::vector<Quantity> LessonPanel::unansweredOnThisRun() const
     return m_run->unansweredAfter(static_cast<size_t>(m_step), m_settled, runs);
 }
 
+void LessonPanel::holdAtTheQuestions()
+{
+    // The step each unanswered question of this run is asked at, from the one shown on: past
+    // it the run shows what the question asks. (A question further on that is asked at an
+    // earlier step of the run is passed already.)
+    if (!m_run || m_step < 0 || m_step >= stepCount() || !m_controller->hasTrace() ||
+        m_controller->trace().scene != m_run->scene) {
+        m_controller->setStepLimit(std::nullopt);
+        return;
+    }
+    const Settings& shown = m_controller->trace().settings;
+    const int64_t here = m_run->stepIndex[m_step];
+    std::optional<int64_t> limit;
+    size_t asking = 0;
+    for (size_t i = static_cast<size_t>(m_step); i < m_run->lesson.steps.size(); ++i) {
+        const int64_t at = m_run->stepIndex[i];
+        if (!m_run->lesson.steps[i].prompt || m_settled[i] || m_run->settingsOf(i) != shown ||
+            at < here || (limit && at >= *limit))
+            continue;
+        limit = at;
+        asking = i;
+    }
+    if (!limit) {
+        m_controller->setStepLimit(std::nullopt);
+        return;
+    }
+    const QString why =
+        asking == static_cast<size_t>(m_step)
+            ? tr("Held here: the next steps of the run show the answer to the lesson's question. "
+                 "Answer it, or press Show the answer.")
+            : tr("Held here: lesson step %1 asks what the run shows from here on. Go on with "
+                 "the lesson's Next.")
+                  .arg(asking + 1);
+    m_controller->setStepLimit(limit, why);
+}
+
 int LessonPanel::wantedHeight() const
 {
     // What the panel is now, with the narration's box as tall as its text laid out across the
@@ -209,6 +249,7 @@ void LessonPanel::closeLesson()
     m_ui->nextButton->setText(tr("&Next >"));
     m_ui->backButton->setEnabled(false);
     m_ui->nextButton->setEnabled(false);
+    m_controller->setStepLimit(std::nullopt);
     emit questionsChanged();
     emit lessonClosed();
 }
@@ -222,7 +263,9 @@ void LessonPanel::showStep(int index)
     // A comparison is the step's own: the next step starts its own or none.
     if (m_compare)
         m_compare->abandon();
-    // The run this step needs, then its cursor: the debugger moves with the lesson.
+    // The run this step needs, then its cursor: the debugger moves with the lesson, past any
+    // question of the step before.
+    m_controller->setStepLimit(std::nullopt);
     if (!showsRunOf(index))
         m_controller->showRun(m_run->scene, m_run->trace(index));
     m_controller->seek(m_run->stepIndex[index]);
@@ -286,8 +329,13 @@ void LessonPanel::showStep(int index)
             std::min(metrics.horizontalAdvance(m_ui->answerEdit->placeholderText()) +
                          metrics.averageCharWidth() * 3,
                      metrics.averageCharWidth() * 40));
+        // The answer is typed at once, the first step too (before the window is shown, Qt
+        // gives it the focus when it is); the window's keys still step.
+        m_ui->answerEdit->setFocus(Qt::OtherFocusReason);
     }
-    // Until it is answered, what would give the answer away is covered.
+    // Until it is answered, what would give the answer away is covered, and the run stops
+    // before it shows it.
+    holdAtTheQuestions();
     emit questionsChanged();
     // The panel the narration talks about comes forward; the question stays in sight beside
     // it (the lesson has its own place in the window).
@@ -351,10 +399,11 @@ void LessonPanel::check()
         return;
     }
     if (answerMatches(value.values, given, prompt.tolerance)) {
+        m_settled[m_step] = true;
+        holdAtTheQuestions();
         m_ui->feedback->setText(
             tr("Right: %1.").arg(QString::fromStdString(answerText(value.values))) +
             moveToTheReveal());
-        m_settled[m_step] = true;
         emit questionsChanged(); // now the panels may show how it is worked out
         return;
     }
@@ -379,8 +428,11 @@ QString LessonPanel::moveToTheReveal()
     const std::optional<Step>& reveal = m_run->lesson.steps[m_step].prompt->reveal;
     if (!reveal)
         return {};
-    // A prediction is of what comes next: the run goes on to show it.
+    // A prediction is of what comes next: the run goes on to show it, whatever a question
+    // further on holds back (the lesson's own move).
+    m_controller->setStepLimit(std::nullopt);
     m_controller->seek(m_run->answerIndex[m_step]);
+    holdAtTheQuestions();
     return tr(" The run is now at %1.").arg(QString::fromStdString(stepTitle(*reveal)));
 }
 
@@ -390,12 +442,13 @@ void LessonPanel::reveal()
         return;
     Cursor cursor = m_run->answerCursorAt(m_step);
     const QuantityValue value = evaluate(m_run->lesson.steps[m_step].prompt->quantity, cursor);
+    m_settled[m_step] = true;
+    holdAtTheQuestions();
     m_ui->feedback->setText(
         tr("The answer: %1.").arg(QString::fromStdString(answerText(value.values))) +
         moveToTheReveal());
     m_ui->worked->setPlainText(QString::fromStdString(value.worked));
     m_ui->worked->show();
-    m_settled[m_step] = true;
     emit questionsChanged();
     // The numbers of the working are in the step's panel.
     const LessonStep& step = m_run->lesson.steps[m_step];

@@ -78,6 +78,8 @@ protected:
 
 private:
     void keepQuestionWhole();
+    // Stepping stops where an unanswered question of the run shown is asked.
+    void holdAtTheQuestions();
     // Moves the run on to where the prompt's answer is taken, if that is a later step; what to
     // add to the feedback about it.
     QString moveToTheReveal();

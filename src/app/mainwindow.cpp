@@ -208,16 +208,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_animationAction = new QAction(tr("Export &animation..."), this);
     m_animationAction->setObjectName("actionExportAnimation");
     m_animationAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
-    m_animationAction->setToolTip(
-        tr("Write an animated GIF of the run from this step on, frame by frame, for slides"));
     m_ui->menuFile->insertAction(m_ui->actionCopyViewport, m_animationAction);
     connect(m_animationAction, &QAction::triggered, m_exports, &WindowExports::exportAnimation);
     auto animationActionState = [this] {
-        // It plays on past the step: in a lesson it would show what its questions ask.
-        m_animationAction->setEnabled(m_controller.hasTrace() && !m_lesson->hasLesson());
+        // It plays on past the step: while the run is held at a lesson's question it would
+        // show what the question asks.
+        const bool held = m_controller.stepLimit().has_value();
+        m_animationAction->setEnabled(m_controller.hasTrace() && !held);
+        m_animationAction->setToolTip(
+            held ? tr("Not while the run is held at a lesson's question: the animation would "
+                      "show its answer")
+                 : tr("Write an animated GIF of the run from this step on, frame by frame, for "
+                      "slides"));
     };
-    connect(m_lesson, &LessonPanel::lessonOpened, this, animationActionState);
-    connect(m_lesson, &LessonPanel::lessonClosed, this, animationActionState);
+    connect(m_lesson, &LessonPanel::questionsChanged, this, animationActionState);
     connect(&m_controller, &StepController::traceChanged, this, animationActionState);
     animationActionState();
     connect(m_ui->actionCopyViewport, &QAction::triggered, this, &MainWindow::copyViewport);
@@ -252,6 +256,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
         showError(tr("The pipeline cannot run this"),
                   tr("%1.\n\nThe scene and settings shown before are kept.").arg(why));
     });
+    connect(&m_controller, &StepController::held, this,
+            [this](const QString& why) { statusBar()->showMessage(why, 8000); });
     connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
     connect(m_lesson, &LessonPanel::panelWanted, this, [this](const QString& name) {
         m_lessonPanel = name;

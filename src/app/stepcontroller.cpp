@@ -7,6 +7,8 @@
 #include <QTimer>
 #include <QtConcurrent/QtConcurrentRun>
 
+#include <algorithm>
+
 namespace pipestep {
 
 StepController::StepController(QObject* parent) : QObject(parent), m_limits(defaultRunLimits())
@@ -205,6 +207,20 @@ void StepController::moved(int64_t before)
     emit cursorChanged();
 }
 
+void StepController::setStepLimit(std::optional<int64_t> limit, const QString& why)
+{
+    m_stepLimit = limit;
+    m_limitWhy = why;
+}
+
+int64_t StepController::heldAt(int64_t target, int64_t before)
+{
+    if (!m_stepLimit || target <= *m_stepLimit || target <= before)
+        return target;
+    emit held(m_limitWhy);
+    return std::max(before, *m_stepLimit);
+}
+
 void StepController::step(bool forward, Granularity granularity)
 {
     if (!m_cursor)
@@ -214,6 +230,8 @@ void StepController::step(bool forward, Granularity granularity)
         m_cursor->stepForward(granularity);
     else
         m_cursor->stepBack(granularity);
+    if (const int64_t at = heldAt(m_cursor->index(), before); at != m_cursor->index())
+        m_cursor->seek(at);
     moved(before);
 }
 
@@ -253,7 +271,7 @@ void StepController::seek(qint64 index)
     if (!m_cursor)
         return;
     const int64_t before = m_cursor->index();
-    m_cursor->seek(index);
+    m_cursor->seek(heldAt(index, before));
     moved(before);
 }
 

@@ -59,6 +59,11 @@ public:
     // The user changed the settings: they run, and the change can be undone. `what` names it
     // for the Edit menu ("Undo ambient"); a view change merges with the one just before.
     void editSettings(const Settings& settings, const QString& what, bool viewChange = false);
+    // No move forward goes past step `limit` (a lesson's question asked there is open, and
+    // what follows would show its answer); `why` says so when a move is held there. Moves
+    // back, and every move without a limit, are the user's.
+    void setStepLimit(std::optional<int64_t> limit, const QString& why = QString());
+    std::optional<int64_t> stepLimit() const { return m_stepLimit; }
 
 public slots:
     void setScene(std::shared_ptr<const Scene> scene, const Settings& settings);
@@ -92,6 +97,8 @@ signals:
     // A run could not be made (too large, or out of what the arithmetic holds): the scene and
     // settings of the run shown before are back.
     void runRefused(const QString& why);
+    // A move forward stopped at the step limit: `why` is the lesson's reason.
+    void held(const QString& why);
 
 private:
     // What a worker hands back.
@@ -108,6 +115,7 @@ private:
     void adopt(std::shared_ptr<const Trace> trace, std::shared_ptr<Trace> own = nullptr);
     void step(bool forward, Granularity granularity);
     void moved(int64_t before);
+    int64_t heldAt(int64_t target, int64_t before);
     void pollProgress();
 
     std::shared_ptr<const Scene> m_scene;
@@ -123,6 +131,8 @@ private:
     int m_selectedPolygon = -1;
     std::optional<QPoint> m_selectedPixel;
     Step m_keep; // the step to come back to after a re-run
+    std::optional<int64_t> m_stepLimit;
+    QString m_limitWhy;
 
     double m_backgroundWork = 2e9;
     RunLimits m_limits;
