@@ -269,9 +269,12 @@ void TestCliFiles::twoWritersAtOnceLeaveOneWholeSnapshot()
 {
     // Two renders of different scenes into one folder at once, again and again: each time the
     // folder holds one of them whole (its manifest, its polygons, its image agree), or the one
-    // refused left the other's.
+    // refused left the other's. Every other round the folder is not there yet: the one that
+    // makes it and loses the lock leaves it to the other.
     const QString out = m_dir.filePath("race");
-    for (int round = 0; round < 6; ++round) {
+    for (int round = 0; round < 12; ++round) {
+        if (round % 2 == 0)
+            QVERIFY(QDir(out).removeRecursively());
         QProcess a, b;
         a.start(PIPESTEP_CLI, {"render", m_tetras, "--out", out});
         b.start(PIPESTEP_CLI, {"render", m_blocks, "--out", out});

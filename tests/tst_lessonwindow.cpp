@@ -441,6 +441,8 @@ void TestLessonWindow::settingsComeBackAfterALesson()
     QVERIFY(changed->isVisible() && reset->isEnabled());
     const auto scene = c.tracePointer()->scene;
     const QString title = m_window->windowTitle();
+    ViewportPanel* viewport = m_window->viewportPanel();
+    viewport->setView(ViewportView::Image); // the user's view, which lesson 8 changes
 
     // Into lesson 8 (a 12 x 12 window, no fit), a step on, a setting changed in the lesson,
     // then on to the next lesson and closed: the scene and settings from before.
@@ -456,10 +458,14 @@ void TestLessonWindow::settingsComeBackAfterALesson()
     QVERIFY(c.settings() == mine);
     QVERIFY(c.trace().settings == mine);
     QCOMPARE(m_window->windowTitle(), title);
+    QCOMPARE(viewport->view(), ViewportView::Image);
 
     // Opening a scene, in a lesson or not, starts from the defaults: nothing left over.
     QVERIFY(m_window->openLesson(PIPESTEP_SOURCE_DIR "/lessons/08-z-buffer"));
+    QTest::keyClick(m_window, Qt::Key_PageDown); // the Depth heatmap
+    QCOMPARE(viewport->view(), ViewportView::Depth);
     QVERIFY(m_window->openScene(PIPESTEP_SOURCE_DIR "/lessons/05-hidden-polygons/cube.txt"));
+    QCOMPARE(viewport->view(), ViewportView::Image); // the view is the user's too
     QVERIFY(c.settings() == Settings());
     QVERIFY(!changed->isVisible());
     c.setSettings(mine);

@@ -9,6 +9,7 @@
 #include "viewportpanel.h"
 #include "windowtest.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QComboBox>
 #include <QDialog>
@@ -128,6 +129,14 @@ void TestPresentation::presentationGivesAnOpenLessonItsOwnPlace()
     QTRY_VERIFY(lesson->isVisible() && shading->isVisible());
     QVERIFY(lesson->geometry().bottom() < shading->geometry().top());
     QVERIFY(lesson->height() > 150);
+
+    // Closed, it goes back among the tabs, its Back and Next greyed as in the normal layout;
+    // the view the user had comes back.
+    m_window->closeLesson();
+    QTRY_VERIFY(m_window->tabifiedDockWidgets(shading).contains(lesson));
+    QVERIFY(!lesson->findChild<QPushButton*>("backButton")->isEnabled());
+    QVERIFY(!lesson->findChild<QPushButton*>("nextButton")->isEnabled());
+    QVERIFY(!m_window->findChild<QAction*>("actionNextLessonStep")->isEnabled());
 
     QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
     QCOMPARE(m_window->dockWidgetArea(lesson), normalArea);

@@ -350,6 +350,17 @@ void TestWindowRuns::aMistakeFromTheScenePanel()
     QVERIFY(cut);
     QVERIFY(!cut->isChecked());
     QVERIFY(cut->toolTip().contains("ceil(xL)"));
+    // The line under each box reads as code is written: cull-sign's "> 0", not "&gt; 0".
+    bool greater = false;
+    for (const QLabel* line : scene->findChildren<QLabel*>()) {
+        QVERIFY2(!line->text().contains("&gt;") || line->textFormat() != Qt::PlainText,
+                 qPrintable(line->text()));
+        if (line->text().contains("a3 b1 - a1 b3 > 0")) {
+            greater = true;
+            QCOMPARE(line->textFormat(), Qt::PlainText);
+        }
+    }
+    QVERIFY(greater);
     cut->click();
     QCOMPARE(c.trace().settings.mistakes, mistakeBit(Mistake::TruncatedSpans));
     QVERIFY(m_window->statusBar()->findChild<QLabel*>() != nullptr);

@@ -383,6 +383,7 @@ bool MainWindow::openLesson(const QString& path)
     std::optional<BeforeLesson> before;
     if (m_controller.hasTrace())
         before = BeforeLesson{m_controller.trace().scene, m_controller.settings(), windowTitle()};
+    const ViewportView view = m_viewport->view(); // before the lesson's first step sets its own
     if (!m_lesson->openLesson(path, errors)) {
         QStringList lines;
         for (const LoadError& e : errors)
@@ -391,8 +392,10 @@ bool MainWindow::openLesson(const QString& path)
                   lines.join('\n'));
         return false;
     }
-    if (!inLesson)
+    if (!inLesson) {
         m_beforeLesson = before;
+        m_viewBeforeLesson = view;
+    }
     m_lesson->show();
     m_lesson->raise();
     m_lesson->setNeighbours(!LessonCatalogue::before(path).isEmpty(),
@@ -420,6 +423,9 @@ void MainWindow::closeLesson()
                          .fileName()));
     }
     m_beforeLesson.reset();
+    if (m_viewBeforeLesson)
+        m_viewport->setView(*m_viewBeforeLesson);
+    m_viewBeforeLesson.reset();
 }
 
 void MainWindow::openLessonDialog()
@@ -496,6 +502,9 @@ bool MainWindow::showScene(const QString& path, std::shared_ptr<const Scene> sce
     if (leavingTheLesson) {
         m_lesson->closeLesson();
         m_beforeLesson.reset();
+        if (m_viewBeforeLesson)
+            m_viewport->setView(*m_viewBeforeLesson);
+        m_viewBeforeLesson.reset();
     }
     setWindowTitle(tr("%1 - PipeStep").arg(QFileInfo(path).fileName()));
     m_recent->add(QFileInfo(path).absoluteFilePath());

@@ -5,6 +5,7 @@
 #include "panels.h"
 #include "sceneopener.h"
 #include "stepcontroller.h"
+#include "viewportview.h"
 
 #include <QMainWindow>
 
@@ -133,6 +134,9 @@ private:
         QString title;
     };
     std::optional<BeforeLesson> m_beforeLesson;
+    // The viewport's view when the lesson opened: the user's, like the settings, and back
+    // however the lesson ends (closed, or another scene opened).
+    std::optional<ViewportView> m_viewBeforeLesson;
     QString m_lessonPanel; // the panel the lesson's step brought forward last
 };
 

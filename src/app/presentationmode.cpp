@@ -27,6 +27,10 @@ PresentationMode::PresentationMode(QMainWindow* window, QDockWidget* viewport, L
         if (m_on)
             arrange(); // the lesson's words now get their own place
     });
+    connect(lesson, &LessonPanel::lessonClosed, this, [this] {
+        if (m_on)
+            arrange(); // and give it back to the panels: an empty panel, a tab among them
+    });
 }
 
 void PresentationMode::setOn(bool on)

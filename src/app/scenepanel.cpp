@@ -102,7 +102,10 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
         auto* box = new QCheckBox(QString::fromLatin1(info.name), contents);
         box->setObjectName(QStringLiteral("mistake-%1").arg(info.name));
         box->setToolTip(QString::fromLatin1(info.wrote));
-        auto* line = new QLabel(QString::fromLatin1(info.wrote).toHtmlEscaped(), contents);
+        // Plain text: a line of code, its "<" and ">" as written (no tags, so an escaped one
+        // would show "&gt;").
+        auto* line = new QLabel(QString::fromLatin1(info.wrote), contents);
+        line->setTextFormat(Qt::PlainText);
         line->setWordWrap(true);
         line->setIndent(20);
         QFont quiet = line->font(); // the words under the box, in their own voice

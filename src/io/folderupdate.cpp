@@ -131,6 +131,9 @@ bool FolderUpdate::begin(QString& error)
                           .arg(m_folder, systemReason(errno));
         ::close(m_lock);
         m_lock = -1;
+        // The folder this one made is the other writer's now: removed, it would be gone from
+        // under that writer's lock.
+        m_madeFolder = false;
         discard();
         return false;
     }
