@@ -430,6 +430,44 @@ def check_lesson(folder):
             shown = ", ".join(f"{v:.6g}" for v in values)
             wrong.append(f"{folder.name}: step {number}: the answer {answer} is not the oracle's "
                          f"({shown}) for {q['name']} (tolerance {tolerance})")
+    # A prediction is of something not yet known: no earlier step's words print its answer
+    # (a vector's parts in a row, or its telling numbers), and on the same run it is not an
+    # earlier question's answer, or a part of one, again. (On another run the same answer is
+    # a finding: a cosine that a view rotation leaves alone. A choice's number repeats.)
+    words_before = ""
+    earlier = []
+    for number, step in enumerate(lesson["steps"], 1):
+        prompt = step.get("prompt")
+        if prompt and prompt["quantity"]["name"] != "mistake":
+            answer = prompt["answer"] if isinstance(prompt["answer"], list) else [prompt["answer"]]
+            tolerance = prompt.get("tolerance", 0.01)
+            printed = [float(n) for n in NUMBER.findall(words_before)]
+
+            def near(p, a):
+                return abs(p - a) <= max(5e-4, abs(a) * 1e-4)
+            telling_parts = [a for a in answer if telling(a)]
+            told = [a for a in telling_parts if any(near(p, a) for p in printed)]
+            in_a_row = len(answer) > 1 and any(
+                all(near(printed[i + k], a) for k, a in enumerate(answer))
+                for i in range(len(printed) - len(answer) + 1))
+            if in_a_row or (told and len(told) == len(telling_parts)):
+                wrong.append(f"{folder.name}: step {number}: an earlier step's words print its "
+                             f"answer ({', '.join(f'{v:g}' for v in answer)})")
+            settings = merged(base, step.get("settings", {}))
+            for asked, before, run_settings in earlier:
+                if run_settings != settings:
+                    continue
+                whole = len(before) == len(answer) and any(telling(a) for a in answer) and all(
+                    abs(a - b) <= tolerance for a, b in zip(answer, before))
+                part = len(answer) == 1 and telling(answer[0]) and len(before) > 1 and any(
+                    abs(answer[0] - b) <= tolerance for b in before)
+                if whole or part:
+                    wrong.append(f"{folder.name}: step {number}: its answer is step {asked}'s "
+                                 f"again")
+            earlier.append((number, answer, settings))
+        words_before += lines(step["text"]) + "\n" + lines(step.get("handout", "")) + "\n"
+        if prompt:
+            words_before += prompt["question"] + "\n"
     # A worksheet prints every page at once: no step gives another's answer.
     for number, run, step in givens:
         for g in step.get("given", []):
@@ -466,6 +504,33 @@ def self_check(lessons):
         if len(wrong) != 1 or "print its answer" not in wrong[0]:
             sys.exit(f"lesson-oracle: an answer printed in step {number}'s text was not caught: "
                      f"{wrong}")
+    # An answer an earlier step prints, and a question asked again on the same run, are
+    # caught: lesson 13's second vertex normal written into the step before it is asked, and
+    # its second question made the first again.
+    source = lessons / "13-vertex-normals"
+    with tempfile.TemporaryDirectory() as temporary:
+        copied = pathlib.Path(temporary) / source.name
+        shutil.copytree(source, copied)
+        lesson = json.loads((copied / "lesson.json").read_text())
+        asked = [(i, s) for i, s in enumerate(lesson["steps"], 1) if "prompt" in s]
+        (first, _), (second, two) = asked[0], asked[1]
+        before = lesson["steps"][second - 2]
+        before["text"] = before["text"] + [
+            "It comes out as (" + ", ".join(f"{a:g}" for a in two["prompt"]["answer"]) + ")."]
+        (copied / "lesson.json").write_text(json.dumps(lesson))
+        wrong, _ = check_lesson(copied)
+        if not any(f"step {second}: an earlier step's words print" in w for w in wrong):
+            sys.exit(f"lesson-oracle: an answer printed before step {second} was not caught: "
+                     f"{wrong}")
+        lesson = json.loads((source / "lesson.json").read_text())
+        two = lesson["steps"][second - 1]
+        two["prompt"] = json.loads(json.dumps(lesson["steps"][first - 1]["prompt"]))
+        two["text"] = ["The same question again."]
+        (copied / "lesson.json").write_text(json.dumps(lesson))
+        wrong, _ = check_lesson(copied)
+        if not any(f"step {second}: its answer is step {first}'s again" in w for w in wrong):
+            sys.exit(f"lesson-oracle: step {second} asking step {first}'s question again was not "
+                     f"caught: {wrong}")
     # A question asked where its picture already shows the answer is caught: lesson 8's
     # owner of a pixel, asked at the step it reveals.
     source = lessons / "08-z-buffer"
