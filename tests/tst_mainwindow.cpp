@@ -59,6 +59,7 @@ private slots:
     void cleanup();
     void opensACourseScene();
     void theViewportIsSharpOnADenseScreen();
+    void theBoldRowsAreWhole();
     void everyControlHasANameAndTheKeyboard();
     void theIconComesInTheDesktopsSizes();
     void everyPanelHasItsIdInOneRegistry();
@@ -865,6 +866,57 @@ void TestMainWindow::matrixPanelKeepsItsPlace()
     QVERIFY(panel->text().contains("Op 1: rotate-x 20"));
     QCoreApplication::processEvents();
     QCOMPARE(bar->value(), scrolled);
+}
+
+void TestMainWindow::theBoldRowsAreWhole()
+{
+    // The Edge list's row at the scanline being drawn, and the Pixel panel's surface that
+    // wins, are bold, and wider: their columns fit them too, every number whole.
+    StepController& c = m_window->controller();
+    const int polygon = c.trace().visiblePolygons.back();
+    QStringList cut;
+    int bold = 0;
+    for (QDockWidget* panel : {static_cast<QDockWidget*>(m_window->edgeListPanel()),
+                               static_cast<QDockWidget*>(m_window->pixelPanel())}) {
+        if (panel == m_window->edgeListPanel()) {
+            c.goTo({Stage::ZBuffer, polygon, c.trace().height() / 2});
+        } else { // a pixel some polygon owns at the end
+            c.runToEnd();
+            const FrameBuffer& end = c.trace().finalBuffers;
+            const auto owned = std::find_if(end.owner.begin(), end.owner.end(),
+                                            [](int32_t owner) { return owner >= 0; });
+            QVERIFY(owned != end.owner.end());
+            const int at = static_cast<int>(owned - end.owner.begin());
+            c.selectPixel(QPoint(at % end.width, at / end.width));
+        }
+        panel->show();
+        panel->raise();
+        auto* table = panel->findChild<QTableView*>();
+        QTRY_VERIFY(table->isVisible());
+        for (int round = 0; round < 4; ++round)
+            QCoreApplication::processEvents();
+        for (int row = 0; row < table->model()->rowCount(); ++row) {
+            const QVariant font = table->model()->index(row, 0).data(Qt::FontRole);
+            if (!font.canConvert<QFont>())
+                continue;
+            table->scrollTo(table->model()->index(row, 0));
+            for (int round = 0; round < 4; ++round)
+                QCoreApplication::processEvents();
+            ++bold;
+            const QFontMetrics metrics(qvariant_cast<QFont>(font).resolve(table->font()));
+            for (int col = 0; col < table->model()->columnCount(); ++col) {
+                const QString text = table->model()->index(row, col).data().toString();
+                if (metrics.horizontalAdvance(text) + 6 > table->columnWidth(col))
+                    cut << QString("%1 row %2: %3 in %4")
+                               .arg(panel->windowTitle())
+                               .arg(row)
+                               .arg(text)
+                               .arg(table->columnWidth(col));
+            }
+        }
+    }
+    QCOMPARE(bold, 2); // the row drawn now, and the pixel's nearest surface
+    QVERIFY2(cut.isEmpty(), qPrintable(cut.join("\n")));
 }
 
 QTEST_MAIN(TestMainWindow)

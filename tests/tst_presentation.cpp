@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The window in front of a class: presentation mode, its layout kept apart, a 1280 x 720 projector.
+#include "edgelistpanel.h"
 #include "lessonpanel.h"
 #include "pixelpanel.h"
 #include "polygonspanel.h"
@@ -301,8 +302,15 @@ void TestPresentation::onAProjector()
             if (table->columnWidth(col) < table->horizontalHeader()->sectionSizeHint(col))
                 cut << QString("%1 heading %2").arg(name, heading);
             for (int row = top; row <= bottom; ++row) {
-                const QString text = table->model()->index(row, col).data().toString();
-                if (metrics.horizontalAdvance(text) + 6 > table->columnWidth(col))
+                const QModelIndex index = table->model()->index(row, col);
+                const QString text = index.data().toString();
+                // In the cell's own font: the current row is bold.
+                const QVariant font = index.data(Qt::FontRole);
+                const QFontMetrics own =
+                    font.canConvert<QFont>()
+                        ? QFontMetrics(qvariant_cast<QFont>(font).resolve(table->font()))
+                        : metrics;
+                if (own.horizontalAdvance(text) + 6 > table->columnWidth(col))
                     cut << QString("%1 column %2, row %3: %4 in %5")
                                .arg(name, heading)
                                .arg(row)
@@ -312,6 +320,7 @@ void TestPresentation::onAProjector()
         }
     };
     for (QDockWidget* panel : {static_cast<QDockWidget*>(m_window->polygonsPanel()),
+                               static_cast<QDockWidget*>(m_window->edgeListPanel()),
                                static_cast<QDockWidget*>(m_window->pixelPanel())}) {
         panel->raise();
         for (int round = 0; round < 4; ++round)

@@ -59,10 +59,19 @@ void FittedColumns::fitNow(bool growOnly)
     for (int c = 0; c < model->columnCount(); ++c) {
         if (m_table->isColumnHidden(c))
             continue;
-        // The text and the item's margins either side; a swatch or icon before it.
+        // The text, in its cell's own font (the row being drawn is bold, and wider), and the
+        // item's margins either side; a swatch or icon before it.
         int text = 0;
-        for (int r = top; r <= bottom; ++r)
-            text = std::max(text, metrics.horizontalAdvance(model->index(r, c).data().toString()));
+        for (int r = top; r <= bottom; ++r) {
+            const QModelIndex index = model->index(r, c);
+            const QString shown = index.data().toString();
+            const QVariant font = index.data(Qt::FontRole);
+            text = std::max(text,
+                            font.canConvert<QFont>()
+                                ? QFontMetrics(qvariant_cast<QFont>(font).resolve(m_table->font()))
+                                      .horizontalAdvance(shown)
+                                : metrics.horizontalAdvance(shown));
+        }
         int icon = 0;
         bool decorated = false; // the first row in sight with one says so
         for (int r = top; r <= bottom && !decorated; ++r)
