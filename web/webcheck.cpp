@@ -32,8 +32,9 @@ int main(int argc, char* argv[])
     long long drawn = 0;
     for (const int32_t owner : trace->finalBuffers.owner)
         drawn += owner >= 0;
-    std::printf("%s: %d polygons, %d visible, %d culled, %lld pixels drawn\n", scene->format.c_str(),
-                trace->polygonCount(), trace->statusCount(PolygonStatus::Visible),
+    std::printf("%s: %d polygons, %d visible, %d culled, %lld pixels drawn\n",
+                scene->format.c_str(), trace->polygonCount(),
+                trace->statusCount(PolygonStatus::Visible),
                 trace->statusCount(PolygonStatus::Culled), drawn);
     return 0;
 }

@@ -380,10 +380,12 @@ bool MainWindow::openLesson(const QString& path)
 {
     std::vector<LoadError> errors;
     const bool inLesson = m_lesson->hasLesson();
-    std::optional<BeforeLesson> before;
-    if (m_controller.hasTrace())
-        before = BeforeLesson{m_controller.trace().scene, m_controller.settings(), windowTitle()};
-    const ViewportView view = m_viewport->view(); // before the lesson's first step sets its own
+    // Taken before the lesson's first step sets a view of its own.
+    BeforeLesson before{m_viewport->view(), nullptr, Settings(), windowTitle()};
+    if (m_controller.hasTrace()) {
+        before.scene = m_controller.trace().scene;
+        before.settings = m_controller.settings();
+    }
     if (!m_lesson->openLesson(path, errors)) {
         QStringList lines;
         for (const LoadError& e : errors)
@@ -392,10 +394,8 @@ bool MainWindow::openLesson(const QString& path)
                   lines.join('\n'));
         return false;
     }
-    if (!inLesson) {
+    if (!inLesson)
         m_beforeLesson = before;
-        m_viewBeforeLesson = view;
-    }
     m_lesson->show();
     m_lesson->raise();
     m_lesson->setNeighbours(!LessonCatalogue::before(path).isEmpty(),
@@ -411,7 +411,7 @@ void MainWindow::closeLesson()
     if (!m_lesson->hasLesson())
         return;
     m_lesson->closeLesson();
-    if (m_beforeLesson) {
+    if (m_beforeLesson && m_beforeLesson->scene) {
         m_controller.setScene(m_beforeLesson->scene, m_beforeLesson->settings);
         setWindowTitle(m_beforeLesson->title);
     } else if (m_controller.hasTrace()) {
@@ -422,10 +422,9 @@ void MainWindow::closeLesson()
                 .arg(QFileInfo(QString::fromStdString(m_controller.trace().scene->sourcePath))
                          .fileName()));
     }
+    if (m_beforeLesson)
+        m_viewport->setView(m_beforeLesson->view);
     m_beforeLesson.reset();
-    if (m_viewBeforeLesson)
-        m_viewport->setView(*m_viewBeforeLesson);
-    m_viewBeforeLesson.reset();
 }
 
 void MainWindow::openLessonDialog()
@@ -501,10 +500,9 @@ bool MainWindow::showScene(const QString& path, std::shared_ptr<const Scene> sce
         return false; // refused, and said why; the scene before is still open
     if (leavingTheLesson) {
         m_lesson->closeLesson();
+        if (m_beforeLesson)
+            m_viewport->setView(m_beforeLesson->view); // the run before is not: a scene opened
         m_beforeLesson.reset();
-        if (m_viewBeforeLesson)
-            m_viewport->setView(*m_viewBeforeLesson);
-        m_viewBeforeLesson.reset();
     }
     setWindowTitle(tr("%1 - PipeStep").arg(QFileInfo(path).fileName()));
     m_recent->add(QFileInfo(path).absoluteFilePath());

@@ -128,16 +128,16 @@ private:
     QByteArray m_defaultState;
     // What the window showed before a lesson put its own scene and settings in: closing the
     // lesson gives it back.
+    // What a lesson set aside, given back however it ends (closed, or another scene opened):
+    // the viewport's view, which is the user's like the settings, and the run shown before.
     struct BeforeLesson {
-        std::shared_ptr<const Scene> scene;
+        ViewportView view;
+        std::shared_ptr<const Scene> scene; // null: nothing was open
         Settings settings;
         QString title;
     };
-    std::optional<BeforeLesson> m_beforeLesson;
-    // The viewport's view when the lesson opened: the user's, like the settings, and back
-    // however the lesson ends (closed, or another scene opened).
-    std::optional<ViewportView> m_viewBeforeLesson;
-    QString m_lessonPanel; // the panel the lesson's step brought forward last
+    std::optional<BeforeLesson> m_beforeLesson; // while a lesson is open
+    QString m_lessonPanel;                      // the panel the lesson's step brought forward last
 };
 
 } // namespace pipestep
