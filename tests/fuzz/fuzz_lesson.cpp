@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 // fuzz_lesson: any bytes as a lesson.json beside two small scenes, read and checked as
 // `pipestep-cli check` does: every step's run made (within a small limit), every prompt's
-// quantity evaluated against it.
+// quantity evaluated against it; and, for small windows, each step's snapshot as a worksheet
+// writes it, with what the questions keep back left out.
 #include "lessonanimations.h"
 #include "lessonrun.h"
+#include "snapshot.h"
 
 #include <QDir>
 #include <QFile>
@@ -60,7 +62,18 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
     limits.maxTraceBytes = 64 << 20;
     if (pipestep::loadLesson(path, run, errors, limits))
         for (size_t i = 0; i < run.lesson.steps.size(); ++i) {
-            run.cursorAt(i).buffers();
+            pipestep::Cursor cursor = run.cursorAt(i);
+            cursor.buffers();
+            if (cursor.trace().width() * cursor.trace().height() <= 128 * 128) {
+                // Every question open, as on a worksheet: its files made, each drained.
+                pipestep::SnapshotOptions snapshot;
+                const pipestep::LessonStep& step = run.lesson.steps[i];
+                pipestep::AnswerGuard::Shown shown{step.polygon.value_or(-1), step.pixel};
+                snapshot.guard = run.guardAt(i, {}, shown);
+                for (const pipestep::ExportFile& file : pipestep::snapshotFiles(cursor, snapshot))
+                    if (file.pieces)
+                        file.pieces([](const char*, size_t) { return true; });
+            }
             // A step's animation drawn and encoded, for windows small enough to stay quick.
             pipestep::AnimationOptions options;
             const auto trace = run.trace(i);
