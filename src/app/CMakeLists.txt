@@ -4,6 +4,7 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${PROJECT_SOURCE_DIR}/ui)
 
 # Everything but main.cpp, so the GUI tests link the real panels.
 add_library(pipestep_app STATIC
+    aboutbox.cpp aboutbox.h
     appicon.cpp appicon.h
     animationdialog.cpp animationdialog.h
     currentrow.h
@@ -20,6 +21,7 @@ add_library(pipestep_app STATIC
     answercovering.cpp answercovering.h
     lessoncatalogue.cpp lessoncatalogue.h
     lessonpanel.cpp lessonpanel.h
+    lessonsession.cpp lessonsession.h
     lighttablemodel.cpp lighttablemodel.h
     mainwindow.cpp mainwindow.h
     matrixpanel.cpp matrixpanel.h
@@ -41,12 +43,14 @@ add_library(pipestep_app STATIC
     rerunmemory.cpp rerunmemory.h
     statusreport.cpp statusreport.h
     sceneopener.cpp sceneopener.h
+    sceneopening.cpp sceneopening.h
     scenepanel.cpp scenepanel.h
     settingsedit.cpp settingsedit.h
     shadingpanel.cpp shadingpanel.h
     shortcutsdialog.cpp shortcutsdialog.h
     stepcontroller.cpp stepcontroller.h
     steppingcontrols.cpp steppingcontrols.h
+    viewactions.cpp viewactions.h
     viewportpanel.cpp viewportpanel.h
     comparerun.cpp comparerun.h
     compareview.cpp compareview.h

@@ -9,7 +9,6 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMainWindow>
-#include <QMenu>
 #include <QMessageBox>
 #include <QPushButton>
 #include <QStatusBar>
@@ -17,22 +16,10 @@
 namespace pipestep {
 
 CompareActions::CompareActions(StepController* controller, CompareRun* compare, QMainWindow* window,
-                               QMenu* menu, QAction* before)
-    : QObject(window), m_controller(controller), m_run(compare), m_window(window)
+                               QAction* compareAction, QAction* stopAction)
+    : QObject(window), m_controller(controller), m_run(compare), m_window(window),
+      m_compare(compareAction), m_stop(stopAction), m_compareTip(compareAction->toolTip())
 {
-    m_compare = new QAction(tr("Co&mpare with..."), this);
-    m_compare->setObjectName("actionCompare");
-    m_compare->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_D));
-    m_compare->setToolTip(tr("Keep this run as A and compare it with B: other settings, or "
-                             "another scene of as many polygons"));
-    m_stop = new QAction(tr("S&top comparing"), this);
-    m_stop->setObjectName("actionStopComparing");
-    m_stop->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_D));
-    m_stop->setToolTip(tr("Back to run A alone, its settings as they were"));
-    menu->insertActions(before, {m_compare, m_stop});
-    menu->insertSeparator(before);
-    window->addAction(m_compare);
-    window->addAction(m_stop);
     connect(m_compare, &QAction::triggered, this, &CompareActions::choose);
     // In a lesson the comparison is a step's: stopping it shows the step's own run alone.
     connect(m_stop, &QAction::triggered, compare,
@@ -56,8 +43,7 @@ void CompareActions::update()
     m_compare->setToolTip(
         m_lessonOpen ? tr("Close the lesson to compare runs: the other run would show what its "
                           "questions ask")
-                     : tr("Keep this run as A and compare it with B: other settings, or "
-                          "another scene of as many polygons"));
+                     : m_compareTip);
     m_stop->setEnabled(m_run->active());
 }
 

@@ -2,10 +2,10 @@
 #pragma once
 
 #include <QObject>
+#include <QString>
 
 class QAction;
 class QMainWindow;
-class QMenu;
 
 namespace pipestep {
 
@@ -14,12 +14,12 @@ class StepController;
 
 // File > Compare with... (Ctrl+D) and File > Stop comparing (Ctrl+Shift+D): the run shown
 // becomes A, and B is the same scene with the settings edited from then on, or another scene
-// of as many polygons.
+// of as many polygons. The two actions are the window's form's; their rules are here.
 class CompareActions : public QObject {
     Q_OBJECT
 public:
     CompareActions(StepController* controller, CompareRun* compare, QMainWindow* window,
-                   QMenu* menu, QAction* before);
+                   QAction* compareAction, QAction* stopAction);
 
     QAction* compareAction() const { return m_compare; }
     QAction* stopAction() const { return m_stop; }
@@ -39,6 +39,7 @@ private:
     QMainWindow* m_window;
     QAction* m_compare;
     QAction* m_stop;
+    QString m_compareTip; // the form's, while comparing is open to the user
     bool m_lessonOpen = false;
 };
 

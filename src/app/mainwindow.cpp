@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "mainwindow.h"
 
+#include "aboutbox.h"
 #include "answercovering.h"
 #include "compareactions.h"
 #include "comparerun.h"
@@ -11,56 +12,39 @@
 #include "imagecomparepanel.h"
 #include "lessoncatalogue.h"
 #include "lessonpanel.h"
-#include "lessonreader.h"
+#include "lessonsession.h"
 #include "matrixpanel.h"
-#include "numbertext.h"
 #include "pipelinepanel.h"
 #include "pixelpanel.h"
 #include "polygonspanel.h"
 #include "presentationmode.h"
 #include "rasterview.h"
 #include "recentfiles.h"
-#include "sceneloader.h"
+#include "sceneopening.h"
 #include "scenepanel.h"
 #include "shadingpanel.h"
-#include "shippedlessons.h"
 #include "shortcutsdialog.h"
 #include "statusreport.h"
 #include "steppingcontrols.h"
 #include "timelinebar.h"
 #include "ui_mainwindow.h"
+#include "viewactions.h"
 #include "viewportpanel.h"
 #include "windowexports.h"
 #include "windowtidy.h"
 
-#include <QAbstractItemView>
-#include <QAbstractSpinBox>
-#include <QActionGroup>
 #include <QApplication>
 #include <QClipboard>
 #include <QCloseEvent>
-#include <QComboBox>
-#include <QDialog>
-#include <QDialogButtonBox>
-#include <QDir>
 #include <QDragEnterEvent>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QKeyEvent>
-#include <QLabel>
-#include <QLineEdit>
 #include <QLocale>
 #include <QMessageBox>
 #include <QMimeData>
-#include <QProgressBar>
-#include <QPushButton>
-#include <QScreen>
 #include <QSettings>
-#include <QSlider>
-#include <QStyleFactory>
-#include <QTabBar>
+#include <QStatusBar>
 #include <QTimer>
-#include <QVBoxLayout>
 
 namespace pipestep {
 
@@ -70,6 +54,45 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     // Numbers as the lecture writes them, '.' the decimal point, in every spin box and table of
     // the window, whatever the user's locale (the window's locale is its panels' too).
     setLocale(QLocale::c());
+    createPanels();
+    // A lesson and a scene opened, with what each sets aside and says.
+    m_lessons = new LessonSession(&m_controller, m_lesson, m_viewport, this);
+    connect(m_lessons, &LessonSession::failed, this, &MainWindow::showError);
+    connect(m_lessons, &LessonSession::message, statusBar(), &QStatusBar::showMessage);
+    m_scenes =
+        new SceneOpening(&m_controller, m_lessons, new RecentFiles(m_ui->menuRecent, this), this);
+    connect(m_scenes, &SceneOpening::failed, this, &MainWindow::showError);
+    m_differenceAction =
+        (new ViewActions(m_viewport, m_ui->menuView, m_ui->menuView->actions().value(0)))
+            ->differenceAction();
+    m_defaultState = saveState();
+    createToolBars();
+    createEditActions();
+    createFileActions();
+    connectHelpAndView();
+    connectRuns();
+    connectLessons();
+    m_covering = new AnswerCovering(&m_controller, namedPanels(), panels(), this);
+    m_exports->setCovering(m_covering);
+    connect(m_covering, &AnswerCovering::mistakesWithheld, m_statusReport,
+            &StatusReport::setMistakesWithheld);
+    connect(m_covering, &AnswerCovering::mistakesWithheld, m_viewport->compareView(),
+            &CompareView::setMistakesWithheld);
+    new DebuggerKeys(this, m_viewport->views().first());
+    // Every action's enable rule is in updateActions(); these are what it depends on.
+    connect(&m_controller, &StepController::traceChanged, this, &MainWindow::updateActions);
+    connect(&m_controller, &StepController::cursorChanged, this, &MainWindow::updateActions);
+    connect(m_lesson, &LessonPanel::lessonOpened, this, &MainWindow::updateActions);
+    connect(m_lesson, &LessonPanel::lessonClosed, this, &MainWindow::updateActions);
+    connect(m_lesson, &LessonPanel::questionsChanged, this, &MainWindow::updateActions);
+    connect(m_imageCompare, &ImageCompare::changed, this, &MainWindow::updateActions);
+
+    loadSettings();
+    updateActions();
+}
+
+void MainWindow::createPanels()
+{
     m_viewport = new ViewportPanel(&m_controller, this);
     m_compare = new CompareRun(&m_controller, this);
     m_viewport->setCompare(m_compare);
@@ -101,35 +124,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
         [this] { return panelNamed(m_lessonPanel); });
     for (QDockWidget* panel : panels())
         m_ui->menuPanels->addAction(panel->toggleViewAction());
-    // The viewport's views, from the keyboard too: Alt+1 ... in the table's order.
-    auto* viewGroup = new QActionGroup(this);
-    QAction* before = m_ui->menuView->actions().value(0);
-    for (const ViewportViewInfo& info : viewportViews()) {
-        const int i = static_cast<int>(info.view);
-        QString title = tr(info.title);
-        title.insert(info.view == ViewportView::Scene ? 1 : 0, '&'); // S&cene: Alt+S is Step
-        QAction* action = new QAction(title, this);
-        action->setObjectName(QStringLiteral("actionView%1").arg(i));
-        action->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + i)));
-        action->setCheckable(true);
-        viewGroup->addAction(action);
-        m_ui->menuView->insertAction(before, action);
-        const ViewportView view = info.view;
-        connect(action, &QAction::triggered, this, [this, view] { m_viewport->setView(view); });
-    }
-    m_ui->menuView->insertSeparator(before);
-    connect(m_viewport, &ViewportPanel::viewChanged, this, [viewGroup](ViewportView view) {
-        if (QAction* action = viewGroup->actions().value(static_cast<int>(view)))
-            action->setChecked(true);
-    });
-    // Your image's difference is there while an image is open.
-    QAction* differenceAction =
-        viewGroup->actions().value(static_cast<int>(ViewportView::Difference));
-    differenceAction->setEnabled(false);
-    connect(m_imageCompare, &ImageCompare::changed, differenceAction,
-            [this, differenceAction] { differenceAction->setEnabled(m_imageCompare->active()); });
-    m_defaultState = saveState();
+}
 
+Panels MainWindow::namedPanels() const
+{
+    return {m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
+            m_edgeList, m_pixel,    m_scene,    m_lesson};
+}
+
+void MainWindow::createToolBars()
+{
     // The stepping toolbar: the steps and granularity, then the timeline over every step.
     new SteppingControls(&m_controller,
                          {m_ui->actionStep,
@@ -143,10 +147,13 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     // The timeline on a row of its own, so it stays long on a narrow projector.
     addToolBarBreak();
     addToolBar(new TimelineBar(&m_controller, this));
+    m_statusReport = new StatusReport(statusBar(), &m_controller, &m_scenes->opener());
+}
 
-    m_statusReport = new StatusReport(statusBar(), &m_controller, &m_opener);
-
-    // Edit: every change to the settings, undone and redone (the stack names each one).
+void MainWindow::createEditActions()
+{
+    // Edit: every change to the settings, undone and redone (the stack names each one, so its
+    // two actions are the stack's, not the form's).
     QAction* undo = m_controller.edits()->createUndoAction(this, tr("&Undo"));
     undo->setObjectName("actionUndo");
     undo->setShortcuts(QKeySequence::Undo);
@@ -161,71 +168,48 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
     m_ui->actionQuit->setShortcuts(quit.isEmpty() ? QList{QKeySequence(Qt::CTRL | Qt::Key_Q)}
                                                   : quit);
     m_ui->actionShortcuts->setShortcuts(QKeySequence::HelpContents);
+}
 
+void MainWindow::createFileActions()
+{
     connect(m_ui->actionOpen, &QAction::triggered, this, &MainWindow::openSceneDialog);
-    m_compareActions =
-        new CompareActions(&m_controller, m_compare, this, m_ui->menuFile, m_ui->actionExport);
+    m_compareActions = new CompareActions(&m_controller, m_compare, this, m_ui->actionCompare,
+                                          m_ui->actionStopComparing);
     connect(m_lesson, &LessonPanel::lessonOpened, m_compareActions,
             [this] { m_compareActions->setLessonOpen(true); });
     connect(m_lesson, &LessonPanel::lessonClosed, m_compareActions,
             [this] { m_compareActions->setLessonOpen(false); });
     m_compareActions->setLessonOpen(m_lesson->hasLesson());
     // File > Compare with an image...: the PNG a student's renderer saved, against this run.
-    m_compareImageAction = new QAction(tr("Compare with an &image..."), this);
-    m_compareImageAction->setObjectName("actionCompareImage");
-    m_compareImageAction->setToolTip(
-        tr("Open the PNG your own renderer saved and compare it with this run, pixel by pixel, "
-           "with the mistakes that would draw it"));
-    m_ui->menuFile->insertAction(m_ui->actionExport, m_compareImageAction);
-    m_ui->menuFile->insertSeparator(m_ui->actionExport);
     auto chooseImage = [this] {
+        if (!m_ui->actionCompareImage->isEnabled())
+            return; // the panel's button too: not in a lesson
         const QString path = QFileDialog::getOpenFileName(this, tr("Your renderer's image"),
                                                           QString(), tr("PNG images (*.png)"));
         if (!path.isEmpty())
             compareWithImage(path);
     };
-    connect(m_compareImageAction, &QAction::triggered, this, chooseImage);
+    connect(m_ui->actionCompareImage, &QAction::triggered, this, chooseImage);
     connect(m_imageComparePanel, &ImageComparePanel::openWanted, this, chooseImage);
-    auto imageActionState = [this] {
-        // In a lesson the diagnosis would give away what its questions ask.
-        const bool lesson = m_lesson->hasLesson();
-        m_compareImageAction->setEnabled(m_controller.hasTrace() && !lesson);
-        if (lesson && m_imageCompare->active())
+    // In a lesson the diagnosis would give away what its questions ask.
+    connect(m_lesson, &LessonPanel::lessonOpened, m_imageCompare, [this] {
+        if (m_imageCompare->active())
             m_imageCompare->close();
-    };
-    connect(m_lesson, &LessonPanel::lessonOpened, this, imageActionState);
-    connect(m_lesson, &LessonPanel::lessonClosed, this, imageActionState);
-    connect(&m_controller, &StepController::traceChanged, this, imageActionState);
-    imageActionState();
-    const Panels named{m_viewport, m_pipeline, m_polygons, m_matrix, m_shading,
-                       m_edgeList, m_pixel,    m_scene,    m_lesson};
-    m_exports = new WindowExports(this, &m_controller, named, &m_registry);
+    });
+    m_exports = new WindowExports(this, &m_controller, namedPanels(), &m_registry);
     connect(m_exports, &WindowExports::failed, this, &MainWindow::showError);
     connect(m_exports, &WindowExports::written, this,
             [this](const QString& message) { statusBar()->showMessage(message, 8000); });
     connect(m_ui->actionExport, &QAction::triggered, m_exports, &WindowExports::exportSnapshot);
-    // File > Export animation...: after the snapshot, for slides.
-    m_animationAction = new QAction(tr("Export &animation..."), this);
-    m_animationAction->setObjectName("actionExportAnimation");
-    m_animationAction->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_E));
-    m_ui->menuFile->insertAction(m_ui->actionCopyViewport, m_animationAction);
-    connect(m_animationAction, &QAction::triggered, m_exports, &WindowExports::exportAnimation);
-    auto animationActionState = [this] {
-        // It plays on past the step: while the run is held at a lesson's question it would
-        // show what the question asks.
-        const bool held = m_controller.stepLimit().has_value();
-        m_animationAction->setEnabled(m_controller.hasTrace() && !held);
-        m_animationAction->setToolTip(
-            held ? tr("Not while the run is held at a lesson's question: the animation would "
-                      "show its answer")
-                 : tr("Write an animated GIF of the run from this step on, frame by frame, for "
-                      "slides"));
-    };
-    connect(m_lesson, &LessonPanel::questionsChanged, this, animationActionState);
-    connect(&m_controller, &StepController::traceChanged, this, animationActionState);
-    animationActionState();
+    m_animationTip = m_ui->actionExportAnimation->toolTip();
+    connect(m_ui->actionExportAnimation, &QAction::triggered, m_exports,
+            &WindowExports::exportAnimation);
     connect(m_ui->actionCopyViewport, &QAction::triggered, this, &MainWindow::copyViewport);
     connect(m_ui->actionQuit, &QAction::triggered, this, &QWidget::close);
+}
+
+void MainWindow::connectHelpAndView()
+{
     connect(m_ui->actionPresentation, &QAction::toggled, this, &MainWindow::setPresentation);
     connect(m_ui->actionResetLayout, &QAction::triggered, this, &MainWindow::resetLayout);
     connect(m_ui->actionResetSettings, &QAction::triggered, this, [this] {
@@ -233,36 +217,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
             m_controller.editSettings(Settings(), tr("reset settings"));
     });
     connect(m_ui->actionShortcuts, &QAction::triggered, this, &MainWindow::showShortcuts);
-    connect(m_ui->actionAbout, &QAction::triggered, this, [this] {
-        QMessageBox::about(
-            this, tr("About PipeStep"),
-            tr("<p><b>PipeStep %1</b></p><p>A step-through debugger for the z-buffer rendering "
-               "pipeline of the lecture: every number a student can see, check by hand and "
-               "export.</p><p>Free software under the MIT licence. Its README (installed in "
-               "/usr/share/doc/pipestep) credits the course and the colormaps.</p>")
-                .arg(QApplication::applicationVersion()));
-    });
+    connect(m_ui->actionAbout, &QAction::triggered, this, [this] { showAboutBox(this); });
+    connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
+}
 
-    connect(&m_controller, &StepController::traceChanged, this, &MainWindow::updateStepInfo);
-    connect(&m_controller, &StepController::cursorChanged, this, &MainWindow::updateStepInfo);
-    connect(&m_opener, &SceneOpener::opened, this,
-            [this](const QString& path, std::shared_ptr<const Scene> scene) {
-                showScene(path, std::move(scene));
-            });
-    connect(&m_opener, &SceneOpener::failed, this, [this](const LoadError& error) {
-        showError(tr("Cannot open %1").arg(QFileInfo(error.file).fileName()), error.message());
-    });
+void MainWindow::connectRuns()
+{
     connect(&m_controller, &StepController::runRefused, this, [this](const QString& why) {
         showError(tr("The pipeline cannot run this"),
                   tr("%1.\n\nThe scene and settings shown before are kept.").arg(why));
     });
     connect(&m_controller, &StepController::held, this,
             [this](const QString& why) { statusBar()->showMessage(why, 8000); });
-    connect(m_viewport, &ViewportPanel::colormapChanged, this, [this] { saveSettings(); });
-    connect(m_lesson, &LessonPanel::panelWanted, this, [this](const QString& name) {
-        m_lessonPanel = name;
-        showPanel(name);
-    });
     // A clicked pixel's history comes to the front, and the polygon that shows there at this
     // step is selected everywhere (the ledger's row too), unless a question asks which it is.
     connect(&m_controller, &StepController::pixelSelected, this, [this](QPoint pixel) {
@@ -278,31 +244,47 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), m_ui(new Ui::Main
         if (owner >= 0 && !m_covering->guard().hidesPixel(pixel.x(), pixel.y()))
             m_controller.selectPolygon(owner);
     });
+}
+
+void MainWindow::connectLessons()
+{
+    connect(m_lesson, &LessonPanel::panelWanted, this, [this](const QString& name) {
+        m_lessonPanel = name;
+        showPanel(name);
+    });
     connect(m_lesson, &LessonPanel::viewWanted, this, [this](const QString& view) {
         if (const std::optional<ViewportView> named = viewportViewNamed(view.toStdString()))
             m_viewport->setView(*named);
     });
-    connect(m_lesson, &LessonPanel::pastTheEnd, this, &MainWindow::nextLesson);
-    connect(m_lesson, &LessonPanel::beforeTheStart, this, &MainWindow::previousLesson);
+    connect(m_lesson, &LessonPanel::pastTheEnd, m_lessons, &LessonSession::next);
+    connect(m_lesson, &LessonPanel::beforeTheStart, m_lessons, &LessonSession::previous);
     connect(m_lesson, &LessonPanel::lessonOpened, this,
             [this](const QString& title) { setWindowTitle(tr("%1 - PipeStep").arg(title)); });
     m_catalogue = new LessonCatalogue(m_ui->menuLessons, m_lesson, this);
     connect(m_catalogue, &LessonCatalogue::openWanted, this, &MainWindow::openLesson);
-    connect(m_catalogue, &LessonCatalogue::openFolderWanted, this, &MainWindow::openLessonDialog);
+    connect(m_catalogue, &LessonCatalogue::openFolderWanted, m_lessons, &LessonSession::openDialog);
     connect(m_catalogue, &LessonCatalogue::handoutWanted, m_exports, &WindowExports::writeHandout);
     connect(m_catalogue, &LessonCatalogue::closeWanted, this, &MainWindow::closeLesson);
-    m_recent = new RecentFiles(m_ui->menuRecent, this);
-    connect(m_recent, &RecentFiles::openWanted, this, &MainWindow::openScene);
-    m_covering = new AnswerCovering(&m_controller, named, panels(), this);
-    m_exports->setCovering(m_covering);
-    connect(m_covering, &AnswerCovering::mistakesWithheld, m_statusReport,
-            &StatusReport::setMistakesWithheld);
-    connect(m_covering, &AnswerCovering::mistakesWithheld, m_viewport->compareView(),
-            &CompareView::setMistakesWithheld);
-    new DebuggerKeys(this, m_viewport->views().first());
+}
 
-    loadSettings();
-    updateStepInfo();
+void MainWindow::updateActions()
+{
+    const bool has = m_controller.hasTrace();
+    m_ui->actionResetSettings->setEnabled(has && !(m_controller.settings() == Settings()));
+    m_ui->actionExport->setEnabled(has);
+    m_ui->actionCopyViewport->setEnabled(has);
+    // In a lesson the diagnosis would give away what its questions ask.
+    m_ui->actionCompareImage->setEnabled(has && !m_lesson->hasLesson());
+    // The animation plays on past the step: while the run is held at a lesson's question it
+    // would show what the question asks.
+    const bool held = m_controller.stepLimit().has_value();
+    m_ui->actionExportAnimation->setEnabled(has && !held);
+    m_ui->actionExportAnimation->setToolTip(
+        held ? tr("Not while the run is held at a lesson's question: the animation would show "
+                  "its answer")
+             : m_animationTip);
+    // Your image's difference is there while an image is open.
+    m_differenceAction->setEnabled(m_imageCompare->active());
 }
 
 MainWindow::~MainWindow()
@@ -378,89 +360,17 @@ void MainWindow::showPanel(const QString& name)
 
 bool MainWindow::openLesson(const QString& path)
 {
-    std::vector<LoadError> errors;
-    const bool inLesson = m_lesson->hasLesson();
-    // Taken before the lesson's first step sets a view of its own.
-    BeforeLesson before{m_viewport->view(), nullptr, Settings(), windowTitle()};
-    if (m_controller.hasTrace()) {
-        before.scene = m_controller.trace().scene;
-        before.settings = m_controller.settings();
-    }
-    if (!m_lesson->openLesson(path, errors)) {
-        QStringList lines;
-        for (const LoadError& e : errors)
-            lines << e.message();
-        showError(tr("Cannot open the lesson %1").arg(QFileInfo(path).fileName()),
-                  lines.join('\n'));
-        return false;
-    }
-    if (!inLesson)
-        m_beforeLesson = before;
-    m_lesson->show();
-    m_lesson->raise();
-    m_lesson->setNeighbours(!LessonCatalogue::before(path).isEmpty(),
-                            !LessonCatalogue::after(path).isEmpty());
-    QSettings().setValue("lastLesson", path);
-    return true;
+    return m_lessons->open(path);
 }
 
 void MainWindow::closeLesson()
 {
-    // The lesson's scene and settings were set aside for it: the ones before come back (or,
-    // with nothing open before, the defaults on the lesson's scene).
-    if (!m_lesson->hasLesson())
-        return;
-    m_lesson->closeLesson();
-    if (m_beforeLesson && m_beforeLesson->scene) {
-        m_controller.setScene(m_beforeLesson->scene, m_beforeLesson->settings);
-        setWindowTitle(m_beforeLesson->title);
-    } else if (m_controller.hasTrace()) {
-        m_controller.edits()->clear(); // edits made in the lesson were of its settings
-        m_controller.setSettings(Settings());
-        setWindowTitle(
-            tr("%1 - PipeStep")
-                .arg(QFileInfo(QString::fromStdString(m_controller.trace().scene->sourcePath))
-                         .fileName()));
-    }
-    if (m_beforeLesson)
-        m_viewport->setView(m_beforeLesson->view);
-    m_beforeLesson.reset();
-}
-
-void MainWindow::openLessonDialog()
-{
-    const QString folder =
-        QFileDialog::getExistingDirectory(this, tr("Open a lesson folder"), shippedLessonsFolder());
-    if (!folder.isEmpty())
-        openLesson(folder);
-}
-
-void MainWindow::nextLesson()
-{
-    const QString next = LessonCatalogue::after(m_lesson->path());
-    if (!next.isEmpty())
-        openLesson(next);
-    else
-        statusBar()->showMessage(tr("That was the last lesson."), 4000);
-}
-
-void MainWindow::previousLesson()
-{
-    // Back from a lesson's first step: the previous lesson, at its last step.
-    const QString before = LessonCatalogue::before(m_lesson->path());
-    if (!before.isEmpty() && openLesson(before))
-        m_lesson->showStep(m_lesson->stepCount() - 1);
+    m_lessons->close();
 }
 
 void MainWindow::openFirstLessonOnFirstStart()
 {
-    QSettings settings;
-    if (settings.value("lessonOffered", false).toBool())
-        return;
-    settings.setValue("lessonOffered", true);
-    const QStringList all = shippedLessons();
-    if (!all.isEmpty())
-        openLesson(all.first());
+    m_lessons->openFirstOnFirstStart();
 }
 
 void MainWindow::resetLayout()
@@ -474,74 +384,12 @@ void MainWindow::resetLayout()
 
 bool MainWindow::openScene(const QString& path)
 {
-    // A large file is read on the worker; the scene shown stays until the new one is ready.
-    if (QFileInfo(path).size() >= m_backgroundOpening) {
-        m_opener.open(path);
-        return true;
-    }
-    auto scene = std::make_shared<Scene>();
-    LoadError error;
-    if (!loadScene(path, *scene, error)) {
-        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), error.message());
-        return false;
-    }
-    return showScene(path, scene);
-}
-
-bool MainWindow::showScene(const QString& path, std::shared_ptr<const Scene> scene)
-{
-    // A new scene starts from the default settings, whatever was set before; how the window
-    // looks (the colormap, the views, the granularity, the layout) is the user's and stays.
-    // It leaves a lesson, and the lesson's settings with it.
-    const bool leavingTheLesson = m_lesson->hasLesson();
-    m_controller.setScene(scene, Settings());
-    if (!m_controller.isRunning() &&
-        (!m_controller.hasTrace() || m_controller.trace().scene != scene))
-        return false; // refused, and said why; the scene before is still open
-    if (leavingTheLesson) {
-        m_lesson->closeLesson();
-        if (m_beforeLesson)
-            m_viewport->setView(m_beforeLesson->view); // the run before is not: a scene opened
-        m_beforeLesson.reset();
-    }
-    setWindowTitle(tr("%1 - PipeStep").arg(QFileInfo(path).fileName()));
-    m_recent->add(QFileInfo(path).absoluteFilePath());
-    // What the reader noticed (a material file missing, faces not flat) is said with it, long
-    // enough to read; the rest is check's to list.
-    QString opened = tr("Opened %1: %2 polygons").arg(path).arg(scene->polygons.size());
-    const std::vector<SceneWarning>& warnings = scene->readWarnings;
-    if (!warnings.empty())
-        opened +=
-            tr(". Warning: %1").arg(QString::fromStdString(warnings.front().what)) +
-            (warnings.size() > 1
-                 ? tr(" (and %1 more: pipestep-cli check lists them)").arg(warnings.size() - 1)
-                 : QString());
-    const int shown = warnings.empty() ? 4000 : 15000;
-    if (m_controller.isRunning()) {
-        // Not opened until its run is there: the scene before is still shown.
-        statusBar()->showMessage(tr("Opening %1: %2 polygons read, running the pipeline...")
-                                     .arg(path)
-                                     .arg(scene->polygons.size()));
-        auto once = std::make_shared<QMetaObject::Connection>();
-        *once = connect(&m_controller, &StepController::runFinished, this,
-                        [this, once, opened, shown](bool cancelled) {
-                            disconnect(*once);
-                            if (!cancelled)
-                                statusBar()->showMessage(opened, shown);
-                        });
-        return true;
-    }
-    statusBar()->showMessage(opened, shown);
-    return true;
+    return m_scenes->open(path);
 }
 
 void MainWindow::openSceneDialog()
 {
-    const QString path = QFileDialog::getOpenFileName(
-        this, tr("Open a scene"), QString(),
-        tr("Scenes (*.txt *.obj);;COMP261 scenes (*.txt);;Wavefront OBJ (*.obj);;All files (*)"));
-    if (!path.isEmpty())
-        openScene(path);
+    m_scenes->openDialog();
 }
 
 void MainWindow::showError(const QString& title, const QString& text)
@@ -595,14 +443,6 @@ void MainWindow::showShortcuts()
 {
     ShortcutsDialog dialog(menuBar(), this);
     dialog.exec();
-}
-
-void MainWindow::updateStepInfo()
-{
-    const bool has = m_controller.hasTrace();
-    m_ui->actionResetSettings->setEnabled(has && !(m_controller.settings() == Settings()));
-    for (QAction* action : {m_ui->actionExport, m_ui->actionCopyViewport})
-        action->setEnabled(has);
 }
 
 void MainWindow::loadSettings()

@@ -3,7 +3,7 @@
 
 #include "panelregistry.h"
 #include "panels.h"
-#include "sceneopener.h"
+#include "sceneopening.h"
 #include "stepcontroller.h"
 #include "viewportview.h"
 
@@ -29,6 +29,7 @@ class CompareRun;
 class CompareActions;
 class AnswerCovering;
 class WindowTidy;
+class LessonSession;
 
 // The debugger: menus, the stepping toolbar with its timeline, and the panels, every one
 // following the one StepController.
@@ -39,9 +40,9 @@ public:
     ~MainWindow() override;
 
     StepController& controller() { return m_controller; }
-    SceneOpener& opener() { return m_opener; }
+    SceneOpener& opener() { return m_scenes->opener(); }
     // Files this large or larger are read on a worker thread.
-    void setBackgroundOpening(qint64 bytes) { m_backgroundOpening = bytes; }
+    void setBackgroundOpening(qint64 bytes) { m_scenes->setBackgroundOpening(bytes); }
     ViewportPanel* viewportPanel() const { return m_viewport; }
     CompareRun* compareRun() const { return m_compare; }
     CompareActions* compareActions() const { return m_compareActions; }
@@ -72,13 +73,10 @@ public slots:
     void showShortcuts();
     // Opens a lesson (its folder); on failure a dialog lists what is wrong.
     bool openLesson(const QString& path);
-    void openLessonDialog();
     void closeLesson();
     // The open lesson's handout (or, without answers, a worksheet) as pipestep-cli lesson
     // writes it.
     bool writeHandoutTo(const QString& folder, bool answers);
-    void nextLesson();
-    void previousLesson();
     // The first time the window opens, with nothing asked for, lesson 1 is opened.
     void openFirstLessonOnFirstStart();
 
@@ -91,20 +89,25 @@ protected:
 private:
     QDockWidget* panelNamed(const QString& name) const;
     PanelRegistry m_registry;
+    void createPanels();
+    Panels namedPanels() const; // the panels a lesson step or an export names
     void arrangePanels();
-    void updateStepInfo();
+    void createToolBars();
+    void createEditActions();
+    void createFileActions();
+    void connectHelpAndView();
+    void connectRuns();
+    void connectLessons();
+    void updateActions(); // every action's enable rule but stepping's and comparing's
     void showError(const QString& title, const QString& text);
-    bool showScene(const QString& path, std::shared_ptr<const Scene> scene);
     void showPanel(const QString& name);
     void loadSettings();
     void saveSettings();
 
     Ui::MainWindow* m_ui;
     StepController m_controller;
-    SceneOpener m_opener;
     CompareRun* m_compare = nullptr;
     CompareActions* m_compareActions = nullptr;
-    qint64 m_backgroundOpening = 8 << 20;
     ViewportPanel* m_viewport;
     PipelinePanel* m_pipeline;
     PolygonsPanel* m_polygons;
@@ -115,29 +118,19 @@ private:
     ImageCompare* m_imageCompare = nullptr;
     StatusReport* m_statusReport = nullptr;
     ImageComparePanel* m_imageComparePanel = nullptr;
-    QAction* m_compareImageAction = nullptr;
-    QAction* m_animationAction = nullptr;
+    QAction* m_differenceAction = nullptr; // View > Difference
+    QString m_animationTip;                // the form's, while the animation can be made
     ScenePanel* m_scene;
     LessonPanel* m_lesson;
     LessonCatalogue* m_catalogue;
-    RecentFiles* m_recent;
+    SceneOpening* m_scenes = nullptr;
     PresentationMode* m_presentation;
     WindowExports* m_exports;
     AnswerCovering* m_covering;
     WindowTidy* m_tidy = nullptr;
     QByteArray m_defaultState;
-    // What the window showed before a lesson put its own scene and settings in: closing the
-    // lesson gives it back.
-    // What a lesson set aside, given back however it ends (closed, or another scene opened):
-    // the viewport's view, which is the user's like the settings, and the run shown before.
-    struct BeforeLesson {
-        ViewportView view;
-        std::shared_ptr<const Scene> scene; // null: nothing was open
-        Settings settings;
-        QString title;
-    };
-    std::optional<BeforeLesson> m_beforeLesson; // while a lesson is open
-    QString m_lessonPanel;                      // the panel the lesson's step brought forward last
+    LessonSession* m_lessons = nullptr;
+    QString m_lessonPanel; // the panel the lesson's step brought forward last
 };
 
 } // namespace pipestep
