@@ -4,6 +4,7 @@
 #include "colourimage.h"
 #include "depthheatmap.h"
 #include "explanation.h"
+#include "handouttables.h"
 #include "numbertext.h"
 #include "printedpixels.h"
 #include "quantity.h"
@@ -11,14 +12,10 @@
 #include "wireframe.h"
 
 #include <QBuffer>
-#include <QHash>
 #include <QPageSize>
 #include <QPdfWriter>
-#include <QRegularExpression>
 #include <QTextDocument>
 #include <QUrl>
-
-#include <set>
 
 namespace pipestep {
 
@@ -65,151 +62,6 @@ QString imageTag(const QImage& image, const QString& name, bool inlined)
         .arg(image.width() / kPaper)
         .arg(image.height() / kPaper);
 }
-
-QString html(const Explanation& explanation)
-{
-    return QString::fromStdString(explanationHtml(explanation));
-}
-
-// An edge list's rows on a page: all of a short one, else those around the step's scanline.
-QString edgeRowsHtml(const Trace& t, const std::vector<EdgeRow>& rows, int scanline)
-{
-    constexpr size_t most = 12;
-    if (rows.size() <= most)
-        return html(edgeListExplanation(t, rows, scanline));
-    size_t first = 0;
-    for (size_t r = 0; r < rows.size(); ++r)
-        if (rows[r].y == scanline)
-            first = r >= most / 2 ? r - most / 2 : 0;
-    first = std::min(first, rows.size() - most);
-    const std::vector<EdgeRow> shown(rows.begin() + static_cast<std::ptrdiff_t>(first),
-                                     rows.begin() + static_cast<std::ptrdiff_t>(first + most));
-    return html(edgeListExplanation(t, shown, scanline)) +
-           QStringLiteral("<p>Rows y = %1 to %2 of its %3 (y = %4 to %5).</p>")
-               .arg(shown.front().y)
-               .arg(shown.back().y)
-               .arg(rows.size())
-               .arg(rows.front().y)
-               .arg(rows.back().y);
-}
-
-// The numbers of the stage the step is at, as core explains them: the same working the
-// panels show. A large scene's cull table has the rows of the polygons the lesson names.
-QString stageTables(const Trace& t, Cursor& cursor, const Step& step, const std::vector<int>& named,
-                    int row = -1)
-{
-    switch (step.stage) {
-    case Stage::Input:
-        return html(inputExplanation(t));
-    case Stage::Transform:
-        return html(transformExplanation(t));
-    case Stage::Fit:
-        return html(fitExplanation(t));
-    case Stage::Cull: {
-        constexpr int most = 24;
-        if (t.polygonCount() <= most)
-            return html(cullExplanation(t, most));
-        return html(cullExplanation(t, named)) +
-               QStringLiteral("<p>The polygons this lesson names; all %1 are in the step's "
-                              "polygons.csv.</p>")
-                   .arg(t.polygonCount());
-    }
-    case Stage::Shade:
-        return html(normalExplanation(t, step.polygon)) + html(shadingExplanation(t, step.polygon));
-    case Stage::EdgeList:
-    case Stage::ZBuffer:
-        return edgeRowsHtml(t, cursor.edgeList(step.polygon), row >= 0 ? row : step.scanline);
-    case Stage::Image:
-        return QStringLiteral("<p>%1.</p>")
-            .arg(QString::fromStdString(t.imageSummary(t.finalBuffers)));
-    }
-    return {};
-}
-
-// The polygons a lesson names: those it selects, steps at and asks or gives about.
-std::vector<int> namedPolygons(const Lesson& lesson)
-{
-    std::set<int> named;
-    for (const LessonStep& step : lesson.steps) {
-        if (step.polygon)
-            named.insert(*step.polygon);
-        if (step.at.polygon >= 0)
-            named.insert(step.at.polygon);
-        if (step.prompt && step.prompt->quantity.polygon >= 0)
-            named.insert(step.prompt->quantity.polygon);
-        for (const Quantity& q : step.given)
-            if (q.polygon >= 0)
-                named.insert(q.polygon);
-    }
-    return {named.begin(), named.end()};
-}
-
-// Whether an answer's working needs its stage's table beside it: a count its cull table, a row
-// its edge list. The others' working has every number it uses (the matrices, the normal, the
-// pixel's history), so the table would print them twice.
-bool workedNeedsTables(QuantityKind kind)
-{
-    return kind == QuantityKind::Count || kind == QuantityKind::EdgeRow ||
-           kind == QuantityKind::PixelsInRow;
-}
-
-// A question's answer, to keep off the pages before it (and off a worksheet's every page).
-struct Asked {
-    int question = 0;
-    size_t step = 0;
-    std::vector<double> values;
-};
-
-// Whether a number says enough to give an answer away: three significant digits or more
-// (4.9375, 0.809, 285; not 6, 0.5 or 150, which any page has).
-bool telling(double value)
-{
-    QString digits = QString::number(std::abs(value), 'g', 6).remove('.');
-    while (digits.startsWith('0'))
-        digits.remove(0, 1);
-    while (digits.endsWith('0'))
-        digits.chop(1);
-    return !digits.contains('e') && digits.size() >= 3;
-}
-
-// The questions whose answers a page's tables print.
-QStringList answersIn(const QString& tables, const std::vector<Asked>& asked)
-{
-    static const QRegularExpression tag(QStringLiteral("<[^>]*>"));
-    static const QRegularExpression number(QStringLiteral(R"((?<![\w.])-?\d+(?:\.\d+)?)"));
-    std::vector<double> printed;
-    const QString text = QString(tables).replace(tag, QStringLiteral(" "));
-    for (auto it = number.globalMatch(text); it.hasNext();)
-        printed.push_back(it.next().captured(0).toDouble());
-    QStringList questions;
-    for (const Asked& a : asked)
-        for (const double v : a.values)
-            if (telling(v) && std::any_of(printed.begin(), printed.end(), [v](double p) {
-                    return std::abs(p - v) <= std::max(5e-4, std::abs(v) * 1e-4);
-                })) {
-                questions << QString::number(a.question);
-                break;
-            }
-    return questions;
-}
-
-// Tables printed once: a later page that would repeat them says where they are.
-class PrintedOnce {
-public:
-    QString operator()(const QString& tables, const QString& where)
-    {
-        if (tables.isEmpty())
-            return tables;
-        const auto at = m_where.constFind(tables);
-        if (at != m_where.constEnd())
-            return QStringLiteral("<p class='slide'>The numbers are as on %1.</p>").arg(*at);
-        m_where.insert(tables, where);
-        return tables;
-    }
-
-private:
-    QHash<QString, QString> m_where;
-};
 
 // Run A beside the step's run B: A's picture, the difference, and what it counts.
 // Pictures in a row, each with its caption under it.
@@ -333,10 +185,11 @@ void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
     }
 }
 
-QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
-                    const HandoutOptions& options)
+namespace {
+
+// The document's head and the lesson's title, lecture and scene.
+QString documentStart(const LessonRun& run)
 {
-    const bool inlineImages = !options.forPdf;
     const Lesson& lesson = run.lesson;
     QString html =
         QStringLiteral(
@@ -359,28 +212,178 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
                 .arg(escaped(lesson.scene))
                 .arg(run.scene->polygons.size())
                 .arg(run.scene->polygons.size() == 1 ? "" : "s");
+    return html;
+}
 
-    struct AnswerPart {
+// A step's pictures: a comparison's A, B and difference; from the z-buffer on the image and
+// its heatmap; before it the polygons, which are the picture then. Then its animation, named.
+QString picturesHtml(const HandoutStep& pictures, const Cursor& cursor, const QString& number,
+                     bool inlineImages)
+{
+    const Step at = cursor.step();
+    const bool drawing = at.stage == Stage::ZBuffer || at.stage == Stage::Image;
+    QString html;
+    if (pictures.compares) {
+        html += comparisonHtml(pictures, number, inlineImages, drawing);
+    } else if (drawing) {
+        html += "<p>" + imageTag(pictures.image, "step" + number + "-image.png", inlineImages) +
+                "&nbsp;&nbsp;&nbsp;" + // a gap a PDF keeps too (it has no image margins)
+                imageTag(pictures.zbuffer, "step" + number + "-zbuffer.png", inlineImages) + "</p>";
+        if (printedPixels(QSize(cursor.trace().width(), cursor.trace().height()), kBesideSide).grid)
+            html += QStringLiteral(
+                "<p class='slide'>Pixels are numbered x across, y down. Checked squares: "
+                "no polygon is drawn there yet (the image shows the background).</p>");
+    } else {
+        html += "<p>" +
+                imageTag(pictures.wireframe, "step" + number + "-wireframe.png", inlineImages) +
+                "</p>";
+    }
+    if (!pictures.animation.isEmpty()) {
+        // A page cannot play it: there it is named, beside the handout.
+        const QString file = QStringLiteral("step-%1/animation.gif").arg(number);
+        if (inlineImages)
+            html += QStringLiteral("<p><img src='data:image/gif;base64,%1' "
+                                   "style='max-width:100%'></p>")
+                        .arg(QString::fromLatin1(pictures.animation.toBase64()));
+        html += QStringLiteral("<p class='slide'>Animation: %1 (%2).</p>")
+                    .arg(pictures.animationCaption.toHtmlEscaped(),
+                         inlineImages ? QStringLiteral("also %1").arg(file)
+                                      : QStringLiteral("in %1 beside this handout").arg(file));
+    }
+    return html;
+}
+
+// The answers, worked out after the steps' pages in the order they were asked. A working that
+// starts as an earlier answer's did (the same matrices) says so instead of printing them
+// again; a table both a step's page and an answer print is on the step's page, and the answer
+// points to it.
+class AnswerPages {
+public:
+    // Asked from the window before it was answered there.
+    void withheld(int question, size_t step, const Prompt& prompt)
+    {
+        m_parts.push_back({QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p class='slide'>Not "
+                                          "answered in the window yet: its answer is left out. "
+                                          "<code>pipestep-cli handout</code> writes every "
+                                          "answer.</p>")
+                               .arg(question)
+                               .arg(step + 1)
+                               .arg(markdownHtml(prompt.question)),
+                           QString(), question});
+    }
+
+    void answered(int question, size_t step, const Prompt& prompt, const QuantityValue& value,
+                  const QString& tables)
+    {
+        const QString revealed = prompt.reveal ? QStringLiteral("<p>At %1, after the step:</p>")
+                                                     .arg(escaped(stepTitle(*prompt.reveal)))
+                                               : QString();
+        m_parts.push_back(
+            {QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>%5%6")
+                 .arg(question)
+                 .arg(step + 1)
+                 .arg(markdownHtml(prompt.question),
+                      QString::fromStdString(answerText(value.values)), revealed,
+                      working(value.worked)),
+             tables, question});
+    }
+
+    QString html(PrintedOnce& once) const
+    {
+        QString answers;
+        for (const auto& [text, tables, number] : m_parts)
+            answers += text + once(tables, QStringLiteral("question %1").arg(number));
+        return answers;
+    }
+
+private:
+    QString working(const std::string& worked)
+    {
+        QStringList lines = QString::fromStdString(worked).split('\n');
+        while (!lines.isEmpty() && lines.last().trimmed().isEmpty())
+            lines.removeLast();
+        int sameAs = 0;
+        qsizetype same = 0;
+        for (size_t k = 0; k < m_workings.size(); ++k) {
+            qsizetype n = 0;
+            while (n < lines.size() && n < m_workings[k].size() && lines[n] == m_workings[k][n])
+                ++n;
+            if (n > same) {
+                same = n;
+                sameAs = static_cast<int>(k) + 1;
+            }
+        }
+        m_workings.push_back(lines);
+        QString html;
+        if (same >= 4 && same == lines.size())
+            html = QStringLiteral("<p class='slide'>The working is as under question %1.</p>")
+                       .arg(sameAs);
+        else if (same >= 4)
+            html = QStringLiteral("<p class='slide'>The working starts as under question "
+                                  "%1; then:</p>")
+                       .arg(sameAs);
+        else
+            same = 0;
+        // (Wrapped: a long line of working is not cut at the page's edge.)
+        if (same < lines.size())
+            html += "<pre style='white-space: pre-wrap'>" +
+                    lines.mid(same).join('\n').toHtmlEscaped() + "</pre>";
+        return html;
+    }
+
+    struct Part {
         QString text, tables;
         int question;
     };
-    std::vector<AnswerPart> answerParts;
-    int question = 0;
-    const std::vector<int> named = namedPolygons(lesson);
-    PrintedOnce once;
-    std::vector<QStringList> workings; // each answer's, one line a line
+    std::vector<Part> m_parts;
+    std::vector<QStringList> m_workings; // each answer's, one line a line
+};
+
+// Every question's answer, from where its prompt reveals it, as the window checks it.
+std::vector<Asked> askedIn(const LessonRun& run)
+{
     std::vector<Asked> asked;
+    const Lesson& lesson = run.lesson;
     for (size_t i = 0; i < lesson.steps.size(); ++i)
         if (lesson.steps[i].prompt) {
             Cursor answer = run.answerCursorAt(i);
             asked.push_back({static_cast<int>(asked.size()) + 1, i,
                              evaluate(lesson.steps[i].prompt->quantity, answer).values});
         }
+    return asked;
+}
+
+// A step's tables unless they answer a question still to come (on a worksheet, any).
+QString openTablesHtml(const PageTables& tables, const std::vector<Asked>& asked, size_t step,
+                       const HandoutOptions& options, PrintedOnce& once)
+{
+    std::vector<Asked> open;
+    for (const Asked& a : asked)
+        if (!options.gives(a.step) || a.step > step)
+            open.push_back(a);
+    const QStringList answering = answersIn(tables, open);
+    return answering.isEmpty()
+               ? once(tables.html, QStringLiteral("step %1's page").arg(step + 1))
+               : QStringLiteral("<p class='slide'>This step's table is left out: it "
+                                "answers question%1 %2.</p>")
+                     .arg(answering.size() == 1 ? "" : "s", answering.join(", "));
+}
+
+} // namespace
+
+QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
+                    const HandoutOptions& options)
+{
+    const Lesson& lesson = run.lesson;
+    QString html = documentStart(run);
+    AnswerPages answers;
+    int question = 0;
+    const std::vector<int> named = namedPolygons(lesson);
+    PrintedOnce once;
+    const std::vector<Asked> asked = askedIn(run);
     for (size_t i = 0; i < lesson.steps.size(); ++i) {
         const LessonStep& step = lesson.steps[i];
         Cursor cursor = run.cursorAt(i);
-        const Step at = cursor.step();
-        const QString where = QStringLiteral("step %1's page").arg(i + 1);
         // A step a page: a heading never strands at the foot of one, a table never splits.
         html += QStringLiteral("<h2%1>%2</h2>")
                     .arg(i ? " style='page-break-before: always'" : "")
@@ -388,133 +391,39 @@ QString handoutHtml(const LessonRun& run, const std::vector<HandoutStep>& steps,
         // On paper, the words without the window's keys and panels.
         html += markdownHtml(step.handout.empty() ? step.text : step.handout);
         html += givenHtml(step, cursor);
-        const QString number = QStringLiteral("%1").arg(i + 1, 2, 10, QChar('0'));
-        // Before the z-buffer there is nothing in the image yet: the polygons are the picture.
-        const bool drawing = at.stage == Stage::ZBuffer || at.stage == Stage::Image;
-        // A comparison's pictures are the step's: A, B and their difference in a row.
-        const bool compares = i < steps.size() && steps[i].compares;
-        if (compares) {
-            html += comparisonHtml(steps[i], number, inlineImages, drawing);
-        } else if (i < steps.size() && drawing) {
-            html += "<p>" + imageTag(steps[i].image, "step" + number + "-image.png", inlineImages) +
-                    "&nbsp;&nbsp;&nbsp;" + // a gap a PDF keeps too (it has no image margins)
-                    imageTag(steps[i].zbuffer, "step" + number + "-zbuffer.png", inlineImages) +
-                    "</p>";
-            if (printedPixels(QSize(cursor.trace().width(), cursor.trace().height()), kBesideSide)
-                    .grid)
-                html += QStringLiteral(
-                    "<p class='slide'>Pixels are numbered x across, y down. Checked squares: "
-                    "no polygon is drawn there yet (the image shows the background).</p>");
-        } else if (i < steps.size()) {
-            html += "<p>" +
-                    imageTag(steps[i].wireframe, "step" + number + "-wireframe.png", inlineImages) +
-                    "</p>";
-        }
-        if (i < steps.size() && !steps[i].animation.isEmpty()) {
-            // A page cannot play it: there it is named, beside the handout.
-            const QString file = QStringLiteral("step-%1/animation.gif").arg(number);
-            if (inlineImages)
-                html += QStringLiteral("<p><img src='data:image/gif;base64,%1' "
-                                       "style='max-width:100%'></p>")
-                            .arg(QString::fromLatin1(steps[i].animation.toBase64()));
-            html += QStringLiteral("<p class='slide'>Animation: %1 (%2).</p>")
-                        .arg(steps[i].animationCaption.toHtmlEscaped(),
-                             inlineImages ? QStringLiteral("also %1").arg(file)
-                                          : QStringLiteral("in %1 beside this handout").arg(file));
-        }
-        // A question's step keeps its numbers for the answers, at the end; another step's
-        // numbers that answer a question still to come (on a worksheet, any) are left out.
+        if (i < steps.size())
+            html +=
+                picturesHtml(steps[i], cursor, QStringLiteral("%1").arg(i + 1, 2, 10, QChar('0')),
+                             !options.forPdf);
+        // A question's step keeps its numbers for the answers, at the end.
         if (!step.prompt) {
-            std::vector<Asked> open;
-            for (const Asked& a : asked)
-                if (!options.gives(a.step) || a.step > i)
-                    open.push_back(a);
-            const QString tables = stageTables(cursor.trace(), cursor, at, named);
-            const QStringList answering = answersIn(tables, open);
-            html += answering.isEmpty()
-                        ? once(tables, where)
-                        : QStringLiteral("<p class='slide'>This step's table is left out: it "
-                                         "answers question%1 %2.</p>")
-                              .arg(answering.size() == 1 ? "" : "s", answering.join(", "));
+            html += openTablesHtml(stageTables(cursor.trace(), cursor, cursor.step(), named), asked,
+                                   i, options, once);
+            continue;
         }
-        if (step.prompt) {
-            ++question;
-            html += QStringLiteral("<div class='prompt'><p><b>Question %1.</b></p>%2"
-                                   "<p>Your answer: ______________________</p></div>")
-                        .arg(question)
-                        .arg(markdownHtml(step.prompt->question));
-            if (!options.gives(i)) {
-                // Asked from the window before it was answered there.
-                answerParts.push_back(
-                    {QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p class='slide'>Not "
-                                    "answered in the window yet: its answer is left out. "
-                                    "<code>pipestep-cli handout</code> writes every answer.</p>")
-                         .arg(question)
-                         .arg(i + 1)
-                         .arg(markdownHtml(step.prompt->question)),
-                     QString(), question});
-                continue;
-            }
-            // Taken where the prompt reveals it, as the window checks it.
-            Cursor answer = run.answerCursorAt(i);
-            const QuantityValue value = evaluate(step.prompt->quantity, answer);
-            const QString revealed = step.prompt->reveal
-                                         ? QStringLiteral("<p>At %1, after the step:</p>")
-                                               .arg(escaped(stepTitle(*step.prompt->reveal)))
-                                         : QString();
-            // Working that starts as an earlier answer's did (the same matrices) says so
-            // instead of printing them again.
-            QStringList lines = QString::fromStdString(value.worked).split('\n');
-            while (!lines.isEmpty() && lines.last().trimmed().isEmpty())
-                lines.removeLast();
-            int sameAs = 0;
-            qsizetype same = 0;
-            for (size_t k = 0; k < workings.size(); ++k) {
-                qsizetype n = 0;
-                while (n < lines.size() && n < workings[k].size() && lines[n] == workings[k][n])
-                    ++n;
-                if (n > same) {
-                    same = n;
-                    sameAs = static_cast<int>(k) + 1;
-                }
-            }
-            workings.push_back(lines);
-            QString worked;
-            if (same >= 4 && same == lines.size())
-                worked = QStringLiteral("<p class='slide'>The working is as under question "
-                                        "%1.</p>")
-                             .arg(sameAs);
-            else if (same >= 4)
-                worked = QStringLiteral("<p class='slide'>The working starts as under question "
-                                        "%1; then:</p>")
-                             .arg(sameAs);
-            else
-                same = 0;
-            // (Wrapped: a long line of working is not cut at the page's edge.)
-            if (same < lines.size())
-                worked += "<pre style='white-space: pre-wrap'>" +
-                          lines.mid(same).join('\n').toHtmlEscaped() + "</pre>";
-            // Its table is placed after the steps' pages are: a table both print is on the
-            // step's page, and the answer points to it.
-            answerParts.push_back(
-                {QStringLiteral("<h3>Question %1 (step %2)</h3>%3<p><b>Answer: %4</b></p>%5%6")
-                     .arg(question)
-                     .arg(i + 1)
-                     .arg(markdownHtml(step.prompt->question),
-                          QString::fromStdString(answerText(value.values)), revealed, worked),
-                 // (A worksheet has no answers to point back to.)
-                 options.answers && workedNeedsTables(step.prompt->quantity.kind)
-                     ? stageTables(answer.trace(), answer, answer.step(), named,
-                                   step.prompt->quantity.scanline)
-                     : QString(),
-                 question});
+        ++question;
+        html += QStringLiteral("<div class='prompt'><p><b>Question %1.</b></p>%2"
+                               "<p>Your answer: ______________________</p></div>")
+                    .arg(question)
+                    .arg(markdownHtml(step.prompt->question));
+        if (!options.gives(i)) {
+            answers.withheld(question, i, *step.prompt);
+            continue;
         }
+        // Taken where the prompt reveals it, as the window checks it.
+        Cursor answer = run.answerCursorAt(i);
+        const QuantityValue value = evaluate(step.prompt->quantity, answer);
+        // (A worksheet has no answers to point back to.)
+        const QString tables = options.answers && workedNeedsTables(step.prompt->quantity.kind)
+                                   ? stageTables(answer.trace(), answer, answer.step(), named,
+                                                 step.prompt->quantity.scanline)
+                                         .html
+                                   : QString();
+        answers.answered(question, i, *step.prompt, value, tables);
     }
-    QString answers;
-    for (const auto& [text, tables, number] : answerParts)
-        answers += text + once(tables, QStringLiteral("question %1").arg(number));
-    if (!answers.isEmpty() && options.answers)
-        html += "<h2 style='page-break-before: always'>Answers</h2>" + answers;
+    const QString answerPages = answers.html(once);
+    if (!answerPages.isEmpty() && options.answers)
+        html += "<h2 style='page-break-before: always'>Answers</h2>" + answerPages;
     return html + "</body></html>";
 }
 
