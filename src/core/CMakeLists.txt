@@ -28,6 +28,7 @@ add_library(pipestep_core STATIC
     shadingbreakdown.cpp shadingbreakdown.h
     step.cpp step.h
     trace.cpp trace.h
+    tracebudget.cpp tracebudget.h
     viewportview.cpp viewportview.h
     transforms.cpp transforms.h
     writelog.cpp writelog.h

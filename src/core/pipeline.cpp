@@ -3,6 +3,7 @@
 
 #include "numbertext.h"
 #include "positionkey.h"
+#include "tracebudget.h"
 #include "tracerecord.h"
 #include "transforms.h"
 
@@ -110,13 +111,6 @@ std::string vertexRangeProblem(const Matrices& m)
            " the pipeline's arithmetic holds: use smaller operations or turn the fit on";
 }
 
-PolygonCorners cornersOf(const Scene& scene, const std::vector<glm::dvec3>& screenVertices,
-                         const Polygon& polygon)
-{
-    return {screenVertices.data(), &scene.indices[polygon.firstIndex],
-            static_cast<int>(polygon.vertexCount)};
-}
-
 // Vertex normals for smooth shading: the normalised average of the unit face normals of every
 // non-degenerate polygon that has a vertex at that model position.
 void computeVertexNormals(const Scene& scene, const std::vector<glm::dvec3>& screenVertices,
@@ -172,51 +166,15 @@ PolygonRecord cull(PolygonCorners screen, int width, int height, const FacingTes
     return record;
 }
 
-// A run's z-buffer writes and the most bytes its log takes for them.
-struct LogSize {
-    uint64_t writes = 0;
-    uint64_t bytes = 0;
-};
-
-// The most z-buffer writes a polygon can make and their log: its rows times the pixel centres
-// across its box. Cheap, and never less than the edge lists will give.
-LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth, const RunRules& rules)
-{
-    const SpanRule rule = rules.span;
-    // (Whole-number samples can take a row or a column the centres do not.)
-    const bool lastRow = rules.edgeList.lastRowDrawn || rules.edgeList.wholeNumbers;
-    double minX = screen[0].x, maxX = minX, minY = screen[0].y, maxY = minY;
-    for (int k = 1; k < screen.count; ++k) {
-        const glm::dvec3& v = screen[k];
-        minX = v.x < minX ? v.x : minX;
-        maxX = v.x > maxX ? v.x : maxX;
-        minY = v.y < minY ? v.y : minY;
-        maxY = v.y > maxY ? v.y : maxY;
-    }
-    // (Rounded spans draw up to a pixel more at each end, the last row drawn one row more.)
-    const int more = rule == SpanRule::Rounded || rule == SpanRule::Whole || lastRow ? 1 : 0;
-    const int columns = std::min(width, firstCentreAtOrAfter(maxX, width) + more) -
-                        std::max(0, firstCentreAtOrAfter(minX, width) - more);
-    const int rows = std::min(height, firstCentreAtOrAfter(maxY, height) + (lastRow ? 1 : 0)) -
-                     std::max(0, firstCentreAtOrAfter(minY, height));
-    if (columns <= 0 || rows <= 0)
-        return {};
-    const uint64_t writes = static_cast<uint64_t>(columns) * static_cast<uint64_t>(rows);
-    const RowCounts box{writes, static_cast<uint64_t>(rows),
-                        static_cast<uint64_t>(rows) * ((columns + 63) / 64)};
-    return {writes, box.mostBytes(smooth)};
-}
-
 // Stages 3 to 4c for every polygon, in file order.
 template <class Recorder>
-void polygonStages(const Scene& scene, const Settings& settings, const Matrices& m,
-                   const std::vector<glm::dvec3>& screenVertices,
+void polygonStages(const Scene& scene, const Settings& settings, const RunRules& rules,
+                   const Matrices& m, const std::vector<glm::dvec3>& screenVertices,
                    const glm::dvec3* cornerAttributes, Scratch scratch, FrameBuffer& buffers,
                    std::vector<glm::dvec3>* polygonColours, Recorder& recorder,
                    RunControl* control = nullptr)
 {
     const int width = settings.width, height = settings.height;
-    const RunRules rules = runRules(settings.mistakes, settings.convention);
     scratch.cosines.resize(m.viewLights.size());
     scratch.reflections.resize(m.viewLights.size());
     for (size_t p = 0; p < scene.polygons.size(); ++p) {
@@ -281,35 +239,14 @@ void polygonStages(const Scene& scene, const Settings& settings, const Matrices&
     }
 }
 
-// How many z-buffer writes the visible polygons make exactly, and the most their log takes:
-// their edge lists' spans, without drawing (asked for only when the cheap bound says a trace
-// may not fit).
-LogSize countWrites(const Scene& scene, const Settings& settings,
-                    const std::vector<glm::dvec3>& screenVertices, std::vector<EdgeRow>& rows)
-{
-    LogSize size;
-    glm::dvec3 normal;
-    const RunRules rules = runRules(settings.mistakes, settings.convention);
-    for (const Polygon& polygon : scene.polygons) {
-        const PolygonCorners screen = cornersOf(scene, screenVertices, polygon);
-        if (classifyPolygon(screen, settings.width, settings.height, normal, rules.facing) !=
-            PolygonStatus::Visible)
-            continue;
-        edgeList(screen, settings.height, rows, nullptr, rules.edgeList);
-        const RowCounts counts = countRows(rows, settings.width, rules.span);
-        size.writes += counts.writes;
-        size.bytes += counts.mostBytes(settings.shading != Shading::Flat);
-    }
-    return size;
-}
-
 // What smooth shading interpolates at each polygon corner (Scene::indices order): Gouraud the
 // colour there (with the highlight on shiny surfaces), Phong the vertex normal itself.
-void cornerAttributes(const Scene& scene, const Settings& settings, const Matrices& m,
-                      const std::vector<glm::dvec3>& vertexNormals, std::vector<glm::dvec3>& out)
+void cornerAttributes(const Scene& scene, const Settings& settings, const RunRules& rules,
+                      const Matrices& m, const std::vector<glm::dvec3>& vertexNormals,
+                      std::vector<glm::dvec3>& out)
 {
     out.resize(scene.indices.size());
-    const bool clampFirst = runRules(settings.mistakes, settings.convention).shade.clampFirst;
+    const bool clampFirst = rules.shade.clampFirst;
     for (const Polygon& polygon : scene.polygons)
         for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
             const uint32_t corner = polygon.firstIndex + k;
@@ -327,16 +264,6 @@ RunOutcome refused(std::string why)
     return {RunStatus::Refused, std::move(why)};
 }
 
-std::string byteText(uint64_t bytes)
-{
-    const double b = static_cast<double>(bytes);
-    if (b >= 1e9)
-        return fixedText(b / 1e9, 1) + " GB";
-    if (b >= 1e6)
-        return fixedText(b / 1e6, 0) + " MB";
-    return fixedText(b / 1e3, 0) + " kB";
-}
-
 } // namespace
 
 const std::vector<Light>& effectiveLights(const Scene& scene, const Settings& settings)
@@ -346,28 +273,52 @@ const std::vector<Light>& effectiveLights(const Scene& scene, const Settings& se
 
 namespace {
 
-// What a trace takes besides its write log: per polygon and vertex, the final buffers and the
-// checkpoints a run of that many writes takes (see Trace::checkpoints).
-uint64_t traceBytesBesidesLog(const Scene& scene, const Settings& settings, uint64_t writes)
+// Stages 1 and 2 into the trace: the matrices, the boxes and the lights.
+void recordMatrices(Trace& trace, const Matrices& m, const Scene& scene, const Settings& settings)
 {
-    const bool smooth = settings.shading != Shading::Flat;
-    const uint64_t pixels = static_cast<uint64_t>(settings.width) * settings.height;
-    const uint64_t perPixel = bufferBytesPerPixel(smooth);
-    const uint64_t checkpoints = std::min<uint64_t>(
-        Trace::kMaxCheckpoints, pixels ? writes / (Trace::kCheckpointWindows * pixels) : 0);
-    const uint64_t lights = effectiveLights(scene, settings).size();
-    const uint64_t perPolygon = sizeof(PolygonRecord) +
-                                lights * sizeof(double) * (settings.specular.on() ? 2 : 1) +
-                                3 * sizeof(size_t) + 2 * sizeof(int64_t);
-    const uint64_t perVertex = sizeof(glm::dvec3) * (smooth ? 3 : 2);
-    return (checkpoints + 1) * pixels * perPixel + scene.polygons.size() * perPolygon +
-           scene.vertices.size() * perVertex +
-           scene.indices.size() * (smooth ? sizeof(glm::dvec3) : 0);
+    trace.operationMatrices = m.operations;
+    trace.view = m.view;
+    trace.fit = m.fit;
+    trace.combined = m.combined;
+    trace.viewBox = m.viewBox;
+    trace.lights = effectiveLights(scene, settings);
+    trace.viewLights = m.viewLights;
+    // F scales by a positive s and shifts, so it keeps the order of coordinates: the screen box
+    // is the view box through F, exactly as each vertex went.
+    const double scale = m.fit[0][0];
+    const glm::dvec3 shift(m.fit[3]);
+    trace.screenBox = BoundingBox();
+    if (!m.viewBox.empty())
+        trace.screenBox = {m.viewBox.min * scale + shift, m.viewBox.max * scale + shift};
 }
 
-uint64_t traceBytes(const Scene& scene, const Settings& settings, LogSize log)
+// The per-polygon arrays sized for this run. Every polygon's record, cosines and offset are
+// written as it is reached, so they need the right size only, not clearing: a reused Trace does
+// not write them twice. The last run's checkpoints are given to `spare` to be written over,
+// when the window has kept its size.
+void prepareTrace(Trace& trace, const Settings& settings, const Matrices& m, size_t n,
+                  std::vector<FrameBuffer>& spare)
 {
-    return log.bytes + traceBytesBesidesLog(scene, settings, log.writes);
+    const bool smooth = settings.shading != Shading::Flat;
+    const RunRules& rules = trace.rules;
+    trace.cosines.resize(n * m.viewLights.size());
+    if (settings.specular.on())
+        trace.reflections.resize(n * m.viewLights.size());
+    else
+        trace.reflections.clear();
+    trace.log.clear(n, settings.width, smooth, settings.height, rules.zBuffer.rowsFromBottom);
+    const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
+    for (Checkpoint& checkpoint : trace.checkpoints)
+        if (checkpoint.buffers.pixelCount() == pixels &&
+            checkpoint.buffers.colour.empty() != smooth)
+            spare.push_back(std::move(checkpoint.buffers));
+    trace.checkpoints.clear();
+    trace.statusCounts = {};
+    trace.visiblePolygons.clear();
+    trace.visibleFirstStep.clear();
+    trace.stepCount = 4;
+    trace.finalBuffers.reset(settings.width, settings.height, smooth, rules.zBuffer);
+    trace.polygons.resize(n);
 }
 
 } // namespace
@@ -385,60 +336,14 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
     Matrices m = transformStage(scene, settings, trace.screenVertices, &trace.viewVertices);
     if (std::string problem = vertexRangeProblem(m); !problem.empty())
         return refused(problem);
-    trace.operationMatrices = m.operations;
-    trace.view = m.view;
-    trace.fit = m.fit;
-    trace.combined = m.combined;
-    trace.viewBox = m.viewBox;
-    trace.lights = effectiveLights(scene, settings);
-    trace.viewLights = m.viewLights;
-    // F scales by a positive s and shifts, so it keeps the order of coordinates: the screen box
-    // is the view box through F, exactly as each vertex went.
-    const double scale = m.fit[0][0];
-    const glm::dvec3 shift(m.fit[3]);
-    trace.screenBox = BoundingBox();
-    if (!m.viewBox.empty())
-        trace.screenBox = {m.viewBox.min * scale + shift, m.viewBox.max * scale + shift};
+    recordMatrices(trace, m, scene, settings);
 
     std::vector<EdgeRow> rows;
     std::vector<double> cosines, reflections;
-    // A trace too large for the limit is refused before it is made. The boxes of every 64th
-    // polygon (of all, in a small scene) estimate its writes at almost no cost; a run the
-    // estimate puts near the limit is counted exactly, and refused if it would not fit. While
-    // it runs, the log never grows past the limit either: an estimate that fell short stops it.
-    const size_t n = scene.polygons.size();
-    const bool smooth = settings.shading != Shading::Flat;
-    // The log and the checkpoints get what the rest of the trace leaves.
-    const uint64_t fixed = traceBytesBesidesLog(scene, settings, 0);
-    const uint64_t allowed = limits.maxTraceBytes > fixed ? limits.maxTraceBytes - fixed : 0;
-    const size_t stride = n > 4096 ? 64 : 1;
-    LogSize estimate;
-    glm::dvec3 normal;
-    for (size_t p = 0; p < n; p += stride) {
-        const PolygonCorners screen = cornersOf(scene, trace.screenVertices, scene.polygons[p]);
-        // What is not drawn makes no writes: a closed mesh's far side halves the estimate.
-        if (classifyPolygon(screen, settings.width, settings.height, normal, rules.facing) !=
-            PolygonStatus::Visible)
-            continue;
-        const LogSize most = mostWrites(screen, settings.width, settings.height, smooth, rules);
-        estimate.writes += stride * most.writes;
-        estimate.bytes += stride * most.bytes;
-    }
-    auto tooLarge = [&] {
-        const LogSize log = countWrites(scene, settings, trace.screenVertices, rows);
-        return refused("the trace of this run would take up to " +
-                       byteText(traceBytes(scene, settings, log)) + " (" +
-                       std::to_string(log.writes) + " z-buffer writes), more than the " +
-                       byteText(limits.maxTraceBytes) + " allowed" + limits.allowedBy +
-                       ": try a smaller window, or fewer polygons covering each other");
-    };
-    if ((fixed > limits.maxTraceBytes ||
-         traceBytes(scene, settings, estimate) > limits.maxTraceBytes / 2) &&
-        traceBytes(scene, settings, countWrites(scene, settings, trace.screenVertices, rows)) >
-            limits.maxTraceBytes)
-        return tooLarge();
-    const uint64_t bytes = traceBytes(scene, settings, estimate);
-
+    const TraceBudget budget =
+        traceBudget(scene, settings, rules, trace.screenVertices, limits, rows);
+    if (!budget.refusal.empty())
+        return refused(budget.refusal);
     try {
         std::vector<glm::dvec3> attributes;
         trace.vertexNormals.clear();
@@ -446,53 +351,33 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
         if (settings.shading != Shading::Flat) {
             computeVertexNormals(scene, trace.screenVertices, trace.vertexNormals,
                                  !rules.shade.unitNormal);
-            cornerAttributes(scene, settings, m, trace.vertexNormals, attributes);
+            cornerAttributes(scene, settings, rules, m, trace.vertexNormals, attributes);
             if (settings.shading == Shading::Gouraud)
                 trace.cornerColours = attributes;
         }
-
-        // Every polygon's record, cosines and offset are written as it is reached, so the
-        // arrays need the right size only, not clearing: a reused Trace does not write them
-        // twice.
-        trace.cosines.resize(n * m.viewLights.size());
-        if (settings.specular.on())
-            trace.reflections.resize(n * m.viewLights.size());
-        else
-            trace.reflections.clear();
-        trace.log.clear(n, settings.width, smooth, settings.height, rules.zBuffer.rowsFromBottom);
-        // The last run's checkpoints are written over, when the window has kept its size.
-        const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
-        for (Checkpoint& checkpoint : trace.checkpoints)
-            trace.spareBuffers.push_back(std::move(checkpoint.buffers));
-        trace.checkpoints.clear();
-        std::erase_if(trace.spareBuffers, [&](const FrameBuffer& b) {
-            return b.pixelCount() != pixels || b.colour.empty() == smooth;
-        });
-        trace.statusCounts = {};
-        trace.visiblePolygons.clear();
-        trace.visibleFirstStep.clear();
-        trace.stepCount = 4;
-
-        trace.finalBuffers.reset(settings.width, settings.height, settings.shading != Shading::Flat,
-                                 rules.zBuffer);
+        std::vector<FrameBuffer> spare;
+        prepareTrace(trace, settings, m, scene.polygons.size(), spare);
         // Replaying four windows' worth from the checkpoint before costs a few milliseconds
         // at 1080p; taking copies more often would cost the run more than the replays save.
-        TraceRecord recorder{trace, allowed, pixels * bufferBytesPerPixel(smooth),
+        const size_t pixels = static_cast<size_t>(settings.width) * settings.height;
+        const bool smooth = settings.shading != Shading::Flat;
+        TraceRecord recorder{trace, std::move(spare), budget.logAllowed,
+                             pixels * bufferBytesPerPixel(smooth),
                              std::max<uint64_t>(Trace::kCheckpointWindows * pixels, 1)};
         // A scene expected to cover the window more than twice over has its owners counted
         // at the end (see PixelLog); the boxes' area is up to twice the polygons'.
-        recorder.ownersCountedAtEnd = estimate.writes > 4 * pixels;
-        trace.polygons.resize(n);
-        polygonStages(scene, settings, m, trace.screenVertices,
+        recorder.ownersCountedAtEnd = budget.estimate.writes > 4 * pixels;
+        polygonStages(scene, settings, rules, m, trace.screenVertices,
                       attributes.empty() ? nullptr : attributes.data(),
                       Scratch{rows, cosines, reflections}, trace.finalBuffers, nullptr, recorder,
                       control);
         if (recorder.over)
-            return tooLarge();
+            return refused(
+                traceTooLarge(scene, settings, rules, trace.screenVertices, limits, rows));
         recorder.finish(trace.finalBuffers);
     } catch (const std::bad_alloc&) {
-        return refused("there is not enough memory for the trace of this run (" + byteText(bytes) +
-                       "): try a smaller window");
+        return refused("there is not enough memory for the trace of this run (" +
+                       byteText(budget.estimatedBytes) + "): try a smaller window");
     }
     if (control && control->cancelled)
         return {RunStatus::Cancelled, {}};
@@ -522,13 +407,13 @@ bool render(const Scene& scene, const Settings& settings, Frame& frame)
     if (smooth) {
         std::vector<glm::dvec3> normals;
         computeVertexNormals(scene, frame.screenVertices, normals, !rules.shade.unitNormal);
-        cornerAttributes(scene, settings, m, normals, frame.vertexAttributes);
+        cornerAttributes(scene, settings, rules, m, normals, frame.vertexAttributes);
     }
     frame.polygonColours.assign(scene.polygons.size(), glm::dvec3(0.0));
     frame.buffers.reset(settings.width, settings.height, smooth, rules.zBuffer);
     NoRecord recorder;
     recorder.rule = rules.span;
-    polygonStages(scene, settings, m, frame.screenVertices,
+    polygonStages(scene, settings, rules, m, frame.screenVertices,
                   smooth ? frame.vertexAttributes.data() : nullptr,
                   Scratch{frame.rows, frame.cosines, frame.reflections}, frame.buffers,
                   &frame.polygonColours, recorder);

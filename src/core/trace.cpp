@@ -36,8 +36,6 @@ uint64_t Trace::bytes() const
     uint64_t copies = held(finalBuffers);
     for (const Checkpoint& checkpoint : checkpoints)
         copies += held(checkpoint.buffers);
-    for (const FrameBuffer& spare : spareBuffers)
-        copies += held(spare);
     return log.bytes() + copies + held(polygons) + held(cosines) + held(reflections) +
            held(viewVertices) + held(screenVertices) + held(vertexNormals) + held(cornerColours) +
            held(visiblePolygons) + held(visibleFirstStep) + held(operationMatrices);

@@ -90,9 +90,8 @@ struct Trace {
     WriteLog log;
     static constexpr size_t kMaxCheckpoints = 16;
     static constexpr uint64_t kCheckpointWindows = 4;
-    std::vector<Checkpoint> checkpoints;   // ordered by logPosition
-    std::vector<FrameBuffer> spareBuffers; // a previous run's, written over by the next
-    FrameBuffer finalBuffers;              // stage 5
+    std::vector<Checkpoint> checkpoints; // ordered by logPosition
+    FrameBuffer finalBuffers;            // stage 5
 
     // The timeline: visible polygons in order and the step index of each one's Shade step.
     std::vector<int32_t> visiblePolygons;

@@ -117,6 +117,9 @@ struct RowLog {
 // Fills the Trace as the pipeline goes, its log and checkpoints never past `allowedBytes`.
 struct TraceRecord {
     Trace& trace;
+    // Copies of the buffers to write over rather than allocate: the last run's checkpoints,
+    // then those thinned out. Let go at the end of the run.
+    std::vector<FrameBuffer> spare;
     uint64_t allowedBytes;
     uint64_t checkpointBytes; // a copy of the buffers
     // A checkpoint after every `interval` units of replay work (a write kept write by write, a
@@ -130,10 +133,10 @@ struct TraceRecord {
     uint64_t logBytes = 0;
     bool over = false; // a polygon would have taken the trace past `allowedBytes`
 
-    // The buffers' copies held, in checkpoints or kept from the last run to be written over.
+    // The buffers' copies held, in checkpoints or spare.
     uint64_t copiesBytes() const
     {
-        return (trace.checkpoints.size() + trace.spareBuffers.size()) * checkpointBytes;
+        return (trace.checkpoints.size() + spare.size()) * checkpointBytes;
     }
 
     // Whether the log has room for a polygon's rows; once it has not, the run stops. Decides
@@ -243,7 +246,7 @@ struct TraceRecord {
                 if (i % 2 == 1)
                     checkpoints[kept++] = std::move(checkpoints[i]);
                 else
-                    trace.spareBuffers.push_back(std::move(checkpoints[i].buffers));
+                    spare.push_back(std::move(checkpoints[i].buffers));
             }
             checkpoints.resize(kept);
             interval *= 2;
@@ -252,14 +255,14 @@ struct TraceRecord {
         }
         lastCheckpointWork = work;
         // Near the limit a checkpoint is left out: steps there replay further, nothing more.
-        if (trace.spareBuffers.empty() && logBytes + copiesBytes() + checkpointBytes > allowedBytes)
+        if (spare.empty() && logBytes + copiesBytes() + checkpointBytes > allowedBytes)
             return;
         Checkpoint checkpoint;
         checkpoint.logPosition = trace.log.size();
-        if (!trace.spareBuffers.empty()) {
+        if (!spare.empty()) {
             // Written over rather than allocated: fresh memory costs more than the copy.
-            checkpoint.buffers = std::move(trace.spareBuffers.back());
-            trace.spareBuffers.pop_back();
+            checkpoint.buffers = std::move(spare.back());
+            spare.pop_back();
         }
         checkpoint.buffers = buffers;
         checkpoints.push_back(std::move(checkpoint));

@@ -7,6 +7,7 @@ add_library(pipestep_lesson STATIC
     lessonanimations.cpp lessonanimations.h
     lessonhandout.cpp lessonhandout.h
     lessonrun.cpp lessonrun.h
+    stepcheck.cpp stepcheck.h
 )
 target_include_directories(pipestep_lesson PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(pipestep_lesson PUBLIC pipestep_io pipestep_draw)

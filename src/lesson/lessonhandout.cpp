@@ -38,6 +38,66 @@ WireframeHidden askedAndOpen(const Lesson& lesson, const std::vector<bool>& answ
     }
     return hidden;
 }
+
+// What each step may give: a worksheet's no answer, the window's those answered there.
+std::vector<bool> givenAnswers(const Lesson& lesson, const LessonHandoutOptions& options)
+{
+    std::vector<bool> answered(lesson.steps.size(), options.answers);
+    for (size_t i = 0; i < answered.size() && i < options.answered.size(); ++i)
+        answered[i] = options.answers && options.answered[i];
+    return answered;
+}
+
+// Step `step`'s animation, into the update and its handout page; retired when it has none or
+// a question is open.
+bool addAnimation(const LessonRun& run, size_t step, bool allAnswered, Colormap colormap,
+                  FolderUpdate& update, HandoutStep& page, QString& error)
+{
+    const QString name = stepFolderName(static_cast<int>(step + 1));
+    AnimationOptions animate;
+    if (!allAnswered || !lessonAnimationOptions(run, step, colormap, animate)) {
+        update.retire(name + "/animation.gif");
+        return true;
+    }
+    Animation animation(run.trace(step), animate);
+    AnimationReport written;
+    QByteArray gif;
+    QString why;
+    const bool made = animation.writeGif(
+        [&gif](const char* data, size_t size) {
+            gif.append(data, static_cast<qsizetype>(size));
+            return true;
+        },
+        {}, written, why);
+    if (!made) {
+        error = QStringLiteral("step %1's animation: %2").arg(step + 1).arg(why);
+        return false;
+    }
+    if (!update.write(name + "/animation.gif", gif, error))
+        return false;
+    page.animation = gif;
+    page.animationCaption = animationCaption(run, step, animation);
+    return true;
+}
+
+// The step folders of an earlier, longer lesson: what PipeStep wrote in them goes (not through
+// a link, which is not PipeStep's, wherever it leads). Their names.
+QStringList retireStepsBeyond(const QDir& out, size_t count, FolderUpdate& update)
+{
+    static const QRegularExpression stepName("^step-(\\d+)$");
+    QStringList beyond;
+    for (const QString& name : out.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
+        const QRegularExpressionMatch match = stepName.match(name);
+        if (!match.hasMatch() || match.captured(1).toULongLong() <= count)
+            continue;
+        beyond << name;
+        if (QFileInfo(out.filePath(name)).isSymLink())
+            continue;
+        for (const QString& earlier : earlierSnapshotFiles(out.filePath(name)))
+            update.retire(name + '/' + earlier);
+    }
+    return beyond;
+}
 } // namespace
 
 bool writeLessonHandout(const LessonRun& run, const QString& folder,
@@ -51,10 +111,7 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
     FolderUpdate update(folder, OutputSet::Handout);
     std::vector<HandoutStep> handout;
     const size_t count = run.lesson.steps.size();
-    // What each step may give: a worksheet's no answer, the window's those answered there.
-    std::vector<bool> answered(count, options.answers);
-    for (size_t i = 0; i < count && i < options.answered.size(); ++i)
-        answered[i] = options.answers && options.answered[i];
+    const std::vector<bool> answered = givenAnswers(run.lesson, options);
     bool allAnswered = true;
     for (size_t i = 0; i < count; ++i)
         allAnswered = allAnswered && (!run.lesson.steps[i].prompt || answered[i]);
@@ -64,10 +121,9 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
     for (size_t i = 0; i < count; ++i) {
         const QString name = stepFolderName(static_cast<int>(i + 1));
         Cursor cursor = run.cursorAt(i);
-        for (const QString& earlier : earlierSnapshotFiles(out.filePath(name)))
-            update.retire(name + '/' + earlier);
-        for (const QString& earlier : earlierSnapshotFiles(out.filePath(name + '/' + runAFolder)))
-            update.retire(name + '/' + runAFolder + '/' + earlier);
+        for (const QString& part : {name, name + '/' + runAFolder})
+            for (const QString& earlier : earlierSnapshotFiles(out.filePath(part)))
+                update.retire(part + '/' + earlier);
         const LessonStep& step = run.lesson.steps[i];
         const int highlight = step.polygon ? *step.polygon : cursor.step().polygon;
         // The step's files keep back what its question and those to come on its run ask, as
@@ -81,29 +137,8 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
                 return false;
         handout.push_back(handoutStep(cursor, options.colormap, highlight, hidden));
         // Its animation plays on past the step: with any question open it is left out.
-        AnimationOptions animate;
-        if (allAnswered && lessonAnimationOptions(run, i, options.colormap, animate)) {
-            Animation animation(run.trace(i), animate);
-            AnimationReport written;
-            QByteArray gif;
-            QString why;
-            const bool made = animation.writeGif(
-                [&gif](const char* data, size_t size) {
-                    gif.append(data, static_cast<qsizetype>(size));
-                    return true;
-                },
-                {}, written, why);
-            if (!made) {
-                error = QStringLiteral("step %1's animation: %2").arg(i + 1).arg(why);
-                return false;
-            }
-            if (!update.write(name + "/animation.gif", gif, error))
-                return false;
-            handout.back().animation = gif;
-            handout.back().animationCaption = animationCaption(run, i, animation);
-        } else {
-            update.retire(name + "/animation.gif");
-        }
+        if (!addAnimation(run, i, allAnswered, options.colormap, update, handout.back(), error))
+            return false;
         // A step that compares: run A's snapshot beside it, at B's step or the nearest (the
         // step itself where A has it).
         if (const std::shared_ptr<const Trace> a = run.compareTrace(i)) {
@@ -126,19 +161,7 @@ bool writeLessonHandout(const LessonRun& run, const QString& folder,
     if (!options.pdf)
         update.retire("handout.pdf");
 
-    // The step folders of an earlier, longer lesson: what PipeStep wrote in them goes.
-    static const QRegularExpression stepName("^step-(\\d+)$");
-    QStringList beyond;
-    for (const QString& name : out.entryList(QDir::Dirs | QDir::NoDotAndDotDot)) {
-        const QRegularExpressionMatch match = stepName.match(name);
-        if (!match.hasMatch() || match.captured(1).toULongLong() <= count)
-            continue;
-        beyond << name;
-        if (QFileInfo(out.filePath(name)).isSymLink())
-            continue; // not PipeStep's, wherever it leads
-        for (const QString& earlier : earlierSnapshotFiles(out.filePath(name)))
-            update.retire(name + '/' + earlier);
-    }
+    const QStringList beyond = retireStepsBeyond(out, count, update);
     const bool hadPdf = QFileInfo(out.filePath("handout.pdf")).isFile();
     if (!update.commit(error))
         return false;
