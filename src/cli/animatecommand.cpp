@@ -131,11 +131,9 @@ int animateLessonCommand(const QString& path, const QString& folder, Colormap co
                 qPrintable(QDir(folder).absolutePath()), qPrintable(written.join(", ")));
     return Success;
 }
-} // namespace
-
-int animateCommand(const QStringList& arguments)
+// animate's options, the settings' among them.
+void addAnimateOptions(QCommandLineParser& parser, SettingsOptions& settingsOptions)
 {
-    QCommandLineParser parser;
     parser.setApplicationDescription(
         "Writes an animated GIF of SCENE's run, one frame per step from --from to --to at the "
         "granularity of --by (the whole run by polygon unless told), drawn as the viewport "
@@ -173,8 +171,63 @@ int animateCommand(const QStringList& arguments)
                       "FROM:TO:FRAMES"});
     SettingsOptions::addColormap(parser);
     SettingsOptions::addTraceLimit(parser);
-    SettingsOptions settingsOptions;
     settingsOptions.addTo(parser);
+}
+
+// animate LESSON --out DIR: a lesson's animations are its own, so what shapes a scene's is
+// refused rather than ignored.
+int animateLessonFromParser(const QCommandLineParser& parser, const QString& lesson,
+                            Colormap colormap, const RunLimits& limits)
+{
+    if (!parser.isSet("out"))
+        return fail("animate", "--out DIR is required: the folder the lesson's animations "
+                               "go to");
+    for (const QString& option : parser.optionNames())
+        if (option != "out" && option != "colormap" && option != "trace-limit")
+            return fail("animate", QStringLiteral("--%1 is for a scene's animation: a "
+                                                  "lesson's are as its lesson.json names them")
+                                       .arg(option));
+    if (parser.value("out").endsWith(".gif", Qt::CaseInsensitive))
+        return fail("animate", "--out for a lesson is a folder (its animations are "
+                               "step-NN.gif in it), not a .gif");
+    return animateLessonCommand(lesson, parser.value("out"), colormap, limits);
+}
+
+// A scene's animation as --out's GIF and --frames' PNGs, `input` kept.
+int writeSceneAnimation(const QCommandLineParser& parser, Animation& animation,
+                        const QString& input, int fps)
+{
+    QString error;
+    if (parser.isSet("out")) {
+        AnimationReport report;
+        if (!writeAnimationFile(animation, parser.value("out"), {}, report, error, {input}))
+            return fail("animate", error, IoFailure);
+        std::printf("animation written to %s: %s\n",
+                    qPrintable(QFileInfo(parser.value("out")).absoluteFilePath()),
+                    qPrintable(reportText(report, animation.frameSize())));
+    }
+    if (parser.isSet("frames")) {
+        const QString folder = parser.value("frames");
+        FolderUpdate update(folder, OutputSet::Frames);
+        update.keepInput(input);
+        for (const QString& earlier : earlierAnimationFrames(folder))
+            update.retire(earlier);
+        if (!animation.writePngFrames(update, {}, {}, error) ||
+            !update.write("frames.json", animationFramesManifest(animation), error) ||
+            !update.commit(error))
+            return fail("animate", error, IoFailure);
+        std::printf("frames written to %s: frame-0001.png to frame-%04d.png, %d a second\n",
+                    qPrintable(QDir(folder).absolutePath()), animation.frameCount(), fps);
+    }
+    return Success;
+}
+} // namespace
+
+int animateCommand(const QStringList& arguments)
+{
+    QCommandLineParser parser;
+    SettingsOptions settingsOptions;
+    addAnimateOptions(parser, settingsOptions);
     if (const int done = parseCommandLine(parser, "animate", arguments); done >= 0)
         return done;
 
@@ -193,23 +246,8 @@ int animateCommand(const QStringList& arguments)
         return fail("animate", error);
     options.limits = limits;
 
-    if (isLessonPath(findLesson(positional[0]))) {
-        if (!parser.isSet("out"))
-            return fail("animate", "--out DIR is required: the folder the lesson's animations "
-                                   "go to");
-        // A lesson's animations are its own: what shapes a scene's would be ignored.
-        for (const QString& option : parser.optionNames())
-            if (option != "out" && option != "colormap" && option != "trace-limit")
-                return fail("animate", QStringLiteral("--%1 is for a scene's animation: a "
-                                                      "lesson's are as its lesson.json names them")
-                                           .arg(option));
-        if (parser.value("out").endsWith(".gif", Qt::CaseInsensitive))
-            return fail("animate", "--out for a lesson is a folder (its animations are "
-                                   "step-NN.gif in it), not a .gif");
-        return animateLessonCommand(findLesson(positional[0]), parser.value("out"),
-                                    options.colormap, limits);
-    }
-
+    if (isLessonPath(findLesson(positional[0])))
+        return animateLessonFromParser(parser, findLesson(positional[0]), options.colormap, limits);
     if (parser.isSet("out")) {
         const QFileInfo out(parser.value("out"));
         if (out.isDir())
@@ -243,28 +281,7 @@ int animateCommand(const QStringList& arguments)
     if (!animation.check(error))
         return fail("animate", error);
 
-    if (parser.isSet("out")) {
-        AnimationReport report;
-        if (!writeAnimationFile(animation, parser.value("out"), {}, report, error, {positional[0]}))
-            return fail("animate", error, IoFailure);
-        std::printf("animation written to %s: %s\n",
-                    qPrintable(QFileInfo(parser.value("out")).absoluteFilePath()),
-                    qPrintable(reportText(report, animation.frameSize())));
-    }
-    if (parser.isSet("frames")) {
-        const QString folder = parser.value("frames");
-        FolderUpdate update(folder, OutputSet::Frames);
-        update.keepInput(positional[0]);
-        for (const QString& earlier : earlierAnimationFrames(folder))
-            update.retire(earlier);
-        if (!animation.writePngFrames(update, {}, {}, error) ||
-            !update.write("frames.json", animationFramesManifest(animation), error) ||
-            !update.commit(error))
-            return fail("animate", error, IoFailure);
-        std::printf("frames written to %s: frame-0001.png to frame-%04d.png, %d a second\n",
-                    qPrintable(QDir(folder).absolutePath()), animation.frameCount(), options.fps);
-    }
-    return Success;
+    return writeSceneAnimation(parser, animation, positional[0], options.fps);
 }
 
 } // namespace pipestep

@@ -31,6 +31,25 @@ double median(std::vector<double> values)
     return n % 2 ? values[n / 2] : (values[n / 2 - 1] + values[n / 2]) / 2;
 }
 
+// The slowest of 30 cursor moves to random steps, forwards and back, each until the z-buffer
+// is ready, in milliseconds.
+double slowestCursorMove(std::shared_ptr<const Trace> trace)
+{
+    Cursor cursor(std::move(trace));
+    cursor.seek(cursor.stepCount() - 1);
+    cursor.buffers();
+    std::mt19937_64 random(1);
+    double slowestSeek = 0;
+    for (int i = 0; i < 30; ++i) {
+        const auto start = Clock::now();
+        cursor.seek(static_cast<int64_t>(random() % static_cast<uint64_t>(cursor.stepCount())));
+        cursor.buffers();
+        slowestSeek = std::max(slowestSeek, milliseconds(start));
+    }
+
+    return slowestSeek;
+}
+
 } // namespace
 
 int benchCommand(const QStringList& arguments)
@@ -92,18 +111,7 @@ int benchCommand(const QStringList& arguments)
         traced.push_back(milliseconds(start));
     }
 
-    // Cursor moves to random steps, forwards and back, each until the z-buffer is ready.
-    Cursor cursor(trace);
-    cursor.seek(cursor.stepCount() - 1);
-    cursor.buffers();
-    std::mt19937_64 random(1);
-    double slowestSeek = 0;
-    for (int i = 0; i < 30; ++i) {
-        const auto start = Clock::now();
-        cursor.seek(static_cast<int64_t>(random() % static_cast<uint64_t>(cursor.stepCount())));
-        cursor.buffers();
-        slowestSeek = std::max(slowestSeek, milliseconds(start));
-    }
+    const double slowestSeek = slowestCursorMove(trace);
 
     const double ms = median(untraced), tracedMs = median(traced);
     const double pixels = static_cast<double>(settings.width) * settings.height;

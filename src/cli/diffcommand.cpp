@@ -146,6 +146,139 @@ std::shared_ptr<Trace> runToEnd(std::shared_ptr<const Scene> scene, const Settin
     return trace;
 }
 
+// What diff compares a student's image with: the lecture's run (its scene run again only when
+// needed), under the fit and convention assumed.
+struct DiffReference {
+    QString path; // the snapshot folder or scene file
+    ReferenceImage reference;
+    std::shared_ptr<Scene> scene;
+    Settings settings;
+    std::shared_ptr<Trace> trace;
+
+    // The scene run to its end, if it has not been; false, and why, if it cannot.
+    bool ensureRun(QString& error)
+    {
+        if (trace)
+            return true;
+        if (!snapshotRun(path, scene, settings, error))
+            return false;
+        trace = runToEnd(scene, settings, path, error);
+        return trace != nullptr;
+    }
+};
+
+// The reference read from a snapshot folder as written, or run from a scene file.
+bool readReference(const QCommandLineParser& parser, DiffReference& r, QString& error)
+{
+    if (QFileInfo(r.path).isDir()) {
+        SnapshotTables tables;
+        if (!readSnapshotFolder(r.path, tables, error))
+            return false;
+        r.reference.image = tables.image.convertToFormat(QImage::Format_RGB32);
+        r.reference.owner = tables.owner;
+        r.reference.polygonCount = static_cast<int>(tables.polygons.size());
+        return true;
+    }
+    if (!QFileInfo::exists(r.path)) {
+        error = r.path + QStringLiteral(": no such snapshot folder or scene file");
+        return false;
+    }
+    if (parser.isSet("a-settings") &&
+        !readSettingsFile(parser.value("a-settings"), r.settings, error))
+        return false;
+    r.scene = std::make_shared<Scene>();
+    LoadError loadError;
+    if (!loadScene(r.path, *r.scene, loadError)) {
+        error = loadError.message().replace(": error: ", ": ");
+        return false;
+    }
+    if (!(r.trace = runToEnd(r.scene, r.settings, r.path, error)))
+        return false;
+    r.reference = referenceOf(*r.trace);
+    return true;
+}
+
+// Their fit, taken only when the lecture's run under it is much nearer their image: a mistake
+// can change the drawn box too (the far side drawn, a polygon lost). Reset when not taken.
+void takeTheirFit(DiffReference& r, const QImage& theirs, ImageComparison& comparison,
+                  std::optional<FitEstimate>& fit)
+{
+    QString error;
+    const Settings moved = settingsWithFit(*r.trace, *fit);
+    std::shared_ptr<Trace> refit = runToEnd(r.scene, moved, r.path, error);
+    ImageComparison again;
+    ReferenceImage movedReference;
+    if (refit) {
+        movedReference = referenceOf(*refit);
+        again = compareImages(movedReference, theirs);
+    }
+    if (!refit || again.differing() * 2 >= comparison.differing()) {
+        fit.reset();
+        return;
+    }
+    r.reference = std::move(movedReference);
+    comparison = std::move(again);
+    r.settings = moved;
+    std::printf("fit: your drawing covers (%d, %d) to (%d, %d), the lecture's (%d, %d) to "
+                "(%d, %d): compared with the lecture's run scaled by %s and moved by (%s, "
+                "%s), as your fit would\n",
+                fit->theirs.left(), fit->theirs.top(), fit->theirs.right(), fit->theirs.bottom(),
+                fit->reference.left(), fit->reference.top(), fit->reference.right(),
+                fit->reference.bottom(), qPrintable(QString::number(fit->scale, 'g', 5)),
+                qPrintable(QString::number(fit->dx, 'f', 1)),
+                qPrintable(QString::number(fit->dy, 'f', 1)));
+}
+
+// The other convention: a renderer that samples at whole numbers and truncates (the course's),
+// or at centres and rounds, differs from the other along every edge and in colours a level
+// off, without a mistake. Taken when it has no more differing pixels and more exactly equal.
+std::optional<Convention> takeTheirConvention(DiffReference& r, const QImage& theirs,
+                                              ImageComparison& comparison)
+{
+    if (comparison.differing() > 0 && !r.trace) {
+        QString why; // without the scene there is nothing to run: the comparison stands
+        r.ensureRun(why);
+    }
+    if (!r.trace)
+        return std::nullopt;
+    std::optional<OtherConvention> other =
+        otherConvention(*r.scene, r.settings, theirs, comparison);
+    if (!other)
+        return std::nullopt;
+    std::printf("convention: your image follows the %s convention (%s): compared with "
+                "the lecture's run under it (%lld pixels differ under %s, %lld under "
+                "%s)\n",
+                conventionName(other->settings.convention).c_str(),
+                conventionMeaning(other->settings.convention).c_str(),
+                static_cast<long long>(comparison.differing()),
+                conventionName(r.settings.convention).c_str(),
+                static_cast<long long>(other->comparison.differing()),
+                conventionName(other->settings.convention).c_str());
+    r.reference = std::move(other->reference);
+    comparison = std::move(other->comparison);
+    r.settings = other->settings;
+    return r.settings.convention;
+}
+
+// The comparison's pixel classes on stdout, and the diagnosis's best line with its advice.
+void printComparison(const ImageComparison& comparison, const std::vector<Candidate>* diagnosis)
+{
+    const auto count = [&](ImageVerdict v) {
+        return static_cast<long long>(comparison.counts[static_cast<int>(v)]);
+    };
+    std::printf("pixels_differ=%lld of %lld holes=%lld extra=%lld wrong_colour=%lld "
+                "other_polygon=%lld rounding=%lld\n",
+                static_cast<long long>(comparison.differing()),
+                static_cast<long long>(comparison.total()), count(ImageVerdict::Hole),
+                count(ImageVerdict::Extra), count(ImageVerdict::WrongColour),
+                count(ImageVerdict::OtherPolygon), count(ImageVerdict::Rounding));
+    if (diagnosis) {
+        std::printf("%s\n", qPrintable(diagnosisLine(*diagnosis)));
+        if (!diagnosis->empty())
+            std::printf("%s\n", mistakesAdvice(diagnosis->front().mistakes).c_str());
+    }
+}
+
 // diff SNAPSHOT IMAGE: a student's image against the lecture's run.
 int diffImage(const QCommandLineParser& parser, const QString& a, const QString& imagePath)
 {
@@ -153,34 +286,11 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
     QImage theirs;
     if (!readPngFile(imagePath, theirs, error))
         return fail("diff", error);
-
-    // The reference: the snapshot as written; its scene runs again only when needed.
-    ReferenceImage reference;
-    std::shared_ptr<Scene> scene;
-    Settings settings;
-    std::shared_ptr<Trace> trace;
-    const bool folder = QFileInfo(a).isDir();
-    if (folder) {
-        SnapshotTables tables;
-        if (!readSnapshotFolder(a, tables, error))
-            return fail("diff", error);
-        reference.image = tables.image.convertToFormat(QImage::Format_RGB32);
-        reference.owner = tables.owner;
-        reference.polygonCount = static_cast<int>(tables.polygons.size());
-    } else {
-        if (!QFileInfo::exists(a))
-            return fail("diff", a + QStringLiteral(": no such snapshot folder or scene file"));
-        if (parser.isSet("a-settings") &&
-            !readSettingsFile(parser.value("a-settings"), settings, error))
-            return fail("diff", error);
-        scene = std::make_shared<Scene>();
-        LoadError loadError;
-        if (!loadScene(a, *scene, loadError))
-            return fail("diff", loadError.message().replace(": error: ", ": "));
-        if (!(trace = runToEnd(scene, settings, a, error)))
-            return fail("diff", error);
-        reference = referenceOf(*trace);
-    }
+    DiffReference r;
+    r.path = a;
+    if (!readReference(parser, r, error))
+        return fail("diff", error);
+    const ReferenceImage& reference = r.reference;
     if (theirs.size() != reference.image.size())
         return fail("diff", QStringLiteral("%1 is %2 x %3 pixels, the lecture's window %4 x %5: "
                                            "render the snapshot at your renderer's size "
@@ -201,70 +311,14 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
     }
     std::optional<FitEstimate> fit = estimateFit(reference, theirs, comparison);
     // Another fit, or a diagnosis, runs the scene again.
-    if ((fit || diagnosing) && !trace) {
-        if (!snapshotRun(a, scene, settings, error))
-            return fail("diff", error);
-        if (!(trace = runToEnd(scene, settings, a, error)))
-            return fail("diff", error);
-    }
-    if (fit) {
-        // Taken only when the lecture's run under their fit is much nearer their image: a
-        // mistake can change the drawn box too (the far side drawn, a polygon lost).
-        const Settings moved = settingsWithFit(*trace, *fit);
-        std::shared_ptr<Trace> refit = runToEnd(scene, moved, a, error);
-        ImageComparison again;
-        ReferenceImage movedReference;
-        if (refit) {
-            movedReference = referenceOf(*refit);
-            again = compareImages(movedReference, theirs);
-        }
-        if (refit && again.differing() * 2 < comparison.differing()) {
-            reference = std::move(movedReference);
-            comparison = std::move(again);
-            settings = moved;
-            std::printf("fit: your drawing covers (%d, %d) to (%d, %d), the lecture's (%d, %d) to "
-                        "(%d, %d): compared with the lecture's run scaled by %s and moved by (%s, "
-                        "%s), as your fit would\n",
-                        fit->theirs.left(), fit->theirs.top(), fit->theirs.right(),
-                        fit->theirs.bottom(), fit->reference.left(), fit->reference.top(),
-                        fit->reference.right(), fit->reference.bottom(),
-                        qPrintable(QString::number(fit->scale, 'g', 5)),
-                        qPrintable(QString::number(fit->dx, 'f', 1)),
-                        qPrintable(QString::number(fit->dy, 'f', 1)));
-        } else {
-            fit.reset();
-        }
-    }
-    // The other convention: a renderer that samples at whole numbers and truncates (the
-    // course's), or at centres and rounds, differs from the other along every edge and in
-    // colours a level off, without a mistake. Taken when it has no more differing pixels and
-    // more exactly equal.
-    std::optional<Convention> conventionAssumed;
-    if (comparison.differing() > 0 && !trace) {
-        QString why; // without the scene there is nothing to run: the comparison stands
-        if (snapshotRun(a, scene, settings, why))
-            trace = runToEnd(scene, settings, a, why);
-    }
-    if (trace)
-        if (std::optional<OtherConvention> other =
-                otherConvention(*scene, settings, theirs, comparison)) {
-            std::printf("convention: your image follows the %s convention (%s): compared with "
-                        "the lecture's run under it (%lld pixels differ under %s, %lld under "
-                        "%s)\n",
-                        conventionName(other->settings.convention).c_str(),
-                        conventionMeaning(other->settings.convention).c_str(),
-                        static_cast<long long>(comparison.differing()),
-                        conventionName(settings.convention).c_str(),
-                        static_cast<long long>(other->comparison.differing()),
-                        conventionName(other->settings.convention).c_str());
-            reference = std::move(other->reference);
-            comparison = std::move(other->comparison);
-            settings = other->settings;
-            conventionAssumed = settings.convention;
-        }
+    if ((fit || diagnosing) && !r.ensureRun(error))
+        return fail("diff", error);
+    if (fit)
+        takeTheirFit(r, theirs, comparison, fit);
+    const std::optional<Convention> conventionAssumed = takeTheirConvention(r, theirs, comparison);
     std::vector<Candidate> diagnosis;
     if (diagnosing && comparison.differing() > 0)
-        diagnosis = diagnose(*scene, settings, comparison, theirs);
+        diagnosis = diagnose(*r.scene, r.settings, comparison, theirs);
 
     const std::vector<ExportFile> files = {
         {"diff.png", pngBytes(comparisonPicture(reference, theirs, comparison))},
@@ -274,20 +328,7 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
     if (!writeExportFiles(parser.value("out"), files, error, OutputSet::Comparison,
                           comparisonInputs({a, imagePath})))
         return fail("diff", error, IoFailure);
-    const auto count = [&](ImageVerdict v) {
-        return static_cast<long long>(comparison.counts[static_cast<int>(v)]);
-    };
-    std::printf("pixels_differ=%lld of %lld holes=%lld extra=%lld wrong_colour=%lld "
-                "other_polygon=%lld rounding=%lld\n",
-                static_cast<long long>(comparison.differing()),
-                static_cast<long long>(comparison.total()), count(ImageVerdict::Hole),
-                count(ImageVerdict::Extra), count(ImageVerdict::WrongColour),
-                count(ImageVerdict::OtherPolygon), count(ImageVerdict::Rounding));
-    if (diagnosing && comparison.differing() > 0) {
-        std::printf("%s\n", qPrintable(diagnosisLine(diagnosis)));
-        if (!diagnosis.empty())
-            std::printf("%s\n", mistakesAdvice(diagnosis.front().mistakes).c_str());
-    }
+    printComparison(comparison, diagnosing && comparison.differing() > 0 ? &diagnosis : nullptr);
     return comparison.differing() == 0 ? Success : Differ;
 }
 

@@ -27,6 +27,84 @@ bool readIndex(const QString& text, int low, int high, int& value)
     return ok && value >= low && value <= high;
 }
 
+// What explain is asked to explain besides the stages: a polygon (and one of its rows), a
+// pixel's depth test after some polygons. -1 where not asked.
+struct ExplainWhat {
+    int polygon = -1, row = -1, x = -1, y = -1, until = 0;
+};
+
+// --polygon, --row, --pixel and --until-polygon read against the scene and window; false, and
+// why, when one is outside them.
+bool readWhat(const QCommandLineParser& parser, int count, const Settings& settings,
+              ExplainWhat& what, QString& error)
+{
+    what.until = count;
+    if (parser.isSet("polygon") &&
+        !readIndex(parser.value("polygon"), 0, count - 1, what.polygon)) {
+        error = QStringLiteral("--polygon must be 0 to %1 (the scene has %2 polygons), got '%3'")
+                    .arg(count - 1)
+                    .arg(count)
+                    .arg(parser.value("polygon"));
+        return false;
+    }
+    if (parser.isSet("row") && what.polygon < 0) {
+        error = "--row needs --polygon";
+        return false;
+    }
+    if (parser.isSet("row") && !readIndex(parser.value("row"), 0, settings.height - 1, what.row)) {
+        error = QStringLiteral("--row must be a scanline 0 to %1, got '%2'")
+                    .arg(settings.height - 1)
+                    .arg(parser.value("row"));
+        return false;
+    }
+    if (parser.isSet("pixel")) {
+        const QStringList parts = parser.value("pixel").split(',');
+        if (parts.size() != 2 || !readIndex(parts[0], 0, settings.width - 1, what.x) ||
+            !readIndex(parts[1], 0, settings.height - 1, what.y)) {
+            error = QStringLiteral("--pixel must be X,Y inside the %1 x %2 window, got '%3'")
+                        .arg(settings.width)
+                        .arg(settings.height)
+                        .arg(parser.value("pixel"));
+            return false;
+        }
+    }
+    if (parser.isSet("until-polygon") &&
+        !readIndex(parser.value("until-polygon"), 0, count, what.until)) {
+        error = QStringLiteral("--until-polygon must be 0 to %1, got '%2'")
+                    .arg(count)
+                    .arg(parser.value("until-polygon"));
+        return false;
+    }
+    return true;
+}
+
+// A polygon through M, its normal and decision, and when visible its shading and edge list
+// (the whole table, or one row of it worked out).
+void printPolygon(Cursor& cursor, int polygon, int row)
+{
+    const Trace& t = cursor.trace();
+    for (int k = 0; k < t.polygonVertexCount(polygon); ++k)
+        print("Vertex through M", vertexExplanation(t, polygon, k));
+    print("Stage 3, the normal", normalExplanation(t, polygon));
+    if (t.polygons[polygon].status != PolygonStatus::Visible)
+        return;
+    print(stageHeading(Stage::Shade).c_str(), shadingExplanation(t, polygon));
+    const std::vector<EdgeRow> rows = cursor.edgeList(polygon);
+    if (row < 0) {
+        print(stageHeading(Stage::EdgeList).c_str(), edgeListExplanation(t, rows, -1));
+        return;
+    }
+    const auto at =
+        std::find_if(rows.begin(), rows.end(), [row](const EdgeRow& r) { return r.y == row; });
+    if (at == rows.end())
+        std::printf("== Stage 4b, scanline %d ==\nPolygon %d has no row at scanline %d: "
+                    "its rows are %d to %d.\n\n",
+                    row, polygon, row, rows.empty() ? 0 : rows.front().y,
+                    rows.empty() ? -1 : rows.back().y);
+    else
+        print("Stage 4b and 4c, one scanline", rowExplanation(t, polygon, *at));
+}
+
 } // namespace
 
 int explainCommand(const QStringList& arguments)
@@ -66,33 +144,9 @@ int explainCommand(const QStringList& arguments)
         return BadInput;
     }
     const int count = static_cast<int>(scene->polygons.size());
-    int polygon = -1, row = -1, x = -1, y = -1, until = count;
-    if (parser.isSet("polygon") && !readIndex(parser.value("polygon"), 0, count - 1, polygon))
-        return fail("explain", QStringLiteral("--polygon must be 0 to %1 (the scene has %2 "
-                                              "polygons), got '%3'")
-                                   .arg(count - 1)
-                                   .arg(count)
-                                   .arg(parser.value("polygon")));
-    if (parser.isSet("row") && polygon < 0)
-        return fail("explain", "--row needs --polygon");
-    if (parser.isSet("row") && !readIndex(parser.value("row"), 0, settings.height - 1, row))
-        return fail("explain", QStringLiteral("--row must be a scanline 0 to %1, got '%2'")
-                                   .arg(settings.height - 1)
-                                   .arg(parser.value("row")));
-    if (parser.isSet("pixel")) {
-        const QStringList parts = parser.value("pixel").split(',');
-        if (parts.size() != 2 || !readIndex(parts[0], 0, settings.width - 1, x) ||
-            !readIndex(parts[1], 0, settings.height - 1, y))
-            return fail("explain", QStringLiteral("--pixel must be X,Y inside the %1 x %2 "
-                                                  "window, got '%3'")
-                                       .arg(settings.width)
-                                       .arg(settings.height)
-                                       .arg(parser.value("pixel")));
-    }
-    if (parser.isSet("until-polygon") && !readIndex(parser.value("until-polygon"), 0, count, until))
-        return fail("explain", QStringLiteral("--until-polygon must be 0 to %1, got '%2'")
-                                   .arg(count)
-                                   .arg(parser.value("until-polygon")));
+    ExplainWhat what;
+    if (!readWhat(parser, count, settings, what, error))
+        return fail("explain", error);
 
     auto trace = std::make_shared<Trace>();
     const RunOutcome outcome = run(scene, settings, *trace, nullptr, limits);
@@ -106,32 +160,15 @@ int explainCommand(const QStringList& arguments)
     print(stageHeading(Stage::Fit).c_str(), fitExplanation(t));
     // Every polygon's decision only when asked for one; else the counts.
     print(stageHeading(Stage::Cull).c_str(), cullExplanation(t, 0));
-    if (polygon >= 0) {
-        for (int k = 0; k < t.polygonVertexCount(polygon); ++k)
-            print("Vertex through M", vertexExplanation(t, polygon, k));
-        print("Stage 3, the normal", normalExplanation(t, polygon));
-        if (t.polygons[polygon].status == PolygonStatus::Visible) {
-            print(stageHeading(Stage::Shade).c_str(), shadingExplanation(t, polygon));
-            // The whole table, or one row of it worked out.
-            const std::vector<EdgeRow> rows = cursor.edgeList(polygon);
-            if (row < 0)
-                print(stageHeading(Stage::EdgeList).c_str(), edgeListExplanation(t, rows, -1));
-            const auto at = std::find_if(rows.begin(), rows.end(),
-                                         [row](const EdgeRow& r) { return r.y == row; });
-            if (row >= 0 && at == rows.end())
-                std::printf("== Stage 4b, scanline %d ==\nPolygon %d has no row at scanline %d: "
-                            "its rows are %d to %d.\n\n",
-                            row, polygon, row, rows.empty() ? 0 : rows.front().y,
-                            rows.empty() ? -1 : rows.back().y);
-            else if (row >= 0)
-                print("Stage 4b and 4c, one scanline", rowExplanation(t, polygon, *at));
-        }
-    }
-    if (x >= 0) {
-        cursor.seek(until < count ? Cursor::indexAfterPolygons(t, until) : cursor.stepCount() - 1);
+    if (what.polygon >= 0)
+        printPolygon(cursor, what.polygon, what.row);
+    if (what.x >= 0) {
+        cursor.seek(what.until < count ? Cursor::indexAfterPolygons(t, what.until)
+                                       : cursor.stepCount() - 1);
         print("Stage 4c, the depth test",
-              depthTestExplanation(t, cursor.buffers(), cursor.pixelHistory(x, y), x, y));
-        const Explanation smooth = pixelShadingExplanation(t, cursor.buffers(), x, y);
+              depthTestExplanation(t, cursor.buffers(), cursor.pixelHistory(what.x, what.y), what.x,
+                                   what.y));
+        const Explanation smooth = pixelShadingExplanation(t, cursor.buffers(), what.x, what.y);
         if (!smooth.blocks.empty())
             print("The pixel's colour", smooth);
     }
