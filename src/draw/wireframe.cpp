@@ -195,6 +195,102 @@ void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& sty
 
 } // namespace
 
+namespace {
+
+// The vertices a wireframe draws, in the space its style names, through `map`.
+struct WireframeVertices {
+    const Trace& trace;
+    const std::vector<glm::dvec3>& positions;
+    const glm::dvec3& operator()(int p, int k) const
+    {
+        return positions[trace.scene->vertexIndex(p, k)];
+    }
+};
+
+// The polygons that are not drawn first, the visible ones over them: where a culled back face
+// shares an edge with a front face, the edge shows as the front face's. Their corners on the
+// device go into `allCorners` (with statuses), where the legend should not go.
+void drawOutlines(QPainter& painter, const Trace& trace, const WindowToDevice& map,
+                  const WireframeStyle& style, const WireframeVertices& vertex,
+                  const std::vector<int>& inView, std::vector<QPointF>& allCorners)
+{
+    QPolygonF corners;
+    if (style.statuses)
+        allCorners.reserve(inView.size() * 3);
+    for (const bool visiblePass : {false, true}) {
+        for (int p : inView) {
+            const PolygonStatus status = trace.polygons[p].status;
+            const bool visible = !style.statuses || status == PolygonStatus::Visible;
+            if (visible != visiblePass)
+                continue;
+            painter.setPen(outlinePen(status, style));
+            corners.clear();
+            for (int k = 0; k < trace.polygonVertexCount(p); ++k)
+                corners << map(vertex(p, k));
+            painter.drawPolygon(corners);
+            if (style.statuses)
+                allCorners.insert(allCorners.end(), corners.begin(), corners.end());
+        }
+    }
+}
+
+// Each unit normal from the polygon's middle; n.z < 0 points at the viewer, so a face turned
+// to the viewer shows a short arrow and one seen side-on a long one.
+void drawNormals(QPainter& painter, const Trace& trace, const WindowToDevice& map,
+                 const WireframeStyle& style, const WireframeVertices& vertex,
+                 const std::vector<int>& inView)
+{
+    const double w = style.lineWidth;
+    const double length = 24.0 * w;
+    for (int p : inView) {
+        const PolygonRecord& record = trace.polygons[p];
+        if (record.status == PolygonStatus::Degenerate)
+            continue;
+        glm::dvec3 middle(0.0f);
+        const int count = trace.polygonVertexCount(p);
+        for (int k = 0; k < count; ++k)
+            middle += vertex(p, k) / static_cast<double>(count);
+        painter.setPen(QPen(record.status == PolygonStatus::Visible ? QColor(255, 120, 200)
+                                                                    : QColor(255, 120, 200, 90),
+                            w));
+        const QPointF from = map(middle);
+        drawArrow(painter, from,
+                  from + QPointF(record.unitNormal().x, record.unitNormal().y) * length, 5 * w);
+    }
+}
+
+// The lights, as arrows from the middle of the window towards them: as the world has them at
+// the input, turned by V from stage 1 on. Labelled half way along, clear of the polygons'
+// labels at the ends. (A question asks the direction after V: the world's, before it, is the
+// scene's own.)
+void drawLights(QPainter& painter, const Trace& trace, const WindowToDevice& map,
+                const WireframeStyle& style, LabelLayout& labels)
+{
+    const double w = style.lineWidth;
+    const QPointF middle = map(QPointF(trace.width() / 2.0, trace.height() / 2.0));
+    const double reach = 0.3 * std::min(trace.width(), trace.height()) * map.scale;
+    for (int k = 0; k < trace.lightCount(); ++k) {
+        const glm::dvec3 world = trace.lights[k].direction;
+        const glm::dvec3 d = style.space == WireframeSpace::Model ? world / glm::length(world)
+                                                                  : trace.viewLights[k].direction;
+        painter.setPen(QPen(style.paper ? QColor(170, 120, 0) : QColor(255, 220, 60), w * 2));
+        const QPointF tip = middle + QPointF(d.x, d.y) * reach;
+        drawArrow(painter, middle, tip, 10 * w);
+        const bool hidden = style.space != WireframeSpace::Model &&
+                            std::find(style.hiddenLights.begin(), style.hiddenLights.end(), k) !=
+                                style.hiddenLights.end();
+        labels.place(painter, (middle + tip) / 2,
+                     hidden ? QStringLiteral("light %1 (?, ?, ?)").arg(k + 1)
+                            : QStringLiteral("light %1 (%2, %3, %4)")
+                                  .arg(k + 1)
+                                  .arg(QString::fromStdString(fixedText(d.x, 2)),
+                                       QString::fromStdString(fixedText(d.y, 2)),
+                                       QString::fromStdString(fixedText(d.z, 2))));
+    }
+}
+
+} // namespace
+
 bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& map,
                    const WireframeStyle& style, int limit, LabelLayout* labels)
 {
@@ -202,8 +298,7 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     if (!labels)
         labels = &own;
     const double w = style.lineWidth;
-    const auto& positions = wireframePositions(trace, style.space);
-    auto vertex = [&](int p, int k) { return positions[trace.scene->vertexIndex(p, k)]; };
+    const WireframeVertices vertex{trace, wireframePositions(trace, style.space)};
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, true);
     // The window, where the pipeline will draw: before the fit the scene may be far from it.
@@ -226,50 +321,10 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     const bool drawn = static_cast<int>(inView.size()) <= limit;
     const bool normals = drawn && style.normals && style.statuses && inView.size() <= 3000;
     std::vector<QPointF> allCorners; // on the device, where the legend should not go
-    if (drawn) {
-        // The polygons that are not drawn first, the visible ones over them: where a culled
-        // back face shares an edge with a front face, the edge shows as the front face's.
-        QPolygonF corners;
-        if (style.statuses)
-            allCorners.reserve(inView.size() * 3);
-        for (const bool visiblePass : {false, true}) {
-            for (int p : inView) {
-                const PolygonStatus status = trace.polygons[p].status;
-                const bool visible = !style.statuses || status == PolygonStatus::Visible;
-                if (visible != visiblePass)
-                    continue;
-                painter.setPen(outlinePen(status, style));
-                corners.clear();
-                for (int k = 0; k < trace.polygonVertexCount(p); ++k)
-                    corners << map(vertex(p, k));
-                painter.drawPolygon(corners);
-                if (style.statuses)
-                    allCorners.insert(allCorners.end(), corners.begin(), corners.end());
-            }
-        }
-        // Each unit normal from the polygon's middle; n.z < 0 points at the viewer, so a face
-        // turned to the viewer shows a short arrow and one seen side-on a long one.
-        if (normals) {
-            const double length = 24.0 * w;
-            for (int p : inView) {
-                const PolygonRecord& record = trace.polygons[p];
-                if (record.status == PolygonStatus::Degenerate)
-                    continue;
-                glm::dvec3 middle(0.0f);
-                const int count = trace.polygonVertexCount(p);
-                for (int k = 0; k < count; ++k)
-                    middle += vertex(p, k) / static_cast<double>(count);
-                painter.setPen(QPen(record.status == PolygonStatus::Visible
-                                        ? QColor(255, 120, 200)
-                                        : QColor(255, 120, 200, 90),
-                                    w));
-                const QPointF from = map(middle);
-                drawArrow(painter, from,
-                          from + QPointF(record.unitNormal().x, record.unitNormal().y) * length,
-                          5 * w);
-            }
-        }
-    }
+    if (drawn)
+        drawOutlines(painter, trace, map, style, vertex, inView, allCorners);
+    if (normals)
+        drawNormals(painter, trace, map, style, vertex, inView);
     if (drawn && style.statuses)
         drawLegend(painter, trace, style, normals, allCorners, *labels);
     // Labelled after the polygons, so that no line crosses its words.
@@ -278,36 +333,60 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
         labels->place(painter, window.topLeft(),
                       QStringLiteral("the %1 x %2 window").arg(trace.width()).arg(trace.height()));
     }
-
-    // The lights, as arrows from the middle of the window towards them: as the world has them
-    // at the input, turned by V from stage 1 on.
-    const QPointF middle = map(QPointF(trace.width() / 2.0, trace.height() / 2.0));
-    const double reach = 0.3 * std::min(trace.width(), trace.height()) * map.scale;
-    for (int k = 0; k < trace.lightCount(); ++k) {
-        const glm::dvec3 world = trace.lights[k].direction;
-        const glm::dvec3 d = style.space == WireframeSpace::Model ? world / glm::length(world)
-                                                                  : trace.viewLights[k].direction;
-        painter.setPen(QPen(style.paper ? QColor(170, 120, 0) : QColor(255, 220, 60), w * 2));
-        const QPointF tip = middle + QPointF(d.x, d.y) * reach;
-        drawArrow(painter, middle, tip, 10 * w);
-        // Labelled half way along, clear of the polygons' labels at the ends.
-        // (A question asks the direction after V: the world's, before it, is the scene's own.)
-        const bool hidden = style.space != WireframeSpace::Model &&
-                            std::find(style.hiddenLights.begin(), style.hiddenLights.end(), k) !=
-                                style.hiddenLights.end();
-        labels->place(painter, (middle + tip) / 2,
-                      hidden ? QStringLiteral("light %1 (?, ?, ?)").arg(k + 1)
-                             : QStringLiteral("light %1 (%2, %3, %4)")
-                                   .arg(k + 1)
-                                   .arg(QString::fromStdString(fixedText(d.x, 2)),
-                                        QString::fromStdString(fixedText(d.y, 2)),
-                                        QString::fromStdString(fixedText(d.z, 2))));
-    }
+    drawLights(painter, trace, map, style, *labels);
     painter.restore();
     if (labels == &own)
         own.paint(painter);
     return drawn;
 }
+
+namespace {
+
+// The page's highlighted polygon: its corners on the page, the labels kept off it, and
+// filled with its colour from its own Shade step on, under the lines and the legend.
+QPolygonF highlightPolygon(QPainter& painter, const Trace& trace, const Step& step, int highlight,
+                           const WindowToDevice& map, const PrintSize& size, QSize page,
+                           LabelLayout& labels)
+{
+    QPolygonF corners;
+    if (highlight < 0 || highlight >= trace.polygonCount())
+        return corners;
+    const auto& positions = wireframePositions(trace, wireframeSpace(step.stage));
+    for (int k = 0; k < trace.polygonVertexCount(highlight); ++k)
+        corners << map(positions[trace.scene->vertexIndex(highlight, k)]);
+    // Its outline is what the page is about: no label over it, while there is room
+    // beside it; a large one keeps at least its edges clear.
+    const QRectF box = corners.boundingRect();
+    if (box.width() * box.height() < 0.4 * page.width() * page.height()) {
+        labels.reserve(box);
+    } else {
+        const double spacing = 16.0 * size.lineWidth;
+        for (qsizetype k = 0; k < corners.size(); ++k) {
+            const QPointF a = corners[k], b = corners[(k + 1) % corners.size()];
+            const int pieces = std::max(1, static_cast<int>(QLineF(a, b).length() / spacing));
+            for (int i = 0; i <= pieces; ++i) {
+                const QPointF p = a + (b - a) * (static_cast<double>(i) / pieces);
+                labels.reserve(
+                    QRectF(p - QPointF(spacing / 2, spacing / 2), QSizeF(spacing, spacing)));
+            }
+        }
+    }
+    // Filled with its colour from its own Shade step on, under the lines and the legend.
+    const PolygonRecord& record = trace.polygons[highlight];
+    const int64_t index = Cursor::indexOf(trace, step);
+    if (record.status == PolygonStatus::Visible && index >= 0 &&
+        Cursor::shadedAt(trace, index, highlight)) {
+        const glm::dvec3 c = record.colour;
+        painter.setRenderHint(QPainter::Antialiasing, true);
+        painter.setPen(Qt::NoPen);
+        painter.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
+        painter.drawPolygon(corners);
+        painter.setBrush(Qt::NoBrush);
+    }
+    return corners;
+}
+
+} // namespace
 
 QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
                       const WireframeHidden& hidden, const PrintSize& size)
@@ -347,39 +426,8 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
     }
     const WindowToDevice map{scale, -bounds.topLeft() * scale};
     LabelLayout labels(QRectF(image.rect()), labelBacking(style));
-    QPolygonF corners;
-    if (highlight >= 0 && highlight < trace.polygonCount()) {
-        for (int k = 0; k < trace.polygonVertexCount(highlight); ++k)
-            corners << map(positions[trace.scene->vertexIndex(highlight, k)]);
-        // Its outline is what the page is about: no label over it, while there is room
-        // beside it; a large one keeps at least its edges clear.
-        const QRectF box = corners.boundingRect();
-        if (box.width() * box.height() < 0.4 * image.width() * image.height()) {
-            labels.reserve(box);
-        } else {
-            const double step = 16.0 * size.lineWidth;
-            for (qsizetype k = 0; k < corners.size(); ++k) {
-                const QPointF a = corners[k], b = corners[(k + 1) % corners.size()];
-                const int pieces = std::max(1, static_cast<int>(QLineF(a, b).length() / step));
-                for (int i = 0; i <= pieces; ++i) {
-                    const QPointF p = a + (b - a) * (static_cast<double>(i) / pieces);
-                    labels.reserve(QRectF(p - QPointF(step / 2, step / 2), QSizeF(step, step)));
-                }
-            }
-        }
-        // Filled with its colour from its own Shade step on, under the lines and the legend.
-        const PolygonRecord& record = trace.polygons[highlight];
-        const int64_t index = Cursor::indexOf(trace, step);
-        if (record.status == PolygonStatus::Visible && index >= 0 &&
-            Cursor::shadedAt(trace, index, highlight)) {
-            const glm::dvec3 c = record.colour;
-            painter.setRenderHint(QPainter::Antialiasing, true);
-            painter.setPen(Qt::NoPen);
-            painter.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
-            painter.drawPolygon(corners);
-            painter.setBrush(Qt::NoBrush);
-        }
-    }
+    const QPolygonF corners =
+        highlightPolygon(painter, trace, step, highlight, map, size, image.size(), labels);
     drawWireframe(painter, trace, map, style, 20000, &labels);
     if (beyond) {
         painter.setRenderHint(QPainter::Antialiasing, true);
