@@ -3,6 +3,8 @@
 // its own image, colours truncated rather than rounded, and every mistake on purpose diagnosed
 // as itself on the course's scenes.
 #include "colourimage.h"
+#include "comparisonfiles.h"
+#include "diagnosis.h"
 #include "imagecomparison.h"
 #include "sceneloader.h"
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "diagnosis.h"
 #include "imagecomparison.h"
 
 #include <QImage>

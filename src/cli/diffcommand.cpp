@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "commands.h"
+#include "comparisonfiles.h"
+#include "diagnosis.h"
 #include "folderupdate.h"
 #include "imagecomparison.h"
 #include "outputnames.h"

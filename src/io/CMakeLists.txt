@@ -10,6 +10,8 @@ add_library(pipestep_io STATIC
     gifencoder.cpp gifencoder.h
     gifpalette.cpp gifpalette.h
     imagecomparison.cpp imagecomparison.h
+    comparisonfiles.cpp comparisonfiles.h
+    diagnosis.cpp diagnosis.h
     npy.cpp npy.h
     outputnames.cpp outputnames.h
     pathkind.cpp pathkind.h

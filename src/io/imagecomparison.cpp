@@ -8,13 +8,9 @@
 #include "runrules.h"
 #include "transforms.h"
 
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
 #include <QPainter>
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <unordered_map>
 
@@ -149,6 +145,59 @@ QRgb medianColour(std::vector<int>& scratch, const std::vector<QRgb>& colours)
 
 } // namespace
 
+namespace {
+
+// Each polygon's pixels, by a counting sort on their owners: polygon p's are order[start[p]]
+// to order[start[p + 1] - 1].
+struct PixelsByPolygon {
+    std::vector<size_t> start;
+    std::vector<uint32_t> order;
+
+    PixelsByPolygon(const ReferenceImage& reference, size_t pixels)
+        : start(static_cast<size_t>(reference.polygonCount) + 1, 0)
+    {
+        const int n = reference.polygonCount;
+        for (const int32_t owner : reference.owner)
+            if (owner >= 0)
+                ++start[owner + 1];
+        for (int p = 0; p < n; ++p)
+            start[p + 1] += start[p];
+        order.resize(start[n]);
+        std::vector<size_t> next(start.begin(), start.end() - 1);
+        for (size_t i = 0; i < pixels; ++i)
+            if (reference.owner[i] >= 0)
+                order[next[reference.owner[i]]++] = static_cast<uint32_t>(i);
+    }
+};
+
+// An image's pixel i, in reading order, opaque.
+QRgb pixelAt(const QImage& image, size_t i)
+{
+    const auto width = static_cast<size_t>(image.width());
+    return reinterpret_cast<const QRgb*>(
+               image.constScanLine(static_cast<int>(i / width)))[i % width] |
+           0xff000000u;
+}
+
+// Another polygon's colour: theirs, or within a level of it, is one the reference gave
+// another polygon.
+bool otherPolygon(const std::unordered_map<QRgb, int>& polygonOfColour, QRgb colour, int owner)
+{
+    for (int dr = -1; dr <= 1; ++dr)
+        for (int dg = -1; dg <= 1; ++dg)
+            for (int db = -1; db <= 1; ++db) {
+                const int r = qRed(colour) + dr, g = qGreen(colour) + dg, b = qBlue(colour) + db;
+                if (r < 0 || g < 0 || b < 0 || r > 255 || g > 255 || b > 255)
+                    continue;
+                const auto found = polygonOfColour.find(qRgb(r, g, b));
+                if (found != polygonOfColour.end() && found->second != owner)
+                    return true;
+            }
+    return false;
+}
+
+} // namespace
+
 ImageComparison compareImages(const ReferenceImage& reference, const QImage& theirsIn)
 {
     const QImage theirs = theirsIn.convertToFormat(QImage::Format_RGB32);
@@ -158,37 +207,15 @@ ImageComparison compareImages(const ReferenceImage& reference, const QImage& the
     c.theirBackground = theirBackground(reference, theirs);
     const size_t pixels = static_cast<size_t>(c.width) * c.height;
     c.verdicts.assign(pixels, ImageVerdict::Same);
-
-    // Each polygon's pixels, by a counting sort on their owners.
-    const int n = reference.polygonCount;
-    std::vector<size_t> start(static_cast<size_t>(n) + 1, 0);
-    for (const int32_t owner : reference.owner)
-        if (owner >= 0)
-            ++start[owner + 1];
-    for (int p = 0; p < n; ++p)
-        start[p + 1] += start[p];
-    std::vector<uint32_t> order(start[n]);
-    std::vector<size_t> next(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < pixels; ++i)
-        if (reference.owner[i] >= 0)
-            order[next[reference.owner[i]]++] = static_cast<uint32_t>(i);
-
-    auto referenceAt = [&](size_t i) {
-        return reinterpret_cast<const QRgb*>(
-                   reference.image.constScanLine(static_cast<int>(i / c.width)))[i % c.width] |
-               0xff000000u;
-    };
-    auto theirsAt = [&](size_t i) {
-        return reinterpret_cast<const QRgb*>(
-                   theirs.constScanLine(static_cast<int>(i / c.width)))[i % c.width] |
-               0xff000000u;
-    };
+    const PixelsByPolygon byPolygon(reference, pixels);
+    const std::vector<size_t>& start = byPolygon.start;
+    const std::vector<uint32_t>& order = byPolygon.order;
 
     // Every polygon's colour in the reference, to tell another polygon's colour from a wrong one.
     std::vector<int> scratch;
     std::vector<QRgb> colours;
     std::unordered_map<QRgb, int> polygonOfColour;
-    for (int p = 0; p < n; ++p) {
+    for (int p = 0; p < reference.polygonCount; ++p) {
         if (start[p + 1] == start[p])
             continue;
         ImageComparison::PolygonRow row;
@@ -196,49 +223,33 @@ ImageComparison compareImages(const ReferenceImage& reference, const QImage& the
         row.shouldOwn = static_cast<int64_t>(start[p + 1] - start[p]);
         colours.clear();
         for (size_t k = start[p]; k < start[p + 1]; ++k)
-            colours.push_back(referenceAt(order[k]));
+            colours.push_back(pixelAt(reference.image, order[k]));
         row.reference = medianColour(scratch, colours);
         polygonOfColour.try_emplace(row.reference, p);
         colours.clear();
         for (size_t k = start[p]; k < start[p + 1]; ++k)
-            colours.push_back(theirsAt(order[k]));
+            colours.push_back(pixelAt(theirs, order[k]));
         row.drawn = medianColour(scratch, colours);
         c.polygons.push_back(row);
     }
-    // Another polygon's colour: theirs, or within a level of it, is one the reference gave
-    // another polygon.
-    auto otherPolygon = [&](QRgb colour, int owner) {
-        for (int dr = -1; dr <= 1; ++dr)
-            for (int dg = -1; dg <= 1; ++dg)
-                for (int db = -1; db <= 1; ++db) {
-                    const int r = qRed(colour) + dr, g = qGreen(colour) + dg,
-                              b = qBlue(colour) + db;
-                    if (r < 0 || g < 0 || b < 0 || r > 255 || g > 255 || b > 255)
-                        continue;
-                    const auto found = polygonOfColour.find(qRgb(r, g, b));
-                    if (found != polygonOfColour.end() && found->second != owner)
-                        return true;
-                }
-        return false;
-    };
 
     for (size_t i = 0; i < pixels; ++i) {
         const int32_t owner = reference.owner[i];
-        const QRgb t = theirsAt(i);
+        const QRgb t = pixelAt(theirs, i);
         ImageVerdict v = ImageVerdict::Same;
         if (owner < 0) {
             v = t == c.theirBackground             ? ImageVerdict::Same
                 : nearColour(t, c.theirBackground) ? ImageVerdict::Rounding
                                                    : ImageVerdict::Extra;
         } else {
-            const QRgb r = referenceAt(i);
+            const QRgb r = pixelAt(reference.image, i);
             if (t == r)
                 v = ImageVerdict::Same;
             else if (nearColour(t, r))
                 v = ImageVerdict::Rounding;
             else if (nearColour(t, c.theirBackground))
                 v = ImageVerdict::Hole;
-            else if (otherPolygon(t, owner))
+            else if (otherPolygon(polygonOfColour, t, owner))
                 v = ImageVerdict::OtherPolygon;
             else
                 v = ImageVerdict::WrongColour;
@@ -323,86 +334,6 @@ Settings settingsWithFit(const Trace& reference, const FitEstimate& fit)
     s.operations.push_back(Operation::scale(glm::dvec3(scale)));
     s.operations.push_back(Operation::translate(back * shift));
     return s;
-}
-
-double Candidate::explains() const
-{
-    return differing > 0 ? static_cast<double>(explained) / static_cast<double>(differing) : 0.0;
-}
-
-namespace {
-
-// Mistakes that can be made together: not two that decide the same rule (runrules.h).
-bool together(Mistake a, Mistake b)
-{
-    return !mistakesConflict(mistakeBit(a) | mistakeBit(b));
-}
-
-} // namespace
-
-std::vector<Candidate> diagnose(const Scene& scene, const Settings& settings,
-                                const ImageComparison& comparison, const QImage& theirsIn)
-{
-    const QImage theirs = theirsIn.convertToFormat(QImage::Format_RGB32);
-    const std::vector<MistakeInfo>& table = mistakeTable();
-    std::vector<Mistakes> sets;
-    for (size_t i = 0; i < table.size(); ++i)
-        sets.push_back(mistakeBit(table[i].mistake));
-    for (size_t i = 0; i < table.size(); ++i)
-        for (size_t j = i + 1; j < table.size(); ++j)
-            if (together(table[i].mistake, table[j].mistake))
-                sets.push_back(mistakeBit(table[i].mistake) | mistakeBit(table[j].mistake));
-
-    const int64_t differing = comparison.differing();
-    Frame frame;
-    std::vector<QRgb> palette;
-    std::vector<Candidate> all;
-    for (const Mistakes set : sets) {
-        Settings s = settings;
-        s.mistakes = settings.mistakes | set;
-        if (!render(scene, s, frame))
-            continue;
-        // Their background stands for the grey, so a chosen background is no difference.
-        palette.assign(frame.polygonColours.size() + 1, comparison.theirBackground);
-        for (size_t p = 0; p < frame.polygonColours.size(); ++p)
-            palette[p + 1] = toRgb(frame.polygonColours[p], frame.buffers.rule.wholeNumbers);
-        Candidate candidate{set, 0, 0, differing};
-        const FrameBuffer& b = frame.buffers;
-        for (int y = 0; y < comparison.height; ++y) {
-            const auto* line = reinterpret_cast<const QRgb*>(theirs.constScanLine(y));
-            const size_t row = static_cast<size_t>(y) * comparison.width;
-            for (int x = 0; x < comparison.width; ++x) {
-                const size_t i = row + x;
-                const QRgb drawn = b.owner[i] >= 0 ? pixelRgb(b, i, palette) : palette[0];
-                const bool matches = nearColour(drawn, line[x]);
-                if (comparison.differs(i))
-                    candidate.explained += matches;
-                else
-                    candidate.broken += !matches;
-            }
-        }
-        if (candidate.explained > 0)
-            all.push_back(candidate);
-    }
-    auto score = [](const Candidate& c) { return c.explained - c.broken; };
-    // A pair is worth naming only when it does better than each of its mistakes alone.
-    std::vector<Candidate> kept;
-    for (const Candidate& c : all) {
-        bool better = true;
-        if (std::popcount(c.mistakes) > 1)
-            for (const Candidate& single : all)
-                if (std::popcount(single.mistakes) == 1 && (c.mistakes & single.mistakes) &&
-                    score(single) >= score(c))
-                    better = false;
-        if (better && score(c) > 0)
-            kept.push_back(c);
-    }
-    std::stable_sort(kept.begin(), kept.end(), [&](const Candidate& a, const Candidate& b) {
-        if (score(a) != score(b))
-            return score(a) > score(b);
-        return std::popcount(a.mistakes) < std::popcount(b.mistakes);
-    });
-    return kept;
 }
 
 namespace {
@@ -498,94 +429,6 @@ QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
                                       : QString()));
     }
     return image;
-}
-
-QByteArray comparisonCsv(const ImageComparison& c)
-{
-    QByteArray csv("polygon,should_own,right,wrong,missing,reference_r,reference_g,reference_b,"
-                   "drawn_r,drawn_g,drawn_b\n");
-    for (const ImageComparison::PolygonRow& row : c.polygons) {
-        csv += QByteArray::number(row.polygon) + ',' + QByteArray::number(row.shouldOwn) + ',' +
-               QByteArray::number(row.right) + ',' + QByteArray::number(row.wrong) + ',' +
-               QByteArray::number(row.missing);
-        for (const QRgb colour : {row.reference, row.drawn})
-            csv += ',' + QByteArray::number(qRed(colour)) + ',' +
-                   QByteArray::number(qGreen(colour)) + ',' + QByteArray::number(qBlue(colour));
-        csv += '\n';
-    }
-    return csv;
-}
-
-namespace {
-QJsonArray rgbArray(QRgb colour)
-{
-    return {qRed(colour), qGreen(colour), qBlue(colour)};
-}
-} // namespace
-
-QByteArray comparisonSummary(const QString& reference, const QString& image,
-                             const ImageComparison& c, const std::optional<FitEstimate>& fit,
-                             const std::vector<Candidate>* diagnosis,
-                             std::optional<Convention> conventionAssumed)
-{
-    QJsonObject pixels{{"total", static_cast<qint64>(c.total())},
-                       {"differ", static_cast<qint64>(c.differing())}};
-    for (int k = 1; k < kImageVerdicts; ++k)
-        pixels[imageVerdictKey(static_cast<ImageVerdict>(k))] = static_cast<qint64>(c.counts[k]);
-    QJsonObject summary{{"reference", reference},
-                        {"image", image},
-                        {"window", QJsonArray{c.width, c.height}},
-                        {"identical", c.differing() == 0},
-                        {"pixels", pixels},
-                        {"their_background", rgbArray(c.theirBackground)},
-                        {"rounding_tolerance", "one 8-bit level a channel"}};
-    if (fit) {
-        summary["fit_assumed"] = QJsonObject{
-            {"scale", jsonNumber(fit->scale)},
-            {"translation", QJsonArray{jsonNumber(fit->dx), jsonNumber(fit->dy)}},
-            {"their_box", QJsonArray{fit->theirs.left(), fit->theirs.top(), fit->theirs.right(),
-                                     fit->theirs.bottom()}},
-            {"reference_box", QJsonArray{fit->reference.left(), fit->reference.top(),
-                                         fit->reference.right(), fit->reference.bottom()}},
-            {"note", "their drawing covers another box than the lecture's fit: compared with the "
-                     "reference re-run with its fit scaled by 'scale' and moved by 'translation'"}};
-    } else {
-        summary["fit_assumed"] = QJsonValue();
-    }
-    summary["convention_assumed"] =
-        conventionAssumed ? QJsonValue(QString::fromStdString(conventionName(*conventionAssumed)))
-                          : QJsonValue();
-    if (diagnosis) {
-        QJsonArray ranked;
-        for (size_t k = 0; k < diagnosis->size() && k < 5; ++k) {
-            const Candidate& candidate = (*diagnosis)[k];
-            QJsonArray names;
-            for (const MistakeInfo& info : mistakeTable())
-                if (has(candidate.mistakes, info.mistake))
-                    names.append(QString::fromLatin1(info.name));
-            ranked.append(QJsonObject{
-                {"mistakes", names},
-                {"explains", jsonNumber(std::round(candidate.explains() * 10000.0) / 10000.0)},
-                {"explained_pixels", static_cast<qint64>(candidate.explained)},
-                {"pixels_it_gets_wrong", static_cast<qint64>(candidate.broken)},
-                {"advice", QString::fromStdString(mistakesAdvice(candidate.mistakes))}});
-        }
-        summary["diagnosis"] = ranked;
-    }
-    return QJsonDocument(summary).toJson(QJsonDocument::Indented);
-}
-
-QString diagnosisLine(const std::vector<Candidate>& diagnosis)
-{
-    if (diagnosis.empty())
-        return QStringLiteral("best=none: no mistake on purpose draws any of the differing "
-                              "pixels as your image does");
-    const Candidate& best = diagnosis.front();
-    QString names = QString::fromStdString(mistakesText(best.mistakes));
-    names.replace(QStringLiteral(", "), QStringLiteral("+"));
-    return QStringLiteral("best=%1 explains=%2%")
-        .arg(names)
-        .arg(QString::number(best.explains() * 100.0, 'f', 1));
 }
 
 } // namespace pipestep
