@@ -5,6 +5,7 @@
 #include "depthheatmap.h"
 #include "imagecompare.h"
 #include "numbertext.h"
+#include "selectedpolygon.h"
 #include "stepcontroller.h"
 #include "wireframe.h"
 
@@ -25,13 +26,6 @@ namespace {
 constexpr int wireframeLimit = 20000; // polygons in view; beyond this the wireframe is a blur
 constexpr double gridZoom = 8.0;      // the pixel grid shows from 8 screen pixels a pixel
 
-QString vectorText(glm::dvec3 v)
-{
-    return QStringLiteral("(%1, %2, %3)")
-        .arg(QString::fromStdString(fixedText(v.x, 2)), QString::fromStdString(fixedText(v.y, 2)),
-             QString::fromStdString(fixedText(v.z, 2)));
-}
-
 } // namespace
 
 RasterView::RasterView(QWidget* parent) : QWidget(parent)
@@ -40,36 +34,6 @@ RasterView::RasterView(QWidget* parent) : QWidget(parent)
     setFocusPolicy(Qt::StrongFocus);
     setMinimumSize(160, 120);
     setAttribute(Qt::WA_OpaquePaintEvent);
-}
-
-void RasterView::setController(StepController* controller)
-{
-    m_controller = controller;
-    refresh();
-}
-
-void RasterView::setMode(Mode mode)
-{
-    m_mode = mode;
-    refresh();
-}
-
-void RasterView::setColormap(Colormap colormap)
-{
-    m_colormap = colormap;
-    refresh();
-}
-
-void RasterView::setPresentation(bool on)
-{
-    m_presentation = on;
-    update();
-}
-
-void RasterView::setShowNormals(bool on)
-{
-    m_showNormals = on;
-    update();
 }
 
 void RasterView::setLegendBeside(bool beside)
@@ -162,12 +126,6 @@ void RasterView::zoomBy(double factor)
     update();
 }
 
-void RasterView::resizeEvent(QResizeEvent*)
-{
-    if (m_fitted)
-        fitToWidget();
-}
-
 void RasterView::paintEvent(QPaintEvent*)
 {
     QPainter painter(this);
@@ -188,31 +146,32 @@ void RasterView::paintEvent(QPaintEvent*)
     m_labelsShown = labels.texts();
 }
 
-void RasterView::setGuard(const AnswerGuard& guard)
+bool RasterView::paintNotice(QPainter& painter)
 {
-    m_guard = guard;
-    update();
+    if (m_mode != Mode::Difference)
+        return false;
+    painter.setPen(Qt::white);
+    if (!m_imageCompare || m_imageCompare->difference().size() != windowSize()) {
+        painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap,
+                         tr("File > Compare with an image... shows here how your renderer's "
+                            "image differs from this run's"));
+        return true;
+    }
+    // Their image is compared with the run's end: before it, that end is not known yet.
+    if (m_controller->step().stage != Stage::Image) {
+        painter.drawText(rect().adjusted(12, 0, -12, 0), Qt::AlignCenter | Qt::TextWordWrap,
+                         tr("Your image is compared with the image at the end of the run: step "
+                            "to 5 Image (End) to see the difference"));
+        return true;
+    }
+    return false;
 }
 
 void RasterView::paintRaster(QPainter& painter)
 {
+    if (paintNotice(painter))
+        return;
     const Trace& trace = m_controller->trace();
-    if (m_mode == Mode::Difference &&
-        (!m_imageCompare || m_imageCompare->difference().size() != windowSize())) {
-        painter.setPen(Qt::white);
-        painter.drawText(rect(), Qt::AlignCenter | Qt::TextWordWrap,
-                         tr("File > Compare with an image... shows here how your renderer's "
-                            "image differs from this run's"));
-        return;
-    }
-    // Their image is compared with the run's end: before it, that end is not known yet.
-    if (m_mode == Mode::Difference && m_controller->step().stage != Stage::Image) {
-        painter.setPen(Qt::white);
-        painter.drawText(rect().adjusted(12, 0, -12, 0), Qt::AlignCenter | Qt::TextWordWrap,
-                         tr("Your image is compared with the image at the end of the run: step "
-                            "to 5 Image (End) to see the difference"));
-        return;
-    }
     if (m_paletteOf.lock().get() != &trace) {
         // What stays the same for the whole run is worked out once for it.
         m_palette = ownerPalette(trace);
@@ -228,50 +187,12 @@ void RasterView::paintRaster(QPainter& painter)
     const QRectF shown(toWidget(QPointF(seen.topLeft())),
                        toWidget(QPointF(seen.bottomRight() + QPoint(1, 1))));
     const QRect target = shown.toAlignedRect().intersected(rect());
-
-    // Only what is in sight, one sample per screen pixel (a device pixel: on a screen of twice
-    // the density, twice as many each way, so it stays sharp), however large the window the
-    // pipeline drew; enlarged, each pixel a sharp square (nearest sample, never smoothed). An
-    // empty depth's checkerboard is the screen's, finer than a pixel once pixels are large.
     const double ratio = devicePixelRatioF();
     const QSize size(static_cast<int>(std::ceil(target.width() * ratio)),
                      static_cast<int>(std::ceil(target.height() * ratio)));
     if (m_stale || m_image.size() != size || m_imageZoom != m_zoom || m_imageCentre != m_centre ||
-        m_imageSize != this->size()) {
-        const FrameBuffer& buffers = m_controller->cursor().buffers();
-        m_image = QImage(size, QImage::Format_RGB32);
-        const int cell = emptyCheckerCell(m_zoom * ratio);
-        std::vector<int> columns(size.width());
-        for (int i = 0; i < size.width(); ++i)
-            columns[i] = std::clamp(pixelAt(QPointF(target.left() + (i + 0.5) / ratio, 0)).x(),
-                                    seen.left(), seen.right());
-        const int left = static_cast<int>(std::lround(target.left() * ratio));
-        const int top = static_cast<int>(std::lround(target.top() * ratio));
-        for (int j = 0; j < size.height(); ++j) {
-            const int y = std::clamp(pixelAt(QPointF(0, target.top() + (j + 0.5) / ratio)).y(),
-                                     seen.top(), seen.bottom());
-            auto* line = reinterpret_cast<QRgb*>(m_image.scanLine(j));
-            const size_t row = static_cast<size_t>(y) * trace.width();
-            if (m_mode == Mode::Image) {
-                for (int i = 0; i < size.width(); ++i)
-                    line[i] = pixelRgb(buffers, row + columns[i], m_palette);
-            } else if (m_mode == Mode::Difference) {
-                const auto* difference =
-                    reinterpret_cast<const QRgb*>(m_imageCompare->difference().constScanLine(y));
-                for (int i = 0; i < size.width(); ++i)
-                    line[i] = difference[columns[i]];
-            } else {
-                for (int i = 0; i < size.width(); ++i)
-                    line[i] = depthColour(buffers.depth[row + columns[i]], m_range, m_colormap,
-                                          left + i, top + j, cell);
-            }
-        }
-        m_image.setDevicePixelRatio(ratio);
-        m_stale = false;
-        m_imageZoom = m_zoom;
-        m_imageCentre = m_centre;
-        m_imageSize = this->size();
-    }
+        m_imageSize != this->size())
+        sampleRaster(target, seen, size);
     painter.drawImage(target.topLeft(), m_image);
 
     if (m_zoom >= gridZoom) {
@@ -287,21 +208,55 @@ void RasterView::paintRaster(QPainter& painter)
         // The range is known from the Cull step on; before it the z-buffer is empty.
         const DepthRange range = m_controller->cursor().hasCulled() ? m_range : DepthRange();
         const int legend = legendWidth();
-        if (m_legendBeside) {
-            drawDepthLegend(painter, QRect(width() - legend, 0, legend, std::min(height(), 420)),
-                            range, m_colormap);
+        const QRect place =
+            m_legendBeside ? QRect(width() - legend, 0, legend, std::min(height(), 420))
+                           : depthLegendPlace(this->size(), shown, legend,
+                                              depthLegendLeastHeight(fontMetrics(), legend), 420);
+        drawDepthLegend(painter, place, range, m_colormap);
+    }
+}
+
+void RasterView::sampleRaster(QRect target, QRect seen, QSize size)
+{
+    // Only what is in sight, one sample per screen pixel (a device pixel: on a screen of twice
+    // the density, twice as many each way, so it stays sharp), however large the window the
+    // pipeline drew; enlarged, each pixel a sharp square (nearest sample, never smoothed). An
+    // empty depth's checkerboard is the screen's, finer than a pixel once pixels are large.
+    const Trace& trace = m_controller->trace();
+    const double ratio = devicePixelRatioF();
+    const FrameBuffer& buffers = m_controller->cursor().buffers();
+    m_image = QImage(size, QImage::Format_RGB32);
+    const int cell = emptyCheckerCell(m_zoom * ratio);
+    std::vector<int> columns(size.width());
+    for (int i = 0; i < size.width(); ++i)
+        columns[i] = std::clamp(pixelAt(QPointF(target.left() + (i + 0.5) / ratio, 0)).x(),
+                                seen.left(), seen.right());
+    const int left = static_cast<int>(std::lround(target.left() * ratio));
+    const int top = static_cast<int>(std::lround(target.top() * ratio));
+    for (int j = 0; j < size.height(); ++j) {
+        const int y = std::clamp(pixelAt(QPointF(0, target.top() + (j + 0.5) / ratio)).y(),
+                                 seen.top(), seen.bottom());
+        auto* line = reinterpret_cast<QRgb*>(m_image.scanLine(j));
+        const size_t row = static_cast<size_t>(y) * trace.width();
+        if (m_mode == Mode::Image) {
+            for (int i = 0; i < size.width(); ++i)
+                line[i] = pixelRgb(buffers, row + columns[i], m_palette);
+        } else if (m_mode == Mode::Difference) {
+            const auto* difference =
+                reinterpret_cast<const QRgb*>(m_imageCompare->difference().constScanLine(y));
+            for (int i = 0; i < size.width(); ++i)
+                line[i] = difference[columns[i]];
         } else {
-            // In the larger margin, below or above the heatmap, at the right; over the heatmap's
-            // corner only when neither margin has the legend's least height.
-            const int below = height() - static_cast<int>(std::ceil(shown.bottom())) - 2;
-            const int above = static_cast<int>(std::floor(shown.top())) - 2;
-            const int least = depthLegendLeastHeight(fontMetrics(), legend);
-            const int tall =
-                std::clamp(std::max(below, above), least, std::max(least, std::min(height(), 420)));
-            const int top = below >= above ? height() - tall : std::max(0, above - tall);
-            drawDepthLegend(painter, QRect(width() - legend, top, legend, tall), range, m_colormap);
+            for (int i = 0; i < size.width(); ++i)
+                line[i] = depthColour(buffers.depth[row + columns[i]], m_range, m_colormap,
+                                      left + i, top + j, cell);
         }
     }
+    m_image.setDevicePixelRatio(ratio);
+    m_stale = false;
+    m_imageZoom = m_zoom;
+    m_imageCentre = m_centre;
+    m_imageSize = this->size();
 }
 
 void RasterView::paintWireframe(QPainter& painter, LabelLayout& labels)
@@ -335,39 +290,14 @@ void RasterView::paintOverlays(QPainter& painter, LabelLayout& labels)
     const int selected = m_controller->selectedPolygon();
     if (selected >= 0 && selected < trace.polygonCount()) {
         // Its outline; in the scene view also the winding v1 -> v2 -> v3 and the normal.
-        const int count = trace.polygonVertexCount(selected);
-        QPolygonF outline;
-        glm::dvec3 centroid(0.0);
-        for (int k = 0; k < count; ++k) {
-            const glm::dvec3& v =
-                wireframePositions(trace, space())[trace.scene->vertexIndex(selected, k)];
-            outline << toWidget(QPointF(v.x, v.y));
-            centroid += v / static_cast<double>(count);
-        }
-        painter.setPen(QPen(QColor(255, 235, 0), lineWidth() * 2.5));
-        painter.drawPolygon(outline);
-        if (m_mode == Mode::Scene) {
-            painter.setPen(QPen(QColor(255, 235, 0), lineWidth() * 1.5));
-            const QPointF c = toWidget(QPointF(centroid.x, centroid.y));
-            for (int k = 0; k < count; ++k) {
-                const QPointF a = outline[k], b = outline[(k + 1) % count];
-                drawArrow(painter, a + (b - a) * 0.35, a + (b - a) * 0.65, 9 * lineWidth());
-                const QPointF out = a - c;
-                const double length = std::max(1.0, std::hypot(out.x(), out.y()));
-                labels.place(painter, a + out / length * 14, QString("v%1").arg(k + 1), true);
-            }
-            // Its normal from the Cull step on, when that is known.
-            const glm::dvec3 n = trace.polygons[selected].unitNormal();
-            if (m_controller->cursor().hasCulled() && n != glm::dvec3(0.0)) {
-                painter.setPen(QPen(QColor(255, 120, 200), lineWidth() * 2));
-                const QPointF tip = c + QPointF(n.x, n.y) * 60.0 * (m_presentation ? 1.5 : 1.0);
-                drawArrow(painter, c, tip, 9 * lineWidth());
-                labels.place(painter, tip,
-                             m_guard.hidesNormal(selected)
-                                 ? QStringLiteral("n^ (?, ?, ?)")
-                                 : QStringLiteral("n^ %1").arg(vectorText(n)));
-            }
-        }
+        SelectionStyle style;
+        style.lineWidth = lineWidth();
+        style.winding = m_mode == Mode::Scene;
+        style.normalKnown = m_controller->cursor().hasCulled();
+        style.normalHidden = m_guard.hidesNormal(selected);
+        style.normalLength = 60.0 * (m_presentation ? 1.5 : 1.0);
+        drawSelectedPolygon(painter, trace, selected, space(), {m_zoom, toWidget(QPointF(0, 0))},
+                            style, labels);
     }
 
     // The scanline being drawn.
@@ -449,7 +379,7 @@ void RasterView::mouseReleaseEvent(QMouseEvent* event)
     m_dragging = false;
 }
 
-void RasterView::keyPressEvent(QKeyEvent* event)
+bool RasterView::choosePixelByKey(QKeyEvent* event)
 {
     // A pixel chosen with the keyboard alone: Enter takes the one in the middle of the view,
     // Alt+arrows move it by a pixel (with Shift, by ten), as a click would choose it.
@@ -483,9 +413,16 @@ void RasterView::keyPressEvent(QKeyEvent* event)
             pixel.setY(std::clamp(pixel.y(), 0, window.height() - 1));
             emit pixelClicked(pixel);
             update();
-            return;
+            return true;
         }
     }
+    return false;
+}
+
+void RasterView::keyPressEvent(QKeyEvent* event)
+{
+    if (choosePixelByKey(event))
+        return;
     const double step = 40.0 / m_zoom;
     const bool turn = m_mode == Mode::Scene && !(event->modifiers() & Qt::ShiftModifier);
     switch (event->key()) {
@@ -533,11 +470,6 @@ void RasterView::keyPressEvent(QKeyEvent* event)
         emit viewChanged(m_zoom, m_centre, m_fitted);
         update();
     }
-}
-
-void RasterView::leaveEvent(QEvent*)
-{
-    emit pixelHovered(QPoint(-1, -1));
 }
 
 } // namespace pipestep

@@ -33,15 +33,39 @@ public:
 
     explicit RasterView(QWidget* parent = nullptr);
 
-    void setController(StepController* controller);
-    void setMode(Mode mode);
+    void setController(StepController* controller)
+    {
+        m_controller = controller;
+        refresh();
+    }
+    void setMode(Mode mode)
+    {
+        m_mode = mode;
+        refresh();
+    }
     Mode mode() const { return m_mode; }
-    void setColormap(Colormap colormap);
-    void setPresentation(bool on);
-    void setShowNormals(bool on);
+    void setColormap(Colormap colormap)
+    {
+        m_colormap = colormap;
+        refresh();
+    }
+    void setPresentation(bool on)
+    {
+        m_presentation = on;
+        update();
+    }
+    void setShowNormals(bool on)
+    {
+        m_showNormals = on;
+        update();
+    }
     void setImageCompare(const ImageCompare* compare) { m_imageCompare = compare; }
     // What a lesson's unanswered questions ask: the labels show "?" in its place.
-    void setGuard(const AnswerGuard& guard);
+    void setGuard(const AnswerGuard& guard)
+    {
+        m_guard = guard;
+        update();
+    }
     // The labels the last paint drew (the lights, v1 v2 v3, the normal): what a student reads.
     const QStringList& labelsShown() const { return m_labelsShown; }
     // Depth: keep the legend's room beside the heatmap when fitting (one view), or draw the
@@ -71,17 +95,24 @@ signals:
 
 protected:
     void paintEvent(QPaintEvent* event) override;
-    void resizeEvent(QResizeEvent* event) override;
+    void resizeEvent(QResizeEvent*) override
+    {
+        if (m_fitted)
+            fitToWidget();
+    }
     void wheelEvent(QWheelEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
     void mouseReleaseEvent(QMouseEvent* event) override;
     void keyPressEvent(QKeyEvent* event) override;
-    void leaveEvent(QEvent* event) override;
+    void leaveEvent(QEvent*) override { emit pixelHovered(QPoint(-1, -1)); }
 
 private:
     void paintWireframe(class QPainter& painter, LabelLayout& labels);
     void paintRaster(class QPainter& painter);
+    bool paintNotice(class QPainter& painter); // why the difference view has no picture yet
+    void sampleRaster(QRect target, QRect seen, QSize size); // m_image made for the screen
+    bool choosePixelByKey(QKeyEvent* event);
     void paintOverlays(class QPainter& painter, LabelLayout& labels);
     QSize windowSize() const;
     QRectF contentBounds() const;

@@ -10,6 +10,7 @@ add_library(pipestep_draw STATIC
     pixeldifference.cpp pixeldifference.h
     printedpixels.cpp printedpixels.h
     labellayout.cpp labellayout.h
+    selectedpolygon.cpp selectedpolygon.h
     wireframe.cpp wireframe.h
 )
 target_include_directories(pipestep_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -226,4 +226,14 @@ QImage printedDepthHeatmap(const FrameBuffer& buffers, DepthRange range, Colorma
                       depthLegendLeastHeight(metrics, depthLegendWidth(metrics, false)));
 }
 
+QRect depthLegendPlace(QSize area, const QRectF& heatmap, int width, int least, int most)
+{
+    const int below = area.height() - static_cast<int>(std::ceil(heatmap.bottom())) - 2;
+    const int above = static_cast<int>(std::floor(heatmap.top())) - 2;
+    const int tall =
+        std::clamp(std::max(below, above), least, std::max(least, std::min(area.height(), most)));
+    const int top = below >= above ? area.height() - tall : std::max(0, above - tall);
+    return QRect(area.width() - width, top, width, tall);
+}
+
 } // namespace pipestep

@@ -57,6 +57,11 @@ int depthLegendWidth(const QFontMetrics& metrics, bool compact);
 // The least height the legend of that width reads in: its words and a bar a few lines tall.
 int depthLegendLeastHeight(const QFontMetrics& metrics, int width);
 
+// Where a legend `width` wide goes beside a heatmap shown at `heatmap` in an `area`: at the
+// right, in the larger margin below or above it, at most `most` tall; over the heatmap's corner
+// only when neither margin has the legend's `least` height.
+QRect depthLegendPlace(QSize area, const QRectF& heatmap, int width, int least, int most);
+
 // The colour of an empty pixel at (x, y) in the checkerboard of squares of `cell`.
 QRgb emptyDepthColour(int x, int y, int cell = 8);
 

@@ -281,11 +281,7 @@ void drawLights(QPainter& painter, const Trace& trace, const WindowToDevice& map
                                 style.hiddenLights.end();
         labels.place(painter, (middle + tip) / 2,
                      hidden ? QStringLiteral("light %1 (?, ?, ?)").arg(k + 1)
-                            : QStringLiteral("light %1 (%2, %3, %4)")
-                                  .arg(k + 1)
-                                  .arg(QString::fromStdString(fixedText(d.x, 2)),
-                                       QString::fromStdString(fixedText(d.y, 2)),
-                                       QString::fromStdString(fixedText(d.z, 2))));
+                            : QStringLiteral("light %1 %2").arg(k + 1).arg(vectorText(d)));
     }
 }
 
@@ -446,6 +442,13 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
     }
     labels.paint(painter);
     return image;
+}
+
+QString vectorText(glm::dvec3 v)
+{
+    return QStringLiteral("(%1, %2, %3)")
+        .arg(QString::fromStdString(fixedText(v.x, 2)), QString::fromStdString(fixedText(v.y, 2)),
+             QString::fromStdString(fixedText(v.z, 2)));
 }
 
 } // namespace pipestep

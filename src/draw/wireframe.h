@@ -58,6 +58,9 @@ QColor labelBacking(const WireframeStyle& style);
 // An arrow from `from` to `to` with a filled head of `head` device pixels.
 void drawArrow(QPainter& painter, QPointF from, QPointF to, double head);
 
+// A direction as a picture labels it, to two decimals: "(0.58, -0.58, 0.58)".
+QString vectorText(glm::dvec3 v);
+
 // What a drawing leaves out because a question on the same page asks it.
 struct WireframeHidden {
     std::vector<int> lights; // lights (from 0) whose directions after V are asked
