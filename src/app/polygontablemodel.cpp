@@ -221,28 +221,10 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     if (!m_trace || !index.isValid())
         return {};
     const int p = index.row(), column = index.column();
-    if (!m_withheld.empty() && isWithheld(p, column)) {
-        if (role == Qt::DisplayRole || role == Qt::UserRole)
-            return QStringLiteral("?");
-        if (role == Qt::ToolTipRole)
-            return tr("A question of the lesson asks for this: answer it first.");
-        if (role == Qt::TextAlignmentRole)
-            return QVariant(Qt::AlignCenter);
-        return {};
-    }
-    if (m_other && column >= otherColumn()) {
-        // A's value where it differs from B's, exactly; nothing where they agree.
-        const auto quantity = static_cast<LedgerQuantity>(column - otherColumn());
-        if (role != Qt::DisplayRole && role != Qt::UserRole && role != Qt::ToolTipRole)
-            return {};
-        const LedgerNumbers a = ledgerNumbers(other(), p, quantity);
-        if (a == ledgerNumbers(shown(), p, quantity))
-            return {};
-        const QString exact = ledgerText(a, quantity, true);
-        if (role == Qt::ToolTipRole)
-            return tr("In run A: %1").arg(exact.isEmpty() ? tr("not known at this step") : exact);
-        return role == Qt::UserRole ? exact : ledgerText(a, quantity, false);
-    }
+    if (!m_withheld.empty() && isWithheld(p, column))
+        return withheldData(role);
+    if (m_other && column >= otherColumn())
+        return otherRunData(p, column, role);
     const PolygonRecord& record = m_trace->polygons[p];
     // What the step knows: nothing of stage 3 before Cull, no shading before the polygon's own.
     const bool culled = Cursor::culledAt(m_index);
@@ -258,7 +240,6 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
         return {};
     }
     const bool visible = record.status == PolygonStatus::Visible;
-    const bool degenerate = record.status == PolygonStatus::Degenerate;
     const bool exact = role == Qt::UserRole;
     if (role == Qt::DecorationRole && column == swatchColumn() && visible)
         return swatch(QColor(toByte(record.colour.r, truncates()),
@@ -271,6 +252,40 @@ QVariant PolygonTableModel::data(const QModelIndex& index, int role) const
     if (role != Qt::DisplayRole && !exact)
         return {};
 
+    return value(p, column, exact);
+}
+
+QVariant PolygonTableModel::withheldData(int role)
+{
+    if (role == Qt::DisplayRole || role == Qt::UserRole)
+        return QStringLiteral("?");
+    if (role == Qt::ToolTipRole)
+        return tr("A question of the lesson asks for this: answer it first.");
+    if (role == Qt::TextAlignmentRole)
+        return QVariant(Qt::AlignCenter);
+    return {};
+}
+
+QVariant PolygonTableModel::otherRunData(int p, int column, int role) const
+{
+    // A's value where it differs from B's, exactly; nothing where they agree.
+    const auto quantity = static_cast<LedgerQuantity>(column - otherColumn());
+    if (role != Qt::DisplayRole && role != Qt::UserRole && role != Qt::ToolTipRole)
+        return {};
+    const LedgerNumbers a = ledgerNumbers(other(), p, quantity);
+    if (a == ledgerNumbers(shown(), p, quantity))
+        return {};
+    const QString exact = ledgerText(a, quantity, true);
+    if (role == Qt::ToolTipRole)
+        return tr("In run A: %1").arg(exact.isEmpty() ? tr("not known at this step") : exact);
+    return role == Qt::UserRole ? exact : ledgerText(a, quantity, false);
+}
+
+QVariant PolygonTableModel::value(int p, int column, bool exact) const
+{
+    const PolygonRecord& record = m_trace->polygons[p];
+    const bool visible = record.status == PolygonStatus::Visible;
+    const bool degenerate = record.status == PolygonStatus::Degenerate;
     auto number = [&](double value) -> QVariant {
         return exact ? QVariant(value) : QVariant(rounded(value));
     };

@@ -63,6 +63,9 @@ public:
     int keptColumn() const { return drawnColumn() + 1; }
 
 private:
+    static QVariant withheldData(int role);                   // "?" until answered
+    QVariant otherRunData(int p, int column, int role) const; // run A's, where it differs
+    QVariant value(int p, int column, bool exact) const;      // shown rounded, or exactly (sorting)
     static int lightColumns(const Trace* trace);
     int lightColumns() const;
     int cosineColumns() const { return m_trace ? std::max(1, m_trace->lightCount()) : 1; }

@@ -35,6 +35,25 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
     m_ui->lightTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     m_ui->lightTable->horizontalHeader()->setStretchLastSection(true);
 
+    connectControls();
+    connect(&m_lights, &LightTableModel::lightsEdited, this, &ScenePanel::editLights);
+    connect(m_ui->addLightButton, &QToolButton::clicked, this, [this] { m_lights.addLight(); });
+    connect(m_ui->removeLightButton, &QToolButton::clicked, this, [this] {
+        const QModelIndex current = m_ui->lightTable->currentIndex();
+        m_lights.removeLight(current.isValid() ? current.row() : m_lights.rowCount() - 1);
+    });
+    connect(m_ui->sceneLightsButton, &QToolButton::clicked, this, [this] {
+        if (!m_controller->hasTrace())
+            return;
+        change(tr("the scene's lights"), [](Settings& s) { s.lights.reset(); });
+    });
+    addMistakes(contents);
+    connect(controller, &StepController::traceChanged, this, &ScenePanel::traceChanged);
+    traceChanged();
+}
+
+void ScenePanel::connectControls()
+{
     // Core's limits, the ones lessons and options have: a lesson's view at 120 degrees shows as
     // 120 here, and another edit does not quietly clamp it.
     for (QDoubleSpinBox* spin : {m_ui->pitchSpin, m_ui->yawSpin})
@@ -86,17 +105,10 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
     connect(m_ui->shadingChoice, &QComboBox::currentIndexChanged, this, [this](int index) {
         change(tr("shading"), [index](Settings& s) { s.shading = static_cast<Shading>(index); });
     });
-    connect(&m_lights, &LightTableModel::lightsEdited, this, &ScenePanel::editLights);
-    connect(m_ui->addLightButton, &QToolButton::clicked, this, [this] { m_lights.addLight(); });
-    connect(m_ui->removeLightButton, &QToolButton::clicked, this, [this] {
-        const QModelIndex current = m_ui->lightTable->currentIndex();
-        m_lights.removeLight(current.isValid() ? current.row() : m_lights.rowCount() - 1);
-    });
-    connect(m_ui->sceneLightsButton, &QToolButton::clicked, this, [this] {
-        if (!m_controller->hasTrace())
-            return;
-        change(tr("the scene's lights"), [](Settings& s) { s.lights.reset(); });
-    });
+}
+
+void ScenePanel::addMistakes(QWidget* contents)
+{
     // What if...: each mistake on purpose, with the line a student would have written.
     for (const MistakeInfo& info : mistakeTable()) {
         auto* box = new QCheckBox(QString::fromLatin1(info.name), contents);
@@ -126,8 +138,6 @@ ScenePanel::ScenePanel(StepController* controller, QWidget* parent)
         });
         m_mistakes.emplace_back(mistake, box);
     }
-    connect(controller, &StepController::traceChanged, this, &ScenePanel::traceChanged);
-    traceChanged();
 }
 
 bool ScenePanel::eventFilter(QObject* watched, QEvent* event)

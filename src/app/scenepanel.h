@@ -34,6 +34,8 @@ protected:
     bool eventFilter(QObject* watched, QEvent* event) override;
 
 private:
+    void connectControls();              // each control changes its own setting
+    void addMistakes(QWidget* contents); // What if...: a box and its line for each
     void traceChanged();
     // One control's edit of the settings, for the controller to run and undo.
     void change(const QString& what, const std::function<void(Settings&)>& apply,

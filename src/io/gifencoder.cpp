@@ -170,28 +170,9 @@ QRect GifEncoder::changed(const QImage& frame) const
     return QRect(QPoint(left, top), QPoint(right, bottom));
 }
 
-bool GifEncoder::add(const QImage& given, int centiseconds, QString& error)
+bool GifEncoder::paletteIndices(const QImage& frame, QRect rect, bool first)
 {
-    const QImage frame = given.format() == QImage::Format_RGB32
-                             ? given
-                             : given.convertToFormat(QImage::Format_RGB32);
-    if (frame.size() != m_size) {
-        error = QStringLiteral("a frame of %1x%2 in an animation of %3x%4")
-                    .arg(frame.width())
-                    .arg(frame.height())
-                    .arg(m_size.width())
-                    .arg(m_size.height());
-        return false;
-    }
-    const bool first = m_previous.isNull();
-    QRect rect = changed(frame);
-    if (rect.isEmpty())
-        rect = QRect(0, 0, 1, 1); // the same picture again: one transparent pixel
     const int width = rect.width();
-    const size_t area = static_cast<size_t>(width) * rect.height();
-    m_line.resize(area);
-
-    // The palette's indices; whether it holds every changed colour exactly.
     const uint8_t unchanged = static_cast<uint8_t>(m_palette.size());
     bool exact = true;
     for (int y = rect.top(); y <= rect.bottom(); ++y) {
@@ -210,40 +191,42 @@ bool GifEncoder::add(const QImage& given, int centiseconds, QString& error)
             exact = exact && m_palette[out[x]] == colour;
         }
     }
-    // Not exact: a table of its own if its changed pixels have few enough colours.
-    bool own = false;
-    uint8_t transparent = unchanged;
-    if (!exact) {
-        OwnTable table;
-        table.clear();
-        own = true;
-        for (int y = rect.top(); y <= rect.bottom() && own; ++y) {
-            const auto* now = reinterpret_cast<const QRgb*>(frame.constScanLine(y)) + rect.left();
-            const uint8_t* indices = m_line.data() + static_cast<size_t>(y - rect.top()) * width;
-            for (int x = 0; x < width && own; ++x)
-                if (indices[x] != unchanged)
-                    own = table.indexOf(now[x] & 0xffffff) >= 0;
-        }
-        if (own) {
-            m_own = table.colours();
-            transparent = static_cast<uint8_t>(m_own.size());
-            for (int y = rect.top(); y <= rect.bottom(); ++y) {
-                const auto* now =
-                    reinterpret_cast<const QRgb*>(frame.constScanLine(y)) + rect.left();
-                uint8_t* indices = m_line.data() + static_cast<size_t>(y - rect.top()) * width;
-                for (int x = 0; x < width; ++x)
-                    indices[x] = indices[x] == unchanged
-                                     ? transparent
-                                     : static_cast<uint8_t>(table.indexOf(now[x] & 0xffffff));
-            }
-        }
-    }
+    return exact;
+}
 
+bool GifEncoder::ownTableIndices(const QImage& frame, QRect rect, uint8_t unchanged)
+{
+    const int width = rect.width();
+    OwnTable table;
+    table.clear();
+    for (int y = rect.top(); y <= rect.bottom(); ++y) {
+        const auto* now = reinterpret_cast<const QRgb*>(frame.constScanLine(y)) + rect.left();
+        const uint8_t* indices = m_line.data() + static_cast<size_t>(y - rect.top()) * width;
+        for (int x = 0; x < width; ++x)
+            if (indices[x] != unchanged && table.indexOf(now[x] & 0xffffff) < 0)
+                return false;
+    }
+    m_own = table.colours();
+    const auto transparent = static_cast<uint8_t>(m_own.size());
+    for (int y = rect.top(); y <= rect.bottom(); ++y) {
+        const auto* now = reinterpret_cast<const QRgb*>(frame.constScanLine(y)) + rect.left();
+        uint8_t* indices = m_line.data() + static_cast<size_t>(y - rect.top()) * width;
+        for (int x = 0; x < width; ++x)
+            indices[x] = indices[x] == unchanged
+                             ? transparent
+                             : static_cast<uint8_t>(table.indexOf(now[x] & 0xffffff));
+    }
+    return true;
+}
+
+bool GifEncoder::writeFrame(QRect rect, int centiseconds, int transparent, bool own, QString& error)
+{
+    const int width = rect.width();
     GraphicsControlBlock control;
     control.DisposalMode = DISPOSE_DO_NOT; // the next frame draws over this one
     control.UserInputFlag = false;
     control.DelayTime = std::max(0, centiseconds);
-    control.TransparentColor = first ? NO_TRANSPARENT_COLOR : transparent;
+    control.TransparentColor = transparent;
     GifByteType extension[4];
     const size_t length = EGifGCBToExtension(&control, extension);
     if (EGifPutExtension(m_gif, GRAPHICS_EXT_FUNC_CODE, static_cast<int>(length), extension) ==
@@ -265,6 +248,38 @@ bool GifEncoder::add(const QImage& given, int centiseconds, QString& error)
         if (EGifPutLine(m_gif, m_line.data() + static_cast<size_t>(y) * width, width) == GIF_ERROR)
             return failed("frame", m_gif->Error, error);
 
+    return true;
+}
+
+bool GifEncoder::add(const QImage& given, int centiseconds, QString& error)
+{
+    const QImage frame = given.format() == QImage::Format_RGB32
+                             ? given
+                             : given.convertToFormat(QImage::Format_RGB32);
+    if (frame.size() != m_size) {
+        error = QStringLiteral("a frame of %1x%2 in an animation of %3x%4")
+                    .arg(frame.width())
+                    .arg(frame.height())
+                    .arg(m_size.width())
+                    .arg(m_size.height());
+        return false;
+    }
+    const bool first = m_previous.isNull();
+    QRect rect = changed(frame);
+    if (rect.isEmpty())
+        rect = QRect(0, 0, 1, 1); // the same picture again: one transparent pixel
+    const int width = rect.width();
+    const size_t area = static_cast<size_t>(width) * rect.height();
+    m_line.resize(area);
+
+    // The palette's indices; whether it holds every changed colour exactly. Not exact: a
+    // table of its own if its changed pixels have few enough colours.
+    const uint8_t unchanged = static_cast<uint8_t>(m_palette.size());
+    const bool exact = paletteIndices(frame, rect, first);
+    const bool own = !exact && ownTableIndices(frame, rect, unchanged);
+    const uint8_t transparent = own ? static_cast<uint8_t>(m_own.size()) : unchanged;
+    if (!writeFrame(rect, centiseconds, first ? NO_TRANSPARENT_COLOR : transparent, own, error))
+        return false;
     if (first)
         m_previous = frame.copy();
     else

@@ -48,6 +48,14 @@ private:
     bool failed(const char* what, int code, QString& error);
     uint8_t nearest(QRgb colour);
     QRect changed(const QImage& frame) const;
+    // m_line's indices of the frame's changed rectangle in the palette (unchanged pixels the
+    // index after it); true when the palette holds every changed colour exactly.
+    bool paletteIndices(const QImage& frame, QRect rect, bool first);
+    // m_line's indices in a table of the frame's own (m_own), if its changed pixels have few
+    // enough colours; the transparent index after it. False, m_line as it was, when not.
+    bool ownTableIndices(const QImage& frame, QRect rect, uint8_t unchanged);
+    // The frame's control block, image descriptor and m_line's rows.
+    bool writeFrame(QRect rect, int centiseconds, int transparent, bool own, QString& error);
 
     QSize m_size;
     std::vector<QRgb> m_palette;
