@@ -278,18 +278,7 @@ void LessonPanel::showStep(int index)
     if (step.compare && m_compare)
         m_compare->startWith(m_run->compareTrace(index));
 
-    m_ui->narration->setMarkdown(QString::fromStdString(step.text));
-    // A step's heading one size up, not three: on a projector the words need the room.
-    for (QTextBlock block = m_ui->narration->document()->begin(); block.isValid();
-         block = block.next()) {
-        if (block.blockFormat().headingLevel() == 0)
-            continue;
-        QTextCursor cursor(block);
-        cursor.select(QTextCursor::BlockUnderCursor);
-        QTextCharFormat heading;
-        heading.setProperty(QTextFormat::FontSizeAdjustment, 1);
-        cursor.mergeCharFormat(heading);
-    }
+    showNarration(step.text);
     m_ui->lessonStepLabel->setText(tr("step %1 of %2").arg(index + 1).arg(stepCount()));
     const bool last = index + 1 == stepCount();
     m_ui->backButton->setEnabled(index > 0 || m_hasPrevious);
@@ -303,36 +292,8 @@ void LessonPanel::showStep(int index)
     m_ui->feedback->setText(" ");
     m_ui->worked->clear();
     m_ui->worked->hide();
-    if (step.prompt) {
-        m_ui->question->setText(QString::fromStdString(step.prompt->question));
-        keepQuestionWhole();
-        // What to type, and how near is near enough.
-        Cursor cursor = m_run->answerCursorAt(index);
-        const size_t parts = evaluate(step.prompt->quantity, cursor).values.size();
-        // One number may have a decimal comma; in a vector the commas part the numbers.
-        QStringList names;
-        for (const std::string& name : partNames(step.prompt->quantity, parts))
-            names << QString::fromStdString(name);
-        // A choice is its number, of no tolerance worth saying.
-        const size_t choices = step.prompt->quantity.choices.size();
-        m_ui->answerEdit->setPlaceholderText(
-            choices > 0 ? tr("its number, 1 to %1").arg(choices)
-            : parts == 1
-                ? tr("a number: 0.83, or 0,83")
-                : tr("%1 numbers, %2, with a comma between").arg(parts).arg(names.join(", ")));
-        m_ui->tolerance->setVisible(choices == 0);
-        m_ui->tolerance->setText(
-            tr("to within %1").arg(QString::fromStdString(numberText(step.prompt->tolerance))));
-        // Wide enough for what it asks to be typed, whatever the font (presentation's is larger).
-        const QFontMetrics metrics(m_ui->answerEdit->font());
-        m_ui->answerEdit->setMinimumWidth(
-            std::min(metrics.horizontalAdvance(m_ui->answerEdit->placeholderText()) +
-                         metrics.averageCharWidth() * 3,
-                     metrics.averageCharWidth() * 40));
-        // The answer is typed at once, the first step too (before the window is shown, Qt
-        // gives it the focus when it is); the window's keys still step.
-        m_ui->answerEdit->setFocus(Qt::OtherFocusReason);
-    }
+    if (step.prompt)
+        showPrompt(index, *step.prompt);
     // Until it is answered, what would give the answer away is covered, and the run stops
     // before it shows it.
     holdAtTheQuestions();
@@ -350,6 +311,53 @@ void LessonPanel::showStep(int index)
         emit viewWanted(step.at.stage >= Stage::ZBuffer ? QStringLiteral("image")
                                                         : QStringLiteral("scene"));
     emit contentsChanged();
+}
+
+void LessonPanel::showNarration(const std::string& text)
+{
+    m_ui->narration->setMarkdown(QString::fromStdString(text));
+    // A step's heading one size up, not three: on a projector the words need the room.
+    for (QTextBlock block = m_ui->narration->document()->begin(); block.isValid();
+         block = block.next()) {
+        if (block.blockFormat().headingLevel() == 0)
+            continue;
+        QTextCursor cursor(block);
+        cursor.select(QTextCursor::BlockUnderCursor);
+        QTextCharFormat heading;
+        heading.setProperty(QTextFormat::FontSizeAdjustment, 1);
+        cursor.mergeCharFormat(heading);
+    }
+}
+
+void LessonPanel::showPrompt(int index, const Prompt& prompt)
+{
+    m_ui->question->setText(QString::fromStdString(prompt.question));
+    keepQuestionWhole();
+    // What to type, and how near is near enough.
+    Cursor cursor = m_run->answerCursorAt(index);
+    const size_t parts = evaluate(prompt.quantity, cursor).values.size();
+    // One number may have a decimal comma; in a vector the commas part the numbers.
+    QStringList names;
+    for (const std::string& name : partNames(prompt.quantity, parts))
+        names << QString::fromStdString(name);
+    // A choice is its number, of no tolerance worth saying.
+    const size_t choices = prompt.quantity.choices.size();
+    m_ui->answerEdit->setPlaceholderText(
+        choices > 0  ? tr("its number, 1 to %1").arg(choices)
+        : parts == 1 ? tr("a number: 0.83, or 0,83")
+                     : tr("%1 numbers, %2, with a comma between").arg(parts).arg(names.join(", ")));
+    m_ui->tolerance->setVisible(choices == 0);
+    m_ui->tolerance->setText(
+        tr("to within %1").arg(QString::fromStdString(numberText(prompt.tolerance))));
+    // Wide enough for what it asks to be typed, whatever the font (presentation's is larger).
+    const QFontMetrics metrics(m_ui->answerEdit->font());
+    m_ui->answerEdit->setMinimumWidth(
+        std::min(metrics.horizontalAdvance(m_ui->answerEdit->placeholderText()) +
+                     metrics.averageCharWidth() * 3,
+                 metrics.averageCharWidth() * 40));
+    // The answer is typed at once, the first step too (before the window is shown, Qt
+    // gives it the focus when it is); the window's keys still step.
+    m_ui->answerEdit->setFocus(Qt::OtherFocusReason);
 }
 
 void LessonPanel::next()

@@ -77,6 +77,8 @@ protected:
     void resizeEvent(QResizeEvent* event) override;
 
 private:
+    void showNarration(const std::string& text);      // a step's words, headings one size up
+    void showPrompt(int index, const Prompt& prompt); // its question, what to type, the focus
     void keepQuestionWhole();
     // Stepping stops where an unanswered question of the run shown is asked.
     void holdAtTheQuestions();

@@ -6,7 +6,7 @@ add_library(pipestep_core STATIC
     cursor.cpp cursor.h
     edgelist.cpp edgelist.h
     explanation.cpp explanation.h explanationparts.h explanationrender.cpp
-    matrixexplanation.cpp pixelshading.cpp
+    matrixexplanation.cpp pixelshading.cpp shadingworking.cpp
     flatrow.h
     tracerecord.h
     zbufferfill.h

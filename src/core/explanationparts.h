@@ -74,5 +74,9 @@ inline void addMatrix(Explanation& e, std::string title, const glm::dmat4& m)
 // (and r and r . v on shiny surfaces), the formula, then the sum per channel and the clamp.
 // A polygon's n^ (explanation.cpp) or a pixel's under Phong shading (pixelshading.cpp).
 void addShadingWorking(Explanation& e, const Trace& trace, glm::dvec3 n, const ShadingBreakdown& b);
+// cos_k = n^ . d^ of a polygon written out, its value the pipeline's.
+std::string cosineLine(const Trace& trace, int polygon, int light);
+// The lights' direction column: as the lecture has it, or as a mistaken run made it.
+std::string lightDirectionHeading(const RunRules& rules);
 
 } // namespace pipestep::explain
