@@ -19,7 +19,7 @@ add_library(pipestep_core STATIC
     lesson.cpp lesson.h
     mistakes.cpp mistakes.h
     pipeline.cpp pipeline.h
-    quantity.cpp quantity.h
+    quantity.cpp quantity.h quantitytext.cpp
     runrules.cpp runrules.h
     scene.cpp scene.h
     scenecheck.cpp scenecheck.h

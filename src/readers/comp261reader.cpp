@@ -183,6 +183,47 @@ bool looksLikeComp261(std::string_view bytes)
     return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
 }
 
+namespace {
+
+// Format B's first line: the count of polygons, a whole number 1 to maxScenePolygons.
+bool readCount(Comp261Parser& parser, const TextLine& first, long long& count)
+{
+    const NumberProblem problem = readWholeNumber(first.text, count);
+    if (problem == NumberProblem::TooLarge ||
+        (problem == NumberProblem::None && count > static_cast<long long>(maxScenePolygons)))
+        return parser.fail(first.number, "the count line says " + quoted(first.text) +
+                                             " polygons: too many for any scene (at most " +
+                                             std::to_string(maxScenePolygons) + ")");
+    if (problem != NumberProblem::None || count < 1)
+        return parser.fail(first.number,
+                           "the count line says " + quoted(first.text) +
+                               " polygons: it is a whole number of polygons, 1 or more");
+    return true;
+}
+
+// Format B's end: `lines` content lines after the count, the last of them (`last`) the light.
+// The light first: a light missing makes the count look wrong.
+bool finishFormatB(Comp261Parser& parser, const TextLine& first, const TextLine& last,
+                   long long lines, long long count)
+{
+    if (lines == 0)
+        return parser.fail(first.number, "the count line says " + std::to_string(count) +
+                                             " polygons, but nothing follows it");
+    std::vector<std::string_view> fields;
+    splitCommas(last.text, fields);
+    if (fields.size() != 3)
+        return parser.fail(last.number,
+                           "expected the light direction x,y,z as the last line, found " +
+                               std::to_string(fields.size()) + " fields");
+    if (lines - 1 != count)
+        return parser.fail(first.number, "the count line says " + std::to_string(count) +
+                                             " polygons, the file has " +
+                                             std::to_string(lines - 1));
+    return parser.light(last, false);
+}
+
+} // namespace
+
 bool readComp261(std::string_view bytes, const std::string& file, Scene& scene, ReadError& error,
                  LoadControl* control)
 {
@@ -197,18 +238,8 @@ bool readComp261(std::string_view bytes, const std::string& file, Scene& scene, 
     const bool formatB = isCountLine(first.text);
     read.format = formatB ? "comp261-b" : "comp261-a";
     long long count = 0;
-    if (formatB) {
-        const NumberProblem problem = readWholeNumber(first.text, count);
-        if (problem == NumberProblem::TooLarge ||
-            (problem == NumberProblem::None && count > static_cast<long long>(maxScenePolygons)))
-            return parser.fail(first.number, "the count line says " + quoted(first.text) +
-                                                 " polygons: too many for any scene (at most " +
-                                                 std::to_string(maxScenePolygons) + ")");
-        if (problem != NumberProblem::None || count < 1)
-            return parser.fail(first.number,
-                               "the count line says " + quoted(first.text) +
-                                   " polygons: it is a whole number of polygons, 1 or more");
-    }
+    if (formatB && !readCount(parser, first, count))
+        return false;
 
     // A line at a time. Format B's light is its last line, known only at the end: each line
     // waits until the next one shows it was not the last.
@@ -242,30 +273,8 @@ bool readComp261(std::string_view bytes, const std::string& file, Scene& scene, 
         if (lines == 0)
             return parser.light(first, true) &&
                    parser.fail(first.number + 1, "the file has a light but no polygons");
-    } else {
-        if (lines == 0)
-            return parser.fail(first.number, "the count line says " + std::to_string(count) +
-                                                 " polygons, but nothing follows it");
-        if (lines - 1 != count) {
-            // The last line first: a light missing makes the count look wrong.
-            std::vector<std::string_view> fields;
-            splitCommas(pending.text, fields);
-            if (fields.size() != 3)
-                return parser.fail(pending.number,
-                                   "expected the light direction x,y,z as the last line, found " +
-                                       std::to_string(fields.size()) + " fields");
-            return parser.fail(first.number, "the count line says " + std::to_string(count) +
-                                                 " polygons, the file has " +
-                                                 std::to_string(lines - 1));
-        }
-        std::vector<std::string_view> fields;
-        splitCommas(pending.text, fields);
-        if (fields.size() != 3)
-            return parser.fail(pending.number,
-                               "expected the light direction x,y,z as the last line, found " +
-                                   std::to_string(fields.size()) + " fields");
-        if (!parser.light(pending, false))
-            return false;
+    } else if (!finishFormatB(parser, first, pending, lines, count)) {
+        return false;
     }
     scene = std::move(read);
     return true;
