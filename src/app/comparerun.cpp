@@ -131,7 +131,7 @@ void CompareRun::follow()
     m_sameStep = index >= 0;
     m_cursor->seek(m_sameStep ? index : Cursor::nearestIndex(a(), step));
     const Trace& b = m_controller->trace();
-    Cursor& bCursor = m_controller->cursor();
+    const Cursor& bCursor = m_controller->cursor();
     const FrameBuffer& bufferA = m_cursor->buffers();
     const FrameBuffer& bufferB = bCursor.buffers();
     if (a().width() != b.width() || a().height() != b.height()) {

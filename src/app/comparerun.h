@@ -34,7 +34,7 @@ public:
     void abandon(); // compare mode ends, and the run shown stays shown
 
     const Trace& a() const { return m_cursor->trace(); }
-    Cursor& aCursor() { return *m_cursor; }
+    const Cursor& aCursor() const { return *m_cursor; }
     // Whether A has B's step itself (not only the nearest one).
     bool aHasTheStep() const { return m_sameStep; }
     // Whether the pixels compare: the two windows are of one size.

@@ -70,7 +70,7 @@ void PixelPanel::refresh()
         m_ui->colourWorking->hide();
         return;
     }
-    Cursor& cursor = m_controller->cursor();
+    const Cursor& cursor = m_controller->cursor();
     PixelHistory history = cursor.pixelHistory(pixel->x(), pixel->y());
     // The summary as core writes it, the same a depth or owner prompt's working starts with.
     QString text = QString::fromStdString(

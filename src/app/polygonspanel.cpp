@@ -165,7 +165,7 @@ void PolygonsPanel::copyAsCsv()
     for (int r : rows)
         chosen.polygons.push_back(m_proxy.mapToSource(m_proxy.index(r, 0)).row());
     chosen.withheld = m_model.withheld();
-    Cursor& cursor = m_controller->cursor();
+    const Cursor& cursor = m_controller->cursor();
     std::vector<uint32_t> drawn(cursor.trace().polygons.size());
     for (size_t p = 0; p < drawn.size(); ++p)
         drawn[p] = cursor.pixelsDrawnSoFar(static_cast<int>(p));

@@ -35,7 +35,7 @@ public:
     }
     const Scene& scene() const { return *m_scene; }
     const Settings& settings() const { return m_settings; }
-    Cursor& cursor() { return *m_cursor; }
+    const Cursor& cursor() const { return *m_cursor; }
     Step step() const { return m_cursor->step(); }
     int64_t index() const { return m_cursor->index(); }
     int64_t stepCount() const { return m_cursor->stepCount(); }

@@ -270,9 +270,9 @@ int animateCommand(const QStringList& arguments)
         std::fprintf(stderr, "%s\n", qPrintable(loadError.message()));
         return BadInput;
     }
-    auto trace = std::make_shared<Trace>();
-    const RunOutcome outcome = run(scene, settings, *trace, nullptr, limits);
-    if (!outcome.done())
+    RunOutcome outcome;
+    const std::shared_ptr<const Trace> trace = run(scene, settings, outcome, nullptr, limits);
+    if (!trace)
         return fail("animate", QStringLiteral("%1: %2").arg(
                                    positional[0], QString::fromStdString(outcome.refusal)));
     if (!readAnimationOptions(parser, *trace, options, error))

@@ -54,9 +54,9 @@ bool readSide(const QString& what, const QString& path, const QString& settingsF
         error = loadError.message().replace(": error: ", ": ");
         return false;
     }
-    auto trace = std::make_shared<Trace>();
-    const RunOutcome outcome = run(scene, settings, *trace);
-    if (!outcome.done()) {
+    RunOutcome outcome;
+    const std::shared_ptr<const Trace> trace = run(scene, settings, outcome);
+    if (!trace) {
         error = QStringLiteral("%1: %2").arg(path, QString::fromStdString(outcome.refusal));
         return false;
     }
@@ -136,12 +136,12 @@ bool snapshotRun(const QString& folder, std::shared_ptr<Scene>& scene, Settings&
     return true;
 }
 
-std::shared_ptr<Trace> runToEnd(std::shared_ptr<const Scene> scene, const Settings& settings,
-                                const QString& name, QString& error)
+std::shared_ptr<const Trace> runToEnd(std::shared_ptr<const Scene> scene, const Settings& settings,
+                                      const QString& name, QString& error)
 {
-    auto trace = std::make_shared<Trace>();
-    const RunOutcome outcome = run(std::move(scene), settings, *trace);
-    if (!outcome.done()) {
+    RunOutcome outcome;
+    std::shared_ptr<const Trace> trace = run(std::move(scene), settings, outcome);
+    if (!trace) {
         error = QStringLiteral("%1: %2").arg(name, QString::fromStdString(outcome.refusal));
         return nullptr;
     }
@@ -155,7 +155,7 @@ struct DiffReference {
     ReferenceImage reference;
     std::shared_ptr<Scene> scene;
     Settings settings;
-    std::shared_ptr<Trace> trace;
+    std::shared_ptr<const Trace> trace;
 
     // The scene run to its end, if it has not been; false, and why, if it cannot.
     bool ensureRun(QString& error)
@@ -207,7 +207,7 @@ void takeTheirFit(DiffReference& r, const QImage& theirs, ImageComparison& compa
 {
     QString error;
     const Settings moved = settingsWithFit(*r.trace, *fit);
-    std::shared_ptr<Trace> refit = runToEnd(r.scene, moved, r.path, error);
+    std::shared_ptr<const Trace> refit = runToEnd(r.scene, moved, r.path, error);
     ImageComparison again;
     ReferenceImage movedReference;
     if (refit) {

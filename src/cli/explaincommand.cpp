@@ -80,7 +80,7 @@ bool readWhat(const QCommandLineParser& parser, int count, const Settings& setti
 
 // A polygon through M, its normal and decision, and when visible its shading and edge list
 // (the whole table, or one row of it worked out).
-void printPolygon(Cursor& cursor, int polygon, int row)
+void printPolygon(const Cursor& cursor, int polygon, int row)
 {
     const Trace& t = cursor.trace();
     for (int k = 0; k < t.polygonVertexCount(polygon); ++k)
@@ -148,9 +148,9 @@ int explainCommand(const QStringList& arguments)
     if (!readWhat(parser, count, settings, what, error))
         return fail("explain", error);
 
-    auto trace = std::make_shared<Trace>();
-    const RunOutcome outcome = run(scene, settings, *trace, nullptr, limits);
-    if (!outcome.done())
+    RunOutcome outcome;
+    const std::shared_ptr<const Trace> trace = run(scene, settings, outcome, nullptr, limits);
+    if (!trace)
         return fail("explain", QStringLiteral("%1: %2").arg(
                                    scenes[0], QString::fromStdString(outcome.refusal)));
     Cursor cursor(trace);

@@ -68,9 +68,9 @@ int renderCommand(const QStringList& arguments)
         snapshot.untilPolygon = untilPolygon;
     }
 
-    auto trace = std::make_shared<Trace>();
-    const RunOutcome outcome = run(scene, settings, *trace, nullptr, limits);
-    if (!outcome.done())
+    RunOutcome outcome;
+    const std::shared_ptr<const Trace> trace = run(scene, settings, outcome, nullptr, limits);
+    if (!trace)
         return fail("render", QStringLiteral("%1: %2").arg(
                                   scenes[0], QString::fromStdString(outcome.refusal)));
     Cursor cursor(trace);

@@ -217,7 +217,7 @@ size_t Cursor::logPositionAt(const Trace& trace, int64_t index)
     return trace.log.endOfRow(s.polygon, s.scanline);
 }
 
-const FrameBuffer& Cursor::buffers()
+const FrameBuffer& Cursor::buffers() const
 {
     return m_replay.moveTo(*m_trace, logPosition());
 }
@@ -250,7 +250,7 @@ uint32_t Cursor::pixelsDrawnAt(const Trace& t, size_t position, int polygon)
     return t.log.passedBefore(polygon, position);
 }
 
-const std::vector<uint32_t>& Cursor::pixelsOwned()
+const std::vector<uint32_t>& Cursor::pixelsOwned() const
 {
     return m_replay.ownedAt(*m_trace, logPosition());
 }

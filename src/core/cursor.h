@@ -55,7 +55,8 @@ public:
 
     // Queries at this step.
     size_t logPosition() const { return logPositionAt(*m_trace, m_index); }
-    const FrameBuffer& buffers(); // the z-buffer: depth, owner and colour
+    // The z-buffer at this step: depth, owner and colour; valid until the cursor moves.
+    const FrameBuffer& buffers() const;
     PixelHistory pixelHistory(int x, int y) const;
     uint32_t pixelsDrawnSoFar(int polygon) const
     {
@@ -64,7 +65,7 @@ public:
     // The writes of a polygon that passed the depth test among the log's first `logPosition`.
     static uint32_t pixelsDrawnAt(const Trace& trace, size_t logPosition, int polygon);
     // Per polygon, the pixels it owns in the z-buffer at this step; valid until the cursor moves.
-    const std::vector<uint32_t>& pixelsOwned();
+    const std::vector<uint32_t>& pixelsOwned() const;
     // The polygon's edge list as stage 4b made it (the crossings; the smooth shadings'
     // attributes are left out, as nothing shows them).
     std::vector<EdgeRow> edgeList(int polygon) const;
@@ -94,7 +95,9 @@ public:
 private:
     std::shared_ptr<const Trace> m_trace;
     int64_t m_index = 0;
-    ZBufferReplay m_replay;
+    // The z-buffer replayed from the trace when asked for, and kept for the next question: a
+    // cache, so the cursor's queries are const though the first one at a step replays.
+    mutable ZBufferReplay m_replay;
 };
 
 } // namespace pipestep

@@ -387,6 +387,16 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
     return {};
 }
 
+std::shared_ptr<const Trace> run(std::shared_ptr<const Scene> scene, const Settings& settings,
+                                 RunOutcome& outcome, RunControl* control, const RunLimits& limits)
+{
+    auto trace = std::make_shared<Trace>();
+    outcome = run(std::move(scene), settings, *trace, control, limits);
+    if (!outcome.done())
+        return nullptr;
+    return trace;
+}
+
 std::shared_ptr<const Trace> run(std::shared_ptr<const Scene> scene, const Settings& settings)
 {
     auto trace = std::make_shared<Trace>();

@@ -42,6 +42,12 @@ struct RunOutcome {
 // the next form to hear why).
 std::shared_ptr<const Trace> run(std::shared_ptr<const Scene> scene, const Settings& settings);
 
+// The same, with the outcome: why it was refused or cancelled (null then). The trace, once
+// made, is never written again: whatever holds it holds it const.
+std::shared_ptr<const Trace> run(std::shared_ptr<const Scene> scene, const Settings& settings,
+                                 RunOutcome& outcome, RunControl* control = nullptr,
+                                 const RunLimits& limits = {});
+
 // The same, into a Trace whose storage is reused (benchmarks render many frames). Refused,
 // before anything is drawn, when a setting is out of its limits, a vertex lands beyond what
 // the arithmetic holds, or the trace would not fit the limits; cancelled through `control`.

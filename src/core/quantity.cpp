@@ -26,7 +26,7 @@ QuantityValue failed(std::string why)
     return q;
 }
 
-QuantityValue vertexValue(const Quantity& q, Cursor& cursor)
+QuantityValue vertexValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     const int p = q.polygon;
@@ -47,7 +47,7 @@ QuantityValue vertexValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
-QuantityValue combinedEntryValue(const Quantity& q, Cursor& cursor)
+QuantityValue combinedEntryValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     QuantityValue r;
@@ -62,7 +62,7 @@ QuantityValue combinedEntryValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
-QuantityValue fitScaleValue(const Quantity&, Cursor& cursor)
+QuantityValue fitScaleValue(const Quantity&, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     QuantityValue r;
@@ -71,7 +71,7 @@ QuantityValue fitScaleValue(const Quantity&, Cursor& cursor)
     return r;
 }
 
-QuantityValue viewLightValue(const Quantity& q, Cursor& cursor)
+QuantityValue viewLightValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     QuantityValue r;
@@ -85,7 +85,7 @@ QuantityValue viewLightValue(const Quantity& q, Cursor& cursor)
 }
 
 // The number, among the choices, of the one mistake the run is made with.
-QuantityValue mistakeValue(const Quantity& q, Cursor& cursor)
+QuantityValue mistakeValue(const Quantity& q, const Cursor& cursor)
 {
     const Mistakes made = cursor.trace().settings.mistakes;
     for (size_t k = 0; k < q.choices.size(); ++k) {
@@ -105,7 +105,7 @@ QuantityValue mistakeValue(const Quantity& q, Cursor& cursor)
                        : std::string("the run is made with no mistake on purpose"));
 }
 
-QuantityValue countValue(const Quantity& q, Cursor& cursor)
+QuantityValue countValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     QuantityValue r;
@@ -120,7 +120,7 @@ QuantityValue countValue(const Quantity& q, Cursor& cursor)
     return failed("status must be visible, culled, degenerate or clipped");
 }
 
-QuantityValue pixelValue(const Quantity& q, Cursor& cursor)
+QuantityValue pixelValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     QuantityValue r;
@@ -146,7 +146,7 @@ QuantityValue pixelValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
-QuantityValue normalValue(const Quantity& q, Cursor& cursor)
+QuantityValue normalValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     const int p = q.polygon;
@@ -158,7 +158,7 @@ QuantityValue normalValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
-QuantityValue unitNormalValue(const Quantity& q, Cursor& cursor)
+QuantityValue unitNormalValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     const int p = q.polygon;
@@ -172,7 +172,7 @@ QuantityValue unitNormalValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
-QuantityValue cosineValue(const Quantity& q, Cursor& cursor)
+QuantityValue cosineValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     const int p = q.polygon;
@@ -184,7 +184,7 @@ QuantityValue cosineValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
-QuantityValue vertexNormalValue(const Quantity& q, Cursor& cursor)
+QuantityValue vertexNormalValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     const int p = q.polygon;
@@ -219,7 +219,7 @@ QuantityValue vertexNormalValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
-QuantityValue reflectionValue(const Quantity& q, Cursor& cursor)
+QuantityValue reflectionValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     const int p = q.polygon;
@@ -233,7 +233,7 @@ QuantityValue reflectionValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
-QuantityValue colourValue(const Quantity& q, Cursor& cursor)
+QuantityValue colourValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     const int p = q.polygon;
@@ -244,7 +244,7 @@ QuantityValue colourValue(const Quantity& q, Cursor& cursor)
     return r;
 }
 
-QuantityValue rowValue(const Quantity& q, Cursor& cursor)
+QuantityValue rowValue(const Quantity& q, const Cursor& cursor)
 {
     const Trace& t = cursor.trace();
     const int p = q.polygon;
@@ -264,7 +264,7 @@ QuantityValue rowValue(const Quantity& q, Cursor& cursor)
                   std::to_string(q.scanline));
 }
 
-QuantityValue pixelsValue(const Quantity& q, Cursor& cursor)
+QuantityValue pixelsValue(const Quantity& q, const Cursor& cursor)
 {
     const int p = q.polygon;
     QuantityValue r;
@@ -280,7 +280,7 @@ QuantityValue pixelsValue(const Quantity& q, Cursor& cursor)
 
 } // namespace
 
-QuantityValue evaluate(const Quantity& q, Cursor& cursor)
+QuantityValue evaluate(const Quantity& q, const Cursor& cursor)
 {
     const QuantityInfo& info = quantityInfo(q.kind);
     const Trace& t = cursor.trace();

@@ -21,7 +21,7 @@ struct QuantityValue {
     bool ok() const { return error.empty(); }
 };
 
-QuantityValue evaluate(const Quantity& quantity, Cursor& cursor);
+QuantityValue evaluate(const Quantity& quantity, const Cursor& cursor);
 
 // What a quantity is, in words: "v1 of polygon 2 on the screen", "n of polygon 112",
 // "the depth at pixel (6, 7)"; for one component, "its z" after it.
@@ -74,7 +74,7 @@ struct QuantityInfo {
     QuantityScope laterScope; // ...always, or while they show its polygon or pixel
     unsigned shows;           // QuantityShows bits: what else is withheld while it is asked
     bool drawnOnly;           // only a visible polygon has it
-    QuantityValue (*evaluate)(const Quantity&, Cursor&);
+    QuantityValue (*evaluate)(const Quantity&, const Cursor&);
 };
 const std::vector<QuantityInfo>& quantityTable(); // in QuantityKind's order
 const QuantityInfo& quantityInfo(QuantityKind kind);

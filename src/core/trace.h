@@ -54,6 +54,10 @@ struct Checkpoint {
 };
 
 // Everything one run of the pipeline did, kept whole so any step can be shown afterwards.
+// Written by run() (through its TraceRecord) and by nothing else: every other holder has a
+// shared_ptr<const Trace> or a const Trace&, and a step's z-buffer is the Cursor's replay, not
+// the Trace's. (The window's controller writes a new run over an old Trace only once nothing
+// else holds it.)
 struct Trace {
     std::shared_ptr<const Scene> scene;
     Settings settings;

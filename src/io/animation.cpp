@@ -212,9 +212,10 @@ std::shared_ptr<const Trace> Animation::turntableRun(int frame, QString& error) 
 {
     Settings settings = m_trace->settings;
     settings.viewYawDegrees = turntableAngle(frame);
-    auto trace = std::make_shared<Trace>();
-    const RunOutcome outcome = run(m_trace->scene, settings, *trace, nullptr, m_options.limits);
-    if (!outcome.done()) {
+    RunOutcome outcome;
+    std::shared_ptr<const Trace> trace =
+        run(m_trace->scene, settings, outcome, nullptr, m_options.limits);
+    if (!trace) {
         error = QStringLiteral("the run at yaw %1 is refused: %2")
                     .arg(turntableAngle(frame))
                     .arg(QString::fromStdString(outcome.refusal));

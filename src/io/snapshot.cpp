@@ -61,7 +61,7 @@ std::vector<ExportFile> withheldArrays(const FrameBuffer& buffers,
 
 } // namespace
 
-std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& options)
+std::vector<ExportFile> snapshotFiles(const Cursor& cursor, const SnapshotOptions& options)
 {
     const Trace& trace = cursor.trace();
     const FrameBuffer& buffers = cursor.buffers();

@@ -39,7 +39,7 @@ struct SnapshotOptions {
 // What the guard withholds is left out: whole files, polygons.csv's cells as "?", the asked
 // pixels in depth.npy and owner.npy as NaN and withheldOwner, and in manifest.json the values it
 // names, with a "withheld" entry that lists them all.
-std::vector<ExportFile> snapshotFiles(Cursor& cursor, const SnapshotOptions& options);
+std::vector<ExportFile> snapshotFiles(const Cursor& cursor, const SnapshotOptions& options);
 
 // The files an earlier snapshot in `folder` consists of, as its manifest.json lists them: only
 // names of a snapshot's own set, whatever else a manifest lists.

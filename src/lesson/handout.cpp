@@ -126,7 +126,7 @@ QString stepHeading(int number, const Step& at, const Settings& settings)
 }
 
 // What a worksheet gives with a step: the numbers of the run its question needs.
-QString givenHtml(const LessonStep& step, Cursor& cursor)
+QString givenHtml(const LessonStep& step, const Cursor& cursor)
 {
     if (step.given.empty())
         return {};
@@ -141,7 +141,7 @@ QString givenHtml(const LessonStep& step, Cursor& cursor)
 
 } // namespace
 
-HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
+HandoutStep handoutStep(const Cursor& cursor, Colormap colormap, int highlight,
                         const WireframeHidden& hidden)
 {
     const Trace& trace = cursor.trace();
@@ -161,7 +161,7 @@ HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
     return step;
 }
 
-void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
+void addComparison(HandoutStep& step, const Cursor& b, const Cursor& a, int highlight,
                    const WireframeHidden& hidden, bool withholdMistakes)
 {
     QImage imageA, imageB, difference;

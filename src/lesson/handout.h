@@ -33,13 +33,13 @@ struct HandoutStep {
 };
 
 // The pictures of a step at a cursor, leaving out what `hidden` names.
-HandoutStep handoutStep(Cursor& cursor, Colormap colormap, int highlight,
+HandoutStep handoutStep(const Cursor& cursor, Colormap colormap, int highlight,
                         const WireframeHidden& hidden = {});
 
 // Adds run A of a step's comparison, its cursor at B's step or the nearest one A has.
 // (`withholdMistakes`: the step asks which mistake B is made with, so the captions say only
 // whose runs they are.)
-void addComparison(HandoutStep& step, Cursor& b, Cursor& a, int highlight,
+void addComparison(HandoutStep& step, const Cursor& b, const Cursor& a, int highlight,
                    const WireframeHidden& hidden = {}, bool withholdMistakes = false);
 
 struct HandoutOptions {

@@ -79,7 +79,7 @@ void PageTables::addLine(const QString& text)
     collectNumbers(text.toStdString(), numbers);
 }
 
-PageTables stageTables(const Trace& t, Cursor& cursor, const Step& step,
+PageTables stageTables(const Trace& t, const Cursor& cursor, const Step& step,
                        const std::vector<int>& named, int row)
 {
     PageTables tables;

@@ -26,7 +26,7 @@ struct PageTables {
 // The numbers of the stage the step is at, as core explains them: the same working the
 // panels show. A large scene's cull table has the rows of the polygons the lesson names; an
 // edge list the rows around `row` (or the step's scanline).
-PageTables stageTables(const Trace& t, Cursor& cursor, const Step& step,
+PageTables stageTables(const Trace& t, const Cursor& cursor, const Step& step,
                        const std::vector<int>& named, int row = -1);
 
 // The polygons a lesson names: those it selects, steps at and asks or gives about.

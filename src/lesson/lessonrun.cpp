@@ -28,13 +28,11 @@ std::shared_ptr<const Trace> LessonRun::runOf(const Settings& settings,
     if (kept && kept->settings == settings)
         return kept;
     kept.reset(); // the one before goes first: one trace at a time
-    auto made = std::make_shared<Trace>();
     RunLimits room = limits;
     keepRoomForPictures(room, static_cast<uint64_t>(settings.width) * settings.height);
-    const RunOutcome outcome = run(scene, settings, *made, nullptr, room);
+    RunOutcome outcome;
+    kept = run(scene, settings, outcome, nullptr, room);
     m_refusal = outcome.refusal;
-    if (outcome.done())
-        kept = std::move(made);
     return kept;
 }
 

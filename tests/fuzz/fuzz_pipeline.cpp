@@ -90,10 +90,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
         scene->polygons.push_back(polygon);
     }
 
-    auto trace = std::make_shared<Trace>();
     RunLimits limits;
     limits.maxTraceBytes = 16 << 20;
-    if (!run(scene, settings, *trace, nullptr, limits).done())
+    RunOutcome outcome;
+    const std::shared_ptr<const Trace> trace = run(scene, settings, outcome, nullptr, limits);
+    if (!trace)
         return 0;
     Cursor cursor(trace);
     // The timeline holds together: every step is where its index says.
