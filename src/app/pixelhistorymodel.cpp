@@ -61,23 +61,9 @@ QVariant PixelHistoryModel::data(const QModelIndex& index, int role) const
         return swatch(QColor(toByte(a.colour.r, m_history.rule.wholeNumbers),
                              toByte(a.colour.g, m_history.rule.wholeNumbers),
                              toByte(a.colour.b, m_history.rule.wholeNumbers)));
-    if (role == Qt::UserRole) {
-        switch (index.column()) {
-        case Order:
-            return index.row() + 1;
-        case Polygon:
-            return a.polygon;
-        case Depth:
-            return static_cast<double>(a.depth);
-        case Held:
-            return static_cast<double>(a.depthBefore);
-        case Result:
-            return a.passed;
-        default:
-            return {};
-        }
-    }
-    if (role != Qt::DisplayRole)
+    // Shown as read (UserRole: exactly, for sorting).
+    const bool exact = role == Qt::UserRole;
+    if (role != Qt::DisplayRole && !exact)
         return {};
     switch (index.column()) {
     case Order:
@@ -85,12 +71,18 @@ QVariant PixelHistoryModel::data(const QModelIndex& index, int role) const
     case Polygon:
         return a.polygon;
     case Depth:
-        return QString::fromStdString(depthText(a.depth));
+        return exact ? QVariant(static_cast<double>(a.depth))
+                     : QVariant(QString::fromStdString(depthText(a.depth)));
     case Held:
-        return QString::fromStdString(depthText(a.depthBefore));
+        return exact ? QVariant(static_cast<double>(a.depthBefore))
+                     : QVariant(QString::fromStdString(depthText(a.depthBefore)));
     case Result:
-        return QString::fromStdString(depthTestResult(a, winner, m_history.rule.farthest));
+        return exact ? QVariant(a.passed)
+                     : QVariant(QString::fromStdString(
+                           depthTestResult(a, winner, m_history.rule.farthest)));
     case Colour:
+        if (exact)
+            return {};
         return QStringLiteral("(%1, %2, %3)")
             .arg(QString::fromStdString(fixedText(a.colour.r, 3)),
                  QString::fromStdString(fixedText(a.colour.g, 3)),

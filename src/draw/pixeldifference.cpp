@@ -8,55 +8,43 @@
 
 namespace pipestep {
 
+namespace {
+
+// Each kind's words and key in the enum's order, and its Okabe-Ito colour: told apart by anyone.
+struct PixelDifferenceInfo {
+    const char* name;
+    const char* key;
+    QRgb colour;
+};
+constexpr PixelDifferenceInfo kPixelDifferenceTable[kPixelDifferences] = {
+    {"the same", "same", 0xff000000},
+    {"drawn in A only", "drawn_in_a_only", 0xffe69f00},             // orange
+    {"drawn in B only", "drawn_in_b_only", 0xff56b4e9},             // sky blue
+    {"another polygon won", "another_polygon", 0xffcc79a7},         // reddish purple
+    {"same polygon, another colour", "another_colour", 0xfff0e442}, // yellow
+};
+static_assert(kPixelDifferenceTable[kPixelDifferences - 1].key != nullptr, "a row for every kind");
+
+const PixelDifferenceInfo& info(PixelDifference kind)
+{
+    return kPixelDifferenceTable[static_cast<int>(kind)];
+}
+
+} // namespace
+
 const char* pixelDifferenceName(PixelDifference kind)
 {
-    switch (kind) {
-    case PixelDifference::Same:
-        return "the same";
-    case PixelDifference::OnlyInA:
-        return "drawn in A only";
-    case PixelDifference::OnlyInB:
-        return "drawn in B only";
-    case PixelDifference::OtherPolygon:
-        return "another polygon won";
-    case PixelDifference::OtherColour:
-        return "same polygon, another colour";
-    }
-    return "?";
+    return info(kind).name;
 }
 
 const char* pixelDifferenceKey(PixelDifference kind)
 {
-    switch (kind) {
-    case PixelDifference::Same:
-        return "same";
-    case PixelDifference::OnlyInA:
-        return "drawn_in_a_only";
-    case PixelDifference::OnlyInB:
-        return "drawn_in_b_only";
-    case PixelDifference::OtherPolygon:
-        return "another_polygon";
-    case PixelDifference::OtherColour:
-        return "another_colour";
-    }
-    return "?";
+    return info(kind).key;
 }
 
 QRgb pixelDifferenceColour(PixelDifference kind)
 {
-    switch (kind) {
-    case PixelDifference::Same:
-        return qRgb(0, 0, 0);
-    case PixelDifference::OnlyInA:
-        return qRgb(230, 159, 0); // orange
-    case PixelDifference::OnlyInB:
-        return qRgb(86, 180, 233); // sky blue
-    case PixelDifference::OtherPolygon:
-        return qRgb(204, 121, 167); // reddish purple
-    case PixelDifference::OtherColour:
-        return qRgb(240, 228, 66); // yellow
-    }
-    return 0;
+    return info(kind).colour;
 }
 
 void comparePixels(const int32_t* ownersA, const QImage& imageA, const int32_t* ownersB,

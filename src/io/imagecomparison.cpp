@@ -16,61 +16,46 @@
 
 namespace pipestep {
 
+namespace {
+
+// Each verdict's words and key in the enum's order, and the kind of compare mode it looks
+// like: the colours compare mode gives the same kinds, so one legend reads for both.
+struct ImageVerdictInfo {
+    const char* name;
+    const char* key;
+    PixelDifference looksLike;
+};
+constexpr ImageVerdictInfo kImageVerdictTable[kImageVerdicts] = {
+    {"the same", "same", PixelDifference::Same},
+    {"one 8-bit level off (rounding, not a difference)", "rounding", PixelDifference::Same},
+    {"a hole (your background where the lecture's draws a polygon)", "holes",
+     PixelDifference::OnlyInA},
+    {"extra (drawn where the lecture's has background)", "extra", PixelDifference::OnlyInB},
+    {"another polygon's colour", "other_polygon", PixelDifference::OtherPolygon},
+    {"the right polygon in a wrong colour", "wrong_colour", PixelDifference::OtherColour},
+};
+static_assert(kImageVerdictTable[kImageVerdicts - 1].key != nullptr, "a row for every kind");
+
+const ImageVerdictInfo& info(ImageVerdict verdict)
+{
+    return kImageVerdictTable[static_cast<int>(verdict)];
+}
+
+} // namespace
+
 const char* imageVerdictName(ImageVerdict verdict)
 {
-    switch (verdict) {
-    case ImageVerdict::Same:
-        return "the same";
-    case ImageVerdict::Rounding:
-        return "one 8-bit level off (rounding, not a difference)";
-    case ImageVerdict::Hole:
-        return "a hole (your background where the lecture's draws a polygon)";
-    case ImageVerdict::Extra:
-        return "extra (drawn where the lecture's has background)";
-    case ImageVerdict::OtherPolygon:
-        return "another polygon's colour";
-    case ImageVerdict::WrongColour:
-        return "the right polygon in a wrong colour";
-    }
-    return "";
+    return info(verdict).name;
 }
 
 const char* imageVerdictKey(ImageVerdict verdict)
 {
-    switch (verdict) {
-    case ImageVerdict::Same:
-        return "same";
-    case ImageVerdict::Rounding:
-        return "rounding";
-    case ImageVerdict::Hole:
-        return "holes";
-    case ImageVerdict::Extra:
-        return "extra";
-    case ImageVerdict::OtherPolygon:
-        return "other_polygon";
-    case ImageVerdict::WrongColour:
-        return "wrong_colour";
-    }
-    return "";
+    return info(verdict).key;
 }
 
 QRgb imageVerdictColour(ImageVerdict verdict)
 {
-    // The colours compare mode gives the same kinds, so one legend reads for both.
-    switch (verdict) {
-    case ImageVerdict::Same:
-    case ImageVerdict::Rounding:
-        return pixelDifferenceColour(PixelDifference::Same);
-    case ImageVerdict::Hole:
-        return pixelDifferenceColour(PixelDifference::OnlyInA);
-    case ImageVerdict::Extra:
-        return pixelDifferenceColour(PixelDifference::OnlyInB);
-    case ImageVerdict::OtherPolygon:
-        return pixelDifferenceColour(PixelDifference::OtherPolygon);
-    case ImageVerdict::WrongColour:
-        return pixelDifferenceColour(PixelDifference::OtherColour);
-    }
-    return 0;
+    return pixelDifferenceColour(info(verdict).looksLike);
 }
 
 ReferenceImage referenceOf(const Trace& trace)
