@@ -275,7 +275,7 @@ void TestCli::aSettingsFileIsCheckedLikeALesson()
          "rounded-spans, truncated-spans, slide-nz, cull-sign, no-cull, light-not-rotated, "
          "light-translated, "
          "light-not-normalised, normal-not-normalised, clamp-before-reflectance, depth-reversed, "
-         "depth-starts-at-zero, last-row-drawn, y-up)"},
+         "depth-starts-at-zero, last-row-drawn, y-up, light-reversed)"},
         {R"({"mistakes": "rounded-spans"})", "1: mistakes: mistakes must be a list of names"},
         {R"([1, 2])", "1: not a JSON object of settings"},
         {"{\"fit\": tru", "1: not valid JSON: not a JSON value"},

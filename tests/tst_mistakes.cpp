@@ -47,6 +47,7 @@ private slots:
     void lightNotRotatedStaysAsTheFileGaveIt();
     void lightTranslatedMovesWithTheFit();
     void lightNotNormalisedScalesTheCosine();
+    void lightReversedShinesFromBehind();
     void normalNotNormalisedScalesTheCosine();
     void clampBeforeReflectance();
     void depthReversedKeepsTheFarthest();
@@ -152,6 +153,29 @@ void TestMistakes::lightNotNormalisedScalesTheCosine()
     compareColour(lecture->polygons[0].colour, glm::dvec3(100, 50, 20) / 255.0);
     compareColour(mistaken->polygons[0].colour, glm::dvec3(200, 100, 40) / 255.0);
     QVERIFY(explanationText(shadingExplanation(*mistaken, 0)).find("cos = n^ . d") !=
+            std::string::npos);
+}
+
+void TestMistakes::lightReversedShinesFromBehind()
+{
+    // (0, 0) (0, 10) (10, 0): n = (0, 10, 0) x (10, -10, 0) = (0, 0, -100), n^ = (0, 0, -1),
+    // towards the viewer. The light (0.6, 0, -0.8) is on the viewer's side: cos = 0.8, and with
+    // ambient 0.1, O = (0.1 + 0.8) R / 255 = 0.9 (200, 100, 50) / 255 = (180, 90, 45) / 255.
+    // Taken the other way, d^ = (-0.6, 0, 0.8): cos = -0.8, lit from behind, O = 0.1 R / 255.
+    OneTriangle t({{0, 0, 5}, {0, 10, 5}, {10, 0, 5}}, {200, 100, 50}, {0.6, 0, -0.8},
+                  glm::dvec3(0.1));
+    const auto lecture = t.with(0);
+    const auto mistaken = t.with(mistakeBit(Mistake::LightReversed));
+    QVERIFY(lecture && mistaken);
+    QVERIFY(std::abs(lecture->cosine(0, 0) - 0.8) < 1e-12);
+    QVERIFY(std::abs(mistaken->cosine(0, 0) + 0.8) < 1e-12);
+    QVERIFY(glm::length(mistaken->viewLights[0].direction - glm::dvec3(-0.6, 0, 0.8)) < 1e-12);
+    compareColour(lecture->polygons[0].colour, glm::dvec3(180, 90, 45) / 255.0);
+    compareColour(mistaken->polygons[0].colour, glm::dvec3(20, 10, 5) / 255.0);
+    // The working says which way its d points, and why.
+    const std::string cosine = explanationText(cosineExplanation(*mistaken, 0, 0));
+    QVERIFY2(cosine.find("away from the light") != std::string::npos, cosine.c_str());
+    QVERIFY(explanationText(shadingExplanation(*mistaken, 0)).find("light-reversed") !=
             std::string::npos);
 }
 
@@ -461,6 +485,8 @@ void TestMistakes::eachMistakeChangesItsRule_data()
                                       << "light";
     QTest::newRow("light-not-normalised") << "light-not-normalised"
                                           << "light";
+    QTest::newRow("light-reversed") << "light-reversed"
+                                    << "light";
     QTest::newRow("normal-not-normalised") << "normal-not-normalised"
                                            << "shade";
     QTest::newRow("clamp-before-reflectance") << "clamp-before-reflectance"
@@ -486,7 +512,8 @@ void TestMistakes::eachMistakeChangesItsRule()
         {"facing", made.facing == lecture.facing},
         {"light", made.light.turnsWithView == lecture.light.turnsWithView &&
                       made.light.movesWithFit == lecture.light.movesWithFit &&
-                      made.light.unitLength == lecture.light.unitLength},
+                      made.light.unitLength == lecture.light.unitLength &&
+                      made.light.towardsLight == lecture.light.towardsLight},
         {"shade", made.shade.unitNormal == lecture.shade.unitNormal &&
                       made.shade.clampFirst == lecture.shade.clampFirst},
         {"z-buffer", made.zBuffer == lecture.zBuffer},

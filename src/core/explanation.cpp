@@ -62,7 +62,7 @@ Explanation cosineExplanation(const Trace& trace, int polygon, int light)
                 .append(std::to_string(light + 1))
                 .append("} = ")
                 .append(vector4(trace.viewLights[light].direction))
-                .append(" (towards the light, ")
+                .append(m.light.towardsLight ? " (towards the light, " : " (away from the light, ")
                 .append(lightDirectionHeading(m).substr(lightDirectionHeading(m).find('(') + 1)));
     addLine(e, cosineLine(trace, polygon, light));
     return e;

@@ -26,6 +26,7 @@ enum class Mistake : uint8_t {
     DepthStartsAtZero,      // starts the z-buffer at 0 instead of +inf
     LastRowDrawn,           // draws the row at ymax too
     YUp,                    // counts rows from the bottom
+    LightReversed,          // takes the light's direction from the light, not towards it
 };
 
 // A set of mistakes, one bit each.
@@ -39,11 +40,17 @@ constexpr bool has(Mistakes set, Mistake m)
     return (set & mistakeBit(m)) != 0;
 }
 
+struct RunRules;
+
+// A mistake's row of the one table (mistakes.cpp): all that is known of it but the stage code
+// its rule changes.
 struct MistakeInfo {
     Mistake mistake;
-    const char* name;   // as settings, lessons and the CLI write it: "rounded-spans"
-    const char* wrote;  // what a student would have written, in one line
-    const char* advice; // what to check when a renderer's image looks like it, in a sentence
+    const char* name;    // as settings, lessons and the CLI write it: "rounded-spans"
+    const char* wrote;   // what a student would have written, in one line
+    const char* advice;  // what to check when a renderer's image looks like it, in a sentence
+    const char* decides; // the decision it takes over, or null when it shares none
+    void (*apply)(struct RunRules& rules); // what it changes in the rules the stages take
 };
 const std::vector<MistakeInfo>& mistakeTable();
 std::optional<Mistake> mistakeNamed(std::string_view name);

@@ -41,7 +41,7 @@ glm::dvec3 unitDirection(glm::dvec3 d)
 
 // Fills `screenVertices` with every vertex through M, and `viewVertices`, when given, with
 // them before the fit.
-Matrices transformStage(const Scene& scene, const Settings& settings,
+Matrices transformStage(const Scene& scene, const Settings& settings, const LightRule& rule,
                         std::vector<glm::dvec3>& screenVertices,
                         std::vector<glm::dvec3>* viewVertices = nullptr)
 {
@@ -76,11 +76,11 @@ Matrices transformStage(const Scene& scene, const Settings& settings,
         screenVertices[i] = view[i] * scale + shift;
 
     // Lights turn with the view only: they live in the world, not in the model. A mistaken
-    // run leaves them unturned, moves them with the fit, or leaves them their file length.
-    const LightRule rule = runRules(settings.mistakes, settings.convention).light;
+    // run leaves them unturned, moves them with the fit, leaves them their file length, or
+    // turns them round.
     for (const Light& light : effectiveLights(scene, settings)) {
-        glm::dvec3 d =
-            rule.turnsWithView ? transformDirection(m.view, light.direction) : light.direction;
+        const glm::dvec3 file = rule.towardsLight ? light.direction : -light.direction;
+        glm::dvec3 d = rule.turnsWithView ? transformDirection(m.view, file) : file;
         if (rule.movesWithFit)
             d += shift;
         if (rule.unitLength)
@@ -333,7 +333,8 @@ RunOutcome run(std::shared_ptr<const Scene> scenePtr, const Settings& settings, 
     trace.settings = settings;
     trace.rules = runRules(settings.mistakes, settings.convention);
     const RunRules& rules = trace.rules;
-    Matrices m = transformStage(scene, settings, trace.screenVertices, &trace.viewVertices);
+    Matrices m =
+        transformStage(scene, settings, rules.light, trace.screenVertices, &trace.viewVertices);
     if (std::string problem = vertexRangeProblem(m); !problem.empty())
         return refused(problem);
     recordMatrices(trace, m, scene, settings);
@@ -409,11 +410,11 @@ bool render(const Scene& scene, const Settings& settings, Frame& frame)
 {
     if (validate(settings))
         return false;
-    const Matrices m = transformStage(scene, settings, frame.screenVertices);
+    const RunRules rules = runRules(settings.mistakes, settings.convention);
+    const Matrices m = transformStage(scene, settings, rules.light, frame.screenVertices);
     if (!vertexRangeProblem(m).empty())
         return false;
     const bool smooth = settings.shading != Shading::Flat;
-    const RunRules rules = runRules(settings.mistakes, settings.convention);
     if (smooth) {
         std::vector<glm::dvec3> normals;
         computeVertexNormals(scene, frame.screenVertices, normals, !rules.shade.unitNormal);

@@ -17,6 +17,7 @@ struct LightRule {
     bool turnsWithView = true; // false: light-not-rotated
     bool movesWithFit = false; // light-translated
     bool unitLength = true;    // false: light-not-normalised
+    bool towardsLight = true;  // false: light-reversed
 
     bool operator==(const LightRule&) const = default;
 };

@@ -163,12 +163,13 @@ ExplanationBlock sumTable(const Trace& trace, const ShadingBreakdown& b)
 
 std::string explain::lightDirectionHeading(const RunRules& m)
 {
-    std::string d = !m.light.unitLength ? "d (not unit length)" : "d^";
+    const std::string d = !m.light.unitLength ? "d (not unit length)" : "d^";
+    const std::string reversed = m.light.towardsLight ? "" : ", turned round: light-reversed";
     if (!m.light.turnsWithView)
-        return d + " (as the file gave it: light-not-rotated)";
+        return d + " (as the file gave it: light-not-rotated" + reversed + ")";
     if (m.light.movesWithFit)
-        return d + " (after the view rotation, plus the fit's t: light-translated)";
-    return d + " (after the view rotation)";
+        return d + " (after the view rotation, plus the fit's t: light-translated" + reversed + ")";
+    return d + " (after the view rotation" + reversed + ")";
 }
 
 std::string explain::cosineLine(const Trace& trace, int polygon, int light)
