@@ -3,6 +3,7 @@
 # the handout and worksheet written from it.
 add_library(pipestep_lesson STATIC
     handout.cpp handout.h
+    handoutpages.cpp handoutpages.h
     handouttables.cpp handouttables.h
     lessonanimations.cpp lessonanimations.h
     lessonhandout.cpp lessonhandout.h

@@ -4,6 +4,7 @@
 #include "colourimage.h"
 #include "depthheatmap.h"
 #include "explanation.h"
+#include "handoutpages.h"
 #include "handouttables.h"
 #include "numbertext.h"
 #include "printedpixels.h"
@@ -454,6 +455,9 @@ QByteArray handoutPdf(const LessonRun& run, const std::vector<HandoutStep>& step
     writer.setPageSize(QPageSize(QPageSize::A4));
     writer.setTitle(QString::fromStdString(run.lesson.title));
     writer.setCreator(QStringLiteral("PipeStep"));
+    // print() sets these margins itself when there are none: measured with them as printed.
+    writer.setPageMargins(QMarginsF(2, 2, 2, 2), QPageLayout::Millimeter);
+    keepTogether(doc, writer);
     doc.print(&writer);
     return bytes;
 }

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+#include "handoutpages.h"
+
+#include <QAbstractTextDocumentLayout>
+#include <QGuiApplication>
+#include <QPagedPaintDevice>
+#include <QScreen>
+#include <QTextBlock>
+#include <QTextCursor>
+#include <QTextDocument>
+#include <QTextFrame>
+#include <QTextLayout>
+
+#include <cmath>
+#include <memory>
+#include <set>
+#include <utility>
+
+namespace pipestep {
+
+namespace {
+
+// The resolution print() takes the document's margins at: the screen's, as Qt's default.
+qreal sourceDpi(bool x)
+{
+    if (QCoreApplication::testAttribute(Qt::AA_Use96Dpi))
+        return 96;
+    if (const QScreen* screen = QGuiApplication::primaryScreen())
+        return std::round(x ? screen->logicalDotsPerInchX() : screen->logicalDotsPerInchY());
+    return 100;
+}
+
+// A copy of `doc` laid out as QTextDocument::print() lays out its own copy: on the device,
+// 2 cm margins, a page the device's size.
+std::unique_ptr<QTextDocument> printedCopy(const QTextDocument& doc, QPagedPaintDevice& device)
+{
+    std::unique_ptr<QTextDocument> copy(doc.clone());
+    copy->documentLayout()->setPaintDevice(&device);
+    QTextFrameFormat format = copy->rootFrame()->frameFormat();
+    format.setLeftMargin(static_cast<int>((2 / 2.54) * sourceDpi(true)));
+    format.setRightMargin(static_cast<int>((2 / 2.54) * sourceDpi(true)));
+    format.setTopMargin(static_cast<int>((2 / 2.54) * sourceDpi(false)));
+    format.setBottomMargin(static_cast<int>((2 / 2.54) * sourceDpi(false)));
+    copy->rootFrame()->setFrameFormat(format);
+    copy->setPageSize(QSizeF(device.width(), device.height()));
+    copy->pageCount(); // laid out whole: the layout is made lazily, as it is asked
+    return copy;
+}
+
+int pageOf(qreal y, qreal page)
+{
+    return static_cast<int>(std::floor(y / page));
+}
+
+// Where a block's lines are: a line pushed on to the next page moves within the block, which
+// its bounding rectangle does not say.
+std::pair<qreal, qreal> linesOf(const QTextBlock& block)
+{
+    const QTextLayout* lines = block.layout();
+    if (!lines || lines->lineCount() == 0)
+        return {0, 0};
+    const qreal at = lines->position().y();
+    const QTextLine last = lines->lineAt(lines->lineCount() - 1);
+    return {at + lines->lineAt(0).y(), at + last.y() + last.height()};
+}
+
+// The first block of the first thing in `doc` (laid out) that a page cuts and that fits on a
+// page of its own, or -1. `kept`: blocks a break is before already.
+int firstCut(QTextDocument& doc, const std::set<int>& kept, const QPagedPaintDevice& device)
+{
+    QAbstractTextDocumentLayout* layout = doc.documentLayout();
+    const qreal page = doc.pageSize().height();
+    // (The margins are at the screen's resolution, laid out at the device's.)
+    const QTextFrameFormat root = doc.rootFrame()->frameFormat();
+    const qreal room =
+        page - (root.topMargin() + root.bottomMargin()) * device.logicalDpiY() / sourceDpi(false);
+    QTextBlock before;   // the block just before, which leads into a table
+    QTextBlock question; // the "Question N." of the answer line to come
+    for (QTextFrame::iterator it = doc.rootFrame()->begin(); !it.atEnd(); ++it) {
+        if (QTextFrame* frame = it.currentFrame()) {
+            const QRectF r = layout->frameBoundingRect(frame);
+            if (pageOf(r.top(), page) != pageOf(r.bottom() - 1, page) && r.height() < room) {
+                // With the words that lead into it, when they are on the page it starts on.
+                if (before.isValid() && !kept.count(before.blockNumber()) &&
+                    pageOf(linesOf(before).first, page) == pageOf(r.top(), page))
+                    return before.blockNumber();
+                const int first = frame->firstCursorPosition().block().blockNumber();
+                if (!kept.count(first))
+                    return first;
+            }
+            before = QTextBlock();
+            continue;
+        }
+        const QTextBlock block = it.currentBlock();
+        const QString text = block.text();
+        if (text.startsWith(QLatin1String("Question ")))
+            question = block;
+        if (text.startsWith(QLatin1String("Your answer")) && question.isValid() &&
+            !kept.count(question.blockNumber()) &&
+            pageOf(linesOf(question).first, page) != pageOf(linesOf(block).second - 1, page))
+            return question.blockNumber();
+        before = block;
+    }
+    return -1;
+}
+
+// A page break before block `number` of `doc`: before the table it starts, if it does.
+void breakBefore(QTextDocument& doc, int number)
+{
+    QTextCursor at(doc.findBlockByNumber(number));
+    if (QTextFrame* frame = at.currentFrame(); frame && frame != doc.rootFrame()) {
+        QTextFrameFormat format = frame->frameFormat();
+        format.setPageBreakPolicy(QTextFormat::PageBreak_AlwaysBefore);
+        frame->setFrameFormat(format);
+        return;
+    }
+    QTextBlockFormat format = at.blockFormat();
+    format.setPageBreakPolicy(format.pageBreakPolicy() | QTextFormat::PageBreak_AlwaysBefore);
+    at.setBlockFormat(format);
+}
+
+} // namespace
+
+std::vector<int> keepTogether(QTextDocument& doc, QPagedPaintDevice& device)
+{
+    std::vector<int> breaks;
+    std::set<int> kept;
+    // One break at a time, from the top: each moves everything after it.
+    for (int round = 0; round < 200; ++round) {
+        const std::unique_ptr<QTextDocument> copy = printedCopy(doc, device);
+        const int cut = firstCut(*copy, kept, device);
+        if (cut < 0)
+            break;
+        breakBefore(doc, cut);
+        kept.insert(cut);
+        breaks.push_back(cut);
+    }
+    return breaks;
+}
+
+} // namespace pipestep

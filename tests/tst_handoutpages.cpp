@@ -1,0 +1,182 @@
+// SPDX-License-Identifier: MIT
+// A handout's pages: a question is not parted from its answer line, nor a table cut, where a
+// page would fall between them.
+#include "handoutpages.h"
+
+#include <QAbstractTextDocumentLayout>
+#include <QBuffer>
+#include <QGuiApplication>
+#include <QPageSize>
+#include <QPdfWriter>
+#include <QScreen>
+#include <QTest>
+#include <QTextBlock>
+#include <QTextCursor>
+#include <QTextDocument>
+#include <QTextFrame>
+
+#include <cmath>
+#include <memory>
+
+using namespace pipestep;
+
+class TestHandoutPages : public QObject {
+    Q_OBJECT
+private slots:
+    void aQuestionKeepsItsAnswerLine();
+    void aTableStaysWholeWithItsWords();
+    void aPageThatCutsNothingGetsNoBreak();
+};
+
+namespace {
+
+// An A4 PDF as a handout is written on.
+struct Paper {
+    QByteArray bytes;
+    QBuffer buffer{&bytes};
+    std::unique_ptr<QPdfWriter> writer;
+    Paper()
+    {
+        buffer.open(QIODevice::WriteOnly);
+        writer = std::make_unique<QPdfWriter>(&buffer);
+        writer->setPageSize(QPageSize(QPageSize::A4));
+        writer->setPageMargins(QMarginsF(2, 2, 2, 2), QPageLayout::Millimeter);
+    }
+};
+
+// The page each block is printed on: Qt's own layout of a copy on the paper, as print() makes
+// it (2 cm margins at the screen's resolution scaled to the paper, pages of the paper's size).
+struct Printed {
+    std::unique_ptr<QTextDocument> copy;
+    explicit Printed(const QTextDocument& doc, QPdfWriter& paper) : copy(doc.clone())
+    {
+        copy->documentLayout()->setPaintDevice(&paper);
+        QTextFrameFormat format = copy->rootFrame()->frameFormat();
+        const qreal dpi = std::round(QGuiApplication::primaryScreen()->logicalDotsPerInchY());
+        const int margin = static_cast<int>((2 / 2.54) * dpi);
+        format.setLeftMargin(margin); // each side: the root frame has its own already
+        format.setRightMargin(margin);
+        format.setTopMargin(margin);
+        format.setBottomMargin(margin);
+        copy->rootFrame()->setFrameFormat(format);
+        copy->setPageSize(QSizeF(paper.width(), paper.height()));
+        copy->pageCount(); // laid out whole before it is asked where anything is
+    }
+    int pageOfBlock(int number) const
+    {
+        const QTextBlock block = copy->findBlockByNumber(number);
+        const QTextLayout* lines = block.layout();
+        const QTextLine last = lines->lineAt(lines->lineCount() - 1);
+        return static_cast<int>(std::floor((lines->position().y() + last.y() + last.height() - 1) /
+                                           copy->pageSize().height()));
+    }
+    // The pages the document's first table starts and ends on.
+    std::pair<int, int> pagesOfTable() const
+    {
+        const QRectF r =
+            copy->documentLayout()->frameBoundingRect(copy->rootFrame()->childFrames().first());
+        const qreal page = copy->pageSize().height();
+        return {static_cast<int>(std::floor(r.top() / page)),
+                static_cast<int>(std::floor((r.bottom() - 1) / page))};
+    }
+    int pageOfBlockTop(int number) const
+    {
+        const QTextBlock block = copy->findBlockByNumber(number);
+        const QTextLayout* lines = block.layout();
+        return static_cast<int>(
+            std::floor((lines->position().y() + lines->lineAt(0).y()) / copy->pageSize().height()));
+    }
+};
+
+QString filler(int paragraphs)
+{
+    QString html;
+    for (int i = 0; i < paragraphs; ++i)
+        html += QStringLiteral("<p>Paragraph %1 of the words before the question.</p>").arg(i);
+    return html;
+}
+
+// The block whose text starts with `text`.
+int blockStarting(const QTextDocument& doc, const QString& text)
+{
+    for (QTextBlock b = doc.begin(); b.isValid(); b = b.next())
+        if (b.text().startsWith(text))
+            return b.blockNumber();
+    return -1;
+}
+
+// The number of filler paragraphs before `tail` that puts a page between its blocks starting
+// `first` and `last` (or, with no `first`, inside its table), found by laying each out.
+int fillerThatParts(const QString& tail, const QString& first, const QString& last,
+                    QPdfWriter& paper)
+{
+    for (int n = 1; n < 400; ++n) {
+        QTextDocument doc;
+        doc.setHtml(filler(n) + tail);
+        const Printed printed(doc, paper);
+        const bool parted = first.isEmpty()
+                                ? printed.pagesOfTable().first != printed.pagesOfTable().second
+                                : printed.pageOfBlockTop(blockStarting(doc, first)) !=
+                                      printed.pageOfBlock(blockStarting(doc, last));
+        if (parted)
+            return n;
+    }
+    return -1;
+}
+
+} // namespace
+
+void TestHandoutPages::aQuestionKeepsItsAnswerLine()
+{
+    Paper paper;
+    const QString question =
+        QStringLiteral("<p><b>Question 1.</b></p><p>How many pixels does polygon 2 write?</p>"
+                       "<p>Your answer: ______________________</p>");
+    const int n = fillerThatParts(question, "Question 1.", "Your answer", *paper.writer);
+    QVERIFY(n > 0);
+    QTextDocument doc;
+    doc.setHtml(filler(n) + question);
+    const int asked = blockStarting(doc, "Question 1."), answer = blockStarting(doc, "Your answer");
+    // Without a break the page falls inside the question.
+    QVERIFY(Printed(doc, *paper.writer).pageOfBlockTop(asked) !=
+            Printed(doc, *paper.writer).pageOfBlock(answer));
+    const std::vector<int> breaks = keepTogether(doc, *paper.writer);
+    QCOMPARE(breaks, std::vector<int>{asked});
+    const Printed printed(doc, *paper.writer);
+    QCOMPARE(printed.pageOfBlockTop(asked), printed.pageOfBlock(answer));
+    QCOMPARE(printed.pageOfBlockTop(asked), printed.pageOfBlock(asked - 1) + 1);
+}
+
+void TestHandoutPages::aTableStaysWholeWithItsWords()
+{
+    Paper paper;
+    QString table = QStringLiteral("<p>3 visible, 0 culled.</p><table border='1'>");
+    for (int r = 0; r < 12; ++r)
+        table += QStringLiteral("<tr><td>%1</td><td>visible: n.z = -100 &lt;= 0</td></tr>").arg(r);
+    table += QStringLiteral("</table><p>After the table.</p>");
+    // The table's rows parted by a page.
+    const int n = fillerThatParts(table, QString(), QString(), *paper.writer);
+    QVERIFY(n > 0);
+    QTextDocument doc;
+    doc.setHtml(filler(n) + table);
+    const int words = blockStarting(doc, "3 visible");
+    const std::vector<int> breaks = keepTogether(doc, *paper.writer);
+    QCOMPARE(breaks.size(), size_t(1));
+    const Printed printed(doc, *paper.writer);
+    // Whole, and the words that lead into it go with it, on the next page.
+    const auto [top, bottom] = printed.pagesOfTable();
+    QCOMPARE(top, bottom);
+    QCOMPARE(printed.pageOfBlockTop(words), top);
+    QCOMPARE(printed.pageOfBlockTop(words), printed.pageOfBlock(words - 1) + 1);
+}
+
+void TestHandoutPages::aPageThatCutsNothingGetsNoBreak()
+{
+    Paper paper;
+    QTextDocument doc;
+    doc.setHtml(filler(5) + "<p><b>Question 1.</b></p><p>Your answer: ___</p>");
+    QVERIFY(keepTogether(doc, *paper.writer).empty());
+}
+
+QTEST_MAIN(TestHandoutPages)
+#include "tst_handoutpages.moc"
