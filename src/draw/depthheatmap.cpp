@@ -117,9 +117,9 @@ int depthLegendLeastHeight(const QFontMetrics& metrics, int width)
     // As drawDepthLegend() lays it out, with a bar of two lines (compact) or three.
     const int line = metrics.height();
     if (width < depthLegendWidth(metrics, false))
-        return 4 + line + 4 + 2 * line + line / 2 + 2 + 4 + line + 4;
+        return 4 + line + 4 + line / 2 + 2 * line + line / 2 + 2 + 4 + line + 4;
     const int pad = line * 2 / 3;
-    return pad + 2 * line + 4 + 3 * line + line + 4 + pad + line + pad;
+    return pad + 2 * line + 4 + line / 2 + 3 * line + line + 4 + line / 2 + pad + line + pad;
 }
 
 void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Colormap colormap)
@@ -138,9 +138,12 @@ void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Col
     painter.setPen(Qt::black);
     painter.drawText(left, area.top() + pad + metrics.ascent(),
                      compact ? QStringLiteral("z") : QStringLiteral("depth z"));
-    const int top = area.top() + pad + (compact ? 1 : 2) * line + 4;
+    // The numbers at the bar's ends stand half a line beyond it: the words above and below
+    // keep clear of them by that much more.
+    const int top = area.top() + pad + (compact ? 1 : 2) * line + 4 + line / 2;
     // Compact, the near value sits half a line below the bar's end: room for it too.
-    const int bottom = area.bottom() - pad - swatch - pad - (compact ? line / 2 + 2 : line + 4);
+    const int bottom =
+        area.bottom() - pad - swatch - pad - (compact ? line / 2 + 2 : line + 4 + line / 2);
     if (range.empty) {
         painter.drawText(left, top + metrics.ascent(),
                          compact ? QStringLiteral("none") : QStringLiteral("nothing drawn"));
@@ -149,7 +152,7 @@ void drawDepthLegend(QPainter& painter, const QRect& area, DepthRange range, Col
             painter.drawText(left, area.top() + pad + line + metrics.ascent(),
                              QStringLiteral("far %1").arg(
                                  QString::fromStdString(significantText(range.farZ, 6))));
-            painter.drawText(left, bottom + 4 + metrics.ascent(),
+            painter.drawText(left, bottom + 4 + line / 2 + metrics.ascent(),
                              QStringLiteral("near %1").arg(
                                  QString::fromStdString(significantText(range.nearZ, 6))));
         }
