@@ -64,16 +64,14 @@ QString imageTag(const QImage& image, const QString& name, bool inlined)
         .arg(image.height() / kPaper);
 }
 
-// Run A beside the step's run B: A's picture, the difference, and what it counts.
-// Pictures in a row, each with its caption under it.
+// Pictures in a row, each with its caption under it, in the picture's own cell: a row of
+// captions of its own is laid out on paper a picture's height lower.
 QString pictureRow(const std::vector<std::pair<QString, QString>>& pictures)
 {
-    QString images, captions;
-    for (const auto& [tag, caption] : pictures) {
-        images += "<td>" + tag + "</td>";
-        captions += "<td class='caption'>" + caption + "</td>";
-    }
-    return "<table class='pictures'><tr>" + images + "</tr><tr>" + captions + "</tr></table>";
+    QString cells;
+    for (const auto& [tag, caption] : pictures)
+        cells += "<td>" + tag + "<br><span class='caption'>" + caption + "</span></td>";
+    return "<table class='pictures'><tr>" + cells + "</tr></table>";
 }
 
 // Run A beside the step's run B: the two pictures in the order the window shows them, the
@@ -204,7 +202,7 @@ QString documentStart(const LessonRun& run)
             "background:#f3f6fc}.slide{color:#555}img{margin:0.3em;border:1px solid #ccc}"
             "h2{border-bottom:1px solid #ccc;margin-top:1.6em}"
             "table.pictures td{border:none;padding:0 4px;text-align:center}"
-            "td.caption{color:#555}</style></head><body>")
+            ".caption{color:#555}</style></head><body>")
             .arg(escaped(lesson.title));
     html += QStringLiteral("<h1>%1</h1>").arg(escaped(lesson.title));
     if (!lesson.slide.empty())
