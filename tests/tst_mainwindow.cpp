@@ -58,6 +58,7 @@ private slots:
     void init();
     void cleanup();
     void opensACourseScene();
+    void theViewMenuChecksTheViewShown();
     void theViewportIsSharpOnADenseScreen();
     void theBoldRowsAreWhole();
     void everyControlHasANameAndTheKeyboard();
@@ -112,6 +113,25 @@ void TestMainWindow::opensACourseScene()
     QVERIFY(m_window->windowTitle().startsWith(QFileInfo(courseScene()).fileName()));
     auto* label = m_window->findChild<QLabel*>("stepLabel");
     QVERIFY2(label->text().startsWith("step 1 of "), qPrintable(label->text()));
+}
+
+void TestMainWindow::theViewMenuChecksTheViewShown()
+{
+    // View's actions, one a view in the table's order: the one shown is checked from the start,
+    // and choosing another shows it and checks it alone.
+    ViewportPanel* viewport = m_window->viewportPanel();
+    auto action = [this](ViewportView view) {
+        return m_window->findChild<QAction*>(
+            QStringLiteral("actionView%1").arg(static_cast<int>(view)));
+    };
+    QVERIFY(action(viewport->view()));
+    QVERIFY(action(viewport->view())->isChecked());
+    action(ViewportView::Depth)->trigger();
+    QCOMPARE(viewport->view(), ViewportView::Depth);
+    for (const ViewportViewInfo& info : viewportViews())
+        QCOMPARE(action(info.view)->isChecked(), info.view == ViewportView::Depth);
+    // The difference is there only while an image is compared.
+    QVERIFY(!action(ViewportView::Difference)->isEnabled());
 }
 
 void TestMainWindow::theViewportIsSharpOnADenseScreen()

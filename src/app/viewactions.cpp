@@ -27,10 +27,12 @@ ViewActions::ViewActions(ViewportPanel* viewport, QMenu* menu, QAction* before)
                 [viewport, view] { viewport->setView(view); });
     }
     menu->insertSeparator(before);
-    connect(viewport, &ViewportPanel::viewChanged, this, [this](ViewportView view) {
+    auto check = [this](ViewportView view) {
         if (QAction* action = m_group->actions().value(static_cast<int>(view)))
             action->setChecked(true);
-    });
+    };
+    connect(viewport, &ViewportPanel::viewChanged, this, check);
+    check(viewport->view()); // the view it has now, which no change has said yet
 }
 
 QAction* ViewActions::differenceAction() const
