@@ -134,6 +134,16 @@ void TestCli::renderOptionsAreEchoed()
     QCOMPARE(settings["operations"].toArray()[1].toObject()["degrees"].toDouble(), 90.0);
     QCOMPARE(settings["ambient"].toArray(), (QJsonArray{0.1, 0.2, 0.3}));
     QCOMPARE(QImage(out + "/image.png").size(), QSize(320, 240));
+    // Levels as the course's sliders give them, N/255: the manifest has N / 255 itself.
+    const QString sliders = m_dir.filePath("sliders");
+    QCOMPARE(cli({"render", m_tetras, "--out", sliders, "--ambient", "128/255,64/255,0.25",
+                  "--light", "0,0,-1:100/255, 255/255,1"})
+                 .exitCode,
+             0);
+    const QJsonObject read = json(sliders + "/manifest.json")["settings"].toObject();
+    QCOMPARE(read["ambient"].toArray(), (QJsonArray{128.0 / 255.0, 64.0 / 255.0, 0.25}));
+    QCOMPARE(read["lights"].toArray()[0].toObject()["intensity"].toArray(),
+             (QJsonArray{100.0 / 255.0, 1.0, 1.0}));
 }
 
 void TestCli::untilPolygonStopsPartWay()

@@ -239,6 +239,12 @@ void TestCliFailures::badUsageWritesNothing_data()
     QTest::newRow("ambient above 1")
         << QStringList{"--ambient", "2,0,0"}
         << "--ambient 2,0,0: ambient light is 0 to 1 in each channel, not 2";
+    QTest::newRow("a level of another scale")
+        << QStringList{"--ambient", "128/256,0,0"}
+        << "--ambient 128/256,0,0: a level as a fraction is N/255, as the course's sliders give "
+           "it (128/255), got '128/256'";
+    QTest::newRow("a fraction of too much light")
+        << QStringList{"--ambient", "300/255,0,0"} << "ambient light is 0 to 1 in each channel";
     QTest::newRow("unknown shading")
         << QStringList{"--shading", "toon"} << "--shading must be flat, gouraud or phong";
     QTest::newRow("until-polygon too far")

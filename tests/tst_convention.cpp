@@ -24,6 +24,7 @@ private slots:
     void zBufferFillsAndKeepsTheNearest();
     void zBufferColoursBetweenTheLines();
     void shadingIsTruncatedToEightBits();
+    void aTypedFractionGivesTheCoursesWholeNumber();
     void hidingIsTheSameUnderBoth();
     void rotationIsTheSameUnderBoth();
     void sharedEdgesStayWatertight();
@@ -215,6 +216,35 @@ void TestConvention::shadingIsTruncatedToEightBits()
                                     .arg(qGreen(image.pixel(5, 3)))
                                     .arg(qBlue(image.pixel(5, 3)))));
         }
+}
+
+void TestConvention::aTypedFractionGivesTheCoursesWholeNumber()
+{
+    // The light 100 of 255 typed as a person would, 0.392156862745098, on a reflectance of 255,
+    // straight on: the course's whole numbers give 255 x 100 / 255 = 100. In doubles 255 x
+    // 0.392156862745098 is just under 100, which truncation would make 99.
+    const double typed = 0.392156862745098;
+    QVERIFY(typed * 255.0 < 100.0);
+    for (const double intensity : {typed, 100.0 / 255.0})
+        for (const Convention c : both) {
+            auto scene = std::make_shared<Scene>();
+            scene->addPolygon({{0, 0, 5}, {5, 10, 5}, {10, 0, 5}}, {255, 255, 255});
+            Light light;
+            light.direction = {0, 0, -1};
+            light.intensity = glm::dvec3(intensity);
+            scene->lights.push_back(light);
+            Settings s = windowOf(12, c);
+            s.ambient = glm::dvec3(0.0);
+            const auto trace = run(scene, s);
+            QVERIFY(trace);
+            const QRgb pixel = colourImage(*trace, trace->finalBuffers).pixel(5, 3);
+            QCOMPARE(qRed(pixel), 100);
+            QCOMPARE(qBlue(pixel), 100);
+            QCOMPARE(colourByte(trace->polygons[0].colour.g, c == Convention::Comp261), 100);
+        }
+    // A value truly below a whole number still truncates: 99.9 of 255 is 99.
+    QCOMPARE(colourByte(99.9 / 255.0, true), 99);
+    QCOMPARE(colourByte(99.9 / 255.0, false), 100);
 }
 
 void TestConvention::hidingIsTheSameUnderBoth()

@@ -30,7 +30,27 @@ bool within(const std::optional<std::string>& problem, const QString& what, QStr
     return false;
 }
 
-bool triple(const QString& text, const QString& what, glm::dvec3& value, QString& error)
+// A light level as a number, or as the course GUI's sliders give it, N/255 (128/255).
+bool level(const QString& text, const QString& what, double& value, QString& error)
+{
+    const qsizetype slash = text.indexOf('/');
+    if (slash < 0)
+        return number(text, what, value, error);
+    if (text.mid(slash + 1).trimmed() != QLatin1String("255")) {
+        error = QStringLiteral("%1: a level as a fraction is N/255, as the course's sliders give "
+                               "it (128/255), got '%2'")
+                    .arg(what, text.trimmed());
+        return false;
+    }
+    if (!number(text.left(slash), what, value, error))
+        return false;
+    value /= 255.0;
+    return true;
+}
+
+// Three numbers X,Y,Z; with `levels`, each may be N/255 too.
+bool triple(const QString& text, const QString& what, glm::dvec3& value, QString& error,
+            bool levels = false)
 {
     const QStringList parts = text.split(',');
     if (parts.size() != 3) {
@@ -38,7 +58,8 @@ bool triple(const QString& text, const QString& what, glm::dvec3& value, QString
         return false;
     }
     for (int i = 0; i < 3; ++i)
-        if (!number(parts[i], what, value[i], error))
+        if (!(levels ? level(parts[i], what, value[i], error)
+                     : number(parts[i], what, value[i], error)))
             return false;
     return true;
 }
@@ -72,7 +93,7 @@ bool light(const QString& text, Light& light, QString& error)
     if (!triple(parts[0], what, light.direction, error))
         return false;
     light.intensity = glm::dvec3(1.0);
-    if (parts.size() == 2 && !triple(parts[1], what, light.intensity, error))
+    if (parts.size() == 2 && !triple(parts[1], what, light.intensity, error, true))
         return false;
     return within(lightProblem(light), what, error);
 }
@@ -94,10 +115,13 @@ void SettingsOptions::addTo(QCommandLineParser& parser)
          "scale:X,Y,Z, rotate-x:DEG, rotate-y:DEG or rotate-z:DEG.",
          "OP"},
         {"light",
-         "A light direction (towards the light) and its intensity per channel, repeatable; "
-         "replaces the scene's lights.",
+         "A light direction (towards the light) and its intensity per channel (a number, or "
+         "N/255), repeatable; replaces the scene's lights.",
          "X,Y,Z[:R,G,B]"},
-        {"ambient", "Ambient light per channel, 0-1 (default 0.5,0.5,0.5).", "R,G,B"},
+        {"ambient",
+         "Ambient light per channel, 0-1 or N/255 as the course's sliders give it "
+         "(128/255,128/255,128/255); default 0.5,0.5,0.5.",
+         "R,G,B"},
         {"no-fit", "Do not scale and centre the scene to the window."},
         {"shading", "flat (default), gouraud or phong.", "MODE"},
         {"convention",
@@ -208,7 +232,7 @@ bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
     }
     if (parser.isSet("ambient")) {
         const QString what = QStringLiteral("--ambient %1").arg(parser.value("ambient"));
-        if (!triple(parser.value("ambient"), what, settings.ambient, error) ||
+        if (!triple(parser.value("ambient"), what, settings.ambient, error, true) ||
             !within(ambientProblem(settings.ambient), what, error))
             return false;
     }

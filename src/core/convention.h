@@ -15,11 +15,15 @@ inline double sampleOffset(Convention convention)
 }
 
 // One colour channel, 0-1, in 8 bits: round(255 c), or truncated, (int) (255 c), under the
-// comp261 convention as the course's getShading does. Inline: it runs for every pixel.
+// comp261 convention as the course's getShading does. Truncated, a value within a billionth of
+// a level below a whole number is that number: the course works in whole 0-255 numbers, and
+// 255 x (100 / 255) in doubles is 99.99999999999999, which its integers make 100. (Snapped, not
+// tolerated: the nearest other value a whole-number input makes is far more than that below.)
+// Inline: it runs for every pixel.
 inline int colourByte(double channel, bool truncate)
 {
     const double c = channel < 0.0 ? 0.0 : (channel > 1.0 ? 1.0 : channel);
-    return static_cast<int>(c * 255.0 + (truncate ? 0.0 : 0.5));
+    return static_cast<int>(c * 255.0 + (truncate ? 1e-9 : 0.5));
 }
 
 } // namespace pipestep

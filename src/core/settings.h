@@ -42,7 +42,7 @@ struct Settings {
     double viewPitchDegrees = 0.0;     // V = Rx(pitch) * Ry(yaw)
     double viewYawDegrees = 0.0;
     std::optional<std::vector<Light>> lights; // replaces the scene's lights when set
-    glm::dvec3 ambient{0.5, 0.5, 0.5};        // the course's ambient slider default, 128 of 255
+    glm::dvec3 ambient{0.5, 0.5, 0.5};        // the lecture's (the course GUI's slider: 128/255)
     bool fit = true;
     Shading shading = Shading::Flat;
     Specular specular;     // off: the lecture's matte surfaces

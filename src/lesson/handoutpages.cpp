@@ -125,12 +125,15 @@ std::vector<int> keepTogether(QTextDocument& doc, QPagedPaintDevice& device)
 {
     std::vector<int> breaks;
     std::set<int> kept;
-    // One break at a time, from the top: each moves everything after it.
+    // One break at a time, from the top: each moves everything after it. Made in the copy too,
+    // whose layout follows (one copy: a handout's pictures are large).
+    const std::unique_ptr<QTextDocument> copy = printedCopy(doc, device);
     for (int round = 0; round < 200; ++round) {
-        const std::unique_ptr<QTextDocument> copy = printedCopy(doc, device);
+        copy->pageCount(); // laid out again after the break
         const int cut = firstCut(*copy, kept, device);
         if (cut < 0)
             break;
+        breakBefore(*copy, cut);
         breakBefore(doc, cut);
         kept.insert(cut);
         breaks.push_back(cut);
