@@ -30,19 +30,22 @@ qreal sourceDpi(bool x)
     return 100;
 }
 
-// A copy of `doc` laid out as QTextDocument::print() lays out its own copy: on the device,
-// 2 cm margins, a page the device's size.
+// A copy of `doc` laid out as QTextDocument::print() lays out its own copy, 2 cm margins and
+// pages the device's, but at the screen's resolution.
 std::unique_ptr<QTextDocument> printedCopy(const QTextDocument& doc, QPagedPaintDevice& device)
 {
     std::unique_ptr<QTextDocument> copy(doc.clone());
-    copy->documentLayout()->setPaintDevice(&device);
+    copy->documentLayout()->setPaintDevice(nullptr); // at the screen's resolution, scaled
     QTextFrameFormat format = copy->rootFrame()->frameFormat();
     format.setLeftMargin(static_cast<int>((2 / 2.54) * sourceDpi(true)));
     format.setRightMargin(static_cast<int>((2 / 2.54) * sourceDpi(true)));
     format.setTopMargin(static_cast<int>((2 / 2.54) * sourceDpi(false)));
     format.setBottomMargin(static_cast<int>((2 / 2.54) * sourceDpi(false)));
     copy->rootFrame()->setFrameFormat(format);
-    copy->setPageSize(QSizeF(device.width(), device.height()));
+    // The device's page at the screen's resolution: laid out at the device's own, a large
+    // handout's copy made the sanitizer's leak check fail at exit.
+    const qreal scale = sourceDpi(false) / device.logicalDpiY();
+    copy->setPageSize(QSizeF(device.width(), device.height()) * scale);
     copy->pageCount(); // laid out whole: the layout is made lazily, as it is asked
     return copy;
 }
@@ -66,14 +69,12 @@ std::pair<qreal, qreal> linesOf(const QTextBlock& block)
 
 // The first block of the first thing in `doc` (laid out) that a page cuts and that fits on a
 // page of its own, or -1. `kept`: blocks a break is before already.
-int firstCut(QTextDocument& doc, const std::set<int>& kept, const QPagedPaintDevice& device)
+int firstCut(QTextDocument& doc, const std::set<int>& kept)
 {
     QAbstractTextDocumentLayout* layout = doc.documentLayout();
     const qreal page = doc.pageSize().height();
-    // (The margins are at the screen's resolution, laid out at the device's.)
     const QTextFrameFormat root = doc.rootFrame()->frameFormat();
-    const qreal room =
-        page - (root.topMargin() + root.bottomMargin()) * device.logicalDpiY() / sourceDpi(false);
+    const qreal room = page - root.topMargin() - root.bottomMargin();
     QTextBlock before;   // the block just before, which leads into a table
     QTextBlock question; // the "Question N." of the answer line to come
     for (QTextFrame::iterator it = doc.rootFrame()->begin(); !it.atEnd(); ++it) {
@@ -130,7 +131,7 @@ std::vector<int> keepTogether(QTextDocument& doc, QPagedPaintDevice& device)
     const std::unique_ptr<QTextDocument> copy = printedCopy(doc, device);
     for (int round = 0; round < 200; ++round) {
         copy->pageCount(); // laid out again after the break
-        const int cut = firstCut(*copy, kept, device);
+        const int cut = firstCut(*copy, kept);
         if (cut < 0)
             break;
         breakBefore(*copy, cut);
