@@ -5,11 +5,8 @@
 #include "panels.h"
 #include "sceneopening.h"
 #include "stepcontroller.h"
-#include "viewportview.h"
 
 #include <QMainWindow>
-
-#include <optional>
 
 namespace Ui {
 class MainWindow;

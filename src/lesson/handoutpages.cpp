@@ -46,7 +46,6 @@ std::unique_ptr<QTextDocument> printedCopy(const QTextDocument& doc, QPagedPaint
     // handout's copy made the sanitizer's leak check fail at exit.
     const qreal scale = sourceDpi(false) / device.logicalDpiY();
     copy->setPageSize(QSizeF(device.width(), device.height()) * scale);
-    copy->pageCount(); // laid out whole: the layout is made lazily, as it is asked
     return copy;
 }
 
@@ -130,7 +129,7 @@ std::vector<int> keepTogether(QTextDocument& doc, QPagedPaintDevice& device)
     // whose layout follows (one copy: a handout's pictures are large).
     const std::unique_ptr<QTextDocument> copy = printedCopy(doc, device);
     for (int round = 0; round < 200; ++round) {
-        copy->pageCount(); // laid out again after the break
+        copy->pageCount(); // laid out whole (the layout is lazy), again after each break
         const int cut = firstCut(*copy, kept);
         if (cut < 0)
             break;
