@@ -2,18 +2,23 @@
 // A handout's pages: a question is not parted from its answer line, nor a table cut, where a
 // page would fall between them.
 #include "handoutpages.h"
+#include "lessonhandout.h"
+#include "lessonrun.h"
 
 #include <QAbstractTextDocumentLayout>
 #include <QBuffer>
+#include <QFile>
 #include <QGuiApplication>
 #include <QPageSize>
 #include <QPdfWriter>
 #include <QScreen>
+#include <QTemporaryDir>
 #include <QTest>
 #include <QTextBlock>
 #include <QTextCursor>
 #include <QTextDocument>
 #include <QTextFrame>
+#include <QTextImageFormat>
 
 #include <cmath>
 #include <memory>
@@ -26,6 +31,7 @@ private slots:
     void aQuestionKeepsItsAnswerLine();
     void aTableStaysWholeWithItsWords();
     void aPageThatCutsNothingGetsNoBreak();
+    void aCaptionSitsUnderItsPicture();
 };
 
 namespace {
@@ -176,6 +182,44 @@ void TestHandoutPages::aPageThatCutsNothingGetsNoBreak()
     QTextDocument doc;
     doc.setHtml(filler(5) + "<p><b>Question 1.</b></p><p>Your answer: ___</p>");
     QVERIFY(keepTogether(doc, *paper.writer).empty());
+}
+
+void TestHandoutPages::aCaptionSitsUnderItsPicture()
+{
+    // Lesson 2's last step prints A, B and the difference in a row, each captioned. On paper
+    // the caption is the line after its picture: no more than a line of text below the
+    // picture's bottom (the body's 1.4 line height once put it 0.4 of a picture lower).
+    LessonRun run;
+    std::vector<LoadError> errors;
+    QVERIFY(loadLesson(PIPESTEP_SOURCE_DIR "/lessons/02-combining-transformations", run, errors));
+    QTemporaryDir dir;
+    LessonHandoutOptions options;
+    options.pdf = false;
+    LessonHandoutReport report;
+    QString error;
+    QVERIFY2(writeLessonHandout(run, dir.path(), options, report, error), qPrintable(error));
+    QFile html(dir.filePath("handout.html"));
+    QVERIFY(html.open(QIODevice::ReadOnly));
+    QTextDocument doc;
+    doc.setHtml(QString::fromUtf8(html.readAll()));
+    doc.setTextWidth(800);
+    doc.pageCount(); // laid out
+    int captions = 0;
+    for (QTextBlock b = doc.begin(); b.isValid(); b = b.next()) {
+        if (!b.text().endsWith("the difference"))
+            continue;
+        const QTextLayout* lines = b.layout();
+        QCOMPARE(lines->lineCount(), 2); // the picture, then its caption
+        qreal pictureHeight = 0;
+        for (auto it = b.begin(); !it.atEnd(); ++it)
+            if (it.fragment().charFormat().isImageFormat())
+                pictureHeight = it.fragment().charFormat().toImageFormat().height();
+        QVERIFY(pictureHeight > 100);
+        const qreal gap = lines->lineAt(1).y() - (lines->lineAt(0).y() + pictureHeight);
+        QVERIFY2(gap < 1.2 * lines->lineAt(1).height(), qPrintable(QString::number(gap)));
+        ++captions;
+    }
+    QCOMPARE(captions, 2); // steps 4 and 8 compare
 }
 
 QTEST_MAIN(TestHandoutPages)

@@ -201,7 +201,10 @@ QString documentStart(const LessonRun& run)
             ".prompt{border-left:4px solid #36c;padding:0.3em 0.8em;"
             "background:#f3f6fc}.slide{color:#555}img{margin:0.3em;border:1px solid #ccc}"
             "h2{border-bottom:1px solid #ccc;margin-top:1.6em}"
-            "table.pictures td{border:none;padding:0 4px;text-align:center}"
+            // Qt's layout makes a line that holds a picture 1.4 times its height under the
+            // body's line-height, which would put a caption far below its picture on paper.
+            "table.pictures td{border:none;padding:0 4px;text-align:center;line-height:100%}"
+            "p.pictures{line-height:100%}"
             ".caption{color:#555}</style></head><body>")
             .arg(escaped(lesson.title));
     html += QStringLiteral("<h1>%1</h1>").arg(escaped(lesson.title));
@@ -225,7 +228,8 @@ QString picturesHtml(const HandoutStep& pictures, const Cursor& cursor, const QS
     if (pictures.compares) {
         html += comparisonHtml(pictures, number, inlineImages, drawing);
     } else if (drawing) {
-        html += "<p>" + imageTag(pictures.image, "step" + number + "-image.png", inlineImages) +
+        html += "<p class='pictures'>" +
+                imageTag(pictures.image, "step" + number + "-image.png", inlineImages) +
                 "&nbsp;&nbsp;&nbsp;" + // a gap a PDF keeps too (it has no image margins)
                 imageTag(pictures.zbuffer, "step" + number + "-zbuffer.png", inlineImages) + "</p>";
         if (printedPixels(QSize(cursor.trace().width(), cursor.trace().height()), kBesideSide).grid)
@@ -233,7 +237,7 @@ QString picturesHtml(const HandoutStep& pictures, const Cursor& cursor, const QS
                 "<p class='slide'>Pixels are numbered x across, y down. Checked squares: "
                 "no polygon is drawn there yet (the image shows the background).</p>");
     } else {
-        html += "<p>" +
+        html += "<p class='pictures'>" +
                 imageTag(pictures.wireframe, "step" + number + "-wireframe.png", inlineImages) +
                 "</p>";
     }
