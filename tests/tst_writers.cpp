@@ -65,6 +65,7 @@ private slots:
     void aLabelTooWideIsKeptWhole();
     void culledOutlinesStandApart();
     void aCountedStatusIsDrawnAlike();
+    void aPrintedLegendLiesUnderTheDrawing();
     void emptyPixelsAreCheckeredWhenEnlarged();
     void smallImagesEnlargeInWholePixels();
     void printedPixelsAreNumberedSquares();
@@ -489,6 +490,40 @@ void TestWriters::aCountedStatusIsDrawnAlike()
     WireframeHidden hidden;
     hidden.statuses = true;
     QVERIFY(!hasBlue(wireframeImage(*trace, {Stage::Cull}, -1, hidden)));
+}
+
+void TestWriters::aPrintedLegendLiesUnderTheDrawing()
+{
+    // Two triangles that fill a 40 x 20 window: (0,0) (0,20) (40,20) facing the viewer,
+    // a x b = (0, 20, 0) x (40, 0, 0) with z = -800 <= 0; (0,0) (40,0) (40,20) away, z = 40 * 20
+    // = 800 > 0. Their edges run along every side of the window, where a legend in a corner
+    // was crossed; the first is highlighted. On paper (400 pixels across, scale 10) the legend
+    // is in a strip under the drawing, the light's direction in it: in the strip nothing but
+    // the legend's grey words and the samples at its left, no line of a polygon.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 5}, {0, 20, 5}, {40, 20, 5}}, {200, 200, 200});
+    scene->addPolygon({{0, 0, 5}, {40, 0, 5}, {40, 20, 5}}, {200, 200, 200});
+    scene->lights.push_back(Light{}); // towards the viewer: its arrow a point mid-window
+    Settings settings;
+    settings.width = 40;
+    settings.height = 20;
+    settings.fit = false;
+    const auto trace = run(scene, settings);
+    QCOMPARE(trace->polygons[1].status, PolygonStatus::Culled);
+    const QImage image = wireframeImage(*trace, {Stage::Cull}, 0, {}, {400, 2.0, 24});
+    const int drawing = 20 * 10 + 1;
+    // Four rows: visible, culled, unit normal, light 1, each a line of a 24-pixel font.
+    QVERIFY2(image.height() >= drawing + 4 * 24, qPrintable(QString::number(image.height())));
+    int ink = 0;
+    for (int y = drawing + 4; y < image.height(); ++y)
+        for (int x = 110; x < image.width(); ++x) {
+            const QRgb c = image.pixel(x, y);
+            const int spread =
+                std::max({qRed(c), qGreen(c), qBlue(c)}) - std::min({qRed(c), qGreen(c), qBlue(c)});
+            QVERIFY2(spread < 12, qPrintable(QString("a coloured line at (%1, %2)").arg(x).arg(y)));
+            ink += qRed(c) < 128;
+        }
+    QVERIFY(ink > 200); // the words are there
 }
 
 void TestWriters::emptyPixelsAreCheckeredWhenEnlarged()

@@ -80,7 +80,7 @@ QRectF wireframeBounds(const Trace& trace, WireframeSpace space)
 QColor labelBacking(const WireframeStyle& style)
 {
     QColor backing = style.background;
-    backing.setAlpha(200);
+    backing.setAlpha(style.paper ? 255 : 200); // on paper a label hides the lines under it
     return backing;
 }
 
@@ -118,19 +118,80 @@ QString legendText(PolygonStatus status)
     return QStringLiteral("clipped (outside the window)");
 }
 
-// What each line means, in the corner of the part in sight that has fewest of the polygons'
-// corners under it, kept clear of the labels drawn after it: the statuses the trace has, and
-// the normals when they are drawn.
+QPen lightPen(const WireframeStyle& style)
+{
+    return QPen(style.paper ? QColor(170, 120, 0) : QColor(255, 220, 60), style.lineWidth * 2);
+}
+
+bool lightHidden(const WireframeStyle& style, int k)
+{
+    return style.space != WireframeSpace::Model &&
+           std::find(style.hiddenLights.begin(), style.hiddenLights.end(), k) !=
+               style.hiddenLights.end();
+}
+
+// A light's direction as the drawing shows it: the world's at the input, after V from stage 1.
+glm::dvec3 shownLight(const Trace& trace, const WireframeStyle& style, int k)
+{
+    const glm::dvec3 world = trace.lights[k].direction;
+    return style.space == WireframeSpace::Model ? world / glm::length(world)
+                                                : trace.viewLights[k].direction;
+}
+
+QString lightText(const Trace& trace, const WireframeStyle& style, int k)
+{
+    return lightHidden(style, k) ? QStringLiteral("light %1 (?, ?, ?)").arg(k + 1)
+                                 : QStringLiteral("light %1 %2")
+                                       .arg(k + 1)
+                                       .arg(vectorText(shownLight(trace, style, k)));
+}
+
+// One line of the legend: a polygon status's pen, the unit normals' arrow or a light's.
+struct LegendRow {
+    enum class Kind { Status, Normal, Light } kind;
+    PolygonStatus status = PolygonStatus::Visible;
+    QString text;
+};
+
+// The statuses the trace has (when they are drawn), the normals when they are drawn, and on a
+// legend of its own the lights.
+std::vector<LegendRow> legendRows(const Trace& trace, const WireframeStyle& style, bool normals)
+{
+    std::vector<LegendRow> rows;
+    if (style.statuses) {
+        std::vector<PolygonStatus> shown{PolygonStatus::Visible, PolygonStatus::Culled};
+        for (PolygonStatus s : {PolygonStatus::Degenerate, PolygonStatus::Clipped})
+            if (trace.statusCount(s) > 0)
+                shown.push_back(s);
+        for (PolygonStatus s : shown)
+            rows.push_back({LegendRow::Kind::Status, s, legendText(s)});
+    }
+    if (normals)
+        rows.push_back({LegendRow::Kind::Normal, {}, QStringLiteral("unit normal")});
+    if (style.legendBelow)
+        for (int k = 0; k < trace.lightCount(); ++k)
+            rows.push_back({LegendRow::Kind::Light, {}, lightText(trace, style, k)});
+    return rows;
+}
+
+constexpr double kLegendPad = 4;
+
+// Normals are drawn where the statuses are, while there are few enough to tell apart.
+bool drawsNormals(const WireframeStyle& style, size_t inView)
+{
+    return style.normals && style.statuses && inView <= 3000;
+}
+
+// What each line means, kept clear of the labels drawn after it: under the drawing, or in the
+// corner of the part in sight that has fewest of the polygons' corners under it.
 void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& style, bool normals,
                 const std::vector<QPointF>& corners, LabelLayout& labels)
 {
-    std::vector<PolygonStatus> shown{PolygonStatus::Visible, PolygonStatus::Culled};
-    for (PolygonStatus s : {PolygonStatus::Degenerate, PolygonStatus::Clipped})
-        if (trace.statusCount(s) > 0)
-            shown.push_back(s);
+    const std::vector<LegendRow> rows = legendRows(trace, style, normals);
+    if (rows.empty())
+        return;
     const QRectF bounds = labels.bounds();
-    const int rows = static_cast<int>(shown.size()) + (normals ? 1 : 0);
-    const double pad = 4;
+    const double pad = kLegendPad;
     // In a smaller font where a narrow view has not the width for its words.
     QFont font = painter.font();
     double line = 0, sample = 0, wide = 0;
@@ -139,20 +200,20 @@ void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& sty
         line = metrics.height();
         sample = 3 * line;
         wide = 0;
-        for (PolygonStatus s : shown)
-            wide = std::max(wide, metrics.horizontalAdvance(legendText(s)));
-        if (normals)
-            wide = std::max(wide, metrics.horizontalAdvance(QStringLiteral("unit normal")));
+        for (const LegendRow& r : rows)
+            wide = std::max(wide, metrics.horizontalAdvance(r.text));
         if (pad * 5 + sample + wide <= bounds.width() || !shrinkFont(font, 5))
             break;
     }
-    const QSizeF size(pad * 3 + sample + wide, pad * 2 + rows * line);
+    const QSizeF size(pad * 3 + sample + wide, pad * 2 + static_cast<double>(rows.size()) * line);
     const double left = bounds.left() + pad, right = bounds.right() - pad - size.width();
     const double top = bounds.top() + pad, bottom = bounds.bottom() - pad - size.height();
-    QRectF box;
+    QRectF box(QPointF(left, bottom), size);
     int fewest = -1;
     for (const QPointF& place :
          {QPointF(left, bottom), QPointF(right, bottom), QPointF(left, top), QPointF(right, top)}) {
+        if (style.legendBelow)
+            break;
         const QRectF candidate(place, size);
         const int under =
             static_cast<int>(std::count_if(corners.begin(), corners.end(), [&](const QPointF& p) {
@@ -170,27 +231,40 @@ void drawLegend(QPainter& painter, const Trace& trace, const WireframeStyle& sty
     painter.setRenderHint(QPainter::Antialiasing, true);
     const QColor ink = style.paper ? QColor(20, 20, 20) : QColor(235, 235, 235);
     double y = box.top() + pad;
-    auto row = [&](const QString& text) {
+    for (const LegendRow& r : rows) {
+        const QPointF from(box.left() + pad, y + line / 2),
+            to(box.left() + pad + sample, y + line / 2);
+        switch (r.kind) {
+        case LegendRow::Kind::Status:
+            painter.setPen(outlinePen(r.status, style));
+            painter.drawLine(from, to);
+            break;
+        case LegendRow::Kind::Normal:
+            painter.setPen(QPen(QColor(255, 120, 200), style.lineWidth));
+            drawArrow(painter, from, to, 5 * style.lineWidth);
+            break;
+        case LegendRow::Kind::Light:
+            painter.setPen(lightPen(style));
+            drawArrow(painter, from, to, 10 * style.lineWidth);
+            break;
+        }
         painter.setPen(ink);
         painter.drawText(QRectF(box.left() + 2 * pad + sample, y, wide, line),
-                         Qt::AlignLeft | Qt::AlignVCenter, text);
-        labels.note(text);
+                         Qt::AlignLeft | Qt::AlignVCenter, r.text);
+        labels.note(r.text);
         y += line;
-    };
-    for (PolygonStatus s : shown) {
-        painter.setPen(outlinePen(s, style));
-        painter.drawLine(QPointF(box.left() + pad, y + line / 2),
-                         QPointF(box.left() + pad + sample, y + line / 2));
-        row(legendText(s));
-    }
-    if (normals) {
-        painter.setPen(QPen(QColor(255, 120, 200), style.lineWidth));
-        drawArrow(painter, QPointF(box.left() + pad, y + line / 2),
-                  QPointF(box.left() + pad + sample, y + line / 2), 5 * style.lineWidth);
-        row(QStringLiteral("unit normal"));
     }
     painter.restore();
     labels.reserve(box);
+}
+
+// The height of the strip a legend below the drawing takes, in the painter's font.
+double legendStripHeight(const Trace& trace, const WireframeStyle& style, bool normals,
+                         const QFont& font)
+{
+    const size_t rows = legendRows(trace, style, normals).size();
+    return rows == 0 ? 0.0
+                     : 3 * kLegendPad + static_cast<double>(rows) * QFontMetricsF(font).height();
 }
 
 } // namespace
@@ -270,18 +344,14 @@ void drawLights(QPainter& painter, const Trace& trace, const WindowToDevice& map
     const QPointF middle = map(QPointF(trace.width() / 2.0, trace.height() / 2.0));
     const double reach = 0.3 * std::min(trace.width(), trace.height()) * map.scale;
     for (int k = 0; k < trace.lightCount(); ++k) {
-        const glm::dvec3 world = trace.lights[k].direction;
-        const glm::dvec3 d = style.space == WireframeSpace::Model ? world / glm::length(world)
-                                                                  : trace.viewLights[k].direction;
-        painter.setPen(QPen(style.paper ? QColor(170, 120, 0) : QColor(255, 220, 60), w * 2));
+        const glm::dvec3 d = shownLight(trace, style, k);
+        painter.setPen(lightPen(style));
         const QPointF tip = middle + QPointF(d.x, d.y) * reach;
         drawArrow(painter, middle, tip, 10 * w);
-        const bool hidden = style.space != WireframeSpace::Model &&
-                            std::find(style.hiddenLights.begin(), style.hiddenLights.end(), k) !=
-                                style.hiddenLights.end();
+        // With a legend below, its direction is there, clear of the lines.
         labels.place(painter, (middle + tip) / 2,
-                     hidden ? QStringLiteral("light %1 (?, ?, ?)").arg(k + 1)
-                            : QStringLiteral("light %1 %2").arg(k + 1).arg(vectorText(d)));
+                     style.legendBelow ? QStringLiteral("light %1").arg(k + 1)
+                                       : lightText(trace, style, k));
     }
 }
 
@@ -315,13 +385,13 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
             inView.push_back(p);
     }
     const bool drawn = static_cast<int>(inView.size()) <= limit;
-    const bool normals = drawn && style.normals && style.statuses && inView.size() <= 3000;
+    const bool normals = drawn && drawsNormals(style, inView.size());
     std::vector<QPointF> allCorners; // on the device, where the legend should not go
     if (drawn)
         drawOutlines(painter, trace, map, style, vertex, inView, allCorners);
     if (normals)
         drawNormals(painter, trace, map, style, vertex, inView);
-    if (drawn && style.statuses)
+    if (drawn && (style.statuses || style.legendBelow))
         drawLegend(painter, trace, style, normals, allCorners, *labels);
     // Labelled after the polygons, so that no line crosses its words.
     if (style.space != WireframeSpace::Screen && style.windowFrame) {
@@ -409,17 +479,22 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
         bounds.adjust(-0.08 * bounds.width(), -0.08 * bounds.height(), 0.08 * bounds.width(),
                       0.08 * bounds.height());
     style.seen = bounds;
+    style.legendBelow = true;
+    QFont font; // a painter's own unless the size names one
+    if (size.fontPixels > 0) {
+        font = QFont(QStringLiteral("DejaVu Sans"));
+        font.setPixelSize(size.fontPixels);
+    }
+    // Every polygon is in sight, so the legend's rows are known before drawing.
+    const double strip = legendStripHeight(
+        trace, style, drawsNormals(style, static_cast<size_t>(trace.polygonCount())), font);
     // Small windows (the edge-list lessons use 12 x 10) enlarged.
     const double scale = size.longSide / std::max(bounds.width(), bounds.height());
     QImage image(static_cast<int>(bounds.width() * scale) + 1,
-                 static_cast<int>(bounds.height() * scale) + 1, QImage::Format_RGB32);
+                 static_cast<int>(bounds.height() * scale + strip) + 1, QImage::Format_RGB32);
     image.fill(Qt::white);
     QPainter painter(&image);
-    if (size.fontPixels > 0) {
-        QFont font(QStringLiteral("DejaVu Sans"));
-        font.setPixelSize(size.fontPixels);
-        painter.setFont(font);
-    }
+    painter.setFont(font);
     const WindowToDevice map{scale, -bounds.topLeft() * scale};
     LabelLayout labels(QRectF(image.rect()), labelBacking(style));
     const QPolygonF corners =

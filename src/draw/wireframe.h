@@ -43,6 +43,10 @@ struct WireframeStyle {
     // Before the fit the window's frame, dotted, where the pipeline will draw. A page leaves it
     // out: there the model's own coordinates are the picture.
     bool windowFrame = true;
+    // The legend in a strip of its own under the drawing, which the caller leaves free (see
+    // legendStripHeight), with each light's direction in it: on paper nothing drawn crosses its
+    // words. Otherwise in the corner of the view with fewest polygons under it.
+    bool legendBelow = false;
 };
 
 // The transformed polygons as the scene view draws them: outlines (culled dashed), normals,
