@@ -66,6 +66,7 @@ private slots:
     void culledOutlinesStandApart();
     void aCountedStatusIsDrawnAlike();
     void aPrintedLegendLiesUnderTheDrawing();
+    void aShadedPolygonIsFilledUnlessItsColourIsAsked();
     void emptyPixelsAreCheckeredWhenEnlarged();
     void smallImagesEnlargeInWholePixels();
     void printedPixelsAreNumberedSquares();
@@ -524,6 +525,36 @@ void TestWriters::aPrintedLegendLiesUnderTheDrawing()
             ink += qRed(c) < 128;
         }
     QVERIFY(ink > 200); // the words are there
+}
+
+void TestWriters::aShadedPolygonIsFilledUnlessItsColourIsAsked()
+{
+    // From polygon 0's Shade step on, a page fills it with its colour (the only visible one of
+    // the two); before that, or with a question open on its colour or cosine, it is an outline.
+    const auto trace = facingAndAway(false);
+    const glm::dvec3 c = trace->polygons[0].colour;
+    const QRgb colour = QColor::fromRgbF(c.r, c.g, c.b).rgb();
+    auto filled = [&](const Step& step, const WireframeHidden& hidden) {
+        const QImage image = wireframeImage(*trace, step, -1, hidden, {400, 2.0, 24});
+        int n = 0;
+        for (int y = 0; y < image.height(); ++y)
+            for (int x = 0; x < image.width(); ++x)
+                n += image.pixel(x, y) == colour;
+        return n;
+    };
+    // A triangle of half a 16 x 16 square, at 400 / 41.76 pixels a unit (the polygons' 36 units
+    // and 8% each side): about 128 * 9.6^2 = 11,700 pixels, less its outline.
+    QVERIFY2(filled({Stage::Shade, 0}, {}) > 9000,
+             qPrintable(QString::number(filled({Stage::Shade, 0}, {}))));
+    QVERIFY(filled({Stage::Image}, {}) > 0);
+    // (A grey polygon: a few pixels of the outlines' smoothing may have its grey.)
+    QVERIFY(filled({Stage::Cull}, {}) < 100);
+    WireframeHidden asked;
+    asked.colours = {0};
+    QVERIFY(filled({Stage::Shade, 0}, asked) < 100);
+    WireframeHidden pixel;
+    pixel.anyColour = true;
+    QVERIFY(filled({Stage::Shade, 0}, pixel) < 100);
 }
 
 void TestWriters::emptyPixelsAreCheckeredWhenEnlarged()

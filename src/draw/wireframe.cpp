@@ -308,6 +308,25 @@ void drawOutlines(QPainter& painter, const Trace& trace, const WindowToDevice& m
     }
 }
 
+// The polygons the style fills, each with its flat colour, under every line.
+void fillPolygons(QPainter& painter, const Trace& trace, const WindowToDevice& map,
+                  const WireframeStyle& style, const WireframeVertices& vertex)
+{
+    QPolygonF corners;
+    painter.setPen(Qt::NoPen);
+    for (int p : style.filled) {
+        if (p < 0 || p >= trace.polygonCount())
+            continue;
+        corners.clear();
+        for (int k = 0; k < trace.polygonVertexCount(p); ++k)
+            corners << map(vertex(p, k));
+        const glm::dvec3 c = glm::clamp(trace.polygons[p].colour, 0.0, 1.0);
+        painter.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
+        painter.drawPolygon(corners);
+    }
+    painter.setBrush(Qt::NoBrush);
+}
+
 // Each unit normal from the polygon's middle; n.z < 0 points at the viewer, so a face turned
 // to the viewer shows a short arrow and one seen side-on a long one.
 void drawNormals(QPainter& painter, const Trace& trace, const WindowToDevice& map,
@@ -371,6 +390,7 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
     const QRectF window(map(QPointF(0, 0)), map(QPointF(trace.width(), trace.height())));
     if (style.windowFrame)
         painter.fillRect(window, style.background);
+    fillPolygons(painter, trace, map, style, vertex);
     if (style.space != WireframeSpace::Screen && style.windowFrame) {
         painter.setPen(QPen(style.paper ? Qt::black : Qt::white, w, Qt::DotLine));
         painter.drawRect(window);
@@ -408,9 +428,8 @@ bool drawWireframe(QPainter& painter, const Trace& trace, const WindowToDevice& 
 
 namespace {
 
-// The page's highlighted polygon: its corners on the page, the labels kept off it, and
-// filled with its colour from its own Shade step on, under the lines and the legend.
-QPolygonF highlightPolygon(QPainter& painter, const Trace& trace, const Step& step, int highlight,
+// The page's highlighted polygon: its corners on the page, the labels kept off it.
+QPolygonF highlightPolygon(const Trace& trace, const Step& step, int highlight,
                            const WindowToDevice& map, const PrintSize& size, QSize page,
                            LabelLayout& labels)
 {
@@ -437,18 +456,6 @@ QPolygonF highlightPolygon(QPainter& painter, const Trace& trace, const Step& st
             }
         }
     }
-    // Filled with its colour from its own Shade step on, under the lines and the legend.
-    const PolygonRecord& record = trace.polygons[highlight];
-    const int64_t index = Cursor::indexOf(trace, step);
-    if (record.status == PolygonStatus::Visible && index >= 0 &&
-        Cursor::shadedAt(trace, index, highlight)) {
-        const glm::dvec3 c = record.colour;
-        painter.setRenderHint(QPainter::Antialiasing, true);
-        painter.setPen(Qt::NoPen);
-        painter.setBrush(QColor::fromRgbF(c.r, c.g, c.b));
-        painter.drawPolygon(corners);
-        painter.setBrush(Qt::NoBrush);
-    }
     return corners;
 }
 
@@ -474,11 +481,32 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
         style.windowFrame && !positions.empty() && !window.contains(extent(positions));
     if (beyond)
         bounds = bounds.united(extent(positions));
+    // A page about shading is about the polygons' colours: they and the lights' arrows fill
+    // it, not the window round them.
+    const bool shading = step.stage == Stage::Shade && !beyond && !positions.empty();
+    if (shading) {
+        bounds = extent(positions);
+        const QPointF middle(trace.width() / 2.0, trace.height() / 2.0);
+        const double reach = 0.3 * std::min(trace.width(), trace.height());
+        for (int k = 0; k < trace.lightCount(); ++k) {
+            const glm::dvec3 d = trace.viewLights[k].direction;
+            bounds = bounds.united(QRectF(middle, middle + QPointF(d.x, d.y) * reach).normalized());
+        }
+    }
     // A margin for the lights' arrows and the labels round the model.
-    if (!style.windowFrame)
+    if (!style.windowFrame || shading)
         bounds.adjust(-0.08 * bounds.width(), -0.08 * bounds.height(), 0.08 * bounds.width(),
                       0.08 * bounds.height());
     style.seen = bounds;
+    // From its Shade step on a polygon is filled with its colour, unless a question open on
+    // the page asks it.
+    const int64_t index = Cursor::indexOf(trace, step);
+    if (step.stage >= Stage::Shade && index >= 0 && !hidden.anyColour &&
+        trace.visiblePolygons.size() <= 20000)
+        for (int p : trace.visiblePolygons)
+            if (Cursor::shadedAt(trace, index, p) &&
+                std::find(hidden.colours.begin(), hidden.colours.end(), p) == hidden.colours.end())
+                style.filled.push_back(p);
     style.legendBelow = true;
     QFont font; // a painter's own unless the size names one
     if (size.fontPixels > 0) {
@@ -498,7 +526,7 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
     const WindowToDevice map{scale, -bounds.topLeft() * scale};
     LabelLayout labels(QRectF(image.rect()), labelBacking(style));
     const QPolygonF corners =
-        highlightPolygon(painter, trace, step, highlight, map, size, image.size(), labels);
+        highlightPolygon(trace, step, highlight, map, size, image.size(), labels);
     drawWireframe(painter, trace, map, style, 20000, &labels);
     if (beyond) {
         painter.setRenderHint(QPainter::Antialiasing, true);

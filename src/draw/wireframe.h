@@ -47,6 +47,8 @@ struct WireframeStyle {
     // legendStripHeight), with each light's direction in it: on paper nothing drawn crosses its
     // words. Otherwise in the corner of the view with fewest polygons under it.
     bool legendBelow = false;
+    // Polygons filled with their flat colour under the outlines (a page from the Shade step on).
+    std::vector<int> filled;
 };
 
 // The transformed polygons as the scene view draws them: outlines (culled dashed), normals,
@@ -67,8 +69,10 @@ QString vectorText(glm::dvec3 v);
 
 // What a drawing leaves out because a question on the same page asks it.
 struct WireframeHidden {
-    std::vector<int> lights; // lights (from 0) whose directions after V are asked
-    bool statuses = false;   // polygons of a status are counted: all drawn alike
+    std::vector<int> lights;  // lights (from 0) whose directions after V are asked
+    bool statuses = false;    // polygons of a status are counted: all drawn alike
+    std::vector<int> colours; // polygons whose colour (or cosine) is asked: not filled
+    bool anyColour = false;   // a pixel's colour is asked: no polygon filled
 };
 
 // How large a picture for print is: its longer side, its lines' width and its text's height

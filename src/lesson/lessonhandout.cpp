@@ -21,7 +21,8 @@ QString stepFolderName(int step)
 
 // On a worksheet every question is open at once: its pictures leave out what any asks that a
 // picture shows (a light's direction after V, which polygons are culled). So do the window's
-// handout's for the questions not answered there.
+// handout's for the questions not answered there. (A polygon's fill, from its Shade step on,
+// is its colour.)
 WireframeHidden askedAndOpen(const Lesson& lesson, const std::vector<bool>& answered)
 {
     WireframeHidden hidden;
@@ -35,6 +36,11 @@ WireframeHidden askedAndOpen(const Lesson& lesson, const std::vector<bool>& answ
             hidden.lights.push_back(q.light - 1);
         if (shows & ShowsStatuses)
             hidden.statuses = true;
+        // A filled polygon's colour tells its colour, and with its reflectance its cosine.
+        if (shows & (ShowsLedgerColour | ShowsLedgerCosine))
+            hidden.colours.push_back(q.polygon);
+        if (q.kind == QuantityKind::PixelColour)
+            hidden.anyColour = true;
     }
     return hidden;
 }
