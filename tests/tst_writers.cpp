@@ -555,6 +555,10 @@ void TestWriters::aShadedPolygonIsFilledUnlessItsColourIsAsked()
     WireframeHidden pixel;
     pixel.anyColour = true;
     QVERIFY(filled({Stage::Shade, 0}, pixel) < 100);
+    // Only visible polygons are filled: where the culled are counted, none is.
+    WireframeHidden counted;
+    counted.statuses = true;
+    QVERIFY(filled({Stage::Shade, 0}, counted) < 100);
 }
 
 void TestWriters::emptyPixelsAreCheckeredWhenEnlarged()

@@ -367,10 +367,12 @@ void drawLights(QPainter& painter, const Trace& trace, const WindowToDevice& map
         painter.setPen(lightPen(style));
         const QPointF tip = middle + QPointF(d.x, d.y) * reach;
         drawArrow(painter, middle, tip, 10 * w);
-        // With a legend below, its direction is there, clear of the lines.
-        labels.place(painter, (middle + tip) / 2,
-                     style.legendBelow ? QStringLiteral("light %1").arg(k + 1)
-                                       : lightText(trace, style, k));
+        // With a legend below, its direction is there, clear of the lines, and an arrow too
+        // short to see (a light towards the viewer) needs no label of its own.
+        if (!style.legendBelow)
+            labels.place(painter, (middle + tip) / 2, lightText(trace, style, k));
+        else if (QLineF(middle, tip).length() > 10 * w)
+            labels.place(painter, (middle + tip) / 2, QStringLiteral("light %1").arg(k + 1));
     }
 }
 
@@ -499,9 +501,9 @@ QImage wireframeImage(const Trace& trace, const Step& step, int highlight,
                       0.08 * bounds.height());
     style.seen = bounds;
     // From its Shade step on a polygon is filled with its colour, unless a question open on
-    // the page asks it.
+    // the page asks it; only visible ones are, so none is where the statuses are counted.
     const int64_t index = Cursor::indexOf(trace, step);
-    if (step.stage >= Stage::Shade && index >= 0 && !hidden.anyColour &&
+    if (step.stage >= Stage::Shade && index >= 0 && !hidden.anyColour && !hidden.statuses &&
         trace.visiblePolygons.size() <= 20000)
         for (int p : trace.visiblePolygons)
             if (Cursor::shadedAt(trace, index, p) &&
