@@ -70,6 +70,10 @@ foreach(name mainwindow stepping windowruns presentation lessonwindow lessonexpo
     pipestep_test(${name} LIBS pipestep_app)
     target_sources(tst_${name} PRIVATE windowtest.cpp windowtest.h)
 endforeach()
+# The window's diagnosis of an image against pipestep-cli diff's of the same.
+target_sources(tst_compare PRIVATE clitest.cpp clitest.h)
+target_compile_definitions(tst_compare PRIVATE PIPESTEP_CLI="$<TARGET_FILE:pipestep-cli>")
+add_dependencies(tst_compare pipestep-cli)
 # The walks over every shipped prompt and every way to move check the lessons' rules, not
 # memory: the release build runs them, the sanitizers' build only the rest of the file.
 if(PIPESTEP_SANITIZE)

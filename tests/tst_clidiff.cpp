@@ -268,7 +268,7 @@ void TestCliDiff::yourImageAgainstTheLectures()
     const Result same261 =
         cli({"diff", a, QDir(course).filePath("image.png"), "--out", m_dir.filePath("c261")});
     QCOMPARE(same261.exitCode, 0);
-    QVERIFY2(same261.out.startsWith("convention: your image follows the comp261 convention"),
+    QVERIFY2(same261.out.startsWith("convention: Your image follows the comp261 convention"),
              qPrintable(same261.out));
     QCOMPARE(json(m_dir.filePath("c261/summary.json"))["convention_assumed"].toString(),
              QString("comp261"));
@@ -277,7 +277,7 @@ void TestCliDiff::yourImageAgainstTheLectures()
     const Result mistaken = cli({"diff", a, QDir(both).filePath("image.png"), "--out",
                                  m_dir.filePath("c261-cs"), "--diagnose"});
     QCOMPARE(mistaken.exitCode, 3);
-    QVERIFY2(mistaken.out.contains("convention: your image follows the comp261 convention") &&
+    QVERIFY2(mistaken.out.contains("convention: Your image follows the comp261 convention") &&
                  mistaken.out.contains("\nbest=cull-sign explains=100.0%\n"),
              qPrintable(mistaken.out));
     // The lecture's own image is not taken for the other convention.

@@ -439,10 +439,11 @@ void TestCliFailures::anImageThatDrawsNothingAssumesNothing()
     QVERIFY(grey.save(png));
     const Result r = cli({"diff", out, png, "--out", m_dir.filePath("grey-diff"), "--diagnose"});
     QCOMPARE(r.exitCode, 3);
-    QVERIFY2(r.out.contains("nothing is drawn: every pixel of your image is (128, 128, 128); no "
-                            "convention, fit or mistake is assumed"),
+    QVERIFY2(r.out.startsWith("Nothing is drawn: every pixel of your image is (128, 128, 128). "
+                              "No convention, fit or mistake is assumed.\n"),
              qPrintable(r.out));
     QVERIFY2(!r.out.contains("convention:"), qPrintable(r.out));
+    QVERIFY2(!r.out.contains("best="), qPrintable(r.out)); // nothing ranked
     const QJsonObject summary = json(m_dir.filePath("grey-diff/summary.json"));
     QVERIFY(summary.contains("convention_assumed"));
     QVERIFY(summary["convention_assumed"].isNull());

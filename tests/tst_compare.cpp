@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Compare mode, driven by keys: Ctrl+D keeps the run as A, B changes in the panels, the
 // viewport shows A, B and their difference in step, Ctrl+Shift+D goes back to A alone.
+#include "clitest.h"
 #include "colourimage.h"
 #include "compareactions.h"
 #include "comparerun.h"
@@ -17,6 +18,7 @@
 #include "polygontablemodel.h"
 #include "rasterview.h"
 #include "scenepanel.h"
+#include "settingsjson.h"
 #include "viewportpanel.h"
 #include "windowtest.h"
 
@@ -24,6 +26,7 @@
 #include <QComboBox>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QListWidget>
@@ -58,6 +61,7 @@ private slots:
     void aSnapshotOfAComparisonHoldsBothRuns();
     void runAHidesTheAnswersOfItsRun();
     void yourImageIsDiagnosedAndAMistakeTurnedOn();
+    void theWindowAndDiffDiagnoseAlike();
 
 private:
     // Ctrl+D, and in its dialog the button named `button`.
@@ -608,9 +612,90 @@ void TestCompare::yourImageIsDiagnosedAndAMistakeTurnedOn()
     QVERIFY(colourImage(*courses, courses->finalBuffers).save(coursePath));
     QVERIFY(m_window->compareWithImage(coursePath));
     QVERIFY(compare->comparison().differing() > 0);
-    QVERIFY2(compare->fitNote().startsWith("Your image follows the comp261 convention: made so, "
-                                           "this run differs in 0 pixels"),
+    // The same words as diff's, the convention decided on the pixels covered: 0 covered
+    // otherwise under comp261.
+    QVERIFY2(compare->fitNote().startsWith("Your image follows the comp261 convention ("),
              qPrintable(compare->fitNote()));
+    QVERIFY2(compare->fitNote().contains("under it the pixels you cover are the lecture's but "
+                                         "for 0, under pixel-centres but for "),
+             qPrintable(compare->fitNote()));
+    QCOMPARE(compare->diagnosis().conventionAssumed, std::optional(Convention::Comp261));
+    QCOMPARE(compare->diagnosis().comparison.differing(), 0);
+    QVERIFY(panel->candidates().isEmpty()); // nothing to diagnose under it
+}
+
+void TestCompare::theWindowAndDiffDiagnoseAlike()
+{
+    // Three students' images of the course's tetras, turned 30 degrees: a renderer of the
+    // course's convention that culls the wrong way round, a correct one of the course's, and
+    // one that paints a square of its own over a correct picture (no mistake draws that). The
+    // window and `pipestep-cli diff --diagnose` say the same of each: the same classes, the
+    // convention and fit assumed, the same best, the same sentences.
+    const QString scene = PIPESTEP_COURSE_SCENES "/comp261-a-tetras.txt";
+    QVERIFY(m_window->openScene(scene));
+    StepController& c = m_window->controller();
+    Settings turned = c.settings();
+    turned.viewYawDegrees = 30;
+    c.editSettings(turned, "turned");
+    QTemporaryDir dir;
+    const QString settingsPath = dir.filePath("settings.json");
+    {
+        QFile f(settingsPath);
+        QVERIFY(f.open(QIODevice::WriteOnly));
+        f.write(QJsonDocument(settingsJson(c.settings())).toJson());
+    }
+    struct Student {
+        const char* name;
+        Mistakes mistakes;
+        bool square;
+    };
+    for (const Student& student : {Student{"cull-sign", mistakeBit(Mistake::CullSign), false},
+                                   Student{"correct", 0, false}, Student{"square", 0, true}}) {
+        Settings theirs = c.settings();
+        setConvention(theirs, Convention::Comp261);
+        theirs.mistakes = student.mistakes;
+        const auto drawn = run(c.tracePointer()->scene, theirs);
+        QVERIFY(drawn);
+        QImage image = colourImage(*drawn, drawn->finalBuffers);
+        if (student.square)
+            for (int y = 250; y < 330; ++y)
+                for (int x = 250; x < 330; ++x)
+                    image.setPixel(x, y, qRgb(20, 200, 30));
+        const QString png = dir.filePath(QStringLiteral("%1.png").arg(student.name));
+        QVERIFY(image.save(png));
+        QVERIFY(m_window->compareWithImage(png));
+        const ImageDiagnosis& window = m_window->imageCompare()->diagnosis();
+        const clitest::Result cli =
+            clitest::cli({"diff", scene, png, "--a-settings", settingsPath, "--out",
+                          dir.filePath(student.name), "--diagnose"});
+        QVERIFY2(cli.exitCode == 0 || cli.exitCode == 3, qPrintable(cli.err));
+        const QJsonObject summary = clitest::json(dir.filePath(student.name) + "/summary.json");
+        const QJsonObject pixels = summary["pixels"].toObject();
+        QCOMPARE(pixels["differ"].toInteger(), window.comparison.differing());
+        for (int k = 1; k < kImageVerdicts; ++k)
+            QCOMPARE(pixels[imageVerdictKey(static_cast<ImageVerdict>(k))].toInteger(),
+                     window.comparison.counts[k]);
+        QCOMPARE(summary["convention_assumed"].toString(), QString("comp261"));
+        QVERIFY(window.conventionAssumed == Convention::Comp261);
+        QVERIFY(summary["fit_assumed"].isNull() && !window.fitAssumed);
+        for (const DiagnosisSentence& sentence : diagnosisSentences(window))
+            QVERIFY2(cli.out.contains(sentence.text), qPrintable(sentence.text + "\n" + cli.out));
+        const QJsonArray ranked = summary["diagnosis"].toArray();
+        QCOMPARE(ranked.size(), std::min<qsizetype>(5, window.ranked.size()));
+        for (qsizetype k = 0; k < ranked.size(); ++k)
+            QCOMPARE(ranked[k].toObject()["explained_pixels"].toInteger(),
+                     window.ranked[static_cast<size_t>(k)].explained);
+    }
+    // What each was told: the mistake, nothing, and that no known mistake draws the square.
+    const QString square =
+        clitest::cli({"diff", scene, dir.filePath("square.png"), "--a-settings", settingsPath,
+                      "--out", dir.filePath("square-again"), "--diagnose"})
+            .out;
+    QVERIFY2(square.contains("\nbest=none "), qPrintable(square));
+    QVERIFY2(square.contains("Most wrong: polygon "), qPrintable(square));
+    QVERIFY(m_window->compareWithImage(dir.filePath("correct.png")));
+    QCOMPARE(m_window->imageCompare()->diagnosis().comparison.differing(), 0);
+    QVERIFY(m_window->imageComparePanel()->candidates().isEmpty());
 }
 
 QTEST_MAIN(TestCompare)

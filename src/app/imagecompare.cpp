@@ -41,23 +41,26 @@ bool ImageCompare::open(const QString& path, QString& error)
     }
     m_path = path;
     m_theirs = image.convertToFormat(QImage::Format_RGB32);
-    compare();
     // The diagnosis starts from the lecture's run: these settings without any mistake.
-    m_diagnosis.clear();
-    const std::shared_ptr<const Trace> run = m_controller->tracePointer();
     Settings lecture = t.settings;
     lecture.mistakes = 0;
-    if (m_otherConvention) // as their renderer samples
-        lecture.convention = *m_otherConvention;
-    Frame frame;
-    if (render(*run->scene, lecture, frame)) {
-        const ImageComparison fromLecture = compareImages(
-            referenceOf(frame, lecture, static_cast<int>(run->scene->polygons.size())), m_theirs);
-        if (fromLecture.differing() > 0 && !drawsNothing(m_theirs))
-            m_diagnosis = diagnose(*run->scene, lecture, fromLecture, m_theirs);
-    }
-    emit changed();
+    QString why;
+    if (!diagnoseImage(m_controller->tracePointer()->scene, lecture, m_theirs, true, m_diagnosis,
+                       why))
+        m_diagnosis = ImageDiagnosis();
+    compare();
     return true;
+}
+
+QString ImageCompare::fitNote() const
+{
+    if (m_diagnosis.comparison.verdicts.empty())
+        return {}; // the lecture's run was refused: nothing was diagnosed
+    QStringList lines;
+    for (const DiagnosisSentence& s : diagnosisSentences(m_diagnosis))
+        if (QByteArray(s.key) != "best" && QByteArray(s.key) != "advice")
+            lines << s.text;
+    return lines.join(' ');
 }
 
 void ImageCompare::close()
@@ -66,15 +69,14 @@ void ImageCompare::close()
     m_theirs = QImage();
     m_comparison = ImageComparison();
     m_difference = QImage();
-    m_diagnosis.clear();
-    m_fitNote.clear();
+    m_diagnosis = ImageDiagnosis();
     emit changed();
 }
 
+// Their image against the run shown, whatever it is made with: the viewport's difference.
 void ImageCompare::compare()
 {
     const Trace& t = m_controller->trace();
-    m_fitNote.clear();
     if (t.width() != m_theirs.width() || t.height() != m_theirs.height()) {
         m_comparison = ImageComparison();
         m_difference = QImage();
@@ -84,40 +86,6 @@ void ImageCompare::compare()
     const ReferenceImage reference = referenceOf(t);
     m_comparison = compareImages(reference, m_theirs);
     m_difference = differencePicture(reference, m_comparison);
-    // The other convention: a renderer of the course's (or the lecture's) differs along
-    // every edge and a level off in colour without a mistake; say so when it fits better.
-    m_otherConvention.reset();
-    if (drawsNothing(m_theirs)) {
-        const QRgb c = m_theirs.pixel(0, 0);
-        m_fitNote = tr("Nothing is drawn: every pixel of your image is (%1, %2, %3). No "
-                       "convention, fit or mistake is assumed.")
-                        .arg(qRed(c))
-                        .arg(qGreen(c))
-                        .arg(qBlue(c));
-    }
-    if (const auto other = otherConvention(*t.scene, t.settings, m_theirs, m_comparison)) {
-        m_otherConvention = other->settings.convention;
-        m_fitNote = tr("Your image follows the %1 convention: made so, this run differs in %2 "
-                       "pixels, not %3. The Scene panel's Convention sets it.")
-                        .arg(QString::fromStdString(conventionName(*m_otherConvention)))
-                        .arg(other->comparison.differing())
-                        .arg(m_comparison.differing());
-    }
-    if (const auto fit = estimateFit(reference, m_theirs, m_comparison); fit && !m_otherConvention)
-        m_fitNote = tr("Your drawing covers (%1, %2) to (%3, %4), the lecture's (%5, %6) to "
-                       "(%7, %8): about %9 times its size, moved by (%10, %11). Another fit rule? "
-                       "pipestep-cli diff compares under your fit.")
-                        .arg(fit->theirs.left())
-                        .arg(fit->theirs.top())
-                        .arg(fit->theirs.right())
-                        .arg(fit->theirs.bottom())
-                        .arg(fit->reference.left())
-                        .arg(fit->reference.top())
-                        .arg(fit->reference.right())
-                        .arg(fit->reference.bottom())
-                        .arg(QString::number(fit->scale, 'f', 2))
-                        .arg(QString::number(fit->dx, 'f', 0))
-                        .arg(QString::number(fit->dy, 'f', 0));
     emit changed();
 }
 

@@ -35,10 +35,12 @@ public:
     const QImage& theirs() const { return m_theirs; }
     const ImageComparison& comparison() const { return m_comparison; }
     const QImage& difference() const { return m_difference; } // a pixel a pixel
-    const std::vector<Candidate>& diagnosis() const { return m_diagnosis; }
-    // The drawn boxes' disagreement, when there is one: another fit rule, in a sentence; or
-    // that their image follows the other convention.
-    const QString& fitNote() const { return m_fitNote; }
+    // The diagnosis of their image against the lecture's run (these settings without the
+    // mistakes turned on), made when it opens, as `pipestep-cli diff --diagnose` makes it.
+    const ImageDiagnosis& diagnosis() const { return m_diagnosis; }
+    // What the diagnosis found besides the ranking, in diff's sentences: nothing drawn, their
+    // fit, their convention, coverage against colour, the polygons most wrong.
+    QString fitNote() const;
     // What pixel (x, y) of their image is against the lecture's, in words.
     QString pixelText(int x, int y) const;
 
@@ -53,9 +55,7 @@ private:
     QImage m_theirs;
     ImageComparison m_comparison;
     QImage m_difference;
-    std::vector<Candidate> m_diagnosis;
-    QString m_fitNote;
-    std::optional<Convention> m_otherConvention; // the one their image fits better, if so
+    ImageDiagnosis m_diagnosis;
 };
 
 } // namespace pipestep

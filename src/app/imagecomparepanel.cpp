@@ -100,8 +100,14 @@ void ImageComparePanel::refresh()
                       .arg(c.counts[k]);
     }
     m_ui->legend->setText(legend);
-    m_ui->fitNote->setText(m_compare->fitNote());
-    const std::vector<Candidate>& ranked = m_compare->diagnosis();
+    QString note = m_compare->fitNote();
+    if (const auto assumed = m_compare->diagnosis().conventionAssumed;
+        assumed && *assumed != m_controller->trace().settings.convention)
+        note += ' ' + tr("The run shown is %1: the Scene panel's Convention sets it.")
+                          .arg(QString::fromStdString(
+                              conventionName(m_controller->trace().settings.convention)));
+    m_ui->fitNote->setText(note);
+    const std::vector<Candidate>& ranked = m_compare->diagnosis().ranked;
     if (ranked.empty()) {
         m_ui->diagnosisLabel->setText(
             c.differing() == 0 ? tr("Nothing to diagnose.")
@@ -110,9 +116,12 @@ void ImageComparePanel::refresh()
         m_ui->diagnosisList->hide();
         return;
     }
-    m_ui->diagnosisLabel->setText(tr("Which mistake would draw it? The lecture's pipeline made "
-                                     "with each mistake on purpose, and each pair, best first. "
-                                     "Click one to turn it on:"));
+    m_ui->diagnosisLabel->setText(
+        namesABest(ranked)
+            ? tr("Which mistake would draw it? The lecture's pipeline made with each mistake on "
+                 "purpose, and each pair, best first. Click one to turn it on:")
+            : tr("No known mistake draws this: none draws half of the differing pixels as "
+                 "yours. The nearest, for what they are worth (click one to turn it on):"));
     for (size_t k = 0; k < ranked.size() && k < 8; ++k) {
         const Candidate& candidate = ranked[k];
         auto* item = new QListWidgetItem(
@@ -128,7 +137,7 @@ void ImageComparePanel::refresh()
 
 void ImageComparePanel::turnOn(int row)
 {
-    const std::vector<Candidate>& ranked = m_compare->diagnosis();
+    const std::vector<Candidate>& ranked = m_compare->diagnosis().ranked;
     if (row < 0 || row >= static_cast<int>(ranked.size()) || !m_controller->hasTrace())
         return;
     Settings s = m_controller->settings();

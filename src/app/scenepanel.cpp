@@ -93,7 +93,7 @@ void ScenePanel::connectControls()
         const auto convention = static_cast<Convention>(index);
         m_ui->conventionLine->setText(QString::fromStdString(conventionMeaning(convention)));
         change(tr("the %1 convention").arg(QString::fromStdString(conventionName(convention))),
-               [convention](Settings& s) { s.convention = convention; });
+               [convention](Settings& s) { setConvention(s, convention); });
     });
     {
         QFont quiet = m_ui->conventionLine->font(); // as the mistakes' lines, in their own voice

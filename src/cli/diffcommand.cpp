@@ -200,70 +200,8 @@ bool readReference(const QCommandLineParser& parser, DiffReference& r, QString& 
     return true;
 }
 
-// Their fit, taken only when the lecture's run under it is much nearer their image: a mistake
-// can change the drawn box too (the far side drawn, a polygon lost). Reset when not taken.
-void takeTheirFit(DiffReference& r, const QImage& theirs, ImageComparison& comparison,
-                  std::optional<FitEstimate>& fit)
-{
-    QString error;
-    const Settings moved = settingsWithFit(*r.trace, *fit);
-    std::shared_ptr<const Trace> refit = runToEnd(r.scene, moved, r.path, error);
-    ImageComparison again;
-    ReferenceImage movedReference;
-    if (refit) {
-        movedReference = referenceOf(*refit);
-        again = compareImages(movedReference, theirs);
-    }
-    if (!refit || again.differing() * 2 >= comparison.differing()) {
-        fit.reset();
-        return;
-    }
-    r.reference = std::move(movedReference);
-    comparison = std::move(again);
-    r.settings = moved;
-    std::printf("fit: your drawing covers (%d, %d) to (%d, %d), the lecture's (%d, %d) to "
-                "(%d, %d): compared with the lecture's run scaled by %s and moved by (%s, "
-                "%s), as your fit would\n",
-                fit->theirs.left(), fit->theirs.top(), fit->theirs.right(), fit->theirs.bottom(),
-                fit->reference.left(), fit->reference.top(), fit->reference.right(),
-                fit->reference.bottom(), qPrintable(QString::number(fit->scale, 'g', 5)),
-                qPrintable(QString::number(fit->dx, 'f', 1)),
-                qPrintable(QString::number(fit->dy, 'f', 1)));
-}
-
-// The other convention: a renderer that samples at whole numbers and truncates (the course's),
-// or at centres and rounds, differs from the other along every edge and in colours a level
-// off, without a mistake. Taken when it has no more differing pixels and more exactly equal.
-std::optional<Convention> takeTheirConvention(DiffReference& r, const QImage& theirs,
-                                              ImageComparison& comparison)
-{
-    if (comparison.differing() > 0 && !r.trace) {
-        QString why; // without the scene there is nothing to run: the comparison stands
-        r.ensureRun(why);
-    }
-    if (!r.trace)
-        return std::nullopt;
-    std::optional<OtherConvention> other =
-        otherConvention(*r.scene, r.settings, theirs, comparison);
-    if (!other)
-        return std::nullopt;
-    std::printf("convention: your image follows the %s convention (%s): compared with "
-                "the lecture's run under it (%lld pixels differ under %s, %lld under "
-                "%s)\n",
-                conventionName(other->settings.convention).c_str(),
-                conventionMeaning(other->settings.convention).c_str(),
-                static_cast<long long>(comparison.differing()),
-                conventionName(r.settings.convention).c_str(),
-                static_cast<long long>(other->comparison.differing()),
-                conventionName(other->settings.convention).c_str());
-    r.reference = std::move(other->reference);
-    comparison = std::move(other->comparison);
-    r.settings = other->settings;
-    return r.settings.convention;
-}
-
-// The comparison's pixel classes on stdout, and the diagnosis's best line with its advice.
-void printComparison(const ImageComparison& comparison, const std::vector<Candidate>* diagnosis)
+// The comparison's pixel classes on stdout.
+void printClasses(const ImageComparison& comparison)
 {
     const auto count = [&](ImageVerdict v) {
         return static_cast<long long>(comparison.counts[static_cast<int>(v)]);
@@ -274,10 +212,22 @@ void printComparison(const ImageComparison& comparison, const std::vector<Candid
                 static_cast<long long>(comparison.total()), count(ImageVerdict::Hole),
                 count(ImageVerdict::Extra), count(ImageVerdict::WrongColour),
                 count(ImageVerdict::OtherPolygon), count(ImageVerdict::Rounding));
-    if (diagnosis) {
-        std::printf("%s\n", qPrintable(diagnosisLine(*diagnosis)));
-        if (!diagnosis->empty())
-            std::printf("%s\n", mistakesAdvice(diagnosis->front().mistakes).c_str());
+}
+
+// The diagnosis's sentences (diagnosis.h), as the window shows them: the fit, the convention
+// and nothing-drawn before the classes, the rest after; the best line and its advice as they
+// are (and that nothing is drawn), the others under their key.
+void printSentences(const std::vector<DiagnosisSentence>& sentences, bool beforeClasses)
+{
+    for (const DiagnosisSentence& s : sentences) {
+        const QByteArray key(s.key);
+        const bool before = key == "fit" || key == "convention" || key == "nothing";
+        if (before != beforeClasses)
+            continue;
+        if (key == "best" || key == "advice" || key == "nothing")
+            std::printf("%s\n", qPrintable(s.text));
+        else
+            std::printf("%s: %s\n", s.key, qPrintable(s.text));
     }
 }
 
@@ -292,46 +242,47 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
     r.path = a;
     if (!readReference(parser, r, error))
         return fail("diff", error);
-    const ReferenceImage& reference = r.reference;
-    if (theirs.size() != reference.image.size())
+    if (theirs.size() != r.reference.image.size())
         return fail("diff", QStringLiteral("%1 is %2 x %3 pixels, the lecture's window %4 x %5: "
                                            "render the snapshot at your renderer's size "
                                            "(--size %2x%3)")
                                 .arg(imagePath)
                                 .arg(theirs.width())
                                 .arg(theirs.height())
-                                .arg(reference.image.width())
-                                .arg(reference.image.height()));
+                                .arg(r.reference.image.width())
+                                .arg(r.reference.image.height()));
 
-    ImageComparison comparison = compareImages(reference, theirs);
-    const bool diagnosing = parser.isSet("diagnose") && !drawsNothing(theirs);
-    if (drawsNothing(theirs)) {
-        const QRgb c = theirs.pixel(0, 0);
-        std::printf("nothing is drawn: every pixel of your image is (%d, %d, %d); no convention, "
-                    "fit or mistake is assumed\n",
-                    qRed(c), qGreen(c), qBlue(c));
+    // The same diagnosis as the window's (diagnosis.h), made from the snapshot's scene and
+    // settings whenever the images differ.
+    ImageDiagnosis d;
+    d.reference = r.reference;
+    d.comparison = compareImages(r.reference, theirs);
+    d.lecture = r.settings;
+    d.nothingDrawn = drawsNothing(theirs);
+    const bool diagnosing = parser.isSet("diagnose");
+    const bool differs = d.comparison.differing() > 0 || d.nothingDrawn;
+    if (differs) {
+        if (!r.scene && !snapshotRun(r.path, r.scene, r.settings, error))
+            return fail("diff", error);
+        if (!diagnoseImage(r.scene, r.settings, theirs, diagnosing, d, error))
+            return fail("diff", error);
     }
-    std::optional<FitEstimate> fit = estimateFit(reference, theirs, comparison);
-    // Another fit, or a diagnosis, runs the scene again.
-    if ((fit || diagnosing) && !r.ensureRun(error))
-        return fail("diff", error);
-    if (fit)
-        takeTheirFit(r, theirs, comparison, fit);
-    const std::optional<Convention> conventionAssumed = takeTheirConvention(r, theirs, comparison);
-    std::vector<Candidate> diagnosis;
-    if (diagnosing && comparison.differing() > 0)
-        diagnosis = diagnose(*r.scene, r.settings, comparison, theirs);
-
+    const std::vector<DiagnosisSentence> sentences = diagnosisSentences(d);
     const std::vector<ExportFile> files = {
-        {"diff.png", pngBytes(comparisonPicture(reference, theirs, comparison))},
-        {"diff.csv", comparisonCsv(comparison)},
-        {"summary.json", comparisonSummary(a, imagePath, comparison, fit,
-                                           diagnosing ? &diagnosis : nullptr, conventionAssumed)}};
+        {"diff.png",
+         pngBytes(comparisonPicture(d.reference, theirs, d.comparison, assumedText(d)))},
+        {"diff.csv", comparisonCsv(d.comparison)},
+        {"summary.json", comparisonSummary(a, imagePath, d.comparison, d.fitAssumed,
+                                           diagnosing && !d.nothingDrawn ? &d.ranked : nullptr,
+                                           d.conventionAssumed)}};
     if (!writeExportFiles(parser.value("out"), files, error, OutputSet::Comparison,
                           comparisonInputs({a, imagePath})))
         return fail("diff", error, IoFailure);
-    printComparison(comparison, diagnosing && comparison.differing() > 0 ? &diagnosis : nullptr);
-    return comparison.differing() == 0 ? Success : Differ;
+    printSentences(sentences, true);
+    printClasses(d.comparison);
+    if (differs)
+        printSentences(sentences, false);
+    return d.comparison.differing() == 0 ? Success : Differ;
 }
 
 } // namespace

@@ -245,7 +245,11 @@ bool SettingsOptions::read(const QCommandLineParser& parser, Settings& settings,
                         .arg(parser.value("convention"));
             return false;
         }
-        settings.convention = *convention;
+        // Without --ambient the convention's default goes with it.
+        if (parser.isSet("ambient"))
+            settings.convention = *convention;
+        else
+            setConvention(settings, *convention);
     }
     if (parser.isSet("shading")) {
         const auto shading = shadingFromName(parser.value("shading").toStdString());

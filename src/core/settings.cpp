@@ -280,6 +280,19 @@ std::string conventionMeaning(Convention convention)
                  "ymin <= y + 0.5 < ymax, pixels xL <= x + 0.5 < xR, colours rounded to 8 bits";
 }
 
+glm::dvec3 defaultAmbient(Convention convention)
+{
+    return glm::dvec3(convention == Convention::Comp261 ? 128.0 / 255.0 : 0.5);
+}
+
+void setConvention(Settings& settings, Convention convention)
+{
+    for (Convention other : {Convention::PixelCentres, Convention::Comp261})
+        if (other != convention && settings.ambient == defaultAmbient(other))
+            settings.ambient = defaultAmbient(convention);
+    settings.convention = convention;
+}
+
 std::optional<Shading> shadingFromName(const std::string& name)
 {
     for (Shading s : {Shading::Flat, Shading::Gouraud, Shading::Phong})

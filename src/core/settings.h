@@ -42,7 +42,7 @@ struct Settings {
     double viewPitchDegrees = 0.0;     // V = Rx(pitch) * Ry(yaw)
     double viewYawDegrees = 0.0;
     std::optional<std::vector<Light>> lights; // replaces the scene's lights when set
-    glm::dvec3 ambient{0.5, 0.5, 0.5};        // the lecture's (the course GUI's slider: 128/255)
+    glm::dvec3 ambient{0.5, 0.5, 0.5};        // the lecture's (comp261's is 128/255: see below)
     bool fit = true;
     Shading shading = Shading::Flat;
     Specular specular;     // off: the lecture's matte surfaces
@@ -94,5 +94,10 @@ std::optional<Shading> shadingFromName(const std::string& name);
 std::string conventionName(Convention convention); // "pixel-centres", "comp261"
 std::optional<Convention> conventionFromName(const std::string& name);
 std::string conventionMeaning(Convention convention); // what it samples and rounds, a line
+// The ambient light a run has when none is given: the lecture's 0.5, or under comp261 the
+// course GUI's slider where it starts, 128 of 255 (a slider of whole levels has no 0.5).
+glm::dvec3 defaultAmbient(Convention convention);
+// Sets the convention; an ambient at the other convention's default takes this one's.
+void setConvention(Settings& settings, Convention convention);
 
 } // namespace pipestep

@@ -358,8 +358,9 @@ std::optional<OtherConvention> otherConvention(const Scene& scene, const Setting
         return std::nullopt; // with nothing drawn, no convention shows
     OtherConvention other;
     other.settings = settings;
-    other.settings.convention =
-        settings.convention == Convention::Comp261 ? Convention::PixelCentres : Convention::Comp261;
+    setConvention(other.settings, settings.convention == Convention::Comp261
+                                      ? Convention::PixelCentres
+                                      : Convention::Comp261);
     Frame frame;
     if (comparison.differing() == 0 || !render(scene, other.settings, frame))
         return std::nullopt;
@@ -375,11 +376,11 @@ std::optional<OtherConvention> otherConvention(const Scene& scene, const Setting
 }
 
 QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
-                         const ImageComparison& c)
+                         const ImageComparison& c, const QString& assumed)
 {
     const int f = pictureFactor(c.width, c.height);
     const int w = c.width * f, h = c.height * f, gap = 16, caption = 28;
-    const int line = 22, legendHeight = line * (kImageVerdicts - 1) + 12;
+    const int line = 22, legendHeight = line * kImageVerdicts + 12;
     QImage image(3 * w + 4 * gap, caption + h + legendHeight + gap, QImage::Format_RGB32);
     image.fill(qRgb(255, 255, 255));
     QPainter painter(&image);
@@ -413,6 +414,10 @@ QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
                                       ? QStringLiteral(", shown as the same")
                                       : QString()));
     }
+    // What the lecture's run was made under, so that the picture says what it compares.
+    painter.drawText(
+        QRect(gap, caption + h + 6 + (kImageVerdicts - 1) * line, image.width() - 2 * gap, line),
+        Qt::AlignVCenter, assumed);
     return image;
 }
 

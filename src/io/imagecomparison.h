@@ -99,7 +99,8 @@ std::optional<OtherConvention> otherConvention(const Scene& scene, const Setting
 // dimmed.
 QImage differencePicture(const ReferenceImage& reference, const ImageComparison& comparison);
 
-// The files diff writes: the reference, their image and the difference, with a legend.
+// The files diff writes: the reference, their image and the difference, with a legend and
+// `assumed`, a line saying what the reference was made under.
 QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
-                         const ImageComparison& comparison);
+                         const ImageComparison& comparison, const QString& assumed);
 } // namespace pipestep

@@ -189,7 +189,11 @@ public:
             const auto convention = conventionFromName(v->isString() ? v->text : "");
             if (!convention)
                 return fail("convention", v->line, "convention must be pixel-centres or comp261");
-            s.convention = *convention;
+            // Without an ambient of its own the convention's default goes with it.
+            if (o.contains("ambient"))
+                s.convention = *convention;
+            else
+                setConvention(s, *convention);
         }
         if (const JsonValue* v = o.find("shading")) {
             const auto shading = shadingFromName(v->isString() ? v->text : "");
