@@ -144,6 +144,18 @@ void TestCli::renderOptionsAreEchoed()
     QCOMPARE(read["ambient"].toArray(), (QJsonArray{128.0 / 255.0, 64.0 / 255.0, 0.25}));
     QCOMPARE(read["lights"].toArray()[0].toObject()["intensity"].toArray(),
              (QJsonArray{100.0 / 255.0, 1.0, 1.0}));
+    // --convention comp261 brings the course GUI's ambient, 128/255, unless --ambient is given.
+    const QString course = m_dir.filePath("course-ambient");
+    QCOMPARE(cli({"render", m_tetras, "--out", course, "--convention", "comp261"}).exitCode, 0);
+    QCOMPARE(json(course + "/manifest.json")["settings"].toObject()["ambient"].toArray(),
+             (QJsonArray{128.0 / 255.0, 128.0 / 255.0, 128.0 / 255.0}));
+    const QString given = m_dir.filePath("given-ambient");
+    QCOMPARE(cli({"render", m_tetras, "--out", given, "--convention", "comp261", "--ambient",
+                  "0.5,0.5,0.5"})
+                 .exitCode,
+             0);
+    QCOMPARE(json(given + "/manifest.json")["settings"].toObject()["ambient"].toArray(),
+             (QJsonArray{0.5, 0.5, 0.5}));
 }
 
 void TestCli::untilPolygonStopsPartWay()
@@ -285,7 +297,8 @@ void TestCli::aSettingsFileIsCheckedLikeALesson()
          "rounded-spans, truncated-spans, slide-nz, cull-sign, no-cull, light-not-rotated, "
          "light-translated, "
          "light-not-normalised, normal-not-normalised, clamp-before-reflectance, depth-reversed, "
-         "depth-starts-at-zero, last-row-drawn, y-up, light-reversed)"},
+         "depth-starts-at-zero, last-row-drawn, y-up, light-reversed, normal-reversed, "
+         "channels-reversed)"},
         {R"({"mistakes": "rounded-spans"})", "1: mistakes: mistakes must be a list of names"},
         {R"([1, 2])", "1: not a JSON object of settings"},
         {"{\"fit\": tru", "1: not valid JSON: not a JSON value"},

@@ -7,6 +7,7 @@
 #include "cursor.h"
 #include "edgelist.h"
 #include "pipeline.h"
+#include "settingsreader.h"
 #include "transforms.h"
 
 #include <QTest>
@@ -25,6 +26,7 @@ private slots:
     void zBufferColoursBetweenTheLines();
     void shadingIsTruncatedToEightBits();
     void aTypedFractionGivesTheCoursesWholeNumber();
+    void theCoursesAmbientGoesWithItsConvention();
     void hidingIsTheSameUnderBoth();
     void rotationIsTheSameUnderBoth();
     void sharedEdgesStayWatertight();
@@ -245,6 +247,47 @@ void TestConvention::aTypedFractionGivesTheCoursesWholeNumber()
     // A value truly below a whole number still truncates: 99.9 of 255 is 99.
     QCOMPARE(colourByte(99.9 / 255.0, true), 99);
     QCOMPARE(colourByte(99.9 / 255.0, false), 100);
+}
+
+void TestConvention::theCoursesAmbientGoesWithItsConvention()
+{
+    // The course GUI's ambient slider starts at 128 of 255: under comp261 that is the default,
+    // under the lecture's convention 0.5; one given stays as given.
+    QCOMPARE(defaultAmbient(Convention::PixelCentres), glm::dvec3(0.5));
+    QCOMPARE(defaultAmbient(Convention::Comp261), glm::dvec3(128.0 / 255.0));
+    Settings s;
+    setConvention(s, Convention::Comp261);
+    QCOMPARE(s.ambient, glm::dvec3(128.0 / 255.0));
+    setConvention(s, Convention::PixelCentres);
+    QCOMPARE(s.ambient, glm::dvec3(0.5));
+    s.ambient = glm::dvec3(0.2);
+    setConvention(s, Convention::Comp261);
+    QCOMPARE(s.ambient, glm::dvec3(0.2));
+    // A settings file: the convention alone brings its ambient, with one it keeps that.
+    Settings read;
+    ReadError error;
+    QVERIFY(readSettingsText(R"({"convention": "comp261"})", "a.json", read, error));
+    QCOMPARE(read.ambient, glm::dvec3(128.0 / 255.0));
+    Settings given;
+    QVERIFY(readSettingsText(R"({"ambient": [0.5, 0.5, 0.5], "convention": "comp261"})", "b.json",
+                             given, error));
+    QCOMPARE(given.ambient, glm::dvec3(0.5));
+    // A white polygon lit edge-on (cos = 0), ambient alone: the course's (int) (255 x 128/255)
+    // = 128, where an ambient of 0.5 truncates 127.5 to 127.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 5}, {5, 10, 5}, {10, 0, 5}}, {255, 255, 255});
+    Light edgeOn;
+    edgeOn.direction = {1, 0, 0}; // cos = 0: ambient alone
+    scene->lights.push_back(edgeOn);
+    Settings course = windowOf(12, Convention::PixelCentres);
+    setConvention(course, Convention::Comp261);
+    const auto trace = run(scene, course);
+    QVERIFY(trace);
+    QCOMPARE(qRed(colourImage(*trace, trace->finalBuffers).pixel(5, 3)), 128);
+    Settings half = windowOf(12, Convention::Comp261);
+    half.ambient = glm::dvec3(0.5);
+    const auto halfTrace = run(scene, half);
+    QCOMPARE(qRed(colourImage(*halfTrace, halfTrace->finalBuffers).pixel(5, 3)), 127);
 }
 
 void TestConvention::hidingIsTheSameUnderBoth()

@@ -297,7 +297,7 @@ void TestLessonWindow::aMistakeAskedForIsNamedNowhere()
         }
         QVERIFY2(!named().isEmpty(), info->name);
     }
-    QCOMPARE(asked, 5);
+    QCOMPARE(asked, 6); // lesson 14's six pictures
 }
 
 void TestLessonWindow::lessonBringsItsPanelForward()

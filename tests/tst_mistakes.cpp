@@ -48,6 +48,7 @@ private slots:
     void lightTranslatedMovesWithTheFit();
     void lightNotNormalisedScalesTheCosine();
     void lightReversedShinesFromBehind();
+    void normalReversedTurnsCullAndShading();
     void normalNotNormalisedScalesTheCosine();
     void clampBeforeReflectance();
     void depthReversedKeepsTheFarthest();
@@ -177,6 +178,44 @@ void TestMistakes::lightReversedShinesFromBehind()
     QVERIFY2(cosine.find("away from the light") != std::string::npos, cosine.c_str());
     QVERIFY(explanationText(shadingExplanation(*mistaken, 0)).find("light-reversed") !=
             std::string::npos);
+}
+
+void TestMistakes::normalReversedTurnsCullAndShading()
+{
+    // (0, 0) (0, 10) (10, 0): a = (0, 10, 0), b = (10, -10, 0), a x b = (0, 0, -100): the
+    // lecture draws it. b x a = (0, 0, 100): n.z > 0, culled. (0, 0) (10, 0) (0, 10): a = (10, 0,
+    // 0), b = (-10, 10, 0), a x b = (0, 0, 100), culled by the lecture; b x a = (0, 0, -100)
+    // drawn, n^ = (0, 0, -1), and with the light (0.6, 0, -0.8) cos = 0.8: O = (0.1 + 0.8) R /
+    // 255 = (180, 90, 45) / 255.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 5}, {0, 10, 5}, {10, 0, 5}}, {200, 100, 50});
+    scene->addPolygon({{0, 0, 5}, {10, 0, 5}, {0, 10, 5}}, {200, 100, 50});
+    Light l;
+    l.direction = {0.6, 0, -0.8};
+    scene->lights.push_back(l);
+    Settings s;
+    s.width = s.height = 20;
+    s.fit = false;
+    s.ambient = glm::dvec3(0.1);
+    const auto lecture = run(scene, s);
+    s.mistakes = mistakeBit(Mistake::NormalReversed);
+    const auto reversed = run(scene, s);
+    QVERIFY(lecture && reversed);
+    QCOMPARE(lecture->polygons[0].status, PolygonStatus::Visible);
+    QCOMPARE(lecture->polygons[1].status, PolygonStatus::Culled);
+    QCOMPARE(reversed->polygons[0].status, PolygonStatus::Culled);
+    QCOMPARE(reversed->polygons[1].status, PolygonStatus::Visible);
+    QCOMPARE(reversed->polygons[0].normal, glm::dvec3(0, 0, 100));
+    QCOMPARE(reversed->polygons[1].normal, glm::dvec3(0, 0, -100));
+    QVERIFY(std::abs(reversed->cosine(1, 0) - 0.8) < 1e-12);
+    compareColour(reversed->polygons[1].colour, glm::dvec3(180, 90, 45) / 255.0);
+    // The working says which cross product it took.
+    const std::string normal = explanationText(normalExplanation(*reversed, 1));
+    QVERIFY2(normal.find("n = b \u00d7 a (the normal-reversed mistake)") != std::string::npos,
+             normal.c_str());
+    QVERIFY2(normal.find("n.z = a_y b_x - a_x b_y = 0.0000 \u00d7 (-10.0000) - 10.0000 \u00d7 "
+                         "10.0000 = -100.0000") != std::string::npos,
+             normal.c_str());
 }
 
 void TestMistakes::normalNotNormalisedScalesTheCosine()

@@ -67,6 +67,7 @@ private slots:
     void aCountedStatusIsDrawnAlike();
     void aPrintedLegendLiesUnderTheDrawing();
     void aShadedPolygonIsFilledUnlessItsColourIsAsked();
+    void channelsReversedWritesBlueGreenRed();
     void emptyPixelsAreCheckeredWhenEnlarged();
     void smallImagesEnlargeInWholePixels();
     void printedPixelsAreNumberedSquares();
@@ -559,6 +560,37 @@ void TestWriters::aShadedPolygonIsFilledUnlessItsColourIsAsked()
     WireframeHidden counted;
     counted.statuses = true;
     QVERIFY(filled({Stage::Shade, 0}, counted) < 100);
+}
+
+void TestWriters::channelsReversedWritesBlueGreenRed()
+{
+    // A renderer that writes new Color(b, g, r): every pixel of its image is the lecture's with
+    // red and blue swapped, the background grey (128, 128, 128) as it was; the polygon's own
+    // colour in the Trace is the lecture's.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{2, 2, 5}, {2, 18, 5}, {18, 18, 5}}, {200, 100, 50});
+    Settings settings;
+    settings.width = 20;
+    settings.height = 20;
+    settings.fit = false;
+    const auto lecture = run(scene, settings);
+    settings.mistakes = mistakeBit(Mistake::ChannelsReversed);
+    const auto reversed = run(scene, settings);
+    QVERIFY(lecture && reversed);
+    QCOMPARE(reversed->polygons[0].colour, lecture->polygons[0].colour);
+    const QImage a = colourImage(*lecture, lecture->finalBuffers);
+    const QImage b = colourImage(*reversed, reversed->finalBuffers);
+    int swapped = 0;
+    for (int y = 0; y < 20; ++y)
+        for (int x = 0; x < 20; ++x) {
+            const QRgb p = a.pixel(x, y);
+            QCOMPARE(b.pixel(x, y), qRgb(qBlue(p), qGreen(p), qRed(p)));
+            swapped += qRed(p) != qBlue(p);
+        }
+    // The triangle's pixels: no light, so ambient alone, 0.5 x (200, 100, 50) = (100, 50, 25).
+    QVERIFY(swapped > 100);
+    QCOMPARE(a.pixel(10, 12), qRgb(100, 50, 25));
+    QCOMPARE(b.pixel(10, 12), qRgb(25, 50, 100));
 }
 
 void TestWriters::emptyPixelsAreCheckeredWhenEnlarged()

@@ -301,10 +301,12 @@ int diffCommand(const QStringList& arguments)
         "as rounding), a hole, extra, another polygon's colour, or a wrong colour. It writes "
         "diff.png (the lecture's, yours and the difference), diff.csv (per polygon: pixels it "
         "should own, right, wrong, missing, its colour and the median you drew) and "
-        "summary.json. A drawing scaled or moved against the lecture's fit is compared with the "
-        "lecture's run under that fit, and said so. --diagnose runs the lecture's pipeline with "
-        "each mistake on purpose, and each pair, and names the one that draws most of the "
-        "differing pixels as yours does.");
+        "summary.json. A drawing scaled or moved against the lecture's fit, in the same "
+        "proportions, is compared with the lecture's run under that fit, and one that covers "
+        "the pixels of the other convention under it; each is said so. --diagnose runs the "
+        "lecture's pipeline with each mistake on purpose, and each pair, and names the one "
+        "that draws most of the differing pixels as yours does when it draws at least half of "
+        "them (best=none otherwise).");
     parser.addPositionalArgument("A", "A snapshot folder, or a scene file.");
     parser.addPositionalArgument("B", "A snapshot folder, a scene file, or a PNG image.");
     parser.addOption({"out", "The folder to write the difference to (created if missing).", "DIR"});

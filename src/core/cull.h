@@ -133,6 +133,7 @@ struct FacingTest {
     int component = 2;             // of n: 1 for y, 2 for z
     int sign = 1;                  // away iff sign * n[component] > 0; 0: never away
     const char* mistake = nullptr; // the mistake's name, or none
+    bool reversed = false;         // n = b x a (normal-reversed), not a x b
 
     bool operator==(const FacingTest&) const = default;
     bool away(const glm::dvec3& normal) const { return sign * normal[component] > 0.0; }
@@ -160,7 +161,7 @@ inline PolygonStatus classifyPolygon(PolygonCorners screen, int width, int heigh
                                      int* from = nullptr)
 {
     const LectureNormal lecture = lectureNormal(screen);
-    normal = lecture.n;
+    normal = facing.reversed ? -lecture.n : lecture.n;
     if (from)
         *from = lecture.from;
     // (An n of exactly 0 with area left: operations shrank the polygon below what a double

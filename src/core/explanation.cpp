@@ -108,13 +108,24 @@ Explanation normalExplanation(const Trace& trace, int polygon)
     line += " = ";
     line += vector4(b);
     addLine(e, line);
-    addLine(e,
-            std::string("n = a \u00d7 b = (a_{y} b_{z} - a_{z} b_{y}, a_{z} b_{x} - a_{x} b_{z}, "
-                        "a_{x} b_{y} - a_{y} b_{x}) = ")
-                .append(vector4(n)));
-    std::string z("n.z = a_{x} b_{y} - a_{y} b_{x} = ");
-    z.append(factor(a.x)).append(" \u00d7 ").append(factor(b.y)).append(" - ");
-    z.append(factor(a.y)).append(" \u00d7 ").append(factor(b.x)).append(" = ").append(n4(n.z));
+    // The normal-reversed mistake takes b x a, each component's products the other way round.
+    const bool reversed = trace.rules.facing.reversed;
+    addLine(e, std::string(reversed ? "n = b \u00d7 a (the normal-reversed mistake) = (a_{z} "
+                                      "b_{y} - a_{y} b_{z}, a_{x} b_{z} - a_{z} b_{x}, a_{y} "
+                                      "b_{x} - a_{x} b_{y}) = "
+                                    : "n = a \u00d7 b = (a_{y} b_{z} - a_{z} b_{y}, a_{z} b_{x} "
+                                      "- a_{x} b_{z}, a_{x} b_{y} - a_{y} b_{x}) = ")
+                   .append(vector4(n)));
+    std::string z(reversed ? "n.z = a_{y} b_{x} - a_{x} b_{y} = "
+                           : "n.z = a_{x} b_{y} - a_{y} b_{x} = ");
+    const double first[2] = {reversed ? a.y : a.x, reversed ? b.x : b.y};
+    const double second[2] = {reversed ? a.x : a.y, reversed ? b.y : b.x};
+    z.append(factor(first[0])).append(" \u00d7 ").append(factor(first[1])).append(" - ");
+    z.append(factor(second[0]))
+        .append(" \u00d7 ")
+        .append(factor(second[1]))
+        .append(" = ")
+        .append(n4(n.z));
     addLine(e, z);
     if (record.status != PolygonStatus::Degenerate)
         addLine(e, std::string("|n| = ")

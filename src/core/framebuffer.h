@@ -23,6 +23,8 @@ struct ZBufferRule {
     // The comp261 convention: pixel x sampled at x itself, not x + 0.5, and colours truncated
     // to 8 bits.
     bool wholeNumbers = false;
+    // Stage 5 writes a colour as (b, g, r): channels-reversed.
+    bool channelsReversed = false;
 
     // Whether a write of depth z over `before` passes: z < before, or z > before.
     bool passes(float z, float before) const { return farthest ? before < z : z < before; }

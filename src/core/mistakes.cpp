@@ -95,6 +95,16 @@ const std::vector<MistakeInfo>& mistakeTable()
          "Your light shines from the other side: d points from the surface towards the light, so "
          "take cos = n^ . d^ with d as the file gives it, not its negative.",
          nullptr, [](RunRules& r) { r.light.towardsLight = false; }},
+        {Mistake::NormalReversed, "normal-reversed",
+         "n = b x a, the cross product the other way round: the cull and the shading both turned",
+         "Your normal points the wrong way: take n = a x b with a = v2 - v1 and b = v3 - v2, in "
+         "that order; b x a culls the faces turned to the viewer and shades the rest from behind.",
+         nullptr, [](RunRules& r) { r.facing.reversed = true; }},
+        {Mistake::ChannelsReversed, "channels-reversed",
+         "new Color(b, g, r): the colour's channels written the other way round",
+         "Your red and blue are swapped: write a colour's channels in the order red, green, "
+         "blue.",
+         nullptr, [](RunRules& r) { r.zBuffer.channelsReversed = true; }},
     };
     return table;
 }

@@ -27,6 +27,8 @@ enum class Mistake : uint8_t {
     LastRowDrawn,           // draws the row at ymax too
     YUp,                    // counts rows from the bottom
     LightReversed,          // takes the light's direction from the light, not towards it
+    NormalReversed,         // n = b x a: the cull and the shading both turned round
+    ChannelsReversed,       // writes a colour's channels as (b, g, r)
 };
 
 // A set of mistakes, one bit each.

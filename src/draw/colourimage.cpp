@@ -13,7 +13,7 @@ std::vector<QRgb> ownerPalette(const Trace& trace)
     std::vector<QRgb> palette(trace.polygons.size() + 1);
     palette[0] = toRgb(glm::dvec3(backgroundGrey));
     for (size_t p = 0; p < trace.polygons.size(); ++p)
-        palette[p + 1] = toRgb(trace.polygons[p].colour, truncatesColours(trace));
+        palette[p + 1] = imageRgb(trace.polygons[p].colour, trace.rules.zBuffer);
     return palette;
 }
 

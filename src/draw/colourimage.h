@@ -28,6 +28,18 @@ inline QRgb toRgb(glm::vec3 colour, bool truncate = false)
     return toRgb(glm::dvec3(colour), truncate);
 }
 
+// A colour as stage 5 writes it into the image under a run's rule: truncated under comp261,
+// its channels the other way round under channels-reversed.
+inline QRgb imageRgb(glm::dvec3 colour, const ZBufferRule& rule)
+{
+    const QRgb rgb = toRgb(colour, rule.wholeNumbers);
+    return rule.channelsReversed ? qRgb(qBlue(rgb), qGreen(rgb), qRed(rgb)) : rgb;
+}
+inline QRgb imageRgb(glm::vec3 colour, const ZBufferRule& rule)
+{
+    return imageRgb(glm::dvec3(colour), rule);
+}
+
 // Whether a run writes its colours truncated (the comp261 convention).
 inline bool truncatesColours(const Trace& trace)
 {
@@ -43,7 +55,7 @@ inline QRgb pixelRgb(const FrameBuffer& buffers, size_t pixel, const std::vector
 {
     const int32_t owner = buffers.owner[pixel];
     if (owner >= 0 && !buffers.colour.empty())
-        return toRgb(buffers.colour[pixel], buffers.rule.wholeNumbers);
+        return imageRgb(buffers.colour[pixel], buffers.rule);
     return palette[owner + 1];
 }
 

@@ -52,7 +52,7 @@ std::vector<Candidate> diagnose(const Scene& scene, const Settings& settings,
         // Their background stands for the grey, so a chosen background is no difference.
         palette.assign(frame.polygonColours.size() + 1, comparison.theirBackground);
         for (size_t p = 0; p < frame.polygonColours.size(); ++p)
-            palette[p + 1] = toRgb(frame.polygonColours[p], frame.buffers.rule.wholeNumbers);
+            palette[p + 1] = imageRgb(frame.polygonColours[p], frame.buffers.rule);
         Candidate candidate{set, 0, 0, differing};
         const FrameBuffer& b = frame.buffers;
         for (int y = 0; y < comparison.height; ++y) {

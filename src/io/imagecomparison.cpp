@@ -71,7 +71,7 @@ ReferenceImage referenceOf(const Frame& frame, const Settings& settings, int pol
     std::vector<QRgb> palette(frame.polygonColours.size() + 1);
     palette[0] = toRgb(glm::dvec3(backgroundGrey));
     for (size_t p = 0; p < frame.polygonColours.size(); ++p)
-        palette[p + 1] = toRgb(frame.polygonColours[p], frame.buffers.rule.wholeNumbers);
+        palette[p + 1] = imageRgb(frame.polygonColours[p], frame.buffers.rule);
     for (int y = 0; y < settings.height; ++y) {
         auto* line = reinterpret_cast<QRgb*>(image.scanLine(y));
         const size_t row = static_cast<size_t>(y) * settings.width;
