@@ -33,6 +33,20 @@ add_test(NAME lesson-oracle
     COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/lesson_oracle.py
             ${PROJECT_SOURCE_DIR}/lessons)
 
+# Students' renderers (tests/students/renderer.py, the course's convention, correct and with
+# bugs) given to pipestep-cli diff --diagnose: a correct one is told nothing, 9 in 10 bugs are
+# named so that the named mistakes draw the picture, the others told nothing known draws them.
+# About two and a half minutes: in the release build only, not again under the sanitizers.
+add_test(NAME student-renderers
+    COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/students/check.py
+            $<TARGET_FILE:pipestep-cli> ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes
+            ${CMAKE_CURRENT_BINARY_DIR}/students)
+set_tests_properties(student-renderers PROPERTIES ENVIRONMENT "${PIPESTEP_TEST_ENVIRONMENT}"
+    TIMEOUT 1200)
+if(PIPESTEP_SANITIZE)
+    set_property(TEST student-renderers PROPERTY DISABLED TRUE)
+endif()
+
 pipestep_test(transforms LIBS pipestep_core)
 pipestep_test(cull LIBS pipestep_core)
 pipestep_test(shading LIBS pipestep_core)

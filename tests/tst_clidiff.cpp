@@ -251,6 +251,7 @@ void TestCliDiff::yourImageAgainstTheLectures()
     QVERIFY(!diagnosis.isEmpty() && diagnosis.size() <= 5);
     QCOMPARE(diagnosis[0].toObject()["mistakes"].toArray(), QJsonArray{"cull-sign"});
     QCOMPARE(diagnosis[0].toObject()["explains"].toDouble(), 1.0);
+    QCOMPARE(summary["best"].toArray(), QJsonArray{"cull-sign"});
     // The pixels that differ are those of the two images that differ, counted here.
     const QImage lecture(own), theirs(QDir(wrong).filePath("image.png"));
     int differ = 0;

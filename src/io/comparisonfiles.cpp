@@ -80,6 +80,8 @@ QByteArray comparisonSummary(const QString& reference, const QString& image,
                 {"advice", QString::fromStdString(mistakesAdvice(candidate.mistakes))}});
         }
         summary["diagnosis"] = ranked;
+        // The best, when one is named (diagnosis.h's threshold), as the best= line says.
+        summary["best"] = namesABest(*diagnosis) ? ranked[0].toObject()["mistakes"] : QJsonValue();
     }
     return QJsonDocument(summary).toJson(QJsonDocument::Indented);
 }

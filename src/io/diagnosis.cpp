@@ -72,17 +72,21 @@ std::vector<Candidate> diagnose(const Scene& scene, const Settings& settings,
             all.push_back(candidate);
     }
     auto score = [](const Candidate& c) { return c.explained - c.broken; };
-    // A pair is worth naming only when its second mistake adds a real share: it draws at
-    // least a twentieth of the differing pixels more as theirs than either mistake alone.
-    const int64_t share = std::max<int64_t>(1, differing / 20);
+    // A pair is worth naming only when its second mistake adds a real share: it draws, more
+    // than either mistake alone, a twentieth of the differing pixels or half of what that
+    // mistake leaves unexplained, whichever is less (so an unrelated second mistake is not
+    // bolted onto a weak first, and a small second one is found beside a large first).
     std::vector<Candidate> kept;
     for (const Candidate& c : all) {
         bool better = true;
         if (std::popcount(c.mistakes) > 1)
-            for (const Candidate& single : all)
+            for (const Candidate& single : all) {
+                const int64_t share = std::max<int64_t>(
+                    1, std::min(differing / 20, (differing - single.explained) / 2));
                 if (std::popcount(single.mistakes) == 1 && (c.mistakes & single.mistakes) &&
                     score(single) + share > score(c))
                     better = false;
+            }
         if (better && score(c) > 0)
             kept.push_back(c);
     }
@@ -191,25 +195,39 @@ void takeTheirFit(const std::shared_ptr<const Scene>& scene, const QImage& their
     d.comparison = std::move(comparison);
 }
 
-// The other convention is taken when it covers their pixels better: along every edge a
-// renderer of one convention covers pixels the other does not, whatever its colours.
-void takeTheirConvention(const Scene& scene, const QImage& theirs, ImageDiagnosis& d)
+Convention otherThan(Convention c)
 {
-    Settings other = d.lecture;
-    setConvention(other, d.lecture.convention == Convention::Comp261 ? Convention::PixelCentres
-                                                                     : Convention::Comp261);
+    return c == Convention::Comp261 ? Convention::PixelCentres : Convention::Comp261;
+}
+
+// The convention that covers their pixels better, with `mistakes` made as well: the settings'
+// own unless the other leaves fewer pixels covered otherwise (holes and extra). Along every
+// edge a renderer of one convention covers pixels the other does not, whatever its colours;
+// a mistake that moves the picture (y-up) hides that until it is made too.
+void chooseConvention(const Scene& scene, const QImage& theirs, Convention given, Mistakes mistakes,
+                      ImageDiagnosis& d)
+{
+    Settings own = d.lecture, other = d.lecture;
+    setConvention(own, given);
+    setConvention(other, otherThan(given));
+    own.mistakes |= mistakes;
+    other.mistakes |= mistakes;
+    ReferenceImage ownPicture, otherPicture;
+    if (!rendered(scene, own, ownPicture) || !rendered(scene, other, otherPicture))
+        return;
+    d.coverageOwn = coverage(compareImages(ownPicture, theirs));
+    d.coverageOther = coverage(compareImages(otherPicture, theirs));
+    const Convention chosen = d.coverageOther < d.coverageOwn ? otherThan(given) : given;
+    d.conventionAssumed =
+        chosen != given ? std::optional<Convention>(chosen) : std::optional<Convention>();
+    if (chosen == d.lecture.convention)
+        return;
+    setConvention(d.lecture, chosen);
     ReferenceImage reference;
-    if (!rendered(scene, other, reference))
+    if (!rendered(scene, d.lecture, reference))
         return;
-    ImageComparison comparison = compareImages(reference, theirs);
-    d.coverageOwn = coverage(d.comparison);
-    d.coverageOther = coverage(comparison);
-    if (d.coverageOther >= d.coverageOwn)
-        return;
-    d.conventionAssumed = other.convention;
-    d.lecture = other;
+    d.comparison = compareImages(reference, theirs);
     d.reference = std::move(reference);
-    d.comparison = std::move(comparison);
 }
 
 } // namespace
@@ -232,10 +250,20 @@ bool diagnoseImage(const std::shared_ptr<const Scene>& scene, const Settings& se
     if (out.nothingDrawn || out.comparison.differing() == 0)
         return true;
     takeTheirFit(scene, theirs, out);
-    takeTheirConvention(*scene, theirs, out);
+    chooseConvention(*scene, theirs, settings.convention, 0, out);
     out.ranks = rankMistakes;
-    if (rankMistakes && out.comparison.differing() > 0)
-        out.ranked = diagnose(*scene, out.lecture, out.comparison, theirs);
+    if (!rankMistakes || out.comparison.differing() == 0)
+        return true;
+    out.ranked = diagnose(*scene, out.lecture, out.comparison, theirs);
+    // Decided again with the best made: ranked again if that changes the convention.
+    if (namesABest(out.ranked)) {
+        const Convention before = out.lecture.convention;
+        chooseConvention(*scene, theirs, settings.convention, out.ranked.front().mistakes, out);
+        if (out.lecture.convention != before)
+            out.ranked = out.comparison.differing() > 0
+                             ? diagnose(*scene, out.lecture, out.comparison, theirs)
+                             : std::vector<Candidate>();
+    }
     return true;
 }
 
@@ -353,7 +381,7 @@ std::vector<DiagnosisSentence> diagnosisSentences(const ImageDiagnosis& d)
     if (namesABest(d.ranked)) {
         const Candidate& best = d.ranked.front();
         QString text = QString::fromStdString(mistakesAdvice(best.mistakes));
-        if (best.explains() < 0.95)
+        if (best.explains() < 0.99)
             text += QStringLiteral(" It draws %1 of what differs as yours: something else "
                                    "differs as well.")
                         .arg(percent(best.explains()));
