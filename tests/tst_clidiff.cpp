@@ -233,7 +233,7 @@ void TestCliDiff::yourImageAgainstTheLectures()
     const Result same = cli({"diff", a, own, "--out", m_dir.filePath("own")});
     QCOMPARE(same.exitCode, 0);
     QCOMPARE(same.out, QString("pixels_differ=0 of 360000 holes=0 extra=0 wrong_colour=0 "
-                               "other_polygon=0 rounding=0\n"));
+                               "other_polygon=0 rounding=0 ties=0\n"));
     for (const char* name : {"diff.png", "diff.csv", "summary.json"})
         QVERIFY2(QFile::exists(m_dir.filePath(QStringLiteral("own/") + name)), name);
 

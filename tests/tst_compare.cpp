@@ -581,7 +581,7 @@ void TestCompare::yourImageIsDiagnosedAndAMistakeTurnedOn()
     const auto owner = c.trace().finalBuffers.owner;
     int pixel = 0;
     while (pixel < static_cast<int>(owner.size()) &&
-           (owner[pixel] < 0 || compare->comparison().verdicts[pixel] <= ImageVerdict::Rounding))
+           (owner[pixel] < 0 || compare->comparison().verdicts[pixel] <= ImageVerdict::Tie))
         ++pixel;
     c.selectPixel(QPoint(pixel % c.trace().width(), pixel / c.trace().width()));
     QVERIFY2(m_window->pixelPanel()->heading().contains("Your image here: ("),
@@ -622,6 +622,15 @@ void TestCompare::yourImageIsDiagnosedAndAMistakeTurnedOn()
     QCOMPARE(compare->diagnosis().conventionAssumed, std::optional(Convention::Comp261));
     QCOMPARE(compare->diagnosis().comparison.differing(), 0);
     QVERIFY(panel->candidates().isEmpty()); // nothing to diagnose under it
+    // The convention is offered; clicked, the run shown is made under it, and nothing differs.
+    auto* offer = panel->findChild<QPushButton*>("conventionButton");
+    QVERIFY(offer && offer->isVisible());
+    QCOMPARE(offer->text(), QString("Run under comp261, as your image"));
+    offer->click();
+    QCOMPARE(c.trace().settings.convention, Convention::Comp261);
+    QCOMPARE(c.trace().settings.ambient, glm::dvec3(128.0 / 255.0));
+    QCOMPARE(compare->comparison().differing(), 0);
+    QVERIFY(!offer->isVisible());
 }
 
 void TestCompare::theWindowAndDiffDiagnoseAlike()

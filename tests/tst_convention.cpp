@@ -272,6 +272,22 @@ void TestConvention::theCoursesAmbientGoesWithItsConvention()
     QVERIFY(readSettingsText(R"({"ambient": [0.5, 0.5, 0.5], "convention": "comp261"})", "b.json",
                              given, error));
     QCOMPARE(given.ambient, glm::dvec3(0.5));
+    // Levels as the course's sliders give them, in settings files and lessons alike.
+    Settings sliders;
+    QVERIFY(readSettingsText(R"({"ambient": ["128/255", "64/255", 0.25],
+        "lights": [{"direction": [0, 0, -1], "intensity": ["100/255", "255/255", 1]}]})",
+                             "c.json", sliders, error));
+    QCOMPARE(sliders.ambient, glm::dvec3(128.0 / 255.0, 64.0 / 255.0, 0.25));
+    QCOMPARE(sliders.lights->at(0).intensity, glm::dvec3(100.0 / 255.0, 1.0, 1.0));
+    for (const char* bad : {R"({"ambient": ["128/256", 0, 0]})", R"({"ambient": ["x/255", 0, 0]})",
+                            R"({"ambient": ["128", 0, 0]})"}) {
+        Settings kept;
+        QVERIFY(!readSettingsText(bad, "d.json", kept, error));
+        QVERIFY2(error.message().find("must be a number, or N/255 as the course's sliders give "
+                                      "it (\"128/255\")") != std::string::npos,
+                 error.message().c_str());
+        QCOMPARE(kept.ambient, glm::dvec3(0.5)); // nothing taken
+    }
     // A white polygon lit edge-on (cos = 0), ambient alone: the course's (int) (255 x 128/255)
     // = 128, where an ambient of 0.5 truncates 127.5 to 127.
     auto scene = std::make_shared<Scene>();

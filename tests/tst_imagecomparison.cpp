@@ -19,6 +19,7 @@ class TestImageComparison : public QObject {
     Q_OBJECT
 private slots:
     void classesWorkedByHand();
+    void anEqualDepthTieIsNoDifference();
     void aRunAgainstItsOwnImageFindsNothing();
     void truncatedColoursAreRoundingOnly();
     void anotherFitIsEstimated();
@@ -88,6 +89,45 @@ void TestImageComparison::classesWorkedByHand()
     // Their own background is theirs: black where the lecture's is grey is no difference.
     const QImage black = imageOf(4, 2, {red, red, blue, 0, blue, blue, 0, 0});
     QCOMPARE(compareImages(reference, black).differing(), 0);
+}
+
+void TestImageComparison::anEqualDepthTieIsNoDifference()
+{
+    // Two squares in the plane z = 5, red (0, 0) to (8, 8) and blue (4, 4) to (12, 12), each
+    // of two triangles. On the overlap, x and y from 4 to 7, blue meets red's depth exactly and
+    // does not pass (z < depth): the lecture keeps red, a renderer testing z <= depth draws
+    // blue. Those 16 pixels are ties, no difference; blue drawn where red is alone (0 to 3)
+    // is another polygon's colour.
+    auto scene = std::make_shared<Scene>();
+    auto square = [&](double lo, double hi, glm::dvec3 reflectance) {
+        scene->addPolygon({{lo, lo, 5}, {lo, hi, 5}, {hi, hi, 5}}, reflectance);
+        scene->addPolygon({{lo, lo, 5}, {hi, hi, 5}, {hi, lo, 5}}, reflectance);
+    };
+    square(0, 8, {255, 0, 0});
+    square(4, 12, {0, 0, 255});
+    Settings settings;
+    settings.width = settings.height = 12;
+    settings.fit = false;
+    const auto trace = run(scene, settings);
+    QVERIFY(trace);
+    const ReferenceImage reference = referenceOf(*trace);
+    int ties = 0;
+    for (int y = 0; y < 12; ++y)
+        for (int x = 0; x < 12; ++x)
+            ties += reference.tie[static_cast<size_t>(y) * 12 + x];
+    QCOMPARE(ties, 16);
+    const QRgb blueDrawn = reference.image.pixel(10, 10);
+    QImage theirs = reference.image.copy();
+    for (int y = 4; y < 8; ++y)
+        for (int x = 4; x < 8; ++x)
+            theirs.setPixel(x, y, blueDrawn);
+    ImageComparison c = compareImages(reference, theirs);
+    QCOMPARE(c.counts[static_cast<int>(ImageVerdict::Tie)], 16);
+    QCOMPARE(c.differing(), 0);
+    theirs.setPixel(1, 2, blueDrawn); // red's alone
+    c = compareImages(reference, theirs);
+    QCOMPARE(c.verdicts[2 * 12 + 1], ImageVerdict::OtherPolygon);
+    QCOMPARE(c.differing(), 1);
 }
 
 void TestImageComparison::aRunAgainstItsOwnImageFindsNothing()

@@ -234,7 +234,7 @@ void TestPresentation::onAProjector()
         QTest::keyClick(m_window, Qt::Key_PageDown);
     }
     seen.removeDuplicates();
-    QCOMPARE(seen.size(), 94); // the 14 lessons' steps, each once
+    QCOMPARE(seen.size(), 95); // the 14 lessons' steps, each once
     QVERIFY2(scrolled.isEmpty(), qPrintable("the narration scrolls at " + scrolled.join(", ")));
     QTest::keyClick(m_window, Qt::Key_P, Qt::ControlModifier | Qt::ShiftModifier);
     QVERIFY(onScreen());

@@ -23,6 +23,15 @@ ImageComparePanel::ImageComparePanel(StepController* controller, ImageCompare* c
             [this](QListWidgetItem* item) { turnOn(m_ui->diagnosisList->row(item)); });
     connect(m_ui->diagnosisList, &QListWidget::itemClicked, this,
             [this](QListWidgetItem* item) { turnOn(m_ui->diagnosisList->row(item)); });
+    connect(m_ui->conventionButton, &QPushButton::clicked, this, [this] {
+        const auto assumed = m_compare->diagnosis().conventionAssumed;
+        if (!assumed || !m_controller->hasTrace())
+            return;
+        Settings s = m_controller->settings();
+        setConvention(s, *assumed);
+        m_controller->editSettings(
+            s, tr("the %1 convention").arg(QString::fromStdString(conventionName(*assumed))));
+    });
     connect(m_ui->openButton, &QPushButton::clicked, this, &ImageComparePanel::openWanted);
     connect(m_ui->closeButton, &QPushButton::clicked, compare, &ImageCompare::close);
     connect(compare, &ImageCompare::changed, this, &ImageComparePanel::refresh);
@@ -55,6 +64,7 @@ void ImageComparePanel::refresh()
     m_ui->closeButton->setEnabled(on);
     m_ui->legend->setVisible(on);
     m_ui->fitNote->setVisible(on && !m_compare->fitNote().isEmpty());
+    m_ui->conventionButton->setVisible(false);
     m_ui->diagnosisLabel->setVisible(on);
     m_ui->diagnosisList->setVisible(on);
     m_ui->diagnosisList->clear();
@@ -92,21 +102,23 @@ void ImageComparePanel::refresh()
     QString legend;
     for (int k = 1; k < kImageVerdicts; ++k) {
         const auto v = static_cast<ImageVerdict>(k);
-        const QColor swatch =
-            v == ImageVerdict::Rounding ? QColor(80, 80, 80) : QColor(imageVerdictColour(v));
+        const QColor swatch = v == ImageVerdict::Rounding || v == ImageVerdict::Tie
+                                  ? QColor(80, 80, 80)
+                                  : QColor(imageVerdictColour(v));
         legend += tr("<span style=\"background-color:%1\">&nbsp;&nbsp;&nbsp;&nbsp;</span> "
                      "%2: %3<br>")
                       .arg(swatch.name(), QString::fromLatin1(imageVerdictName(v)).toHtmlEscaped())
                       .arg(c.counts[k]);
     }
     m_ui->legend->setText(legend);
-    QString note = m_compare->fitNote();
-    if (const auto assumed = m_compare->diagnosis().conventionAssumed;
-        assumed && *assumed != m_controller->trace().settings.convention)
-        note += ' ' + tr("The run shown is %1: the Scene panel's Convention sets it.")
-                          .arg(QString::fromStdString(
-                              conventionName(m_controller->trace().settings.convention)));
-    m_ui->fitNote->setText(note);
+    m_ui->fitNote->setText(m_compare->fitNote());
+    // The convention their image follows, offered when the run shown is made under the other.
+    const auto assumed = m_compare->diagnosis().conventionAssumed;
+    const bool offer = assumed && *assumed != m_controller->trace().settings.convention;
+    m_ui->conventionButton->setVisible(offer);
+    if (offer)
+        m_ui->conventionButton->setText(tr("Run under %1, as your image")
+                                            .arg(QString::fromStdString(conventionName(*assumed))));
     const std::vector<Candidate>& ranked = m_compare->diagnosis().ranked;
     if (ranked.empty()) {
         m_ui->diagnosisLabel->setText(

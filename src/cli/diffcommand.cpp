@@ -206,12 +206,12 @@ void printClasses(const ImageComparison& comparison)
     const auto count = [&](ImageVerdict v) {
         return static_cast<long long>(comparison.counts[static_cast<int>(v)]);
     };
-    std::printf("pixels_differ=%lld of %lld holes=%lld extra=%lld wrong_colour=%lld "
-                "other_polygon=%lld rounding=%lld\n",
-                static_cast<long long>(comparison.differing()),
-                static_cast<long long>(comparison.total()), count(ImageVerdict::Hole),
-                count(ImageVerdict::Extra), count(ImageVerdict::WrongColour),
-                count(ImageVerdict::OtherPolygon), count(ImageVerdict::Rounding));
+    std::printf(
+        "pixels_differ=%lld of %lld holes=%lld extra=%lld wrong_colour=%lld "
+        "other_polygon=%lld rounding=%lld ties=%lld\n",
+        static_cast<long long>(comparison.differing()), static_cast<long long>(comparison.total()),
+        count(ImageVerdict::Hole), count(ImageVerdict::Extra), count(ImageVerdict::WrongColour),
+        count(ImageVerdict::OtherPolygon), count(ImageVerdict::Rounding), count(ImageVerdict::Tie));
 }
 
 // The diagnosis's sentences (diagnosis.h), as the window shows them: the fit, the convention

@@ -16,6 +16,7 @@ void FrameBuffer::reset(int newWidth, int newHeight, bool perPixelColour, ZBuffe
     owner.resize(n);
     std::fill(depth.begin(), depth.end(), rule.empty);
     std::fill(owner.begin(), owner.end(), -1);
+    tie.assign(n, 0);
     if (perPixelColour) {
         colour.resize(n);
         std::fill(colour.begin(), colour.end(), glm::vec3(0.0f));

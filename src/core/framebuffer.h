@@ -40,6 +40,9 @@ struct FrameBuffer {
     std::vector<float> depth;      // rule.empty (+infinity) where nothing was drawn
     std::vector<int32_t> owner;    // polygon index, -1 where nothing was drawn
     std::vector<glm::vec3> colour; // empty for flat shading
+    // 1 where a later polygon met the nearest depth so far exactly: which of the two owns the
+    // pixel is only a matter of their order (empty where a replay does not keep it).
+    std::vector<uint8_t> tie;
     ZBufferRule rule;
 
     // The index of scanline y's first pixel in the buffers.

@@ -30,6 +30,7 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
             [&](int32_t previousOwner, uint32_t pixels) { log.overwrite(previousOwner, pixels); });
     float* depth = buffers.depth.data();
     int32_t* owner = buffers.owner.data();
+    uint8_t* ties = buffers.tie.empty() ? nullptr : buffers.tie.data();
     const size_t rowStart = buffers.rowStart(row.y);
     uint32_t drawn = 0;
     // The pixel centre x + 0.5 counted in a double: exact, as whole and half numbers are.
@@ -49,7 +50,13 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
         }
         const float before = depth[i];
         const bool passed = buffers.rule.passes(z, before); // keep the nearest surface
+        // A write that meets the nearest depth exactly ties with it (rare: one compare where
+        // the test fails); a nearer one ends the tie.
+        if (ties && !passed && z == before)
+            ties[i] = 1;
         if (passed) {
+            if (ties)
+                ties[i] = 0;
             // Only a drawn pixel has an owner to lose; asking the others would fetch their
             // owners from memory for nothing.
             if constexpr (Log::kTracksOwners)

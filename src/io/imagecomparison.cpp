@@ -28,6 +28,9 @@ struct ImageVerdictInfo {
 constexpr ImageVerdictInfo kImageVerdictTable[kImageVerdicts] = {
     {"the same", "same", PixelDifference::Same},
     {"one 8-bit level off (rounding, not a difference)", "rounding", PixelDifference::Same},
+    {"a tie (two polygons nearest at exactly the same depth: either may be drawn, not a "
+     "difference)",
+     "ties", PixelDifference::Same},
     {"a hole (your background where the lecture's draws a polygon)", "holes",
      PixelDifference::OnlyInA},
     {"extra (drawn where the lecture's has background)", "extra", PixelDifference::OnlyInB},
@@ -61,7 +64,7 @@ QRgb imageVerdictColour(ImageVerdict verdict)
 ReferenceImage referenceOf(const Trace& trace)
 {
     return {colourImage(trace, trace.finalBuffers), trace.finalBuffers.owner,
-            static_cast<int>(trace.polygons.size())};
+            trace.finalBuffers.tie, static_cast<int>(trace.polygons.size())};
 }
 
 ReferenceImage referenceOf(const Frame& frame, const Settings& settings, int polygonCount)
@@ -78,7 +81,7 @@ ReferenceImage referenceOf(const Frame& frame, const Settings& settings, int pol
         for (int x = 0; x < settings.width; ++x)
             line[x] = pixelRgb(b, row + x, palette);
     }
-    return {image, b.owner, polygonCount};
+    return {image, b.owner, b.tie, polygonCount};
 }
 
 namespace {
@@ -235,7 +238,8 @@ ImageComparison compareImages(const ReferenceImage& reference, const QImage& the
             else if (nearColour(t, c.theirBackground))
                 v = ImageVerdict::Hole;
             else if (otherPolygon(polygonOfColour, t, owner))
-                v = ImageVerdict::OtherPolygon;
+                v = !reference.tie.empty() && reference.tie[i] ? ImageVerdict::Tie
+                                                               : ImageVerdict::OtherPolygon;
             else
                 v = ImageVerdict::WrongColour;
         }
@@ -245,7 +249,7 @@ ImageComparison compareImages(const ReferenceImage& reference, const QImage& the
     for (ImageComparison::PolygonRow& row : c.polygons)
         for (size_t k = start[row.polygon]; k < start[row.polygon + 1]; ++k) {
             const ImageVerdict v = c.verdicts[order[k]];
-            if (v <= ImageVerdict::Rounding)
+            if (v <= ImageVerdict::Tie)
                 ++row.right;
             else if (v == ImageVerdict::Hole)
                 ++row.missing;
@@ -339,7 +343,7 @@ QImage differencePicture(const ReferenceImage& reference, const ImageComparison&
         const auto* lecture = reinterpret_cast<const QRgb*>(reference.image.constScanLine(y));
         for (int x = 0; x < c.width; ++x) {
             const ImageVerdict v = c.verdicts[static_cast<size_t>(y) * c.width + x];
-            if (v > ImageVerdict::Rounding) {
+            if (v > ImageVerdict::Tie) {
                 line[x] = imageVerdictColour(v);
             } else {
                 const int grey = qGray(lecture[x]) / 3 + 40; // the same, dimmed
@@ -401,7 +405,7 @@ QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
         const auto v = static_cast<ImageVerdict>(k);
         const int top = caption + h + 6 + (k - 1) * line;
         const QRect box(gap, top + 3, 14, 14);
-        if (v == ImageVerdict::Rounding)
+        if (v == ImageVerdict::Rounding || v == ImageVerdict::Tie)
             painter.fillRect(box, QColor(80, 80, 80));
         else
             painter.fillRect(box, QColor(imageVerdictColour(v)));
@@ -410,7 +414,7 @@ QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
                          QStringLiteral("%1: %2 pixels%3")
                              .arg(QString::fromLatin1(imageVerdictName(v)))
                              .arg(c.counts[k])
-                             .arg(v == ImageVerdict::Rounding
+                             .arg(v == ImageVerdict::Rounding || v == ImageVerdict::Tie
                                       ? QStringLiteral(", shown as the same")
                                       : QString()));
     }

@@ -16,11 +16,13 @@
 namespace pipestep {
 
 // How a pixel of a student's image stands against the lecture's: the same (within one 8-bit
-// level a channel, "rounding" when off by that level), a hole (their background where the
-// reference drew a polygon), extra (drawn where the reference has background), another
-// polygon's colour, or the right polygon in a wrong colour.
-enum class ImageVerdict : uint8_t { Same, Rounding, Hole, Extra, OtherPolygon, WrongColour };
-constexpr int kImageVerdicts = 6;
+// level a channel, "rounding" when off by that level), a tie (another polygon's colour where
+// two polygons are nearest at exactly the same depth, so that either may be drawn), a hole
+// (their background where the reference drew a polygon), extra (drawn where the reference has
+// background), another polygon's colour, or the right polygon in a wrong colour. Neither
+// rounding nor a tie is a difference.
+enum class ImageVerdict : uint8_t { Same, Rounding, Tie, Hole, Extra, OtherPolygon, WrongColour };
+constexpr int kImageVerdicts = 7;
 const char* imageVerdictName(ImageVerdict verdict); // "a hole (their background ...)"
 const char* imageVerdictKey(ImageVerdict verdict);  // "holes", "extra", ...
 QRgb imageVerdictColour(ImageVerdict verdict);      // compare mode's colours, for one legend
@@ -36,6 +38,7 @@ inline bool nearColour(QRgb a, QRgb b)
 struct ReferenceImage {
     QImage image; // RGB32, one pixel a pixel
     std::vector<int32_t> owner;
+    std::vector<uint8_t> tie; // 1 where the nearest depth was met again exactly (may be empty)
     int polygonCount = 0;
 };
 // The reference a run makes: traced (its final buffers), or an untraced render's frame.
@@ -57,9 +60,9 @@ struct ImageComparison {
     std::vector<PolygonRow> polygons;
 
     int64_t total() const { return static_cast<int64_t>(width) * height; }
-    // Pixels that differ beyond rounding.
-    int64_t differing() const { return counts[2] + counts[3] + counts[4] + counts[5]; }
-    bool differs(size_t pixel) const { return verdicts[pixel] > ImageVerdict::Rounding; }
+    // Pixels that differ beyond rounding and ties.
+    int64_t differing() const { return counts[3] + counts[4] + counts[5] + counts[6]; }
+    bool differs(size_t pixel) const { return verdicts[pixel] > ImageVerdict::Tie; }
 };
 
 // Their image against the reference, of the same size (the caller refuses another).

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "settingsreader.h"
 
+#include "numbertext.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
@@ -37,13 +39,33 @@ public:
         out = v->number;
         return true;
     }
+    // A light level: a number, or as the course GUI's sliders give it, "N/255" ("128/255").
+    bool level(const JsonValue* v, double& out, const std::string& field, int line,
+               const std::string& what)
+    {
+        if (!v || !v->isString())
+            return number(v, out, field, line, what);
+        const std::string_view text = v->text;
+        const size_t slash = text.find('/');
+        double n = 0.0;
+        if (slash == std::string_view::npos || text.substr(slash + 1) != "255" ||
+            readNumber(text.substr(0, slash), n) != NumberProblem::None || !std::isfinite(n))
+            return fail(field, v->line,
+                        what +
+                            " must be a number, or N/255 as the course's sliders give it "
+                            "(\"128/255\"), not \"" +
+                            std::string(text) + "\"");
+        out = n / 255.0;
+        return true;
+    }
     bool vector3(const JsonValue* v, glm::dvec3& out, const std::string& field, int line,
-                 const std::string& what)
+                 const std::string& what, bool levels = false)
     {
         if (!v || !v->isArray() || v->items.size() != 3)
             return fail(field, v ? v->line : line, what + " must be three numbers [x, y, z]");
         for (int i = 0; i < 3; ++i)
-            if (!number(&v->items[i], out[i], field, v->line, what))
+            if (!(levels ? level(&v->items[i], out[i], field, v->line, what)
+                         : number(&v->items[i], out[i], field, v->line, what)))
                 return false;
         return true;
     }
@@ -83,7 +105,7 @@ public:
         return vector3(o.find("direction"), light.direction, field, o.line,
                        "a light's direction") &&
                (!o.contains("intensity") || vector3(o.find("intensity"), light.intensity, field,
-                                                    o.line, "a light's intensity"));
+                                                    o.line, "a light's intensity", true));
     }
     bool mistakes(const JsonValue& v, Settings& s)
     {
@@ -178,7 +200,7 @@ public:
             s.lights = lights;
         }
         if (o.contains("ambient") &&
-            !vector3(o.find("ambient"), s.ambient, "ambient", o.line, "ambient"))
+            !vector3(o.find("ambient"), s.ambient, "ambient", o.line, "ambient", true))
             return false;
         if (const JsonValue* v = o.find("fit")) {
             if (!v->isBoolean())
