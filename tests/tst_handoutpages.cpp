@@ -29,6 +29,7 @@ class TestHandoutPages : public QObject {
     Q_OBJECT
 private slots:
     void aQuestionKeepsItsAnswerLine();
+    void anAnsweredQuestionKeepsItsAnswer();
     void aTableStaysWholeWithItsWords();
     void aPageThatCutsNothingGetsNoBreak();
     void aCaptionSitsUnderItsPicture();
@@ -151,6 +152,26 @@ void TestHandoutPages::aQuestionKeepsItsAnswerLine()
     const Printed printed(doc, *paper.writer);
     QCOMPARE(printed.pageOfBlockTop(asked), printed.pageOfBlock(answer));
     QCOMPARE(printed.pageOfBlockTop(asked), printed.pageOfBlock(asked - 1) + 1);
+}
+
+void TestHandoutPages::anAnsweredQuestionKeepsItsAnswer()
+{
+    // In the answers at the end, "Question 4 (step 5)" and its question are not left at the foot
+    // of a page whose next one begins with "Answer: 21081.4872" (lesson 5's last page did).
+    Paper paper;
+    const QString question = QStringLiteral(
+        "<h3>Question 4 (step 5)</h3><p>What would the slide's 'nz' be for polygon 0?</p>"
+        "<p><b>Answer: 21081.4872</b></p><p>a = v2 - v1 = (0.0000, 217.5139, 181.4264)</p>");
+    const int n = fillerThatParts(question, "Question 4", "Answer:", *paper.writer);
+    QVERIFY(n > 0);
+    QTextDocument doc;
+    doc.setHtml(filler(n) + question);
+    const int asked = blockStarting(doc, "Question 4"), answer = blockStarting(doc, "Answer:");
+    QVERIFY(Printed(doc, *paper.writer).pageOfBlockTop(asked) !=
+            Printed(doc, *paper.writer).pageOfBlock(answer));
+    QCOMPARE(keepTogether(doc, *paper.writer), std::vector<int>{asked});
+    const Printed printed(doc, *paper.writer);
+    QCOMPARE(printed.pageOfBlockTop(asked), printed.pageOfBlock(answer));
 }
 
 void TestHandoutPages::aTableStaysWholeWithItsWords()

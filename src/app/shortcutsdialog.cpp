@@ -7,7 +7,11 @@
 #include <QMenuBar>
 #include <QRegularExpression>
 #include <QScreen>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QVBoxLayout>
+
+#include <algorithm>
 
 namespace pipestep {
 
@@ -95,13 +99,33 @@ ShortcutsDialog::ShortcutsDialog(const QMenuBar* menus, QWidget* parent) : QDial
                             this);
     list->setObjectName("shortcutsList");
     list->setWordWrap(true); // a narrow screen wraps the longer names
+    list->setMargin(4);
+    // Scrolled where a screen (a projector's, a font with taller lines) has not its height, so
+    // that the OK button stays in sight.
+    auto* scroll = new QScrollArea(this);
+    scroll->setWidget(list);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
     auto* layout = new QVBoxLayout(this);
-    layout->addWidget(list);
-    if (const QScreen* s = parent ? parent->screen() : nullptr)
-        setMaximumSize(s->availableGeometry().size() * 95 / 100);
+    layout->addWidget(scroll);
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok, this);
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
     layout->addWidget(buttons);
+    // As large as the list, up to nearly the whole screen.
+    QSize most(1600, 1000);
+    if (const QScreen* s = parent ? parent->screen() : nullptr)
+        most = s->availableGeometry().size() * 95 / 100;
+    setMaximumSize(most);
+    const int width = std::min(list->sizeHint().width() + 2 * layout->contentsMargins().left() +
+                                   scroll->verticalScrollBar()->sizeHint().width(),
+                               most.width());
+    const int inside = width - 2 * layout->contentsMargins().left() -
+                       scroll->verticalScrollBar()->sizeHint().width();
+    const int height = list->heightForWidth(inside) + buttons->sizeHint().height() +
+                       layout->spacing() + layout->contentsMargins().top() +
+                       layout->contentsMargins().bottom() + 2;
+    resize(width, std::min(height, most.height()));
 }
 
 } // namespace pipestep

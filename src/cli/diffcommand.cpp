@@ -148,25 +148,14 @@ std::shared_ptr<const Trace> runToEnd(std::shared_ptr<const Scene> scene, const 
     return trace;
 }
 
-// What diff compares a student's image with: the lecture's run (its scene run again only when
-// needed), under the fit and convention assumed.
+// What diff compares a student's image with: the lecture's image as the snapshot holds it (or
+// its scene file run), and the scene and settings the diagnosis runs again when they differ.
 struct DiffReference {
     QString path; // the snapshot folder or scene file
     ReferenceImage reference;
-    std::shared_ptr<Scene> scene;
+    std::shared_ptr<Scene> scene; // read when needed (a snapshot's scene)
     Settings settings;
-    std::shared_ptr<const Trace> trace;
-
-    // The scene run to its end, if it has not been; false, and why, if it cannot.
-    bool ensureRun(QString& error)
-    {
-        if (trace)
-            return true;
-        if (!snapshotRun(path, scene, settings, error))
-            return false;
-        trace = runToEnd(scene, settings, path, error);
-        return trace != nullptr;
-    }
+    std::shared_ptr<const Trace> trace; // a scene file's run
 };
 
 // The reference read from a snapshot folder as written, or run from a scene file.

@@ -95,8 +95,10 @@ int firstCut(QTextDocument& doc, const std::set<int>& kept)
         const QString text = block.text();
         if (text.startsWith(QLatin1String("Question ")))
             question = block;
-        if (text.startsWith(QLatin1String("Your answer")) && question.isValid() &&
-            !kept.count(question.blockNumber()) &&
+        // A question on a step's page with its answer line; in the answers, with its answer.
+        const bool answer = text.startsWith(QLatin1String("Your answer")) ||
+                            text.startsWith(QLatin1String("Answer:"));
+        if (answer && question.isValid() && !kept.count(question.blockNumber()) &&
             pageOf(linesOf(question).first, page) != pageOf(linesOf(block).second - 1, page))
             return question.blockNumber();
         before = block;
