@@ -12,6 +12,7 @@ add_library(pipestep_draw STATIC
     labellayout.cpp labellayout.h
     selectedpolygon.cpp selectedpolygon.h
     wireframe.cpp wireframe.h
+    wireframelegend.cpp wireframelegend.h
 )
 target_include_directories(pipestep_draw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(Threads REQUIRED)

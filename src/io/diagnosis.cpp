@@ -208,14 +208,17 @@ void chooseConvention(const Scene& scene, const QImage& theirs, Convention given
                       ImageDiagnosis& d)
 {
     Settings own = d.lecture, other = d.lecture;
-    setConvention(own, given);
+    if (own.convention != given) // (the settings' ambient kept as given under their own)
+        setConvention(own, given);
     setConvention(other, otherThan(given));
     own.mistakes |= mistakes;
     other.mistakes |= mistakes;
+    // The run compared already is the settings' own when no mistake is added: not made again.
     ReferenceImage ownPicture, otherPicture;
-    if (!rendered(scene, own, ownPicture) || !rendered(scene, other, otherPicture))
+    const bool compared = mistakes == 0 && d.lecture.convention == given;
+    if ((!compared && !rendered(scene, own, ownPicture)) || !rendered(scene, other, otherPicture))
         return;
-    d.coverageOwn = coverage(compareImages(ownPicture, theirs));
+    d.coverageOwn = coverage(compared ? d.comparison : compareImages(ownPicture, theirs));
     d.coverageOther = coverage(compareImages(otherPicture, theirs));
     const Convention chosen = d.coverageOther < d.coverageOwn ? otherThan(given) : given;
     d.conventionAssumed =

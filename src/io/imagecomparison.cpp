@@ -354,31 +354,6 @@ QImage differencePicture(const ReferenceImage& reference, const ImageComparison&
     return image;
 }
 
-std::optional<OtherConvention> otherConvention(const Scene& scene, const Settings& settings,
-                                               const QImage& theirs,
-                                               const ImageComparison& comparison)
-{
-    if (drawsNothing(theirs))
-        return std::nullopt; // with nothing drawn, no convention shows
-    OtherConvention other;
-    other.settings = settings;
-    setConvention(other.settings, settings.convention == Convention::Comp261
-                                      ? Convention::PixelCentres
-                                      : Convention::Comp261);
-    Frame frame;
-    if (comparison.differing() == 0 || !render(scene, other.settings, frame))
-        return std::nullopt;
-    other.reference = referenceOf(frame, other.settings, static_cast<int>(scene.polygons.size()));
-    other.comparison = compareImages(other.reference, theirs);
-    const auto exact = [](const ImageComparison& c) {
-        return c.counts[static_cast<int>(ImageVerdict::Same)];
-    };
-    if (other.comparison.differing() > comparison.differing() ||
-        exact(other.comparison) <= exact(comparison))
-        return std::nullopt;
-    return other;
-}
-
 QImage comparisonPicture(const ReferenceImage& reference, const QImage& theirs,
                          const ImageComparison& c, const QString& assumed)
 {

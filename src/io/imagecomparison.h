@@ -85,19 +85,6 @@ std::optional<FitEstimate> estimateFit(const ReferenceImage& reference, const QI
 // (the fit turned off, the operations ending with the scale and shift it makes).
 Settings settingsWithFit(const Trace& reference, const FitEstimate& fit);
 
-// Whether their renderer follows the other convention (the course's whole-number samples and
-// truncation against the lecture's centres, or the other way round): the reference made under
-// it, with their image compared against it, when that has no more differing pixels and more
-// exactly equal ones (under its own convention a renderer's right pixels are exact).
-struct OtherConvention {
-    Settings settings; // `settings` with the other convention
-    ReferenceImage reference;
-    ImageComparison comparison;
-};
-std::optional<OtherConvention> otherConvention(const Scene& scene, const Settings& settings,
-                                               const QImage& theirs,
-                                               const ImageComparison& comparison);
-
 // The difference a pixel a pixel: each differing kind in its colour, the rest the reference
 // dimmed.
 QImage differencePicture(const ReferenceImage& reference, const ImageComparison& comparison);
