@@ -19,8 +19,9 @@ packages=(cmake ninja-build g++ qt6-base-dev libglm-dev nlohmann-json3-dev libfm
           python3) # the lesson-oracle test
 # The tests also run under a comma-decimal locale, check the desktop entry, the AppStream
 # metainfo and the manual pages with the distributions' own tools, and stop a write part way
-# with strace (a kill at a chosen rename, a signal at a chosen fsync).
-test_packages=(locales desktop-file-utils appstream man-db strace)
+# with strace (a kill at a chosen rename, a signal at a chosen fsync), and compile the Java
+# class students write their numbers with against a Java renderer of the test's own.
+test_packages=(locales desktop-file-utils appstream man-db strace default-jdk-headless)
 
 as_root() {
     if [ "$(id -u)" -eq 0 ]; then "$@"; else sudo "$@"; fi

@@ -47,6 +47,22 @@ if(PIPESTEP_SANITIZE)
     set_property(TEST student-renderers PROPERTY DISABLED TRUE)
 endif()
 
+# A COMP261 student's Java renderer writing its own numbers with docs/java/PipeStepFiles.java
+# (tests/students/java: the assignment's methods, correct and with two bugs), checked stage by
+# stage by pipestep-cli diff SNAPSHOT FOLDER. Needs Debian's JDK (build.sh installs it).
+find_program(JAVAC javac)
+if(JAVAC)
+    add_test(NAME student-stages
+        COMMAND Python3::Interpreter ${CMAKE_CURRENT_SOURCE_DIR}/students/stages.py
+                $<TARGET_FILE:pipestep-cli> ${PROJECT_SOURCE_DIR}
+                ${CMAKE_CURRENT_SOURCE_DIR}/data/scenes ${CMAKE_CURRENT_BINARY_DIR}/stages)
+    set_tests_properties(student-stages PROPERTIES ENVIRONMENT "${PIPESTEP_TEST_ENVIRONMENT}"
+        TIMEOUT 600)
+else()
+    message(WARNING "javac not found: the student-stages test is left out (apt install "
+                    "default-jdk-headless)")
+endif()
+
 pipestep_test(transforms LIBS pipestep_core)
 pipestep_test(cull LIBS pipestep_core)
 pipestep_test(shading LIBS pipestep_core)

@@ -298,7 +298,7 @@ void TestCli::aSettingsFileIsCheckedLikeALesson()
          "light-translated, "
          "light-not-normalised, normal-not-normalised, clamp-before-reflectance, depth-reversed, "
          "depth-starts-at-zero, last-row-drawn, y-up, light-reversed, normal-reversed, "
-         "channels-reversed)"},
+         "channels-reversed, no-clamp, ambient-twice, flat-depth, last-column-drawn)"},
         {R"({"mistakes": "rounded-spans"})", "1: mistakes: mistakes must be a list of names"},
         {R"([1, 2])", "1: not a JSON object of settings"},
         {"{\"fit\": tru", "1: not valid JSON: not a JSON value"},

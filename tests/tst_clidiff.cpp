@@ -24,6 +24,7 @@ private slots:
     void eachKindOfPixelHasItsColour();
     void badInputIsRefused();
     void yourImageAgainstTheLectures();
+    void yourNumbersStageByStage();
 
 private:
     QString render(const QString& name, const QStringList& options)
@@ -296,6 +297,85 @@ void TestCliDiff::yourImageAgainstTheLectures()
     QVERIFY(!QFileInfo::exists(m_dir.filePath("refused")));
     // --diagnose with two runs is refused.
     QCOMPARE(cli({"diff", a, a, "--out", m_dir.filePath("x"), "--diagnose"}).exitCode, 2);
+}
+
+void TestCliDiff::yourNumbersStageByStage()
+{
+    // One triangle, unfitted in a 10 x 10 window: (1, 1) (1, 9) (9, 1) at z = 5, the light
+    // towards the viewer. a = (0, 8, 0), b = (8, -8, 0): n = a x b = (0, 0, -64), n^ = (0, 0,
+    // -1), visible, cos = 1. a = 0.5: O = min(1, 1.5 (200, 100, 50) / 255) = (255, 150, 75) /
+    // 255. Row 1 (centre 1.5): from the edge x = 1 to the hypotenuse x + y = 10, x = 8.5.
+    const QString scene = writeFile(m_dir, "one.txt", "0 0 -1\n1 1 5 1 9 5 9 1 5 200 100 50\n");
+    const QString lecture = m_dir.filePath("one-lecture");
+    QCOMPARE(cli({"render", scene, "--out", lecture, "--no-fit", "--size", "10x10"}).exitCode, 0);
+    auto folder = [&](const QString& name, const QByteArray& polygons, const QByteArray& edges) {
+        QDir(m_dir.path()).mkpath(name);
+        if (!polygons.isEmpty())
+            writeFile(m_dir, name + "/polygons.csv", polygons);
+        if (!edges.isEmpty())
+            writeFile(m_dir, name + "/edges.csv", edges);
+        return m_dir.filePath(name);
+    };
+    const QByteArray header = "polygon,status,nx,ny,nz,cos,r,g,b\n";
+    const QByteArray edgesHeader = "polygon,y,xL,zL,xR,zR\n";
+    // Right: a normal not divided by its length is no difference; colours 0-1; rows 1 to 8
+    // (centres 1.5 to 8.5 in [1, 9)), each from x = 1 to 10 - (y + 0.5).
+    QByteArray rows = edgesHeader;
+    for (int y = 1; y <= 8; ++y)
+        rows += "0," + QByteArray::number(y) + ",1,5," + QByteArray::number(9.5 - y) + ",5\n";
+    const QString right =
+        folder("mine-right", header + "0,visible,0,0,-64,1,1,0.588235,0.294118\n", rows);
+    Result r = cli({"diff", lecture, right, "--out", m_dir.filePath("d-right")});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY2(r.out.contains("stage normal: 1 polygons compared, all the lecture's"),
+             qPrintable(r.out));
+    QVERIFY2(r.out.contains("stage colour: 1 polygons compared, all the lecture's"),
+             qPrintable(r.out));
+    QVERIFY2(r.out.contains("first_stage=none"), qPrintable(r.out));
+    // A colour wrong, in 0-255: the first stage that differs is the colour, on line 2.
+    const QString colour = folder("mine-colour", header + "0,visible,0,0,-1,1,255,100,50\n", {});
+    r = cli({"diff", lecture, colour, "--out", m_dir.filePath("d-colour")});
+    QCOMPARE(r.exitCode, 3);
+    QVERIFY2(r.out.contains("first_stage=colour polygon=0 value=r,g,b yours=(255,100,50) "
+                            "lecture=(255,150,75)"),
+             qPrintable(r.out));
+    QVERIFY2(r.out.contains("first: polygons.csv:2: polygon 0's colour"), qPrintable(r.out));
+    QVERIFY2(r.out.contains("O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c)"),
+             qPrintable(r.out));
+    const QJsonObject summary = json(m_dir.filePath("d-colour/summary.json"));
+    QCOMPARE(summary["first_stage"].toString(), QString("colour"));
+    // Culled where the lecture's is visible: the cull, before the colour.
+    const QString cull = folder("mine-cull", header + "0,culled,0,0,-1,,,,\n", {});
+    r = cli({"diff", lecture, cull, "--out", m_dir.filePath("d-cull")});
+    QVERIFY2(r.out.contains("first_stage=cull polygon=0 value=status yours=culled lecture=visible"),
+             qPrintable(r.out));
+    QVERIFY2(r.out.contains("n^.z = -1.0000 <= 0"), qPrintable(r.out));
+    // Row 1's right end at 8, not 8.5.
+    const QString edges = folder("mine-edges", {}, edgesHeader + "0,1,1,5,8,5\n");
+    r = cli({"diff", lecture, edges, "--out", m_dir.filePath("d-edges")});
+    QCOMPARE(r.exitCode, 3);
+    QVERIFY2(r.out.contains("first_stage=edges polygon=0 value=xR yours=8.0000 lecture=8.5000"),
+             qPrintable(r.out));
+    QVERIFY2(r.out.contains("edges.csv:2"), qPrintable(r.out));
+    // And the rows 2 to 8 it left out.
+    QVERIFY2(r.out.contains("stage edges: 8 rows compared, 8 differ"), qPrintable(r.out));
+
+    // Hostile folders: nothing of theirs, a depth.npy that is not one, a CSV without its
+    // header. Each refused with the file, nothing written.
+    const QString out = m_dir.filePath("d-bad");
+    r = cli({"diff", lecture, folder("mine-empty", {}, {}), "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("none of polygons.csv, edges.csv, depth.npy or image.png"),
+             qPrintable(r.err));
+    const QString npy = folder("mine-npy", {}, {});
+    writeFile(m_dir, "mine-npy/depth.npy", "not a numpy file");
+    r = cli({"diff", lecture, npy, "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("depth.npy: not a NumPy .npy file"), qPrintable(r.err));
+    r = cli({"diff", lecture, folder("mine-noheader", "0,visible,0,0,-1\n", {}), "--out", out});
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains("polygons.csv:1: no column 'polygon'"), qPrintable(r.err));
+    QVERIFY(!QFile::exists(out));
 }
 
 QTEST_GUILESS_MAIN(TestCliDiff)

@@ -213,11 +213,18 @@ void TestImageComparison::everyMistakeIsDiagnosedAsItself()
             scenes.push_back(scene);
     if (scenes.empty())
         QFAIL("the course scenes are missing from tests/data/scenes");
-    Settings settings;
-    settings.viewYawDegrees = 30.0;
     for (const MistakeInfo& info : mistakeTable()) {
         bool diagnosed = false;
-        for (size_t k = 0; k < scenes.size() && !diagnosed; ++k) {
+        // Under the lecture's convention turned 30 degrees, then the course's unturned (where
+        // last-column-drawn's xR is a whole x, as the fitted tetrahedra have it).
+        for (size_t n = 0; n < 2 * scenes.size() && !diagnosed; ++n) {
+            const size_t k = n % scenes.size();
+            Settings settings;
+            settings.viewYawDegrees = 30.0;
+            if (n >= scenes.size()) {
+                setConvention(settings, Convention::Comp261);
+                settings.viewYawDegrees = 0.0;
+            }
             const Scene& scene = *scenes[k];
             Frame frame;
             QVERIFY(render(scene, settings, frame));

@@ -55,6 +55,10 @@ private slots:
     void depthStartsAtZeroDrawsOnlyNegativeZ();
     void lastRowDrawnAddsTheBottom();
     void yUpFlipsTheImage();
+    void noClampWrapsRoundInEightBits();
+    void ambientTwiceAddsItAgain();
+    void flatDepthTakesTheFirstVertexZ();
+    void lastColumnDrawnTakesThePixelAtXr();
     void eachMistakeChangesItsRule_data();
     void eachMistakeChangesItsRule();
     void mistakesDecidingOneRuleAreNotMadeTogether();
@@ -345,6 +349,99 @@ void TestMistakes::lastRowDrawnAddsTheBottom()
     QCOMPARE(rows.back().xR, 8.0);
 }
 
+void TestMistakes::noClampWrapsRoundInEightBits()
+{
+    // a = 0.5, cos = 1: the light is 1.5, so O = 1.5 R / 255 with R = (200, 100, 50) is
+    // (300, 150, 75) / 255. The lecture clamps red at 1; without the clamp it stays 300 / 255,
+    // and a byte holds 300 - 256 = 44 of it.
+    OneTriangle t({{0, 0, 5}, {0, 10, 5}, {10, 0, 5}}, {200, 100, 50}, {0, 0, -1}, glm::dvec3(0.5));
+    const auto lecture = t.with(0);
+    const auto mistaken = t.with(mistakeBit(Mistake::NoClamp));
+    compareColour(lecture->polygons[0].colour, glm::dvec3(1.0, 150 / 255.0, 75 / 255.0));
+    compareColour(mistaken->polygons[0].colour, glm::dvec3(300, 150, 75) / 255.0);
+    QVERIFY(mistaken->rules.zBuffer.wraps && !lecture->rules.zBuffer.wraps);
+    QCOMPARE(wrappedByte(300 / 255.0, false), 44);
+    QCOMPARE(wrappedByte(300 / 255.0, true), 44);
+    QCOMPARE(wrappedByte(150 / 255.0, true), 150);
+    QCOMPARE(wrappedByte(-0.5, false), 0);
+    const std::string working = explanationText(shadingExplanation(*mistaken, 0));
+    QVERIFY(working.find("O, not clamped: the no-clamp mistake") != std::string::npos);
+    QVERIFY(working.find("mod 256") != std::string::npos);
+}
+
+void TestMistakes::ambientTwiceAddsItAgain()
+{
+    // a = 0.25, cos = 1: the lecture's light is 1.25, O = 1.25 (200, 100, 50) / 255 =
+    // (250, 125, 62.5) / 255; added twice it is 1.5: (1 clamped, 150 / 255, 75 / 255).
+    OneTriangle t({{0, 0, 5}, {0, 10, 5}, {10, 0, 5}}, {200, 100, 50}, {0, 0, -1},
+                  glm::dvec3(0.25));
+    compareColour(t.with(0)->polygons[0].colour, glm::dvec3(250, 125, 62.5) / 255.0);
+    const auto mistaken = t.with(mistakeBit(Mistake::AmbientTwice));
+    compareColour(mistaken->polygons[0].colour, glm::dvec3(1.0, 150 / 255.0, 75 / 255.0));
+    const std::string working = explanationText(shadingExplanation(*mistaken, 0));
+    QVERIFY(working.find("+ a again, the ambient-twice mistake") != std::string::npos);
+    QVERIFY(working.find("(2 a_c + ") != std::string::npos);
+    // Gouraud's corners too.
+    t.settings.shading = Shading::Gouraud;
+    compareColour(t.with(mistakeBit(Mistake::AmbientTwice))->cornerColours[0],
+                  glm::dvec3(1.0, 150 / 255.0, 75 / 255.0));
+}
+
+void TestMistakes::flatDepthTakesTheFirstVertexZ()
+{
+    // Polygon 0 in the plane z = x + y, its first vertex at z = 0; polygon 1 a square at z = 5
+    // over it, drawn after it. At pixel (1, 1), centre (1.5, 1.5), polygon 0 is at z = 3: it
+    // stays nearest. At pixel (4, 4), z = 9: the square wins, unless every pixel of polygon 0
+    // takes its first vertex's z = 0.
+    auto scene = std::make_shared<Scene>();
+    scene->addPolygon({{0, 0, 0}, {0, 10, 10}, {10, 0, 10}}, {200, 0, 0});
+    scene->addPolygon({{0, 0, 5}, {0, 10, 5}, {10, 10, 5}, {10, 0, 5}}, {0, 200, 0});
+    scene->lights.push_back(Light{});
+    Settings settings;
+    settings.width = 20;
+    settings.height = 20;
+    settings.fit = false;
+    const auto lecture = run(scene, settings);
+    settings.mistakes = mistakeBit(Mistake::FlatDepth);
+    const auto flat = run(scene, settings);
+    QCOMPARE(lecture->finalBuffers.owner[1 * 20 + 1], 0);
+    QCOMPARE(lecture->finalBuffers.owner[4 * 20 + 4], 1);
+    QCOMPARE(lecture->finalBuffers.depth[1 * 20 + 1], 3.0f);
+    QCOMPARE(flat->finalBuffers.owner[4 * 20 + 4], 0);
+    QCOMPARE(flat->finalBuffers.depth[4 * 20 + 4], 0.0f);
+    Cursor cursor(flat);
+    for (const EdgeRow& row : cursor.edgeList(0))
+        QVERIFY(row.zL == 0.0 && row.zR == 0.0);
+    const std::string working =
+        explanationText(rowExplanation(*flat, 0, cursor.edgeList(0).front()));
+    QVERIFY2(working.find("flat-depth") != std::string::npos, working.c_str());
+}
+
+void TestMistakes::lastColumnDrawnTakesThePixelAtXr()
+{
+    // A 4.5 x 4 rectangle from the origin: the centres x + 0.5 in [0, 4.5) are x = 0 to 3, 4
+    // a row on rows 0 to 3, 16 pixels; with x + 0.5 <= xR, x = 4 too, 20. Under comp261 a
+    // 4 x 4 square: whole x in [0, 4), 0 to 3; with x <= 4, 0 to 4.
+    OneTriangle centres({{0, 0, 5}, {0, 4, 5}, {4.5, 4, 5}, {4.5, 0, 5}}, {200, 200, 200},
+                        {0, 0, -1}, glm::dvec3(0.5));
+    QCOMPARE(centres.with(0)->polygons[0].pixelsDrawn, 16u);
+    const auto mistaken = centres.with(mistakeBit(Mistake::LastColumnDrawn));
+    QCOMPARE(mistaken->polygons[0].pixelsDrawn, 20u);
+    QCOMPARE(mistaken->finalBuffers.owner[2 * 20 + 4], 0);
+    Cursor cursor(mistaken);
+    const std::string working =
+        explanationText(rowExplanation(*mistaken, 0, cursor.edgeList(0).front()));
+    QVERIFY2(working.find("xL <= x + 0.5 <= xR (last-column-drawn)") != std::string::npos,
+             working.c_str());
+    OneTriangle whole({{0, 0, 5}, {0, 4, 5}, {4, 4, 5}, {4, 0, 5}}, {200, 200, 200}, {0, 0, -1},
+                      glm::dvec3(0.5));
+    whole.settings.convention = Convention::Comp261;
+    QCOMPARE(whole.with(0)->polygons[0].pixelsDrawn, 16u);
+    QCOMPARE(whole.with(mistakeBit(Mistake::LastColumnDrawn))->polygons[0].pixelsDrawn, 20u);
+    QVERIFY(runRules(mistakeBit(Mistake::LastColumnDrawn), Convention::Comp261).span ==
+            SpanRule::WholeThrough);
+}
+
 void TestMistakes::yUpFlipsTheImage()
 {
     // The lecture's pair, rows counted from the bottom: every pixel (x, y) of the lecture's
@@ -538,6 +635,13 @@ void TestMistakes::eachMistakeChangesItsRule_data()
                                     << "edge list";
     QTest::newRow("y-up") << "y-up"
                           << "z-buffer";
+    QTest::newRow("ambient-twice") << "ambient-twice"
+                                   << "shade";
+    QTest::newRow("flat-depth") << "flat-depth"
+                                << "edge list";
+    QTest::newRow("last-column-drawn") << "last-column-drawn"
+                                       << "span";
+    // (no-clamp changes two rules: the sum's clamp, and stage 5's byte that wraps round.)
 }
 
 void TestMistakes::eachMistakeChangesItsRule()
@@ -553,8 +657,7 @@ void TestMistakes::eachMistakeChangesItsRule()
                       made.light.movesWithFit == lecture.light.movesWithFit &&
                       made.light.unitLength == lecture.light.unitLength &&
                       made.light.towardsLight == lecture.light.towardsLight},
-        {"shade", made.shade.unitNormal == lecture.shade.unitNormal &&
-                      made.shade.clampFirst == lecture.shade.clampFirst},
+        {"shade", made.shade == lecture.shade},
         {"z-buffer", made.zBuffer == lecture.zBuffer},
         {"edge list", made.edgeList == lecture.edgeList},
     };

@@ -62,7 +62,8 @@ QVariant EdgeListModel::headerData(int section, Qt::Orientation orientation, int
         "Depth of the right edge there",
         "The pixels x with xL <= x < xR at whole x (comp261)"};
     if (role == Qt::ToolTipRole)
-        return tr(m_rule == SpanRule::Whole ? wholeTips[section] : tips[section]);
+        return tr(m_rule == SpanRule::Whole || m_rule == SpanRule::WholeThrough ? wholeTips[section]
+                                                                                : tips[section]);
     return {};
 }
 

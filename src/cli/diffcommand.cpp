@@ -12,11 +12,14 @@
 #include "settingsjson.h"
 #include "snapshot.h"
 #include "snapshotdiff.h"
+#include "stagereport.h"
+#include "studentfiles.h"
 
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 
@@ -220,6 +223,69 @@ void printSentences(const std::vector<DiagnosisSentence>& sentences, bool before
     }
 }
 
+// A student's image against the reference, diagnosed as the window does it (diagnosis.h),
+// made from the snapshot's scene and settings whenever the images differ.
+// `differed`: whether it differed under the settings given, before any convention or fit was
+// taken (then the diagnosis says what it found, even where that explains every pixel).
+bool diagnoseTheirImage(const QCommandLineParser& parser, DiffReference& r, const QImage& theirs,
+                        const QString& imagePath, ImageDiagnosis& d, bool& differed, QString& error)
+{
+    if (theirs.size() != r.reference.image.size()) {
+        error = QStringLiteral("%1 is %2 x %3 pixels, the lecture's window %4 x %5: render the "
+                               "snapshot at your renderer's size (--size %2x%3)")
+                    .arg(imagePath)
+                    .arg(theirs.width())
+                    .arg(theirs.height())
+                    .arg(r.reference.image.width())
+                    .arg(r.reference.image.height());
+        return false;
+    }
+    d.reference = r.reference;
+    d.comparison = compareImages(r.reference, theirs);
+    d.lecture = r.settings;
+    d.nothingDrawn = drawsNothing(theirs);
+    differed = d.comparison.differing() > 0 || d.nothingDrawn;
+    if (differed) {
+        if (!r.scene && !snapshotRun(r.path, r.scene, r.settings, error))
+            return false;
+        if (!diagnoseImage(r.scene, r.settings, theirs, parser.isSet("diagnose"), d, error))
+            return false;
+    }
+    return true;
+}
+
+// diff.png, diff.csv and summary.json of an image's diagnosis; `stages`, a student folder's
+// stage report, goes into summary.json too.
+std::vector<ExportFile> imageFiles(const QCommandLineParser& parser, const QString& a,
+                                   const QString& imagePath, const QImage& theirs,
+                                   const ImageDiagnosis& d, const QJsonObject& stages = {})
+{
+    const bool ranked = parser.isSet("diagnose") && !d.nothingDrawn;
+    QByteArray summary = comparisonSummary(a, imagePath, d.comparison, d.fitAssumed,
+                                           ranked ? &d.ranked : nullptr, d.conventionAssumed);
+    if (!stages.isEmpty()) {
+        QJsonObject object = QJsonDocument::fromJson(summary).object();
+        for (auto it = stages.begin(); it != stages.end(); ++it)
+            object.insert(it.key(), it.value());
+        summary = QJsonDocument(object).toJson();
+    }
+    return {{"diff.png",
+             pngBytes(comparisonPicture(d.reference, theirs, d.comparison, assumedText(d)))},
+            {"diff.csv", comparisonCsv(d.comparison)},
+            {"summary.json", summary}};
+}
+
+// What an image's diagnosis prints: the fit and convention, the classes, the rest when it
+// differed as given.
+void printDiagnosis(const ImageDiagnosis& d, bool differed)
+{
+    const std::vector<DiagnosisSentence> sentences = diagnosisSentences(d);
+    printSentences(sentences, true);
+    printClasses(d.comparison);
+    if (differed)
+        printSentences(sentences, false);
+}
+
 // diff SNAPSHOT IMAGE: a student's image against the lecture's run.
 int diffImage(const QCommandLineParser& parser, const QString& a, const QString& imagePath)
 {
@@ -229,49 +295,135 @@ int diffImage(const QCommandLineParser& parser, const QString& a, const QString&
         return fail("diff", error);
     DiffReference r;
     r.path = a;
+    ImageDiagnosis d;
+    bool differed = false;
+    if (!readReference(parser, r, error) ||
+        !diagnoseTheirImage(parser, r, theirs, imagePath, d, differed, error))
+        return fail("diff", error);
+    if (!writeExportFiles(parser.value("out"), imageFiles(parser, a, imagePath, theirs, d), error,
+                          OutputSet::Comparison, comparisonInputs({a, imagePath})))
+        return fail("diff", error, IoFailure);
+    printDiagnosis(d, differed);
+    return d.comparison.differing() == 0 ? Success : Differ;
+}
+
+// The stage report in summary.json: each stage's counts and its first difference.
+QJsonObject stagesJson(const StageReport& report, const QString& convention)
+{
+    QJsonArray stages;
+    for (const StageFinding& s : report.stages) {
+        QJsonObject stage{{"stage", s.stage},
+                          {"units", s.units},
+                          {"compared", static_cast<qint64>(s.checked)},
+                          {"differ", static_cast<qint64>(s.differing)}};
+        if (s.differing > 0)
+            stage.insert("first", QJsonObject{{"where", s.where},
+                                              {"polygon", s.polygon},
+                                              {"value", s.value},
+                                              {"yours", s.theirs},
+                                              {"lecture", s.ours},
+                                              {"words", s.words},
+                                              {"formula", s.formula}});
+        stages.append(stage);
+    }
+    const StageFinding* first = report.first();
+    return {{"stages", stages},
+            {"first_stage", first ? QJsonValue(first->stage) : QJsonValue()},
+            {"stages_convention", convention}};
+}
+
+// diff SNAPSHOT STUDENT_FOLDER: a student's own numbers, stage by stage, then their image.
+int diffStudent(const QCommandLineParser& parser, const QString& a, const QString& folder)
+{
+    QString error;
+    StudentFiles files;
+    if (!readStudentFiles(folder, files, error))
+        return fail("diff", error);
+    DiffReference r;
+    r.path = a;
     if (!readReference(parser, r, error))
         return fail("diff", error);
-    if (theirs.size() != r.reference.image.size())
-        return fail("diff", QStringLiteral("%1 is %2 x %3 pixels, the lecture's window %4 x %5: "
-                                           "render the snapshot at your renderer's size "
-                                           "(--size %2x%3)")
-                                .arg(imagePath)
-                                .arg(theirs.width())
-                                .arg(theirs.height())
-                                .arg(r.reference.image.width())
-                                .arg(r.reference.image.height()));
-
-    // The same diagnosis as the window's (diagnosis.h), made from the snapshot's scene and
-    // settings whenever the images differ.
+    if (!r.scene && !snapshotRun(r.path, r.scene, r.settings, error))
+        return fail("diff", error);
+    QImage theirs;
     ImageDiagnosis d;
-    d.reference = r.reference;
-    d.comparison = compareImages(r.reference, theirs);
-    d.lecture = r.settings;
-    d.nothingDrawn = drawsNothing(theirs);
-    const bool diagnosing = parser.isSet("diagnose");
-    const bool differs = d.comparison.differing() > 0 || d.nothingDrawn;
-    if (differs) {
-        if (!r.scene && !snapshotRun(r.path, r.scene, r.settings, error))
-            return fail("diff", error);
-        if (!diagnoseImage(r.scene, r.settings, theirs, diagnosing, d, error))
-            return fail("diff", error);
+    bool differed = false;
+    const bool image = !files.image.isEmpty();
+    if (image && (!readPngFile(files.image, theirs, error) ||
+                  !diagnoseTheirImage(parser, r, theirs, files.image, d, differed, error)))
+        return fail("diff", error);
+
+    // The stages under what the image's diagnosis took (its convention and fit); without an
+    // image, under the convention their edge lists follow better, as the image's is decided.
+    Settings settings = image ? d.lecture : r.settings;
+    settings.mistakes = 0;
+    std::shared_ptr<const Trace> lecture = runToEnd(r.scene, settings, a, error);
+    if (!lecture)
+        return fail("diff", error);
+    StageReport report = compareStages(*lecture, files);
+    QString conventionNote;
+    auto edgesDiffer = [](const StageReport& s) {
+        for (const StageFinding& f : s.stages)
+            if (f.stage == "edges")
+                return f.differing;
+        return int64_t{0};
+    };
+    if (!image && files.edges && edgesDiffer(report) > 0) {
+        Settings other = settings;
+        setConvention(other, settings.convention == Convention::Comp261 ? Convention::PixelCentres
+                                                                        : Convention::Comp261);
+        if (std::shared_ptr<const Trace> run = runToEnd(r.scene, other, a, error)) {
+            StageReport theirsOther = compareStages(*run, files);
+            if (edgesDiffer(theirsOther) * 2 < edgesDiffer(report)) {
+                conventionNote =
+                    QStringLiteral("convention: your edge lists follow the %1 convention "
+                                   "(%2 rows differ under it, %3 under %4): compared under it")
+                        .arg(QString::fromStdString(conventionName(other.convention)))
+                        .arg(edgesDiffer(theirsOther))
+                        .arg(edgesDiffer(report))
+                        .arg(QString::fromStdString(conventionName(settings.convention)));
+                report = std::move(theirsOther);
+                lecture = run;
+            }
+        }
     }
-    const std::vector<DiagnosisSentence> sentences = diagnosisSentences(d);
-    const std::vector<ExportFile> files = {
-        {"diff.png",
-         pngBytes(comparisonPicture(d.reference, theirs, d.comparison, assumedText(d)))},
-        {"diff.csv", comparisonCsv(d.comparison)},
-        {"summary.json", comparisonSummary(a, imagePath, d.comparison, d.fitAssumed,
-                                           diagnosing && !d.nothingDrawn ? &d.ranked : nullptr,
-                                           d.conventionAssumed)}};
-    if (!writeExportFiles(parser.value("out"), files, error, OutputSet::Comparison,
-                          comparisonInputs({a, imagePath})))
+    const QString convention = QString::fromStdString(conventionName(lecture->settings.convention));
+    const QJsonObject stages = stagesJson(report, convention);
+    std::vector<ExportFile> out;
+    if (image)
+        out = imageFiles(parser, a, files.image, theirs, d, stages);
+    else {
+        QJsonObject summary{{"reference", a}, {"theirs", folder}};
+        for (auto it = stages.begin(); it != stages.end(); ++it)
+            summary.insert(it.key(), it.value());
+        out = {{"summary.json", QJsonDocument(summary).toJson()}};
+    }
+    if (!writeExportFiles(parser.value("out"), out, error, OutputSet::Comparison,
+                          comparisonInputs({a, folder})))
         return fail("diff", error, IoFailure);
-    printSentences(sentences, true);
-    printClasses(d.comparison);
-    if (differs)
-        printSentences(sentences, false);
-    return d.comparison.differing() == 0 ? Success : Differ;
+
+    QStringList read;
+    if (files.polygons)
+        read << QStringLiteral("polygons.csv (%1 rows)").arg(files.polygons->rows.size());
+    if (files.edges)
+        read << QStringLiteral("edges.csv (%1 rows)").arg(files.edges->rows.size());
+    if (files.depth)
+        read << QStringLiteral("depth.npy (%1 x %2)")
+                    .arg(files.depth->width)
+                    .arg(files.depth->height);
+    if (image)
+        read << QStringLiteral("image.png");
+    std::printf("read: %s from %s, compared under the %s convention\n", qPrintable(read.join(", ")),
+                qPrintable(folder), qPrintable(convention));
+    if (!conventionNote.isEmpty())
+        std::printf("%s\n", qPrintable(conventionNote));
+    for (const StageFinding& s : report.stages)
+        std::printf("%s\n", qPrintable(stageLine(s)));
+    std::printf("%s\n", qPrintable(firstStageLine(report)));
+    if (image)
+        printDiagnosis(d, differed);
+    const bool same = !report.first() && (!image || d.comparison.differing() == 0);
+    return same ? Success : Differ;
 }
 
 } // namespace
@@ -317,6 +469,8 @@ int diffCommand(const QStringList& arguments)
 
     if (isImage(sides[1]))
         return diffImage(parser, sides[0], sides[1]);
+    if (isStudentFolder(sides[1]))
+        return diffStudent(parser, sides[0], sides[1]);
     if (parser.isSet("diagnose"))
         return fail("diff",
                     "--diagnose goes with an image as B: " + sides[1] + " is not a PNG image");

@@ -26,4 +26,13 @@ inline int colourByte(double channel, bool truncate)
     return static_cast<int>(c * 255.0 + (truncate ? 1e-9 : 0.5));
 }
 
+// The same without the clamp at 1, as a renderer that leaves it out writes a byte: the low 8
+// bits of the whole number, so 1.2 (306) is written as 50. The no-clamp mistake. (Held below
+// 64 first, so that no light however strong overflows the int.)
+inline int wrappedByte(double channel, bool truncate)
+{
+    const double c = channel < 0.0 ? 0.0 : (channel > 64.0 ? 64.0 : channel);
+    return static_cast<int>(c * 255.0 + (truncate ? 1e-9 : 0.5)) & 255;
+}
+
 } // namespace pipestep

@@ -46,15 +46,16 @@ void addLastRow(PolygonCorners screen, int height, const glm::dvec3* attributes,
         const glm::dvec3& v = screen[k];
         if (v.y != maxY)
             continue;
+        const double z = rule.flatDepth ? screen[0].z : v.z;
         if (first || v.x < row.xL) {
             row.xL = v.x;
-            row.zL = v.z;
+            row.zL = z;
             if (attributes)
                 row.aL = attributes[k];
         }
         if (first || v.x > row.xR) {
             row.xR = v.x;
-            row.zR = v.z;
+            row.zR = z;
             if (attributes)
                 row.aR = attributes[k];
         }
@@ -100,7 +101,7 @@ void edgeList(PolygonCorners screen, int height, std::vector<EdgeRow>& rows,
             const bool first = row.leftEdge < 0;
             if (!first && !(x < row.xL) && !(x > row.xR))
                 continue;
-            const double z = a.z + t * (b.z - a.z);
+            const double z = rule.flatDepth ? screen[0].z : a.z + t * (b.z - a.z);
             if (first || x < row.xL) {
                 row.xL = x;
                 row.zL = z;

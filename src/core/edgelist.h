@@ -32,6 +32,7 @@ struct EdgeRow {
 struct EdgeListRule {
     bool wholeNumbers = false; // comp261: rows sampled at y, not y + 0.5
     bool lastRowDrawn = false;
+    bool flatDepth = false; // flat-depth: every crossing takes the first vertex's z
     bool operator==(const EdgeListRule&) const = default;
 };
 
@@ -76,7 +77,10 @@ struct PixelSpan {
 // Which pixels a row covers: the lecture's pixel centres, or a mistaken renderer's whole-number
 // ends (mistakes.h): rounded, both ends drawn; or cut, from the first whole x after xL to the
 // last before xR.
-enum class SpanRule : uint8_t { Centres, Rounded, Cut, Whole };
+// Which pixels of a row a span covers: the lecture's centres in [xL, xR), rounded-spans,
+// truncated-spans, the comp261 convention's whole x in [xL, xR), and last-column-drawn's
+// closed [xL, xR] of either.
+enum class SpanRule : uint8_t { Centres, Rounded, Cut, Whole, CentresThrough, WholeThrough };
 
 // The whole number nearest v (halves up), clamped as firstCentreAtOrAfter is.
 inline int roundedWithin(double v, int limit)
@@ -112,6 +116,14 @@ inline PixelSpan coveredPixels(const EdgeRow& row, int width, SpanRule rule = Sp
     case SpanRule::Whole: // xL <= x < xR: ceil(xL) up to, not including, ceil(xR)
         first = firstSampleAtOrAfter(row.xL, width, 0.0);
         end = firstSampleAtOrAfter(row.xR, width, 0.0);
+        break;
+    case SpanRule::CentresThrough: // xL <= x + 0.5 <= xR: the last centre is floor(xR - 0.5)
+        first = firstCentreAtOrAfter(row.xL, width);
+        end = roundedWithin(row.xR, width);
+        break;
+    case SpanRule::WholeThrough: // xL <= x <= xR: ceil(xL) to floor(xR), both drawn
+        first = firstSampleAtOrAfter(row.xL, width, 0.0);
+        end = roundedWithin(std::floor(row.xR), width) + 1;
         break;
     }
     return {first < 0 ? 0 : first, end > width ? width : end};

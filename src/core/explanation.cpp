@@ -137,6 +137,28 @@ Explanation normalExplanation(const Trace& trace, int polygon)
     return e;
 }
 
+namespace {
+// Which pixels of a row a span rule takes, in its own words.
+std::string spanRuleText(SpanRule rule)
+{
+    switch (rule) {
+    case SpanRule::Centres:
+        break;
+    case SpanRule::Rounded:
+        return "round(xL) <= x <= round(xR), the rounded-spans mistake, the pixels";
+    case SpanRule::Cut:
+        return "ceil(xL) <= x < (int) xR, the truncated-spans mistake, the pixels";
+    case SpanRule::Whole:
+        return "the whole x with xL <= x < xR";
+    case SpanRule::CentresThrough:
+        return "the centres with xL <= x + 0.5 <= xR (last-column-drawn)";
+    case SpanRule::WholeThrough:
+        return "the whole x with xL <= x <= xR (last-column-drawn)";
+    }
+    return "the centres with xL <= x + 0.5 < xR";
+}
+} // namespace
+
 Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
 {
     Explanation e;
@@ -179,14 +201,21 @@ Explanation rowExplanation(const Trace& trace, int polygon, const EdgeRow& row)
         text.append(" - ").append(factor(a.y)).append(") / (").append(n4(b.y)).append(" - ");
         text.append(factor(a.y)).append(") = ").append(n4(along)).append(", x = ").append(n4(a.x));
         text.append(" + t (").append(n4(b.x)).append(" - ").append(factor(a.x)).append(") = **");
-        text.append(n4(x)).append("**, z = ").append(n4(a.z)).append(" + t (").append(n4(b.z));
-        text.append(" - ").append(factor(a.z)).append(") = **").append(n4(z)).append("**");
+        if (trace.rules.edgeList.flatDepth) // the first vertex's z, not interpolated
+            text.append(n4(x))
+                .append("**, z = z_{1} = **")
+                .append(n4(z))
+                .append("** (flat-depth: the first vertex's depth for the whole polygon)");
+        else {
+            text.append(n4(x)).append("**, z = ").append(n4(a.z)).append(" + t (");
+            text.append(n4(b.z)).append(" - ").append(factor(a.z)).append(") = **");
+            text.append(n4(z)).append("**");
+        }
         addLine(e, text);
     }
     const PixelSpan span = coveredPixels(row, trace.width(), trace.rules.span);
-    std::string covered = "xL = " + n4(row.xL) + ", xR = " + n4(row.xR) +
-                          (whole ? ": the whole x with xL <= x < xR are "
-                                 : ": the centres with xL <= x + 0.5 < xR are ");
+    std::string covered = "xL = " + n4(row.xL) + ", xR = " + n4(row.xR) + ": " +
+                          spanRuleText(trace.rules.span) + " are ";
     if (span.count() > 0)
         covered.append("x = ")
             .append(std::to_string(span.first))

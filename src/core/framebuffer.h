@@ -25,6 +25,8 @@ struct ZBufferRule {
     bool wholeNumbers = false;
     // Stage 5 writes a colour as (b, g, r): channels-reversed.
     bool channelsReversed = false;
+    // Stage 5 writes a colour above 1 as the low 8 bits of its whole number: no-clamp.
+    bool wraps = false;
 
     // Whether a write of depth z over `before` passes: z < before, or z > before.
     bool passes(float z, float before) const { return farthest ? before < z : z < before; }

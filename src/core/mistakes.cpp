@@ -105,6 +105,33 @@ const std::vector<MistakeInfo>& mistakeTable()
          "Your red and blue are swapped: write a colour's channels in the order red, green, "
          "blue.",
          nullptr, [](RunRules& r) { r.zBuffer.channelsReversed = true; }},
+        {Mistake::NoClamp, "no-clamp",
+         "(byte) (255 O) with O = (a + I cos) R and no min(1, O): a channel above 255 wraps round",
+         "Your brightest colours come out dark or in odd colours: clamp each channel, min(1, O), "
+         "before writing it in 8 bits, where 256 wraps round to 0.",
+         nullptr,
+         [](RunRules& r) {
+             r.shade.clamped = false;
+             r.zBuffer.wraps = true;
+         }},
+        {Mistake::AmbientTwice, "ambient-twice",
+         "light = a; light += a + I cos: the ambient added before the lights and again with them",
+         "Your colours are too bright everywhere, even on faces turned from the light: add the "
+         "ambient a once, O = min(1, (a + I cos) R).",
+         nullptr, [](RunRules& r) { r.shade.ambientTwice = true; }},
+        {Mistake::FlatDepth, "flat-depth",
+         "depth = v1.z for every pixel: one vertex's z for the whole polygon, not interpolated",
+         "Your z-buffer hides the wrong parts where polygons meet or cross: interpolate z down "
+         "each edge and across each span, as you do x, instead of one vertex's z.",
+         nullptr, [](RunRules& r) { r.edgeList.flatDepth = true; }},
+        {Mistake::LastColumnDrawn, "last-column-drawn",
+         "for (x = ceil(xL); x <= xR; x++): the pixel at xR drawn too, a column more on the right",
+         "Your spans draw one pixel too many on the right: stop before xR, x < xR (at pixel "
+         "centres, x + 0.5 < xR).",
+         "where a span starts and ends",
+         [](RunRules& r) {
+             r.span = r.span == SpanRule::Whole ? SpanRule::WholeThrough : SpanRule::CentresThrough;
+         }},
     };
     return table;
 }

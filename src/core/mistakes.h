@@ -29,6 +29,10 @@ enum class Mistake : uint8_t {
     LightReversed,          // takes the light's direction from the light, not towards it
     NormalReversed,         // n = b x a: the cull and the shading both turned round
     ChannelsReversed,       // writes a colour's channels as (b, g, r)
+    NoClamp,                // leaves out min(1, ...): a channel above 255 wraps round in 8 bits
+    AmbientTwice,           // adds the ambient twice: (2a + I cos) R
+    FlatDepth,              // takes the first vertex's z for the whole polygon
+    LastColumnDrawn,        // draws the pixel at xR too: x <= xR
 };
 
 // A set of mistakes, one bit each.

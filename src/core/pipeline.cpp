@@ -200,7 +200,7 @@ void polygonStages(const Scene& scene, const Settings& settings, const RunRules&
         // Stage 4a: flat shading, Lambert's with Phong's highlight on shiny surfaces.
         record.colour = illumination(record.shadingNormal(rules.shade), m.viewLights,
                                      settings.ambient, polygon.reflectance, settings.specular,
-                                     scratch.cosines, scratch.reflections, rules.shade.clampFirst);
+                                     scratch.cosines, scratch.reflections, rules.shade);
         if (polygonColours)
             (*polygonColours)[p] = record.colour;
 
@@ -246,7 +246,6 @@ void cornerAttributes(const Scene& scene, const Settings& settings, const RunRul
                       std::vector<glm::dvec3>& out)
 {
     out.resize(scene.indices.size());
-    const bool clampFirst = rules.shade.clampFirst;
     for (const Polygon& polygon : scene.polygons)
         for (uint32_t k = 0; k < polygon.vertexCount; ++k) {
             const uint32_t corner = polygon.firstIndex + k;
@@ -255,7 +254,7 @@ void cornerAttributes(const Scene& scene, const Settings& settings, const RunRul
                 settings.shading == Shading::Phong
                     ? normal
                     : illumination(normal, m.viewLights, settings.ambient, polygon.reflectance,
-                                   settings.specular, {}, {}, clampFirst);
+                                   settings.specular, {}, {}, rules.shade);
         }
 }
 

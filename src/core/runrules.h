@@ -6,6 +6,7 @@
 #include "edgelist.h"
 #include "framebuffer.h"
 #include "mistakes.h"
+#include "shading.h"
 
 #include <optional>
 #include <string>
@@ -20,14 +21,6 @@ struct LightRule {
     bool towardsLight = true;  // false: light-reversed
 
     bool operator==(const LightRule&) const = default;
-};
-
-// Stage 4a's shading: with n^, the colour clamped at the end.
-struct ShadeRule {
-    bool unitNormal = true;  // false: normal-not-normalised
-    bool clampFirst = false; // clamp-before-reflectance
-
-    bool operator==(const ShadeRule&) const = default;
 };
 
 // The rules each stage of a run takes, made once from its mistakes on purpose and its

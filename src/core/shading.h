@@ -59,20 +59,32 @@ inline glm::dvec3 highlight(const Specular& specular, glm::dvec3 intensity, doub
     return specular.strength * intensity * highlightPower(specular, nDotD, rDotV);
 }
 
+// Stage 4a's shading rule: with n^, the colour clamped at the end, the ambient once; each field
+// a mistake that changes it.
+struct ShadeRule {
+    bool unitNormal = true;    // false: normal-not-normalised
+    bool clampFirst = false;   // clamp-before-reflectance
+    bool ambientTwice = false; // ambient-twice: O_c = (2 a_c + ...) R_c
+    bool clamped = true;       // false: no-clamp, O_c left above 1
+
+    bool operator==(const ShadeRule&) const = default;
+};
+
 // Illumination at one point of a surface:
 //   O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c + sum_k ks I_kc max(0, r_k . v)^p),
 // R_c = reflectance / 255; the highlight takes the light's colour, not the surface's, and is
 // left out (not added as zero) when ks = 0, so a matte run is the lecture's Lambert formula.
 // Writes cos_k = n^ . d^_k into `cosines` and r_k . v into `reflections` when they are given
-// (one per light); per-pixel (Phong) shading passes none. `clampFirst` is the mistake
-// clamp-before-reflectance: O_c = min(1, a_c + sum_k I_kc max(0, cos_k)) R_c.
+// (one per light); per-pixel (Phong) shading passes none. `rule` carries the mistakes that
+// change the sum: clamp-before-reflectance, O_c = min(1, a_c + sum_k I_kc max(0, cos_k)) R_c;
+// ambient-twice, 2 a_c in place of a_c; no-clamp, no min(1, ...) at the end.
 // Inline: it runs for every polygon, and for every pixel under Phong shading.
 inline glm::dvec3 illumination(glm::dvec3 unitNormal, std::span<const ViewLight> lights,
                                glm::dvec3 ambient, glm::dvec3 reflectance, const Specular& specular,
                                std::span<double> cosines = {}, std::span<double> reflections = {},
-                               bool clampFirst = false)
+                               const ShadeRule& rule = {})
 {
-    glm::dvec3 light = ambient;
+    glm::dvec3 light = rule.ambientTwice ? ambient + ambient : ambient;
     glm::dvec3 shine(0.0);
     for (size_t k = 0; k < lights.size(); ++k) {
         const double cosine = glm::dot(unitNormal, lights[k].direction);
@@ -87,8 +99,9 @@ inline glm::dvec3 illumination(glm::dvec3 unitNormal, std::span<const ViewLight>
         }
     }
     const glm::dvec3 diffuse =
-        (clampFirst ? glm::min(glm::dvec3(1.0), light) : light) * (reflectance / 255.0);
-    return glm::min(glm::dvec3(1.0), specular.on() ? diffuse + shine : diffuse);
+        (rule.clampFirst ? glm::min(glm::dvec3(1.0), light) : light) * (reflectance / 255.0);
+    const glm::dvec3 colour = specular.on() ? diffuse + shine : diffuse;
+    return rule.clamped ? glm::min(glm::dvec3(1.0), colour) : colour;
 }
 
 // Flat Lambert shading, the lecture's matte surfaces: O_c = min(1, (a_c + sum_k I_kc

@@ -16,7 +16,8 @@ ShadingBreakdown sum(const Trace& trace, glm::dvec3 n, glm::dvec3 reflectance,
     ShadingBreakdown b;
     b.ambient = trace.settings.ambient;
     b.reflectance = reflectance;
-    b.light = b.ambient;
+    b.rule = trace.rules.shade;
+    b.light = b.rule.ambientTwice ? b.ambient + b.ambient : b.ambient;
     b.specular = trace.settings.specular;
     for (int k = 0; k < trace.lightCount(); ++k) {
         LightTerm term;
@@ -40,9 +41,9 @@ ShadingBreakdown sum(const Trace& trace, glm::dvec3 n, glm::dvec3 reflectance,
     // In the order stage 4a adds them, so the colour is the Trace's to the last bit.
     b.diffuse = b.lightUsed * b.fraction;
     b.unclamped = b.specular.on() ? b.diffuse + b.highlight : b.diffuse;
-    b.colour = glm::min(glm::dvec3(1.0), b.unclamped);
+    b.colour = b.rule.clamped ? glm::min(glm::dvec3(1.0), b.unclamped) : b.unclamped;
     for (int c = 0; c < 3; ++c)
-        b.clamped[c] = b.unclamped[c] > 1.0;
+        b.clamped[c] = b.rule.clamped && b.unclamped[c] > 1.0;
     return b;
 }
 
@@ -53,7 +54,7 @@ ShadingBreakdown shadingBreakdownAt(const Trace& trace, glm::dvec3 unitNormal,
 {
     std::vector<double> cosines(trace.lightCount()), reflections(trace.lightCount());
     illumination(unitNormal, trace.viewLights, trace.settings.ambient, reflectance,
-                 trace.settings.specular, cosines, reflections, trace.rules.shade.clampFirst);
+                 trace.settings.specular, cosines, reflections, trace.rules.shade);
     return sum(trace, unitNormal, reflectance, cosines, reflections);
 }
 

@@ -27,7 +27,8 @@ struct LightTerm {
 struct ShadingBreakdown {
     glm::dvec3 ambient{0.0};
     std::vector<LightTerm> lights;
-    glm::dvec3 light{0.0};       // a + sum of the contributions
+    glm::dvec3 light{0.0};       // a + sum of the contributions (2 a + ... under ambient-twice)
+    ShadeRule rule;              // the run's: the mistakes that change the sum
     bool clampFirst = false;     // clamp-before-reflectance: the light clamped before x R
     glm::dvec3 lightUsed{0.0};   // light, or min(1, light) when clampFirst
     glm::dvec3 reflectance{0.0}; // 0-255, as the file gives it
@@ -36,7 +37,7 @@ struct ShadingBreakdown {
     Specular specular;           // off for the lecture's matte surfaces
     glm::dvec3 highlight{0.0};   // the sum of the lights' highlights
     glm::dvec3 unclamped{0.0};   // diffuse + highlight
-    glm::dvec3 colour{0.0};      // min(1, unclamped): the polygon's colour in the Trace
+    glm::dvec3 colour{0.0};      // min(1, unclamped), or unclamped under no-clamp: the Trace's
     bool clamped[3] = {false, false, false};
 };
 

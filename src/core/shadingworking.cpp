@@ -85,29 +85,32 @@ ExplanationBlock lightsTable(const Trace& trace, const ShadingBreakdown& b)
     return lights;
 }
 
-// The colour's formula, as the run's rules make it.
+// The colour's formula, as the run's rules make it, each mistake that changes it named.
 void addColourFormula(Explanation& e, const ShadingBreakdown& b)
 {
-    const bool shiny = b.specular.on();
-    if (shiny)
-        addLine(e,
-                "O_{c} = min(1, (a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c} + "
-                "\u03a3_{k} k_{s} I_{kc} max(0, r_{k} . v)^{p}), R_{c} = reflectance / 255, "
-                "k_{s} = " +
-                    numberText(b.specular.strength) + ", p = " + numberText(b.specular.exponent) +
-                    ", v = (0, 0, -1) towards the viewer",
-                true);
-    else if (b.clampFirst)
-        addLine(e,
-                "O_{c} = min(1, a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c}, "
-                "R_{c} = reflectance / 255: the light clamped before the reflectance "
-                "(the clamp-before-reflectance mistake)",
-                true);
-    else
-        addLine(e,
-                "O_{c} = min(1, (a_{c} + \u03a3_{k} I_{kc} max(0, cos_{k})) \u00d7 R_{c}), "
-                "R_{c} = reflectance / 255",
-                true);
+    const ShadeRule& rule = b.rule;
+    const std::string light = std::string(rule.ambientTwice ? "2 a_{c}" : "a_{c}") +
+                              " + \u03a3_{k} I_{kc} max(0, cos_{k})";
+    std::string sum =
+        b.clampFirst ? "min(1, " + light + ") \u00d7 R_{c}" : "(" + light + ") \u00d7 R_{c}";
+    if (b.specular.on())
+        sum += " + \u03a3_{k} k_{s} I_{kc} max(0, r_{k} . v)^{p}";
+    std::string text =
+        "O_{c} = " + (rule.clamped ? "min(1, " + sum + ")" : sum) + ", R_{c} = reflectance / 255";
+    if (b.specular.on())
+        text += ", k_{s} = " + numberText(b.specular.strength) +
+                ", p = " + numberText(b.specular.exponent) + ", v = (0, 0, -1) towards the viewer";
+    std::vector<std::string> mistakes;
+    if (b.clampFirst)
+        mistakes.push_back("the light clamped before the reflectance (clamp-before-reflectance)");
+    if (rule.ambientTwice)
+        mistakes.push_back("the ambient added twice (ambient-twice)");
+    if (!rule.clamped)
+        mistakes.push_back("no clamp at the end, so a colour above 1 wraps round in 8 bits "
+                           "(no-clamp)");
+    for (size_t k = 0; k < mistakes.size(); ++k)
+        text += (k ? "; " : ": ") + mistakes[k];
+    addLine(e, text, true);
 }
 
 // The sum worked per channel: a column per channel and a row per term, so the table stays
@@ -124,6 +127,9 @@ ExplanationBlock sumTable(const Trace& trace, const ShadingBreakdown& b)
         sum.rows.push_back(cells);
     };
     row("ambient a", [&](int c) { return cell(n4(b.ambient[c])); });
+    if (b.rule.ambientTwice)
+        row("+ a again, the ambient-twice mistake",
+            [&](int c) { return cell("+ " + n4(b.ambient[c])); });
     for (size_t k = 0; k < b.lights.size(); ++k) {
         const LightTerm& t = b.lights[k];
         const std::string light = std::to_string(k + 1);
@@ -148,14 +154,24 @@ ExplanationBlock sumTable(const Trace& trace, const ShadingBreakdown& b)
             });
         }
     }
-    row("= before the clamp", [&](int c) { return cell(n4(b.unclamped[c])); });
-    row("O = min(1, \u00b7)", [&](int c) {
-        return ExplanationCell{n4(b.colour[c]), true, b.clamped[c] ? "clamped" : ""};
-    });
-    // The image's 8 bits, as the convention in force writes them.
+    if (b.rule.clamped) {
+        row("= before the clamp", [&](int c) { return cell(n4(b.unclamped[c])); });
+        row("O = min(1, \u00b7)", [&](int c) {
+            return ExplanationCell{n4(b.colour[c]), true, b.clamped[c] ? "clamped" : ""};
+        });
+    } else
+        row("O, not clamped: the no-clamp mistake", [&](int c) {
+            return ExplanationCell{n4(b.colour[c]), true, b.colour[c] > 1.0 ? "above 1" : ""};
+        });
+    // The image's 8 bits, as the convention in force writes them (wrapped round under no-clamp).
     const bool truncate = trace.settings.convention == Convention::Comp261;
-    row(truncate ? "in 8 bits: (int) (255 O), comp261" : "in 8 bits: round(255 O)",
-        [&](int c) { return cell(std::to_string(colourByte(b.colour[c], truncate))); });
+    const std::string bits = truncate ? "(int) (255 O)" : "round(255 O)";
+    row(b.rule.clamped ? "in 8 bits: " + bits + (truncate ? ", comp261" : "")
+                       : "in 8 bits: " + bits + " mod 256",
+        [&](int c) {
+            return cell(std::to_string(b.rule.clamped ? colourByte(b.colour[c], truncate)
+                                                      : wrappedByte(b.colour[c], truncate)));
+        });
     return sum;
 }
 

@@ -36,7 +36,6 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
     // The pixel centre x + 0.5 counted in a double: exact, as whole and half numbers are.
     double centre = covered.first + 0.5;
     const bool rawNormals = !shade.unitNormal;
-    const bool clampFirst = shade.clampFirst;
     for (int x = covered.first; x < covered.end; ++x, centre += 1.0) {
         const float z = depthAlong(row.xL, row.zL, dzdx, centre);
         const size_t i = rowStart + x;
@@ -46,7 +45,7 @@ uint32_t zBufferRow(int polygon, const EdgeRow& row, PixelSpan covered, double d
         if constexpr (S == Shading::Phong) {
             const glm::dvec3 n = row.aL + (centre - row.xL) * dadx;
             colour = glm::vec3(illumination(rawNormals ? n : glm::normalize(n), lights, ambient,
-                                            reflectance, specular, {}, {}, clampFirst));
+                                            reflectance, specular, {}, {}, shade));
         }
         const float before = depth[i];
         const bool passed = buffers.rule.passes(z, before); // keep the nearest surface

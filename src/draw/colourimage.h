@@ -29,10 +29,13 @@ inline QRgb toRgb(glm::vec3 colour, bool truncate = false)
 }
 
 // A colour as stage 5 writes it into the image under a run's rule: truncated under comp261,
-// its channels the other way round under channels-reversed.
+// its channels the other way round under channels-reversed, wrapped round under no-clamp.
 inline QRgb imageRgb(glm::dvec3 colour, const ZBufferRule& rule)
 {
-    const QRgb rgb = toRgb(colour, rule.wholeNumbers);
+    const bool t = rule.wholeNumbers;
+    const QRgb rgb = rule.wraps ? qRgb(wrappedByte(colour.r, t), wrappedByte(colour.g, t),
+                                       wrappedByte(colour.b, t))
+                                : toRgb(colour, t);
     return rule.channelsReversed ? qRgb(qBlue(rgb), qGreen(rgb), qRed(rgb)) : rgb;
 }
 inline QRgb imageRgb(glm::vec3 colour, const ZBufferRule& rule)

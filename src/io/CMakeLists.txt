@@ -18,6 +18,8 @@ add_library(pipestep_io STATIC
     pngfile.cpp pngfile.h
     snapshot.cpp snapshot.h
     snapshotdiff.cpp snapshotdiff.h
+    stagereport.cpp stagereport.h
+    studentfiles.cpp studentfiles.h
     stopsignals.cpp stopsignals.h
     lessonreader.cpp lessonreader.h
     loaderror.cpp loaderror.h

@@ -26,12 +26,15 @@ SCENES = ["comp261-a-tetras.txt", "comp261-a-shapes.txt", "comp261-a-car.txt"]
 VIEWS = [(0, 30), (20, -40)]
 KNOWN = ["cull-sign", "no-cull", "normal-reversed", "light-reversed", "light-not-rotated",
          "normal-not-normalised", "clamp-before-reflectance", "rounded-spans",
-         "truncated-spans", "last-row-drawn", "y-up", "depth-reversed", "channels-reversed"]
-UNKNOWN = ["no-clamp-wrap", "flat-depth", "ambient-twice", "extra-column"]
+         "truncated-spans", "last-row-drawn", "y-up", "depth-reversed", "channels-reversed",
+         "no-clamp", "flat-depth", "ambient-twice", "last-column-drawn"]
+UNKNOWN = ["no-ambient", "cos-not-clamped", "last-polygon-skipped"]
 PAIRS = [("cull-sign", "light-not-rotated"), ("channels-reversed", "y-up"),
          ("rounded-spans", "normal-not-normalised"), ("light-not-rotated", "last-row-drawn"),
          ("truncated-spans", "clamp-before-reflectance"), ("depth-reversed", "channels-reversed"),
-         ("ambient-twice", "cull-sign"), ("flat-depth", "channels-reversed")]
+         ("ambient-twice", "cull-sign"), ("flat-depth", "channels-reversed"),
+         ("last-row-drawn", "last-column-drawn"), ("no-clamp", "light-not-rotated"),
+         ("no-ambient", "y-up"), ("last-polygon-skipped", "cull-sign")]
 
 
 def read_png(path):
@@ -89,59 +92,62 @@ def main():
     sets = [()] + [(b,) for b in KNOWN + UNKNOWN] + PAIRS
     counts = {"correct": [0, 0], "known": [0, 0], "unknown": [0, 0]}
     failures = []
-    for scene in SCENES:
-        for pitch, yaw in VIEWS:
-            path = os.path.join(scenes, scene)
-            name = f"{scene[:-4]}-{pitch}-{yaw}"
-            view = ["--rotate-x", str(pitch), "--rotate-y", str(yaw)]
-            lecture = os.path.join(work, name + "-lecture")
-            r = run([cli, "render", path, "--out", lecture] + view)
-            if r.returncode != 0:
-                print(r.stderr)
-                return 2
-            correct_png = os.path.join(work, name + "-correct.png")
-            subprocess.run([sys.executable, RENDERER, path, correct_png] + view, check=True)
-            correct = read_png(correct_png)
-            for bugs in sets:
-                label = f"{name} {'+'.join(bugs) or 'correct'}"
-                png = os.path.join(work, f"{name}-{'-'.join(bugs) or 'none'}.png")
-                argv = [sys.executable, RENDERER, path, png] + view
-                for b in bugs:
-                    argv += ["--bug", b]
-                subprocess.run(argv, check=True)
-                theirs = read_png(png)
-                if bugs and theirs == correct:
-                    continue  # not visible from here
-                kind = ("correct" if not bugs
-                        else "known" if all(b in KNOWN for b in bugs) else "unknown")
-                counts[kind][1] += 1
-                diff = run([cli, "diff", lecture, png, "--out", png + "-diff", "--diagnose"])
-                out = diff.stdout
-                best = next((l for l in out.splitlines() if l.startswith("best=")), None)
-                named = best and not best.startswith("best=none")
-                redraws = False
-                if named:
-                    convention = "comp261" if "convention: Your image follows the comp261" in out \
-                        else "pixel-centres"
-                    names = best.split()[0][len("best="):].split("+")
-                    again = os.path.join(work, "again")
-                    argv = [cli, "render", path, "--out", again, "--convention", convention] + view
-                    for m in names:
-                        argv += ["--mistake", m]
-                    if run(argv).returncode == 0:
-                        redraws = share_within(read_png(os.path.join(again, "image.png")),
-                                               theirs) >= 0.995
-                if kind == "correct":
-                    ok = not named
-                elif kind == "known":
-                    ok = named and redraws
-                else:
-                    ok = (not named) or redraws or "something else differs as well" in out
-                counts[kind][0] += ok
-                verdict = "ok  " if ok else "FAIL"
-                print(f"{verdict} {label}: {best or out.splitlines()[0]}")
-                if not ok:
-                    failures.append(label)
+    # Each scene from each view, and the tetrahedra unturned too: their fitted corners lie on
+    # whole x, where a span's last column shows.
+    views = [(scene, pitch, yaw) for scene in SCENES for pitch, yaw in VIEWS]
+    views.append(("comp261-a-tetras.txt", 0, 0))
+    for scene, pitch, yaw in views:
+        path = os.path.join(scenes, scene)
+        name = f"{scene[:-4]}-{pitch}-{yaw}"
+        view = ["--rotate-x", str(pitch), "--rotate-y", str(yaw)]
+        lecture = os.path.join(work, name + "-lecture")
+        r = run([cli, "render", path, "--out", lecture] + view)
+        if r.returncode != 0:
+            print(r.stderr)
+            return 2
+        correct_png = os.path.join(work, name + "-correct.png")
+        subprocess.run([sys.executable, RENDERER, path, correct_png] + view, check=True)
+        correct = read_png(correct_png)
+        for bugs in sets:
+            label = f"{name} {'+'.join(bugs) or 'correct'}"
+            png = os.path.join(work, f"{name}-{'-'.join(bugs) or 'none'}.png")
+            argv = [sys.executable, RENDERER, path, png] + view
+            for b in bugs:
+                argv += ["--bug", b]
+            subprocess.run(argv, check=True)
+            theirs = read_png(png)
+            if bugs and theirs == correct:
+                continue  # not visible from here
+            kind = ("correct" if not bugs
+                    else "known" if all(b in KNOWN for b in bugs) else "unknown")
+            counts[kind][1] += 1
+            diff = run([cli, "diff", lecture, png, "--out", png + "-diff", "--diagnose"])
+            out = diff.stdout
+            best = next((l for l in out.splitlines() if l.startswith("best=")), None)
+            named = best and not best.startswith("best=none")
+            redraws = False
+            if named:
+                convention = "comp261" if "convention: Your image follows the comp261" in out \
+                    else "pixel-centres"
+                names = best.split()[0][len("best="):].split("+")
+                again = os.path.join(work, "again")
+                argv = [cli, "render", path, "--out", again, "--convention", convention] + view
+                for m in names:
+                    argv += ["--mistake", m]
+                if run(argv).returncode == 0:
+                    redraws = share_within(read_png(os.path.join(again, "image.png")),
+                                           theirs) >= 0.995
+            if kind == "correct":
+                ok = not named
+            elif kind == "known":
+                ok = named and redraws
+            else:
+                ok = (not named) or redraws or "something else differs as well" in out
+            counts[kind][0] += ok
+            verdict = "ok  " if ok else "FAIL"
+            print(f"{verdict} {label}: {best or out.splitlines()[0]}")
+            if not ok:
+                failures.append(label)
     print()
     for kind, (good, total) in counts.items():
         print(f"{kind}: {good} of {total} as they should be")

@@ -23,9 +23,10 @@ BUGS = {
     # The mistakes PipeStep makes on purpose, as this renderer makes them.
     "cull-sign", "no-cull", "normal-reversed", "light-reversed", "light-not-rotated",
     "normal-not-normalised", "clamp-before-reflectance", "rounded-spans", "truncated-spans",
-    "last-row-drawn", "y-up", "depth-reversed", "channels-reversed",
+    "last-row-drawn", "y-up", "depth-reversed", "channels-reversed", "no-clamp", "flat-depth",
+    "ambient-twice", "last-column-drawn",
     # Slips PipeStep does not make: the diagnosis must say it knows no mistake that draws them.
-    "no-clamp-wrap", "flat-depth", "ambient-twice", "extra-column",
+    "no-ambient", "cos-not-clamped", "last-polygon-skipped",
 }
 
 
@@ -76,7 +77,8 @@ def render(scene, width, height, pitch, yaw, bugs):
     far = -math.inf if "depth-reversed" in bugs else math.inf
     depth = [far] * (width * height)
     image = [(128, 128, 128)] * (width * height)
-    for tri, reflectance in screen:
+    drawn = screen[:-1] if "last-polygon-skipped" in bugs else screen  # i < n - 1
+    for tri, reflectance in drawn:
         v1, v2, v3 = tri
         a = [v2[i] - v1[i] for i in range(3)]
         b = [v3[i] - v2[i] for i in range(3)]
@@ -93,17 +95,20 @@ def render(scene, width, height, pitch, yaw, bugs):
         size = math.sqrt(sum(c * c for c in n))
         unit = n if "normal-not-normalised" in bugs else [c / size for c in n]
         cos = sum(unit[i] * d[i] for i in range(3))
-        light_in = (2 if "ambient-twice" in bugs else 1) * ambient + max(0.0, cos)
+        lit = cos if "cos-not-clamped" in bugs else max(0.0, cos)
+        times = 0 if "no-ambient" in bugs else 2 if "ambient-twice" in bugs else 1
+        light_in = times * ambient + lit
         colour = []
         for r in reflectance:
             if "clamp-before-reflectance" in bugs:
                 value = min(1.0, light_in) * r / 255
-            elif "no-clamp-wrap" in bugs:
+            elif "no-clamp" in bugs:
                 value = light_in * r / 255
             else:
                 value = min(1.0, light_in * r / 255)
             byte = int(255 * value + 1e-9)  # (int), as the assignment's getShading
-            colour.append(byte & 255 if "no-clamp-wrap" in bugs else min(byte, 255))
+            byte = max(byte, 0)
+            colour.append(byte & 255 if "no-clamp" in bugs else min(byte, 255))
         if "channels-reversed" in bugs:
             colour.reverse()
         colour = tuple(colour)
@@ -127,7 +132,7 @@ def render(scene, width, height, pitch, yaw, bugs):
                     first, last = math.floor(xl + 0.5), math.floor(xr + 0.5)
                 elif "truncated-spans" in bugs:
                     first, last = math.ceil(xl), int(xr) - 1
-                elif "extra-column" in bugs:
+                elif "last-column-drawn" in bugs:
                     first, last = math.ceil(xl), math.floor(xr)
                 else:
                     first, last = math.ceil(xl), math.ceil(xr) - 1
