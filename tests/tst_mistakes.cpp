@@ -90,6 +90,17 @@ struct OneTriangle {
     }
 };
 
+// A scene of polygons given as they lie on the screen: run unfitted in a 20 x 20 window.
+std::shared_ptr<const Trace> unfitted(const std::shared_ptr<Scene>& scene, Mistakes mistakes = 0)
+{
+    Settings settings;
+    settings.width = 20;
+    settings.height = 20;
+    settings.fit = false;
+    settings.mistakes = mistakes;
+    return run(scene, settings);
+}
+
 void compareColour(glm::dvec3 actual, glm::dvec3 expected)
 {
     for (int c = 0; c < 3; ++c)
@@ -266,13 +277,8 @@ void TestMistakes::depthReversedKeepsTheFarthest()
     scene->addPolygon({{0, 0, 5}, {0, 10, 5}, {10, 10, 5}, {10, 0, 5}}, {200, 0, 0});
     scene->addPolygon({{0, 0, 10}, {0, 10, 10}, {10, 10, 10}, {10, 0, 10}}, {0, 200, 0});
     scene->lights.push_back(Light{});
-    Settings settings;
-    settings.width = 20;
-    settings.height = 20;
-    settings.fit = false;
-    const auto lecture = run(scene, settings);
-    settings.mistakes = mistakeBit(Mistake::DepthReversed);
-    const auto reversed = run(scene, settings);
+    const auto lecture = unfitted(scene);
+    const auto reversed = unfitted(scene, mistakeBit(Mistake::DepthReversed));
     QVERIFY(lecture && reversed);
     QCOMPARE(lecture->finalBuffers.owner[105], 0);
     QCOMPARE(reversed->finalBuffers.owner[105], 1);
@@ -300,13 +306,8 @@ void TestMistakes::depthStartsAtZeroDrawsOnlyNegativeZ()
     scene->addPolygon({{0, 0, 5}, {0, 10, 5}, {10, 10, 5}, {10, 0, 5}}, {200, 0, 0});
     scene->addPolygon({{10, 0, -3}, {10, 10, -3}, {20, 10, -3}, {20, 0, -3}}, {0, 200, 0});
     scene->lights.push_back(Light{});
-    Settings settings;
-    settings.width = 20;
-    settings.height = 20;
-    settings.fit = false;
-    const auto lecture = run(scene, settings);
-    settings.mistakes = mistakeBit(Mistake::DepthStartsAtZero);
-    const auto zero = run(scene, settings);
+    const auto lecture = unfitted(scene);
+    const auto zero = unfitted(scene, mistakeBit(Mistake::DepthStartsAtZero));
     QCOMPARE(lecture->polygons[0].pixelsDrawn, 100u);
     QCOMPARE(lecture->polygons[1].pixelsDrawn, 100u);
     QCOMPARE(zero->polygons[0].pixelsDrawn, 0u);
@@ -397,13 +398,8 @@ void TestMistakes::flatDepthTakesTheFirstVertexZ()
     scene->addPolygon({{0, 0, 0}, {0, 10, 10}, {10, 0, 10}}, {200, 0, 0});
     scene->addPolygon({{0, 0, 5}, {0, 10, 5}, {10, 10, 5}, {10, 0, 5}}, {0, 200, 0});
     scene->lights.push_back(Light{});
-    Settings settings;
-    settings.width = 20;
-    settings.height = 20;
-    settings.fit = false;
-    const auto lecture = run(scene, settings);
-    settings.mistakes = mistakeBit(Mistake::FlatDepth);
-    const auto flat = run(scene, settings);
+    const auto lecture = unfitted(scene);
+    const auto flat = unfitted(scene, mistakeBit(Mistake::FlatDepth));
     QCOMPARE(lecture->finalBuffers.owner[1 * 20 + 1], 0);
     QCOMPARE(lecture->finalBuffers.owner[4 * 20 + 4], 1);
     QCOMPARE(lecture->finalBuffers.depth[1 * 20 + 1], 3.0f);
@@ -568,13 +564,8 @@ void TestMistakes::slideNzCullsOnNy()
     scene->addPolygon({{0, 0, 0}, {10, 0, 0}, {0, 10, 10}}, {200, 200, 200});
     scene->addPolygon({{0, 0, 0}, {0, 10, 10}, {10, 0, 0}}, {200, 200, 200});
     scene->lights.push_back(Light{});
-    Settings settings;
-    settings.width = 20;
-    settings.height = 20;
-    settings.fit = false;
-    const auto lecture = run(scene, settings);
-    settings.mistakes = mistakeBit(Mistake::SlideNz);
-    const auto slide = run(scene, settings);
+    const auto lecture = unfitted(scene);
+    const auto slide = unfitted(scene, mistakeBit(Mistake::SlideNz));
     QVERIFY(lecture && slide);
     QCOMPARE(lecture->polygons[0].status, PolygonStatus::Culled);
     QCOMPARE(lecture->polygons[1].status, PolygonStatus::Visible);
@@ -584,15 +575,13 @@ void TestMistakes::slideNzCullsOnNy()
     QCOMPARE(slide->statusReason(0), std::string("visible (slide-nz mistake): n.y = -100 <= 0"));
 
     // cull-sign: the test the wrong way round, n.z < 0, keeps polygon 0 and culls polygon 1.
-    settings.mistakes = mistakeBit(Mistake::CullSign);
-    const auto sign = run(scene, settings);
+    const auto sign = unfitted(scene, mistakeBit(Mistake::CullSign));
     QCOMPARE(sign->polygons[0].status, PolygonStatus::Visible);
     QCOMPARE(sign->polygons[1].status, PolygonStatus::Culled);
     QCOMPARE(sign->statusReason(1), std::string("culled (cull-sign mistake): n.z = -100 < 0"));
     QCOMPARE(sign->statusReason(0), std::string("visible (cull-sign mistake): n.z = 100 >= 0"));
     // no-cull: both drawn, the facing never tested.
-    settings.mistakes = mistakeBit(Mistake::NoCull);
-    const auto none = run(scene, settings);
+    const auto none = unfitted(scene, mistakeBit(Mistake::NoCull));
     QCOMPARE(none->polygons[0].status, PolygonStatus::Visible);
     QCOMPARE(none->polygons[1].status, PolygonStatus::Visible);
     QCOMPARE(none->statusReason(0),

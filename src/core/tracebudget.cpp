@@ -28,12 +28,10 @@ LogSize mostWrites(PolygonCorners screen, int width, int height, bool smooth, co
         minY = v.y < minY ? v.y : minY;
         maxY = v.y > maxY ? v.y : maxY;
     }
-    // (Rounded spans draw up to a pixel more at each end, the last row drawn one row more.)
-    const int more = rule == SpanRule::Rounded || rule == SpanRule::Whole ||
-                             rule == SpanRule::CentresThrough || rule == SpanRule::WholeThrough ||
-                             lastRow
-                         ? 1
-                         : 0;
+    // (Every span rule but the centres' and the cut one can draw a pixel more at an end, the
+    // last row drawn one row more.)
+    const bool beyond = rule != SpanRule::Centres && rule != SpanRule::Cut;
+    const int more = beyond || lastRow ? 1 : 0;
     const int columns = std::min(width, firstCentreAtOrAfter(maxX, width) + more) -
                         std::max(0, firstCentreAtOrAfter(minX, width) - more);
     const int rows = std::min(height, firstCentreAtOrAfter(maxY, height) + (lastRow ? 1 : 0)) -

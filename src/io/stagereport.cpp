@@ -9,6 +9,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -34,14 +35,15 @@ bool whole(const Trace& t)
     return t.settings.convention == Convention::Comp261;
 }
 
-// A stage being compared: counts, and the first value that differs.
+// A stage being compared: counts, and the first value that differs. Only the first is
+// described, so that a z-buffer differing in every pixel builds one formula, not a million.
 struct Stage {
     StageFinding f;
-    void differs(const QString& where, int polygon, const QString& value, const QString& theirs,
-                 const QString& ours, const QString& words, const QString& formula)
+    // Counts one more difference: true when it is the first, to be described.
+    bool differs() { return f.differing++ == 0; }
+    void describe(const QString& where, int polygon, const QString& value, const QString& theirs,
+                  const QString& ours, const QString& words, const QString& formula)
     {
-        if (f.differing++ > 0)
-            return;
         f.where = where;
         f.polygon = polygon;
         f.value = value;
@@ -65,9 +67,10 @@ QString lineOf(const StudentTable& t, const StudentTable::Row& row)
 }
 
 // Their first row for each of the lecture's polygons, null where they wrote none.
-std::vector<const StudentTable::Row*> rowsByPolygon(const StudentTable& t, int count)
+using PolygonRows = std::vector<const StudentTable::Row*>;
+PolygonRows rowsByPolygon(const StudentTable& t, int count)
 {
-    std::vector<const StudentTable::Row*> rows(static_cast<size_t>(count), nullptr);
+    PolygonRows rows(static_cast<size_t>(count), nullptr);
     for (const StudentTable::Row& row : t.rows) {
         const std::optional<double> p = t.number(row, QStringLiteral("polygon"));
         if (p && *p >= 0 && *p < count && *p == std::floor(*p) && !rows[static_cast<size_t>(*p)])
@@ -76,10 +79,9 @@ std::vector<const StudentTable::Row*> rowsByPolygon(const StudentTable& t, int c
     return rows;
 }
 
-PolygonCorners cornersOf(const Trace& t, int p)
+PolygonCorners screenCorners(const Trace& t, int p)
 {
-    return {t.screenVertices.data(), &t.scene->indices[t.scene->polygons[p].firstIndex],
-            t.polygonVertexCount(p)};
+    return cornersOf(*t.scene, t.screenVertices, t.scene->polygons[p]);
 }
 
 // n = a x b written out for polygon p, in screen space as stage 3 has it.
@@ -92,12 +94,12 @@ QString normalFormula(const Trace& t, int p)
         .arg(vec(a), vec(b), vec(t.polygons[p].normal), vec(t.polygons[p].unitNormal()));
 }
 
-void compareNormals(const Trace& t, const StudentTable& csv, std::vector<StageFinding>& out)
+void compareNormals(const Trace& t, const StudentTable& csv, const PolygonRows& rows,
+                    std::vector<StageFinding>& out)
 {
     if (!csv.has("nx") || !csv.has("ny") || !csv.has("nz"))
         return;
     Stage s = stage("normal", "polygons");
-    const std::vector<const StudentTable::Row*> rows = rowsByPolygon(csv, t.polygonCount());
     for (int p = 0; p < t.polygonCount(); ++p) {
         const StudentTable::Row* row = rows[p];
         if (!row || t.polygons[p].status == PolygonStatus::Degenerate)
@@ -113,24 +115,26 @@ void compareNormals(const Trace& t, const StudentTable& csv, std::vector<StageFi
         const glm::dvec3 unit = length > 0.0 ? theirs / length : theirs;
         if (length > 0.0 && glm::length(unit - ours) <= 1e-4)
             continue; // the same direction: a normal not divided by |n| is not a fault here
+        if (!s.differs())
+            continue;
         QString words = QStringLiteral("polygon %1's normal: yours n = %2, the lecture's n^ = %3")
                             .arg(p)
                             .arg(vec(theirs), vec(ours));
         if (length > 0.0 && glm::dot(unit, ours) < -0.9999)
-            words += QStringLiteral(": the other way round, as b x a gives it");
-        s.differs(lineOf(csv, *row), p, "nx,ny,nz", vec(theirs), vec(ours), words,
-                  normalFormula(t, p));
+            words += QStringLiteral(": the other way round, as b x a would give it");
+        s.describe(lineOf(csv, *row), p, "nx,ny,nz", vec(theirs), vec(ours), words,
+                   normalFormula(t, p));
     }
     if (s.f.checked > 0)
         out.push_back(s.f);
 }
 
-void compareCull(const Trace& t, const StudentTable& csv, std::vector<StageFinding>& out)
+void compareCull(const Trace& t, const StudentTable& csv, const PolygonRows& rows,
+                 std::vector<StageFinding>& out)
 {
     if (!csv.has("status"))
         return;
     Stage s = stage("cull", "polygons");
-    const std::vector<const StudentTable::Row*> rows = rowsByPolygon(csv, t.polygonCount());
     for (int p = 0; p < t.polygonCount(); ++p) {
         const StudentTable::Row* row = rows[p];
         const PolygonStatus status = t.polygons[p].status;
@@ -147,15 +151,17 @@ void compareCull(const Trace& t, const StudentTable& csv, std::vector<StageFindi
         if (culled == ours)
             continue;
         const double nz = t.polygons[p].unitNormal().z;
-        s.differs(lineOf(csv, *row), p, "status", culled ? "culled" : "visible",
-                  ours ? "culled" : "visible",
-                  QStringLiteral("polygon %1: yours %2, the lecture's %3")
-                      .arg(p)
-                      .arg(culled ? "culled" : "visible", ours ? "culled" : "visible"),
-                  QStringLiteral("culled when n.z > 0 (it faces away from the viewer, who looks "
-                                 "along +z): n^.z = %1 %2 0; ")
-                          .arg(n4(nz), nz > 0 ? ">" : "<=") +
-                      normalFormula(t, p));
+        if (s.differs())
+            s.describe(
+                lineOf(csv, *row), p, "status", culled ? "culled" : "visible",
+                ours ? "culled" : "visible",
+                QStringLiteral("polygon %1: yours %2, the lecture's %3")
+                    .arg(p)
+                    .arg(culled ? "culled" : "visible", ours ? "culled" : "visible"),
+                QStringLiteral("culled when n.z > 0 (it faces away from the viewer, who looks "
+                               "along +z): n^.z = %1 %2 0; ")
+                        .arg(n4(nz), nz > 0 ? ">" : "<=") +
+                    normalFormula(t, p));
     }
     if (s.f.checked > 0)
         out.push_back(s.f);
@@ -174,10 +180,10 @@ QString shadingNumbers(const Trace& t, int p)
     return text + QStringLiteral(", R = (%1, %2, %3)/255").arg(r.x).arg(r.y).arg(r.z);
 }
 
-void compareCosines(const Trace& t, const StudentTable& csv, std::vector<StageFinding>& out)
+void compareCosines(const Trace& t, const StudentTable& csv, const PolygonRows& rows,
+                    std::vector<StageFinding>& out)
 {
     Stage s = stage("cosine", "polygons");
-    const std::vector<const StudentTable::Row*> rows = rowsByPolygon(csv, t.polygonCount());
     for (int p = 0; p < t.polygonCount(); ++p) {
         const StudentTable::Row* row = rows[p];
         if (!row || t.polygons[p].status != PolygonStatus::Visible)
@@ -192,22 +198,24 @@ void compareCosines(const Trace& t, const StudentTable& csv, std::vector<StageFi
             const double ours = t.cosine(p, k);
             if (std::abs(*theirs - ours) <= 1e-4)
                 continue;
-            s.differs(
-                lineOf(csv, *row), p, column, n4(*theirs), n4(ours),
-                QStringLiteral("polygon %1's cosine with light %2: yours %3, the lecture's %4")
-                    .arg(p)
-                    .arg(k + 1)
-                    .arg(n4(*theirs), n4(ours)),
-                QStringLiteral("cos = n^ . d^, d^ the unit direction towards the light after "
-                               "the view rotation: ") +
-                    shadingNumbers(t, p));
+            if (s.differs())
+                s.describe(
+                    lineOf(csv, *row), p, column, n4(*theirs), n4(ours),
+                    QStringLiteral("polygon %1's cosine with light %2: yours %3, the lecture's %4")
+                        .arg(p)
+                        .arg(k + 1)
+                        .arg(n4(*theirs), n4(ours)),
+                    QStringLiteral("cos = n^ . d^, d^ the unit direction towards the light after "
+                                   "the view rotation: ") +
+                        shadingNumbers(t, p));
         }
     }
     if (s.f.checked > 0)
         out.push_back(s.f);
 }
 
-void compareColours(const Trace& t, const StudentTable& csv, std::vector<StageFinding>& out)
+void compareColours(const Trace& t, const StudentTable& csv, const PolygonRows& rows,
+                    std::vector<StageFinding>& out)
 {
     if (!csv.has("r") || !csv.has("g") || !csv.has("b"))
         return;
@@ -218,7 +226,6 @@ void compareColours(const Trace& t, const StudentTable& csv, std::vector<StageFi
             if (const auto v = csv.number(row, c); v && *v > 1.0 + 1e-9)
                 eightBit = true;
     Stage s = stage("colour", "polygons");
-    const std::vector<const StudentTable::Row*> rows = rowsByPolygon(csv, t.polygonCount());
     const bool truncate = whole(t);
     for (int p = 0; p < t.polygonCount(); ++p) {
         const StudentTable::Row* row = rows[p];
@@ -238,15 +245,17 @@ void compareColours(const Trace& t, const StudentTable& csv, std::vector<StageFi
         }
         if (same)
             continue;
-        s.differs(lineOf(csv, *row), p, "r,g,b", bytes(theirs), bytes(ours),
-                  QStringLiteral("polygon %1's colour in 8 bits: yours %2, the lecture's %3")
-                      .arg(p)
-                      .arg(bytes(theirs), bytes(ours)),
-                  QStringLiteral("O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c), in 8 bits "
-                                 "%1: ")
-                          .arg(truncate ? "(int) (255 O) (comp261)" : "round(255 O)") +
-                      shadingNumbers(t, p) +
-                      QStringLiteral(", O = %1").arg(vec(t.polygons[p].colour)));
+        if (s.differs())
+            s.describe(
+                lineOf(csv, *row), p, "r,g,b", bytes(theirs), bytes(ours),
+                QStringLiteral("polygon %1's colour in 8 bits: yours %2, the lecture's %3")
+                    .arg(p)
+                    .arg(bytes(theirs), bytes(ours)),
+                QStringLiteral("O_c = min(1, (a_c + sum_k I_kc max(0, cos_k)) R_c), in 8 bits "
+                               "%1: ")
+                        .arg(truncate ? "(int) (255 O) (comp261)" : "round(255 O)") +
+                    shadingNumbers(t, p) +
+                    QStringLiteral(", O = %1").arg(vec(t.polygons[p].colour)));
     }
     if (s.f.checked > 0)
         out.push_back(s.f);
@@ -255,7 +264,7 @@ void compareColours(const Trace& t, const StudentTable& csv, std::vector<StageFi
 // Which rows an edge list holds, in the convention's words, for polygon p.
 QString rowsFormula(const Trace& t, int p, const std::vector<EdgeRow>& rows)
 {
-    const PolygonCorners screen = cornersOf(t, p);
+    const PolygonCorners screen = screenCorners(t, p);
     double lo = screen[0].y, hi = lo;
     for (int k = 1; k < screen.count; ++k) {
         lo = std::min(lo, screen[k].y);
@@ -308,16 +317,18 @@ void compareEdges(const Trace& t, const StudentTable& csv, std::vector<StageFind
     for (int p = 0; p < t.polygonCount(); ++p) {
         if (t.polygons[p].status != PolygonStatus::Visible)
             continue;
-        edgeList(cornersOf(t, p), t.height(), rows, nullptr, t.rules.edgeList);
+        edgeList(screenCorners(t, p), t.height(), rows, nullptr, t.rules.edgeList);
         const std::map<int, const StudentTable::Row*>& mine = theirs[p];
         for (const EdgeRow& row : rows) {
             ++s.f.checked;
             const auto it = mine.find(row.y);
             if (it == mine.end()) {
-                s.differs(
-                    file, p, "y", "", QString::number(row.y),
-                    QStringLiteral("polygon %1: your edge list has no row %2").arg(p).arg(row.y),
-                    rowsFormula(t, p, rows));
+                if (s.differs())
+                    s.describe(file, p, "y", "", QString::number(row.y),
+                               QStringLiteral("polygon %1: your edge list has no row %2")
+                                   .arg(p)
+                                   .arg(row.y),
+                               rowsFormula(t, p, rows));
                 continue;
             }
             const StudentTable::Row& r = *it->second;
@@ -338,33 +349,36 @@ void compareEdges(const Trace& t, const StudentTable& csv, std::vector<StageFind
                     continue;
                 const QString name =
                     QString::fromLatin1(v.column).replace(1, 1, v.left ? "L" : "R");
-                s.differs(lineOf(csv, r), p, name, n4(*their), n4(v.ours),
-                          QStringLiteral("polygon %1, row %2: %3 yours %4, the lecture's %5")
-                              .arg(p)
-                              .arg(row.y)
-                              .arg(name, n4(*their), n4(v.ours)),
-                          crossingFormula(t, p, row, v.left));
+                if (s.differs())
+                    s.describe(lineOf(csv, r), p, name, n4(*their), n4(v.ours),
+                               QStringLiteral("polygon %1, row %2: %3 yours %4, the lecture's %5")
+                                   .arg(p)
+                                   .arg(row.y)
+                                   .arg(name, n4(*their), n4(v.ours)),
+                               crossingFormula(t, p, row, v.left));
                 break;
             }
         }
         // Rows of theirs the lecture's has not (a vertex within float rounding of a whole row
         // is not counted: their floats may put it either side).
-        const PolygonCorners screen = cornersOf(t, p);
+        const PolygonCorners screen = screenCorners(t, p);
         for (const auto& [y, r] : mine) {
-            bool listed = false, rounding = false;
-            for (const EdgeRow& row : rows)
-                listed = listed || row.y == y;
+            const bool listed = std::any_of(rows.begin(), rows.end(),
+                                            [y = y](const EdgeRow& row) { return row.y == y; });
+            bool rounding = false;
             for (int k = 0; k < screen.count; ++k)
                 rounding = rounding ||
                            std::abs(screen[k].y - (y + sampleOffset(t.settings.convention))) < 1e-3;
             if (listed || rounding)
                 continue;
             ++s.f.checked;
-            s.differs(lineOf(csv, *r), p, "y", QString::number(y), "",
-                      QStringLiteral("polygon %1: your edge list has row %2, the lecture's has not")
-                          .arg(p)
-                          .arg(y),
-                      rowsFormula(t, p, rows));
+            if (s.differs())
+                s.describe(
+                    lineOf(csv, *r), p, "y", QString::number(y), "",
+                    QStringLiteral("polygon %1: your edge list has row %2, the lecture's has not")
+                        .arg(p)
+                        .arg(y),
+                    rowsFormula(t, p, rows));
         }
     }
     out.push_back(s.f);
@@ -377,15 +391,17 @@ void compareDepth(const Trace& t, const StudentDepth& depth, std::vector<StageFi
     const QString file = QFileInfo(depth.file).fileName();
     if (depth.width != buffers.width || depth.height != buffers.height) {
         s.f.checked = 1;
-        s.differs(file, -1, "shape", QStringLiteral("%1 x %2").arg(depth.width).arg(depth.height),
-                  QStringLiteral("%1 x %2").arg(buffers.width).arg(buffers.height),
-                  QStringLiteral("%1 is %2 x %3 values, the window %4 x %5 pixels")
-                      .arg(file)
-                      .arg(depth.width)
-                      .arg(depth.height)
-                      .arg(buffers.width)
-                      .arg(buffers.height),
-                  QStringLiteral("depth.npy holds a[y][x], shape (height, width)"));
+        if (s.differs())
+            s.describe(file, -1, "shape",
+                       QStringLiteral("%1 x %2").arg(depth.width).arg(depth.height),
+                       QStringLiteral("%1 x %2").arg(buffers.width).arg(buffers.height),
+                       QStringLiteral("%1 is %2 x %3 values, the window %4 x %5 pixels")
+                           .arg(file)
+                           .arg(depth.width)
+                           .arg(depth.height)
+                           .arg(buffers.width)
+                           .arg(buffers.height),
+                       QStringLiteral("depth.npy holds a[y][x], shape (height, width)"));
         out.push_back(s.f);
         return;
     }
@@ -403,6 +419,8 @@ void compareDepth(const Trace& t, const StudentDepth& depth, std::vector<StageFi
             if (!theirsEmpty && owner >= 0 &&
                 std::abs(theirs - ours) <= 1e-3 * std::max(1.0, std::abs(ours)))
                 continue;
+            if (!s.differs())
+                continue;
             const QString theirText = theirsEmpty ? QStringLiteral("empty") : n4(theirs);
             const QString ourText = owner < 0 ? QStringLiteral("empty") : n4(ours);
             QString formula = QStringLiteral("the z-buffer keeps the nearest, smallest z; along a "
@@ -411,7 +429,7 @@ void compareDepth(const Trace& t, const StudentDepth& depth, std::vector<StageFi
                                   .arg(offset > 0 ? "x + 0.5" : "x (comp261)");
             if (owner >= 0) {
                 std::vector<EdgeRow> rows;
-                edgeList(cornersOf(t, owner), t.height(), rows, nullptr, t.rules.edgeList);
+                edgeList(screenCorners(t, owner), t.height(), rows, nullptr, t.rules.edgeList);
                 for (const EdgeRow& row : rows)
                     if (row.y == y)
                         formula += QStringLiteral(": polygon %1 nearest there, its row %2 has xL = "
@@ -424,12 +442,12 @@ void compareDepth(const Trace& t, const StudentDepth& depth, std::vector<StageFi
                     QStringLiteral(": no polygon covers pixel (%1, %2), so it keeps +infinity")
                         .arg(x)
                         .arg(y);
-            s.differs(file, owner, "z", theirText, ourText,
-                      QStringLiteral("pixel (%1, %2): your depth %3, the lecture's %4")
-                          .arg(x)
-                          .arg(y)
-                          .arg(theirText, ourText),
-                      formula);
+            s.describe(file, owner, "z", theirText, ourText,
+                       QStringLiteral("pixel (%1, %2): your depth %3, the lecture's %4")
+                           .arg(x)
+                           .arg(y)
+                           .arg(theirText, ourText),
+                       formula);
         }
     out.push_back(s.f);
 }
@@ -448,10 +466,12 @@ StageReport compareStages(const Trace& lecture, const StudentFiles& theirs)
 {
     StageReport report;
     if (theirs.polygons) {
-        compareNormals(lecture, *theirs.polygons, report.stages);
-        compareCull(lecture, *theirs.polygons, report.stages);
-        compareCosines(lecture, *theirs.polygons, report.stages);
-        compareColours(lecture, *theirs.polygons, report.stages);
+        const StudentTable& csv = *theirs.polygons;
+        const PolygonRows rows = rowsByPolygon(csv, lecture.polygonCount());
+        compareNormals(lecture, csv, rows, report.stages);
+        compareCull(lecture, csv, rows, report.stages);
+        compareCosines(lecture, csv, rows, report.stages);
+        compareColours(lecture, csv, rows, report.stages);
     }
     if (theirs.edges)
         compareEdges(lecture, *theirs.edges, report.stages);

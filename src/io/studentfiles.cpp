@@ -8,7 +8,6 @@
 #include <QFileInfo>
 #include <QRegularExpression>
 
-#include <cmath>
 #include <cstring>
 
 namespace pipestep {
@@ -33,13 +32,20 @@ QString StudentTable::text(const Row& row, const QString& name) const
 
 namespace {
 
-bool readTable(const QString& path, StudentTable& table, QString& error)
+// A file read whole, at most what a snapshot's file of that name may hold.
+bool readWhole(const QString& path, QByteArray& bytes, QString& error)
 {
-    QByteArray bytes;
-    if (!readRegularFile(path, maxSnapshotFileBytes(QFileInfo(path).fileName()), bytes, error)) {
-        error = path + ": " + error;
-        return false;
-    }
+    if (readRegularFile(path, maxSnapshotFileBytes(QFileInfo(path).fileName()), bytes, error))
+        return true;
+    error = path + ": " + error;
+    return false;
+}
+
+} // namespace
+
+bool parseStudentTable(const QString& path, const QByteArray& bytes, StudentTable& table,
+                       QString& error)
+{
     table.file = path;
     const QList<QByteArray> lines = bytes.split('\n');
     bool header = true;
@@ -70,13 +76,9 @@ bool readTable(const QString& path, StudentTable& table, QString& error)
 }
 
 // NumPy's header: {'descr': '<f4', 'fortran_order': False, 'shape': (H, W), }
-bool readDepth(const QString& path, StudentDepth& depth, QString& error)
+bool parseStudentDepth(const QString& path, const QByteArray& bytes, StudentDepth& depth,
+                       QString& error)
 {
-    QByteArray bytes;
-    if (!readRegularFile(path, maxSnapshotFileBytes(QStringLiteral("depth.npy")), bytes, error)) {
-        error = path + ": " + error;
-        return false;
-    }
     depth.file = path;
     auto refuse = [&](const QString& why) {
         error = path + ": " + why;
@@ -146,8 +148,6 @@ bool readDepth(const QString& path, StudentDepth& depth, QString& error)
     return true;
 }
 
-} // namespace
-
 bool isStudentFolder(const QString& folder)
 {
     return QFileInfo(folder).isDir() &&
@@ -159,12 +159,17 @@ bool readStudentFiles(const QString& folder, StudentFiles& files, QString& error
     const QDir dir(folder);
     files.folder = folder;
     auto there = [&](const char* name) { return QFileInfo::exists(dir.filePath(name)); };
-    if (there("polygons.csv") &&
-        !readTable(dir.filePath("polygons.csv"), files.polygons.emplace(), error))
+    QByteArray bytes;
+    auto table = [&](const char* name, std::optional<StudentTable>& into) {
+        return !there(name) ||
+               (readWhole(dir.filePath(name), bytes, error) &&
+                parseStudentTable(dir.filePath(name), bytes, into.emplace(), error));
+    };
+    if (!table("polygons.csv", files.polygons) || !table("edges.csv", files.edges))
         return false;
-    if (there("edges.csv") && !readTable(dir.filePath("edges.csv"), files.edges.emplace(), error))
-        return false;
-    if (there("depth.npy") && !readDepth(dir.filePath("depth.npy"), files.depth.emplace(), error))
+    if (there("depth.npy") &&
+        (!readWhole(dir.filePath("depth.npy"), bytes, error) ||
+         !parseStudentDepth(dir.filePath("depth.npy"), bytes, files.depth.emplace(), error)))
         return false;
     if (there("image.png"))
         files.image = dir.filePath("image.png");

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <QByteArray>
 #include <QHash>
 #include <QString>
 #include <QStringList>
@@ -44,6 +45,12 @@ struct StudentFiles {
     QString image; // image.png's path when it is there
     bool empty() const { return !polygons && !edges && !depth && image.isEmpty(); }
 };
+
+// The same from a file's bytes (`path` for messages): false, with the line and what is wrong.
+bool parseStudentTable(const QString& path, const QByteArray& bytes, StudentTable& table,
+                       QString& error);
+bool parseStudentDepth(const QString& path, const QByteArray& bytes, StudentDepth& depth,
+                       QString& error);
 
 // Whether `folder` is a student's: a folder without PipeStep's manifest.json.
 bool isStudentFolder(const QString& folder);

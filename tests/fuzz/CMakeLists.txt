@@ -2,15 +2,17 @@
 # Fuzz targets: fuzz_scene (every scene reader, from bytes), fuzz_lesson (lesson.json and its
 # checks), fuzz_pipeline (a fuzzed scene run traced, a Cursor moved and asked everything) and
 # fuzz_snapshot (the snapshot files pipestep-cli diff reads) and fuzz_folder (a folder's update and
-# its read as a snapshot, on a small file system of the fuzzer's making).
+# its read as a snapshot, on a small file system of the fuzzer's making) and fuzz_student (a
+# student's polygons.csv, edges.csv and depth.npy, compared stage by stage).
 # With PIPESTEP_FUZZ=ON (clang) they are libFuzzer programs; in every build, fuzz-replay-*
 # tests feed each corpus file through the same entry point.
-set(PIPESTEP_FUZZ_TARGETS scene lesson pipeline snapshot folder)
+set(PIPESTEP_FUZZ_TARGETS scene lesson pipeline snapshot folder student)
 set(PIPESTEP_FUZZ_LIBS_scene pipestep_readers)
 set(PIPESTEP_FUZZ_LIBS_lesson pipestep_lesson)
 set(PIPESTEP_FUZZ_LIBS_pipeline pipestep_core)
 set(PIPESTEP_FUZZ_LIBS_snapshot pipestep_io)
 set(PIPESTEP_FUZZ_LIBS_folder pipestep_io)
+set(PIPESTEP_FUZZ_LIBS_student pipestep_io)
 
 foreach(target ${PIPESTEP_FUZZ_TARGETS})
     add_executable(fuzz_replay_${target} replay.cpp fuzz_${target}.cpp)
